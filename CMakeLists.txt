@@ -1,0 +1,73 @@
+cmake_minimum_required(VERSION 3.22)
+project(adrc VERSION 0.1.0 DESCRIPTION "ADRC and PIDF control runtime for microcontrollers" LANGUAGES CXX)
+
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(ADRC_IS_TOP_LEVEL ON)
+else()
+  set(ADRC_IS_TOP_LEVEL OFF)
+endif()
+include(GNUInstallDirs)
+
+if(CMAKE_CROSSCOMPILING)
+  set(ADRC_HOST_DEFAULT OFF)
+else()
+  set(ADRC_HOST_DEFAULT ${ADRC_IS_TOP_LEVEL})
+endif()
+
+option(ADRC_BUILD_TESTS "Build the tests (host: GoogleTest; target: QEMU images)" ${ADRC_IS_TOP_LEVEL})
+option(ADRC_BUILD_SIM "Build the host reference models and tools (needs Eigen, CLI11, nlohmann-json)" ${ADRC_HOST_DEFAULT})
+option(ADRC_BUILD_BOARDS "Build the board support and firmware images (cross builds only)" ${CMAKE_CROSSCOMPILING})
+option(ADRC_BUILD_BENCH "Build the benchmarks" OFF)
+option(ADRC_BUILD_FUZZ "Build the libFuzzer targets (clang only)" OFF)
+option(ADRC_INSTALL "Install and export the adrc package" ${ADRC_IS_TOP_LEVEL})
+
+# ---- The core: header-only, C++17, no dependencies ---------------------------
+add_library(adrc_core INTERFACE)
+add_library(adrc::core ALIAS adrc_core)
+set_target_properties(adrc_core PROPERTIES EXPORT_NAME core)
+target_compile_features(adrc_core INTERFACE cxx_std_17)
+target_include_directories(adrc_core INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+
+if(ADRC_IS_TOP_LEVEL)
+  set(CMAKE_CXX_STANDARD 17)
+  set(CMAKE_CXX_STANDARD_REQUIRED ON)
+  set(CMAKE_CXX_EXTENSIONS OFF)
+  set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+  # The project's own strict warnings; not part of what adrc::core imposes.
+  add_library(adrc_warnings INTERFACE)
+  target_compile_options(adrc_warnings INTERFACE
+    -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Wdouble-promotion -Werror)
+endif()
+
+if(ADRC_BUILD_SIM)
+  add_subdirectory(sim)
+endif()
+
+if(CMAKE_CROSSCOMPILING AND ADRC_BUILD_BOARDS)
+  add_subdirectory(boards)
+endif()
+
+if(ADRC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(ADRC_IS_TOP_LEVEL AND NOT CMAKE_CROSSCOMPILING)
+  add_subdirectory(docs)
+endif()
+
+if(ADRC_INSTALL)
+  include(CMakePackageConfigHelpers)
+  install(TARGETS adrc_core EXPORT adrcTargets)
+  install(DIRECTORY include/adrc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(EXPORT adrcTargets NAMESPACE adrc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/adrc)
+  configure_package_config_file(cmake/adrcConfig.cmake.in
+    ${CMAKE_CURRENT_BINARY_DIR}/adrcConfig.cmake
+    INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/adrc)
+  write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/adrcConfigVersion.cmake
+    COMPATIBILITY SameMajorVersion ARCH_INDEPENDENT)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/adrcConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/adrcConfigVersion.cmake
+    DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/adrc)
+endif()

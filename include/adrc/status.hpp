@@ -1,0 +1,51 @@
+// adrc/status.hpp: the status codes returned by every validation and design
+// function. Configuration can fail; step() cannot.
+#pragma once
+
+#include <cstdint>
+
+namespace adrc {
+
+/// Result of validating or designing a controller. Every rejected
+/// configuration maps to exactly one code (docs/reliability.md has the table).
+enum class Status : std::uint8_t {
+  kOk = 0,
+  kInvalidOrder,            ///< order other than 1 or 2
+  kInvalidSettlingTime,     ///< settling time non-finite or <= 0
+  kInvalidObserverFactor,   ///< observer multiplier g non-finite or <= 0
+  kInvalidB0,               ///< b0 zero or non-finite
+  kInvalidSamplePeriod,     ///< sample period non-finite or <= 0
+  kSamplePeriodTooLarge,    ///< wc*h or wo*h beyond the bound of docs/theory.md
+  kInvalidLimits,           ///< umin >= umax, or a NaN limit
+  kInvalidRateLimit,        ///< rate limit NaN or <= 0 (use infinity for "off")
+  kInvalidGain,             ///< a raw PIDF gain non-finite, or kp/ki/kd < 0, or b < 0
+  kInvalidFilter,           ///< a raw PIDF filter constant Tf or damping d non-finite or <= 0
+  kInvalidScale,            ///< a Q15 full-scale range non-finite or <= 0
+  kQ15CoefficientUnderflow, ///< a Q15 coefficient too small to be represented accurately
+  kQ15CoefficientOverflow,  ///< a Q15 coefficient too large for its format
+  kQ15StateOverflow,        ///< a Q15 internal state could overflow for inputs within full scale
+};
+
+/// Short, stable name of a status (for logs and the command line).
+[[nodiscard]] constexpr const char* to_string(Status status) {
+  switch (status) {
+    case Status::kOk: return "ok";
+    case Status::kInvalidOrder: return "invalid order (must be 1 or 2)";
+    case Status::kInvalidSettlingTime: return "invalid settling time (must be finite and > 0)";
+    case Status::kInvalidObserverFactor: return "invalid observer factor g (must be finite and > 0)";
+    case Status::kInvalidB0: return "invalid b0 (must be finite and non-zero)";
+    case Status::kInvalidSamplePeriod: return "invalid sample period (must be finite and > 0)";
+    case Status::kSamplePeriodTooLarge: return "sample period too large (need wc*h <= 1 for order 1, <= 0.75 for order 2, and wo*h <= 10)";
+    case Status::kInvalidLimits: return "invalid output limits (need umin < umax, no NaN)";
+    case Status::kInvalidRateLimit: return "invalid rate limit (must be > 0; infinity turns it off)";
+    case Status::kInvalidGain: return "invalid PIDF gain (must be finite and >= 0)";
+    case Status::kInvalidFilter: return "invalid PIDF filter (Tf and d must be finite and > 0)";
+    case Status::kInvalidScale: return "invalid Q15 full scale (must be finite and > 0)";
+    case Status::kQ15CoefficientUnderflow: return "Q15 coefficient underflows its format";
+    case Status::kQ15CoefficientOverflow: return "Q15 coefficient overflows its format";
+    case Status::kQ15StateOverflow: return "Q15 state could overflow within full scale";
+  }
+  return "unknown status";
+}
+
+}  // namespace adrc

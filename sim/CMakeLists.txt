@@ -1,0 +1,1 @@
+# Host reference models and tools (filled in by the sim work).

@@ -1,0 +1,27 @@
+# Host tests (GoogleTest through CTest) and target tests (QEMU through CTest).
+if(CMAKE_CROSSCOMPILING)
+  if(ADRC_BUILD_BOARDS)
+    add_subdirectory(target)
+  endif()
+  return()
+endif()
+
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# adrc_add_gtest(<name> <sources...> [LIBS <libs...>]): one test executable,
+# strict warnings, registered test by test with CTest.
+function(adrc_add_gtest name)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
+  target_link_libraries(${name} PRIVATE adrc::core adrc_warnings GTest::gtest_main ${ARG_LIBS})
+  target_compile_definitions(${name} PRIVATE
+    ADRC_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(core)
+if(ADRC_BUILD_SIM)
+  add_subdirectory(sim)
+endif()
+add_subdirectory(consumer)
