@@ -1,0 +1,76 @@
+// adrc/limits.hpp: output magnitude and rate limits shared by all controllers.
+#pragma once
+
+#include <limits>
+
+#include "adrc/internal/constexpr_math.hpp"
+#include "adrc/status.hpp"
+
+namespace adrc {
+
+/// Limits on the command a controller applies. Infinite values switch a limit
+/// off; the defaults impose none.
+template <typename T>
+struct OutputLimits {
+  T u_min = -std::numeric_limits<T>::infinity();       ///< lowest command, units of u
+  T u_max = std::numeric_limits<T>::infinity();        ///< highest command, > u_min
+  T rate_per_s = std::numeric_limits<T>::infinity();   ///< largest |du/dt|, units of u per second, > 0
+};
+
+/// kInvalidLimits for a NaN bound or u_min >= u_max; kInvalidRateLimit for a
+/// NaN or non-positive rate limit. Infinite bounds and rates are accepted.
+template <typename T>
+[[nodiscard]] constexpr Status validate(const OutputLimits<T>& limits) {
+  const auto lo = static_cast<double>(limits.u_min);
+  const auto hi = static_cast<double>(limits.u_max);
+  const auto rate = static_cast<double>(limits.rate_per_s);
+  if (lo != lo || hi != hi || !(lo < hi)) return Status::kInvalidLimits;
+  if (lo == std::numeric_limits<double>::infinity()) return Status::kInvalidLimits;
+  if (hi == -std::numeric_limits<double>::infinity()) return Status::kInvalidLimits;
+  if (rate != rate || !(rate > 0.0)) return Status::kInvalidRateLimit;
+  return Status::kOk;
+}
+
+namespace internal {
+
+/// The limiter as stored in a controller: magnitude bounds and the largest
+/// change per tick (rate_per_s * h), precomputed at configuration.
+template <typename T>
+struct CommandLimiter {
+  T u_min = -std::numeric_limits<T>::infinity();
+  T u_max = std::numeric_limits<T>::infinity();
+  T max_step = std::numeric_limits<T>::infinity();  ///< per tick; infinity: no rate limit
+  bool rate_limited = false;
+
+  static constexpr CommandLimiter make(const OutputLimits<T>& limits, double sample_period_s) {
+    CommandLimiter l;
+    l.u_min = limits.u_min;
+    l.u_max = limits.u_max;
+    const double step = static_cast<double>(limits.rate_per_s) * sample_period_s;
+    l.rate_limited = is_finite(step);
+    l.max_step = l.rate_limited ? static_cast<T>(step) : std::numeric_limits<T>::infinity();
+    return l;
+  }
+
+  [[nodiscard]] constexpr T clamp(T u) const {
+    return u < u_min ? u_min : (u > u_max ? u_max : u);
+  }
+
+  /// u_lim = sat_mag(u_prev + sat_rate(u - u_prev)), Herbst's rule.
+  [[nodiscard]] constexpr T apply(T u, T u_prev) const {
+    if (rate_limited) {
+      const T du = u - u_prev;
+      u = du > max_step ? u_prev + max_step : (du < -max_step ? u_prev - max_step : u);
+    }
+    return clamp(u);
+  }
+};
+
+/// True when x is neither NaN nor infinite; cheap enough for every tick.
+template <typename T>
+[[nodiscard]] constexpr bool finite_sample(T x) {
+  return x == x && x <= std::numeric_limits<T>::max() && x >= -std::numeric_limits<T>::max();
+}
+
+}  // namespace internal
+}  // namespace adrc

@@ -1,0 +1,263 @@
+// adrc/pidf.hpp: PI (order 1) and PID (order 2) with set-point weight and a
+// low-pass on the measurement, the structure that linear ADRC is equivalent
+// to, in floating point:
+//   u = kp (b r - yf) + ki int(r - yf) dt - kd yf' (+ u_ff)
+// Discretisation (docs/controllers.md): exact ZOH of the measurement filter in
+// the current form (yf answers y(k) in the same tick), backward-rectangle
+// integrator I(k) = I(k-1) + ki h (r(k) - yf(k)), yf' taken from the filter's
+// own state (order 2). Converges to the continuous controller as h -> 0.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "adrc/discretization.hpp"
+#include "adrc/limits.hpp"
+#include "adrc/mode.hpp"
+#include "adrc/status.hpp"
+#include "adrc/tuning.hpp"
+
+namespace adrc {
+
+/// What the integrator does when the command is limited.
+enum class AntiWindup : std::uint8_t {
+  kTracking,  ///< the integrator tracks the applied command: I += u_applied - u
+  kNone,      ///< no protection (for comparisons only)
+};
+
+/// How the reference enters (order 1 only offers kExact).
+enum class ReferencePath : std::uint8_t {
+  kSetpointWeight,  ///< kp (b r - yf): the paper's PIDF
+  kExact,           ///< Cr(s) = (kpr + ki/s + kdr s)/(Tf s + 1): ADRC's exact reference response
+};
+
+/// Options of a PIDF beyond its gains.
+template <typename T>
+struct PidfOptions {
+  OutputLimits<T> limits{};
+  AntiWindup anti_windup = AntiWindup::kTracking;
+  ReferencePath reference_path = ReferencePath::kSetpointWeight;
+  ReferencePathGains reference_gains{};  ///< used with ReferencePath::kExact
+};
+
+/// Checks raw PIDF gains: all finite, kp, ki, kd, b >= 0, Tf > 0, and for
+/// order 2 d > 0.
+[[nodiscard]] constexpr Status validate(const PidfGains& g, int order) {
+  using internal::is_finite;
+  if (order != 1 && order != 2) return Status::kInvalidOrder;
+  if (!is_finite(g.kp) || !is_finite(g.ki) || !is_finite(g.kd) || !is_finite(g.b) || g.kp < 0.0 ||
+      g.ki < 0.0 || g.kd < 0.0 || g.b < 0.0) {
+    return Status::kInvalidGain;
+  }
+  if (!is_finite(g.tf_s) || g.tf_s <= 0.0) return Status::kInvalidFilter;
+  if (order == 2 && (!is_finite(g.d) || g.d <= 0.0)) return Status::kInvalidFilter;
+  return Status::kOk;
+}
+
+/// Discrete PIDF. T is float or double; Order is 1 (PI, first-order filter)
+/// or 2 (PID, second-order filter). Same calling rules as Adrc.
+template <typename T, int Order>
+class Pidf {
+  static_assert(Order == 1 || Order == 2, "PIDF order must be 1 or 2");
+
+ public:
+  static constexpr int kOrder = Order;
+
+  /// From raw gains. On an error nothing changes.
+  [[nodiscard]] constexpr Status configure(const PidfGains& gains, double sample_period_s,
+                                           const PidfOptions<T>& options = {}) {
+    Status status = validate(gains, Order);
+    if (status == Status::kOk && (!internal::is_finite(sample_period_s) || sample_period_s <= 0.0)) {
+      status = Status::kInvalidSamplePeriod;
+    }
+    if (status == Status::kOk) status = validate(options.limits);
+    if (status == Status::kOk && Order == 2 && options.reference_path == ReferencePath::kExact) {
+      status = Status::kInvalidOrder;  // the exact reference path exists for order 1 only
+    }
+    if (status != Status::kOk) return status;
+    set_coefficients(gains, sample_period_s, options);
+    limiter_ = internal::CommandLimiter<T>::make(options.limits, sample_period_s);
+    anti_windup_ = options.anti_windup;
+    yf_ = T(0);
+    dyf_ = T(0);
+    rf_ = T(0);
+    integral_ = T(0);
+    u_applied_ = T(0);
+    r_last_ = T(0);
+    resume_ = false;
+    fault_ = false;
+    mode_ = Mode::kAutomatic;
+    return Status::kOk;
+  }
+
+  /// From an ADRC design through the paper's equivalence formulas.
+  [[nodiscard]] constexpr Status configure(const AdrcDesign& design, double sample_period_s,
+                                           PidfOptions<T> options = {}) {
+    if (design.order != Order) return Status::kInvalidOrder;
+    const Status status = validate(design, sample_period_s);
+    if (status != Status::kOk) return status;
+    if (options.reference_path == ReferencePath::kExact) options.reference_gains = exact_reference_path(design);
+    return configure(pidf_equivalent(design), sample_period_s, options);
+  }
+
+  /// New gains at run time; the integrator absorbs the change of the
+  /// proportional and derivative terms at the last reference and filter
+  /// state, so the command does not jump
+  /// (in steady state the next command equals the last one).
+  [[nodiscard]] constexpr Status retune(const PidfGains& gains, double sample_period_s) {
+    Status status = validate(gains, Order);
+    if (status == Status::kOk && (!internal::is_finite(sample_period_s) || sample_period_s <= 0.0)) {
+      status = Status::kInvalidSamplePeriod;
+    }
+    if (status != Status::kOk) return status;
+    const T p_old = proportional(r_last_) - kd_ * dyf_;
+    PidfOptions<T> options;
+    options.reference_path = exact_reference_ ? ReferencePath::kExact : ReferencePath::kSetpointWeight;
+    options.reference_gains = {static_cast<double>(kpr_), static_cast<double>(kdr_)};
+    const double rate = limiter_.rate_limited ? static_cast<double>(limiter_.max_step) / static_cast<double>(h_)
+                                              : static_cast<double>(std::numeric_limits<T>::infinity());
+    set_coefficients(gains, sample_period_s, options);
+    limiter_ = internal::CommandLimiter<T>::make({limiter_.u_min, limiter_.u_max, static_cast<T>(rate)},
+                                                 sample_period_s);
+    integral_ += p_old - (proportional(r_last_) - kd_ * dyf_);
+    return Status::kOk;
+  }
+
+  [[nodiscard]] constexpr Status set_limits(const OutputLimits<T>& limits) {
+    const Status status = validate(limits);
+    if (status != Status::kOk) return status;
+    limiter_ = internal::CommandLimiter<T>::make(limits, static_cast<double>(h_));
+    return Status::kOk;
+  }
+
+  /// One tick; see Adrc::step for the contract.
+  constexpr T step(T r, T y, T u_ff = T(0)) {
+    if (!(internal::finite_sample(r) & internal::finite_sample(y) & internal::finite_sample(u_ff))) {
+      fault_ = true;
+      return u_applied_;
+    }
+    filter(y);
+    r_last_ = r;
+    if (mode_ == Mode::kManual) {
+      rf_ = r;
+      resume_ = true;
+      return u_applied_;
+    }
+    T error = r - yf_;
+    if (exact_reference_) {
+      rf_ += fb_ * (r - rf_);
+      error = rf_ - yf_;
+    }
+    if (resume_) {  // first automatic tick after manual: continue from the manual command
+      integral_ = u_applied_ - proportional(r) + kd_ * dyf_ - ki_h_ * error;
+      resume_ = false;
+    }
+    integral_ += ki_h_ * error;
+    T u = proportional(r) + integral_ - kd_ * dyf_ + u_ff;
+    const T u_lim = limiter_.apply(u, u_applied_);
+    if (anti_windup_ == AntiWindup::kTracking) integral_ += u_lim - u;
+    u_applied_ = u_lim;
+    return u_applied_;
+  }
+
+  /// The command really applied last tick (external limit); with tracking
+  /// anti-windup the integrator follows it.
+  constexpr void set_applied_command(T u_applied) {
+    if (!internal::finite_sample(u_applied)) { fault_ = true; return; }
+    if (anti_windup_ == AntiWindup::kTracking) integral_ += u_applied - u_applied_;
+    u_applied_ = u_applied;
+  }
+
+  /// Manual mode: step() applies u_manual (magnitude-limited) and keeps
+  /// filtering y; the first automatic tick presets the integrator so that the
+  /// command continues from the manual one.
+  constexpr void set_manual(T u_manual) {
+    if (!internal::finite_sample(u_manual)) { fault_ = true; return; }
+    mode_ = Mode::kManual;
+    u_applied_ = limiter_.clamp(u_manual);
+  }
+  constexpr void set_automatic() { mode_ = Mode::kAutomatic; }
+  [[nodiscard]] constexpr Mode mode() const { return mode_; }
+
+  [[nodiscard]] constexpr bool fault() const { return fault_; }
+  constexpr void clear_fault() { fault_ = false; }
+
+  [[nodiscard]] constexpr T filtered_measurement() const { return yf_; }
+  [[nodiscard]] constexpr T filtered_derivative() const { return dyf_; }
+  [[nodiscard]] constexpr T integral() const { return integral_; }
+  [[nodiscard]] constexpr T applied_command() const { return u_applied_; }
+
+ private:
+  constexpr void set_coefficients(const PidfGains& g, double h, const PidfOptions<T>& options) {
+    h_ = static_cast<T>(h);
+    kp_ = static_cast<T>(g.kp);
+    kpb_ = static_cast<T>(g.kp * g.b);
+    ki_h_ = static_cast<T>(g.ki * h);
+    kd_ = static_cast<T>(g.kd);
+    exact_reference_ = Order == 1 && options.reference_path == ReferencePath::kExact;
+    kpr_ = static_cast<T>(options.reference_gains.kpr);
+    kdr_tf_ = static_cast<T>(options.reference_gains.kdr / g.tf_s);
+    kdr_ = static_cast<T>(options.reference_gains.kdr);
+    if constexpr (Order == 1) {
+      const FirstOrderFilter f = discretize_first_order(g.tf_s, h);
+      fb_ = static_cast<T>(f.b);
+    } else {
+      const SecondOrderFilter f = discretize_second_order(g.tf_s, g.d, h);
+      ad01_ = static_cast<T>(f.ad[0][1]);
+      ad11_ = static_cast<T>(f.ad[1][1]);
+      bd_ = {static_cast<T>(f.bd[0]), static_cast<T>(f.bd[1])};
+    }
+  }
+
+  /// The filter in error form: the fixed point [yf, yf'] = [y, 0] holds
+  /// exactly in any precision (a = 1 - b, ad00 = 1 - bd0, ad10 = -bd1), so the
+  /// rounding of the coefficients cannot bias the filter's DC gain.
+  constexpr void filter(T y) {
+    const T e = y - yf_;
+    if constexpr (Order == 1) {
+      yf_ += fb_ * e;
+    } else {
+      const T yf = yf_ + bd_[0] * e + ad01_ * dyf_;
+      dyf_ = ad11_ * dyf_ + bd_[1] * e;
+      yf_ = yf;
+    }
+  }
+
+  /// The non-integrating part of the command apart from the D term.
+  [[nodiscard]] constexpr T proportional(T r) const {
+    if (exact_reference_) return kpr_ * rf_ - kp_ * yf_ + kdr_tf_ * (r - rf_);
+    return kpb_ * r - kp_ * yf_;
+  }
+
+  T yf_ = T(0);
+  T dyf_ = T(0);       // yf' (order 2)
+  T rf_ = T(0);        // filtered reference (order 1, exact reference path)
+  T integral_ = T(0);  // ki int(e), units of u
+  T u_applied_ = T(0);
+  T r_last_ = T(0);    // reference of the last tick (bumpless re-tuning)
+  T h_ = T(0);
+  T kp_ = T(0);
+  T kpb_ = T(0);       // kp b
+  T ki_h_ = T(0);      // ki h
+  T kd_ = T(0);
+  T kpr_ = T(0);
+  T kdr_ = T(0);
+  T kdr_tf_ = T(0);    // kdr / Tf
+  T fb_ = T(1);             // order-1 filter: 1 - exp(-h/Tf)
+  T ad01_ = T(0);           // order-2 filter: Ad[0][1], Ad[1][1], Bd
+  T ad11_ = T(0);
+  std::array<T, 2> bd_{};
+  internal::CommandLimiter<T> limiter_{};
+  AntiWindup anti_windup_ = AntiWindup::kTracking;
+  Mode mode_ = Mode::kAutomatic;
+  bool exact_reference_ = false;
+  bool resume_ = false;  // set by manual mode: preset the integrator on the next automatic tick
+  bool fault_ = false;
+};
+
+using Pidf1f = Pidf<float, 1>;
+using Pidf2f = Pidf<float, 2>;
+using Pidf1d = Pidf<double, 1>;
+using Pidf2d = Pidf<double, 2>;
+
+}  // namespace adrc

@@ -1,0 +1,18 @@
+# Core tests: everything here needs only adrc::core and GoogleTest.
+
+# Every public header compiles on its own (ETL-style syntax check).
+file(GLOB ADRC_PUBLIC_HEADERS RELATIVE "${PROJECT_SOURCE_DIR}/include" CONFIGURE_DEPENDS
+     "${PROJECT_SOURCE_DIR}/include/adrc/*.hpp")
+set(ADRC_HEADER_CHECK_SOURCES "")
+foreach(header IN LISTS ADRC_PUBLIC_HEADERS)
+  string(MAKE_C_IDENTIFIER "${header}" id)
+  set(src "${CMAKE_CURRENT_BINARY_DIR}/header_check/${id}.cpp")
+  file(CONFIGURE OUTPUT "${src}" CONTENT "#include \"${header}\"\n")
+  list(APPEND ADRC_HEADER_CHECK_SOURCES "${src}")
+endforeach()
+add_library(header_check OBJECT ${ADRC_HEADER_CHECK_SOURCES})
+target_link_libraries(header_check PRIVATE adrc::core adrc_warnings)
+
+adrc_add_gtest(tuning_test tuning_test.cpp)
+adrc_add_gtest(adrc_runtime_test adrc_runtime_test.cpp)
+adrc_add_gtest(pidf_runtime_test pidf_runtime_test.cpp)
