@@ -3,9 +3,9 @@
 // to, in floating point:
 //   u = kp (b r - yf) + ki int(r - yf) dt - kd yf' (+ u_ff)
 // Discretisation (docs/controllers.md): exact ZOH of the measurement filter in
-// the current form (yf answers y(k) in the same tick), backward-rectangle
-// integrator I(k) = I(k-1) + ki h (r(k) - yf(k)), yf' taken from the filter's
-// own state (order 2). Converges to the continuous controller as h -> 0.
+// the current form (yf answers y(k) in the same tick), trapezoidal integrator
+// I(k) = I(k-1) + ki h (e(k) + e(k-1)) / 2 with e = r - yf, yf' taken from the
+// filter's own state (order 2). Converges to the continuous controller as h -> 0.
 #pragma once
 
 #include <array>
@@ -84,6 +84,7 @@ class Pidf {
     integral_ = T(0);
     u_applied_ = T(0);
     r_last_ = T(0);
+    e_prev_ = T(0);
     resume_ = false;
     fault_ = false;
     mode_ = Mode::kAutomatic;
@@ -140,6 +141,7 @@ class Pidf {
     r_last_ = r;
     if (mode_ == Mode::kManual) {
       rf_ = r;
+      e_prev_ = r - yf_;
       resume_ = true;
       return u_applied_;
     }
@@ -148,11 +150,13 @@ class Pidf {
       rf_ += fb_ * (r - rf_);
       error = rf_ - yf_;
     }
+    const T di = ki_h_half_ * (error + e_prev_);
+    e_prev_ = error;
     if (resume_) {  // first automatic tick after manual: continue from the manual command
-      integral_ = u_applied_ - proportional(r) + kd_ * dyf_ - ki_h_ * error;
+      integral_ = u_applied_ - proportional(r) + kd_ * dyf_ - di;
       resume_ = false;
     }
-    integral_ += ki_h_ * error;
+    integral_ += di;
     T u = proportional(r) + integral_ - kd_ * dyf_ + u_ff;
     const T u_lim = limiter_.apply(u, u_applied_);
     if (anti_windup_ == AntiWindup::kTracking) integral_ += u_lim - u;
@@ -192,7 +196,7 @@ class Pidf {
     h_ = static_cast<T>(h);
     kp_ = static_cast<T>(g.kp);
     kpb_ = static_cast<T>(g.kp * g.b);
-    ki_h_ = static_cast<T>(g.ki * h);
+    ki_h_half_ = static_cast<T>(g.ki * h / 2.0);
     kd_ = static_cast<T>(g.kd);
     exact_reference_ = Order == 1 && options.reference_path == ReferencePath::kExact;
     kpr_ = static_cast<T>(options.reference_gains.kpr);
@@ -238,7 +242,8 @@ class Pidf {
   T h_ = T(0);
   T kp_ = T(0);
   T kpb_ = T(0);       // kp b
-  T ki_h_ = T(0);      // ki h
+  T ki_h_half_ = T(0); // ki h / 2
+  T e_prev_ = T(0);    // integrated error of the last tick (trapezoid)
   T kd_ = T(0);
   T kpr_ = T(0);
   T kdr_ = T(0);

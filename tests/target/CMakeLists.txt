@@ -1,1 +1,61 @@
-# Target tests under QEMU.
+# Target tests: images for the core's QEMU board, run by ctest under QEMU
+# (the result is the image's exit status); the m0plus build also builds them
+# for the RP2040, whose UF2 is checked on the host.
+if(NOT COMMAND adrc_add_firmware)
+  return()  # boards/ was skipped (not the project's own cross build)
+endif()
+option(ADRC_TARGET_DELIBERATE_FAILURE
+  "Add a target test that fails, to show that a failing image fails ctest" OFF)
+
+if(ADRC_TARGET_CORE STREQUAL "m4f")
+  set(qemu_board stm32f4)
+  set(build_only_boards "")
+else()
+  set(qemu_board microbit)
+  set(build_only_boards rp2040)
+endif()
+
+foreach(test tuning_target_test tick_loop_target_test)
+  adrc_add_firmware(${test}_${qemu_board} BOARD ${qemu_board} SOURCES ${test}.cpp)
+  adrc_add_qemu_test(${test}_${qemu_board} FIRMWARE ${test}_${qemu_board} TIMEOUT 60)
+  foreach(board IN LISTS build_only_boards)
+    adrc_add_firmware(${test}_${board} BOARD ${board} SOURCES ${test}.cpp)
+  endforeach()
+endforeach()
+
+# The failure paths fail: a HardFault exits 3, a failed check exits 1.
+adrc_add_firmware(fault_target_test_${qemu_board} BOARD ${qemu_board} SOURCES fault_target_test.cpp)
+adrc_add_qemu_test(fault_exits_3_${qemu_board} FIRMWARE fault_target_test_${qemu_board}
+  EXPECT_EXIT 3 EXPECT_OUTPUT "FAULT: HardFault")
+adrc_add_firmware(failing_target_test_${qemu_board} BOARD ${qemu_board} SOURCES failing_target_test.cpp)
+adrc_add_qemu_test(failed_check_exits_1_${qemu_board} FIRMWARE failing_target_test_${qemu_board}
+  EXPECT_EXIT 1 EXPECT_OUTPUT "FAIL deliberately failing check")
+if(ADRC_TARGET_DELIBERATE_FAILURE)
+  adrc_add_qemu_test(deliberate_failure_${qemu_board} FIRMWARE failing_target_test_${qemu_board})
+endif()
+
+# The post-build heap check rejects an image that calls malloc.
+adrc_add_firmware(heap_probe_${qemu_board} BOARD ${qemu_board} SOURCES heap_probe.cpp
+  ALLOW_HEAP LIBS nosys)
+get_property(boards_common GLOBAL PROPERTY ADRC_BOARDS_COMMON_DIR)
+add_test(NAME heap_check_rejects_malloc_${qemu_board}
+  COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DELF=$<TARGET_FILE:heap_probe_${qemu_board}>
+          -DKEEP_ON_FAILURE=ON -P ${boards_common}/check_no_heap.cmake)
+set_tests_properties(heap_check_rejects_malloc_${qemu_board} PROPERTIES
+  PASS_REGULAR_EXPRESSION "uses the heap or exceptions: [^\n]*malloc" TIMEOUT 30)
+
+# The RP2040 UF2: block structure and content, on the host.
+if(TARGET tick_loop_target_test_rp2040)
+  get_target_property(uf2_base adrc_board_rp2040 ADRC_UF2_BASE)
+  get_target_property(uf2_limit adrc_board_rp2040 ADRC_UF2_LIMIT)
+  get_target_property(uf2_family adrc_board_rp2040 ADRC_UF2_FAMILY_ID)
+  get_target_property(uf2_check adrc_uf2_tools ADRC_CHECK)
+  foreach(test tuning_target_test tick_loop_target_test)
+    add_test(NAME ${test}_rp2040_uf2
+      COMMAND ${uf2_check} --self-test
+              ${CMAKE_CURRENT_BINARY_DIR}/${test}_rp2040.uf2
+              ${CMAKE_CURRENT_BINARY_DIR}/${test}_rp2040.bin
+              ${uf2_base} ${uf2_limit} ${uf2_family})
+    set_tests_properties(${test}_rp2040_uf2 PROPERTIES TIMEOUT 30 LABELS "host;rp2040")
+  endforeach()
+endif()

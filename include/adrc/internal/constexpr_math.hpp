@@ -1,7 +1,7 @@
 // adrc/internal/constexpr_math.hpp: exp, sqrt and friends usable in constant
 // expressions (C++17's std::exp and std::sqrt are not constexpr).
 //
-// Accuracy, in double, tested against std:: in tests/core/constexpr_math_test.cpp:
+// Accuracy, in double, tested against std:: in tests/sim/constexpr_math_test.cpp:
 // - cexp(x): within 2 ulp for -700 <= x <= 700 (Cody-Waite reduction by ln 2,
 //   degree-22 Taylor polynomial on |r| <= ln2/2, exact scaling by 2^k);
 //   returns 0 below -745 and +infinity above 709.78.

@@ -1,0 +1,50 @@
+// boards/microbit/board.hpp: BBC micro:bit v1, nRF51822 (Cortex-M0, ARMv6-M),
+// QEMU's microbit machine: the stand-in on which the Cortex-M0+ build
+// (same instruction set as the RP2040's cores) runs its tests.
+//
+// Clock: 16 MHz; init() starts the crystal oscillator (HFXO) and waits for
+// its "started" event (QEMU signals it too; the core runs at 16 MHz on the
+// internal RC oscillator until then).
+// Log: UART0 on P0.24 (TX, the USB interface chip's input), 115200 8N1;
+// QEMU's first -serial.
+#pragma once
+
+#include <cstdint>
+
+#include "adrc/board/systick.hpp"
+
+namespace adrc::board {
+
+inline constexpr const char* kBoardName = "microbit";
+inline constexpr std::uint32_t kCoreClockHz = 16'000'000;
+/// Rate of cycle_count(): the core clock (ARMv6-M has no DWT cycle counter).
+inline constexpr std::uint32_t kCounterHz = kCoreClockHz;
+inline constexpr std::uint32_t kLogBaud = 115'200;
+
+/// Crystal oscillator and UART0. Main context, once, before anything else here.
+void init();
+
+/// True if the crystal oscillator reported started.
+[[nodiscard]] bool clock_configured();
+
+/// Writes text to UART0, polling (blocking until sent). Main context.
+void log(const char* text);
+
+/// Free-running core-cycle counter (wraps modulo 2^32) from SysTick: valid
+/// while the tick runs. Callable from main and from interrupts.
+[[nodiscard]] inline std::uint32_t cycle_count() { return systick::now(); }
+
+/// Always false: ARMv6-M has no DWT cycle counter; cycle_count() is SysTick's.
+[[nodiscard]] inline bool cycle_counter_is_dwt() { return false; }
+
+/// Starts the SysTick tick at tick_hz (kCoreClockHz / tick_hz must be an
+/// integer in 2 ... 2^24, so 1 Hz ... 8 MHz), calling handler(cycle_count())
+/// from the SysTick interrupt. Returns false, doing nothing, otherwise.
+[[nodiscard]] inline bool start_tick(std::uint32_t tick_hz, systick::TickHandler handler) {
+  return systick::start_at(kCoreClockHz, tick_hz, handler, cycle_count);
+}
+
+/// Stops the tick. Main context.
+inline void stop_tick() { systick::stop(); }
+
+}  // namespace adrc::board

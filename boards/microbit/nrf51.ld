@@ -1,0 +1,12 @@
+/* nRF51822 (micro:bit v1): 256 KiB flash at 0, 16 KiB RAM at 0x20000000. */
+MEMORY
+{
+  FLASH (rx) : ORIGIN = 0x00000000, LENGTH = 256K
+  RAM (rwx)  : ORIGIN = 0x20000000, LENGTH = 16K
+}
+REGION_ALIAS("CODE", FLASH);
+REGION_ALIAS("DATA", RAM);
+REGION_ALIAS("DATA_LOAD", FLASH);
+__stack_size = 4K;
+ENTRY(Reset_Handler)
+INCLUDE sections.ld

@@ -1,0 +1,153 @@
+// adrc/fixed_point.hpp: Q15 and Q31 strong types, the wide state format of
+// the fixed-point controllers, and coefficients with power-of-two exponents.
+//
+// Scaling: a Q15 holds raw / 2^15 in [-1, 1), a Q31 raw / 2^31 in [-1, 1).
+// Controller states use StateQ (raw / 2^29 in [-4, 4): 14 bits finer than
+// Q15, two bits of headroom). No operation here has undefined behaviour:
+// every sum is formed in a wider type and saturated; right shifts of negative
+// values are arithmetic (guaranteed by GCC and Clang, the supported compilers).
+#pragma once
+
+#include <cstdint>
+
+#include "adrc/internal/constexpr_math.hpp"
+
+namespace adrc {
+
+namespace internal {
+constexpr std::int32_t saturate_i32(std::int64_t v) {
+  return v > INT32_MAX ? INT32_MAX : (v < INT32_MIN ? INT32_MIN : static_cast<std::int32_t>(v));
+}
+constexpr std::int16_t saturate_i16(std::int32_t v) {
+  return v > INT16_MAX ? INT16_MAX : (v < INT16_MIN ? INT16_MIN : static_cast<std::int16_t>(v));
+}
+/// round(x * 2^frac_bits) to the nearest integer (halves away from zero),
+/// saturated to [lo, hi]; NaN gives 0.
+constexpr std::int64_t round_saturate(double x, int frac_bits, std::int64_t lo, std::int64_t hi) {
+  if (x != x) return 0;
+  const double scaled = x * pow2(frac_bits);
+  if (scaled >= static_cast<double>(hi)) return hi;
+  if (scaled <= static_cast<double>(lo)) return lo;
+  return static_cast<std::int64_t>(scaled < 0.0 ? scaled - 0.5 : scaled + 0.5);
+}
+}  // namespace internal
+
+/// Q15: a 16-bit fraction. Construct explicitly from a raw integer or from
+/// floating point (rounded to nearest, saturated to [-1, 1 - 2^-15]).
+class Q15 {
+ public:
+  constexpr Q15() = default;
+  [[nodiscard]] static constexpr Q15 from_raw(std::int16_t raw) { return Q15(raw); }
+  [[nodiscard]] static constexpr Q15 from_double(double value) {
+    return Q15(static_cast<std::int16_t>(internal::round_saturate(value, 15, INT16_MIN, INT16_MAX)));
+  }
+  [[nodiscard]] constexpr std::int16_t raw() const { return raw_; }
+  [[nodiscard]] constexpr double to_double() const { return raw_ / 32768.0; }
+  friend constexpr bool operator==(Q15 a, Q15 b) { return a.raw_ == b.raw_; }
+  friend constexpr bool operator!=(Q15 a, Q15 b) { return a.raw_ != b.raw_; }
+  friend constexpr bool operator<(Q15 a, Q15 b) { return a.raw_ < b.raw_; }
+
+ private:
+  constexpr explicit Q15(std::int16_t raw) : raw_(raw) {}
+  std::int16_t raw_ = 0;
+};
+
+/// Q31: a 32-bit fraction, constructed like Q15.
+class Q31 {
+ public:
+  constexpr Q31() = default;
+  [[nodiscard]] static constexpr Q31 from_raw(std::int32_t raw) { return Q31(raw); }
+  [[nodiscard]] static constexpr Q31 from_double(double value) {
+    return Q31(static_cast<std::int32_t>(internal::round_saturate(value, 31, INT32_MIN, INT32_MAX)));
+  }
+  [[nodiscard]] constexpr std::int32_t raw() const { return raw_; }
+  [[nodiscard]] constexpr double to_double() const { return raw_ / 2147483648.0; }
+  friend constexpr bool operator==(Q31 a, Q31 b) { return a.raw_ == b.raw_; }
+  friend constexpr bool operator!=(Q31 a, Q31 b) { return a.raw_ != b.raw_; }
+
+ private:
+  constexpr explicit Q31(std::int32_t raw) : raw_(raw) {}
+  std::int32_t raw_ = 0;
+};
+
+/// Saturating Q15 addition and subtraction (exact sum in 32 bits, then saturate).
+[[nodiscard]] constexpr Q15 add_sat(Q15 a, Q15 b) {
+  return Q15::from_raw(internal::saturate_i16(a.raw() + b.raw()));
+}
+[[nodiscard]] constexpr Q15 sub_sat(Q15 a, Q15 b) {
+  return Q15::from_raw(internal::saturate_i16(a.raw() - b.raw()));
+}
+/// Q15 product, rounded to nearest (ties up): (a b + 2^14) >> 15 in 32 bits;
+/// saturates the one overflowing case (-1) * (-1).
+[[nodiscard]] constexpr Q15 mul(Q15 a, Q15 b) {
+  const std::int32_t p = static_cast<std::int32_t>(a.raw()) * b.raw();
+  return Q15::from_raw(internal::saturate_i16((p + (1 << 14)) >> 15));
+}
+[[nodiscard]] constexpr Q31 add_sat(Q31 a, Q31 b) {
+  return Q31::from_raw(internal::saturate_i32(static_cast<std::int64_t>(a.raw()) + b.raw()));
+}
+[[nodiscard]] constexpr Q31 sub_sat(Q31 a, Q31 b) {
+  return Q31::from_raw(internal::saturate_i32(static_cast<std::int64_t>(a.raw()) - b.raw()));
+}
+/// Q31 product, rounded to nearest: (a b + 2^30) >> 31 in 64 bits, saturated.
+[[nodiscard]] constexpr Q31 mul(Q31 a, Q31 b) {
+  const std::int64_t p = static_cast<std::int64_t>(a.raw()) * b.raw();
+  return Q31::from_raw(internal::saturate_i32((p + (std::int64_t{1} << 30)) >> 31));
+}
+
+/// The controllers' state format: raw / 2^29, range [-4, 4).
+inline constexpr int kStateFracBits = 29;
+/// Q15 to state format: exact (shift left by 14).
+[[nodiscard]] constexpr std::int32_t q15_to_state(std::int16_t q15) {
+  return static_cast<std::int32_t>(q15) * (1 << (kStateFracBits - 15));
+}
+/// State format to Q15: round to nearest (ties up), saturate to [-1, 1).
+[[nodiscard]] constexpr std::int16_t state_to_q15(std::int32_t s) {
+  return internal::saturate_i16(
+      static_cast<std::int32_t>((static_cast<std::int64_t>(s) + (1 << 13)) >> (kStateFracBits - 15)));
+}
+/// State format to whole Q15 LSBs, rounded to nearest (ties up), not
+/// saturated (range +-2^17), for limiting and tracking before the final clamp.
+[[nodiscard]] constexpr std::int32_t state_to_lsb(std::int32_t s) {
+  return static_cast<std::int32_t>((static_cast<std::int64_t>(s) + (1 << 13)) >> (kStateFracBits - 15));
+}
+/// Saturating sum of two state values.
+[[nodiscard]] constexpr std::int32_t state_add(std::int32_t a, std::int32_t b) {
+  return internal::saturate_i32(static_cast<std::int64_t>(a) + b);
+}
+[[nodiscard]] constexpr std::int32_t state_sub(std::int32_t a, std::int32_t b) {
+  return internal::saturate_i32(static_cast<std::int64_t>(a) - b);
+}
+
+/// A coefficient c = mantissa / 2^shift with a 16-bit mantissa, so that both
+/// gains far above 1 and tiny per-tick increments keep 15 significant bits.
+struct Coefficient {
+  std::int16_t mantissa = 0;  ///< |mantissa| <= 32767; normalised to >= 16384 unless shift is 0
+  std::uint8_t shift = 0;     ///< 0 .. 62
+
+  [[nodiscard]] constexpr double value() const { return mantissa / internal::pow2(shift); }
+};
+
+/// The coefficient nearest to c with a normalised mantissa. Returns a zero
+/// mantissa when |c| needs a shift above 62 and a saturated one when |c| >= 32767.5.
+[[nodiscard]] constexpr Coefficient make_coefficient(double c) {
+  Coefficient k;
+  if (c == 0.0 || c != c) return k;
+  const double mag = internal::cabs(c);
+  int shift = 0;
+  while (shift < 62 && mag * internal::pow2(shift + 1) < 32767.5) ++shift;
+  k.shift = static_cast<std::uint8_t>(shift);
+  k.mantissa = static_cast<std::int16_t>(internal::round_saturate(c, shift, -32767, 32767));
+  return k;
+}
+
+/// c * x for a state-format x: round(x * mantissa / 2^shift), ties up,
+/// saturated to int32. The 48-bit product is exact in 64 bits; this is the
+/// reference ("int64 model") every faster variant must equal bit for bit.
+[[nodiscard]] constexpr std::int32_t mul_coefficient(Coefficient c, std::int32_t x) {
+  const std::int64_t p = static_cast<std::int64_t>(x) * c.mantissa;
+  if (c.shift == 0) return internal::saturate_i32(p);
+  return internal::saturate_i32((p + (std::int64_t{1} << (c.shift - 1))) >> c.shift);
+}
+
+}  // namespace adrc

@@ -1,0 +1,254 @@
+// adrc/q15_controllers.hpp: ADRC and PIDF of order 1 and 2 in integer
+// arithmetic: Q15 signals in and out, 32-bit states, 16-bit coefficients with
+// power-of-two exponents (adrc/q15_design.hpp makes them).
+//
+// Scaling and overflow behaviour (every step):
+// - inputs r, y (Q15, 1.0 = full scale Y) and the applied command (Q15 of U)
+//   are widened exactly to the state format (raw / 2^29, range +-4);
+// - every product is mul_coefficient(): the exact 48-bit product of a 32-bit
+//   value and a 16-bit mantissa, shifted right by the coefficient's exponent
+//   with rounding to nearest (ties up), saturated to 32 bits;
+// - every sum saturates to 32 bits; a scaled state (w times 2^tau_exp)
+//   saturates likewise, so no input sequence can overflow or wrap a state;
+// - the command is rounded to Q15 (ties up), saturated to [-1, 1), then
+//   limited in Q15 (rate, then magnitude). No division, no floating point.
+// Equations and the accuracy measured: docs/fixed-point.md.
+#pragma once
+
+#include <cstdint>
+
+#include "adrc/fixed_point.hpp"
+#include "adrc/mode.hpp"
+#include "adrc/q15_design.hpp"
+#include "adrc/status.hpp"
+
+namespace adrc {
+
+namespace internal {
+
+/// x * 2^k saturated to int32 (k <= 31), without shifting a negative value.
+constexpr std::int32_t scale_pow2(std::int32_t x, int k) {
+  return saturate_i32(static_cast<std::int64_t>(x) * (std::int64_t{1} << k));
+}
+
+/// Rate, then magnitude limit, in Q15; u may lie outside the Q15 range.
+constexpr std::int16_t limit_q15(std::int32_t u, std::int16_t u_prev, const Q15Limits& l) {
+  if (l.max_step != 0) {
+    const std::int32_t du = u - u_prev;
+    if (du > l.max_step) u = u_prev + l.max_step;
+    else if (du < -l.max_step) u = u_prev - l.max_step;
+  }
+  return static_cast<std::int16_t>(u < l.u_min ? l.u_min : (u > l.u_max ? l.u_max : u));
+}
+
+}  // namespace internal
+
+/// Q15 ADRC of order 1 or 2. Same calling rules as the floating-point Adrc.
+template <int Order>
+class Q15Adrc {
+  static_assert(Order == 1 || Order == 2, "ADRC order must be 1 or 2");
+
+ public:
+  using Coefficients = Q15AdrcCoefficients<Order>;
+
+  /// Takes a design from design_q15_adrc(); a failed design is refused with
+  /// its status and nothing changes. Resets the state.
+  [[nodiscard]] constexpr Status configure(const Q15Design<Coefficients>& design) {
+    if (design.status != Status::kOk) return design.status;
+    c_ = design.coefficients;
+    x1_ = x2_ = w_ = 0;
+    u_applied_ = 0;
+    r_last_ = 0;
+    mode_ = Mode::kAutomatic;
+    return Status::kOk;
+  }
+
+  /// New coefficients while running: w is preset so that the command at the
+  /// last reference and the current estimate does not change.
+  [[nodiscard]] constexpr Status retune(const Q15Design<Coefficients>& design) {
+    if (design.status != Status::kOk) return design.status;
+    c_ = design.coefficients;
+    preset_disturbance(r_last_);
+    return Status::kOk;
+  }
+
+  /// One tick: returns the applied command (Q15 of U). u_ff is added before limiting.
+  constexpr Q15 step(Q15 r, Q15 y, Q15 u_ff = Q15{}) {
+    const std::int32_t sy = q15_to_state(y.raw());
+    r_last_ = r.raw();
+    if (mode_ == Mode::kManual) {
+      x1_ = sy;
+      x2_ = 0;
+      w_ = q15_to_state(u_applied_) >> c_.tau_exp;  // exact: tau_exp <= 12 < 14
+      return Q15::from_raw(u_applied_);
+    }
+    const std::int32_t q = state_sub(q15_to_state(u_applied_), internal::scale_pow2(w_, c_.tau_exp));
+    std::int32_t p1 = state_add(x1_, mul_coefficient(c_.c1, q));
+    if constexpr (Order == 2) {
+      p1 = state_add(p1, mul_coefficient(c_.a12, x2_));
+      x2_ = state_add(x2_, mul_coefficient(c_.c2, q));
+    }
+    const std::int32_t e = state_sub(sy, p1);
+    x1_ = state_add(p1, mul_coefficient(c_.l1, e));
+    if constexpr (Order == 2) x2_ = state_add(x2_, mul_coefficient(c_.l2, e));
+    w_ = state_sub(w_, mul_coefficient(c_.lw, e));
+    const std::int32_t u = state_add(command_without_w(r.raw()), internal::scale_pow2(w_, c_.tau_exp));
+    const std::int32_t u16 = state_to_lsb(u) + u_ff.raw();  // whole LSBs, clamped by the limiter
+    u_applied_ = internal::limit_q15(u16, u_applied_, c_.limits);
+    return Q15::from_raw(u_applied_);
+  }
+
+  /// The command really applied last tick (external limit).
+  constexpr void set_applied_command(Q15 u) { u_applied_ = u.raw(); }
+
+  /// Manual mode: step() applies u (magnitude-limited) and presets the observer.
+  constexpr void set_manual(Q15 u) {
+    mode_ = Mode::kManual;
+    const std::int16_t v = u.raw();
+    u_applied_ = v < c_.limits.u_min ? c_.limits.u_min : (v > c_.limits.u_max ? c_.limits.u_max : v);
+  }
+  constexpr void set_automatic() { mode_ = Mode::kAutomatic; }
+  [[nodiscard]] constexpr Mode mode() const { return mode_; }
+
+  /// Presets the observer for a bumpless start at y0 with command u0.
+  constexpr void preset(Q15 y0, Q15 u0) {
+    x1_ = q15_to_state(y0.raw());
+    x2_ = 0;
+    u_applied_ = u0.raw();
+    w_ = q15_to_state(u_applied_) >> c_.tau_exp;
+  }
+
+  [[nodiscard]] constexpr Q15 applied_command() const { return Q15::from_raw(u_applied_); }
+  /// Raw states in the state format: x1 (y/Y), x2 (order 2), w (scaled disturbance).
+  [[nodiscard]] constexpr std::int32_t x1() const { return x1_; }
+  [[nodiscard]] constexpr std::int32_t x2() const { return x2_; }
+  [[nodiscard]] constexpr std::int32_t w() const { return w_; }
+  [[nodiscard]] constexpr const Coefficients& coefficients() const { return c_; }
+
+ private:
+  constexpr std::int32_t command_without_w(std::int16_t r) const {
+    std::int32_t u = mul_coefficient(c_.kr, state_sub(q15_to_state(r), x1_));
+    if constexpr (Order == 2) u = state_sub(u, mul_coefficient(c_.kv, x2_));
+    return u;
+  }
+  constexpr void preset_disturbance(std::int16_t r) {
+    const std::int32_t rest = state_sub(q15_to_state(u_applied_), command_without_w(r));
+    w_ = rest >> c_.tau_exp;
+  }
+
+  std::int32_t x1_ = 0;
+  std::int32_t x2_ = 0;  // unused for order 1
+  std::int32_t w_ = 0;
+  Coefficients c_{};
+  std::int16_t u_applied_ = 0;
+  std::int16_t r_last_ = 0;
+  Mode mode_ = Mode::kAutomatic;
+};
+
+/// Q15 PIDF of order 1 (PI, first-order filter) or 2 (PID, second-order filter).
+template <int Order>
+class Q15Pidf {
+  static_assert(Order == 1 || Order == 2, "PIDF order must be 1 or 2");
+
+ public:
+  using Coefficients = Q15PidfCoefficients<Order>;
+
+  [[nodiscard]] constexpr Status configure(const Q15Design<Coefficients>& design) {
+    if (design.status != Status::kOk) return design.status;
+    c_ = design.coefficients;
+    yf_ = v_ = integral_ = e_prev_ = 0;
+    u_applied_ = 0;
+    r_last_ = 0;
+    resume_ = false;
+    mode_ = Mode::kAutomatic;
+    return Status::kOk;
+  }
+
+  /// New coefficients while running; the integrator absorbs the change of
+  /// the proportional and derivative terms at the last reference.
+  [[nodiscard]] constexpr Status retune(const Q15Design<Coefficients>& design) {
+    if (design.status != Status::kOk) return design.status;
+    const std::int32_t before = proportional(r_last_);
+    c_ = design.coefficients;
+    integral_ = state_add(integral_, state_sub(before, proportional(r_last_)));
+    return Status::kOk;
+  }
+
+  constexpr Q15 step(Q15 r, Q15 y, Q15 u_ff = Q15{}) {
+    const std::int32_t sy = q15_to_state(y.raw());
+    const std::int32_t sr = q15_to_state(r.raw());
+    const std::int32_t e = state_sub(sy, yf_);
+    if constexpr (Order == 1) {
+      yf_ = state_add(yf_, mul_coefficient(c_.fb, e));
+    } else {
+      const std::int32_t yf = state_add(state_add(yf_, mul_coefficient(c_.fb, e)), mul_coefficient(c_.a01, v_));
+      v_ = state_add(state_add(v_, mul_coefficient(c_.a11m1, v_)), mul_coefficient(c_.b1, e));
+      yf_ = yf;
+    }
+    r_last_ = r.raw();
+    const std::int32_t error = state_sub(sr, yf_);
+    if (mode_ == Mode::kManual) {
+      e_prev_ = error;
+      resume_ = true;
+      return Q15::from_raw(u_applied_);
+    }
+    // Trapezoidal integration: kih = ki h Y / (2 U) times e(k) + e(k-1).
+    const std::int32_t di = mul_coefficient(c_.kih, state_add(error, e_prev_));
+    e_prev_ = error;
+    if (resume_) {  // first automatic tick: continue from the manual command
+      integral_ = state_sub(state_sub(to_command(u_applied_), proportional(r.raw())), di);
+      resume_ = false;
+    }
+    integral_ = state_add(integral_, di);
+    const std::int32_t u = state_add(proportional(r.raw()), integral_);
+    const int lsb_shift = kStateFracBits - 15 - c_.command_exp;  // command format to Q15 LSBs
+    const std::int32_t u16 =
+        static_cast<std::int32_t>((static_cast<std::int64_t>(u) + (std::int64_t{1} << (lsb_shift - 1))) >> lsb_shift) +
+        u_ff.raw();  // whole LSBs, rounded to nearest; clamped by the limiter
+    u_applied_ = internal::limit_q15(u16, u_applied_, c_.limits);
+    // Tracking: the integrator absorbs what the limits removed (in whole LSBs,
+    // so that the rounding of u to Q15 is never integrated).
+    if (c_.tracking) integral_ = state_add(integral_, (u_applied_ - u16) * (std::int32_t{1} << lsb_shift));
+    return Q15::from_raw(u_applied_);
+  }
+
+  constexpr void set_applied_command(Q15 u) {
+    if (c_.tracking) integral_ = state_add(integral_, to_command(u.raw()) - to_command(u_applied_));
+    u_applied_ = u.raw();
+  }
+  constexpr void set_manual(Q15 u) {
+    mode_ = Mode::kManual;
+    const std::int16_t v = u.raw();
+    u_applied_ = v < c_.limits.u_min ? c_.limits.u_min : (v > c_.limits.u_max ? c_.limits.u_max : v);
+  }
+  constexpr void set_automatic() { mode_ = Mode::kAutomatic; }
+  [[nodiscard]] constexpr Mode mode() const { return mode_; }
+
+  [[nodiscard]] constexpr Q15 applied_command() const { return Q15::from_raw(u_applied_); }
+  [[nodiscard]] constexpr std::int32_t filtered_measurement() const { return yf_; }
+  [[nodiscard]] constexpr std::int32_t integral() const { return integral_; }
+
+ private:
+  /// A Q15 command in the command format (exact: command_exp <= 13).
+  constexpr std::int32_t to_command(std::int16_t u) const {
+    return static_cast<std::int32_t>(u) * (std::int32_t{1} << (kStateFracBits - 15 - c_.command_exp));
+  }
+  /// kp b r - kp yf (- kd yf'), in the command format.
+  constexpr std::int32_t proportional(std::int16_t r) const {
+    std::int32_t p = state_sub(mul_coefficient(c_.kpb, q15_to_state(r)), mul_coefficient(c_.kp, yf_));
+    if constexpr (Order == 2) p = state_sub(p, mul_coefficient(c_.kv, v_));
+    return p;
+  }
+
+  std::int32_t yf_ = 0;
+  std::int32_t v_ = 0;  // yf' / (Y sigma), order 2
+  std::int32_t integral_ = 0;
+  std::int32_t e_prev_ = 0;  // r - yf of the last tick (trapezoid)
+  Coefficients c_{};
+  std::int16_t u_applied_ = 0;
+  std::int16_t r_last_ = 0;
+  bool resume_ = false;
+  Mode mode_ = Mode::kAutomatic;
+};
+
+}  // namespace adrc

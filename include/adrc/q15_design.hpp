@@ -1,0 +1,239 @@
+// adrc/q15_design.hpp: turning a controller design plus full-scale ranges
+// into the coefficients and internal formats of the Q15 controllers.
+//
+// Scaling: a Q15 signal is value / full scale. y and r share y_full_scale,
+// u uses u_full_scale (engineering units). States are in the 32-bit state
+// format (fixed_point.hpp: raw / 2^29, range +-4), each with a power-of-two
+// scale chosen here so that the observer's response to a full-scale
+// measurement step fits in half the range. Design functions are constexpr
+// (firmware can keep the result in flash) and compute in double.
+#pragma once
+
+#include <cstdint>
+
+#include "adrc/discretization.hpp"
+#include "adrc/fixed_point.hpp"
+#include "adrc/limits.hpp"
+#include "adrc/pidf.hpp"
+#include "adrc/status.hpp"
+#include "adrc/tuning.hpp"
+
+namespace adrc {
+
+/// Full-scale ranges: Q15 value 1.0 means this many engineering units.
+struct Q15Scaling {
+  double y_full_scale = 1.0;  ///< measurement and reference, > 0
+  double u_full_scale = 1.0;  ///< command, > 0
+};
+
+[[nodiscard]] constexpr Status validate(const Q15Scaling& s) {
+  using internal::is_finite;
+  if (!is_finite(s.y_full_scale) || s.y_full_scale <= 0.0) return Status::kInvalidScale;
+  if (!is_finite(s.u_full_scale) || s.u_full_scale <= 0.0) return Status::kInvalidScale;
+  return Status::kOk;
+}
+
+/// Command limits in Q15 (rate as the largest change per tick, 0 = off).
+struct Q15Limits {
+  std::int16_t u_min = INT16_MIN;
+  std::int16_t u_max = INT16_MAX;
+  std::int16_t max_step = 0;
+};
+
+namespace internal {
+
+/// Smallest power-of-two exponent e >= 0 with 2^e >= x.
+constexpr int ceil_log2(double x) {
+  int e = 0;
+  while (pow2(e) < x && e < 62) ++e;
+  return e;
+}
+
+/// A coefficient that must be representable: Status through `status`.
+constexpr Coefficient checked_coefficient(double c, Status& status) {
+  const Coefficient k = make_coefficient(c);
+  if (status != Status::kOk || c == 0.0) return k;
+  // Overflow: the mantissa saturated. Underflow: a full-scale input moves the
+  // state by less than one state LSB (2^-29), or the mantissa lost precision.
+  if (cabs(c) >= 32767.0) status = Status::kQ15CoefficientOverflow;
+  else if (cabs(c) < pow2(-kStateFracBits) || k.mantissa == 0 || (k.shift == 62 && cabs(k.mantissa) < 16384)) {
+    status = Status::kQ15CoefficientUnderflow;
+  }
+  return k;
+}
+
+/// Limits in engineering units to Q15; a finite limit outside full scale, or
+/// a rate below 1 LSB per tick, cannot be represented.
+constexpr Status make_q15_limits(const OutputLimits<double>& lim, double u_fs, double h, Q15Limits& out) {
+  Status status = validate(lim);
+  if (status != Status::kOk) return status;
+  const double lo = lim.u_min / u_fs, hi = lim.u_max / u_fs;
+  if ((is_finite(lo) && lo < -1.0) || (is_finite(hi) && hi > 1.0)) return Status::kInvalidScale;
+  out.u_min = is_finite(lo) ? static_cast<std::int16_t>(round_saturate(lo, 15, INT16_MIN, INT16_MAX)) : INT16_MIN;
+  out.u_max = is_finite(hi) ? static_cast<std::int16_t>(round_saturate(hi, 15, INT16_MIN, INT16_MAX)) : INT16_MAX;
+  if (out.u_min >= out.u_max) return Status::kInvalidLimits;
+  out.max_step = 0;
+  const double step = lim.rate_per_s * h / u_fs * 32768.0;
+  if (is_finite(step)) {
+    if (step < 1.0) return Status::kQ15CoefficientUnderflow;
+    out.max_step = step >= 32767.0 ? INT16_MAX : static_cast<std::int16_t>(step + 0.5);
+  }
+  return Status::kOk;
+}
+
+}  // namespace internal
+
+/// The coefficients of a Q15 ADRC (docs/fixed-point.md has the equations).
+/// States: x1 = y/Y, x2 = y'/(Y sigma) (order 2), w = -f/(b0 U tau), all in
+/// the state format; sigma = 2^sigma_exp, tau = 2^tau_exp.
+template <int Order>
+struct Q15AdrcCoefficients {
+  Coefficient a12{};    ///< h sigma (order 2)
+  Coefficient c1{};     ///< b0 h U / Y (order 1); b0 h^2 U / (2 Y) (order 2)
+  Coefficient c2{};     ///< b0 h U / (Y sigma) (order 2)
+  Coefficient l1{};     ///< L1
+  Coefficient l2{};     ///< L2 / sigma (order 2)
+  Coefficient lw{};     ///< L_last Y / (b0 U tau)
+  Coefficient kr{};     ///< KP Y / (b0 U)
+  Coefficient kv{};     ///< KD Y sigma / (b0 U) (order 2)
+  std::uint8_t sigma_exp = 0;
+  std::uint8_t tau_exp = 0;
+  Q15Limits limits{};
+};
+
+template <typename Coefficients>
+struct Q15Design {
+  Status status = Status::kOk;
+  Coefficients coefficients{};
+};
+
+/// Designs a Q15 ADRC of the given order for sample period h and the scaling.
+/// Rejects what validate(design, h) rejects, invalid scales or limits, and
+/// coefficients or state ranges the formats cannot hold (docs/fixed-point.md).
+template <int Order>
+[[nodiscard]] constexpr Q15Design<Q15AdrcCoefficients<Order>> design_q15_adrc(
+    const AdrcDesign& design, double sample_period_s, const Q15Scaling& scaling,
+    const OutputLimits<double>& limits = {}) {
+  Q15Design<Q15AdrcCoefficients<Order>> out;
+  Status st = design.order == Order ? validate(design, sample_period_s) : Status::kInvalidOrder;
+  if (st == Status::kOk) st = validate(scaling);
+  if (st == Status::kOk) st = internal::make_q15_limits(limits, scaling.u_full_scale, sample_period_s, out.coefficients.limits);
+  if (st != Status::kOk) { out.status = st; return out; }
+  const double h = sample_period_s, b0 = design.b0;
+  const double yu = scaling.y_full_scale / scaling.u_full_scale;  // Y / U
+  const AdrcGains g = adrc_gains(design);
+  const DiscreteObserver obs = discrete_observer(design, h);
+  const double wo = g.wo_rad_s;
+  auto& c = out.coefficients;
+  // State scales from the observer's peak response to a full-scale
+  // measurement step (docs/fixed-point.md): x2 peaks near 0.8 wo Y, f near
+  // 0.37 wo Y (order 1) or 0.23 wo^2 Y (order 2). Keep each within +-2.
+  const double f_peak = (Order == 1 ? 0.37 * wo : 0.24 * wo * wo) * yu / internal::cabs(b0);
+  const int tau_exp = internal::ceil_log2(f_peak / 2.0);
+  if (tau_exp > 12) { out.status = Status::kQ15StateOverflow; return out; }  // w coarser than 1/4 LSB of u
+  c.tau_exp = static_cast<std::uint8_t>(tau_exp);
+  const double tau = internal::pow2(tau_exp);
+  if constexpr (Order == 1) {
+    c.c1 = internal::checked_coefficient(b0 * h / yu, st);
+    c.l1 = internal::checked_coefficient(obs.observer_gains[0], st);
+    c.lw = internal::checked_coefficient(obs.observer_gains[1] * yu / (b0 * tau), st);
+    c.kr = internal::checked_coefficient(g.k_p * yu / b0, st);
+  } else {
+    const int sigma_exp = internal::ceil_log2(wo / 2.0 * 0.8 * 2.0);
+    c.sigma_exp = static_cast<std::uint8_t>(sigma_exp);
+    const double sigma = internal::pow2(sigma_exp);
+    c.a12 = internal::checked_coefficient(h * sigma, st);
+    c.c1 = internal::checked_coefficient(b0 * h * h / (2.0 * yu), st);
+    c.c2 = internal::checked_coefficient(b0 * h / (yu * sigma), st);
+    c.l1 = internal::checked_coefficient(obs.observer_gains[0], st);
+    c.l2 = internal::checked_coefficient(obs.observer_gains[1] / sigma, st);
+    c.lw = internal::checked_coefficient(obs.observer_gains[2] * yu / (b0 * tau), st);
+    c.kr = internal::checked_coefficient(g.k_p * yu / b0, st);
+    c.kv = internal::checked_coefficient(g.k_d * yu * sigma / b0, st);
+  }
+  out.status = st;
+  return out;
+}
+
+/// The coefficients of a Q15 PIDF. States: yf = yf/Y, v = yf'/(Y sigma)
+/// (order 2) in the state format; the command terms (proportional, integral)
+/// in the command format raw / 2^(29 - command_exp) of U, wide enough for
+/// kp (b r - yf) with kp Y / U far above 1.
+template <int Order>
+struct Q15PidfCoefficients {
+  Coefficient fb{};     ///< order 1: 1 - exp(-h/Tf); order 2: Bd[0]
+  Coefficient a01{};    ///< Ad[0][1] sigma (order 2)
+  Coefficient a11m1{};  ///< Ad[1][1] - 1 (order 2)
+  Coefficient b1{};     ///< Bd[1] / sigma (order 2)
+  Coefficient kih{};    ///< ki h Y / (2 U 2^command_exp): trapezoidal integrator
+  Coefficient kpb{};    ///< kp b Y / (U 2^command_exp)
+  Coefficient kp{};     ///< kp Y / (U 2^command_exp)
+  Coefficient kv{};     ///< kd sigma Y / (U 2^command_exp) (order 2)
+  std::uint8_t sigma_exp = 0;
+  std::uint8_t command_exp = 0;  ///< 0 .. 13
+  bool tracking = true;  ///< anti-windup by tracking the applied command
+  Q15Limits limits{};
+};
+
+/// Designs a Q15 PIDF from raw gains (order 1: PI with a first-order filter,
+/// order 2: PID with a second-order filter).
+template <int Order>
+[[nodiscard]] constexpr Q15Design<Q15PidfCoefficients<Order>> design_q15_pidf(
+    const PidfGains& gains, double sample_period_s, const Q15Scaling& scaling,
+    const OutputLimits<double>& limits = {}, AntiWindup anti_windup = AntiWindup::kTracking) {
+  Q15Design<Q15PidfCoefficients<Order>> out;
+  Status st = validate(gains, Order);
+  if (st == Status::kOk && (!internal::is_finite(sample_period_s) || sample_period_s <= 0.0)) {
+    st = Status::kInvalidSamplePeriod;
+  }
+  if (st == Status::kOk) st = validate(scaling);
+  if (st == Status::kOk) st = internal::make_q15_limits(limits, scaling.u_full_scale, sample_period_s, out.coefficients.limits);
+  if (st != Status::kOk) { out.status = st; return out; }
+  const double h = sample_period_s;
+  const double yu = scaling.y_full_scale / scaling.u_full_scale;
+  auto& c = out.coefficients;
+  c.tracking = anti_windup == AntiWindup::kTracking;
+  // The command terms must hold kp b r, kp yf (|yf| up to 1.25 full scale),
+  // kd yf' and an integral of up to |kp (b - 1)| + 1 within +-2 of +-4.
+  const double need = (gains.kp * (gains.b + 1.25) + gains.kp * internal::cabs(gains.b - 1.0) + 1.0 +
+                       gains.kd * 1.5 / gains.tf_s) * yu;
+  const int command_exp = internal::ceil_log2(need / 2.0);
+  if (command_exp > 13) { out.status = Status::kQ15StateOverflow; return out; }
+  c.command_exp = static_cast<std::uint8_t>(command_exp);
+  const double cs = internal::pow2(-command_exp);
+  c.kih = internal::checked_coefficient(gains.ki * h * yu / 2.0 * cs, st);
+  c.kpb = internal::checked_coefficient(gains.kp * gains.b * yu * cs, st);
+  c.kp = internal::checked_coefficient(gains.kp * yu * cs, st);
+  if constexpr (Order == 1) {
+    c.fb = internal::checked_coefficient(discretize_first_order(gains.tf_s, h).b, st);
+  } else {
+    // yf' of the filter peaks below 1/Tf per unit step: scale it by sigma >= 1/Tf.
+    const int sigma_exp = internal::ceil_log2(1.0 / gains.tf_s);
+    c.sigma_exp = static_cast<std::uint8_t>(sigma_exp);
+    const double sigma = internal::pow2(sigma_exp);
+    const SecondOrderFilter f = discretize_second_order(gains.tf_s, gains.d, h);
+    c.fb = internal::checked_coefficient(f.bd[0], st);
+    c.a01 = internal::checked_coefficient(f.ad[0][1] * sigma, st);
+    c.a11m1 = internal::checked_coefficient(f.ad[1][1] - 1.0, st);
+    c.b1 = internal::checked_coefficient(f.bd[1] / sigma, st);
+    c.kv = internal::checked_coefficient(gains.kd * sigma * yu * cs, st);
+  }
+  out.status = st;
+  return out;
+}
+
+/// From an ADRC design through the paper's PIDF equivalent.
+template <int Order>
+[[nodiscard]] constexpr Q15Design<Q15PidfCoefficients<Order>> design_q15_pidf(
+    const AdrcDesign& design, double sample_period_s, const Q15Scaling& scaling,
+    const OutputLimits<double>& limits = {}, AntiWindup anti_windup = AntiWindup::kTracking) {
+  Status st = design.order == Order ? validate(design, sample_period_s) : Status::kInvalidOrder;
+  if (st != Status::kOk) {
+    Q15Design<Q15PidfCoefficients<Order>> out;
+    out.status = st;
+    return out;
+  }
+  return design_q15_pidf<Order>(pidf_equivalent(design), sample_period_s, scaling, limits, anti_windup);
+}
+
+}  // namespace adrc

@@ -1,0 +1,233 @@
+// adrc/tick_loop.hpp: the fixed-rate tick loop, independent of the hardware.
+//
+// A timer interrupt calls on_tick(now) once per sample period. Each tick reads
+// the measurement, runs the user's step (one controller or a cascade) with the
+// current parameters, writes the command, and times itself on the board's
+// free-running counter. The main context hands new parameters (set-points,
+// gains, limits) to the interrupt with publish() and reads the timing with
+// stats(); neither side ever waits for the other.
+//
+// Header-only C++17: no heap, no exceptions, no locks, no blocking in on_tick.
+// Atomics are 32-bit loads and stores only (no read-modify-write), so that
+// ARMv6-M (Cortex-M0/M0+), which has no exclusive access, needs no library.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <type_traits>
+
+namespace adrc {
+
+/// Timing of a tick loop, in counts of the board's free-running counter
+/// (core cycles on the adrc boards). Execution time = counter at the end of
+/// the tick (after actuate) minus the `now` passed to on_tick.
+struct TickStats {
+  std::uint64_t ticks = 0;       ///< ticks run since the last reset
+  std::uint64_t sum_counts = 0;  ///< sum of the execution times
+  std::uint32_t min_counts = 0;  ///< shortest execution time (0 before the first tick)
+  std::uint32_t max_counts = 0;  ///< longest execution time
+  std::uint32_t last_counts = 0; ///< execution time of the latest tick
+  std::uint32_t reentries = 0;   ///< on_tick calls made while a tick was running (skipped)
+  std::uint32_t missed_ticks = 0;  ///< periods without a tick (from start-to-start gaps > 1.5 periods)
+  std::uint32_t overlong = 0;    ///< ticks that ran for longer than one period
+
+  /// All overrun events: reentries + missed ticks + overlong ticks. One late
+  /// tick can count twice: it runs overlong and the next one is missed.
+  [[nodiscard]] constexpr std::uint64_t overruns() const {
+    return std::uint64_t{reentries} + missed_ticks + overlong;
+  }
+  /// Mean execution time in counts (0 before the first tick).
+  [[nodiscard]] constexpr double mean_counts() const {
+    return ticks == 0 ? 0.0 : static_cast<double>(sum_counts) / static_cast<double>(ticks);
+  }
+};
+
+/// Period and width of the free-running counter.
+struct TickLoopConfig {
+  std::uint32_t period_counts = 0;           ///< tick period in counter counts
+  std::uint32_t counter_mask = 0xFFFFFFFFu;  ///< 2^bits - 1 for an up-counter of `bits` bits
+
+  /// period >= 2, mask of the form 2^n - 1 (n >= 2), and 2 periods fit in the
+  /// counter's range (so that a missed tick can be told from a wrap).
+  [[nodiscard]] constexpr bool valid() const {
+    const bool mask_ok = counter_mask >= 3u && (counter_mask & (counter_mask + 1u)) == 0u;
+    return mask_ok && period_counts >= 2u && period_counts <= counter_mask / 2u;
+  }
+};
+
+/// The configuration for a tick rate: counter_hz / tick_hz counts a period
+/// (rounded down; choose rates that divide).
+[[nodiscard]] constexpr TickLoopConfig tick_loop_config(std::uint32_t counter_hz,
+                                                        std::uint32_t tick_hz,
+                                                        std::uint32_t counter_mask = 0xFFFFFFFFu) {
+  return {tick_hz == 0u ? 0u : counter_hz / tick_hz, counter_mask};
+}
+
+/// The tick loop.
+///
+/// App must provide, called from on_tick in this order:
+///   M measure();                          // read the sensor(s)
+///   C step(const Params& p, const M& y);  // controllers, cascades: returns the command
+///   void actuate(const C& u);             // write the actuator(s)
+/// Clock must provide `std::uint32_t now()`: the same free-running up-counter
+/// that the caller of on_tick reads its `now` from.
+/// Params: trivially copyable (copied between the contexts), e.g. a struct
+/// of set-points and limits.
+///
+/// Contexts and the hand-off rules (single core, e.g. Cortex-M):
+/// - on_tick() runs in one interrupt (the tick ISR). Calling it again while a
+///   tick runs (a higher-priority interrupt, or a second caller) does not run
+///   the step: it is counted in TickStats::reentries and returns.
+/// - publish() and request_stats_reset() are called from one context only
+///   (the writer, normally main), which the tick ISR may preempt but which
+///   never preempts the tick ISR. publish() writes the slot the ISR is not
+///   using, then makes it current with one atomic store; the ISR copies the
+///   current slot at the start of its next tick, so a step always sees one
+///   whole publication, the latest one. Publications made between two ticks
+///   replace each other: only the last reaches the step.
+/// - applied_sequence() may be called from any context. stats() may be
+///   called from any context the tick ISR can preempt (main, lower-priority
+///   interrupts) and from the step itself; it retries its copy when a tick
+///   updated the statistics meanwhile. Not from an interrupt that can preempt
+///   the tick ISR: it would wait for a tick that cannot finish.
+/// - With two cores (RP2040) or a writer that preempts the ISR these rules do
+///   not hold: guard publish() and on_tick() with a lock instead.
+template <typename Params, typename App, typename Clock>
+class TickLoop {
+  static_assert(std::is_trivially_copyable_v<Params>,
+                "Params are copied between the main context and the interrupt");
+
+ public:
+  /// Does not call any hook. `config` must be valid(); `initial` is in force
+  /// from the first tick (as publication number 0).
+  TickLoop(App& app, Clock& clock, const TickLoopConfig& config, const Params& initial)
+      : app_(app), clock_(clock), config_(config), slots_{initial, initial}, active_(initial) {}
+
+  TickLoop(const TickLoop&) = delete;
+  TickLoop& operator=(const TickLoop&) = delete;
+
+  /// One tick; `now` is the counter read at the interrupt's entry. Tick ISR.
+  /// Bounded time: no loops beyond the hooks' own.
+  void on_tick(std::uint32_t now) {
+    if (busy_.load(std::memory_order_relaxed)) {
+      reentries_.store(reentries_.load(std::memory_order_relaxed) + 1u, std::memory_order_relaxed);
+      return;
+    }
+    busy_.store(true, std::memory_order_relaxed);
+    std::atomic_signal_fence(std::memory_order_seq_cst);
+
+    const std::uint32_t sequence = published_.load(std::memory_order_acquire);
+    if (sequence != applied_.load(std::memory_order_relaxed)) {
+      active_ = slots_[sequence & 1u];
+      applied_.store(sequence, std::memory_order_release);
+    }
+    const auto measurement = app_.measure();
+    const auto command = app_.step(static_cast<const Params&>(active_), measurement);
+    app_.actuate(command);
+    record(now, clock_.now());
+
+    std::atomic_signal_fence(std::memory_order_seq_cst);
+    busy_.store(false, std::memory_order_relaxed);
+  }
+
+  /// Hands `params` to the tick: in force from the next tick that starts
+  /// after this returns. Writer context only (see the class comment).
+  /// Returns the publication's sequence number (1, 2, ...; wraps).
+  std::uint32_t publish(const Params& params) {
+    const std::uint32_t next = published_.load(std::memory_order_relaxed) + 1u;
+    slots_[next & 1u] = params;
+    published_.store(next, std::memory_order_release);
+    return next;
+  }
+
+  /// Sequence number of the latest publication a tick has taken up (0: the
+  /// initial parameters). Any context.
+  [[nodiscard]] std::uint32_t applied_sequence() const {
+    return applied_.load(std::memory_order_acquire);
+  }
+
+  /// A consistent copy of the statistics. Contexts: see the class comment
+  /// (retries while a tick updates them, which is over in far less than a
+  /// period).
+  [[nodiscard]] TickStats stats() const {
+    for (;;) {
+      const std::uint32_t before = stats_sequence_.load(std::memory_order_relaxed);
+      std::atomic_signal_fence(std::memory_order_seq_cst);
+      TickStats copy = stats_;
+      const std::uint32_t reentries_at_reset = reentries_at_reset_;
+      std::atomic_signal_fence(std::memory_order_seq_cst);
+      if ((before & 1u) == 0u && before == stats_sequence_.load(std::memory_order_relaxed)) {
+        copy.reentries = reentries_.load(std::memory_order_relaxed) - reentries_at_reset;
+        return copy;
+      }
+    }
+  }
+
+  /// Asks the next tick to zero the statistics (before it records itself).
+  /// Writer context only.
+  void request_stats_reset() {
+    reset_requests_.store(reset_requests_.load(std::memory_order_relaxed) + 1u,
+                          std::memory_order_release);
+  }
+
+  [[nodiscard]] const TickLoopConfig& config() const { return config_; }
+
+ private:
+  // Tick ISR only: updates the statistics under the sequence counter.
+  void record(std::uint32_t start, std::uint32_t stop) {
+    const std::uint32_t mask = config_.counter_mask;
+    const std::uint32_t period = config_.period_counts;
+    const std::uint32_t elapsed = (stop - start) & mask;
+    std::uint32_t missed = 0;
+    if (has_previous_) {
+      const std::uint32_t gap = (start - previous_start_) & mask;
+      if (gap > period + period / 2u) missed = (gap - period / 2u) / period;  // round(gap/period) - 1
+    }
+    has_previous_ = true;
+    previous_start_ = start;
+
+    const std::uint32_t sequence = stats_sequence_.load(std::memory_order_relaxed);
+    stats_sequence_.store(sequence + 1u, std::memory_order_relaxed);
+    std::atomic_signal_fence(std::memory_order_seq_cst);
+    const std::uint32_t requests = reset_requests_.load(std::memory_order_acquire);
+    if (requests != resets_done_) {
+      resets_done_ = requests;
+      stats_ = TickStats{};
+      reentries_at_reset_ = reentries_.load(std::memory_order_relaxed);
+    }
+    stats_.min_counts = stats_.ticks == 0 || elapsed < stats_.min_counts ? elapsed : stats_.min_counts;
+    stats_.max_counts = elapsed > stats_.max_counts ? elapsed : stats_.max_counts;
+    stats_.last_counts = elapsed;
+    stats_.sum_counts += elapsed;
+    stats_.ticks += 1u;
+    stats_.missed_ticks += missed;
+    stats_.overlong += elapsed > period ? 1u : 0u;
+    std::atomic_signal_fence(std::memory_order_seq_cst);
+    stats_sequence_.store(sequence + 2u, std::memory_order_relaxed);
+  }
+
+  App& app_;
+  Clock& clock_;
+  const TickLoopConfig config_;
+
+  // Written by the writer context, read by the tick.
+  Params slots_[2];
+  std::atomic<std::uint32_t> published_{0};
+  std::atomic<std::uint32_t> reset_requests_{0};
+
+  // Written by the tick.
+  Params active_;
+  std::atomic<std::uint32_t> applied_{0};
+  std::atomic<bool> busy_{false};
+  bool has_previous_ = false;
+  std::uint32_t previous_start_ = 0;
+  std::uint32_t resets_done_ = 0;
+  std::atomic<std::uint32_t> stats_sequence_{0};  // odd while the tick writes stats_
+  TickStats stats_{};
+  std::uint32_t reentries_at_reset_ = 0;
+
+  // Written only by re-entering calls.
+  std::atomic<std::uint32_t> reentries_{0};
+};
+
+}  // namespace adrc

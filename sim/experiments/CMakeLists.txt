@@ -1,0 +1,14 @@
+# Small programs whose printed output is quoted in docs/theory.md. Each takes no
+# arguments and prints a table; rerun them to reproduce the numbers there:
+#   cmake --build --preset host --target refpath_error sample_period_bound
+#   build/host/sim/experiments/refpath_error
+function(adrc_sim_experiment name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE adrc::sim)
+  if(TARGET adrc_warnings)
+    target_link_libraries(${name} PRIVATE adrc_warnings)
+  endif()
+endfunction()
+
+adrc_sim_experiment(refpath_error)
+adrc_sim_experiment(sample_period_bound)

@@ -1,0 +1,333 @@
+// Tick loop on the host with a simulated counter: timing statistics, counter
+// wrap-around, overrun detection (re-entry, missed ticks, overlong ticks),
+// the parameter hand-off, and no heap use per tick.
+#include "adrc/tick_loop.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstdlib>
+#include <new>
+#include <vector>
+
+namespace {
+
+// Counts global allocations, to prove that on_tick never allocates.
+std::size_t g_allocations = 0;
+
+}  // namespace
+
+// Not inlined: GCC would otherwise see free() of a pointer from operator new
+// at every delete expression (-Wmismatched-new-delete).
+[[gnu::noinline]] void* operator new(std::size_t size) {
+  ++g_allocations;
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+[[gnu::noinline]] void operator delete(void* p) noexcept { std::free(p); }
+[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace {
+
+constexpr std::uint32_t kPeriod = 1000;
+
+struct Params {
+  double setpoint = 0.0;
+  double gain = 1.0;
+};
+
+// The free-running counter: the test sets it; the app advances it in step()
+// to simulate execution time.
+struct FakeClock {
+  std::uint32_t counts = 0;
+  std::uint32_t mask = 0xFFFFFFFFu;
+  std::uint32_t now() const { return counts & mask; }
+};
+
+struct FakeApp;
+using Loop = adrc::TickLoop<Params, FakeApp, FakeClock>;
+
+struct FakeApp {
+  FakeClock* clock = nullptr;
+  Loop* loop = nullptr;             // for the re-entry test
+  std::uint32_t step_cost_counts = 10;
+  bool reenter_once = false;
+  double y = 0.0;
+  std::vector<double> commands;     // reserved in advance: no allocation per tick
+  std::vector<Params> seen;
+  int steps = 0;
+
+  double measure() const { return y; }
+  double step(const Params& p, double measurement) {
+    ++steps;
+    seen.push_back(p);
+    clock->counts += step_cost_counts;
+    if (reenter_once) {
+      reenter_once = false;
+      loop->on_tick(clock->now());  // a nested interrupt calling the tick again
+    }
+    return p.gain * (p.setpoint - measurement);
+  }
+  void actuate(double u) { commands.push_back(u); }
+};
+
+class TickLoopTest : public ::testing::Test {
+ protected:
+  TickLoopTest() {
+    app.clock = &clock;
+    app.loop = &loop;
+    app.commands.reserve(1000);
+    app.seen.reserve(1000);
+  }
+  // A tick whose interrupt entry reads the counter at `start`.
+  void tick_at(std::uint32_t start) {
+    clock.counts = start;
+    loop.on_tick(clock.now());
+  }
+
+  FakeClock clock;
+  FakeApp app;
+  Loop loop{app, clock, adrc::TickLoopConfig{kPeriod}, Params{1.0, 2.0}};
+};
+
+TEST(TickLoopConfig, DerivesThePeriodFromTheRates) {
+  constexpr auto config = adrc::tick_loop_config(168'000'000, 1000);
+  static_assert(config.period_counts == 168'000 && config.valid());
+  static_assert(adrc::tick_loop_config(16'000'000, 1000, 0x00FFFFFF).valid());
+  static_assert(!adrc::tick_loop_config(16'000'000, 0).valid());
+  static_assert(!adrc::TickLoopConfig{1000, 0x1FFF0}.valid());  // not 2^n - 1
+  static_assert(!adrc::TickLoopConfig{1000, 0x3FF}.valid());    // period > half the range
+  static_assert(!adrc::TickLoopConfig{1, 0xFFFF}.valid());
+  EXPECT_TRUE(adrc::TickLoopConfig{}.counter_mask == 0xFFFFFFFFu);
+}
+
+TEST_F(TickLoopTest, RunsMeasureStepActuateWithTheInitialParameters) {
+  app.y = 0.25;
+  tick_at(0);
+  ASSERT_EQ(app.steps, 1);
+  ASSERT_EQ(app.commands.size(), 1u);
+  EXPECT_DOUBLE_EQ(app.commands[0], 2.0 * (1.0 - 0.25));
+  EXPECT_EQ(loop.applied_sequence(), 0u);
+}
+
+TEST_F(TickLoopTest, KeepsMinMaxMeanAndLastExecutionTime) {
+  const std::uint32_t costs[] = {10, 30, 20, 25};
+  std::uint32_t start = 500;
+  for (std::uint32_t cost : costs) {
+    app.step_cost_counts = cost;
+    tick_at(start);
+    start += kPeriod;
+  }
+  const adrc::TickStats stats = loop.stats();
+  EXPECT_EQ(stats.ticks, 4u);
+  EXPECT_EQ(stats.min_counts, 10u);
+  EXPECT_EQ(stats.max_counts, 30u);
+  EXPECT_EQ(stats.last_counts, 25u);
+  EXPECT_EQ(stats.sum_counts, 85u);
+  EXPECT_DOUBLE_EQ(stats.mean_counts(), 21.25);
+  EXPECT_EQ(stats.overruns(), 0u);
+}
+
+TEST_F(TickLoopTest, StatisticsStartEmpty) {
+  const adrc::TickStats stats = loop.stats();
+  EXPECT_EQ(stats.ticks, 0u);
+  EXPECT_EQ(stats.min_counts, 0u);
+  EXPECT_EQ(stats.max_counts, 0u);
+  EXPECT_EQ(stats.mean_counts(), 0.0);
+}
+
+TEST_F(TickLoopTest, MeasuresAcrossThe32BitWrap) {
+  app.step_cost_counts = 0x30;
+  tick_at(0xFFFFFFF0u - kPeriod);
+  tick_at(0xFFFFFFF0u);  // ends at 0x20 after the wrap
+  tick_at(0xFFFFFFF0u + kPeriod);
+  const adrc::TickStats stats = loop.stats();
+  EXPECT_EQ(stats.min_counts, 0x30u);
+  EXPECT_EQ(stats.max_counts, 0x30u);
+  EXPECT_EQ(stats.missed_ticks, 0u);  // the gaps across the wrap are one period
+  EXPECT_EQ(stats.overruns(), 0u);
+}
+
+TEST(TickLoopNarrowCounter, MeasuresAcrossThe16BitWrap) {
+  FakeClock clock;
+  clock.mask = 0xFFFF;
+  FakeApp app;
+  app.clock = &clock;
+  app.commands.reserve(8);
+  app.seen.reserve(8);
+  app.step_cost_counts = 100;
+  Loop loop{app, clock, adrc::TickLoopConfig{kPeriod, 0xFFFF}, Params{}};
+  app.loop = &loop;
+  for (std::uint32_t start : {0xFFD0u, 0xFFD0u + kPeriod, 0xFFD0u + 3 * kPeriod}) {
+    clock.counts = start;
+    loop.on_tick(clock.now());
+  }
+  const adrc::TickStats stats = loop.stats();
+  EXPECT_EQ(stats.min_counts, 100u);  // 0xFFD0 + 100 wraps past 0xFFFF
+  EXPECT_EQ(stats.max_counts, 100u);
+  EXPECT_EQ(stats.missed_ticks, 1u);  // the last gap is 2 periods, across the wrap
+}
+
+TEST_F(TickLoopTest, CountsMissedTicksFromGapsLongerThanOneAndAHalfPeriods) {
+  tick_at(0);
+  tick_at(1 * kPeriod);
+  tick_at(1 * kPeriod + 1400);  // 1.4 periods: late, not missed
+  EXPECT_EQ(loop.stats().missed_ticks, 0u);
+  tick_at(1 * kPeriod + 1400 + 1600);  // 1.6 periods: one missed
+  EXPECT_EQ(loop.stats().missed_ticks, 1u);
+  tick_at(4000 + 1501);  // 1.501 periods after 4000: one missed
+  EXPECT_EQ(loop.stats().missed_ticks, 2u);
+  tick_at(5501 + 3 * kPeriod);  // 3 periods: two missed
+  const adrc::TickStats stats = loop.stats();
+  EXPECT_EQ(stats.missed_ticks, 4u);
+  EXPECT_EQ(stats.overruns(), 4u);
+  EXPECT_EQ(stats.ticks, 6u);
+}
+
+TEST_F(TickLoopTest, AGapOfExactlyOneAndAHalfPeriodsIsNotAMiss) {
+  tick_at(0);
+  tick_at(1500);
+  EXPECT_EQ(loop.stats().missed_ticks, 0u);
+}
+
+TEST_F(TickLoopTest, CountsTicksThatRunLongerThanAPeriod) {
+  app.step_cost_counts = kPeriod;  // exactly one period: still on time
+  tick_at(0);
+  app.step_cost_counts = kPeriod + 1;
+  tick_at(kPeriod);
+  const adrc::TickStats stats = loop.stats();
+  EXPECT_EQ(stats.overlong, 1u);
+  EXPECT_EQ(stats.max_counts, kPeriod + 1);
+  EXPECT_EQ(stats.overruns(), 1u);
+}
+
+TEST_F(TickLoopTest, ReentryIsCountedAndDoesNotRunTheStep) {
+  app.reenter_once = true;
+  tick_at(0);
+  EXPECT_EQ(app.steps, 1);
+  EXPECT_EQ(app.commands.size(), 1u);
+  adrc::TickStats stats = loop.stats();
+  EXPECT_EQ(stats.reentries, 1u);
+  EXPECT_EQ(stats.ticks, 1u);
+  EXPECT_EQ(stats.overruns(), 1u);
+  tick_at(kPeriod);  // the loop is not left busy
+  EXPECT_EQ(app.steps, 2);
+  stats = loop.stats();
+  EXPECT_EQ(stats.reentries, 1u);
+  EXPECT_EQ(stats.ticks, 2u);
+}
+
+TEST_F(TickLoopTest, StatsResetTakesEffectAtTheNextTick) {
+  app.reenter_once = true;
+  app.step_cost_counts = 50;
+  tick_at(0);
+  tick_at(3 * kPeriod);  // two missed
+  loop.request_stats_reset();
+  EXPECT_EQ(loop.stats().ticks, 2u);  // not yet: the tick does it
+  app.step_cost_counts = 7;
+  tick_at(4 * kPeriod);
+  const adrc::TickStats stats = loop.stats();
+  EXPECT_EQ(stats.ticks, 1u);
+  EXPECT_EQ(stats.min_counts, 7u);
+  EXPECT_EQ(stats.max_counts, 7u);
+  EXPECT_EQ(stats.reentries, 0u);
+  EXPECT_EQ(stats.missed_ticks, 0u);
+}
+
+TEST_F(TickLoopTest, PublishedParametersReachTheNextTick) {
+  tick_at(0);
+  const std::uint32_t sequence = loop.publish(Params{3.0, 0.5});
+  EXPECT_EQ(sequence, 1u);
+  EXPECT_EQ(loop.applied_sequence(), 0u);  // no tick yet
+  tick_at(kPeriod);
+  EXPECT_EQ(loop.applied_sequence(), 1u);
+  ASSERT_EQ(app.seen.size(), 2u);
+  EXPECT_EQ(app.seen[0].setpoint, 1.0);
+  EXPECT_EQ(app.seen[1].setpoint, 3.0);
+  EXPECT_EQ(app.seen[1].gain, 0.5);
+}
+
+TEST_F(TickLoopTest, OnlyTheLatestOfSeveralPublicationsIsUsed) {
+  loop.publish(Params{10.0, 1.0});
+  loop.publish(Params{20.0, 1.0});
+  const std::uint32_t last = loop.publish(Params{30.0, 1.0});
+  tick_at(0);
+  EXPECT_EQ(loop.applied_sequence(), last);
+  ASSERT_EQ(app.seen.size(), 1u);
+  EXPECT_EQ(app.seen[0].setpoint, 30.0);
+  // Many more, alternating the two slots: always the latest.
+  for (int i = 0; i < 7; ++i) {
+    loop.publish(Params{static_cast<double>(100 + i), 1.0});
+    tick_at(static_cast<std::uint32_t>(i + 1) * kPeriod);
+    EXPECT_EQ(app.seen.back().setpoint, static_cast<double>(100 + i));
+  }
+  EXPECT_EQ(loop.applied_sequence(), last + 7);
+}
+
+// A publication while a tick runs (here: from inside its step, as a
+// higher-priority writer would) must not change what that step sees.
+struct PublishingApp {
+  adrc::TickLoop<Params, PublishingApp, FakeClock>* loop = nullptr;
+  double seen_before = 0.0;
+  double seen_after = 0.0;
+  double measure() const { return 0.0; }
+  double step(const Params& p, double) {
+    seen_before = p.setpoint;
+    loop->publish(Params{-1.0, 1.0});
+    seen_after = p.setpoint;
+    return 0.0;
+  }
+  void actuate(double) {}
+};
+
+TEST(TickLoopHandOff, AStepSeesOnePublicationThroughout) {
+  FakeClock clock;
+  PublishingApp app;
+  adrc::TickLoop<Params, PublishingApp, FakeClock> loop{app, clock, adrc::TickLoopConfig{kPeriod},
+                                                        Params{5.0, 1.0}};
+  app.loop = &loop;
+  loop.on_tick(0);
+  EXPECT_EQ(app.seen_before, 5.0);
+  EXPECT_EQ(app.seen_after, 5.0);
+  EXPECT_EQ(loop.applied_sequence(), 0u);
+}
+
+// stats() from inside the step (the tick's own context) must return at once,
+// with the ticks recorded before this one.
+struct StatsReadingApp {
+  adrc::TickLoop<Params, StatsReadingApp, FakeClock>* loop = nullptr;
+  std::uint64_t ticks_seen = 99;
+  double measure() const { return 0.0; }
+  double step(const Params&, double) {
+    ticks_seen = loop->stats().ticks;
+    return 0.0;
+  }
+  void actuate(double) {}
+};
+
+TEST(TickLoopHandOff, StatsReadFromTheStepAreThoseOfThePreviousTicks) {
+  FakeClock clock;
+  StatsReadingApp app;
+  adrc::TickLoop<Params, StatsReadingApp, FakeClock> loop{app, clock, adrc::TickLoopConfig{kPeriod},
+                                                          Params{}};
+  app.loop = &loop;
+  loop.on_tick(0);
+  EXPECT_EQ(app.ticks_seen, 0u);
+  loop.on_tick(kPeriod);
+  EXPECT_EQ(app.ticks_seen, 1u);
+  EXPECT_EQ(loop.stats().ticks, 2u);
+}
+
+TEST_F(TickLoopTest, OnTickDoesNotAllocate) {
+  tick_at(0);  // warm up
+  const std::size_t before = g_allocations;
+  for (std::uint32_t i = 1; i <= 500; ++i) {
+    if (i % 50 == 0) loop.publish(Params{static_cast<double>(i), 1.0});
+    tick_at(i * kPeriod);
+    static_cast<void>(loop.stats());
+  }
+  EXPECT_EQ(g_allocations, before);
+  EXPECT_EQ(loop.stats().ticks, 501u);
+}
+
+}  // namespace

@@ -1,0 +1,145 @@
+// The tuning core: adrc::validate rejects every invalid input with its own
+// status and puts the sample-period bound exactly where tuning.hpp says; the
+// tuning functions work at compile time.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "adrc/status.hpp"
+#include "adrc/tuning.hpp"
+
+namespace {
+
+using adrc::AdrcDesign;
+using adrc::Status;
+using adrc::validate;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// ---- Compile time ------------------------------------------------------------
+constexpr AdrcDesign kO1{1, 1.0, 10.0, 1.0};
+constexpr AdrcDesign kO2{2, 5.0, 10.0, 1.0};
+static_assert(validate(kO1) == Status::kOk);
+static_assert(validate(kO2, 0.002) == Status::kOk);
+static_assert(validate(AdrcDesign{1, 1.0, 10.0, 1.0}, 0.25) == Status::kOk);  // wc h = 1, wo h = 10
+static_assert(validate(AdrcDesign{1, 1.0, 20.0, 1.0}, 0.25) == Status::kSamplePeriodTooLarge);
+static_assert(validate(AdrcDesign{2, 6.0, 10.0, 1.0}, 0.75) == Status::kOk);  // wc h = 0.75
+static_assert(validate(AdrcDesign{0, 1.0, 10.0, 1.0}) == Status::kInvalidOrder);
+static_assert(validate(AdrcDesign{1, 1.0, 10.0, 0.0}) == Status::kInvalidB0);
+constexpr double kAbs(double x) { return x < 0.0 ? -x : x; }
+static_assert(adrc::adrc_gains(kO1).k_p == 4.0 && adrc::adrc_gains(kO1).observer_gains[1] == 1600.0);
+static_assert(kAbs(adrc::adrc_gains(kO2).k_p - 1.44) < 1e-15 && kAbs(adrc::adrc_gains(kO2).k_d - 2.4) < 1e-15);
+static_assert(kAbs(adrc::adrc_gains(kO2).observer_gains[2] - 1728.0) < 1e-12);
+static_assert(kAbs(adrc::pidf_equivalent(kO1).kp - 22.857142857142858) < 1e-13);
+static_assert(kAbs(adrc::pidf_equivalent(kO2).d - 0.8421052631578947) < 1e-15);
+static_assert(kAbs(adrc::exact_reference_path(kO1).kdr - 1.0 / 21.0) < 1e-16);
+static_assert(kAbs(adrc::discrete_observer(kO1, 0.001).beta - 0.9607894391523232) < 1e-15);
+static_assert(kAbs(adrc::discrete_observer(kO2, 0.002).observer_gains[2] - 3.3340368951403665) < 1e-12);
+
+TEST(SimTuningCore, ConstexprEqualsRuntime) {
+  constexpr adrc::DiscreteObserver kCt = adrc::discrete_observer(kO2, 0.002);
+  volatile double h = 0.002;  // forces evaluation at run time
+  const adrc::DiscreteObserver rt = adrc::discrete_observer(kO2, h);
+  EXPECT_EQ(kCt.beta, rt.beta);
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(kCt.observer_gains[i], rt.observer_gains[i]);
+  constexpr adrc::PidfGains kP = adrc::pidf_equivalent(kO2);
+  volatile double g = 10.0;
+  const adrc::PidfGains p = adrc::pidf_equivalent({2, 5.0, g, 1.0});
+  EXPECT_EQ(kP.kp, p.kp);
+  EXPECT_EQ(kP.tf_s, p.tf_s);
+  EXPECT_EQ(kP.d, p.d);
+}
+
+// ---- Rejections ----------------------------------------------------------------
+AdrcDesign with_order(int order) { return {order, 1.0, 10.0, 1.0}; }
+AdrcDesign with_tset(double t) { return {1, t, 10.0, 1.0}; }
+AdrcDesign with_g(double g) { return {2, 1.0, g, 1.0}; }
+AdrcDesign with_b0(double b0) { return {1, 1.0, 10.0, b0}; }
+
+TEST(SimTuningCore, RejectsInvalidOrder) {
+  for (int order : {0, -1, 3, 4, std::numeric_limits<int>::max(), std::numeric_limits<int>::min()}) {
+    EXPECT_EQ(validate(with_order(order)), Status::kInvalidOrder) << order;
+    EXPECT_EQ(validate(with_order(order), 1e-3), Status::kInvalidOrder) << order;
+  }
+  EXPECT_EQ(validate(with_order(1)), Status::kOk);
+  EXPECT_EQ(validate(with_order(2)), Status::kOk);
+}
+
+TEST(SimTuningCore, RejectsInvalidSettlingTime) {
+  // 1e-160: wc^2 overflows; 1e-310: wc itself overflows.
+  for (double t : {0.0, -0.0, -1.0, kNaN, kInf, -kInf, 1e-160, 1e-310}) {
+    EXPECT_EQ(validate(with_tset(t)), Status::kInvalidSettlingTime) << t;
+  }
+  EXPECT_EQ(validate(with_tset(1e-100)), Status::kOk);
+  EXPECT_EQ(validate(with_tset(1e300)), Status::kOk);
+}
+
+TEST(SimTuningCore, RejectsInvalidObserverFactor) {
+  // 1e103 with wc = 6: wo^3 overflows.
+  for (double g : {0.0, -0.0, -2.0, kNaN, kInf, -kInf, 1e103}) {
+    EXPECT_EQ(validate(with_g(g)), Status::kInvalidObserverFactor) << g;
+  }
+  EXPECT_EQ(validate(with_g(1e-3)), Status::kOk);
+  EXPECT_EQ(validate(with_g(1e100)), Status::kOk);
+}
+
+TEST(SimTuningCore, RejectsInvalidB0) {
+  // 1e-310 is subnormal: 1/b0 overflows.
+  for (double b0 : {0.0, -0.0, kNaN, kInf, -kInf, 1e-310, -1e-310}) {
+    EXPECT_EQ(validate(with_b0(b0)), Status::kInvalidB0) << b0;
+  }
+  EXPECT_EQ(validate(with_b0(-1.0)), Status::kOk);  // a negative input gain is a valid model
+  EXPECT_EQ(validate(with_b0(1e-300)), Status::kOk);
+}
+
+TEST(SimTuningCore, RejectsInvalidSamplePeriod) {
+  for (double h : {0.0, -0.0, -1e-3, kNaN, kInf, -kInf}) {
+    EXPECT_EQ(validate(with_order(1), h), Status::kInvalidSamplePeriod) << h;
+  }
+  // The design is checked first.
+  EXPECT_EQ(validate(with_b0(0.0), kNaN), Status::kInvalidB0);
+}
+
+// ---- The bound on h, on both sides ----------------------------------------------
+struct Bound {
+  AdrcDesign design;
+  double h;  // exactly at the bound (the products are exact in binary)
+};
+
+TEST(SimTuningCore, AcceptsTheSamePeriodBoundOnBothSides) {
+  const Bound bounds[] = {
+      {{1, 1.0, 5.0, 1.0}, 0.25},    // order 1: wc = 4, wc h = 1 (wo h = 5)
+      {{1, 1.0, 20.0, 1.0}, 0.125},  // order 1: wo = 80, wo h = 10 (wc h = 0.5)
+      {{2, 6.0, 4.0, 1.0}, 0.75},    // order 2: wc = 1, wc h = 0.75 (wo h = 3)
+      {{2, 6.0, 16.0, 1.0}, 0.625},  // order 2: wo = 16, wo h = 10 (wc h = 0.625)
+  };
+  for (const Bound& b : bounds) {
+    EXPECT_EQ(validate(b.design, b.h), Status::kOk) << b.h;
+    EXPECT_EQ(validate(b.design, std::nextafter(b.h, 0.0)), Status::kOk) << b.h;
+    EXPECT_EQ(validate(b.design, std::nextafter(b.h, kInf)), Status::kSamplePeriodTooLarge) << b.h;
+  }
+  // Exactly the numbers of tuning.hpp.
+  EXPECT_EQ(adrc::kMaxWcH_Order1, 1.0);
+  EXPECT_EQ(adrc::kMaxWcH_Order2, 0.75);
+  EXPECT_EQ(adrc::kMaxWoH, 10.0);
+}
+
+TEST(SimTuningCore, BoundHoldsForManyDesigns) {
+  for (int order : {1, 2}) {
+    for (double g : {0.5, 1.0, 2.0, 5.0, 10.0, 30.0}) {
+      for (double tset : {1e-3, 0.1, 1.0, 10.0, 1e3}) {
+        const AdrcDesign d{order, tset, g, 1.0};
+        const adrc::AdrcGains gains = adrc::adrc_gains(d);
+        const double max_wc_h = order == 1 ? adrc::kMaxWcH_Order1 : adrc::kMaxWcH_Order2;
+        const double h_max = std::min(max_wc_h / gains.wc_rad_s, adrc::kMaxWoH / gains.wo_rad_s);
+        EXPECT_EQ(validate(d, h_max * (1.0 - 1e-12)), Status::kOk);
+        EXPECT_EQ(validate(d, h_max * (1.0 + 1e-12)), Status::kSamplePeriodTooLarge);
+      }
+    }
+  }
+}
+
+}  // namespace
