@@ -193,10 +193,10 @@ template <int Order>
   const double yu = scaling.y_full_scale / scaling.u_full_scale;
   auto& c = out.coefficients;
   c.tracking = anti_windup == AntiWindup::kTracking;
-  // The command terms must hold kp b r, kp yf (|yf| up to 1.25 full scale),
-  // kd yf' and an integral of up to |kp (b - 1)| + 1 within +-2 of +-4.
-  const double need = (gains.kp * (gains.b + 1.25) + gains.kp * internal::cabs(gains.b - 1.0) + 1.0 +
-                       gains.kd * 1.5 / gains.tf_s) * yu;
+  // The command terms must hold kp b r, kp yf (|yf| up to 1.25 full scale)
+  // and an integral of up to |kp (b - 1)| + 1 within +-2 of +-4 (kd yf' is
+  // left to the headroom and saturates in extreme transients).
+  const double need = (gains.kp * (gains.b + 1.25) + gains.kp * internal::cabs(gains.b - 1.0) + 1.0) * yu;
   const int command_exp = internal::ceil_log2(need / 2.0);
   if (command_exp > 13) { out.status = Status::kQ15StateOverflow; return out; }
   c.command_exp = static_cast<std::uint8_t>(command_exp);
