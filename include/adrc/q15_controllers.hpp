@@ -208,7 +208,10 @@ class Q15Pidf {
     u_applied_ = internal::limit_q15(u16, u_applied_, c_.limits);
     // Tracking: the integrator absorbs what the limits removed (in whole LSBs,
     // so that the rounding of u to Q15 is never integrated).
-    if (c_.tracking) integral_ = state_add(integral_, (u_applied_ - u16) * (std::int32_t{1} << lsb_shift));
+    if (c_.tracking) {
+      integral_ = state_add(integral_, internal::saturate_i32(static_cast<std::int64_t>(u_applied_ - u16) *
+                                                              (std::int64_t{1} << lsb_shift)));
+    }
     return Q15::from_raw(u_applied_);
   }
 
