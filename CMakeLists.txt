@@ -59,6 +59,15 @@ if(ADRC_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
+if(ADRC_BUILD_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
+
+if(ADRC_BUILD_BENCH)
+  enable_testing()
+  add_subdirectory(bench)
+endif()
+
 if(ADRC_IS_TOP_LEVEL AND NOT CMAKE_CROSSCOMPILING)
   add_subdirectory(docs)
 endif()
