@@ -2,8 +2,8 @@
 // the fixed-point controllers, and coefficients with power-of-two exponents.
 //
 // Scaling: a Q15 holds raw / 2^15 in [-1, 1), a Q31 raw / 2^31 in [-1, 1).
-// Controller states use StateQ (raw / 2^29 in [-4, 4): 14 bits finer than
-// Q15, two bits of headroom). No operation here has undefined behaviour:
+// Controller states use the state format (raw / 2^30 in [-2, 2): 15 bits
+// finer than Q15, one bit of headroom). No operation here has undefined behaviour:
 // every sum is formed in a wider type and saturated; right shifts of negative
 // values are arithmetic (guaranteed by GCC and Clang, the supported compilers).
 #pragma once
@@ -95,9 +95,9 @@ class Q31 {
   return Q31::from_raw(internal::saturate_i32((p + (std::int64_t{1} << 30)) >> 31));
 }
 
-/// The controllers' state format: raw / 2^29, range [-4, 4).
-inline constexpr int kStateFracBits = 29;
-/// Q15 to state format: exact (shift left by 14).
+/// The controllers' state format: raw / 2^30, range [-2, 2).
+inline constexpr int kStateFracBits = 30;
+/// Q15 to state format: exact (shift left by 15).
 [[nodiscard]] constexpr std::int32_t q15_to_state(std::int16_t q15) {
   return static_cast<std::int32_t>(q15) * (1 << (kStateFracBits - 15));
 }
@@ -105,11 +105,6 @@ inline constexpr int kStateFracBits = 29;
 [[nodiscard]] constexpr std::int16_t state_to_q15(std::int32_t s) {
   return internal::saturate_i16(
       static_cast<std::int32_t>((static_cast<std::int64_t>(s) + (1 << 13)) >> (kStateFracBits - 15)));
-}
-/// State format to whole Q15 LSBs, rounded to nearest (ties up), not
-/// saturated (range +-2^17), for limiting and tracking before the final clamp.
-[[nodiscard]] constexpr std::int32_t state_to_lsb(std::int32_t s) {
-  return static_cast<std::int32_t>((static_cast<std::int64_t>(s) + (1 << 13)) >> (kStateFracBits - 15));
 }
 /// Saturating sum of two state values.
 [[nodiscard]] constexpr std::int32_t state_add(std::int32_t a, std::int32_t b) {
@@ -141,13 +136,59 @@ struct Coefficient {
   return k;
 }
 
-/// c * x for a state-format x: round(x * mantissa / 2^shift), ties up,
-/// saturated to int32. The 48-bit product is exact in 64 bits; this is the
-/// reference ("int64 model") every faster variant must equal bit for bit.
-[[nodiscard]] constexpr std::int32_t mul_coefficient(Coefficient c, std::int32_t x) {
+namespace internal {
+
+/// The reference product ("int64 model"): round(x * mantissa / 2^shift),
+/// ties towards +infinity, saturated to int32; the 48-bit product is exact in
+/// 64 bits. On the Cortex-M4 this is SMULL plus shifts.
+[[nodiscard]] constexpr std::int32_t mul_coefficient_wide(Coefficient c, std::int32_t x) {
   const std::int64_t p = static_cast<std::int64_t>(x) * c.mantissa;
-  if (c.shift == 0) return internal::saturate_i32(p);
-  return internal::saturate_i32((p + (std::int64_t{1} << (c.shift - 1))) >> c.shift);
+  if (c.shift == 0) return saturate_i32(p);
+  return saturate_i32((p + (std::int64_t{1} << (c.shift - 1))) >> c.shift);
+}
+
+/// The same result from 16x16->32 products only (for the Cortex-M0+, whose
+/// 64-bit multiply is a library call). With x = xh 2^16 + xl (xl unsigned),
+/// m x = A 2^16 + B, A = m xh, B = m xl, both exact in 32 bits. For shift
+/// s >= 16 the rounding constant is added to A (or, for s = 16, to B) and
+/// floor((A' 2^16 + B') / 2^s) = (A' + (B' >> 16)) >> (s - 16) exactly; for
+/// s > 46 the result is 0 as in the wide model (|m x| < 2^46). For s < 16 the
+/// result A 2^(16-s) + round(B / 2^s) is formed in 64 bits by shifts and adds
+/// and saturated.
+/// Bit-identical to mul_coefficient_wide() for every input (tested).
+[[nodiscard]] constexpr std::int32_t mul_coefficient_split(Coefficient c, std::int32_t x) {
+  const std::int32_t m = c.mantissa;
+  const std::int32_t xh = x >> 16;  // arithmetic shift: floor(x / 2^16)
+  const auto xl = static_cast<std::int32_t>(static_cast<std::uint32_t>(x) & 0xFFFFU);
+  const std::int32_t a = m * xh;
+  const std::int32_t b = m * xl;
+  const int s = c.shift;
+  if (s >= 16) {
+    if (s > 46) return 0;
+    const int t = s - 16;
+    const std::int32_t a_rounded = t == 0 ? a : a + (std::int32_t{1} << (t - 1));
+    const std::int32_t b_rounded = t == 0 ? b + (1 << 15) : b;
+    return (a_rounded + (b_rounded >> 16)) >> t;
+  }
+  // s < 16: result = a 2^(16-s) + round(b / 2^s), formed with 64-bit shifts
+  // and adds (no 64-bit multiply), then saturated.
+  const int up = 16 - s;
+  const std::int32_t low = s == 0 ? b : static_cast<std::int32_t>((static_cast<std::int64_t>(b) + (1 << (s - 1))) >> s);
+  const auto high = static_cast<std::int64_t>(static_cast<std::uint64_t>(static_cast<std::int64_t>(a)) << up);
+  return saturate_i32(high + low);
+}
+
+}  // namespace internal
+
+/// c * x for a state-format x: round(x * mantissa / 2^shift), ties up,
+/// saturated to int32. Both variants give the same bits; the build picks
+/// the one that suits the core.
+[[nodiscard]] constexpr std::int32_t mul_coefficient(Coefficient c, std::int32_t x) {
+#if defined(__ARM_ARCH_6M__) || defined(ADRC_Q15_SPLIT_MULTIPLY)
+  return internal::mul_coefficient_split(c, x);
+#else
+  return internal::mul_coefficient_wide(c, x);
+#endif
 }
 
 }  // namespace adrc

@@ -4,14 +4,16 @@
 //
 // Scaling and overflow behaviour (every step):
 // - inputs r, y (Q15, 1.0 = full scale Y) and the applied command (Q15 of U)
-//   are widened exactly to the state format (raw / 2^29, range +-4);
+//   are widened exactly to the state format (raw / 2^30, range +-2);
 // - every product is mul_coefficient(): the exact 48-bit product of a 32-bit
 //   value and a 16-bit mantissa, shifted right by the coefficient's exponent
 //   with rounding to nearest (ties up), saturated to 32 bits;
 // - every sum saturates to 32 bits; a scaled state (w times 2^tau_exp)
 //   saturates likewise, so no input sequence can overflow or wrap a state;
-// - the command is rounded to Q15 (ties up), saturated to [-1, 1), then
-//   limited in Q15 (rate, then magnitude). No division, no floating point.
+// - the command is limited (rate, then magnitude) in the controller's wide
+//   command format; the limited value is what the observer (ADRC) or the
+//   integrator (PIDF) sees, and it is rounded to Q15 (ties up) only for the
+//   output. No division, no floating point.
 // Equations and the accuracy measured: docs/fixed-point.md.
 #pragma once
 
@@ -31,14 +33,21 @@ constexpr std::int32_t scale_pow2(std::int32_t x, int k) {
   return saturate_i32(static_cast<std::int64_t>(x) * (std::int64_t{1} << k));
 }
 
-/// Rate, then magnitude limit, in Q15; u may lie outside the Q15 range.
-constexpr std::int16_t limit_q15(std::int32_t u, std::int16_t u_prev, const Q15Limits& l) {
+/// Rate, then magnitude limit, in the command format.
+constexpr std::int32_t limit_command(std::int32_t u, std::int32_t u_prev, const Q15Limits& l) {
   if (l.max_step != 0) {
-    const std::int32_t du = u - u_prev;
-    if (du > l.max_step) u = u_prev + l.max_step;
+    const std::int64_t du = static_cast<std::int64_t>(u) - u_prev;
+    if (du > l.max_step) u = u_prev + l.max_step;         // cannot overflow: u_prev + step <= u
     else if (du < -l.max_step) u = u_prev - l.max_step;
   }
-  return static_cast<std::int16_t>(u < l.u_min ? l.u_min : (u > l.u_max ? l.u_max : u));
+  return u < l.u_min ? l.u_min : (u > l.u_max ? l.u_max : u);
+}
+
+/// Command format (frac_bits fractional bits) to Q15, rounded to nearest, ties up.
+constexpr Q15 command_to_q15(std::int32_t u, int frac_bits) {
+  const int shift = frac_bits - 15;
+  return Q15::from_raw(saturate_i16(
+      static_cast<std::int32_t>((static_cast<std::int64_t>(u) + (std::int64_t{1} << (shift - 1))) >> shift)));
 }
 
 }  // namespace internal
@@ -79,10 +88,10 @@ class Q15Adrc {
     if (mode_ == Mode::kManual) {
       x1_ = sy;
       x2_ = 0;
-      w_ = q15_to_state(u_applied_) >> c_.tau_exp;  // exact: tau_exp <= 12 < 14
-      return Q15::from_raw(u_applied_);
+      w_ = u_applied_ >> c_.tau_exp;
+      return applied_command();
     }
-    const std::int32_t q = state_sub(q15_to_state(u_applied_), internal::scale_pow2(w_, c_.tau_exp));
+    const std::int32_t q = state_sub(u_applied_, internal::scale_pow2(w_, c_.tau_exp));
     std::int32_t p1 = state_add(x1_, mul_coefficient(c_.c1, q));
     if constexpr (Order == 2) {
       p1 = state_add(p1, mul_coefficient(c_.a12, x2_));
@@ -92,20 +101,19 @@ class Q15Adrc {
     x1_ = state_add(p1, mul_coefficient(c_.l1, e));
     if constexpr (Order == 2) x2_ = state_add(x2_, mul_coefficient(c_.l2, e));
     w_ = state_sub(w_, mul_coefficient(c_.lw, e));
-    const std::int32_t u = state_add(command_without_w(r.raw()), internal::scale_pow2(w_, c_.tau_exp));
-    const std::int32_t u16 = state_to_lsb(u) + u_ff.raw();  // whole LSBs, clamped by the limiter
-    u_applied_ = internal::limit_q15(u16, u_applied_, c_.limits);
-    return Q15::from_raw(u_applied_);
+    const std::int32_t u = state_add(state_add(command_without_w(r.raw()), internal::scale_pow2(w_, c_.tau_exp)),
+                                     q15_to_state(u_ff.raw()));
+    u_applied_ = internal::limit_command(u, u_applied_, c_.limits);
+    return applied_command();
   }
 
   /// The command really applied last tick (external limit).
-  constexpr void set_applied_command(Q15 u) { u_applied_ = u.raw(); }
+  constexpr void set_applied_command(Q15 u) { u_applied_ = q15_to_state(u.raw()); }
 
   /// Manual mode: step() applies u (magnitude-limited) and presets the observer.
   constexpr void set_manual(Q15 u) {
     mode_ = Mode::kManual;
-    const std::int16_t v = u.raw();
-    u_applied_ = v < c_.limits.u_min ? c_.limits.u_min : (v > c_.limits.u_max ? c_.limits.u_max : v);
+    u_applied_ = internal::limit_command(q15_to_state(u.raw()), 0, {c_.limits.u_min, c_.limits.u_max, 0});
   }
   constexpr void set_automatic() { mode_ = Mode::kAutomatic; }
   [[nodiscard]] constexpr Mode mode() const { return mode_; }
@@ -114,11 +122,12 @@ class Q15Adrc {
   constexpr void preset(Q15 y0, Q15 u0) {
     x1_ = q15_to_state(y0.raw());
     x2_ = 0;
-    u_applied_ = u0.raw();
-    w_ = q15_to_state(u_applied_) >> c_.tau_exp;
+    u_applied_ = q15_to_state(u0.raw());
+    w_ = u_applied_ >> c_.tau_exp;
   }
 
-  [[nodiscard]] constexpr Q15 applied_command() const { return Q15::from_raw(u_applied_); }
+  /// The applied command rounded to Q15 (what step() returned).
+  [[nodiscard]] constexpr Q15 applied_command() const { return internal::command_to_q15(u_applied_, kStateFracBits); }
   /// Raw states in the state format: x1 (y/Y), x2 (order 2), w (scaled disturbance).
   [[nodiscard]] constexpr std::int32_t x1() const { return x1_; }
   [[nodiscard]] constexpr std::int32_t x2() const { return x2_; }
@@ -132,15 +141,15 @@ class Q15Adrc {
     return u;
   }
   constexpr void preset_disturbance(std::int16_t r) {
-    const std::int32_t rest = state_sub(q15_to_state(u_applied_), command_without_w(r));
+    const std::int32_t rest = state_sub(u_applied_, command_without_w(r));
     w_ = rest >> c_.tau_exp;
   }
 
   std::int32_t x1_ = 0;
   std::int32_t x2_ = 0;  // unused for order 1
   std::int32_t w_ = 0;
+  std::int32_t u_applied_ = 0;  // limited command, state format
   Coefficients c_{};
-  std::int16_t u_applied_ = 0;
   std::int16_t r_last_ = 0;
   Mode mode_ = Mode::kAutomatic;
 };
@@ -190,44 +199,41 @@ class Q15Pidf {
     if (mode_ == Mode::kManual) {
       e_prev_ = error;
       resume_ = true;
-      return Q15::from_raw(u_applied_);
+      return applied_command();
     }
     // Trapezoidal integration: kih = ki h Y / (2 U) times e(k) + e(k-1).
     const std::int32_t di = mul_coefficient(c_.kih, state_add(error, e_prev_));
     e_prev_ = error;
     if (resume_) {  // first automatic tick: continue from the manual command
-      integral_ = state_sub(state_sub(to_command(u_applied_), proportional(r.raw())), di);
+      integral_ = state_sub(state_sub(u_applied_, proportional(r.raw())), di);
       resume_ = false;
     }
     integral_ = state_add(integral_, di);
-    const std::int32_t u = state_add(proportional(r.raw()), integral_);
-    const int lsb_shift = kStateFracBits - 15 - c_.command_exp;  // command format to Q15 LSBs
-    const std::int32_t u16 =
-        static_cast<std::int32_t>((static_cast<std::int64_t>(u) + (std::int64_t{1} << (lsb_shift - 1))) >> lsb_shift) +
-        u_ff.raw();  // whole LSBs, rounded to nearest; clamped by the limiter
-    u_applied_ = internal::limit_q15(u16, u_applied_, c_.limits);
-    // Tracking: the integrator absorbs what the limits removed (in whole LSBs,
-    // so that the rounding of u to Q15 is never integrated).
-    if (c_.tracking) {
-      integral_ = state_add(integral_, internal::saturate_i32(static_cast<std::int64_t>(u_applied_ - u16) *
-                                                              (std::int64_t{1} << lsb_shift)));
-    }
-    return Q15::from_raw(u_applied_);
+    const std::int32_t u = state_add(state_add(proportional(r.raw()), integral_), to_command(u_ff.raw()));
+    u_applied_ = internal::limit_command(u, u_applied_, c_.limits);
+    // Tracking: the integrator absorbs exactly what the limits removed.
+    if (c_.tracking) integral_ = state_add(integral_, state_sub(u_applied_, u));
+    return applied_command();
   }
 
+  /// The command really applied last tick (external limit); with tracking
+  /// the integrator follows it.
   constexpr void set_applied_command(Q15 u) {
-    if (c_.tracking) integral_ = state_add(integral_, to_command(u.raw()) - to_command(u_applied_));
-    u_applied_ = u.raw();
+    const std::int32_t applied = to_command(u.raw());
+    if (c_.tracking) integral_ = state_add(integral_, state_sub(applied, u_applied_));
+    u_applied_ = applied;
   }
   constexpr void set_manual(Q15 u) {
     mode_ = Mode::kManual;
-    const std::int16_t v = u.raw();
-    u_applied_ = v < c_.limits.u_min ? c_.limits.u_min : (v > c_.limits.u_max ? c_.limits.u_max : v);
+    u_applied_ = internal::limit_command(to_command(u.raw()), 0, {c_.limits.u_min, c_.limits.u_max, 0});
   }
   constexpr void set_automatic() { mode_ = Mode::kAutomatic; }
   [[nodiscard]] constexpr Mode mode() const { return mode_; }
 
-  [[nodiscard]] constexpr Q15 applied_command() const { return Q15::from_raw(u_applied_); }
+  /// The applied command rounded to Q15 (what step() returned).
+  [[nodiscard]] constexpr Q15 applied_command() const {
+    return internal::command_to_q15(u_applied_, kStateFracBits - c_.command_exp);
+  }
   [[nodiscard]] constexpr std::int32_t filtered_measurement() const { return yf_; }
   [[nodiscard]] constexpr std::int32_t integral() const { return integral_; }
 
@@ -247,8 +253,8 @@ class Q15Pidf {
   std::int32_t v_ = 0;  // yf' / (Y sigma), order 2
   std::int32_t integral_ = 0;
   std::int32_t e_prev_ = 0;  // r - yf of the last tick (trapezoid)
+  std::int32_t u_applied_ = 0;  // limited command, command format
   Coefficients c_{};
-  std::int16_t u_applied_ = 0;
   std::int16_t r_last_ = 0;
   bool resume_ = false;
   Mode mode_ = Mode::kAutomatic;

@@ -3,7 +3,7 @@
 //
 // Scaling: a Q15 signal is value / full scale. y and r share y_full_scale,
 // u uses u_full_scale (engineering units). States are in the 32-bit state
-// format (fixed_point.hpp: raw / 2^29, range +-4), each with a power-of-two
+// format (fixed_point.hpp: raw / 2^30, range +-2), each with a power-of-two
 // scale chosen here so that the observer's response to a full-scale
 // measurement step fits in half the range. Design functions are constexpr
 // (firmware can keep the result in flash) and compute in double.
@@ -33,11 +33,14 @@ struct Q15Scaling {
   return Status::kOk;
 }
 
-/// Command limits in Q15 (rate as the largest change per tick, 0 = off).
+/// Command limits in a controller's command format (raw / 2^frac_bits of U,
+/// frac_bits = 30 - command_exp): magnitude bounds and the largest change per
+/// tick (0 = no rate limit). Kept finer than Q15 so that the observer and the
+/// integrator see the limited command before its rounding to Q15.
 struct Q15Limits {
-  std::int16_t u_min = INT16_MIN;
-  std::int16_t u_max = INT16_MAX;
-  std::int16_t max_step = 0;
+  std::int32_t u_min = -(std::int32_t{1} << (kStateFracBits - 1));
+  std::int32_t u_max = (std::int32_t{1} << (kStateFracBits - 1)) - (std::int32_t{1} << (kStateFracBits - 16));
+  std::int32_t max_step = 0;
 };
 
 namespace internal {
@@ -54,7 +57,7 @@ constexpr Coefficient checked_coefficient(double c, Status& status) {
   const Coefficient k = make_coefficient(c);
   if (status != Status::kOk || c == 0.0) return k;
   // Overflow: the mantissa saturated. Underflow: a full-scale input moves the
-  // state by less than one state LSB (2^-29), or the mantissa lost precision.
+  // state by less than one state LSB (2^-30), or the mantissa lost precision.
   if (cabs(c) >= 32767.0) status = Status::kQ15CoefficientOverflow;
   else if (cabs(c) < pow2(-kStateFracBits) || k.mantissa == 0 || (k.shift == 62 && cabs(k.mantissa) < 16384)) {
     status = Status::kQ15CoefficientUnderflow;
@@ -62,21 +65,26 @@ constexpr Coefficient checked_coefficient(double c, Status& status) {
   return k;
 }
 
-/// Limits in engineering units to Q15; a finite limit outside full scale, or
-/// a rate below 1 LSB per tick, cannot be represented.
-constexpr Status make_q15_limits(const OutputLimits<double>& lim, double u_fs, double h, Q15Limits& out) {
+/// Limits in engineering units to the command format with frac_bits
+/// fractional bits; no limit means the Q15 range. A finite limit outside full
+/// scale, or a rate below one unit of the format per tick, cannot be represented.
+constexpr Status make_q15_limits(const OutputLimits<double>& lim, double u_fs, double h, int frac_bits,
+                                 Q15Limits& out) {
   Status status = validate(lim);
   if (status != Status::kOk) return status;
   const double lo = lim.u_min / u_fs, hi = lim.u_max / u_fs;
   if ((is_finite(lo) && lo < -1.0) || (is_finite(hi) && hi > 1.0)) return Status::kInvalidScale;
-  out.u_min = is_finite(lo) ? static_cast<std::int16_t>(round_saturate(lo, 15, INT16_MIN, INT16_MAX)) : INT16_MIN;
-  out.u_max = is_finite(hi) ? static_cast<std::int16_t>(round_saturate(hi, 15, INT16_MIN, INT16_MAX)) : INT16_MAX;
-  if (out.u_min >= out.u_max) return Status::kInvalidLimits;
+  const std::int64_t q15_lsb = std::int64_t{1} << (frac_bits - 15);
+  const std::int64_t lo_q15 = is_finite(lo) ? round_saturate(lo, 15, INT16_MIN, INT16_MAX) : INT16_MIN;
+  const std::int64_t hi_q15 = is_finite(hi) ? round_saturate(hi, 15, INT16_MIN, INT16_MAX) : INT16_MAX;
+  if (lo_q15 >= hi_q15) return Status::kInvalidLimits;
+  out.u_min = static_cast<std::int32_t>(lo_q15 * q15_lsb);  // whole Q15 values: the output never rounds past them
+  out.u_max = static_cast<std::int32_t>(hi_q15 * q15_lsb);
   out.max_step = 0;
-  const double step = lim.rate_per_s * h / u_fs * 32768.0;
+  const double step = lim.rate_per_s * h / u_fs * pow2(frac_bits);
   if (is_finite(step)) {
     if (step < 1.0) return Status::kQ15CoefficientUnderflow;
-    out.max_step = step >= 32767.0 ? INT16_MAX : static_cast<std::int16_t>(step + 0.5);
+    out.max_step = static_cast<std::int32_t>(round_saturate(step / pow2(frac_bits), frac_bits, 1, INT32_MAX));
   }
   return Status::kOk;
 }
@@ -117,7 +125,10 @@ template <int Order>
   Q15Design<Q15AdrcCoefficients<Order>> out;
   Status st = design.order == Order ? validate(design, sample_period_s) : Status::kInvalidOrder;
   if (st == Status::kOk) st = validate(scaling);
-  if (st == Status::kOk) st = internal::make_q15_limits(limits, scaling.u_full_scale, sample_period_s, out.coefficients.limits);
+  if (st == Status::kOk) {
+    st = internal::make_q15_limits(limits, scaling.u_full_scale, sample_period_s, kStateFracBits,
+                                   out.coefficients.limits);
+  }
   if (st != Status::kOk) { out.status = st; return out; }
   const double h = sample_period_s, b0 = design.b0;
   const double yu = scaling.y_full_scale / scaling.u_full_scale;  // Y / U
@@ -127,9 +138,10 @@ template <int Order>
   auto& c = out.coefficients;
   // State scales from the observer's peak response to a full-scale
   // measurement step (docs/fixed-point.md): x2 peaks near 0.8 wo Y, f near
-  // 0.37 wo Y (order 1) or 0.23 wo^2 Y (order 2). Keep each within +-2.
-  const double f_peak = (Order == 1 ? 0.37 * wo : 0.24 * wo * wo) * yu / internal::cabs(b0);
-  const int tau_exp = internal::ceil_log2(f_peak / 2.0);
+  // 0.368 wo Y (order 1: wo/e) or 0.231 wo^2 Y (order 2). x2 is kept within +-1;
+  // w, whose resolution limits the accuracy most, within +-1.5 of the +-2 range.
+  const double f_peak = (Order == 1 ? 0.368 * wo : 0.231 * wo * wo) * yu / internal::cabs(b0);
+  const int tau_exp = internal::ceil_log2(f_peak / 1.5);
   if (tau_exp > 12) { out.status = Status::kQ15StateOverflow; return out; }  // w coarser than 1/4 LSB of u
   c.tau_exp = static_cast<std::uint8_t>(tau_exp);
   const double tau = internal::pow2(tau_exp);
@@ -157,7 +169,7 @@ template <int Order>
 
 /// The coefficients of a Q15 PIDF. States: yf = yf/Y, v = yf'/(Y sigma)
 /// (order 2) in the state format; the command terms (proportional, integral)
-/// in the command format raw / 2^(29 - command_exp) of U, wide enough for
+/// in the command format raw / 2^(30 - command_exp) of U, wide enough for
 /// kp (b r - yf) with kp Y / U far above 1.
 template <int Order>
 struct Q15PidfCoefficients {
@@ -187,19 +199,20 @@ template <int Order>
     st = Status::kInvalidSamplePeriod;
   }
   if (st == Status::kOk) st = validate(scaling);
-  if (st == Status::kOk) st = internal::make_q15_limits(limits, scaling.u_full_scale, sample_period_s, out.coefficients.limits);
   if (st != Status::kOk) { out.status = st; return out; }
   const double h = sample_period_s;
   const double yu = scaling.y_full_scale / scaling.u_full_scale;
   auto& c = out.coefficients;
   c.tracking = anti_windup == AntiWindup::kTracking;
   // The command terms must hold kp b r, kp yf (|yf| up to 1.25 full scale)
-  // and an integral of up to |kp (b - 1)| + 1 within +-2 of +-4 (kd yf' is
+  // and an integral of up to |kp (b - 1)| + 1 within +-1 of +-2 (kd yf' is
   // left to the headroom and saturates in extreme transients).
   const double need = (gains.kp * (gains.b + 1.25) + gains.kp * internal::cabs(gains.b - 1.0) + 1.0) * yu;
-  const int command_exp = internal::ceil_log2(need / 2.0);
+  const int command_exp = internal::ceil_log2(need);
   if (command_exp > 13) { out.status = Status::kQ15StateOverflow; return out; }
   c.command_exp = static_cast<std::uint8_t>(command_exp);
+  st = internal::make_q15_limits(limits, scaling.u_full_scale, h, kStateFracBits - command_exp, c.limits);
+  if (st != Status::kOk) { out.status = st; return out; }
   const double cs = internal::pow2(-command_exp);
   c.kih = internal::checked_coefficient(gains.ki * h * yu / 2.0 * cs, st);
   c.kpb = internal::checked_coefficient(gains.kp * gains.b * yu * cs, st);

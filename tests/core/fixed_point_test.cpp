@@ -64,3 +64,30 @@ TEST(FixedPoint, CoefficientProductIsRoundedExactProduct) {
 }
 
 }  // namespace
+
+namespace {
+
+// The Cortex-M0+ variant of the coefficient product (16x16 products only)
+// equals the int64 model bit for bit, on random and on edge inputs.
+TEST(FixedPoint, SplitProductEqualsWideProduct) {
+  std::mt19937 rng(3);
+  std::uniform_int_distribution<std::int32_t> x(INT32_MIN, INT32_MAX);
+  std::uniform_int_distribution<int> m(-32767, 32767), s(0, 62);
+  const std::int32_t edge_x[] = {0, 1, -1, 65535, 65536, -65536, -65537, INT32_MAX, INT32_MIN, INT32_MIN + 1};
+  const int edge_m[] = {0, 1, -1, 16384, 32767, -32767};
+  for (std::int32_t v : edge_x)
+    for (int mm : edge_m)
+      for (int sh = 0; sh <= 62; ++sh) {
+        const adrc::Coefficient c{static_cast<std::int16_t>(mm), static_cast<std::uint8_t>(sh)};
+        ASSERT_EQ(adrc::internal::mul_coefficient_split(c, v), adrc::internal::mul_coefficient_wide(c, v))
+            << v << " " << mm << " " << sh;
+      }
+  for (int i = 0; i < 2000000; ++i) {
+    const adrc::Coefficient c{static_cast<std::int16_t>(m(rng)), static_cast<std::uint8_t>(s(rng))};
+    const std::int32_t v = x(rng);
+    ASSERT_EQ(adrc::internal::mul_coefficient_split(c, v), adrc::internal::mul_coefficient_wide(c, v))
+        << v << " " << c.mantissa << " " << int(c.shift);
+  }
+}
+
+}  // namespace

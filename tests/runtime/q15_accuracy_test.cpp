@@ -93,10 +93,7 @@ TEST_P(Q15Accuracy, OutputWithinTwoLsbOfDouble) {
     const Result r = s.e.design.order == 1 ? compare<1>(s, h, adrc_kind) : compare<2>(s, h, adrc_kind);
     std::printf("%-28s h=%-6g %s: max|dy| = %.3f LSB_y, max|du| = %.2f LSB_u\n", s.name.c_str(), h,
                 adrc_kind ? "adrc" : "pidf", r.dy_lsb, r.du_lsb);
-    // The promise is 2 LSB. Known gap (docs/fixed-point.md, issue open): the
-    // order-2 ADRC at h = 0.1 ms reaches 2.04 LSB, so it is held to 2.1 LSB.
-    const double bound = (adrc_kind && s.e.design.order == 2 && h < 5e-4) ? 2.1 : 2.0;
-    EXPECT_LE(r.dy_lsb, bound) << s.name << (adrc_kind ? " adrc" : " pidf") << " h=" << h;
+    EXPECT_LE(r.dy_lsb, 2.0) << s.name << (adrc_kind ? " adrc" : " pidf") << " h=" << h;
   }
 }
 
@@ -137,28 +134,36 @@ TEST(Q15SteadyState, NoSteadyStateErrorOrLimitCycleBeyondResolution) {
   }
 }
 
-// No dead band: a constant error of 1 LSB keeps moving the PIDF's integrator
-// and the command; a 16-bit integrator with the same gain stalls. (The Q15
-// ADRC's observer still rounds increments below one state LSB away at this
-// 1-LSB level: a known limitation, docs/fixed-point.md.)
+// No dead band: a constant error of 1 LSB of y keeps moving the integrating
+// state (the PIDF's integrator, the ADRC's disturbance estimate) and the
+// command; a 16-bit integrator with the same gain stalls.
 TEST(Q15DeadBand, OneLsbErrorKeepsIntegrating) {
   const double h = 1e-4;
   const adrc::AdrcDesign d{1, 1.0, 10.0, 1.0};
   const adrc::Q15Scaling scaling{2.0, 16.0};
   adrc::Q15Pidf<1> pidf;
   ASSERT_EQ(pidf.configure(adrc::design_q15_pidf<1>(d, h, scaling)), adrc::Status::kOk);
-  const adrc::Q15 r = adrc::Q15::from_raw(1), y = adrc::Q15::from_raw(0);
+  adrc::Q15Adrc<1> adrc1;
+  ASSERT_EQ(adrc1.configure(adrc::design_q15_adrc<1>(d, h, scaling)), adrc::Status::kOk);
+  const adrc::Q15 r = adrc::Q15::from_raw(1), y = adrc::Q15::from_raw(0);  // the plant does not move
   const std::int32_t i0 = pidf.integral();
-  adrc::Q15 u_pidf{};
-  for (int k = 0; k < 20000; ++k) u_pidf = pidf.step(r, y);
+  adrc::Q15 u_pidf{}, u_adrc{};
+  std::int32_t w_half = 0;
+  for (int k = 0; k < 20000; ++k) {
+    u_pidf = pidf.step(r, y);
+    u_adrc = adrc1.step(r, y);
+    if (k == 9999) w_half = adrc1.w();
+  }
   EXPECT_GT(pidf.integral(), i0);
   EXPECT_GT(u_pidf.raw(), 1);
+  EXPECT_NE(adrc1.w(), w_half);  // still moving in the second second
+  EXPECT_GT(u_adrc.raw(), 1);
   // The same gain in a 16-bit integrator: ki h Y/U * 1 LSB rounds to 0 LSB per tick.
   const double ki_h = adrc::pidf_equivalent(d).ki * h * scaling.y_full_scale / scaling.u_full_scale;
   std::int16_t integ16 = 0;
   for (int k = 0; k < 20000; ++k) integ16 = static_cast<std::int16_t>(integ16 + std::lround(ki_h * 1.0));
-  std::printf("ki h Y/U = %.3g LSB per tick per LSB of error: 16-bit integrator %d, ours %d LSB of u\n", ki_h,
-              integ16, static_cast<int>(u_pidf.raw()));
+  std::printf("ki h Y/U = %.3g LSB per tick per LSB of error: 16-bit integrator %d; after 2 s PIDF %d, ADRC %d LSB of u\n",
+              ki_h, integ16, static_cast<int>(u_pidf.raw()), static_cast<int>(u_adrc.raw()));
   EXPECT_EQ(integ16, 0);
 }
 

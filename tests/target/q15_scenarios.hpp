@@ -1,0 +1,85 @@
+// Fixed input sequences for the Q15 controllers, shared by the host test
+// (tests/core/q15_bit_exact_test.cpp) and the firmware test
+// (tests/target/q15_bit_exact_target_test.cpp): the same integer inputs must
+// give the same output bits on x86-64, Cortex-M4F and Cortex-M0+. Designs are
+// constexpr, so the coefficients are the compiler's, identical everywhere.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "adrc/q15_controllers.hpp"
+
+namespace adrc::q15_scenarios {
+
+inline constexpr double kH = 0.001;
+inline constexpr Q15Scaling kScaling{2.0, 8.0};
+inline constexpr OutputLimits<double> kLimits{-3.0, 3.0, 2000.0};  // |u| <= 3, 2 units per tick
+inline constexpr AdrcDesign kOrder1{1, 1.0, 10.0, 1.0};
+inline constexpr AdrcDesign kOrder2{2, 5.0, 10.0, 1.0};
+inline constexpr auto kAdrc1 = design_q15_adrc<1>(kOrder1, kH, kScaling, kLimits);
+inline constexpr auto kAdrc2 = design_q15_adrc<2>(kOrder2, kH, kScaling, kLimits);
+inline constexpr auto kPidf1 = design_q15_pidf<1>(kOrder1, kH, kScaling, kLimits);
+inline constexpr auto kPidf2 = design_q15_pidf<2>(kOrder2, kH, kScaling, kLimits);
+static_assert(kAdrc1.status == Status::kOk && kAdrc2.status == Status::kOk);
+static_assert(kPidf1.status == Status::kOk && kPidf2.status == Status::kOk);
+
+inline constexpr int kTicks = 3000;
+
+/// FNV-1a over 16-bit words.
+struct Hash {
+  std::uint32_t value = 2166136261U;
+  void add(std::int32_t v) {
+    for (int i = 0; i < 4; ++i) {
+      value ^= (static_cast<std::uint32_t>(v) >> (8 * i)) & 0xFFU;
+      value *= 16777619U;
+    }
+  }
+};
+
+/// Steps the controller over a scenario mixing set-point steps, ramps, noise,
+/// sensor codes stuck at the rails, a manual interval and an external clamp;
+/// hashes every output and the final state.
+template <typename Ctrl>
+std::uint32_t run(Ctrl& c, std::uint32_t seed) {
+  Hash hash;
+  std::uint32_t lcg = seed;
+  std::int32_t y = 0;
+  for (int k = 0; k < kTicks; ++k) {
+    lcg = lcg * 1664525U + 1013904223U;
+    const auto noise = static_cast<std::int32_t>((lcg >> 16) & 0x3FFU) - 512;
+    const std::int32_t r = (k / 500) % 2 == 0 ? 12000 : -8000;
+    y += ((r - y) >> 6) + noise;  // a crude plant: tracks r with noise
+    if (y > 32767) y = 32767;
+    if (y < -32768) y = -32768;
+    std::int32_t y_in = y;
+    if (k >= 1200 && k < 1300) y_in = 32767;  // stuck at the upper rail
+    if (k >= 1300 && k < 1350) y_in = -32768;  // stuck at the lower rail
+    if (k == 2000) c.set_manual(Q15::from_raw(5000));
+    if (k == 2200) c.set_automatic();
+    const Q15 u = c.step(Q15::from_raw(static_cast<std::int16_t>(r)), Q15::from_raw(static_cast<std::int16_t>(y_in)));
+    if (k >= 2500 && k < 2600 && u.raw() > 4000) c.set_applied_command(Q15::from_raw(4000));  // external clamp
+    hash.add(u.raw());
+  }
+  return hash.value;
+}
+
+/// Hashes of the four controllers: ADRC 1, ADRC 2, PIDF 1, PIDF 2.
+inline std::array<std::uint32_t, 4> run_all() {
+  std::array<std::uint32_t, 4> out{};
+  Q15Adrc<1> a1;
+  Q15Adrc<2> a2;
+  Q15Pidf<1> p1;
+  Q15Pidf<2> p2;
+  if (a1.configure(kAdrc1) != Status::kOk || a2.configure(kAdrc2) != Status::kOk ||
+      p1.configure(kPidf1) != Status::kOk || p2.configure(kPidf2) != Status::kOk) {
+    return out;
+  }
+  out[0] = run(a1, 1U);
+  out[1] = run(a2, 2U);
+  out[2] = run(p1, 3U);
+  out[3] = run(p2, 4U);
+  return out;
+}
+
+}  // namespace adrc::q15_scenarios
