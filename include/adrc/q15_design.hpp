@@ -142,7 +142,7 @@ template <int Order>
   // w, whose resolution limits the accuracy most, within +-1.5 of the +-2 range.
   const double f_peak = (Order == 1 ? 0.368 * wo : 0.231 * wo * wo) * yu / internal::cabs(b0);
   const int tau_exp = internal::ceil_log2(f_peak / 1.5);
-  if (tau_exp > 12) { out.status = Status::kQ15StateOverflow; return out; }  // w coarser than 1/4 LSB of u
+  if (tau_exp > 12) { out.status = Status::kQ15StateOverflow; return out; }  // w coarser than 1/8 LSB of u
   c.tau_exp = static_cast<std::uint8_t>(tau_exp);
   const double tau = internal::pow2(tau_exp);
   if constexpr (Order == 1) {
