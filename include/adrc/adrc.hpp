@@ -73,7 +73,7 @@ class Adrc {
   /// infinite input leaves the state untouched, raises fault() and returns
   /// the last applied command.
   constexpr T step(T r, T y, T u_ff = T(0)) {
-    if (!(internal::finite_sample(r) & internal::finite_sample(y) & internal::finite_sample(u_ff))) {
+    if (!internal::finite_samples(r, y, u_ff)) {
       fault_ = true;
       return u_applied_;
     }

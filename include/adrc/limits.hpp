@@ -72,5 +72,13 @@ template <typename T>
   return x == x && x <= std::numeric_limits<T>::max() && x >= -std::numeric_limits<T>::max();
 }
 
+/// True when all three are finite, in one comparison: x - x is 0 for every
+/// finite x and NaN for NaN and +-infinity, and a NaN survives the sum (IEEE
+/// arithmetic; the library is never built with -ffast-math).
+template <typename T>
+[[nodiscard]] constexpr bool finite_samples(T a, T b, T c) {
+  return (a - a) + (b - b) + (c - c) == T(0);
+}
+
 }  // namespace internal
 }  // namespace adrc

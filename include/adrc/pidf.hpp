@@ -133,7 +133,7 @@ class Pidf {
 
   /// One tick; see Adrc::step for the contract.
   constexpr T step(T r, T y, T u_ff = T(0)) {
-    if (!(internal::finite_sample(r) & internal::finite_sample(y) & internal::finite_sample(u_ff))) {
+    if (!internal::finite_samples(r, y, u_ff)) {
       fault_ = true;
       return u_applied_;
     }
