@@ -23,3 +23,4 @@ target_include_directories(q15_bit_exact_test PRIVATE ${PROJECT_SOURCE_DIR}/test
 adrc_add_gtest(q15_bit_exact_split_test q15_bit_exact_test.cpp)
 target_include_directories(q15_bit_exact_split_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/target)
 target_compile_definitions(q15_bit_exact_split_test PRIVATE ADRC_Q15_SPLIT_MULTIPLY)
+adrc_add_gtest(q15_runtime_test q15_runtime_test.cpp)
