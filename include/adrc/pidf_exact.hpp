@@ -15,6 +15,8 @@
 // Derivation (sympy): sim/experiments/exact_discrete_pidf.py.
 #pragma once
 
+#include <array>
+
 #include "adrc/limits.hpp"
 #include "adrc/mode.hpp"
 #include "adrc/status.hpp"
@@ -56,28 +58,181 @@ struct ExactDiscretePi {
   return e;
 }
 
-/// The exact discrete PI as a runtime controller (float or double); same
-/// calling rules as Adrc. Its states are the PI's filtered measurement and
-/// integrator, not the observer's.
-template <typename T>
-class PidfExact1 {
+/// The exact discrete PID of either order (docs/theory.md section 9): the
+/// ADRC's own closed-loop dynamics in PID coordinates. The first Order rows
+/// of the ADRC's closed-loop state matrix do not involve the disturbance
+/// estimate, so the estimates [y, (y')] scaled to unit DC gain are a discrete
+/// measurement filter of order 1 or 2 (one numerator zero for order 2); the
+/// disturbance estimate, shifted by c^T [y, (y')], is a backward-rectangle
+/// integrator of yf.
+///   yfv(k) = Af yfv(k-1) + bf y(k) + gf v(k-1)     yfv = [yf, (yf')]
+///   I(k)   = I(k-1) - ki h yf(k) + gi v(k-1)
+///   u(k)   = kr r(k) - kp yf(k) (- kd yf'(k)) + I(k),  v(k) = u_a(k) - u(k) + kr r(k)
+template <int Order>
+struct ExactDiscretePid {
+  std::array<std::array<double, Order>, Order> af{};  ///< filter state matrix
+  std::array<double, Order> bf{};   ///< measurement input (unit DC gain from y to yf)
+  std::array<double, Order> gf{};   ///< feed of v into the filter states
+  double ki_h = 0.0;                ///< ki h
+  double gi = 0.0;                  ///< feed of v into the integrator
+  double kp = 0.0;                  ///< on yf
+  double kd = 0.0;                  ///< on yf' (order 2), seconds
+  double kr = 0.0;                  ///< reference feedthrough KP / b0
+  double dc = 1.0;                  ///< DC gain of the observer's y estimate (yf = xh1 / dc)
+  std::array<double, Order> c{};    ///< I = -(xh_last + c^T xh_1..n) / b0
+  double b0 = 1.0;
+};
+
+namespace internal {
+
+/// Solves the small linear system a x = b (n <= 3) by Gaussian elimination
+/// with partial pivoting; constexpr.
+template <int N>
+constexpr std::array<double, N> solve(std::array<std::array<double, N>, N> a, std::array<double, N> b) {
+  for (int col = 0; col < N; ++col) {
+    int pivot = col;
+    for (int r = col + 1; r < N; ++r) {
+      if (cabs(a[static_cast<unsigned>(r)][static_cast<unsigned>(col)]) >
+          cabs(a[static_cast<unsigned>(pivot)][static_cast<unsigned>(col)])) pivot = r;
+    }
+    const auto uc = static_cast<unsigned>(col), up = static_cast<unsigned>(pivot);
+    auto row = a[uc]; a[uc] = a[up]; a[up] = row;
+    const double t = b[uc]; b[uc] = b[up]; b[up] = t;
+    for (int r = col + 1; r < N; ++r) {
+      const auto ur = static_cast<unsigned>(r);
+      const double f = a[ur][uc] / a[uc][uc];
+      for (int k = col; k < N; ++k) a[ur][static_cast<unsigned>(k)] -= f * a[uc][static_cast<unsigned>(k)];
+      b[ur] -= f * b[uc];
+    }
+  }
+  std::array<double, N> x{};
+  for (int r = N - 1; r >= 0; --r) {
+    const auto ur = static_cast<unsigned>(r);
+    double sum = b[ur];
+    for (int k = r + 1; k < N; ++k) sum -= a[ur][static_cast<unsigned>(k)] * x[static_cast<unsigned>(k)];
+    x[ur] = sum / a[ur][ur];
+  }
+  return x;
+}
+
+}  // namespace internal
+
+/// Computes the exact discrete PID of a design (order 1 or 2) at sample period h.
+template <int Order>
+[[nodiscard]] constexpr ExactDiscretePid<Order> exact_discrete_pid(const AdrcDesign& design, double sample_period_s) {
+  constexpr int n = Order + 1;  // observer states
+  const double h = sample_period_s, b0 = design.b0;
+  const AdrcGains g = adrc_gains(design);
+  const DiscreteObserver obs = discrete_observer(design, h);
+  // Phi, Gam of the integrator chain; K of the control law.
+  std::array<std::array<double, n>, n> phi{};
+  std::array<double, n> gam{}, k{}, l{};
+  for (int i = 0; i < n; ++i) phi[static_cast<unsigned>(i)][static_cast<unsigned>(i)] = 1.0;
+  if constexpr (Order == 1) {
+    phi[0][1] = h;
+    gam = {b0 * h, 0.0};
+    k = {g.k_p / b0, 1.0 / b0};
+  } else {
+    phi[0][1] = h; phi[0][2] = h * h / 2.0; phi[1][2] = h;
+    gam = {b0 * h * h / 2.0, b0 * h, 0.0};
+    k = {g.k_p / b0, g.k_d / b0, 1.0 / b0};
+  }
+  for (int i = 0; i < n; ++i) l[static_cast<unsigned>(i)] = obs.observer_gains[static_cast<unsigned>(i)];
+  // M = (I - L C) Phi, N = (I - L C) Gam, Acl = M - N K.
+  std::array<std::array<double, n>, n> acl{};
+  std::array<double, n> nv{};
+  for (int i = 0; i < n; ++i) {
+    const auto ui = static_cast<unsigned>(i);
+    nv[ui] = gam[ui] - l[ui] * gam[0];
+    for (int j = 0; j < n; ++j) {
+      const auto uj = static_cast<unsigned>(j);
+      acl[ui][uj] = phi[ui][uj] - l[ui] * phi[0][uj];
+    }
+  }
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      acl[static_cast<unsigned>(i)][static_cast<unsigned>(j)] -= nv[static_cast<unsigned>(i)] * k[static_cast<unsigned>(j)];
+  ExactDiscretePid<Order> e;
+  e.b0 = b0;
+  e.kr = g.k_p / b0;
+  // DC gain of xh1 from y through the filter block: solve (I - Af) x = L_f.
+  std::array<std::array<double, Order>, Order> i_minus_af{};
+  std::array<double, Order> lf{};
+  for (int i = 0; i < Order; ++i) {
+    const auto ui = static_cast<unsigned>(i);
+    lf[ui] = l[ui];
+    for (int j = 0; j < Order; ++j) {
+      const auto uj = static_cast<unsigned>(j);
+      e.af[ui][uj] = acl[ui][uj];
+      i_minus_af[ui][uj] = (i == j ? 1.0 : 0.0) - acl[ui][uj];
+    }
+  }
+  e.dc = internal::solve<Order>(i_minus_af, lf)[0];
+  for (int i = 0; i < Order; ++i) {
+    const auto ui = static_cast<unsigned>(i);
+    e.bf[ui] = l[ui] / e.dc;
+    e.gf[ui] = nv[ui] / e.dc;
+  }
+  // Integrator: find c and kappa with a3 + (Af - I)^T c = kappa Af^T e1 and L3 + c . Lf = kappa L1.
+  std::array<std::array<double, Order + 1>, Order + 1> sys{};
+  std::array<double, Order + 1> rhs{};
+  const auto last = static_cast<unsigned>(Order);
+  for (int j = 0; j < Order; ++j) {  // component j of the row-vector equation
+    const auto uj = static_cast<unsigned>(j);
+    for (int i = 0; i < Order; ++i) {
+      const auto ui = static_cast<unsigned>(i);
+      sys[uj][ui] = acl[ui][uj] - (i == j ? 1.0 : 0.0);
+    }
+    sys[uj][last] = -acl[0][uj];
+    rhs[uj] = -acl[last][uj];
+  }
+  for (int i = 0; i < Order; ++i) sys[last][static_cast<unsigned>(i)] = l[static_cast<unsigned>(i)];
+  sys[last][last] = -l[0];
+  rhs[last] = -l[last];
+  const std::array<double, Order + 1> sol = internal::solve<Order + 1>(sys, rhs);
+  const double kappa = sol[last];
+  double c_dot_n = 0.0;
+  for (int i = 0; i < Order; ++i) {
+    e.c[static_cast<unsigned>(i)] = sol[static_cast<unsigned>(i)];
+    c_dot_n += sol[static_cast<unsigned>(i)] * nv[static_cast<unsigned>(i)];
+  }
+  e.ki_h = kappa * e.dc / b0;
+  e.gi = -(nv[last] + c_dot_n - kappa * nv[0]) / b0;
+  e.kp = (g.k_p - e.c[0]) * e.dc / b0;
+  if constexpr (Order == 2) e.kd = (g.k_d - e.c[1]) * e.dc / b0;
+  return e;
+}
+
+/// The exact discrete PID as a runtime controller (float or double), order 1
+/// (PI, first-order filter) or 2 (PID, second-order filter with one zero);
+/// same calling rules as Adrc. Its states are the PID's filtered measurement
+/// (and its derivative) and integrator, not the observer's.
+template <typename T, int Order>
+class PidfExact {
+  static_assert(Order == 1 || Order == 2, "order must be 1 or 2");
+
  public:
   [[nodiscard]] constexpr Status configure(const AdrcDesign& design, double sample_period_s,
                                            const OutputLimits<T>& limits = {}) {
-    Status status = design.order == 1 ? validate(design, sample_period_s) : Status::kInvalidOrder;
+    Status status = design.order == Order ? validate(design, sample_period_s) : Status::kInvalidOrder;
     if (status == Status::kOk) status = validate(limits);
     if (status != Status::kOk) return status;
-    const ExactDiscretePi e = exact_discrete_pi(design, sample_period_s);
-    one_minus_p_ = static_cast<T>(1.0 - e.p);
-    gf_ = static_cast<T>(e.gf);
-    kid_h_ = static_cast<T>(e.kid * sample_period_s);
-    kpd_ = static_cast<T>(e.kpd);
-    kr_ = static_cast<T>(e.kr);
+    const ExactDiscretePid<Order> e = exact_discrete_pid<Order>(design, sample_period_s);
+    for (unsigned i = 0; i < Order; ++i) {
+      bf_[i] = static_cast<T>(e.bf[i]);
+      gf_[i] = static_cast<T>(e.gf[i]);
+      for (unsigned j = 0; j < Order; ++j) af_[i][j] = static_cast<T>(e.af[i][j] - (i == j ? 1.0 : 0.0));
+    }
+    ki_h_ = static_cast<T>(e.ki_h);
     gi_ = static_cast<T>(e.gi);
-    t11_ = static_cast<T>(e.t11);
-    t21_ = static_cast<T>(e.t21);
+    kp_ = static_cast<T>(e.kp);
+    kd_ = static_cast<T>(e.kd);
+    kr_ = static_cast<T>(e.kr);
+    preset_i_ = static_cast<T>(e.c[0] / e.b0);
+    inv_dc_ = static_cast<T>(1.0 / e.dc);
     limiter_ = internal::CommandLimiter<T>::make(limits, sample_period_s);
-    yf_ = integral_ = v_ = u_applied_ = T(0);
+    yf_ = {};
+    integral_ = v_ = u_applied_ = T(0);
     mode_ = Mode::kAutomatic;
     fault_ = false;
     return Status::kOk;
@@ -90,17 +245,26 @@ class PidfExact1 {
       return u_applied_;
     }
     if (mode_ == Mode::kManual) {
-      // The ADRC's preset [y, -b0 u] in PI coordinates.
-      yf_ = t11_ * y;
-      integral_ = t21_ * y + u_applied_;
-      v_ = u_applied_ + kpd_ * yf_ - integral_;
+      // The ADRC's preset [y, (0), -b0 u] in PID coordinates.
+      yf_ = {};
+      yf_[0] = y * inv_dc_;
+      integral_ = u_applied_ - preset_i_ * y;
+      v_ = u_applied_ - feedback();
       return u_applied_;
     }
-    yf_ += one_minus_p_ * (y - yf_) + gf_ * v_;
-    integral_ += gi_ * v_ - kid_h_ * yf_;
-    const T u = kr_ * r - kpd_ * yf_ + integral_ + u_ff;
+    // yfv += (Af - I) yfv + bf y + gf v, all from the previous values.
+    std::array<T, Order> next = yf_;
+    for (unsigned i = 0; i < Order; ++i) {
+      T d = bf_[i] * y + gf_[i] * v_;
+      for (unsigned j = 0; j < Order; ++j) d += af_[i][j] * yf_[j];
+      next[i] += d;
+    }
+    yf_ = next;
+    integral_ += gi_ * v_ - ki_h_ * yf_[0];
+    const T fb = feedback();
+    const T u = kr_ * r + fb + u_ff;
     u_applied_ = limiter_.apply(u, u_applied_);
-    v_ = u_applied_ + kpd_ * yf_ - integral_;
+    v_ = u_applied_ - fb;
     return u_applied_;
   }
 
@@ -118,26 +282,40 @@ class PidfExact1 {
   constexpr void set_automatic() { mode_ = Mode::kAutomatic; }
   [[nodiscard]] constexpr bool fault() const { return fault_; }
   constexpr void clear_fault() { fault_ = false; }
-  [[nodiscard]] constexpr T filtered_measurement() const { return yf_; }
+  [[nodiscard]] constexpr T filtered_measurement() const { return yf_[0]; }
   [[nodiscard]] constexpr T integral() const { return integral_; }
   [[nodiscard]] constexpr T applied_command() const { return u_applied_; }
 
  private:
-  T yf_ = T(0);
+  /// -kp yf (- kd yf') + I: the command without the reference feedthrough.
+  [[nodiscard]] constexpr T feedback() const {
+    T fb = integral_ - kp_ * yf_[0];
+    if constexpr (Order == 2) fb -= kd_ * yf_[1];
+    return fb;
+  }
+
+  std::array<T, Order> yf_{};  // [yf, (yf')]
   T integral_ = T(0);
-  T v_ = T(0);  // u_a + kpd yf - I of the last tick
+  T v_ = T(0);  // u_a - (u - kr r) of the last tick
   T u_applied_ = T(0);
-  T one_minus_p_ = T(0);
-  T gf_ = T(0);
-  T kid_h_ = T(0);
-  T kpd_ = T(0);
-  T kr_ = T(0);
+  std::array<std::array<T, Order>, Order> af_{};  // Af - I
+  std::array<T, Order> bf_{};
+  std::array<T, Order> gf_{};
+  T ki_h_ = T(0);
   T gi_ = T(0);
-  T t11_ = T(0);
-  T t21_ = T(0);
+  T kp_ = T(0);
+  T kd_ = T(0);
+  T kr_ = T(0);
+  T preset_i_ = T(0);  // c1 / b0
+  T inv_dc_ = T(1);
   internal::CommandLimiter<T> limiter_{};
   Mode mode_ = Mode::kAutomatic;
   bool fault_ = false;
 };
+
+template <typename T>
+using PidfExact1 = PidfExact<T, 1>;
+template <typename T>
+using PidfExact2 = PidfExact<T, 2>;
 
 }  // namespace adrc

@@ -8,4 +8,4 @@ adrc_add_gtest(pidf_exact_test pidf_exact_test.cpp LIBS adrc::sim)
 add_test(NAME exact_discrete_pidf_derivation
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/sim/experiments/exact_discrete_pidf.py)
 set_tests_properties(exact_discrete_pidf_derivation PROPERTIES
-  PASS_REGULAR_EXPRESSION "checked: Cy\\(z\\), Cr\\(z\\), T, gf, gi" TIMEOUT 120)
+  PASS_REGULAR_EXPRESSION "checked: order 2 Cy\\(z\\) and filter structure" TIMEOUT 300)
