@@ -136,6 +136,38 @@ struct Coefficient {
   return k;
 }
 
+/// A coefficient with a 32-bit mantissa (31 significant bits), for the few
+/// places where 15 bits are not enough (the exact discrete PID's filter).
+/// Its product needs a 32x32->64 multiply: SMULL on the Cortex-M4, a library
+/// call on the Cortex-M0+.
+struct WideCoefficient {
+  std::int32_t mantissa = 0;  ///< |mantissa| < 2^31, normalised to >= 2^30 unless shift is 0
+  std::uint8_t shift = 0;     ///< 0 .. 62
+
+  [[nodiscard]] constexpr double value() const { return mantissa / internal::pow2(shift); }
+};
+
+/// The wide coefficient nearest to c (zero when |c| needs a shift above 62;
+/// saturated when |c| >= 2^31).
+[[nodiscard]] constexpr WideCoefficient make_wide_coefficient(double c) {
+  WideCoefficient k;
+  if (c == 0.0 || c != c) return k;
+  const double mag = internal::cabs(c);
+  int shift = 0;
+  while (shift < 62 && mag * internal::pow2(shift + 1) < 2147483647.5) ++shift;
+  k.shift = static_cast<std::uint8_t>(shift);
+  k.mantissa = static_cast<std::int32_t>(internal::round_saturate(c, shift, -2147483647, 2147483647));
+  return k;
+}
+
+/// c * x: round(x * mantissa / 2^shift), ties up, saturated to int32; the
+/// 62-bit product is exact in 64 bits.
+[[nodiscard]] constexpr std::int32_t mul_coefficient(WideCoefficient c, std::int32_t x) {
+  const std::int64_t p = static_cast<std::int64_t>(x) * c.mantissa;
+  if (c.shift == 0) return internal::saturate_i32(p);
+  return internal::saturate_i32((p + (std::int64_t{1} << (c.shift - 1))) >> c.shift);
+}
+
 namespace internal {
 
 /// The reference product ("int64 model"): round(x * mantissa / 2^shift),

@@ -65,6 +65,15 @@ constexpr Coefficient checked_coefficient(double c, Status& status) {
   return k;
 }
 
+/// The same check for a wide coefficient (31 significant bits).
+constexpr WideCoefficient checked_wide_coefficient(double c, Status& status) {
+  const WideCoefficient k = make_wide_coefficient(c);
+  if (status != Status::kOk || c == 0.0) return k;
+  if (cabs(c) >= 2147483647.0) status = Status::kQ15CoefficientOverflow;
+  else if (cabs(c) < pow2(-kStateFracBits) || k.mantissa == 0) status = Status::kQ15CoefficientUnderflow;
+  return k;
+}
+
 /// Limits in engineering units to the command format with frac_bits
 /// fractional bits; no limit means the Q15 range. A finite limit outside full
 /// scale, or a rate below one unit of the format per tick, cannot be represented.

@@ -10,6 +10,7 @@
 
 TEST(Q15BitExact, HostMatchesCommittedHashes) {
   const auto hashes = adrc::q15_scenarios::run_all();
-  std::printf("hashes: 0x%08x, 0x%08x, 0x%08x, 0x%08x\n", hashes[0], hashes[1], hashes[2], hashes[3]);
+  for (auto v : hashes) std::printf("0x%08x, ", v);
+  std::printf("\n");
   EXPECT_EQ(hashes, adrc::q15_scenarios::kExpectedHashes);
 }

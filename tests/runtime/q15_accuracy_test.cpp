@@ -8,10 +8,12 @@
 #include <cmath>
 #include <optional>
 #include <string>
+#include <type_traits>
 
 #include "adrc/adrc.hpp"
 #include "adrc/pidf.hpp"
 #include "adrc/q15_controllers.hpp"
+#include "adrc/q15_pidf_exact.hpp"
 #include "adrc_sim/golden.hpp"
 #include "adrc_sim/simulate.hpp"
 #include "runtime_helpers.hpp"
@@ -44,42 +46,51 @@ struct Result {
   double du_lsb = 0.0;  ///< max |u_q15 - u_double| in LSB of u
 };
 
-/// Runs kind = "adrc" or "pidf" of the scenario's order in double and in Q15.
+enum class Kind { kAdrc, kPidf, kPidfExact };
+const char* name_of(Kind k) { return k == Kind::kAdrc ? "adrc" : (k == Kind::kPidf ? "pidf" : "pidf-exact"); }
+
+/// Runs the scenario's order of one kind in double and in Q15.
 template <int N>
-Result compare(const Scenario& s, double h, bool adrc_kind) {
+Result compare(const Scenario& s, double h, Kind kind) {
   const auto ticks = static_cast<std::size_t>(std::lround(s.e.duration_s / h)) + 1;
   adrc::OutputLimits<double> lim;
   if (s.umin) lim.u_min = *s.umin;
   if (s.umax) lim.u_max = *s.umax;
+  const auto plant = adrc::test::plant_of(s.e);
   adrc_sim::Trajectory ref;
-  if (adrc_kind) {
+  if (kind == Kind::kAdrc) {
     adrc::Adrc<double, N> c;
     EXPECT_EQ(c.configure(s.e.design, h, lim), adrc::Status::kOk);
-    ref = adrc_sim::simulate_discrete(c, adrc::test::plant_of(s.e), h, ticks, s.e.r);
-  } else {
+    ref = adrc_sim::simulate_discrete(c, plant, h, ticks, s.e.r);
+  } else if (kind == Kind::kPidf) {
     adrc::Pidf<double, N> c;
     adrc::PidfOptions<double> o;
     o.limits = lim;
     EXPECT_EQ(c.configure(s.e.design, h, o), adrc::Status::kOk);
-    ref = adrc_sim::simulate_discrete(c, adrc::test::plant_of(s.e), h, ticks, s.e.r);
+    ref = adrc_sim::simulate_discrete(c, plant, h, ticks, s.e.r);
+  } else {
+    adrc::PidfExact<double, N> c;
+    EXPECT_EQ(c.configure(s.e.design, h, lim), adrc::Status::kOk);
+    ref = adrc_sim::simulate_discrete(c, plant, h, ticks, s.e.r);
   }
   const adrc::Q15Scaling scaling{2.0 * std::fmax(adrc::test::max_abs(ref.y), std::fabs(s.e.r)),
                                  2.0 * adrc::test::max_abs(ref.u)};
   adrc_sim::Trajectory q;
-  if (adrc_kind) {
+  auto run_q15 = [&](auto& c, const auto& d) {
+    EXPECT_EQ(d.status, adrc::Status::kOk) << adrc::to_string(d.status);
+    EXPECT_EQ(c.configure(d), adrc::Status::kOk);
+    adrc::test::Q15Adaptor<std::remove_reference_t<decltype(c)>> a{&c, scaling};
+    q = adrc_sim::simulate_discrete(a, plant, h, ticks, s.e.r);
+  };
+  if (kind == Kind::kAdrc) {
     adrc::Q15Adrc<N> c;
-    const auto d = adrc::design_q15_adrc<N>(s.e.design, h, scaling, lim);
-    EXPECT_EQ(d.status, adrc::Status::kOk) << adrc::to_string(d.status);
-    EXPECT_EQ(c.configure(d), adrc::Status::kOk);
-    adrc::test::Q15Adaptor<adrc::Q15Adrc<N>> a{&c, scaling};
-    q = adrc_sim::simulate_discrete(a, adrc::test::plant_of(s.e), h, ticks, s.e.r);
-  } else {
+    run_q15(c, adrc::design_q15_adrc<N>(s.e.design, h, scaling, lim));
+  } else if (kind == Kind::kPidf) {
     adrc::Q15Pidf<N> c;
-    const auto d = adrc::design_q15_pidf<N>(s.e.design, h, scaling, lim);
-    EXPECT_EQ(d.status, adrc::Status::kOk) << adrc::to_string(d.status);
-    EXPECT_EQ(c.configure(d), adrc::Status::kOk);
-    adrc::test::Q15Adaptor<adrc::Q15Pidf<N>> a{&c, scaling};
-    q = adrc_sim::simulate_discrete(a, adrc::test::plant_of(s.e), h, ticks, s.e.r);
+    run_q15(c, adrc::design_q15_pidf<N>(s.e.design, h, scaling, lim));
+  } else {
+    adrc::Q15PidfExact<N> c;
+    run_q15(c, adrc::design_q15_pidf_exact<N>(s.e.design, h, scaling, lim));
   }
   return {adrc::test::max_abs_diff(q.y, ref.y) / (scaling.y_full_scale / 32768.0),
           adrc::test::max_abs_diff(q.u, ref.u) / (scaling.u_full_scale / 32768.0)};
@@ -89,11 +100,11 @@ class Q15Accuracy : public ::testing::TestWithParam<std::tuple<Scenario, double>
 
 TEST_P(Q15Accuracy, OutputWithinTwoLsbOfDouble) {
   const auto& [s, h] = GetParam();
-  for (bool adrc_kind : {true, false}) {
-    const Result r = s.e.design.order == 1 ? compare<1>(s, h, adrc_kind) : compare<2>(s, h, adrc_kind);
+  for (Kind kind : {Kind::kAdrc, Kind::kPidf, Kind::kPidfExact}) {
+    const Result r = s.e.design.order == 1 ? compare<1>(s, h, kind) : compare<2>(s, h, kind);
     std::printf("%-28s h=%-6g %s: max|dy| = %.3f LSB_y, max|du| = %.2f LSB_u\n", s.name.c_str(), h,
-                adrc_kind ? "adrc" : "pidf", r.dy_lsb, r.du_lsb);
-    EXPECT_LE(r.dy_lsb, 2.0) << s.name << (adrc_kind ? " adrc" : " pidf") << " h=" << h;
+                name_of(kind), r.dy_lsb, r.du_lsb);
+    EXPECT_LE(r.dy_lsb, 2.0) << s.name << " " << name_of(kind) << " h=" << h;
   }
 }
 

@@ -8,5 +8,6 @@
 #include <cstdint>
 
 namespace adrc::q15_scenarios {
-inline constexpr std::array<std::uint32_t, 4> kExpectedHashes = {0xb4831f0e, 0x6c5871ab, 0x1004f1d2, 0x68912c5d};
+inline constexpr std::array<std::uint32_t, 6> kExpectedHashes = {0xb4831f0e, 0x6c5871ab, 0x1004f1d2,
+                                                                 0x68912c5d, 0x8fd1db96, 0x4d5482e3};
 }  // namespace adrc::q15_scenarios

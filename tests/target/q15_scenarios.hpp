@@ -9,6 +9,7 @@
 #include <cstdint>
 
 #include "adrc/q15_controllers.hpp"
+#include "adrc/q15_pidf_exact.hpp"
 
 namespace adrc::q15_scenarios {
 
@@ -21,6 +22,9 @@ inline constexpr auto kAdrc1 = design_q15_adrc<1>(kOrder1, kH, kScaling, kLimits
 inline constexpr auto kAdrc2 = design_q15_adrc<2>(kOrder2, kH, kScaling, kLimits);
 inline constexpr auto kPidf1 = design_q15_pidf<1>(kOrder1, kH, kScaling, kLimits);
 inline constexpr auto kPidf2 = design_q15_pidf<2>(kOrder2, kH, kScaling, kLimits);
+inline constexpr auto kExact1 = design_q15_pidf_exact<1>(kOrder1, kH, kScaling, kLimits);
+inline constexpr auto kExact2 = design_q15_pidf_exact<2>(kOrder2, kH, kScaling, kLimits);
+static_assert(kExact1.status == Status::kOk && kExact2.status == Status::kOk);
 static_assert(kAdrc1.status == Status::kOk && kAdrc2.status == Status::kOk);
 static_assert(kPidf1.status == Status::kOk && kPidf2.status == Status::kOk);
 
@@ -64,21 +68,26 @@ std::uint32_t run(Ctrl& c, std::uint32_t seed) {
   return hash.value;
 }
 
-/// Hashes of the four controllers: ADRC 1, ADRC 2, PIDF 1, PIDF 2.
-inline std::array<std::uint32_t, 4> run_all() {
-  std::array<std::uint32_t, 4> out{};
+/// Hashes of the controllers: ADRC 1, ADRC 2, PIDF 1, PIDF 2, exact PID 1, 2.
+inline std::array<std::uint32_t, 6> run_all() {
+  std::array<std::uint32_t, 6> out{};
   Q15Adrc<1> a1;
   Q15Adrc<2> a2;
   Q15Pidf<1> p1;
   Q15Pidf<2> p2;
+  Q15PidfExact<1> e1;
+  Q15PidfExact<2> e2;
   if (a1.configure(kAdrc1) != Status::kOk || a2.configure(kAdrc2) != Status::kOk ||
-      p1.configure(kPidf1) != Status::kOk || p2.configure(kPidf2) != Status::kOk) {
+      p1.configure(kPidf1) != Status::kOk || p2.configure(kPidf2) != Status::kOk ||
+      e1.configure(kExact1) != Status::kOk || e2.configure(kExact2) != Status::kOk) {
     return out;
   }
   out[0] = run(a1, 1U);
   out[1] = run(a2, 2U);
   out[2] = run(p1, 3U);
   out[3] = run(p2, 4U);
+  out[4] = run(e1, 5U);
+  out[5] = run(e2, 6U);
   return out;
 }
 

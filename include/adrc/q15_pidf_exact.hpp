@@ -1,0 +1,162 @@
+// adrc/q15_pidf_exact.hpp: the exact discrete PI/PID of adrc/pidf_exact.hpp
+// in Q15 arithmetic, with the scaling and overflow behaviour of
+// adrc/q15_controllers.hpp: states in the state format (yf = yf/Y,
+// yf' = yf'/(Y sigma)), the integrator, the feed v and the command in the
+// command format raw / 2^(30 - command_exp) of U; every product is
+// mul_coefficient(), every sum saturates; the limited command (before its
+// rounding to Q15) is what v sees, as the ADRC's observer does.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "adrc/fixed_point.hpp"
+#include "adrc/mode.hpp"
+#include "adrc/pidf_exact.hpp"
+#include "adrc/q15_controllers.hpp"
+#include "adrc/q15_design.hpp"
+
+namespace adrc {
+
+template <int Order>
+struct Q15PidfExactCoefficients {
+  // The filter needs 31-bit coefficients: with 15 bits the order-2 loop at
+  // h = 0.1 ms deviated 2.5 LSB of y from the double one (0.7 LSB with these).
+  std::array<std::array<WideCoefficient, Order>, Order> af{};  ///< (Af - I) in the scaled states
+  std::array<WideCoefficient, Order> bf{};  ///< y input
+  std::array<WideCoefficient, Order> gf{};  ///< v input (command format to state format)
+  Coefficient ki_h{};   ///< ki h Y / (U 2^command_exp), on yf
+  Coefficient gi{};     ///< gi (command format to command format)
+  Coefficient kp{};     ///< kp Y / (U 2^command_exp)
+  Coefficient kd{};     ///< kd sigma Y / (U 2^command_exp) (order 2)
+  Coefficient kr{};     ///< KP Y / (b0 U 2^command_exp)
+  Coefficient preset{}; ///< c1 Y / (b0 U 2^command_exp): manual preset of I
+  Coefficient inv_dc{}; ///< 1 / dc: manual preset of yf
+  std::uint8_t sigma_exp = 0;
+  std::uint8_t command_exp = 0;
+  Q15Limits limits{};
+};
+
+/// Designs the Q15 exact discrete PID of an ADRC design (docs/fixed-point.md).
+template <int Order>
+[[nodiscard]] constexpr Q15Design<Q15PidfExactCoefficients<Order>> design_q15_pidf_exact(
+    const AdrcDesign& design, double sample_period_s, const Q15Scaling& scaling,
+    const OutputLimits<double>& limits = {}) {
+  Q15Design<Q15PidfExactCoefficients<Order>> out;
+  Status st = design.order == Order ? validate(design, sample_period_s) : Status::kInvalidOrder;
+  if (st == Status::kOk) st = validate(scaling);
+  if (st != Status::kOk) { out.status = st; return out; }
+  const double h = sample_period_s;
+  const double yu = scaling.y_full_scale / scaling.u_full_scale;
+  const ExactDiscretePid<Order> e = exact_discrete_pid<Order>(design, h);
+  auto& c = out.coefficients;
+  // The command terms hold kr r, kp yf, kd yf' and the integrator (|kp| + |kr| + 1
+  // full scales of U for |yf| up to 1.25) within +-1 of the +-2 range.
+  const double need = (internal::cabs(e.kp) * 1.25 + internal::cabs(e.kr) + 1.0) * yu;
+  const int command_exp = internal::ceil_log2(need);
+  if (command_exp > 13) { out.status = Status::kQ15StateOverflow; return out; }
+  c.command_exp = static_cast<std::uint8_t>(command_exp);
+  st = internal::make_q15_limits(limits, scaling.u_full_scale, h, kStateFracBits - command_exp, c.limits);
+  if (st != Status::kOk) { out.status = st; return out; }
+  const double cs = internal::pow2(-command_exp);
+  // The derivative channel peaks near 0.8 wo per unit step of y: scale it.
+  const int sigma_exp = Order == 2 ? internal::ceil_log2(adrc_gains(design).wo_rad_s) : 0;
+  c.sigma_exp = static_cast<std::uint8_t>(sigma_exp);
+  const double sigma = internal::pow2(sigma_exp);
+  // State i is scaled by s_i = 1 (yf) or sigma (yf'): entry (i, j) of Af
+  // becomes af_ij s_j / s_i; the v feed converts command to state format.
+  const double s[2] = {1.0, sigma};
+  for (unsigned i = 0; i < static_cast<unsigned>(Order); ++i) {
+    for (unsigned j = 0; j < static_cast<unsigned>(Order); ++j) {
+      c.af[i][j] = internal::checked_wide_coefficient((e.af[i][j] - (i == j ? 1.0 : 0.0)) * s[j] / s[i], st);
+    }
+    c.bf[i] = internal::checked_wide_coefficient(e.bf[i] / s[i], st);
+    c.gf[i] = internal::checked_wide_coefficient(e.gf[i] / (yu * s[i] * cs), st);
+  }
+  c.ki_h = internal::checked_coefficient(e.ki_h * yu * cs, st);
+  c.gi = internal::checked_coefficient(e.gi, st);
+  c.kp = internal::checked_coefficient(e.kp * yu * cs, st);
+  if constexpr (Order == 2) c.kd = internal::checked_coefficient(e.kd * sigma * yu * cs, st);
+  c.kr = internal::checked_coefficient(e.kr * yu * cs, st);
+  c.preset = internal::checked_coefficient(e.c[0] / e.b0 * yu * cs, st);
+  c.inv_dc = internal::checked_coefficient(1.0 / e.dc, st);
+  out.status = st;
+  return out;
+}
+
+/// Q15 exact discrete PID; same calling rules as the other Q15 controllers.
+template <int Order>
+class Q15PidfExact {
+  static_assert(Order == 1 || Order == 2, "order must be 1 or 2");
+
+ public:
+  using Coefficients = Q15PidfExactCoefficients<Order>;
+
+  [[nodiscard]] constexpr Status configure(const Q15Design<Coefficients>& design) {
+    if (design.status != Status::kOk) return design.status;
+    c_ = design.coefficients;
+    yf_ = {};
+    integral_ = v_ = u_applied_ = 0;
+    mode_ = Mode::kAutomatic;
+    return Status::kOk;
+  }
+
+  constexpr Q15 step(Q15 r, Q15 y, Q15 u_ff = Q15{}) {
+    const std::int32_t sy = q15_to_state(y.raw());
+    if (mode_ == Mode::kManual) {
+      yf_ = {};
+      yf_[0] = mul_coefficient(c_.inv_dc, sy);
+      integral_ = state_sub(u_applied_, mul_coefficient(c_.preset, sy));
+      v_ = state_sub(u_applied_, feedback());
+      return applied_command();
+    }
+    std::array<std::int32_t, Order> next = yf_;
+    for (unsigned i = 0; i < static_cast<unsigned>(Order); ++i) {
+      std::int32_t d = state_add(mul_coefficient(c_.bf[i], sy), mul_coefficient(c_.gf[i], v_));
+      for (unsigned j = 0; j < static_cast<unsigned>(Order); ++j) d = state_add(d, mul_coefficient(c_.af[i][j], yf_[j]));
+      next[i] = state_add(next[i], d);
+    }
+    yf_ = next;
+    integral_ = state_sub(state_add(integral_, mul_coefficient(c_.gi, v_)), mul_coefficient(c_.ki_h, yf_[0]));
+    const std::int32_t fb = feedback();
+    const std::int32_t u =
+        state_add(state_add(mul_coefficient(c_.kr, q15_to_state(r.raw())), fb), to_command(u_ff.raw()));
+    u_applied_ = internal::limit_command(u, u_applied_, c_.limits);
+    v_ = state_sub(u_applied_, fb);
+    return applied_command();
+  }
+
+  constexpr void set_applied_command(Q15 u) {
+    const std::int32_t applied = to_command(u.raw());
+    v_ = state_add(v_, state_sub(applied, u_applied_));
+    u_applied_ = applied;
+  }
+  constexpr void set_manual(Q15 u) {
+    mode_ = Mode::kManual;
+    u_applied_ = internal::limit_command(to_command(u.raw()), 0, {c_.limits.u_min, c_.limits.u_max, 0});
+  }
+  constexpr void set_automatic() { mode_ = Mode::kAutomatic; }
+  [[nodiscard]] constexpr Q15 applied_command() const {
+    return internal::command_to_q15(u_applied_, kStateFracBits - c_.command_exp);
+  }
+
+ private:
+  constexpr std::int32_t to_command(std::int16_t u) const {
+    return static_cast<std::int32_t>(u) * (std::int32_t{1} << (kStateFracBits - 15 - c_.command_exp));
+  }
+  /// I - kp yf (- kd yf'): the command without the reference feedthrough.
+  constexpr std::int32_t feedback() const {
+    std::int32_t fb = state_sub(integral_, mul_coefficient(c_.kp, yf_[0]));
+    if constexpr (Order == 2) fb = state_sub(fb, mul_coefficient(c_.kd, yf_[1]));
+    return fb;
+  }
+
+  std::array<std::int32_t, Order> yf_{};  // [yf, (yf')], state format
+  std::int32_t integral_ = 0;             // command format
+  std::int32_t v_ = 0;                    // command format
+  std::int32_t u_applied_ = 0;            // command format
+  Coefficients c_{};
+  Mode mode_ = Mode::kAutomatic;
+};
+
+}  // namespace adrc
