@@ -106,12 +106,24 @@ inline constexpr int kStateFracBits = 30;
   return internal::saturate_i16(
       static_cast<std::int32_t>((static_cast<std::int64_t>(s) + (1 << 13)) >> (kStateFracBits - 15)));
 }
-/// Saturating sum of two state values.
+/// Saturating sum of two state values: QADD on cores with the DSP
+/// extension (Cortex-M4), otherwise the overflow flag of one add.
 [[nodiscard]] constexpr std::int32_t state_add(std::int32_t a, std::int32_t b) {
-  return internal::saturate_i32(static_cast<std::int64_t>(a) + b);
+#if defined(__ARM_FEATURE_DSP)
+  if (!__builtin_is_constant_evaluated()) return __builtin_arm_qadd(a, b);
+#endif
+  std::int32_t r = 0;
+  if (__builtin_add_overflow(a, b, &r)) return b > 0 ? INT32_MAX : INT32_MIN;
+  return r;
 }
+/// Saturating difference (QSUB, or the overflow flag of one subtract).
 [[nodiscard]] constexpr std::int32_t state_sub(std::int32_t a, std::int32_t b) {
-  return internal::saturate_i32(static_cast<std::int64_t>(a) - b);
+#if defined(__ARM_FEATURE_DSP)
+  if (!__builtin_is_constant_evaluated()) return __builtin_arm_qsub(a, b);
+#endif
+  std::int32_t r = 0;
+  if (__builtin_sub_overflow(a, b, &r)) return b < 0 ? INT32_MAX : INT32_MIN;
+  return r;
 }
 
 /// A coefficient c = mantissa / 2^shift with a 16-bit mantissa, so that both
@@ -215,10 +227,36 @@ namespace internal {
 /// c * x for a state-format x: round(x * mantissa / 2^shift), ties up,
 /// saturated to int32. Both variants give the same bits; the build picks
 /// the one that suits the core.
+///
+/// Fast paths (bit-identical to the int64 model, tested): for 17 <= shift <= 46
+/// |m x| < 2^46, so q = floor(m x / 2^16) fits in 31 bits and the result is
+/// ((q >> (shift - 17)) + 1) >> 1 without saturation; q is one SMULL on the
+/// Cortex-M4 and two 16x16 products on the Cortex-M0+. On cores with a 64-bit
+/// product, shifts 1..16 use the 48-bit product with 32-bit shifts and a
+/// saturation test on the upper word.
 [[nodiscard]] constexpr std::int32_t mul_coefficient(Coefficient c, std::int32_t x) {
+  const int s = c.shift;
 #if defined(__ARM_ARCH_6M__) || defined(ADRC_Q15_SPLIT_MULTIPLY)
+  if (s >= 17 && s <= 46) {
+    const std::int32_t m = c.mantissa;
+    const std::int32_t q =
+        m * (x >> 16) + ((m * static_cast<std::int32_t>(static_cast<std::uint32_t>(x) & 0xFFFFU)) >> 16);
+    return ((q >> (s - 17)) + 1) >> 1;
+  }
   return internal::mul_coefficient_split(c, x);
 #else
+  if (s >= 17 && s <= 46) {
+    const auto q = static_cast<std::int32_t>((static_cast<std::int64_t>(x) * c.mantissa) >> 16);
+    return ((q >> (s - 17)) + 1) >> 1;
+  }
+  if (s >= 1 && s <= 16) {
+    const std::int64_t p = static_cast<std::int64_t>(x) * c.mantissa + (std::int32_t{1} << (s - 1));
+    const auto lo = static_cast<std::uint32_t>(p);
+    const auto hi = static_cast<std::int32_t>(p >> 32);
+    const auto r = static_cast<std::int32_t>((lo >> s) | (static_cast<std::uint32_t>(hi) << (32 - s)));
+    if ((hi >> s) == (r >> 31)) return r;  // the upper word is r's sign extension: no overflow
+    return hi < 0 ? INT32_MIN : INT32_MAX;
+  }
   return internal::mul_coefficient_wide(c, x);
 #endif
 }

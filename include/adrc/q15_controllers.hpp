@@ -30,7 +30,9 @@ namespace internal {
 
 /// x * 2^k saturated to int32 (k <= 31), without shifting a negative value.
 constexpr std::int32_t scale_pow2(std::int32_t x, int k) {
-  return saturate_i32(static_cast<std::int64_t>(x) * (std::int64_t{1} << k));
+  const auto shifted = static_cast<std::int32_t>(static_cast<std::uint32_t>(x) << k);
+  if ((shifted >> k) == x) return shifted;  // nothing but sign bits shifted out
+  return x < 0 ? INT32_MIN : INT32_MAX;
 }
 
 /// Rate, then magnitude limit, in the command format.

@@ -91,3 +91,32 @@ TEST(FixedPoint, SplitProductEqualsWideProduct) {
 }
 
 }  // namespace
+
+namespace {
+
+// The dispatching product (with its fast paths) equals the int64 model on
+// every shift; this executable is also built with ADRC_Q15_SPLIT_MULTIPLY
+// (q15_bit_exact_split_test covers the controllers that way).
+TEST(FixedPoint, DispatchedProductEqualsWideProduct) {
+  std::mt19937 rng(4);
+  std::uniform_int_distribution<std::int32_t> x(INT32_MIN, INT32_MAX);
+  std::uniform_int_distribution<int> m(-32767, 32767), s(0, 62);
+  for (int i = 0; i < 2000000; ++i) {
+    const adrc::Coefficient c{static_cast<std::int16_t>(m(rng)), static_cast<std::uint8_t>(s(rng))};
+    const std::int32_t v = (i % 7 == 0) ? (i % 2 == 0 ? INT32_MAX : INT32_MIN) : x(rng);
+    ASSERT_EQ(adrc::mul_coefficient(c, v), adrc::internal::mul_coefficient_wide(c, v))
+        << v << " " << c.mantissa << " " << int(c.shift);
+  }
+}
+
+TEST(FixedPoint, SaturatingStateSumsMatchTheWideSums) {
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<std::int32_t> x(INT32_MIN, INT32_MAX);
+  for (int i = 0; i < 1000000; ++i) {
+    const std::int32_t a = x(rng), b = x(rng);
+    ASSERT_EQ(adrc::state_add(a, b), adrc::internal::saturate_i32(static_cast<std::int64_t>(a) + b));
+    ASSERT_EQ(adrc::state_sub(a, b), adrc::internal::saturate_i32(static_cast<std::int64_t>(a) - b));
+  }
+}
+
+}  // namespace
