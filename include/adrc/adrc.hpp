@@ -72,8 +72,14 @@ class Adrc {
   /// to the command before limiting). Returns the applied command. A NaN or
   /// infinite input leaves the state untouched, raises fault() and returns
   /// the last applied command.
-  constexpr T step(T r, T y, T u_ff = T(0)) {
-    if (!internal::finite_samples(r, y, u_ff)) {
+  constexpr T step(T r, T y) { return step_impl<false>(r, y, T(0)); }
+  /// The same with a feed-forward term u_ff added to the command before limiting.
+  constexpr T step(T r, T y, T u_ff) { return step_impl<true>(r, y, u_ff); }
+
+ private:
+  template <bool kFeedForward>
+  constexpr T step_impl(T r, T y, T u_ff) {
+    if (!(kFeedForward ? internal::finite_samples(r, y, u_ff) : internal::finite_samples(r, y))) {
       fault_ = true;
       return u_applied_;
     }
@@ -82,11 +88,14 @@ class Adrc {
       return u_applied_;
     }
     observe(y);
-    T u = kr_ * (r - state_[0]) - k_f_ * state_[kStates - 1] + u_ff;
+    T u = kr_ * (r - state_[0]) - k_f_ * state_[kStates - 1];
+    if constexpr (kFeedForward) u += u_ff;
     if constexpr (Order == 2) u -= k_d_ * state_[1];
     u_applied_ = limiter_.apply(u, u_applied_);
     return u_applied_;
   }
+
+ public:
 
   /// Tells the controller the command really applied last tick, when a limit
   /// outside it (actuator saturation, a downstream clamp) changed it. Call

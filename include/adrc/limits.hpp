@@ -79,6 +79,10 @@ template <typename T>
 [[nodiscard]] constexpr bool finite_samples(T a, T b, T c) {
   return (a - a) + (b - b) + (c - c) == T(0);
 }
+template <typename T>
+[[nodiscard]] constexpr bool finite_samples(T a, T b) {
+  return (a - a) + (b - b) == T(0);
+}
 
 }  // namespace internal
 }  // namespace adrc

@@ -111,7 +111,7 @@ class Pidf {
       status = Status::kInvalidSamplePeriod;
     }
     if (status != Status::kOk) return status;
-    const T p_old = proportional(r_last_) - kd_ * dyf_;
+    const T p_old = proportional(r_last_) - derivative();
     PidfOptions<T> options;
     options.reference_path = exact_reference_ ? ReferencePath::kExact : ReferencePath::kSetpointWeight;
     options.reference_gains = {static_cast<double>(kpr_), static_cast<double>(kdr_)};
@@ -120,7 +120,7 @@ class Pidf {
     set_coefficients(gains, sample_period_s, options);
     limiter_ = internal::CommandLimiter<T>::make({limiter_.u_min, limiter_.u_max, static_cast<T>(rate)},
                                                  sample_period_s);
-    integral_ += p_old - (proportional(r_last_) - kd_ * dyf_);
+    integral_ += p_old - (proportional(r_last_) - derivative());
     return Status::kOk;
   }
 
@@ -132,8 +132,14 @@ class Pidf {
   }
 
   /// One tick; see Adrc::step for the contract.
-  constexpr T step(T r, T y, T u_ff = T(0)) {
-    if (!internal::finite_samples(r, y, u_ff)) {
+  constexpr T step(T r, T y) { return step_impl<false>(r, y, T(0)); }
+  /// The same with a feed-forward term u_ff added to the command before limiting.
+  constexpr T step(T r, T y, T u_ff) { return step_impl<true>(r, y, u_ff); }
+
+ private:
+  template <bool kFeedForward>
+  constexpr T step_impl(T r, T y, T u_ff) {
+    if (!(kFeedForward ? internal::finite_samples(r, y, u_ff) : internal::finite_samples(r, y))) {
       fault_ = true;
       return u_applied_;
     }
@@ -153,16 +159,19 @@ class Pidf {
     const T di = ki_h_half_ * (error + e_prev_);
     e_prev_ = error;
     if (resume_) {  // first automatic tick after manual: continue from the manual command
-      integral_ = u_applied_ - proportional(r) + kd_ * dyf_ - di;
+      integral_ = u_applied_ - proportional(r) + derivative() - di;
       resume_ = false;
     }
     integral_ += di;
-    T u = proportional(r) + integral_ - kd_ * dyf_ + u_ff;
+    T u = proportional(r) + integral_ - derivative();
+    if constexpr (kFeedForward) u += u_ff;
     const T u_lim = limiter_.apply(u, u_applied_);
     if (anti_windup_ == AntiWindup::kTracking) integral_ += u_lim - u;
     u_applied_ = u_lim;
     return u_applied_;
   }
+
+ public:
 
   /// The command really applied last tick (external limit); with tracking
   /// anti-windup the integrator follows it.
@@ -225,6 +234,12 @@ class Pidf {
       dyf_ = ad11_ * dyf_ + bd_[1] * e;
       yf_ = yf;
     }
+  }
+
+  /// kd yf' (order 2; nothing to compute for order 1).
+  [[nodiscard]] constexpr T derivative() const {
+    if constexpr (Order == 2) return kd_ * dyf_;
+    return T(0);
   }
 
   /// The non-integrating part of the command apart from the D term.

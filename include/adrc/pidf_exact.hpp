@@ -239,8 +239,14 @@ class PidfExact {
   }
 
   /// One tick; see Adrc::step for the contract.
-  constexpr T step(T r, T y, T u_ff = T(0)) {
-    if (!internal::finite_samples(r, y, u_ff)) {
+  constexpr T step(T r, T y) { return step_impl<false>(r, y, T(0)); }
+  /// The same with a feed-forward term u_ff added to the command before limiting.
+  constexpr T step(T r, T y, T u_ff) { return step_impl<true>(r, y, u_ff); }
+
+ private:
+  template <bool kFeedForward>
+  constexpr T step_impl(T r, T y, T u_ff) {
+    if (!(kFeedForward ? internal::finite_samples(r, y, u_ff) : internal::finite_samples(r, y))) {
       fault_ = true;
       return u_applied_;
     }
@@ -262,11 +268,14 @@ class PidfExact {
     yf_ = next;
     integral_ += gi_ * v_ - ki_h_ * yf_[0];
     const T fb = feedback();
-    const T u = kr_ * r + fb + u_ff;
+    T u = kr_ * r + fb;
+    if constexpr (kFeedForward) u += u_ff;
     u_applied_ = limiter_.apply(u, u_applied_);
     v_ = u_applied_ - fb;
     return u_applied_;
   }
+
+ public:
 
   /// The command really applied last tick (external limit).
   constexpr void set_applied_command(T u_applied) {
