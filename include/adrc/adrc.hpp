@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include "adrc/internal/float_controller.hpp"
 #include "adrc/limits.hpp"
 #include "adrc/mode.hpp"
 #include "adrc/status.hpp"
@@ -21,8 +22,11 @@ namespace adrc {
 /// called from an interrupt. Reconfiguration (configure, retune, set_limits)
 /// must not run concurrently with step() (see docs/boards.md for the hand-off).
 template <typename T, int Order>
-class Adrc {
+class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
   static_assert(Order == 1 || Order == 2, "ADRC order must be 1 or 2");
+  using Base = internal::FloatController<Adrc<T, Order>, T>;
+  friend Base;
+  using Base::u_applied_;
 
  public:
   static constexpr int kOrder = Order;
@@ -36,11 +40,8 @@ class Adrc {
     const Status status = check(design, sample_period_s, limits);
     if (status != Status::kOk) return status;
     set_coefficients(design, sample_period_s);
-    limiter_ = internal::CommandLimiter<T>::make(limits, sample_period_s);
+    this->reset_output(limits, sample_period_s);
     state_ = State{};
-    u_applied_ = T(0);
-    fault_ = false;
-    mode_ = Mode::kAutomatic;
     return Status::kOk;
   }
 
@@ -54,36 +55,15 @@ class Adrc {
     const T b0_old = b0_;
     set_coefficients(design, sample_period_s);
     state_[kStates - 1] += (b0_old - b0_) * u_applied_;
-    // The rate limit per tick depends on h: rebuild it from the stored rate.
-    limiter_ = internal::CommandLimiter<T>::make(
-        {limiter_.u_min, limiter_.u_max, rate_per_s()}, sample_period_s);
+    this->change_sample_period(sample_period_s);
     return Status::kOk;
   }
-
-  /// New output limits while running; the state is kept. On an error nothing changes.
-  [[nodiscard]] constexpr Status set_limits(const OutputLimits<T>& limits) {
-    const Status status = validate(limits);
-    if (status != Status::kOk) return status;
-    limiter_ = internal::CommandLimiter<T>::make(limits, static_cast<double>(h_));
-    return Status::kOk;
-  }
-
-  /// One tick: reference r, measurement y, optional feed-forward u_ff (added
-  /// to the command before limiting). Returns the applied command. A NaN or
-  /// infinite input leaves the state untouched, raises fault() and returns
-  /// the last applied command.
-  constexpr T step(T r, T y) { return step_impl<false>(r, y, T(0)); }
-  /// The same with a feed-forward term u_ff added to the command before limiting.
-  constexpr T step(T r, T y, T u_ff) { return step_impl<true>(r, y, u_ff); }
 
  private:
+  /// One tick after the input check (Base::step): observer, control law, limits.
   template <bool kFeedForward>
   constexpr T step_impl(T r, T y, T u_ff) {
-    if (!(kFeedForward ? internal::finite_samples(r, y, u_ff) : internal::finite_samples(r, y))) {
-      fault_ = true;
-      return u_applied_;
-    }
-    if (mode_ == Mode::kManual) {
+    if (this->manual()) {
       preset(y, u_applied_);
       return u_applied_;
     }
@@ -91,8 +71,7 @@ class Adrc {
     T u = kr_ * (r - state_[0]) - k_f_ * state_[kStates - 1];
     if constexpr (kFeedForward) u += u_ff;
     if constexpr (Order == 2) u -= k_d_ * state_[1];
-    u_applied_ = limiter_.apply(u, u_applied_);
-    return u_applied_;
+    return this->apply(u);
   }
 
  public:
@@ -100,21 +79,10 @@ class Adrc {
   /// Tells the controller the command really applied last tick, when a limit
   /// outside it (actuator saturation, a downstream clamp) changed it. Call
   /// between step() calls; the observer uses it in the next step.
-  constexpr void set_applied_command(T u_applied) {
-    if (internal::finite_sample(u_applied)) u_applied_ = u_applied;
-    else fault_ = true;
-  }
+  constexpr void set_applied_command(T u_applied) { (void)this->accept_applied(u_applied); }
 
-  /// Manual mode: from now on step() applies u_manual (magnitude-limited) and
-  /// presets the observer to [y, (0), -b0 u] so that the return to automatic
-  /// continues from the manual command.
-  constexpr void set_manual(T u_manual) {
-    if (!internal::finite_sample(u_manual)) { fault_ = true; return; }
-    mode_ = Mode::kManual;
-    u_applied_ = limiter_.clamp(u_manual);
-  }
-  constexpr void set_automatic() { mode_ = Mode::kAutomatic; }
-  [[nodiscard]] constexpr Mode mode() const { return mode_; }
+  // Manual mode (Base::set_manual, set_automatic): step() applies the manual
+  // command and presets the observer to [y, (0), -b0 u] each tick.
 
   /// Presets the observer for a bumpless start at measurement y0 with command u0.
   constexpr void preset(T y0, T u0) {
@@ -124,12 +92,7 @@ class Adrc {
     u_applied_ = u0;
   }
 
-  /// True after a NaN or infinite input; stays set until clear_fault().
-  [[nodiscard]] constexpr bool fault() const { return fault_; }
-  constexpr void clear_fault() { fault_ = false; }
-
   [[nodiscard]] constexpr const State& state() const { return state_; }
-  [[nodiscard]] constexpr T applied_command() const { return u_applied_; }
 
  private:
   static constexpr Status check(const AdrcDesign& design, double h, const OutputLimits<T>& limits) {
@@ -157,11 +120,6 @@ class Adrc {
     k_f_ = static_cast<T>(1.0 / design.b0);
   }
 
-  [[nodiscard]] constexpr T rate_per_s() const {
-    return limiter_.rate_limited ? static_cast<T>(static_cast<double>(limiter_.max_step) / static_cast<double>(h_))
-                                 : std::numeric_limits<T>::infinity();
-  }
-
   /// Current observer: predict with the applied command, correct with y(k).
   constexpr void observe(T y) {
     State& x = state_;
@@ -181,7 +139,6 @@ class Adrc {
   }
 
   State state_{};
-  T u_applied_ = T(0);
   // Coefficients (set by configure): model, observer, control law.
   T h_ = T(0);
   T h2_ = T(0);                  // h^2/2 (order 2)
@@ -191,9 +148,6 @@ class Adrc {
   T kr_ = T(0);                  // KP / b0
   T k_d_ = T(0);                 // KD / b0 (order 2)
   T k_f_ = T(0);                 // 1 / b0
-  internal::CommandLimiter<T> limiter_{};
-  Mode mode_ = Mode::kAutomatic;
-  bool fault_ = false;
 };
 
 using Adrc1f = Adrc<float, 1>;

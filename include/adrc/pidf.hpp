@@ -12,6 +12,7 @@
 #include <cstdint>
 
 #include "adrc/discretization.hpp"
+#include "adrc/internal/float_controller.hpp"
 #include "adrc/limits.hpp"
 #include "adrc/mode.hpp"
 #include "adrc/status.hpp"
@@ -57,8 +58,11 @@ struct PidfOptions {
 /// Discrete PIDF. T is float or double; Order is 1 (PI, first-order filter)
 /// or 2 (PID, second-order filter). Same calling rules as Adrc.
 template <typename T, int Order>
-class Pidf {
+class Pidf : public internal::FloatController<Pidf<T, Order>, T> {
   static_assert(Order == 1 || Order == 2, "PIDF order must be 1 or 2");
+  using Base = internal::FloatController<Pidf<T, Order>, T>;
+  friend Base;
+  using Base::u_applied_;
 
  public:
   static constexpr int kOrder = Order;
@@ -76,18 +80,15 @@ class Pidf {
     }
     if (status != Status::kOk) return status;
     set_coefficients(gains, sample_period_s, options);
-    limiter_ = internal::CommandLimiter<T>::make(options.limits, sample_period_s);
+    this->reset_output(options.limits, sample_period_s);
     anti_windup_ = options.anti_windup;
     yf_ = T(0);
     dyf_ = T(0);
     rf_ = T(0);
     integral_ = T(0);
-    u_applied_ = T(0);
     r_last_ = T(0);
     e_prev_ = T(0);
     resume_ = false;
-    fault_ = false;
-    mode_ = Mode::kAutomatic;
     return Status::kOk;
   }
 
@@ -115,37 +116,19 @@ class Pidf {
     PidfOptions<T> options;
     options.reference_path = exact_reference_ ? ReferencePath::kExact : ReferencePath::kSetpointWeight;
     options.reference_gains = {static_cast<double>(kpr_), static_cast<double>(kdr_)};
-    const double rate = limiter_.rate_limited ? static_cast<double>(limiter_.max_step) / static_cast<double>(h_)
-                                              : static_cast<double>(std::numeric_limits<T>::infinity());
     set_coefficients(gains, sample_period_s, options);
-    limiter_ = internal::CommandLimiter<T>::make({limiter_.u_min, limiter_.u_max, static_cast<T>(rate)},
-                                                 sample_period_s);
+    this->change_sample_period(sample_period_s);
     integral_ += p_old - (proportional(r_last_) - derivative());
     return Status::kOk;
   }
 
-  [[nodiscard]] constexpr Status set_limits(const OutputLimits<T>& limits) {
-    const Status status = validate(limits);
-    if (status != Status::kOk) return status;
-    limiter_ = internal::CommandLimiter<T>::make(limits, static_cast<double>(h_));
-    return Status::kOk;
-  }
-
-  /// One tick; see Adrc::step for the contract.
-  constexpr T step(T r, T y) { return step_impl<false>(r, y, T(0)); }
-  /// The same with a feed-forward term u_ff added to the command before limiting.
-  constexpr T step(T r, T y, T u_ff) { return step_impl<true>(r, y, u_ff); }
-
  private:
+  /// One tick after the input check (Base::step; see Adrc::step for the contract).
   template <bool kFeedForward>
   constexpr T step_impl(T r, T y, T u_ff) {
-    if (!(kFeedForward ? internal::finite_samples(r, y, u_ff) : internal::finite_samples(r, y))) {
-      fault_ = true;
-      return u_applied_;
-    }
     filter(y);
     r_last_ = r;
-    if (mode_ == Mode::kManual) {
+    if (this->manual()) {
       rf_ = r;
       e_prev_ = r - yf_;
       resume_ = true;
@@ -165,10 +148,9 @@ class Pidf {
     integral_ += di;
     T u = proportional(r) + integral_ - derivative();
     if constexpr (kFeedForward) u += u_ff;
-    const T u_lim = limiter_.apply(u, u_applied_);
+    const T u_lim = this->apply(u);
     if (anti_windup_ == AntiWindup::kTracking) integral_ += u_lim - u;
-    u_applied_ = u_lim;
-    return u_applied_;
+    return u_lim;
   }
 
  public:
@@ -176,33 +158,20 @@ class Pidf {
   /// The command really applied last tick (external limit); with tracking
   /// anti-windup the integrator follows it.
   constexpr void set_applied_command(T u_applied) {
-    if (!internal::finite_sample(u_applied)) { fault_ = true; return; }
-    if (anti_windup_ == AntiWindup::kTracking) integral_ += u_applied - u_applied_;
-    u_applied_ = u_applied;
+    const T before = u_applied_;
+    if (this->accept_applied(u_applied) && anti_windup_ == AntiWindup::kTracking) integral_ += u_applied - before;
   }
 
-  /// Manual mode: step() applies u_manual (magnitude-limited) and keeps
-  /// filtering y; the first automatic tick presets the integrator so that the
-  /// command continues from the manual one.
-  constexpr void set_manual(T u_manual) {
-    if (!internal::finite_sample(u_manual)) { fault_ = true; return; }
-    mode_ = Mode::kManual;
-    u_applied_ = limiter_.clamp(u_manual);
-  }
-  constexpr void set_automatic() { mode_ = Mode::kAutomatic; }
-  [[nodiscard]] constexpr Mode mode() const { return mode_; }
-
-  [[nodiscard]] constexpr bool fault() const { return fault_; }
-  constexpr void clear_fault() { fault_ = false; }
+  // Manual mode (Base::set_manual, set_automatic): step() applies the manual
+  // command and keeps filtering y; the first automatic tick presets the
+  // integrator so that the command continues from the manual one.
 
   [[nodiscard]] constexpr T filtered_measurement() const { return yf_; }
   [[nodiscard]] constexpr T filtered_derivative() const { return dyf_; }
   [[nodiscard]] constexpr T integral() const { return integral_; }
-  [[nodiscard]] constexpr T applied_command() const { return u_applied_; }
 
  private:
   constexpr void set_coefficients(const PidfGains& g, double h, const PidfOptions<T>& options) {
-    h_ = static_cast<T>(h);
     kp_ = static_cast<T>(g.kp);
     kpb_ = static_cast<T>(g.kp * g.b);
     ki_h_half_ = static_cast<T>(g.ki * h / 2.0);
@@ -252,9 +221,7 @@ class Pidf {
   T dyf_ = T(0);       // yf' (order 2)
   T rf_ = T(0);        // filtered reference (order 1, exact reference path)
   T integral_ = T(0);  // ki int(e), units of u
-  T u_applied_ = T(0);
   T r_last_ = T(0);    // reference of the last tick (bumpless re-tuning)
-  T h_ = T(0);
   T kp_ = T(0);
   T kpb_ = T(0);       // kp b
   T ki_h_half_ = T(0); // ki h / 2
@@ -267,12 +234,9 @@ class Pidf {
   T ad01_ = T(0);           // order-2 filter: Ad[0][1], Ad[1][1], Bd
   T ad11_ = T(0);
   std::array<T, 2> bd_{};
-  internal::CommandLimiter<T> limiter_{};
   AntiWindup anti_windup_ = AntiWindup::kTracking;
-  Mode mode_ = Mode::kAutomatic;
   bool exact_reference_ = false;
   bool resume_ = false;  // set by manual mode: preset the integrator on the next automatic tick
-  bool fault_ = false;
 };
 
 using Pidf1f = Pidf<float, 1>;

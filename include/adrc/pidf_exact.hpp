@@ -17,6 +17,7 @@
 
 #include <array>
 
+#include "adrc/internal/float_controller.hpp"
 #include "adrc/limits.hpp"
 #include "adrc/mode.hpp"
 #include "adrc/status.hpp"
@@ -208,8 +209,11 @@ template <int Order>
 /// same calling rules as Adrc. Its states are the PID's filtered measurement
 /// (and its derivative) and integrator, not the observer's.
 template <typename T, int Order>
-class PidfExact {
+class PidfExact : public internal::FloatController<PidfExact<T, Order>, T> {
   static_assert(Order == 1 || Order == 2, "order must be 1 or 2");
+  using Base = internal::FloatController<PidfExact<T, Order>, T>;
+  friend Base;
+  using Base::u_applied_;
 
  public:
   [[nodiscard]] constexpr Status configure(const AdrcDesign& design, double sample_period_s,
@@ -230,27 +234,17 @@ class PidfExact {
     kr_ = static_cast<T>(e.kr);
     preset_i_ = static_cast<T>(e.c[0] / e.b0);
     inv_dc_ = static_cast<T>(1.0 / e.dc);
-    limiter_ = internal::CommandLimiter<T>::make(limits, sample_period_s);
+    this->reset_output(limits, sample_period_s);
     yf_ = {};
-    integral_ = v_ = u_applied_ = T(0);
-    mode_ = Mode::kAutomatic;
-    fault_ = false;
+    integral_ = v_ = T(0);
     return Status::kOk;
   }
 
-  /// One tick; see Adrc::step for the contract.
-  constexpr T step(T r, T y) { return step_impl<false>(r, y, T(0)); }
-  /// The same with a feed-forward term u_ff added to the command before limiting.
-  constexpr T step(T r, T y, T u_ff) { return step_impl<true>(r, y, u_ff); }
-
  private:
+  /// One tick after the input check (Base::step; see Adrc::step for the contract).
   template <bool kFeedForward>
   constexpr T step_impl(T r, T y, T u_ff) {
-    if (!(kFeedForward ? internal::finite_samples(r, y, u_ff) : internal::finite_samples(r, y))) {
-      fault_ = true;
-      return u_applied_;
-    }
-    if (mode_ == Mode::kManual) {
+    if (this->manual()) {
       // The ADRC's preset [y, (0), -b0 u] in PID coordinates.
       yf_ = {};
       yf_[0] = y * inv_dc_;
@@ -270,30 +264,20 @@ class PidfExact {
     const T fb = feedback();
     T u = kr_ * r + fb;
     if constexpr (kFeedForward) u += u_ff;
-    u_applied_ = limiter_.apply(u, u_applied_);
-    v_ = u_applied_ - fb;
-    return u_applied_;
+    const T u_a = this->apply(u);
+    v_ = u_a - fb;
+    return u_a;
   }
 
  public:
 
   /// The command really applied last tick (external limit).
   constexpr void set_applied_command(T u_applied) {
-    if (!internal::finite_sample(u_applied)) { fault_ = true; return; }
-    v_ += u_applied - u_applied_;
-    u_applied_ = u_applied;
+    const T before = u_applied_;
+    if (this->accept_applied(u_applied)) v_ += u_applied - before;
   }
-  constexpr void set_manual(T u_manual) {
-    if (!internal::finite_sample(u_manual)) { fault_ = true; return; }
-    mode_ = Mode::kManual;
-    u_applied_ = limiter_.clamp(u_manual);
-  }
-  constexpr void set_automatic() { mode_ = Mode::kAutomatic; }
-  [[nodiscard]] constexpr bool fault() const { return fault_; }
-  constexpr void clear_fault() { fault_ = false; }
   [[nodiscard]] constexpr T filtered_measurement() const { return yf_[0]; }
   [[nodiscard]] constexpr T integral() const { return integral_; }
-  [[nodiscard]] constexpr T applied_command() const { return u_applied_; }
 
  private:
   /// -kp yf (- kd yf') + I: the command without the reference feedthrough.
@@ -306,7 +290,6 @@ class PidfExact {
   std::array<T, Order> yf_{};  // [yf, (yf')]
   T integral_ = T(0);
   T v_ = T(0);  // u_a - (u - kr r) of the last tick
-  T u_applied_ = T(0);
   std::array<std::array<T, Order>, Order> af_{};  // Af - I
   std::array<T, Order> bf_{};
   std::array<T, Order> gf_{};
@@ -317,9 +300,6 @@ class PidfExact {
   T kr_ = T(0);
   T preset_i_ = T(0);  // c1 / b0
   T inv_dc_ = T(1);
-  internal::CommandLimiter<T> limiter_{};
-  Mode mode_ = Mode::kAutomatic;
-  bool fault_ = false;
 };
 
 template <typename T>
