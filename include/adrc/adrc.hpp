@@ -27,6 +27,7 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
   using Base = internal::FloatController<Adrc<T, Order>, T>;
   friend Base;
   using Base::u_applied_;
+  using Base::sample_period_s_;
 
  public:
   static constexpr int kOrder = Order;
@@ -105,7 +106,6 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
   constexpr void set_coefficients(const AdrcDesign& design, double h) {
     const AdrcGains gains = adrc_gains(design);
     const DiscreteObserver obs = discrete_observer(design, h);
-    h_ = static_cast<T>(h);
     b0_ = static_cast<T>(design.b0);
     for (int i = 0; i < kStates; ++i) l_[i] = static_cast<T>(obs.observer_gains[static_cast<unsigned>(i)]);
     if constexpr (Order == 1) {
@@ -124,13 +124,13 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
   constexpr void observe(T y) {
     State& x = state_;
     if constexpr (Order == 1) {
-      const T p0 = x[0] + h_ * x[1] + gam_[0] * u_applied_;
+      const T p0 = x[0] + sample_period_s_ * x[1] + gam_[0] * u_applied_;
       const T e = y - p0;
       x[0] = p0 + l_[0] * e;
       x[1] = x[1] + l_[1] * e;
     } else {
-      const T p0 = x[0] + h_ * x[1] + h2_ * x[2] + gam_[0] * u_applied_;
-      const T p1 = x[1] + h_ * x[2] + gam_[1] * u_applied_;
+      const T p0 = x[0] + sample_period_s_ * x[1] + h2_ * x[2] + gam_[0] * u_applied_;
+      const T p1 = x[1] + sample_period_s_ * x[2] + gam_[1] * u_applied_;
       const T e = y - p0;
       x[0] = p0 + l_[0] * e;
       x[1] = p1 + l_[1] * e;
@@ -140,7 +140,6 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
 
   State state_{};
   // Coefficients (set by configure): model, observer, control law.
-  T h_ = T(0);
   T h2_ = T(0);                  // h^2/2 (order 2)
   std::array<T, Order> gam_{};   // ZOH input vector without its zero last entry
   std::array<T, kStates> l_{};   // discrete observer gains

@@ -86,6 +86,7 @@ class FloatController {
   [[nodiscard]] constexpr bool manual() const { return mode_ == Mode::kManual; }
 
   T u_applied_ = T(0);
+  T sample_period_s_ = T(0);
 
  private:
   constexpr Derived& self() { return static_cast<Derived&>(*this); }
@@ -94,7 +95,6 @@ class FloatController {
     return u_applied_;
   }
 
-  T sample_period_s_ = T(0);
   CommandLimiter<T> limiter_{};
   Mode mode_ = Mode::kAutomatic;
   bool fault_ = false;
