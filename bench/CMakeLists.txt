@@ -1,1 +1,73 @@
-# Benchmarks (see docs/benchmarks.md).
+# Benchmarks (docs/benchmarks.md). Not tests: they assert no timing.
+#
+# Cross builds (toolchains/*.cmake and ADRC_BUILD_BENCH=ON): the benchmark
+# firmware of the core (bench/firmware/).
+# Host builds (preset bench): Google Benchmark (adrc_bench_host), the two cross
+# builds of the firmware at -O2 (ExternalProject on this same source tree), and
+# ctest entries that run the images under QEMU, run the host benchmark and
+# write the table ${CMAKE_BINARY_DIR}/benchmarks.md:
+#   cmake --workflow --preset bench      (or: bash bench/run.sh)
+if(CMAKE_CROSSCOMPILING)
+  add_subdirectory(firmware)
+  return()
+endif()
+
+set(ADRC_BENCH_FIRMWARE_FLAGS "-O2 -DNDEBUG" CACHE STRING
+  "Optimisation flags of the benchmark firmware (CMAKE_CXX_FLAGS_RELEASE of its cross builds)")
+set(results ${CMAKE_CURRENT_BINARY_DIR}/results)
+file(MAKE_DIRECTORY ${results})
+
+# ---- Host throughput ----------------------------------------------------------
+find_package(benchmark REQUIRED)
+find_package(nlohmann_json 3.2 REQUIRED)
+if(TARGET adrc_sim)
+  add_executable(adrc_bench_host host/bench_host.cpp)
+  target_include_directories(adrc_bench_host PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+    ${PROJECT_SOURCE_DIR}/tests/runtime)
+  target_link_libraries(adrc_bench_host PRIVATE adrc::core adrc::sim adrc_warnings benchmark::benchmark)
+  add_test(NAME bench_host
+    COMMAND adrc_bench_host --benchmark_min_time=0.2 --benchmark_out=${results}/host.json
+            --benchmark_out_format=json)
+  set_tests_properties(bench_host PROPERTIES TIMEOUT 600 LABELS bench FIXTURES_SETUP bench_results)
+else()
+  message(WARNING "adrc: bench_host needs the reference models (ADRC_BUILD_SIM=ON)")
+endif()
+
+add_executable(adrc_bench_table host/bench_table.cpp)
+target_link_libraries(adrc_bench_table PRIVATE adrc_warnings nlohmann_json::nlohmann_json)
+
+# ---- Firmware: one cross build per core, run under QEMU ------------------------
+include(ExternalProject)
+find_program(ADRC_QEMU_SYSTEM_ARM qemu-system-arm REQUIRED)
+foreach(core m4f m0plus)
+  if(core STREQUAL "m4f")
+    set(board stm32f4)
+    set(machine netduinoplus2)
+  else()
+    set(board microbit)
+    set(machine microbit)
+  endif()
+  set(binary_dir ${CMAKE_CURRENT_BINARY_DIR}/firmware-${core})
+  ExternalProject_Add(adrc_bench_firmware_${core}
+    SOURCE_DIR ${PROJECT_SOURCE_DIR}
+    BINARY_DIR ${binary_dir}
+    CMAKE_ARGS -DCMAKE_TOOLCHAIN_FILE=${PROJECT_SOURCE_DIR}/toolchains/cortex-${core}.cmake
+               -DCMAKE_BUILD_TYPE=Release -DADRC_BUILD_BENCH=ON -DADRC_BUILD_TESTS=OFF -DADRC_INSTALL=OFF
+    CMAKE_CACHE_ARGS "-DCMAKE_CXX_FLAGS_RELEASE:STRING=${ADRC_BENCH_FIRMWARE_FLAGS}"
+    BUILD_COMMAND ${CMAKE_COMMAND} --build ${binary_dir} --target adrc_bench_${board}
+    BUILD_ALWAYS TRUE   # the sources are this tree: let the inner build decide what changed
+    INSTALL_COMMAND ""
+    BUILD_BYPRODUCTS ${binary_dir}/bench/firmware/adrc_bench_${board}.elf)
+  add_test(NAME bench_firmware_${core}
+    COMMAND ${CMAKE_COMMAND} -DQEMU=${ADRC_QEMU_SYSTEM_ARM} -DMACHINE=${machine}
+            -DELF=${binary_dir}/bench/firmware/adrc_bench_${board}.elf -DCORE=${core}
+            -DOUT=${results}/${core}.txt -P ${CMAKE_CURRENT_SOURCE_DIR}/run_qemu.cmake)
+  set_tests_properties(bench_firmware_${core} PROPERTIES TIMEOUT 600 LABELS "bench;${core}"
+    FIXTURES_SETUP bench_results)
+endforeach()
+
+# ---- The table -----------------------------------------------------------------
+add_test(NAME bench_table
+  COMMAND adrc_bench_table ${CMAKE_BINARY_DIR}/benchmarks.md ${results}/m4f.txt ${results}/m0plus.txt
+          ${results}/host.json)
+set_tests_properties(bench_table PROPERTIES TIMEOUT 60 LABELS bench FIXTURES_REQUIRED bench_results)

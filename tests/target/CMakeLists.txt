@@ -59,3 +59,40 @@ if(TARGET tick_loop_target_test_rp2040)
     set_tests_properties(${test}_rp2040_uf2 PROPERTIES TIMEOUT 30 LABELS "host;rp2040")
   endforeach()
 endif()
+
+# ---- The paper's experiments in closed loop, checked against the host ---------
+# closed_loop_target_test runs ADRC and PIDF (order 1 and 2, float and Q15) on a
+# plant simulated on the MCU from the SysTick tick loop; the host program
+# closed_loop_check (tests/target/host, built with the host's compiler as an
+# ExternalProject because it needs sim/ and Eigen) compares the printed
+# trajectories with the double-precision reference. One ctest entry runs both.
+adrc_add_firmware(closed_loop_target_test_${qemu_board} BOARD ${qemu_board}
+  SOURCES closed_loop_target_test.cpp)
+foreach(board IN LISTS build_only_boards)
+  adrc_add_firmware(closed_loop_target_test_${board} BOARD ${board} SOURCES closed_loop_target_test.cpp)
+endforeach()
+include(ExternalProject)
+find_program(ADRC_HOST_CXX NAMES c++ g++ clang++ REQUIRED)
+set(host_tools_dir ${CMAKE_CURRENT_BINARY_DIR}/host)
+ExternalProject_Add(adrc_target_host_tools
+  SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/host
+  BINARY_DIR ${host_tools_dir}
+  CMAKE_ARGS -DCMAKE_CXX_COMPILER=${ADRC_HOST_CXX} -DCMAKE_BUILD_TYPE=Release
+             -DADRC_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+  BUILD_COMMAND ${CMAKE_COMMAND} --build ${host_tools_dir} --target closed_loop_check
+  BUILD_ALWAYS TRUE
+  INSTALL_COMMAND ""
+  BUILD_BYPRODUCTS ${host_tools_dir}/closed_loop_check)
+get_target_property(closed_loop_machine adrc_board_${qemu_board} ADRC_QEMU_MACHINE)
+find_program(ADRC_QEMU_SYSTEM_ARM qemu-system-arm REQUIRED)
+set(closed_loop_output ${CMAKE_CURRENT_BINARY_DIR}/closed_loop_${qemu_board}.txt)
+set(closed_loop_summary ${CMAKE_CURRENT_BINARY_DIR}/closed_loop_${qemu_board}.md)
+add_test(NAME closed_loop_${qemu_board}
+  COMMAND ${CMAKE_COMMAND} -DQEMU=${ADRC_QEMU_SYSTEM_ARM} -DMACHINE=${closed_loop_machine}
+          -DELF=$<TARGET_FILE:closed_loop_target_test_${qemu_board}> -DOUT=${closed_loop_output}
+          -DCHECKER=${host_tools_dir}/closed_loop_check -DSUMMARY=${closed_loop_summary}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/run_and_check.cmake)
+set_tests_properties(closed_loop_${qemu_board} PROPERTIES TIMEOUT 300 LABELS "target;${qemu_board}")
+# build/<preset>/boards/demo.sh: what scripts/demo.sh runs for this build.
+configure_file(demo.sh.in ${CMAKE_BINARY_DIR}/boards/demo.sh @ONLY
+  FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)

@@ -1,0 +1,52 @@
+# The benchmark firmware of one core (docs/benchmarks.md): adrc_bench_<board>.elf,
+# run under QEMU by the host bench tree (bench/CMakeLists.txt), which builds
+# this directory in a cross build of its own with ADRC_BUILD_BENCH=ON at -O2.
+if(NOT COMMAND adrc_add_firmware)
+  message(STATUS "adrc: bench firmware skipped (needs boards/, a top-level build with toolchains/*.cmake)")
+  return()
+endif()
+if(ADRC_TARGET_CORE STREQUAL "m4f")
+  set(board stm32f4)
+else()
+  set(board microbit)  # QEMU's Cortex-M0 with the RP2040's instruction set (ARMv6-M)
+endif()
+
+set(steps adrc1_float adrc2_float pidf1_float pidf2_float adrc1_q15 adrc2_q15 pidf1_q15 pidf2_q15)
+list(JOIN steps "|" steps_arg)
+
+# One object file for both links, so that the sizes measured in the first
+# image are those of the second.
+add_library(adrc_bench_objects OBJECT bench_firmware.cpp)
+target_include_directories(adrc_bench_objects PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(adrc_bench_objects PRIVATE adrc_board_${board} adrc::core adrc_warnings)
+target_compile_options(adrc_bench_objects PRIVATE -fstack-usage)
+string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type)
+string(STRIP "${CMAKE_CXX_FLAGS_${build_type}}" opt_flags)
+target_compile_definitions(adrc_bench_objects PRIVATE ADRC_BENCH_CORE="${ADRC_TARGET_CORE}"
+  ADRC_BENCH_OPT_FLAGS="${opt_flags}")
+set(su ${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/adrc_bench_objects.dir/bench_firmware.cpp.su)
+
+# First link: footprints zero; step_footprint.cmake reads the sizes from it.
+adrc_add_firmware(adrc_bench_probe_${board} BOARD ${board}
+  SOURCES $<TARGET_OBJECTS:adrc_bench_objects> step_footprint_placeholder.cpp)
+target_include_directories(adrc_bench_probe_${board} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+
+set(footprint_cpp ${CMAKE_CURRENT_BINARY_DIR}/step_footprint.cpp)
+set(footprint_args -DNM=${CMAKE_NM} -DOBJDUMP=${CMAKE_OBJDUMP} -DSU=${su} -DSTEPS=${steps_arg}
+    -DOUT=${footprint_cpp})
+add_custom_command(OUTPUT ${footprint_cpp}
+  COMMAND ${CMAKE_COMMAND} -DMODE=generate -DELF=$<TARGET_FILE:adrc_bench_probe_${board}>
+          ${footprint_args} -DDISASM_DIR=${CMAKE_CURRENT_BINARY_DIR}/disassembly
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/step_footprint.cmake
+  DEPENDS adrc_bench_probe_${board} ${CMAKE_CURRENT_SOURCE_DIR}/step_footprint.cmake
+  COMMENT "Step-path sizes of adrc_bench_probe_${board}"
+  VERBATIM)
+
+# Second link: the image that runs; its sizes are checked against the table.
+adrc_add_firmware(adrc_bench_${board} BOARD ${board}
+  SOURCES $<TARGET_OBJECTS:adrc_bench_objects> ${footprint_cpp})
+target_include_directories(adrc_bench_${board} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_custom_command(TARGET adrc_bench_${board} POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -DMODE=check -DELF=$<TARGET_FILE:adrc_bench_${board}> ${footprint_args}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/step_footprint.cmake
+  VERBATIM)

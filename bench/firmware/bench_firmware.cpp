@@ -1,0 +1,287 @@
+// bench/firmware/bench_firmware.cpp: instructions per step() of every
+// controller (ADRC and PIDF, order 1 and 2, float and Q15) on the core this
+// image is built for, under QEMU with -icount shift=0 (one instruction is one
+// nanosecond of virtual time, so SysTick, counting at the core clock, counts
+// instructions). Method (docs/benchmarks.md):
+//
+// - The scenario (bench/scenario.hpp) runs in closed loop with the plant
+//   simulated here, in chunks of kChunk ticks. Each chunk records r(k) and
+//   y(k), then the controller is set back to its state before the chunk and
+//   the same kChunk calls are replayed and timed (kRepeats times): the replay
+//   gives exactly the closed loop's commands (checked), without the plant in
+//   the timed loop.
+// - The timed loop calls the step function through a pointer; the same loop
+//   over the same data calling an empty function (one `bx lr`) is timed as
+//   well and subtracted. So insn_per_step counts the instructions executed
+//   inside adrc_bench_step_<ctrl>_<arith>() apart from one return.
+// - SysTick runs free (24 bits, no interrupt) at the core clock; its counts
+//   are converted to instructions (1e9 / counter Hz each).
+//
+// Prints one line per measurement:
+//   BENCH core=<m4f|m0plus> ctrl=<...> arith=<float|q15> insn_per_step=<x>
+//         state_bytes=<sizeof> code_bytes=<n> stack_bytes=<n>
+// (one line each), and exits through semihosting with 0 when every check passed.
+#include <cstdint>
+#include <cstring>
+
+#include "adrc/board/cortex_m.hpp"
+#include "adrc/board/semihosting.hpp"
+#include "board.hpp"
+#include "scenario.hpp"
+#include "step_footprint.hpp"
+
+#ifndef ADRC_BENCH_CORE
+#error "ADRC_BENCH_CORE (m4f or m0plus) is defined by bench/firmware/CMakeLists.txt"
+#endif
+#ifndef ADRC_BENCH_OPT_FLAGS
+#define ADRC_BENCH_OPT_FLAGS "?"
+#endif
+
+using adrc::Q15;
+
+// ---- The step paths: the controller's step() inlined into one function each --
+// noipa: never inlined into the timing loop, never specialised for its callers.
+extern "C" {
+[[gnu::noipa]] float adrc_bench_step_adrc1_float(void* c, float r, float y) {
+  return static_cast<adrc::Adrc1f*>(c)->step(r, y);
+}
+[[gnu::noipa]] float adrc_bench_step_adrc2_float(void* c, float r, float y) {
+  return static_cast<adrc::Adrc2f*>(c)->step(r, y);
+}
+[[gnu::noipa]] float adrc_bench_step_pidf1_float(void* c, float r, float y) {
+  return static_cast<adrc::Pidf1f*>(c)->step(r, y);
+}
+[[gnu::noipa]] float adrc_bench_step_pidf2_float(void* c, float r, float y) {
+  return static_cast<adrc::Pidf2f*>(c)->step(r, y);
+}
+[[gnu::noipa]] std::int16_t adrc_bench_step_adrc1_q15(void* c, std::int16_t r, std::int16_t y) {
+  return static_cast<adrc::Q15Adrc<1>*>(c)->step(Q15::from_raw(r), Q15::from_raw(y)).raw();
+}
+[[gnu::noipa]] std::int16_t adrc_bench_step_adrc2_q15(void* c, std::int16_t r, std::int16_t y) {
+  return static_cast<adrc::Q15Adrc<2>*>(c)->step(Q15::from_raw(r), Q15::from_raw(y)).raw();
+}
+[[gnu::noipa]] std::int16_t adrc_bench_step_pidf1_q15(void* c, std::int16_t r, std::int16_t y) {
+  return static_cast<adrc::Q15Pidf<1>*>(c)->step(Q15::from_raw(r), Q15::from_raw(y)).raw();
+}
+[[gnu::noipa]] std::int16_t adrc_bench_step_pidf2_q15(void* c, std::int16_t r, std::int16_t y) {
+  return static_cast<adrc::Q15Pidf<2>*>(c)->step(Q15::from_raw(r), Q15::from_raw(y)).raw();
+}
+
+// The empty calls, with the step paths' signatures: a single `bx lr` each
+// (written in assembly so that no compiler can add to it). What they return
+// is never used.
+float adrc_bench_empty_float(void* c, float r, float y);
+std::int16_t adrc_bench_empty_q15(void* c, std::int16_t r, std::int16_t y);
+}
+
+asm(R"(
+  .pushsection .text.adrc_bench_empty,"ax",%progbits
+  .syntax unified
+  .thumb
+  .balign 4
+  .global adrc_bench_empty_float
+  .type adrc_bench_empty_float, %function
+  .thumb_func
+adrc_bench_empty_float:
+  bx lr
+  .size adrc_bench_empty_float, . - adrc_bench_empty_float
+  .global adrc_bench_empty_q15
+  .type adrc_bench_empty_q15, %function
+  .thumb_func
+adrc_bench_empty_q15:
+  bx lr
+  .size adrc_bench_empty_q15, . - adrc_bench_empty_q15
+  .popsection
+)");
+
+namespace {
+
+namespace sh = adrc::board::semihosting;
+using adrc::bench::FloatSamples;
+using adrc::bench::OrderScenario;
+using adrc::bench::Q15Samples;
+
+// ---- The counter: SysTick free-running at the core clock, no interrupt --------
+namespace counter {
+using adrc::board::cortex_m::reg;
+namespace cm = adrc::board::cortex_m;
+constexpr std::uint32_t kMask = cm::kSysTickMaxReload;  // 24-bit down-counter, period 2^24
+
+void start() {
+  reg(cm::kSysTickCsr) = 0U;
+  reg(cm::kSysTickRvr) = kMask;
+  reg(cm::kSysTickCvr) = 0U;
+  reg(cm::kSysTickCsr) = cm::kSysTickClkSourceCpu | cm::kSysTickEnable;
+  // QEMU's SysTick reads 0 until its first reload.
+  while (reg(cm::kSysTickCvr) == 0U) {
+  }
+}
+inline std::uint32_t read() { return reg(cm::kSysTickCvr); }
+}  // namespace counter
+
+// bench/profile.py builds this image with fewer ticks (ADRC_BENCH_MAX_TICKS,
+// a multiple of kChunk) and one replay (ADRC_BENCH_REPEATS) to trace it.
+#ifndef ADRC_BENCH_MAX_TICKS
+#define ADRC_BENCH_MAX_TICKS 1000000
+#endif
+#ifndef ADRC_BENCH_REPEATS
+#define ADRC_BENCH_REPEATS 4
+#endif
+constexpr int kChunk = 250;                   // ticks recorded, then replayed and timed
+constexpr int kRepeats = ADRC_BENCH_REPEATS;  // timed replays per chunk
+constexpr int kMaxTicks = ADRC_BENCH_MAX_TICKS;
+constexpr double kInstructionsPerCount = 1e9 / static_cast<double>(adrc::board::kCounterHz);
+
+template <typename S>
+using StepFn = S (*)(void*, S, S);
+
+template <typename S>
+volatile S g_sink{};
+template <typename S>
+S g_r[kChunk];
+template <typename S>
+S g_y[kChunk];
+
+/// Counts of n calls fn(ctrl, r[k], y[k]); the same code for every fn.
+template <typename S>
+[[gnu::noipa]] std::uint32_t time_calls(StepFn<S> fn, void* ctrl, const S* r, const S* y, int n) {
+  const std::uint32_t start = counter::read();
+  for (int k = 0; k < n; ++k) g_sink<S> = fn(ctrl, r[k], y[k]);
+  const std::uint32_t stop = counter::read();
+  return (start - stop) & counter::kMask;
+}
+
+int g_failures = 0;
+
+void check(bool ok, const char* what) {
+  if (!ok) {
+    ++g_failures;
+    sh::write("FAIL ");
+    sh::write(what);
+    sh::write("\n");
+  }
+}
+
+/// value with `decimals` decimals (0 ... 6), rounded to nearest.
+void write_fixed(double value, int decimals) {
+  if (value < 0.0) {
+    sh::write("-");
+    value = -value;
+  }
+  std::uint64_t scale = 1;
+  for (int i = 0; i < decimals; ++i) scale *= 10U;
+  const auto scaled = static_cast<std::uint64_t>(value * static_cast<double>(scale) + 0.5);
+  sh::write_uint(scaled / scale);
+  if (decimals == 0) return;
+  sh::write(".");
+  for (std::uint64_t digit = scale / 10U; digit > 0U; digit /= 10U) sh::write_uint((scaled / digit) % 10U);
+}
+
+const adrc::bench::StepFootprint& footprint(const char* name) {
+  for (const auto& f : adrc::bench::kStepFootprints) {
+    if (std::strcmp(f.name, name) == 0) return f;
+  }
+  check(false, "a footprint for every step path");
+  return adrc::bench::kStepFootprints[0];
+}
+
+/// Runs the scenario of order `Order` with `Ctrl` and prints its BENCH line.
+template <typename Ctrl, typename Samples, int Order>
+void run(const char* ctrl_name, const char* arith, const char* path, StepFn<typename Samples::Sample> step,
+         StepFn<typename Samples::Sample> empty) {
+  using S = typename Samples::Sample;
+  const OrderScenario& s = adrc::bench::scenario<Order>();
+  const int ticks = s.ticks < kMaxTicks ? s.ticks : kMaxTicks;
+  Ctrl ctrl;
+  check(adrc::bench::configure(ctrl) == adrc::Status::kOk, path);
+
+  adrc::bench::Plant<float> plant(Order, adrc::bench::kSamplePeriod_s);
+  const S r = Samples::from_value(static_cast<float>(adrc::bench::kReference), s.scaling);
+  std::uint64_t step_counts = 0;
+  std::uint64_t empty_counts = 0;
+  bool replay_equal = true;
+  for (int done = 0; done < ticks; done += kChunk) {
+    const Ctrl before = ctrl;
+    S u{};
+    for (int k = 0; k < kChunk; ++k) {  // the closed loop, not timed
+      g_r<S>[k] = r;
+      g_y<S>[k] = Samples::from_value(plant.y(), s.scaling);
+      u = step(&ctrl, r, g_y<S>[k]);
+      plant.advance(Samples::to_value(u, s.scaling));
+    }
+    for (int rep = 0; rep < kRepeats; ++rep) {  // the same calls, timed
+      ctrl = before;
+      step_counts += time_calls<S>(step, &ctrl, g_r<S>, g_y<S>, kChunk);
+    }
+    const S replayed = g_sink<S>;
+    replay_equal = replay_equal && replayed == u;
+    for (int rep = 0; rep < kRepeats; ++rep) {
+      empty_counts += time_calls<S>(empty, &ctrl, g_r<S>, g_y<S>, kChunk);
+    }
+  }
+  const auto calls = static_cast<std::uint64_t>(kRepeats) * static_cast<std::uint64_t>(ticks);
+  const double instructions =
+      static_cast<double>(step_counts - empty_counts) * kInstructionsPerCount / static_cast<double>(calls);
+  const float y_end = plant.y();
+  check(replay_equal, "the timed replay gives the closed loop's commands");
+  check(ticks < s.ticks || (y_end > 0.99F && y_end < 1.01F), "the closed loop settles at r = 1");
+
+  const auto& fp = footprint(path);
+  sh::write("BENCH core=" ADRC_BENCH_CORE " ctrl=");
+  sh::write(ctrl_name);
+  sh::write(" arith=");
+  sh::write(arith);
+  sh::write(" insn_per_step=");
+  write_fixed(instructions, 2);
+  sh::write(" state_bytes=");
+  sh::write_uint(sizeof(Ctrl));
+  sh::write(" code_bytes=");
+  sh::write_uint(fp.code_bytes);
+  sh::write(" stack_bytes=");
+  sh::write_uint(fp.stack_bytes);
+  sh::write("\n# ");
+  sh::write(path);
+  sh::write(": ");
+  sh::write_uint(calls);
+  sh::write(" timed calls; counts: step ");
+  sh::write_uint(step_counts);
+  sh::write(", empty ");
+  sh::write_uint(empty_counts);
+  sh::write("; y at the end ");
+  write_fixed(static_cast<double>(y_end), 6);
+  sh::write(replay_equal ? "; replay equals the closed loop\n" : "; REPLAY DIFFERS\n");
+}
+
+}  // namespace
+
+int main() {
+  adrc::board::init();
+  counter::start();
+  sh::write("adrc benchmark firmware, core " ADRC_BENCH_CORE ", board ");
+  sh::write(adrc::board::kBoardName);
+  sh::write(", counter ");
+  sh::write_uint(adrc::board::kCounterHz);
+  sh::write(" Hz = ");
+  write_fixed(kInstructionsPerCount, 4);
+  sh::write(" instructions per count under -icount shift=0; gcc " __VERSION__ " " ADRC_BENCH_OPT_FLAGS "\n");
+
+  run<adrc::Adrc1f, FloatSamples, 1>("adrc1", "float", "adrc1_float", adrc_bench_step_adrc1_float,
+                                     adrc_bench_empty_float);
+  run<adrc::Adrc2f, FloatSamples, 2>("adrc2", "float", "adrc2_float", adrc_bench_step_adrc2_float,
+                                     adrc_bench_empty_float);
+  run<adrc::Pidf1f, FloatSamples, 1>("pidf1", "float", "pidf1_float", adrc_bench_step_pidf1_float,
+                                     adrc_bench_empty_float);
+  run<adrc::Pidf2f, FloatSamples, 2>("pidf2", "float", "pidf2_float", adrc_bench_step_pidf2_float,
+                                     adrc_bench_empty_float);
+  run<adrc::Q15Adrc<1>, Q15Samples, 1>("adrc1", "q15", "adrc1_q15", adrc_bench_step_adrc1_q15,
+                                       adrc_bench_empty_q15);
+  run<adrc::Q15Adrc<2>, Q15Samples, 2>("adrc2", "q15", "adrc2_q15", adrc_bench_step_adrc2_q15,
+                                       adrc_bench_empty_q15);
+  run<adrc::Q15Pidf<1>, Q15Samples, 1>("pidf1", "q15", "pidf1_q15", adrc_bench_step_pidf1_q15,
+                                       adrc_bench_empty_q15);
+  run<adrc::Q15Pidf<2>, Q15Samples, 2>("pidf2", "q15", "pidf2_q15", adrc_bench_step_pidf2_q15,
+                                       adrc_bench_empty_q15);
+
+  sh::write(g_failures == 0 ? "bench: PASS\n" : "bench: FAIL\n");
+  return g_failures == 0 ? 0 : 1;
+}

@@ -1,0 +1,22 @@
+// bench/firmware/step_footprint.hpp: code and stack size of each step path,
+// taken from the linked image. The build links the benchmark twice with the
+// same object file: first with step_footprint_placeholder.cpp (all zero), then
+// with step_footprint.cpp, which step_footprint.cmake generates from that first
+// image (symbol sizes from nm, calls from objdump, stack from the .su files)
+// and checks again on the final image.
+#pragma once
+
+#include <cstdint>
+
+namespace adrc::bench {
+
+struct StepFootprint {
+  const char* name;           ///< "adrc1_float": the function adrc_bench_step_<name>
+  std::uint32_t code_bytes;   ///< sizes of the step function and every function it calls
+  std::uint32_t stack_bytes;  ///< deepest stack along those calls (.su, else disassembly)
+};
+
+inline constexpr int kStepPaths = 8;
+extern const StepFootprint kStepFootprints[kStepPaths];
+
+}  // namespace adrc::bench

@@ -1,0 +1,11 @@
+// The footprints of the first link (step_footprint.hpp): zero, never printed.
+#include "step_footprint.hpp"
+
+namespace adrc::bench {
+
+const StepFootprint kStepFootprints[kStepPaths] = {
+    {"adrc1_float", 0, 0}, {"adrc2_float", 0, 0}, {"pidf1_float", 0, 0}, {"pidf2_float", 0, 0},
+    {"adrc1_q15", 0, 0},   {"adrc2_q15", 0, 0},   {"pidf1_q15", 0, 0},   {"pidf2_q15", 0, 0},
+};
+
+}  // namespace adrc::bench

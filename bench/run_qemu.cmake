@@ -1,0 +1,43 @@
+# Runs a benchmark image under QEMU and keeps its output.
+#
+#   cmake -DQEMU=<qemu-system-arm> -DMACHINE=<machine> -DELF=<image> -DCORE=<m4f|m0plus>
+#         -DOUT=<file> -P run_qemu.cmake
+#
+# -icount shift=0: one instruction per nanosecond of virtual time, so that
+# SysTick counts instructions; sleep=off: reproducible. Passes when the image
+# exits 0 and printed one well-formed BENCH line for each of the 8 step
+# paths; writes QEMU's version and the image's output to OUT. No timing is
+# asserted.
+cmake_minimum_required(VERSION 3.22)
+foreach(var QEMU MACHINE ELF CORE OUT)
+  if(NOT DEFINED ${var})
+    message(FATAL_ERROR "run_qemu.cmake: -D${var}=... is required")
+  endif()
+endforeach()
+
+execute_process(COMMAND "${QEMU}" --version OUTPUT_VARIABLE version)
+string(REGEX MATCH "^[^\n]*" version "${version}")
+execute_process(
+  COMMAND "${QEMU}" -M "${MACHINE}" -nographic -monitor none -serial null
+          -semihosting-config enable=on,target=native -icount shift=0,sleep=off -kernel "${ELF}"
+  OUTPUT_VARIABLE out ERROR_VARIABLE out RESULT_VARIABLE rc TIMEOUT 600)  # semihosting text is on stderr
+file(WRITE "${OUT}" "${version}\n${out}")
+message("${out}")
+
+set(line_regex "BENCH core=${CORE} ctrl=(adrc1|adrc2|pidf1|pidf2) arith=(float|q15) insn_per_step=[0-9]+(\\.[0-9]+)? state_bytes=[0-9]+ code_bytes=[0-9]+ stack_bytes=[0-9]+")
+string(REPLACE "\n" ";" lines "${out}")
+set(found "")
+foreach(line IN LISTS lines)
+  if(line MATCHES "^${line_regex}$")
+    list(APPEND found "${CMAKE_MATCH_1}/${CMAKE_MATCH_2}")
+  endif()
+endforeach()
+list(REMOVE_DUPLICATES found)
+list(LENGTH found n)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "run_qemu: ${ELF} exited with '${rc}' (0 expected)")
+endif()
+if(NOT n EQUAL 8)
+  message(FATAL_ERROR "run_qemu: ${n} of 8 BENCH lines (${found})")
+endif()
+message("run_qemu: 8 BENCH lines from ${CORE}, kept in ${OUT}")
