@@ -1,6 +1,7 @@
 // adrc/limits.hpp: output magnitude and rate limits shared by all controllers.
 #pragma once
 
+#include <cstdint>
 #include <limits>
 
 #include "adrc/internal/constexpr_math.hpp"
@@ -75,6 +76,26 @@ template <typename T>
 /// True when all three are finite, in one comparison: x - x is 0 for every
 /// finite x and NaN for NaN and +-infinity, and a NaN survives the sum (IEEE
 /// arithmetic; the library is never built with -ffast-math).
+#if defined(__arm__) && !defined(__ARM_FP)
+// Soft-float cores (Cortex-M0+): test the exponent bits as integers instead,
+// a few instructions where three library subtractions cost hundreds.
+template <typename T>
+[[nodiscard]] constexpr bool finite_bits(T x) {
+  if constexpr (sizeof(T) == 4) {
+    return ((__builtin_bit_cast(std::uint32_t, x) >> 23) & 0xFFU) != 0xFFU;
+  } else {
+    return ((__builtin_bit_cast(std::uint64_t, x) >> 52) & 0x7FFU) != 0x7FFU;
+  }
+}
+template <typename T>
+[[nodiscard]] constexpr bool finite_samples(T a, T b, T c) {
+  return finite_bits(a) & finite_bits(b) & finite_bits(c);
+}
+template <typename T>
+[[nodiscard]] constexpr bool finite_samples(T a, T b) {
+  return finite_bits(a) & finite_bits(b);
+}
+#else
 template <typename T>
 [[nodiscard]] constexpr bool finite_samples(T a, T b, T c) {
   return (a - a) + (b - b) + (c - c) == T(0);
@@ -83,6 +104,7 @@ template <typename T>
 [[nodiscard]] constexpr bool finite_samples(T a, T b) {
   return (a - a) + (b - b) == T(0);
 }
+#endif
 
 }  // namespace internal
 }  // namespace adrc

@@ -63,6 +63,19 @@ int main() {
   check(p2.configure(d2, kH) == adrc::Status::kOk, "pidf2 float configures");
   check_rel(static_cast<double>(settle(2, 20000, [&](float y) { return p2.step(1.0F, y); })), 1.0, 1e-3, "pidf2 float settles");
 
+  // Non-finite input on the target's own float arithmetic (soft-float on the
+  // Cortex-M0+ tests the exponent bits): the last command comes back, the fault is raised.
+  const float nan = __builtin_nanf("");
+  const float inf = __builtin_inff();
+  const float last = a1.applied_command();
+  check(a1.step(1.0F, nan) == last && a1.fault(), "adrc1 float rejects NaN");
+  a1.clear_fault();
+  check(a2.step(inf, 0.5F) == a2.applied_command() && a2.fault(), "adrc2 float rejects infinity");
+  check(p1.step(1.0F, -inf) == p1.applied_command() && p1.fault(), "pidf1 float rejects -infinity");
+  check(p2.step(1.0F, 0.5F, nan) == p2.applied_command() && p2.fault(), "pidf2 float rejects a NaN feed-forward");
+  const float u_next = a1.step(1.0F, 1.0F);
+  check(u_next == u_next && u_next - u_next == 0.0F && !a1.fault(), "adrc1 float recovers with a finite command");
+
   const adrc::Q15 r = adrc::Q15::from_double(1.0 / scaling.y_full_scale);
   auto q15_step = [&](auto& ctrl) {
     return [&](float y) {
