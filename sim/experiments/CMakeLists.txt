@@ -12,3 +12,9 @@ endfunction()
 
 adrc_sim_experiment(refpath_error)
 adrc_sim_experiment(sample_period_bound)
+
+# The data of the paper's figures (docs/paper-reproduction.md), drawn by
+# plot_paper.py; sim/experiments/paper_figures.sh <build-dir> runs both.
+adrc_sim_experiment(paper_data)
+target_link_libraries(paper_data PRIVATE adrc_tools)
+adrc_sim_experiment(exact_vs_paper_pidf)

@@ -1,0 +1,27 @@
+# The `adrc` command line (adrc tune, adrc sim) and the library it shares with
+# sim/experiments (closed-loop runs with the runtime controllers, design
+# reports). Host only; CLI11 and nlohmann-json are dependencies of these
+# tools, never of the core.
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json 3.2 REQUIRED)
+
+add_library(adrc_tools STATIC
+  src/usage_error.cpp
+  src/closed_loop_run.cpp
+  src/design_report.cpp)
+target_include_directories(adrc_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(adrc_tools PUBLIC adrc::sim nlohmann_json::nlohmann_json)
+if(TARGET adrc_warnings)
+  target_link_libraries(adrc_tools PRIVATE adrc_warnings)
+endif()
+
+add_executable(adrc main.cpp cli_options.cpp)
+target_link_libraries(adrc PRIVATE adrc_tools CLI11::CLI11)
+target_compile_definitions(adrc PRIVATE ADRC_VERSION="${PROJECT_VERSION}")
+if(TARGET adrc_warnings)
+  target_link_libraries(adrc PRIVATE adrc_warnings)
+endif()
+
+if(ADRC_INSTALL)
+  install(TARGETS adrc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()

@@ -1,0 +1,251 @@
+// Option parsing of the `adrc` command line (CLI11).
+#include "cli_options.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <sstream>
+
+#include "adrc_tools/usage_error.hpp"
+
+namespace adrc::tools::cli {
+namespace {
+
+/// Largest number of ticks `adrc sim` writes (about 1 GB of CSV).
+constexpr double kMaxTicks = 1e7;
+
+/// Parses the whole string as a finite double (overflow gives infinity, so it fails).
+bool parse_finite(const std::string& s, double& out) {
+  if (s.empty()) return false;
+  char* end = nullptr;
+  out = std::strtod(s.c_str(), &end);
+  return end == s.c_str() + s.size() && std::isfinite(out);
+}
+
+std::string after(const std::string& text, const std::string& marker) {
+  const auto pos = text.find(marker);
+  return pos == std::string::npos ? std::string() : text.substr(pos + marker.size());
+}
+
+std::string one_line(std::string s) {
+  for (char& c : s) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  while (!s.empty() && s.back() == ' ') s.pop_back();
+  return s;
+}
+
+}  // namespace
+
+CLI::Option* CommandLine::add_number(CLI::App* sub, const std::string& name, double& value, const std::string& help,
+                                     Range range) {
+  const char* allowed = range == Range::kPositive   ? "a finite number > 0"
+                        : range == Range::kNonZero  ? "a finite non-zero number"
+                        : range == Range::kNonNegative ? "a finite number >= 0"
+                                                    : "a finite number";
+  const char* type = range == Range::kPositive      ? "X>0"
+                     : range == Range::kNonZero     ? "X!=0"
+                     : range == Range::kNonNegative ? "X>=0"
+                                                    : "X";
+  allowed_[name] = allowed;
+  auto check = [range, allowed](std::string& s) -> std::string {
+    double x = 0.0;
+    bool ok = parse_finite(s, x);
+    if (ok && range == Range::kPositive) ok = x > 0.0;
+    if (ok && range == Range::kNonZero) ok = x != 0.0;
+    if (ok && range == Range::kNonNegative) ok = x >= 0.0;
+    return ok ? std::string() : "got '" + s + "'; allowed: " + allowed;
+  };
+  return sub->add_option(name, value, help)->check(CLI::Validator(check, "", ""))->type_name(type);
+}
+
+CLI::Option* CommandLine::add_order(CLI::App* sub, const std::string& name, int& value, const std::string& help) {
+  allowed_[name] = "1 or 2";
+  auto check = [](std::string& s) -> std::string {
+    return s == "1" || s == "2" ? std::string() : "got '" + s + "'; allowed: 1 or 2";
+  };
+  return sub->add_option(name, value, help)->check(CLI::Validator(check, "", ""))->type_name("1|2");
+}
+
+CLI::Option* CommandLine::add_choice(CLI::App* sub, const std::string& name, std::string& value,
+                                     const std::string& help, const std::vector<std::string>& choices) {
+  std::string list;
+  for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
+  allowed_[name] = "one of " + list;
+  auto check = [choices, list](std::string& s) -> std::string {
+    for (const auto& c : choices) {
+      if (s == c) return {};
+    }
+    return "got '" + s + "'; allowed: one of " + list;
+  };
+  std::string type;
+  for (const auto& c : choices) type += (type.empty() ? "" : "|") + c;
+  return sub->add_option(name, value, help)->check(CLI::Validator(check, "", ""))->type_name(type);
+}
+
+void CommandLine::add_design_options(CLI::App* sub) {
+  add_order(sub, "--order", order_, "order of the ADRC model y^(n) = f + b0 u")->required();
+  add_number(sub, "--tsettle", tsettle_, "desired 2 % settling time of the closed loop, s", Range::kPositive)->required();
+  add_number(sub, "--g", g_, "observer factor: observer poles g times faster than the loop", Range::kPositive)
+      ->required();
+  add_number(sub, "--b0", b0_, "input gain b0 of the model", Range::kNonZero)->required();
+}
+
+CommandLine::CommandLine()
+    : app_("adrc: linear ADRC by bandwidth tuning, its PIDF equivalent, and closed-loop simulation with the "
+           "runtime controllers of the adrc library (docs/theory.md, docs/controllers.md)",
+           "adrc") {
+  app_.set_version_flag("--version", std::string(ADRC_VERSION));
+  app_.require_subcommand(1, 1);
+
+  tune_ = app_.add_subcommand("tune", "print the ADRC gains, the PIDF equivalent, the discrete observer and the Q15 "
+                                      "coefficients of a design");
+  add_design_options(tune_);
+  add_number(tune_, "--h", h_, "sample period, s: adds the discrete observer", Range::kPositive);
+  auto* ys = add_number(tune_, "--y-scale", y_scale_, "Q15 full scale of y and r (needs --u-scale and --h)",
+                        Range::kPositive);
+  auto* us = add_number(tune_, "--u-scale", u_scale_, "Q15 full scale of u (needs --y-scale and --h)", Range::kPositive);
+  ys->needs(us);
+  us->needs(ys);
+  ys->needs(tune_->get_option("--h"));
+  us->needs(tune_->get_option("--h"));
+  add_number(tune_, "--umin", umin_, "lower command limit, units of u (Q15 design and --emit cpp)", Range::kAny);
+  add_number(tune_, "--umax", umax_, "upper command limit, units of u (Q15 design and --emit cpp)", Range::kAny);
+  auto* json = tune_->add_flag("--json", json_, "print one JSON object instead of text");
+  auto* emit = add_choice(tune_, "--emit", emit_, "print a constexpr C++ configuration for firmware", {"cpp"});
+  json->excludes(emit);
+  emit->excludes(json);
+
+  sim_ = app_.add_subcommand("sim", "simulate a step response tick by tick with a runtime controller; prints CSV "
+                                    "k,t,r,y,u (semantics of tests/golden/README.md)");
+  add_design_options(sim_);
+  add_number(sim_, "--h", h_, "sample period (tick), s", Range::kPositive)->required();
+  add_order(sim_, "--plant-order", plant_order_, "plant: 1 = K/(T s + 1), 2 = K/(T^2 s^2 + 2 D T s + 1)")->required();
+  add_number(sim_, "--K", k_, "plant gain K", Range::kAny)->required();
+  add_number(sim_, "--T", t_, "plant time constant T, s", Range::kPositive)->required();
+  add_number(sim_, "--D", d_, "plant damping D (plant order 2 only; default 1)", Range::kNonNegative);
+  add_number(sim_, "--r", r_, "reference step, applied from t = 0", Range::kAny)->required();
+  add_number(sim_, "--duration", duration_, "simulated time, s: ticks k = 0 .. round(duration / h)", Range::kPositive)
+      ->required();
+  add_number(sim_, "--umin", umin_, "lower command limit, units of u (default: none)", Range::kAny);
+  add_number(sim_, "--umax", umax_, "upper command limit, units of u (default: none)", Range::kAny);
+  add_choice(sim_, "--controller", controller_,
+             "adrc (adrc::Adrc), pidf (adrc::Pidf, the PIDF equivalent), suggested (the paper's comparison "
+             "PI/PID, ZOH-discretised, double only, no anti-windup)",
+             {"adrc", "pidf", "suggested"})
+      ->required();
+  add_choice(sim_, "--arith", arith_,
+             "double or float (adrc::Adrc<T, N>, adrc::Pidf<T, N>), q15 (adrc::Q15Adrc<N>, adrc::Q15Pidf<N>)",
+             {"double", "float", "q15"})
+      ->required();
+  add_number(sim_, "--y-scale", y_scale_,
+             "Q15 full scale of y and r (q15 only; default: 2 x the largest |y| or |r| of the double run)",
+             Range::kPositive);
+  add_number(sim_, "--u-scale", u_scale_,
+             "Q15 full scale of u (q15 only; default: 2 x the largest |u| of the double run, at least the limits)",
+             Range::kPositive);
+  allowed_["--output"] = "a file name, or - for stdout";
+  sim_->add_option("-o,--output", output_, "write the CSV to this file instead of stdout")->type_name("FILE");
+}
+
+TuneArgs CommandLine::tune_args() const {
+  TuneArgs a;
+  a.request.design = {order_, tsettle_, g_, b0_};
+  if (tune_->count("--h") != 0) a.request.sample_period_s = h_;
+  if (tune_->count("--y-scale") != 0) a.request.scaling = Q15Scaling{y_scale_, u_scale_};
+  if (tune_->count("--umin") != 0) a.request.limits.u_min = umin_;
+  if (tune_->count("--umax") != 0) a.request.limits.u_max = umax_;
+  a.json = json_;
+  a.emit = emit_;
+  check(a.request);
+  return a;
+}
+
+SimArgs CommandLine::sim_args() const {
+  SimArgs a;
+  RunSpec& s = a.spec;
+  s.design = {order_, tsettle_, g_, b0_};
+  s.sample_period_s = h_;
+  if (plant_order_ == 1 && sim_->count("--D") != 0) {
+    throw UsageError("--D", "the damping applies to --plant-order 2 only; allowed: no --D with --plant-order 1");
+  }
+  a.plant = {plant_order_, k_, t_, d_};
+  s.plant = make_plant(a.plant);
+  s.r = r_;
+  s.duration_s = duration_;
+  if (duration_ / h_ > kMaxTicks) {
+    throw UsageError("--duration", "too long; allowed: duration / h <= " + format_number(kMaxTicks) + " ticks");
+  }
+  if (sim_->count("--umin") != 0) s.u_min = umin_;
+  if (sim_->count("--umax") != 0) s.u_max = umax_;
+  s.controller = controller_ == "adrc" ? ControllerKind::kAdrc
+                 : controller_ == "pidf" ? ControllerKind::kPidf
+                                         : ControllerKind::kSuggested;
+  s.arithmetic = arith_ == "double" ? Arithmetic::kDouble : arith_ == "float" ? Arithmetic::kFloat : Arithmetic::kQ15;
+  for (const char* name : {"--y-scale", "--u-scale"}) {
+    if (sim_->count(name) != 0 && s.arithmetic != Arithmetic::kQ15) {
+      throw UsageError(name, "a Q15 full scale, but the run is not Q15; allowed: only with --arith q15");
+    }
+  }
+  if (sim_->count("--y-scale") != 0) s.y_full_scale = y_scale_;
+  if (sim_->count("--u-scale") != 0) s.u_full_scale = u_scale_;
+  a.output = output_;
+  return a;
+}
+
+std::string CommandLine::selected_name() const {
+  if (tune_->parsed()) return "adrc tune";
+  if (sim_->parsed()) return "adrc sim";
+  return "adrc";
+}
+
+std::string CommandLine::allowed_for(const std::string& name) const {
+  const auto it = allowed_.find(name);
+  return it == allowed_.end() ? std::string() : "; allowed: " + it->second;
+}
+
+std::string CommandLine::describe(const CLI::ParseError& e) const {
+  const std::string what = one_line(e.what());
+  const std::string help = "'" + selected_name() + " --help'";
+  if (dynamic_cast<const CLI::ExtrasError*>(&e) != nullptr) {
+    // CLI11 lists the extra arguments last first; name an option among them if there is one.
+    std::istringstream args(after(what, "expected: "));
+    std::string name, token;
+    while (args >> token) {
+      if (name.empty() || (token[0] == '-' && name[0] != '-')) name = token;
+    }
+    return (name.empty() ? what : name + ": unknown option or argument") + "; allowed: the options listed by " + help;
+  }
+  if (dynamic_cast<const CLI::RequiredError*>(&e) != nullptr) {
+    if (what.rfind("A subcommand", 0) == 0 || what.rfind("Requires", 0) == 0) {
+      return "a subcommand is required; allowed: tune, sim (see 'adrc --help')";
+    }
+    const std::string name = what.substr(0, what.find(' '));
+    return name + ": missing (required)" + allowed_for(name);
+  }
+  if (dynamic_cast<const CLI::ArgumentMismatch*>(&e) != nullptr) {
+    const std::string name = what.substr(0, what.find(':'));
+    if (what.find("At Most") != std::string::npos) return name + ": given more than once; allowed: once";
+    if (what.find("missing") != std::string::npos) return name + ": missing value" + allowed_for(name);
+    return what;
+  }
+  if (dynamic_cast<const CLI::ConversionError*>(&e) != nullptr) {
+    const std::string rest = after(what, "Could not convert: ");
+    const std::string name = rest.substr(0, rest.find(' '));
+    if (!name.empty()) return name + ": not a valid value (" + rest + ")" + allowed_for(name);
+    return what;
+  }
+  if (dynamic_cast<const CLI::RequiresError*>(&e) != nullptr) {
+    const std::string name = what.substr(0, what.find(' '));
+    return name + ": given without " + after(what, " requires ") + "; allowed: only together with " +
+           after(what, " requires ");
+  }
+  if (dynamic_cast<const CLI::ExcludesError*>(&e) != nullptr) {
+    const std::string name = what.substr(0, what.find(' '));
+    return name + ": cannot be combined with " + after(what, " excludes ") + "; allowed: one of the two";
+  }
+  if (dynamic_cast<const CLI::ValidationError*>(&e) != nullptr) return what;  // "--name: got 'x'; allowed: ..."
+  return what + "; see " + help;
+}
+
+}  // namespace adrc::tools::cli

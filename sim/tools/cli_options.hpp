@@ -1,0 +1,71 @@
+// sim/tools/cli_options.hpp: the options of `adrc tune` and `adrc sim`
+// (CLI11), their checks, and the one-line error text for what CLI11 rejects.
+// Every number is checked before CLI11 converts it: a finite number in the
+// option's range, else an error that names the option and what it allows.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "adrc_tools/closed_loop_run.hpp"
+#include "adrc_tools/design_report.hpp"
+
+namespace adrc::tools::cli {
+
+/// What `adrc tune` was given.
+struct TuneArgs {
+  TuneRequest request;
+  bool json = false;
+  std::string emit;  ///< "" or "cpp"
+};
+
+/// What `adrc sim` was given.
+struct SimArgs {
+  RunSpec spec;
+  PlantSpec plant;
+  std::string output;  ///< "" or "-": stdout
+};
+
+/// Adds the subcommands; the parsed values land in `tune` and `sim` once
+/// finish_tune() / finish_sim() have run after a successful parse.
+class CommandLine {
+ public:
+  CommandLine();
+  CLI::App& app() { return app_; }
+  [[nodiscard]] bool tune_selected() const { return tune_->parsed(); }
+  [[nodiscard]] bool sim_selected() const { return sim_->parsed(); }
+  /// Collects the parsed values (optional options, cross-option checks);
+  /// throws UsageError.
+  [[nodiscard]] TuneArgs tune_args() const;
+  [[nodiscard]] SimArgs sim_args() const;
+  /// The one-line message for a CLI11 parse error, naming the option and
+  /// what it allows.
+  [[nodiscard]] std::string describe(const CLI::ParseError& error) const;
+  /// "adrc tune", "adrc sim" or "adrc".
+  [[nodiscard]] std::string selected_name() const;
+
+ private:
+  enum class Range { kAny, kPositive, kNonZero, kNonNegative };
+  void add_design_options(CLI::App* sub);
+  CLI::Option* add_number(CLI::App* sub, const std::string& name, double& value, const std::string& help, Range range);
+  CLI::Option* add_order(CLI::App* sub, const std::string& name, int& value, const std::string& help);
+  CLI::Option* add_choice(CLI::App* sub, const std::string& name, std::string& value, const std::string& help,
+                          const std::vector<std::string>& choices);
+  [[nodiscard]] std::string allowed_for(const std::string& name) const;
+
+  CLI::App app_;
+  std::map<std::string, std::string> allowed_;  ///< option name -> what it allows
+  CLI::App* tune_ = nullptr;
+  CLI::App* sim_ = nullptr;
+  // Raw values; presence is read from the CLI::Option counts.
+  int order_ = 1, plant_order_ = 1;
+  double tsettle_ = 0, g_ = 0, b0_ = 0, h_ = 0, y_scale_ = 0, u_scale_ = 0, umin_ = 0, umax_ = 0;
+  double k_ = 0, t_ = 0, d_ = 1, r_ = 0, duration_ = 0;
+  bool json_ = false;
+  std::string emit_, controller_, arith_, output_;
+};
+
+}  // namespace adrc::tools::cli

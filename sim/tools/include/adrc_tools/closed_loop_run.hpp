@@ -1,0 +1,89 @@
+// adrc_tools/closed_loop_run.hpp: one closed-loop step experiment, tick by
+// tick, with the semantics of tests/golden/README.md (adrc_sim::simulate_discrete:
+// plant discretised exactly by ZOH, all states zero at k = 0, u(k) from r(k)
+// and y(k), the limited u held over the tick and seen by the controller).
+//
+// The controller is a runtime controller of the core (adrc::Adrc<T, N> and
+// adrc::Pidf<T, N> in double or float, adrc::Q15Adrc<N> and adrc::Q15Pidf<N>
+// with y and r quantised to Q15) or the paper's comparison controller
+// (adrc_sim::suggested_pi / suggested_pid, discretised by ZOH, double only).
+// Host-only: allocates, throws UsageError.
+#pragma once
+
+#include <cstddef>
+#include <cstdio>
+#include <optional>
+
+#include "adrc/q15_design.hpp"
+#include "adrc/tuning.hpp"
+#include "adrc_sim/simulate.hpp"
+#include "adrc_sim/state_space.hpp"
+
+namespace adrc::tools {
+
+enum class ControllerKind {
+  kAdrc,       ///< adrc::Adrc / adrc::Q15Adrc
+  kPidf,       ///< adrc::Pidf / adrc::Q15Pidf with the paper's equivalent gains
+  kSuggested,  ///< the paper's comparison PI (order 1) or PID (order 2)
+};
+enum class Arithmetic { kDouble, kFloat, kQ15 };
+
+/// The plants of the paper's text: K / (T s + 1) (order 1) and
+/// K / (T^2 s^2 + 2 D T s + 1) (order 2), T in seconds.
+struct PlantSpec {
+  int order = 1;
+  double gain = 1.0;
+  double time_constant_s = 1.0;
+  double damping = 1.0;  ///< order 2 only
+};
+[[nodiscard]] adrc_sim::StateSpace make_plant(const PlantSpec& plant);
+
+/// The paper's comparison controller for the design's order as a discrete
+/// two-input controller [r, y] -> u: the continuous state space of
+/// adrc_sim::suggested_pi / suggested_pid discretised by ZOH (its inputs held
+/// over each tick), u(k) = C x(k) + D [r(k), y(k)].
+[[nodiscard]] adrc_sim::StateSpace suggested_discrete(int order, double sample_period_s);
+
+struct RunSpec {
+  AdrcDesign design;
+  double sample_period_s = 1e-3;
+  adrc_sim::StateSpace plant;  ///< continuous, strictly proper, SISO
+  double r = 1.0;              ///< step size, applied from k = 0
+  double duration_s = 1.0;     ///< ticks k = 0 .. round(duration_s / h)
+  std::optional<double> u_min, u_max;  ///< magnitude limits, units of u
+  ControllerKind controller = ControllerKind::kAdrc;
+  Arithmetic arithmetic = Arithmetic::kDouble;
+  /// Q15 full scales; each one not given defaults to default_q15_scaling().
+  std::optional<double> y_full_scale, u_full_scale;
+};
+
+struct RunResult {
+  adrc_sim::Trajectory trajectory;  ///< y is the plant output, u the applied command
+  std::optional<Q15Scaling> scaling;  ///< the full scales used (Q15 runs)
+};
+
+/// Number of ticks of a run: round(duration / h) + 1.
+[[nodiscard]] std::size_t tick_count(double duration_s, double sample_period_s);
+
+/// The default Q15 full scales for a run: twice the largest |y| or |r| and
+/// twice the largest |u| of the same controller in double (1 where that is
+/// 0); U is raised to the largest finite |limit| so that the limits fit.
+[[nodiscard]] Q15Scaling default_q15_scaling(const RunSpec& spec);
+
+/// Runs the experiment. Throws UsageError naming the option at fault when the
+/// core rejects the design, the limits or the Q15 scaling.
+[[nodiscard]] RunResult run_closed_loop(const RunSpec& spec);
+
+/// CSV with the header `k,t,r,y,u`, one row per tick, numbers in %.17g.
+void write_csv(std::FILE* out, const adrc_sim::Trajectory& trajectory);
+
+/// Step-response figures of merit for a constant reference r != 0.
+struct StepMetrics {
+  double overshoot_pct = 0.0;     ///< max(0, max((y - r) sign r)) / |r| * 100
+  double settling_time_s = 0.0;   ///< first t after which |y - r| <= band |r| stays; NaN if not within the run
+  double iae = 0.0;               ///< sum |r - y| h (rectangle rule), units of y times s
+};
+[[nodiscard]] StepMetrics step_metrics(const adrc_sim::Trajectory& trajectory, double sample_period_s,
+                                       double band = 0.02);
+
+}  // namespace adrc::tools

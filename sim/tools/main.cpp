@@ -1,0 +1,80 @@
+// adrc: the host command line of the adrc library.
+//   adrc tune  --order N --tsettle S --g G --b0 B [--h H] [--y-scale Y --u-scale U] [--json | --emit cpp]
+//   adrc sim   --order N --tsettle S --g G --b0 B --h H --plant-order M --K K --T T [--D D] --r R
+//              --duration D [--umin U --umax U] --controller adrc|pidf|suggested --arith double|float|q15
+//              [--y-scale Y --u-scale U] [-o FILE]
+// Invalid input exits with status 2 and one line on stderr that names the
+// option and what it allows; `adrc <subcommand> --help` lists the options.
+#include <cstdio>
+#include <exception>
+#include <memory>
+#include <string>
+
+#include "adrc_tools/closed_loop_run.hpp"
+#include "adrc_tools/design_report.hpp"
+#include "adrc_tools/usage_error.hpp"
+#include "cli_options.hpp"
+
+namespace {
+
+constexpr int kUsageExit = 2;
+
+std::string command_line_of(int argc, char** argv) {
+  std::string s = "adrc";
+  for (int i = 1; i < argc; ++i) s += std::string(" ") + argv[i];
+  return s;
+}
+
+int run_tune(const adrc::tools::cli::TuneArgs& a, const std::string& command_line) {
+  if (a.json) {
+    std::printf("%s\n", adrc::tools::tune_json(a.request).dump(2).c_str());
+  } else if (a.emit == "cpp") {
+    std::fputs(adrc::tools::tune_cpp(a.request, command_line).c_str(), stdout);
+  } else {
+    std::fputs(adrc::tools::tune_text(a.request).c_str(), stdout);
+  }
+  return 0;
+}
+
+int run_sim(const adrc::tools::cli::SimArgs& a) {
+  const adrc::tools::RunResult result = adrc::tools::run_closed_loop(a.spec);
+  if (a.output.empty() || a.output == "-") {
+    adrc::tools::write_csv(stdout, result.trajectory);
+    return 0;
+  }
+  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(a.output.c_str(), "w"), &std::fclose);
+  if (!file) throw adrc::tools::UsageError("--output", "cannot open '" + a.output + "' for writing; allowed: a writable file, or - for stdout");
+  adrc::tools::write_csv(file.get(), result.trajectory);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  adrc::tools::cli::CommandLine cli;
+  if (argc > 1 && argv[1][0] != '-' && std::string(argv[1]) != "tune" && std::string(argv[1]) != "sim") {
+    std::fprintf(stderr, "adrc: %s: unknown subcommand; allowed: tune, sim (see 'adrc --help')\n", argv[1]);
+    return kUsageExit;
+  }
+  try {
+    cli.app().parse(argc, argv);
+  } catch (const CLI::CallForVersion&) {
+    std::printf("adrc %s\n", ADRC_VERSION);
+    return 0;
+  } catch (const CLI::Success& e) {  // --help
+    return cli.app().exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "%s: %s\n", cli.selected_name().c_str(), cli.describe(e).c_str());
+    return kUsageExit;
+  }
+  try {
+    if (cli.tune_selected()) return run_tune(cli.tune_args(), command_line_of(argc, argv));
+    return run_sim(cli.sim_args());
+  } catch (const adrc::tools::UsageError& e) {
+    std::fprintf(stderr, "%s: %s\n", cli.selected_name().c_str(), e.what());
+    return kUsageExit;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: error: %s\n", cli.selected_name().c_str(), e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,228 @@
+// The closed-loop runner of the host tools: picks the runtime controller for
+// the arithmetic and order, configures it (errors become UsageError) and
+// hands it to adrc_sim::simulate_discrete.
+#include "adrc_tools/closed_loop_run.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <type_traits>
+#include <vector>
+
+#include "adrc/adrc.hpp"
+#include "adrc/fixed_point.hpp"
+#include "adrc/pidf.hpp"
+#include "adrc/q15_controllers.hpp"
+#include "adrc_sim/controllers.hpp"
+#include "adrc_sim/discretize.hpp"
+#include "adrc_sim/plants.hpp"
+#include "adrc_tools/usage_error.hpp"
+
+namespace adrc::tools {
+namespace {
+
+/// A float controller seen by the double-precision simulation.
+template <typename Ctrl>
+struct FloatAdaptor {
+  Ctrl* ctrl;
+  double step(double r, double y) {
+    return static_cast<double>(ctrl->step(static_cast<float>(r), static_cast<float>(y)));
+  }
+};
+
+/// A Q15 controller: r and y quantised (round to nearest, saturated), the
+/// applied Q15 command converted back to units of u.
+template <typename Ctrl>
+struct Q15Adaptor {
+  Ctrl* ctrl;
+  Q15Scaling scaling;
+  double step(double r, double y) {
+    const Q15 rq = Q15::from_double(r / scaling.y_full_scale);
+    const Q15 yq = Q15::from_double(y / scaling.y_full_scale);
+    return ctrl->step(rq, yq).to_double() * scaling.u_full_scale;
+  }
+};
+
+template <typename T>
+OutputLimits<T> limits_of(const RunSpec& s) {
+  OutputLimits<T> l;
+  if (s.u_min) l.u_min = static_cast<T>(*s.u_min);
+  if (s.u_max) l.u_max = static_cast<T>(*s.u_max);
+  return l;
+}
+
+adrc_sim::Limits sim_limits_of(const RunSpec& s) {
+  adrc_sim::Limits l;
+  if (s.u_min) l.umin = *s.u_min;
+  if (s.u_max) l.umax = *s.u_max;
+  return l;
+}
+
+void require_ok(Status status, const RunSpec& s) {
+  if (status == Status::kOk) return;
+  if (status == Status::kInvalidLimits) throw UsageError("--umin/--umax", "umin is not below umax; allowed: limits with umin < umax");
+  throw design_error(status, s.design);
+}
+
+template <typename Ctrl>
+adrc_sim::Trajectory simulate(Ctrl& ctrl, const RunSpec& s) {
+  return adrc_sim::simulate_discrete(ctrl, s.plant, s.sample_period_s, tick_count(s.duration_s, s.sample_period_s),
+                                     s.r, sim_limits_of(s));
+}
+
+template <typename T, int N>
+adrc_sim::Trajectory run_floating(const RunSpec& s) {
+  const double h = s.sample_period_s;
+  if (s.controller == ControllerKind::kAdrc) {
+    Adrc<T, N> ctrl;
+    require_ok(ctrl.configure(s.design, h, limits_of<T>(s)), s);
+    if constexpr (std::is_same_v<T, double>) {
+      return simulate(ctrl, s);
+    } else {
+      FloatAdaptor<Adrc<T, N>> a{&ctrl};
+      return simulate(a, s);
+    }
+  }
+  Pidf<T, N> ctrl;
+  PidfOptions<T> options;
+  options.limits = limits_of<T>(s);
+  require_ok(ctrl.configure(s.design, h, options), s);
+  if constexpr (std::is_same_v<T, double>) {
+    return simulate(ctrl, s);
+  } else {
+    FloatAdaptor<Pidf<T, N>> a{&ctrl};
+    return simulate(a, s);
+  }
+}
+
+template <int N>
+adrc_sim::Trajectory run_q15(const RunSpec& s, const Q15Scaling& scaling) {
+  const double h = s.sample_period_s;
+  const OutputLimits<double> limits = limits_of<double>(s);
+  if (s.controller == ControllerKind::kAdrc) {
+    const auto design = design_q15_adrc<N>(s.design, h, scaling, limits);
+    if (design.status != Status::kOk) throw q15_error(design.status, "ADRC", scaling.y_full_scale, scaling.u_full_scale);
+    Q15Adrc<N> ctrl;
+    (void)ctrl.configure(design);
+    Q15Adaptor<Q15Adrc<N>> a{&ctrl, scaling};
+    return simulate(a, s);
+  }
+  const auto design = design_q15_pidf<N>(s.design, h, scaling, limits);
+  if (design.status != Status::kOk) throw q15_error(design.status, "PIDF", scaling.y_full_scale, scaling.u_full_scale);
+  Q15Pidf<N> ctrl;
+  (void)ctrl.configure(design);
+  Q15Adaptor<Q15Pidf<N>> a{&ctrl, scaling};
+  return simulate(a, s);
+}
+
+double largest_abs(const std::vector<double>& v) {
+  double m = 0.0;
+  for (double x : v) m = std::max(m, std::fabs(x));
+  return m;
+}
+
+}  // namespace
+
+adrc_sim::StateSpace make_plant(const PlantSpec& p) {
+  return p.order == 1 ? adrc_sim::first_order_plant(p.gain, p.time_constant_s)
+                      : adrc_sim::second_order_plant(p.gain, p.time_constant_s, p.damping);
+}
+
+adrc_sim::StateSpace suggested_discrete(int order, double sample_period_s) {
+  return adrc_sim::zoh(order == 1 ? adrc_sim::suggested_pi() : adrc_sim::suggested_pid(), sample_period_s);
+}
+
+std::size_t tick_count(double duration_s, double sample_period_s) {
+  return static_cast<std::size_t>(std::llround(duration_s / sample_period_s)) + 1;
+}
+
+Q15Scaling default_q15_scaling(const RunSpec& spec) {
+  RunSpec in_double = spec;
+  in_double.arithmetic = Arithmetic::kDouble;
+  const adrc_sim::Trajectory t = run_closed_loop(in_double).trajectory;
+  const double y_max = std::max(largest_abs(t.y), std::fabs(spec.r));
+  const double u_max = largest_abs(t.u);
+  Q15Scaling scaling{y_max > 0.0 ? 2.0 * y_max : 1.0, u_max > 0.0 ? 2.0 * u_max : 1.0};
+  for (const auto& limit : {spec.u_min, spec.u_max}) {
+    if (limit) scaling.u_full_scale = std::max(scaling.u_full_scale, std::fabs(*limit));
+  }
+  return scaling;
+}
+
+RunResult run_closed_loop(const RunSpec& s) {
+  const Status status = validate(s.design, s.sample_period_s);
+  if (status != Status::kOk) throw design_error(status, s.design);
+  if (s.u_min && s.u_max && !(*s.u_min < *s.u_max)) {
+    throw UsageError("--umin/--umax", "umin is not below umax; allowed: limits with umin < umax");
+  }
+  const bool order1 = s.design.order == 1;
+  RunResult out;
+  if (s.controller == ControllerKind::kSuggested) {
+    if (s.arithmetic != Arithmetic::kDouble) {
+      throw UsageError("--arith", "the suggested controller runs in double only (it has no float or Q15 runtime); allowed: double");
+    }
+    adrc_sim::LinearController ctrl(suggested_discrete(s.design.order, s.sample_period_s));
+    out.trajectory = simulate(ctrl, s);
+    return out;
+  }
+  switch (s.arithmetic) {
+    case Arithmetic::kDouble:
+      out.trajectory = order1 ? run_floating<double, 1>(s) : run_floating<double, 2>(s);
+      break;
+    case Arithmetic::kFloat:
+      out.trajectory = order1 ? run_floating<float, 1>(s) : run_floating<float, 2>(s);
+      break;
+    case Arithmetic::kQ15: {
+      Q15Scaling scaling{};
+      if (s.y_full_scale && s.u_full_scale) {
+        scaling = {*s.y_full_scale, *s.u_full_scale};
+      } else {
+        scaling = default_q15_scaling(s);
+        if (s.y_full_scale) scaling.y_full_scale = *s.y_full_scale;
+        if (s.u_full_scale) scaling.u_full_scale = *s.u_full_scale;
+      }
+      if (!std::isfinite(scaling.y_full_scale) || !std::isfinite(scaling.u_full_scale)) {
+        throw UsageError("--y-scale/--u-scale",
+                         "the double run diverges, so there is no default full scale; allowed: --y-scale and --u-scale given");
+      }
+      out.trajectory = order1 ? run_q15<1>(s, scaling) : run_q15<2>(s, scaling);
+      out.scaling = scaling;
+      break;
+    }
+  }
+  return out;
+}
+
+void write_csv(std::FILE* out, const adrc_sim::Trajectory& t) {
+  std::fputs("k,t,r,y,u\n", out);
+  for (std::size_t k = 0; k < t.t.size(); ++k) {
+    std::fprintf(out, "%zu,%.17g,%.17g,%.17g,%.17g\n", k, t.t[k], t.r[k], t.y[k], t.u[k]);
+  }
+}
+
+StepMetrics step_metrics(const adrc_sim::Trajectory& t, double sample_period_s, double band) {
+  StepMetrics m;
+  if (t.t.empty()) return m;
+  const double r = t.r.front();
+  const double sign = r < 0.0 ? -1.0 : 1.0;
+  const double scale = std::fabs(r) > 0.0 ? std::fabs(r) : 1.0;
+  double peak = 0.0;
+  std::size_t last_outside = t.t.size();  // none
+  for (std::size_t k = 0; k < t.t.size(); ++k) {
+    const double e = t.y[k] - t.r[k];
+    peak = std::max(peak, e * sign);
+    m.iae += std::fabs(e) * sample_period_s;
+    if (!(std::fabs(e) <= band * scale)) last_outside = k;
+  }
+  m.overshoot_pct = 100.0 * peak / scale;
+  if (last_outside == t.t.size()) {
+    m.settling_time_s = t.t.front();
+  } else if (last_outside + 1 < t.t.size()) {
+    m.settling_time_s = t.t[last_outside + 1];
+  } else {
+    m.settling_time_s = std::numeric_limits<double>::quiet_NaN();
+  }
+  return m;
+}
+
+}  // namespace adrc::tools

@@ -1,0 +1,282 @@
+// `adrc tune` output: text, JSON and C++ from the core's design functions.
+#include "adrc_tools/design_report.hpp"
+
+#include <array>
+#include <cmath>
+#include <sstream>
+#include <utility>
+#include <vector>
+
+#include "adrc_tools/usage_error.hpp"
+
+namespace adrc::tools {
+namespace {
+
+using Json = nlohmann::ordered_json;
+using CoefficientList = std::vector<std::pair<const char*, Coefficient>>;
+
+template <int N>
+CoefficientList coefficients_of(const Q15AdrcCoefficients<N>& c) {
+  if constexpr (N == 1) {
+    return {{"c1", c.c1}, {"l1", c.l1}, {"lw", c.lw}, {"kr", c.kr}};
+  } else {
+    return {{"a12", c.a12}, {"c1", c.c1}, {"c2", c.c2}, {"l1", c.l1},
+            {"l2", c.l2},   {"lw", c.lw}, {"kr", c.kr}, {"kv", c.kv}};
+  }
+}
+
+template <int N>
+CoefficientList coefficients_of(const Q15PidfCoefficients<N>& c) {
+  if constexpr (N == 1) {
+    return {{"fb", c.fb}, {"kih", c.kih}, {"kpb", c.kpb}, {"kp", c.kp}};
+  } else {
+    return {{"fb", c.fb},   {"a01", c.a01}, {"a11m1", c.a11m1}, {"b1", c.b1},
+            {"kih", c.kih}, {"kpb", c.kpb}, {"kp", c.kp},       {"kv", c.kv}};
+  }
+}
+
+/// The Q15 designs of both controllers, as lists (order-independent).
+struct Q15Tables {
+  Status adrc_status = Status::kOk, pidf_status = Status::kOk;
+  CoefficientList adrc, pidf;
+  int sigma_exp_adrc = 0, tau_exp = 0, sigma_exp_pidf = 0, command_exp = 0;
+};
+
+template <int N>
+Q15Tables q15_tables_for(const TuneRequest& r) {
+  Q15Tables t;
+  const auto a = design_q15_adrc<N>(r.design, *r.sample_period_s, *r.scaling, r.limits);
+  const auto p = design_q15_pidf<N>(r.design, *r.sample_period_s, *r.scaling, r.limits);
+  t.adrc_status = a.status;
+  t.pidf_status = p.status;
+  t.adrc = coefficients_of<N>(a.coefficients);
+  t.pidf = coefficients_of<N>(p.coefficients);
+  t.sigma_exp_adrc = a.coefficients.sigma_exp;
+  t.tau_exp = a.coefficients.tau_exp;
+  t.sigma_exp_pidf = p.coefficients.sigma_exp;
+  t.command_exp = p.coefficients.command_exp;
+  return t;
+}
+
+Q15Tables q15_tables(const TuneRequest& r) {
+  return r.design.order == 1 ? q15_tables_for<1>(r) : q15_tables_for<2>(r);
+}
+
+std::vector<double> observer_gains(const std::array<double, 3>& l, int order) {
+  return {l.begin(), l.begin() + order + 1};
+}
+
+std::string list_text(const std::vector<double>& v) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + format_number(v[i]);
+  return s + "]";
+}
+
+std::string coefficient_text(const Coefficient& c) {
+  return std::to_string(c.mantissa) + " / 2^" + std::to_string(c.shift) + " = " + format_number(c.value());
+}
+
+Json coefficient_json(const CoefficientList& list) {
+  Json j = Json::object();
+  for (const auto& [name, c] : list) j[name] = {{"mantissa", c.mantissa}, {"shift", c.shift}, {"value", c.value()}};
+  return j;
+}
+
+/// A C++ double literal ("1.0", "0.001", "2.5e-05").
+std::string cpp_double(double x) {
+  std::string s = format_number(x);
+  if (s.find_first_of(".eE") == std::string::npos) s += ".0";
+  return s;
+}
+
+bool has_limits(const OutputLimits<double>& l) { return std::isfinite(l.u_min) || std::isfinite(l.u_max); }
+
+std::string limit_literal(double x, bool as_float) {
+  if (!std::isfinite(x)) {
+    const char* type = as_float ? "float" : "double";
+    return std::string(x < 0 ? "-" : "") + "std::numeric_limits<" + type + ">::infinity()";
+  }
+  return cpp_double(x) + (as_float ? "f" : "");
+}
+
+}  // namespace
+
+void check(const TuneRequest& r) {
+  Status status = validate(r.design);
+  if (status == Status::kOk && r.sample_period_s) status = validate(r.design, *r.sample_period_s);
+  if (status != Status::kOk) throw design_error(status, r.design);
+  if (validate(r.limits) != Status::kOk) throw UsageError("--umin/--umax", "umin is not below umax; allowed: limits with umin < umax");
+  if (!r.scaling) return;
+  if (!r.sample_period_s) throw UsageError("--h", "required with --y-scale/--u-scale (the Q15 coefficients are discrete)");
+  const Q15Tables t = q15_tables(r);
+  if (t.adrc_status != Status::kOk) {
+    throw q15_error(t.adrc_status, "ADRC", r.scaling->y_full_scale, r.scaling->u_full_scale);
+  }
+  if (t.pidf_status != Status::kOk) {
+    throw q15_error(t.pidf_status, "PIDF", r.scaling->y_full_scale, r.scaling->u_full_scale);
+  }
+}
+
+Json tune_json(const TuneRequest& r) {
+  const AdrcDesign& d = r.design;
+  const AdrcGains g = adrc_gains(d);
+  const PidfGains p = pidf_equivalent(d);
+  Json j;
+  j["order"] = d.order;
+  j["tsettle"] = d.settling_time_s;
+  j["g"] = d.observer_factor;
+  j["b0"] = d.b0;
+  j["KP"] = g.k_p;
+  j["KD"] = g.k_d;
+  j["wc"] = g.wc_rad_s;
+  j["wo"] = g.wo_rad_s;
+  j["L"] = observer_gains(g.observer_gains, d.order);
+  j["pidf"] = {{"kp", p.kp}, {"ki", p.ki}, {"kd", p.kd}, {"Tf", p.tf_s}, {"d", nullptr}, {"b", p.b}};
+  if (d.order == 2) j["pidf"]["d"] = p.d;
+  if (d.order == 1) {
+    const ReferencePathGains e = exact_reference_path(d);
+    j["exact_reference"] = {{"kpr", e.kpr}, {"kdr", e.kdr}};
+  }
+  j["max_h"] = max_sample_period_s(d);
+  if (r.sample_period_s) {
+    const DiscreteObserver o = discrete_observer(d, *r.sample_period_s);
+    j["discrete"] = {{"h", o.sample_period_s}, {"beta", o.beta}, {"L", observer_gains(o.observer_gains, d.order)}};
+  }
+  if (has_limits(r.limits)) {
+    j["limits"] = {{"umin", std::isfinite(r.limits.u_min) ? Json(r.limits.u_min) : Json(nullptr)},
+                   {"umax", std::isfinite(r.limits.u_max) ? Json(r.limits.u_max) : Json(nullptr)}};
+  }
+  if (r.scaling && r.sample_period_s) {
+    const Q15Tables t = q15_tables(r);
+    Json q;
+    q["y_scale"] = r.scaling->y_full_scale;
+    q["u_scale"] = r.scaling->u_full_scale;
+    q["adrc"] = coefficient_json(t.adrc);
+    if (d.order == 2) q["adrc"]["sigma_exp"] = t.sigma_exp_adrc;
+    q["adrc"]["tau_exp"] = t.tau_exp;
+    q["pidf"] = coefficient_json(t.pidf);
+    if (d.order == 2) q["pidf"]["sigma_exp"] = t.sigma_exp_pidf;
+    q["pidf"]["command_exp"] = t.command_exp;
+    j["q15"] = q;
+  }
+  return j;
+}
+
+std::string tune_text(const TuneRequest& r) {
+  const AdrcDesign& d = r.design;
+  const AdrcGains g = adrc_gains(d);
+  const PidfGains p = pidf_equivalent(d);
+  std::ostringstream o;
+  o << "ADRC order " << d.order << " (model y" << (d.order == 1 ? "'" : "''") << " = f + b0 u): Tset = "
+    << format_number(d.settling_time_s) << " s, g = " << format_number(d.observer_factor)
+    << ", b0 = " << format_number(d.b0) << "\n";
+  o << "  KP = " << format_number(g.k_p) << (d.order == 1 ? " 1/s" : " 1/s^2") << "\n";
+  o << "  KD = " << format_number(g.k_d) << (d.order == 1 ? " (order 1 has none)" : " 1/s") << "\n";
+  o << "  wc = " << format_number(g.wc_rad_s) << " rad/s (closed loop)\n";
+  o << "  wo = " << format_number(g.wo_rad_s) << " rad/s (observer)\n";
+  o << "  L  = " << list_text(observer_gains(g.observer_gains, d.order)) << " (continuous observer gains)\n";
+  o << "  largest sample period allowed: h <= " << format_number(max_sample_period_s(d)) << " s\n";
+  o << "PIDF equivalent: u = kp (b r - yf) + ki int(r - yf) dt" << (d.order == 2 ? " - kd yf'" : "")
+    << (d.order == 1 ? ", yf = y / (Tf s + 1)" : ", yf = y / (Tf^2 s^2 + 2 d Tf s + 1)") << "\n";
+  o << "  kp = " << format_number(p.kp) << "\n";
+  o << "  ki = " << format_number(p.ki) << " 1/s\n";
+  o << "  kd = " << format_number(p.kd) << " s\n";
+  o << "  Tf = " << format_number(p.tf_s) << " s\n";
+  o << "  d  = " << (d.order == 1 ? std::string("- (first-order filter)") : format_number(p.d)) << "\n";
+  o << "  b  = " << format_number(p.b) << "\n";
+  if (d.order == 1) {
+    const ReferencePathGains e = exact_reference_path(d);
+    o << "  exact reference path Cr = (kpr + ki/s + kdr s) / (Tf s + 1): kpr = " << format_number(e.kpr)
+      << ", kdr = " << format_number(e.kdr) << " s\n";
+  }
+  if (r.sample_period_s) {
+    const DiscreteObserver ob = discrete_observer(d, *r.sample_period_s);
+    o << "Discrete observer (Herbst's current observer, error poles at beta = exp(-wo h)), h = "
+      << format_number(ob.sample_period_s) << " s:\n";
+    o << "  beta = " << format_number(ob.beta) << "\n";
+    o << "  L    = " << list_text(observer_gains(ob.observer_gains, d.order)) << "\n";
+  }
+  if (has_limits(r.limits)) {
+    o << "Limits: umin = " << format_number(r.limits.u_min) << ", umax = " << format_number(r.limits.u_max) << "\n";
+  }
+  if (r.scaling && r.sample_period_s) {
+    const Q15Tables t = q15_tables(r);
+    o << "Q15 (Y = " << format_number(r.scaling->y_full_scale) << ", U = " << format_number(r.scaling->u_full_scale)
+      << "; coefficient = mantissa / 2^shift):\n";
+    o << "  ADRC: tau_exp = " << t.tau_exp;
+    if (d.order == 2) o << ", sigma_exp = " << t.sigma_exp_adrc;
+    o << "\n";
+    for (const auto& [name, c] : t.adrc) o << "    " << name << " = " << coefficient_text(c) << "\n";
+    o << "  PIDF: command_exp = " << t.command_exp;
+    if (d.order == 2) o << ", sigma_exp = " << t.sigma_exp_pidf;
+    o << "\n";
+    for (const auto& [name, c] : t.pidf) o << "    " << name << " = " << coefficient_text(c) << "\n";
+  }
+  return o.str();
+}
+
+std::string tune_cpp(const TuneRequest& r, const std::string& command_line) {
+  const AdrcDesign& d = r.design;
+  const AdrcGains g = adrc_gains(d);
+  const PidfGains p = pidf_equivalent(d);
+  const std::string n = std::to_string(d.order);
+  std::ostringstream o;
+  o << "// adrc configuration, generated by:\n//   " << command_line << "\n"
+    << "// Everything below is computed at compile time by the adrc core; the\n"
+    << "// static_asserts fail the build if a design is rejected.\n"
+    << "#include <limits>\n\n#include <adrc/adrc.hpp>\n#include <adrc/pidf.hpp>\n";
+  if (r.scaling) o << "#include <adrc/q15_controllers.hpp>\n";
+  o << "\nnamespace adrc_config {\n\n";
+  o << "/// Order " << n << ", 2 % settling time " << format_number(d.settling_time_s) << " s, observer factor g = "
+    << format_number(d.observer_factor) << ", b0 = " << format_number(d.b0) << ".\n";
+  o << "inline constexpr adrc::AdrcDesign kDesign{" << n << ", " << cpp_double(d.settling_time_s) << ", "
+    << cpp_double(d.observer_factor) << ", " << cpp_double(d.b0) << "};\n";
+  o << "static_assert(adrc::validate(kDesign) == adrc::Status::kOk, \"ADRC design rejected\");\n";
+  o << "// KP = " << format_number(g.k_p) << ", KD = " << format_number(g.k_d) << ", wc = " << format_number(g.wc_rad_s)
+    << " rad/s, wo = " << format_number(g.wo_rad_s) << " rad/s\n\n";
+  o << "/// The PIDF equivalent (adrc::pidf_equivalent): kp = " << format_number(p.kp) << ", ki = " << format_number(p.ki)
+    << ", kd = " << format_number(p.kd) << ", Tf = " << format_number(p.tf_s) << " s"
+    << (d.order == 2 ? ", d = " + format_number(p.d) : std::string()) << ", b = " << format_number(p.b) << ".\n";
+  o << "inline constexpr adrc::PidfGains kPidfGains = adrc::pidf_equivalent(kDesign);\n";
+  if (r.sample_period_s) {
+    const DiscreteObserver ob = discrete_observer(d, *r.sample_period_s);
+    o << "\n/// Sample period (tick), s. Discrete observer: beta = " << format_number(ob.beta)
+      << ", L = " << list_text(observer_gains(ob.observer_gains, d.order)) << ".\n";
+    o << "inline constexpr double kSamplePeriod_s = " << cpp_double(*r.sample_period_s) << ";\n";
+    o << "static_assert(adrc::validate(kDesign, kSamplePeriod_s) == adrc::Status::kOk, \"sample period too large\");\n";
+  }
+  o << "\n/// Command limits, units of u.\n";
+  o << "inline constexpr adrc::OutputLimits<float> kLimits{" << limit_literal(r.limits.u_min, true) << ", "
+    << limit_literal(r.limits.u_max, true) << "};\n";
+  o << "static_assert(adrc::validate(kLimits) == adrc::Status::kOk, \"limits rejected\");\n";
+  if (r.scaling && r.sample_period_s) {
+    o << "\n/// Q15 full scales: Q15 1.0 = Y units of y and r, U units of u.\n";
+    o << "inline constexpr adrc::Q15Scaling kQ15Scaling{" << cpp_double(r.scaling->y_full_scale) << ", "
+      << cpp_double(r.scaling->u_full_scale) << "};\n";
+    o << "inline constexpr adrc::OutputLimits<double> kQ15Limits{" << limit_literal(r.limits.u_min, false) << ", "
+      << limit_literal(r.limits.u_max, false) << "};\n";
+    o << "inline constexpr auto kQ15Adrc = adrc::design_q15_adrc<" << n
+      << ">(kDesign, kSamplePeriod_s, kQ15Scaling, kQ15Limits);\n";
+    o << "static_assert(kQ15Adrc.status == adrc::Status::kOk, \"Q15 ADRC design rejected\");\n";
+    o << "inline constexpr auto kQ15Pidf = adrc::design_q15_pidf<" << n
+      << ">(kDesign, kSamplePeriod_s, kQ15Scaling, kQ15Limits);\n";
+    o << "static_assert(kQ15Pidf.status == adrc::Status::kOk, \"Q15 PIDF design rejected\");\n";
+  }
+  o << "\n}  // namespace adrc_config\n\n";
+  o << "// Use, once at start-up and then per tick:\n";
+  if (r.sample_period_s) {
+    o << "//   adrc::Adrc<float, " << n
+      << "> ctrl;  // or adrc::Pidf<float, " << n << "> with kPidfGains\n"
+      << "//   if (ctrl.configure(adrc_config::kDesign, adrc_config::kSamplePeriod_s, adrc_config::kLimits) != adrc::Status::kOk) { /* ... */ }\n"
+      << "//   float u = ctrl.step(r, y);\n";
+  } else {
+    o << "//   (give --h to emit the sample period that configure() needs)\n";
+  }
+  if (r.scaling && r.sample_period_s) {
+    o << "//   adrc::Q15Adrc<" << n << "> q;  (void)q.configure(adrc_config::kQ15Adrc);\n"
+      << "//   adrc::Q15 uq = q.step(adrc::Q15::from_raw(r_raw), adrc::Q15::from_raw(y_raw));\n";
+  }
+  return o.str();
+}
+
+}  // namespace adrc::tools

@@ -1,0 +1,20 @@
+# Tests of the host tools: the `adrc` command line (output formats, the golden
+# cases through `adrc sim`, one-line errors), the C++ it emits, and the paper's
+# figure pipeline (sim/experiments/paper_figures.sh).
+adrc_add_gtest(cli_test cli_test.cpp LIBS adrc_tools adrc::sim)
+target_compile_definitions(cli_test PRIVATE ADRC_CLI="$<TARGET_FILE:adrc>")
+add_dependencies(cli_test adrc)
+
+# `adrc tune --emit cpp` compiles with the project's strict warnings.
+add_test(NAME cli_emit_cpp_compiles
+  COMMAND ${CMAKE_COMMAND}
+    -DADRC_CLI=$<TARGET_FILE:adrc> -DCXX=${CMAKE_CXX_COMPILER}
+    -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/emit_cpp
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/emit_cpp_compiles.cmake)
+
+# The figure pipeline writes every data file and figure (PNG and SVG).
+# Skipped (77) when /usr/bin/python3 has no matplotlib.
+add_test(NAME paper_figures_pipeline
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_paper_figures.sh
+    ${PROJECT_SOURCE_DIR}/sim/experiments/paper_figures.sh ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/paper)
+set_tests_properties(paper_figures_pipeline PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS figures)

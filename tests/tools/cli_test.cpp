@@ -1,0 +1,383 @@
+// The `adrc` command line as scripts use it: output formats (text, JSON keys,
+// C++, CSV), the golden cases through `adrc sim`, the arithmetics, and the
+// one-line errors for bad input.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "adrc/tuning.hpp"
+#include "adrc_sim/golden.hpp"
+#include "adrc_tools/usage_error.hpp"
+
+namespace {
+
+using adrc::tools::format_number;
+
+struct CliResult {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string temp_path(const std::string& what) {
+  static int counter = 0;
+  return ::testing::TempDir() + "adrc_cli_" + std::to_string(::getpid()) + "_" + std::to_string(counter++) + "_" +
+         what;
+}
+
+/// Runs `adrc <args>` (args are passed through the shell unquoted).
+CliResult run_cli(const std::string& args) {
+  const std::string out = temp_path("out.txt"), err = temp_path("err.txt");
+  const std::string command = std::string(ADRC_CLI) + " " + args + " >" + out + " 2>" + err;
+  const int status = std::system(command.c_str());
+  CliResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = read_file(out);
+  r.err = read_file(err);
+  std::remove(out.c_str());
+  std::remove(err.c_str());
+  return r;
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+/// Rows of a `k,t,r,y,u` CSV.
+struct Csv {
+  std::string header;
+  std::vector<std::vector<double>> rows;
+};
+Csv parse_csv(const std::string& text) {
+  Csv c;
+  std::istringstream in(text);
+  std::getline(in, c.header);
+  for (std::string line; std::getline(in, line);) {
+    std::vector<double> row;
+    std::istringstream fields(line);
+    for (std::string f; std::getline(fields, f, ',');) row.push_back(std::strtod(f.c_str(), nullptr));
+    c.rows.push_back(row);
+  }
+  return c;
+}
+
+const char* kO1 = "--order 1 --tsettle 1 --g 10 --b0 1";
+const char* kO2 = "--order 2 --tsettle 5 --g 10 --b0 1";
+const std::string kSimO1 = std::string("sim ") + kO1 +
+                           " --h 0.001 --plant-order 1 --K 1 --T 1 --r 1 --duration 2 --controller adrc";
+
+bool near_relative(double a, double b, double tol) { return std::fabs(a - b) <= tol * std::fmax(1.0, std::fabs(b)); }
+
+// ---- adrc tune ---------------------------------------------------------------
+
+TEST(CliTune, TextHasGainsPidfObserverAndQ15) {
+  const CliResult r = run_cli(std::string("tune ") + kO1 + " --h 0.001 --y-scale 2 --u-scale 8");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(r.err.empty());
+  for (const char* expected : {"KP = 4 1/s", "wc = 4 rad/s", "wo = 40 rad/s", "L  = [80, 1600]",
+                               "kp = 22.857142857142858", "b  = 0.175", "beta = 0.9607894391523232",
+                               "Q15 (Y = 2, U = 8", "ADRC: tau_exp", "PIDF: command_exp", "kr = "}) {
+    EXPECT_NE(r.out.find(expected), std::string::npos) << "missing '" << expected << "' in\n" << r.out;
+  }
+}
+
+TEST(CliTune, JsonHasTheDocumentedKeysAndTheGoldenValues) {
+  for (const auto& c : adrc_sim::load_golden_cases(ADRC_GOLDEN_DIR)) {
+    const std::string args = "tune --order " + std::to_string(c.design.order) + " --tsettle " +
+                             format_number(c.design.settling_time_s) + " --g " + format_number(c.design.observer_factor) +
+                             " --b0 " + format_number(c.design.b0) + " --h " + format_number(c.sample_period_s) + " --json";
+    const CliResult r = run_cli(args);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    ASSERT_TRUE(j.is_object());
+    for (const char* key : {"order", "tsettle", "g", "b0", "KP", "KD", "wc", "wo", "L", "pidf", "discrete"}) {
+      EXPECT_TRUE(j.contains(key)) << c.name << ": key " << key;
+    }
+    const auto& g = c.raw;
+    EXPECT_EQ(j["order"].get<int>(), c.design.order);
+    for (const char* key : {"KP", "KD", "wc", "wo"}) {
+      EXPECT_TRUE(near_relative(j[key].get<double>(), g[key].get<double>(), 1e-12)) << c.name << " " << key;
+    }
+    ASSERT_EQ(j["L"].size(), static_cast<std::size_t>(c.design.order + 1));
+    for (std::size_t i = 0; i < j["L"].size(); ++i) {
+      EXPECT_TRUE(near_relative(j["L"][i].get<double>(), g["L_continuous"][i].get<double>(), 1e-12));
+    }
+    for (const char* key : {"kp", "ki", "kd", "Tf", "d", "b"}) {
+      ASSERT_TRUE(j["pidf"].contains(key)) << key;
+      if (g["pidf"][key].is_null()) {
+        EXPECT_TRUE(j["pidf"][key].is_null()) << c.name << " pidf." << key;
+      } else {
+        EXPECT_TRUE(near_relative(j["pidf"][key].get<double>(), g["pidf"][key].get<double>(), 1e-12))
+            << c.name << " pidf." << key;
+      }
+    }
+    if (c.design.order == 1) {
+      EXPECT_EQ(j["pidf"]["kd"].get<double>(), 0.0);
+      EXPECT_TRUE(j["pidf"]["d"].is_null());
+    }
+    const auto& d = j["discrete"];
+    for (const char* key : {"h", "beta", "L"}) EXPECT_TRUE(d.contains(key)) << key;
+    EXPECT_EQ(d["h"].get<double>(), c.sample_period_s);
+    EXPECT_TRUE(near_relative(d["beta"].get<double>(), g["beta"].get<double>(), 1e-12));
+    ASSERT_EQ(d["L"].size(), static_cast<std::size_t>(c.design.order + 1));
+    for (std::size_t i = 0; i < d["L"].size(); ++i) {
+      EXPECT_TRUE(near_relative(d["L"][i].get<double>(), g["L_discrete"][i].get<double>(), 1e-12)) << c.name;
+    }
+  }
+}
+
+TEST(CliTune, JsonWithoutSamplePeriodHasNoDiscreteObserver) {
+  const CliResult r = run_cli(std::string("tune ") + kO2 + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_FALSE(j.contains("discrete"));
+  EXPECT_FALSE(j.contains("q15"));
+  EXPECT_EQ(j["L"].size(), 3u);
+  EXPECT_TRUE(j["pidf"]["d"].is_number());
+  EXPECT_GT(j["pidf"]["kd"].get<double>(), 0.0);
+}
+
+TEST(CliTune, JsonWithScalesHasTheQ15Coefficients) {
+  const CliResult r = run_cli(std::string("tune ") + kO2 + " --h 0.001 --y-scale 2 --u-scale 4 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  ASSERT_TRUE(j.contains("q15"));
+  EXPECT_EQ(j["q15"]["y_scale"].get<double>(), 2.0);
+  EXPECT_EQ(j["q15"]["u_scale"].get<double>(), 4.0);
+  for (const char* name : {"a12", "c1", "c2", "l1", "l2", "lw", "kr", "kv"}) {
+    ASSERT_TRUE(j["q15"]["adrc"].contains(name)) << name;
+    const auto& k = j["q15"]["adrc"][name];
+    EXPECT_DOUBLE_EQ(k["value"].get<double>(), k["mantissa"].get<double>() / std::ldexp(1.0, k["shift"].get<int>()));
+  }
+  for (const char* name : {"fb", "a01", "a11m1", "b1", "kih", "kpb", "kp", "kv"}) {
+    EXPECT_TRUE(j["q15"]["pidf"].contains(name)) << name;
+  }
+}
+
+TEST(CliTune, EmitsAConstexprConfiguration) {
+  const CliResult r = run_cli(std::string("tune ") + kO1 + " --h 0.001 --umin -1.5 --umax 1.5 --emit cpp");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* expected : {"inline constexpr adrc::AdrcDesign kDesign{1, 1.0, 10.0, 1.0};",
+                               "inline constexpr double kSamplePeriod_s = 0.001;",
+                               "inline constexpr adrc::OutputLimits<float> kLimits{-1.5f, 1.5f};",
+                               "adrc::pidf_equivalent(kDesign)", "static_assert("}) {
+    EXPECT_NE(r.out.find(expected), std::string::npos) << "missing '" << expected << "' in\n" << r.out;
+  }
+}
+
+TEST(CliTune, HelpListsTheOptions) {
+  const CliResult r = run_cli("tune --help");
+  EXPECT_EQ(r.exit_code, 0);
+  for (const char* o : {"--order", "--tsettle", "--g", "--b0", "--h", "--y-scale", "--u-scale", "--json", "--emit"}) {
+    EXPECT_NE(r.out.find(o), std::string::npos) << o;
+  }
+}
+
+// ---- adrc sim ----------------------------------------------------------------
+
+std::string sim_args(const adrc_sim::GoldenCase& c) {
+  std::string a = "sim --order " + std::to_string(c.design.order) + " --tsettle " +
+                  format_number(c.design.settling_time_s) + " --g " + format_number(c.design.observer_factor) +
+                  " --b0 " + format_number(c.design.b0) + " --h " + format_number(c.sample_period_s) +
+                  " --plant-order " + std::to_string(c.plant_order) + " --K " + format_number(c.plant_gain) + " --T " +
+                  format_number(c.plant_time_s) + " --r " + format_number(c.r) + " --duration " +
+                  format_number(c.duration_s);
+  if (c.plant_order == 2) a += " --D " + format_number(c.plant_damping);
+  if (c.umin) a += " --umin " + format_number(*c.umin);
+  if (c.umax) a += " --umax " + format_number(*c.umax);
+  return a;
+}
+
+TEST(CliSim, EveryGoldenCaseWithin1e9) {
+  for (const auto& c : adrc_sim::load_golden_cases(ADRC_GOLDEN_DIR)) {
+    const std::string csv = temp_path(c.name + ".csv");
+    const CliResult r = run_cli(sim_args(c) + " --controller adrc --arith double -o " + csv);
+    ASSERT_EQ(r.exit_code, 0) << c.name << ": " << r.err;
+    EXPECT_TRUE(r.out.empty());
+    const adrc_sim::CsvTable got = adrc_sim::read_csv(csv);
+    const adrc_sim::CsvTable want = adrc_sim::read_csv(std::string(ADRC_GOLDEN_DIR) + "/" + c.name + "_discrete_step.csv");
+    std::remove(csv.c_str());
+    ASSERT_EQ(got.names(), (std::vector<std::string>{"k", "t", "r", "y", "u"}));
+    ASSERT_EQ(got.rows(), want.rows()) << c.name;
+    double dy = 0.0, du = 0.0;
+    for (std::size_t i = 0; i < got.rows(); ++i) {
+      ASSERT_EQ(got.column("k")[i], want.column("k")[i]);
+      ASSERT_NEAR(got.column("t")[i], want.column("t")[i], 1e-12);
+      ASSERT_EQ(got.column("r")[i], want.column("r")[i]);
+      dy = std::fmax(dy, std::fabs(got.column("y")[i] - want.column("y")[i]));
+      du = std::fmax(du, std::fabs(got.column("u")[i] - want.column("u")[i]));
+    }
+    std::printf("%-16s max|dy| = %.2e, max|du| = %.2e\n", c.name.c_str(), dy, du);
+    EXPECT_LE(dy, 1e-9) << c.name;
+    EXPECT_LE(du, 1e-9) << c.name;
+  }
+}
+
+TEST(CliSim, CsvOnStdoutHasOneRowPerTickFromZeroToDurationOverH) {
+  const CliResult r = run_cli(kSimO1 + " --arith double");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Csv c = parse_csv(r.out);
+  EXPECT_EQ(c.header, "k,t,r,y,u");
+  ASSERT_EQ(c.rows.size(), 2001u);
+  for (std::size_t k = 0; k < c.rows.size(); ++k) {
+    ASSERT_EQ(c.rows[k].size(), 5u);
+    ASSERT_EQ(c.rows[k][0], static_cast<double>(k));
+    ASSERT_NEAR(c.rows[k][1], static_cast<double>(k) * 1e-3, 1e-15);
+  }
+  EXPECT_EQ(c.rows[0][3], 0.0);  // all states zero at k = 0
+  EXPECT_EQ(c.rows[0][4], 4.0);  // u(0) = KP r / b0
+}
+
+TEST(CliSim, EveryControllerAndArithmeticReachesTheReference) {
+  struct Run {
+    const char* controller;
+    const char* arith;
+  };
+  for (const Run run : {Run{"adrc", "double"}, Run{"adrc", "float"}, Run{"adrc", "q15"}, Run{"pidf", "double"},
+                        Run{"pidf", "float"}, Run{"pidf", "q15"}, Run{"suggested", "double"}}) {
+    for (const std::string& base :
+         {std::string("sim ") + kO1 + " --h 0.001 --plant-order 1 --K 1 --T 1 --r 1 --duration 4",
+          std::string("sim ") + kO2 + " --h 0.001 --plant-order 2 --K 1 --T 1 --D 1 --r 1 --duration 20"}) {
+      const CliResult r = run_cli(base + " --controller " + run.controller + " --arith " + run.arith);
+      ASSERT_EQ(r.exit_code, 0) << r.err;
+      const Csv c = parse_csv(r.out);
+      ASSERT_FALSE(c.rows.empty());
+      EXPECT_NEAR(c.rows.back()[3], 1.0, 2e-3) << run.controller << " " << run.arith << " " << base;
+    }
+  }
+}
+
+TEST(CliSim, Q15DefaultScalesAreTwiceTheLargestSignalsOfTheDoubleRun) {
+  const std::string base = std::string("sim ") + kO2 + " --h 0.001 --plant-order 2 --K 1 --T 1 --r 1 --duration 15 --controller pidf";
+  const Csv d = parse_csv(run_cli(base + " --arith double").out);
+  double y_max = 1.0, u_max = 0.0;
+  for (const auto& row : d.rows) {
+    y_max = std::fmax(y_max, std::fabs(row[3]));
+    u_max = std::fmax(u_max, std::fabs(row[4]));
+  }
+  const CliResult by_default = run_cli(base + " --arith q15");
+  const CliResult explicit_scales = run_cli(base + " --arith q15 --y-scale " + format_number(2.0 * y_max) +
+                                            " --u-scale " + format_number(2.0 * u_max));
+  ASSERT_EQ(by_default.exit_code, 0) << by_default.err;
+  ASSERT_EQ(explicit_scales.exit_code, 0) << explicit_scales.err;
+  EXPECT_EQ(by_default.out, explicit_scales.out);
+  // The controller sees y quantised; the CSV has the plant's own output.
+  const Csv q = parse_csv(by_default.out);
+  bool off_grid = false;
+  const double lsb = 2.0 * y_max / 32768.0;
+  for (const auto& row : q.rows) off_grid = off_grid || std::fabs(std::remainder(row[3], lsb)) > 1e-9;
+  EXPECT_TRUE(off_grid);
+}
+
+TEST(CliSim, LimitsAreAppliedAndSeen) {
+  const CliResult r = run_cli(kSimO1 + " --arith float --umin -1.5 --umax 1.5");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Csv c = parse_csv(r.out);
+  double u_max = 0.0;
+  for (const auto& row : c.rows) u_max = std::fmax(u_max, row[4]);
+  EXPECT_EQ(u_max, 1.5);
+}
+
+TEST(CliSim, HelpListsTheOptions) {
+  const CliResult r = run_cli("sim --help");
+  EXPECT_EQ(r.exit_code, 0);
+  for (const char* o : {"--plant-order", "--K", "--T", "--D", "--r", "--duration", "--umin", "--umax", "--controller",
+                        "--arith", "--y-scale", "--u-scale"}) {
+    EXPECT_NE(r.out.find(o), std::string::npos) << o;
+  }
+}
+
+TEST(Cli, VersionAndTopLevelHelp) {
+  const CliResult v = run_cli("--version");
+  EXPECT_EQ(v.exit_code, 0);
+  EXPECT_FALSE(v.out.empty());
+  const CliResult h = run_cli("--help");
+  EXPECT_EQ(h.exit_code, 0);
+  EXPECT_NE(h.out.find("tune"), std::string::npos);
+  EXPECT_NE(h.out.find("sim"), std::string::npos);
+}
+
+// ---- bad input: non-zero exit, one line on stderr naming the option ------------
+
+struct BadInput {
+  std::string args;
+  std::string option;  ///< must appear in the message
+};
+
+void PrintTo(const BadInput& b, std::ostream* os) { *os << "adrc " << b.args; }
+
+class CliRejects : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(CliRejects, WithOneLineNamingTheOption) {
+  const CliResult r = run_cli(GetParam().args);
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  const auto lines = lines_of(r.err);
+  ASSERT_EQ(lines.size(), 1u) << r.err;
+  EXPECT_NE(lines[0].find(GetParam().option), std::string::npos) << lines[0];
+  EXPECT_NE(lines[0].find("allowed"), std::string::npos) << "says what is allowed: " << lines[0];
+}
+
+const std::string kTune = std::string("tune ") + kO1;
+const std::string kSimBase = std::string("sim ") + kO1 + " --h 0.001 --plant-order 1 --K 1 --T 1 --r 1 --duration 1";
+
+INSTANTIATE_TEST_SUITE_P(
+    BadOptions, CliRejects,
+    ::testing::Values(
+        BadInput{"", "subcommand"}, BadInput{"frobnicate", "frobnicate"},
+        BadInput{kTune + " --frobnicate 3", "--frobnicate"}, BadInput{kTune + " --h", "--h"},
+        BadInput{"tune --tsettle 1 --g 10 --b0 1", "--order"}, BadInput{kTune + " --order 2", "--order"},
+        BadInput{"tune --order 3 --tsettle 1 --g 10 --b0 1", "--order"},
+        BadInput{"tune --order 1 --tsettle 0 --g 10 --b0 1", "--tsettle"},
+        BadInput{"tune --order 1 --tsettle abc --g 10 --b0 1", "--tsettle"},
+        BadInput{"tune --order 1 --tsettle 1 --g nan --b0 1", "--g"},
+        BadInput{"tune --order 1 --tsettle 1 --g -2 --b0 1", "--g"},
+        BadInput{"tune --order 1 --tsettle 1 --g 10 --b0 0", "--b0"},
+        BadInput{"tune --order 1 --tsettle 1 --g 10 --b0 inf", "--b0"},
+        BadInput{"tune --order 1 --tsettle 1e-300 --g 10 --b0 1", "--tsettle"},
+        BadInput{kTune + " --h -0.001", "--h"}, BadInput{kTune + " --h 1", "--h"},
+        BadInput{kTune + " --h 0.001 --y-scale 2", "--y-scale"}, BadInput{kTune + " --y-scale 2 --u-scale 8", "--h"},
+        BadInput{kTune + " --h 0.001 --y-scale 2 --u-scale 1e-6", "--u-scale"},
+        BadInput{kTune + " --h 0.001 --y-scale 1e-9 --u-scale 1", "--y-scale"},
+        BadInput{kTune + " --h 0.001 --y-scale 2 --u-scale 8 --umax 10", "--u-scale"},
+        BadInput{kTune + " --umin 2 --umax 1", "--umin"}, BadInput{kTune + " --emit python", "--emit"},
+        BadInput{kTune + " --json --emit cpp", "--json"},
+        BadInput{std::string("sim ") + kO1, "--h"}, BadInput{kSimBase, "--controller"},
+        BadInput{kSimBase + " --controller pid --arith double", "--controller"},
+        BadInput{kSimBase + " --controller adrc --arith q31", "--arith"},
+        BadInput{kSimBase + " --controller adrc", "--arith"},
+        BadInput{kSimBase + " --controller suggested --arith float", "--arith"},
+        BadInput{kSimBase + " --controller adrc --arith double --plant-order 3", "--plant-order"},
+        BadInput{kSimBase + " --controller adrc --arith double --D 1", "--D"},
+        BadInput{kSimBase + " --controller adrc --arith double --T 0", "--T"},
+        BadInput{kSimBase + " --controller adrc --arith double --K nan", "--K"},
+        BadInput{kSimBase + " --controller adrc --arith double --r", "--r"},
+        BadInput{kSimBase + " --controller adrc --arith double --duration 1e12", "--duration"},
+        BadInput{kSimBase + " --controller adrc --arith double --umin 1 --umax -1", "--umin"},
+        BadInput{kSimBase + " --controller adrc --arith double --y-scale 2", "--y-scale"},
+        BadInput{kSimBase + " --controller adrc --arith q15 --u-scale 1e-6", "--u-scale"},
+        BadInput{kSimBase + " --controller adrc --arith q15 --u-scale 1 --umax 2", "--u-scale"},
+        BadInput{kSimBase + " --controller adrc --arith double -o /nonexistent/dir/x.csv", "--output"}),
+    [](const ::testing::TestParamInfo<BadInput>& param_info) { return "case" + std::to_string(param_info.index); });
+
+}  // namespace
