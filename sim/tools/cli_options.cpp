@@ -130,9 +130,10 @@ CommandLine::CommandLine()
   add_number(sim_, "--umin", umin_, "lower command limit, units of u (default: none)", Range::kAny);
   add_number(sim_, "--umax", umax_, "upper command limit, units of u (default: none)", Range::kAny);
   add_choice(sim_, "--controller", controller_,
-             "adrc (adrc::Adrc), pidf (adrc::Pidf, the PIDF equivalent), suggested (the paper's comparison "
+             "adrc (adrc::Adrc), pidf (adrc::Pidf, the PIDF equivalent), pidf-exact (adrc::PidfExact, the exact "
+             "discrete equivalent of the discrete ADRC), suggested (the paper's comparison "
              "PI/PID, ZOH-discretised, double only, no anti-windup)",
-             {"adrc", "pidf", "suggested"})
+             {"adrc", "pidf", "pidf-exact", "suggested"})
       ->required();
   add_choice(sim_, "--arith", arith_,
              "double or float (adrc::Adrc<T, N>, adrc::Pidf<T, N>), q15 (adrc::Q15Adrc<N>, adrc::Q15Pidf<N>)",
@@ -180,7 +181,8 @@ SimArgs CommandLine::sim_args() const {
   if (sim_->count("--umax") != 0) s.u_max = umax_;
   s.controller = controller_ == "adrc" ? ControllerKind::kAdrc
                  : controller_ == "pidf" ? ControllerKind::kPidf
-                                         : ControllerKind::kSuggested;
+                 : controller_ == "pidf-exact" ? ControllerKind::kPidfExact
+                                               : ControllerKind::kSuggested;
   s.arithmetic = arith_ == "double" ? Arithmetic::kDouble : arith_ == "float" ? Arithmetic::kFloat : Arithmetic::kQ15;
   for (const char* name : {"--y-scale", "--u-scale"}) {
     if (sim_->count(name) != 0 && s.arithmetic != Arithmetic::kQ15) {

@@ -1,7 +1,7 @@
 // adrc: the host command line of the adrc library.
 //   adrc tune  --order N --tsettle S --g G --b0 B [--h H] [--y-scale Y --u-scale U] [--json | --emit cpp]
 //   adrc sim   --order N --tsettle S --g G --b0 B --h H --plant-order M --K K --T T [--D D] --r R
-//              --duration D [--umin U --umax U] --controller adrc|pidf|suggested --arith double|float|q15
+//              --duration D [--umin U --umax U] --controller adrc|pidf|pidf-exact|suggested --arith double|float|q15
 //              [--y-scale Y --u-scale U] [-o FILE]
 // Invalid input exits with status 2 and one line on stderr that names the
 // option and what it allows; `adrc <subcommand> --help` lists the options.

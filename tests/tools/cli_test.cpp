@@ -208,10 +208,11 @@ std::string sim_args(const adrc_sim::GoldenCase& c) {
   return a;
 }
 
-TEST(CliSim, EveryGoldenCaseWithin1e9) {
+/// Every golden case through `adrc sim --controller <controller> --arith double`.
+void check_golden_cases(const std::string& controller) {
   for (const auto& c : adrc_sim::load_golden_cases(ADRC_GOLDEN_DIR)) {
     const std::string csv = temp_path(c.name + ".csv");
-    const CliResult r = run_cli(sim_args(c) + " --controller adrc --arith double -o " + csv);
+    const CliResult r = run_cli(sim_args(c) + " --controller " + controller + " --arith double -o " + csv);
     ASSERT_EQ(r.exit_code, 0) << c.name << ": " << r.err;
     EXPECT_TRUE(r.out.empty());
     const adrc_sim::CsvTable got = adrc_sim::read_csv(csv);
@@ -227,11 +228,17 @@ TEST(CliSim, EveryGoldenCaseWithin1e9) {
       dy = std::fmax(dy, std::fabs(got.column("y")[i] - want.column("y")[i]));
       du = std::fmax(du, std::fabs(got.column("u")[i] - want.column("u")[i]));
     }
-    std::printf("%-16s max|dy| = %.2e, max|du| = %.2e\n", c.name.c_str(), dy, du);
+    std::printf("%-16s %s: max|dy| = %.2e, max|du| = %.2e\n", c.name.c_str(), controller.c_str(), dy, du);
     EXPECT_LE(dy, 1e-9) << c.name;
     EXPECT_LE(du, 1e-9) << c.name;
   }
 }
+
+TEST(CliSim, EveryGoldenCaseWithin1e9) { check_golden_cases("adrc"); }
+
+// The exact discrete PID is the discrete ADRC in other coordinates: it
+// reproduces the same golden trajectories.
+TEST(CliSim, PidfExactReproducesEveryGoldenCaseWithin1e9) { check_golden_cases("pidf-exact"); }
 
 TEST(CliSim, CsvOnStdoutHasOneRowPerTickFromZeroToDurationOverH) {
   const CliResult r = run_cli(kSimO1 + " --arith double");
@@ -254,7 +261,8 @@ TEST(CliSim, EveryControllerAndArithmeticReachesTheReference) {
     const char* arith;
   };
   for (const Run run : {Run{"adrc", "double"}, Run{"adrc", "float"}, Run{"adrc", "q15"}, Run{"pidf", "double"},
-                        Run{"pidf", "float"}, Run{"pidf", "q15"}, Run{"suggested", "double"}}) {
+                        Run{"pidf", "float"}, Run{"pidf", "q15"}, Run{"pidf-exact", "double"},
+                        Run{"pidf-exact", "float"}, Run{"pidf-exact", "q15"}, Run{"suggested", "double"}}) {
     for (const std::string& base :
          {std::string("sim ") + kO1 + " --h 0.001 --plant-order 1 --K 1 --T 1 --r 1 --duration 4",
           std::string("sim ") + kO2 + " --h 0.001 --plant-order 2 --K 1 --T 1 --D 1 --r 1 --duration 20"}) {

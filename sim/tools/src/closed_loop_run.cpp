@@ -12,7 +12,9 @@
 #include "adrc/adrc.hpp"
 #include "adrc/fixed_point.hpp"
 #include "adrc/pidf.hpp"
+#include "adrc/pidf_exact.hpp"
 #include "adrc/q15_controllers.hpp"
+#include "adrc/q15_pidf_exact.hpp"
 #include "adrc_sim/controllers.hpp"
 #include "adrc_sim/discretize.hpp"
 #include "adrc_sim/plants.hpp"
@@ -83,6 +85,16 @@ adrc_sim::Trajectory run_floating(const RunSpec& s) {
       return simulate(a, s);
     }
   }
+  if (s.controller == ControllerKind::kPidfExact) {
+    PidfExact<T, N> ctrl;
+    require_ok(ctrl.configure(s.design, h, limits_of<T>(s)), s);
+    if constexpr (std::is_same_v<T, double>) {
+      return simulate(ctrl, s);
+    } else {
+      FloatAdaptor<PidfExact<T, N>> a{&ctrl};
+      return simulate(a, s);
+    }
+  }
   Pidf<T, N> ctrl;
   PidfOptions<T> options;
   options.limits = limits_of<T>(s);
@@ -105,6 +117,14 @@ adrc_sim::Trajectory run_q15(const RunSpec& s, const Q15Scaling& scaling) {
     Q15Adrc<N> ctrl;
     (void)ctrl.configure(design);
     Q15Adaptor<Q15Adrc<N>> a{&ctrl, scaling};
+    return simulate(a, s);
+  }
+  if (s.controller == ControllerKind::kPidfExact) {
+    const auto exact = design_q15_pidf_exact<N>(s.design, h, scaling, limits);
+    if (exact.status != Status::kOk) throw q15_error(exact.status, "exact PID", scaling.y_full_scale, scaling.u_full_scale);
+    Q15PidfExact<N> ctrl;
+    (void)ctrl.configure(exact);
+    Q15Adaptor<Q15PidfExact<N>> a{&ctrl, scaling};
     return simulate(a, s);
   }
   const auto design = design_q15_pidf<N>(s.design, h, scaling, limits);

@@ -24,6 +24,7 @@ namespace adrc::tools {
 enum class ControllerKind {
   kAdrc,       ///< adrc::Adrc / adrc::Q15Adrc
   kPidf,       ///< adrc::Pidf / adrc::Q15Pidf with the paper's equivalent gains
+  kPidfExact,  ///< adrc::PidfExact / adrc::Q15PidfExact: the exact discrete equivalent of the discrete ADRC
   kSuggested,  ///< the paper's comparison PI (order 1) or PID (order 2)
 };
 enum class Arithmetic { kDouble, kFloat, kQ15 };
