@@ -31,13 +31,31 @@ std::vector<double> load_response(Ctrl& c, double h, std::size_t ticks) {
   return out;
 }
 
+/// The exact PI's measurement path with the set-point-weight reference
+/// path instead of the exact one (no v feed: I integrates kid h (r - yf),
+/// u = kr r - kpd yf + I), reference step r = 1 on K/(T s + 1), K = T = 1.
+std::vector<double> setpoint_weight_step(const adrc::AdrcDesign& d, double h, std::size_t ticks) {
+  const auto e = adrc::exact_discrete_pid<1>(d, h);
+  const double a = std::exp(-h);
+  double y = 0.0, yf = 0.0, integral = 0.0;
+  std::vector<double> out;
+  for (std::size_t k = 0; k < ticks; ++k) {
+    out.push_back(y);
+    yf = e.af[0][0] * yf + e.bf[0] * y;
+    integral += e.ki_h * (1.0 - yf);
+    const double u = e.kr * 1.0 - e.kp * yf + integral;
+    y = a * y + (1.0 - a) * u;
+  }
+  return out;
+}
+
 }  // namespace
 
 int main() {
   const adrc::AdrcDesign d{1, 1.0, 10.0, 1.0};
   const auto plant = adrc_sim::first_order_plant(1.0, 1.0);
-  std::printf("| h / Tset | reference step: max abs(y_paper - y_exact) | load step: max abs(y_paper - y_exact) | max abs(y_adrc - y_exact), both |\n");
-  std::printf("|---|---|---|---|\n");
+  std::printf("| h / Tset | reference step: max abs(y_paper - y_exact) | load step: max abs(y_paper - y_exact) | max abs(y_adrc - y_exact), both | reference step, exact PI with set-point weight: max abs(y - y_exact) |\n");
+  std::printf("|---|---|---|---|---|\n");
   for (double h : {1e-4, 3e-4, 1e-3, 3e-3, 1e-2, 3e-2, 0.1}) {
     const auto ticks = static_cast<std::size_t>(std::lround(2.0 / h)) + 1;
     adrc::Pidf1d paper;
@@ -65,7 +83,10 @@ int main() {
       dl = std::fmax(dl, std::fabs(lp[k] - le[k]));
       da = std::fmax(da, std::fmax(std::fabs(ta.y[k] - te.y[k]), std::fabs(la[k] - le[k])));
     }
-    std::printf("| %g | %.3g | %.3g | %.1g |\n", h, dy, dl, da);
+    const auto sw = setpoint_weight_step(d, h, ticks);
+    double ds = 0;
+    for (std::size_t k = 0; k < ticks; ++k) ds = std::fmax(ds, std::fabs(sw[k] - te.y[k]));
+    std::printf("| %g | %.3g | %.3g | %.1g | %.3g |\n", h, dy, dl, da, ds);
   }
   return 0;
 }
