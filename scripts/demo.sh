@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# The main demo: builds everything, runs the paper's experiments with the
-# runtime controllers, regenerates the figures, and runs the closed-loop
-# firmware under QEMU. Installs missing Debian packages first.
+# The main demo: builds everything, tunes the paper's design, runs the
+# closed-loop firmware under QEMU on both cores (checked against the host's
+# double-precision reference, with the CPU load per tick), and ends with the
+# paper's experiments regenerated: a table per experiment and the figures.
+# Installs missing Debian packages first.
 # Usage: bash scripts/demo.sh            (from the repository root)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -11,23 +13,15 @@ echo "=== building the host tools (preset host) ==="
 cmake --preset host >/dev/null
 cmake --build --preset host
 
-adrc_tool=build/host/sim/tools/adrc
-if [ -x "$adrc_tool" ]; then
-  echo "=== adrc tune: the paper's first-order design ==="
-  "$adrc_tool" tune --order 1 --tsettle 1 --g 10 --b0 1 --h 0.001
-fi
-if [ -x sim/experiments/paper_figures.sh ]; then
-  echo "=== the paper's experiments and figures ==="
-  bash sim/experiments/paper_figures.sh build/host
-fi
+echo "=== adrc tune: the paper's first-order design ==="
+build/host/sim/tools/adrc tune --order 1 --tsettle 1 --g 10 --b0 1 --h 0.001
 
 for preset in m4f m0plus; do
   echo "=== firmware on QEMU: $preset ==="
   cmake --preset "$preset" >/dev/null
   cmake --build --preset "$preset"
-  if [ -x "build/$preset/boards/demo.sh" ]; then
-    bash "build/$preset/boards/demo.sh"
-  else
-    ctest --preset "$preset"
-  fi
+  bash "build/$preset/boards/demo.sh"
 done
+
+echo "=== the paper's experiments and figures ==="
+bash sim/experiments/paper_figures.sh build/host
