@@ -47,8 +47,8 @@ void Reset_Handler() noexcept {
     for (std::uint32_t* dst = __data_start; dst < __data_end;) *dst++ = *src++;
   }
   for (std::uint32_t* dst = __bss_start; dst < __bss_end;) *dst++ = 0U;
-  for (auto* init = __preinit_array_start; init < __preinit_array_end; ++init) (*init)();
-  for (auto* init = __init_array_start; init < __init_array_end; ++init) (*init)();
+  for (const auto* init = __preinit_array_start; init < __preinit_array_end; ++init) (*init)();
+  for (const auto* init = __init_array_start; init < __init_array_end; ++init) (*init)();
   sh::exit(adrc_application_main());
 }
 
@@ -101,6 +101,6 @@ void SysTick_Handler() noexcept __attribute__((weak, alias("Default_Handler")));
 // Static objects with destructors register them here; a bare-metal image
 // never exits through the C library, so they are never run.
 void* __dso_handle = nullptr;
-int __aeabi_atexit(void*, void (*)(void*), void*) { return 0; }
+int __aeabi_atexit(void* /*object*/, void (* /*destructor*/)(void*), void* /*dso_handle*/) { return 0; }
 
 }  // extern "C"

@@ -51,7 +51,7 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
   /// so in steady state the next command equals the last one. On an error
   /// nothing changes.
   [[nodiscard]] constexpr Status retune(const AdrcDesign& design, double sample_period_s) {
-    const Status status = validate(design, sample_period_s);
+    const Status status = check_design(design, sample_period_s);
     if (status != Status::kOk) return status;
     const T b0_old = b0_;
     set_coefficients(design, sample_period_s);
@@ -65,13 +65,17 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
   template <bool kFeedForward>
   constexpr T step_impl(T r, T y, T u_ff) {
     if (this->manual()) {
-      preset(y, u_applied_);
+      preset(y, this->manual_command());
       return u_applied_;
     }
     observe(y);
     T u = kr_ * (r - state_[0]) - k_f_ * state_[kStates - 1];
     if constexpr (kFeedForward) u += u_ff;
     if constexpr (Order == 2) u -= k_d_ * state_[1];
+    if (!internal::finite_sample(u)) {  // T overflowed: hold the command, restart the observer from y
+      preset(y, this->hold());
+      return u_applied_;
+    }
     return this->apply(u);
   }
 
@@ -85,8 +89,13 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
   // Manual mode (Base::set_manual, set_automatic): step() applies the manual
   // command and presets the observer to [y, (0), -b0 u] each tick.
 
-  /// Presets the observer for a bumpless start at measurement y0 with command u0.
+  /// Presets the observer for a bumpless start at measurement y0 with command
+  /// u0. A NaN or infinite argument raises fault() and changes nothing.
   constexpr void preset(T y0, T u0) {
+    if (!internal::finite_sample(y0) || !internal::finite_sample(u0)) {
+      this->raise_fault();
+      return;
+    }
     state_ = State{};
     state_[0] = y0;
     state_[kStates - 1] = -b0_ * u0;
@@ -97,17 +106,34 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
 
  private:
   static constexpr Status check(const AdrcDesign& design, double h, const OutputLimits<T>& limits) {
+    const Status status = check_design(design, h);
+    if (status != Status::kOk) return status;
+    return validate(limits);
+  }
+
+  /// The design for this order, and its coefficients finite in T with h and
+  /// b0 not rounded to 0 (kCoefficientOverflow: designs far outside any
+  /// practical range, e.g. |b0| < 3e-39 or h < 1.4e-45 s in float).
+  static constexpr Status check_design(const AdrcDesign& design, double h) {
     if (design.order != Order) return Status::kInvalidOrder;
     const Status status = validate(design, h);
     if (status != Status::kOk) return status;
-    return validate(limits);
+    Adrc probe;
+    probe.set_coefficients(design, h);
+    using internal::finite_sample;
+    bool ok = finite_sample(static_cast<T>(h)) && static_cast<T>(h) > T(0) && finite_sample(probe.h2_) &&
+              finite_sample(probe.b0_) && probe.b0_ != T(0) && finite_sample(probe.kr_) &&
+              finite_sample(probe.k_d_) && finite_sample(probe.k_f_);
+    for (T g : probe.gam_) ok = ok && finite_sample(g);
+    for (T l : probe.l_) ok = ok && finite_sample(l);
+    return ok ? Status::kOk : Status::kCoefficientOverflow;
   }
 
   constexpr void set_coefficients(const AdrcDesign& design, double h) {
     const AdrcGains gains = adrc_gains(design);
     const DiscreteObserver obs = discrete_observer(design, h);
     b0_ = static_cast<T>(design.b0);
-    for (int i = 0; i < kStates; ++i) l_[i] = static_cast<T>(obs.observer_gains[static_cast<unsigned>(i)]);
+    for (unsigned i = 0; i < unsigned{kStates}; ++i) l_[i] = static_cast<T>(obs.observer_gains[i]);
     if constexpr (Order == 1) {
       gam_[0] = static_cast<T>(design.b0 * h);
     } else {

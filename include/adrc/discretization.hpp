@@ -10,6 +10,7 @@
 #pragma once
 
 #include <array>
+#include <limits>
 
 #include "adrc/internal/constexpr_math.hpp"
 
@@ -52,6 +53,10 @@ constexpr Mat3 expm3(Mat3 m) {
     double s = 0.0;
     for (double v : row) s += cabs(v);
     norm = s > norm ? s : norm;
+  }
+  if (!is_finite(norm)) {  // overflowing entries: no exponential (the loop below would never end)
+    constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+    return {{{kNaN, kNaN, kNaN}, {kNaN, kNaN, kNaN}, {kNaN, kNaN, kNaN}}};
   }
   int squarings = 0;
   while (norm > 0.5) { norm *= 0.5; ++squarings; }

@@ -19,7 +19,7 @@ constexpr std::int32_t saturate_i32(std::int64_t v) {
   return v > INT32_MAX ? INT32_MAX : (v < INT32_MIN ? INT32_MIN : static_cast<std::int32_t>(v));
 }
 constexpr std::int16_t saturate_i16(std::int32_t v) {
-  return v > INT16_MAX ? INT16_MAX : (v < INT16_MIN ? INT16_MIN : static_cast<std::int16_t>(v));
+  return static_cast<std::int16_t>(v > INT16_MAX ? INT16_MAX : (v < INT16_MIN ? INT16_MIN : v));
 }
 /// round(x * 2^frac_bits) to the nearest integer (halves away from zero),
 /// saturated to [lo, hi]; NaN gives 0.
@@ -104,7 +104,7 @@ inline constexpr int kStateFracBits = 30;
 /// State format to Q15: round to nearest (ties up), saturate to [-1, 1).
 [[nodiscard]] constexpr std::int16_t state_to_q15(std::int32_t s) {
   return internal::saturate_i16(
-      static_cast<std::int32_t>((static_cast<std::int64_t>(s) + (1 << 13)) >> (kStateFracBits - 15)));
+      static_cast<std::int32_t>((static_cast<std::int64_t>(s) + (1 << (kStateFracBits - 16))) >> (kStateFracBits - 15)));
 }
 /// Saturating sum of two state values: QADD on cores with the DSP
 /// extension (Cortex-M4), otherwise the overflow flag of one add.

@@ -41,12 +41,14 @@ struct CommandLimiter {
   T u_min = -std::numeric_limits<T>::infinity();
   T u_max = std::numeric_limits<T>::infinity();
   T max_step = std::numeric_limits<T>::infinity();  ///< per tick; infinity: no rate limit
+  T rate_per_s = std::numeric_limits<T>::infinity();  ///< as configured, so that a new h does not round it
   bool rate_limited = false;
 
   static constexpr CommandLimiter make(const OutputLimits<T>& limits, double sample_period_s) {
     CommandLimiter l;
     l.u_min = limits.u_min;
     l.u_max = limits.u_max;
+    l.rate_per_s = limits.rate_per_s;
     const double step = static_cast<double>(limits.rate_per_s) * sample_period_s;
     l.rate_limited = is_finite(step);
     l.max_step = l.rate_limited ? static_cast<T>(step) : std::numeric_limits<T>::infinity();

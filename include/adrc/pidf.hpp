@@ -42,7 +42,7 @@ struct PidfOptions {
 };
 
 /// Checks raw PIDF gains: all finite, kp, ki, kd, b >= 0, Tf > 0, and for
-/// order 2 d > 0.
+/// order 2 d > 0 and 1/Tf^2 finite.
 [[nodiscard]] constexpr Status validate(const PidfGains& g, int order) {
   using internal::is_finite;
   if (order != 1 && order != 2) return Status::kInvalidOrder;
@@ -52,6 +52,8 @@ struct PidfOptions {
   }
   if (!is_finite(g.tf_s) || g.tf_s <= 0.0) return Status::kInvalidFilter;
   if (order == 2 && (!is_finite(g.d) || g.d <= 0.0)) return Status::kInvalidFilter;
+  // The second-order filter's 1/Tf^2 must be finite (Tf below about 1e-154 s is not).
+  if (order == 2 && (!(g.tf_s * g.tf_s > 0.0) || !is_finite(1.0 / (g.tf_s * g.tf_s)))) return Status::kInvalidFilter;
   return Status::kOk;
 }
 
@@ -78,6 +80,11 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T> {
     if (status == Status::kOk && Order == 2 && options.reference_path == ReferencePath::kExact) {
       status = Status::kInvalidOrder;  // the exact reference path exists for order 1 only
     }
+    if (status == Status::kOk && options.reference_path == ReferencePath::kExact &&
+        !(internal::is_finite(options.reference_gains.kpr) && internal::is_finite(options.reference_gains.kdr))) {
+      status = Status::kInvalidGain;
+    }
+    if (status == Status::kOk) status = check_coefficients(gains, sample_period_s, options);
     if (status != Status::kOk) return status;
     set_coefficients(gains, sample_period_s, options);
     this->reset_output(options.limits, sample_period_s);
@@ -111,11 +118,12 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T> {
     if (status == Status::kOk && (!internal::is_finite(sample_period_s) || sample_period_s <= 0.0)) {
       status = Status::kInvalidSamplePeriod;
     }
-    if (status != Status::kOk) return status;
-    const T p_old = proportional(r_last_) - derivative();
     PidfOptions<T> options;
     options.reference_path = exact_reference_ ? ReferencePath::kExact : ReferencePath::kSetpointWeight;
     options.reference_gains = {static_cast<double>(kpr_), static_cast<double>(kdr_)};
+    if (status == Status::kOk) status = check_coefficients(gains, sample_period_s, options);
+    if (status != Status::kOk) return status;
+    const T p_old = proportional(r_last_) - derivative();
     set_coefficients(gains, sample_period_s, options);
     this->change_sample_period(sample_period_s);
     integral_ += p_old - (proportional(r_last_) - derivative());
@@ -129,6 +137,7 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T> {
     filter(y);
     r_last_ = r;
     if (this->manual()) {
+      (void)this->manual_command();
       rf_ = r;
       e_prev_ = r - yf_;
       resume_ = true;
@@ -148,6 +157,16 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T> {
     integral_ += di;
     T u = proportional(r) + integral_ - derivative();
     if constexpr (kFeedForward) u += u_ff;
+    if (!internal::finite_sample(u)) {
+      // T overflowed: hold the command, restart the filter from y and continue
+      // from the held command as after manual mode.
+      yf_ = y;
+      dyf_ = T(0);
+      rf_ = r;
+      e_prev_ = r - y;
+      resume_ = true;
+      return this->hold();
+    }
     const T u_lim = this->apply(u);
     if (anti_windup_ == AntiWindup::kTracking) integral_ += u_lim - u;
     return u_lim;
@@ -171,6 +190,21 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T> {
   [[nodiscard]] constexpr T integral() const { return integral_; }
 
  private:
+  /// kCoefficientOverflow when a coefficient is not finite in T or h rounds
+  /// to 0 in T (gains or sample periods far outside any practical range,
+  /// e.g. kp b > 3.4e38 or h < 1.4e-45 s in float).
+  static constexpr Status check_coefficients(const PidfGains& gains, double h, const PidfOptions<T>& options) {
+    Pidf probe;
+    probe.set_coefficients(gains, h, options);
+    using internal::finite_sample;
+    bool ok = finite_sample(static_cast<T>(h)) && static_cast<T>(h) > T(0) && finite_sample(probe.kp_) &&
+              finite_sample(probe.kpb_) && finite_sample(probe.ki_h_half_) && finite_sample(probe.kd_) &&
+              finite_sample(probe.kpr_) && finite_sample(probe.kdr_) && finite_sample(probe.kdr_tf_) &&
+              finite_sample(probe.fb_) && finite_sample(probe.ad01_) && finite_sample(probe.ad11_);
+    for (T b : probe.bd_) ok = ok && finite_sample(b);
+    return ok ? Status::kOk : Status::kCoefficientOverflow;
+  }
+
   constexpr void set_coefficients(const PidfGains& g, double h, const PidfOptions<T>& options) {
     kp_ = static_cast<T>(g.kp);
     kpb_ = static_cast<T>(g.kp * g.b);

@@ -222,6 +222,7 @@ class PidfExact : public internal::FloatController<PidfExact<T, Order>, T> {
     if (status == Status::kOk) status = validate(limits);
     if (status != Status::kOk) return status;
     const ExactDiscretePid<Order> e = exact_discrete_pid<Order>(design, sample_period_s);
+    if (!fits(e, sample_period_s)) return Status::kCoefficientOverflow;
     for (unsigned i = 0; i < Order; ++i) {
       bf_[i] = static_cast<T>(e.bf[i]);
       gf_[i] = static_cast<T>(e.gf[i]);
@@ -245,11 +246,8 @@ class PidfExact : public internal::FloatController<PidfExact<T, Order>, T> {
   template <bool kFeedForward>
   constexpr T step_impl(T r, T y, T u_ff) {
     if (this->manual()) {
-      // The ADRC's preset [y, (0), -b0 u] in PID coordinates.
-      yf_ = {};
-      yf_[0] = y * inv_dc_;
-      integral_ = u_applied_ - preset_i_ * y;
-      v_ = u_applied_ - feedback();
+      (void)this->manual_command();
+      preset_from(y);
       return u_applied_;
     }
     // yfv += (Af - I) yfv + bf y + gf v, all from the previous values.
@@ -264,6 +262,11 @@ class PidfExact : public internal::FloatController<PidfExact<T, Order>, T> {
     const T fb = feedback();
     T u = kr_ * r + fb;
     if constexpr (kFeedForward) u += u_ff;
+    if (!internal::finite_sample(u)) {  // T overflowed: hold the command, restart from y
+      (void)this->hold();
+      preset_from(y);
+      return u_applied_;
+    }
     const T u_a = this->apply(u);
     v_ = u_a - fb;
     return u_a;
@@ -280,6 +283,27 @@ class PidfExact : public internal::FloatController<PidfExact<T, Order>, T> {
   [[nodiscard]] constexpr T integral() const { return integral_; }
 
  private:
+  /// The ADRC's preset [y, (0), -b0 u] in PID coordinates.
+  constexpr void preset_from(T y) {
+    yf_ = {};
+    yf_[0] = y * inv_dc_;
+    integral_ = u_applied_ - preset_i_ * y;
+    v_ = u_applied_ - feedback();
+  }
+
+  /// Every coefficient finite in T and h not rounded to 0 (else the design
+  /// is refused with kCoefficientOverflow).
+  static constexpr bool fits(const ExactDiscretePid<Order>& e, double h) {
+    const auto ok = [](double v) { return internal::finite_sample(static_cast<T>(v)); };
+    bool all = ok(h) && static_cast<T>(h) > T(0) && ok(e.ki_h) && ok(e.gi) && ok(e.kp) && ok(e.kd) && ok(e.kr) &&
+               ok(e.c[0] / e.b0) && ok(1.0 / e.dc);
+    for (unsigned i = 0; i < Order; ++i) {
+      all = all && ok(e.bf[i]) && ok(e.gf[i]);
+      for (unsigned j = 0; j < Order; ++j) all = all && ok(e.af[i][j] - (i == j ? 1.0 : 0.0));
+    }
+    return all;
+  }
+
   /// -kp yf (- kd yf') + I: the command without the reference feedthrough.
   [[nodiscard]] constexpr T feedback() const {
     T fb = integral_ - kp_ * yf_[0];

@@ -35,6 +35,53 @@ constexpr std::int32_t scale_pow2(std::int32_t x, int k) {
   return x < 0 ? INT32_MIN : INT32_MAX;
 }
 
+/// v in a command format with e fractional bits to one with e + d fractional
+/// bits (d may be negative: rounded to nearest, ties up), saturated.
+constexpr std::int32_t rescale_command(std::int32_t v, int d) {
+  if (d >= 0) return scale_pow2(v, d);
+  return static_cast<std::int32_t>((static_cast<std::int64_t>(v) + (std::int64_t{1} << (-d - 1))) >> -d);
+}
+
+/// A coefficient in its documented format (fixed_point.hpp).
+constexpr bool coefficient_in_format(const Coefficient& c) {
+  return c.mantissa >= -32767 && c.shift <= 62;
+}
+
+/// Limits a controller can use: u_min < u_max inside the command format's
+/// full scale [-1, 1), a non-negative step.
+constexpr bool limits_in_format(const Q15Limits& l, int frac_bits) {
+  const std::int64_t full = std::int64_t{1} << frac_bits;
+  return l.u_min < l.u_max && l.u_min >= -full && l.u_max < full && l.max_step >= 0;
+}
+
+/// What a Q15Adrc can run without undefined behaviour: design_q15_adrc()
+/// only makes such sets; a set made by hand is checked against the same rules.
+template <int Order>
+constexpr Status check_coefficients(const Q15AdrcCoefficients<Order>& c) {
+  const bool ok = coefficient_in_format(c.a12) && coefficient_in_format(c.c1) && coefficient_in_format(c.c2) &&
+                  coefficient_in_format(c.l1) && coefficient_in_format(c.l2) && coefficient_in_format(c.lw) &&
+                  coefficient_in_format(c.kr) && coefficient_in_format(c.kv);
+  if (!ok) return Status::kQ15CoefficientOverflow;
+  if (c.tau_exp > 12) return Status::kQ15StateOverflow;
+  return limits_in_format(c.limits, kStateFracBits) ? Status::kOk : Status::kInvalidLimits;
+}
+
+template <int Order>
+constexpr Status check_coefficients(const Q15PidfCoefficients<Order>& c) {
+  const bool ok = coefficient_in_format(c.fb) && coefficient_in_format(c.a01) && coefficient_in_format(c.a11m1) &&
+                  coefficient_in_format(c.b1) && coefficient_in_format(c.kih) && coefficient_in_format(c.kpb) &&
+                  coefficient_in_format(c.kp) && coefficient_in_format(c.kv);
+  if (!ok) return Status::kQ15CoefficientOverflow;
+  if (c.command_exp > 13) return Status::kQ15StateOverflow;
+  return limits_in_format(c.limits, kStateFracBits - c.command_exp) ? Status::kOk : Status::kInvalidLimits;
+}
+
+/// A design's status, or, for a design that claims kOk, its coefficients' check.
+template <typename Coefficients>
+constexpr Status check_design(const Q15Design<Coefficients>& d) {
+  return d.status != Status::kOk ? d.status : check_coefficients(d.coefficients);
+}
+
 /// Rate, then magnitude limit, in the command format.
 constexpr std::int32_t limit_command(std::int32_t u, std::int32_t u_prev, const Q15Limits& l) {
   if (l.max_step != 0) {
@@ -65,7 +112,8 @@ class Q15Adrc {
   /// Takes a design from design_q15_adrc(); a failed design is refused with
   /// its status and nothing changes. Resets the state.
   [[nodiscard]] constexpr Status configure(const Q15Design<Coefficients>& design) {
-    if (design.status != Status::kOk) return design.status;
+    const Status status = internal::check_design(design);
+    if (status != Status::kOk) return status;
     c_ = design.coefficients;
     x1_ = x2_ = w_ = 0;
     u_applied_ = 0;
@@ -77,7 +125,8 @@ class Q15Adrc {
   /// New coefficients while running: w is preset so that the command at the
   /// last reference and the current estimate does not change.
   [[nodiscard]] constexpr Status retune(const Q15Design<Coefficients>& design) {
-    if (design.status != Status::kOk) return design.status;
+    const Status status = internal::check_design(design);
+    if (status != Status::kOk) return status;
     c_ = design.coefficients;
     preset_disturbance(r_last_);
     return Status::kOk;
@@ -88,6 +137,9 @@ class Q15Adrc {
     const std::int32_t sy = q15_to_state(y.raw());
     r_last_ = r.raw();
     if (mode_ == Mode::kManual) {
+      // Limits may have changed (retune) or set_applied_command() reported a
+      // value outside them since set_manual(): the output obeys the limits in force.
+      u_applied_ = internal::limit_command(u_applied_, 0, {c_.limits.u_min, c_.limits.u_max, 0});
       x1_ = sy;
       x2_ = 0;
       w_ = u_applied_ >> c_.tau_exp;
@@ -165,7 +217,8 @@ class Q15Pidf {
   using Coefficients = Q15PidfCoefficients<Order>;
 
   [[nodiscard]] constexpr Status configure(const Q15Design<Coefficients>& design) {
-    if (design.status != Status::kOk) return design.status;
+    const Status status = internal::check_design(design);
+    if (status != Status::kOk) return status;
     c_ = design.coefficients;
     yf_ = v_ = integral_ = e_prev_ = 0;
     u_applied_ = 0;
@@ -178,10 +231,15 @@ class Q15Pidf {
   /// New coefficients while running; the integrator absorbs the change of
   /// the proportional and derivative terms at the last reference.
   [[nodiscard]] constexpr Status retune(const Q15Design<Coefficients>& design) {
-    if (design.status != Status::kOk) return design.status;
+    const Status status = internal::check_design(design);
+    if (status != Status::kOk) return status;
     const std::int32_t before = proportional(r_last_);
+    // A new command_exp changes the command format: carry the command terms over.
+    const int d = c_.command_exp - design.coefficients.command_exp;
     c_ = design.coefficients;
-    integral_ = state_add(integral_, state_sub(before, proportional(r_last_)));
+    u_applied_ = internal::rescale_command(u_applied_, d);
+    integral_ = state_add(internal::rescale_command(integral_, d),
+                          state_sub(internal::rescale_command(before, d), proportional(r_last_)));
     return Status::kOk;
   }
 
@@ -199,6 +257,7 @@ class Q15Pidf {
     r_last_ = r.raw();
     const std::int32_t error = state_sub(sr, yf_);
     if (mode_ == Mode::kManual) {
+      u_applied_ = internal::limit_command(u_applied_, 0, {c_.limits.u_min, c_.limits.u_max, 0});  // as Q15Adrc
       e_prev_ = error;
       resume_ = true;
       return applied_command();

@@ -65,7 +65,7 @@ template <int Order>
   const double sigma = internal::pow2(sigma_exp);
   // State i is scaled by s_i = 1 (yf) or sigma (yf'): entry (i, j) of Af
   // becomes af_ij s_j / s_i; the v feed converts command to state format.
-  const double s[2] = {1.0, sigma};
+  const std::array<double, 2> s{1.0, sigma};
   for (unsigned i = 0; i < static_cast<unsigned>(Order); ++i) {
     for (unsigned j = 0; j < static_cast<unsigned>(Order); ++j) {
       c.af[i][j] = internal::checked_wide_coefficient((e.af[i][j] - (i == j ? 1.0 : 0.0)) * s[j] / s[i], st);
@@ -84,6 +84,29 @@ template <int Order>
   return out;
 }
 
+namespace internal {
+
+constexpr bool coefficient_in_format(const WideCoefficient& c) { return c.shift <= 62; }
+
+/// What a Q15PidfExact can run without undefined behaviour (the rules of
+/// check_coefficients() in adrc/q15_controllers.hpp, with the wide filter
+/// coefficients).
+template <int Order>
+constexpr Status check_coefficients(const Q15PidfExactCoefficients<Order>& c) {
+  bool ok = coefficient_in_format(c.ki_h) && coefficient_in_format(c.gi) && coefficient_in_format(c.kp) &&
+            coefficient_in_format(c.kd) && coefficient_in_format(c.kr) && coefficient_in_format(c.preset) &&
+            coefficient_in_format(c.inv_dc);
+  for (unsigned i = 0; i < static_cast<unsigned>(Order); ++i) {
+    ok = ok && coefficient_in_format(c.bf[i]) && coefficient_in_format(c.gf[i]);
+    for (unsigned j = 0; j < static_cast<unsigned>(Order); ++j) ok = ok && coefficient_in_format(c.af[i][j]);
+  }
+  if (!ok) return Status::kQ15CoefficientOverflow;
+  if (c.command_exp > 13) return Status::kQ15StateOverflow;
+  return limits_in_format(c.limits, kStateFracBits - c.command_exp) ? Status::kOk : Status::kInvalidLimits;
+}
+
+}  // namespace internal
+
 /// Q15 exact discrete PID; same calling rules as the other Q15 controllers.
 template <int Order>
 class Q15PidfExact {
@@ -92,8 +115,13 @@ class Q15PidfExact {
  public:
   using Coefficients = Q15PidfExactCoefficients<Order>;
 
+  /// Takes a design from design_q15_pidf_exact() (or a set made by hand in
+  /// the same formats); anything else is refused with its status and nothing
+  /// changes. Resets the state.
   [[nodiscard]] constexpr Status configure(const Q15Design<Coefficients>& design) {
-    if (design.status != Status::kOk) return design.status;
+    const Status status =
+        design.status != Status::kOk ? design.status : internal::check_coefficients(design.coefficients);
+    if (status != Status::kOk) return status;
     c_ = design.coefficients;
     yf_ = {};
     integral_ = v_ = u_applied_ = 0;
@@ -104,8 +132,11 @@ class Q15PidfExact {
   constexpr Q15 step(Q15 r, Q15 y, Q15 u_ff = Q15{}) {
     const std::int32_t sy = q15_to_state(y.raw());
     if (mode_ == Mode::kManual) {
-      yf_ = {};
+      // set_applied_command() may have reported a value outside the limits
+      // since set_manual(): the output obeys the limits in force.
+      u_applied_ = internal::limit_command(u_applied_, 0, {c_.limits.u_min, c_.limits.u_max, 0});
       yf_[0] = mul_coefficient(c_.inv_dc, sy);
+      if constexpr (Order == 2) yf_[1] = 0;
       integral_ = state_sub(u_applied_, mul_coefficient(c_.preset, sy));
       v_ = state_sub(u_applied_, feedback());
       return applied_command();

@@ -24,6 +24,7 @@ enum class Status : std::uint8_t {
   kQ15CoefficientUnderflow, ///< a Q15 coefficient too small to be represented accurately
   kQ15CoefficientOverflow,  ///< a Q15 coefficient too large for its format
   kQ15StateOverflow,        ///< a Q15 internal state could overflow for inputs within full scale
+  kCoefficientOverflow,     ///< a coefficient of a float/double controller is not finite in its type
 };
 
 /// Short, stable name of a status (for logs and the command line).
@@ -44,6 +45,7 @@ enum class Status : std::uint8_t {
     case Status::kQ15CoefficientUnderflow: return "Q15 coefficient underflows its format";
     case Status::kQ15CoefficientOverflow: return "Q15 coefficient overflows its format";
     case Status::kQ15StateOverflow: return "Q15 state could overflow within full scale";
+    case Status::kCoefficientOverflow: return "a controller coefficient overflows its floating-point type";
   }
   return "unknown status";
 }

@@ -12,6 +12,7 @@
 // ARMv6-M (Cortex-M0/M0+), which has no exclusive access, needs no library.
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <type_traits>
@@ -101,10 +102,11 @@ class TickLoop {
   /// Does not call any hook. `config` must be valid(); `initial` is in force
   /// from the first tick (as publication number 0).
   TickLoop(App& app, Clock& clock, const TickLoopConfig& config, const Params& initial)
-      : app_(app), clock_(clock), config_(config), slots_{initial, initial}, active_(initial) {}
+      : app_(app), clock_(clock), config_(config), slots_{{initial, initial}}, active_(initial) {}
 
   TickLoop(const TickLoop&) = delete;
   TickLoop& operator=(const TickLoop&) = delete;
+  ~TickLoop() = default;
 
   /// One tick; `now` is the counter read at the interrupt's entry. Tick ISR.
   /// Bounded time: no loops beyond the hooks' own.
@@ -211,7 +213,7 @@ class TickLoop {
   const TickLoopConfig config_;
 
   // Written by the writer context, read by the tick.
-  Params slots_[2];
+  std::array<Params, 2> slots_;
   std::atomic<std::uint32_t> published_{0};
   std::atomic<std::uint32_t> reset_requests_{0};
 

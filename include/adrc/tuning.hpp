@@ -163,12 +163,15 @@ inline constexpr double kMaxWoH = 10.0;
   const double one_minus = -internal::cexpm1(-wo * h);
   obs.beta = internal::cexp(-wo * h);
   const double beta = obs.beta;
+  // The gains from q = (1 - beta) / h (about wo when wo h is small), not from
+  // a division by h * h, which underflows to 0 for a tiny h (NaN gains).
+  const double q = one_minus / h;
   if (design.order == 1) {
-    obs.observer_gains = {one_minus * (1.0 + beta), one_minus * one_minus / h, 0.0};
+    obs.observer_gains = {one_minus * (1.0 + beta), q * one_minus, 0.0};
   } else {
     obs.observer_gains = {one_minus * (1.0 + beta + beta * beta),
-                          3.0 * one_minus * one_minus * (1.0 + beta) / (2.0 * h),
-                          one_minus * one_minus * one_minus / (h * h)};
+                          1.5 * q * one_minus * (1.0 + beta),
+                          q * q * one_minus};
   }
   return obs;
 }

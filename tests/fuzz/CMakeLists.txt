@@ -1,1 +1,42 @@
-# libFuzzer targets (see docs/reliability.md).
+# libFuzzer targets (see docs/reliability.md). Clang only (the fuzz preset):
+# every target is built with libFuzzer, AddressSanitizer and
+# UndefinedBehaviorSanitizer, and any UBSan report aborts the run
+# (-fno-sanitize-recover=all). Seed corpora: tests/fuzz/corpus/<target>/.
+# Run one: build/fuzz/tests/fuzz/<target> -max_total_time=60 -timeout=10 <work dir> tests/fuzz/corpus/<target>
+# (fuzz_cli also -dict=tests/fuzz/fuzz_cli.dict; scripts/extra-checks.sh runs them all).
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "ADRC_BUILD_FUZZ needs clang++ (cmake --preset fuzz)")
+endif()
+
+set(ADRC_FUZZ_TARGETS
+  fuzz_fixed_point   # Q15/Q31 primitives and mul_coefficient against __int128 models
+  fuzz_design        # validate() and design_q15_*() with arbitrary doubles
+  fuzz_adrc_float    # adrc::Adrc<float, 1/2>
+  fuzz_pidf_float    # adrc::Pidf<float, 1/2>
+  fuzz_q15_adrc      # adrc::Q15Adrc<1/2> against an int64 re-implementation
+  fuzz_q15_pidf      # adrc::Q15Pidf<1/2> against an int64 re-implementation
+)                    # and fuzz_cli (below) when the command-line tools are built
+set(ADRC_FUZZ_SANITIZERS "-fsanitize=fuzzer,address,undefined")
+
+foreach(target IN LISTS ADRC_FUZZ_TARGETS)
+  add_executable(${target} ${target}.cpp)
+  target_link_libraries(${target} PRIVATE adrc::core adrc_warnings)
+  target_compile_options(${target} PRIVATE ${ADRC_FUZZ_SANITIZERS} -fno-sanitize-recover=all
+                         -fno-omit-frame-pointer)
+  target_link_options(${target} PRIVATE ${ADRC_FUZZ_SANITIZERS})
+endforeach()
+
+# The `adrc` command line (sim/tools/, needs the sim build): its option
+# parser, compiled here with the fuzzer's instrumentation.
+if(TARGET adrc_tools AND EXISTS "${PROJECT_SOURCE_DIR}/sim/tools/cli_options.cpp")
+  find_package(CLI11 CONFIG REQUIRED)  # imported targets are local to the directory that found them
+  add_executable(fuzz_cli fuzz_cli.cpp "${PROJECT_SOURCE_DIR}/sim/tools/cli_options.cpp")
+  target_include_directories(fuzz_cli PRIVATE "${PROJECT_SOURCE_DIR}/sim/tools")
+  target_compile_definitions(fuzz_cli PRIVATE ADRC_VERSION="${PROJECT_VERSION}")
+  target_link_libraries(fuzz_cli PRIVATE adrc_tools CLI11::CLI11 adrc_warnings)
+  target_compile_options(fuzz_cli PRIVATE ${ADRC_FUZZ_SANITIZERS} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(fuzz_cli PRIVATE ${ADRC_FUZZ_SANITIZERS})
+  list(APPEND ADRC_FUZZ_TARGETS fuzz_cli)
+endif()
+# scripts/extra-checks.sh reads the list from here.
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/fuzz_targets.txt" "${ADRC_FUZZ_TARGETS}\n")

@@ -96,3 +96,29 @@ set_tests_properties(closed_loop_${qemu_board} PROPERTIES TIMEOUT 300 LABELS "ta
 # build/<preset>/boards/demo.sh: what scripts/demo.sh runs for this build.
 configure_file(demo.sh.in ${CMAKE_BINARY_DIR}/boards/demo.sh @ONLY
   FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+
+# ---- Stack of every controller's step() (docs/reliability.md) -----------------
+# stack_usage_target_test wraps each step() in a noinline function. After the
+# link, check_stack_usage.cmake reads the object's -fstack-usage file and
+# fails the build when a step's frame is above the core's bound; the QEMU test
+# measures the real depth (libgcc's soft-float routines included) by painting
+# the stack and holds it to the same bound. Cortex-M4F: 64 bytes. Cortex-M0+:
+# 144, because ARMv6-M has eight low registers, so the Q15 steps' 64-bit
+# sums and products spill to the stack (80 to 112 bytes), its float steps
+# call libgcc's soft-float routines (32 bytes more), and Q15PidfExact<2> calls
+# memset and __aeabi_lmul from its step (measured numbers: docs/reliability.md).
+if(ADRC_TARGET_CORE STREQUAL "m4f")
+  set(adrc_stack_bound 64)
+else()
+  set(adrc_stack_bound 144)
+endif()
+set(stack_test stack_usage_target_test_${qemu_board})
+adrc_add_firmware(${stack_test} BOARD ${qemu_board} SOURCES stack_usage_target_test.cpp)
+target_compile_definitions(${stack_test} PRIVATE ADRC_STACK_BOUND=${adrc_stack_bound})
+target_compile_options(${stack_test} PRIVATE -fcallgraph-info=su)  # the call graph for the check
+add_custom_command(TARGET ${stack_test} POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -DSU_DIR=${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/${stack_test}.dir
+          -DBOUND=${adrc_stack_bound} -DCORE=${ADRC_TARGET_CORE} -DELF=$<TARGET_FILE:${stack_test}>
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_stack_usage.cmake
+  VERBATIM)
+adrc_add_qemu_test(${stack_test} FIRMWARE ${stack_test} TIMEOUT 60)

@@ -16,8 +16,9 @@ template <typename Derived, typename T>
 class FloatController {
  public:
   /// One tick: reference r, measurement y. Returns the applied (limited)
-  /// command. A NaN or infinite input leaves the state untouched, raises
-  /// fault() and returns the last applied command.
+  /// command, always inside the limits in force. A NaN or infinite input
+  /// leaves the state untouched, raises fault() and returns the last applied
+  /// command (limited by the limits in force).
   constexpr T step(T r, T y) {
     if (!finite_samples(r, y)) return reject();
     return self().template step_impl<false>(r, y, T(0));
@@ -59,14 +60,15 @@ class FloatController {
   constexpr void reset_output(const OutputLimits<T>& limits, double sample_period_s) {
     sample_period_s_ = static_cast<T>(sample_period_s);
     limiter_ = CommandLimiter<T>::make(limits, sample_period_s);
-    u_applied_ = T(0);
+    u_applied_ = limiter_.clamp(T(0));  // inside the limits from the start
     mode_ = Mode::kAutomatic;
     fault_ = false;
   }
   /// A new sample period: the rate limit per tick follows it.
   constexpr void change_sample_period(double sample_period_s) {
-    const T rate = limiter_.rate_limited ? limiter_.max_step / sample_period_s_ : std::numeric_limits<T>::infinity();
-    limiter_ = CommandLimiter<T>::make({limiter_.u_min, limiter_.u_max, rate}, sample_period_s);
+    // From the rate as configured: a round trip through max_step / h would
+    // move it by a rounding error at every re-tune.
+    limiter_ = CommandLimiter<T>::make({limiter_.u_min, limiter_.u_max, limiter_.rate_per_s}, sample_period_s);
     sample_period_s_ = static_cast<T>(sample_period_s);
   }
   /// Limits u against the last applied command and stores the result.
@@ -74,6 +76,22 @@ class FloatController {
     u_applied_ = limiter_.apply(u, u_applied_);
     return u_applied_;
   }
+  /// The manual command, limited by the limits in force (they may have
+  /// changed, or set_applied_command() reported a value outside them, since
+  /// set_manual()).
+  constexpr T manual_command() {
+    u_applied_ = limiter_.clamp(u_applied_);
+    return u_applied_;
+  }
+  /// A command that came out non-finite (T overflowed: only inputs or designs
+  /// far outside any practical range get here): raises fault() and holds the
+  /// last command, limited. The caller restarts its state from y.
+  constexpr T hold() {
+    fault_ = true;
+    return manual_command();
+  }
+  /// Raises fault() for a non-finite argument of a call other than step().
+  constexpr void raise_fault() { fault_ = true; }
   /// Records an externally applied command; false (and a fault) if non-finite.
   constexpr bool accept_applied(T u_applied) {
     if (!finite_sample(u_applied)) {
@@ -92,7 +110,7 @@ class FloatController {
   constexpr Derived& self() { return static_cast<Derived&>(*this); }
   constexpr T reject() {
     fault_ = true;
-    return u_applied_;
+    return manual_command();  // the state is untouched; the output obeys the limits
   }
 
   CommandLimiter<T> limiter_{};

@@ -1,0 +1,478 @@
+// The invalid-configuration table of docs/reliability.md, walked through every
+// controller's configure(): float and double ADRC and PIDF (order 1 and 2,
+// from an ADRC design and from raw gains), and the Q15 ADRC and PIDF through
+// design_q15_adrc / design_q15_pidf. Each row must be refused with its status
+// by every controller it applies to, by configure() and, where they take the
+// same input, by retune() and set_limits(); a refused call must leave the
+// running controller unchanged, byte for byte. The row ids must be exactly
+// those of the table in docs/reliability.md.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cctype>
+#include <cstring>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <set>
+#include <sstream>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "adrc/adrc.hpp"
+#include "adrc/pidf.hpp"
+#include "adrc/q15_controllers.hpp"
+#include "adrc/q15_design.hpp"
+#include "plant.hpp"
+
+namespace {
+
+using adrc::AdrcDesign;
+using adrc::OutputLimits;
+using adrc::PidfGains;
+using adrc::PidfOptions;
+using adrc::Q15Scaling;
+using adrc::ReferencePath;
+using adrc::Status;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// Everything a configuration is made of; each row changes one thing of the
+/// nominal one (the paper's designs, h = 1 ms, |u| <= 6, Y = 2, U = 8).
+struct Config {
+  AdrcDesign design;
+  double h = 1e-3;
+  OutputLimits<double> limits{-6.0, 6.0};
+  bool raw_gains = false;  ///< PIDF from `gains` instead of `design`
+  PidfGains gains;
+  ReferencePath path = ReferencePath::kSetpointWeight;
+  adrc::ReferencePathGains reference{};
+  Q15Scaling scaling{2.0, 8.0};
+};
+
+Config nominal(int order) {
+  Config c;
+  c.design = order == 1 ? AdrcDesign{1, 1.0, 10.0, 1.0} : AdrcDesign{2, 5.0, 10.0, 1.0};
+  c.gains = adrc::pidf_equivalent(c.design);
+  return c;
+}
+
+// The controller families a row applies to.
+enum Family : unsigned {
+  kAdrcFloat = 1U << 0U,
+  kAdrcDouble = 1U << 1U,
+  kPidfFloat = 1U << 2U,
+  kPidfDouble = 1U << 3U,
+  kQ15Adrc = 1U << 4U,
+  kQ15Pidf = 1U << 5U,
+};
+constexpr unsigned kFloatDouble = kAdrcFloat | kAdrcDouble | kPidfFloat | kPidfDouble;
+constexpr unsigned kAll = kFloatDouble | kQ15Adrc | kQ15Pidf;
+constexpr unsigned kPidfs = kPidfFloat | kPidfDouble | kQ15Pidf;
+
+/// What a row is about decides which calls besides configure() must refuse it.
+enum class Kind { kDesign, kLimits, kGains, kScale, kMade };
+
+struct Row {
+  const char* id;
+  const char* what;
+  Kind kind;
+  unsigned families;
+  Status expected;
+  std::function<void(Config&, int order)> change;
+  int only_order = 0;                   ///< 1 or 2: the row applies to that order only
+  std::vector<std::pair<unsigned, Status>> per_family{};  ///< another status for some families
+  bool retune_too = true;               ///< false where retune() does not take the changed input
+};
+
+void set_h_for(Config& c, double wc_h) {
+  const double wc = (c.design.order == 1 ? 4.0 : 6.0) / c.design.settling_time_s;
+  c.h = wc_h / wc;
+}
+
+const std::vector<Row>& table() {
+  static const std::vector<Row> rows = {
+      // The ADRC design (docs/theory.md): order, settling time, g, b0, h.
+      {"D01", "order 0", Kind::kDesign, kAll, Status::kInvalidOrder, [](Config& c, int) { c.design.order = 0; }},
+      {"D02", "order 3", Kind::kDesign, kAll, Status::kInvalidOrder, [](Config& c, int) { c.design.order = 3; }},
+      {"D03", "the other order than the controller's", Kind::kDesign, kAll, Status::kInvalidOrder,
+       [](Config& c, int n) { c.design.order = 3 - n; }},
+      {"D04", "settling time 0", Kind::kDesign, kAll, Status::kInvalidSettlingTime,
+       [](Config& c, int) { c.design.settling_time_s = 0.0; }},
+      {"D05", "settling time < 0", Kind::kDesign, kAll, Status::kInvalidSettlingTime,
+       [](Config& c, int) { c.design.settling_time_s = -1.0; }},
+      {"D06", "settling time NaN", Kind::kDesign, kAll, Status::kInvalidSettlingTime,
+       [](Config& c, int) { c.design.settling_time_s = kNaN; }},
+      {"D07", "settling time +inf", Kind::kDesign, kAll, Status::kInvalidSettlingTime,
+       [](Config& c, int) { c.design.settling_time_s = kInf; }},
+      {"D08", "settling time so small that wc^2 overflows (1e-200 s)", Kind::kDesign, kAll,
+       Status::kInvalidSettlingTime, [](Config& c, int) { c.design.settling_time_s = 1e-200; }},
+      {"D09", "g 0", Kind::kDesign, kAll, Status::kInvalidObserverFactor,
+       [](Config& c, int) { c.design.observer_factor = 0.0; }},
+      {"D10", "g < 0", Kind::kDesign, kAll, Status::kInvalidObserverFactor,
+       [](Config& c, int) { c.design.observer_factor = -10.0; }},
+      {"D11", "g NaN", Kind::kDesign, kAll, Status::kInvalidObserverFactor,
+       [](Config& c, int) { c.design.observer_factor = kNaN; }},
+      {"D12", "g +inf", Kind::kDesign, kAll, Status::kInvalidObserverFactor,
+       [](Config& c, int) { c.design.observer_factor = kInf; }},
+      {"D13", "g so large that wo^3 overflows (1e120)", Kind::kDesign, kAll, Status::kInvalidObserverFactor,
+       [](Config& c, int) { c.design.observer_factor = 1e120; }},
+      {"D14", "b0 0", Kind::kDesign, kAll, Status::kInvalidB0, [](Config& c, int) { c.design.b0 = 0.0; }},
+      {"D15", "b0 NaN", Kind::kDesign, kAll, Status::kInvalidB0, [](Config& c, int) { c.design.b0 = kNaN; }},
+      {"D16", "b0 +inf", Kind::kDesign, kAll, Status::kInvalidB0, [](Config& c, int) { c.design.b0 = kInf; }},
+      {"D17", "b0 -inf", Kind::kDesign, kAll, Status::kInvalidB0, [](Config& c, int) { c.design.b0 = -kInf; }},
+      {"D18", "b0 so small that 1/b0 overflows (1e-310)", Kind::kDesign, kAll, Status::kInvalidB0,
+       [](Config& c, int) { c.design.b0 = 1e-310; }},
+      {"D19", "h 0", Kind::kDesign, kAll, Status::kInvalidSamplePeriod, [](Config& c, int) { c.h = 0.0; }},
+      {"D20", "h < 0", Kind::kDesign, kAll, Status::kInvalidSamplePeriod, [](Config& c, int) { c.h = -1e-3; }},
+      {"D21", "h NaN", Kind::kDesign, kAll, Status::kInvalidSamplePeriod, [](Config& c, int) { c.h = kNaN; }},
+      {"D22", "h +inf", Kind::kDesign, kAll, Status::kInvalidSamplePeriod, [](Config& c, int) { c.h = kInf; }},
+      {"D23", "h too large: wc h above 1 (order 1) or 0.75 (order 2), wo h below 10", Kind::kDesign, kAll,
+       Status::kSamplePeriodTooLarge,
+       [](Config& c, int n) {
+         c.design.observer_factor = 1.0;
+         set_h_for(c, n == 1 ? 1.2 : 0.8);
+       }},
+      {"D24", "h too large: wo h above 10, wc h within its bound", Kind::kDesign, kAll,
+       Status::kSamplePeriodTooLarge,
+       [](Config& c, int) {
+         c.design.observer_factor = 100.0;
+         set_h_for(c, 0.2);
+       }},
+      // The float controllers: a valid design whose coefficients float cannot hold.
+      {"F01", "a coefficient beyond float's range (b0 = 1e-39: 1/b0 > 3.4e38)", Kind::kDesign,
+       kAdrcFloat | kPidfFloat, Status::kCoefficientOverflow, [](Config& c, int) { c.design.b0 = 1e-39; }},
+      {"F02", "h rounds to 0 in float (1e-50 s)", Kind::kDesign, kAdrcFloat | kPidfFloat,
+       Status::kCoefficientOverflow, [](Config& c, int) { c.h = 1e-50; }},
+      // Output limits (limits.hpp), for every controller and set_limits().
+      {"L01", "u_min = u_max", Kind::kLimits, kAll, Status::kInvalidLimits,
+       [](Config& c, int) { c.limits = {1.0, 1.0}; }},
+      {"L02", "u_min > u_max", Kind::kLimits, kAll, Status::kInvalidLimits,
+       [](Config& c, int) { c.limits = {2.0, -2.0}; }},
+      {"L03", "u_min NaN", Kind::kLimits, kAll, Status::kInvalidLimits,
+       [](Config& c, int) { c.limits.u_min = kNaN; }},
+      {"L04", "u_max NaN", Kind::kLimits, kAll, Status::kInvalidLimits,
+       [](Config& c, int) { c.limits.u_max = kNaN; }},
+      {"L05", "u_min +inf", Kind::kLimits, kAll, Status::kInvalidLimits,
+       [](Config& c, int) { c.limits = {kInf, kInf}; }},
+      {"L06", "u_max -inf", Kind::kLimits, kAll, Status::kInvalidLimits,
+       [](Config& c, int) { c.limits = {-kInf, -kInf}; }},
+      {"L07", "rate limit 0", Kind::kLimits, kAll, Status::kInvalidRateLimit,
+       [](Config& c, int) { c.limits.rate_per_s = 0.0; }},
+      {"L08", "rate limit < 0", Kind::kLimits, kAll, Status::kInvalidRateLimit,
+       [](Config& c, int) { c.limits.rate_per_s = -1.0; }},
+      {"L09", "rate limit NaN", Kind::kLimits, kAll, Status::kInvalidRateLimit,
+       [](Config& c, int) { c.limits.rate_per_s = kNaN; }},
+      {"L10", "rate limit -inf", Kind::kLimits, kAll, Status::kInvalidRateLimit,
+       [](Config& c, int) { c.limits.rate_per_s = -kInf; }},
+      // Raw PIDF gains (pidf.hpp): the float/double PIDF and design_q15_pidf.
+      {"G01", "kp < 0", Kind::kGains, kPidfs, Status::kInvalidGain, [](Config& c, int) { c.gains.kp = -1.0; }},
+      {"G02", "ki < 0", Kind::kGains, kPidfs, Status::kInvalidGain, [](Config& c, int) { c.gains.ki = -1.0; }},
+      {"G03", "kd < 0", Kind::kGains, kPidfs, Status::kInvalidGain, [](Config& c, int) { c.gains.kd = -1.0; }},
+      {"G04", "b < 0", Kind::kGains, kPidfs, Status::kInvalidGain, [](Config& c, int) { c.gains.b = -0.5; }},
+      {"G05", "kp NaN", Kind::kGains, kPidfs, Status::kInvalidGain, [](Config& c, int) { c.gains.kp = kNaN; }},
+      {"G06", "ki +inf", Kind::kGains, kPidfs, Status::kInvalidGain, [](Config& c, int) { c.gains.ki = kInf; }},
+      {"G07", "kd NaN", Kind::kGains, kPidfs, Status::kInvalidGain, [](Config& c, int) { c.gains.kd = kNaN; }},
+      {"G08", "b +inf", Kind::kGains, kPidfs, Status::kInvalidGain, [](Config& c, int) { c.gains.b = kInf; }},
+      {"G09", "Tf 0", Kind::kGains, kPidfs, Status::kInvalidFilter, [](Config& c, int) { c.gains.tf_s = 0.0; }},
+      {"G10", "Tf < 0", Kind::kGains, kPidfs, Status::kInvalidFilter, [](Config& c, int) { c.gains.tf_s = -1.0; }},
+      {"G11", "Tf NaN", Kind::kGains, kPidfs, Status::kInvalidFilter, [](Config& c, int) { c.gains.tf_s = kNaN; }},
+      {"G12", "Tf +inf", Kind::kGains, kPidfs, Status::kInvalidFilter, [](Config& c, int) { c.gains.tf_s = kInf; }},
+      {"G13", "damping d 0 (order 2)", Kind::kGains, kPidfs, Status::kInvalidFilter,
+       [](Config& c, int) { c.gains.d = 0.0; }, 2},
+      {"G14", "damping d NaN (order 2)", Kind::kGains, kPidfs, Status::kInvalidFilter,
+       [](Config& c, int) { c.gains.d = kNaN; }, 2},
+      {"G15", "Tf so small that 1/Tf^2 overflows (1e-200 s, order 2)", Kind::kGains, kPidfs, Status::kInvalidFilter,
+       [](Config& c, int) { c.gains.tf_s = 1e-200; }, 2},
+      {"G16", "h 0 with raw gains", Kind::kGains, kPidfs, Status::kInvalidSamplePeriod,
+       [](Config& c, int) { c.h = 0.0; }},
+      {"G17", "h NaN with raw gains", Kind::kGains, kPidfs, Status::kInvalidSamplePeriod,
+       [](Config& c, int) { c.h = kNaN; }},
+      {"G18", "exact reference path with order 2", Kind::kGains, kPidfFloat | kPidfDouble, Status::kInvalidOrder,
+       [](Config& c, int) { c.path = ReferencePath::kExact; }, 2, {}, false},
+      {"G19", "exact reference path with a NaN reference gain", Kind::kGains, kPidfFloat | kPidfDouble,
+       Status::kInvalidGain,
+       [](Config& c, int) {
+         c.path = ReferencePath::kExact;
+         c.reference = {kNaN, 0.0};
+       },
+       1, {}, false},
+      {"G20", "PIDF from an ADRC design with b0 < 0 (its gains would be negative)", Kind::kDesign, kPidfs,
+       Status::kInvalidGain, [](Config& c, int) { c.design.b0 = -1.0; }},
+      {"G21", "raw gains whose product kp b overflows double (1e200 * 1e200)", Kind::kGains, kPidfs,
+       Status::kCoefficientOverflow,
+       [](Config& c, int) {
+         c.gains.kp = 1e200;
+         c.gains.b = 1e200;
+       },
+       0, {{kQ15Pidf, Status::kQ15StateOverflow}}},
+      // Q15 scaling and formats (q15_design.hpp, docs/fixed-point.md).
+      {"S01", "Y 0", Kind::kScale, kQ15Adrc | kQ15Pidf, Status::kInvalidScale,
+       [](Config& c, int) { c.scaling.y_full_scale = 0.0; }},
+      {"S02", "Y < 0", Kind::kScale, kQ15Adrc | kQ15Pidf, Status::kInvalidScale,
+       [](Config& c, int) { c.scaling.y_full_scale = -2.0; }},
+      {"S03", "Y NaN", Kind::kScale, kQ15Adrc | kQ15Pidf, Status::kInvalidScale,
+       [](Config& c, int) { c.scaling.y_full_scale = kNaN; }},
+      {"S04", "Y +inf", Kind::kScale, kQ15Adrc | kQ15Pidf, Status::kInvalidScale,
+       [](Config& c, int) { c.scaling.y_full_scale = kInf; }},
+      {"S05", "U 0", Kind::kScale, kQ15Adrc | kQ15Pidf, Status::kInvalidScale,
+       [](Config& c, int) { c.scaling.u_full_scale = 0.0; }},
+      {"S06", "U NaN", Kind::kScale, kQ15Adrc | kQ15Pidf, Status::kInvalidScale,
+       [](Config& c, int) { c.scaling.u_full_scale = kNaN; }},
+      {"S07", "a finite limit outside +-1 full scale (u_max = 1.5 U)", Kind::kScale, kQ15Adrc | kQ15Pidf,
+       Status::kInvalidScale, [](Config& c, int) { c.limits.u_max = 12.0; }},
+      {"S08", "u_min and u_max the same Q15 value (0 and 1e-6 U)", Kind::kScale, kQ15Adrc | kQ15Pidf,
+       Status::kInvalidLimits, [](Config& c, int) { c.limits = {0.0, 8e-6}; }},
+      {"S09", "a rate limit below one unit of the command format per tick", Kind::kScale, kQ15Adrc | kQ15Pidf,
+       Status::kQ15CoefficientUnderflow, [](Config& c, int) { c.limits.rate_per_s = 1e-9; }},
+      {"S10", "a coefficient >= 32767 (Y/U = 1e-9: b0 h U / Y = 1e6; PIDF: ki h Y / (2 U) underflows)",
+       Kind::kScale, kQ15Adrc | kQ15Pidf, Status::kQ15CoefficientOverflow,
+       [](Config& c, int) { c.scaling = {1e-5, 1e4}; },
+       0, {{kQ15Pidf, Status::kQ15CoefficientUnderflow}}},
+      {"S11", "a coefficient below one state LSB per full-scale input (h = 1e-12 s)", Kind::kScale,
+       kQ15Adrc | kQ15Pidf, Status::kQ15CoefficientUnderflow, [](Config& c, int) { c.h = 1e-12; }},
+      {"S12", "a state that could overflow: ADRC tau > 2^12, PIDF command format > 13 bits (Y/U = 1e3)",
+       Kind::kScale, kQ15Adrc | kQ15Pidf, Status::kQ15StateOverflow,
+       [](Config& c, int) {
+         c.scaling = {1e3, 1.0};
+         c.limits = {};
+       }},
+      // Q15 coefficient sets made by hand (not by the design functions).
+      {"M01", "a coefficient shift above 62", Kind::kMade, kQ15Adrc | kQ15Pidf, Status::kQ15CoefficientOverflow,
+       nullptr},
+      {"M02", "a mantissa of -32768", Kind::kMade, kQ15Adrc | kQ15Pidf, Status::kQ15CoefficientOverflow, nullptr},
+      {"M03", "ADRC tau_exp above 12, PIDF command_exp above 13", Kind::kMade, kQ15Adrc | kQ15Pidf,
+       Status::kQ15StateOverflow, nullptr},
+      {"M04", "limits with u_min >= u_max", Kind::kMade, kQ15Adrc | kQ15Pidf, Status::kInvalidLimits, nullptr},
+      {"M05", "limits outside +-1 full scale, or a negative rate step", Kind::kMade, kQ15Adrc | kQ15Pidf,
+       Status::kInvalidLimits, nullptr},
+  };
+  return rows;
+}
+
+Status expected_for(const Row& row, Family f) {
+  for (const auto& [family, status] : row.per_family) {
+    if (family == f) return status;
+  }
+  return row.expected;
+}
+
+/// The object's bytes: a refused call must not change any of them.
+template <typename C>
+std::array<unsigned char, sizeof(C)> bytes_of(const C& c) {
+  static_assert(std::is_trivially_copyable_v<C>);
+  std::array<unsigned char, sizeof(C)> b{};
+  std::memcpy(b.data(), &c, sizeof(C));
+  return b;
+}
+
+template <typename T>
+OutputLimits<T> limits_as(const OutputLimits<double>& l) {
+  return {static_cast<T>(l.u_min), static_cast<T>(l.u_max), static_cast<T>(l.rate_per_s)};
+}
+
+/// Runs a controller for 200 ticks on the paper's plant, so that its state is not the initial one.
+template <typename Step>
+void run_a_while(int order, Step&& step) {
+  adrc::test::Plant p(order, 1.0, 1.0, 1.0, 1e-3);
+  for (int k = 0; k < 200; ++k) p.advance(step(p.y()));
+}
+
+template <typename T, int N>
+void check_adrc(const Row& row, const Config& cfg, Family f) {
+  const Status want = expected_for(row, f);
+  adrc::Adrc<T, N> c;
+  ASSERT_EQ(c.configure(nominal(N).design, 1e-3, limits_as<T>(nominal(N).limits)), Status::kOk);
+  run_a_while(N, [&](double y) { return static_cast<double>(c.step(T(1), static_cast<T>(y))); });
+  const auto before = bytes_of(c);
+  EXPECT_EQ(c.configure(cfg.design, cfg.h, limits_as<T>(cfg.limits)), want) << "configure";
+  EXPECT_EQ(bytes_of(c), before) << "configure changed a refused controller";
+  if (row.kind == Kind::kDesign && row.retune_too) {
+    EXPECT_EQ(c.retune(cfg.design, cfg.h), want) << "retune";
+    EXPECT_EQ(bytes_of(c), before) << "retune changed the controller";
+  }
+  if (row.kind == Kind::kLimits) {
+    EXPECT_EQ(c.set_limits(limits_as<T>(cfg.limits)), want) << "set_limits";
+    EXPECT_EQ(bytes_of(c), before) << "set_limits changed the controller";
+  }
+}
+
+template <typename T, int N>
+void check_pidf(const Row& row, const Config& cfg, Family f) {
+  const Status want = expected_for(row, f);
+  adrc::Pidf<T, N> c;
+  PidfOptions<T> nominal_options;
+  nominal_options.limits = limits_as<T>(nominal(N).limits);
+  ASSERT_EQ(c.configure(nominal(N).design, 1e-3, nominal_options), Status::kOk);
+  run_a_while(N, [&](double y) { return static_cast<double>(c.step(T(1), static_cast<T>(y))); });
+  const auto before = bytes_of(c);
+  PidfOptions<T> options;
+  options.limits = limits_as<T>(cfg.limits);
+  options.reference_path = cfg.path;
+  options.reference_gains = cfg.reference;
+  const Status got = row.kind == Kind::kGains ? c.configure(cfg.gains, cfg.h, options)
+                                              : c.configure(cfg.design, cfg.h, options);
+  EXPECT_EQ(got, want) << "configure";
+  EXPECT_EQ(bytes_of(c), before) << "configure changed a refused controller";
+  if (row.kind == Kind::kGains && row.retune_too) {
+    EXPECT_EQ(c.retune(cfg.gains, cfg.h), want) << "retune";
+    EXPECT_EQ(bytes_of(c), before) << "retune changed the controller";
+  }
+  if (row.kind == Kind::kLimits) {
+    EXPECT_EQ(c.set_limits(limits_as<T>(cfg.limits)), want) << "set_limits";
+    EXPECT_EQ(bytes_of(c), before) << "set_limits changed the controller";
+  }
+}
+
+template <typename C>
+constexpr bool kIsAdrcCoefficients =
+    std::is_same_v<C, adrc::Q15AdrcCoefficients<1>> || std::is_same_v<C, adrc::Q15AdrcCoefficients<2>>;
+
+/// A hand-made coefficient set breaking the rule of an M row (valid otherwise).
+template <typename Coefficients>
+adrc::Q15Design<Coefficients> made_design(const Row& row, Coefficients c) {
+  const std::string id = row.id;
+  adrc::Coefficient& k = [&c]() -> adrc::Coefficient& {
+    if constexpr (kIsAdrcCoefficients<Coefficients>) {
+      return c.kr;
+    } else {
+      return c.kp;
+    }
+  }();
+  if (id == "M01") k.shift = 63;
+  if (id == "M02") k.mantissa = INT16_MIN;
+  if (id == "M03") {
+    if constexpr (kIsAdrcCoefficients<Coefficients>) {
+      c.tau_exp = 13;
+    } else {
+      c.command_exp = 14;
+    }
+  }
+  if (id == "M04") c.limits.u_min = c.limits.u_max;
+  if (id == "M05") c.limits.max_step = -1;
+  return {Status::kOk, c};
+}
+
+template <int N>
+void check_q15_adrc(const Row& row, const Config& cfg, Family f) {
+  const Status want = expected_for(row, f);
+  const auto start = adrc::design_q15_adrc<N>(nominal(N).design, 1e-3, nominal(N).scaling, nominal(N).limits);
+  adrc::Q15Adrc<N> c;
+  ASSERT_EQ(c.configure(start), Status::kOk);
+  const double ys = nominal(N).scaling.y_full_scale, us = nominal(N).scaling.u_full_scale;
+  run_a_while(N, [&](double y) {
+    return c.step(adrc::Q15::from_double(1.0 / ys), adrc::Q15::from_double(y / ys)).to_double() * us;
+  });
+  const auto before = bytes_of(c);
+  const auto design = row.kind == Kind::kMade ? made_design(row, start.coefficients)
+                                              : adrc::design_q15_adrc<N>(cfg.design, cfg.h, cfg.scaling, cfg.limits);
+  if (row.kind != Kind::kMade) {
+    EXPECT_EQ(design.status, want) << "design_q15_adrc";
+  }
+  EXPECT_EQ(c.configure(design), want) << "configure";
+  EXPECT_EQ(bytes_of(c), before) << "configure changed a refused controller";
+  EXPECT_EQ(c.retune(design), want) << "retune";
+  EXPECT_EQ(bytes_of(c), before) << "retune changed the controller";
+}
+
+template <int N>
+void check_q15_pidf(const Row& row, const Config& cfg, Family f) {
+  const Status want = expected_for(row, f);
+  const auto start = adrc::design_q15_pidf<N>(nominal(N).design, 1e-3, nominal(N).scaling, nominal(N).limits);
+  adrc::Q15Pidf<N> c;
+  ASSERT_EQ(c.configure(start), Status::kOk);
+  const double ys = nominal(N).scaling.y_full_scale, us = nominal(N).scaling.u_full_scale;
+  run_a_while(N, [&](double y) {
+    return c.step(adrc::Q15::from_double(1.0 / ys), adrc::Q15::from_double(y / ys)).to_double() * us;
+  });
+  const auto before = bytes_of(c);
+  adrc::Q15Design<adrc::Q15PidfCoefficients<N>> design;
+  if (row.kind == Kind::kMade) {
+    design = made_design(row, start.coefficients);
+  } else if (row.kind == Kind::kGains) {
+    design = adrc::design_q15_pidf<N>(cfg.gains, cfg.h, cfg.scaling, cfg.limits);
+  } else {
+    design = adrc::design_q15_pidf<N>(cfg.design, cfg.h, cfg.scaling, cfg.limits);
+  }
+  if (row.kind != Kind::kMade) {
+    EXPECT_EQ(design.status, want) << "design_q15_pidf";
+  }
+  EXPECT_EQ(c.configure(design), want) << "configure";
+  EXPECT_EQ(bytes_of(c), before) << "configure changed a refused controller";
+  EXPECT_EQ(c.retune(design), want) << "retune";
+  EXPECT_EQ(bytes_of(c), before) << "retune changed the controller";
+}
+
+template <int N>
+void walk(const Row& row) {
+  if (row.only_order != 0 && row.only_order != N) return;
+  Config cfg = nominal(N);
+  if (row.kind == Kind::kGains) cfg.raw_gains = true;
+  if (row.change) row.change(cfg, N);
+  const unsigned f = row.families;
+  if ((f & kAdrcFloat) != 0U && row.kind != Kind::kGains) check_adrc<float, N>(row, cfg, kAdrcFloat);
+  if ((f & kAdrcDouble) != 0U && row.kind != Kind::kGains) check_adrc<double, N>(row, cfg, kAdrcDouble);
+  if ((f & kPidfFloat) != 0U) check_pidf<float, N>(row, cfg, kPidfFloat);
+  if ((f & kPidfDouble) != 0U) check_pidf<double, N>(row, cfg, kPidfDouble);
+  if ((f & kQ15Adrc) != 0U && row.kind != Kind::kGains) check_q15_adrc<N>(row, cfg, kQ15Adrc);
+  if ((f & kQ15Pidf) != 0U) check_q15_pidf<N>(row, cfg, kQ15Pidf);
+}
+
+TEST(InvalidConfiguration, EveryRowIsRefusedByEveryControllerAndChangesNothing) {
+  for (const Row& row : table()) {
+    SCOPED_TRACE(std::string(row.id) + ": " + row.what);
+    {
+      SCOPED_TRACE("order 1");
+      walk<1>(row);
+    }
+    {
+      SCOPED_TRACE("order 2");
+      walk<2>(row);
+    }
+  }
+}
+
+TEST(InvalidConfiguration, TheNominalConfigurationIsAccepted) {
+  // So that every refusal above is caused by the row's change alone.
+  for (int n : {1, 2}) {
+    const Config c = nominal(n);
+    EXPECT_EQ(adrc::validate(c.design, c.h), Status::kOk);
+    EXPECT_EQ(adrc::validate(c.gains, n), Status::kOk);
+    EXPECT_EQ(adrc::validate(c.limits), Status::kOk);
+  }
+  EXPECT_EQ(adrc::design_q15_adrc<1>(nominal(1).design, 1e-3, nominal(1).scaling, nominal(1).limits).status,
+            Status::kOk);
+  EXPECT_EQ(adrc::design_q15_adrc<2>(nominal(2).design, 1e-3, nominal(2).scaling, nominal(2).limits).status,
+            Status::kOk);
+  EXPECT_EQ(adrc::design_q15_pidf<1>(nominal(1).gains, 1e-3, nominal(1).scaling, nominal(1).limits).status,
+            Status::kOk);
+  EXPECT_EQ(adrc::design_q15_pidf<2>(nominal(2).gains, 1e-3, nominal(2).scaling, nominal(2).limits).status,
+            Status::kOk);
+}
+
+TEST(InvalidConfiguration, TheTableIsTheOneInDocsReliability) {
+  std::ifstream doc(std::string(ADRC_GOLDEN_DIR) + "/../../docs/reliability.md");
+  ASSERT_TRUE(doc.good()) << "docs/reliability.md not found";
+  std::stringstream text;
+  text << doc.rdbuf();
+  const std::string s = text.str();
+  // Table rows start with "| <letter><digit><digit> |" (no <regex>: GCC 12
+  // warns inside it under the sanitizers' optimisation).
+  std::set<std::string> in_doc;
+  const std::string letters = "DFLGSM";
+  for (std::size_t at = s.find("\n| "); at != std::string::npos; at = s.find("\n| ", at + 1)) {
+    const std::string cell = s.substr(at + 3, 6);
+    const auto digit = [&cell](std::size_t i) { return std::isdigit(static_cast<unsigned char>(cell[i])) != 0; };
+    if (cell.size() == 6 && letters.find(cell[0]) != std::string::npos && digit(1) && digit(2) &&
+        cell.compare(3, 3, " | ") == 0) {
+      in_doc.insert(cell.substr(0, 3));
+    }
+  }
+  std::set<std::string> in_test;
+  for (const Row& row : table()) in_test.insert(row.id);
+  EXPECT_EQ(in_doc, in_test);
+}
+
+}  // namespace
