@@ -26,6 +26,7 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
   static_assert(Order == 1 || Order == 2, "ADRC order must be 1 or 2");
   using Base = internal::FloatController<Adrc<T, Order>, T>;
   friend Base;
+  static constexpr bool kChecksItsInputs = true;  // see internal::FloatController
   using Base::u_applied_;
   using Base::sample_period_s_;
 
@@ -61,22 +62,36 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
   }
 
  private:
-  /// One tick after the input check (Base::step): observer, control law, limits.
+  /// One tick (Base::step): observer, control law, limits. The new state is
+  /// kept only when the command comes out finite. Every state enters the
+  /// command with a non-zero weight (kr, k_d, k_f), so a finite command
+  /// means a finite state, and one check covers both a NaN or infinite input
+  /// and an overflow of T: then the state is untouched (bad input) or
+  /// restarted from y (overflow), fault() is raised and the command held.
   template <bool kFeedForward>
   constexpr T step_impl(T r, T y, T u_ff) {
     if (this->manual()) {
+      if (!finite_inputs<kFeedForward>(r, y, u_ff)) return this->reject();
       preset(y, this->manual_command());
       return u_applied_;
     }
-    observe(y);
-    T u = kr_ * (r - state_[0]) - k_f_ * state_[kStates - 1];
+    const State x = observed(y);
+    T u = kr_ * (r - x[0]) - k_f_ * x[kStates - 1];
     if constexpr (kFeedForward) u += u_ff;
-    if constexpr (Order == 2) u -= k_d_ * state_[1];
-    if (!internal::finite_sample(u)) {  // T overflowed: hold the command, restart the observer from y
-      preset(y, this->hold());
+    if constexpr (Order == 2) u -= k_d_ * x[1];
+    if (!internal::finite_sample(u)) {
+      if (!finite_inputs<kFeedForward>(r, y, u_ff)) return this->reject();
+      preset(y, this->hold());  // T overflowed: hold the command, restart the observer from y
       return u_applied_;
     }
+    for (unsigned i = 0; i < unsigned{kStates}; ++i) state_[i] = x[i];  // element-wise: stays in registers
     return this->apply(u);
+  }
+
+  template <bool kFeedForward>
+  static constexpr bool finite_inputs(T r, T y, T u_ff) {
+    if constexpr (kFeedForward) return internal::finite_samples(r, y, u_ff);
+    return internal::finite_samples(r, y);
   }
 
  public:
@@ -147,8 +162,9 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
   }
 
   /// Current observer: predict with the applied command, correct with y(k).
-  constexpr void observe(T y) {
-    State& x = state_;
+  /// Returns the new state (step_impl keeps it if the command is finite).
+  [[nodiscard]] constexpr State observed(T y) const {
+    State x = state_;
     if constexpr (Order == 1) {
       const T p0 = x[0] + sample_period_s_ * x[1] + gam_[0] * u_applied_;
       const T e = y - p0;
@@ -162,6 +178,7 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
       x[1] = p1 + l_[1] * e;
       x[2] = x[2] + l_[2] * e;
     }
+    return x;
   }
 
   State state_{};

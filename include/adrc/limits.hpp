@@ -69,12 +69,6 @@ struct CommandLimiter {
   }
 };
 
-/// True when x is neither NaN nor infinite; cheap enough for every tick.
-template <typename T>
-[[nodiscard]] constexpr bool finite_sample(T x) {
-  return x == x && x <= std::numeric_limits<T>::max() && x >= -std::numeric_limits<T>::max();
-}
-
 /// True when all three are finite, in one comparison: x - x is 0 for every
 /// finite x and NaN for NaN and +-infinity, and a NaN survives the sum (IEEE
 /// arithmetic; the library is never built with -ffast-math).
@@ -107,6 +101,17 @@ template <typename T>
   return (a - a) + (b - b) == T(0);
 }
 #endif
+
+/// True when x is neither NaN nor infinite; cheap enough for every tick
+/// (a subtraction and a comparison with an FPU, an integer test without).
+template <typename T>
+[[nodiscard]] constexpr bool finite_sample(T x) {
+#if defined(__arm__) && !defined(__ARM_FP)
+  return finite_bits(x);
+#else
+  return x - x == T(0);
+#endif
+}
 
 }  // namespace internal
 }  // namespace adrc

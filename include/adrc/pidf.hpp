@@ -64,6 +64,7 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T> {
   static_assert(Order == 1 || Order == 2, "PIDF order must be 1 or 2");
   using Base = internal::FloatController<Pidf<T, Order>, T>;
   friend Base;
+  static constexpr bool kChecksItsInputs = false;  // see internal::FloatController
   using Base::u_applied_;
 
  public:

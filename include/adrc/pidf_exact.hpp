@@ -213,6 +213,7 @@ class PidfExact : public internal::FloatController<PidfExact<T, Order>, T> {
   static_assert(Order == 1 || Order == 2, "order must be 1 or 2");
   using Base = internal::FloatController<PidfExact<T, Order>, T>;
   friend Base;
+  static constexpr bool kChecksItsInputs = false;  // see internal::FloatController
   using Base::u_applied_;
 
  public:

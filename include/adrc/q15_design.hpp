@@ -38,8 +38,8 @@ struct Q15Scaling {
 /// tick (0 = no rate limit). Kept finer than Q15 so that the observer and the
 /// integrator see the limited command before its rounding to Q15.
 struct Q15Limits {
-  std::int32_t u_min = -(std::int32_t{1} << (kStateFracBits - 1));
-  std::int32_t u_max = (std::int32_t{1} << (kStateFracBits - 1)) - (std::int32_t{1} << (kStateFracBits - 16));
+  std::int32_t u_min = -(std::int32_t{1} << kStateFracBits);  // no limit: full scale of the state format
+  std::int32_t u_max = (std::int32_t{1} << kStateFracBits) - (std::int32_t{1} << (kStateFracBits - 15));
   std::int32_t max_step = 0;
 };
 
@@ -82,6 +82,10 @@ constexpr Status make_q15_limits(const OutputLimits<double>& lim, double u_fs, d
   Status status = validate(lim);
   if (status != Status::kOk) return status;
   const double lo = lim.u_min / u_fs, hi = lim.u_max / u_fs;
+  // A finite limit whose ratio to U overflows is far outside full scale, not "no limit".
+  if ((is_finite(lim.u_min) && !is_finite(lo)) || (is_finite(lim.u_max) && !is_finite(hi))) {
+    return Status::kInvalidScale;
+  }
   if ((is_finite(lo) && lo < -1.0) || (is_finite(hi) && hi > 1.0)) return Status::kInvalidScale;
   const std::int64_t q15_lsb = std::int64_t{1} << (frac_bits - 15);
   const std::int64_t lo_q15 = is_finite(lo) ? round_saturate(lo, 15, INT16_MIN, INT16_MAX) : INT16_MIN;

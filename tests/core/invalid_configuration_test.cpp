@@ -1,7 +1,8 @@
 // The invalid-configuration table of docs/reliability.md, walked through every
-// controller's configure(): float and double ADRC and PIDF (order 1 and 2,
-// from an ADRC design and from raw gains), and the Q15 ADRC and PIDF through
-// design_q15_adrc / design_q15_pidf. Each row must be refused with its status
+// controller's configure(): float and double ADRC, PIDF (order 1 and 2, from
+// an ADRC design and from raw gains) and exact PID, and the Q15 ADRC, PIDF
+// and exact PID through design_q15_adrc / design_q15_pidf /
+// design_q15_pidf_exact. Each row must be refused with its status
 // by every controller it applies to, by configure() and, where they take the
 // same input, by retune() and set_limits(); a refused call must leave the
 // running controller unchanged, byte for byte. The row ids must be exactly
@@ -22,8 +23,10 @@
 
 #include "adrc/adrc.hpp"
 #include "adrc/pidf.hpp"
+#include "adrc/pidf_exact.hpp"
 #include "adrc/q15_controllers.hpp"
 #include "adrc/q15_design.hpp"
+#include "adrc/q15_pidf_exact.hpp"
 #include "plant.hpp"
 
 namespace {
@@ -67,9 +70,14 @@ enum Family : unsigned {
   kPidfDouble = 1U << 3U,
   kQ15Adrc = 1U << 4U,
   kQ15Pidf = 1U << 5U,
+  kPidfExactFloat = 1U << 6U,
+  kPidfExactDouble = 1U << 7U,
+  kQ15PidfExact = 1U << 8U,
 };
-constexpr unsigned kFloatDouble = kAdrcFloat | kAdrcDouble | kPidfFloat | kPidfDouble;
-constexpr unsigned kAll = kFloatDouble | kQ15Adrc | kQ15Pidf;
+constexpr unsigned kFloatDouble =
+    kAdrcFloat | kAdrcDouble | kPidfFloat | kPidfDouble | kPidfExactFloat | kPidfExactDouble;
+constexpr unsigned kQ15All = kQ15Adrc | kQ15Pidf | kQ15PidfExact;
+constexpr unsigned kAll = kFloatDouble | kQ15All;
 constexpr unsigned kPidfs = kPidfFloat | kPidfDouble | kQ15Pidf;
 
 /// What a row is about decides which calls besides configure() must refuse it.
@@ -143,8 +151,9 @@ const std::vector<Row>& table() {
        }},
       // The float controllers: a valid design whose coefficients float cannot hold.
       {"F01", "a coefficient beyond float's range (b0 = 1e-39: 1/b0 > 3.4e38)", Kind::kDesign,
-       kAdrcFloat | kPidfFloat, Status::kCoefficientOverflow, [](Config& c, int) { c.design.b0 = 1e-39; }},
-      {"F02", "h rounds to 0 in float (1e-50 s)", Kind::kDesign, kAdrcFloat | kPidfFloat,
+       kAdrcFloat | kPidfFloat | kPidfExactFloat, Status::kCoefficientOverflow,
+       [](Config& c, int) { c.design.b0 = 1e-39; }},
+      {"F02", "h rounds to 0 in float (1e-50 s)", Kind::kDesign, kAdrcFloat | kPidfFloat | kPidfExactFloat,
        Status::kCoefficientOverflow, [](Config& c, int) { c.h = 1e-50; }},
       // Output limits (limits.hpp), for every controller and set_limits().
       {"L01", "u_min = u_max", Kind::kLimits, kAll, Status::kInvalidLimits,
@@ -209,44 +218,50 @@ const std::vector<Row>& table() {
        },
        0, {{kQ15Pidf, Status::kQ15StateOverflow}}},
       // Q15 scaling and formats (q15_design.hpp, docs/fixed-point.md).
-      {"S01", "Y 0", Kind::kScale, kQ15Adrc | kQ15Pidf, Status::kInvalidScale,
+      {"S01", "Y 0", Kind::kScale, kQ15All, Status::kInvalidScale,
        [](Config& c, int) { c.scaling.y_full_scale = 0.0; }},
-      {"S02", "Y < 0", Kind::kScale, kQ15Adrc | kQ15Pidf, Status::kInvalidScale,
+      {"S02", "Y < 0", Kind::kScale, kQ15All, Status::kInvalidScale,
        [](Config& c, int) { c.scaling.y_full_scale = -2.0; }},
-      {"S03", "Y NaN", Kind::kScale, kQ15Adrc | kQ15Pidf, Status::kInvalidScale,
+      {"S03", "Y NaN", Kind::kScale, kQ15All, Status::kInvalidScale,
        [](Config& c, int) { c.scaling.y_full_scale = kNaN; }},
-      {"S04", "Y +inf", Kind::kScale, kQ15Adrc | kQ15Pidf, Status::kInvalidScale,
+      {"S04", "Y +inf", Kind::kScale, kQ15All, Status::kInvalidScale,
        [](Config& c, int) { c.scaling.y_full_scale = kInf; }},
-      {"S05", "U 0", Kind::kScale, kQ15Adrc | kQ15Pidf, Status::kInvalidScale,
+      {"S05", "U 0", Kind::kScale, kQ15All, Status::kInvalidScale,
        [](Config& c, int) { c.scaling.u_full_scale = 0.0; }},
-      {"S06", "U NaN", Kind::kScale, kQ15Adrc | kQ15Pidf, Status::kInvalidScale,
+      {"S06", "U NaN", Kind::kScale, kQ15All, Status::kInvalidScale,
        [](Config& c, int) { c.scaling.u_full_scale = kNaN; }},
-      {"S07", "a finite limit outside +-1 full scale (u_max = 1.5 U)", Kind::kScale, kQ15Adrc | kQ15Pidf,
+      {"S07", "a finite limit outside +-1 full scale (u_max = 1.5 U)", Kind::kScale, kQ15All,
        Status::kInvalidScale, [](Config& c, int) { c.limits.u_max = 12.0; }},
-      {"S08", "u_min and u_max the same Q15 value (0 and 1e-6 U)", Kind::kScale, kQ15Adrc | kQ15Pidf,
+      {"S08", "u_min and u_max the same Q15 value (0 and 1e-6 U)", Kind::kScale, kQ15All,
        Status::kInvalidLimits, [](Config& c, int) { c.limits = {0.0, 8e-6}; }},
-      {"S09", "a rate limit below one unit of the command format per tick", Kind::kScale, kQ15Adrc | kQ15Pidf,
+      {"S09", "a rate limit below one unit of the command format per tick", Kind::kScale, kQ15All,
        Status::kQ15CoefficientUnderflow, [](Config& c, int) { c.limits.rate_per_s = 1e-9; }},
       {"S10", "a coefficient >= 32767 (Y/U = 1e-9: b0 h U / Y = 1e6; PIDF: ki h Y / (2 U) underflows)",
-       Kind::kScale, kQ15Adrc | kQ15Pidf, Status::kQ15CoefficientOverflow,
+       Kind::kScale, kQ15All, Status::kQ15CoefficientOverflow,
        [](Config& c, int) { c.scaling = {1e-5, 1e4}; },
-       0, {{kQ15Pidf, Status::kQ15CoefficientUnderflow}}},
+       0, {{kQ15Pidf, Status::kQ15CoefficientUnderflow}, {kQ15PidfExact, Status::kQ15CoefficientUnderflow}}},
       {"S11", "a coefficient below one state LSB per full-scale input (h = 1e-12 s)", Kind::kScale,
-       kQ15Adrc | kQ15Pidf, Status::kQ15CoefficientUnderflow, [](Config& c, int) { c.h = 1e-12; }},
+       kQ15All, Status::kQ15CoefficientUnderflow, [](Config& c, int) { c.h = 1e-12; }},
       {"S12", "a state that could overflow: ADRC tau > 2^12, PIDF command format > 13 bits (Y/U = 1e3)",
-       Kind::kScale, kQ15Adrc | kQ15Pidf, Status::kQ15StateOverflow,
+       Kind::kScale, kQ15All, Status::kQ15StateOverflow,
        [](Config& c, int) {
          c.scaling = {1e3, 1.0};
          c.limits = {};
        }},
+      {"S13", "a finite limit whose ratio to U overflows (u_max = DBL_MAX, U = 0.5)", Kind::kScale, kQ15All,
+       Status::kInvalidScale,
+       [](Config& c, int) {
+         c.scaling.u_full_scale = 0.5;
+         c.limits = {-kInf, std::numeric_limits<double>::max()};
+       }},
       // Q15 coefficient sets made by hand (not by the design functions).
-      {"M01", "a coefficient shift above 62", Kind::kMade, kQ15Adrc | kQ15Pidf, Status::kQ15CoefficientOverflow,
+      {"M01", "a coefficient shift above 62", Kind::kMade, kQ15All, Status::kQ15CoefficientOverflow,
        nullptr},
-      {"M02", "a mantissa of -32768", Kind::kMade, kQ15Adrc | kQ15Pidf, Status::kQ15CoefficientOverflow, nullptr},
-      {"M03", "ADRC tau_exp above 12, PIDF command_exp above 13", Kind::kMade, kQ15Adrc | kQ15Pidf,
+      {"M02", "a mantissa of -32768", Kind::kMade, kQ15All, Status::kQ15CoefficientOverflow, nullptr},
+      {"M03", "ADRC tau_exp above 12, PIDF command_exp above 13", Kind::kMade, kQ15All,
        Status::kQ15StateOverflow, nullptr},
-      {"M04", "limits with u_min >= u_max", Kind::kMade, kQ15Adrc | kQ15Pidf, Status::kInvalidLimits, nullptr},
-      {"M05", "limits outside +-1 full scale, or a negative rate step", Kind::kMade, kQ15Adrc | kQ15Pidf,
+      {"M04", "limits with u_min >= u_max", Kind::kMade, kQ15All, Status::kInvalidLimits, nullptr},
+      {"M05", "limits outside +-1 full scale, or a negative rate step", Kind::kMade, kQ15All,
        Status::kInvalidLimits, nullptr},
   };
   return rows;
@@ -320,6 +335,21 @@ void check_pidf(const Row& row, const Config& cfg, Family f) {
     EXPECT_EQ(c.retune(cfg.gains, cfg.h), want) << "retune";
     EXPECT_EQ(bytes_of(c), before) << "retune changed the controller";
   }
+  if (row.kind == Kind::kLimits) {
+    EXPECT_EQ(c.set_limits(limits_as<T>(cfg.limits)), want) << "set_limits";
+    EXPECT_EQ(bytes_of(c), before) << "set_limits changed the controller";
+  }
+}
+
+template <typename T, int N>
+void check_pidf_exact(const Row& row, const Config& cfg, Family f) {
+  const Status want = expected_for(row, f);
+  adrc::PidfExact<T, N> c;
+  ASSERT_EQ(c.configure(nominal(N).design, 1e-3, limits_as<T>(nominal(N).limits)), Status::kOk);
+  run_a_while(N, [&](double y) { return static_cast<double>(c.step(T(1), static_cast<T>(y))); });
+  const auto before = bytes_of(c);
+  EXPECT_EQ(c.configure(cfg.design, cfg.h, limits_as<T>(cfg.limits)), want) << "configure";
+  EXPECT_EQ(bytes_of(c), before) << "configure changed a refused controller";
   if (row.kind == Kind::kLimits) {
     EXPECT_EQ(c.set_limits(limits_as<T>(cfg.limits)), want) << "set_limits";
     EXPECT_EQ(bytes_of(c), before) << "set_limits changed the controller";
@@ -406,6 +436,27 @@ void check_q15_pidf(const Row& row, const Config& cfg, Family f) {
 }
 
 template <int N>
+void check_q15_pidf_exact(const Row& row, const Config& cfg, Family f) {
+  const Status want = expected_for(row, f);
+  const auto start = adrc::design_q15_pidf_exact<N>(nominal(N).design, 1e-3, nominal(N).scaling, nominal(N).limits);
+  adrc::Q15PidfExact<N> c;
+  ASSERT_EQ(c.configure(start), Status::kOk);
+  const double ys = nominal(N).scaling.y_full_scale, us = nominal(N).scaling.u_full_scale;
+  run_a_while(N, [&](double y) {
+    return c.step(adrc::Q15::from_double(1.0 / ys), adrc::Q15::from_double(y / ys)).to_double() * us;
+  });
+  const auto before = bytes_of(c);
+  const auto design = row.kind == Kind::kMade
+                          ? made_design(row, start.coefficients)
+                          : adrc::design_q15_pidf_exact<N>(cfg.design, cfg.h, cfg.scaling, cfg.limits);
+  if (row.kind != Kind::kMade) {
+    EXPECT_EQ(design.status, want) << "design_q15_pidf_exact";
+  }
+  EXPECT_EQ(c.configure(design), want) << "configure";
+  EXPECT_EQ(bytes_of(c), before) << "configure changed a refused controller";
+}
+
+template <int N>
 void walk(const Row& row) {
   if (row.only_order != 0 && row.only_order != N) return;
   Config cfg = nominal(N);
@@ -418,6 +469,10 @@ void walk(const Row& row) {
   if ((f & kPidfDouble) != 0U) check_pidf<double, N>(row, cfg, kPidfDouble);
   if ((f & kQ15Adrc) != 0U && row.kind != Kind::kGains) check_q15_adrc<N>(row, cfg, kQ15Adrc);
   if ((f & kQ15Pidf) != 0U) check_q15_pidf<N>(row, cfg, kQ15Pidf);
+  if (row.kind == Kind::kGains) return;  // the exact PIDs take an ADRC design only
+  if ((f & kPidfExactFloat) != 0U) check_pidf_exact<float, N>(row, cfg, kPidfExactFloat);
+  if ((f & kPidfExactDouble) != 0U) check_pidf_exact<double, N>(row, cfg, kPidfExactDouble);
+  if ((f & kQ15PidfExact) != 0U) check_q15_pidf_exact<N>(row, cfg, kQ15PidfExact);
 }
 
 TEST(InvalidConfiguration, EveryRowIsRefusedByEveryControllerAndChangesNothing) {

@@ -153,3 +153,14 @@ TYPED_TEST(Q15Runtime, SensorStuckAtTheRailsKeepsOutputBoundedAndRecovers) {
 }
 
 }  // namespace
+
+// Q15Limits' defaults are "no limit": every Q15 command passes them unchanged.
+TEST(Q15LimitsDefaults, AreTheFullScaleOfTheStateFormat) {
+  const adrc::Q15Limits none{};
+  EXPECT_TRUE(adrc::internal::limits_in_format(none, adrc::kStateFracBits));
+  EXPECT_EQ(none.max_step, 0);
+  for (const int q : {-32768, -1, 0, 1, 32767}) {
+    const std::int32_t u = adrc::q15_to_state(static_cast<std::int16_t>(q));
+    EXPECT_EQ(adrc::internal::limit_command(u, 0, none), u) << q;
+  }
+}

@@ -1,6 +1,6 @@
-// tests/fuzz/q15_model.hpp: the Q15 ADRC and PIDF re-implemented in plain
+// tests/fuzz/q15_model.hpp: the Q15 ADRC, PIDF and exact PID re-implemented in plain
 // integer arithmetic from docs/fixed-point.md, for the fuzz targets to
-// compare with adrc::Q15Adrc and adrc::Q15Pidf bit for bit.
+// compare with adrc::Q15Adrc, adrc::Q15Pidf and adrc::Q15PidfExact bit for bit.
 //
 // Written without the library's helpers: every value is an int64 (products
 // in __int128), every sum is saturated to int32 explicitly, every shift
@@ -12,6 +12,7 @@
 
 #include "adrc/fixed_point.hpp"
 #include "adrc/q15_design.hpp"
+#include "adrc/q15_pidf_exact.hpp"
 
 namespace adrc::fuzz::model {
 
@@ -36,6 +37,9 @@ inline i128 round_div(i128 a, int s) { return s == 0 ? a : floor_div(a + pow2(s 
 
 /// c x: round(x m / 2^shift), ties up, saturated.
 inline i64 mul(const Coefficient& c, i64 x) { return sat32(round_div(static_cast<i128>(x) * c.mantissa, c.shift)); }
+inline i64 mul(const WideCoefficient& c, i64 x) {
+  return sat32(round_div(static_cast<i128>(x) * c.mantissa, c.shift));
+}
 inline i64 add(i64 a, i64 b) { return sat32(static_cast<i128>(a) + b); }
 inline i64 sub(i64 a, i64 b) { return sat32(static_cast<i128>(a) - b); }
 inline i64 times_pow2(i64 x, int k) { return sat32(static_cast<i128>(x) * pow2(k)); }
@@ -184,6 +188,65 @@ struct Pidf {
     c = k;
     ua = rescale(ua);
     integral = add(rescale(integral), sub(rescale(before), proportional(r_last)));
+  }
+};
+
+/// The Q15 exact discrete PID of adrc/q15_pidf_exact.hpp: the filter state
+/// [yf, (yf')] in the state format, the integrator, the feed v and the
+/// command in raw / 2^(kF - command_exp); sums in the order written there.
+template <int Order>
+struct PidfExact {
+  Q15PidfExactCoefficients<Order> c{};
+  i64 yf[2] = {0, 0};
+  i64 integral = 0, v = 0, ua = 0;
+  bool manual = false;
+
+  void configure(const Q15PidfExactCoefficients<Order>& k) {
+    c = k;
+    yf[0] = yf[1] = integral = v = ua = 0;
+    manual = false;
+  }
+  int lsb_shift() const { return kF - 15 - c.command_exp; }
+  i64 out() const { return sat16(static_cast<i64>(round_div(ua, lsb_shift()))); }
+  i64 to_command(i64 q15) const { return q15 * (i64{1} << lsb_shift()); }
+  i64 feedback() const {  // I - kp yf (- kd yf')
+    i64 fb = sub(integral, mul(c.kp, yf[0]));
+    if (Order == 2) fb = sub(fb, mul(c.kd, yf[1]));
+    return fb;
+  }
+  i64 step(i64 r, i64 y, i64 u_ff) {
+    const i64 sy = y * (i64{1} << (kF - 15));
+    if (manual) {  // the limited manual command; the filter and integrator follow it
+      ua = clamp(ua, c.limits);
+      yf[0] = mul(c.inv_dc, sy);
+      yf[1] = 0;
+      integral = sub(ua, mul(c.preset, sy));
+      v = sub(ua, feedback());
+      return out();
+    }
+    i64 next[2] = {yf[0], yf[1]};
+    for (unsigned i = 0; i < static_cast<unsigned>(Order); ++i) {
+      i64 d = add(mul(c.bf[i], sy), mul(c.gf[i], v));
+      for (unsigned j = 0; j < static_cast<unsigned>(Order); ++j) d = add(d, mul(c.af[i][j], yf[j]));
+      next[i] = add(next[i], d);
+    }
+    yf[0] = next[0];
+    yf[1] = next[1];
+    integral = sub(add(integral, mul(c.gi, v)), mul(c.ki_h, yf[0]));
+    const i64 fb = feedback();
+    const i64 u = add(add(mul(c.kr, r * (i64{1} << (kF - 15))), fb), to_command(u_ff));
+    ua = limit(u, ua, c.limits);
+    v = sub(ua, fb);
+    return out();
+  }
+  void set_applied_command(i64 u) {
+    const i64 a = to_command(u);
+    v = add(v, sub(a, ua));
+    ua = a;
+  }
+  void set_manual(i64 u) {
+    manual = true;
+    ua = clamp(to_command(u), c.limits);
   }
 };
 

@@ -105,8 +105,8 @@ configure_file(demo.sh.in ${CMAKE_BINARY_DIR}/boards/demo.sh @ONLY
 # the stack and holds it to the same bound. Cortex-M4F: 64 bytes. Cortex-M0+:
 # 144, because ARMv6-M has eight low registers, so the Q15 steps' 64-bit
 # sums and products spill to the stack (80 to 112 bytes), its float steps
-# call libgcc's soft-float routines (32 bytes more), and Q15PidfExact<2> calls
-# memset and __aeabi_lmul from its step (measured numbers: docs/reliability.md).
+# call libgcc's soft-float routines (32 bytes more), and the exact PIDs' wide
+# filter coefficients call __aeabi_lmul (measured numbers: docs/reliability.md).
 if(ADRC_TARGET_CORE STREQUAL "m4f")
   set(adrc_stack_bound 64)
 else()

@@ -1,7 +1,10 @@
 // adrc/internal/float_controller.hpp: what every floating-point controller
 // shares: the two step() entry points, the input check, the limited command
 // and its limits, manual mode and the fault flag. The controllers derive from
-// it (CRTP) and provide step_impl<kFeedForward>(r, y, u_ff).
+// it (CRTP) and provide step_impl<kFeedForward>(r, y, u_ff) and
+// kChecksItsInputs: false to have step() refuse non-finite inputs before
+// step_impl, true when step_impl leaves the state untouched and calls
+// reject() for them itself (cheaper: Adrc checks only its command).
 #pragma once
 
 #include <limits>
@@ -20,12 +23,16 @@ class FloatController {
   /// leaves the state untouched, raises fault() and returns the last applied
   /// command (limited by the limits in force).
   constexpr T step(T r, T y) {
-    if (!finite_samples(r, y)) return reject();
+    if constexpr (!Derived::kChecksItsInputs) {
+      if (!finite_samples(r, y)) return reject();
+    }
     return self().template step_impl<false>(r, y, T(0));
   }
   /// The same with a feed-forward term u_ff added to the command before limiting.
   constexpr T step(T r, T y, T u_ff) {
-    if (!finite_samples(r, y, u_ff)) return reject();
+    if constexpr (!Derived::kChecksItsInputs) {
+      if (!finite_samples(r, y, u_ff)) return reject();
+    }
     return self().template step_impl<true>(r, y, u_ff);
   }
 
@@ -102,16 +109,17 @@ class FloatController {
     return true;
   }
   [[nodiscard]] constexpr bool manual() const { return mode_ == Mode::kManual; }
+  /// A non-finite input: the state is untouched; raises fault(), the output obeys the limits.
+  constexpr T reject() {
+    fault_ = true;
+    return manual_command();
+  }
 
   T u_applied_ = T(0);
   T sample_period_s_ = T(0);
 
  private:
   constexpr Derived& self() { return static_cast<Derived&>(*this); }
-  constexpr T reject() {
-    fault_ = true;
-    return manual_command();  // the state is untouched; the output obeys the limits
-  }
 
   CommandLimiter<T> limiter_{};
   Mode mode_ = Mode::kAutomatic;
