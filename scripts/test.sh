@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Runs every test of the project: host (GoogleTest), host under ASan+UBSan,
-# and the firmware tests on QEMU for Cortex-M4F and Cortex-M0+.
+# the firmware tests on QEMU for Cortex-M4F and Cortex-M0+, the fuzz targets
+# and static analysis (scripts/extra-checks.sh), then builds and runs the
+# benchmarks once.
 # Installs missing Debian packages first (scripts/deps.sh).
 # Usage: bash scripts/test.sh            (from the repository root)
 set -euo pipefail
@@ -22,9 +24,19 @@ for preset in "${presets[@]}"; do
   fi
 done
 
-if [ -x scripts/extra-checks.sh ]; then
-  echo "=== extra checks (static analysis, fuzzing, benchmarks) ==="
-  if bash scripts/extra-checks.sh; then summary+=("extra checks: ok"); else summary+=("extra checks: FAILED"); status=1; fi
+echo "=== extra checks (fuzzing, clang-tidy, cppcheck: docs/reliability.md) ==="
+if bash scripts/extra-checks.sh; then summary+=("extra checks: ok"); else summary+=("extra checks: FAILED"); status=1; fi
+
+# The benchmarks are not tests (they assert no timing): built and run once so
+# that they cannot rot; the table lands in build/bench/benchmarks.md.
+echo "=== benchmarks (workflow preset bench: docs/benchmarks.md) ==="
+if cmake --workflow --preset bench >build/test-bench.log 2>&1; then
+  grep -h '^BENCH ' build/bench/bench/results/m4f.txt build/bench/bench/results/m0plus.txt
+  summary+=("bench: ran, table in build/bench/benchmarks.md")
+else
+  tail -30 build/test-bench.log
+  summary+=("bench: FAILED (build/test-bench.log)")
+  status=1
 fi
 
 echo "=== summary ==="
