@@ -39,6 +39,12 @@ target_link_libraries(adrc_bench_table PRIVATE adrc_warnings nlohmann_json::nloh
 # ---- Firmware: one cross build per core, run under QEMU ------------------------
 include(ExternalProject)
 find_program(ADRC_QEMU_SYSTEM_ARM qemu-system-arm REQUIRED)
+# With a Makefile generator, $(MAKE) joins the outer build's jobs.
+if(CMAKE_GENERATOR MATCHES "Makefiles")
+  set(bench_build_command "$(MAKE)")
+else()
+  set(bench_build_command ${CMAKE_COMMAND} --build <BINARY_DIR> --target)
+endif()
 foreach(core m4f m0plus)
   if(core STREQUAL "m4f")
     set(board stm32f4)
@@ -54,7 +60,7 @@ foreach(core m4f m0plus)
     CMAKE_ARGS -DCMAKE_TOOLCHAIN_FILE=${PROJECT_SOURCE_DIR}/toolchains/cortex-${core}.cmake
                -DCMAKE_BUILD_TYPE=Release -DADRC_BUILD_BENCH=ON -DADRC_BUILD_TESTS=OFF -DADRC_INSTALL=OFF
     CMAKE_CACHE_ARGS "-DCMAKE_CXX_FLAGS_RELEASE:STRING=${ADRC_BENCH_FIRMWARE_FLAGS}"
-    BUILD_COMMAND ${CMAKE_COMMAND} --build ${binary_dir} --target adrc_bench_${board}
+    BUILD_COMMAND ${bench_build_command} adrc_bench_${board}
     BUILD_ALWAYS TRUE   # the sources are this tree: let the inner build decide what changed
     INSTALL_COMMAND ""
     BUILD_BYPRODUCTS ${binary_dir}/bench/firmware/adrc_bench_${board}.elf)

@@ -16,29 +16,37 @@ for preset in "${presets[@]}"; do
   echo "=== workflow preset: $preset ==="
   log="build/test-$preset.log"
   mkdir -p build
+  start=$SECONDS
   if cmake --workflow --preset "$preset" 2>&1 | tee "$log"; then
-    summary+=("$preset: $(grep -E '[0-9]+% tests passed' "$log" | tail -1)")
+    summary+=("$preset: $(grep -E '[0-9]+% tests passed' "$log" | tail -1) ($((SECONDS - start)) s)")
   else
-    summary+=("$preset: FAILED ($(grep -E '[0-9]+% tests passed' "$log" | tail -1))")
+    summary+=("$preset: FAILED ($(grep -E '[0-9]+% tests passed' "$log" | tail -1)) ($((SECONDS - start)) s)")
     status=1
   fi
 done
 
 echo "=== extra checks (fuzzing, clang-tidy, cppcheck: docs/reliability.md) ==="
-if bash scripts/extra-checks.sh; then summary+=("extra checks: ok"); else summary+=("extra checks: FAILED"); status=1; fi
+start=$SECONDS
+if bash scripts/extra-checks.sh; then
+  summary+=("extra checks: ok ($((SECONDS - start)) s)")
+else
+  summary+=("extra checks: FAILED ($((SECONDS - start)) s)")
+  status=1
+fi
 
 # The benchmarks are not tests (they assert no timing): built and run once so
 # that they cannot rot; the table lands in build/bench/benchmarks.md.
 echo "=== benchmarks (workflow preset bench: docs/benchmarks.md) ==="
+start=$SECONDS
 if cmake --workflow --preset bench >build/test-bench.log 2>&1; then
   grep -h '^BENCH ' build/bench/bench/results/m4f.txt build/bench/bench/results/m0plus.txt
-  summary+=("bench: ran, table in build/bench/benchmarks.md")
+  summary+=("bench: ran, table in build/bench/benchmarks.md ($((SECONDS - start)) s)")
 else
   tail -30 build/test-bench.log
-  summary+=("bench: FAILED (build/test-bench.log)")
+  summary+=("bench: FAILED (build/test-bench.log) ($((SECONDS - start)) s)")
   status=1
 fi
 
-echo "=== summary ==="
+echo "=== summary ($SECONDS s in all) ==="
 printf '%s\n' "${summary[@]}"
 exit $status

@@ -7,6 +7,7 @@ find_package(nlohmann_json 3.2 REQUIRED)
 
 add_library(adrc_sim STATIC
   src/state_space.cpp
+  src/eigenvalues.cpp
   src/discretize.cpp
   src/controllers.cpp
   src/plants.cpp

@@ -30,21 +30,9 @@ void init();
 /// Writes text to UART0, polling (blocking until sent). Main context.
 void log(const char* text);
 
-/// Free-running core-cycle counter (wraps modulo 2^32) from SysTick: valid
-/// while the tick runs. Callable from main and from interrupts.
-[[nodiscard]] inline std::uint32_t cycle_count() { return systick::now(); }
-
-/// Always false: ARMv6-M has no DWT cycle counter; cycle_count() is SysTick's.
-[[nodiscard]] inline bool cycle_counter_is_dwt() { return false; }
-
-/// Starts the SysTick tick at tick_hz (kCoreClockHz / tick_hz must be an
-/// integer in 2 ... 2^24, so 1 Hz ... 8 MHz), calling handler(cycle_count())
-/// from the SysTick interrupt. Returns false, doing nothing, otherwise.
-[[nodiscard]] inline bool start_tick(std::uint32_t tick_hz, systick::TickHandler handler) {
-  return systick::start_at(kCoreClockHz, tick_hz, handler, cycle_count);
-}
-
-/// Stops the tick. Main context.
-inline void stop_tick() { systick::stop(); }
-
 }  // namespace adrc::board
+
+// cycle_count(), cycle_counter_is_dwt(), start_tick() (tick rates 1 Hz ... 8 MHz),
+// stop_tick(): SysTick counts the cycles.
+#include "adrc/board/systick_counter.hpp"  // after kCoreClockHz, which it uses
+

@@ -12,6 +12,7 @@
 // the suggested PI/PID). Bode plots: the continuous models, and the float
 // runtime controllers measured by their response to a differenced impulse.
 #include <cmath>
+#include <cstddef>
 #include <complex>
 #include <cstdio>
 #include <limits>
@@ -19,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/Dense>
 
 #include "adrc/adrc.hpp"
 #include "adrc/pidf.hpp"
@@ -94,10 +95,10 @@ StateSpace continuous_controller(const std::string& c, const adrc::AdrcDesign& d
 /// The continuous closed-loop eigenvalue with the largest real part.
 Complex rightmost_eigenvalue(const StateSpace& controller, const StateSpace& plant) {
   const StateSpace cl = adrc_sim::close_loop(controller, plant);
-  const Eigen::EigenSolver<Eigen::MatrixXd> es(cl.a, false);
+  const Eigen::VectorXcd ev = adrc_sim::eigenvalues(cl.a);
   Complex m(-std::numeric_limits<double>::infinity(), 0.0);
-  for (Eigen::Index i = 0; i < es.eigenvalues().size(); ++i) {
-    const Complex e = es.eigenvalues()(i);
+  for (Eigen::Index i = 0; i < ev.size(); ++i) {
+    const Complex e = ev(i);
     if (e.real() > m.real() || (e.real() == m.real() && e.imag() > m.imag())) m = e;
   }
   return m;
@@ -298,7 +299,7 @@ std::vector<std::string> run_bode(const Paper& p, const std::string& dir) {
                   max_relative(dbl[0], cr, wd, 0.0, 1e300), max_relative(dbl[1], cy, wd, 0.0, 1e300));
     lines.emplace_back(buf);
   }
-  for (int i = 0; i < 4; ++i) {
+  for (std::size_t i = 0; i < 4; ++i) {
     char buf[200];
     std::snprintf(buf, sizeof buf, "  order %d %-8s  w < wc/10: %.2e (impulse 1e-3: %.2e, 1e3: %.2e)   w >= wc/10: %.2e",
                   N, names[i], max_relative(flt[i], dbl[i], wd, 0.0, wc / 10), max_relative(small[i], dbl[i], wd, 0.0, wc / 10),

@@ -17,7 +17,7 @@
 #include <limits>
 #include <vector>
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/Dense>
 
 #include "adrc/tuning.hpp"
 #include "adrc_sim/closed_loop.hpp"
@@ -35,7 +35,7 @@ Eigen::VectorXcd law_poles_order2(double x) {
   Eigen::Vector2d gam(h * h / 2.0, h);
   Eigen::RowVector2d k(1.0, 2.0);  // KP = wc^2, KD = 2 wc
   const Eigen::Matrix2d m = phi - gam * k;
-  return Eigen::EigenSolver<Eigen::Matrix2d>(m).eigenvalues();
+  return adrc_sim::eigenvalues(m);
 }
 
 double spectral_radius(const Eigen::VectorXcd& ev) {
@@ -70,7 +70,7 @@ void print_loop(const char* label, const adrc::AdrcDesign& d, double h) {
   const adrc_sim::StateSpace c = adrc_sim::adrc_discrete(d, h);
   const adrc_sim::StateSpace p = adrc_sim::zoh(adrc_sim::integrator_chain(d.order, d.b0), h);
   const adrc_sim::StateSpace cl = adrc_sim::close_loop(c, p);
-  Eigen::VectorXcd ev = Eigen::EigenSolver<Eigen::MatrixXd>(cl.a).eigenvalues();
+  Eigen::VectorXcd ev = adrc_sim::eigenvalues(cl.a);
   std::vector<std::complex<double>> v(ev.data(), ev.data() + ev.size());
   std::sort(v.begin(), v.end(), [](auto a, auto b) { return a.real() < b.real(); });
   std::printf("  %s: wc h = %.3f, beta = %.6f, loop eigenvalues:", label,

@@ -9,6 +9,7 @@
 #include <type_traits>
 
 #include "adrc/limits.hpp"
+#include "adrc/mode.hpp"
 #include "adrc/status.hpp"
 #include "adrc/tuning.hpp"
 #include "fuzz_common.hpp"
@@ -173,6 +174,75 @@ T clamp(T u, const OutputLimits<T>& l) {
 template <typename T>
 bool within(T u, const OutputLimits<T>& l) {
   return u >= l.u_min && u <= l.u_max;  // false for NaN
+}
+
+// ---- Operations every floating-point controller has, with their checks ------
+// `limits` and `envelope` are the fuzz target's record of the limits in force
+// and of whether everything so far lay in the sensible ranges.
+
+/// set_manual(u): finite u goes to manual mode with the command u, limited;
+/// a non-finite one raises fault() and changes no command.
+template <typename Ctrl>
+void op_set_manual(FuzzedDataProvider& in, Ctrl& c, const OutputLimits<float>& limits, bool& envelope,
+                   double amplitude) {
+  const float u = static_cast<float>(signal(in, amplitude));
+  trace("set_manual", static_cast<double>(u));
+  const float last = c.applied_command();
+  c.set_manual(u);
+  if (std::isfinite(u)) {
+    ADRC_FUZZ_CHECK(c.mode() == adrc::Mode::kManual && c.applied_command() == clamp(u, limits));
+  } else {
+    ADRC_FUZZ_CHECK(c.fault() && same_bits(c.applied_command(), last));
+  }
+  envelope = envelope && (!std::isfinite(u) || bounded(u));
+}
+
+/// set_limits(l): the documented status; a refusal changes no byte.
+template <typename Ctrl>
+void op_set_limits(FuzzedDataProvider& in, Ctrl& c, OutputLimits<float>& limits, bool& envelope) {
+  const OutputLimits<float> l = fuzz_limits<float>(in);
+  const Snapshot<Ctrl> before(c);
+  const Status s = c.set_limits(l);
+  trace("set_limits", static_cast<double>(l.u_min), static_cast<double>(l.u_max), static_cast<double>(l.rate_per_s));
+  ADRC_FUZZ_CHECK(s == expected_limits_status(l));
+  if (s == Status::kOk) {
+    limits = l;
+    envelope = envelope && limits_in_envelope(l);
+  } else {
+    ADRC_FUZZ_CHECK(before.same_as(c));
+  }
+}
+
+/// set_applied_command(u): a finite u is recorded as it is; a non-finite one
+/// raises fault() and changes nothing.
+template <typename Ctrl>
+void op_set_applied_command(FuzzedDataProvider& in, Ctrl& c, bool& envelope, double amplitude) {
+  const float u = static_cast<float>(signal(in, amplitude));
+  trace("set_applied_command", static_cast<double>(u));
+  const float last = c.applied_command();
+  c.set_applied_command(u);
+  if (std::isfinite(u)) {
+    ADRC_FUZZ_CHECK(c.applied_command() == u);
+    envelope = envelope && bounded(u);
+  } else {
+    ADRC_FUZZ_CHECK(c.fault() && same_bits(c.applied_command(), last));
+  }
+}
+
+template <typename Ctrl>
+void op_clear_fault(Ctrl& c) {
+  trace("clear_fault");
+  c.clear_fault();
+  ADRC_FUZZ_CHECK(!c.fault());
+}
+
+/// An automatic step from a command inside the limits moves by at most rate h
+/// (float's rounding of rate h and of the sum allowed).
+inline void check_rate(float u, float last, const OutputLimits<float>& limits, double h) {
+  if (!std::isfinite(limits.rate_per_s) || !within(last, limits)) return;
+  const double max_step = static_cast<double>(static_cast<float>(static_cast<double>(limits.rate_per_s) * h));
+  ADRC_FUZZ_CHECK(std::fabs(static_cast<double>(u) - static_cast<double>(last)) <=
+                  max_step * (1.0 + 1e-6) + 1e-6 * std::fabs(static_cast<double>(last)));
 }
 
 }  // namespace adrc::fuzz

@@ -102,19 +102,11 @@ void run(FuzzedDataProvider& in) {
         envelope = envelope && bounded(r) && bounded(y) && bounded(u_ff);
         if (envelope) ADRC_FUZZ_CHECK(c.fault() == fault_before);  // no overflow in the sensible ranges
         if (c.fault() && !fault_before) ADRC_FUZZ_CHECK(u == clamp(last, limits));  // overflow: held
-        if (envelope && !manual && std::isfinite(limits.rate_per_s) && within(last, limits)) {
-          const double max_step = static_cast<double>(static_cast<float>(static_cast<double>(limits.rate_per_s) * h));
-          ADRC_FUZZ_CHECK(std::fabs(static_cast<double>(u) - static_cast<double>(last)) <=
-                          max_step * (1.0 + 1e-6) + 1e-6 * std::fabs(static_cast<double>(last)));
-        }
+        if (envelope && !manual) check_rate(u, last, limits, h);
         if (envelope) ADRC_FUZZ_CHECK(state_finite(c));
       }
     } else if (op == 12) {
-      const float u = static_cast<float>(signal(in, amplitude));
-      trace("set_manual", static_cast<double>(u));
-      c.set_manual(u);
-      if (!std::isfinite(u)) ADRC_FUZZ_CHECK(c.fault());
-      envelope = envelope && (!std::isfinite(u) || bounded(u));
+      op_set_manual(in, c, limits, envelope, amplitude);
     } else if (op == 13) {
       trace("set_automatic");
       c.set_automatic();
@@ -135,29 +127,9 @@ void run(FuzzedDataProvider& in) {
         ADRC_FUZZ_CHECK(before.same_as(c));
       }
     } else if (op == 15) {
-      const OutputLimits<float> l = fuzz_limits<float>(in);
-      const Snapshot<Ctrl> before(c);
-      const Status s = c.set_limits(l);
-      trace("set_limits", static_cast<double>(l.u_min), static_cast<double>(l.u_max),
-            static_cast<double>(l.rate_per_s));
-      ADRC_FUZZ_CHECK(s == expected_limits_status(l));
-      if (s == Status::kOk) {
-        limits = l;
-        envelope = envelope && limits_in_envelope(l);
-      } else {
-        ADRC_FUZZ_CHECK(before.same_as(c));
-      }
+      op_set_limits(in, c, limits, envelope);
     } else if (op == 16) {
-      const float u = static_cast<float>(signal(in, amplitude));
-      const float last = c.applied_command();
-      trace("set_applied_command", static_cast<double>(u));
-      c.set_applied_command(u);
-      if (std::isfinite(u)) {
-        ADRC_FUZZ_CHECK(c.applied_command() == u);
-        envelope = envelope && bounded(u);
-      } else {
-        ADRC_FUZZ_CHECK(c.fault() && c.applied_command() == last);
-      }
+      op_set_applied_command(in, c, envelope, amplitude);
     } else if (op == 17) {
       const float y0 = static_cast<float>(signal(in, amplitude));
       const float u0 = static_cast<float>(signal(in, amplitude));
@@ -172,9 +144,7 @@ void run(FuzzedDataProvider& in) {
         ADRC_FUZZ_CHECK(c.fault() && same_bits(c.state(), state) && same_bits(c.applied_command(), last));
       }
     } else {
-      trace("clear_fault");
-      c.clear_fault();
-      ADRC_FUZZ_CHECK(!c.fault());
+      op_clear_fault(c);
     }
   }
 }

@@ -103,45 +103,19 @@ void run_float(FuzzedDataProvider& in) {
         if (c.fault() && !fault_before) ADRC_FUZZ_CHECK(u == clamp(last, limits));  // overflow: held
       }
     } else if (op == 12) {
-      const float u = static_cast<float>(signal(in, amplitude));
-      trace("set_manual", static_cast<double>(u));
-      c.set_manual(u);
-      if (!std::isfinite(u)) ADRC_FUZZ_CHECK(c.fault());
-      envelope = envelope && (!std::isfinite(u) || bounded(u));
+      op_set_manual(in, c, limits, envelope, amplitude);
     } else if (op == 13) {
       trace("set_automatic");
       c.set_automatic();
     } else if (op == 14) {
-      const OutputLimits<float> l = fuzz_limits<float>(in);
-      const Snapshot<Ctrl> before(c);
-      const Status s = c.set_limits(l);
-      trace("set_limits", static_cast<double>(l.u_min), static_cast<double>(l.u_max),
-            static_cast<double>(l.rate_per_s));
-      ADRC_FUZZ_CHECK(s == expected_limits_status(l));
-      if (s == Status::kOk) {
-        limits = l;
-        envelope = envelope && limits_in_envelope(l);
-      } else {
-        ADRC_FUZZ_CHECK(before.same_as(c));
-      }
+      op_set_limits(in, c, limits, envelope);
     } else if (op == 15) {
-      const float u = static_cast<float>(signal(in, amplitude));
-      const float last = c.applied_command();
-      trace("set_applied_command", static_cast<double>(u));
-      c.set_applied_command(u);
-      if (std::isfinite(u)) {
-        ADRC_FUZZ_CHECK(c.applied_command() == u);
-        envelope = envelope && bounded(u);
-      } else {
-        ADRC_FUZZ_CHECK(c.fault() && c.applied_command() == last);
-      }
+      op_set_applied_command(in, c, envelope, amplitude);
     } else if (op == 16) {
       trace("configure");
       configure();
     } else {
-      trace("clear_fault");
-      c.clear_fault();
-      ADRC_FUZZ_CHECK(!c.fault());
+      op_clear_fault(c);
     }
   }
 }
@@ -223,38 +197,21 @@ void run_q15(FuzzedDataProvider& in) {
     command_exp = made.design.coefficients.command_exp;
     ADRC_FUZZ_CHECK(c.applied_command().raw() == m.out());
   };
+  const auto same = [](const Ctrl& a, const model::PidfExact<N>& b) {
+    ADRC_FUZZ_CHECK(a.applied_command().raw() == b.out());
+  };
   configure();
 
   while (in.remaining_bytes() > 0) {
     const int op = in.ConsumeIntegralInRange<int>(0, 14);
     if (op <= 9) {
-      const std::int16_t r = fuzz_q15(in), y = fuzz_q15(in);
-      const std::int16_t u_ff = in.ConsumeIntegralInRange<int>(0, 7) == 7 ? fuzz_q15(in) : std::int16_t{0};
-      const int ticks = op == 9 ? in.ConsumeIntegralInRange<int>(1, 4096) : 1;
-      trace("step r y u_ff", r, y, u_ff);
-      for (int k = 0; k < ticks; ++k) {
-        const Q15 u = c.step(Q15::from_raw(r), Q15::from_raw(y), Q15::from_raw(u_ff));
-        ADRC_FUZZ_CHECK(u.raw() == m.step(r, y, u_ff));
-        const std::int64_t scaled =
-            std::int64_t{u.raw()} * (std::int64_t{1} << (adrc::kStateFracBits - 15 - command_exp));
-        ADRC_FUZZ_CHECK(scaled >= limits.u_min && scaled <= limits.u_max);
-      }
+      q15_op_step(in, op == 9, c, m, same, limits, adrc::kStateFracBits - 15 - command_exp);
     } else if (op == 10) {
-      const std::int16_t u = fuzz_q15(in);
-      trace("set_manual", u);
-      c.set_manual(Q15::from_raw(u));
-      m.set_manual(u);
-      ADRC_FUZZ_CHECK(c.applied_command().raw() == m.out());
+      q15_op_set_manual(in, c, m, same);
     } else if (op == 11) {
-      trace("set_automatic");
-      c.set_automatic();
-      m.manual = false;
+      q15_op_set_automatic(c, m);
     } else if (op == 12) {
-      const std::int16_t u = fuzz_q15(in);
-      trace("set_applied_command", u);
-      c.set_applied_command(Q15::from_raw(u));
-      m.set_applied_command(u);
-      ADRC_FUZZ_CHECK(c.applied_command().raw() == m.out());
+      q15_op_set_applied_command(in, c, m, same);
     } else {
       trace("configure");
       configure();

@@ -97,42 +97,20 @@ void run(FuzzedDataProvider& in) {
   };
   accept(fuzz_q15_design<N>(in), false);
 
+  const auto same = [](const Ctrl& a, const model::Adrc<N>& b) { check_same(a, b); };
   while (in.remaining_bytes() > 0) {
     const int op = in.ConsumeIntegralInRange<int>(0, 15);
     if (op <= 9) {  // one tick, or a run of ticks with the same inputs
-      const std::int16_t r = fuzz_q15(in), y = fuzz_q15(in);
-      const std::int16_t u_ff = in.ConsumeIntegralInRange<int>(0, 7) == 7 ? fuzz_q15(in) : std::int16_t{0};
-      const int ticks = op == 9 ? in.ConsumeIntegralInRange<int>(1, 4096) : 1;
-      trace("step r y u_ff", r, y, u_ff);
-      if (ticks > 1) trace("ticks", ticks);
-      for (int k = 0; k < ticks; ++k) {
-        const Q15 u = c.step(Q15::from_raw(r), Q15::from_raw(y), Q15::from_raw(u_ff));
-        const auto want = m.step(r, y, u_ff);
-        ADRC_FUZZ_CHECK(u.raw() == want);
-        check_same(c, m);
-        const auto& l = c.coefficients().limits;
-        const std::int64_t scaled = std::int64_t{u.raw()} * (std::int64_t{1} << (adrc::kStateFracBits - 15));
-        ADRC_FUZZ_CHECK(scaled >= l.u_min && scaled <= l.u_max);
-      }
+      q15_op_step(in, op == 9, c, m, same, c.coefficients().limits, adrc::kStateFracBits - 15);
     } else if (op == 10) {
-      const std::int16_t u = fuzz_q15(in);
-      trace("set_manual", u);
-      c.set_manual(Q15::from_raw(u));
-      m.set_manual(u);
-      check_same(c, m);
+      q15_op_set_manual(in, c, m, same);
     } else if (op == 11) {
-      trace("set_automatic");
-      c.set_automatic();
-      m.manual = false;
+      q15_op_set_automatic(c, m);
     } else if (op == 12) {
       trace("retune");
       accept(fuzz_q15_design<N>(in), true);
     } else if (op == 13) {
-      const std::int16_t u = fuzz_q15(in);
-      trace("set_applied_command", u);
-      c.set_applied_command(Q15::from_raw(u));
-      m.set_applied_command(u);
-      check_same(c, m);
+      q15_op_set_applied_command(in, c, m, same);
     } else if (op == 14) {
       const std::int16_t y0 = fuzz_q15(in), u0 = fuzz_q15(in);
       trace("preset", y0, u0);

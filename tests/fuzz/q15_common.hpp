@@ -6,6 +6,7 @@
 
 #include <cstdint>
 
+#include "adrc/fixed_point.hpp"
 #include "adrc/q15_design.hpp"
 #include "float_common.hpp"
 
@@ -107,6 +108,54 @@ inline std::int16_t fuzz_q15(FuzzedDataProvider& in) {
     case 7: return 0;
     default: return in.ConsumeIntegral<std::int16_t>();
   }
+}
+
+// ---- Operations every Q15 controller has, checked against its int64 model ----
+// `same(c, m)` compares what the target can see of the controller and the model.
+
+/// One tick, or (run) up to 4096 ticks with the same inputs: every output
+/// equals the model's and lies in [u_min, u_max] of `l`, a command format
+/// whose Q15 LSB is 2^lsb_shift.
+template <typename Ctrl, typename Model, typename Same>
+void q15_op_step(FuzzedDataProvider& in, bool run, Ctrl& c, Model& m, Same&& same, const Q15Limits& l,
+                 int lsb_shift) {
+  const std::int16_t r = fuzz_q15(in), y = fuzz_q15(in);
+  const std::int16_t u_ff = in.ConsumeIntegralInRange<int>(0, 7) == 7 ? fuzz_q15(in) : std::int16_t{0};
+  const int ticks = run ? in.ConsumeIntegralInRange<int>(1, 4096) : 1;
+  trace("step r y u_ff", r, y, u_ff);
+  if (ticks > 1) trace("ticks", ticks);
+  for (int k = 0; k < ticks; ++k) {
+    const Q15 u = c.step(Q15::from_raw(r), Q15::from_raw(y), Q15::from_raw(u_ff));
+    ADRC_FUZZ_CHECK(u.raw() == m.step(r, y, u_ff));
+    same(c, m);
+    const std::int64_t scaled = std::int64_t{u.raw()} * (std::int64_t{1} << lsb_shift);
+    ADRC_FUZZ_CHECK(scaled >= l.u_min && scaled <= l.u_max);
+  }
+}
+
+template <typename Ctrl, typename Model, typename Same>
+void q15_op_set_manual(FuzzedDataProvider& in, Ctrl& c, Model& m, Same&& same) {
+  const std::int16_t u = fuzz_q15(in);
+  trace("set_manual", u);
+  c.set_manual(Q15::from_raw(u));
+  m.set_manual(u);
+  same(c, m);
+}
+
+template <typename Ctrl, typename Model>
+void q15_op_set_automatic(Ctrl& c, Model& m) {
+  trace("set_automatic");
+  c.set_automatic();
+  m.manual = false;
+}
+
+template <typename Ctrl, typename Model, typename Same>
+void q15_op_set_applied_command(FuzzedDataProvider& in, Ctrl& c, Model& m, Same&& same) {
+  const std::int16_t u = fuzz_q15(in);
+  trace("set_applied_command", u);
+  c.set_applied_command(Q15::from_raw(u));
+  m.set_applied_command(u);
+  same(c, m);
 }
 
 }  // namespace adrc::fuzz

@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <vector>
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/Dense>
 
 #include "adrc/tuning.hpp"
 #include "adrc_sim/controllers.hpp"
@@ -112,7 +112,7 @@ TEST(SimDiscreteObserver, EigenvaluesAreBeta) {
       Eigen::VectorXd scale(size);
       for (Eigen::Index i = 0; i < size; ++i) scale(i) = std::pow(h, -static_cast<double>(i));
       const Eigen::MatrixXd scaled = scale.cwiseInverse().asDiagonal() * e.m * scale.asDiagonal();
-      const Eigen::VectorXcd ev = Eigen::EigenSolver<Eigen::MatrixXd>(scaled).eigenvalues();
+      const Eigen::VectorXcd ev = adrc_sim::eigenvalues(scaled);
       const double tol = d.order == 1 ? 1e-6 : 1e-4;
       for (Eigen::Index i = 0; i < ev.size(); ++i) {
         const double err = std::abs(ev(i) - std::complex<double>(e.beta, 0.0));

@@ -10,7 +10,7 @@
 #include <cstdio>
 #include <vector>
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/Dense>
 
 #include "adrc/tuning.hpp"
 #include "adrc_sim/closed_loop.hpp"
@@ -178,7 +178,7 @@ TEST(SimClosedLoop, ComparisonControllersHaveUnitPrefilter) {
 }
 
 double largest_real_part(const StateSpace& loop) {
-  const Eigen::VectorXcd ev = Eigen::EigenSolver<Eigen::MatrixXd>(loop.a).eigenvalues();
+  const Eigen::VectorXcd ev = adrc_sim::eigenvalues(loop.a);
   double m = -1e300;
   for (Eigen::Index i = 0; i < ev.size(); ++i) m = std::max(m, ev(i).real());
   return m;

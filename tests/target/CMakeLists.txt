@@ -79,7 +79,9 @@ ExternalProject_Add(adrc_target_host_tools
   BINARY_DIR ${host_tools_dir}
   CMAKE_ARGS -DCMAKE_CXX_COMPILER=${ADRC_HOST_CXX} -DCMAKE_BUILD_TYPE=Release
              -DADRC_SOURCE_DIR=${PROJECT_SOURCE_DIR}
-  BUILD_COMMAND ${CMAKE_COMMAND} --build ${host_tools_dir} --target closed_loop_check
+  # The default build command: with a Makefile generator a $(MAKE) that joins
+  # the outer build's jobs (`cmake --build` here ran at -j1); "all" is just
+  # closed_loop_check and what it needs (the library is EXCLUDE_FROM_ALL).
   BUILD_ALWAYS TRUE
   INSTALL_COMMAND ""
   BUILD_BYPRODUCTS ${host_tools_dir}/closed_loop_check)

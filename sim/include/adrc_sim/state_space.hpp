@@ -38,6 +38,10 @@ struct StateSpace {
 /// period is finite and >= 0.
 void check_dimensions(const StateSpace& sys);
 
+/// The eigenvalues of a square matrix (Eigen::EigenSolver, compiled once in
+/// src/eigenvalues.cpp: instantiating it takes each translation unit ~20 s).
+[[nodiscard]] Eigen::VectorXcd eigenvalues(const Eigen::MatrixXd& a);
+
 /// G(jw) = C (jw I - A)^-1 B + D for continuous systems; for discrete systems
 /// G evaluated at z = exp(j w h). w in rad/s, any w > 0 (w = 0 is fine unless
 /// the system has a pole there). Returns the p x m complex matrix. Computed on
