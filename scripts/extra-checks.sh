@@ -6,12 +6,12 @@
 # failure. Needs clang, clang-tidy, cppcheck, libclang-rt-14-dev and the
 # arm-none-eabi toolchain (scripts/deps.sh installs them).
 # Usage: bash scripts/extra-checks.sh            (from anywhere)
-#   ADRC_FUZZ_SECONDS=<s>  time per fuzz target (default 30)
+#   ADRC_FUZZ_SECONDS=<s>  time per fuzz target (default 60)
 #   ADRC_JOBS=<n>          parallel jobs (default 2: two fuzzers at a time)
 #   ADRC_SKIP_FUZZ=1       static analysis only
 set -euo pipefail
 cd "$(dirname "$0")/.."
-fuzz_seconds=${ADRC_FUZZ_SECONDS:-30}
+fuzz_seconds=${ADRC_FUZZ_SECONDS:-60}
 jobs=${ADRC_JOBS:-2}
 logs=build/extra-checks
 mkdir -p "$logs"
