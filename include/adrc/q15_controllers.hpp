@@ -92,11 +92,14 @@ constexpr std::int32_t limit_command(std::int32_t u, std::int32_t u_prev, const 
   return u < l.u_min ? l.u_min : (u > l.u_max ? l.u_max : u);
 }
 
-/// Command format (frac_bits fractional bits) to Q15, rounded to nearest, ties up.
+/// Command format (frac_bits fractional bits, 16..30) to Q15, rounded to
+/// nearest, ties up, saturated to Q15. u must lie within the format's full
+/// scale, |u| <= 2^frac_bits, as every limited command does
+/// (limits_in_format): then u + 2^(frac_bits - 16) cannot overflow, and the
+/// sum and shift are plain 32-bit operations (an arithmetic shift right).
 constexpr Q15 command_to_q15(std::int32_t u, int frac_bits) {
   const int shift = frac_bits - 15;
-  return Q15::from_raw(saturate_i16(
-      static_cast<std::int32_t>((static_cast<std::int64_t>(u) + (std::int64_t{1} << (shift - 1))) >> shift)));
+  return Q15::from_raw(saturate_i16((u + (std::int32_t{1} << (shift - 1))) >> shift));
 }
 
 }  // namespace internal

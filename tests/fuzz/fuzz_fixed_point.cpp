@@ -143,10 +143,13 @@ void check_state_format(FuzzedDataProvider& in) {
   const int k = in.ConsumeIntegralInRange<int>(0, 31);
   ADRC_FUZZ_CHECK(adrc::internal::scale_pow2(s, k) == saturate(static_cast<i128>(s) * (static_cast<i128>(1) << k), kI32Min, kI32Max));
   // command_to_q15: a command format with frac_bits fractional bits to Q15.
+  // Its domain: |u| <= 2^frac_bits, the command format's full scale.
   const int frac_bits = in.ConsumeIntegralInRange<int>(16, 30);
   const int sh = frac_bits - 15;
-  ADRC_FUZZ_CHECK(adrc::internal::command_to_q15(s, frac_bits).raw() ==
-                  saturate(floor_div_pow2(static_cast<i128>(s) + (static_cast<i128>(1) << (sh - 1)), sh), INT16_MIN,
+  const std::int32_t full = std::int32_t{1} << frac_bits;
+  const std::int32_t u = s < -full ? -full : (s > full ? full : s);
+  ADRC_FUZZ_CHECK(adrc::internal::command_to_q15(u, frac_bits).raw() ==
+                  saturate(floor_div_pow2(static_cast<i128>(u) + (static_cast<i128>(1) << (sh - 1)), sh), INT16_MIN,
                            INT16_MAX));
 }
 
