@@ -67,17 +67,23 @@ double run(C& c, adrc::test::Plant& p, float r, int n, const OutputLimits<float>
   return p.y();
 }
 
+/// The paper's design for an ADRC or a PIDF, with the limits l.
+template <typename C>
+Status configure_with_limits(C& c, int n, const OutputLimits<float>& l) {
+  if constexpr (std::is_same_v<C, adrc::Adrc1f> || std::is_same_v<C, adrc::Adrc2f>) {
+    return c.configure(design(n), kH, l);
+  } else {
+    adrc::PidfOptions<float> o;
+    o.limits = l;
+    return c.configure(design(n), kH, o);
+  }
+}
+
 TYPED_TEST(FloatCase, NonFiniteInputOnEveryEntryPointChangesNothing) {
   TypeParam c;
   const int n = order_of<TypeParam>();
   const OutputLimits<float> l{-1.9F, 1.9F};
-  if constexpr (std::is_same_v<TypeParam, adrc::Adrc1f> || std::is_same_v<TypeParam, adrc::Adrc2f>) {
-    ASSERT_EQ(c.configure(design(n), kH, l), Status::kOk);
-  } else {
-    adrc::PidfOptions<float> o;
-    o.limits = l;
-    ASSERT_EQ(c.configure(design(n), kH, o), Status::kOk);
-  }
+  ASSERT_EQ(configure_with_limits(c, n, l), Status::kOk);
   auto p = plant(n);
   run(c, p, 1.0F, 300, l, [](int, float y) { return y; });
   const TypeParam before = c;
@@ -110,13 +116,7 @@ TYPED_TEST(FloatCase, SensorGlitchOf1e30IsSurvivedWithinTheLimits) {
   TypeParam c;
   const int n = order_of<TypeParam>();
   const OutputLimits<float> l{-1.9F, 1.9F, 50.0F};
-  if constexpr (std::is_same_v<TypeParam, adrc::Adrc1f> || std::is_same_v<TypeParam, adrc::Adrc2f>) {
-    ASSERT_EQ(c.configure(design(n), kH, l), Status::kOk);
-  } else {
-    adrc::PidfOptions<float> o;
-    o.limits = l;
-    ASSERT_EQ(c.configure(design(n), kH, o), Status::kOk);
-  }
+  ASSERT_EQ(configure_with_limits(c, n, l), Status::kOk);
   auto p = plant(n);
   run(c, p, 1.0F, 2 * settling_ticks(n), l, [](int, float y) { return y; });
   run(c, p, 1.0F, 3, l, [](int, float) { return 1e30F; });  // three ticks of a wild sample
@@ -128,13 +128,7 @@ TYPED_TEST(FloatCase, OverflowRaisesFaultHoldsTheCommandAndRecovers) {
   TypeParam c;
   const int n = order_of<TypeParam>();
   const OutputLimits<float> l{-1.9F, 1.9F};
-  if constexpr (std::is_same_v<TypeParam, adrc::Adrc1f> || std::is_same_v<TypeParam, adrc::Adrc2f>) {
-    ASSERT_EQ(c.configure(design(n), kH, l), Status::kOk);
-  } else {
-    adrc::PidfOptions<float> o;
-    o.limits = l;
-    ASSERT_EQ(c.configure(design(n), kH, o), Status::kOk);
-  }
+  ASSERT_EQ(configure_with_limits(c, n, l), Status::kOk);
   auto p = plant(n);
   run(c, p, 1.0F, 2 * settling_ticks(n), l, [](int, float y) { return y; });
   // FLT_MAX (finite) times an observer or filter gain above 1 overflows float.
@@ -153,13 +147,7 @@ TYPED_TEST(FloatCase, FullScaleSetpointJumpsStayWithinTheLimitsAndSettle) {
   TypeParam c;
   const int n = order_of<TypeParam>();
   const OutputLimits<float> l{-2.0F, 2.0F, 100.0F};
-  if constexpr (std::is_same_v<TypeParam, adrc::Adrc1f> || std::is_same_v<TypeParam, adrc::Adrc2f>) {
-    ASSERT_EQ(c.configure(design(n), kH, l), Status::kOk);
-  } else {
-    adrc::PidfOptions<float> o;
-    o.limits = l;
-    ASSERT_EQ(c.configure(design(n), kH, o), Status::kOk);
-  }
+  ASSERT_EQ(configure_with_limits(c, n, l), Status::kOk);
   auto p = plant(n);
   float last = c.applied_command();
   for (int jump = 0; jump < 20; ++jump) {
