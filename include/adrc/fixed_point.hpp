@@ -28,7 +28,13 @@ constexpr std::int64_t round_saturate(double x, int frac_bits, std::int64_t lo, 
   const double scaled = x * pow2(frac_bits);
   if (scaled >= static_cast<double>(hi)) return hi;
   if (scaled <= static_cast<double>(lo)) return lo;
-  return static_cast<std::int64_t>(scaled < 0.0 ? scaled - 0.5 : scaled + 0.5);
+  // Truncate, then look at the fraction: scaled - t is exact in double, where
+  // scaled + 0.5 is not (0.49999999999999994 + 0.5 rounds to 1).
+  const std::int64_t t = static_cast<std::int64_t>(scaled);
+  const double fraction = scaled - static_cast<double>(t);
+  if (fraction >= 0.5) return t + 1;
+  if (fraction <= -0.5) return t - 1;
+  return t;
 }
 }  // namespace internal
 

@@ -120,3 +120,16 @@ TEST(FixedPoint, SaturatingStateSumsMatchTheWideSums) {
 }
 
 }  // namespace
+
+// The largest double below 0.5 rounds to 0: a rounding by adding 0.5 gives 1
+// (0.49999999999999994 + 0.5 rounds to 1.0 in double); found by fuzz_fixed_point.
+TEST(RoundSaturate, JustBelowOneHalfRoundsDown) {
+  const double below_half = std::nextafter(0.5, 0.0);
+  EXPECT_EQ(adrc::internal::round_saturate(below_half, 0, INT32_MIN, INT32_MAX), 0);
+  EXPECT_EQ(adrc::internal::round_saturate(-below_half, 0, INT32_MIN, INT32_MAX), 0);
+  EXPECT_EQ(adrc::internal::round_saturate(0.5, 0, INT32_MIN, INT32_MAX), 1);
+  EXPECT_EQ(adrc::internal::round_saturate(-0.5, 0, INT32_MIN, INT32_MAX), -1);
+  EXPECT_EQ(adrc::Q15::from_double(below_half / 32768.0).raw(), 0);
+  EXPECT_EQ(adrc::Q15::from_double(1.5 / 32768.0).raw(), 2);
+  EXPECT_EQ(adrc::Q15::from_double(-1.5 / 32768.0).raw(), -2);
+}
