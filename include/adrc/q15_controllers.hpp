@@ -82,6 +82,11 @@ constexpr Status check_design(const Q15Design<Coefficients>& d) {
   return d.status != Status::kOk ? d.status : check_coefficients(d.coefficients);
 }
 
+/// The magnitude limit alone, in the command format (manual commands).
+constexpr std::int32_t clamp_command(std::int32_t u, const Q15Limits& l) {
+  return u < l.u_min ? l.u_min : (u > l.u_max ? l.u_max : u);
+}
+
 /// Rate, then magnitude limit, in the command format.
 constexpr std::int32_t limit_command(std::int32_t u, std::int32_t u_prev, const Q15Limits& l) {
   if (l.max_step != 0) {
@@ -89,7 +94,7 @@ constexpr std::int32_t limit_command(std::int32_t u, std::int32_t u_prev, const 
     if (du > l.max_step) u = u_prev + l.max_step;         // cannot overflow: u_prev + step <= u
     else if (du < -l.max_step) u = u_prev - l.max_step;
   }
-  return u < l.u_min ? l.u_min : (u > l.u_max ? l.u_max : u);
+  return clamp_command(u, l);
 }
 
 /// Command format (frac_bits fractional bits, 16..30) to Q15, rounded to
@@ -142,7 +147,7 @@ class Q15Adrc {
     if (mode_ == Mode::kManual) {
       // Limits may have changed (retune) or set_applied_command() reported a
       // value outside them since set_manual(): the output obeys the limits in force.
-      u_applied_ = internal::limit_command(u_applied_, 0, {c_.limits.u_min, c_.limits.u_max, 0});
+      u_applied_ = internal::clamp_command(u_applied_, c_.limits);
       x1_ = sy;
       x2_ = 0;
       w_ = u_applied_ >> c_.tau_exp;
@@ -170,7 +175,7 @@ class Q15Adrc {
   /// Manual mode: step() applies u (magnitude-limited) and presets the observer.
   constexpr void set_manual(Q15 u) {
     mode_ = Mode::kManual;
-    u_applied_ = internal::limit_command(q15_to_state(u.raw()), 0, {c_.limits.u_min, c_.limits.u_max, 0});
+    u_applied_ = internal::clamp_command(q15_to_state(u.raw()), c_.limits);
   }
   constexpr void set_automatic() { mode_ = Mode::kAutomatic; }
   [[nodiscard]] constexpr Mode mode() const { return mode_; }
@@ -260,7 +265,7 @@ class Q15Pidf {
     r_last_ = r.raw();
     const std::int32_t error = state_sub(sr, yf_);
     if (mode_ == Mode::kManual) {
-      u_applied_ = internal::limit_command(u_applied_, 0, {c_.limits.u_min, c_.limits.u_max, 0});  // as Q15Adrc
+      u_applied_ = internal::clamp_command(u_applied_, c_.limits);  // as Q15Adrc
       e_prev_ = error;
       resume_ = true;
       return applied_command();
@@ -289,7 +294,7 @@ class Q15Pidf {
   }
   constexpr void set_manual(Q15 u) {
     mode_ = Mode::kManual;
-    u_applied_ = internal::limit_command(to_command(u.raw()), 0, {c_.limits.u_min, c_.limits.u_max, 0});
+    u_applied_ = internal::clamp_command(to_command(u.raw()), c_.limits);
   }
   constexpr void set_automatic() { mode_ = Mode::kAutomatic; }
   [[nodiscard]] constexpr Mode mode() const { return mode_; }

@@ -134,7 +134,7 @@ class Q15PidfExact {
     if (mode_ == Mode::kManual) {
       // set_applied_command() may have reported a value outside the limits
       // since set_manual(): the output obeys the limits in force.
-      u_applied_ = internal::limit_command(u_applied_, 0, {c_.limits.u_min, c_.limits.u_max, 0});
+      u_applied_ = internal::clamp_command(u_applied_, c_.limits);
       yf_[0] = mul_coefficient(c_.inv_dc, sy);
       if constexpr (Order == 2) yf_[1] = 0;
       integral_ = state_sub(u_applied_, mul_coefficient(c_.preset, sy));
@@ -164,7 +164,7 @@ class Q15PidfExact {
   }
   constexpr void set_manual(Q15 u) {
     mode_ = Mode::kManual;
-    u_applied_ = internal::limit_command(to_command(u.raw()), 0, {c_.limits.u_min, c_.limits.u_max, 0});
+    u_applied_ = internal::clamp_command(to_command(u.raw()), c_.limits);
   }
   constexpr void set_automatic() { mode_ = Mode::kAutomatic; }
   [[nodiscard]] constexpr Q15 applied_command() const {
