@@ -71,7 +71,10 @@ function(analyse fn)
   foreach(line IN LISTS dis_list)
     string(REGEX REPLACE "[@;].*$" "" code "${line}")  # drop objdump's comments
     if(code MATCHES "\t(b|bl|blx|b\\.n|b\\.w|beq|bne|bcs|bcc|bmi|bpl|bvs|bvc|bhi|bls|bge|blt|bgt|ble)(\\.n|\\.w)?\t[0-9a-f]+ <([^>+]+)")
-      if(NOT CMAKE_MATCH_3 STREQUAL fn)
+      # objdump names a branch target after the nearest symbol: inside fn
+      # that can be an absolute one (__stack_size) instead of fn itself.
+      # Callees are function symbols with a size.
+      if(NOT CMAKE_MATCH_3 STREQUAL fn AND DEFINED sym_size_${CMAKE_MATCH_3})
         list(APPEND callees "${CMAKE_MATCH_3}")
       endif()
     endif()

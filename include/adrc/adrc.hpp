@@ -6,13 +6,55 @@
 #pragma once
 
 #include <array>
+
 #include "adrc/internal/float_controller.hpp"
+#include "adrc/internal/vfp_block.hpp"
 #include "adrc/limits.hpp"
 #include "adrc/mode.hpp"
 #include "adrc/status.hpp"
 #include "adrc/tuning.hpp"
 
 namespace adrc {
+
+namespace internal {
+
+/// What Adrc::step() reads besides the output stage, in load order (one
+/// load_block on a Cortex-M4F): the state, the model's coefficients, the
+/// observer gains and the law u = kr (r - x0) - kd x1 - kf f (order 2 keeps
+/// kd and kf apart, in AdrcRest, for want of registers).
+template <typename T, int Order>
+struct AdrcBlock;
+
+template <typename T>
+struct AdrcBlock<T, 1> {
+  std::array<T, 2> x{};    ///< [y, f]
+  T h = T(0);              ///< sample period, s
+  T h2 = T(0);             ///< unused (order 2's h^2/2): keeps the layouts alike
+  std::array<T, 1> gam{};  ///< ZOH input vector without its zero last entry: b0 h
+  std::array<T, 2> l{};    ///< discrete observer gains
+  T kr = T(0);             ///< KP / b0
+  T kd = T(0);             ///< unused (order 2's KD / b0)
+  T kf = T(0);             ///< 1 / b0
+};
+
+template <typename T>
+struct AdrcBlock<T, 2> {
+  std::array<T, 3> x{};    ///< [y, y', f]
+  T h = T(0);
+  T h2 = T(0);             ///< h^2 / 2
+  std::array<T, 2> gam{};  ///< b0 h^2 / 2, b0 h
+  std::array<T, 3> l{};
+  T kr = T(0);
+};
+
+/// The rest of order 2's law.
+template <typename T>
+struct AdrcRest {
+  T kd = T(0);  ///< KD / b0
+  T kf = T(0);  ///< 1 / b0
+};
+
+}  // namespace internal
 
 /// Discrete ADRC. T is float or double; Order is 1 or 2.
 ///
@@ -27,8 +69,8 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
   using Base = internal::FloatController<Adrc<T, Order>, T>;
   friend Base;
   static constexpr bool kChecksItsInputs = true;  // see internal::FloatController
-  using Base::u_applied_;
-  using Base::sample_period_s_;
+  using Base::out_;
+  using Block = internal::AdrcBlock<T, Order>;
 
  public:
   static constexpr int kOrder = Order;
@@ -43,7 +85,7 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
     if (status != Status::kOk) return status;
     set_coefficients(design, sample_period_s);
     this->reset_output(limits, sample_period_s);
-    state_ = State{};
+    blk_.x = State{};
     return Status::kOk;
   }
 
@@ -56,7 +98,7 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
     if (status != Status::kOk) return status;
     const T b0_old = b0_;
     set_coefficients(design, sample_period_s);
-    state_[kStates - 1] += (b0_old - b0_) * u_applied_;
+    blk_.x[kStates - 1] += (b0_old - b0_) * out_.u_applied;
     this->change_sample_period(sample_period_s);
     return Status::kOk;
   }
@@ -70,22 +112,44 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
   /// restarted from y (overflow), fault() is raised and the command held.
   template <bool kFeedForward>
   constexpr T step_impl(T r, T y, T u_ff) {
+    {  // the fast path (Base): the same arithmetic on one load of each block
+      const auto& out = this->load_output();
+      const auto& b = internal::load_block<5, T>(blk_);
+      const State x = observed(b, out.u_applied, y);
+      const T u = command<kFeedForward>(b, x, r, u_ff);
+      if (Base::inside_gate(u, out)) {
+        commit(x);
+        out_.u_applied = u;
+        return u;
+      }
+    }
     if (this->manual()) {
       if (!finite_inputs<kFeedForward>(r, y, u_ff)) return this->reject();
       preset(y, this->manual_command());
-      return u_applied_;
+      return out_.u_applied;
     }
-    const State x = observed(y);
-    T u = kr_ * (r - x[0]) - k_f_ * x[kStates - 1];
-    if constexpr (kFeedForward) u += u_ff;
-    if constexpr (Order == 2) u -= k_d_ * x[1];
+    const State x = observed(blk_, out_.u_applied, y);
+    const T u = command<kFeedForward>(blk_, x, r, u_ff);
     if (!internal::finite_sample(u)) {
       if (!finite_inputs<kFeedForward>(r, y, u_ff)) return this->reject();
       preset(y, this->hold());  // T overflowed: hold the command, restart the observer from y
-      return u_applied_;
+      return out_.u_applied;
     }
-    for (unsigned i = 0; i < unsigned{kStates}; ++i) state_[i] = x[i];  // element-wise: stays in registers
+    commit(x);
     return this->apply(u);
+  }
+
+  /// The law on the new state x; b is blk_ or its loaded copy.
+  template <bool kFeedForward>
+  constexpr T command(const Block& b, const State& x, T r, T u_ff) const {
+    T u = b.kr * (r - x[0]) - kf_of(b) * x[kStates - 1];
+    if constexpr (kFeedForward) u += u_ff;
+    if constexpr (Order == 2) u -= rest_.kd * x[1];
+    return u;
+  }
+
+  constexpr void commit(const State& x) {
+    for (unsigned i = 0; i < unsigned{kStates}; ++i) blk_.x[i] = x[i];  // element-wise: stays in registers
   }
 
   template <bool kFeedForward>
@@ -111,13 +175,14 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
       this->raise_fault();
       return;
     }
-    state_ = State{};
-    state_[0] = y0;
-    state_[kStates - 1] = -b0_ * u0;
-    u_applied_ = u0;
+    State x{};
+    x[0] = y0;
+    x[kStates - 1] = -b0_ * u0;
+    commit(x);  // element-wise: no memset on the Cortex-M0+
+    out_.u_applied = u0;
   }
 
-  [[nodiscard]] constexpr const State& state() const { return state_; }
+  [[nodiscard]] constexpr const State& state() const { return blk_.x; }
 
  private:
   static constexpr Status check(const AdrcDesign& design, double h, const OutputLimits<T>& limits) {
@@ -136,11 +201,11 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
     Adrc probe;
     probe.set_coefficients(design, h);
     using internal::finite_sample;
-    bool ok = finite_sample(static_cast<T>(h)) && static_cast<T>(h) > T(0) && finite_sample(probe.h2_) &&
-              finite_sample(probe.b0_) && probe.b0_ != T(0) && finite_sample(probe.kr_) &&
-              finite_sample(probe.k_d_) && finite_sample(probe.k_f_);
-    for (T g : probe.gam_) ok = ok && finite_sample(g);
-    for (T l : probe.l_) ok = ok && finite_sample(l);
+    bool ok = finite_sample(static_cast<T>(h)) && static_cast<T>(h) > T(0) && finite_sample(probe.blk_.h2) &&
+              finite_sample(probe.b0_) && probe.b0_ != T(0) && finite_sample(probe.blk_.kr) &&
+              finite_sample(probe.rest_.kd) && finite_sample(probe.kf_of(probe.blk_));
+    for (T g : probe.blk_.gam) ok = ok && finite_sample(g);
+    for (T l : probe.blk_.l) ok = ok && finite_sample(l);
     return ok ? Status::kOk : Status::kCoefficientOverflow;
   }
 
@@ -148,48 +213,50 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
     const AdrcGains gains = adrc_gains(design);
     const DiscreteObserver obs = discrete_observer(design, h);
     b0_ = static_cast<T>(design.b0);
-    for (unsigned i = 0; i < unsigned{kStates}; ++i) l_[i] = static_cast<T>(obs.observer_gains[i]);
+    blk_.h = static_cast<T>(h);
+    for (unsigned i = 0; i < unsigned{kStates}; ++i) blk_.l[i] = static_cast<T>(obs.observer_gains[i]);
     if constexpr (Order == 1) {
-      gam_[0] = static_cast<T>(design.b0 * h);
+      blk_.gam[0] = static_cast<T>(design.b0 * h);
+      blk_.kf = static_cast<T>(1.0 / design.b0);
     } else {
-      h2_ = static_cast<T>(h * h / 2.0);
-      gam_[0] = static_cast<T>(design.b0 * h * h / 2.0);
-      gam_[1] = static_cast<T>(design.b0 * h);
-      k_d_ = static_cast<T>(gains.k_d / design.b0);
+      blk_.h2 = static_cast<T>(h * h / 2.0);
+      blk_.gam[0] = static_cast<T>(design.b0 * h * h / 2.0);
+      blk_.gam[1] = static_cast<T>(design.b0 * h);
+      rest_.kd = static_cast<T>(gains.k_d / design.b0);
+      rest_.kf = static_cast<T>(1.0 / design.b0);
     }
-    kr_ = static_cast<T>(gains.k_p / design.b0);
-    k_f_ = static_cast<T>(1.0 / design.b0);
+    blk_.kr = static_cast<T>(gains.k_p / design.b0);
   }
 
-  /// Current observer: predict with the applied command, correct with y(k).
-  /// Returns the new state (step_impl keeps it if the command is finite).
-  [[nodiscard]] constexpr State observed(T y) const {
-    State x = state_;
+  /// Current observer: predict with the applied command u, correct with
+  /// y(k). Returns the new state (step_impl keeps it if the command is finite).
+  [[nodiscard]] static constexpr State observed(const Block& b, T u, T y) {
+    State x = b.x;
     if constexpr (Order == 1) {
-      const T p0 = x[0] + sample_period_s_ * x[1] + gam_[0] * u_applied_;
+      const T p0 = x[0] + b.h * x[1] + b.gam[0] * u;
       const T e = y - p0;
-      x[0] = p0 + l_[0] * e;
-      x[1] = x[1] + l_[1] * e;
+      x[0] = p0 + b.l[0] * e;
+      x[1] = x[1] + b.l[1] * e;
     } else {
-      const T p0 = x[0] + sample_period_s_ * x[1] + h2_ * x[2] + gam_[0] * u_applied_;
-      const T p1 = x[1] + sample_period_s_ * x[2] + gam_[1] * u_applied_;
+      const T p0 = x[0] + b.h * x[1] + b.h2 * x[2] + b.gam[0] * u;
+      const T p1 = x[1] + b.h * x[2] + b.gam[1] * u;
       const T e = y - p0;
-      x[0] = p0 + l_[0] * e;
-      x[1] = p1 + l_[1] * e;
-      x[2] = x[2] + l_[2] * e;
+      x[0] = p0 + b.l[0] * e;
+      x[1] = p1 + b.l[1] * e;
+      x[2] = x[2] + b.l[2] * e;
     }
     return x;
   }
 
-  State state_{};
-  // Coefficients (set by configure): model, observer, control law.
-  T h2_ = T(0);                  // h^2/2 (order 2)
-  std::array<T, Order> gam_{};   // ZOH input vector without its zero last entry
-  std::array<T, kStates> l_{};   // discrete observer gains
+  /// 1 / b0: in the block for order 1, in rest_ for order 2.
+  constexpr T kf_of(const Block& b) const {
+    if constexpr (Order == 1) return b.kf;
+    else return rest_.kf;
+  }
+
+  Block blk_{};  // state and coefficients (set by configure), in load order
+  internal::AdrcRest<T> rest_{};  // order 2's kd and kf (order 1 keeps kf in blk_)
   T b0_ = T(1);
-  T kr_ = T(0);                  // KP / b0
-  T k_d_ = T(0);                 // KD / b0 (order 2)
-  T k_f_ = T(0);                 // 1 / b0
 };
 
 using Adrc1f = Adrc<float, 1>;

@@ -34,41 +34,6 @@ template <typename T>
 
 namespace internal {
 
-/// The limiter as stored in a controller: magnitude bounds and the largest
-/// change per tick (rate_per_s * h), precomputed at configuration.
-template <typename T>
-struct CommandLimiter {
-  T u_min = -std::numeric_limits<T>::infinity();
-  T u_max = std::numeric_limits<T>::infinity();
-  T max_step = std::numeric_limits<T>::infinity();  ///< per tick; infinity: no rate limit
-  T rate_per_s = std::numeric_limits<T>::infinity();  ///< as configured, so that a new h does not round it
-  bool rate_limited = false;
-
-  static constexpr CommandLimiter make(const OutputLimits<T>& limits, double sample_period_s) {
-    CommandLimiter l;
-    l.u_min = limits.u_min;
-    l.u_max = limits.u_max;
-    l.rate_per_s = limits.rate_per_s;
-    const double step = static_cast<double>(limits.rate_per_s) * sample_period_s;
-    l.rate_limited = is_finite(step);
-    l.max_step = l.rate_limited ? static_cast<T>(step) : std::numeric_limits<T>::infinity();
-    return l;
-  }
-
-  [[nodiscard]] constexpr T clamp(T u) const {
-    return u < u_min ? u_min : (u > u_max ? u_max : u);
-  }
-
-  /// u_lim = sat_mag(u_prev + sat_rate(u - u_prev)), Herbst's rule.
-  [[nodiscard]] constexpr T apply(T u, T u_prev) const {
-    if (rate_limited) {
-      const T du = u - u_prev;
-      u = du > max_step ? u_prev + max_step : (du < -max_step ? u_prev - max_step : u);
-    }
-    return clamp(u);
-  }
-};
-
 /// True when all three are finite, in one comparison: x - x is 0 for every
 /// finite x and NaN for NaN and +-infinity, and a NaN survives the sum (IEEE
 /// arithmetic; the library is never built with -ffast-math).

@@ -57,6 +57,43 @@ struct PidfOptions {
   return Status::kOk;
 }
 
+namespace internal {
+
+/// What Pidf::step() reads besides the output stage, in load order (one
+/// load_block on a Cortex-M4F): the filter and integrator states and the
+/// coefficients of the set-point-weight path.
+template <typename T, int Order>
+struct PidfBlock;
+
+template <typename T>
+struct PidfBlock<T, 1> {
+  T yf = T(0);        ///< filtered measurement
+  T dyf = T(0);       ///< unused (order 2's yf'), 0
+  T e_prev = T(0);    ///< integrated error of the last tick (trapezoid)
+  T integral = T(0);  ///< ki int(e), units of u
+  T fb = T(1);        ///< filter: 1 - exp(-h/Tf)
+  T kih = T(0);       ///< ki h / 2
+  T kpb = T(0);       ///< kp b
+  T kp = T(0);
+};
+
+template <typename T>
+struct PidfBlock<T, 2> {
+  T yf = T(0);
+  T dyf = T(0);       ///< yf'
+  T e_prev = T(0);
+  T integral = T(0);
+  T bd0 = T(0);       ///< filter: Bd, Ad[0][1], Ad[1][1]
+  T bd1 = T(0);
+  T ad01 = T(0);
+  T ad11 = T(0);
+  T kih = T(0);
+  T kpb = T(0);
+  T kp = T(0);
+};
+
+}  // namespace internal
+
 /// Discrete PIDF. T is float or double; Order is 1 (PI, first-order filter)
 /// or 2 (PID, second-order filter). Same calling rules as Adrc.
 template <typename T, int Order>
@@ -64,8 +101,9 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T> {
   static_assert(Order == 1 || Order == 2, "PIDF order must be 1 or 2");
   using Base = internal::FloatController<Pidf<T, Order>, T>;
   friend Base;
-  static constexpr bool kChecksItsInputs = false;  // see internal::FloatController
-  using Base::u_applied_;
+  static constexpr bool kChecksItsInputs = true;  // see internal::FloatController
+  using Base::out_;
+  using Block = internal::PidfBlock<T, Order>;
 
  public:
   static constexpr int kOrder = Order;
@@ -90,13 +128,13 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T> {
     set_coefficients(gains, sample_period_s, options);
     this->reset_output(options.limits, sample_period_s);
     anti_windup_ = options.anti_windup;
-    yf_ = T(0);
-    dyf_ = T(0);
+    blk_.yf = T(0);
+    blk_.dyf = T(0);
     rf_ = T(0);
-    integral_ = T(0);
+    blk_.integral = T(0);
     r_last_ = T(0);
-    e_prev_ = T(0);
-    resume_ = false;
+    blk_.e_prev = T(0);
+    set_resume(false);
     return Status::kOk;
   }
 
@@ -127,49 +165,79 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T> {
     const T p_old = proportional(r_last_) - derivative();
     set_coefficients(gains, sample_period_s, options);
     this->change_sample_period(sample_period_s);
-    integral_ += p_old - (proportional(r_last_) - derivative());
+    blk_.integral += p_old - (proportional(r_last_) - derivative());
     return Status::kOk;
   }
 
  private:
-  /// One tick after the input check (Base::step; see Adrc::step for the contract).
+  /// One tick (Base::step; see Adrc::step for the contract). The fast path
+  /// (Base) stores nothing unless its command passes the gate, which a NaN or
+  /// infinite input cannot: each reaches the command through products and
+  /// sums (0 times NaN or infinity is NaN). The general path checks the inputs
+  /// before it changes anything.
   template <bool kFeedForward>
   constexpr T step_impl(T r, T y, T u_ff) {
-    filter(y);
+    {
+      const auto& out = this->load_output();
+      const auto& b = internal::load_block<5, T>(blk_);
+      const Filtered f = filtered(b, y);
+      const T error = r - f.yf;
+      const T integral = b.integral + b.kih * (error + b.e_prev);
+      T u = (b.kpb * r - b.kp * f.yf) + integral;
+      if constexpr (Order == 2) u -= kd_ * f.dyf;
+      if constexpr (kFeedForward) u += u_ff;
+      if (Base::inside_gate(u, out)) {  // then apply(u) is u and tracking adds nothing
+        blk_.yf = f.yf;
+        if constexpr (Order == 2) blk_.dyf = f.dyf;
+        blk_.e_prev = error;
+        blk_.integral = integral;
+        r_last_ = r;
+        out_.u_applied = u;
+        return u;
+      }
+    }
+    if constexpr (kFeedForward) {
+      if (!internal::finite_samples(r, y, u_ff)) return this->reject();
+    } else {
+      if (!internal::finite_samples(r, y)) return this->reject();
+    }
+    const Filtered f = filtered(blk_, y);
+    blk_.yf = f.yf;
+    blk_.dyf = f.dyf;
     r_last_ = r;
     if (this->manual()) {
       (void)this->manual_command();
       rf_ = r;
-      e_prev_ = r - yf_;
-      resume_ = true;
-      return u_applied_;
+      blk_.e_prev = r - blk_.yf;
+      set_resume(true);
+      return out_.u_applied;
     }
-    T error = r - yf_;
+    T error = r - blk_.yf;
     if (exact_reference_) {
-      rf_ += fb_ * (r - rf_);
-      error = rf_ - yf_;
+      if constexpr (Order == 1) rf_ += blk_.fb * (r - rf_);
+      error = rf_ - blk_.yf;
     }
-    const T di = ki_h_half_ * (error + e_prev_);
-    e_prev_ = error;
+    const T di = blk_.kih * (error + blk_.e_prev);
+    blk_.e_prev = error;
     if (resume_) {  // first automatic tick after manual: continue from the manual command
-      integral_ = u_applied_ - proportional(r) + derivative() - di;
-      resume_ = false;
+      blk_.integral = out_.u_applied - proportional(r) + derivative() - di;
+      set_resume(false);
     }
-    integral_ += di;
-    T u = proportional(r) + integral_ - derivative();
+    blk_.integral += di;
+    T u = proportional(r) + blk_.integral - derivative();
     if constexpr (kFeedForward) u += u_ff;
     if (!internal::finite_sample(u)) {
       // T overflowed: hold the command, restart the filter from y and continue
       // from the held command as after manual mode.
-      yf_ = y;
-      dyf_ = T(0);
+      blk_.yf = y;
+      blk_.dyf = T(0);
       rf_ = r;
-      e_prev_ = r - y;
-      resume_ = true;
+      blk_.e_prev = r - y;
+      set_resume(true);
       return this->hold();
     }
     const T u_lim = this->apply(u);
-    if (anti_windup_ == AntiWindup::kTracking) integral_ += u_lim - u;
+    if (anti_windup_ == AntiWindup::kTracking) blk_.integral += u_lim - u;
     return u_lim;
   }
 
@@ -178,17 +246,17 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T> {
   /// The command really applied last tick (external limit); with tracking
   /// anti-windup the integrator follows it.
   constexpr void set_applied_command(T u_applied) {
-    const T before = u_applied_;
-    if (this->accept_applied(u_applied) && anti_windup_ == AntiWindup::kTracking) integral_ += u_applied - before;
+    const T before = out_.u_applied;
+    if (this->accept_applied(u_applied) && anti_windup_ == AntiWindup::kTracking) blk_.integral += u_applied - before;
   }
 
   // Manual mode (Base::set_manual, set_automatic): step() applies the manual
   // command and keeps filtering y; the first automatic tick presets the
   // integrator so that the command continues from the manual one.
 
-  [[nodiscard]] constexpr T filtered_measurement() const { return yf_; }
-  [[nodiscard]] constexpr T filtered_derivative() const { return dyf_; }
-  [[nodiscard]] constexpr T integral() const { return integral_; }
+  [[nodiscard]] constexpr T filtered_measurement() const { return blk_.yf; }
+  [[nodiscard]] constexpr T filtered_derivative() const { return blk_.dyf; }
+  [[nodiscard]] constexpr T integral() const { return blk_.integral; }
 
  private:
   /// kCoefficientOverflow when a coefficient is not finite in T or h rounds
@@ -198,77 +266,83 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T> {
     Pidf probe;
     probe.set_coefficients(gains, h, options);
     using internal::finite_sample;
-    bool ok = finite_sample(static_cast<T>(h)) && static_cast<T>(h) > T(0) && finite_sample(probe.kp_) &&
-              finite_sample(probe.kpb_) && finite_sample(probe.ki_h_half_) && finite_sample(probe.kd_) &&
+    bool ok = finite_sample(static_cast<T>(h)) && static_cast<T>(h) > T(0) && finite_sample(probe.blk_.kp) &&
+              finite_sample(probe.blk_.kpb) && finite_sample(probe.blk_.kih) && finite_sample(probe.kd_) &&
               finite_sample(probe.kpr_) && finite_sample(probe.kdr_) && finite_sample(probe.kdr_tf_) &&
-              finite_sample(probe.fb_) && finite_sample(probe.ad01_) && finite_sample(probe.ad11_);
-    for (T b : probe.bd_) ok = ok && finite_sample(b);
+              filter_finite(probe.blk_);
     return ok ? Status::kOk : Status::kCoefficientOverflow;
   }
 
+  static constexpr bool filter_finite(const internal::PidfBlock<T, Order>& b) {
+    using internal::finite_sample;
+    if constexpr (Order == 1) return finite_sample(b.fb);
+    else return finite_sample(b.bd0) && finite_sample(b.bd1) && finite_sample(b.ad01) && finite_sample(b.ad11);
+  }
+
   constexpr void set_coefficients(const PidfGains& g, double h, const PidfOptions<T>& options) {
-    kp_ = static_cast<T>(g.kp);
-    kpb_ = static_cast<T>(g.kp * g.b);
-    ki_h_half_ = static_cast<T>(g.ki * h / 2.0);
+    blk_.kp = static_cast<T>(g.kp);
+    blk_.kpb = static_cast<T>(g.kp * g.b);
+    blk_.kih = static_cast<T>(g.ki * h / 2.0);
     kd_ = static_cast<T>(g.kd);
     exact_reference_ = Order == 1 && options.reference_path == ReferencePath::kExact;
+    set_resume(resume_);  // the gate follows exact_reference_
     kpr_ = static_cast<T>(options.reference_gains.kpr);
     kdr_tf_ = static_cast<T>(options.reference_gains.kdr / g.tf_s);
     kdr_ = static_cast<T>(options.reference_gains.kdr);
     if constexpr (Order == 1) {
       const FirstOrderFilter f = discretize_first_order(g.tf_s, h);
-      fb_ = static_cast<T>(f.b);
+      blk_.fb = static_cast<T>(f.b);
     } else {
       const SecondOrderFilter f = discretize_second_order(g.tf_s, g.d, h);
-      ad01_ = static_cast<T>(f.ad[0][1]);
-      ad11_ = static_cast<T>(f.ad[1][1]);
-      bd_ = {static_cast<T>(f.bd[0]), static_cast<T>(f.bd[1])};
+      blk_.ad01 = static_cast<T>(f.ad[0][1]);
+      blk_.ad11 = static_cast<T>(f.ad[1][1]);
+      blk_.bd0 = static_cast<T>(f.bd[0]);
+      blk_.bd1 = static_cast<T>(f.bd[1]);
     }
   }
 
+  struct Filtered {
+    T yf;
+    T dyf;
+  };
   /// The filter in error form: the fixed point [yf, yf'] = [y, 0] holds
   /// exactly in any precision (a = 1 - b, ad00 = 1 - bd0, ad10 = -bd1), so the
-  /// rounding of the coefficients cannot bias the filter's DC gain.
-  constexpr void filter(T y) {
-    const T e = y - yf_;
+  /// rounding of the coefficients cannot bias the filter's DC gain. b is
+  /// blk_ or its loaded copy.
+  static constexpr Filtered filtered(const Block& b, T y) {
+    const T e = y - b.yf;
     if constexpr (Order == 1) {
-      yf_ += fb_ * e;
+      return {b.yf + b.fb * e, T(0)};
     } else {
-      const T yf = yf_ + bd_[0] * e + ad01_ * dyf_;
-      dyf_ = ad11_ * dyf_ + bd_[1] * e;
-      yf_ = yf;
+      return {b.yf + b.bd0 * e + b.ad01 * b.dyf, b.ad11 * b.dyf + b.bd1 * e};
     }
+  }
+
+  /// resume_ and the exact reference path take the general path.
+  constexpr void set_resume(bool on) {
+    resume_ = on;
+    this->set_derived_slow(resume_ || exact_reference_);
   }
 
   /// kd yf' (order 2; nothing to compute for order 1).
   [[nodiscard]] constexpr T derivative() const {
-    if constexpr (Order == 2) return kd_ * dyf_;
+    if constexpr (Order == 2) return kd_ * blk_.dyf;
     return T(0);
   }
 
   /// The non-integrating part of the command apart from the D term.
   [[nodiscard]] constexpr T proportional(T r) const {
-    if (exact_reference_) return kpr_ * rf_ - kp_ * yf_ + kdr_tf_ * (r - rf_);
-    return kpb_ * r - kp_ * yf_;
+    if (exact_reference_) return kpr_ * rf_ - blk_.kp * blk_.yf + kdr_tf_ * (r - rf_);
+    return blk_.kpb * r - blk_.kp * blk_.yf;
   }
 
-  T yf_ = T(0);
-  T dyf_ = T(0);       // yf' (order 2)
+  internal::PidfBlock<T, Order> blk_{};  // states and coefficients, in load order
   T rf_ = T(0);        // filtered reference (order 1, exact reference path)
-  T integral_ = T(0);  // ki int(e), units of u
   T r_last_ = T(0);    // reference of the last tick (bumpless re-tuning)
-  T kp_ = T(0);
-  T kpb_ = T(0);       // kp b
-  T ki_h_half_ = T(0); // ki h / 2
-  T e_prev_ = T(0);    // integrated error of the last tick (trapezoid)
   T kd_ = T(0);
   T kpr_ = T(0);
   T kdr_ = T(0);
   T kdr_tf_ = T(0);    // kdr / Tf
-  T fb_ = T(1);             // order-1 filter: 1 - exp(-h/Tf)
-  T ad01_ = T(0);           // order-2 filter: Ad[0][1], Ad[1][1], Bd
-  T ad11_ = T(0);
-  std::array<T, 2> bd_{};
   AntiWindup anti_windup_ = AntiWindup::kTracking;
   bool exact_reference_ = false;
   bool resume_ = false;  // set by manual mode: preset the integrator on the next automatic tick

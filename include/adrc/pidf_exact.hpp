@@ -214,7 +214,7 @@ class PidfExact : public internal::FloatController<PidfExact<T, Order>, T> {
   using Base = internal::FloatController<PidfExact<T, Order>, T>;
   friend Base;
   static constexpr bool kChecksItsInputs = false;  // see internal::FloatController
-  using Base::u_applied_;
+  using Base::out_;
 
  public:
   [[nodiscard]] constexpr Status configure(const AdrcDesign& design, double sample_period_s,
@@ -249,7 +249,7 @@ class PidfExact : public internal::FloatController<PidfExact<T, Order>, T> {
     if (this->manual()) {
       (void)this->manual_command();
       preset_from(y);
-      return u_applied_;
+      return out_.u_applied;
     }
     // yfv += (Af - I) yfv + bf y + gf v, all from the previous values.
     std::array<T, Order> next = yf_;
@@ -266,7 +266,7 @@ class PidfExact : public internal::FloatController<PidfExact<T, Order>, T> {
     if (!internal::finite_sample(u)) {  // T overflowed: hold the command, restart from y
       (void)this->hold();
       preset_from(y);
-      return u_applied_;
+      return out_.u_applied;
     }
     const T u_a = this->apply(u);
     v_ = u_a - fb;
@@ -277,7 +277,7 @@ class PidfExact : public internal::FloatController<PidfExact<T, Order>, T> {
 
   /// The command really applied last tick (external limit).
   constexpr void set_applied_command(T u_applied) {
-    const T before = u_applied_;
+    const T before = out_.u_applied;
     if (this->accept_applied(u_applied)) v_ += u_applied - before;
   }
   [[nodiscard]] constexpr T filtered_measurement() const { return yf_[0]; }
@@ -288,8 +288,8 @@ class PidfExact : public internal::FloatController<PidfExact<T, Order>, T> {
   constexpr void preset_from(T y) {
     yf_ = {};
     yf_[0] = y * inv_dc_;
-    integral_ = u_applied_ - preset_i_ * y;
-    v_ = u_applied_ - feedback();
+    integral_ = out_.u_applied - preset_i_ * y;
+    v_ = out_.u_applied - feedback();
   }
 
   /// Every coefficient finite in T and h not rounded to 0 (else the design

@@ -4,11 +4,23 @@
 // it (CRTP) and provide step_impl<kFeedForward>(r, y, u_ff) and
 // kChecksItsInputs: false to have step() refuse non-finite inputs before
 // step_impl, true when step_impl leaves the state untouched and calls
-// reject() for them itself (cheaper: Adrc checks only its command).
+// reject() for them itself (cheaper: Adrc and Pidf check only their command).
+//
+// The fast path: a tick in automatic mode without rate limit, whose command
+// comes out strictly inside the limits, needs nothing but the arithmetic
+// and one comparison against each bound of the gate (inside_gate()). The
+// gate is the limits while nothing needs the general path and NaN while
+// something does (manual mode, a rate limit, a derived controller's reason),
+// so that the comparisons fail for a NaN or infinite command and in those
+// modes alike, without a flags test. The fast path stores nothing before it
+// passes; everything else goes through the general path, which gives the
+// same result for a tick the fast path would have taken.
 #pragma once
 
+#include <cstdint>
 #include <limits>
 
+#include "adrc/internal/vfp_block.hpp"
 #include "adrc/limits.hpp"
 #include "adrc/mode.hpp"
 #include "adrc/status.hpp"
@@ -40,7 +52,7 @@ class FloatController {
   [[nodiscard]] constexpr Status set_limits(const OutputLimits<T>& limits) {
     const Status status = validate(limits);
     if (status != Status::kOk) return status;
-    limiter_ = CommandLimiter<T>::make(limits, static_cast<double>(sample_period_s_));
+    set_limiter(limits, static_cast<double>(sample_period_s_));
     return Status::kOk;
   }
 
@@ -51,44 +63,66 @@ class FloatController {
       fault_ = true;
       return;
     }
-    mode_ = Mode::kManual;
-    u_applied_ = limiter_.clamp(u_manual);
+    set_mode(Mode::kManual);
+    out_.u_applied = clamp(u_manual);
   }
-  constexpr void set_automatic() { mode_ = Mode::kAutomatic; }
+  constexpr void set_automatic() { set_mode(Mode::kAutomatic); }
   [[nodiscard]] constexpr Mode mode() const { return mode_; }
 
   /// True after a NaN or infinite input; stays set until clear_fault().
   [[nodiscard]] constexpr bool fault() const { return fault_; }
   constexpr void clear_fault() { fault_ = false; }
-  [[nodiscard]] constexpr T applied_command() const { return u_applied_; }
+  [[nodiscard]] constexpr T applied_command() const { return out_.u_applied; }
 
  protected:
+  /// What every step() reads of the output stage, in load order (one
+  /// load_block<2, T>() on a Cortex-M4F).
+  struct Output {
+    T u_applied = T(0);                                ///< the limited command of the last tick
+    T gate_min = -std::numeric_limits<T>::infinity();  ///< u_min, or NaN: see the fast path above
+    T gate_max = std::numeric_limits<T>::infinity();
+  };
   /// Limits and sample period of a new configuration; resets the output stage.
   constexpr void reset_output(const OutputLimits<T>& limits, double sample_period_s) {
     sample_period_s_ = static_cast<T>(sample_period_s);
-    limiter_ = CommandLimiter<T>::make(limits, sample_period_s);
-    u_applied_ = limiter_.clamp(T(0));  // inside the limits from the start
-    mode_ = Mode::kAutomatic;
+    set_limiter(limits, sample_period_s);
+    out_.u_applied = clamp(T(0));  // inside the limits from the start
+    set_mode(Mode::kAutomatic);
     fault_ = false;
   }
   /// A new sample period: the rate limit per tick follows it.
   constexpr void change_sample_period(double sample_period_s) {
     // From the rate as configured: a round trip through max_step / h would
     // move it by a rounding error at every re-tune.
-    limiter_ = CommandLimiter<T>::make({limiter_.u_min, limiter_.u_max, limiter_.rate_per_s}, sample_period_s);
+    set_limiter({u_min_, u_max_, rate_per_s_}, sample_period_s);
     sample_period_s_ = static_cast<T>(sample_period_s);
   }
   /// Limits u against the last applied command and stores the result.
+  /// u_lim = sat_mag(u_prev + sat_rate(u - u_prev)), Herbst's rule.
   constexpr T apply(T u) {
-    u_applied_ = limiter_.apply(u, u_applied_);
-    return u_applied_;
+    if (rate_limited()) {
+      const T du = u - out_.u_applied;
+      u = du > max_step_ ? out_.u_applied + max_step_ : (du < -max_step_ ? out_.u_applied - max_step_ : u);
+    }
+    out_.u_applied = clamp(u);
+    return out_.u_applied;
   }
+  [[nodiscard]] constexpr T clamp(T u) const {
+    return u < u_min_ ? u_min_ : (u > u_max_ ? u_max_ : u);
+  }
+  /// The fast path's test: u strictly between the bounds (so finite, and
+  /// what apply() returns unchanged) and nothing that needs the general path.
+  [[nodiscard]] static constexpr bool inside_gate(T u, const Output& out) {
+    return u < out.gate_max && u > out.gate_min;
+  }
+  /// The output stage's block, for the fast path.
+  [[nodiscard]] constexpr decltype(auto) load_output() const { return load_block<2, T>(out_); }
   /// The manual command, limited by the limits in force (they may have
   /// changed, or set_applied_command() reported a value outside them, since
   /// set_manual()).
   constexpr T manual_command() {
-    u_applied_ = limiter_.clamp(u_applied_);
-    return u_applied_;
+    out_.u_applied = clamp(out_.u_applied);
+    return out_.u_applied;
   }
   /// A command that came out non-finite (T overflowed: only inputs or designs
   /// far outside any practical range get here): raises fault() and holds the
@@ -105,24 +139,55 @@ class FloatController {
       fault_ = true;
       return false;
     }
-    u_applied_ = u_applied;
+    out_.u_applied = u_applied;
     return true;
   }
   [[nodiscard]] constexpr bool manual() const { return mode_ == Mode::kManual; }
+  [[nodiscard]] constexpr bool rate_limited() const { return (slow_ & kSlowRateLimit) != 0; }
+  /// A reason of the derived controller (Pidf: resume after manual, exact reference path).
+  constexpr void set_derived_slow(bool on) { set_slow(kSlowDerived, on); }
   /// A non-finite input: the state is untouched; raises fault(), the output obeys the limits.
   constexpr T reject() {
     fault_ = true;
     return manual_command();
   }
 
-  T u_applied_ = T(0);
+  Output out_{};
   T sample_period_s_ = T(0);
 
  private:
-  constexpr Derived& self() { return static_cast<Derived&>(*this); }
+  static constexpr std::uint8_t kSlowManual = 1;
+  static constexpr std::uint8_t kSlowRateLimit = 2;
+  static constexpr std::uint8_t kSlowDerived = 4;
 
-  CommandLimiter<T> limiter_{};
+  constexpr Derived& self() { return static_cast<Derived&>(*this); }
+  constexpr void set_slow(std::uint8_t bit, bool on) {
+    slow_ = static_cast<std::uint8_t>(on ? (slow_ | bit) : (slow_ & ~bit));
+    const T nan = std::numeric_limits<T>::quiet_NaN();
+    out_.gate_min = slow_ != 0 ? nan : u_min_;
+    out_.gate_max = slow_ != 0 ? nan : u_max_;
+  }
+  constexpr void set_mode(Mode mode) {
+    mode_ = mode;
+    set_slow(kSlowManual, mode == Mode::kManual);
+  }
+  /// Bounds and the largest change per tick (rate_per_s * h) of validated limits.
+  constexpr void set_limiter(const OutputLimits<T>& limits, double sample_period_s) {
+    u_min_ = limits.u_min;
+    u_max_ = limits.u_max;
+    rate_per_s_ = limits.rate_per_s;
+    const double step = static_cast<double>(limits.rate_per_s) * sample_period_s;
+    const bool limited = is_finite(step);
+    max_step_ = limited ? static_cast<T>(step) : std::numeric_limits<T>::infinity();
+    set_slow(kSlowRateLimit, limited);
+  }
+
+  T u_min_ = -std::numeric_limits<T>::infinity();     // magnitude bounds
+  T u_max_ = std::numeric_limits<T>::infinity();
+  T max_step_ = std::numeric_limits<T>::infinity();    // per tick; infinity: no rate limit
+  T rate_per_s_ = std::numeric_limits<T>::infinity();  // as configured, so that a new h does not round it
   Mode mode_ = Mode::kAutomatic;
+  std::uint8_t slow_ = 0;  // kSlow* bits: the reasons for a NaN gate
   bool fault_ = false;
 };
 

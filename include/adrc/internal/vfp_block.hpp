@@ -1,0 +1,110 @@
+// adrc/internal/vfp_block.hpp: loads a block of consecutive floats into
+// registers with one instruction where the core allows it.
+//
+// The float controllers keep what step() reads in load order, so that on a
+// Cortex-M4F/M7 one VLDM fetches it all; GCC 12 emits one VLDR per value
+// (13 instead of 2 for Adrc<float, 1>, docs/benchmarks.md). load_block<First,
+// N>() copies a block of N floats: on Thumb-2 cores with a single-precision
+// FPU, for the (First, N) pairs specialised below, with one VLDM into
+// s<First> .. s<First + N - 1> (caller-saved registers, so no stack use);
+// everywhere else (host, Cortex-M0+, double, constant evaluation) as a plain
+// copy. Both give the same values: only the loading differs.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <type_traits>
+
+namespace adrc::internal {
+
+template <int First, std::size_t N>
+struct VfpBlock {
+  static constexpr bool kAvailable = false;
+};
+
+#if defined(__arm__) && defined(__thumb2__) && defined(__ARM_FP) && (__ARM_FP & 0x4)
+// Each specialisation names its registers (GCC's explicit register variables
+// are guaranteed only as operands of an asm statement, which is how they are
+// used). The "m" operand tells the compiler which memory the VLDM reads.
+#define ADRC_VFP_REG(n) register float v##n asm("s" #n)
+
+template <>
+struct VfpBlock<2, 3> {  // the limiter's block: applied command, bounds
+  static constexpr bool kAvailable = true;
+  template <typename Block>
+  static std::array<float, 3> load(const Block& b) {
+    ADRC_VFP_REG(2); ADRC_VFP_REG(3); ADRC_VFP_REG(4);
+    asm("vldm %3, {%0, %1, %2}" : "=t"(v2), "=t"(v3), "=t"(v4) : "r"(&b), "m"(b));
+    return {v2, v3, v4};
+  }
+};
+
+template <>
+struct VfpBlock<5, 8> {  // Pidf<float, 1>
+  static constexpr bool kAvailable = true;
+  template <typename Block>
+  static std::array<float, 8> load(const Block& b) {
+    ADRC_VFP_REG(5); ADRC_VFP_REG(6); ADRC_VFP_REG(7); ADRC_VFP_REG(8); ADRC_VFP_REG(9); ADRC_VFP_REG(10);
+    ADRC_VFP_REG(11); ADRC_VFP_REG(12);
+    asm("vldm %8, {%0, %1, %2, %3, %4, %5, %6, %7}"
+        : "=t"(v5), "=t"(v6), "=t"(v7), "=t"(v8), "=t"(v9), "=t"(v10), "=t"(v11), "=t"(v12)
+        : "r"(&b), "m"(b));
+    return {v5, v6, v7, v8, v9, v10, v11, v12};
+  }
+};
+
+template <>
+struct VfpBlock<5, 10> {  // Adrc<float, 1>
+  static constexpr bool kAvailable = true;
+  template <typename Block>
+  static std::array<float, 10> load(const Block& b) {
+    ADRC_VFP_REG(5); ADRC_VFP_REG(6); ADRC_VFP_REG(7); ADRC_VFP_REG(8); ADRC_VFP_REG(9); ADRC_VFP_REG(10);
+    ADRC_VFP_REG(11); ADRC_VFP_REG(12); ADRC_VFP_REG(13); ADRC_VFP_REG(14);
+    asm("vldm %10, {%0, %1, %2, %3, %4, %5, %6, %7, %8, %9}"
+        : "=t"(v5), "=t"(v6), "=t"(v7), "=t"(v8), "=t"(v9), "=t"(v10), "=t"(v11), "=t"(v12), "=t"(v13),
+          "=t"(v14)
+        : "r"(&b), "m"(b));
+    return {v5, v6, v7, v8, v9, v10, v11, v12, v13, v14};
+  }
+};
+
+template <>
+struct VfpBlock<5, 11> {  // Adrc<float, 2>, Pidf<float, 2>
+  static constexpr bool kAvailable = true;
+  template <typename Block>
+  static std::array<float, 11> load(const Block& b) {
+    ADRC_VFP_REG(5); ADRC_VFP_REG(6); ADRC_VFP_REG(7); ADRC_VFP_REG(8); ADRC_VFP_REG(9); ADRC_VFP_REG(10);
+    ADRC_VFP_REG(11); ADRC_VFP_REG(12); ADRC_VFP_REG(13); ADRC_VFP_REG(14); ADRC_VFP_REG(15);
+    asm("vldm %11, {%0, %1, %2, %3, %4, %5, %6, %7, %8, %9, %10}"
+        : "=t"(v5), "=t"(v6), "=t"(v7), "=t"(v8), "=t"(v9), "=t"(v10), "=t"(v11), "=t"(v12), "=t"(v13),
+          "=t"(v14), "=t"(v15)
+        : "r"(&b), "m"(b));
+    return {v5, v6, v7, v8, v9, v10, v11, v12, v13, v14, v15};
+  }
+};
+
+#undef ADRC_VFP_REG
+#endif
+
+/// True where load_block<First, T, Block>() loads with one VLDM.
+template <int First, typename T, typename Block>
+inline constexpr bool kVfpBlock =
+    std::is_same_v<T, float> && VfpBlock<First, sizeof(Block) / sizeof(T)>::kAvailable;
+
+/// `block` (a struct of T without padding, members in load order) for a
+/// step's reads: where kVfpBlock, a copy loaded into s<First> onwards with
+/// one VLDM; elsewhere the block itself (a reference: the compiler loads
+/// what it uses, and no copy is made).
+template <int First, typename T, typename Block>
+[[nodiscard]] constexpr std::conditional_t<kVfpBlock<First, T, Block>, Block, const Block&> load_block(
+    const Block& block) {
+  static_assert(sizeof(Block) % sizeof(T) == 0, "a block holds values of T only");
+  if constexpr (kVfpBlock<First, T, Block>) {
+    if (!__builtin_is_constant_evaluated()) {
+      return __builtin_bit_cast(Block, VfpBlock<First, sizeof(Block) / sizeof(T)>::load(block));
+    }
+  }
+  return block;
+}
+
+}  // namespace adrc::internal
