@@ -29,11 +29,9 @@ template <typename T>
 struct AdrcBlock<T, 1> {
   std::array<T, 2> x{};    ///< [y, f]
   T h = T(0);              ///< sample period, s
-  T h2 = T(0);             ///< unused (order 2's h^2/2): keeps the layouts alike
   std::array<T, 1> gam{};  ///< ZOH input vector without its zero last entry: b0 h
   std::array<T, 2> l{};    ///< discrete observer gains
   T kr = T(0);             ///< KP / b0
-  T kd = T(0);             ///< unused (order 2's KD / b0)
   T kf = T(0);             ///< 1 / b0
 };
 
@@ -47,9 +45,12 @@ struct AdrcBlock<T, 2> {
   T kr = T(0);
 };
 
-/// The rest of order 2's law.
+/// The rest of order 2's law (order 1 has none).
+template <typename T, int Order>
+struct AdrcRest {};
+
 template <typename T>
-struct AdrcRest {
+struct AdrcRest<T, 2> {
   T kd = T(0);  ///< KD / b0
   T kf = T(0);  ///< 1 / b0
 };
@@ -201,9 +202,9 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
     Adrc probe;
     probe.set_coefficients(design, h);
     using internal::finite_sample;
-    bool ok = finite_sample(static_cast<T>(h)) && static_cast<T>(h) > T(0) && finite_sample(probe.blk_.h2) &&
-              finite_sample(probe.b0_) && probe.b0_ != T(0) && finite_sample(probe.blk_.kr) &&
-              finite_sample(probe.rest_.kd) && finite_sample(probe.kf_of(probe.blk_));
+    bool ok = finite_sample(static_cast<T>(h)) && static_cast<T>(h) > T(0) && finite_sample(probe.b0_) &&
+              probe.b0_ != T(0) && finite_sample(probe.blk_.kr) && finite_sample(probe.kf_of(probe.blk_));
+    if constexpr (Order == 2) ok = ok && finite_sample(probe.blk_.h2) && finite_sample(probe.rest_.kd);
     for (T g : probe.blk_.gam) ok = ok && finite_sample(g);
     for (T l : probe.blk_.l) ok = ok && finite_sample(l);
     return ok ? Status::kOk : Status::kCoefficientOverflow;
@@ -255,7 +256,7 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
   }
 
   Block blk_{};  // state and coefficients (set by configure), in load order
-  internal::AdrcRest<T> rest_{};  // order 2's kd and kf (order 1 keeps kf in blk_)
+  internal::AdrcRest<T, Order> rest_{};  // order 2's kd and kf (order 1 keeps kf in blk_)
   T b0_ = T(1);
 };
 

@@ -70,6 +70,41 @@ TYPED_TEST(AdrcRuntime, RejectsInvalidConfigurationAndKeepsTheOldOne) {
   EXPECT_EQ(c.state(), state);
 }
 
+TYPED_TEST(AdrcRuntime, FastPathGivesTheGeneralPathsCommands) {
+  using T = typename TestFixture::Real;
+  // A rate limit that never binds sends every tick through the general path
+  // (the fast path's gate is NaN); without it, every tick whose command lies
+  // strictly inside the limits takes the fast path. Both must give the same
+  // bits, through the limit at 1.05 (reached after the step) and manual mode.
+  const T inf = std::numeric_limits<T>::infinity();
+  typename TestFixture::Ctrl fast, general;
+  ASSERT_EQ(fast.configure(TestFixture::design(), TestFixture::kH, OutputLimits<T>{-inf, T(1.05)}), Status::kOk);
+  ASSERT_EQ(general.configure(TestFixture::design(), TestFixture::kH, OutputLimits<T>{-inf, T(1.05), T(1e30)}),
+            Status::kOk);
+  auto p1 = TestFixture::plant();
+  auto p2 = TestFixture::plant();
+  int limited = 0;
+  for (int k = 0; k < 3000; ++k) {
+    if (k == 2000) {
+      fast.set_manual(T(0.25));
+      general.set_manual(T(0.25));
+    }
+    if (k == 2100) {
+      fast.set_automatic();
+      general.set_automatic();
+    }
+    const T r = k < 1000 ? T(1) : T(-0.5);
+    const T u1 = fast.step(r, static_cast<T>(p1.y()));
+    const T u2 = general.step(r, static_cast<T>(p2.y()));
+    ASSERT_EQ(u1, u2) << "tick " << k;
+    ASSERT_EQ(fast.state(), general.state()) << "tick " << k;
+    limited += u1 == T(1.05) ? 1 : 0;
+    p1.advance(static_cast<double>(u1));
+    p2.advance(static_cast<double>(u2));
+  }
+  EXPECT_GT(limited, 0);  // the limit was reached: both paths were exercised
+}
+
 TYPED_TEST(AdrcRuntime, FirstCommandAnswersFirstMeasurementWithoutDelay) {
   using T = typename TestFixture::Real;
 

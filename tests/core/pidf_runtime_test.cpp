@@ -63,6 +63,44 @@ TYPED_TEST(PidfRuntime, RejectsInvalidGains) {
   }
 }
 
+TYPED_TEST(PidfRuntime, FastPathGivesTheGeneralPathsCommands) {
+  using T = typename TestFixture::Real;
+  // As AdrcRuntime's test: a rate limit that never binds sends every tick
+  // through the general path; the same bits are required, through the limit
+  // (tracking anti-windup), manual mode and the resume after it.
+  const T inf = std::numeric_limits<T>::infinity();
+  typename TestFixture::Ctrl fast, general;
+  PidfOptions<T> o_fast;
+  o_fast.limits = adrc::OutputLimits<T>{-inf, T(1.05)};
+  PidfOptions<T> o_general = o_fast;
+  o_general.limits.rate_per_s = T(1e30);
+  ASSERT_EQ(fast.configure(TestFixture::design(), TestFixture::kH, o_fast), Status::kOk);
+  ASSERT_EQ(general.configure(TestFixture::design(), TestFixture::kH, o_general), Status::kOk);
+  auto p1 = TestFixture::plant();
+  auto p2 = TestFixture::plant();
+  int limited = 0;
+  for (int k = 0; k < 3000; ++k) {
+    if (k == 2000) {
+      fast.set_manual(T(0.25));
+      general.set_manual(T(0.25));
+    }
+    if (k == 2100) {
+      fast.set_automatic();
+      general.set_automatic();
+    }
+    const T r = k < 1000 ? T(1) : T(-0.5);
+    const T u1 = fast.step(r, static_cast<T>(p1.y()));
+    const T u2 = general.step(r, static_cast<T>(p2.y()));
+    ASSERT_EQ(u1, u2) << "tick " << k;
+    ASSERT_EQ(fast.integral(), general.integral()) << "tick " << k;
+    ASSERT_EQ(fast.filtered_measurement(), general.filtered_measurement()) << "tick " << k;
+    limited += u1 == T(1.05) ? 1 : 0;
+    p1.advance(static_cast<double>(u1));
+    p2.advance(static_cast<double>(u2));
+  }
+  EXPECT_GT(limited, 0);
+}
+
 TYPED_TEST(PidfRuntime, TracksStepWithoutSteadyStateError) {
   using T = typename TestFixture::Real;
 

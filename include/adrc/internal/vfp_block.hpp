@@ -3,7 +3,7 @@
 //
 // The float controllers keep what step() reads in load order, so that on a
 // Cortex-M4F/M7 one VLDM fetches it all; GCC 12 emits one VLDR per value
-// (13 instead of 2 for Adrc<float, 1>, docs/benchmarks.md). load_block<First,
+// (11 instead of 2 for Adrc<float, 1>, docs/benchmarks.md). load_block<First,
 // N>() copies a block of N floats: on Thumb-2 cores with a single-precision
 // FPU, for the (First, N) pairs specialised below, with one VLDM into
 // s<First> .. s<First + N - 1> (caller-saved registers, so no stack use);
@@ -40,7 +40,7 @@ struct VfpBlock<2, 3> {  // the limiter's block: applied command, bounds
 };
 
 template <>
-struct VfpBlock<5, 8> {  // Pidf<float, 1>
+struct VfpBlock<5, 8> {  // Adrc<float, 1>, Pidf<float, 1>
   static constexpr bool kAvailable = true;
   template <typename Block>
   static std::array<float, 8> load(const Block& b) {
@@ -50,21 +50,6 @@ struct VfpBlock<5, 8> {  // Pidf<float, 1>
         : "=t"(v5), "=t"(v6), "=t"(v7), "=t"(v8), "=t"(v9), "=t"(v10), "=t"(v11), "=t"(v12)
         : "r"(&b), "m"(b));
     return {v5, v6, v7, v8, v9, v10, v11, v12};
-  }
-};
-
-template <>
-struct VfpBlock<5, 10> {  // Adrc<float, 1>
-  static constexpr bool kAvailable = true;
-  template <typename Block>
-  static std::array<float, 10> load(const Block& b) {
-    ADRC_VFP_REG(5); ADRC_VFP_REG(6); ADRC_VFP_REG(7); ADRC_VFP_REG(8); ADRC_VFP_REG(9); ADRC_VFP_REG(10);
-    ADRC_VFP_REG(11); ADRC_VFP_REG(12); ADRC_VFP_REG(13); ADRC_VFP_REG(14);
-    asm("vldm %10, {%0, %1, %2, %3, %4, %5, %6, %7, %8, %9}"
-        : "=t"(v5), "=t"(v6), "=t"(v7), "=t"(v8), "=t"(v9), "=t"(v10), "=t"(v11), "=t"(v12), "=t"(v13),
-          "=t"(v14)
-        : "r"(&b), "m"(b));
-    return {v5, v6, v7, v8, v9, v10, v11, v12, v13, v14};
   }
 };
 
