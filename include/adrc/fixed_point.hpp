@@ -112,20 +112,77 @@ inline constexpr int kStateFracBits = 30;
   return internal::saturate_i16(
       static_cast<std::int32_t>((static_cast<std::int64_t>(s) + (1 << (kStateFracBits - 16))) >> (kStateFracBits - 15)));
 }
+namespace internal {
+#if defined(__ARM_ARCH_6M__)
+// ARMv6-M (Cortex-M0/M0+): GCC 12 compiles __builtin_add_overflow to a
+// compare-and-branch sequence of 6 to 10 instructions. This is ADDS or SUBS
+// and BVC when nothing overflows; on overflow the result saturates towards
+// the sign of a: (a >> 31) ^ INT32_MAX (for a + b and a - b alike, an
+// overflow has the sign of a).
+inline std::int32_t add_sat_v6m(std::int32_t a, std::int32_t b) {
+  std::int32_t r;
+  std::int32_t t;
+  asm(".syntax unified\n\t"  // GCC passes Thumb-1 inline assembly in divided syntax
+      "adds %0, %2, %3\n\t"
+      "bvc 1f\n\t"
+      "asrs %0, %2, #31\n\t"
+      "movs %1, #1\n\t"
+      "lsls %1, %1, #31\n\t"
+      "mvns %1, %1\n\t"
+      "eors %0, %0, %1\n"
+      "1:"
+      : "=&l"(r), "=&l"(t)  // early clobber: neither may share a register with a or b
+      : "l"(a), "l"(b)
+      : "cc");
+  return r;
+}
+inline std::int32_t sub_sat_v6m(std::int32_t a, std::int32_t b) {
+  std::int32_t r;
+  std::int32_t t;
+  asm(".syntax unified\n\t"
+      "subs %0, %2, %3\n\t"
+      "bvc 1f\n\t"
+      "asrs %0, %2, #31\n\t"
+      "movs %1, #1\n\t"
+      "lsls %1, %1, #31\n\t"
+      "mvns %1, %1\n\t"
+      "eors %0, %0, %1\n"
+      "1:"
+      : "=&l"(r), "=&l"(t)  // early clobber: neither may share a register with a or b
+      : "l"(a), "l"(b)
+      : "cc");
+  return r;
+}
+#endif
+#if defined(__ARM_FEATURE_DSP)
+/// floor(x m / 2^16), SMULWB (GCC 12 has no builtin for it).
+inline std::int32_t smulwb(std::int32_t x, std::int16_t m) {
+  std::int32_t r;
+  asm("smulwb %0, %1, %2" : "=r"(r) : "r"(x), "r"(static_cast<std::int32_t>(m)));
+  return r;
+}
+#endif
+}  // namespace internal
+
 /// Saturating sum of two state values: QADD on cores with the DSP
-/// extension (Cortex-M4), otherwise the overflow flag of one add.
+/// extension (Cortex-M4), ADDS and the overflow flag on ARMv6-M, otherwise
+/// the overflow test of the compiler. All give the same bits.
 [[nodiscard]] constexpr std::int32_t state_add(std::int32_t a, std::int32_t b) {
 #if defined(__ARM_FEATURE_DSP)
   if (!__builtin_is_constant_evaluated()) return __builtin_arm_qadd(a, b);
+#elif defined(__ARM_ARCH_6M__)
+  if (!__builtin_is_constant_evaluated()) return internal::add_sat_v6m(a, b);
 #endif
   std::int32_t r = 0;
   if (__builtin_add_overflow(a, b, &r)) return b > 0 ? INT32_MAX : INT32_MIN;
   return r;
 }
-/// Saturating difference (QSUB, or the overflow flag of one subtract).
+/// Saturating difference (QSUB, SUBS and the overflow flag, or the compiler's test).
 [[nodiscard]] constexpr std::int32_t state_sub(std::int32_t a, std::int32_t b) {
 #if defined(__ARM_FEATURE_DSP)
   if (!__builtin_is_constant_evaluated()) return __builtin_arm_qsub(a, b);
+#elif defined(__ARM_ARCH_6M__)
+  if (!__builtin_is_constant_evaluated()) return internal::sub_sat_v6m(a, b);
 #endif
   std::int32_t r = 0;
   if (__builtin_sub_overflow(a, b, &r)) return b < 0 ? INT32_MAX : INT32_MIN;
@@ -252,7 +309,15 @@ namespace internal {
   return internal::mul_coefficient_split(c, x);
 #else
   if (s >= 17 && s <= 46) {
+    // q = floor(m x / 2^16): SMULWB with the DSP extension (one instruction
+    // where GCC 12 makes SMULL and two shifts of the 64-bit product).
+#if defined(__ARM_FEATURE_DSP)
+    const std::int32_t q = __builtin_is_constant_evaluated()
+                               ? static_cast<std::int32_t>((static_cast<std::int64_t>(x) * c.mantissa) >> 16)
+                               : internal::smulwb(x, c.mantissa);
+#else
     const auto q = static_cast<std::int32_t>((static_cast<std::int64_t>(x) * c.mantissa) >> 16);
+#endif
     return ((q >> (s - 17)) + 1) >> 1;
   }
   if (s >= 1 && s <= 16) {

@@ -15,7 +15,8 @@ else()
   set(build_only_boards rp2040)
 endif()
 
-foreach(test tuning_target_test tick_loop_target_test controllers_target_test q15_bit_exact_target_test)
+foreach(test tuning_target_test tick_loop_target_test controllers_target_test q15_bit_exact_target_test
+             fixed_point_target_test)
   adrc_add_firmware(${test}_${qemu_board} BOARD ${qemu_board} SOURCES ${test}.cpp)
   adrc_add_qemu_test(${test}_${qemu_board} FIRMWARE ${test}_${qemu_board} TIMEOUT 60)
   foreach(board IN LISTS build_only_boards)
