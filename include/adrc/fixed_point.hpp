@@ -260,8 +260,9 @@ namespace internal {
 /// s >= 16 the rounding constant is added to A (or, for s = 16, to B) and
 /// floor((A' 2^16 + B') / 2^s) = (A' + (B' >> 16)) >> (s - 16) exactly; for
 /// s > 46 the result is 0 as in the wide model (|m x| < 2^46). For s < 16 the
-/// result A 2^(16-s) + round(B / 2^s) is formed in 64 bits by shifts and adds
-/// and saturated.
+/// result A 2^(16-s) + round(B / 2^s) is a saturating 32-bit sum when
+/// A 2^(16-s) fits in 32 bits, else formed in 64 bits by shifts and adds and
+/// saturated.
 /// Bit-identical to mul_coefficient_wide() for every input (tested).
 [[nodiscard]] constexpr std::int32_t mul_coefficient_split(Coefficient c, std::int32_t x) {
   const std::int32_t m = c.mantissa;
@@ -277,10 +278,15 @@ namespace internal {
     const std::int32_t b_rounded = t == 0 ? b + (1 << 15) : b;
     return (a_rounded + (b_rounded >> 16)) >> t;
   }
-  // s < 16: result = a 2^(16-s) + round(b / 2^s), formed with 64-bit shifts
-  // and adds (no 64-bit multiply), then saturated.
+  // s < 16: result = a 2^(16-s) + round(b / 2^s). |b| <= 32768 * 65535 <
+  // 2^31 - 2^14, so b + 2^(s-1) and the rounding are exact in 32 bits. When
+  // a 2^(16-s) fits in 32 bits, a saturating 32-bit sum gives the saturated
+  // exact result; otherwise (a large product) the sum is formed in 64 bits
+  // by shifts and adds (no 64-bit multiply) and saturated.
   const int up = 16 - s;
-  const std::int32_t low = s == 0 ? b : static_cast<std::int32_t>((static_cast<std::int64_t>(b) + (1 << (s - 1))) >> s);
+  const std::int32_t low = s == 0 ? b : (b + (std::int32_t{1} << (s - 1))) >> s;
+  const auto high32 = static_cast<std::int32_t>(static_cast<std::uint32_t>(a) << up);
+  if ((high32 >> up) == a) return state_add(high32, low);
   const auto high = static_cast<std::int64_t>(static_cast<std::uint64_t>(static_cast<std::int64_t>(a)) << up);
   return saturate_i32(high + low);
 }
