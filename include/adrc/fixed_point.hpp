@@ -119,40 +119,34 @@ namespace internal {
 // and BVC when nothing overflows; on overflow the result saturates towards
 // the sign of a: (a >> 31) ^ INT32_MAX (for a + b and a - b alike, an
 // overflow has the sign of a).
+// One ADDS or SUBS (op), BVC, and the saturation; r and t early-clobber, so
+// that neither shares a register with a or b.
+#define ADRC_SATURATING_V6M(op, a, b, r, t)                                                   \
+  asm(".syntax unified\n\t" /* GCC passes Thumb-1 inline assembly in divided syntax */      \
+      op " %0, %2, %3\n\t"                                                                   \
+      "bvc 1f\n\t"                                                                           \
+      "asrs %0, %2, #31\n\t"                                                                 \
+      "movs %1, #1\n\t"                                                                      \
+      "lsls %1, %1, #31\n\t"                                                                 \
+      "mvns %1, %1\n\t"                                                                      \
+      "eors %0, %0, %1\n"                                                                     \
+      "1:"                                                                                   \
+      : "=&l"(r), "=&l"(t)                                                                   \
+      : "l"(a), "l"(b)                                                                       \
+      : "cc")
 inline std::int32_t add_sat_v6m(std::int32_t a, std::int32_t b) {
   std::int32_t r;
   std::int32_t t;
-  asm(".syntax unified\n\t"  // GCC passes Thumb-1 inline assembly in divided syntax
-      "adds %0, %2, %3\n\t"
-      "bvc 1f\n\t"
-      "asrs %0, %2, #31\n\t"
-      "movs %1, #1\n\t"
-      "lsls %1, %1, #31\n\t"
-      "mvns %1, %1\n\t"
-      "eors %0, %0, %1\n"
-      "1:"
-      : "=&l"(r), "=&l"(t)  // early clobber: neither may share a register with a or b
-      : "l"(a), "l"(b)
-      : "cc");
+  ADRC_SATURATING_V6M("adds", a, b, r, t);
   return r;
 }
 inline std::int32_t sub_sat_v6m(std::int32_t a, std::int32_t b) {
   std::int32_t r;
   std::int32_t t;
-  asm(".syntax unified\n\t"
-      "subs %0, %2, %3\n\t"
-      "bvc 1f\n\t"
-      "asrs %0, %2, #31\n\t"
-      "movs %1, #1\n\t"
-      "lsls %1, %1, #31\n\t"
-      "mvns %1, %1\n\t"
-      "eors %0, %0, %1\n"
-      "1:"
-      : "=&l"(r), "=&l"(t)  // early clobber: neither may share a register with a or b
-      : "l"(a), "l"(b)
-      : "cc");
+  ADRC_SATURATING_V6M("subs", a, b, r, t);
   return r;
 }
+#undef ADRC_SATURATING_V6M
 #endif
 #if defined(__ARM_FEATURE_DSP)
 /// floor(x m / 2^16), SMULWB (GCC 12 has no builtin for it).

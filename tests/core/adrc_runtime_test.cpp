@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 
+#include "fast_path_check.hpp"
 #include "plant.hpp"
 
 namespace {
@@ -81,27 +82,9 @@ TYPED_TEST(AdrcRuntime, FastPathGivesTheGeneralPathsCommands) {
   ASSERT_EQ(fast.configure(TestFixture::design(), TestFixture::kH, OutputLimits<T>{-inf, T(1.05)}), Status::kOk);
   ASSERT_EQ(general.configure(TestFixture::design(), TestFixture::kH, OutputLimits<T>{-inf, T(1.05), T(1e30)}),
             Status::kOk);
-  auto p1 = TestFixture::plant();
-  auto p2 = TestFixture::plant();
-  int limited = 0;
-  for (int k = 0; k < 3000; ++k) {
-    if (k == 2000) {
-      fast.set_manual(T(0.25));
-      general.set_manual(T(0.25));
-    }
-    if (k == 2100) {
-      fast.set_automatic();
-      general.set_automatic();
-    }
-    const T r = k < 1000 ? T(1) : T(-0.5);
-    const T u1 = fast.step(r, static_cast<T>(p1.y()));
-    const T u2 = general.step(r, static_cast<T>(p2.y()));
-    ASSERT_EQ(u1, u2) << "tick " << k;
-    ASSERT_EQ(fast.state(), general.state()) << "tick " << k;
-    limited += u1 == T(1.05) ? 1 : 0;
-    p1.advance(static_cast<double>(u1));
-    p2.advance(static_cast<double>(u2));
-  }
+  const auto same_state = [](const auto& a, const auto& b) { return a.state() == b.state(); };
+  const int limited = adrc::test::expect_fast_path_matches_general(fast, general, TestFixture::plant(),
+                                                                  TestFixture::plant(), T(1.05), same_state);
   EXPECT_GT(limited, 0);  // the limit was reached: both paths were exercised
 }
 
