@@ -182,15 +182,15 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T> {
       const auto& b = internal::load_block<5, T>(blk_);
       const Filtered f = filtered(b, y);
       const T error = r - f.yf;
-      const T integral = b.integral + b.kih * (error + b.e_prev);
-      T u = (b.kpb * r - b.kp * f.yf) + integral;
+      const T integral_next = b.integral + b.kih * (error + b.e_prev);
+      T u = (b.kpb * r - b.kp * f.yf) + integral_next;
       if constexpr (Order == 2) u -= kd_ * f.dyf;
       if constexpr (kFeedForward) u += u_ff;
       if (Base::inside_gate(u, out)) {  // then apply(u) is u and tracking adds nothing
         blk_.yf = f.yf;
         if constexpr (Order == 2) blk_.dyf = f.dyf;
         blk_.e_prev = error;
-        blk_.integral = integral;
+        blk_.integral = integral_next;
         r_last_ = r;
         out_.u_applied = u;
         return u;

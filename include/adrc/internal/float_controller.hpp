@@ -176,9 +176,9 @@ class FloatController {
     u_min_ = limits.u_min;
     u_max_ = limits.u_max;
     rate_per_s_ = limits.rate_per_s;
-    const double step = static_cast<double>(limits.rate_per_s) * sample_period_s;
-    const bool limited = is_finite(step);
-    max_step_ = limited ? static_cast<T>(step) : std::numeric_limits<T>::infinity();
+    const double per_tick = static_cast<double>(limits.rate_per_s) * sample_period_s;
+    const bool limited = is_finite(per_tick);
+    max_step_ = limited ? static_cast<T>(per_tick) : std::numeric_limits<T>::infinity();
     set_slow(kSlowRateLimit, limited);
   }
 
