@@ -113,24 +113,21 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
   /// restarted from y (overflow), fault() is raised and the command held.
   template <bool kFeedForward>
   constexpr T step_impl(T r, T y, T u_ff) {
-    {  // the fast path (Base): the same arithmetic on one load of each block
-      const auto& out = this->load_output();
-      const auto& b = internal::load_block<5, T>(blk_);
-      const State x = observed(b, out.u_applied, y);
-      const T u = command<kFeedForward>(b, x, r, u_ff);
-      if (Base::inside_gate(u, out)) {
-        commit(x);
-        out_.u_applied = u;
-        return u;
-      }
+    // The tick's state and command, on one load of each block (Base: the fast path).
+    const auto& out = this->load_output();
+    const auto& b = internal::load_block<5, T>(blk_);
+    const State x = observed(b, out.u_applied, y);
+    const T u = command<kFeedForward>(b, x, r, u_ff);
+    if (Base::inside_gate(u, out)) {
+      commit(x);
+      out_.u_applied = u;
+      return u;
     }
     if (this->manual()) {
       if (!finite_inputs<kFeedForward>(r, y, u_ff)) return this->reject();
       preset(y, this->manual_command());
       return out_.u_applied;
     }
-    const State x = observed(blk_, out_.u_applied, y);
-    const T u = command<kFeedForward>(blk_, x, r, u_ff);
     if (!internal::finite_sample(u)) {
       if (!finite_inputs<kFeedForward>(r, y, u_ff)) return this->reject();
       preset(y, this->hold());  // T overflowed: hold the command, restart the observer from y

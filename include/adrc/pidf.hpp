@@ -177,10 +177,12 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T> {
   /// before it changes anything.
   template <bool kFeedForward>
   constexpr T step_impl(T r, T y, T u_ff) {
+    // The fast path (Base) on one load of each block; its filter output is
+    // the general path's too.
+    const auto& out = this->load_output();
+    const auto& b = internal::load_block<5, T>(blk_);
+    const Filtered f = filtered(b, y);
     {
-      const auto& out = this->load_output();
-      const auto& b = internal::load_block<5, T>(blk_);
-      const Filtered f = filtered(b, y);
       const T error = r - f.yf;
       const T integral_next = b.integral + b.kih * (error + b.e_prev);
       T u = (b.kpb * r - b.kp * f.yf) + integral_next;
@@ -201,7 +203,6 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T> {
     } else {
       if (!internal::finite_samples(r, y)) return this->reject();
     }
-    const Filtered f = filtered(blk_, y);
     blk_.yf = f.yf;
     blk_.dyf = f.dyf;
     r_last_ = r;

@@ -67,7 +67,7 @@ class FloatController {
     out_.u_applied = clamp(u_manual);
   }
   constexpr void set_automatic() { set_mode(Mode::kAutomatic); }
-  [[nodiscard]] constexpr Mode mode() const { return mode_; }
+  [[nodiscard]] constexpr Mode mode() const { return manual() ? Mode::kManual : Mode::kAutomatic; }
 
   /// True after a NaN or infinite input; stays set until clear_fault().
   [[nodiscard]] constexpr bool fault() const { return fault_; }
@@ -142,7 +142,7 @@ class FloatController {
     out_.u_applied = u_applied;
     return true;
   }
-  [[nodiscard]] constexpr bool manual() const { return mode_ == Mode::kManual; }
+  [[nodiscard]] constexpr bool manual() const { return (slow_ & kSlowManual) != 0; }
   [[nodiscard]] constexpr bool rate_limited() const { return (slow_ & kSlowRateLimit) != 0; }
   /// A reason of the derived controller (Pidf: resume after manual, exact reference path).
   constexpr void set_derived_slow(bool on) { set_slow(kSlowDerived, on); }
@@ -168,7 +168,6 @@ class FloatController {
     out_.gate_max = slow_ != 0 ? nan : u_max_;
   }
   constexpr void set_mode(Mode mode) {
-    mode_ = mode;
     set_slow(kSlowManual, mode == Mode::kManual);
   }
   /// Bounds and the largest change per tick (rate_per_s * h) of validated limits.
@@ -186,7 +185,6 @@ class FloatController {
   T u_max_ = std::numeric_limits<T>::infinity();
   T max_step_ = std::numeric_limits<T>::infinity();    // per tick; infinity: no rate limit
   T rate_per_s_ = std::numeric_limits<T>::infinity();  // as configured, so that a new h does not round it
-  Mode mode_ = Mode::kAutomatic;
   std::uint8_t slow_ = 0;  // kSlow* bits: the reasons for a NaN gate
   bool fault_ = false;
 };
