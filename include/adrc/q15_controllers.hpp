@@ -17,6 +17,8 @@
 // Equations and the accuracy measured: docs/fixed-point.md.
 #pragma once
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
 
 #include "adrc/fixed_point.hpp"
@@ -82,6 +84,21 @@ constexpr Status check_design(const Q15Design<Coefficients>& d) {
   return d.status != Status::kOk ? d.status : check_coefficients(d.coefficients);
 }
 
+/// Coefficients packed for a controller instance: the 16-bit mantissas and
+/// the 8-bit shifts in two arrays, 3 bytes a coefficient where a Coefficient
+/// takes 4 with its padding. The values are the design's, unchanged.
+template <std::size_t N>
+struct PackedCoefficients {
+  std::array<std::int16_t, N> mantissa{};
+  std::array<std::uint8_t, N> shift{};
+
+  [[nodiscard]] constexpr Coefficient operator[](std::size_t i) const { return Coefficient{mantissa[i], shift[i]}; }
+  constexpr void set(std::size_t i, const Coefficient& c) {
+    mantissa[i] = c.mantissa;
+    shift[i] = c.shift;
+  }
+};
+
 /// The magnitude limit alone, in the command format (manual commands).
 constexpr std::int32_t clamp_command(std::int32_t u, const Q15Limits& l) {
   return u < l.u_min ? l.u_min : (u > l.u_max ? l.u_max : u);
@@ -122,8 +139,9 @@ class Q15Adrc {
   [[nodiscard]] constexpr Status configure(const Q15Design<Coefficients>& design) {
     const Status status = internal::check_design(design);
     if (status != Status::kOk) return status;
-    c_ = design.coefficients;
-    x1_ = x2_ = w_ = 0;
+    load(design.coefficients);
+    x_ = {};
+    w_ = 0;
     u_applied_ = 0;
     r_last_ = 0;
     mode_ = Mode::kAutomatic;
@@ -135,7 +153,7 @@ class Q15Adrc {
   [[nodiscard]] constexpr Status retune(const Q15Design<Coefficients>& design) {
     const Status status = internal::check_design(design);
     if (status != Status::kOk) return status;
-    c_ = design.coefficients;
+    load(design.coefficients);
     preset_disturbance(r_last_);
     return Status::kOk;
   }
@@ -144,28 +162,20 @@ class Q15Adrc {
   constexpr Q15 step(Q15 r, Q15 y, Q15 u_ff = Q15{}) {
     const std::int32_t sy = q15_to_state(y.raw());
     r_last_ = r.raw();
-    if (mode_ == Mode::kManual) {
-      // Limits may have changed (retune) or set_applied_command() reported a
-      // value outside them since set_manual(): the output obeys the limits in force.
-      u_applied_ = internal::clamp_command(u_applied_, c_.limits);
-      x1_ = sy;
-      x2_ = 0;
-      w_ = u_applied_ >> c_.tau_exp;
-      return applied_command();
-    }
-    const std::int32_t q = state_sub(u_applied_, internal::scale_pow2(w_, c_.tau_exp));
-    std::int32_t p1 = state_add(x1_, mul_coefficient(c_.c1, q));
+    if (mode_ == Mode::kManual) return step_manual(sy);
+    const std::int32_t q = state_sub(u_applied_, internal::scale_pow2(w_, exp_[0]));
+    std::int32_t p1 = state_add(x_[0], mul_coefficient(k_[kC1], q));
     if constexpr (Order == 2) {
-      p1 = state_add(p1, mul_coefficient(c_.a12, x2_));
-      x2_ = state_add(x2_, mul_coefficient(c_.c2, q));
+      p1 = state_add(p1, mul_coefficient(k_[kA12], x_[1]));
+      x_[1] = state_add(x_[1], mul_coefficient(k_[kC2], q));
     }
     const std::int32_t e = state_sub(sy, p1);
-    x1_ = state_add(p1, mul_coefficient(c_.l1, e));
-    if constexpr (Order == 2) x2_ = state_add(x2_, mul_coefficient(c_.l2, e));
-    w_ = state_sub(w_, mul_coefficient(c_.lw, e));
-    const std::int32_t u = state_add(state_add(command_without_w(r.raw()), internal::scale_pow2(w_, c_.tau_exp)),
+    x_[0] = state_add(p1, mul_coefficient(k_[kL1], e));
+    if constexpr (Order == 2) x_[1] = state_add(x_[1], mul_coefficient(k_[kL2], e));
+    w_ = state_sub(w_, mul_coefficient(k_[kLw], e));
+    const std::int32_t u = state_add(state_add(command_without_w(r.raw()), internal::scale_pow2(w_, exp_[0])),
                                      q15_to_state(u_ff.raw()));
-    u_applied_ = internal::limit_command(u, u_applied_, c_.limits);
+    u_applied_ = internal::limit_command(u, u_applied_, limits_);
     return applied_command();
   }
 
@@ -175,44 +185,94 @@ class Q15Adrc {
   /// Manual mode: step() applies u (magnitude-limited) and presets the observer.
   constexpr void set_manual(Q15 u) {
     mode_ = Mode::kManual;
-    u_applied_ = internal::clamp_command(q15_to_state(u.raw()), c_.limits);
+    u_applied_ = internal::clamp_command(q15_to_state(u.raw()), limits_);
   }
   constexpr void set_automatic() { mode_ = Mode::kAutomatic; }
   [[nodiscard]] constexpr Mode mode() const { return mode_; }
 
   /// Presets the observer for a bumpless start at y0 with command u0.
   constexpr void preset(Q15 y0, Q15 u0) {
-    x1_ = q15_to_state(y0.raw());
-    x2_ = 0;
+    x_[0] = q15_to_state(y0.raw());
+    if constexpr (Order == 2) x_[1] = 0;
     u_applied_ = q15_to_state(u0.raw());
-    w_ = u_applied_ >> c_.tau_exp;
+    w_ = u_applied_ >> exp_[0];
   }
 
   /// The applied command rounded to Q15 (what step() returned).
   [[nodiscard]] constexpr Q15 applied_command() const { return internal::command_to_q15(u_applied_, kStateFracBits); }
   /// Raw states in the state format: x1 (y/Y), x2 (order 2), w (scaled disturbance).
-  [[nodiscard]] constexpr std::int32_t x1() const { return x1_; }
-  [[nodiscard]] constexpr std::int32_t x2() const { return x2_; }
+  [[nodiscard]] constexpr std::int32_t x1() const { return x_[0]; }
+  [[nodiscard]] constexpr std::int32_t x2() const {
+    if constexpr (Order == 2) return x_[1];
+    return 0;
+  }
   [[nodiscard]] constexpr std::int32_t w() const { return w_; }
-  [[nodiscard]] constexpr const Coefficients& coefficients() const { return c_; }
+  /// The coefficients in use (the slots order 1 does not use read 0).
+  [[nodiscard]] constexpr Coefficients coefficients() const {
+    Coefficients c;
+    c.c1 = k_[kC1];
+    c.l1 = k_[kL1];
+    c.lw = k_[kLw];
+    c.kr = k_[kKr];
+    c.tau_exp = exp_[0];
+    if constexpr (Order == 2) {
+      c.a12 = k_[kA12];
+      c.c2 = k_[kC2];
+      c.l2 = k_[kL2];
+      c.kv = k_[kKv];
+      c.sigma_exp = exp_[1];
+    }
+    c.limits = limits_;
+    return c;
+  }
 
  private:
+  /// The manual-mode tick, out of line (GCC then inlines step()'s automatic path).
+  [[gnu::cold, gnu::noinline]] constexpr Q15 step_manual(std::int32_t sy) {
+    // Limits may have changed (retune) or set_applied_command() reported a
+    // value outside them since set_manual(): the output obeys the limits in force.
+    u_applied_ = internal::clamp_command(u_applied_, limits_);
+    x_[0] = sy;
+    if constexpr (Order == 2) x_[1] = 0;
+    w_ = u_applied_ >> exp_[0];
+    return applied_command();
+  }
+
+  // Slots of k_: the four gains of order 1, then the four order 2 adds.
+  static constexpr std::size_t kC1 = 0, kL1 = 1, kLw = 2, kKr = 3, kA12 = 4, kC2 = 5, kL2 = 6, kKv = 7;
+
+  constexpr void load(const Coefficients& c) {
+    k_.set(kC1, c.c1);
+    k_.set(kL1, c.l1);
+    k_.set(kLw, c.lw);
+    k_.set(kKr, c.kr);
+    exp_[0] = c.tau_exp;
+    if constexpr (Order == 2) {
+      k_.set(kA12, c.a12);
+      k_.set(kC2, c.c2);
+      k_.set(kL2, c.l2);
+      k_.set(kKv, c.kv);
+      exp_[1] = c.sigma_exp;
+    }
+    limits_ = c.limits;
+  }
   constexpr std::int32_t command_without_w(std::int16_t r) const {
-    std::int32_t u = mul_coefficient(c_.kr, state_sub(q15_to_state(r), x1_));
-    if constexpr (Order == 2) u = state_sub(u, mul_coefficient(c_.kv, x2_));
+    std::int32_t u = mul_coefficient(k_[kKr], state_sub(q15_to_state(r), x_[0]));
+    if constexpr (Order == 2) u = state_sub(u, mul_coefficient(k_[kKv], x_[1]));
     return u;
   }
   constexpr void preset_disturbance(std::int16_t r) {
     const std::int32_t rest = state_sub(u_applied_, command_without_w(r));
-    w_ = rest >> c_.tau_exp;
+    w_ = rest >> exp_[0];
   }
 
-  std::int32_t x1_ = 0;
-  std::int32_t x2_ = 0;  // unused for order 1
+  std::array<std::int32_t, Order> x_{};  // x1, then x2 (order 2)
   std::int32_t w_ = 0;
   std::int32_t u_applied_ = 0;  // limited command, state format
-  Coefficients c_{};
+  internal::PackedCoefficients<4 * Order> k_{};
+  Q15Limits limits_{};
   std::int16_t r_last_ = 0;
+  std::array<std::uint8_t, Order> exp_{};  // tau_exp, then sigma_exp (order 2)
   Mode mode_ = Mode::kAutomatic;
 };
 
@@ -227,8 +287,9 @@ class Q15Pidf {
   [[nodiscard]] constexpr Status configure(const Q15Design<Coefficients>& design) {
     const Status status = internal::check_design(design);
     if (status != Status::kOk) return status;
-    c_ = design.coefficients;
-    yf_ = v_ = integral_ = e_prev_ = 0;
+    load(design.coefficients);
+    f_ = {};
+    integral_ = e_prev_ = 0;
     u_applied_ = 0;
     r_last_ = 0;
     resume_ = false;
@@ -243,8 +304,8 @@ class Q15Pidf {
     if (status != Status::kOk) return status;
     const std::int32_t before = proportional(r_last_);
     // A new command_exp changes the command format: carry the command terms over.
-    const int d = c_.command_exp - design.coefficients.command_exp;
-    c_ = design.coefficients;
+    const int d = command_exp_ - design.coefficients.command_exp;
+    load(design.coefficients);
     u_applied_ = internal::rescale_command(u_applied_, d);
     integral_ = state_add(internal::rescale_command(integral_, d),
                           state_sub(internal::rescale_command(before, d), proportional(r_last_)));
@@ -254,24 +315,24 @@ class Q15Pidf {
   constexpr Q15 step(Q15 r, Q15 y, Q15 u_ff = Q15{}) {
     const std::int32_t sy = q15_to_state(y.raw());
     const std::int32_t sr = q15_to_state(r.raw());
-    const std::int32_t e = state_sub(sy, yf_);
+    const std::int32_t e = state_sub(sy, f_[0]);
     if constexpr (Order == 1) {
-      yf_ = state_add(yf_, mul_coefficient(c_.fb, e));
+      f_[0] = state_add(f_[0], mul_coefficient(k_[kFb], e));
     } else {
-      const std::int32_t yf = state_add(state_add(yf_, mul_coefficient(c_.fb, e)), mul_coefficient(c_.a01, v_));
-      v_ = state_add(state_add(v_, mul_coefficient(c_.a11m1, v_)), mul_coefficient(c_.b1, e));
-      yf_ = yf;
+      const std::int32_t yf = state_add(state_add(f_[0], mul_coefficient(k_[kFb], e)), mul_coefficient(k_[kA01], f_[1]));
+      f_[1] = state_add(state_add(f_[1], mul_coefficient(k_[kA11m1], f_[1])), mul_coefficient(k_[kB1], e));
+      f_[0] = yf;
     }
     r_last_ = r.raw();
-    const std::int32_t error = state_sub(sr, yf_);
+    const std::int32_t error = state_sub(sr, f_[0]);
     if (mode_ == Mode::kManual) {
-      u_applied_ = internal::clamp_command(u_applied_, c_.limits);  // as Q15Adrc
+      u_applied_ = internal::clamp_command(u_applied_, limits_);  // as Q15Adrc
       e_prev_ = error;
       resume_ = true;
       return applied_command();
     }
     // Trapezoidal integration: kih = ki h Y / (2 U) times e(k) + e(k-1).
-    const std::int32_t di = mul_coefficient(c_.kih, state_add(error, e_prev_));
+    const std::int32_t di = mul_coefficient(k_[kKih], state_add(error, e_prev_));
     e_prev_ = error;
     if (resume_) {  // first automatic tick: continue from the manual command
       integral_ = state_sub(state_sub(u_applied_, proportional(r.raw())), di);
@@ -279,9 +340,9 @@ class Q15Pidf {
     }
     integral_ = state_add(integral_, di);
     const std::int32_t u = state_add(state_add(proportional(r.raw()), integral_), to_command(u_ff.raw()));
-    u_applied_ = internal::limit_command(u, u_applied_, c_.limits);
+    u_applied_ = internal::limit_command(u, u_applied_, limits_);
     // Tracking: the integrator absorbs exactly what the limits removed.
-    if (c_.tracking) integral_ = state_add(integral_, state_sub(u_applied_, u));
+    if (tracking_) integral_ = state_add(integral_, state_sub(u_applied_, u));
     return applied_command();
   }
 
@@ -289,42 +350,83 @@ class Q15Pidf {
   /// the integrator follows it.
   constexpr void set_applied_command(Q15 u) {
     const std::int32_t applied = to_command(u.raw());
-    if (c_.tracking) integral_ = state_add(integral_, state_sub(applied, u_applied_));
+    if (tracking_) integral_ = state_add(integral_, state_sub(applied, u_applied_));
     u_applied_ = applied;
   }
   constexpr void set_manual(Q15 u) {
     mode_ = Mode::kManual;
-    u_applied_ = internal::clamp_command(to_command(u.raw()), c_.limits);
+    u_applied_ = internal::clamp_command(to_command(u.raw()), limits_);
   }
   constexpr void set_automatic() { mode_ = Mode::kAutomatic; }
   [[nodiscard]] constexpr Mode mode() const { return mode_; }
 
   /// The applied command rounded to Q15 (what step() returned).
   [[nodiscard]] constexpr Q15 applied_command() const {
-    return internal::command_to_q15(u_applied_, kStateFracBits - c_.command_exp);
+    return internal::command_to_q15(u_applied_, kStateFracBits - command_exp_);
   }
-  [[nodiscard]] constexpr std::int32_t filtered_measurement() const { return yf_; }
+  [[nodiscard]] constexpr std::int32_t filtered_measurement() const { return f_[0]; }
+  /// The coefficients in use (the slots order 1 does not use read 0).
+  [[nodiscard]] constexpr Coefficients coefficients() const {
+    Coefficients c;
+    c.fb = k_[kFb];
+    c.kih = k_[kKih];
+    c.kpb = k_[kKpb];
+    c.kp = k_[kKp];
+    if constexpr (Order == 2) {
+      c.a01 = k_[kA01];
+      c.a11m1 = k_[kA11m1];
+      c.b1 = k_[kB1];
+      c.kv = k_[kKv];
+      c.sigma_exp = sigma_exp_;
+    }
+    c.command_exp = command_exp_;
+    c.tracking = tracking_;
+    c.limits = limits_;
+    return c;
+  }
   [[nodiscard]] constexpr std::int32_t integral() const { return integral_; }
 
  private:
+  // Slots of k_: the four gains of order 1, then the four order 2 adds.
+  static constexpr std::size_t kFb = 0, kKih = 1, kKpb = 2, kKp = 3, kA01 = 4, kA11m1 = 5, kB1 = 6, kKv = 7;
+
+  constexpr void load(const Coefficients& c) {
+    k_.set(kFb, c.fb);
+    k_.set(kKih, c.kih);
+    k_.set(kKpb, c.kpb);
+    k_.set(kKp, c.kp);
+    if constexpr (Order == 2) {
+      k_.set(kA01, c.a01);
+      k_.set(kA11m1, c.a11m1);
+      k_.set(kB1, c.b1);
+      k_.set(kKv, c.kv);
+      sigma_exp_ = c.sigma_exp;
+    }
+    command_exp_ = c.command_exp;
+    tracking_ = c.tracking;
+    limits_ = c.limits;
+  }
   /// A Q15 command in the command format (exact: command_exp <= 13).
   constexpr std::int32_t to_command(std::int16_t u) const {
-    return static_cast<std::int32_t>(u) * (std::int32_t{1} << (kStateFracBits - 15 - c_.command_exp));
+    return static_cast<std::int32_t>(u) * (std::int32_t{1} << (kStateFracBits - 15 - command_exp_));
   }
   /// kp b r - kp yf (- kd yf'), in the command format.
   constexpr std::int32_t proportional(std::int16_t r) const {
-    std::int32_t p = state_sub(mul_coefficient(c_.kpb, q15_to_state(r)), mul_coefficient(c_.kp, yf_));
-    if constexpr (Order == 2) p = state_sub(p, mul_coefficient(c_.kv, v_));
+    std::int32_t p = state_sub(mul_coefficient(k_[kKpb], q15_to_state(r)), mul_coefficient(k_[kKp], f_[0]));
+    if constexpr (Order == 2) p = state_sub(p, mul_coefficient(k_[kKv], f_[1]));
     return p;
   }
 
-  std::int32_t yf_ = 0;
-  std::int32_t v_ = 0;  // yf' / (Y sigma), order 2
+  std::array<std::int32_t, Order> f_{};  // yf, then v = yf' / (Y sigma) (order 2)
   std::int32_t integral_ = 0;
   std::int32_t e_prev_ = 0;  // r - yf of the last tick (trapezoid)
   std::int32_t u_applied_ = 0;  // limited command, command format
-  Coefficients c_{};
+  internal::PackedCoefficients<4 * Order> k_{};
+  Q15Limits limits_{};
   std::int16_t r_last_ = 0;
+  std::uint8_t command_exp_ = 0;
+  std::uint8_t sigma_exp_ = 0;  // order 2
+  bool tracking_ = true;
   bool resume_ = false;
   Mode mode_ = Mode::kAutomatic;
 };
