@@ -269,7 +269,7 @@ class Q15Adrc {
   std::array<std::int32_t, Order> x_{};  // x1, then x2 (order 2)
   std::int32_t w_ = 0;
   std::int32_t u_applied_ = 0;  // limited command, state format
-  internal::PackedCoefficients<4 * Order> k_{};
+  internal::PackedCoefficients<Order == 1 ? 4U : 8U> k_{};
   Q15Limits limits_{};
   std::int16_t r_last_ = 0;
   std::array<std::uint8_t, Order> exp_{};  // tau_exp, then sigma_exp (order 2)
@@ -421,7 +421,7 @@ class Q15Pidf {
   std::int32_t integral_ = 0;
   std::int32_t e_prev_ = 0;  // r - yf of the last tick (trapezoid)
   std::int32_t u_applied_ = 0;  // limited command, command format
-  internal::PackedCoefficients<4 * Order> k_{};
+  internal::PackedCoefficients<Order == 1 ? 4U : 8U> k_{};
   Q15Limits limits_{};
   std::int16_t r_last_ = 0;
   std::uint8_t command_exp_ = 0;
