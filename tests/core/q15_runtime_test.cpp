@@ -137,6 +137,43 @@ TYPED_TEST(Q15Runtime, RefusedDesignKeepsTheController) {
   for (int k = 0; k < 500; ++k) ASSERT_EQ(tick(c, p, 1.0), tick(before, p2, 1.0)) << k;
 }
 
+bool same(const adrc::Coefficient& a, const adrc::Coefficient& b) {
+  return a.mantissa == b.mantissa && a.shift == b.shift;
+}
+bool same(const adrc::Q15Limits& a, const adrc::Q15Limits& b) {
+  return a.u_min == b.u_min && a.u_max == b.u_max && a.max_step == b.max_step;
+}
+template <int N>
+bool same(const adrc::Q15AdrcCoefficients<N>& a, const adrc::Q15AdrcCoefficients<N>& b) {
+  return same(a.a12, b.a12) && same(a.c1, b.c1) && same(a.c2, b.c2) && same(a.l1, b.l1) && same(a.l2, b.l2) &&
+         same(a.lw, b.lw) && same(a.kr, b.kr) && same(a.kv, b.kv) && a.sigma_exp == b.sigma_exp &&
+         a.tau_exp == b.tau_exp && same(a.limits, b.limits);
+}
+template <int N>
+bool same(const adrc::Q15PidfCoefficients<N>& a, const adrc::Q15PidfCoefficients<N>& b) {
+  return same(a.fb, b.fb) && same(a.a01, b.a01) && same(a.a11m1, b.a11m1) && same(a.b1, b.b1) &&
+         same(a.kih, b.kih) && same(a.kpb, b.kpb) && same(a.kp, b.kp) && same(a.kv, b.kv) &&
+         a.sigma_exp == b.sigma_exp && a.command_exp == b.command_exp && a.tracking == b.tracking &&
+         same(a.limits, b.limits);
+}
+
+// The controllers keep their coefficients packed (docs/controllers.md): what
+// they read back is the design's set, after configure() and after retune().
+TYPED_TEST(Q15Runtime, CoefficientsReadBackAsDesigned) {
+  using K = Kind<TypeParam>;
+  TypeParam c;
+  const auto first = K::make(adrc::OutputLimits<double>{-1.0, 2.0, 50.0});
+  ASSERT_EQ(c.configure(first), Status::kOk);
+  EXPECT_TRUE(same(c.coefficients(), first.coefficients));
+  AdrcDesign other = design<K::kOrder>();
+  other.settling_time_s *= 0.7;
+  other.b0 = 1.3;
+  const auto second = K::make(other);
+  ASSERT_EQ(c.retune(second), Status::kOk);
+  EXPECT_TRUE(same(c.coefficients(), second.coefficients));
+  EXPECT_FALSE(same(first.coefficients, second.coefficients));  // the check can tell two sets apart
+}
+
 TYPED_TEST(Q15Runtime, SensorStuckAtTheRailsKeepsOutputBoundedAndRecovers) {
   using K = Kind<TypeParam>;
   TypeParam c;
