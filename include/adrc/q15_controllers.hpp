@@ -325,12 +325,7 @@ class Q15Pidf {
     }
     r_last_ = r.raw();
     const std::int32_t error = state_sub(sr, f_[0]);
-    if (mode_ == Mode::kManual) {
-      u_applied_ = internal::clamp_command(u_applied_, limits_);  // as Q15Adrc
-      e_prev_ = error;
-      resume_ = true;
-      return applied_command();
-    }
+    if (mode_ == Mode::kManual) return step_manual(error);
     // Trapezoidal integration: kih = ki h Y / (2 U) times e(k) + e(k-1).
     const std::int32_t di = mul_coefficient(k_[kKih], state_add(error, e_prev_));
     e_prev_ = error;
@@ -387,6 +382,14 @@ class Q15Pidf {
   [[nodiscard]] constexpr std::int32_t integral() const { return integral_; }
 
  private:
+  /// The manual-mode tick, out of line (a rare tick: the automatic path keeps the registers).
+  [[gnu::cold, gnu::noinline]] constexpr Q15 step_manual(std::int32_t error) {
+    u_applied_ = internal::clamp_command(u_applied_, limits_);  // as Q15Adrc
+    e_prev_ = error;
+    resume_ = true;
+    return applied_command();
+  }
+
   // Slots of k_: the four gains of order 1, then the four order 2 adds.
   static constexpr std::size_t kFb = 0, kKih = 1, kKpb = 2, kKp = 3, kA01 = 4, kA11m1 = 5, kB1 = 6, kKv = 7;
 
