@@ -326,15 +326,16 @@ class Q15Pidf {
     r_last_ = r.raw();
     const std::int32_t error = state_sub(sr, f_[0]);
     if (mode_ == Mode::kManual) return step_manual(error);
+    const std::int32_t p = proportional(r.raw());
     // Trapezoidal integration: kih = ki h Y / (2 U) times e(k) + e(k-1).
     const std::int32_t di = mul_coefficient(k_[kKih], state_add(error, e_prev_));
     e_prev_ = error;
     if (resume_) {  // first automatic tick: continue from the manual command
-      integral_ = state_sub(state_sub(u_applied_, proportional(r.raw())), di);
+      integral_ = state_sub(state_sub(u_applied_, p), di);
       resume_ = false;
     }
     integral_ = state_add(integral_, di);
-    const std::int32_t u = state_add(state_add(proportional(r.raw()), integral_), to_command(u_ff.raw()));
+    const std::int32_t u = state_add(state_add(p, integral_), to_command(u_ff.raw()));
     u_applied_ = internal::limit_command(u, u_applied_, limits_);
     // Tracking: the integrator absorbs exactly what the limits removed.
     if (tracking_) integral_ = state_add(integral_, state_sub(u_applied_, u));
