@@ -93,9 +93,22 @@ struct PackedCoefficients {
   std::array<std::uint8_t, N> shift{};
 
   [[nodiscard]] constexpr Coefficient operator[](std::size_t i) const { return Coefficient{mantissa[i], shift[i]}; }
-  constexpr void set(std::size_t i, const Coefficient& c) {
-    mantissa[i] = c.mantissa;
-    shift[i] = c.shift;
+
+  /// Slot i holds the member slots[i] of a coefficient set: pack() copies
+  /// the first N of them in, unpack() back out (one table names the slots
+  /// for both directions).
+  template <typename Set, std::size_t M>
+  constexpr void pack(const Set& c, const std::array<Coefficient Set::*, M>& slots) {
+    static_assert(M >= N, "a slot table names every packed slot");
+    for (std::size_t i = 0; i < N; ++i) {
+      mantissa[i] = (c.*slots[i]).mantissa;
+      shift[i] = (c.*slots[i]).shift;
+    }
+  }
+  template <typename Set, std::size_t M>
+  constexpr void unpack(Set& c, const std::array<Coefficient Set::*, M>& slots) const {
+    static_assert(M >= N, "a slot table names every packed slot");
+    for (std::size_t i = 0; i < N; ++i) c.*slots[i] = (*this)[i];
   }
 };
 
@@ -210,18 +223,9 @@ class Q15Adrc {
   /// The coefficients in use (the slots order 1 does not use read 0).
   [[nodiscard]] constexpr Coefficients coefficients() const {
     Coefficients c;
-    c.c1 = k_[kC1];
-    c.l1 = k_[kL1];
-    c.lw = k_[kLw];
-    c.kr = k_[kKr];
+    k_.unpack(c, kSlots);
     c.tau_exp = exp_[0];
-    if constexpr (Order == 2) {
-      c.a12 = k_[kA12];
-      c.c2 = k_[kC2];
-      c.l2 = k_[kL2];
-      c.kv = k_[kKv];
-      c.sigma_exp = exp_[1];
-    }
+    if constexpr (Order == 2) c.sigma_exp = exp_[1];
     c.limits = limits_;
     return c;
   }
@@ -240,20 +244,14 @@ class Q15Adrc {
 
   // Slots of k_: the four gains of order 1, then the four order 2 adds.
   static constexpr std::size_t kC1 = 0, kL1 = 1, kLw = 2, kKr = 3, kA12 = 4, kC2 = 5, kL2 = 6, kKv = 7;
+  static constexpr std::array<Coefficient Coefficients::*, 8> kSlots{
+      &Coefficients::c1, &Coefficients::l1, &Coefficients::lw, &Coefficients::kr,
+      &Coefficients::a12, &Coefficients::c2, &Coefficients::l2, &Coefficients::kv};
 
   constexpr void load(const Coefficients& c) {
-    k_.set(kC1, c.c1);
-    k_.set(kL1, c.l1);
-    k_.set(kLw, c.lw);
-    k_.set(kKr, c.kr);
+    k_.pack(c, kSlots);
     exp_[0] = c.tau_exp;
-    if constexpr (Order == 2) {
-      k_.set(kA12, c.a12);
-      k_.set(kC2, c.c2);
-      k_.set(kL2, c.l2);
-      k_.set(kKv, c.kv);
-      exp_[1] = c.sigma_exp;
-    }
+    if constexpr (Order == 2) exp_[1] = c.sigma_exp;
     limits_ = c.limits;
   }
   constexpr std::int32_t command_without_w(std::int16_t r) const {
@@ -364,17 +362,8 @@ class Q15Pidf {
   /// The coefficients in use (the slots order 1 does not use read 0).
   [[nodiscard]] constexpr Coefficients coefficients() const {
     Coefficients c;
-    c.fb = k_[kFb];
-    c.kih = k_[kKih];
-    c.kpb = k_[kKpb];
-    c.kp = k_[kKp];
-    if constexpr (Order == 2) {
-      c.a01 = k_[kA01];
-      c.a11m1 = k_[kA11m1];
-      c.b1 = k_[kB1];
-      c.kv = k_[kKv];
-      c.sigma_exp = sigma_exp_;
-    }
+    k_.unpack(c, kSlots);
+    if constexpr (Order == 2) c.sigma_exp = sigma_exp_;
     c.command_exp = command_exp_;
     c.tracking = tracking_;
     c.limits = limits_;
@@ -393,19 +382,13 @@ class Q15Pidf {
 
   // Slots of k_: the four gains of order 1, then the four order 2 adds.
   static constexpr std::size_t kFb = 0, kKih = 1, kKpb = 2, kKp = 3, kA01 = 4, kA11m1 = 5, kB1 = 6, kKv = 7;
+  static constexpr std::array<Coefficient Coefficients::*, 8> kSlots{
+      &Coefficients::fb, &Coefficients::kih, &Coefficients::kpb, &Coefficients::kp,
+      &Coefficients::a01, &Coefficients::a11m1, &Coefficients::b1, &Coefficients::kv};
 
   constexpr void load(const Coefficients& c) {
-    k_.set(kFb, c.fb);
-    k_.set(kKih, c.kih);
-    k_.set(kKpb, c.kpb);
-    k_.set(kKp, c.kp);
-    if constexpr (Order == 2) {
-      k_.set(kA01, c.a01);
-      k_.set(kA11m1, c.a11m1);
-      k_.set(kB1, c.b1);
-      k_.set(kKv, c.kv);
-      sigma_exp_ = c.sigma_exp;
-    }
+    k_.pack(c, kSlots);
+    if constexpr (Order == 2) sigma_exp_ = c.sigma_exp;
     command_exp_ = c.command_exp;
     tracking_ = c.tracking;
     limits_ = c.limits;
