@@ -59,8 +59,9 @@ struct AdrcRest<T, 2> {
 
 /// Discrete ADRC. T is float or double; Order is 1 or 2.
 ///
-/// Per tick: `u = ctrl.step(r, y)`; the returned command is limited and is
-/// what the observer assumes was applied. All member functions are
+/// Per tick: `u = ctrl.step(r, y)` or `ctrl.step(r, y, u_ff)`; the returned
+/// command is limited, and the observer assumes it was applied (less u_ff,
+/// a known input outside the loop). All member functions are
 /// allocation-free, exception-free and have constant run time; step() may be
 /// called from an interrupt. Reconfiguration (configure, retune, set_limits)
 /// must not run concurrently with step() (see docs/boards.md for the hand-off).
@@ -87,25 +88,31 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
     set_coefficients(design, sample_period_s);
     this->reset_output(limits, sample_period_s);
     blk_.x = State{};
+    u_law_ = out_.u_applied;
     return Status::kOk;
   }
 
   /// Changes the design at run time without a jump of the command: the
-  /// disturbance estimate is corrected for the new b0 (f' = f + (b0 - b0') u),
-  /// so in steady state the next command equals the last one. On an error
-  /// nothing changes.
+  /// disturbance estimate is corrected for the new b0 (f' = f + (b0 - b0') u
+  /// with u the command the law gave, without u_ff), so in steady state the
+  /// next command equals the last one, with or without feed-forward. The
+  /// limits are kept. On an error nothing changes.
   [[nodiscard]] constexpr Status retune(const AdrcDesign& design, double sample_period_s) {
     const Status status = check_design(design, sample_period_s);
     if (status != Status::kOk) return status;
     const T b0_old = b0_;
     set_coefficients(design, sample_period_s);
-    blk_.x[kStates - 1] += (b0_old - b0_) * out_.u_applied;
+    blk_.x[kStates - 1] += (b0_old - b0_) * u_law_;
     this->change_sample_period(sample_period_s);
     return Status::kOk;
   }
 
  private:
-  /// One tick (Base::step): observer, control law, limits. The new state is
+  /// One tick (Base::step): observer, control law, feed-forward, limits. The
+  /// observer is fed u_law_, the applied command less the feed-forward of
+  /// its tick: u_ff acts on the plant as a known input outside the loop, so
+  /// ADRC + u_ff equals its exact PIDF + u_ff (PidfExact), and a constant
+  /// u_ff leaves no steady-state offset. The new state is
   /// kept only when the command comes out finite. Every state enters the
   /// command with a non-zero weight (kr, k_d, k_f), so a finite command
   /// means a finite state, and one check covers both a NaN or infinite input
@@ -116,11 +123,14 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
     // The tick's state and command, on one load of each block (Base: the fast path).
     const auto& out = this->load_output();
     const auto& b = internal::load_block<5, T>(blk_);
-    const State x = observed(b, out.u_applied, y);
-    const T u = command<kFeedForward>(b, x, r, u_ff);
+    const State x = observed(b, u_law_, y);
+    const T u_law = command(b, x, r);
+    T u = u_law;
+    if constexpr (kFeedForward) u += u_ff;
     if (Base::inside_gate(u, out)) {
       commit(x);
       out_.u_applied = u;
+      u_law_ = u_law;
       return u;
     }
     if (this->manual()) {
@@ -134,14 +144,15 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
       return out_.u_applied;
     }
     commit(x);
-    return this->apply(u);
+    const T u_applied = this->apply(u);
+    // Unlimited, the observer sees the law's own value (bit for bit the fast path's).
+    u_law_ = u_applied == u ? u_law : (kFeedForward ? u_applied - u_ff : u_applied);
+    return u_applied;
   }
 
-  /// The law on the new state x; b is blk_ or its loaded copy.
-  template <bool kFeedForward>
-  constexpr T command(const Block& b, const State& x, T r, T u_ff) const {
+  /// The law on the new state x, without feed-forward; b is blk_ or its loaded copy.
+  constexpr T command(const Block& b, const State& x, T r) const {
     T u = b.kr * (r - x[0]) - kf_of(b) * x[kStates - 1];
-    if constexpr (kFeedForward) u += u_ff;
     if constexpr (Order == 2) u -= rest_.kd * x[1];
     return u;
   }
@@ -161,7 +172,11 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
   /// Tells the controller the command really applied last tick, when a limit
   /// outside it (actuator saturation, a downstream clamp) changed it. Call
   /// between step() calls; the observer uses it in the next step.
-  constexpr void set_applied_command(T u_applied) { (void)this->accept_applied(u_applied); }
+  /// The observer then sees the reported command less the tick's feed-forward.
+  constexpr void set_applied_command(T u_applied) {
+    const T before = out_.u_applied;
+    if (this->accept_applied(u_applied)) u_law_ += u_applied - before;
+  }
 
   // Manual mode (Base::set_manual, set_automatic): step() applies the manual
   // command and presets the observer to [y, (0), -b0 u] each tick.
@@ -178,6 +193,7 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
     x[kStates - 1] = -b0_ * u0;
     commit(x);  // element-wise: no memset on the Cortex-M0+
     out_.u_applied = u0;
+    u_law_ = u0;
   }
 
   [[nodiscard]] constexpr const State& state() const { return blk_.x; }
@@ -193,8 +209,7 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
   /// b0 not rounded to 0 (kCoefficientOverflow: designs far outside any
   /// practical range, e.g. |b0| < 3e-39 or h < 1.4e-45 s in float).
   static constexpr Status check_design(const AdrcDesign& design, double h) {
-    if (design.order != Order) return Status::kInvalidOrder;
-    const Status status = validate(design, h);
+    const Status status = validate_for_order(design, h, Order);
     if (status != Status::kOk) return status;
     Adrc probe;
     probe.set_coefficients(design, h);
@@ -255,6 +270,7 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
   Block blk_{};  // state and coefficients (set by configure), in load order
   internal::AdrcRest<T, Order> rest_{};  // order 2's kd and kf (order 1 keeps kf in blk_)
   T b0_ = T(1);
+  T u_law_ = T(0);  // the last applied command less its u_ff: what the observer assumes the law applied
 };
 
 using Adrc1f = Adrc<float, 1>;

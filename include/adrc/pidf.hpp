@@ -41,15 +41,19 @@ struct PidfOptions {
   ReferencePathGains reference_gains{};  ///< used with ReferencePath::kExact
 };
 
-/// Checks raw PIDF gains: all finite, kp, ki, kd, b >= 0, Tf > 0, and for
-/// order 2 d > 0 and 1/Tf^2 finite.
+/// Checks raw PIDF gains: all finite, b >= 0, kp, ki, kd of one sign (all
+/// >= 0 for a direct-acting loop, all <= 0 for a reverse-acting one, b0 < 0:
+/// a cooling loop, an inverted actuator), Tf > 0, and for order 2 d > 0 and
+/// 1/Tf^2 finite.
 [[nodiscard]] constexpr Status validate(const PidfGains& g, int order) {
   using internal::is_finite;
   if (order != 1 && order != 2) return Status::kInvalidOrder;
-  if (!is_finite(g.kp) || !is_finite(g.ki) || !is_finite(g.kd) || !is_finite(g.b) || g.kp < 0.0 ||
-      g.ki < 0.0 || g.kd < 0.0 || g.b < 0.0) {
+  if (!is_finite(g.kp) || !is_finite(g.ki) || !is_finite(g.kd) || !is_finite(g.b) || g.b < 0.0) {
     return Status::kInvalidGain;
   }
+  const bool any_positive = g.kp > 0.0 || g.ki > 0.0 || g.kd > 0.0;
+  const bool any_negative = g.kp < 0.0 || g.ki < 0.0 || g.kd < 0.0;
+  if (any_positive && any_negative) return Status::kMixedGainSigns;
   if (!is_finite(g.tf_s) || g.tf_s <= 0.0) return Status::kInvalidFilter;
   if (order == 2 && (!is_finite(g.d) || g.d <= 0.0)) return Status::kInvalidFilter;
   // The second-order filter's 1/Tf^2 must be finite (Tf below about 1e-154 s is not).
@@ -117,7 +121,7 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T> {
     }
     if (status == Status::kOk) status = validate(options.limits);
     if (status == Status::kOk && Order == 2 && options.reference_path == ReferencePath::kExact) {
-      status = Status::kInvalidOrder;  // the exact reference path exists for order 1 only
+      status = Status::kExactReferenceNeedsOrder1;
     }
     if (status == Status::kOk && options.reference_path == ReferencePath::kExact &&
         !(internal::is_finite(options.reference_gains.kpr) && internal::is_finite(options.reference_gains.kdr))) {
@@ -141,8 +145,7 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T> {
   /// From an ADRC design through the paper's equivalence formulas.
   [[nodiscard]] constexpr Status configure(const AdrcDesign& design, double sample_period_s,
                                            PidfOptions<T> options = {}) {
-    if (design.order != Order) return Status::kInvalidOrder;
-    const Status status = validate(design, sample_period_s);
+    const Status status = validate_for_order(design, sample_period_s, Order);
     if (status != Status::kOk) return status;
     if (options.reference_path == ReferencePath::kExact) options.reference_gains = exact_reference_path(design);
     return configure(pidf_equivalent(design), sample_period_s, options);
@@ -151,15 +154,35 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T> {
   /// New gains at run time; the integrator absorbs the change of the
   /// proportional and derivative terms at the last reference and filter
   /// state, so the command does not jump
-  /// (in steady state the next command equals the last one).
+  /// (in steady state the next command equals the last one). The limits and
+  /// the anti-windup mode are kept. A controller on the exact reference path
+  /// needs the reference gains that belong to the new gains: it is refused
+  /// with kReferenceGainsRequired (re-tune it from its AdrcDesign).
+  /// On an error nothing changes.
   [[nodiscard]] constexpr Status retune(const PidfGains& gains, double sample_period_s) {
+    if (exact_reference_) return Status::kReferenceGainsRequired;
+    return retune_with(gains, sample_period_s, {});
+  }
+
+  /// New design at run time, through the paper's equivalence formulas (and,
+  /// on the exact reference path, its reference gains); bumpless as above.
+  [[nodiscard]] constexpr Status retune(const AdrcDesign& design, double sample_period_s) {
+    const Status status = validate_for_order(design, sample_period_s, Order);
+    if (status != Status::kOk) return status;
+    const ReferencePathGains reference = exact_reference_ ? exact_reference_path(design) : ReferencePathGains{};
+    return retune_with(pidf_equivalent(design), sample_period_s, reference);
+  }
+
+ private:
+  [[nodiscard]] constexpr Status retune_with(const PidfGains& gains, double sample_period_s,
+                                             const ReferencePathGains& reference) {
     Status status = validate(gains, Order);
     if (status == Status::kOk && (!internal::is_finite(sample_period_s) || sample_period_s <= 0.0)) {
       status = Status::kInvalidSamplePeriod;
     }
     PidfOptions<T> options;
     options.reference_path = exact_reference_ ? ReferencePath::kExact : ReferencePath::kSetpointWeight;
-    options.reference_gains = {static_cast<double>(kpr_), static_cast<double>(kdr_)};
+    options.reference_gains = reference;
     if (status == Status::kOk) status = check_coefficients(gains, sample_period_s, options);
     if (status != Status::kOk) return status;
     const T p_old = proportional(r_last_) - derivative();
@@ -169,7 +192,6 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T> {
     return Status::kOk;
   }
 
- private:
   /// One tick (Base::step; see Adrc::step for the contract). The fast path
   /// (Base) stores nothing unless its command passes the gate, which a NaN or
   /// infinite input cannot: each reaches the command through products and

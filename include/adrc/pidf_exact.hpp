@@ -6,7 +6,7 @@
 //   yf(k) = p yf(k-1) + (1 - p) y(k) + gf v(k-1)
 //   I(k)  = I(k-1) - kid h yf(k) + gi v(k-1)
 //   u(k)  = kr r(k) - kpd yf(k) + I(k) (+ u_ff),   u_a(k) = limits(u(k))
-//   v(k)  = u_a(k) + kpd yf(k) - I(k)        (= kr r(k) while no limit acts)
+//   v(k)  = u_a(k) (- u_ff(k)) + kpd yf(k) - I(k)   (= kr r(k) while no limit acts)
 //
 // with p = beta^2 (1 - KP h), kpd, kid of docs/theory.md section 9, kr = KP/b0,
 // gf = b0 h beta^2 (1 - p) / (1 - beta^2), gi = (1 - beta) / (1 + beta).
@@ -69,6 +69,7 @@ struct ExactDiscretePi {
 ///   yfv(k) = Af yfv(k-1) + bf y(k) + gf v(k-1)     yfv = [yf, (yf')]
 ///   I(k)   = I(k-1) - ki h yf(k) + gi v(k-1)
 ///   u(k)   = kr r(k) - kp yf(k) (- kd yf'(k)) + I(k),  v(k) = u_a(k) - u(k) + kr r(k)
+/// (u(k) without feed-forward: v sees u_a(k) - u_ff(k))
 template <int Order>
 struct ExactDiscretePid {
   std::array<std::array<double, Order>, Order> af{};  ///< filter state matrix
@@ -219,7 +220,7 @@ class PidfExact : public internal::FloatController<PidfExact<T, Order>, T> {
  public:
   [[nodiscard]] constexpr Status configure(const AdrcDesign& design, double sample_period_s,
                                            const OutputLimits<T>& limits = {}) {
-    Status status = design.order == Order ? validate(design, sample_period_s) : Status::kInvalidOrder;
+    Status status = validate_for_order(design, sample_period_s, Order);
     if (status == Status::kOk) status = validate(limits);
     if (status != Status::kOk) return status;
     const ExactDiscretePid<Order> e = exact_discrete_pid<Order>(design, sample_period_s);
@@ -269,7 +270,9 @@ class PidfExact : public internal::FloatController<PidfExact<T, Order>, T> {
       return out_.u_applied;
     }
     const T u_a = this->apply(u);
-    v_ = u_a - fb;
+    // v sees the applied command less u_ff, as the ADRC's observer does.
+    if constexpr (kFeedForward) v_ = u_a - u_ff - fb;
+    else v_ = u_a - fb;
     return u_a;
   }
 

@@ -84,9 +84,9 @@ constexpr Status make_q15_limits(const OutputLimits<double>& lim, double u_fs, d
   const double lo = lim.u_min / u_fs, hi = lim.u_max / u_fs;
   // A finite limit whose ratio to U overflows is far outside full scale, not "no limit".
   if ((is_finite(lim.u_min) && !is_finite(lo)) || (is_finite(lim.u_max) && !is_finite(hi))) {
-    return Status::kInvalidScale;
+    return Status::kLimitBeyondFullScale;
   }
-  if ((is_finite(lo) && lo < -1.0) || (is_finite(hi) && hi > 1.0)) return Status::kInvalidScale;
+  if ((is_finite(lo) && lo < -1.0) || (is_finite(hi) && hi > 1.0)) return Status::kLimitBeyondFullScale;
   const std::int64_t q15_lsb = std::int64_t{1} << (frac_bits - 15);
   const std::int64_t lo_q15 = is_finite(lo) ? round_saturate(lo, 15, INT16_MIN, INT16_MAX) : INT16_MIN;
   const std::int64_t hi_q15 = is_finite(hi) ? round_saturate(hi, 15, INT16_MIN, INT16_MAX) : INT16_MAX;
@@ -96,7 +96,7 @@ constexpr Status make_q15_limits(const OutputLimits<double>& lim, double u_fs, d
   out.max_step = 0;
   const double step = lim.rate_per_s * h / u_fs * pow2(frac_bits);
   if (is_finite(step)) {
-    if (step < 1.0) return Status::kQ15CoefficientUnderflow;
+    if (step < 1.0) return Status::kRateLimitTooSmall;
     out.max_step = static_cast<std::int32_t>(round_saturate(step / pow2(frac_bits), frac_bits, 1, INT32_MAX));
   }
   return Status::kOk;
@@ -136,7 +136,7 @@ template <int Order>
     const AdrcDesign& design, double sample_period_s, const Q15Scaling& scaling,
     const OutputLimits<double>& limits = {}) {
   Q15Design<Q15AdrcCoefficients<Order>> out;
-  Status st = design.order == Order ? validate(design, sample_period_s) : Status::kInvalidOrder;
+  Status st = validate_for_order(design, sample_period_s, Order);
   if (st == Status::kOk) st = validate(scaling);
   if (st == Status::kOk) {
     st = internal::make_q15_limits(limits, scaling.u_full_scale, sample_period_s, kStateFracBits,
@@ -220,7 +220,8 @@ template <int Order>
   // The command terms must hold kp b r, kp yf (|yf| up to 1.25 full scale)
   // and an integral of up to |kp (b - 1)| + 1 within +-1 of +-2 (kd yf' is
   // left to the headroom and saturates in extreme transients).
-  const double need = (gains.kp * (gains.b + 1.25) + gains.kp * internal::cabs(gains.b - 1.0) + 1.0) * yu;
+  const double kp_mag = internal::cabs(gains.kp);  // reverse-acting loops have kp <= 0
+  const double need = (kp_mag * (gains.b + 1.25) + kp_mag * internal::cabs(gains.b - 1.0) + 1.0) * yu;
   const int command_exp = internal::ceil_log2(need);
   if (command_exp > 13) { out.status = Status::kQ15StateOverflow; return out; }
   c.command_exp = static_cast<std::uint8_t>(command_exp);
@@ -253,7 +254,7 @@ template <int Order>
 [[nodiscard]] constexpr Q15Design<Q15PidfCoefficients<Order>> design_q15_pidf(
     const AdrcDesign& design, double sample_period_s, const Q15Scaling& scaling,
     const OutputLimits<double>& limits = {}, AntiWindup anti_windup = AntiWindup::kTracking) {
-  Status st = design.order == Order ? validate(design, sample_period_s) : Status::kInvalidOrder;
+  Status st = validate_for_order(design, sample_period_s, Order);
   if (st != Status::kOk) {
     Q15Design<Q15PidfCoefficients<Order>> out;
     out.status = st;

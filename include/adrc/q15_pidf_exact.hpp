@@ -43,7 +43,7 @@ template <int Order>
     const AdrcDesign& design, double sample_period_s, const Q15Scaling& scaling,
     const OutputLimits<double>& limits = {}) {
   Q15Design<Q15PidfExactCoefficients<Order>> out;
-  Status st = design.order == Order ? validate(design, sample_period_s) : Status::kInvalidOrder;
+  Status st = validate_for_order(design, sample_period_s, Order);
   if (st == Status::kOk) st = validate(scaling);
   if (st != Status::kOk) { out.status = st; return out; }
   const double h = sample_period_s;

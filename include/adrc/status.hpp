@@ -7,8 +7,10 @@
 namespace adrc {
 
 /// Result of validating or designing a controller. Every rejected
-/// configuration maps to exactly one code (docs/reliability.md has the table).
-enum class Status : std::uint8_t {
+/// configuration maps to exactly one code, one code per cause
+/// (docs/reliability.md has the table). [[nodiscard]]: a call whose status
+/// is ignored does not compile quietly (cast to void where that is meant).
+enum class [[nodiscard]] Status : std::uint8_t {
   kOk = 0,
   kInvalidOrder,            ///< order other than 1 or 2
   kInvalidSettlingTime,     ///< settling time non-finite or <= 0
@@ -18,13 +20,19 @@ enum class Status : std::uint8_t {
   kSamplePeriodTooLarge,    ///< wc*h or wo*h beyond the bound of docs/theory.md
   kInvalidLimits,           ///< umin >= umax, or a NaN limit
   kInvalidRateLimit,        ///< rate limit NaN or <= 0 (use infinity for "off")
-  kInvalidGain,             ///< a raw PIDF gain non-finite, or kp/ki/kd < 0, or b < 0
+  kInvalidGain,             ///< a raw PIDF gain or reference-path gain non-finite, or b < 0
   kInvalidFilter,           ///< a raw PIDF filter constant Tf or damping d non-finite or <= 0
   kInvalidScale,            ///< a Q15 full-scale range non-finite or <= 0
   kQ15CoefficientUnderflow, ///< a Q15 coefficient too small to be represented accurately
   kQ15CoefficientOverflow,  ///< a Q15 coefficient too large for its format
   kQ15StateOverflow,        ///< a Q15 internal state could overflow for inputs within full scale
   kCoefficientOverflow,     ///< a coefficient of a float/double controller is not finite in its type
+  kOrderMismatch,           ///< the design's order is not the controller's (Adrc<T, 2> given an order-1 design)
+  kExactReferenceNeedsOrder1,  ///< ReferencePath::kExact asked of an order-2 Pidf
+  kMixedGainSigns,          ///< PIDF gains kp, ki, kd not all of one sign (reverse-acting loops have all <= 0)
+  kReferenceGainsRequired,  ///< raw-gain retune of a Pidf on the exact reference path: retune from the AdrcDesign
+  kLimitBeyondFullScale,    ///< a finite output limit outside +-1 full scale of the Q15 command
+  kRateLimitTooSmall,       ///< a Q15 rate limit below one unit of the command format per tick
 };
 
 /// Short, stable name of a status (for logs and the command line).
@@ -39,13 +47,19 @@ enum class Status : std::uint8_t {
     case Status::kSamplePeriodTooLarge: return "sample period too large (need wc*h <= 1 for order 1, <= 0.75 for order 2, and wo*h <= 10)";
     case Status::kInvalidLimits: return "invalid output limits (need umin < umax, no NaN)";
     case Status::kInvalidRateLimit: return "invalid rate limit (must be > 0; infinity turns it off)";
-    case Status::kInvalidGain: return "invalid PIDF gain (must be finite and >= 0)";
+    case Status::kInvalidGain: return "invalid PIDF gain (kp, ki, kd, kpr, kdr must be finite; set-point weight b finite and >= 0)";
     case Status::kInvalidFilter: return "invalid PIDF filter (Tf and d must be finite and > 0)";
-    case Status::kInvalidScale: return "invalid Q15 full scale (must be finite and > 0)";
+    case Status::kInvalidScale: return "invalid Q15 full scale (Y and U must be finite and > 0)";
     case Status::kQ15CoefficientUnderflow: return "Q15 coefficient underflows its format";
     case Status::kQ15CoefficientOverflow: return "Q15 coefficient overflows its format";
     case Status::kQ15StateOverflow: return "Q15 state could overflow within full scale";
     case Status::kCoefficientOverflow: return "a controller coefficient overflows its floating-point type";
+    case Status::kOrderMismatch: return "the design's order does not match the controller's order";
+    case Status::kExactReferenceNeedsOrder1: return "the exact reference path exists for order-1 PIDF only";
+    case Status::kMixedGainSigns: return "PIDF gains kp, ki, kd must share one sign (all >= 0, or all <= 0 for a reverse-acting loop)";
+    case Status::kReferenceGainsRequired: return "a PIDF on the exact reference path is re-tuned from its ADRC design, not from raw gains";
+    case Status::kLimitBeyondFullScale: return "a finite output limit lies outside +-1 full scale of the Q15 command (raise U)";
+    case Status::kRateLimitTooSmall: return "the rate limit is below one unit of the Q15 command format per tick (raise the rate, or lower U)";
   }
   return "unknown status";
 }

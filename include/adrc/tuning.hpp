@@ -97,6 +97,15 @@ inline constexpr double kMaxWoH = 10.0;
   return Status::kOk;
 }
 
+/// validate(design, h) for a controller of order `controller_order`: a
+/// design of the other supported order is kOrderMismatch (an unsupported
+/// order stays kInvalidOrder).
+[[nodiscard]] constexpr Status validate_for_order(const AdrcDesign& design, double sample_period_s,
+                                                  int controller_order) {
+  if ((design.order == 1 || design.order == 2) && design.order != controller_order) return Status::kOrderMismatch;
+  return validate(design, sample_period_s);
+}
+
 /// Bandwidth tuning: order 1 KP = wc = 4/Tset, L = [2 wo, wo^2];
 /// order 2 wc = 6/Tset, KP = wc^2, KD = 2 wc, L = [3 wo, 3 wo^2, wo^3].
 [[nodiscard]] constexpr AdrcGains adrc_gains(const AdrcDesign& design) {

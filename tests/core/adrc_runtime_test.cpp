@@ -58,7 +58,7 @@ TYPED_TEST(AdrcRuntime, RejectsInvalidConfigurationAndKeepsTheOldOne) {
   const auto state = c.state();
   AdrcDesign wrong_order = TestFixture::design();
   wrong_order.order = 3 - TestFixture::kOrder;
-  EXPECT_EQ(c.configure(wrong_order, TestFixture::kH), Status::kInvalidOrder);
+  EXPECT_EQ(c.configure(wrong_order, TestFixture::kH), Status::kOrderMismatch);
   EXPECT_EQ(c.configure(TestFixture::design(), 1.0), Status::kSamplePeriodTooLarge);
   EXPECT_EQ(c.configure(TestFixture::design(), TestFixture::kH, OutputLimits<T>{T(1), T(1)}),
             Status::kInvalidLimits);

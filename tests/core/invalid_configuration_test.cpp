@@ -105,7 +105,7 @@ const std::vector<Row>& table() {
       // The ADRC design (docs/theory.md): order, settling time, g, b0, h.
       {"D01", "order 0", Kind::kDesign, kAll, Status::kInvalidOrder, [](Config& c, int) { c.design.order = 0; }},
       {"D02", "order 3", Kind::kDesign, kAll, Status::kInvalidOrder, [](Config& c, int) { c.design.order = 3; }},
-      {"D03", "the other order than the controller's", Kind::kDesign, kAll, Status::kInvalidOrder,
+      {"D03", "the other order than the controller's", Kind::kDesign, kAll, Status::kOrderMismatch,
        [](Config& c, int n) { c.design.order = 3 - n; }},
       {"D04", "settling time 0", Kind::kDesign, kAll, Status::kInvalidSettlingTime,
        [](Config& c, int) { c.design.settling_time_s = 0.0; }},
@@ -177,9 +177,12 @@ const std::vector<Row>& table() {
       {"L10", "rate limit -inf", Kind::kLimits, kAll, Status::kInvalidRateLimit,
        [](Config& c, int) { c.limits.rate_per_s = -kInf; }},
       // Raw PIDF gains (pidf.hpp): the float/double PIDF and design_q15_pidf.
-      {"G01", "kp < 0", Kind::kGains, kPidfs, Status::kInvalidGain, [](Config& c, int) { c.gains.kp = -1.0; }},
-      {"G02", "ki < 0", Kind::kGains, kPidfs, Status::kInvalidGain, [](Config& c, int) { c.gains.ki = -1.0; }},
-      {"G03", "kd < 0", Kind::kGains, kPidfs, Status::kInvalidGain, [](Config& c, int) { c.gains.kd = -1.0; }},
+      {"G01", "kp < 0 with ki, kd >= 0", Kind::kGains, kPidfs, Status::kMixedGainSigns,
+       [](Config& c, int) { c.gains.kp = -1.0; }},
+      {"G02", "ki < 0 with kp, kd >= 0", Kind::kGains, kPidfs, Status::kMixedGainSigns,
+       [](Config& c, int) { c.gains.ki = -1.0; }},
+      {"G03", "kd < 0 with kp, ki >= 0 (order 2)", Kind::kGains, kPidfs, Status::kMixedGainSigns,
+       [](Config& c, int) { c.gains.kd = -1.0; }, 2},
       {"G04", "b < 0", Kind::kGains, kPidfs, Status::kInvalidGain, [](Config& c, int) { c.gains.b = -0.5; }},
       {"G05", "kp NaN", Kind::kGains, kPidfs, Status::kInvalidGain, [](Config& c, int) { c.gains.kp = kNaN; }},
       {"G06", "ki +inf", Kind::kGains, kPidfs, Status::kInvalidGain, [](Config& c, int) { c.gains.ki = kInf; }},
@@ -199,7 +202,8 @@ const std::vector<Row>& table() {
        [](Config& c, int) { c.h = 0.0; }},
       {"G17", "h NaN with raw gains", Kind::kGains, kPidfs, Status::kInvalidSamplePeriod,
        [](Config& c, int) { c.h = kNaN; }},
-      {"G18", "exact reference path with order 2", Kind::kGains, kPidfFloat | kPidfDouble, Status::kInvalidOrder,
+      {"G18", "exact reference path with order 2", Kind::kGains, kPidfFloat | kPidfDouble,
+       Status::kExactReferenceNeedsOrder1,
        [](Config& c, int) { c.path = ReferencePath::kExact; }, 2, {}, false},
       {"G19", "exact reference path with a NaN reference gain", Kind::kGains, kPidfFloat | kPidfDouble,
        Status::kInvalidGain,
@@ -208,8 +212,6 @@ const std::vector<Row>& table() {
          c.reference = {kNaN, 0.0};
        },
        1, {}, false},
-      {"G20", "PIDF from an ADRC design with b0 < 0 (its gains would be negative)", Kind::kDesign, kPidfs,
-       Status::kInvalidGain, [](Config& c, int) { c.design.b0 = -1.0; }},
       {"G21", "raw gains whose product kp b overflows double (1e200 * 1e200)", Kind::kGains, kPidfs,
        Status::kCoefficientOverflow,
        [](Config& c, int) {
@@ -231,11 +233,11 @@ const std::vector<Row>& table() {
       {"S06", "U NaN", Kind::kScale, kQ15All, Status::kInvalidScale,
        [](Config& c, int) { c.scaling.u_full_scale = kNaN; }},
       {"S07", "a finite limit outside +-1 full scale (u_max = 1.5 U)", Kind::kScale, kQ15All,
-       Status::kInvalidScale, [](Config& c, int) { c.limits.u_max = 12.0; }},
+       Status::kLimitBeyondFullScale, [](Config& c, int) { c.limits.u_max = 12.0; }},
       {"S08", "u_min and u_max the same Q15 value (0 and 1e-6 U)", Kind::kScale, kQ15All,
        Status::kInvalidLimits, [](Config& c, int) { c.limits = {0.0, 8e-6}; }},
       {"S09", "a rate limit below one unit of the command format per tick", Kind::kScale, kQ15All,
-       Status::kQ15CoefficientUnderflow, [](Config& c, int) { c.limits.rate_per_s = 1e-9; }},
+       Status::kRateLimitTooSmall, [](Config& c, int) { c.limits.rate_per_s = 1e-9; }},
       {"S10", "a coefficient >= 32767 (Y/U = 1e-9: b0 h U / Y = 1e6; PIDF: ki h Y / (2 U) underflows)",
        Kind::kScale, kQ15All, Status::kQ15CoefficientOverflow,
        [](Config& c, int) { c.scaling = {1e-5, 1e4}; },
@@ -249,7 +251,7 @@ const std::vector<Row>& table() {
          c.limits = {};
        }},
       {"S13", "a finite limit whose ratio to U overflows (u_max = DBL_MAX, U = 0.5)", Kind::kScale, kQ15All,
-       Status::kInvalidScale,
+       Status::kLimitBeyondFullScale,
        [](Config& c, int) {
          c.scaling.u_full_scale = 0.5;
          c.limits = {-kInf, std::numeric_limits<double>::max()};

@@ -49,7 +49,7 @@ TYPED_TEST(PidfRuntime, RejectsInvalidGains) {
   EXPECT_EQ(c.configure(g, TestFixture::kH), Status::kOk);
   PidfGains bad = g;
   bad.kp = -1.0;
-  EXPECT_EQ(c.configure(bad, TestFixture::kH), Status::kInvalidGain);
+  EXPECT_EQ(c.configure(bad, TestFixture::kH), Status::kMixedGainSigns);
   bad = g;
   bad.ki = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(c.configure(bad, TestFixture::kH), Status::kInvalidGain);

@@ -131,7 +131,7 @@ TYPED_TEST(Q15Runtime, RefusedDesignKeepsTheController) {
   bad.b0 = 0.0;
   EXPECT_EQ(c.configure(K::make(bad)), Status::kInvalidB0);
   EXPECT_EQ(c.retune(K::make(bad)), Status::kInvalidB0);
-  EXPECT_EQ(c.configure(K::make(adrc::OutputLimits<double>{-20.0, 1.0})), Status::kInvalidScale);
+  EXPECT_EQ(c.configure(K::make(adrc::OutputLimits<double>{-20.0, 1.0})), Status::kLimitBeyondFullScale);
   // The refused calls changed nothing: both copies answer alike from here on.
   adrc::test::Plant p2 = p;
   for (int k = 0; k < 500; ++k) ASSERT_EQ(tick(c, p, 1.0), tick(before, p2, 1.0)) << k;

@@ -78,7 +78,8 @@ OutputLimits<T> fuzz_limits(FuzzedDataProvider& in) {
 
 /// The rules of docs/reliability.md, written out independently of the library.
 inline Status expected_design_status(const AdrcDesign& d, int order) {
-  if (d.order != order) return Status::kInvalidOrder;
+  if (d.order != 1 && d.order != 2) return Status::kInvalidOrder;
+  if (d.order != order) return Status::kOrderMismatch;
   if (!std::isfinite(d.settling_time_s) || d.settling_time_s <= 0.0) return Status::kInvalidSettlingTime;
   if (!std::isfinite(d.observer_factor) || d.observer_factor <= 0.0) return Status::kInvalidObserverFactor;
   if (!std::isfinite(d.b0) || d.b0 == 0.0 || !std::isfinite(1.0 / d.b0)) return Status::kInvalidB0;

@@ -76,9 +76,9 @@ void check_q15_adrc(const AdrcDesign& d, double h, const Q15Scaling& sc, const O
   }
   trace("q15 adrc", static_cast<double>(q.status));
   if (q.status != Status::kOk) {
-    ADRC_FUZZ_CHECK(q.status == Status::kInvalidScale || q.status == Status::kInvalidLimits ||
-                    q.status == Status::kQ15CoefficientOverflow || q.status == Status::kQ15CoefficientUnderflow ||
-                    q.status == Status::kQ15StateOverflow);
+    ADRC_FUZZ_CHECK(q.status == Status::kLimitBeyondFullScale || q.status == Status::kInvalidLimits ||
+                    q.status == Status::kRateLimitTooSmall || q.status == Status::kQ15CoefficientOverflow ||
+                    q.status == Status::kQ15CoefficientUnderflow || q.status == Status::kQ15StateOverflow);
     return;
   }
   const auto& c = q.coefficients;
@@ -117,8 +117,9 @@ void check_q15_pidf(const PidfGains& pg, double h, const Q15Scaling& sc, const O
   }
   trace("q15 pidf", static_cast<double>(q.status));
   if (q.status != Status::kOk) {
-    ADRC_FUZZ_CHECK(q.status == Status::kInvalidScale || q.status == Status::kInvalidLimits ||
-                    q.status == Status::kInvalidRateLimit || q.status == Status::kQ15CoefficientOverflow ||
+    ADRC_FUZZ_CHECK(q.status == Status::kLimitBeyondFullScale || q.status == Status::kInvalidLimits ||
+                    q.status == Status::kInvalidRateLimit || q.status == Status::kRateLimitTooSmall ||
+                    q.status == Status::kQ15CoefficientOverflow ||
                     q.status == Status::kQ15CoefficientUnderflow || q.status == Status::kQ15StateOverflow);
     return;
   }
@@ -171,7 +172,7 @@ void run(FuzzedDataProvider& in) {
     if (ps == Status::kOk) {
       ADRC_FUZZ_CHECK(std::isfinite(pg.kp) && std::isfinite(pg.ki) && std::isfinite(pg.tf_s));
     } else {
-      ADRC_FUZZ_CHECK(ps == Status::kInvalidGain || ps == Status::kInvalidFilter);
+      ADRC_FUZZ_CHECK(ps == Status::kInvalidFilter);  // b0 of either sign gives gains of one sign
     }
   }
 

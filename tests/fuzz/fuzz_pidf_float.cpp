@@ -49,10 +49,12 @@ bool gains_in_envelope(const PidfGains& g, double h) {
 
 /// validate(PidfGains, order) as documented.
 Status expected_gains_status(const PidfGains& g, int order) {
-  if (!std::isfinite(g.kp) || !std::isfinite(g.ki) || !std::isfinite(g.kd) || !std::isfinite(g.b) || g.kp < 0.0 ||
-      g.ki < 0.0 || g.kd < 0.0 || g.b < 0.0) {
+  if (!std::isfinite(g.kp) || !std::isfinite(g.ki) || !std::isfinite(g.kd) || !std::isfinite(g.b) || g.b < 0.0) {
     return Status::kInvalidGain;
   }
+  const bool positive = g.kp > 0.0 || g.ki > 0.0 || g.kd > 0.0;
+  const bool negative = g.kp < 0.0 || g.ki < 0.0 || g.kd < 0.0;
+  if (positive && negative) return Status::kMixedGainSigns;
   if (!std::isfinite(g.tf_s) || g.tf_s <= 0.0) return Status::kInvalidFilter;
   if (order == 2 && (!std::isfinite(g.d) || g.d <= 0.0)) return Status::kInvalidFilter;
   if (order == 2 && !std::isfinite(1.0 / std::fmax(g.tf_s * g.tf_s, 1e-320))) return Status::kInvalidFilter;
@@ -84,7 +86,7 @@ Status expected_status(const PidfGains& g, double h, const PidfOptions<float>& o
   if (s == Status::kOk && (!std::isfinite(h) || h <= 0.0)) s = Status::kInvalidSamplePeriod;
   if (s == Status::kOk) s = expected_limits_status(o.limits);
   const bool exact = o.reference_path == ReferencePath::kExact;
-  if (s == Status::kOk && exact && N == 2) s = Status::kInvalidOrder;
+  if (s == Status::kOk && exact && N == 2) s = Status::kExactReferenceNeedsOrder1;
   if (s == Status::kOk && exact &&
       !(std::isfinite(o.reference_gains.kpr) && std::isfinite(o.reference_gains.kdr))) {
     s = Status::kInvalidGain;

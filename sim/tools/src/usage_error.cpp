@@ -43,14 +43,16 @@ UsageError q15_error(Status status, const char* what, double y_full_scale, doubl
   const std::string scales = " (Y = " + format_number(y_full_scale) + ", U = " + format_number(u_full_scale) + ")";
   const std::string prefix = std::string("the Q15 ") + what + " cannot represent this design" + scales + ": ";
   switch (status) {
-    case Status::kInvalidScale:
+    case Status::kLimitBeyondFullScale:
       return {"--u-scale", prefix + "a finite --umin/--umax lies outside +-U; allowed: U >= max(|umin|, |umax|)"};
+    case Status::kRateLimitTooSmall:
+      return {"--rate", prefix + "the rate limit is below 1 unit of the command format per tick; allowed: a larger rate or a smaller U"};
     case Status::kInvalidLimits:
       return {"--umin/--umax", prefix + "the limits are equal after rounding to Q15; allowed: umin < umax by more than U/32768"};
     case Status::kQ15CoefficientOverflow:
       return {"--y-scale/--u-scale", prefix + "a coefficient reaches 32767; allowed: scales with another ratio Y/U"};
     case Status::kQ15CoefficientUnderflow:
-      return {"--y-scale/--u-scale", prefix + "a coefficient falls below the resolution of its state (or a rate limit below 1 LSB per tick); allowed: scales with another ratio Y/U"};
+      return {"--y-scale/--u-scale", prefix + "a coefficient falls below the resolution of its state; allowed: scales with another ratio Y/U"};
     case Status::kQ15StateOverflow:
       return {"--y-scale/--u-scale", prefix + "a state would need more headroom than its 32-bit format has; allowed: scales with a smaller Y/U"};
     default: return {"--y-scale/--u-scale", prefix + to_string(status) + "; allowed: other scales"};
