@@ -129,6 +129,9 @@ CommandLine::CommandLine()
       ->required();
   add_number(sim_, "--umin", umin_, "lower command limit, units of u (default: none)", Range::kAny);
   add_number(sim_, "--umax", umax_, "upper command limit, units of u (default: none)", Range::kAny);
+  add_number(sim_, "--u-ff", u_ff_,
+             "constant feed-forward added to the command from t = 0, units of u (adrc, pidf, pidf-exact; default: none)",
+             Range::kAny);
   add_choice(sim_, "--controller", controller_,
              "adrc (adrc::Adrc), pidf (adrc::Pidf, the PIDF equivalent), pidf-exact (adrc::PidfExact, the exact "
              "discrete equivalent of the discrete ADRC), suggested (the paper's comparison "
@@ -179,6 +182,7 @@ SimArgs CommandLine::sim_args() const {
   }
   if (sim_->count("--umin") != 0) s.u_min = umin_;
   if (sim_->count("--umax") != 0) s.u_max = umax_;
+  if (sim_->count("--u-ff") != 0) s.u_ff = u_ff_;
   s.controller = controller_ == "adrc" ? ControllerKind::kAdrc
                  : controller_ == "pidf" ? ControllerKind::kPidf
                  : controller_ == "pidf-exact" ? ControllerKind::kPidfExact

@@ -62,7 +62,7 @@ class CommandLine {
   CLI::App* sim_ = nullptr;
   // Raw values; presence is read from the CLI::Option counts.
   int order_ = 1, plant_order_ = 1;
-  double tsettle_ = 0, g_ = 0, b0_ = 0, h_ = 0, y_scale_ = 0, u_scale_ = 0, umin_ = 0, umax_ = 0;
+  double tsettle_ = 0, g_ = 0, b0_ = 0, h_ = 0, y_scale_ = 0, u_scale_ = 0, umin_ = 0, umax_ = 0, u_ff_ = 0;
   double k_ = 0, t_ = 0, d_ = 1, r_ = 0, duration_ = 0;
   bool json_ = false;
   std::string emit_, controller_, arith_, output_;

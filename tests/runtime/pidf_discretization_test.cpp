@@ -10,7 +10,9 @@
 
 #include <Eigen/Dense>
 
+#include "adrc/adrc.hpp"
 #include "adrc/pidf.hpp"
+#include "adrc/pidf_exact.hpp"
 #include "adrc_sim/closed_loop.hpp"
 #include "adrc_sim/controllers.hpp"
 #include "adrc_sim/simulate.hpp"
@@ -85,6 +87,57 @@ TEST(PidfDiscretization, PaperExperimentsMatchContinuousClosedLoop) {
     std::printf("order %d K=%g T=%g: max|y_float - y_continuous| = %.3g |r|\n", e.design.order, e.gain,
                 e.time_constant_s, gap);
     EXPECT_LE(gap, 3e-3);
+  }
+}
+
+}  // namespace
+
+namespace {
+
+/// How far the shipped discrete Pidf is from the discrete ADRC in the
+/// response to the measurement (the path the paper calls exact): r = 0 and
+/// y the ADRC's own closed-loop output on the nominal plant, fed to both;
+/// max |u_pidf - u_adrc| / max |u_adrc|. The continuous controllers and
+/// PidfExact are exact; Pidf's own discretisation (ZOH filter, trapezoidal
+/// integrator) is not. docs/controllers.md quotes these figures.
+template <int N>
+double measurement_path_gap(double h, bool exact) {
+  const adrc::AdrcDesign d = N == 1 ? adrc::AdrcDesign{1, 1.0, 10.0, 1.0} : adrc::AdrcDesign{2, 5.0, 10.0, 1.0};
+  const adrc::test::Experiment e{d, N, 1.0, 1.0, 1.0, N == 1 ? 2.0 : 15.0, 1.0};
+  adrc::Adrc<double, N> loop;
+  EXPECT_EQ(loop.configure(d, h), adrc::Status::kOk);
+  const auto ticks = static_cast<std::size_t>(std::lround(e.duration_s / h)) + 1;
+  const auto run = adrc_sim::simulate_discrete(loop, adrc::test::plant_of(e), h, ticks, e.r);
+  adrc::Adrc<double, N> a;
+  adrc::Pidf<double, N> p;
+  adrc::PidfExact<double, N> x;
+  EXPECT_EQ(a.configure(d, h), adrc::Status::kOk);
+  EXPECT_EQ(p.configure(d, h), adrc::Status::kOk);
+  EXPECT_EQ(x.configure(d, h), adrc::Status::kOk);
+  std::vector<double> ua, up;
+  for (double y : run.y) {
+    ua.push_back(a.step(0.0, y));
+    up.push_back(exact ? x.step(0.0, y) : p.step(0.0, y));
+  }
+  return adrc::test::max_abs_diff(ua, up) / adrc::test::max_abs(ua);
+}
+
+TEST(PidfDiscretization, ShippedPidfDiffersFromTheDiscreteAdrcByTheQuotedAmount) {
+  struct Row {
+    int order;
+    double h;
+    double lo, hi;  // the band docs/controllers.md quotes
+  };
+  // Measured: 1.5e-3 and 1.0e-3 at h = 1 ms, 1.3e-3 and 8.5e-3 at h = 10 ms (order 1, 2).
+  for (const Row row : {Row{1, 1e-3, 1.2e-3, 1.8e-3}, Row{2, 1e-3, 8e-4, 1.2e-3}, Row{1, 1e-2, 1.1e-3, 1.6e-3},
+                        Row{2, 1e-2, 7e-3, 1e-2}}) {
+    const double gap = row.order == 1 ? measurement_path_gap<1>(row.h, false) : measurement_path_gap<2>(row.h, false);
+    const double exact = row.order == 1 ? measurement_path_gap<1>(row.h, true) : measurement_path_gap<2>(row.h, true);
+    std::printf("order %d h %g: Pidf vs Adrc, measurement path: %.3g of max |u|; PidfExact: %.2g\n", row.order,
+                row.h, gap, exact);
+    EXPECT_GE(gap, row.lo);
+    EXPECT_LE(gap, row.hi);
+    EXPECT_LE(exact, 1e-12);
   }
 }
 

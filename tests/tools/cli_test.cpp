@@ -389,3 +389,43 @@ INSTANTIATE_TEST_SUITE_P(
     [](const ::testing::TestParamInfo<BadInput>& param_info) { return "case" + std::to_string(param_info.index); });
 
 }  // namespace
+
+// ---- adrc sim --u-ff (issue 16) ------------------------------------------------
+
+/// `adrc sim --u-ff X`: the ADRC and its exact PIDF in double give the same
+/// y and u (the observer sees the command less u_ff), and the loop settles
+/// on r with any constant feed-forward. Before the fix the option did not
+/// exist; the library's ADRC settled at y = 0.600 for r = 0.5, u_ff = 0.4.
+TEST(CliSim, FeedForwardKeepsTheEquivalenceAndLeavesNoOffset) {
+  for (const std::string& base :
+       {std::string("sim ") + kO1 + " --h 0.001 --plant-order 1 --K 1 --T 1 --r 0.5 --duration 6",
+        std::string("sim ") + kO2 + " --h 0.001 --plant-order 2 --K 1 --T 1 --D 1 --r 0.5 --duration 40"}) {
+    for (const char* ff : {"0.4", "-1.25"}) {
+      const CliResult a = run_cli(base + " --controller adrc --arith double --u-ff " + ff);
+      const CliResult p = run_cli(base + " --controller pidf-exact --arith double --u-ff " + ff);
+      ASSERT_EQ(a.exit_code, 0) << a.err;
+      ASSERT_EQ(p.exit_code, 0) << p.err;
+      const Csv ca = parse_csv(a.out), cp = parse_csv(p.out);
+      ASSERT_EQ(ca.rows.size(), cp.rows.size());
+      double worst = 0.0;
+      for (std::size_t k = 0; k < ca.rows.size(); ++k) {
+        worst = std::fmax(worst, std::fabs(ca.rows[k][3] - cp.rows[k][3]));
+        worst = std::fmax(worst, std::fabs(ca.rows[k][4] - cp.rows[k][4]));
+      }
+      EXPECT_LE(worst, 1e-9) << base << " --u-ff " << ff;
+      EXPECT_NEAR(ca.rows.back()[3], 0.5, 0.5e-6) << base << " --u-ff " << ff;
+      for (const char* controller : {"adrc", "pidf", "pidf-exact"}) {
+        for (const char* arith : {"float", "q15"}) {
+          const CliResult r = run_cli(base + " --controller " + controller + " --arith " + arith + " --u-ff " + ff);
+          ASSERT_EQ(r.exit_code, 0) << r.err;
+          EXPECT_NEAR(parse_csv(r.out).rows.back()[3], 0.5, 2e-3) << controller << " " << arith << " " << base;
+        }
+      }
+    }
+  }
+  const CliResult bad = run_cli(std::string("sim ") + kO1 +
+                                " --h 0.001 --plant-order 1 --K 1 --T 1 --r 1 --duration 1 --controller suggested "
+                                "--arith double --u-ff 0.2");
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.err.find("--u-ff"), std::string::npos) << bad.err;
+}

@@ -23,24 +23,29 @@
 namespace adrc::tools {
 namespace {
 
-/// A float controller seen by the double-precision simulation.
-template <typename Ctrl>
+/// A float or double controller seen by the double-precision simulation,
+/// with the run's constant feed-forward (step(r, y, u_ff)) when it has one.
+template <typename T, typename Ctrl>
 struct FloatAdaptor {
   Ctrl* ctrl;
+  std::optional<double> u_ff;
   double step(double r, double y) {
-    return static_cast<double>(ctrl->step(static_cast<float>(r), static_cast<float>(y)));
+    if (u_ff) return static_cast<double>(ctrl->step(static_cast<T>(r), static_cast<T>(y), static_cast<T>(*u_ff)));
+    return static_cast<double>(ctrl->step(static_cast<T>(r), static_cast<T>(y)));
   }
 };
 
-/// A Q15 controller: r and y quantised (round to nearest, saturated), the
-/// applied Q15 command converted back to units of u.
+/// A Q15 controller: r, y and u_ff quantised (round to nearest, saturated),
+/// the applied Q15 command converted back to units of u.
 template <typename Ctrl>
 struct Q15Adaptor {
   Ctrl* ctrl;
   Q15Scaling scaling;
+  std::optional<double> u_ff;
   double step(double r, double y) {
     const Q15 rq = Q15::from_double(r / scaling.y_full_scale);
     const Q15 yq = Q15::from_double(y / scaling.y_full_scale);
+    if (u_ff) return ctrl->step(rq, yq, Q15::from_double(*u_ff / scaling.u_full_scale)).to_double() * scaling.u_full_scale;
     return ctrl->step(rq, yq).to_double() * scaling.u_full_scale;
   }
 };
@@ -78,33 +83,21 @@ adrc_sim::Trajectory run_floating(const RunSpec& s) {
   if (s.controller == ControllerKind::kAdrc) {
     Adrc<T, N> ctrl;
     require_ok(ctrl.configure(s.design, h, limits_of<T>(s)), s);
-    if constexpr (std::is_same_v<T, double>) {
-      return simulate(ctrl, s);
-    } else {
-      FloatAdaptor<Adrc<T, N>> a{&ctrl};
-      return simulate(a, s);
-    }
+    FloatAdaptor<T, Adrc<T, N>> a{&ctrl, s.u_ff};
+    return simulate(a, s);
   }
   if (s.controller == ControllerKind::kPidfExact) {
     PidfExact<T, N> ctrl;
     require_ok(ctrl.configure(s.design, h, limits_of<T>(s)), s);
-    if constexpr (std::is_same_v<T, double>) {
-      return simulate(ctrl, s);
-    } else {
-      FloatAdaptor<PidfExact<T, N>> a{&ctrl};
-      return simulate(a, s);
-    }
+    FloatAdaptor<T, PidfExact<T, N>> a{&ctrl, s.u_ff};
+    return simulate(a, s);
   }
   Pidf<T, N> ctrl;
   PidfOptions<T> options;
   options.limits = limits_of<T>(s);
   require_ok(ctrl.configure(s.design, h, options), s);
-  if constexpr (std::is_same_v<T, double>) {
-    return simulate(ctrl, s);
-  } else {
-    FloatAdaptor<Pidf<T, N>> a{&ctrl};
-    return simulate(a, s);
-  }
+  FloatAdaptor<T, Pidf<T, N>> a{&ctrl, s.u_ff};
+  return simulate(a, s);
 }
 
 template <int N>
@@ -116,7 +109,7 @@ adrc_sim::Trajectory run_q15(const RunSpec& s, const Q15Scaling& scaling) {
     if (design.status != Status::kOk) throw q15_error(design.status, "ADRC", scaling.y_full_scale, scaling.u_full_scale);
     Q15Adrc<N> ctrl;
     (void)ctrl.configure(design);
-    Q15Adaptor<Q15Adrc<N>> a{&ctrl, scaling};
+    Q15Adaptor<Q15Adrc<N>> a{&ctrl, scaling, s.u_ff};
     return simulate(a, s);
   }
   if (s.controller == ControllerKind::kPidfExact) {
@@ -124,14 +117,14 @@ adrc_sim::Trajectory run_q15(const RunSpec& s, const Q15Scaling& scaling) {
     if (exact.status != Status::kOk) throw q15_error(exact.status, "exact PID", scaling.y_full_scale, scaling.u_full_scale);
     Q15PidfExact<N> ctrl;
     (void)ctrl.configure(exact);
-    Q15Adaptor<Q15PidfExact<N>> a{&ctrl, scaling};
+    Q15Adaptor<Q15PidfExact<N>> a{&ctrl, scaling, s.u_ff};
     return simulate(a, s);
   }
   const auto design = design_q15_pidf<N>(s.design, h, scaling, limits);
   if (design.status != Status::kOk) throw q15_error(design.status, "PIDF", scaling.y_full_scale, scaling.u_full_scale);
   Q15Pidf<N> ctrl;
   (void)ctrl.configure(design);
-  Q15Adaptor<Q15Pidf<N>> a{&ctrl, scaling};
+  Q15Adaptor<Q15Pidf<N>> a{&ctrl, scaling, s.u_ff};
   return simulate(a, s);
 }
 
@@ -166,6 +159,7 @@ Q15Scaling default_q15_scaling(const RunSpec& spec) {
   for (const auto& limit : {spec.u_min, spec.u_max}) {
     if (limit) scaling.u_full_scale = std::max(scaling.u_full_scale, std::fabs(*limit));
   }
+  if (spec.u_ff) scaling.u_full_scale = std::max(scaling.u_full_scale, 2.0 * std::fabs(*spec.u_ff));
   return scaling;
 }
 
@@ -177,7 +171,11 @@ RunResult run_closed_loop(const RunSpec& s) {
   }
   const bool order1 = s.design.order == 1;
   RunResult out;
+  if (s.u_ff && !std::isfinite(*s.u_ff)) throw UsageError("--u-ff", "not a number; allowed: a finite number");
   if (s.controller == ControllerKind::kSuggested) {
+    if (s.u_ff) {
+      throw UsageError("--u-ff", "the suggested controller has no feed-forward input; allowed: --controller adrc, pidf or pidf-exact");
+    }
     if (s.arithmetic != Arithmetic::kDouble) {
       throw UsageError("--arith", "the suggested controller runs in double only (it has no float or Q15 runtime); allowed: double");
     }
@@ -204,6 +202,9 @@ RunResult run_closed_loop(const RunSpec& s) {
       if (!std::isfinite(scaling.y_full_scale) || !std::isfinite(scaling.u_full_scale)) {
         throw UsageError("--y-scale/--u-scale",
                          "the double run diverges, so there is no default full scale; allowed: --y-scale and --u-scale given");
+      }
+      if (s.u_ff && !(std::fabs(*s.u_ff) < scaling.u_full_scale)) {
+        throw UsageError("--u-ff", "the feed-forward lies outside the Q15 command range; allowed: |u_ff| < U (--u-scale)");
       }
       out.trajectory = order1 ? run_q15<1>(s, scaling) : run_q15<2>(s, scaling);
       out.scaling = scaling;

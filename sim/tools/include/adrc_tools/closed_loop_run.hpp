@@ -52,6 +52,7 @@ struct RunSpec {
   double r = 1.0;              ///< step size, applied from k = 0
   double duration_s = 1.0;     ///< ticks k = 0 .. round(duration_s / h)
   std::optional<double> u_min, u_max;  ///< magnitude limits, units of u
+  std::optional<double> u_ff;          ///< constant feed-forward from k = 0, units of u (step(r, y, u_ff))
   ControllerKind controller = ControllerKind::kAdrc;
   Arithmetic arithmetic = Arithmetic::kDouble;
   /// Q15 full scales; each one not given defaults to default_q15_scaling().
