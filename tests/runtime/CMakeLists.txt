@@ -4,6 +4,8 @@ adrc_add_gtest(runtime_golden_test runtime_golden_test.cpp LIBS adrc::sim)
 adrc_add_gtest(pidf_discretization_test pidf_discretization_test.cpp LIBS adrc::sim)
 adrc_add_gtest(q15_accuracy_test q15_accuracy_test.cpp LIBS adrc::sim)
 adrc_add_gtest(pidf_exact_test pidf_exact_test.cpp LIBS adrc::sim)
+# Random designs: every family in float and Q15 against double (issue 16).
+adrc_add_gtest(property_test property_test.cpp LIBS adrc::sim)
 # The sympy derivation of the exact discrete PI (docs/theory.md section 9).
 add_test(NAME exact_discrete_pidf_derivation
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/sim/experiments/exact_discrete_pidf.py)

@@ -1,0 +1,317 @@
+// Property tests over random designs (issue 16): for each controller family
+// (ADRC, PIDF, exact PIDF) 1000 random closed loops, each run in double, in
+// float and in Q15 on the same plant, compared with the double controller of
+// the same family; the ADRC's double run is also compared with its exact
+// PIDF, tick for tick. The draws cover orders 1 and 2, b0 of both signs,
+// h from 10 us to 10 ms, plants 5 x faster to 5 x slower than the design and
+// with a high-frequency gain off by up to 2 x, limits off, loose (with a
+// rate limit) and tight (1.05-1.6 x the steady-state command), feed-forward
+// on (a constant plus a sinusoid) and off, and a second reference step.
+// Deterministic: seeded per family, so a failure names the draw to rerun.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "adrc/adrc.hpp"
+#include "adrc/pidf.hpp"
+#include "adrc/pidf_exact.hpp"
+#include "adrc/q15_controllers.hpp"
+#include "adrc/q15_pidf_exact.hpp"
+#include "adrc_sim/plants.hpp"
+#include "adrc_sim/simulate.hpp"
+
+namespace {
+
+constexpr int kDrawsPerFamily = 1000;
+/// Float against double: max |y_float - y_double| in units of max(|r|, |y|)
+/// (measured worst over these draws: 5.6e-5, ADRC).
+/// Float's error grows as wo h shrinks (issue 17 tightens this); a wrong
+/// feature (feed-forward, limits, rate, signs) gives errors of order 1.
+constexpr double kFloatTolerance = 2e-4;
+/// Q15 against double: max |y_q15 - y_double| in LSB of y (the promise).
+constexpr double kQ15ToleranceLsb = 2.0;
+/// ADRC against its exact PIDF in double, relative to the largest command.
+constexpr double kExactTolerance = 1e-9;
+
+enum class Family { kAdrc, kPidf, kPidfExact };
+const char* name_of(Family f) { return f == Family::kAdrc ? "adrc" : f == Family::kPidf ? "pidf" : "pidf-exact"; }
+
+struct Draw {
+  int index = 0;
+  adrc::AdrcDesign design;
+  double h = 1e-3;
+  double plant_gain = 1.0, plant_time_s = 1.0, plant_damping = 1.0;
+  double r = 1.0;
+  int limit_kind = 0;  // 0 off, 1 loose with a rate limit, 2 tight
+  adrc::OutputLimits<double> limits;
+  bool feed_forward = false;
+  double ff_offset = 0.0, ff_amplitude = 0.0, ff_w_rad_s = 0.0;
+  std::size_t ticks = 0;
+
+  [[nodiscard]] double reference(std::size_t k) const { return k < ticks * 6 / 10 ? r : -0.5 * r; }
+  [[nodiscard]] double u_ff(std::size_t k) const {
+    if (!feed_forward) return 0.0;
+    return ff_offset + ff_amplitude * std::sin(ff_w_rad_s * h * static_cast<double>(k));
+  }
+  [[nodiscard]] std::string describe() const {
+    char buf[400];
+    std::snprintf(buf, sizeof buf,
+                  "draw %d: order %d Tset %.4g g %.3g b0 %.4g h %.3g | plant K %.4g T %.4g D %.3g | r %.3g | limits "
+                  "%d [%.4g, %.4g] rate %.4g | ff %d (%.3g + %.3g sin) | ticks %zu",
+                  index, design.order, design.settling_time_s, design.observer_factor, design.b0, h, plant_gain,
+                  plant_time_s, plant_damping, r, limit_kind, limits.u_min, limits.u_max, limits.rate_per_s,
+                  feed_forward ? 1 : 0, ff_offset, ff_amplitude, ticks);
+    return buf;
+  }
+};
+
+Draw draw(std::mt19937_64& rng, int index) {
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  const auto log_uniform = [&](double lo, double hi) { return lo * std::pow(hi / lo, u01(rng)); };
+  Draw d;
+  d.index = index;
+  const int order = index % 2 == 0 ? 1 : 2;
+  d.h = log_uniform(1e-5, 1e-2);
+  const double wc_h = log_uniform(2e-3, 0.1);
+  const double g = log_uniform(3.0, 20.0);
+  const double wc = wc_h / d.h;
+  const double b0 = (u01(rng) < 0.5 ? -1.0 : 1.0) * log_uniform(0.1, 1000.0);
+  d.design = {order, (order == 1 ? 4.0 : 6.0) / wc, g, b0};
+  // The plant K / (T s + 1) or K / (T^2 s^2 + 2 D T s + 1): T from 5 x faster
+  // to 5 x slower than 1 / wc, its high-frequency gain K / T^n within 2 x of b0.
+  d.plant_time_s = log_uniform(0.2, 5.0) / wc;
+  d.plant_damping = 0.7 + 0.8 * u01(rng);
+  d.plant_gain = b0 * std::pow(d.plant_time_s, order) * log_uniform(0.5, 2.0);
+  d.r = (u01(rng) < 0.5 ? -1.0 : 1.0) * (0.2 + 1.8 * u01(rng));
+  const double u_ss = std::fabs(d.r / d.plant_gain);  // steady-state command magnitude
+  d.limit_kind = static_cast<int>(u01(rng) * 3.0);
+  if (d.limit_kind == 1) {
+    const double bound = (3.0 + 3.0 * u01(rng)) * u_ss;
+    d.limits = {-bound, bound, 20.0 * u_ss * wc};
+  } else if (d.limit_kind == 2) {
+    const double bound = (1.05 + 0.55 * u01(rng)) * u_ss;
+    d.limits = {-bound, bound};
+  }
+  d.feed_forward = u01(rng) < 0.5;
+  d.ff_offset = (u01(rng) - 0.5) * u_ss;
+  d.ff_amplitude = 0.2 * u_ss * u01(rng);
+  d.ff_w_rad_s = wc / 3.0;
+  d.ticks = static_cast<std::size_t>(std::lround(2.5 * d.design.settling_time_s / d.h)) + 1;
+  return d;
+}
+
+struct Run {
+  std::vector<double> y, u;
+};
+
+/// The closed loop with the plant in double (exact ZOH) and a controller
+/// seen through step(r, y, u_ff) -> applied command in units of u.
+template <typename Step>
+Run closed_loop(const Draw& d, Step step) {
+  const adrc_sim::StateSpace continuous = d.design.order == 1
+                                              ? adrc_sim::first_order_plant(d.plant_gain, d.plant_time_s)
+                                              : adrc_sim::second_order_plant(d.plant_gain, d.plant_time_s,
+                                                                             d.plant_damping);
+  const adrc_sim::StateSpace p = adrc_sim::internal::discrete_plant(continuous, d.h);
+  const auto n = static_cast<std::size_t>(p.states());
+  std::array<std::array<double, 2>, 2> a{};
+  std::array<double, 2> b{}, c{}, x{};
+  for (std::size_t i = 0; i < n; ++i) {
+    b[i] = p.b(static_cast<Eigen::Index>(i), 0);
+    c[i] = p.c(0, static_cast<Eigen::Index>(i));
+    for (std::size_t j = 0; j < n; ++j) a[i][j] = p.a(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
+  }
+  Run out;
+  out.y.reserve(d.ticks);
+  out.u.reserve(d.ticks);
+  for (std::size_t k = 0; k < d.ticks; ++k) {
+    const double y = c[0] * x[0] + c[1] * x[1];
+    const double u = step(d.reference(k), y, d.u_ff(k));
+    out.y.push_back(y);
+    out.u.push_back(u);
+    x = {a[0][0] * x[0] + a[0][1] * x[1] + b[0] * u, a[1][0] * x[0] + a[1][1] * x[1] + b[1] * u};
+  }
+  return out;
+}
+
+double max_abs(const std::vector<double>& v) {
+  double m = 0.0;
+  for (double e : v) m = std::fmax(m, std::fabs(e));
+  return m;
+}
+double max_abs_diff(const std::vector<double>& a, const std::vector<double>& b) {
+  double m = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) m = std::fmax(m, std::fabs(a[i] - b[i]));
+  return m;
+}
+
+template <typename Ctrl, typename T>
+Run run_floating(const Draw& d, Ctrl& c) {
+  return closed_loop(d, [&](double r, double y, double ff) {
+    const T rt = static_cast<T>(r), yt = static_cast<T>(y), ft = static_cast<T>(ff);
+    return static_cast<double>(d.feed_forward ? c.step(rt, yt, ft) : c.step(rt, yt));
+  });
+}
+
+template <typename Ctrl>
+Run run_q15(const Draw& d, Ctrl& c, const adrc::Q15Scaling& s) {
+  return closed_loop(d, [&](double r, double y, double ff) {
+    const adrc::Q15 rq = adrc::Q15::from_double(r / s.y_full_scale);
+    const adrc::Q15 yq = adrc::Q15::from_double(y / s.y_full_scale);
+    const adrc::Q15 fq = adrc::Q15::from_double(ff / s.u_full_scale);
+    return (d.feed_forward ? c.step(rq, yq, fq) : c.step(rq, yq)).to_double() * s.u_full_scale;
+  });
+}
+
+/// One family's controllers for one order, in each arithmetic.
+template <int N>
+struct Controllers {
+  static Run run(Family f, const Draw& d, bool single) {
+    if (f == Family::kAdrc) {
+      if (single) {
+        adrc::Adrc<float, N> c;
+        EXPECT_EQ(c.configure(d.design, d.h, float_limits(d)), adrc::Status::kOk) << d.describe();
+        return run_floating<decltype(c), float>(d, c);
+      }
+      adrc::Adrc<double, N> c;
+      EXPECT_EQ(c.configure(d.design, d.h, d.limits), adrc::Status::kOk) << d.describe();
+      return run_floating<decltype(c), double>(d, c);
+    }
+    if (f == Family::kPidfExact) {
+      if (single) {
+        adrc::PidfExact<float, N> c;
+        EXPECT_EQ(c.configure(d.design, d.h, float_limits(d)), adrc::Status::kOk) << d.describe();
+        return run_floating<decltype(c), float>(d, c);
+      }
+      adrc::PidfExact<double, N> c;
+      EXPECT_EQ(c.configure(d.design, d.h, d.limits), adrc::Status::kOk) << d.describe();
+      return run_floating<decltype(c), double>(d, c);
+    }
+    if (single) {
+      adrc::Pidf<float, N> c;
+      adrc::PidfOptions<float> o;
+      o.limits = float_limits(d);
+      EXPECT_EQ(c.configure(d.design, d.h, o), adrc::Status::kOk) << d.describe();
+      return run_floating<decltype(c), float>(d, c);
+    }
+    adrc::Pidf<double, N> c;
+    adrc::PidfOptions<double> o;
+    o.limits = d.limits;
+    EXPECT_EQ(c.configure(d.design, d.h, o), adrc::Status::kOk) << d.describe();
+    return run_floating<decltype(c), double>(d, c);
+  }
+
+  /// The Q15 run, or the design's refusal status.
+  static adrc::Status run_q15_of(Family f, const Draw& d, const adrc::Q15Scaling& s, Run& out) {
+    if (f == Family::kAdrc) {
+      const auto q = adrc::design_q15_adrc<N>(d.design, d.h, s, d.limits);
+      if (q.status != adrc::Status::kOk) return q.status;
+      adrc::Q15Adrc<N> c;
+      EXPECT_EQ(c.configure(q), adrc::Status::kOk);
+      out = run_q15(d, c, s);
+    } else if (f == Family::kPidf) {
+      const auto q = adrc::design_q15_pidf<N>(d.design, d.h, s, d.limits);
+      if (q.status != adrc::Status::kOk) return q.status;
+      adrc::Q15Pidf<N> c;
+      EXPECT_EQ(c.configure(q), adrc::Status::kOk);
+      out = run_q15(d, c, s);
+    } else {
+      const auto q = adrc::design_q15_pidf_exact<N>(d.design, d.h, s, d.limits);
+      if (q.status != adrc::Status::kOk) return q.status;
+      adrc::Q15PidfExact<N> c;
+      EXPECT_EQ(c.configure(q), adrc::Status::kOk);
+      out = run_q15(d, c, s);
+    }
+    return adrc::Status::kOk;
+  }
+
+  static adrc::OutputLimits<float> float_limits(const Draw& d) {
+    return {static_cast<float>(d.limits.u_min), static_cast<float>(d.limits.u_max),
+            static_cast<float>(d.limits.rate_per_s)};
+  }
+};
+
+struct Summary {
+  int runs = 0, unstable = 0, q15_refused = 0, q15_runs = 0;
+  int float_failures = 0, q15_failures = 0, exact_failures = 0;
+  double worst_float = 0.0, worst_q15_lsb = 0.0, worst_exact = 0.0;
+};
+
+template <int N>
+void check_draw(Family f, const Draw& d, Summary& sum) {
+  const Run ref = Controllers<N>::run(f, d, false);
+  const double y_scale = std::fmax(std::fabs(d.r), max_abs(ref.y));
+  // A loop the draw made unstable (plant far from the model) says nothing
+  // about the arithmetic: counted, and bounded below.
+  if (!std::isfinite(y_scale) || y_scale > 20.0 * std::fabs(d.r)) {
+    ++sum.unstable;
+    return;
+  }
+  ++sum.runs;
+  const Run single = Controllers<N>::run(f, d, true);
+  const double e_float = max_abs_diff(single.y, ref.y) / y_scale;
+  sum.worst_float = std::fmax(sum.worst_float, e_float);
+  if (!(e_float <= kFloatTolerance) && ++sum.float_failures <= 3) {
+    ADD_FAILURE() << name_of(f) << " float: " << e_float << " of |r| " << d.describe();
+  }
+
+  if (f == Family::kAdrc) {  // ADRC against its exact PIDF, both in double
+    const Run exact = Controllers<N>::run(Family::kPidfExact, d, false);
+    const double e_exact = max_abs_diff(exact.u, ref.u) / std::fmax(max_abs(ref.u), 1e-300);
+    sum.worst_exact = std::fmax(sum.worst_exact, e_exact);
+    if (!(e_exact <= kExactTolerance) && ++sum.exact_failures <= 3) {
+      ADD_FAILURE() << "adrc vs pidf-exact: " << e_exact << " " << d.describe();
+    }
+  }
+
+  // Q15 with the documented scaling rule: Y twice the largest |y| or |r|, U
+  // twice the largest command (the limit's bound when limited) and u_ff.
+  double u_big = d.limit_kind != 0 ? d.limits.u_max : max_abs(ref.u);
+  if (d.feed_forward) u_big = std::fmax(u_big, std::fabs(d.ff_offset) + d.ff_amplitude);
+  const adrc::Q15Scaling s{2.0 * y_scale, 2.0 * u_big};
+  Run q;
+  const adrc::Status st = Controllers<N>::run_q15_of(f, d, s, q);
+  if (st != adrc::Status::kOk) {
+    ++sum.q15_refused;
+    return;
+  }
+  ++sum.q15_runs;
+  const double lsb = s.y_full_scale / 32768.0;
+  const double e_q15 = max_abs_diff(q.y, ref.y) / lsb;
+  sum.worst_q15_lsb = std::fmax(sum.worst_q15_lsb, e_q15);
+  if (!(e_q15 <= kQ15ToleranceLsb) && ++sum.q15_failures <= 3) {
+    ADD_FAILURE() << name_of(f) << " q15: " << e_q15 << " LSB of y " << d.describe();
+  }
+}
+
+void check_family(Family f, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  Summary sum;
+  for (int i = 0; i < kDrawsPerFamily; ++i) {
+    const Draw d = draw(rng, i);
+    if (d.design.order == 1) check_draw<1>(f, d, sum);
+    else check_draw<2>(f, d, sum);
+  }
+  std::printf("%s: %d draws, %d closed loops compared (%d unstable skipped); worst float %.3g of |r|; Q15 %d runs "
+              "(%d designs refused), worst %.3g LSB of y; ADRC vs exact PIDF %.3g; failures: float %d, Q15 %d, "
+              "exact %d\n",
+              name_of(f), kDrawsPerFamily, sum.runs, sum.unstable, sum.worst_float, sum.q15_runs, sum.q15_refused,
+              sum.worst_q15_lsb, sum.worst_exact, sum.float_failures, sum.q15_failures, sum.exact_failures);
+  EXPECT_EQ(sum.float_failures + sum.q15_failures + sum.exact_failures, 0);
+  // The draws must exercise the arithmetic, not the stability bound.
+  EXPECT_LE(sum.unstable, kDrawsPerFamily / 20) << "too many unstable draws";
+  EXPECT_LE(sum.q15_refused, kDrawsPerFamily / 20) << "too many refused Q15 designs";
+}
+
+TEST(Property, AdrcFloatAndQ15FollowDoubleAndEqualTheExactPidfOverRandomDesigns) {
+  check_family(Family::kAdrc, 16001);
+}
+TEST(Property, PidfFloatAndQ15FollowDoubleOverRandomDesigns) { check_family(Family::kPidf, 16002); }
+TEST(Property, PidfExactFloatAndQ15FollowDoubleOverRandomDesigns) { check_family(Family::kPidfExact, 16003); }
+
+}  // namespace
