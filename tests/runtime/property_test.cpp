@@ -6,7 +6,9 @@
 // h from 10 us to 10 ms, plants 5 x faster to 5 x slower than the design and
 // with a high-frequency gain off by up to 2 x, limits off, loose (with a
 // rate limit) and tight (1.05-1.6 x the steady-state command), feed-forward
-// on (a constant plus a sinusoid) and off, and a second reference step.
+// on (a constant plus a sinusoid) and off, a second reference step, a
+// manual interval (limited loops) and a re-tune to a second design mid-run
+// (ADRC and PIDF: every arithmetic gets the same events at the same tick).
 // Deterministic: seeded per family, so a failure names the draw to rerun.
 #include <gtest/gtest.h>
 
@@ -52,7 +54,20 @@ struct Draw {
   bool feed_forward = false;
   double ff_offset = 0.0, ff_amplitude = 0.0, ff_w_rad_s = 0.0;
   std::size_t ticks = 0;
+  bool manual = false;  // manual mode over [manual_from, manual_to) with u_manual
+  std::size_t manual_from = 0, manual_to = 0;
+  double u_manual = 0.0;  // on the Q15 grid of u_full_scale(), so every arithmetic applies the same value
+  bool retune = false;  // re-tune to design2 at retune_tick
+  std::size_t retune_tick = 0;
+  adrc::AdrcDesign design2;
 
+  /// The Q15 full scale of u: twice the limit's bound, or of the command
+  /// (known after the double run: `largest`), and of u_ff.
+  [[nodiscard]] double u_full_scale(double largest) const {
+    double u_big = limit_kind != 0 ? limits.u_max : largest;
+    if (feed_forward) u_big = std::fmax(u_big, std::fabs(ff_offset) + ff_amplitude);
+    return 2.0 * u_big;
+  }
   [[nodiscard]] double reference(std::size_t k) const { return k < ticks * 6 / 10 ? r : -0.5 * r; }
   [[nodiscard]] double u_ff(std::size_t k) const {
     if (!feed_forward) return 0.0;
@@ -62,10 +77,12 @@ struct Draw {
     char buf[400];
     std::snprintf(buf, sizeof buf,
                   "draw %d: order %d Tset %.4g g %.3g b0 %.4g h %.3g | plant K %.4g T %.4g D %.3g | r %.3g | limits "
-                  "%d [%.4g, %.4g] rate %.4g | ff %d (%.3g + %.3g sin) | ticks %zu",
+                  "%d [%.4g, %.4g] rate %.4g | ff %d (%.3g + %.3g sin) | ticks %zu | manual %d (%.4g) | retune %d "
+                  "(Tset %.4g g %.3g b0 %.4g)",
                   index, design.order, design.settling_time_s, design.observer_factor, design.b0, h, plant_gain,
                   plant_time_s, plant_damping, r, limit_kind, limits.u_min, limits.u_max, limits.rate_per_s,
-                  feed_forward ? 1 : 0, ff_offset, ff_amplitude, ticks);
+                  feed_forward ? 1 : 0, ff_offset, ff_amplitude, ticks, manual ? 1 : 0, u_manual, retune ? 1 : 0,
+                  design2.settling_time_s, design2.observer_factor, design2.b0);
     return buf;
   }
 };
@@ -102,6 +119,18 @@ Draw draw(std::mt19937_64& rng, int index) {
   d.ff_amplitude = 0.2 * u_ss * u01(rng);
   d.ff_w_rad_s = wc / 3.0;
   d.ticks = static_cast<std::size_t>(std::lround(2.5 * d.design.settling_time_s / d.h)) + 1;
+  d.manual = d.limit_kind != 0 && u01(rng) < 0.5;
+  d.manual_from = d.ticks / 5;
+  d.manual_to = d.ticks * 3 / 10;
+  const double fs = d.u_full_scale(0.0);
+  const double sign = d.r / d.plant_gain > 0 ? 1.0 : -1.0;
+  d.u_manual = std::round((0.5 + 0.5 * u01(rng)) * sign * u_ss / fs * 32768.0) / 32768.0 * fs;
+  d.retune = u01(rng) < 0.5;
+  d.retune_tick = d.ticks * 2 / 5;
+  d.design2 = d.design;
+  d.design2.settling_time_s *= log_uniform(0.7, 1.4);
+  d.design2.observer_factor *= log_uniform(0.8, 1.25);
+  d.design2.b0 *= log_uniform(0.8, 1.25);
   return d;
 }
 
@@ -111,8 +140,16 @@ struct Run {
 
 /// The closed loop with the plant in double (exact ZOH) and a controller
 /// seen through step(r, y, u_ff) -> applied command in units of u.
-template <typename Step>
-Run closed_loop(const Draw& d, Step step) {
+/// Events before the tick's step: manual mode on and off, the re-tune.
+struct Event {
+  bool manual_on, manual_off, retune;
+};
+Event event_at(const Draw& d, std::size_t k) {
+  return {d.manual && k == d.manual_from, d.manual && k == d.manual_to, d.retune && k == d.retune_tick};
+}
+
+template <typename Step, typename Events>
+Run closed_loop(const Draw& d, Step step, Events events) {
   const adrc_sim::StateSpace continuous = d.design.order == 1
                                               ? adrc_sim::first_order_plant(d.plant_gain, d.plant_time_s)
                                               : adrc_sim::second_order_plant(d.plant_gain, d.plant_time_s,
@@ -131,6 +168,7 @@ Run closed_loop(const Draw& d, Step step) {
   out.u.reserve(d.ticks);
   for (std::size_t k = 0; k < d.ticks; ++k) {
     const double y = c[0] * x[0] + c[1] * x[1];
+    events(event_at(d, k));
     const double u = step(d.reference(k), y, d.u_ff(k));
     out.y.push_back(y);
     out.u.push_back(u);
@@ -150,82 +188,107 @@ double max_abs_diff(const std::vector<double>& a, const std::vector<double>& b) 
   return m;
 }
 
-template <typename Ctrl, typename T>
-Run run_floating(const Draw& d, Ctrl& c) {
-  return closed_loop(d, [&](double r, double y, double ff) {
-    const T rt = static_cast<T>(r), yt = static_cast<T>(y), ft = static_cast<T>(ff);
-    return static_cast<double>(d.feed_forward ? c.step(rt, yt, ft) : c.step(rt, yt));
-  });
+/// `retune(ctrl)` performs the draw's re-tune (the family's own call).
+template <typename Ctrl, typename T, typename Retune>
+Run run_floating(const Draw& d, Ctrl& c, Retune retune) {
+  return closed_loop(
+      d,
+      [&](double r, double y, double ff) {
+        const T rt = static_cast<T>(r), yt = static_cast<T>(y), ft = static_cast<T>(ff);
+        return static_cast<double>(d.feed_forward ? c.step(rt, yt, ft) : c.step(rt, yt));
+      },
+      [&](const Event& e) {
+        if (e.manual_on) c.set_manual(static_cast<T>(d.u_manual));
+        if (e.manual_off) c.set_automatic();
+        if (e.retune) {
+          EXPECT_EQ(retune(c), adrc::Status::kOk) << d.describe();
+        }
+      });
 }
 
-template <typename Ctrl>
-Run run_q15(const Draw& d, Ctrl& c, const adrc::Q15Scaling& s) {
-  return closed_loop(d, [&](double r, double y, double ff) {
-    const adrc::Q15 rq = adrc::Q15::from_double(r / s.y_full_scale);
-    const adrc::Q15 yq = adrc::Q15::from_double(y / s.y_full_scale);
-    const adrc::Q15 fq = adrc::Q15::from_double(ff / s.u_full_scale);
-    return (d.feed_forward ? c.step(rq, yq, fq) : c.step(rq, yq)).to_double() * s.u_full_scale;
-  });
+template <typename Ctrl, typename Retune>
+Run run_q15(const Draw& d, Ctrl& c, const adrc::Q15Scaling& s, Retune retune) {
+  return closed_loop(
+      d,
+      [&](double r, double y, double ff) {
+        const adrc::Q15 rq = adrc::Q15::from_double(r / s.y_full_scale);
+        const adrc::Q15 yq = adrc::Q15::from_double(y / s.y_full_scale);
+        const adrc::Q15 fq = adrc::Q15::from_double(ff / s.u_full_scale);
+        return (d.feed_forward ? c.step(rq, yq, fq) : c.step(rq, yq)).to_double() * s.u_full_scale;
+      },
+      [&](const Event& e) {
+        if (e.manual_on) c.set_manual(adrc::Q15::from_double(d.u_manual / s.u_full_scale));
+        if (e.manual_off) c.set_automatic();
+        if (e.retune) {
+          EXPECT_EQ(retune(c), adrc::Status::kOk) << d.describe();
+        }
+      });
 }
 
 /// One family's controllers for one order, in each arithmetic.
 template <int N>
 struct Controllers {
   static Run run(Family f, const Draw& d, bool single) {
+    const auto by_design = [&](auto& c) { return c.retune(d.design2, d.h); };
+    const auto none = [](auto&) { return adrc::Status::kOk; };  // PidfExact has no retune: no draw asks it
     if (f == Family::kAdrc) {
       if (single) {
         adrc::Adrc<float, N> c;
         EXPECT_EQ(c.configure(d.design, d.h, float_limits(d)), adrc::Status::kOk) << d.describe();
-        return run_floating<decltype(c), float>(d, c);
+        return run_floating<decltype(c), float>(d, c, by_design);
       }
       adrc::Adrc<double, N> c;
       EXPECT_EQ(c.configure(d.design, d.h, d.limits), adrc::Status::kOk) << d.describe();
-      return run_floating<decltype(c), double>(d, c);
+      return run_floating<decltype(c), double>(d, c, by_design);
     }
     if (f == Family::kPidfExact) {
       if (single) {
         adrc::PidfExact<float, N> c;
         EXPECT_EQ(c.configure(d.design, d.h, float_limits(d)), adrc::Status::kOk) << d.describe();
-        return run_floating<decltype(c), float>(d, c);
+        return run_floating<decltype(c), float>(d, c, none);
       }
       adrc::PidfExact<double, N> c;
       EXPECT_EQ(c.configure(d.design, d.h, d.limits), adrc::Status::kOk) << d.describe();
-      return run_floating<decltype(c), double>(d, c);
+      return run_floating<decltype(c), double>(d, c, none);
     }
     if (single) {
       adrc::Pidf<float, N> c;
       adrc::PidfOptions<float> o;
       o.limits = float_limits(d);
       EXPECT_EQ(c.configure(d.design, d.h, o), adrc::Status::kOk) << d.describe();
-      return run_floating<decltype(c), float>(d, c);
+      return run_floating<decltype(c), float>(d, c, by_design);
     }
     adrc::Pidf<double, N> c;
     adrc::PidfOptions<double> o;
     o.limits = d.limits;
     EXPECT_EQ(c.configure(d.design, d.h, o), adrc::Status::kOk) << d.describe();
-    return run_floating<decltype(c), double>(d, c);
+    return run_floating<decltype(c), double>(d, c, by_design);
   }
 
   /// The Q15 run, or the design's refusal status.
   static adrc::Status run_q15_of(Family f, const Draw& d, const adrc::Q15Scaling& s, Run& out) {
     if (f == Family::kAdrc) {
       const auto q = adrc::design_q15_adrc<N>(d.design, d.h, s, d.limits);
+      const auto q2 = adrc::design_q15_adrc<N>(d.design2, d.h, s, d.limits);
       if (q.status != adrc::Status::kOk) return q.status;
+      if (d.retune && q2.status != adrc::Status::kOk) return q2.status;
       adrc::Q15Adrc<N> c;
       EXPECT_EQ(c.configure(q), adrc::Status::kOk);
-      out = run_q15(d, c, s);
+      out = run_q15(d, c, s, [&](auto& ctrl) { return ctrl.retune(q2); });
     } else if (f == Family::kPidf) {
       const auto q = adrc::design_q15_pidf<N>(d.design, d.h, s, d.limits);
+      const auto q2 = adrc::design_q15_pidf<N>(d.design2, d.h, s, d.limits);
       if (q.status != adrc::Status::kOk) return q.status;
+      if (d.retune && q2.status != adrc::Status::kOk) return q2.status;
       adrc::Q15Pidf<N> c;
       EXPECT_EQ(c.configure(q), adrc::Status::kOk);
-      out = run_q15(d, c, s);
+      out = run_q15(d, c, s, [&](auto& ctrl) { return ctrl.retune(q2); });
     } else {
       const auto q = adrc::design_q15_pidf_exact<N>(d.design, d.h, s, d.limits);
       if (q.status != adrc::Status::kOk) return q.status;
       adrc::Q15PidfExact<N> c;
       EXPECT_EQ(c.configure(q), adrc::Status::kOk);
-      out = run_q15(d, c, s);
+      out = run_q15(d, c, s, [](auto&) { return adrc::Status::kOk; });
     }
     return adrc::Status::kOk;
   }
@@ -243,7 +306,8 @@ struct Summary {
 };
 
 template <int N>
-void check_draw(Family f, const Draw& d, Summary& sum) {
+void check_draw(Family f, Draw d, Summary& sum) {
+  if (f == Family::kPidfExact) d.retune = false;  // PidfExact has no retune (yet)
   const Run ref = Controllers<N>::run(f, d, false);
   const double y_scale = std::fmax(std::fabs(d.r), max_abs(ref.y));
   // A loop the draw made unstable (plant far from the model) says nothing
@@ -260,7 +324,7 @@ void check_draw(Family f, const Draw& d, Summary& sum) {
     ADD_FAILURE() << name_of(f) << " float: " << e_float << " of |r| " << d.describe();
   }
 
-  if (f == Family::kAdrc) {  // ADRC against its exact PIDF, both in double
+  if (f == Family::kAdrc && !d.retune) {  // ADRC against its exact PIDF, both in double
     const Run exact = Controllers<N>::run(Family::kPidfExact, d, false);
     const double e_exact = max_abs_diff(exact.u, ref.u) / std::fmax(max_abs(ref.u), 1e-300);
     sum.worst_exact = std::fmax(sum.worst_exact, e_exact);
@@ -271,9 +335,7 @@ void check_draw(Family f, const Draw& d, Summary& sum) {
 
   // Q15 with the documented scaling rule: Y twice the largest |y| or |r|, U
   // twice the largest command (the limit's bound when limited) and u_ff.
-  double u_big = d.limit_kind != 0 ? d.limits.u_max : max_abs(ref.u);
-  if (d.feed_forward) u_big = std::fmax(u_big, std::fabs(d.ff_offset) + d.ff_amplitude);
-  const adrc::Q15Scaling s{2.0 * y_scale, 2.0 * u_big};
+  const adrc::Q15Scaling s{2.0 * y_scale, d.u_full_scale(max_abs(ref.u))};
   Run q;
   const adrc::Status st = Controllers<N>::run_q15_of(f, d, s, q);
   if (st != adrc::Status::kOk) {
