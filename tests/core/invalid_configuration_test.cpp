@@ -81,7 +81,7 @@ constexpr unsigned kAll = kFloatDouble | kQ15All;
 constexpr unsigned kPidfs = kPidfFloat | kPidfDouble | kQ15Pidf;
 
 /// What a row is about decides which calls besides configure() must refuse it.
-enum class Kind { kDesign, kLimits, kGains, kScale, kMade };
+enum class Kind { kDesign, kLimits, kGains, kScale, kMade, kRetune };
 
 struct Row {
   const char* id;
@@ -265,6 +265,9 @@ const std::vector<Row>& table() {
       {"M04", "limits with u_min >= u_max", Kind::kMade, kQ15All, Status::kInvalidLimits, nullptr},
       {"M05", "limits outside +-1 full scale, or a negative rate step", Kind::kMade, kQ15All,
        Status::kInvalidLimits, nullptr},
+      // Re-tuning a running controller (configure() takes these; retune() must not).
+      {"R01", "raw-gain retune of a Pidf on the exact reference path", Kind::kRetune, kPidfFloat | kPidfDouble,
+       Status::kReferenceGainsRequired, [](Config& c, int) { c.path = ReferencePath::kExact; }, 1},
   };
   return rows;
 }
@@ -324,6 +327,16 @@ void check_pidf(const Row& row, const Config& cfg, Family f) {
   nominal_options.limits = limits_as<T>(nominal(N).limits);
   ASSERT_EQ(c.configure(nominal(N).design, 1e-3, nominal_options), Status::kOk);
   run_a_while(N, [&](double y) { return static_cast<double>(c.step(T(1), static_cast<T>(y))); });
+  if (row.kind == Kind::kRetune) {  // running on the row's path, then re-tuned from raw gains
+    PidfOptions<T> running = nominal_options;
+    running.reference_path = cfg.path;
+    ASSERT_EQ(c.configure(cfg.design, cfg.h, running), Status::kOk);
+    run_a_while(N, [&](double y) { return static_cast<double>(c.step(T(1), static_cast<T>(y))); });
+    const auto running_bytes = bytes_of(c);
+    EXPECT_EQ(c.retune(cfg.gains, cfg.h), want) << "retune";
+    EXPECT_EQ(bytes_of(c), running_bytes) << "retune changed the controller";
+    return;
+  }
   const auto before = bytes_of(c);
   PidfOptions<T> options;
   options.limits = limits_as<T>(cfg.limits);
@@ -335,6 +348,10 @@ void check_pidf(const Row& row, const Config& cfg, Family f) {
   EXPECT_EQ(bytes_of(c), before) << "configure changed a refused controller";
   if (row.kind == Kind::kGains && row.retune_too) {
     EXPECT_EQ(c.retune(cfg.gains, cfg.h), want) << "retune";
+    EXPECT_EQ(bytes_of(c), before) << "retune changed the controller";
+  }
+  if (row.kind == Kind::kDesign && row.retune_too) {
+    EXPECT_EQ(c.retune(cfg.design, cfg.h), want) << "retune from a design";
     EXPECT_EQ(bytes_of(c), before) << "retune changed the controller";
   }
   if (row.kind == Kind::kLimits) {
@@ -471,7 +488,7 @@ void walk(const Row& row) {
   if ((f & kPidfDouble) != 0U) check_pidf<double, N>(row, cfg, kPidfDouble);
   if ((f & kQ15Adrc) != 0U && row.kind != Kind::kGains) check_q15_adrc<N>(row, cfg, kQ15Adrc);
   if ((f & kQ15Pidf) != 0U) check_q15_pidf<N>(row, cfg, kQ15Pidf);
-  if (row.kind == Kind::kGains) return;  // the exact PIDs take an ADRC design only
+  if (row.kind == Kind::kGains || row.kind == Kind::kRetune) return;  // the exact PIDs take an ADRC design only
   if ((f & kPidfExactFloat) != 0U) check_pidf_exact<float, N>(row, cfg, kPidfExactFloat);
   if ((f & kPidfExactDouble) != 0U) check_pidf_exact<double, N>(row, cfg, kPidfExactDouble);
   if ((f & kQ15PidfExact) != 0U) check_q15_pidf_exact<N>(row, cfg, kQ15PidfExact);
@@ -518,7 +535,7 @@ TEST(InvalidConfiguration, TheTableIsTheOneInDocsReliability) {
   // Table rows start with "| <letter><digit><digit> |" (no <regex>: GCC 12
   // warns inside it under the sanitizers' optimisation).
   std::set<std::string> in_doc;
-  const std::string letters = "DFLGSM";
+  const std::string letters = "DFLGSMR";
   for (std::size_t at = s.find("\n| "); at != std::string::npos; at = s.find("\n| ", at + 1)) {
     const std::string cell = s.substr(at + 3, 6);
     const auto digit = [&cell](std::size_t i) { return std::isdigit(static_cast<unsigned char>(cell[i])) != 0; };
