@@ -34,3 +34,18 @@ find_package(Threads REQUIRED)
 adrc_add_gtest(invalid_configuration_test invalid_configuration_test.cpp)
 adrc_add_gtest(bad_input_test bad_input_test.cpp LIBS Threads::Threads)
 adrc_add_gtest(no_heap_test no_heap_test.cpp)
+
+# An ignored Status does not compile quietly (Status is an enum class
+# [[nodiscard]]): the same file compiles when it checks the status and fails
+# with the compiler's unused-result diagnostic when it drops it.
+foreach(variant IN ITEMS checked ignored)
+  set(defs "")
+  if(variant STREQUAL "ignored")
+    set(defs "-DADRC_IGNORE_STATUS")
+  endif()
+  add_test(NAME compile_status_${variant}
+    COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -Wall -Wextra -Werror -fsyntax-only ${defs}
+            -I${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/compile_checks/ignored_status.cpp)
+endforeach()
+set_tests_properties(compile_status_ignored PROPERTIES
+  PASS_REGULAR_EXPRESSION "ignoring return value|unused-result|nodiscard")
