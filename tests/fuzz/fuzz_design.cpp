@@ -172,7 +172,8 @@ void run(FuzzedDataProvider& in) {
     if (ps == Status::kOk) {
       ADRC_FUZZ_CHECK(std::isfinite(pg.kp) && std::isfinite(pg.ki) && std::isfinite(pg.tf_s));
     } else {
-      ADRC_FUZZ_CHECK(ps == Status::kInvalidFilter);  // b0 of either sign gives gains of one sign
+      // b0 of either sign gives gains of one sign; extreme designs overflow.
+      ADRC_FUZZ_CHECK(ps == Status::kInvalidGain || ps == Status::kInvalidFilter);
     }
   }
 

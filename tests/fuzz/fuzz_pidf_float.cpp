@@ -218,26 +218,48 @@ void run(FuzzedDataProvider& in) {
     } else if (op == 13) {
       trace("set_automatic");
       c.set_automatic();
-    } else if (op == 14) {  // retune with raw gains; the limits and the reference path stay
-      const PidfGains g = fuzz_gains(in);
-      const double hg = in.ConsumeBool() ? h : parameter(in, 1e-6, 1.0);
+    } else if (op == 14) {  // retune from raw gains or a design; the limits and the reference path stay
+      const bool exact = current.reference_path == ReferencePath::kExact && N == 1;
       const Snapshot<Ctrl> before(c);
-      const Status s = c.retune(g, hg);
-      trace("retune kp ki kd", g.kp, g.ki, g.kd);
-      trace("retune b tf d", g.b, g.tf_s, g.d);
-      trace("retune h", hg, 0.0, static_cast<double>(s));
-      Status expected = expected_gains_status(g, N);
-      if (expected == Status::kOk && (!std::isfinite(hg) || hg <= 0.0)) expected = Status::kInvalidSamplePeriod;
-      // The reference gains in force, as the controller holds them (in float).
-      PidfOptions<float> ref = current;
-      ref.reference_gains = {static_cast<double>(static_cast<float>(current.reference_gains.kpr)),
-                             static_cast<double>(static_cast<float>(current.reference_gains.kdr))};
-      if (ref.reference_path != ReferencePath::kExact || N == 2) ref.reference_gains = {};
-      if (expected == Status::kOk && pidf_overflows<N>(g, hg, ref)) expected = Status::kCoefficientOverflow;
+      Status s = Status::kOk;
+      Status expected = Status::kOk;
+      double hg = h;
+      bool in_envelope = false;
+      if (in.ConsumeBool()) {
+        const PidfGains g = fuzz_gains(in);
+        hg = in.ConsumeBool() ? h : parameter(in, 1e-6, 1.0);
+        s = c.retune(g, hg);
+        trace("retune kp ki kd", g.kp, g.ki, g.kd);
+        trace("retune b tf d", g.b, g.tf_s, g.d);
+        trace("retune h", hg, 0.0, static_cast<double>(s));
+        // The exact reference path's gains belong to a design: raw gains are refused first.
+        expected = exact ? Status::kReferenceGainsRequired : expected_gains_status(g, N);
+        if (expected == Status::kOk && (!std::isfinite(hg) || hg <= 0.0)) expected = Status::kInvalidSamplePeriod;
+        if (expected == Status::kOk && pidf_overflows<N>(g, hg, PidfOptions<float>{})) {
+          expected = Status::kCoefficientOverflow;
+        }
+        in_envelope = gains_in_envelope(g, hg);
+      } else {
+        const AdrcDesign d = fuzz_design(in, N);
+        hg = in.ConsumeBool() ? h : fuzz_sample_period(in, d);
+        s = c.retune(d, hg);
+        trace("retune design ts g b0", d.settling_time_s, d.observer_factor, d.b0);
+        trace("retune design order h", d.order, hg, static_cast<double>(s));
+        expected = expected_design_status(d, N, hg);
+        if (expected == Status::kOk) {
+          const PidfGains g = adrc::pidf_equivalent(d);
+          PidfOptions<float> ref = current;
+          ref.reference_gains = exact ? adrc::exact_reference_path(d) : adrc::ReferencePathGains{};
+          expected = expected_gains_status(g, N);
+          if (expected == Status::kOk && pidf_overflows<N>(g, hg, ref)) expected = Status::kCoefficientOverflow;
+          if (expected == Status::kOk) current.reference_gains = ref.reference_gains;
+          in_envelope = design_in_envelope(d, hg) && d.b0 > 0.0;
+        }
+      }
       ADRC_FUZZ_CHECK(s == expected);
       if (s == Status::kOk) {
         h = hg;
-        envelope = envelope && gains_in_envelope(g, hg);
+        envelope = envelope && in_envelope;
       } else {
         ADRC_FUZZ_CHECK(before.same_as(c));
       }
