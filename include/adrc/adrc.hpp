@@ -3,6 +3,13 @@
 // exact ZOH integrator chain, current observer with all error poles at
 // beta = exp(-wo h), the control law on the current estimate, so u(k)
 // answers y(k) without a sample of delay. Equations: docs/controllers.md.
+//
+// Numerics (docs/controllers.md, "Keeping the digits"): the estimate of y is
+// held as its deviation z = x1 - y(k) from the last measurement, and the
+// integrating states (f, and y' for order 2) are summed with compensation
+// (Kahan: the rounding error of each update is carried into the next), so
+// that the small per-tick increments of fast sample rates are not rounded
+// away. Float then follows double to about 1e-7 |r| down to wo h = 1e-4.
 #pragma once
 
 #include <array>
@@ -18,41 +25,82 @@ namespace adrc {
 
 namespace internal {
 
+/// A compensated sum: value plus the rounding error of its last update,
+/// carried into the next one (Kahan). Both in units of the state.
+template <typename T>
+struct Compensated {
+  T value = T(0);
+  T error = T(0);  ///< what the last addition lost, to be subtracted from the next increment
+};
+
+/// value + d with compensation: the increment's low-order part is kept in
+/// `error` instead of being rounded away (exact to a few ulp of the sum over
+/// any number of updates; no effect in exact arithmetic).
+template <typename T>
+[[nodiscard]] constexpr Compensated<T> compensated_add(const Compensated<T>& s, T d) {
+  const T y = d - s.error;
+  const T t = s.value + y;
+  return {t, (t - s.value) - y};
+}
+
 /// What Adrc::step() reads besides the output stage, in load order (one
-/// load_block on a Cortex-M4F): the state, the model's coefficients, the
-/// observer gains and the law u = kr (r - x0) - kd x1 - kf f (order 2 keeps
-/// kd and kf apart, in AdrcRest, for want of registers).
+/// load_block on a Cortex-M4F): the estimate [z, y_prev, (y', its error), w,
+/// its error] with w = f / b0 the disturbance in units of the command, the
+/// model's coefficients, the observer gains and the law
+/// u = kr (r - y - z) (- kd y') - w (order 2 keeps some gains apart, in
+/// AdrcRest, for want of registers).
 template <typename T, int Order>
 struct AdrcBlock;
 
 template <typename T>
 struct AdrcBlock<T, 1> {
-  std::array<T, 2> x{};    ///< [y, f]
-  T h = T(0);              ///< sample period, s
-  std::array<T, 1> gam{};  ///< ZOH input vector without its zero last entry: b0 h
-  std::array<T, 2> l{};    ///< discrete observer gains
-  T kr = T(0);             ///< KP / b0
-  T kf = T(0);             ///< 1 / b0
+  T z = T(0);                ///< x1 - y(k): the estimate of y as a deviation from the last measurement
+  T y_prev = T(0);           ///< y(k), the measurement the deviation is taken from
+  Compensated<T> w{};        ///< the disturbance estimate f / b0, units of u
+  T gam = T(0);              ///< ZOH input gain b0 h (of u + w)
+  T l_w = T(0);              ///< observer gain of w: L2 / b0
+  T beta2 = T(0);            ///< 1 - L1 = beta^2: z = beta^2 (p - y)
+  T kr = T(0);               ///< KP / b0
 };
 
 template <typename T>
 struct AdrcBlock<T, 2> {
-  std::array<T, 3> x{};    ///< [y, y', f]
+  T z = T(0);
+  T y_prev = T(0);
+  Compensated<T> v{};        ///< the estimate of y'
+  Compensated<T> w{};
   T h = T(0);
-  T h2 = T(0);             ///< h^2 / 2
-  std::array<T, 2> gam{};  ///< b0 h^2 / 2, b0 h
-  std::array<T, 3> l{};
-  T kr = T(0);
+  T gam0 = T(0);             ///< b0 h^2 / 2 (of u + w)
+  T gam1 = T(0);             ///< b0 h (of u + w)
+  T beta3 = T(0);            ///< 1 - L1 = beta^3
+  T l_v = T(0);              ///< observer gain of y'
 };
 
-/// The rest of order 2's law (order 1 has none).
+/// The dynamic part of the block, as one tick computes it.
+template <typename T, int Order>
+struct AdrcEstimate {
+  T z = T(0);
+  T y_prev = T(0);
+  Compensated<T> w{};
+};
+
+template <typename T>
+struct AdrcEstimate<T, 2> {
+  T z = T(0);
+  T y_prev = T(0);
+  Compensated<T> v{};
+  Compensated<T> w{};
+};
+
+/// The rest of order 2's coefficients (order 1 has none).
 template <typename T, int Order>
 struct AdrcRest {};
 
 template <typename T>
 struct AdrcRest<T, 2> {
-  T kd = T(0);  ///< KD / b0
-  T kf = T(0);  ///< 1 / b0
+  T l_w = T(0);  ///< observer gain of w: L3 / b0
+  T kr = T(0);   ///< KP / b0
+  T kd = T(0);   ///< KD / b0
 };
 
 }  // namespace internal
@@ -78,6 +126,7 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
   static constexpr int kOrder = Order;
   static constexpr int kStates = Order + 1;  ///< [y, (y'), f]
   using State = std::array<T, kStates>;
+  using Estimate = internal::AdrcEstimate<T, Order>;
 
   /// Validates and applies a design for sample period h; resets the state.
   /// On an error nothing changes.
@@ -87,7 +136,7 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
     if (status != Status::kOk) return status;
     set_coefficients(design, sample_period_s);
     this->reset_output(limits, sample_period_s);
-    blk_.x = State{};
+    commit(Estimate{});
     u_law_ = out_.u_applied;
     return Status::kOk;
   }
@@ -102,7 +151,9 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
     if (status != Status::kOk) return status;
     const T b0_old = b0_;
     set_coefficients(design, sample_period_s);
-    blk_.x[kStates - 1] += (b0_old - b0_) * u_law_;
+    // w' = f' / b0' with f' = f + (b0 - b0') u: w' = (b0 / b0') (w + u) - u.
+    const T w = blk_.w.value;
+    blk_.w = {(b0_old / b0_) * (w + u_law_) - u_law_, T(0)};
     this->change_sample_period(sample_period_s);
     return Status::kOk;
   }
@@ -123,7 +174,7 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
     // The tick's state and command, on one load of each block (Base: the fast path).
     const auto& out = this->load_output();
     const auto& b = internal::load_block<5, T>(blk_);
-    const State x = observed(b, u_law_, y);
+    const Estimate x = observed(b, u_law_, y);
     const T u_law = command(b, x, r);
     T u = u_law;
     if constexpr (kFeedForward) u += u_ff;
@@ -150,15 +201,25 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
     return u_applied;
   }
 
-  /// The law on the new state x, without feed-forward; b is blk_ or its loaded copy.
-  constexpr T command(const Block& b, const State& x, T r) const {
-    T u = b.kr * (r - x[0]) - kf_of(b) * x[kStates - 1];
-    if constexpr (Order == 2) u -= rest_.kd * x[1];
-    return u;
+  /// The law on the new estimate x, without feed-forward: r - x1 is formed
+  /// as (r - y) - z, exact where r and y are close. b is blk_ or its loaded copy.
+  constexpr T command(const Block& b, const Estimate& x, T r) const {
+    if constexpr (Order == 1) {
+      return b.kr * ((r - x.y_prev) - x.z) - x.w.value;
+    } else {
+      return rest_.kr * ((r - x.y_prev) - x.z) - rest_.kd * x.v.value - x.w.value;
+    }
   }
 
-  constexpr void commit(const State& x) {
-    for (unsigned i = 0; i < unsigned{kStates}; ++i) blk_.x[i] = x[i];  // element-wise: stays in registers
+  constexpr void commit(const Estimate& x) {  // scalar by scalar: stays in registers (no struct copy)
+    blk_.z = x.z;
+    blk_.y_prev = x.y_prev;
+    if constexpr (Order == 2) {
+      blk_.v.value = x.v.value;
+      blk_.v.error = x.v.error;
+    }
+    blk_.w.value = x.w.value;
+    blk_.w.error = x.w.error;
   }
 
   template <bool kFeedForward>
@@ -188,15 +249,23 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
       this->raise_fault();
       return;
     }
-    State x{};
-    x[0] = y0;
-    x[kStates - 1] = -b0_ * u0;
-    commit(x);  // element-wise: no memset on the Cortex-M0+
+    Estimate x{};
+    x.y_prev = y0;
+    x.w.value = -u0;
+    commit(x);  // member-wise: no memset on the Cortex-M0+
     out_.u_applied = u0;
     u_law_ = u0;
   }
 
-  [[nodiscard]] constexpr const State& state() const { return blk_.x; }
+  /// The observer's estimate [y, (y'), f] (y as y(k) + z, the rest
+  /// without their compensation terms).
+  [[nodiscard]] constexpr State state() const {
+    State x{};
+    x[0] = blk_.y_prev + blk_.z;
+    if constexpr (Order == 2) x[1] = blk_.v.value;
+    x[kStates - 1] = b0_ * blk_.w.value;
+    return x;
+  }
 
  private:
   static constexpr Status check(const AdrcDesign& design, double h, const OutputLimits<T>& limits) {
@@ -214,61 +283,67 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
     Adrc probe;
     probe.set_coefficients(design, h);
     using internal::finite_sample;
+    const auto& b = probe.blk_;
     bool ok = finite_sample(static_cast<T>(h)) && static_cast<T>(h) > T(0) && finite_sample(probe.b0_) &&
-              probe.b0_ != T(0) && finite_sample(probe.blk_.kr) && finite_sample(probe.kf_of(probe.blk_));
-    if constexpr (Order == 2) ok = ok && finite_sample(probe.blk_.h2) && finite_sample(probe.rest_.kd);
-    for (T g : probe.blk_.gam) ok = ok && finite_sample(g);
-    for (T l : probe.blk_.l) ok = ok && finite_sample(l);
+              probe.b0_ != T(0);
+    if constexpr (Order == 1) {
+      for (T c : {b.gam, b.l_w, b.beta2, b.kr}) ok = ok && finite_sample(c);
+    } else {
+      const auto& r = probe.rest_;
+      for (T c : {b.h, b.gam0, b.gam1, b.beta3, b.l_v, r.l_w, r.kr, r.kd}) ok = ok && finite_sample(c);
+    }
+    ok = ok && finite_sample(static_cast<T>(1.0 / design.b0));  // state() and retune scale by b0 and 1 / b0
     return ok ? Status::kOk : Status::kCoefficientOverflow;
   }
 
   constexpr void set_coefficients(const AdrcDesign& design, double h) {
     const AdrcGains gains = adrc_gains(design);
     const DiscreteObserver obs = discrete_observer(design, h);
+    const double beta = obs.beta;
     b0_ = static_cast<T>(design.b0);
-    blk_.h = static_cast<T>(h);
-    for (unsigned i = 0; i < unsigned{kStates}; ++i) blk_.l[i] = static_cast<T>(obs.observer_gains[i]);
     if constexpr (Order == 1) {
-      blk_.gam[0] = static_cast<T>(design.b0 * h);
-      blk_.kf = static_cast<T>(1.0 / design.b0);
+      blk_.gam = static_cast<T>(design.b0 * h);
+      blk_.l_w = static_cast<T>(obs.observer_gains[1] / design.b0);
+      blk_.beta2 = static_cast<T>(beta * beta);
+      blk_.kr = static_cast<T>(gains.k_p / design.b0);
     } else {
-      blk_.h2 = static_cast<T>(h * h / 2.0);
-      blk_.gam[0] = static_cast<T>(design.b0 * h * h / 2.0);
-      blk_.gam[1] = static_cast<T>(design.b0 * h);
+      blk_.h = static_cast<T>(h);
+      blk_.gam0 = static_cast<T>(design.b0 * h * h / 2.0);
+      blk_.gam1 = static_cast<T>(design.b0 * h);
+      blk_.beta3 = static_cast<T>(beta * beta * beta);
+      blk_.l_v = static_cast<T>(obs.observer_gains[1]);
+      rest_.l_w = static_cast<T>(obs.observer_gains[2] / design.b0);
+      rest_.kr = static_cast<T>(gains.k_p / design.b0);
       rest_.kd = static_cast<T>(gains.k_d / design.b0);
-      rest_.kf = static_cast<T>(1.0 / design.b0);
     }
-    blk_.kr = static_cast<T>(gains.k_p / design.b0);
   }
 
-  /// Current observer: predict with the applied command u, correct with
-  /// y(k). Returns the new state (step_impl keeps it if the command is finite).
-  [[nodiscard]] static constexpr State observed(const Block& b, T u, T y) {
-    State x = b.x;
+  /// Current observer in deviation form: predict with the command u the law
+  /// gave, correct with y(k). With q = p1 - y(k) (the prediction's error,
+  /// formed from z and y(k-1) - y(k): no rounding of y's magnitude) the
+  /// innovation is e = -q, the new deviation z = (1 - L1) q, and the other
+  /// states take their increments compensated. Returns the new estimate
+  /// (step_impl keeps it if the command is finite).
+  [[nodiscard]] constexpr Estimate observed(const Block& b, T u, T y) const {
+    Estimate x;
+    x.y_prev = y;
+    // The model's input is u + w (f = b0 w enters like the command).
+    const T s = u + b.w.value;
     if constexpr (Order == 1) {
-      const T p0 = x[0] + b.h * x[1] + b.gam[0] * u;
-      const T e = y - p0;
-      x[0] = p0 + b.l[0] * e;
-      x[1] = x[1] + b.l[1] * e;
+      const T q = (b.z + (b.y_prev - y)) + b.gam * s;
+      x.z = b.beta2 * q;
+      x.w = internal::compensated_add(b.w, -b.l_w * q);
     } else {
-      const T p0 = x[0] + b.h * x[1] + b.h2 * x[2] + b.gam[0] * u;
-      const T p1 = x[1] + b.h * x[2] + b.gam[1] * u;
-      const T e = y - p0;
-      x[0] = p0 + b.l[0] * e;
-      x[1] = p1 + b.l[1] * e;
-      x[2] = x[2] + b.l[2] * e;
+      const T q = (b.z + (b.y_prev - y)) + b.h * b.v.value + b.gam0 * s;
+      x.z = b.beta3 * q;
+      x.v = internal::compensated_add(b.v, b.gam1 * s - b.l_v * q);
+      x.w = internal::compensated_add(b.w, -rest_.l_w * q);
     }
     return x;
   }
 
-  /// 1 / b0: in the block for order 1, in rest_ for order 2.
-  constexpr T kf_of(const Block& b) const {
-    if constexpr (Order == 1) return b.kf;
-    else return rest_.kf;
-  }
-
   Block blk_{};  // state and coefficients (set by configure), in load order
-  internal::AdrcRest<T, Order> rest_{};  // order 2's kd and kf (order 1 keeps kf in blk_)
+  internal::AdrcRest<T, Order> rest_{};  // order 2's observer gains of y' and f and its law
   T b0_ = T(1);
   T u_law_ = T(0);  // the last applied command less its u_ff: what the observer assumes the law applied
 };

@@ -40,7 +40,7 @@ struct VfpBlock<2, 3> {  // the limiter's block: applied command, bounds
 };
 
 template <>
-struct VfpBlock<5, 8> {  // Adrc<float, 1>, Pidf<float, 1>
+struct VfpBlock<5, 8> {  // Adrc<float, 1> (z, y_prev, w and its error, 4 coefficients), Pidf<float, 1>
   static constexpr bool kAvailable = true;
   template <typename Block>
   static std::array<float, 8> load(const Block& b) {

@@ -1,0 +1,94 @@
+// Float against double at every sample rate (issue 17, item 1; the ADRC so
+// far): the paper's designs on their nominal plants from h = 1 ms down to
+// wo h = 1e-4 (order 1: h = 2.5 us), float within 2e-6 |r| of double at
+// 1 ms and 0.1 ms and within 1e-5 |r| below; and no dead band: with the
+// command far from 0, a constant error of 1e-6 |r| keeps the integrating
+// state moving at every one of those rates, as in double. Before the
+// deviation form and the compensated sums the float ADRC reached 1.6e-4 |r|
+// (order 1, 20 us) and 2.2e-3 |r| (order 2, wo h = 1e-4).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "adrc/adrc.hpp"
+#include "adrc_sim/plants.hpp"
+#include "adrc_sim/simulate.hpp"
+#include "runtime_helpers.hpp"
+
+namespace {
+
+struct Rate {
+  double h;
+  double tolerance;  ///< of |r|
+};
+
+adrc::AdrcDesign paper(int order) {
+  return order == 1 ? adrc::AdrcDesign{1, 1.0, 10.0, 1.0} : adrc::AdrcDesign{2, 5.0, 10.0, 1.0};
+}
+
+/// The sample periods: 1 ms, 0.1 ms, then down to wo h = 1e-4.
+std::vector<Rate> rates(int order) {
+  const double wo = adrc::adrc_gains(paper(order)).wo_rad_s;
+  return {{1e-3, 2e-6}, {1e-4, 2e-6}, {2e-5, 1e-5}, {1e-3 / wo, 1e-5}, {1e-4 / wo, 1e-5}};
+}
+
+template <int N>
+double float_vs_double(double h) {
+  const adrc::test::Experiment e{paper(N), N, 1.0, 1.0, 1.0, N == 1 ? 2.0 : 15.0, 1.0};
+  const auto ticks = static_cast<std::size_t>(std::lround(e.duration_s / h)) + 1;
+  adrc::Adrc<double, N> d;
+  adrc::Adrc<float, N> f;
+  EXPECT_EQ(d.configure(e.design, h), adrc::Status::kOk);
+  EXPECT_EQ(f.configure(e.design, h), adrc::Status::kOk);
+  adrc::test::FloatAdaptor<adrc::Adrc<float, N>> a{&f};
+  const auto ref = adrc_sim::simulate_discrete(d, adrc::test::plant_of(e), h, ticks, e.r);
+  const auto got = adrc_sim::simulate_discrete(a, adrc::test::plant_of(e), h, ticks, e.r);
+  return adrc::test::max_abs_diff(got.y, ref.y) / std::fabs(e.r);
+}
+
+TEST(FloatAccuracy, AdrcFollowsDoubleAtEverySampleRate) {
+  for (int order : {1, 2}) {
+    for (const Rate& rate : rates(order)) {
+      const double err = order == 1 ? float_vs_double<1>(rate.h) : float_vs_double<2>(rate.h);
+      const double wo_h = adrc::adrc_gains(paper(order)).wo_rad_s * rate.h;
+      std::printf("adrc order %d h %.3g s (wo h %.2g): max |y_float - y_double| = %.3g |r|\n", order, rate.h, wo_h,
+                  err);
+      EXPECT_LE(err, rate.tolerance) << "order " << order << " h " << rate.h;
+    }
+  }
+}
+
+/// The command's change over `ticks` ticks of a constant error 1e-6 |r|,
+/// from a steady state with a command of 5 (far from 0, where a float's
+/// ulp is 4.8e-7): the integrating state must keep moving.
+template <typename T, int N>
+double ramp(double h, int ticks) {
+  adrc::Adrc<T, N> c;
+  EXPECT_EQ(c.configure(paper(N), h), adrc::Status::kOk);
+  const T r = T(1), y = T(1.0 - 1e-6);
+  c.preset(r, T(5));
+  const T u0 = c.step(r, r);
+  T u = u0;
+  for (int k = 0; k < ticks; ++k) u = c.step(r, y);
+  return static_cast<double>(u) - static_cast<double>(u0);
+}
+
+TEST(FloatAccuracy, AdrcHasNoDeadBand) {
+  for (int order : {1, 2}) {
+    for (const Rate& rate : rates(order)) {
+      // Long enough for the observer to settle (10 / wo) and the ramp to build up.
+      const double wo = adrc::adrc_gains(paper(order)).wo_rad_s;
+      const int ticks = static_cast<int>(std::lround(20.0 / (wo * rate.h)));
+      const double in_double = order == 1 ? ramp<double, 1>(rate.h, ticks) : ramp<double, 2>(rate.h, ticks);
+      const double in_float = order == 1 ? ramp<float, 1>(rate.h, ticks) : ramp<float, 2>(rate.h, ticks);
+      std::printf("adrc order %d h %.3g s: command ramp over %d ticks of a 1e-6 error: double %.4g, float %.4g\n",
+                  order, rate.h, ticks, in_double, in_float);
+      EXPECT_GT(std::fabs(in_double), 1e-6);
+      EXPECT_NEAR(in_float, in_double, 0.1 * std::fabs(in_double)) << "order " << order << " h " << rate.h;
+    }
+  }
+}
+
+}  // namespace
