@@ -5,6 +5,8 @@
 // answers y(k) without a sample of delay. Equations: docs/controllers.md.
 #pragma once
 
+#include "adrc/internal/ieee754_required.hpp"  // first: stops -ffast-math builds
+
 #include <array>
 
 #include "adrc/internal/float_controller.hpp"

@@ -9,6 +9,8 @@
 // as h -> 0.
 #pragma once
 
+#include "adrc/internal/ieee754_required.hpp"  // first: stops -ffast-math builds
+
 #include <array>
 #include <limits>
 

@@ -8,6 +8,8 @@
 // values are arithmetic (guaranteed by GCC and Clang, the supported compilers).
 #pragma once
 
+#include "adrc/internal/ieee754_required.hpp"  // first: stops -ffast-math builds
+
 #include <cstdint>
 
 #include "adrc/internal/constexpr_math.hpp"

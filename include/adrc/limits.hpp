@@ -1,6 +1,8 @@
 // adrc/limits.hpp: output magnitude and rate limits shared by all controllers.
 #pragma once
 
+#include "adrc/internal/ieee754_required.hpp"  // first: stops -ffast-math builds
+
 #include <cstdint>
 #include <limits>
 

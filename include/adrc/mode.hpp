@@ -1,6 +1,8 @@
 // adrc/mode.hpp: automatic and manual operation of a controller.
 #pragma once
 
+#include "adrc/internal/ieee754_required.hpp"  // first: stops -ffast-math builds
+
 #include <cstdint>
 
 namespace adrc {

@@ -8,6 +8,8 @@
 // filter's own state (order 2). Converges to the continuous controller as h -> 0.
 #pragma once
 
+#include "adrc/internal/ieee754_required.hpp"  // first: stops -ffast-math builds
+
 #include <array>
 #include <cstdint>
 

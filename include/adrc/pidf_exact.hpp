@@ -15,6 +15,8 @@
 // Derivation (sympy): sim/experiments/exact_discrete_pidf.py.
 #pragma once
 
+#include "adrc/internal/ieee754_required.hpp"  // first: stops -ffast-math builds
+
 #include <array>
 
 #include "adrc/internal/float_controller.hpp"

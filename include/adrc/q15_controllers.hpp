@@ -17,6 +17,8 @@
 // Equations and the accuracy measured: docs/fixed-point.md.
 #pragma once
 
+#include "adrc/internal/ieee754_required.hpp"  // first: stops -ffast-math builds
+
 #include <array>
 #include <cstddef>
 #include <cstdint>

@@ -9,6 +9,8 @@
 // (firmware can keep the result in flash) and compute in double.
 #pragma once
 
+#include "adrc/internal/ieee754_required.hpp"  // first: stops -ffast-math builds
+
 #include <cstdint>
 
 #include "adrc/discretization.hpp"

@@ -7,6 +7,8 @@
 // rounding to Q15) is what v sees, as the ADRC's observer does.
 #pragma once
 
+#include "adrc/internal/ieee754_required.hpp"  // first: stops -ffast-math builds
+
 #include <array>
 #include <cstdint>
 

@@ -2,6 +2,8 @@
 // function. Configuration can fail; step() cannot.
 #pragma once
 
+#include "adrc/internal/ieee754_required.hpp"  // first: stops -ffast-math builds
+
 #include <cstdint>
 
 namespace adrc {

@@ -12,6 +12,8 @@
 // ARMv6-M (Cortex-M0/M0+), which has no exclusive access, needs no library.
 #pragma once
 
+#include "adrc/internal/ieee754_required.hpp"  // first: stops -ffast-math builds
+
 #include <array>
 #include <atomic>
 #include <cstdint>

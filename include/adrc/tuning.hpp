@@ -7,6 +7,8 @@
 // Formulas and their derivation: docs/theory.md.
 #pragma once
 
+#include "adrc/internal/ieee754_required.hpp"  // first: stops -ffast-math builds
+
 #include <array>
 
 #include "adrc/internal/constexpr_math.hpp"

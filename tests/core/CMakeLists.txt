@@ -33,3 +33,18 @@ find_package(Threads REQUIRED)
 adrc_add_gtest(invalid_configuration_test invalid_configuration_test.cpp)
 adrc_add_gtest(bad_input_test bad_input_test.cpp LIBS Threads::Threads)
 adrc_add_gtest(no_heap_test no_heap_test.cpp)
+
+# The fast-math flags (docs/reliability.md, section 8): every public header
+# refuses the flags that remove IEEE 754 semantics, with a message naming
+# them; the rest of -ffast-math keeps every float controller's NaN protection.
+set(ADRC_FAST_MATH_CHECK_ARGS -DCXX=${CMAKE_CXX_COMPILER} -DCXX_ID=${CMAKE_CXX_COMPILER_ID}
+    -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include)
+add_test(NAME fast_math_refused_by_every_header
+         COMMAND ${CMAKE_COMMAND} ${ADRC_FAST_MATH_CHECK_ARGS} -DMODE=refused
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/fast_math_refused
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_fast_math.cmake)
+add_test(NAME fast_math_other_flags_keep_nan_protection
+         COMMAND ${CMAKE_COMMAND} ${ADRC_FAST_MATH_CHECK_ARGS} -DMODE=probe
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/fast_math_probe
+                 -DPROBE_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/fast_math_nan_probe.cpp
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_fast_math.cmake)
