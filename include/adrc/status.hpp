@@ -27,6 +27,11 @@ enum class Status : std::uint8_t {
   kQ15CoefficientOverflow,  ///< a Q15 coefficient too large for its format
   kQ15StateOverflow,        ///< a Q15 internal state could overflow for inputs within full scale
   kCoefficientOverflow,     ///< a coefficient of a float/double controller is not finite in its type
+  kInvalidTickPeriod,       ///< a tick-loop period below 2 counter counts (0 from a tick rate of 0)
+  kInvalidCounterMask,      ///< a tick-loop counter mask not of the form 2^n - 1 with n >= 2
+  kTickPeriodTooLong,       ///< a tick-loop period above half the counter's range
+  kInvalidCounterFrequency, ///< a counter frequency of 0 Hz
+  kTickPeriodMismatch,      ///< the tick period differs from the controllers' sample period
 };
 
 /// Short, stable name of a status (for logs and the command line).
@@ -48,6 +53,11 @@ enum class Status : std::uint8_t {
     case Status::kQ15CoefficientOverflow: return "Q15 coefficient overflows its format";
     case Status::kQ15StateOverflow: return "Q15 state could overflow within full scale";
     case Status::kCoefficientOverflow: return "a controller coefficient overflows its floating-point type";
+    case Status::kInvalidTickPeriod: return "invalid tick period (must be at least 2 counter counts)";
+    case Status::kInvalidCounterMask: return "invalid counter mask (must be 2^n - 1 with n >= 2)";
+    case Status::kTickPeriodTooLong: return "tick period too long (two periods must fit in the counter's range)";
+    case Status::kInvalidCounterFrequency: return "invalid counter frequency (must be > 0 Hz)";
+    case Status::kTickPeriodMismatch: return "tick period differs from the controllers' sample period h";
   }
   return "unknown status";
 }

@@ -19,6 +19,9 @@
 #include <cstdint>
 #include <type_traits>
 
+#include "adrc/internal/constexpr_math.hpp"
+#include "adrc/status.hpp"
+
 namespace adrc {
 
 /// Timing of a tick loop, in counts of the board's free-running counter
@@ -45,25 +48,69 @@ struct TickStats {
   }
 };
 
-/// Period and width of the free-running counter.
+/// Period and width of the free-running counter. Check it with validate()
+/// (a constexpr one with static_assert), and its period against the
+/// controllers' sample period with check_sample_period().
 struct TickLoopConfig {
-  std::uint32_t period_counts = 0;           ///< tick period in counter counts
-  std::uint32_t counter_mask = 0xFFFFFFFFu;  ///< 2^bits - 1 for an up-counter of `bits` bits
+  std::uint32_t period_counts = 0;           ///< tick period in counter counts, >= 2
+  std::uint32_t counter_mask = 0xFFFFFFFFu;  ///< 2^bits - 1 for an up-counter of `bits` bits, bits >= 2
 
-  /// period >= 2, mask of the form 2^n - 1 (n >= 2), and 2 periods fit in the
-  /// counter's range (so that a missed tick can be told from a wrap).
-  [[nodiscard]] constexpr bool valid() const {
-    const bool mask_ok = counter_mask >= 3u && (counter_mask & (counter_mask + 1u)) == 0u;
-    return mask_ok && period_counts >= 2u && period_counts <= counter_mask / 2u;
-  }
+  /// validate(*this) == Status::kOk.
+  [[nodiscard]] constexpr bool valid() const;
 };
 
+/// Checks a tick-loop configuration, the causes in this order:
+/// kInvalidCounterMask when counter_mask is not 2^n - 1 with n >= 2;
+/// kInvalidTickPeriod when period_counts is 0 or 1 (also what
+/// tick_loop_config() gives for a tick rate of 0 or above the counter's);
+/// kTickPeriodTooLong when two periods do not fit in the counter's range
+/// (period_counts > counter_mask / 2: a missed tick could not be told from a
+/// wrap). Any context; constexpr.
+[[nodiscard]] constexpr Status validate(const TickLoopConfig& config) {
+  const std::uint32_t mask = config.counter_mask;
+  if (mask < 3u || (mask & (mask + 1u)) != 0u) return Status::kInvalidCounterMask;
+  if (config.period_counts < 2u) return Status::kInvalidTickPeriod;
+  if (config.period_counts > mask / 2u) return Status::kTickPeriodTooLong;
+  return Status::kOk;
+}
+
+constexpr bool TickLoopConfig::valid() const { return validate(*this) == Status::kOk; }
+
 /// The configuration for a tick rate: counter_hz / tick_hz counts a period
-/// (rounded down; choose rates that divide).
+/// (rounded down; choose rates that divide, and check the result with
+/// check_sample_period()). tick_hz 0 gives period 0, which validate() refuses.
 [[nodiscard]] constexpr TickLoopConfig tick_loop_config(std::uint32_t counter_hz,
                                                         std::uint32_t tick_hz,
                                                         std::uint32_t counter_mask = 0xFFFFFFFFu) {
   return {tick_hz == 0u ? 0u : counter_hz / tick_hz, counter_mask};
+}
+
+/// Checks that the tick runs at the controllers' sample period: the period
+/// period_counts / counter_hz, in seconds, equals sample_period_s (the h the
+/// controllers were configured with) within the relative tolerance
+/// |period - h| <= relative_tolerance * h. The mistake it catches: the
+/// design says 1 ms, the timer runs at 2 ms (or a tick rate that does not
+/// divide the counter's, so the period was rounded down).
+///
+/// Returns, in this order: validate(config)'s refusal;
+/// kInvalidCounterFrequency for counter_hz 0; kInvalidSamplePeriod for a
+/// sample_period_s that is not finite and > 0; kTickPeriodMismatch when the
+/// periods differ by more than the tolerance (always for a negative or NaN
+/// tolerance); otherwise kOk. The default, 1e-6 (1 ns in 1 ms), accepts the
+/// rounding of h in double and refuses a period rounded to whole counts by
+/// more than that. Any context; constexpr, so a constexpr configuration can
+/// be checked with static_assert.
+[[nodiscard]] constexpr Status check_sample_period(const TickLoopConfig& config, std::uint32_t counter_hz,
+                                                   double sample_period_s,
+                                                   double relative_tolerance = 1e-6) {
+  const Status status = validate(config);
+  if (status != Status::kOk) return status;
+  if (counter_hz == 0u) return Status::kInvalidCounterFrequency;
+  if (!internal::is_finite(sample_period_s) || !(sample_period_s > 0.0)) return Status::kInvalidSamplePeriod;
+  const double period_s = static_cast<double>(config.period_counts) / static_cast<double>(counter_hz);
+  const double difference_s = period_s > sample_period_s ? period_s - sample_period_s : sample_period_s - period_s;
+  if (!(difference_s <= relative_tolerance * sample_period_s)) return Status::kTickPeriodMismatch;
+  return Status::kOk;
 }
 
 /// The tick loop.
@@ -101,23 +148,39 @@ class TickLoop {
                 "Params are copied between the main context and the interrupt");
 
  public:
-  /// Does not call any hook. `config` must be valid(); `initial` is in force
-  /// from the first tick (as publication number 0).
+  /// Does not call any hook. `initial` is in force from the first tick (as
+  /// publication number 0). The configuration is checked here: status()
+  /// returns validate(config). A loop made with a refused configuration never
+  /// runs: on_tick() returns at once, calls no hook and counts nothing, so
+  /// that nothing divides by its period. Check status() (or validate() the
+  /// configuration at compile time) before starting the timer.
   TickLoop(App& app, Clock& clock, const TickLoopConfig& config, const Params& initial)
-      : app_(app), clock_(clock), config_(config), slots_{{initial, initial}}, active_(initial) {}
+      : app_(app),
+        clock_(clock),
+        config_(config),
+        status_(validate(config)),
+        slots_{{initial, initial}},
+        active_(initial),
+        run_state_(status_ == Status::kOk ? kIdle : kRefused) {}
 
   TickLoop(const TickLoop&) = delete;
   TickLoop& operator=(const TickLoop&) = delete;
   ~TickLoop() = default;
 
   /// One tick; `now` is the counter read at the interrupt's entry. Tick ISR.
-  /// Bounded time: no loops beyond the hooks' own.
+  /// Bounded time: no loops beyond the hooks' own. Does nothing (no hook, no
+  /// statistics) when status() is not kOk.
   void on_tick(std::uint32_t now) {
-    if (busy_.load(std::memory_order_relaxed)) {
-      reentries_.store(reentries_.load(std::memory_order_relaxed) + 1u, std::memory_order_relaxed);
+    // One test for both: a tick running (a re-entry, counted) and a refused
+    // configuration (nothing), so that a valid loop pays nothing for the check.
+    const std::uint8_t state = run_state_.load(std::memory_order_relaxed);
+    if (state != kIdle) {
+      if (state == kRunning) {
+        reentries_.store(reentries_.load(std::memory_order_relaxed) + 1u, std::memory_order_relaxed);
+      }
       return;
     }
-    busy_.store(true, std::memory_order_relaxed);
+    run_state_.store(kRunning, std::memory_order_relaxed);
     std::atomic_signal_fence(std::memory_order_seq_cst);
 
     const std::uint32_t sequence = published_.load(std::memory_order_acquire);
@@ -131,7 +194,7 @@ class TickLoop {
     record(now, clock_.now());
 
     std::atomic_signal_fence(std::memory_order_seq_cst);
-    busy_.store(false, std::memory_order_relaxed);
+    run_state_.store(kIdle, std::memory_order_relaxed);
   }
 
   /// Hands `params` to the tick: in force from the next tick that starts
@@ -175,6 +238,9 @@ class TickLoop {
   }
 
   [[nodiscard]] const TickLoopConfig& config() const { return config_; }
+  /// validate() of the configuration given to the constructor: kOk, or the
+  /// reason why on_tick() does nothing. Any context.
+  [[nodiscard]] Status status() const { return status_; }
 
  private:
   // Tick ISR only: updates the statistics under the sequence counter.
@@ -213,6 +279,10 @@ class TickLoop {
   App& app_;
   Clock& clock_;
   const TickLoopConfig config_;
+  const Status status_;  // validate(config_); on_tick() runs only when kOk
+  static constexpr std::uint8_t kIdle = 0;
+  static constexpr std::uint8_t kRunning = 1;
+  static constexpr std::uint8_t kRefused = 2;
 
   // Written by the writer context, read by the tick.
   std::array<Params, 2> slots_;
@@ -222,7 +292,7 @@ class TickLoop {
   // Written by the tick.
   Params active_;
   std::atomic<std::uint32_t> applied_{0};
-  std::atomic<bool> busy_{false};
+  std::atomic<std::uint8_t> run_state_;  // kIdle, kRunning (a tick runs) or kRefused (never runs)
   bool has_previous_ = false;
   std::uint32_t previous_start_ = 0;
   std::uint32_t resets_done_ = 0;

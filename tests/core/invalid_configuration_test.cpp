@@ -11,6 +11,7 @@
 
 #include <array>
 #include <cctype>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <functional>
@@ -27,6 +28,7 @@
 #include "adrc/q15_controllers.hpp"
 #include "adrc/q15_design.hpp"
 #include "adrc/q15_pidf_exact.hpp"
+#include "adrc/tick_loop.hpp"
 #include "plant.hpp"
 
 namespace {
@@ -507,6 +509,95 @@ TEST(InvalidConfiguration, TheNominalConfigurationIsAccepted) {
             Status::kOk);
 }
 
+// The T rows: tick-loop configurations (adrc::validate(TickLoopConfig)) and
+// check_sample_period(). Nominal: 168 MHz counter, 1 kHz tick, h = 1 ms.
+struct TickRow {
+  const char* id;
+  const char* what;
+  adrc::TickLoopConfig config;
+  std::uint32_t counter_hz;
+  double h;
+  Status expected;
+  bool loop_refuses;  ///< validate(config) refuses it (not only check_sample_period)
+};
+
+constexpr std::uint32_t kCounterHz = 168'000'000;
+
+const std::vector<TickRow>& tick_table() {
+  static const std::vector<TickRow> rows = {
+      {"T01", "tick period 0 counts (a tick rate of 0)", adrc::tick_loop_config(kCounterHz, 0), kCounterHz, 1e-3,
+       Status::kInvalidTickPeriod, true},
+      {"T02", "tick period 1 count", {1}, kCounterHz, 1e-3, Status::kInvalidTickPeriod, true},
+      {"T03", "a tick rate above the counter's (period rounds to 0)", adrc::tick_loop_config(1000, 2000), 1000,
+       1e-3, Status::kInvalidTickPeriod, true},
+      {"T04", "counter mask 0", {168'000, 0}, kCounterHz, 1e-3, Status::kInvalidCounterMask, true},
+      {"T05", "counter mask not 2^n - 1 (0x1FFF0)", {168'000, 0x1FFF0}, kCounterHz, 1e-3,
+       Status::kInvalidCounterMask, true},
+      {"T06", "tick period above half the counter's range (1000 counts, 10-bit counter)", {1000, 0x3FF},
+       kCounterHz, 1e-3, Status::kTickPeriodTooLong, true},
+      {"T07", "counter frequency 0 Hz", {168'000}, 0, 1e-3, Status::kInvalidCounterFrequency, false},
+      {"T08", "h 0, NaN or infinite against the tick", {168'000}, kCounterHz, kNaN, Status::kInvalidSamplePeriod,
+       false},
+      {"T09", "tick period 2 ms, controllers designed for h = 1 ms", adrc::tick_loop_config(kCounterHz, 500),
+       kCounterHz, 1e-3, Status::kTickPeriodMismatch, false},
+      {"T10", "tick period rounded down (16 MHz / 3 kHz = 5333 counts) against h = 1/3000 s",
+       adrc::tick_loop_config(16'000'000, 3000), 16'000'000, 1.0 / 3000.0, Status::kTickPeriodMismatch, false},
+  };
+  return rows;
+}
+
+struct TickParams {
+  int setpoint = 0;
+};
+struct TickClock {
+  std::uint32_t counts = 0;
+  std::uint32_t now() const { return counts; }
+};
+struct TickApp {
+  TickClock* clock = nullptr;
+  int calls = 0;
+  int measure() {
+    ++calls;
+    return 0;
+  }
+  int step(const TickParams& p, int y) {
+    ++calls;
+    clock->counts += 10;
+    return p.setpoint - y;
+  }
+  void actuate(int) { ++calls; }
+};
+
+TEST(InvalidConfiguration, EveryTickRowIsRefusedAndALoopWithItNeverRuns) {
+  for (const TickRow& row : tick_table()) {
+    SCOPED_TRACE(std::string(row.id) + ": " + row.what);
+    EXPECT_EQ(adrc::check_sample_period(row.config, row.counter_hz, row.h), row.expected);
+    EXPECT_EQ(adrc::validate(row.config), row.loop_refuses ? row.expected : Status::kOk);
+    TickClock clock;
+    TickApp app;
+    app.clock = &clock;
+    adrc::TickLoop<TickParams, TickApp, TickClock> loop(app, clock, row.config, TickParams{});
+    EXPECT_EQ(loop.status(), adrc::validate(row.config));
+    for (std::uint32_t k = 0; k < 20; ++k) {
+      clock.counts = k * 168'000U + (k % 3U) * 977U;  // on time, late, and a miss
+      loop.on_tick(clock.counts);
+    }
+    EXPECT_EQ(app.calls, row.loop_refuses ? 0 : 60);
+    EXPECT_EQ(loop.stats().ticks, row.loop_refuses ? 0U : 20U);
+  }
+  // T08 with the other non-finite and non-positive values of h.
+  for (double h : {0.0, -1e-3, kInf, -kInf}) {
+    EXPECT_EQ(adrc::check_sample_period(adrc::TickLoopConfig{168'000}, kCounterHz, h), Status::kInvalidSamplePeriod);
+  }
+}
+
+TEST(InvalidConfiguration, TheNominalTickConfigurationIsAccepted) {
+  static_assert(adrc::check_sample_period(adrc::tick_loop_config(kCounterHz, 1000), kCounterHz, 1e-3) == Status::kOk);
+  static_assert(adrc::check_sample_period(adrc::tick_loop_config(16'000'000, 1000, 0x00FFFFFF), 16'000'000, 1e-3) ==
+                Status::kOk);
+  EXPECT_EQ(adrc::check_sample_period(adrc::tick_loop_config(kCounterHz, 1000), kCounterHz, 1e-3), Status::kOk);
+}
+
 TEST(InvalidConfiguration, TheTableIsTheOneInDocsReliability) {
   std::ifstream doc(std::string(ADRC_GOLDEN_DIR) + "/../../docs/reliability.md");
   ASSERT_TRUE(doc.good()) << "docs/reliability.md not found";
@@ -516,7 +607,7 @@ TEST(InvalidConfiguration, TheTableIsTheOneInDocsReliability) {
   // Table rows start with "| <letter><digit><digit> |" (no <regex>: GCC 12
   // warns inside it under the sanitizers' optimisation).
   std::set<std::string> in_doc;
-  const std::string letters = "DFLGSM";
+  const std::string letters = "DFLGSMT";
   for (std::size_t at = s.find("\n| "); at != std::string::npos; at = s.find("\n| ", at + 1)) {
     const std::string cell = s.substr(at + 3, 6);
     const auto digit = [&cell](std::size_t i) { return std::isdigit(static_cast<unsigned char>(cell[i])) != 0; };
@@ -527,6 +618,7 @@ TEST(InvalidConfiguration, TheTableIsTheOneInDocsReliability) {
   }
   std::set<std::string> in_test;
   for (const Row& row : table()) in_test.insert(row.id);
+  for (const TickRow& row : tick_table()) in_test.insert(row.id);
   EXPECT_EQ(in_doc, in_test);
 }
 

@@ -7,7 +7,9 @@
 
 #include <cstdint>
 #include <cstdlib>
+#include <limits>
 #include <new>
+#include <string>
 #include <vector>
 
 namespace {
@@ -93,12 +95,180 @@ class TickLoopTest : public ::testing::Test {
 TEST(TickLoopConfig, DerivesThePeriodFromTheRates) {
   constexpr auto config = adrc::tick_loop_config(168'000'000, 1000);
   static_assert(config.period_counts == 168'000 && config.valid());
+  static_assert(adrc::validate(config) == adrc::Status::kOk);
   static_assert(adrc::tick_loop_config(16'000'000, 1000, 0x00FFFFFF).valid());
   static_assert(!adrc::tick_loop_config(16'000'000, 0).valid());
   static_assert(!adrc::TickLoopConfig{1000, 0x1FFF0}.valid());  // not 2^n - 1
   static_assert(!adrc::TickLoopConfig{1000, 0x3FF}.valid());    // period > half the range
   static_assert(!adrc::TickLoopConfig{1, 0xFFFF}.valid());
   EXPECT_TRUE(adrc::TickLoopConfig{}.counter_mask == 0xFFFFFFFFu);
+}
+
+// One status per cause (docs/reliability.md, rows T01..T10), at compile time
+// and at run time.
+TEST(TickLoopConfig, ValidateGivesOneStatusPerCause) {
+  using adrc::Status;
+  using adrc::TickLoopConfig;
+  static_assert(adrc::validate(TickLoopConfig{0}) == Status::kInvalidTickPeriod);
+  static_assert(adrc::validate(TickLoopConfig{1}) == Status::kInvalidTickPeriod);
+  static_assert(adrc::validate(TickLoopConfig{2}) == Status::kOk);  // the shortest period
+  static_assert(adrc::validate(adrc::tick_loop_config(16'000'000, 0)) == Status::kInvalidTickPeriod);
+  static_assert(adrc::validate(adrc::tick_loop_config(1000, 2000)) == Status::kInvalidTickPeriod);
+  static_assert(adrc::validate(TickLoopConfig{1000, 0}) == Status::kInvalidCounterMask);
+  static_assert(adrc::validate(TickLoopConfig{1000, 1}) == Status::kInvalidCounterMask);
+  static_assert(adrc::validate(TickLoopConfig{1000, 0x1FFF0}) == Status::kInvalidCounterMask);
+  static_assert(adrc::validate(TickLoopConfig{1000, 0x80000000u}) == Status::kInvalidCounterMask);
+  static_assert(adrc::validate(TickLoopConfig{1, 2}) == Status::kInvalidCounterMask);  // the mask first
+  static_assert(adrc::validate(TickLoopConfig{1, 3}) == Status::kInvalidTickPeriod);   // the smallest mask
+  static_assert(adrc::validate(TickLoopConfig{0x200, 0x3FF}) == Status::kTickPeriodTooLong);
+  static_assert(adrc::validate(TickLoopConfig{0x1FF, 0x3FF}) == Status::kOk);  // exactly half
+  static_assert(adrc::validate(TickLoopConfig{0x80000000u}) == Status::kTickPeriodTooLong);
+  // The same at run time (volatile: no constant folding).
+  volatile std::uint32_t period = 0;
+  EXPECT_EQ(adrc::validate(TickLoopConfig{period}), Status::kInvalidTickPeriod);
+  period = 1;
+  EXPECT_EQ(adrc::validate(TickLoopConfig{period}), Status::kInvalidTickPeriod);
+  period = 1000;
+  EXPECT_EQ(adrc::validate(TickLoopConfig{period, 0x1FFF0}), Status::kInvalidCounterMask);
+  EXPECT_EQ(adrc::validate(TickLoopConfig{period, 0x3FF}), Status::kTickPeriodTooLong);
+  EXPECT_EQ(adrc::validate(TickLoopConfig{period}), Status::kOk);
+}
+
+TEST(TickLoopConfig, EveryNewStatusHasItsOwnMessage) {
+  using adrc::Status;
+  const Status codes[] = {Status::kInvalidTickPeriod, Status::kInvalidCounterMask, Status::kTickPeriodTooLong,
+                          Status::kInvalidCounterFrequency, Status::kTickPeriodMismatch};
+  for (Status a : codes) {
+    const std::string text = adrc::to_string(a);
+    EXPECT_NE(text, "unknown status");
+    EXPECT_NE(text, adrc::to_string(Status::kOk));
+    for (Status b : codes) {
+      if (a != b) {
+        EXPECT_NE(text, adrc::to_string(b));
+      }
+    }
+  }
+}
+
+TEST(TickLoopSamplePeriod, OneMillisecondDesignOnATwoMillisecondTimerIsAMismatch) {
+  using adrc::Status;
+  constexpr std::uint32_t kCounterHz = 168'000'000;
+  constexpr auto k2ms = adrc::tick_loop_config(kCounterHz, 500);
+  static_assert(adrc::check_sample_period(k2ms, kCounterHz, 1e-3) == Status::kTickPeriodMismatch);
+  static_assert(adrc::check_sample_period(k2ms, kCounterHz, 2e-3) == Status::kOk);
+  EXPECT_EQ(adrc::check_sample_period(k2ms, kCounterHz, 1e-3), Status::kTickPeriodMismatch);
+  // The counter's frequency wrong by a factor 2 is the same mistake.
+  EXPECT_EQ(adrc::check_sample_period(adrc::tick_loop_config(kCounterHz, 1000), kCounterHz / 2, 1e-3),
+            Status::kTickPeriodMismatch);
+}
+
+TEST(TickLoopSamplePeriod, AgreementIsAccepted) {
+  using adrc::Status;
+  static_assert(adrc::check_sample_period(adrc::tick_loop_config(168'000'000, 1000), 168'000'000, 1e-3) ==
+                Status::kOk);
+  static_assert(adrc::check_sample_period(adrc::tick_loop_config(125'000'000, 1000, 0x00FFFFFF), 125'000'000,
+                                          0.001) == Status::kOk);
+  static_assert(adrc::check_sample_period(adrc::tick_loop_config(16'000'000, 100), 16'000'000, 0.01) == Status::kOk);
+  // h as a design computes it, 1.0 / 1000 rounded: within the default tolerance.
+  volatile double hz = 1000.0;
+  EXPECT_EQ(adrc::check_sample_period(adrc::tick_loop_config(168'000'000, 1000), 168'000'000, 1.0 / hz), Status::kOk);
+}
+
+TEST(TickLoopSamplePeriod, ARoundedDownPeriodIsAMismatchUnlessTheToleranceCoversIt) {
+  using adrc::Status;
+  // 16 MHz / 3 kHz = 5333.33 counts, rounded to 5333: 6.25e-5 short.
+  constexpr auto config = adrc::tick_loop_config(16'000'000, 3000);
+  static_assert(config.period_counts == 5333);
+  EXPECT_EQ(adrc::check_sample_period(config, 16'000'000, 1.0 / 3000.0), Status::kTickPeriodMismatch);
+  EXPECT_EQ(adrc::check_sample_period(config, 16'000'000, 1.0 / 3000.0, 1e-4), Status::kOk);
+  EXPECT_EQ(adrc::check_sample_period(config, 16'000'000, 1.0 / 3000.0, 6e-5), Status::kTickPeriodMismatch);
+}
+
+TEST(TickLoopSamplePeriod, RefusesWhatItCannotCompare) {
+  using adrc::Status;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  const auto good = adrc::tick_loop_config(168'000'000, 1000);
+  EXPECT_EQ(adrc::check_sample_period(adrc::TickLoopConfig{0}, 168'000'000, 1e-3), Status::kInvalidTickPeriod);
+  EXPECT_EQ(adrc::check_sample_period(adrc::TickLoopConfig{1}, 168'000'000, 1e-3), Status::kInvalidTickPeriod);
+  EXPECT_EQ(adrc::check_sample_period(adrc::TickLoopConfig{1000, 6}, 168'000'000, 1e-3),
+            Status::kInvalidCounterMask);
+  EXPECT_EQ(adrc::check_sample_period(good, 0, 1e-3), Status::kInvalidCounterFrequency);
+  for (double h : {0.0, -1e-3, nan, inf, -inf}) {
+    EXPECT_EQ(adrc::check_sample_period(good, 168'000'000, h), Status::kInvalidSamplePeriod) << h;
+  }
+  EXPECT_EQ(adrc::check_sample_period(good, 168'000'000, 1e-3, nan), Status::kTickPeriodMismatch);
+  EXPECT_EQ(adrc::check_sample_period(good, 168'000'000, 1e-3, -1.0), Status::kTickPeriodMismatch);
+  EXPECT_EQ(adrc::check_sample_period(good, 168'000'000, 1e-3, 0.0), Status::kOk);  // exact
+}
+
+// A loop made with a refused configuration never runs: before, a period of
+// 0 divided by zero on the second tick (SIGFPE on the host).
+TEST(TickLoopInvalidConfig, PeriodZeroDoesNotCrashAndCountsNothing) {
+  FakeClock clock;
+  FakeApp app;
+  app.clock = &clock;
+  Loop loop{app, clock, adrc::TickLoopConfig{0}, Params{}};
+  app.loop = &loop;
+  EXPECT_EQ(loop.status(), adrc::Status::kInvalidTickPeriod);
+  for (std::uint32_t start : {0u, 1000u, 5000u, 5001u, 0xFFFFFFF0u, 7u}) {
+    clock.counts = start;
+    loop.on_tick(clock.now());
+  }
+  EXPECT_EQ(app.steps, 0);
+  EXPECT_TRUE(app.commands.empty());
+  const adrc::TickStats stats = loop.stats();
+  EXPECT_EQ(stats.ticks, 0u);
+  EXPECT_EQ(stats.overruns(), 0u);
+  EXPECT_EQ(stats.sum_counts, 0u);
+}
+
+// Every refused configuration: on_tick calls no hook and counts nothing,
+// whatever the counter does; publish() and stats() still work.
+TEST(TickLoopInvalidConfig, EveryRefusedConfigurationMakesOnTickANoOp) {
+  using adrc::Status;
+  const struct {
+    adrc::TickLoopConfig config;
+    Status status;
+  } cases[] = {
+      {{0}, Status::kInvalidTickPeriod},
+      {{1}, Status::kInvalidTickPeriod},
+      {{0, 0xFFFF}, Status::kInvalidTickPeriod},
+      {{1000, 0}, Status::kInvalidCounterMask},
+      {{0, 0}, Status::kInvalidCounterMask},
+      {{1000, 0x1FFF0}, Status::kInvalidCounterMask},
+      {{1000, 0x3FF}, Status::kTickPeriodTooLong},
+      {{0xFFFFFFFFu}, Status::kTickPeriodTooLong},
+      {adrc::tick_loop_config(16'000'000, 0), Status::kInvalidTickPeriod},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(adrc::to_string(c.status));
+    FakeClock clock;
+    FakeApp app;
+    app.clock = &clock;
+    Loop loop{app, clock, c.config, Params{}};
+    app.loop = &loop;
+    EXPECT_EQ(loop.status(), c.status);
+    EXPECT_EQ(adrc::validate(c.config), c.status);
+    std::uint32_t t = 0;
+    for (int i = 0; i < 50; ++i) {
+      t += static_cast<std::uint32_t>(i) * 977u;
+      clock.counts = t;
+      loop.on_tick(clock.now());
+      if (i == 10) loop.publish(Params{3.0, 1.0});
+    }
+    EXPECT_EQ(app.steps, 0);
+    EXPECT_EQ(loop.stats().ticks, 0u);
+    EXPECT_EQ(loop.stats().overruns(), 0u);
+    EXPECT_EQ(loop.applied_sequence(), 0u);
+  }
+}
+
+TEST_F(TickLoopTest, AValidConfigurationReportsOk) {
+  EXPECT_EQ(loop.status(), adrc::Status::kOk);
+  tick_at(0);
+  tick_at(kPeriod);
+  EXPECT_EQ(loop.stats().ticks, 2u);
 }
 
 TEST_F(TickLoopTest, RunsMeasureStepActuateWithTheInitialParameters) {

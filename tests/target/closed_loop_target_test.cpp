@@ -70,7 +70,9 @@ constexpr double kChipClockHz = kStm32f405ClockHz;
 
 constexpr std::uint32_t kTickHz = 1000;
 constexpr TickLoopConfig kConfig = tick_loop_config(board::kCounterHz, kTickHz);
-static_assert(kConfig.valid());
+static_assert(validate(kConfig) == Status::kOk);
+// The tick runs at the h every experiment's controller is designed for.
+static_assert(check_sample_period(kConfig, board::kCounterHz, kClosedLoopH_s) == Status::kOk);
 constexpr double kInstructionsPerCount = 1e9 / static_cast<double>(board::kCounterHz);
 
 // ---- Output lines, built in a buffer and written with one semihosting call --
@@ -316,6 +318,7 @@ void run_closed_loop(const ClosedLoopExperiment& e) {
   App app(ctrl, e);
   BoardClock clock;
   Loop loop(app, clock, kConfig, Params{});
+  check(loop.status() == Status::kOk, "tick loop configuration");
   g_loop = &loop;
   g_loop_tick = tick_thunk<Loop>;
   g_ring_head.store(0U);
@@ -398,6 +401,7 @@ void run_tick_cost(const ClosedLoopExperiment& e, const char* ctrl_name) {
   app.r = Io::in(kClosedLoopR, e.scaling);
   BoardClock clock;
   Loop loop(app, clock, kConfig, Params{});
+  check(loop.status() == Status::kOk, "tick loop configuration");
   g_loop = &loop;
   g_loop_tick = tick_thunk<Loop>;
   // Install the handler, then let SysTick run free without interrupts.

@@ -22,7 +22,9 @@ constexpr std::uint32_t kTicks = 100;
 constexpr std::uint32_t kSwitchAfterTicks = 50;
 constexpr std::uint32_t kBenchCalls = 1000;
 constexpr TickLoopConfig kConfig = tick_loop_config(board::kCounterHz, kTickHz);
-static_assert(kConfig.valid());
+static_assert(validate(kConfig) == Status::kOk);
+// The tick runs at the h the paper's controller was designed for.
+static_assert(check_sample_period(kConfig, board::kCounterHz, kPaperSamplePeriod_s) == Status::kOk);
 
 struct Params {
   float setpoint_r = 1.0f;
@@ -77,6 +79,7 @@ void report(const char* what, double counts) {
 }
 
 void run_ticks() {
+  check(g_loop.status() == Status::kOk, "tick loop configuration");
   check(board::start_tick(kTickHz, on_systick), "start_tick(1 kHz)");
   std::uint32_t published = 0;
   while (g_loop.stats().ticks < kTicks) {
@@ -144,6 +147,7 @@ void run_bench() {
   PaperApp loop_app;
   BoardClock clock;
   TickLoop<Params, PaperApp, BoardClock> loop{loop_app, clock, kConfig, Params{}};
+  check(loop.status() == Status::kOk, "bench: tick loop configuration");
   start = board::cycle_count();
   for (std::uint32_t i = 0; i < kBenchCalls; ++i) loop.on_tick(board::cycle_count());
   const std::uint32_t tick_counts = board::cycle_count() - start;
