@@ -1,15 +1,16 @@
 #!/usr/bin/env bash
 # Runs every test of the project: host (GoogleTest), host under ASan+UBSan,
-# the firmware tests on QEMU for Cortex-M4F and Cortex-M0+, the fuzz targets
-# and static analysis (scripts/extra-checks.sh), then builds and runs the
-# benchmarks once.
+# host with Clang, the firmware tests on QEMU for Cortex-M4F and Cortex-M0+,
+# every public header through Clang for both cores
+# (scripts/clang-cross-headers.sh), the fuzz targets and static analysis
+# (scripts/extra-checks.sh), then builds and runs the benchmarks once.
 # Installs missing Debian packages first (scripts/deps.sh).
 # Usage: bash scripts/test.sh            (from the repository root)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/deps.sh
 
-presets=(host host-sanitize m4f m0plus)
+presets=(host host-sanitize host-clang m4f m0plus)
 summary=()
 status=0
 for preset in "${presets[@]}"; do
@@ -24,6 +25,15 @@ for preset in "${presets[@]}"; do
     status=1
   fi
 done
+
+echo "=== clang cross headers (every public header, Clang --target=arm-none-eabi, both cores) ==="
+start=$SECONDS
+if bash scripts/clang-cross-headers.sh 2>&1 | tee build/test-clang-cross-headers.log; then
+  summary+=("clang cross headers: $(tail -1 build/test-clang-cross-headers.log | grep -o '[0-9]* checks, [0-9]* failed') ($((SECONDS - start)) s)")
+else
+  summary+=("clang cross headers: FAILED (build/test-clang-cross-headers.log) ($((SECONDS - start)) s)")
+  status=1
+fi
 
 echo "=== extra checks (fuzzing, clang-tidy, cppcheck: docs/reliability.md) ==="
 start=$SECONDS

@@ -158,6 +158,17 @@ inline std::int32_t smulwb(std::int32_t x, std::int16_t m) {
   return r;
 }
 #endif
+/// floor(x m / 2^16): SMULWB at run time on cores with the DSP extension,
+/// the 64-bit product otherwise and in constant evaluation (the same bits).
+/// The choice is an if statement, not a ?: in a const initialiser: Clang
+/// evaluates such an initialiser as a constant first, where
+/// __builtin_is_constant_evaluated() is true (-Wconstant-evaluated).
+constexpr std::int32_t mul_high16(std::int32_t x, std::int16_t m) {
+#if defined(__ARM_FEATURE_DSP)
+  if (!__builtin_is_constant_evaluated()) return smulwb(x, m);
+#endif
+  return static_cast<std::int32_t>((static_cast<std::int64_t>(x) * m) >> 16);
+}
 }  // namespace internal
 
 /// Saturating sum of two state values: QADD on cores with the DSP
@@ -313,13 +324,7 @@ namespace internal {
   if (s >= 17 && s <= 46) {
     // q = floor(m x / 2^16): SMULWB with the DSP extension (one instruction
     // where GCC 12 makes SMULL and two shifts of the 64-bit product).
-#if defined(__ARM_FEATURE_DSP)
-    const std::int32_t q = __builtin_is_constant_evaluated()
-                               ? static_cast<std::int32_t>((static_cast<std::int64_t>(x) * c.mantissa) >> 16)
-                               : internal::smulwb(x, c.mantissa);
-#else
-    const auto q = static_cast<std::int32_t>((static_cast<std::int64_t>(x) * c.mantissa) >> 16);
-#endif
+    const std::int32_t q = internal::mul_high16(x, c.mantissa);
     return ((q >> (s - 17)) + 1) >> 1;
   }
   if (s >= 1 && s <= 16) {

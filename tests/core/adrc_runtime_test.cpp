@@ -9,6 +9,7 @@
 
 #include "fast_path_check.hpp"
 #include "plant.hpp"
+#include "typed_test_names.hpp"
 
 namespace {
 
@@ -46,7 +47,7 @@ class AdrcRuntime : public ::testing::Test {
 };
 
 using Cases = ::testing::Types<Case<float, 1>, Case<float, 2>, Case<double, 1>, Case<double, 2>>;
-TYPED_TEST_SUITE(AdrcRuntime, Cases);
+TYPED_TEST_SUITE(AdrcRuntime, Cases, adrc::test::TypeIndexNames);
 
 TYPED_TEST(AdrcRuntime, RejectsInvalidConfigurationAndKeepsTheOldOne) {
   using T = typename TestFixture::Real;

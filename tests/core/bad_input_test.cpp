@@ -21,6 +21,7 @@
 #include "adrc/q15_controllers.hpp"
 #include "adrc/tick_loop.hpp"
 #include "plant.hpp"
+#include "typed_test_names.hpp"
 
 namespace {
 
@@ -39,7 +40,7 @@ adrc::test::Plant plant(int order) { return {order, 1.0, 1.0, 1.0, kH}; }
 template <typename C>
 struct FloatCase : ::testing::Test {};
 using FloatControllers = ::testing::Types<adrc::Adrc1f, adrc::Adrc2f, adrc::Pidf1f, adrc::Pidf2f>;
-TYPED_TEST_SUITE(FloatCase, FloatControllers);
+TYPED_TEST_SUITE(FloatCase, FloatControllers, adrc::test::TypeIndexNames);
 
 template <typename C>
 struct OrderOf;
@@ -223,7 +224,7 @@ struct Q15PidfOf {
   static auto make(const OutputLimits<double>& l) { return adrc::design_q15_pidf<N>(design(N), kH, kScaling, l); }
 };
 using Q15Controllers = ::testing::Types<Q15AdrcOf<1>, Q15AdrcOf<2>, Q15PidfOf<1>, Q15PidfOf<2>>;
-TYPED_TEST_SUITE(Q15Case, Q15Controllers);
+TYPED_TEST_SUITE(Q15Case, Q15Controllers, adrc::test::TypeIndexNames);
 
 /// n ticks of the Q15 loop; `sensor(k, y)` gives the Q15 measurement. Checks the limits.
 template <typename Ctrl, typename Sensor>

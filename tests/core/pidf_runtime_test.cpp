@@ -10,6 +10,7 @@
 
 #include "fast_path_check.hpp"
 #include "plant.hpp"
+#include "typed_test_names.hpp"
 
 namespace {
 
@@ -41,7 +42,7 @@ class PidfRuntime : public ::testing::Test {
 };
 
 using Cases = ::testing::Types<Case<float, 1>, Case<float, 2>, Case<double, 1>, Case<double, 2>>;
-TYPED_TEST_SUITE(PidfRuntime, Cases);
+TYPED_TEST_SUITE(PidfRuntime, Cases, adrc::test::TypeIndexNames);
 
 TYPED_TEST(PidfRuntime, RejectsInvalidGains) {
   typename TestFixture::Ctrl c;

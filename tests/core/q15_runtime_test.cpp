@@ -8,6 +8,7 @@
 #include <cstdlib>
 
 #include "plant.hpp"
+#include "typed_test_names.hpp"
 
 namespace {
 
@@ -41,7 +42,7 @@ struct Kind<adrc::Q15Pidf<N>> {
 template <typename Ctrl>
 class Q15Runtime : public ::testing::Test {};
 using Controllers = ::testing::Types<adrc::Q15Adrc<1>, adrc::Q15Adrc<2>, adrc::Q15Pidf<1>, adrc::Q15Pidf<2>>;
-TYPED_TEST_SUITE(Q15Runtime, Controllers);
+TYPED_TEST_SUITE(Q15Runtime, Controllers, adrc::test::TypeIndexNames);
 
 /// One closed-loop tick with the paper's plant (double), y quantised.
 template <typename Ctrl>
