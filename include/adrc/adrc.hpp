@@ -12,6 +12,8 @@
 // away. Float then follows double to about 1e-7 |r| down to wo h = 1e-4.
 #pragma once
 
+#include "adrc/internal/ieee754_required.hpp"  // first: stops -ffast-math builds
+
 #include <array>
 
 #include "adrc/internal/float_controller.hpp"

@@ -2,6 +2,8 @@
 // function. Configuration can fail; step() cannot.
 #pragma once
 
+#include "adrc/internal/ieee754_required.hpp"  // first: stops -ffast-math builds
+
 #include <cstdint>
 
 namespace adrc {
@@ -33,6 +35,11 @@ enum class [[nodiscard]] Status : std::uint8_t {
   kReferenceGainsRequired,  ///< raw-gain retune of a Pidf on the exact reference path: retune from the AdrcDesign
   kLimitBeyondFullScale,    ///< a finite output limit outside +-1 full scale of the Q15 command
   kRateLimitTooSmall,       ///< a Q15 rate limit below one unit of the command format per tick
+  kInvalidTickPeriod,       ///< a tick-loop period below 2 counter counts (0 from a tick rate of 0)
+  kInvalidCounterMask,      ///< a tick-loop counter mask not of the form 2^n - 1 with n >= 2
+  kTickPeriodTooLong,       ///< a tick-loop period above half the counter's range
+  kInvalidCounterFrequency, ///< a counter frequency of 0 Hz
+  kTickPeriodMismatch,      ///< the tick period differs from the controllers' sample period
 };
 
 /// Short, stable name of a status (for logs and the command line).
@@ -60,6 +67,11 @@ enum class [[nodiscard]] Status : std::uint8_t {
     case Status::kReferenceGainsRequired: return "a PIDF on the exact reference path is re-tuned from its ADRC design, not from raw gains";
     case Status::kLimitBeyondFullScale: return "a finite output limit lies outside +-1 full scale of the Q15 command (raise U)";
     case Status::kRateLimitTooSmall: return "the rate limit is below one unit of the Q15 command format per tick (raise the rate, or lower U)";
+    case Status::kInvalidTickPeriod: return "invalid tick period (must be at least 2 counter counts)";
+    case Status::kInvalidCounterMask: return "invalid counter mask (must be 2^n - 1 with n >= 2)";
+    case Status::kTickPeriodTooLong: return "tick period too long (two periods must fit in the counter's range)";
+    case Status::kInvalidCounterFrequency: return "invalid counter frequency (must be > 0 Hz)";
+    case Status::kTickPeriodMismatch: return "tick period differs from the controllers' sample period h";
   }
   return "unknown status";
 }
