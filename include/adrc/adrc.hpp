@@ -27,24 +27,6 @@ namespace adrc {
 
 namespace internal {
 
-/// A compensated sum: value plus the rounding error of its last update,
-/// carried into the next one (Kahan). Both in units of the state.
-template <typename T>
-struct Compensated {
-  T value = T(0);
-  T error = T(0);  ///< what the last addition lost, to be subtracted from the next increment
-};
-
-/// value + d with compensation: the increment's low-order part is kept in
-/// `error` instead of being rounded away (exact to a few ulp of the sum over
-/// any number of updates; no effect in exact arithmetic).
-template <typename T>
-[[nodiscard]] constexpr Compensated<T> compensated_add(const Compensated<T>& s, T d) {
-  const T y = d - s.error;
-  const T t = s.value + y;
-  return {t, (t - s.value) - y};
-}
-
 /// What Adrc::step() reads besides the output stage, in load order (one
 /// load_block on a Cortex-M4F): the estimate [z, y_prev, (y', its error), w,
 /// its error] with w = f / b0 the disturbance in units of the command, the

@@ -12,6 +12,7 @@
 
 #include <array>
 #include <cstdint>
+#include <type_traits>
 
 #include "adrc/discretization.hpp"
 #include "adrc/internal/float_controller.hpp"
@@ -67,32 +68,46 @@ namespace internal {
 
 /// What Pidf::step() reads besides the output stage, in load order (one
 /// load_block on a Cortex-M4F): the filter and integrator states and the
-/// coefficients of the set-point-weight path.
+/// coefficients of the set-point-weight path. The filtered measurement is
+/// held as its deviation d = yf - y(k) from the last measurement and the
+/// integrator is summed with compensation (docs/controllers.md, "Keeping the
+/// digits"), so that fast sample rates do not round the small per-tick
+/// increments away.
 template <typename T, int Order>
 struct PidfBlock;
 
 template <typename T>
 struct PidfBlock<T, 1> {
-  T yf = T(0);        ///< filtered measurement
-  T dyf = T(0);       ///< unused (order 2's yf'), 0
-  T e_prev = T(0);    ///< integrated error of the last tick (trapezoid)
-  T integral = T(0);  ///< ki int(e), units of u
-  T fb = T(1);        ///< filter: 1 - exp(-h/Tf)
-  T kih = T(0);       ///< ki h / 2
-  T kpb = T(0);       ///< kp b
+  T d = T(0);                  ///< yf - y(k): the filtered measurement as a deviation
+  T y_prev = T(0);             ///< y(k)
+  T e_prev = T(0);             ///< integrated error of the last tick (trapezoid)
+  Compensated<T> integral{};   ///< ki int(e), units of u
+  T fb = T(0);                 ///< filter: 1 - exp(-h/Tf) (from expm1): d = g - fb g, g = d + y(k-1) - y(k)
+  T kih = T(0);                ///< ki h / 2
+  T kpb = T(0);                ///< kp b
   T kp = T(0);
 };
 
 template <typename T>
 struct PidfBlock<T, 2> {
-  T yf = T(0);
-  T dyf = T(0);       ///< yf'
+  Compensated<T> d{};          ///< yf - y(k), summed with compensation (its own pole is at 1 - Bd0, near 1)
+  T y_prev = T(0);
+  T dyf = T(0);                ///< yf' (a decaying state: plain sums keep it within the targets)
   T e_prev = T(0);
-  T integral = T(0);
-  T bd0 = T(0);       ///< filter: Bd, Ad[0][1], Ad[1][1]
+  Compensated<T> integral{};
+  T bd0 = T(0);                ///< filter: Bd[0], Bd[1], Ad[0][1]
   T bd1 = T(0);
   T ad01 = T(0);
-  T ad11 = T(0);
+};
+
+/// Order 2's other coefficients (order 1 keeps them in the block; order 2's
+/// filter fills the block).
+template <typename T, int Order>
+struct PidfRest {};
+
+template <typename T>
+struct PidfRest<T, 2> {
+  T ad11m1 = T(0);  ///< filter: Ad[1][1] - 1 (near 0: keeps its digits)
   T kih = T(0);
   T kpb = T(0);
   T kp = T(0);
@@ -134,10 +149,9 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T> {
     set_coefficients(gains, sample_period_s, options);
     this->reset_output(options.limits, sample_period_s);
     anti_windup_ = options.anti_windup;
-    blk_.yf = T(0);
-    blk_.dyf = T(0);
-    rf_ = T(0);
-    blk_.integral = T(0);
+    commit({});
+    blk_.integral = {};
+    rd_ = T(0);
     r_last_ = T(0);
     blk_.e_prev = T(0);
     set_resume(false);
@@ -190,7 +204,7 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T> {
     const T p_old = proportional(r_last_) - derivative();
     set_coefficients(gains, sample_period_s, options);
     this->change_sample_period(sample_period_s);
-    blk_.integral += p_old - (proportional(r_last_) - derivative());
+    add_to_integral(p_old - (proportional(r_last_) - derivative()));
     return Status::kOk;
   }
 
@@ -206,17 +220,19 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T> {
     const auto& out = this->load_output();
     const auto& b = internal::load_block<5, T>(blk_);
     const Filtered f = filtered(b, y);
+    const T yf = y + deviation_of(f);
     {
-      const T error = r - f.yf;
-      const T integral_next = b.integral + b.kih * (error + b.e_prev);
-      T u = (b.kpb * r - b.kp * f.yf) + integral_next;
+      const T error = (r - y) - deviation_of(f);
+      const internal::Compensated<T> integral_next =
+          internal::compensated_add(b.integral, kih_of(b) * (error + b.e_prev));
+      T u = (kpb_of(b) * r - kp_of(b) * yf) + integral_next.value;
       if constexpr (Order == 2) u -= kd_ * f.dyf;
       if constexpr (kFeedForward) u += u_ff;
       if (Base::inside_gate(u, out)) {  // then apply(u) is u and tracking adds nothing
-        blk_.yf = f.yf;
-        if constexpr (Order == 2) blk_.dyf = f.dyf;
+        commit(f);
         blk_.e_prev = error;
-        blk_.integral = integral_next;
+        blk_.integral.value = integral_next.value;
+        blk_.integral.error = integral_next.error;
         r_last_ = r;
         out_.u_applied = u;
         return u;
@@ -227,42 +243,45 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T> {
     } else {
       if (!internal::finite_samples(r, y)) return this->reject();
     }
-    blk_.yf = f.yf;
-    blk_.dyf = f.dyf;
+    commit(f);
+    const T r_prev = r_last_;
     r_last_ = r;
     if (this->manual()) {
       (void)this->manual_command();
-      rf_ = r;
-      blk_.e_prev = r - blk_.yf;
+      rd_ = T(0);
+      blk_.e_prev = (r - y) - deviation();
       set_resume(true);
       return out_.u_applied;
     }
-    T error = r - blk_.yf;
+    T error = (r - y) - deviation();
     if (exact_reference_) {
-      if constexpr (Order == 1) rf_ += blk_.fb * (r - rf_);
-      error = rf_ - blk_.yf;
+      // The filtered reference as its deviation rd = rf - r, as the measurement's.
+      if constexpr (Order == 1) {
+        const T g = rd_ + (r_prev - r);
+        rd_ = g - blk_.fb * g;
+      }
+      error = (r - y) + (rd_ - deviation());
     }
-    const T di = blk_.kih * (error + blk_.e_prev);
+    const T di = kih_of(blk_) * (error + blk_.e_prev);
     blk_.e_prev = error;
     if (resume_) {  // first automatic tick after manual: continue from the manual command
-      blk_.integral = out_.u_applied - proportional(r) + derivative() - di;
+      blk_.integral = {out_.u_applied - proportional(r) + derivative() - di, T(0)};
       set_resume(false);
     }
-    blk_.integral += di;
-    T u = proportional(r) + blk_.integral - derivative();
+    add_to_integral(di);
+    T u = proportional(r) + blk_.integral.value - derivative();
     if constexpr (kFeedForward) u += u_ff;
     if (!internal::finite_sample(u)) {
       // T overflowed: hold the command, restart the filter from y and continue
       // from the held command as after manual mode.
-      blk_.yf = y;
-      blk_.dyf = T(0);
-      rf_ = r;
+      commit({{}, y, T(0)});
+      rd_ = T(0);
       blk_.e_prev = r - y;
       set_resume(true);
       return this->hold();
     }
     const T u_lim = this->apply(u);
-    if (anti_windup_ == AntiWindup::kTracking) blk_.integral += u_lim - u;
+    if (anti_windup_ == AntiWindup::kTracking) add_to_integral(u_lim - u);
     return u_lim;
   }
 
@@ -272,16 +291,19 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T> {
   /// anti-windup the integrator follows it.
   constexpr void set_applied_command(T u_applied) {
     const T before = out_.u_applied;
-    if (this->accept_applied(u_applied) && anti_windup_ == AntiWindup::kTracking) blk_.integral += u_applied - before;
+    if (this->accept_applied(u_applied) && anti_windup_ == AntiWindup::kTracking) add_to_integral(u_applied - before);
   }
 
   // Manual mode (Base::set_manual, set_automatic): step() applies the manual
   // command and keeps filtering y; the first automatic tick presets the
   // integrator so that the command continues from the manual one.
 
-  [[nodiscard]] constexpr T filtered_measurement() const { return blk_.yf; }
-  [[nodiscard]] constexpr T filtered_derivative() const { return blk_.dyf; }
-  [[nodiscard]] constexpr T integral() const { return blk_.integral; }
+  [[nodiscard]] constexpr T filtered_measurement() const { return blk_.y_prev + deviation(); }
+  [[nodiscard]] constexpr T filtered_derivative() const {
+    if constexpr (Order == 2) return blk_.dyf;
+    return T(0);
+  }
+  [[nodiscard]] constexpr T integral() const { return blk_.integral.value; }
 
  private:
   /// kCoefficientOverflow when a coefficient is not finite in T or h rounds
@@ -291,23 +313,30 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T> {
     Pidf probe;
     probe.set_coefficients(gains, h, options);
     using internal::finite_sample;
-    bool ok = finite_sample(static_cast<T>(h)) && static_cast<T>(h) > T(0) && finite_sample(probe.blk_.kp) &&
-              finite_sample(probe.blk_.kpb) && finite_sample(probe.blk_.kih) && finite_sample(probe.kd_) &&
+    bool ok = finite_sample(static_cast<T>(h)) && static_cast<T>(h) > T(0) && finite_sample(probe.kp_of(probe.blk_)) &&
+              finite_sample(probe.kpb_of(probe.blk_)) && finite_sample(probe.kih_of(probe.blk_)) && finite_sample(probe.kd_) &&
               finite_sample(probe.kpr_) && finite_sample(probe.kdr_) && finite_sample(probe.kdr_tf_) &&
-              filter_finite(probe.blk_);
+              filter_finite(probe.blk_, probe.rest_);
     return ok ? Status::kOk : Status::kCoefficientOverflow;
   }
 
-  static constexpr bool filter_finite(const internal::PidfBlock<T, Order>& b) {
+  static constexpr bool filter_finite(const internal::PidfBlock<T, Order>& b,
+                                      [[maybe_unused]] const internal::PidfRest<T, Order>& rest) {
     using internal::finite_sample;
     if constexpr (Order == 1) return finite_sample(b.fb);
-    else return finite_sample(b.bd0) && finite_sample(b.bd1) && finite_sample(b.ad01) && finite_sample(b.ad11);
+    else return finite_sample(b.bd0) && finite_sample(b.bd1) && finite_sample(b.ad01) && finite_sample(rest.ad11m1);
   }
 
   constexpr void set_coefficients(const PidfGains& g, double h, const PidfOptions<T>& options) {
-    blk_.kp = static_cast<T>(g.kp);
-    blk_.kpb = static_cast<T>(g.kp * g.b);
-    blk_.kih = static_cast<T>(g.ki * h / 2.0);
+    if constexpr (Order == 1) {
+      blk_.kp = static_cast<T>(g.kp);
+      blk_.kpb = static_cast<T>(g.kp * g.b);
+    } else {
+      rest_.kp = static_cast<T>(g.kp);
+      rest_.kpb = static_cast<T>(g.kp * g.b);
+    }
+    if constexpr (Order == 1) blk_.kih = static_cast<T>(g.ki * h / 2.0);
+    else rest_.kih = static_cast<T>(g.ki * h / 2.0);
     kd_ = static_cast<T>(g.kd);
     exact_reference_ = Order == 1 && options.reference_path == ReferencePath::kExact;
     set_resume(resume_);  // the gate follows exact_reference_
@@ -315,32 +344,75 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T> {
     kdr_tf_ = static_cast<T>(options.reference_gains.kdr / g.tf_s);
     kdr_ = static_cast<T>(options.reference_gains.kdr);
     if constexpr (Order == 1) {
-      const FirstOrderFilter f = discretize_first_order(g.tf_s, h);
-      blk_.fb = static_cast<T>(f.b);
+      blk_.fb = static_cast<T>(discretize_first_order(g.tf_s, h).b);
     } else {
       const SecondOrderFilter f = discretize_second_order(g.tf_s, g.d, h);
       blk_.ad01 = static_cast<T>(f.ad[0][1]);
-      blk_.ad11 = static_cast<T>(f.ad[1][1]);
+      rest_.ad11m1 = static_cast<T>(f.ad[1][1] - 1.0);
       blk_.bd0 = static_cast<T>(f.bd[0]);
       blk_.bd1 = static_cast<T>(f.bd[1]);
     }
   }
 
+  /// The filter's new state: the deviation d = yf - y(k), y(k), yf'.
   struct Filtered {
-    T yf;
+    std::conditional_t<Order == 1, T, internal::Compensated<T>> d;
+    T y;
     T dyf;
   };
-  /// The filter in error form: the fixed point [yf, yf'] = [y, 0] holds
-  /// exactly in any precision (a = 1 - b, ad00 = 1 - bd0, ad10 = -bd1), so the
-  /// rounding of the coefficients cannot bias the filter's DC gain. b is
-  /// blk_ or its loaded copy.
-  static constexpr Filtered filtered(const Block& b, T y) {
-    const T e = y - b.yf;
+  /// The filter in deviation form: with g = yf(k-1) - y(k) = d + (y(k-1) -
+  /// y(k)), the new deviation is g - Bd0 g + Ad01 yf' and yf' += (Ad11 - 1) yf' - Bd1 g
+  /// (order 1: d = g - fb g; 1 - Bd0 = Ad00 and -Bd1 = Ad10 as the DC gain is 1). The fixed point [d, yf'] = [0, 0] for a constant y
+  /// holds exactly in any precision, so the rounding of the coefficients
+  /// cannot bias the filter's DC gain. b is blk_ or its loaded copy.
+  constexpr Filtered filtered(const Block& b, T y) const {
     if constexpr (Order == 1) {
-      return {b.yf + b.fb * e, T(0)};
+      const T g = b.d + (b.y_prev - y);
+      return {g - b.fb * g, y, T(0)};
     } else {
-      return {b.yf + b.bd0 * e + b.ad01 * b.dyf, b.ad11 * b.dyf + b.bd1 * e};
+      const T dy = b.y_prev - y;
+      const T g = b.d.value + dy;
+      return {internal::compensated_add(b.d, (dy - b.bd0 * g) + b.ad01 * b.dyf), y,
+              b.dyf + (rest_.ad11m1 * b.dyf - b.bd1 * g)};
     }
+  }
+
+  constexpr void commit(const Filtered& f) {  // scalar by scalar: stays in registers
+    if constexpr (Order == 1) {
+      blk_.d = f.d;
+    } else {
+      blk_.d.value = f.d.value;
+      blk_.d.error = f.d.error;
+      blk_.dyf = f.dyf;
+    }
+    blk_.y_prev = f.y;
+  }
+
+  /// The filtered measurement less y(k) (without its compensation term).
+  [[nodiscard]] static constexpr T deviation_of(const Filtered& f) {
+    if constexpr (Order == 1) return f.d;
+    else return f.d.value;
+  }
+  [[nodiscard]] constexpr T deviation() const {
+    if constexpr (Order == 1) return blk_.d;
+    else return blk_.d.value;
+  }
+
+  /// The integrator's sum, compensated.
+  constexpr void add_to_integral(T d) { blk_.integral = internal::compensated_add(blk_.integral, d); }
+
+  /// kp b and kp: in the block for order 1, in rest_ for order 2.
+  constexpr T kpb_of(const Block& b) const {
+    if constexpr (Order == 1) return b.kpb;
+    else return rest_.kpb;
+  }
+  constexpr T kih_of(const Block& b) const {
+    if constexpr (Order == 1) return b.kih;
+    else return rest_.kih;
+  }
+  constexpr T kp_of(const Block& b) const {
+    if constexpr (Order == 1) return b.kp;
+    else return rest_.kp;
   }
 
   /// resume_ and the exact reference path take the general path.
@@ -355,14 +427,17 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T> {
     return T(0);
   }
 
-  /// The non-integrating part of the command apart from the D term.
+  /// The non-integrating part of the command apart from the D term, at the
+  /// state of the last tick (r is that tick's reference).
   [[nodiscard]] constexpr T proportional(T r) const {
-    if (exact_reference_) return kpr_ * rf_ - blk_.kp * blk_.yf + kdr_tf_ * (r - rf_);
-    return blk_.kpb * r - blk_.kp * blk_.yf;
+    const T yf = blk_.y_prev + deviation();
+    if (exact_reference_) return kpr_ * (r + rd_) - kp_of(blk_) * yf - kdr_tf_ * rd_;
+    return kpb_of(blk_) * r - kp_of(blk_) * yf;
   }
 
   internal::PidfBlock<T, Order> blk_{};  // states and coefficients, in load order
-  T rf_ = T(0);        // filtered reference (order 1, exact reference path)
+  internal::PidfRest<T, Order> rest_{};  // order 2's kp b and kp
+  T rd_ = T(0);        // filtered reference less r (order 1, exact reference path)
   T r_last_ = T(0);    // reference of the last tick (bumpless re-tuning)
   T kd_ = T(0);
   T kpr_ = T(0);

@@ -13,6 +13,8 @@
 #include <vector>
 
 #include "adrc/adrc.hpp"
+#include "adrc/pidf.hpp"
+#include "adrc/pidf_exact.hpp"
 #include "adrc_sim/plants.hpp"
 #include "adrc_sim/simulate.hpp"
 #include "runtime_helpers.hpp"
@@ -34,31 +36,36 @@ std::vector<Rate> rates(int order) {
   return {{1e-3, 2e-6}, {1e-4, 2e-6}, {2e-5, 1e-5}, {1e-3 / wo, 1e-5}, {1e-4 / wo, 1e-5}};
 }
 
-template <int N>
+template <template <typename, int> class Ctrl, int N>
 double float_vs_double(double h) {
   const adrc::test::Experiment e{paper(N), N, 1.0, 1.0, 1.0, N == 1 ? 2.0 : 15.0, 1.0};
   const auto ticks = static_cast<std::size_t>(std::lround(e.duration_s / h)) + 1;
-  adrc::Adrc<double, N> d;
-  adrc::Adrc<float, N> f;
+  Ctrl<double, N> d;
+  Ctrl<float, N> f;
   EXPECT_EQ(d.configure(e.design, h), adrc::Status::kOk);
   EXPECT_EQ(f.configure(e.design, h), adrc::Status::kOk);
-  adrc::test::FloatAdaptor<adrc::Adrc<float, N>> a{&f};
+  adrc::test::FloatAdaptor<Ctrl<float, N>> a{&f};
   const auto ref = adrc_sim::simulate_discrete(d, adrc::test::plant_of(e), h, ticks, e.r);
   const auto got = adrc_sim::simulate_discrete(a, adrc::test::plant_of(e), h, ticks, e.r);
   return adrc::test::max_abs_diff(got.y, ref.y) / std::fabs(e.r);
 }
 
-TEST(FloatAccuracy, AdrcFollowsDoubleAtEverySampleRate) {
+template <template <typename, int> class Ctrl>
+void check_every_rate(const char* name) {
   for (int order : {1, 2}) {
     for (const Rate& rate : rates(order)) {
-      const double err = order == 1 ? float_vs_double<1>(rate.h) : float_vs_double<2>(rate.h);
+      const double err = order == 1 ? float_vs_double<Ctrl, 1>(rate.h) : float_vs_double<Ctrl, 2>(rate.h);
       const double wo_h = adrc::adrc_gains(paper(order)).wo_rad_s * rate.h;
-      std::printf("adrc order %d h %.3g s (wo h %.2g): max |y_float - y_double| = %.3g |r|\n", order, rate.h, wo_h,
-                  err);
-      EXPECT_LE(err, rate.tolerance) << "order " << order << " h " << rate.h;
+      std::printf("%s order %d h %.3g s (wo h %.2g): max |y_float - y_double| = %.3g |r|\n", name, order, rate.h,
+                  wo_h, err);
+      EXPECT_LE(err, rate.tolerance) << name << " order " << order << " h " << rate.h;
     }
   }
 }
+
+TEST(FloatAccuracy, AdrcFollowsDoubleAtEverySampleRate) { check_every_rate<adrc::Adrc>("adrc"); }
+TEST(FloatAccuracy, PidfFollowsDoubleAtEverySampleRate) { check_every_rate<adrc::Pidf>("pidf"); }
+TEST(FloatAccuracy, PidfExactFollowsDoubleAtEverySampleRate) { check_every_rate<adrc::PidfExact>("pidf-exact"); }
 
 /// The command's change over `ticks` ticks of a constant error 1e-6 |r|,
 /// from a steady state with a command of 5 (far from 0, where a float's

@@ -40,7 +40,7 @@ struct VfpBlock<2, 3> {  // the limiter's block: applied command, bounds
 };
 
 template <>
-struct VfpBlock<5, 8> {  // Adrc<float, 1> (z, y_prev, w and its error, 4 coefficients), Pidf<float, 1>
+struct VfpBlock<5, 8> {  // Adrc<float, 1>
   static constexpr bool kAvailable = true;
   template <typename Block>
   static std::array<float, 8> load(const Block& b) {
@@ -54,7 +54,36 @@ struct VfpBlock<5, 8> {  // Adrc<float, 1> (z, y_prev, w and its error, 4 coeffi
 };
 
 template <>
-struct VfpBlock<5, 11> {  // Adrc<float, 2>, Pidf<float, 2>
+struct VfpBlock<5, 9> {  // Pidf<float, 1>
+  static constexpr bool kAvailable = true;
+  template <typename Block>
+  static std::array<float, 9> load(const Block& b) {
+    ADRC_VFP_REG(5); ADRC_VFP_REG(6); ADRC_VFP_REG(7); ADRC_VFP_REG(8); ADRC_VFP_REG(9); ADRC_VFP_REG(10);
+    ADRC_VFP_REG(11); ADRC_VFP_REG(12); ADRC_VFP_REG(13);
+    asm("vldm %9, {%0, %1, %2, %3, %4, %5, %6, %7, %8}"
+        : "=t"(v5), "=t"(v6), "=t"(v7), "=t"(v8), "=t"(v9), "=t"(v10), "=t"(v11), "=t"(v12), "=t"(v13)
+        : "r"(&b), "m"(b));
+    return {v5, v6, v7, v8, v9, v10, v11, v12, v13};
+  }
+};
+
+template <>
+struct VfpBlock<5, 10> {  // Pidf<float, 2>
+  static constexpr bool kAvailable = true;
+  template <typename Block>
+  static std::array<float, 10> load(const Block& b) {
+    ADRC_VFP_REG(5); ADRC_VFP_REG(6); ADRC_VFP_REG(7); ADRC_VFP_REG(8); ADRC_VFP_REG(9); ADRC_VFP_REG(10);
+    ADRC_VFP_REG(11); ADRC_VFP_REG(12); ADRC_VFP_REG(13); ADRC_VFP_REG(14);
+    asm("vldm %10, {%0, %1, %2, %3, %4, %5, %6, %7, %8, %9}"
+        : "=t"(v5), "=t"(v6), "=t"(v7), "=t"(v8), "=t"(v9), "=t"(v10), "=t"(v11), "=t"(v12), "=t"(v13),
+          "=t"(v14)
+        : "r"(&b), "m"(b));
+    return {v5, v6, v7, v8, v9, v10, v11, v12, v13, v14};
+  }
+};
+
+template <>
+struct VfpBlock<5, 11> {  // Adrc<float, 2>
   static constexpr bool kAvailable = true;
   template <typename Block>
   static std::array<float, 11> load(const Block& b) {
