@@ -332,4 +332,74 @@ namespace internal {
 #endif
 }
 
+namespace internal {
+
+/// v saturated to int32; `saturated` is set when that changed v (it is
+/// never cleared here). Compares the upper word with the sign of the lower
+/// one: no branch unless v is out of range.
+constexpr std::int32_t saturate_report(std::int64_t v, bool& saturated) {
+  const auto lo = static_cast<std::int32_t>(static_cast<std::uint32_t>(static_cast<std::uint64_t>(v)));
+  const auto hi = static_cast<std::int32_t>(v >> 32);
+  if (hi == (lo >> 31)) return lo;
+  saturated = true;
+  return hi < 0 ? INT32_MIN : INT32_MAX;
+}
+
+/// x * 2^k exactly in 64 bits (|x| < 2^31, 0 <= k <= 31), without shifting a negative value.
+constexpr std::int64_t times_pow2(std::int32_t x, int k) {
+  return static_cast<std::int64_t>(static_cast<std::uint64_t>(static_cast<std::int64_t>(x)) << k);
+}
+
+}  // namespace internal
+
+/// c * x exactly: round(x * mantissa / 2^shift), ties up, NOT saturated
+/// (|result| < 2^46), for sums that are formed in 64 bits and saturated once.
+///
+/// Scaling and overflow behaviour: the same bits as mul_coefficient()
+/// wherever mul_coefficient() does not saturate. For 17 <= shift <= 46 the
+/// result fits in 31 bits and is mul_coefficient()'s fast path; for
+/// shift > 46 it is 0; for shift <= 16 the 48-bit product is rounded and
+/// shifted in 64 bits (Cortex-M0+: from the two 16x16->32 partial products,
+/// as mul_coefficient_split(), with 64-bit shifts and adds and no 64-bit
+/// multiply).
+[[nodiscard]] constexpr std::int64_t mul_exact(Coefficient c, std::int32_t x) {
+  const int s = c.shift;
+  if (s >= 17) {
+    if (s > 46) return 0;
+    return mul_coefficient(c, x);  // the fast path: no saturation possible
+  }
+#if defined(__ARM_ARCH_6M__) || defined(ADRC_Q15_SPLIT_MULTIPLY)
+  const std::int32_t m = c.mantissa;
+  const std::int32_t a = m * (x >> 16);
+  const std::int32_t b = m * static_cast<std::int32_t>(static_cast<std::uint32_t>(x) & 0xFFFFU);
+  // m x = a 2^16 + b exactly; round(m x / 2^s) = a 2^(16-s) + round(b / 2^s),
+  // |b| < 2^31 - 2^15 so b + 2^(s-1) cannot overflow.
+  const std::int32_t low = s == 0 ? b : (b + (std::int32_t{1} << (s - 1))) >> s;
+  return internal::times_pow2(a, 16 - s) + low;
+#else
+  const std::int64_t p = static_cast<std::int64_t>(x) * c.mantissa;
+  if (s == 0) return p;
+  return (p + (std::int64_t{1} << (s - 1))) >> s;
+#endif
+}
+
+/// The same for a 64-bit x with |x| < 2^40 (a difference or sum of states
+/// that may leave the int32 range): mul_exact(c, int32 x) when x fits, else
+/// the full 64-bit product (|m x| < 2^55; a library call on the Cortex-M0+,
+/// taken only for such x).
+[[nodiscard]] constexpr std::int64_t mul_exact(Coefficient c, std::int64_t x) {
+  if (x >= INT32_MIN && x <= INT32_MAX) return mul_exact(c, static_cast<std::int32_t>(x));
+  const std::int64_t p = x * c.mantissa;
+  if (c.shift == 0) return p;
+  return (p + (std::int64_t{1} << (c.shift - 1))) >> c.shift;
+}
+
+/// Wide coefficient times a state-format x, exact: round(x m / 2^shift),
+/// ties up, NOT saturated (|m x| < 2^62: one SMULL on the Cortex-M4).
+[[nodiscard]] constexpr std::int64_t mul_exact(WideCoefficient c, std::int32_t x) {
+  const std::int64_t p = static_cast<std::int64_t>(x) * c.mantissa;
+  if (c.shift == 0) return p;
+  return (p + (std::int64_t{1} << (c.shift - 1))) >> c.shift;
+}
+
 }  // namespace adrc

@@ -65,6 +65,11 @@ constexpr Status check_coefficients(const Q15AdrcCoefficients<Order>& c) {
                   coefficient_in_format(c.kr) && coefficient_in_format(c.kv);
   if (!ok) return Status::kQ15CoefficientOverflow;
   if (c.tau_exp > 12) return Status::kQ15StateOverflow;
+  // c1 tau and c2 tau (the disturbance's weight in the observer) keep the
+  // mantissa with the shift reduced by tau_exp: it must stay >= 0.
+  if (!disturbance_weight_in_format(c.c1, c.tau_exp) || (Order == 2 && !disturbance_weight_in_format(c.c2, c.tau_exp))) {
+    return Status::kQ15CoefficientOverflow;
+  }
   return limits_in_format(c.limits, kStateFracBits) ? Status::kOk : Status::kInvalidLimits;
 }
 
@@ -140,6 +145,18 @@ constexpr Q15 command_to_q15(std::int32_t u, int frac_bits) {
 }  // namespace internal
 
 /// Q15 ADRC of order 1 or 2. Same calling rules as the floating-point Adrc.
+///
+/// Feed-forward: u_ff is added to the command before limiting, and the
+/// observer is fed the command the control law is responsible for,
+/// u_model = u_applied - u_ff (a constant u_ff then leaves the steady state
+/// at y = r, and ADRC + u_ff equals PIDF + u_ff).
+///
+/// Saturation report: saturated() is a sticky flag, set when a state (x1,
+/// x2, w, the observer's internal prediction) or u_model saturated to its
+/// int32 range in a tick or in a call that moves a state (retune(),
+/// set_applied_command()); the command limits acting, or the unlimited
+/// command exceeding the state format before it is limited, do not set it.
+/// clear_saturation() clears it; configure() too.
 template <int Order>
 class Q15Adrc {
   static_assert(Order == 1 || Order == 2, "ADRC order must be 1 or 2");
@@ -148,7 +165,7 @@ class Q15Adrc {
   using Coefficients = Q15AdrcCoefficients<Order>;
 
   /// Takes a design from design_q15_adrc(); a failed design is refused with
-  /// its status and nothing changes. Resets the state.
+  /// its status and nothing changes. Resets the state and the saturation flag.
   [[nodiscard]] constexpr Status configure(const Q15Design<Coefficients>& design) {
     const Status status = internal::check_design(design);
     if (status != Status::kOk) return status;
@@ -156,13 +173,17 @@ class Q15Adrc {
     x_ = {};
     w_ = 0;
     u_applied_ = 0;
+    u_model_ = 0;
     r_last_ = 0;
     mode_ = Mode::kAutomatic;
+    saturated_ = false;
     return Status::kOk;
   }
 
   /// New coefficients while running: w is preset so that the command at the
-  /// last reference and the current estimate does not change.
+  /// last reference and the current estimate does not change (u_model, the
+  /// command without the last u_ff, is what the new w reproduces, so the
+  /// change is bumpless with u_ff active too).
   [[nodiscard]] constexpr Status retune(const Q15Design<Coefficients>& design) {
     const Status status = internal::check_design(design);
     if (status != Status::kOk) return status;
@@ -171,45 +192,76 @@ class Q15Adrc {
     return Status::kOk;
   }
 
-  /// One tick: returns the applied command (Q15 of U). u_ff is added before limiting.
+  /// One tick: returns the applied command (Q15 of U). u_ff is added before
+  /// limiting; the observer sees the limited command minus u_ff.
+  ///
+  /// Scaling and overflow behaviour: every product is exact (mul_exact(),
+  /// rounded to nearest, ties up); each state's new value is summed in 64
+  /// bits and saturated once (saturate_report(): sets saturated()). The
+  /// disturbance term enters the observer through c1 tau and c2 tau (the
+  /// same mantissas, shifts reduced by tau_exp), so tau w is never formed in
+  /// 32 bits. The command kr (r - x1) - kv x2 + tau w + u_ff is summed
+  /// exactly in 64 bits, saturated to the state format's int32 range (the
+  /// limits lie inside it, so this changes no limited value) and limited.
   constexpr Q15 step(Q15 r, Q15 y, Q15 u_ff = Q15{}) {
     const std::int32_t sy = q15_to_state(y.raw());
     r_last_ = r.raw();
     if (mode_ == Mode::kManual) return step_manual(sy);
-    const std::int32_t q = state_sub(u_applied_, internal::scale_pow2(w_, exp_[0]));
-    std::int32_t p1 = state_add(x_[0], mul_coefficient(k_[kC1], q));
+    bool sat = false;
+    const Coefficient c1 = k_[kC1];
+    const Coefficient c1w{c1.mantissa, w_shift_[0]};  // c1 tau
+    std::int64_t p = static_cast<std::int64_t>(x_[0]) + mul_exact(c1, u_model_) - mul_exact(c1w, w_);
     if constexpr (Order == 2) {
-      p1 = state_add(p1, mul_coefficient(k_[kA12], x_[1]));
-      x_[1] = state_add(x_[1], mul_coefficient(k_[kC2], q));
+      p += mul_exact(k_[kA12], x_[1]);
+      const Coefficient c2 = k_[kC2];
+      const Coefficient c2w{c2.mantissa, w_shift_[1]};  // c2 tau
+      x_[1] = internal::saturate_report(
+          static_cast<std::int64_t>(x_[1]) + mul_exact(c2, u_model_) - mul_exact(c2w, w_), sat);
     }
-    const std::int32_t e = state_sub(sy, p1);
-    x_[0] = state_add(p1, mul_coefficient(k_[kL1], e));
-    if constexpr (Order == 2) x_[1] = state_add(x_[1], mul_coefficient(k_[kL2], e));
-    w_ = state_sub(w_, mul_coefficient(k_[kLw], e));
-    const std::int32_t u = state_add(state_add(command_without_w(r.raw()), internal::scale_pow2(w_, exp_[0])),
-                                     q15_to_state(u_ff.raw()));
-    u_applied_ = internal::limit_command(u, u_applied_, limits_);
+    const std::int32_t p1 = internal::saturate_report(p, sat);
+    const std::int64_t e = static_cast<std::int64_t>(sy) - p1;  // |e| < 3 2^30: 64 bits
+    x_[0] = internal::saturate_report(p1 + mul_exact(k_[kL1], e), sat);
+    if constexpr (Order == 2) x_[1] = internal::saturate_report(x_[1] + mul_exact(k_[kL2], e), sat);
+    w_ = internal::saturate_report(w_ - mul_exact(k_[kLw], e), sat);
+    const std::int32_t ff = q15_to_state(u_ff.raw());
+    const std::int64_t u = command_without_w(r.raw()) + internal::times_pow2(w_, exp_[0]) + ff;
+    u_applied_ = internal::limit_command(internal::saturate_i32(u), u_applied_, limits_);
+    // |u_applied| <= 2^30 and |ff| <= 2^30 with u_max, ff < 2^30: the difference fits.
+    u_model_ = u_applied_ - ff;
+    saturated_ = saturated_ || sat;
     return applied_command();
   }
 
-  /// The command really applied last tick (external limit).
-  constexpr void set_applied_command(Q15 u) { u_applied_ = q15_to_state(u.raw()); }
+  /// The command really applied last tick (external limit): u_model moves
+  /// by the same amount (the last tick's u_ff stays what it was).
+  constexpr void set_applied_command(Q15 u) {
+    const std::int32_t applied = q15_to_state(u.raw());
+    u_model_ = internal::saturate_report(static_cast<std::int64_t>(u_model_) + applied - u_applied_, saturated_);
+    u_applied_ = applied;
+  }
 
-  /// Manual mode: step() applies u (magnitude-limited) and presets the observer.
+  /// Manual mode: step() applies u (magnitude-limited) and presets the
+  /// observer; there is no u_ff in manual mode (u_model = u).
   constexpr void set_manual(Q15 u) {
     mode_ = Mode::kManual;
     u_applied_ = internal::clamp_command(q15_to_state(u.raw()), limits_);
+    u_model_ = u_applied_;
   }
   constexpr void set_automatic() { mode_ = Mode::kAutomatic; }
   [[nodiscard]] constexpr Mode mode() const { return mode_; }
 
-  /// Presets the observer for a bumpless start at y0 with command u0.
+  /// Presets the observer for a bumpless start at y0 with command u0 (no u_ff).
   constexpr void preset(Q15 y0, Q15 u0) {
     x_[0] = q15_to_state(y0.raw());
     if constexpr (Order == 2) x_[1] = 0;
     u_applied_ = q15_to_state(u0.raw());
-    w_ = u_applied_ >> exp_[0];
+    u_model_ = u_applied_;
+    w_ = u_model_ >> exp_[0];
   }
+
+  /// True when a state saturated since configure() or clear_saturation().
+  [[nodiscard]] constexpr bool saturated() const { return saturated_; }
+  constexpr void clear_saturation() { saturated_ = false; }
 
   /// The applied command rounded to Q15 (what step() returned).
   [[nodiscard]] constexpr Q15 applied_command() const { return internal::command_to_q15(u_applied_, kStateFracBits); }
@@ -220,6 +272,8 @@ class Q15Adrc {
     return 0;
   }
   [[nodiscard]] constexpr std::int32_t w() const { return w_; }
+  /// The command the observer uses: the limited command minus the last tick's u_ff.
+  [[nodiscard]] constexpr std::int32_t model_command() const { return u_model_; }
   /// The coefficients in use (the slots order 1 does not use read 0).
   [[nodiscard]] constexpr Coefficients coefficients() const {
     Coefficients c;
@@ -236,9 +290,10 @@ class Q15Adrc {
     // Limits may have changed (retune) or set_applied_command() reported a
     // value outside them since set_manual(): the output obeys the limits in force.
     u_applied_ = internal::clamp_command(u_applied_, limits_);
+    u_model_ = u_applied_;
     x_[0] = sy;
     if constexpr (Order == 2) x_[1] = 0;
-    w_ = u_applied_ >> exp_[0];
+    w_ = u_model_ >> exp_[0];
     return applied_command();
   }
 
@@ -252,29 +307,48 @@ class Q15Adrc {
     k_.pack(c, kSlots);
     exp_[0] = c.tau_exp;
     if constexpr (Order == 2) exp_[1] = c.sigma_exp;
+    // check_coefficients() guarantees c1.shift, c2.shift >= tau_exp (or a zero mantissa).
+    w_shift_[0] = internal::disturbance_shift(c.c1, c.tau_exp);
+    if constexpr (Order == 2) w_shift_[1] = internal::disturbance_shift(c.c2, c.tau_exp);
     limits_ = c.limits;
   }
-  constexpr std::int32_t command_without_w(std::int16_t r) const {
-    std::int32_t u = mul_coefficient(k_[kKr], state_sub(q15_to_state(r), x_[0]));
-    if constexpr (Order == 2) u = state_sub(u, mul_coefficient(k_[kKv], x_[1]));
+  /// kr (r - x1) - kv x2, exact in 64 bits.
+  constexpr std::int64_t command_without_w(std::int16_t r) const {
+    std::int64_t u = mul_exact(k_[kKr], static_cast<std::int64_t>(q15_to_state(r)) - x_[0]);
+    if constexpr (Order == 2) u -= mul_exact(k_[kKv], x_[1]);
     return u;
   }
   constexpr void preset_disturbance(std::int16_t r) {
-    const std::int32_t rest = state_sub(u_applied_, command_without_w(r));
-    w_ = rest >> exp_[0];
+    const std::int64_t rest = u_model_ - command_without_w(r);
+    w_ = internal::saturate_report(rest >> exp_[0], saturated_);
   }
 
   std::array<std::int32_t, Order> x_{};  // x1, then x2 (order 2)
   std::int32_t w_ = 0;
   std::int32_t u_applied_ = 0;  // limited command, state format
+  std::int32_t u_model_ = 0;    // u_applied - u_ff of the last tick, state format: what the observer sees
   internal::PackedCoefficients<Order == 1 ? 4U : 8U> k_{};
   Q15Limits limits_{};
   std::int16_t r_last_ = 0;
   std::array<std::uint8_t, Order> exp_{};  // tau_exp, then sigma_exp (order 2)
+  std::array<std::uint8_t, Order> w_shift_{};  // shifts of c1 tau, c2 tau (order 2)
   Mode mode_ = Mode::kAutomatic;
+  bool saturated_ = false;
 };
 
 /// Q15 PIDF of order 1 (PI, first-order filter) or 2 (PID, second-order filter).
+///
+/// The integrator is 64 bits wide (command format, range +-2^kIntegralBits):
+/// with tracking it holds u_applied - u_ff - (kp b r - kp yf - kd yf'),
+/// which a 32-bit word cannot hold when kd yf' is large (docs/fixed-point.md).
+///
+/// Saturation report: saturated() is a sticky flag, set when a state (yf,
+/// v = yf'/(Y sigma), the stored error) saturated to its int32 range, or the
+/// integrator to +-2^kIntegralBits (only without tracking: with it, it
+/// stays below 3 2^46 + 2^31), in a tick or in retune() / set_applied_command(); the command
+/// limits acting, or the unlimited command exceeding the command format
+/// before it is limited, do not set it. clear_saturation() clears it;
+/// configure() too.
 template <int Order>
 class Q15Pidf {
   static_assert(Order == 1 || Order == 2, "PIDF order must be 1 or 2");
@@ -292,51 +366,63 @@ class Q15Pidf {
     r_last_ = 0;
     resume_ = false;
     mode_ = Mode::kAutomatic;
+    saturated_ = false;
     return Status::kOk;
   }
 
   /// New coefficients while running; the integrator absorbs the change of
-  /// the proportional and derivative terms at the last reference.
+  /// the proportional and derivative terms at the last reference (u_ff is
+  /// outside the integrator and needs nothing).
   [[nodiscard]] constexpr Status retune(const Q15Design<Coefficients>& design) {
     const Status status = internal::check_design(design);
     if (status != Status::kOk) return status;
-    const std::int32_t before = proportional(r_last_);
+    const std::int64_t before = proportional(r_last_);
     // A new command_exp changes the command format: carry the command terms over.
     const int d = command_exp_ - design.coefficients.command_exp;
     load(design.coefficients);
-    u_applied_ = internal::rescale_command(u_applied_, d);
-    integral_ = state_add(internal::rescale_command(integral_, d),
-                          state_sub(internal::rescale_command(before, d), proportional(r_last_)));
+    u_applied_ = internal::saturate_report(rescale(u_applied_, d), saturated_);
+    integral_ = saturate_integral(rescale(integral_, d) + rescale(before, d) - proportional(r_last_), saturated_);
     return Status::kOk;
   }
 
+  /// One tick. Scaling and overflow behaviour: every product is exact
+  /// (mul_exact()); each state's new value is summed in 64 bits and
+  /// saturated once (saturate_report(): sets saturated()). The command
+  /// kp b r - kp yf - kd yf' + I + u_ff is summed exactly in 64 bits,
+  /// saturated to int32 and limited; tracking adds u_applied - u with the
+  /// exact u, so the integrator holds u_applied - u_ff - (P and D terms).
   constexpr Q15 step(Q15 r, Q15 y, Q15 u_ff = Q15{}) {
     const std::int32_t sy = q15_to_state(y.raw());
     const std::int32_t sr = q15_to_state(r.raw());
-    const std::int32_t e = state_sub(sy, f_[0]);
+    bool sat = false;
     if constexpr (Order == 1) {
-      f_[0] = state_add(f_[0], mul_coefficient(k_[kFb], e));
+      // yf + fb (y - yf) with 0 < fb < 1 stays between yf and y: in [-1, 1).
+      f_[0] = internal::saturate_report(f_[0] + mul_exact(k_[kFb], state_sub(sy, f_[0])), sat);
     } else {
-      const std::int32_t yf = state_add(state_add(f_[0], mul_coefficient(k_[kFb], e)), mul_coefficient(k_[kA01], f_[1]));
-      f_[1] = state_add(state_add(f_[1], mul_coefficient(k_[kA11m1], f_[1])), mul_coefficient(k_[kB1], e));
-      f_[0] = yf;
+      const std::int64_t e = static_cast<std::int64_t>(sy) - f_[0];
+      const std::int64_t yf = f_[0] + mul_exact(k_[kFb], e) + mul_exact(k_[kA01], f_[1]);
+      f_[1] = internal::saturate_report(f_[1] + mul_exact(k_[kA11m1], f_[1]) + mul_exact(k_[kB1], e), sat);
+      f_[0] = internal::saturate_report(yf, sat);
     }
     r_last_ = r.raw();
-    const std::int32_t error = state_sub(sr, f_[0]);
-    if (mode_ == Mode::kManual) return step_manual(error);
-    const std::int32_t p = proportional(r.raw());
+    const std::int64_t error = static_cast<std::int64_t>(sr) - f_[0];
+    if (mode_ == Mode::kManual) return step_manual(error, sat);
+    const std::int64_t p = proportional(r.raw());
     // Trapezoidal integration: kih = ki h Y / (2 U) times e(k) + e(k-1).
-    const std::int32_t di = mul_coefficient(k_[kKih], state_add(error, e_prev_));
-    e_prev_ = error;
+    const std::int64_t di = mul_exact(k_[kKih], error + e_prev_);
+    e_prev_ = internal::saturate_report(error, sat);
+    std::int64_t integral = integral_;
     if (resume_) {  // first automatic tick: continue from the manual command
-      integral_ = state_sub(state_sub(u_applied_, p), di);
+      integral = u_applied_ - p - di;
       resume_ = false;
     }
-    integral_ = state_add(integral_, di);
-    const std::int32_t u = state_add(state_add(p, integral_), to_command(u_ff.raw()));
-    u_applied_ = internal::limit_command(u, u_applied_, limits_);
+    integral += di;
+    const std::int64_t u = p + integral + to_command(u_ff.raw());
+    u_applied_ = internal::limit_command(internal::saturate_i32(u), u_applied_, limits_);
     // Tracking: the integrator absorbs exactly what the limits removed.
-    if (tracking_) integral_ = state_add(integral_, state_sub(u_applied_, u));
+    if (tracking_) integral += u_applied_ - u;
+    integral_ = saturate_integral(integral, sat);
+    saturated_ = saturated_ || sat;
     return applied_command();
   }
 
@@ -344,7 +430,9 @@ class Q15Pidf {
   /// the integrator follows it.
   constexpr void set_applied_command(Q15 u) {
     const std::int32_t applied = to_command(u.raw());
-    if (tracking_) integral_ = state_add(integral_, state_sub(applied, u_applied_));
+    if (tracking_) {
+      integral_ = saturate_integral(integral_ + applied - u_applied_, saturated_);
+    }
     u_applied_ = applied;
   }
   constexpr void set_manual(Q15 u) {
@@ -353,6 +441,10 @@ class Q15Pidf {
   }
   constexpr void set_automatic() { mode_ = Mode::kAutomatic; }
   [[nodiscard]] constexpr Mode mode() const { return mode_; }
+
+  /// True when a state saturated since configure() or clear_saturation().
+  [[nodiscard]] constexpr bool saturated() const { return saturated_; }
+  constexpr void clear_saturation() { saturated_ = false; }
 
   /// The applied command rounded to Q15 (what step() returned).
   [[nodiscard]] constexpr Q15 applied_command() const {
@@ -369,14 +461,27 @@ class Q15Pidf {
     c.limits = limits_;
     return c;
   }
-  [[nodiscard]] constexpr std::int32_t integral() const { return integral_; }
+  /// The integrator, command format, 64 bits (|I| <= 2^kIntegralBits).
+  [[nodiscard]] constexpr std::int64_t integral() const { return integral_; }
+  static constexpr int kIntegralBits = 48;
 
  private:
+  /// The integrator's range: +-2^kIntegralBits. Every product is below 2^46
+  /// in magnitude, so |P| < 3 2^46 and with tracking |I| <= |P| + 2^31 never
+  /// reaches it; 2^kIntegralBits 2^13 (a retune's change of format) and the
+  /// command sum stay far inside int64.
+  static constexpr std::int64_t saturate_integral(std::int64_t v, bool& saturated) {
+    constexpr std::int64_t kMax = std::int64_t{1} << kIntegralBits;
+    if (v > kMax) { saturated = true; return kMax; }
+    if (v < -kMax) { saturated = true; return -kMax; }
+    return v;
+  }
   /// The manual-mode tick, out of line (a rare tick: the automatic path keeps the registers).
-  [[gnu::cold, gnu::noinline]] constexpr Q15 step_manual(std::int32_t error) {
+  [[gnu::cold, gnu::noinline]] constexpr Q15 step_manual(std::int64_t error, bool sat) {
     u_applied_ = internal::clamp_command(u_applied_, limits_);  // as Q15Adrc
-    e_prev_ = error;
+    e_prev_ = internal::saturate_report(error, sat);
     resume_ = true;
+    saturated_ = saturated_ || sat;
     return applied_command();
   }
 
@@ -393,19 +498,25 @@ class Q15Pidf {
     tracking_ = c.tracking;
     limits_ = c.limits;
   }
+  /// v (command format with e fractional bits) to e + d fractional bits,
+  /// exact for d >= 0, rounded to nearest (ties up) for d < 0; 64 bits.
+  static constexpr std::int64_t rescale(std::int64_t v, int d) {
+    if (d >= 0) return v * (std::int64_t{1} << d);  // |v| < 2^49, d <= 13: below 2^62
+    return (v + (std::int64_t{1} << (-d - 1))) >> -d;
+  }
   /// A Q15 command in the command format (exact: command_exp <= 13).
   constexpr std::int32_t to_command(std::int16_t u) const {
     return static_cast<std::int32_t>(u) * (std::int32_t{1} << (kStateFracBits - 15 - command_exp_));
   }
-  /// kp b r - kp yf (- kd yf'), in the command format.
-  constexpr std::int32_t proportional(std::int16_t r) const {
-    std::int32_t p = state_sub(mul_coefficient(k_[kKpb], q15_to_state(r)), mul_coefficient(k_[kKp], f_[0]));
-    if constexpr (Order == 2) p = state_sub(p, mul_coefficient(k_[kKv], f_[1]));
+  /// kp b r - kp yf (- kd yf'), in the command format, exact in 64 bits.
+  constexpr std::int64_t proportional(std::int16_t r) const {
+    std::int64_t p = mul_exact(k_[kKpb], q15_to_state(r)) - mul_exact(k_[kKp], f_[0]);
+    if constexpr (Order == 2) p -= mul_exact(k_[kKv], f_[1]);
     return p;
   }
 
   std::array<std::int32_t, Order> f_{};  // yf, then v = yf' / (Y sigma) (order 2)
-  std::int32_t integral_ = 0;
+  std::int64_t integral_ = 0;  // command format, |I| <= 2^kIntegralBits
   std::int32_t e_prev_ = 0;  // r - yf of the last tick (trapezoid)
   std::int32_t u_applied_ = 0;  // limited command, command format
   internal::PackedCoefficients<Order == 1 ? 4U : 8U> k_{};
@@ -416,6 +527,7 @@ class Q15Pidf {
   bool tracking_ = true;
   bool resume_ = false;
   Mode mode_ = Mode::kAutomatic;
+  bool saturated_ = false;
 };
 
 }  // namespace adrc

@@ -102,6 +102,16 @@ constexpr Status make_q15_limits(const OutputLimits<double>& lim, double u_fs, d
   return Status::kOk;
 }
 
+/// c tau = mantissa / 2^(shift - tau_exp) is a coefficient in format: shift
+/// >= tau_exp, or c = 0.
+constexpr bool disturbance_weight_in_format(const Coefficient& c, int tau_exp) {
+  return c.mantissa == 0 || c.shift >= tau_exp;
+}
+/// The shift of c tau (0 for c = 0).
+constexpr std::uint8_t disturbance_shift(const Coefficient& c, int tau_exp) {
+  return c.mantissa == 0 ? std::uint8_t{0} : static_cast<std::uint8_t>(c.shift - tau_exp);
+}
+
 }  // namespace internal
 
 /// The coefficients of a Q15 ADRC (docs/fixed-point.md has the equations).
@@ -176,6 +186,12 @@ template <int Order>
     c.kr = internal::checked_coefficient(g.k_p * yu / b0, st);
     c.kv = internal::checked_coefficient(g.k_d * yu * sigma / b0, st);
   }
+  // The observer weighs w with c1 tau (and c2 tau): the same mantissas with
+  // the shifts reduced by tau_exp, which must stay >= 0.
+  if (st == Status::kOk && (!internal::disturbance_weight_in_format(c.c1, tau_exp) ||
+                            !internal::disturbance_weight_in_format(c.c2, tau_exp))) {
+    st = Status::kQ15CoefficientOverflow;
+  }
   out.status = st;
   return out;
 }
@@ -217,9 +233,12 @@ template <int Order>
   const double yu = scaling.y_full_scale / scaling.u_full_scale;
   auto& c = out.coefficients;
   c.tracking = anti_windup == AntiWindup::kTracking;
-  // The command terms must hold kp b r, kp yf (|yf| up to 1.25 full scale)
-  // and an integral of up to |kp (b - 1)| + 1 within +-1 of +-2 (kd yf' is
-  // left to the headroom and saturates in extreme transients).
+  // The command format sets the resolution of the command terms; their
+  // range is not its concern (every sum is formed in 64 bits, the
+  // integrator is 64 bits wide, the only 32-bit value in it is the limited
+  // command). It is wide enough that kp b Y / U and kp Y / U are
+  // coefficients (< 32767) with room to spare: kp (b + 1.25) + kp |b - 1|
+  // + 1 full scales, the proportional terms and the steady-state integral.
   const double need = (gains.kp * (gains.b + 1.25) + gains.kp * internal::cabs(gains.b - 1.0) + 1.0) * yu;
   const int command_exp = internal::ceil_log2(need);
   if (command_exp > 13) { out.status = Status::kQ15StateOverflow; return out; }

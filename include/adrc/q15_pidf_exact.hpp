@@ -108,6 +108,16 @@ constexpr Status check_coefficients(const Q15PidfExactCoefficients<Order>& c) {
 }  // namespace internal
 
 /// Q15 exact discrete PID; same calling rules as the other Q15 controllers.
+///
+/// Feed-forward: u_ff is added before limiting and the feed is
+/// v = u_applied - u_ff - fb (the command the law is responsible for, as the
+/// Q15 ADRC's observer sees it), so the two stay equal with u_ff.
+///
+/// Saturation report: saturated() is a sticky flag, set when a state (yf,
+/// yf', the integrator, v) saturated to its int32 range in a tick or in
+/// set_applied_command(); the command limits acting, or the unlimited
+/// command exceeding the command format before it is limited, do not set
+/// it. clear_saturation() clears it; configure() too.
 template <int Order>
 class Q15PidfExact {
   static_assert(Order == 1 || Order == 2, "order must be 1 or 2");
@@ -117,7 +127,7 @@ class Q15PidfExact {
 
   /// Takes a design from design_q15_pidf_exact() (or a set made by hand in
   /// the same formats); anything else is refused with its status and nothing
-  /// changes. Resets the state.
+  /// changes. Resets the state and the saturation flag.
   [[nodiscard]] constexpr Status configure(const Q15Design<Coefficients>& design) {
     const Status status =
         design.status != Status::kOk ? design.status : internal::check_coefficients(design.coefficients);
@@ -126,40 +136,49 @@ class Q15PidfExact {
     yf_ = {};
     integral_ = v_ = u_applied_ = 0;
     mode_ = Mode::kAutomatic;
+    saturated_ = false;
     return Status::kOk;
   }
 
+  /// One tick. Scaling and overflow behaviour: every product is exact
+  /// (mul_exact(), rounded to nearest, ties up); each state's new value is
+  /// summed in 64 bits and saturated once (saturate_report(): sets
+  /// saturated()); the command kr r + I - kp yf - kd yf' + u_ff is summed
+  /// exactly in 64 bits, saturated to int32 and limited.
   constexpr Q15 step(Q15 r, Q15 y, Q15 u_ff = Q15{}) {
     const std::int32_t sy = q15_to_state(y.raw());
+    bool sat = false;
     if (mode_ == Mode::kManual) {
       // set_applied_command() may have reported a value outside the limits
       // since set_manual(): the output obeys the limits in force.
       u_applied_ = internal::clamp_command(u_applied_, c_.limits);
-      yf_[0] = mul_coefficient(c_.inv_dc, sy);
+      yf_[0] = internal::saturate_report(mul_exact(c_.inv_dc, sy), sat);
       if constexpr (Order == 2) yf_[1] = 0;
-      integral_ = state_sub(u_applied_, mul_coefficient(c_.preset, sy));
-      v_ = state_sub(u_applied_, feedback());
+      integral_ = internal::saturate_report(u_applied_ - mul_exact(c_.preset, sy), sat);
+      v_ = internal::saturate_report(u_applied_ - feedback(), sat);
+      saturated_ = saturated_ || sat;
       return applied_command();
     }
     std::array<std::int32_t, Order> next = yf_;
     for (unsigned i = 0; i < static_cast<unsigned>(Order); ++i) {
-      std::int32_t d = state_add(mul_coefficient(c_.bf[i], sy), mul_coefficient(c_.gf[i], v_));
-      for (unsigned j = 0; j < static_cast<unsigned>(Order); ++j) d = state_add(d, mul_coefficient(c_.af[i][j], yf_[j]));
-      next[i] = state_add(next[i], d);
+      std::int64_t d = yf_[i] + mul_exact(c_.bf[i], sy) + mul_exact(c_.gf[i], v_);
+      for (unsigned j = 0; j < static_cast<unsigned>(Order); ++j) d += mul_exact(c_.af[i][j], yf_[j]);
+      next[i] = internal::saturate_report(d, sat);
     }
     yf_ = next;
-    integral_ = state_sub(state_add(integral_, mul_coefficient(c_.gi, v_)), mul_coefficient(c_.ki_h, yf_[0]));
-    const std::int32_t fb = feedback();
-    const std::int32_t u =
-        state_add(state_add(mul_coefficient(c_.kr, q15_to_state(r.raw())), fb), to_command(u_ff.raw()));
-    u_applied_ = internal::limit_command(u, u_applied_, c_.limits);
-    v_ = state_sub(u_applied_, fb);
+    integral_ = internal::saturate_report(integral_ + mul_exact(c_.gi, v_) - mul_exact(c_.ki_h, yf_[0]), sat);
+    const std::int64_t fb = feedback();
+    const std::int32_t ff = to_command(u_ff.raw());
+    const std::int64_t u = mul_exact(c_.kr, q15_to_state(r.raw())) + fb + ff;
+    u_applied_ = internal::limit_command(internal::saturate_i32(u), u_applied_, c_.limits);
+    v_ = internal::saturate_report(u_applied_ - ff - fb, sat);
+    saturated_ = saturated_ || sat;
     return applied_command();
   }
 
   constexpr void set_applied_command(Q15 u) {
     const std::int32_t applied = to_command(u.raw());
-    v_ = state_add(v_, state_sub(applied, u_applied_));
+    v_ = internal::saturate_report(static_cast<std::int64_t>(v_) + applied - u_applied_, saturated_);
     u_applied_ = applied;
   }
   constexpr void set_manual(Q15 u) {
@@ -171,14 +190,18 @@ class Q15PidfExact {
     return internal::command_to_q15(u_applied_, kStateFracBits - c_.command_exp);
   }
 
+  /// True when a state saturated since configure() or clear_saturation().
+  [[nodiscard]] constexpr bool saturated() const { return saturated_; }
+  constexpr void clear_saturation() { saturated_ = false; }
+
  private:
   constexpr std::int32_t to_command(std::int16_t u) const {
     return static_cast<std::int32_t>(u) * (std::int32_t{1} << (kStateFracBits - 15 - c_.command_exp));
   }
-  /// I - kp yf (- kd yf'): the command without the reference feedthrough.
-  constexpr std::int32_t feedback() const {
-    std::int32_t fb = state_sub(integral_, mul_coefficient(c_.kp, yf_[0]));
-    if constexpr (Order == 2) fb = state_sub(fb, mul_coefficient(c_.kd, yf_[1]));
+  /// I - kp yf (- kd yf'): the command without the reference feedthrough, exact in 64 bits.
+  constexpr std::int64_t feedback() const {
+    std::int64_t fb = integral_ - mul_exact(c_.kp, yf_[0]);
+    if constexpr (Order == 2) fb -= mul_exact(c_.kd, yf_[1]);
     return fb;
   }
 
@@ -188,6 +211,7 @@ class Q15PidfExact {
   std::int32_t u_applied_ = 0;            // command format
   Coefficients c_{};
   Mode mode_ = Mode::kAutomatic;
+  bool saturated_ = false;
 };
 
 }  // namespace adrc

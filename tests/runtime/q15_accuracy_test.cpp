@@ -157,7 +157,7 @@ TEST(Q15DeadBand, OneLsbErrorKeepsIntegrating) {
   adrc::Q15Adrc<1> adrc1;
   ASSERT_EQ(adrc1.configure(adrc::design_q15_adrc<1>(d, h, scaling)), adrc::Status::kOk);
   const adrc::Q15 r = adrc::Q15::from_raw(1), y = adrc::Q15::from_raw(0);  // the plant does not move
-  const std::int32_t i0 = pidf.integral();
+  const std::int64_t i0 = pidf.integral();
   adrc::Q15 u_pidf{}, u_adrc{};
   std::int32_t w_half = 0;
   for (int k = 0; k < 20000; ++k) {
