@@ -383,10 +383,10 @@ constexpr std::int64_t times_pow2(std::int32_t x, int k) {
 #endif
 }
 
-/// The same for a 64-bit x with |x| < 2^40 (a difference or sum of states
-/// that may leave the int32 range): mul_exact(c, int32 x) when x fits, else
-/// the full 64-bit product (|m x| < 2^55; a library call on the Cortex-M0+,
-/// taken only for such x).
+/// The same for a 64-bit x with |x| <= 2^47 (a difference or sum of
+/// states that may leave the int32 range): mul_exact(c, int32 x) when x
+/// fits, else the full 64-bit product (|m x| < 2^62; a library call on the
+/// Cortex-M0+, taken only for such x).
 [[nodiscard]] constexpr std::int64_t mul_exact(Coefficient c, std::int64_t x) {
   if (x >= INT32_MIN && x <= INT32_MAX) return mul_exact(c, static_cast<std::int32_t>(x));
   const std::int64_t p = x * c.mantissa;
@@ -401,5 +401,34 @@ constexpr std::int64_t times_pow2(std::int32_t x, int k) {
   if (c.shift == 0) return p;
   return (p + (std::int64_t{1} << (c.shift - 1))) >> c.shift;
 }
+
+/// The same for a 64-bit x with |x| <= 2^47: mul_exact(c, int32 x) when x
+/// fits, else from x = xh 2^16 + xl (0 <= xl < 2^16): A = m xh (|A| < 2^62),
+/// B = m xl (|B| < 2^47), and for shift s >= 16
+/// round(m x / 2^s) = (A + ((B + 2^(s-1)) >> 16)) >> (s - 16) exactly. For
+/// s < 16 (a gain above 2^15 times a value beyond int32: no design makes
+/// one) the result saturates at +-2^62.
+[[nodiscard]] constexpr std::int64_t mul_exact(WideCoefficient c, std::int64_t x) {
+  if (x >= INT32_MIN && x <= INT32_MAX) return mul_exact(c, static_cast<std::int32_t>(x));
+  const std::int64_t a = (x >> 16) * c.mantissa;
+  const std::int64_t b = (x & 0xFFFF) * c.mantissa;
+  const int s = c.shift;
+  if (s >= 16) return (a + ((b + (std::int64_t{1} << (s - 1))) >> 16)) >> (s - 16);
+  constexpr std::int64_t kMax = std::int64_t{1} << 62;
+  const int up = 16 - s;
+  if (a > (kMax >> up)) return kMax;
+  if (a < -(kMax >> up)) return -kMax;
+  return a * (std::int64_t{1} << up) + (s == 0 ? b : (b + (std::int64_t{1} << (s - 1))) >> s);
+}
+
+namespace internal {
+/// v clamped to +-2^bits; `saturated` is set when that changed v.
+constexpr std::int64_t saturate_report_wide(std::int64_t v, int bits, bool& saturated) {
+  const std::int64_t max = std::int64_t{1} << bits;
+  if (v > max) { saturated = true; return max; }
+  if (v < -max) { saturated = true; return -max; }
+  return v;
+}
+}  // namespace internal
 
 }  // namespace adrc

@@ -343,7 +343,7 @@ class Q15Adrc {
 /// which a 32-bit word cannot hold when kd yf' is large (docs/fixed-point.md).
 ///
 /// Saturation report: saturated() is a sticky flag, set when a state (yf,
-/// v = yf'/(Y sigma), the stored error) saturated to its int32 range, or the
+/// v = yf'/(Y sigma)) saturated to its int32 range, or the
 /// integrator to +-2^kIntegralBits (only without tracking: with it, it
 /// stays below 3 2^46 + 2^31), in a tick or in retune() / set_applied_command(); the command
 /// limits acting, or the unlimited command exceeding the command format
@@ -410,7 +410,7 @@ class Q15Pidf {
     const std::int64_t p = proportional(r.raw());
     // Trapezoidal integration: kih = ki h Y / (2 U) times e(k) + e(k-1).
     const std::int64_t di = mul_exact(k_[kKih], error + e_prev_);
-    e_prev_ = internal::saturate_report(error, sat);
+    e_prev_ = error;
     std::int64_t integral = integral_;
     if (resume_) {  // first automatic tick: continue from the manual command
       integral = u_applied_ - p - di;
@@ -479,7 +479,7 @@ class Q15Pidf {
   /// The manual-mode tick, out of line (a rare tick: the automatic path keeps the registers).
   [[gnu::cold, gnu::noinline]] constexpr Q15 step_manual(std::int64_t error, bool sat) {
     u_applied_ = internal::clamp_command(u_applied_, limits_);  // as Q15Adrc
-    e_prev_ = internal::saturate_report(error, sat);
+    e_prev_ = error;
     resume_ = true;
     saturated_ = saturated_ || sat;
     return applied_command();
@@ -517,7 +517,7 @@ class Q15Pidf {
 
   std::array<std::int32_t, Order> f_{};  // yf, then v = yf' / (Y sigma) (order 2)
   std::int64_t integral_ = 0;  // command format, |I| <= 2^kIntegralBits
-  std::int32_t e_prev_ = 0;  // r - yf of the last tick (trapezoid)
+  std::int64_t e_prev_ = 0;  // r - yf of the last tick (trapezoid): |r - yf| < 3 2^30, 64 bits
   std::int32_t u_applied_ = 0;  // limited command, command format
   internal::PackedCoefficients<Order == 1 ? 4U : 8U> k_{};
   Q15Limits limits_{};

@@ -114,8 +114,8 @@ constexpr Status check_coefficients(const Q15PidfExactCoefficients<Order>& c) {
 /// Q15 ADRC's observer sees it), so the two stay equal with u_ff.
 ///
 /// Saturation report: saturated() is a sticky flag, set when a state (yf,
-/// yf', the integrator, v) saturated to its int32 range in a tick or in
-/// set_applied_command(); the command limits acting, or the unlimited
+/// yf', the integrator) saturated to its int32 range, or v (64 bits) to
+/// +-2^kFeedBits, in a tick or in set_applied_command(); the command limits acting, or the unlimited
 /// command exceeding the command format before it is limited, do not set
 /// it. clear_saturation() clears it; configure() too.
 template <int Order>
@@ -134,7 +134,8 @@ class Q15PidfExact {
     if (status != Status::kOk) return status;
     c_ = design.coefficients;
     yf_ = {};
-    integral_ = v_ = u_applied_ = 0;
+    integral_ = u_applied_ = 0;
+    v_ = 0;
     mode_ = Mode::kAutomatic;
     saturated_ = false;
     return Status::kOk;
@@ -155,7 +156,7 @@ class Q15PidfExact {
       yf_[0] = internal::saturate_report(mul_exact(c_.inv_dc, sy), sat);
       if constexpr (Order == 2) yf_[1] = 0;
       integral_ = internal::saturate_report(u_applied_ - mul_exact(c_.preset, sy), sat);
-      v_ = internal::saturate_report(u_applied_ - feedback(), sat);
+      v_ = saturate_v(u_applied_ - feedback(), sat);
       saturated_ = saturated_ || sat;
       return applied_command();
     }
@@ -171,14 +172,14 @@ class Q15PidfExact {
     const std::int32_t ff = to_command(u_ff.raw());
     const std::int64_t u = mul_exact(c_.kr, q15_to_state(r.raw())) + fb + ff;
     u_applied_ = internal::limit_command(internal::saturate_i32(u), u_applied_, c_.limits);
-    v_ = internal::saturate_report(u_applied_ - ff - fb, sat);
+    v_ = saturate_v(u_applied_ - ff - fb, sat);
     saturated_ = saturated_ || sat;
     return applied_command();
   }
 
   constexpr void set_applied_command(Q15 u) {
     const std::int32_t applied = to_command(u.raw());
-    v_ = internal::saturate_report(static_cast<std::int64_t>(v_) + applied - u_applied_, saturated_);
+    v_ = saturate_v(v_ + applied - u_applied_, saturated_);
     u_applied_ = applied;
   }
   constexpr void set_manual(Q15 u) {
@@ -194,7 +195,18 @@ class Q15PidfExact {
   [[nodiscard]] constexpr bool saturated() const { return saturated_; }
   constexpr void clear_saturation() { saturated_ = false; }
 
+  /// The range of v: +-2^kFeedBits in the command format (64 bits).
+  static constexpr int kFeedBits = 47;
+
  private:
+  /// v = u_a - u_ff - fb is the reference feedthrough minus what the limits
+  /// removed: far outside the command format while a large error is held
+  /// at the limits (a full-scale step of y saturated a 32-bit v within 17
+  /// ticks). |fb| < 2^31 + 2^47 for any state, so |v| <= 2^kFeedBits is
+  /// reached only with coefficient sets no design makes.
+  static constexpr std::int64_t saturate_v(std::int64_t v, bool& saturated) {
+    return internal::saturate_report_wide(v, kFeedBits, saturated);
+  }
   constexpr std::int32_t to_command(std::int16_t u) const {
     return static_cast<std::int32_t>(u) * (std::int32_t{1} << (kStateFracBits - 15 - c_.command_exp));
   }
@@ -207,7 +219,7 @@ class Q15PidfExact {
 
   std::array<std::int32_t, Order> yf_{};  // [yf, (yf')], state format
   std::int32_t integral_ = 0;             // command format
-  std::int32_t v_ = 0;                    // command format
+  std::int64_t v_ = 0;                    // command format, |v| <= 2^kFeedBits
   std::int32_t u_applied_ = 0;            // command format
   Coefficients c_{};
   Mode mode_ = Mode::kAutomatic;

@@ -382,4 +382,195 @@ TEST(Q15Saturation, RandomDesignsFollowDouble) {
   EXPECT_GE(runs, 300);
 }
 
+// ---------------------------------------------------------------------------
+// The saturation report (issue 16, item 3): saturated() is set when a state
+// or an internal sum saturated, never because the command limits act. Each
+// path is forced with a coefficient set made by hand in the documented
+// formats (configure() accepts it) with one coefficient far too large.
+namespace flag {
+
+constexpr double kH = 1e-3;
+constexpr adrc::Q15Scaling kScaling{2.0, 8.0};
+constexpr adrc::Coefficient kHuge{32767, 0};          // 32767: saturates any product it is in
+constexpr adrc::Coefficient kOvershoot{31130, 14};  // 1.9: yf + 1.9 (y - yf) leaves +-1 but not +-2
+
+template <int N>
+AdrcDesign design() {
+  return N == 1 ? AdrcDesign{1, 1.0, 10.0, 1.0} : AdrcDesign{2, 5.0, 10.0, 1.0};
+}
+
+const Q15 kPlusOne = Q15::from_raw(32767), kMinusOne = Q15::from_raw(-32768), kZero{};
+
+/// Configures c with d, checks the flag is clear, runs `ticks` ticks of
+/// (r, y, u_ff) and returns saturated(); then checks clear_saturation().
+template <typename Ctrl, typename Design>
+bool saturates(Ctrl& c, const Design& d, Q15 r, Q15 y, Q15 u_ff = Q15{}, int ticks = 3) {
+  EXPECT_EQ(c.configure(d), Status::kOk);
+  EXPECT_FALSE(c.saturated());
+  for (int k = 0; k < ticks; ++k) (void)c.step(r, y, u_ff);
+  const bool s = c.saturated();
+  c.clear_saturation();
+  EXPECT_FALSE(c.saturated());
+  return s;
+}
+
+template <int N>
+void adrc_paths() {
+  const auto base = adrc::design_q15_adrc<N>(design<N>(), kH, kScaling);
+  adrc::Q15Adrc<N> c;
+  EXPECT_FALSE(saturates(c, base, kPlusOne, kMinusOne, kZero, 100)) << "a full-scale error alone";
+  auto d = base;
+  d.coefficients.l1 = kHuge;  // x1 = p + L1 e
+  EXPECT_TRUE(saturates(c, d, kZero, kPlusOne)) << "x1";
+  d = base;
+  d.coefficients.lw = kHuge;  // w = w - lw e
+  EXPECT_TRUE(saturates(c, d, kZero, kPlusOne)) << "w";
+  d = base;
+  d.coefficients.c1 = adrc::Coefficient{32767, d.coefficients.tau_exp};  // the prediction x1 + c1 u - c1 tau w
+  EXPECT_EQ(c.configure(d), Status::kOk);
+  c.set_applied_command(Q15::from_raw(16384));  // u_model = 0.5, w = 0
+  (void)c.step(kZero, kZero);
+  EXPECT_TRUE(c.saturated()) << "prediction";
+  if constexpr (N == 2) {
+    d = base;
+    d.coefficients.l2 = kHuge;  // x2 = x2 + c2 q + l2 e
+    EXPECT_TRUE(saturates(c, d, kZero, kPlusOne)) << "x2";
+  }
+  // retune(): the new w = (u_model - kr (r - x1) + kv x2) / tau beyond int32.
+  d = base;
+  d.coefficients.kr = kHuge;
+  ASSERT_EQ(c.configure(base), Status::kOk);
+  c.preset(kMinusOne, kZero);
+  (void)c.step(kPlusOne, kMinusOne);
+  EXPECT_FALSE(c.saturated());
+  ASSERT_EQ(c.retune(d), Status::kOk);
+  EXPECT_TRUE(c.saturated()) << "retune";
+  // configure() clears the flag.
+  ASSERT_EQ(c.configure(base), Status::kOk);
+  EXPECT_FALSE(c.saturated());
+}
+
+TEST(Q15SaturationFlag, EveryAdrcPathSetsIt) {
+  adrc_paths<1>();
+  adrc_paths<2>();
+}
+
+template <int N>
+void pidf_paths() {
+  const auto base = adrc::design_q15_pidf<N>(design<N>(), kH, kScaling);
+  adrc::Q15Pidf<N> c;
+  EXPECT_FALSE(saturates(c, base, kPlusOne, kMinusOne, kZero, 100)) << "a full-scale error alone";
+  auto d = base;
+  if constexpr (N == 2) {
+    d.coefficients.fb = kHuge;  // yf = yf + fb e + a01 v
+    EXPECT_TRUE(saturates(c, d, kZero, kPlusOne)) << "yf";
+    d = base;
+    d.coefficients.b1 = kHuge;  // v = v + (a11 - 1) v + b1 e
+    EXPECT_TRUE(saturates(c, d, kZero, kPlusOne)) << "v";
+    // The stored error r - yf is 64 bits wide: yf = 1.9 (inside the state
+    // range) and r = -1 give r - yf = -2.9, which a 32-bit word cannot hold.
+    d = base;
+    d.coefficients.fb = kOvershoot;
+    d.coefficients.a01 = d.coefficients.a11m1 = d.coefficients.b1 = adrc::Coefficient{};
+    EXPECT_FALSE(saturates(c, d, kMinusOne, kPlusOne, kZero, 1)) << "e_prev";
+  }
+  // The integrator without tracking winds up to its 64-bit range.
+  d = base;
+  d.coefficients.tracking = false;
+  d.coefficients.kih = kHuge;
+  EXPECT_TRUE(saturates(c, d, kPlusOne, kMinusOne, kZero, 20)) << "integrator";
+  EXPECT_EQ(c.integral(), std::int64_t{1} << adrc::Q15Pidf<N>::kIntegralBits);
+  ASSERT_EQ(c.configure(base), Status::kOk);
+  EXPECT_FALSE(c.saturated());
+}
+
+TEST(Q15SaturationFlag, EveryPidfPathSetsIt) {
+  pidf_paths<1>();
+  pidf_paths<2>();
+}
+
+template <int N>
+void exact_paths() {
+  const auto base = adrc::design_q15_pidf_exact<N>(design<N>(), kH, kScaling);
+  adrc::Q15PidfExact<N> c;
+  EXPECT_FALSE(saturates(c, base, kPlusOne, kMinusOne, kZero, 100)) << "a full-scale error alone";
+  auto d = base;
+  d.coefficients.bf[0] = adrc::WideCoefficient{2147483647, 0};  // yf += (Af - I) yf + bf y + gf v
+  EXPECT_TRUE(saturates(c, d, kZero, kPlusOne)) << "yf";
+  if constexpr (N == 2) {
+    d = base;
+    d.coefficients.bf[1] = adrc::WideCoefficient{2147483647, 0};
+    EXPECT_TRUE(saturates(c, d, kZero, kPlusOne)) << "yf'";
+  }
+  d = base;
+  d.coefficients.ki_h = kHuge;  // I = I + gi v - ki h yf
+  EXPECT_TRUE(saturates(c, d, kZero, kPlusOne, kZero, 20)) << "integrator";
+  // v = u_a - u_ff - fb is 64 bits wide; with kp = 32767 it reaches 2^47.
+  d = base;
+  d.coefficients.kp = kHuge;
+  d.coefficients.bf[0] = adrc::WideCoefficient{2147483647, 31};  // yf follows y at once: kp yf = 2^45
+  EXPECT_TRUE(saturates(c, d, kZero, kPlusOne, kZero, 10)) << "v";
+  d = base;
+  d.coefficients.preset = kHuge;  // manual mode: I = u - preset y
+  EXPECT_EQ(c.configure(d), Status::kOk);
+  c.set_manual(kZero);
+  (void)c.step(kZero, kPlusOne);
+  EXPECT_TRUE(c.saturated()) << "manual preset";
+}
+
+TEST(Q15SaturationFlag, EveryExactPidPathSetsIt) {
+  exact_paths<1>();
+  exact_paths<2>();
+}
+
+// The exact PID's feed v = u_a - u_ff - fb is the reference feedthrough
+// minus what the limits removed: a full-scale step of y held at the limits
+// takes it far outside the command format (before it was 32 bits wide and
+// saturated within 17 ticks; the exact PID then left the ADRC it equals).
+// Open loop: both see the same (r, y); their commands stay within 2 LSB of u
+// for order 1 and 20 LSB for order 2, whose command falls by 2000 LSB per
+// tick once y leaves the rail (the two forms round differently: 14 LSB
+// measured; before the fix 71 LSB for order 1 and 16384 LSB for order 2).
+template <int N>
+void exact_pid_follows_adrc_through_a_held_error() {
+  const adrc::OutputLimits<double> limits{-2.0, 2.0};
+  adrc::Q15Adrc<N> a;
+  adrc::Q15PidfExact<N> e;
+  ASSERT_EQ(a.configure(adrc::design_q15_adrc<N>(design<N>(), kH, kScaling, limits)), Status::kOk);
+  ASSERT_EQ(e.configure(adrc::design_q15_pidf_exact<N>(design<N>(), kH, kScaling, limits)), Status::kOk);
+  int worst = 0;
+  for (int k = 0; k < 3000; ++k) {
+    const Q15 r = Q15::from_raw(16000);
+    // y held at the lower rail for 0.3 s, then back to r along an exponential.
+    const Q15 y = k < 300 ? kMinusOne : Q15::from_double(0.49 * (1.0 - 1.5 * std::exp(-(k - 300) * kH / 0.2)));
+    const Q15 ua = a.step(r, y), ue = e.step(r, y);
+    worst = std::max(worst, std::abs(ua.raw() - ue.raw()));
+  }
+  std::printf("order %d, y held at the rail: max |u_adrc - u_exact| = %d LSB of u\n", N, worst);
+  EXPECT_LE(worst, N == 1 ? 2 : 20);
+  EXPECT_FALSE(a.saturated());
+  EXPECT_FALSE(e.saturated());
+}
+
+TEST(Q15Saturation, ExactPidFollowsAdrcThroughAHeldError) {
+  exact_pid_follows_adrc_through_a_held_error<1>();
+  exact_pid_follows_adrc_through_a_held_error<2>();
+}
+
+// The command limits acting is normal operation: a loop held at a tight
+// limit for seconds, with KP r / b0 far beyond the command's full scale,
+// leaves the flag clear (also checked by every test above through compare()).
+TEST(Q15SaturationFlag, CommandLimitsDoNotSetIt) {
+  adrc::Q15Adrc<2> a;
+  adrc::Q15Pidf<2> p;
+  adrc::Q15PidfExact<2> e;
+  const adrc::OutputLimits<double> tight{-0.5, 0.5};
+  EXPECT_FALSE(saturates(a, adrc::design_q15_adrc<2>(design<2>(), kH, kScaling, tight), kPlusOne, kMinusOne, kZero, 5000));
+  EXPECT_FALSE(saturates(p, adrc::design_q15_pidf<2>(design<2>(), kH, kScaling, tight), kPlusOne, kMinusOne, kZero, 5000));
+  EXPECT_FALSE(
+      saturates(e, adrc::design_q15_pidf_exact<2>(design<2>(), kH, kScaling, tight), kPlusOne, kMinusOne, kZero, 5000));
+}
+
+}  // namespace flag
+
 }  // namespace
