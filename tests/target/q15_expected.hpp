@@ -8,6 +8,6 @@
 #include <cstdint>
 
 namespace adrc::q15_scenarios {
-inline constexpr std::array<std::uint32_t, 6> kExpectedHashes = {0xb4831f0e, 0x6c5871ab, 0x1004f1d2,
-                                                                 0x68912c5d, 0x8fd1db96, 0x4d5482e3};
+inline constexpr std::array<std::uint32_t, 6> kExpectedHashes = {0xa8098fe3, 0x20d28df4, 0x2cce3169,
+                                                                 0x2c118243, 0xc856e021, 0x5858d909};
 }  // namespace adrc::q15_scenarios

@@ -41,7 +41,7 @@ struct Hash {
   }
 };
 
-/// Steps the controller over a scenario mixing set-point steps, ramps, noise,
+/// Steps the controller over a scenario mixing set-point steps, ramps, noise, a feed-forward,
 /// sensor codes stuck at the rails, a manual interval and an external clamp;
 /// hashes every output and the final state.
 template <typename Ctrl>
@@ -61,7 +61,10 @@ std::uint32_t run(Ctrl& c, std::uint32_t seed) {
     if (k >= 1300 && k < 1350) y_in = -32768;  // stuck at the lower rail
     if (k == 2000) c.set_manual(Q15::from_raw(5000));
     if (k == 2200) c.set_automatic();
-    const Q15 u = c.step(Q15::from_raw(static_cast<std::int16_t>(r)), Q15::from_raw(static_cast<std::int16_t>(y_in)));
+    // Feed-forward from tick 800 to 1800 (a step, then a ramp down).
+    const std::int32_t u_ff = k < 800 || k >= 1800 ? 0 : (k < 1300 ? 1500 : 1500 - 4 * (k - 1300));
+    const Q15 u = c.step(Q15::from_raw(static_cast<std::int16_t>(r)), Q15::from_raw(static_cast<std::int16_t>(y_in)),
+                         Q15::from_raw(static_cast<std::int16_t>(u_ff)));
     if (k >= 2500 && k < 2600 && u.raw() > 4000) c.set_applied_command(Q15::from_raw(4000));  // external clamp
     hash.add(u.raw());
   }
