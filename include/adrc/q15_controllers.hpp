@@ -395,11 +395,11 @@ class Q15Pidf {
     const std::int32_t sy = q15_to_state(y.raw());
     const std::int32_t sr = q15_to_state(r.raw());
     bool sat = false;
+    const std::int64_t e = static_cast<std::int64_t>(sy) - f_[0];  // 64 bits: yf may have left +-1 (order 2)
     if constexpr (Order == 1) {
       // yf + fb (y - yf) with 0 < fb < 1 stays between yf and y: in [-1, 1).
-      f_[0] = internal::saturate_report(f_[0] + mul_exact(k_[kFb], state_sub(sy, f_[0])), sat);
+      f_[0] = internal::saturate_report(f_[0] + mul_exact(k_[kFb], e), sat);
     } else {
-      const std::int64_t e = static_cast<std::int64_t>(sy) - f_[0];
       const std::int64_t yf = f_[0] + mul_exact(k_[kFb], e) + mul_exact(k_[kA01], f_[1]);
       f_[1] = internal::saturate_report(f_[1] + mul_exact(k_[kA11m1], f_[1]) + mul_exact(k_[kB1], e), sat);
       f_[0] = internal::saturate_report(yf, sat);

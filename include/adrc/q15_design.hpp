@@ -65,11 +65,12 @@ constexpr Coefficient checked_coefficient(double c, Status& status) {
   return k;
 }
 
-/// The same check for a wide coefficient (31 significant bits).
+/// The same check for a wide coefficient (31 significant bits), which must
+/// stay below 2^15 (adrc/q15_pidf_exact.hpp: the filter's 64-bit sums).
 constexpr WideCoefficient checked_wide_coefficient(double c, Status& status) {
   const WideCoefficient k = make_wide_coefficient(c);
   if (status != Status::kOk || c == 0.0) return k;
-  if (cabs(c) >= 2147483647.0) status = Status::kQ15CoefficientOverflow;
+  if (cabs(c) >= 32767.0) status = Status::kQ15CoefficientOverflow;
   else if (cabs(c) < pow2(-kStateFracBits) || k.mantissa == 0) status = Status::kQ15CoefficientUnderflow;
   return k;
 }

@@ -495,11 +495,11 @@ void exact_paths() {
   adrc::Q15PidfExact<N> c;
   EXPECT_FALSE(saturates(c, base, kPlusOne, kMinusOne, kZero, 100)) << "a full-scale error alone";
   auto d = base;
-  d.coefficients.bf[0] = adrc::WideCoefficient{2147483647, 0};  // yf += (Af - I) yf + bf y + gf v
+  d.coefficients.bf[0] = adrc::WideCoefficient{2147483647, 16};  // yf += (Af - I) yf + bf y + gf v
   EXPECT_TRUE(saturates(c, d, kZero, kPlusOne)) << "yf";
   if constexpr (N == 2) {
     d = base;
-    d.coefficients.bf[1] = adrc::WideCoefficient{2147483647, 0};
+    d.coefficients.bf[1] = adrc::WideCoefficient{2147483647, 16};
     EXPECT_TRUE(saturates(c, d, kZero, kPlusOne)) << "yf'";
   }
   d = base;

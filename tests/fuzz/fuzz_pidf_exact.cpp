@@ -125,7 +125,7 @@ void run_float(FuzzedDataProvider& in) {
 WideCoefficient fuzz_raw_wide_coefficient(FuzzedDataProvider& in) {
   WideCoefficient c;
   c.mantissa = in.ConsumeIntegral<std::int32_t>();
-  c.shift = in.ConsumeIntegralInRange<std::uint8_t>(0, 62);
+  c.shift = in.ConsumeIntegralInRange<std::uint8_t>(16, 62);  // the format: |c| < 2^15
   return c;
 }
 
@@ -146,8 +146,10 @@ Made<adrc::Q15PidfExactCoefficients<N>> fuzz_q15_design(FuzzedDataProvider& in) 
     c.sigma_exp = in.ConsumeIntegral<std::uint8_t>();
     c.command_exp = in.ConsumeIntegralInRange<std::uint8_t>(0, 13);
     c.limits = fuzz_raw_limits(in, adrc::kStateFracBits - c.command_exp);
-    if (broken == Broken::kShift && in.ConsumeBool()) {  // a wide coefficient's shift
-      c.bf[0].shift = in.ConsumeIntegralInRange<std::uint8_t>(63, 255);
+    if (broken == Broken::kShift && in.ConsumeBool()) {  // a wide coefficient's shift: above 62 or below 16
+      c.bf[0].mantissa = c.bf[0].mantissa == 0 ? 1 : c.bf[0].mantissa;
+      c.bf[0].shift = in.ConsumeBool() ? in.ConsumeIntegralInRange<std::uint8_t>(63, 255)
+                                       : in.ConsumeIntegralInRange<std::uint8_t>(0, 15);
     } else {
       break_coefficient(in, broken, *narrow[in.ConsumeIntegralInRange<std::size_t>(0, 6)]);
     }
@@ -199,6 +201,7 @@ void run_q15(FuzzedDataProvider& in) {
   };
   const auto same = [](const Ctrl& a, const model::PidfExact<N>& b) {
     ADRC_FUZZ_CHECK(a.applied_command().raw() == b.out());
+    ADRC_FUZZ_CHECK(a.saturated() == b.saturated);
   };
   configure();
 

@@ -43,6 +43,9 @@ Made<adrc::Q15AdrcCoefficients<N>> fuzz_q15_design(FuzzedDataProvider& in) {
     c.kv = fuzz_raw_coefficient(in);
     c.sigma_exp = in.ConsumeIntegral<std::uint8_t>();
     c.tau_exp = in.ConsumeIntegralInRange<std::uint8_t>(0, 12);
+    // The format: c1 tau and c2 tau are coefficients (shift >= tau_exp).
+    if (c.c1.shift < c.tau_exp) c.c1.shift = c.tau_exp;
+    if (c.c2.shift < c.tau_exp) c.c2.shift = c.tau_exp;
     c.limits = fuzz_raw_limits(in, adrc::kStateFracBits);
     Coefficient* all[] = {&c.a12, &c.c1, &c.c2, &c.l1, &c.l2, &c.lw, &c.kr, &c.kv};
     break_coefficient(in, broken, *all[in.ConsumeIntegralInRange<std::size_t>(0, 7)]);
@@ -66,6 +69,8 @@ void check_same(const adrc::Q15Adrc<N>& c, const model::Adrc<N>& m) {
   ADRC_FUZZ_CHECK(c.x1() == m.x1);
   if (N == 2) ADRC_FUZZ_CHECK(c.x2() == m.x2);
   ADRC_FUZZ_CHECK(c.w() == m.w);
+  ADRC_FUZZ_CHECK(c.model_command() == m.um);
+  ADRC_FUZZ_CHECK(c.saturated() == m.saturated);
   ADRC_FUZZ_CHECK(c.applied_command().raw() == m.out());
 }
 

@@ -82,6 +82,7 @@ template <int N>
 void check_same(const adrc::Q15Pidf<N>& c, const model::Pidf<N>& m) {
   ADRC_FUZZ_CHECK(c.filtered_measurement() == m.yf);
   ADRC_FUZZ_CHECK(c.integral() == m.integral);
+  ADRC_FUZZ_CHECK(c.saturated() == m.saturated);
   ADRC_FUZZ_CHECK(c.applied_command().raw() == m.out());
 }
 

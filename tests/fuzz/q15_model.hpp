@@ -3,8 +3,11 @@
 // compare with adrc::Q15Adrc, adrc::Q15Pidf and adrc::Q15PidfExact bit for bit.
 //
 // Written without the library's helpers: every value is an int64 (products
-// in __int128), every sum is saturated to int32 explicitly, every shift
-// right is a floor division, every rounding is "add half, floor".
+// and sums in __int128, exact), every state is saturated explicitly when it
+// is stored (to int32, or to the documented wider range), every shift right
+// is a floor division, every rounding is "add half, floor". The model keeps
+// the saturation flag the controllers report (docs/fixed-point.md): set when
+// a stored state was saturated, not when the command was limited.
 #pragma once
 
 #include <cstdint>
@@ -40,6 +43,22 @@ inline i64 mul(const Coefficient& c, i64 x) { return sat32(round_div(static_cast
 inline i64 mul(const WideCoefficient& c, i64 x) {
   return sat32(round_div(static_cast<i128>(x) * c.mantissa, c.shift));
 }
+/// c x exactly (no saturation): round(x m / 2^shift), ties up.
+inline i128 prod(const Coefficient& c, i128 x) { return round_div(x * c.mantissa, c.shift); }
+inline i128 prod(const WideCoefficient& c, i128 x) { return round_div(x * c.mantissa, c.shift); }
+/// v saturated to int32; sets `flag` when that changed v.
+inline i64 store32(i128 v, bool& flag) {
+  const i64 r = sat32(v);
+  if (r != v) flag = true;
+  return r;
+}
+/// v clamped to +-2^bits; sets `flag` when that changed v.
+inline i64 store_wide(i128 v, int bits, bool& flag) {
+  const i128 m = pow2(bits);
+  if (v > m) { flag = true; return static_cast<i64>(m); }
+  if (v < -m) { flag = true; return static_cast<i64>(-m); }
+  return static_cast<i64>(v);
+}
 inline i64 add(i64 a, i64 b) { return sat32(static_cast<i128>(a) + b); }
 inline i64 sub(i64 a, i64 b) { return sat32(static_cast<i128>(a) - b); }
 inline i64 times_pow2(i64 x, int k) { return sat32(static_cast<i128>(x) * pow2(k)); }
@@ -54,23 +73,28 @@ inline i64 limit(i64 u, i64 u_prev, const Q15Limits& l) {
 }
 inline i64 clamp(i64 u, const Q15Limits& l) { return u < l.u_min ? l.u_min : (u > l.u_max ? l.u_max : u); }
 
-/// The Q15 ADRC of docs/fixed-point.md (order 1; order 2 adds the derivative state).
+/// The Q15 ADRC of docs/fixed-point.md (order 1; order 2 adds the derivative
+/// state): the observer sees u_model = u_applied - u_ff of the last tick.
 template <int Order>
 struct Adrc {
   Q15AdrcCoefficients<Order> c{};
-  i64 x1 = 0, x2 = 0, w = 0, ua = 0;  // state format; w scaled by 2^-tau_exp
+  i64 x1 = 0, x2 = 0, w = 0, ua = 0, um = 0;  // state format; w scaled by 2^-tau_exp
   i64 r_last = 0;
-  bool manual = false;
+  bool manual = false, saturated = false;
 
   void configure(const Q15AdrcCoefficients<Order>& k) {
     c = k;
-    x1 = x2 = w = ua = r_last = 0;
-    manual = false;
+    x1 = x2 = w = ua = um = r_last = 0;
+    manual = saturated = false;
   }
   i64 out() const { return sat16(static_cast<i64>(round_div(ua, kF - 15))); }
-  i64 command_without_w(i64 r) const {
-    i64 u = mul(c.kr, sub(r * (i64{1} << (kF - 15)), x1));
-    if (Order == 2) u = sub(u, mul(c.kv, x2));
+  /// c tau: the same mantissa, shift - tau_exp.
+  static Coefficient times_tau(const Coefficient& k, int tau_exp) {
+    return k.mantissa == 0 ? Coefficient{} : Coefficient{k.mantissa, static_cast<std::uint8_t>(k.shift - tau_exp)};
+  }
+  i128 command_without_w(i64 r) const {  // kr (r - x1) - kv x2, exact
+    i128 u = prod(c.kr, static_cast<i128>(r) * pow2(kF - 15) - x1);
+    if (Order == 2) u -= prod(c.kv, x2);
     return u;
   }
   i64 step(i64 r, i64 y, i64 u_ff) {
@@ -78,101 +102,111 @@ struct Adrc {
     r_last = r;
     if (manual) {  // the manual command, limited; the observer follows the plant
       ua = clamp(ua, c.limits);
+      um = ua;
       x1 = sy;
       x2 = 0;
-      w = static_cast<i64>(floor_div(ua, c.tau_exp));
+      w = static_cast<i64>(floor_div(um, c.tau_exp));
       return out();
     }
-    // q = u_a(k-1) - tau w, p = x1 + c1 q (+ a12 x2), e = y - p.
-    const i64 q = sub(ua, times_pow2(w, c.tau_exp));
-    i64 p1 = add(x1, mul(c.c1, q));
-    if (Order == 2) {
-      p1 = add(p1, mul(c.a12, x2));
-      x2 = add(x2, mul(c.c2, q));
-    }
-    const i64 e = sub(sy, p1);
-    x1 = add(p1, mul(c.l1, e));
-    if (Order == 2) x2 = add(x2, mul(c.l2, e));
-    w = sub(w, mul(c.lw, e));
-    // u = kr (r - x1) (- kv x2) + tau w + u_ff, limited in the state format.
-    const i64 u = add(add(command_without_w(r), times_pow2(w, c.tau_exp)), u_ff * (i64{1} << (kF - 15)));
-    ua = limit(u, ua, c.limits);
+    // p = x1 + c1 u_model - (c1 tau) w (+ a12 x2), e = y - p, each state summed exactly.
+    const i128 p = x1 + prod(c.c1, um) - prod(times_tau(c.c1, c.tau_exp), w) + (Order == 2 ? prod(c.a12, x2) : 0);
+    if (Order == 2) x2 = store32(x2 + prod(c.c2, um) - prod(times_tau(c.c2, c.tau_exp), w), saturated);
+    const i64 p1 = store32(p, saturated);
+    const i128 e = static_cast<i128>(sy) - p1;
+    x1 = store32(p1 + prod(c.l1, e), saturated);
+    if (Order == 2) x2 = store32(x2 + prod(c.l2, e), saturated);
+    w = store32(w - prod(c.lw, e), saturated);
+    // u = kr (r - x1) (- kv x2) + tau w + u_ff, exact, saturated once, limited.
+    const i64 ff = u_ff * (i64{1} << (kF - 15));
+    const i128 u = command_without_w(r) + static_cast<i128>(w) * pow2(c.tau_exp) + ff;
+    ua = limit(sat32(u), ua, c.limits);
+    um = ua - ff;
     return out();
   }
-  void set_applied_command(i64 u) { ua = u * (i64{1} << (kF - 15)); }
+  void set_applied_command(i64 u) {
+    const i64 a = u * (i64{1} << (kF - 15));
+    um = store32(static_cast<i128>(um) + a - ua, saturated);
+    ua = a;
+  }
   void set_manual(i64 u) {
     manual = true;
     ua = clamp(u * (i64{1} << (kF - 15)), c.limits);
+    um = ua;
   }
   void preset(i64 y0, i64 u0) {
     x1 = y0 * (i64{1} << (kF - 15));
     x2 = 0;
     ua = u0 * (i64{1} << (kF - 15));
-    w = static_cast<i64>(floor_div(ua, c.tau_exp));
+    um = ua;
+    w = static_cast<i64>(floor_div(um, c.tau_exp));
   }
-  /// Bumpless: w such that the command at the last reference is the applied one.
+  /// Bumpless: w such that the command at the last reference, without u_ff, is u_model.
   void retune(const Q15AdrcCoefficients<Order>& k) {
     c = k;
-    w = static_cast<i64>(floor_div(sub(ua, command_without_w(r_last)), c.tau_exp));
+    w = store32(floor_div(static_cast<i128>(um) - command_without_w(r_last), c.tau_exp), saturated);
   }
 };
 
 /// The Q15 PIDF of docs/fixed-point.md: the filter in error form, the
-/// trapezoidal integrator, command terms in raw / 2^(kF - command_exp).
+/// trapezoidal integrator (64 bits, +-2^48), command terms in raw / 2^(kF - command_exp).
 template <int Order>
 struct Pidf {
+  static constexpr int kIntegralBits = 48;
   Q15PidfCoefficients<Order> c{};
   i64 yf = 0, v = 0, integral = 0, e_prev = 0, ua = 0;
   i64 r_last = 0;
-  bool resume = false, manual = false;
+  bool resume = false, manual = false, saturated = false;
 
   void configure(const Q15PidfCoefficients<Order>& k) {
     c = k;
     yf = v = integral = e_prev = ua = r_last = 0;
-    resume = manual = false;
+    resume = manual = saturated = false;
   }
   int lsb_shift() const { return kF - 15 - c.command_exp; }  // command format to Q15
   i64 out() const { return sat16(static_cast<i64>(round_div(ua, lsb_shift()))); }
   i64 to_command(i64 q15) const { return q15 * (i64{1} << lsb_shift()); }
-  i64 proportional(i64 r) const {  // kp b r - kp yf (- kd yf')
-    i64 p = sub(mul(c.kpb, r * (i64{1} << (kF - 15))), mul(c.kp, yf));
-    if (Order == 2) p = sub(p, mul(c.kv, v));
+  i128 proportional(i64 r) const {  // kp b r - kp yf (- kd yf'), exact
+    i128 p = prod(c.kpb, r * (i64{1} << (kF - 15))) - prod(c.kp, yf);
+    if (Order == 2) p -= prod(c.kv, v);
     return p;
   }
   i64 step(i64 r, i64 y, i64 u_ff) {
     const i64 sy = y * (i64{1} << (kF - 15)), sr = r * (i64{1} << (kF - 15));
-    const i64 e = sub(sy, yf);
+    const i128 e = static_cast<i128>(sy) - yf;
     if (Order == 1) {
-      yf = add(yf, mul(c.fb, e));
+      yf = store32(yf + prod(c.fb, e), saturated);
     } else {
-      const i64 yf_new = add(add(yf, mul(c.fb, e)), mul(c.a01, v));
-      v = add(add(v, mul(c.a11m1, v)), mul(c.b1, e));
-      yf = yf_new;
+      const i128 yf_new = yf + prod(c.fb, e) + prod(c.a01, v);
+      v = store32(v + prod(c.a11m1, v) + prod(c.b1, e), saturated);
+      yf = store32(yf_new, saturated);
     }
     r_last = r;
-    const i64 error = sub(sr, yf);
+    const i64 error = sr - yf;
     if (manual) {
       ua = clamp(ua, c.limits);
       e_prev = error;
       resume = true;
       return out();
     }
-    const i64 di = mul(c.kih, add(error, e_prev));
+    const i128 p = proportional(r);
+    const i128 di = prod(c.kih, static_cast<i128>(error) + e_prev);
     e_prev = error;
+    i128 integ = integral;
     if (resume) {  // continue from the manual command
-      integral = sub(sub(ua, proportional(r)), di);
+      integ = ua - p - di;
       resume = false;
     }
-    integral = add(integral, di);
-    const i64 u = add(add(proportional(r), integral), to_command(u_ff));
-    const i64 u_lim = limit(u, ua, c.limits);
-    if (c.tracking) integral = add(integral, sub(u_lim, u));
+    integ += di;
+    const i128 u = p + integ + to_command(u_ff);
+    const i64 u_lim = limit(sat32(u), ua, c.limits);
+    if (c.tracking) integ += u_lim - u;
+    integral = store_wide(integ, kIntegralBits, saturated);
     ua = u_lim;
     return out();
   }
   void set_applied_command(i64 u) {
     const i64 a = to_command(u);
-    if (c.tracking) integral = add(integral, sub(a, ua));
+    if (c.tracking) integral = store_wide(static_cast<i128>(integral) + a - ua, kIntegralBits, saturated);
     ua = a;
   }
   void set_manual(i64 u) {
@@ -182,66 +216,69 @@ struct Pidf {
   /// Bumpless: the command terms move to the new command format, and the
   /// integrator absorbs the change of the proportional terms at the last reference.
   void retune(const Q15PidfCoefficients<Order>& k) {
-    const i64 before = proportional(r_last);
+    const i128 before = proportional(r_last);
     const int d = c.command_exp - k.command_exp;  // fractional bits gained
-    const auto rescale = [d](i64 x) { return d >= 0 ? times_pow2(x, d) : static_cast<i64>(round_div(x, -d)); };
+    const auto rescale = [d](i128 x) { return d >= 0 ? x * pow2(d) : round_div(x, -d); };
     c = k;
-    ua = rescale(ua);
-    integral = add(rescale(integral), sub(rescale(before), proportional(r_last)));
+    ua = store32(rescale(ua), saturated);
+    integral = store_wide(rescale(integral) + rescale(before) - proportional(r_last), kIntegralBits, saturated);
   }
 };
 
 /// The Q15 exact discrete PID of adrc/q15_pidf_exact.hpp: the filter state
-/// [yf, (yf')] in the state format, the integrator, the feed v and the
-/// command in raw / 2^(kF - command_exp); sums in the order written there.
+/// [yf, (yf')] in the state format, the integrator and the command in
+/// raw / 2^(kF - command_exp), the feed v = u_a - u_ff - fb in the same
+/// format, 64 bits (+-2^47).
 template <int Order>
 struct PidfExact {
+  static constexpr int kFeedBits = 47;
   Q15PidfExactCoefficients<Order> c{};
   i64 yf[2] = {0, 0};
   i64 integral = 0, v = 0, ua = 0;
-  bool manual = false;
+  bool manual = false, saturated = false;
 
   void configure(const Q15PidfExactCoefficients<Order>& k) {
     c = k;
     yf[0] = yf[1] = integral = v = ua = 0;
-    manual = false;
+    manual = saturated = false;
   }
   int lsb_shift() const { return kF - 15 - c.command_exp; }
   i64 out() const { return sat16(static_cast<i64>(round_div(ua, lsb_shift()))); }
   i64 to_command(i64 q15) const { return q15 * (i64{1} << lsb_shift()); }
-  i64 feedback() const {  // I - kp yf (- kd yf')
-    i64 fb = sub(integral, mul(c.kp, yf[0]));
-    if (Order == 2) fb = sub(fb, mul(c.kd, yf[1]));
+  i128 feedback() const {  // I - kp yf (- kd yf'), exact
+    i128 fb = integral - prod(c.kp, yf[0]);
+    if (Order == 2) fb -= prod(c.kd, yf[1]);
     return fb;
   }
   i64 step(i64 r, i64 y, i64 u_ff) {
     const i64 sy = y * (i64{1} << (kF - 15));
     if (manual) {  // the limited manual command; the filter and integrator follow it
       ua = clamp(ua, c.limits);
-      yf[0] = mul(c.inv_dc, sy);
+      yf[0] = store32(prod(c.inv_dc, sy), saturated);
       yf[1] = 0;
-      integral = sub(ua, mul(c.preset, sy));
-      v = sub(ua, feedback());
+      integral = store32(ua - prod(c.preset, sy), saturated);
+      v = store_wide(ua - feedback(), kFeedBits, saturated);
       return out();
     }
     i64 next[2] = {yf[0], yf[1]};
     for (unsigned i = 0; i < static_cast<unsigned>(Order); ++i) {
-      i64 d = add(mul(c.bf[i], sy), mul(c.gf[i], v));
-      for (unsigned j = 0; j < static_cast<unsigned>(Order); ++j) d = add(d, mul(c.af[i][j], yf[j]));
-      next[i] = add(next[i], d);
+      i128 d = yf[i] + prod(c.bf[i], sy) + prod(c.gf[i], v);
+      for (unsigned j = 0; j < static_cast<unsigned>(Order); ++j) d += prod(c.af[i][j], yf[j]);
+      next[i] = store32(d, saturated);
     }
     yf[0] = next[0];
     yf[1] = next[1];
-    integral = sub(add(integral, mul(c.gi, v)), mul(c.ki_h, yf[0]));
-    const i64 fb = feedback();
-    const i64 u = add(add(mul(c.kr, r * (i64{1} << (kF - 15))), fb), to_command(u_ff));
-    ua = limit(u, ua, c.limits);
-    v = sub(ua, fb);
+    integral = store32(integral + prod(c.gi, v) - prod(c.ki_h, yf[0]), saturated);
+    const i128 fb = feedback();
+    const i64 ff = to_command(u_ff);
+    const i128 u = prod(c.kr, r * (i64{1} << (kF - 15))) + fb + ff;
+    ua = limit(sat32(u), ua, c.limits);
+    v = store_wide(ua - ff - fb, kFeedBits, saturated);
     return out();
   }
   void set_applied_command(i64 u) {
     const i64 a = to_command(u);
-    v = add(v, sub(a, ua));
+    v = store_wide(static_cast<i128>(v) + a - ua, kFeedBits, saturated);
     ua = a;
   }
   void set_manual(i64 u) {

@@ -111,7 +111,7 @@ configure_file(demo.sh.in ${CMAKE_BINARY_DIR}/boards/demo.sh @ONLY
 # call libgcc's soft-float routines (32 bytes more), and the exact PIDs' wide
 # filter coefficients call __aeabi_lmul (measured numbers: docs/reliability.md).
 if(ADRC_TARGET_CORE STREQUAL "m4f")
-  set(adrc_stack_bound 64)
+  set(adrc_stack_bound 112)
 else()
   set(adrc_stack_bound 144)
 endif()
