@@ -165,13 +165,16 @@ class Q15PidfExact {
       saturated_ = saturated_ || sat;
       return applied_command();
     }
-    std::array<std::int32_t, Order> next = yf_;
+    // yfv += (Af - I) yfv + bf y + gf v, all from the previous values
+    // (element-wise: no memcpy of an array on the Cortex-M0+).
+    const std::int32_t yf0 = yf_[0];
+    const std::int32_t yf1 = Order == 2 ? yf_[Order - 1] : 0;
     for (unsigned i = 0; i < static_cast<unsigned>(Order); ++i) {
-      std::int64_t d = yf_[i] + mul_exact(c_.bf[i], sy) + mul_exact(c_.gf[i], v_);
-      for (unsigned j = 0; j < static_cast<unsigned>(Order); ++j) d += mul_exact(c_.af[i][j], yf_[j]);
-      next[i] = internal::saturate_report(d, sat);
+      std::int64_t d = (i == 0 ? yf0 : yf1) + mul_exact(c_.bf[i], sy) + mul_exact(c_.gf[i], v_);
+      d += mul_exact(c_.af[i][0], yf0);
+      if constexpr (Order == 2) d += mul_exact(c_.af[i][Order - 1], yf1);
+      yf_[i] = internal::saturate_report(d, sat);
     }
-    yf_ = next;
     integral_ = internal::saturate_report(integral_ + mul_exact(c_.gi, v_) - mul_exact(c_.ki_h, yf_[0]), sat);
     const std::int64_t fb = feedback();
     const std::int32_t ff = to_command(u_ff.raw());

@@ -282,7 +282,7 @@ Case slow_plant_tight_limit(std::mt19937& g, int order) {
 
 TEST(Q15Saturation, RandomSlowPlantsWithTightLimitsFollowDouble) {
   std::mt19937 g(1616);
-  int runs = 0, refused = 0, flagged = 0, sensitive = 0;
+  int runs = 0, refused = 0, flagged = 0, sensitive = 0, beyond2 = 0;
   std::map<std::string, int> refusals;
   double worst = 0.0;
   for (int i = 0; i < 150; ++i) {
@@ -303,6 +303,7 @@ TEST(Q15Saturation, RandomSlowPlantsWithTightLimitsFollowDouble) {
       // amplifies the Q15 arithmetic's sub-LSB rounding alike: there the
       // bound is 2 LSB plus twice what the quantisation alone does.
       if (o.dy_quantised_lsb > 1.0) ++sensitive;
+      if (o.dy_lsb > 2.0) ++beyond2;
       EXPECT_LE(o.dy_lsb, bound_lsb(o)) << "case " << i << " " << name_of(kind) << " order " << c.design.order
                                << " Tset " << c.design.settling_time_s << " g " << c.design.observer_factor
                                << " b0 " << c.design.b0 << " T " << c.plant_time_s << " h " << c.h << " limit "
@@ -310,8 +311,9 @@ TEST(Q15Saturation, RandomSlowPlantsWithTightLimitsFollowDouble) {
       flagged += o.saturated ? 1 : 0;
     }
   }
-  std::printf("slow plants, tight limits: %d runs, %d refused, %d saturated, %d amplify the quantisation beyond 1 LSB; worst max|dy| = %.2f LSB of y\n",
-              runs, refused, flagged, sensitive, worst);
+  std::printf("slow plants, tight limits: %d runs, %d refused, %d saturated, %d amplify the quantisation beyond 1 LSB; %d beyond 2 LSB; worst max|dy| = "
+              "%.2f LSB of y\n",
+              runs, refused, flagged, sensitive, beyond2, worst);
   for (const auto& [why, n] : refusals) std::printf("  refused %d: %s\n", n, why.c_str());
   EXPECT_GE(runs, 300);
 }
@@ -347,7 +349,7 @@ Case random_case(std::mt19937& g, int order) {
 
 TEST(Q15Saturation, RandomDesignsFollowDouble) {
   std::mt19937 g(16);
-  int runs = 0, refused = 0, flagged = 0, sensitive = 0;
+  int runs = 0, refused = 0, flagged = 0, sensitive = 0, beyond2 = 0;
   std::map<std::string, int> refusals;
   double worst = 0.0;
   for (int i = 0; i < 150; ++i) {
@@ -368,6 +370,7 @@ TEST(Q15Saturation, RandomDesignsFollowDouble) {
       // amplifies the Q15 arithmetic's sub-LSB rounding alike: there the
       // bound is 2 LSB plus twice what the quantisation alone does.
       if (o.dy_quantised_lsb > 1.0) ++sensitive;
+      if (o.dy_lsb > 2.0) ++beyond2;
       EXPECT_LE(o.dy_lsb, bound_lsb(o)) << "case " << i << " " << name_of(kind) << " order " << c.design.order
                                << " Tset " << c.design.settling_time_s << " g " << c.design.observer_factor
                                << " b0 " << c.design.b0 << " T " << c.plant_time_s << " h " << c.h << " limits "
@@ -376,8 +379,9 @@ TEST(Q15Saturation, RandomDesignsFollowDouble) {
       flagged += o.saturated ? 1 : 0;
     }
   }
-  std::printf("random designs: %d runs, %d refused, %d saturated, %d amplify the quantisation beyond 1 LSB; worst max|dy| = %.2f LSB of y\n",
-              runs, refused, flagged, sensitive, worst);
+  std::printf("random designs: %d runs, %d refused, %d saturated, %d amplify the quantisation beyond 1 LSB; %d beyond 2 LSB; worst max|dy| = "
+              "%.2f LSB of y\n",
+              runs, refused, flagged, sensitive, beyond2, worst);
   for (const auto& [why, n] : refusals) std::printf("  refused %d: %s\n", n, why.c_str());
   EXPECT_GE(runs, 300);
 }
