@@ -345,6 +345,11 @@ constexpr std::int32_t saturate_report(std::int64_t v, bool& saturated) {
   return hi < 0 ? INT32_MIN : INT32_MAX;
 }
 
+/// The int64 with upper word hi and lower word lo.
+constexpr std::int64_t from_words(std::int32_t hi, std::uint32_t lo) {
+  return static_cast<std::int64_t>((static_cast<std::uint64_t>(static_cast<std::uint32_t>(hi)) << 32) | lo);
+}
+
 /// x * 2^k exactly in 64 bits (|x| < 2^31, 0 <= k <= 31), without shifting a negative value.
 constexpr std::int64_t times_pow2(std::int32_t x, int k) {
   return static_cast<std::int64_t>(static_cast<std::uint64_t>(static_cast<std::int64_t>(x)) << k);
@@ -373,13 +378,22 @@ constexpr std::int64_t times_pow2(std::int32_t x, int k) {
   const std::int32_t a = m * (x >> 16);
   const std::int32_t b = m * static_cast<std::int32_t>(static_cast<std::uint32_t>(x) & 0xFFFFU);
   // m x = a 2^16 + b exactly; round(m x / 2^s) = a 2^(16-s) + round(b / 2^s),
-  // |b| < 2^31 - 2^15 so b + 2^(s-1) cannot overflow.
+  // |b| < 2^31 - 2^15 so b + 2^(s-1) cannot overflow. a 2^(16-s) as two
+  // words (0 < 16 - s <= 16: 32-bit shifts only, no 64-bit shift routine).
   const std::int32_t low = s == 0 ? b : (b + (std::int32_t{1} << (s - 1))) >> s;
-  return internal::times_pow2(a, 16 - s) + low;
+  const int up = 16 - s;
+  if (up == 0) return static_cast<std::int64_t>(a) + low;
+  const std::int64_t high = internal::from_words(a >> (32 - up), static_cast<std::uint32_t>(a) << up);
+  return high + low;
 #else
   const std::int64_t p = static_cast<std::int64_t>(x) * c.mantissa;
   if (s == 0) return p;
-  return (p + (std::int64_t{1} << (s - 1))) >> s;
+  // (p + 2^(s-1)) >> s with 1 <= s <= 16, on the two words (GCC's 64-bit
+  // shift by a variable amount takes twice the instructions).
+  const std::int64_t q = p + (std::int32_t{1} << (s - 1));
+  const auto lo = static_cast<std::uint32_t>(static_cast<std::uint64_t>(q));
+  const auto hi = static_cast<std::int32_t>(q >> 32);
+  return internal::from_words(hi >> s, (lo >> s) | (static_cast<std::uint32_t>(hi) << (32 - s)));
 #endif
 }
 

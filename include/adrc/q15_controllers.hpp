@@ -219,10 +219,14 @@ class Q15Adrc {
           static_cast<std::int64_t>(x_[1]) + mul_exact(c2, u_model_) - mul_exact(c2w, w_), sat);
     }
     const std::int32_t p1 = internal::saturate_report(p, sat);
-    const std::int64_t e = static_cast<std::int64_t>(sy) - p1;  // |e| < 3 2^30: 64 bits
-    x_[0] = internal::saturate_report(p1 + mul_exact(k_[kL1], e), sat);
-    if constexpr (Order == 2) x_[1] = internal::saturate_report(x_[1] + mul_exact(k_[kL2], e), sat);
-    w_ = internal::saturate_report(w_ - mul_exact(k_[kLw], e), sat);
+    // e = y - p1, |e| < 3 2^30: in 32 bits unless p1 is beyond +-1 full
+    // scale opposite to y (then the same products in 64 bits, out of line).
+    std::int32_t e = 0;
+    if (!__builtin_sub_overflow(sy, p1, &e)) {
+      correct(p1, e, sat);
+    } else {
+      correct_wide(p1, static_cast<std::int64_t>(sy) - p1, sat);
+    }
     const std::int32_t ff = q15_to_state(u_ff.raw());
     const std::int64_t u = command_without_w(r.raw()) + internal::times_pow2(w_, exp_[0]) + ff;
     u_applied_ = internal::limit_command(internal::saturate_i32(u), u_applied_, limits_);
@@ -312,9 +316,23 @@ class Q15Adrc {
     if constexpr (Order == 2) w_shift_[1] = internal::disturbance_shift(c.c2, c.tau_exp);
     limits_ = c.limits;
   }
-  /// kr (r - x1) - kv x2, exact in 64 bits.
+  /// The observer's correction by e = y - p1: x1, (x2,) w.
+  template <typename Error>
+  constexpr void correct(std::int32_t p1, Error e, bool& sat) {
+    x_[0] = internal::saturate_report(p1 + mul_exact(k_[kL1], e), sat);
+    if constexpr (Order == 2) x_[1] = internal::saturate_report(x_[1] + mul_exact(k_[kL2], e), sat);
+    w_ = internal::saturate_report(w_ - mul_exact(k_[kLw], e), sat);
+  }
+  [[gnu::cold, gnu::noinline]] constexpr void correct_wide(std::int32_t p1, std::int64_t e, bool& sat) {
+    correct(p1, e, sat);
+  }
+  /// kr (r - x1) - kv x2, exact in 64 bits (r - x1 in 32 bits unless x1 is
+  /// beyond +-1 full scale opposite to r).
   constexpr std::int64_t command_without_w(std::int16_t r) const {
-    std::int64_t u = mul_exact(k_[kKr], static_cast<std::int64_t>(q15_to_state(r)) - x_[0]);
+    std::int32_t d = 0;
+    std::int64_t u = !__builtin_sub_overflow(q15_to_state(r), x_[0], &d)
+                         ? mul_exact(k_[kKr], d)
+                         : mul_exact(k_[kKr], static_cast<std::int64_t>(q15_to_state(r)) - x_[0]);
     if constexpr (Order == 2) u -= mul_exact(k_[kKv], x_[1]);
     return u;
   }
@@ -395,14 +413,13 @@ class Q15Pidf {
     const std::int32_t sy = q15_to_state(y.raw());
     const std::int32_t sr = q15_to_state(r.raw());
     bool sat = false;
-    const std::int64_t e = static_cast<std::int64_t>(sy) - f_[0];  // 64 bits: yf may have left +-1 (order 2)
-    if constexpr (Order == 1) {
-      // yf + fb (y - yf) with 0 < fb < 1 stays between yf and y: in [-1, 1).
-      f_[0] = internal::saturate_report(f_[0] + mul_exact(k_[kFb], e), sat);
+    // e = y - yf in 32 bits unless yf has left +-1 full scale opposite to y
+    // (order 2's overshoot): then in 64 bits, out of line.
+    std::int32_t e = 0;
+    if (!__builtin_sub_overflow(sy, f_[0], &e)) {
+      filter(e, sat);
     } else {
-      const std::int64_t yf = f_[0] + mul_exact(k_[kFb], e) + mul_exact(k_[kA01], f_[1]);
-      f_[1] = internal::saturate_report(f_[1] + mul_exact(k_[kA11m1], f_[1]) + mul_exact(k_[kB1], e), sat);
-      f_[0] = internal::saturate_report(yf, sat);
+      filter_wide(static_cast<std::int64_t>(sy) - f_[0], sat);
     }
     r_last_ = r.raw();
     const std::int64_t error = static_cast<std::int64_t>(sr) - f_[0];
@@ -498,6 +515,19 @@ class Q15Pidf {
     tracking_ = c.tracking;
     limits_ = c.limits;
   }
+  /// The filter in error form, e = y - yf.
+  template <typename Error>
+  constexpr void filter(Error e, bool& sat) {
+    if constexpr (Order == 1) {
+      // yf + fb (y - yf) with 0 < fb < 1 stays between yf and y: in [-1, 1).
+      f_[0] = internal::saturate_report(f_[0] + mul_exact(k_[kFb], e), sat);
+    } else {
+      const std::int64_t yf = f_[0] + mul_exact(k_[kFb], e) + mul_exact(k_[kA01], f_[1]);
+      f_[1] = internal::saturate_report(f_[1] + mul_exact(k_[kA11m1], f_[1]) + mul_exact(k_[kB1], e), sat);
+      f_[0] = internal::saturate_report(yf, sat);
+    }
+  }
+  [[gnu::cold, gnu::noinline]] constexpr void filter_wide(std::int64_t e, bool& sat) { filter(e, sat); }
   /// v (command format with e fractional bits) to e + d fractional bits,
   /// exact for d >= 0, rounded to nearest (ties up) for d < 0; 64 bits.
   static constexpr std::int64_t rescale(std::int64_t v, int d) {

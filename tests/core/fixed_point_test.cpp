@@ -133,3 +133,72 @@ TEST(RoundSaturate, JustBelowOneHalfRoundsDown) {
   EXPECT_EQ(adrc::Q15::from_double(1.5 / 32768.0).raw(), 2);
   EXPECT_EQ(adrc::Q15::from_double(-1.5 / 32768.0).raw(), -2);
 }
+
+// mul_exact(): round(x m / 2^shift), ties up, not saturated, against an
+// __int128 model, for every shift 0..62, the edges and random values; the
+// 64-bit-x variants for |x| <= 2^47 (built twice, like the product above:
+// fixed_point_split_test checks the Cortex-M0+'s split form).
+namespace {
+__extension__ typedef __int128 Int128;
+Int128 exact_model(std::int64_t m, std::int64_t x, int s) {
+  const Int128 p = static_cast<Int128>(x) * m;
+  if (s == 0) return p;
+  const Int128 d = static_cast<Int128>(1) << s;
+  const Int128 q = p + d / 2;
+  return q >= 0 ? q / d : -((-q + d - 1) / d);
+}
+}  // namespace
+
+TEST(FixedPoint, ExactProductIsTheRoundedUnsaturatedProduct) {
+  std::mt19937_64 g(46);
+  const std::int32_t edges32[] = {0, 1, -1, 2, -2, 32767, -32768, 65535, 65536, -65536, INT32_MAX, INT32_MIN,
+                                  INT32_MAX - 1, INT32_MIN + 1, 1 << 30, -(1 << 30)};
+  const std::int64_t edges64[] = {std::int64_t{1} << 31,    -(std::int64_t{1} << 31) - 1, std::int64_t{1} << 40,
+                                  -(std::int64_t{1} << 40), std::int64_t{1} << 47,       -(std::int64_t{1} << 47),
+                                  3LL * (1LL << 30),        -3LL * (1LL << 30)};
+  const std::int16_t mantissas[] = {0, 1, -1, 16384, -16384, 32767, -32767, 12345, -23456};
+  int checked = 0;
+  for (int s = 0; s <= 62; ++s) {
+    for (std::int16_t m : mantissas) {
+      const adrc::Coefficient c{m, static_cast<std::uint8_t>(s)};
+      for (std::int32_t x : edges32) {
+        ASSERT_EQ(adrc::mul_exact(c, x), static_cast<std::int64_t>(exact_model(m, x, s))) << m << " " << x << " " << s;
+        ASSERT_EQ(adrc::mul_exact(c, static_cast<std::int64_t>(x)), static_cast<std::int64_t>(exact_model(m, x, s)));
+        ++checked;
+      }
+      for (std::int64_t x : edges64) {
+        ASSERT_EQ(adrc::mul_exact(c, x), static_cast<std::int64_t>(exact_model(m, x, s))) << m << " " << x << " " << s;
+      }
+    }
+    for (int i = 0; i < 20000; ++i) {
+      const auto m = static_cast<std::int16_t>(static_cast<std::int64_t>(g() % 65535) - 32767);
+      const auto x = static_cast<std::int32_t>(static_cast<std::uint32_t>(g()));
+      const adrc::Coefficient c{m, static_cast<std::uint8_t>(s)};
+      ASSERT_EQ(adrc::mul_exact(c, x), static_cast<std::int64_t>(exact_model(m, x, s))) << m << " " << x << " " << s;
+      const std::int64_t x64 = static_cast<std::int64_t>(g() % ((std::uint64_t{1} << 48) + 1)) - (std::int64_t{1} << 47);
+      ASSERT_EQ(adrc::mul_exact(c, x64), static_cast<std::int64_t>(exact_model(m, x64, s))) << m << " " << x64 << " " << s;
+      // Wide coefficients in their format (|c| < 2^15: shift >= 16) on 64-bit x.
+      if (s >= 16) {
+        const auto mw = static_cast<std::int32_t>(static_cast<std::uint32_t>(g()) | 1U);
+        const adrc::WideCoefficient w{mw == INT32_MIN ? INT32_MIN + 1 : mw, static_cast<std::uint8_t>(s)};
+        ASSERT_EQ(adrc::mul_exact(w, x64), static_cast<std::int64_t>(exact_model(w.mantissa, x64, s)))
+            << w.mantissa << " " << x64 << " " << s;
+        ASSERT_EQ(adrc::mul_exact(w, x), static_cast<std::int64_t>(exact_model(w.mantissa, x, s)));
+      }
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 1000000);
+}
+
+// saturate_report(): saturates to int32 and raises the flag exactly when it changed the value.
+TEST(FixedPoint, SaturateReportRaisesTheFlagOnlyWhenItSaturates) {
+  const std::int64_t values[] = {0, 1, -1, INT32_MAX, INT32_MIN, std::int64_t{INT32_MAX} + 1, std::int64_t{INT32_MIN} - 1,
+                                 std::int64_t{1} << 40, -(std::int64_t{1} << 40), INT64_MAX, INT64_MIN};
+  for (std::int64_t v : values) {
+    bool flag = false;
+    const std::int32_t r = adrc::internal::saturate_report(v, flag);
+    EXPECT_EQ(r, adrc::internal::saturate_i32(v)) << v;
+    EXPECT_EQ(flag, r != v) << v;
+  }
+}
