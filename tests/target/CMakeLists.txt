@@ -105,7 +105,8 @@ configure_file(demo.sh.in ${CMAKE_BINARY_DIR}/boards/demo.sh @ONLY
 # link, check_stack_usage.cmake reads the object's -fstack-usage file and
 # fails the build when a step's frame is above the core's bound; the QEMU test
 # measures the real depth (libgcc's soft-float routines included) by painting
-# the stack and holds it to the same bound. Cortex-M4F: 64 bytes. Cortex-M0+:
+# the stack and holds it to the same bound. Cortex-M4F: 112 bytes (the Q15
+# steps' exact 64-bit sums: up to 100 along the call graph). Cortex-M0+:
 # 144, because ARMv6-M has eight low registers, so the Q15 steps' 64-bit
 # sums and products spill to the stack (80 to 112 bytes), its float steps
 # call libgcc's soft-float routines (32 bytes more), and the exact PIDs' wide
