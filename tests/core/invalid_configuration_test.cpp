@@ -236,10 +236,12 @@ const std::vector<Row>& table() {
        Status::kInvalidLimits, [](Config& c, int) { c.limits = {0.0, 8e-6}; }},
       {"S09", "a rate limit below one unit of the command format per tick", Kind::kScale, kQ15All,
        Status::kQ15CoefficientUnderflow, [](Config& c, int) { c.limits.rate_per_s = 1e-9; }},
-      {"S10", "a coefficient >= 32767 (Y/U = 1e-9: b0 h U / Y = 1e6; PIDF: ki h Y / (2 U) underflows)",
+      {"S10",
+       "a coefficient >= 32767 (Y/U = 1e-9: b0 h U / Y = 1e6, also the exact PID's wide gf; PIDF: ki h Y / (2 U) "
+       "underflows)",
        Kind::kScale, kQ15All, Status::kQ15CoefficientOverflow,
        [](Config& c, int) { c.scaling = {1e-5, 1e4}; },
-       0, {{kQ15Pidf, Status::kQ15CoefficientUnderflow}, {kQ15PidfExact, Status::kQ15CoefficientUnderflow}}},
+       0, {{kQ15Pidf, Status::kQ15CoefficientUnderflow}}},
       {"S11", "a coefficient below one state LSB per full-scale input (h = 1e-12 s)", Kind::kScale,
        kQ15All, Status::kQ15CoefficientUnderflow, [](Config& c, int) { c.h = 1e-12; }},
       {"S12", "a state that could overflow: ADRC tau > 2^12, PIDF command format > 13 bits (Y/U = 1e3)",
@@ -263,6 +265,8 @@ const std::vector<Row>& table() {
       {"M04", "limits with u_min >= u_max", Kind::kMade, kQ15All, Status::kInvalidLimits, nullptr},
       {"M05", "limits outside +-1 full scale, or a negative rate step", Kind::kMade, kQ15All,
        Status::kInvalidLimits, nullptr},
+      {"M06", "ADRC: a c1 shift below tau_exp (c1 tau not a coefficient); exact PID: a wide coefficient >= 2^15",
+       Kind::kMade, kQ15Adrc | kQ15PidfExact, Status::kQ15CoefficientOverflow, nullptr},
   };
   return rows;
 }
@@ -382,6 +386,15 @@ adrc::Q15Design<Coefficients> made_design(const Row& row, Coefficients c) {
   }
   if (id == "M04") c.limits.u_min = c.limits.u_max;
   if (id == "M05") c.limits.max_step = -1;
+  if (id == "M06") {
+    if constexpr (kIsAdrcCoefficients<Coefficients>) {
+      c.tau_exp = 2;
+      c.c1 = adrc::Coefficient{16384, 1};
+    } else if constexpr (std::is_same_v<Coefficients, adrc::Q15PidfExactCoefficients<1>> ||
+                         std::is_same_v<Coefficients, adrc::Q15PidfExactCoefficients<2>>) {
+      c.bf[0] = adrc::WideCoefficient{1 << 30, 15};
+    }
+  }
   return {Status::kOk, c};
 }
 
