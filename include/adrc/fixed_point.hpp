@@ -352,7 +352,9 @@ constexpr std::int64_t from_words(std::int32_t hi, std::uint32_t lo) {
 
 /// x * 2^k exactly in 64 bits (|x| < 2^31, 0 <= k <= 31), without shifting a negative value.
 constexpr std::int64_t times_pow2(std::int32_t x, int k) {
-  return static_cast<std::int64_t>(static_cast<std::uint64_t>(static_cast<std::int64_t>(x)) << k);
+  if (k == 0) return x;
+  // The two words (32-bit shifts: GCC's 64-bit shift by a variable amount is longer).
+  return from_words(x >> (32 - k), static_cast<std::uint32_t>(x) << k);
 }
 
 }  // namespace internal

@@ -132,6 +132,20 @@ constexpr std::int32_t limit_command(std::int32_t u, std::int32_t u_prev, const 
   return clamp_command(u, l);
 }
 
+/// The same for an exact 64-bit command: identical to limiting u saturated
+/// to int32 (the limits lie inside int32 and the rate limit moves from
+/// u_prev by at most max_step), without forming the saturated value.
+constexpr std::int32_t limit_command_wide(std::int64_t u, std::int32_t u_prev, const Q15Limits& l) {
+  if (l.max_step != 0) {
+    const std::int64_t du = u - u_prev;
+    if (du > l.max_step) u = static_cast<std::int64_t>(u_prev) + l.max_step;
+    else if (du < -static_cast<std::int64_t>(l.max_step)) u = static_cast<std::int64_t>(u_prev) - l.max_step;
+  }
+  if (u < l.u_min) return l.u_min;
+  if (u > l.u_max) return l.u_max;
+  return static_cast<std::int32_t>(u);
+}
+
 /// Command format (frac_bits fractional bits, 16..30) to Q15, rounded to
 /// nearest, ties up, saturated to Q15. u must lie within the format's full
 /// scale, |u| <= 2^frac_bits, as every limited command does
@@ -229,7 +243,7 @@ class Q15Adrc {
     }
     const std::int32_t ff = q15_to_state(u_ff.raw());
     const std::int64_t u = command_without_w(r.raw()) + internal::times_pow2(w_, exp_[0]) + ff;
-    u_applied_ = internal::limit_command(internal::saturate_i32(u), u_applied_, limits_);
+    u_applied_ = internal::limit_command_wide(u, u_applied_, limits_);
     // |u_applied| <= 2^30 and |ff| <= 2^30 with u_max, ff < 2^30: the difference fits.
     u_model_ = u_applied_ - ff;
     saturated_ = saturated_ || sat;
@@ -435,7 +449,7 @@ class Q15Pidf {
     }
     integral += di;
     const std::int64_t u = p + integral + to_command(u_ff.raw());
-    u_applied_ = internal::limit_command(internal::saturate_i32(u), u_applied_, limits_);
+    u_applied_ = internal::limit_command_wide(u, u_applied_, limits_);
     // Tracking: the integrator absorbs exactly what the limits removed.
     if (tracking_) integral += u_applied_ - u;
     integral_ = saturate_integral(integral, sat);

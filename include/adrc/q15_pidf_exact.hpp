@@ -179,7 +179,7 @@ class Q15PidfExact {
     const std::int64_t fb = feedback();
     const std::int32_t ff = to_command(u_ff.raw());
     const std::int64_t u = mul_exact(c_.kr, q15_to_state(r.raw())) + fb + ff;
-    u_applied_ = internal::limit_command(internal::saturate_i32(u), u_applied_, c_.limits);
+    u_applied_ = internal::limit_command_wide(u, u_applied_, c_.limits);
     v_ = saturate_v(u_applied_ - ff - fb, sat);
     saturated_ = saturated_ || sat;
     return applied_command();
