@@ -5,15 +5,19 @@
 // Scaling and overflow behaviour (every step):
 // - inputs r, y (Q15, 1.0 = full scale Y) and the applied command (Q15 of U)
 //   are widened exactly to the state format (raw / 2^30, range +-2);
-// - every product is mul_coefficient(): the exact 48-bit product of a 32-bit
+// - every product is mul_exact(): the exact 48-bit product of a 32-bit
 //   value and a 16-bit mantissa, shifted right by the coefficient's exponent
-//   with rounding to nearest (ties up), saturated to 32 bits;
-// - every sum saturates to 32 bits; a scaled state (w times 2^tau_exp)
-//   saturates likewise, so no input sequence can overflow or wrap a state;
-// - the command is limited (rate, then magnitude) in the controller's wide
-//   command format; the limited value is what the observer (ADRC) or the
-//   integrator (PIDF) sees, and it is rounded to Q15 (ties up) only for the
-//   output. No division, no floating point.
+//   with rounding to nearest (ties up), not saturated (64 bits);
+// - every state's new value is summed exactly in 64 bits and saturated once
+//   when it is stored (to int32, or the documented wider range of the
+//   PIDF's integrator); a saturation sets saturated(). No partial sum is
+//   saturated, and the coefficient formats bound every product, so no sum
+//   can overflow and no input sequence can wrap a state;
+// - the command is summed exactly in 64 bits and limited (rate, then
+//   magnitude) in the controller's wide command format; the limited value
+//   minus u_ff is what the observer (ADRC) sees, the limited value what the
+//   integrator's tracking (PIDF) uses, and it is rounded to Q15 (ties up)
+//   only for the output. No division, no floating point.
 // Equations and the accuracy measured: docs/fixed-point.md.
 #pragma once
 
@@ -166,9 +170,9 @@ constexpr Q15 command_to_q15(std::int32_t u, int frac_bits) {
 /// at y = r, and ADRC + u_ff equals PIDF + u_ff).
 ///
 /// Saturation report: saturated() is a sticky flag, set when a state (x1,
-/// x2, w, the observer's internal prediction) or u_model saturated to its
-/// int32 range in a tick or in a call that moves a state (retune(),
-/// set_applied_command()); the command limits acting, or the unlimited
+/// x2, w, the observer's internal prediction) saturated to its int32 range
+/// in a tick or in retune() (the preset w); u_model = u_applied - u_ff
+/// cannot saturate. The command limits acting, or the unlimited
 /// command exceeding the state format before it is limited, do not set it.
 /// clear_saturation() clears it; configure() too.
 template <int Order>

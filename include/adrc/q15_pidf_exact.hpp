@@ -2,9 +2,11 @@
 // in Q15 arithmetic, with the scaling and overflow behaviour of
 // adrc/q15_controllers.hpp: states in the state format (yf = yf/Y,
 // yf' = yf'/(Y sigma)), the integrator, the feed v and the command in the
-// command format raw / 2^(30 - command_exp) of U; every product is
-// mul_coefficient(), every sum saturates; the limited command (before its
-// rounding to Q15) is what v sees, as the ADRC's observer does.
+// command format raw / 2^(30 - command_exp) of U (v in 64 bits); every
+// product is mul_exact(), every state's new value is summed exactly in 64
+// bits and saturated once when stored (setting saturated()); the limited
+// command minus u_ff (before its rounding to Q15) is what v sees, as the
+// ADRC's observer does.
 #pragma once
 
 #include <array>
