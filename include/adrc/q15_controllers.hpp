@@ -136,6 +136,23 @@ constexpr std::int32_t limit_command(std::int32_t u, std::int32_t u_prev, const 
   return clamp_command(u, l);
 }
 
+/// x (a state scaled by 2^-e) in the scale 2^-(e - d): x 2^d, rounded to
+/// nearest (ties up) for d < 0, saturated (reported) for d > 0. For a
+/// re-tune that changes a state's power-of-two scale (sigma_exp).
+constexpr std::int32_t rescale_state(std::int32_t x, int d, bool& saturated) {
+  if (d == 0) return x;
+  if (d < 0) {
+    if (d < -62) return 0;
+    return static_cast<std::int32_t>((static_cast<std::int64_t>(x) + (std::int64_t{1} << (-d - 1))) >> -d);
+  }
+  if (d > 31) {
+    if (x == 0) return 0;
+    saturated = true;
+    return x < 0 ? INT32_MIN : INT32_MAX;
+  }
+  return saturate_report(times_pow2(x, d), saturated);
+}
+
 /// The same for an exact 64-bit command: identical to limiting u saturated
 /// to int32 (the limits lie inside int32 and the rate limit moves from
 /// u_prev by at most max_step), without forming the saturated value.
@@ -198,13 +215,17 @@ class Q15Adrc {
     return Status::kOk;
   }
 
-  /// New coefficients while running: w is preset so that the command at the
+  /// New coefficients while running: x2 is carried over to the new sigma
+  /// (order 2), and w is preset so that the command at the
   /// last reference and the current estimate does not change (u_model, the
   /// command without the last u_ff, is what the new w reproduces, so the
   /// change is bumpless with u_ff active too).
   [[nodiscard]] constexpr Status retune(const Q15Design<Coefficients>& design) {
     const Status status = internal::check_design(design);
     if (status != Status::kOk) return status;
+    if constexpr (Order == 2) {  // x2 = y'/(Y sigma): carried over to the new sigma
+      x_[1] = internal::rescale_state(x_[1], exp_[1] - design.coefficients.sigma_exp, saturated_);
+    }
     load(design.coefficients);
     preset_disturbance(r_last_);
     return Status::kOk;
@@ -406,8 +427,9 @@ class Q15Pidf {
     return Status::kOk;
   }
 
-  /// New coefficients while running; the integrator absorbs the change of
-  /// the proportional and derivative terms at the last reference (u_ff is
+  /// New coefficients while running; v = yf'/(Y sigma) is carried over to
+  /// the new sigma (order 2), and the integrator absorbs the change of the
+  /// proportional and derivative terms at the last reference (u_ff is
   /// outside the integrator and needs nothing).
   [[nodiscard]] constexpr Status retune(const Q15Design<Coefficients>& design) {
     const Status status = internal::check_design(design);
@@ -415,6 +437,9 @@ class Q15Pidf {
     const std::int64_t before = proportional(r_last_);
     // A new command_exp changes the command format: carry the command terms over.
     const int d = command_exp_ - design.coefficients.command_exp;
+    if constexpr (Order == 2) {  // v = yf'/(Y sigma): carried over to the new sigma
+      f_[1] = internal::rescale_state(f_[1], sigma_exp_ - design.coefficients.sigma_exp, saturated_);
+    }
     load(design.coefficients);
     u_applied_ = internal::saturate_report(rescale(u_applied_, d), saturated_);
     integral_ = saturate_integral(rescale(integral_, d) + rescale(before, d) - proportional(r_last_), saturated_);

@@ -6,6 +6,7 @@
 // bumpless with u_ff active.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
@@ -207,5 +208,69 @@ TEST(Q15FeedForward, ExternalClampActsLikeAnInternalLimit) {
   external_clamp_with_feed_forward<1>();
   external_clamp_with_feed_forward<2>();
 }
+
+namespace scale {
+
+/// c / 2 and c * 2 with the mantissa kept (exact).
+adrc::Coefficient halved(adrc::Coefficient c) { return {c.mantissa, static_cast<std::uint8_t>(c.shift + 1)}; }
+adrc::Coefficient doubled(adrc::Coefficient c) { return {c.mantissa, static_cast<std::uint8_t>(c.shift - 1)}; }
+
+/// Runs two copies of a controller through a step, re-tunes one of them
+/// mid-transient to `retuned` and returns the largest difference of their
+/// commands afterwards, in LSB of u.
+template <typename Ctrl, typename Design>
+int largest_difference_after_retune(const Design& d, const Design& retuned) {
+  Ctrl a, b;
+  EXPECT_EQ(a.configure(d), Status::kOk);
+  EXPECT_EQ(b.configure(d), Status::kOk);
+  adrc::test::Plant pa{2, 1.0, 1.0, 1.0, kH}, pb = pa;
+  for (int k = 0; k < 1500; ++k) {
+    (void)tick(a, pa, 1.0, 0.2);
+    (void)tick(b, pb, 1.0, 0.2);
+  }
+  EXPECT_EQ(b.retune(retuned), Status::kOk);
+  int worst = 0;
+  for (int k = 0; k < 3000; ++k) {
+    const double r = k < 1000 ? 1.0 : 0.4;  // a second step after the retune
+    worst = std::max(worst, std::abs(tick(a, pa, r, 0.2).raw() - tick(b, pb, r, 0.2).raw()));
+  }
+  return worst;
+}
+
+// A re-tune to a design whose derivative state has another power-of-two
+// scale (sigma_exp): the state is carried over to the new scale. Here the new
+// set is the same controller with sigma halved (every coefficient on x2 or v
+// changed to match), so nothing may change beyond the rounding; before the
+// fix x2 / v kept their old scale and the command jumped.
+TEST(Q15Retune, DerivativeStateFollowsANewScaleAdrc) {
+  auto d = adrc::design_q15_adrc<2>(design<2>(), kH, kScaling);
+  auto e = d;
+  auto& c = e.coefficients;
+  ASSERT_GE(c.sigma_exp, 1);
+  c.sigma_exp = static_cast<std::uint8_t>(c.sigma_exp - 1);
+  c.a12 = halved(c.a12);  // h sigma
+  c.c2 = doubled(c.c2);   // b0 h U / (Y sigma)
+  c.l2 = doubled(c.l2);   // L2 / sigma
+  c.kv = halved(c.kv);    // KD Y sigma / (b0 U)
+  const int worst = largest_difference_after_retune<adrc::Q15Adrc<2>>(d, e);
+  std::printf("ADRC 2, sigma halved by retune: max |du| = %d LSB of u\n", worst);
+  EXPECT_LE(worst, 2);
+}
+
+TEST(Q15Retune, DerivativeStateFollowsANewScalePidf) {
+  auto d = adrc::design_q15_pidf<2>(design<2>(), kH, kScaling);
+  auto e = d;
+  auto& c = e.coefficients;
+  ASSERT_GE(c.sigma_exp, 1);
+  c.sigma_exp = static_cast<std::uint8_t>(c.sigma_exp - 1);
+  c.a01 = halved(c.a01);  // Ad[0][1] sigma
+  c.b1 = doubled(c.b1);   // Bd[1] / sigma
+  c.kv = halved(c.kv);    // kd sigma Y / U
+  const int worst = largest_difference_after_retune<adrc::Q15Pidf<2>>(d, e);
+  std::printf("PIDF 2, sigma halved by retune: max |du| = %d LSB of u\n", worst);
+  EXPECT_LE(worst, 2);
+}
+
+}  // namespace scale
 
 }  // namespace

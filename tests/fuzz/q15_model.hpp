@@ -141,7 +141,13 @@ struct Adrc {
     w = static_cast<i64>(floor_div(um, c.tau_exp));
   }
   /// Bumpless: w such that the command at the last reference, without u_ff, is u_model.
+  /// x 2^d: rounded (ties up) for d < 0, saturated for d > 0.
+  static i64 rescale_state(i64 x, int d, bool& flag) {
+    if (d >= 0) return store32(static_cast<i128>(x) * pow2(d > 62 ? 62 : d), flag);
+    return static_cast<i64>(round_div(x, -d));
+  }
   void retune(const Q15AdrcCoefficients<Order>& k) {
+    if (Order == 2) x2 = rescale_state(x2, c.sigma_exp - k.sigma_exp, saturated);
     c = k;
     w = store32(floor_div(static_cast<i128>(um) - command_without_w(r_last), c.tau_exp), saturated);
   }
@@ -219,6 +225,10 @@ struct Pidf {
     const i128 before = proportional(r_last);
     const int d = c.command_exp - k.command_exp;  // fractional bits gained
     const auto rescale = [d](i128 x) { return d >= 0 ? x * pow2(d) : round_div(x, -d); };
+    if (Order == 2) {  // v = yf'/(Y sigma) to the new sigma
+      const int ds = c.sigma_exp - k.sigma_exp;
+      v = ds >= 0 ? store32(static_cast<i128>(v) * pow2(ds > 62 ? 62 : ds), saturated) : static_cast<i64>(round_div(v, -ds));
+    }
     c = k;
     ua = store32(rescale(ua), saturated);
     integral = store_wide(rescale(integral) + rescale(before) - proportional(r_last), kIntegralBits, saturated);
