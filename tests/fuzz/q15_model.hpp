@@ -144,7 +144,7 @@ struct Adrc {
   /// x 2^d: rounded (ties up) for d < 0, saturated for d > 0.
   static i64 rescale_state(i64 x, int d, bool& flag) {
     if (d >= 0) return store32(static_cast<i128>(x) * pow2(d > 62 ? 62 : d), flag);
-    return static_cast<i64>(round_div(x, -d));
+    return d < -62 ? 0 : static_cast<i64>(round_div(x, -d));  // |x| < 2^31: 0 beyond 2^-62 anyway
   }
   void retune(const Q15AdrcCoefficients<Order>& k) {
     if (Order == 2) x2 = rescale_state(x2, c.sigma_exp - k.sigma_exp, saturated);
@@ -227,7 +227,8 @@ struct Pidf {
     const auto rescale = [d](i128 x) { return d >= 0 ? x * pow2(d) : round_div(x, -d); };
     if (Order == 2) {  // v = yf'/(Y sigma) to the new sigma
       const int ds = c.sigma_exp - k.sigma_exp;
-      v = ds >= 0 ? store32(static_cast<i128>(v) * pow2(ds > 62 ? 62 : ds), saturated) : static_cast<i64>(round_div(v, -ds));
+      v = ds >= 0 ? store32(static_cast<i128>(v) * pow2(ds > 62 ? 62 : ds), saturated)
+                  : (ds < -62 ? 0 : static_cast<i64>(round_div(v, -ds)));
     }
     c = k;
     ua = store32(rescale(ua), saturated);
