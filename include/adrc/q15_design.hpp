@@ -67,11 +67,12 @@ constexpr Coefficient checked_coefficient(double c, Status& status) {
   return k;
 }
 
-/// The same check for a wide coefficient (31 significant bits).
+/// The same check for a wide coefficient (31 significant bits), which must
+/// stay below 2^15 (adrc/q15_pidf_exact.hpp: the filter's 64-bit sums).
 constexpr WideCoefficient checked_wide_coefficient(double c, Status& status) {
   const WideCoefficient k = make_wide_coefficient(c);
   if (status != Status::kOk || c == 0.0) return k;
-  if (cabs(c) >= 2147483647.0) status = Status::kQ15CoefficientOverflow;
+  if (cabs(c) >= 32767.0) status = Status::kQ15CoefficientOverflow;
   else if (cabs(c) < pow2(-kStateFracBits) || k.mantissa == 0) status = Status::kQ15CoefficientUnderflow;
   return k;
 }
@@ -102,6 +103,16 @@ constexpr Status make_q15_limits(const OutputLimits<double>& lim, double u_fs, d
     out.max_step = static_cast<std::int32_t>(round_saturate(step / pow2(frac_bits), frac_bits, 1, INT32_MAX));
   }
   return Status::kOk;
+}
+
+/// c tau = mantissa / 2^(shift - tau_exp) is a coefficient in format: shift
+/// >= tau_exp, or c = 0.
+constexpr bool disturbance_weight_in_format(const Coefficient& c, int tau_exp) {
+  return c.mantissa == 0 || c.shift >= tau_exp;
+}
+/// The shift of c tau (0 for c = 0).
+constexpr std::uint8_t disturbance_shift(const Coefficient& c, int tau_exp) {
+  return c.mantissa == 0 ? std::uint8_t{0} : static_cast<std::uint8_t>(c.shift - tau_exp);
 }
 
 }  // namespace internal
@@ -178,6 +189,12 @@ template <int Order>
     c.kr = internal::checked_coefficient(g.k_p * yu / b0, st);
     c.kv = internal::checked_coefficient(g.k_d * yu * sigma / b0, st);
   }
+  // The observer weighs w with c1 tau (and c2 tau): the same mantissas with
+  // the shifts reduced by tau_exp, which must stay >= 0.
+  if (st == Status::kOk && (!internal::disturbance_weight_in_format(c.c1, tau_exp) ||
+                            !internal::disturbance_weight_in_format(c.c2, tau_exp))) {
+    st = Status::kQ15CoefficientOverflow;
+  }
   out.status = st;
   return out;
 }
@@ -219,9 +236,12 @@ template <int Order>
   const double yu = scaling.y_full_scale / scaling.u_full_scale;
   auto& c = out.coefficients;
   c.tracking = anti_windup == AntiWindup::kTracking;
-  // The command terms must hold kp b r, kp yf (|yf| up to 1.25 full scale)
-  // and an integral of up to |kp (b - 1)| + 1 within +-1 of +-2 (kd yf' is
-  // left to the headroom and saturates in extreme transients).
+  // The command format sets the resolution of the command terms; their
+  // range is not its concern (every sum is formed in 64 bits, the
+  // integrator is 64 bits wide, the only 32-bit value in it is the limited
+  // command). It is wide enough that kp b Y / U and kp Y / U are
+  // coefficients (< 32767) with room to spare: kp (b + 1.25) + kp |b - 1|
+  // + 1 full scales, the proportional terms and the steady-state integral.
   const double kp_mag = internal::cabs(gains.kp);  // reverse-acting loops have kp <= 0
   const double need = (kp_mag * (gains.b + 1.25) + kp_mag * internal::cabs(gains.b - 1.0) + 1.0) * yu;
   const int command_exp = internal::ceil_log2(need);
