@@ -122,22 +122,23 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
     this->reset_output(limits, sample_period_s);
     commit(Estimate{});
     u_law_ = out_.u_applied;
+    r_last_ = T(0);
     return Status::kOk;
   }
 
-  /// Changes the design at run time without a jump of the command: the
-  /// disturbance estimate is corrected for the new b0 (f' = f + (b0 - b0') u
-  /// with u the command the law gave, without u_ff), so in steady state the
-  /// next command equals the last one, with or without feed-forward. The
-  /// limits are kept. On an error nothing changes.
+  /// Changes the design at run time without a jump of the command, at any
+  /// time (in a transient too): the disturbance estimate is preset so that
+  /// the new law gives, at the last reference and the current estimate, the
+  /// command the old one gave (less u_ff: bumpless with feed-forward too).
+  /// The same rule as Q15Adrc::retune (docs/controllers.md). The limits and
+  /// the mode are kept. On an error nothing changes.
   [[nodiscard]] constexpr Status retune(const AdrcDesign& design, double sample_period_s) {
     const Status status = check_design(design, sample_period_s);
     if (status != Status::kOk) return status;
-    const T b0_old = b0_;
+    // The law's error term at the last reference and the current estimate.
+    const T e = (r_last_ - blk_.y_prev) - blk_.z;
     set_coefficients(design, sample_period_s);
-    // w' = f' / b0' with f' = f + (b0 - b0') u: w' = (b0 / b0') (w + u) - u.
-    const T w = blk_.w.value;
-    blk_.w = {(b0_old / b0_) * (w + u_law_) - u_law_, T(0)};
+    blk_.w = {proportional_gain() * e - derivative_term() - u_law_, T(0)};
     this->change_sample_period(sample_period_s);
     return Status::kOk;
   }
@@ -166,19 +167,23 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
       commit(x);
       out_.u_applied = u;
       u_law_ = u_law;
+      r_last_ = r;
       return u;
     }
     if (this->manual()) {
       if (!finite_inputs<kFeedForward>(r, y, u_ff)) return this->reject();
       preset(y, this->manual_command());
+      r_last_ = r;
       return out_.u_applied;
     }
     if (!internal::finite_sample(u)) {
       if (!finite_inputs<kFeedForward>(r, y, u_ff)) return this->reject();
       preset(y, this->hold());  // T overflowed: hold the command, restart the observer from y
+      r_last_ = r;
       return out_.u_applied;
     }
     commit(x);
+    r_last_ = r;
     const T u_applied = this->apply(u);
     // Unlimited, the observer sees the law's own value (bit for bit the fast path's).
     u_law_ = u_applied == u ? u_law : (kFeedForward ? u_applied - u_ff : u_applied);
@@ -193,6 +198,16 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
     } else {
       return rest_.kr * ((r - x.y_prev) - x.z) - rest_.kd * x.v.value - x.w.value;
     }
+  }
+
+  /// KP / b0, and KD / b0 times the estimate of y' (0 for order 1).
+  [[nodiscard]] constexpr T proportional_gain() const {
+    if constexpr (Order == 1) return blk_.kr;
+    else return rest_.kr;
+  }
+  [[nodiscard]] constexpr T derivative_term() const {
+    if constexpr (Order == 2) return rest_.kd * blk_.v.value;
+    return T(0);
   }
 
   constexpr void commit(const Estimate& x) {  // scalar by scalar: stays in registers (no struct copy)
@@ -330,6 +345,7 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
   internal::AdrcRest<T, Order> rest_{};  // order 2's observer gains of y' and f and its law
   T b0_ = T(1);
   T u_law_ = T(0);  // the last applied command less its u_ff: what the observer assumes the law applied
+  T r_last_ = T(0);  // the reference of the last tick (bumpless re-tuning)
 };
 
 using Adrc1f = Adrc<float, 1>;
