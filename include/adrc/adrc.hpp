@@ -121,7 +121,7 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
     set_coefficients(design, sample_period_s);
     this->reset_output(limits, sample_period_s);
     commit(Estimate{});
-    u_law_ = out_.u_applied;
+    s_ = out_.u_applied;  // w = 0
     r_last_ = T(0);
     return Status::kOk;
   }
@@ -138,15 +138,18 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
     // The law's error term at the last reference and the current estimate.
     const T e = (r_last_ - blk_.y_prev) - blk_.z;
     set_coefficients(design, sample_period_s);
-    blk_.w = {proportional_gain() * e - derivative_term() - u_law_, T(0)};
+    const T u_law = s_ - blk_.w.value;
+    blk_.w = {proportional_gain() * e - derivative_term() - u_law, T(0)};
+    s_ = u_law + blk_.w.value;
     this->change_sample_period(sample_period_s);
     return Status::kOk;
   }
 
  private:
   /// One tick (Base::step): observer, control law, feed-forward, limits. The
-  /// observer is fed u_law_, the applied command less the feed-forward of
-  /// its tick: u_ff acts on the plant as a known input outside the loop, so
+  /// observer is fed the applied command less the feed-forward of its tick
+  /// (held as s_ = that command plus w, the model's input, which the law
+  /// gives without rounding at the command's magnitude): u_ff acts on the plant as a known input outside the loop, so
   /// ADRC + u_ff equals its exact PIDF + u_ff (PidfExact), and a constant
   /// u_ff leaves no steady-state offset. The new state is
   /// kept only when the command comes out finite. Every state enters the
@@ -159,14 +162,15 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
     // The tick's state and command, on one load of each block (Base: the fast path).
     const auto& out = this->load_output();
     const auto& b = internal::load_block<5, T>(blk_);
-    const Estimate x = observed(b, u_law_, y);
-    const T u_law = command(b, x, r);
+    const Estimate x = observed(b, s_, y);
+    const T s_law = law_input(b, x, r);
+    const T u_law = s_law - x.w.value;
     T u = u_law;
     if constexpr (kFeedForward) u += u_ff;
     if (Base::inside_gate(u, out)) {
       commit(x);
       out_.u_applied = u;
-      u_law_ = u_law;
+      s_ = s_law;
       r_last_ = r;
       return u;
     }
@@ -185,18 +189,21 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
     commit(x);
     r_last_ = r;
     const T u_applied = this->apply(u);
-    // Unlimited, the observer sees the law's own value (bit for bit the fast path's).
-    u_law_ = u_applied == u ? u_law : (kFeedForward ? u_applied - u_ff : u_applied);
+    // What the limits removed leaves the model's input (u_ff drops out: the
+    // applied command less u_ff, plus w). Unlimited this is the fast path's
+    // s_law bit for bit, and set_applied_command() forms the same sum.
+    s_ = s_law + (u_applied - u);
     return u_applied;
   }
 
-  /// The law on the new estimate x, without feed-forward: r - x1 is formed
-  /// as (r - y) - z, exact where r and y are close. b is blk_ or its loaded copy.
-  constexpr T command(const Block& b, const Estimate& x, T r) const {
+  /// The law on the new estimate x without its disturbance term and
+  /// feed-forward: u = this - w. r - x1 is formed as (r - y) - z, exact where
+  /// r and y are close. b is blk_ or its loaded copy.
+  constexpr T law_input(const Block& b, const Estimate& x, T r) const {
     if constexpr (Order == 1) {
-      return b.kr * ((r - x.y_prev) - x.z) - x.w.value;
+      return b.kr * ((r - x.y_prev) - x.z);
     } else {
-      return rest_.kr * ((r - x.y_prev) - x.z) - rest_.kd * x.v.value - x.w.value;
+      return rest_.kr * ((r - x.y_prev) - x.z) - rest_.kd * x.v.value;
     }
   }
 
@@ -235,7 +242,7 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
   /// The observer then sees the reported command less the tick's feed-forward.
   constexpr void set_applied_command(T u_applied) {
     const T before = out_.u_applied;
-    if (this->accept_applied(u_applied)) u_law_ += u_applied - before;
+    if (this->accept_applied(u_applied)) s_ += u_applied - before;
   }
 
   // Manual mode (Base::set_manual, set_automatic): step() applies the manual
@@ -253,7 +260,7 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
     x.w.value = -u0;
     commit(x);  // member-wise: no memset on the Cortex-M0+
     out_.u_applied = u0;
-    u_law_ = u0;
+    s_ = T(0);  // u0 + w with w = -u0
   }
 
   /// The observer's estimate [y, (y'), f] (y as y(k) + z, the rest
@@ -323,11 +330,10 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
   /// innovation is e = -q, the new deviation z = (1 - L1) q, and the other
   /// states take their increments compensated. Returns the new estimate
   /// (step_impl keeps it if the command is finite).
-  [[nodiscard]] constexpr Estimate observed(const Block& b, T u, T y) const {
+  [[nodiscard]] constexpr Estimate observed(const Block& b, T s, T y) const {
     Estimate x;
     x.y_prev = y;
-    // The model's input is u + w (f = b0 w enters like the command).
-    const T s = u + b.w.value;
+    // s: the model's input, u + w (f = b0 w enters like the command).
     if constexpr (Order == 1) {
       const T q = (b.z + (b.y_prev - y)) + b.gam * s;
       x.z = b.beta2 * q;
@@ -344,7 +350,7 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
   Block blk_{};  // state and coefficients (set by configure), in load order
   internal::AdrcRest<T, Order> rest_{};  // order 2's observer gains of y' and f and its law
   T b0_ = T(1);
-  T u_law_ = T(0);  // the last applied command less its u_ff: what the observer assumes the law applied
+  T s_ = T(0);  // the model's input: the last applied command less its u_ff, plus w
   T r_last_ = T(0);  // the reference of the last tick (bumpless re-tuning)
 };
 

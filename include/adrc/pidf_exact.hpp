@@ -228,7 +228,8 @@ class PidfExact : public internal::FloatController<PidfExact<T, Order>, T> {
     const ExactDiscretePid<Order> e = exact_discrete_pid<Order>(design, sample_period_s);
     if (!fits(e, sample_period_s)) return Status::kCoefficientOverflow;
     for (unsigned i = 0; i < Order; ++i) {
-      bf_[i] = static_cast<T>(e.bf[i]);
+      // bf y = -(Af - I)_i0 (yf - y) + (bf + (Af - I)_i0) y: the residual is 0 for order 1.
+      bf_residual_[i] = static_cast<T>(e.bf[i] + (e.af[i][0] - (i == 0 ? 1.0 : 0.0)));
       gf_[i] = static_cast<T>(e.gf[i]);
       for (unsigned j = 0; j < Order; ++j) af_[i][j] = static_cast<T>(e.af[i][j] - (i == j ? 1.0 : 0.0));
     }
@@ -240,8 +241,10 @@ class PidfExact : public internal::FloatController<PidfExact<T, Order>, T> {
     preset_i_ = static_cast<T>(e.c[0] / e.b0);
     inv_dc_ = static_cast<T>(1.0 / e.dc);
     this->reset_output(limits, sample_period_s);
-    yf_ = {};
-    integral_ = v_ = T(0);
+    yf0_ = {};
+    yf1_ = T(0);
+    integral_ = {};
+    v_ = T(0);
     return Status::kOk;
   }
 
@@ -254,15 +257,18 @@ class PidfExact : public internal::FloatController<PidfExact<T, Order>, T> {
       preset_from(y);
       return out_.u_applied;
     }
-    // yfv += (Af - I) yfv + bf y + gf v, all from the previous values.
-    std::array<T, Order> next = yf_;
-    for (unsigned i = 0; i < Order; ++i) {
-      T d = bf_[i] * y + gf_[i] * v_;
-      for (unsigned j = 0; j < Order; ++j) d += af_[i][j] * yf_[j];
-      next[i] += d;
+    // yfv += (Af - I) yfv + bf y + gf v, all from the previous values, with
+    // (Af - I)_i0 yf + bf_i y formed as (Af - I)_i0 (yf - y) + residual_i y:
+    // yf - y is exact from the compensated sum, so fast sample rates keep
+    // their digits (docs/controllers.md, "Keeping the digits").
+    const T g = (yf0_.value - y) - yf0_.error;
+    T d0 = af_[0][0] * g + gf_[0] * v_;
+    if constexpr (Order == 2) {
+      d0 += af_[0][1] * yf1_ + bf_residual_[0] * y;
+      yf1_ += ((af_[1][0] * g + af_[1][1] * yf1_) + bf_residual_[1] * y) + gf_[1] * v_;
     }
-    yf_ = next;
-    integral_ += gi_ * v_ - ki_h_ * yf_[0];
+    yf0_ = internal::compensated_add(yf0_, d0);
+    integral_ = internal::compensated_add(integral_, gi_ * v_ - ki_h_ * yf0_.value);
     const T fb = feedback();
     T u = kr_ * r + fb;
     if constexpr (kFeedForward) u += u_ff;
@@ -272,9 +278,12 @@ class PidfExact : public internal::FloatController<PidfExact<T, Order>, T> {
       return out_.u_applied;
     }
     const T u_a = this->apply(u);
-    // v sees the applied command less u_ff, as the ADRC's observer does.
-    if constexpr (kFeedForward) v_ = u_a - u_ff - fb;
-    else v_ = u_a - fb;
+    // v sees the applied command less u_ff, as the ADRC's observer does:
+    // u_a - u_ff - fb, formed as kr r + (u_a - u) so that it is kr r to the
+    // last bit while no limit acts (not a difference of two commands, which
+    // would round at the command's magnitude).
+    v_ = kr_ * r + (u_a - u);
+    (void)u_ff;
     return u_a;
   }
 
@@ -285,15 +294,15 @@ class PidfExact : public internal::FloatController<PidfExact<T, Order>, T> {
     const T before = out_.u_applied;
     if (this->accept_applied(u_applied)) v_ += u_applied - before;
   }
-  [[nodiscard]] constexpr T filtered_measurement() const { return yf_[0]; }
-  [[nodiscard]] constexpr T integral() const { return integral_; }
+  [[nodiscard]] constexpr T filtered_measurement() const { return yf0_.value; }
+  [[nodiscard]] constexpr T integral() const { return integral_.value; }
 
  private:
   /// The ADRC's preset [y, (0), -b0 u] in PID coordinates.
   constexpr void preset_from(T y) {
-    yf_ = {};
-    yf_[0] = y * inv_dc_;
-    integral_ = out_.u_applied - preset_i_ * y;
+    yf0_ = {y * inv_dc_, T(0)};
+    yf1_ = T(0);
+    integral_ = {out_.u_applied - preset_i_ * y, T(0)};
     v_ = out_.u_applied - feedback();
   }
 
@@ -304,7 +313,7 @@ class PidfExact : public internal::FloatController<PidfExact<T, Order>, T> {
     bool all = ok(h) && static_cast<T>(h) > T(0) && ok(e.ki_h) && ok(e.gi) && ok(e.kp) && ok(e.kd) && ok(e.kr) &&
                ok(e.c[0] / e.b0) && ok(1.0 / e.dc);
     for (unsigned i = 0; i < Order; ++i) {
-      all = all && ok(e.bf[i]) && ok(e.gf[i]);
+      all = all && ok(e.bf[i]) && ok(e.bf[i] + e.af[i][0] - (i == 0 ? 1.0 : 0.0)) && ok(e.gf[i]);
       for (unsigned j = 0; j < Order; ++j) all = all && ok(e.af[i][j] - (i == j ? 1.0 : 0.0));
     }
     return all;
@@ -312,16 +321,17 @@ class PidfExact : public internal::FloatController<PidfExact<T, Order>, T> {
 
   /// -kp yf (- kd yf') + I: the command without the reference feedthrough.
   [[nodiscard]] constexpr T feedback() const {
-    T fb = integral_ - kp_ * yf_[0];
-    if constexpr (Order == 2) fb -= kd_ * yf_[1];
+    T fb = integral_.value - kp_ * yf0_.value;
+    if constexpr (Order == 2) fb -= kd_ * yf1_;
     return fb;
   }
 
-  std::array<T, Order> yf_{};  // [yf, (yf')]
-  T integral_ = T(0);
+  internal::Compensated<T> yf0_{};  // yf, summed with compensation
+  T yf1_ = T(0);                     // yf' (order 2; a decaying state)
+  internal::Compensated<T> integral_{};
   T v_ = T(0);  // u_a - (u - kr r) of the last tick
   std::array<std::array<T, Order>, Order> af_{};  // Af - I
-  std::array<T, Order> bf_{};
+  std::array<T, Order> bf_residual_{};            // bf + (Af - I)[.][0]: 0 for order 1
   std::array<T, Order> gf_{};
   T ki_h_ = T(0);
   T gi_ = T(0);

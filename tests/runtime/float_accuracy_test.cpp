@@ -1,11 +1,12 @@
-// Float against double at every sample rate (issue 17, item 1; the ADRC so
-// far): the paper's designs on their nominal plants from h = 1 ms down to
+// Float against double at every sample rate (issue 17, item 1), for the
+// ADRC, the PIDF and the exact PIDF: the paper's designs on their nominal plants from h = 1 ms down to
 // wo h = 1e-4 (order 1: h = 2.5 us), float within 2e-6 |r| of double at
 // 1 ms and 0.1 ms and within 1e-5 |r| below; and no dead band: with the
-// command far from 0, a constant error of 1e-6 |r| keeps the integrating
+// command far from 0, a constant error of about 1e-6 |r| keeps the integrating
 // state moving at every one of those rates, as in double. Before the
 // deviation form and the compensated sums the float ADRC reached 1.6e-4 |r|
-// (order 1, 20 us) and 2.2e-3 |r| (order 2, wo h = 1e-4).
+// (order 1, 20 us) and 2.2e-3 |r| (order 2, wo h = 1e-4), the PIDF and the
+// exact PIDF 3.0e-3 and 2.9e-3 |r| (order 1, wo h = 1e-4).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -67,35 +68,43 @@ TEST(FloatAccuracy, AdrcFollowsDoubleAtEverySampleRate) { check_every_rate<adrc:
 TEST(FloatAccuracy, PidfFollowsDoubleAtEverySampleRate) { check_every_rate<adrc::Pidf>("pidf"); }
 TEST(FloatAccuracy, PidfExactFollowsDoubleAtEverySampleRate) { check_every_rate<adrc::PidfExact>("pidf-exact"); }
 
-/// The command's change over `ticks` ticks of a constant error 1e-6 |r|,
-/// from a steady state with a command of 5 (far from 0, where a float's
-/// ulp is 4.8e-7): the integrating state must keep moving.
-template <typename T, int N>
+/// The command's change over 4 `ticks` ticks of a constant error of 2^-20 |r|
+/// (9.5e-7, exact in float), from a steady state with a command of 5 (far
+/// from 0, where a float's ulp is 4.8e-7; reached through `ticks` ticks of
+/// manual mode at y = r): the integrating state must keep moving.
+template <template <typename, int> class Ctrl, typename T, int N>
 double ramp(double h, int ticks) {
-  adrc::Adrc<T, N> c;
+  Ctrl<T, N> c;
   EXPECT_EQ(c.configure(paper(N), h), adrc::Status::kOk);
-  const T r = T(1), y = T(1.0 - 1e-6);
-  c.preset(r, T(5));
+  const T r = T(1), y = T(1.0 - 1.0 / 1048576.0);
+  c.set_manual(T(5));
+  for (int k = 0; k < ticks; ++k) (void)c.step(r, r);
+  c.set_automatic();
   const T u0 = c.step(r, r);
   T u = u0;
-  for (int k = 0; k < ticks; ++k) u = c.step(r, y);
+  for (int k = 0; k < 4 * ticks; ++k) u = c.step(r, y);  // a ramp far above the command's ulp
   return static_cast<double>(u) - static_cast<double>(u0);
 }
 
-TEST(FloatAccuracy, AdrcHasNoDeadBand) {
+template <template <typename, int> class Ctrl>
+void check_no_dead_band(const char* name) {
   for (int order : {1, 2}) {
     for (const Rate& rate : rates(order)) {
-      // Long enough for the observer to settle (10 / wo) and the ramp to build up.
+      // Long enough for the observer or filter to settle (20 / wo) and the ramp to build up.
       const double wo = adrc::adrc_gains(paper(order)).wo_rad_s;
       const int ticks = static_cast<int>(std::lround(20.0 / (wo * rate.h)));
-      const double in_double = order == 1 ? ramp<double, 1>(rate.h, ticks) : ramp<double, 2>(rate.h, ticks);
-      const double in_float = order == 1 ? ramp<float, 1>(rate.h, ticks) : ramp<float, 2>(rate.h, ticks);
-      std::printf("adrc order %d h %.3g s: command ramp over %d ticks of a 1e-6 error: double %.4g, float %.4g\n",
+      const double in_double = order == 1 ? ramp<Ctrl, double, 1>(rate.h, ticks) : ramp<Ctrl, double, 2>(rate.h, ticks);
+      const double in_float = order == 1 ? ramp<Ctrl, float, 1>(rate.h, ticks) : ramp<Ctrl, float, 2>(rate.h, ticks);
+      std::printf("%s order %d h %.3g s: command ramp over %d ticks of a 2^-20 error: double %.4g, float %.4g\n", name,
                   order, rate.h, ticks, in_double, in_float);
       EXPECT_GT(std::fabs(in_double), 1e-6);
-      EXPECT_NEAR(in_float, in_double, 0.1 * std::fabs(in_double)) << "order " << order << " h " << rate.h;
+      EXPECT_NEAR(in_float, in_double, 0.1 * std::fabs(in_double)) << name << " order " << order << " h " << rate.h;
     }
   }
 }
+
+TEST(FloatAccuracy, AdrcHasNoDeadBand) { check_no_dead_band<adrc::Adrc>("adrc"); }
+TEST(FloatAccuracy, PidfHasNoDeadBand) { check_no_dead_band<adrc::Pidf>("pidf"); }
+TEST(FloatAccuracy, PidfExactHasNoDeadBand) { check_no_dead_band<adrc::PidfExact>("pidf-exact"); }
 
 }  // namespace
