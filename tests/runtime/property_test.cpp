@@ -31,10 +31,10 @@ namespace {
 
 constexpr int kDrawsPerFamily = 1000;
 /// Float against double: max |y_float - y_double| in units of max(|r|, |y|)
-/// (measured worst over these draws: 5.6e-5, ADRC).
-/// Float's error grows as wo h shrinks (issue 17 tightens this); a wrong
-/// feature (feed-forward, limits, rate, signs) gives errors of order 1.
-constexpr double kFloatTolerance = 2e-4;
+/// (measured worst over these draws: 2.2e-6, ADRC; 5.4e-5 before the
+/// deviation form and the compensated sums). A wrong feature (feed-forward,
+/// limits, rate, signs) gives errors of order 1.
+constexpr double kFloatTolerance = 2e-5;
 /// Q15 against double: max |y_q15 - y_double| in LSB of y: the promise, 2,
 /// plus twice what the rounding of the Q15 interfaces alone does to this loop
 /// (the double controller fed y, r, u_ff rounded to Q15 and its command
