@@ -158,6 +158,25 @@ TEST(FeedForward, RetuneWithFeedForwardIsBumpless) {
   EXPECT_NEAR(next, u, 1e-6);
 }
 
+TEST(FeedForward, RetuneInATransientIsBumpless) {
+  // Seen before (issue 20): Tset 1 -> 0.5 at y = 0.535 during a step made the
+  // float ADRC's command jump from 2.30 to 4.15 (its disturbance estimate was
+  // corrected for b0 only). Now the new law continues from the last command.
+  for (double ff : {0.0, 0.3}) {
+    adrc::Adrc<float, 1> a;
+    ASSERT_EQ(a.configure(design_of(1), kH), Status::kOk);
+    adrc::test::Plant p(1, 1.0, 1.0, 1.0, kH);
+    float u = 0.0F;
+    while (p.y() < 0.535) {
+      u = a.step(1.0F, static_cast<float>(p.y()), static_cast<float>(ff));
+      p.advance(u);
+    }
+    ASSERT_EQ(a.retune(AdrcDesign{1, 0.5, 10.0, 1.0}, kH), Status::kOk);
+    const float next = a.step(1.0F, static_cast<float>(p.y()), static_cast<float>(ff));
+    EXPECT_NEAR(next, u, 0.02) << "u_ff " << ff;  // one tick of the transient: about 0.01
+  }
+}
+
 TEST(PidfRetune, ExactReferencePathRetunedFromADesignAnswersLikeAFreshController) {
   // Seen before the fix: Tset 1 -> 2 kept the old kpr, kdr and deviated
   // from a fresh controller by 0.135 |r| over the next step.
