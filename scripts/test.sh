@@ -21,7 +21,8 @@ for preset in "${presets[@]}"; do
   if cmake --workflow --preset "$preset" 2>&1 | tee "$log"; then
     summary+=("$preset: $(grep -E '[0-9]+% tests passed' "$log" | tail -1) ($((SECONDS - start)) s)")
   else
-    summary+=("$preset: FAILED ($(grep -E '[0-9]+% tests passed' "$log" | tail -1)) ($((SECONDS - start)) s)")
+    # A failed build has no ctest summary: no match must not end the script (set -e).
+    summary+=("$preset: FAILED ($({ grep -E '[0-9]+% tests passed' "$log" || true; } | tail -1)) ($((SECONDS - start)) s)")
     status=1
   fi
 done

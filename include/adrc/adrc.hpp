@@ -147,16 +147,17 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
 
  private:
   /// One tick (Base::step): observer, control law, feed-forward, limits. The
-  /// observer is fed the applied command less the feed-forward of its tick
-  /// (held as s_ = that command plus w, the model's input, which the law
-  /// gives without rounding at the command's magnitude): u_ff acts on the plant as a known input outside the loop, so
-  /// ADRC + u_ff equals its exact PIDF + u_ff (PidfExact), and a constant
-  /// u_ff leaves no steady-state offset. The new state is
-  /// kept only when the command comes out finite. Every state enters the
-  /// command with a non-zero weight (kr, k_d, k_f), so a finite command
-  /// means a finite state, and one check covers both a NaN or infinite input
-  /// and an overflow of T: then the state is untouched (bad input) or
-  /// restarted from y (overflow), fault() is raised and the command held.
+  /// observer is fed the applied command less the feed-forward of its tick,
+  /// held as s_ = that command plus w (the model's input, which the law gives
+  /// without rounding at the command's magnitude): u_ff acts on the plant as
+  /// a known input outside the loop, so ADRC + u_ff equals its exact PIDF +
+  /// u_ff (PidfExact), and a constant u_ff leaves no steady-state offset. The
+  /// new state is kept only when the command comes out finite. Every state
+  /// enters the command with a non-zero weight (kr, kd, 1), so a finite
+  /// command means a finite state, and one check covers both a NaN or
+  /// infinite input and an overflow of T: then the state is untouched (bad
+  /// input) or restarted from y (overflow), fault() is raised and the
+  /// command held.
   template <bool kFeedForward>
   constexpr T step_impl(T r, T y, T u_ff) {
     // The tick's state and command, on one load of each block (Base: the fast path).

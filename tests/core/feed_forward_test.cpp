@@ -169,7 +169,7 @@ TEST(FeedForward, RetuneInATransientIsBumpless) {
     float u = 0.0F;
     while (p.y() < 0.535) {
       u = a.step(1.0F, static_cast<float>(p.y()), static_cast<float>(ff));
-      p.advance(u);
+      p.advance(static_cast<double>(u));
     }
     ASSERT_EQ(a.retune(AdrcDesign{1, 0.5, 10.0, 1.0}, kH), Status::kOk);
     const float next = a.step(1.0F, static_cast<float>(p.y()), static_cast<float>(ff));

@@ -31,7 +31,7 @@ namespace {
 
 constexpr int kDrawsPerFamily = 1000;
 /// Float against double: max |y_float - y_double| in units of max(|r|, |y|)
-/// (measured worst over these draws: 2.2e-6, ADRC; 5.4e-5 before the
+/// (measured worst over these draws: 2.3e-6, ADRC; 5.4e-5 before the
 /// deviation form and the compensated sums). A wrong feature (feed-forward,
 /// limits, rate, signs) gives errors of order 1.
 constexpr double kFloatTolerance = 2e-5;
