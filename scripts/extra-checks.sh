@@ -166,8 +166,8 @@ fi
 #   comparePointers in boards/common/startup.cpp: the start-up loops compare
 #     pointers to the linker's section start and end symbols, which are one
 #     object to the linker (the standard idiom; no other way to walk them);
-#   shiftTooManyBitsSigned in include/adrc/fixed_point.hpp: a right shift of
-#     a negative int32 is arithmetic on GCC and Clang, the supported
+#   shiftTooManyBitsSigned and shiftNegativeLHS in include/adrc/fixed_point.hpp:
+#     a right shift of a negative int32 or int64 is arithmetic on GCC and Clang, the supported
 #     compilers, which the fixed-point code relies on and documents.
 # (--file-filter and the suppressions match paths relative to the repository.)
 cppcheck_log="$logs/cppcheck.log"
@@ -178,6 +178,7 @@ if [ $db_ok -eq 1 ]; then
            --error-exitcode=1 --suppress=missingIncludeSystem --suppress=useStlAlgorithm
            "--suppress=comparePointers:boards/common/startup.cpp"
            "--suppress=shiftTooManyBitsSigned:include/adrc/fixed_point.hpp"
+           "--suppress=shiftNegativeLHS:include/adrc/fixed_point.hpp"
            "--template={file}:{line}:{column}: {severity}: {message} [{id}]")
   cc_status=0
   cppcheck "${cc_args[@]}" --project=build/rel-host/compile_commands.json --file-filter='build/rel-host/tests/core/header_check/*' \

@@ -473,17 +473,17 @@ class Q15Pidf {
     // Trapezoidal integration: kih = ki h Y / (2 U) times e(k) + e(k-1).
     const std::int64_t di = mul_exact(k_[kKih], error + e_prev_);
     e_prev_ = error;
-    std::int64_t integral = integral_;
+    std::int64_t integral_sum = integral_;
     if (resume_) {  // first automatic tick: continue from the manual command
-      integral = u_applied_ - p - di;
+      integral_sum = u_applied_ - p - di;
       resume_ = false;
     }
-    integral += di;
-    const std::int64_t u = p + integral + to_command(u_ff.raw());
+    integral_sum += di;
+    const std::int64_t u = p + integral_sum + to_command(u_ff.raw());
     u_applied_ = internal::limit_command_wide(u, u_applied_, limits_);
     // Tracking: the integrator absorbs exactly what the limits removed.
-    if (tracking_) integral += u_applied_ - u;
-    integral_ = saturate_integral(integral, sat);
+    if (tracking_) integral_sum += u_applied_ - u;
+    integral_ = saturate_integral(integral_sum, sat);
     saturated_ = saturated_ || sat;
     return applied_command();
   }

@@ -6,6 +6,8 @@
 // bumpless with u_ff active.
 #include <gtest/gtest.h>
 
+#include "typed_test_names.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -137,7 +139,7 @@ struct Kind<adrc::Q15Pidf<N>> {
 template <typename Ctrl>
 class Q15RetuneWithFeedForward : public ::testing::Test {};
 using Retunable = ::testing::Types<adrc::Q15Adrc<1>, adrc::Q15Adrc<2>, adrc::Q15Pidf<1>, adrc::Q15Pidf<2>>;
-TYPED_TEST_SUITE(Q15RetuneWithFeedForward, Retunable);
+TYPED_TEST_SUITE(Q15RetuneWithFeedForward, Retunable, adrc::test::TypeIndexNames);
 
 // Issue 16, item 4: re-tuning with identical coefficients mid-run, u_ff
 // active, changes nothing: the next command (and the ones after) equal the

@@ -128,8 +128,12 @@ bool adrc_overflows(const AdrcDesign& d, double h) {
   const double kd = o2 ? 2.0 * wc : 0.0;
   bool bad = overflows<T>(h) || static_cast<T>(h) == T(0) || overflows<T>(d.b0) || static_cast<T>(d.b0) == T(0) || overflows<T>(1.0 / d.b0) ||
              overflows<T>(kp / d.b0) || overflows<T>(kd / d.b0) || overflows<T>(d.b0 * h);
-  if (o2) bad = bad || overflows<T>(h * h / 2.0) || overflows<T>(d.b0 * h * h / 2.0);
-  for (double l : discrete_observer(d, h).observer_gains) bad = bad || overflows<T>(l);
+  // The observer's coefficients as the runtime holds them (docs/controllers.md,
+  // "Keeping the digits"): beta^n (never overflows), the gain of y' as it is,
+  // the gain of the disturbance w = f / b0 divided by b0.
+  const auto l = discrete_observer(d, h).observer_gains;
+  if (o2) bad = bad || overflows<T>(d.b0 * h * h / 2.0) || overflows<T>(l[1]) || overflows<T>(l[2] / d.b0);
+  else bad = bad || overflows<T>(l[1] / d.b0);
   return bad;
 }
 
