@@ -120,6 +120,16 @@ constexpr std::uint8_t disturbance_shift(const Coefficient& c, int tau_exp) {
 /// The coefficients of a Q15 ADRC (docs/fixed-point.md has the equations).
 /// States: x1 = y/Y, x2 = y'/(Y sigma) (order 2), w = -f/(b0 U tau), all in
 /// the state format; sigma = 2^sigma_exp, tau = 2^tau_exp.
+/// The Q15 floor: below wo h = 1e-3 the 16-bit coefficients and the Q15
+/// interfaces no longer keep a Q15 loop within 2 LSB of y of the double one
+/// (measured by the accuracy map, docs/fixed-point.md: 3 to 11 LSB at
+/// wo h = 1e-4 and 3e-4). Every Q15 design function refuses such designs
+/// with kQ15SampleRateTooHigh. Raw PIDF gains, which carry no wo, are held
+/// to h / Tf >= 2e-3, the same floor (an ADRC's equivalent PIDF has
+/// wo Tf between 0.43 and 0.58).
+inline constexpr double kQ15MinObserverStep = 1e-3;
+inline constexpr double kQ15MinFilterStep = 2e-3;
+
 template <int Order>
 struct Q15AdrcCoefficients {
   Coefficient a12{};    ///< h sigma (order 2)
@@ -195,6 +205,7 @@ template <int Order>
                             !internal::disturbance_weight_in_format(c.c2, tau_exp))) {
     st = Status::kQ15CoefficientOverflow;
   }
+  if (st == Status::kOk && wo * h < kQ15MinObserverStep) st = Status::kQ15SampleRateTooHigh;
   out.status = st;
   return out;
 }
@@ -267,6 +278,8 @@ template <int Order>
     c.b1 = internal::checked_coefficient(f.bd[1] / sigma, st);
     c.kv = internal::checked_coefficient(gains.kd * sigma * yu * cs, st);
   }
+  // Last check (the ADRC-design overload below relies on it): the floor.
+  if (st == Status::kOk && h < kQ15MinFilterStep * gains.tf_s) st = Status::kQ15SampleRateTooHigh;
   out.status = st;
   return out;
 }
@@ -282,7 +295,14 @@ template <int Order>
     out.status = st;
     return out;
   }
-  return design_q15_pidf<Order>(pidf_equivalent(design), sample_period_s, scaling, limits, anti_windup);
+  auto out = design_q15_pidf<Order>(pidf_equivalent(design), sample_period_s, scaling, limits, anti_windup);
+  // An ADRC design's floor is its wo h (h / Tf stands in for it with raw gains
+  // only); the floor is the raw function's last check, the coefficients are made.
+  if (out.status == Status::kOk || out.status == Status::kQ15SampleRateTooHigh) {
+    const bool below = adrc_gains(design).wo_rad_s * sample_period_s < kQ15MinObserverStep;
+    out.status = below ? Status::kQ15SampleRateTooHigh : Status::kOk;
+  }
+  return out;
 }
 
 }  // namespace adrc

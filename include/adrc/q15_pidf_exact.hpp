@@ -84,6 +84,7 @@ template <int Order>
   c.kr = internal::checked_coefficient(e.kr * yu * cs, st);
   c.preset = internal::checked_coefficient(e.c[0] / e.b0 * yu * cs, st);
   c.inv_dc = internal::checked_coefficient(1.0 / e.dc, st);
+  if (st == Status::kOk && adrc_gains(design).wo_rad_s * h < kQ15MinObserverStep) st = Status::kQ15SampleRateTooHigh;
   out.status = st;
   return out;
 }

@@ -260,6 +260,15 @@ const std::vector<Row>& table() {
          c.scaling.u_full_scale = 0.5;
          c.limits = {-kInf, std::numeric_limits<double>::max()};
        }},
+      {"S14", "wo h below the Q15 floor of 1e-3 (order 1: h = 20 us, wo h = 8e-4; order 2: h = 60 us, 7.2e-4)",
+       Kind::kScale, kQ15All, Status::kQ15SampleRateTooHigh,
+       [](Config& c, int order) { c.h = order == 1 ? 2e-5 : 6e-5; }},
+      {"S15", "raw PIDF gains with h / Tf below 2e-3 (h = 1e-5 s against Tf = 11.9 ms / 79 ms)", Kind::kGains,
+       kQ15Pidf, Status::kQ15SampleRateTooHigh,
+       [](Config& c, int) {
+         c.raw_gains = true;
+         c.h = 1e-5;
+       }},
       // Q15 coefficient sets made by hand (not by the design functions).
       {"M01", "a coefficient shift above 62", Kind::kMade, kQ15All, Status::kQ15CoefficientOverflow,
        nullptr},

@@ -78,7 +78,8 @@ void check_q15_adrc(const AdrcDesign& d, double h, const Q15Scaling& sc, const O
   if (q.status != Status::kOk) {
     ADRC_FUZZ_CHECK(q.status == Status::kLimitBeyondFullScale || q.status == Status::kInvalidLimits ||
                     q.status == Status::kRateLimitTooSmall || q.status == Status::kQ15CoefficientOverflow ||
-                    q.status == Status::kQ15CoefficientUnderflow || q.status == Status::kQ15StateOverflow);
+                    q.status == Status::kQ15CoefficientUnderflow || q.status == Status::kQ15StateOverflow ||
+                    q.status == Status::kQ15SampleRateTooHigh);
     return;
   }
   const auto& c = q.coefficients;
@@ -120,7 +121,8 @@ void check_q15_pidf(const PidfGains& pg, double h, const Q15Scaling& sc, const O
     ADRC_FUZZ_CHECK(q.status == Status::kLimitBeyondFullScale || q.status == Status::kInvalidLimits ||
                     q.status == Status::kInvalidRateLimit || q.status == Status::kRateLimitTooSmall ||
                     q.status == Status::kQ15CoefficientOverflow ||
-                    q.status == Status::kQ15CoefficientUnderflow || q.status == Status::kQ15StateOverflow);
+                    q.status == Status::kQ15CoefficientUnderflow || q.status == Status::kQ15StateOverflow ||
+                    q.status == Status::kQ15SampleRateTooHigh);
     return;
   }
   ADRC_FUZZ_CHECK(expected_limits_status(l) == Status::kOk);

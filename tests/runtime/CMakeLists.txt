@@ -19,3 +19,8 @@ add_test(NAME exact_discrete_pidf_derivation
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/sim/experiments/exact_discrete_pidf.py)
 set_tests_properties(exact_discrete_pidf_derivation PROPERTIES
   PASS_REGULAR_EXPRESSION "checked: order 2 Cy\\(z\\) and filter structure" TIMEOUT 300)
+# The accuracy map's targets over the design space (issue 17).
+adrc_add_gtest(accuracy_map_test accuracy_map_test.cpp LIBS adrc::sim)
+# Typical firmware designs (current, speed, position loops) against golden
+# data from tests/golden/firmware/generate.py (issue 17).
+adrc_add_gtest(firmware_golden_test firmware_golden_test.cpp LIBS adrc::sim)
