@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# Runs every test of the project: host (GoogleTest), host under ASan+UBSan,
-# host with Clang, the firmware tests on QEMU for Cortex-M4F and Cortex-M0+,
+# Runs every test of the project: host (GoogleTest, GCC), host with Clang 14
+# under ASan+UBSan (preset host-sanitize, which is also the Clang build at
+# -Werror: the preset host-clang, the same without sanitizers, is not run
+# again), the firmware tests on QEMU for Cortex-M4F and Cortex-M0+,
 # every public header through Clang for both cores
 # (scripts/clang-cross-headers.sh), the fuzz targets and static analysis
 # (scripts/extra-checks.sh), then builds and runs the benchmarks once.
@@ -10,7 +12,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/deps.sh
 
-presets=(host host-sanitize host-clang m4f m0plus)
+presets=(host host-sanitize m4f m0plus)
 summary=()
 status=0
 for preset in "${presets[@]}"; do

@@ -242,7 +242,7 @@ class PidfExact : public internal::FloatController<PidfExact<T, Order>, T> {
     inv_dc_ = static_cast<T>(1.0 / e.dc);
     this->reset_output(limits, sample_period_s);
     yf0_ = {};
-    yf1_ = T(0);
+    yf1_ = {};
     integral_ = {};
     v_ = T(0);
     return Status::kOk;
@@ -264,8 +264,9 @@ class PidfExact : public internal::FloatController<PidfExact<T, Order>, T> {
     const T g = (yf0_.value - y) - yf0_.error;
     T d0 = af_[0][0] * g + gf_[0] * v_;
     if constexpr (Order == 2) {
-      d0 += af_[0][1] * yf1_ + bf_residual_[0] * y;
-      yf1_ += ((af_[1][0] * g + af_[1][1] * yf1_) + bf_residual_[1] * y) + gf_[1] * v_;
+      d0 += af_[0][1] * yf1_.value + bf_residual_[0] * y;
+      yf1_ = internal::compensated_add(
+          yf1_, ((af_[1][0] * g + af_[1][1] * yf1_.value) + bf_residual_[1] * y) + gf_[1] * v_);
     }
     yf0_ = internal::compensated_add(yf0_, d0);
     integral_ = internal::compensated_add(integral_, gi_ * v_ - ki_h_ * yf0_.value);
@@ -283,7 +284,6 @@ class PidfExact : public internal::FloatController<PidfExact<T, Order>, T> {
     // last bit while no limit acts (not a difference of two commands, which
     // would round at the command's magnitude).
     v_ = kr_ * r + (u_a - u);
-    (void)u_ff;
     return u_a;
   }
 
@@ -301,7 +301,7 @@ class PidfExact : public internal::FloatController<PidfExact<T, Order>, T> {
   /// The ADRC's preset [y, (0), -b0 u] in PID coordinates.
   constexpr void preset_from(T y) {
     yf0_ = {y * inv_dc_, T(0)};
-    yf1_ = T(0);
+    yf1_ = {};
     integral_ = {out_.u_applied - preset_i_ * y, T(0)};
     v_ = out_.u_applied - feedback();
   }
@@ -322,12 +322,13 @@ class PidfExact : public internal::FloatController<PidfExact<T, Order>, T> {
   /// -kp yf (- kd yf') + I: the command without the reference feedthrough.
   [[nodiscard]] constexpr T feedback() const {
     T fb = integral_.value - kp_ * yf0_.value;
-    if constexpr (Order == 2) fb -= kd_ * yf1_;
+    if constexpr (Order == 2) fb -= kd_ * yf1_.value;
     return fb;
   }
 
   internal::Compensated<T> yf0_{};  // yf, summed with compensation
-  T yf1_ = T(0);                     // yf' (order 2; a decaying state)
+  internal::Compensated<T> yf1_{};   // yf' (order 2), summed with compensation: its increments are
+                                     // small against it at high sample rates (the accuracy map)
   internal::Compensated<T> integral_{};
   T v_ = T(0);  // u_a - (u - kr r) of the last tick
   std::array<std::array<T, Order>, Order> af_{};  // Af - I

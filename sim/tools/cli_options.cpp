@@ -150,6 +150,9 @@ CommandLine::CommandLine()
              Range::kPositive);
   allowed_["--output"] = "a file name, or - for stdout";
   sim_->add_option("-o,--output", output_, "write the CSV to this file instead of stdout")->type_name("FILE");
+  sim_->add_flag("--against-double", against_double_,
+                 "also run the same controller in double on the same plant and print, on stderr, max |y - y_double| "
+                 "and max |u - u_double| (absolute, per |r|, and in LSB for q15)");
 }
 
 TuneArgs CommandLine::tune_args() const {
@@ -196,6 +199,10 @@ SimArgs CommandLine::sim_args() const {
   if (sim_->count("--y-scale") != 0) s.y_full_scale = y_scale_;
   if (sim_->count("--u-scale") != 0) s.u_full_scale = u_scale_;
   a.output = output_;
+  a.against_double = against_double_;
+  if (against_double_ && s.controller == ControllerKind::kSuggested) {
+    throw UsageError("--against-double", "the suggested controller runs in double only; allowed: --controller adrc, pidf or pidf-exact");
+  }
   return a;
 }
 

@@ -27,6 +27,7 @@ struct SimArgs {
   RunSpec spec;
   PlantSpec plant;
   std::string output;  ///< "" or "-": stdout
+  bool against_double = false;  ///< also run the controller in double and report the difference on stderr
 };
 
 /// Adds the subcommands; the parsed values land in `tune` and `sim` once
@@ -64,7 +65,7 @@ class CommandLine {
   int order_ = 1, plant_order_ = 1;
   double tsettle_ = 0, g_ = 0, b0_ = 0, h_ = 0, y_scale_ = 0, u_scale_ = 0, umin_ = 0, umax_ = 0, u_ff_ = 0;
   double k_ = 0, t_ = 0, d_ = 1, r_ = 0, duration_ = 0;
-  bool json_ = false;
+  bool json_ = false, against_double_ = false;
   std::string emit_, controller_, arith_, output_;
 };
 

@@ -2,9 +2,10 @@
 //   adrc tune  --order N --tsettle S --g G --b0 B [--h H] [--y-scale Y --u-scale U] [--json | --emit cpp]
 //   adrc sim   --order N --tsettle S --g G --b0 B --h H --plant-order M --K K --T T [--D D] --r R
 //              --duration D [--umin U --umax U] --controller adrc|pidf|pidf-exact|suggested --arith double|float|q15
-//              [--y-scale Y --u-scale U] [-o FILE]
+//              [--y-scale Y --u-scale U] [--u-ff U] [--against-double] [-o FILE]
 // Invalid input exits with status 2 and one line on stderr that names the
 // option and what it allows; `adrc <subcommand> --help` lists the options.
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <memory>
@@ -36,8 +37,33 @@ int run_tune(const adrc::tools::cli::TuneArgs& a, const std::string& command_lin
   return 0;
 }
 
+/// --against-double: the same run in double, the differences on stderr.
+void report_against_double(const adrc::tools::cli::SimArgs& a, const adrc::tools::RunResult& result) {
+  adrc::tools::RunSpec in_double = a.spec;
+  in_double.arithmetic = adrc::tools::Arithmetic::kDouble;
+  const adrc::tools::RunResult ref = adrc::tools::run_closed_loop(in_double);
+  const auto& y = result.trajectory.y;
+  const auto& u = result.trajectory.u;
+  double dy = 0.0, du = 0.0;
+  for (std::size_t k = 0; k < y.size() && k < ref.trajectory.y.size(); ++k) {
+    dy = std::fmax(dy, std::fabs(y[k] - ref.trajectory.y[k]));
+    du = std::fmax(du, std::fabs(u[k] - ref.trajectory.u[k]));
+  }
+  const double end = y.empty() ? 0.0 : std::fabs(y.back() - ref.trajectory.y.back());
+  const double r = std::fabs(a.spec.r);
+  std::fprintf(stderr, "against double: max |y - y_double| = %.3g (%.3g |r|), at the end %.3g (%.3g |r|); "
+                       "max |u - u_double| = %.3g",
+               dy, dy / r, end, end / r, du);
+  if (result.scaling) {
+    std::fprintf(stderr, "; Q15: %.3g LSB of y, %.3g LSB of u", dy / (result.scaling->y_full_scale / 32768.0),
+                 du / (result.scaling->u_full_scale / 32768.0));
+  }
+  std::fprintf(stderr, "\n");
+}
+
 int run_sim(const adrc::tools::cli::SimArgs& a) {
   const adrc::tools::RunResult result = adrc::tools::run_closed_loop(a.spec);
+  if (a.against_double) report_against_double(a, result);
   if (a.output.empty() || a.output == "-") {
     adrc::tools::write_csv(stdout, result.trajectory);
     return 0;

@@ -8,9 +8,8 @@
 //   high-frequency gain is within 10 x of b0; within 1e-4 |r| where it is
 //   100 x or 1000 x b0 (K = 10, T = 0.1: measured up to 4.8e-5 |r| at
 //   wo h <= 3e-4, the controller's internal signals 100 x what y needs);
-//   Known misses (at most kFloatExceeding per family and order, within
-//   kFloatExcessFactor of the target): the exact PIDF of order 2 at
-//   wo h = 1e-4 (2.2e-5 |r|);
+//   (The exact PIDF of order 2 reached 2.2e-5 |r| at wo h = 1e-4, g = 20,
+//   before its filter's y' was summed with compensation; now 1.2e-7.)
 // - every Q15 design with wo h >= 1e-3 is accepted at the documented
 //   scales, every one below is refused (kQ15SampleRateTooHigh, or
 //   kQ15CoefficientUnderflow where a coefficient leaves its format first);
@@ -35,11 +34,6 @@ namespace {
 constexpr double kFloatTolerance = 1e-5;          // of |r|
 constexpr double kFloatToleranceMismatched = 1e-4; // of |r|, plant gain 100 x / 1000 x b0
 constexpr double kQ15ToleranceLsb = 2.0;          // of y, beyond twice the interfaces' own effect
-/// Known misses, open in issue 17, counted so that no new one goes unseen:
-/// the float exact PIDF of order 2 at wo h = 1e-4 after the second
-/// reference step (1.3e-5 |r| at g = 10, 2.2e-5 at g = 20).
-constexpr int kFloatExceeding = 4;
-constexpr double kFloatExcessFactor = 3.0;
 constexpr int kQ15Exceeding = 2;
 constexpr double kQ15ExcessLsb = 2.0;
 
@@ -61,7 +55,7 @@ class AccuracyMap : public ::testing::TestWithParam<std::tuple<int, adrc_sim::Ma
 TEST_P(AccuracyMap, FloatAndQ15HoldTheirTargetsOverTheGrid) {
   const int order = std::get<0>(GetParam());
   const adrc_sim::MapFamily family = std::get<1>(GetParam());
-  int points = 0, stable = 0, accepted = 0, exceeding = 0, float_exceeding = 0;
+  int points = 0, stable = 0, accepted = 0, exceeding = 0;
   double worst_float = 0.0, worst_q15 = 0.0, worst_excess = -1e300, worst_float_excess = -1e300;
   for (const adrc_sim::MapPoint& p : adrc_sim::accuracy_grid(false)) {
     if (p.order != order) continue;
@@ -72,11 +66,7 @@ TEST_P(AccuracyMap, FloatAndQ15HoldTheirTargetsOverTheGrid) {
     worst_float = std::fmax(worst_float, m.float_error);
     worst_float_excess = std::fmax(worst_float_excess, m.float_error - 2.0 * m.float_interface);
     const double float_tolerance = gain_ratio(p) <= 10.0 ? kFloatTolerance : kFloatToleranceMismatched;
-    if (m.float_error > float_tolerance + 2.0 * m.float_interface) {
-      ++float_exceeding;
-      std::printf("float beyond the target: %.3g |r| %s\n", m.float_error, describe(p, m).c_str());
-    }
-    EXPECT_LE(m.float_error, kFloatExcessFactor * float_tolerance + 2.0 * m.float_interface)
+    EXPECT_LE(m.float_error, float_tolerance + 2.0 * m.float_interface)
         << "float " << m.float_error << " |r|, interfaces alone " << m.float_interface << ": " << describe(p, m);
     if (p.wo_h < adrc::kQ15MinObserverStep) {
       // Refused: by the floor, or sooner by a coefficient below its format (order 2 at 1e-4).
@@ -101,7 +91,6 @@ TEST_P(AccuracyMap, FloatAndQ15HoldTheirTargetsOverTheGrid) {
         << "Q15 " << m.q15_error_lsb << " LSB, interfaces alone " << m.interface_lsb << " LSB: " << describe(p, m);
   }
   EXPECT_LE(exceeding, kQ15Exceeding);
-  EXPECT_LE(float_exceeding, kFloatExceeding);
   std::printf("%s order %d: %d points, %d stable, %d Q15 accepted; worst float %.3g |r| (%.3g beyond twice the interfaces' effect), worst Q15 %.3g LSB "
               "(%.3g LSB beyond twice the interfaces' effect)\n",
               adrc_sim::name_of(family), order, points, stable, accepted, worst_float, worst_float_excess, worst_q15, worst_excess);

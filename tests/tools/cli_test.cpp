@@ -429,3 +429,31 @@ TEST(CliSim, FeedForwardKeepsTheEquivalenceAndLeavesNoOffset) {
   EXPECT_NE(bad.exit_code, 0);
   EXPECT_NE(bad.err.find("--u-ff"), std::string::npos) << bad.err;
 }
+
+// `--against-double` reproduces the float figures of docs/controllers.md
+// from the command line: its report equals the difference of the two CSVs,
+// and the paper's design at h = 0.1 ms is within 2e-6 |r| (issue 17).
+TEST(CliSim, AgainstDoubleReportsTheDifferenceOfTheTwoRuns) {
+  for (const char* order : {kO1, kO2}) {
+    const std::string base = std::string("sim ") + order + " --h 0.0001 --plant-order " +
+                             (order == kO1 ? "1" : "2") + " --K 1 --T 1 --r 1 --duration " +
+                             (order == kO1 ? "2" : "15") + " --controller adrc";
+    const CliResult f = run_cli(base + " --arith float --against-double");
+    ASSERT_EQ(f.exit_code, 0) << f.err;
+    const Csv single = parse_csv(f.out);
+    const Csv dbl = parse_csv(run_cli(base + " --arith double").out);
+    ASSERT_EQ(single.rows.size(), dbl.rows.size());
+    double dy = 0.0;
+    for (std::size_t k = 0; k < single.rows.size(); ++k) dy = std::fmax(dy, std::fabs(single.rows[k][3] - dbl.rows[k][3]));
+    double reported = -1.0;
+    ASSERT_EQ(std::sscanf(f.err.c_str(), "against double: max |y - y_double| = %lf", &reported), 1) << f.err;
+    EXPECT_NEAR(reported, dy, 6e-3 * dy + 1e-12) << f.err;  // printed with 3 digits
+    EXPECT_LE(reported, 2e-6) << f.err;
+    EXPECT_GT(reported, 0.0) << "float must differ from double somewhere: " << f.err;
+  }
+  const CliResult s = run_cli(std::string("sim ") + kO1 +
+                              " --h 0.001 --plant-order 1 --K 1 --T 1 --r 1 --duration 1 --controller suggested "
+                              "--arith double --against-double");
+  EXPECT_EQ(s.exit_code, 2);
+  EXPECT_NE(s.err.find("--against-double"), std::string::npos) << s.err;
+}
