@@ -26,7 +26,12 @@ if(TARGET adrc_warnings)
   target_link_libraries(adrc_sim PRIVATE adrc_warnings)
 endif()
 
-add_subdirectory(experiments)
+# The experiments (programs whose output docs/ quotes) are not tests: the
+# sanitizer preset leaves them out (ADRC_BUILD_EXPERIMENTS OFF) to save CI time.
+option(ADRC_BUILD_EXPERIMENTS "Build the programs of sim/experiments" ON)
+if(ADRC_BUILD_EXPERIMENTS)
+  add_subdirectory(experiments)
+endif()
 
 # The command-line tools live in sim/tools/ (separate work); picked up when present.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tools/CMakeLists.txt)

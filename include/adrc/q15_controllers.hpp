@@ -36,6 +36,29 @@ namespace adrc {
 
 namespace internal {
 
+/// x 2^16 + f: a state with its 16 extra fraction bits.
+constexpr std::int64_t widen16(std::int32_t x, std::uint16_t f) {
+  return static_cast<std::int64_t>(static_cast<std::uint64_t>(static_cast<std::int64_t>(x)) << 16) + f;
+}
+/// c x with 16 more fraction bits: round(m x / 2^(s - 16)); for s < 16 the
+/// rounded c x times 2^16, clamped to +-2^50 (beyond 2^34 the state saturates anyway).
+template <typename X>
+constexpr std::int64_t mul_exact16(Coefficient c, X x) {
+  if (c.shift >= 16) return mul_exact(Coefficient{c.mantissa, static_cast<std::uint8_t>(c.shift - 16)}, x);
+  std::int64_t v = mul_exact(c, x);
+  constexpr std::int64_t kMax = std::int64_t{1} << 34;
+  v = v > kMax ? kMax : (v < -kMax ? -kMax : v);
+  return v * 65536;
+}
+/// The state of a wide value X (floor(X / 2^16), saturated: fraction 0) and its fraction.
+constexpr std::int32_t store16(std::int64_t wide, std::uint16_t& f, bool& saturated) {
+  bool s = false;
+  const std::int32_t x = saturate_report(wide >> 16, s);
+  f = s ? std::uint16_t{0} : static_cast<std::uint16_t>(static_cast<std::uint64_t>(wide) & 0xFFFFU);
+  saturated = saturated || s;
+  return x;
+}
+
 /// x * 2^k saturated to int32 (k <= 31), without shifting a negative value.
 constexpr std::int32_t scale_pow2(std::int32_t x, int k) {
   const auto shifted = static_cast<std::int32_t>(static_cast<std::uint32_t>(x) << k);
@@ -208,6 +231,7 @@ class Q15Adrc {
     if (status != Status::kOk) return status;
     load(design.coefficients);
     x_ = {};
+    frac_ = {};
     w_ = 0;
     u_applied_ = 0;
     u_model_ = 0;
@@ -227,6 +251,7 @@ class Q15Adrc {
     if (status != Status::kOk) return status;
     if constexpr (Order == 2) {  // x2 = y'/(Y sigma): carried over to the new sigma
       x_[1] = internal::rescale_state(x_[1], exp_[1] - design.coefficients.sigma_exp, saturated_);
+      frac_[1] = 0;  // the fraction below one unit of the old scale is dropped
     }
     load(design.coefficients);
     preset_disturbance(r_last_);
@@ -235,6 +260,10 @@ class Q15Adrc {
 
   /// One tick: returns the applied command (Q15 of U). u_ff is added before
   /// limiting; the observer sees the limited command minus u_ff.
+  ///
+  /// Order 2: x1 and x2 carry 16 more fraction bits (internal::mul_exact16,
+  /// internal::store16): the increments are summed at 2^-16 of a state unit,
+  /// the state keeps the floor, its fraction the rest; e = y - round(p).
   ///
   /// Scaling and overflow behaviour: every product is exact (mul_exact(),
   /// rounded to nearest, ties up); each state's new value is summed in 64
@@ -251,22 +280,29 @@ class Q15Adrc {
     bool sat = false;
     const Coefficient c1 = k_[kC1];
     const Coefficient c1w{c1.mantissa, w_shift_[0]};  // c1 tau
-    std::int64_t p = static_cast<std::int64_t>(x_[0]) + mul_exact(c1, u_model_) - mul_exact(c1w, w_);
-    if constexpr (Order == 2) {
-      p += mul_exact(k_[kA12], x_[1]);
+    if constexpr (Order == 1) {
+      std::int64_t p = static_cast<std::int64_t>(x_[0]) + mul_exact(c1, u_model_) - mul_exact(c1w, w_);
+      const std::int32_t p1 = internal::saturate_report(p, sat);
+      std::int32_t e = 0;
+      if (!__builtin_sub_overflow(sy, p1, &e)) {
+        correct(p1, e, sat);
+      } else {
+        correct_wide(p1, static_cast<std::int64_t>(sy) - p1, sat);
+      }
+    } else {
+      // x1 and x2 carry 16 more fraction bits (frac_): their per-tick increments
+      // are far below one state unit at high sample rates (docs/fixed-point.md).
       const Coefficient c2 = k_[kC2];
       const Coefficient c2w{c2.mantissa, w_shift_[1]};  // c2 tau
-      x_[1] = internal::saturate_report(
-          static_cast<std::int64_t>(x_[1]) + mul_exact(c2, u_model_) - mul_exact(c2w, w_), sat);
-    }
-    const std::int32_t p1 = internal::saturate_report(p, sat);
-    // e = y - p1, |e| < 3 2^30: in 32 bits unless p1 is beyond +-1 full
-    // scale opposite to y (then the same products in 64 bits, out of line).
-    std::int32_t e = 0;
-    if (!__builtin_sub_overflow(sy, p1, &e)) {
-      correct(p1, e, sat);
-    } else {
-      correct_wide(p1, static_cast<std::int64_t>(sy) - p1, sat);
+      const std::int64_t p = internal::widen16(x_[0], frac_[0]) + internal::mul_exact16(c1, u_model_) -
+                             internal::mul_exact16(c1w, w_) + internal::mul_exact16(k_[kA12], x_[1]);
+      const std::int64_t q2 = internal::widen16(x_[1], frac_[1]) + internal::mul_exact16(c2, u_model_) -
+                              internal::mul_exact16(c2w, w_);
+      const std::int32_t p1 = internal::saturate_report((p + 32768) >> 16, sat);
+      const std::int64_t e = static_cast<std::int64_t>(sy) - p1;
+      x_[0] = internal::store16(p + internal::mul_exact16(k_[kL1], e), frac_[0], sat);
+      x_[1] = internal::store16(q2 + internal::mul_exact16(k_[kL2], e), frac_[1], sat);
+      w_ = internal::saturate_report(w_ - mul_exact(k_[kLw], e), sat);
     }
     const std::int32_t ff = q15_to_state(u_ff.raw());
     const std::int64_t u = command_without_w(r.raw()) + internal::times_pow2(w_, exp_[0]) + ff;
@@ -299,6 +335,7 @@ class Q15Adrc {
   constexpr void preset(Q15 y0, Q15 u0) {
     x_[0] = q15_to_state(y0.raw());
     if constexpr (Order == 2) x_[1] = 0;
+    frac_ = {};
     u_applied_ = q15_to_state(u0.raw());
     u_model_ = u_applied_;
     w_ = u_model_ >> exp_[0];
@@ -338,6 +375,7 @@ class Q15Adrc {
     u_model_ = u_applied_;
     x_[0] = sy;
     if constexpr (Order == 2) x_[1] = 0;
+    frac_ = {};
     w_ = u_model_ >> exp_[0];
     return applied_command();
   }
@@ -357,11 +395,10 @@ class Q15Adrc {
     if constexpr (Order == 2) w_shift_[1] = internal::disturbance_shift(c.c2, c.tau_exp);
     limits_ = c.limits;
   }
-  /// The observer's correction by e = y - p1: x1, (x2,) w.
+  /// The order-1 observer's correction by e = y - p1: x1, w.
   template <typename Error>
   constexpr void correct(std::int32_t p1, Error e, bool& sat) {
     x_[0] = internal::saturate_report(p1 + mul_exact(k_[kL1], e), sat);
-    if constexpr (Order == 2) x_[1] = internal::saturate_report(x_[1] + mul_exact(k_[kL2], e), sat);
     w_ = internal::saturate_report(w_ - mul_exact(k_[kLw], e), sat);
   }
   [[gnu::cold, gnu::noinline]] constexpr void correct_wide(std::int32_t p1, std::int64_t e, bool& sat) {
@@ -384,6 +421,7 @@ class Q15Adrc {
 
   std::array<std::int32_t, Order> x_{};  // x1, then x2 (order 2)
   std::int32_t w_ = 0;
+  std::array<std::uint16_t, Order == 2 ? 2 : 0> frac_{};  // x1, x2 below one state unit (order 2)
   std::int32_t u_applied_ = 0;  // limited command, state format
   std::int32_t u_model_ = 0;    // u_applied - u_ff of the last tick, state format: what the observer sees
   internal::PackedCoefficients<Order == 1 ? 4U : 8U> k_{};

@@ -79,12 +79,14 @@ template <int Order>
 struct Adrc {
   Q15AdrcCoefficients<Order> c{};
   i64 x1 = 0, x2 = 0, w = 0, ua = 0, um = 0;  // state format; w scaled by 2^-tau_exp
+  i64 f1 = 0, f2 = 0;  // order 2: x1 and x2 below one state unit, in units of 2^-16 (0 .. 65535)
   i64 r_last = 0;
   bool manual = false, saturated = false;
 
   void configure(const Q15AdrcCoefficients<Order>& k) {
     c = k;
     x1 = x2 = w = ua = um = r_last = 0;
+    f1 = f2 = 0;
     manual = saturated = false;
   }
   i64 out() const { return sat16(static_cast<i64>(round_div(ua, kF - 15))); }
@@ -105,9 +107,11 @@ struct Adrc {
       um = ua;
       x1 = sy;
       x2 = 0;
+      f1 = f2 = 0;
       w = static_cast<i64>(floor_div(um, c.tau_exp));
       return out();
     }
+    if (Order == 2) return step_wide(sy, r, u_ff);
     // p = x1 + c1 u_model - (c1 tau) w (+ a12 x2), e = y - p, each state summed exactly.
     const i128 p = x1 + prod(c.c1, um) - prod(times_tau(c.c1, c.tau_exp), w) + (Order == 2 ? prod(c.a12, x2) : 0);
     if (Order == 2) x2 = store32(x2 + prod(c.c2, um) - prod(times_tau(c.c2, c.tau_exp), w), saturated);
@@ -117,6 +121,39 @@ struct Adrc {
     if (Order == 2) x2 = store32(x2 + prod(c.l2, e), saturated);
     w = store32(w - prod(c.lw, e), saturated);
     // u = kr (r - x1) (- kv x2) + tau w + u_ff, exact, saturated once, limited.
+    const i64 ff = u_ff * (i64{1} << (kF - 15));
+    const i128 u = command_without_w(r) + static_cast<i128>(w) * pow2(c.tau_exp) + ff;
+    ua = limit(sat32(u), ua, c.limits);
+    um = ua - ff;
+    return out();
+  }
+  /// c x with 16 more fraction bits (docs/fixed-point.md): round(x m / 2^(s - 16)),
+  /// or for s < 16 the rounded c x, clamped to +-2^34, times 2^16.
+  static i128 prod16(const Coefficient& k, i128 x) {
+    if (k.shift >= 16) return round_div(x * k.mantissa, k.shift - 16);
+    i128 v = prod(k, x);
+    const i128 m = pow2(34);
+    v = v > m ? m : (v < -m ? -m : v);
+    return v * 65536;
+  }
+  /// floor(v / 2^16) saturated (then fraction 0), and v mod 2^16.
+  i64 store16(i128 v, i64& frac) {
+    bool flag = false;
+    const i64 x = store32(floor_div(v, 16), flag);
+    frac = flag ? 0 : static_cast<i64>(v - floor_div(v, 16) * 65536);
+    saturated = saturated || flag;
+    return x;
+  }
+  /// Order 2: x1 and x2 with their 16 extra fraction bits.
+  i64 step_wide(i64 sy, i64 r, i64 u_ff) {
+    const i128 p = static_cast<i128>(x1) * 65536 + f1 + prod16(c.c1, um) - prod16(times_tau(c.c1, c.tau_exp), w) +
+                   prod16(c.a12, x2);
+    const i128 q2 = static_cast<i128>(x2) * 65536 + f2 + prod16(c.c2, um) - prod16(times_tau(c.c2, c.tau_exp), w);
+    const i64 p1 = store32(floor_div(p + 32768, 16), saturated);
+    const i128 e = static_cast<i128>(sy) - p1;
+    x1 = store16(p + prod16(c.l1, e), f1);
+    x2 = store16(q2 + prod16(c.l2, e), f2);
+    w = store32(w - prod(c.lw, e), saturated);
     const i64 ff = u_ff * (i64{1} << (kF - 15));
     const i128 u = command_without_w(r) + static_cast<i128>(w) * pow2(c.tau_exp) + ff;
     ua = limit(sat32(u), ua, c.limits);
@@ -136,6 +173,7 @@ struct Adrc {
   void preset(i64 y0, i64 u0) {
     x1 = y0 * (i64{1} << (kF - 15));
     x2 = 0;
+    f1 = f2 = 0;
     ua = u0 * (i64{1} << (kF - 15));
     um = ua;
     w = static_cast<i64>(floor_div(um, c.tau_exp));
@@ -147,7 +185,10 @@ struct Adrc {
     return d < -62 ? 0 : static_cast<i64>(round_div(x, -d));  // |x| < 2^31: 0 beyond 2^-62 anyway
   }
   void retune(const Q15AdrcCoefficients<Order>& k) {
-    if (Order == 2) x2 = rescale_state(x2, c.sigma_exp - k.sigma_exp, saturated);
+    if (Order == 2) {
+      x2 = rescale_state(x2, c.sigma_exp - k.sigma_exp, saturated);
+      f2 = 0;
+    }
     c = k;
     w = store32(floor_div(static_cast<i128>(um) - command_without_w(r_last), c.tau_exp), saturated);
   }

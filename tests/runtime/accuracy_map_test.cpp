@@ -15,10 +15,9 @@
 //   kQ15CoefficientUnderflow where a coefficient leaves its format first);
 // - an accepted Q15 design stays within 2 LSB of y of double, plus twice
 //   what the Q15 interfaces' rounding alone does to the loop (the double
-//   controller fed rounded r and y, its command rounded), except at most
-//   kQ15Exceeding points per family and order, by at most kQ15ExcessLsb
-//   (measured: the order-2 ADRC at g = 20, wo h = 1e-3 hunts by up to 4 LSB,
-//   2.9 LSB beyond the bound; open in issue 17).
+//   controller fed rounded r and y, its command rounded). (The order-2 ADRC
+//   at g = 20, wo h = 1e-3 hunted by up to 4.0 LSB, 2.9 beyond that bound,
+//   before its x1 and x2 kept 16 more fraction bits; now 0.98.)
 // The figure's grid (wo h down to 1e-5) is sim/experiments/accuracy_map.sh.
 #include <gtest/gtest.h>
 
@@ -34,8 +33,6 @@ namespace {
 constexpr double kFloatTolerance = 1e-5;          // of |r|
 constexpr double kFloatToleranceMismatched = 1e-4; // of |r|, plant gain 100 x / 1000 x b0
 constexpr double kQ15ToleranceLsb = 2.0;          // of y, beyond twice the interfaces' own effect
-constexpr int kQ15Exceeding = 2;
-constexpr double kQ15ExcessLsb = 2.0;
 
 /// The plant's high-frequency gain K / T^n against the design's b0 = +-1.
 double gain_ratio(const adrc_sim::MapPoint& p) {
@@ -55,7 +52,7 @@ class AccuracyMap : public ::testing::TestWithParam<std::tuple<int, adrc_sim::Ma
 TEST_P(AccuracyMap, FloatAndQ15HoldTheirTargetsOverTheGrid) {
   const int order = std::get<0>(GetParam());
   const adrc_sim::MapFamily family = std::get<1>(GetParam());
-  int points = 0, stable = 0, accepted = 0, exceeding = 0;
+  int points = 0, stable = 0, accepted = 0;
   double worst_float = 0.0, worst_q15 = 0.0, worst_excess = -1e300, worst_float_excess = -1e300;
   for (const adrc_sim::MapPoint& p : adrc_sim::accuracy_grid(false)) {
     if (p.order != order) continue;
@@ -83,17 +80,13 @@ TEST_P(AccuracyMap, FloatAndQ15HoldTheirTargetsOverTheGrid) {
     worst_q15 = std::fmax(worst_q15, m.q15_error_lsb);
     worst_excess = std::fmax(worst_excess, m.q15_error_lsb - 2.0 * m.interface_lsb);
     const double bound = kQ15ToleranceLsb + 2.0 * m.interface_lsb;
-    if (m.q15_error_lsb > bound) {
-      ++exceeding;
-      std::printf("Q15 beyond the bound: %.3g LSB (bound %.3g) %s\n", m.q15_error_lsb, bound, describe(p, m).c_str());
-    }
-    EXPECT_LE(m.q15_error_lsb, bound + kQ15ExcessLsb)
+    EXPECT_LE(m.q15_error_lsb, bound)
         << "Q15 " << m.q15_error_lsb << " LSB, interfaces alone " << m.interface_lsb << " LSB: " << describe(p, m);
   }
-  EXPECT_LE(exceeding, kQ15Exceeding);
-  std::printf("%s order %d: %d points, %d stable, %d Q15 accepted; worst float %.3g |r| (%.3g beyond twice the interfaces' effect), worst Q15 %.3g LSB "
-              "(%.3g LSB beyond twice the interfaces' effect)\n",
-              adrc_sim::name_of(family), order, points, stable, accepted, worst_float, worst_float_excess, worst_q15, worst_excess);
+  std::printf("%s order %d: %d points, %d stable, %d Q15 accepted; worst float %.3g |r| (%.3g beyond twice the "
+              "interfaces' effect), worst Q15 %.3g LSB (%.3g LSB beyond twice the interfaces' effect)\n",
+              adrc_sim::name_of(family), order, points, stable, accepted, worst_float, worst_float_excess, worst_q15,
+              worst_excess);
   // Order 2 with plants 100 x and 1000 x off the model leaves a third stable.
   EXPECT_GE(stable, points / 4) << "the grid must exercise the arithmetic, not the stability bound";
 }

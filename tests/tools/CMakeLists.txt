@@ -14,7 +14,9 @@ add_test(NAME cli_emit_cpp_compiles
 
 # The figure pipeline writes every data file and figure (PNG and SVG).
 # Skipped (77) when /usr/bin/python3 has no matplotlib.
-add_test(NAME paper_figures_pipeline
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_paper_figures.sh
-    ${PROJECT_SOURCE_DIR}/sim/experiments/paper_figures.sh ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/paper)
-set_tests_properties(paper_figures_pipeline PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS figures)
+if(ADRC_BUILD_EXPERIMENTS)
+  add_test(NAME paper_figures_pipeline
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_paper_figures.sh
+      ${PROJECT_SOURCE_DIR}/sim/experiments/paper_figures.sh ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/paper)
+  set_tests_properties(paper_figures_pipeline PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS figures)
+endif()
