@@ -261,9 +261,10 @@ class Q15Adrc {
   /// One tick: returns the applied command (Q15 of U). u_ff is added before
   /// limiting; the observer sees the limited command minus u_ff.
   ///
-  /// Order 2: x1 and x2 carry 16 more fraction bits (internal::mul_exact16,
-  /// internal::store16): the increments are summed at 2^-16 of a state unit,
-  /// the state keeps the floor, its fraction the rest; e = y - round(p).
+  /// Order 2 with Coefficients::fraction_bits (high sample rates): x1 and x2
+  /// carry 16 more fraction bits (internal::mul_exact16, internal::store16):
+  /// the increments are summed at 2^-16 of a state unit, the state keeps the
+  /// floor, its fraction the rest; e = y - round(p).
   ///
   /// Scaling and overflow behaviour: every product is exact (mul_exact(),
   /// rounded to nearest, ties up); each state's new value is summed in 64
@@ -282,6 +283,20 @@ class Q15Adrc {
     const Coefficient c1w{c1.mantissa, w_shift_[0]};  // c1 tau
     if constexpr (Order == 1) {
       std::int64_t p = static_cast<std::int64_t>(x_[0]) + mul_exact(c1, u_model_) - mul_exact(c1w, w_);
+      const std::int32_t p1 = internal::saturate_report(p, sat);
+      std::int32_t e = 0;
+      if (!__builtin_sub_overflow(sy, p1, &e)) {
+        correct(p1, e, sat);
+      } else {
+        correct_wide(p1, static_cast<std::int64_t>(sy) - p1, sat);
+      }
+    } else if (!wide_) {
+      std::int64_t p = static_cast<std::int64_t>(x_[0]) + mul_exact(c1, u_model_) - mul_exact(c1w, w_) +
+                       mul_exact(k_[kA12], x_[1]);
+      const Coefficient c2 = k_[kC2];
+      const Coefficient c2w{c2.mantissa, w_shift_[1]};  // c2 tau
+      x_[1] = internal::saturate_report(
+          static_cast<std::int64_t>(x_[1]) + mul_exact(c2, u_model_) - mul_exact(c2w, w_), sat);
       const std::int32_t p1 = internal::saturate_report(p, sat);
       std::int32_t e = 0;
       if (!__builtin_sub_overflow(sy, p1, &e)) {
@@ -362,6 +377,7 @@ class Q15Adrc {
     k_.unpack(c, kSlots);
     c.tau_exp = exp_[0];
     if constexpr (Order == 2) c.sigma_exp = exp_[1];
+    c.fraction_bits = wide_;
     c.limits = limits_;
     return c;
   }
@@ -390,15 +406,17 @@ class Q15Adrc {
     k_.pack(c, kSlots);
     exp_[0] = c.tau_exp;
     if constexpr (Order == 2) exp_[1] = c.sigma_exp;
+    wide_ = Order == 2 && c.fraction_bits;
     // check_coefficients() guarantees c1.shift, c2.shift >= tau_exp (or a zero mantissa).
     w_shift_[0] = internal::disturbance_shift(c.c1, c.tau_exp);
     if constexpr (Order == 2) w_shift_[1] = internal::disturbance_shift(c.c2, c.tau_exp);
     limits_ = c.limits;
   }
-  /// The order-1 observer's correction by e = y - p1: x1, w.
+  /// The observer's correction by e = y - p1: x1, (x2,) w (plain states).
   template <typename Error>
   constexpr void correct(std::int32_t p1, Error e, bool& sat) {
     x_[0] = internal::saturate_report(p1 + mul_exact(k_[kL1], e), sat);
+    if constexpr (Order == 2) x_[1] = internal::saturate_report(x_[1] + mul_exact(k_[kL2], e), sat);
     w_ = internal::saturate_report(w_ - mul_exact(k_[kLw], e), sat);
   }
   [[gnu::cold, gnu::noinline]] constexpr void correct_wide(std::int32_t p1, std::int64_t e, bool& sat) {
@@ -431,6 +449,7 @@ class Q15Adrc {
   std::array<std::uint8_t, Order> w_shift_{};  // shifts of c1 tau, c2 tau (order 2)
   Mode mode_ = Mode::kAutomatic;
   bool saturated_ = false;
+  bool wide_ = false;  // order 2 with fraction_bits: x1, x2 carry frac_
 };
 
 /// Q15 PIDF of order 1 (PI, first-order filter) or 2 (PID, second-order filter).

@@ -142,6 +142,12 @@ struct Q15AdrcCoefficients {
   Coefficient kv{};     ///< KD Y sigma / (b0 U) (order 2)
   std::uint8_t sigma_exp = 0;
   std::uint8_t tau_exp = 0;
+  /// Order 2: x1 and x2 carry 16 more fraction bits (docs/fixed-point.md).
+  /// Set where one unit of x2 stands for more than one LSB of u in the
+  /// disturbance estimate (c2 2^15 < 1: high sample rates), where rounding
+  /// x2's increments to whole units made the loop hunt; elsewhere the
+  /// plain states are as accurate and cheaper.
+  bool fraction_bits = false;
   Q15Limits limits{};
 };
 
@@ -205,6 +211,7 @@ template <int Order>
                             !internal::disturbance_weight_in_format(c.c2, tau_exp))) {
     st = Status::kQ15CoefficientOverflow;
   }
+  if constexpr (Order == 2) c.fraction_bits = internal::cabs(b0 * h / (yu * internal::pow2(c.sigma_exp))) * 32768.0 < 1.0;
   if (st == Status::kOk && wo * h < kQ15MinObserverStep) st = Status::kQ15SampleRateTooHigh;
   out.status = st;
   return out;

@@ -111,7 +111,7 @@ struct Adrc {
       w = static_cast<i64>(floor_div(um, c.tau_exp));
       return out();
     }
-    if (Order == 2) return step_wide(sy, r, u_ff);
+    if (Order == 2 && c.fraction_bits) return step_wide(sy, r, u_ff);
     // p = x1 + c1 u_model - (c1 tau) w (+ a12 x2), e = y - p, each state summed exactly.
     const i128 p = x1 + prod(c.c1, um) - prod(times_tau(c.c1, c.tau_exp), w) + (Order == 2 ? prod(c.a12, x2) : 0);
     if (Order == 2) x2 = store32(x2 + prod(c.c2, um) - prod(times_tau(c.c2, c.tau_exp), w), saturated);

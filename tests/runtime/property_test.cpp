@@ -41,12 +41,9 @@ constexpr double kFloatTolerance = 2e-5;
 /// rounded to Q15: some loops, rate-limited or slow, move by more than an LSB
 /// from that rounding alone, whatever the controller's arithmetic).
 constexpr double kQ15ToleranceLsb = 2.0;
-/// Measured on these draws: 5 of the 3000 Q15 runs exceed that bound, by up
-/// to 4 LSB: 1 ADRC (draw 729: order 2, rate-limited and re-tuned, kv Y
-/// sigma / (b0 U) = 126, 6.8 LSB against a bound of 3.5; within it before the
-/// order-2 ADRC kept 16 more fraction bits in x1 and x2, which took the
-/// accuracy map's worst order-2 ADRC from 4.0 to 0.98 LSB), 1 PIDF and 3
-/// exact PIDF, all order 2 but one. Each family may have
+/// Measured on these draws: 4 of the 3000 Q15 runs (1 PIDF, 3 exact PIDF, all
+/// order 2 but one) exceed that bound, by up to 4 LSB.
+/// Each family may have
 /// at most kQ15Exceeding such runs, none beyond the bound plus kQ15ExcessLsb.
 constexpr int kQ15Exceeding = 5;
 constexpr double kQ15ExcessLsb = 5.0;

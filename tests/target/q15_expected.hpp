@@ -8,6 +8,6 @@
 #include <cstdint>
 
 namespace adrc::q15_scenarios {
-inline constexpr std::array<std::uint32_t, 6> kExpectedHashes = {0xa8098fe3, 0xcbdfc4e9, 0x2cce3169,
-                                                                 0x2c118243, 0xc856e021, 0x5858d909};
+inline constexpr std::array<std::uint32_t, 7> kExpectedHashes = {0xa8098fe3, 0x20d28df4, 0x2cce3169, 0x2c118243,
+                                                                 0xc856e021, 0x5858d909, 0xefc3203f};
 }  // namespace adrc::q15_scenarios
