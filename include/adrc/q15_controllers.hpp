@@ -279,45 +279,11 @@ class Q15Adrc {
     r_last_ = r.raw();
     if (mode_ == Mode::kManual) return step_manual(sy);
     bool sat = false;
-    const Coefficient c1 = k_[kC1];
-    const Coefficient c1w{c1.mantissa, w_shift_[0]};  // c1 tau
-    if constexpr (Order == 1) {
-      std::int64_t p = static_cast<std::int64_t>(x_[0]) + mul_exact(c1, u_model_) - mul_exact(c1w, w_);
-      const std::int32_t p1 = internal::saturate_report(p, sat);
-      std::int32_t e = 0;
-      if (!__builtin_sub_overflow(sy, p1, &e)) {
-        correct(p1, e, sat);
-      } else {
-        correct_wide(p1, static_cast<std::int64_t>(sy) - p1, sat);
-      }
-    } else if (!wide_) {
-      std::int64_t p = static_cast<std::int64_t>(x_[0]) + mul_exact(c1, u_model_) - mul_exact(c1w, w_) +
-                       mul_exact(k_[kA12], x_[1]);
-      const Coefficient c2 = k_[kC2];
-      const Coefficient c2w{c2.mantissa, w_shift_[1]};  // c2 tau
-      x_[1] = internal::saturate_report(
-          static_cast<std::int64_t>(x_[1]) + mul_exact(c2, u_model_) - mul_exact(c2w, w_), sat);
-      const std::int32_t p1 = internal::saturate_report(p, sat);
-      std::int32_t e = 0;
-      if (!__builtin_sub_overflow(sy, p1, &e)) {
-        correct(p1, e, sat);
-      } else {
-        correct_wide(p1, static_cast<std::int64_t>(sy) - p1, sat);
-      }
+    if constexpr (Order == 2) {
+      if (wide_) observe_with_fraction(sy, sat);
+      else observe(sy, sat);
     } else {
-      // x1 and x2 carry 16 more fraction bits (frac_): their per-tick increments
-      // are far below one state unit at high sample rates (docs/fixed-point.md).
-      const Coefficient c2 = k_[kC2];
-      const Coefficient c2w{c2.mantissa, w_shift_[1]};  // c2 tau
-      const std::int64_t p = internal::widen16(x_[0], frac_[0]) + internal::mul_exact16(c1, u_model_) -
-                             internal::mul_exact16(c1w, w_) + internal::mul_exact16(k_[kA12], x_[1]);
-      const std::int64_t q2 = internal::widen16(x_[1], frac_[1]) + internal::mul_exact16(c2, u_model_) -
-                              internal::mul_exact16(c2w, w_);
-      const std::int32_t p1 = internal::saturate_report((p + 32768) >> 16, sat);
-      const std::int64_t e = static_cast<std::int64_t>(sy) - p1;
-      x_[0] = internal::store16(p + internal::mul_exact16(k_[kL1], e), frac_[0], sat);
-      x_[1] = internal::store16(q2 + internal::mul_exact16(k_[kL2], e), frac_[1], sat);
-      w_ = internal::saturate_report(w_ - mul_exact(k_[kLw], e), sat);
+      observe(sy, sat);
     }
     const std::int32_t ff = q15_to_state(u_ff.raw());
     const std::int64_t u = command_without_w(r.raw()) + internal::times_pow2(w_, exp_[0]) + ff;
@@ -412,6 +378,50 @@ class Q15Adrc {
     if constexpr (Order == 2) w_shift_[1] = internal::disturbance_shift(c.c2, c.tau_exp);
     limits_ = c.limits;
   }
+  /// The observer's tick on the plain states: prediction p (and x2), e = y - p, correction.
+  constexpr void observe(std::int32_t sy, bool& sat) {
+    const Coefficient c1 = k_[kC1];
+    const Coefficient c1w{c1.mantissa, w_shift_[0]};  // c1 tau
+    std::int64_t p = static_cast<std::int64_t>(x_[0]) + mul_exact(c1, u_model_) - mul_exact(c1w, w_);
+    if constexpr (Order == 2) {
+      p += mul_exact(k_[kA12], x_[1]);
+      const Coefficient c2 = k_[kC2];
+      const Coefficient c2w{c2.mantissa, w_shift_[1]};  // c2 tau
+      x_[1] = internal::saturate_report(
+          static_cast<std::int64_t>(x_[1]) + mul_exact(c2, u_model_) - mul_exact(c2w, w_), sat);
+    }
+    const std::int32_t p1 = internal::saturate_report(p, sat);
+    // e = y - p1, |e| < 3 2^30: in 32 bits unless p1 is beyond +-1 full
+    // scale opposite to y (then the same products in 64 bits, out of line).
+    std::int32_t e = 0;
+    if (!__builtin_sub_overflow(sy, p1, &e)) {
+      correct(p1, e, sat);
+    } else {
+      correct_wide(p1, static_cast<std::int64_t>(sy) - p1, sat);
+    }
+  }
+  /// The same with x1 and x2 carrying 16 more fraction bits (order 2 with
+  /// Coefficients::fraction_bits).
+  constexpr void observe_with_fraction(std::int32_t sy, bool& sat) {
+    if constexpr (Order == 2) {
+      const Coefficient c1 = k_[kC1];
+      const Coefficient c1w{c1.mantissa, w_shift_[0]};  // c1 tau
+      // Per-tick increments far below one state unit at high sample rates
+      // (docs/fixed-point.md): summed at 2^-16 of a unit.
+      const Coefficient c2 = k_[kC2];
+      const Coefficient c2w{c2.mantissa, w_shift_[1]};  // c2 tau
+      const std::int64_t p = internal::widen16(x_[0], frac_[0]) + internal::mul_exact16(c1, u_model_) -
+                             internal::mul_exact16(c1w, w_) + internal::mul_exact16(k_[kA12], x_[1]);
+      const std::int64_t q2 = internal::widen16(x_[1], frac_[1]) + internal::mul_exact16(c2, u_model_) -
+                              internal::mul_exact16(c2w, w_);
+      const std::int32_t p1 = internal::saturate_report((p + 32768) >> 16, sat);
+      const std::int64_t e = static_cast<std::int64_t>(sy) - p1;
+      x_[0] = internal::store16(p + internal::mul_exact16(k_[kL1], e), frac_[0], sat);
+      x_[1] = internal::store16(q2 + internal::mul_exact16(k_[kL2], e), frac_[1], sat);
+      w_ = internal::saturate_report(w_ - mul_exact(k_[kLw], e), sat);
+    }
+  }
+
   /// The observer's correction by e = y - p1: x1, (x2,) w (plain states).
   template <typename Error>
   constexpr void correct(std::int32_t p1, Error e, bool& sat) {

@@ -105,17 +105,17 @@ configure_file(demo.sh.in ${CMAKE_BINARY_DIR}/boards/demo.sh @ONLY
 # link, check_stack_usage.cmake reads the object's -fstack-usage file and
 # fails the build when a step's frame is above the core's bound; the QEMU test
 # measures the real depth (libgcc's soft-float routines included) by painting
-# the stack and holds it to the same bound. Cortex-M4F: 128 bytes (the Q15
-# steps' exact 64-bit sums: up to 100 along the call graph; the order-2
-# ADRC's fraction-bit path, issue 17: 120). Cortex-M0+: 176 (144 before that
-# path: 168), because ARMv6-M has eight low registers, so the Q15 steps' 64-bit
+# the stack and holds it to the same bound. Cortex-M4F: 112 bytes (the Q15
+# steps' exact 64-bit sums: up to 112 along the call graph). Cortex-M0+: 160
+# (144 before the order-2 ADRC's fraction-bit path, issue 17: 152), because
+# ARMv6-M has eight low registers, so the Q15 steps' 64-bit
 # sums and products spill to the stack (80 to 112 bytes), its float steps
 # call libgcc's soft-float routines (32 bytes more), and the exact PIDs' wide
 # filter coefficients call __aeabi_lmul (measured numbers: docs/reliability.md).
 if(ADRC_TARGET_CORE STREQUAL "m4f")
-  set(adrc_stack_bound 128)
+  set(adrc_stack_bound 112)
 else()
-  set(adrc_stack_bound 176)
+  set(adrc_stack_bound 160)
 endif()
 set(stack_test stack_usage_target_test_${qemu_board})
 adrc_add_firmware(${stack_test} BOARD ${qemu_board} SOURCES stack_usage_target_test.cpp)
