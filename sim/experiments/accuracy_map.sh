@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates the accuracy map of docs/fixed-point.md: builds accuracy_map,
-# runs the figure's grid (wo h from 1e-5 to 1: about 15 minutes on two
-# cores' worth of a laptop), draws the figure.
+# runs the figure's grid (wo h from 1e-5 to 1: about 14 minutes, one core),
+# draws the figure.
 #
 # Usage: bash sim/experiments/accuracy_map.sh <build-dir> [--update-docs]
 #   <build-dir>    a configured host build tree (e.g. build/host)
