@@ -289,7 +289,6 @@ TEST(Q15Saturation, RandomSlowPlantsWithTightLimitsFollowDouble) {
     const Case c = slow_plant_tight_limit(g, 1 + i % 2);
     if (c.h < 1e-5 || c.h > 1e-2 || adrc::validate(c.design, c.h) != Status::kOk) continue;
     for (Kind kind : {Kind::kAdrc, Kind::kPidf, Kind::kPidfExact}) {
-      if (kind == Kind::kPidf && c.design.b0 < 0.0) continue;  // the PIDF's gains must be >= 0 (b0 > 0)
       const Outcome o = compare(c, kind);
       if (!o.ran) {
         ++refused;
@@ -356,7 +355,6 @@ TEST(Q15Saturation, RandomDesignsFollowDouble) {
     const Case c = random_case(g, 1 + i % 2);
     if (adrc::validate(c.design, c.h) != Status::kOk) continue;
     for (Kind kind : {Kind::kAdrc, Kind::kPidf, Kind::kPidfExact}) {
-      if (kind == Kind::kPidf && c.design.b0 < 0.0) continue;  // the PIDF's gains must be >= 0 (b0 > 0)
       const Outcome o = compare(c, kind);
       if (!o.ran) {
         ++refused;
