@@ -4,7 +4,7 @@
 // on and off, for the ADRC, the PIDF and the exact PIDF. On every stable
 // point:
 // - float within 1e-5 |r| of double, plus twice what rounding the loop's
-//   signals to float alone does (measured: at most 3e-8), where the plant's
+//   signals to float alone does (measured: at most 2e-7), where the plant's
 //   high-frequency gain is within 10 x of b0; within 1e-4 |r| where it is
 //   100 x or 1000 x b0 (K = 10, T = 0.1: measured up to 4.8e-5 |r| at
 //   wo h <= 3e-4, the controller's internal signals 100 x what y needs);
