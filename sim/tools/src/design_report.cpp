@@ -40,6 +40,7 @@ struct Q15Tables {
   Status adrc_status = Status::kOk, pidf_status = Status::kOk;
   CoefficientList adrc, pidf;
   int sigma_exp_adrc = 0, tau_exp = 0, sigma_exp_pidf = 0, command_exp = 0;
+  bool fraction_bits = false;  ///< order-2 ADRC: x1, x2 with 16 more fraction bits
 };
 
 template <int N>
@@ -53,6 +54,7 @@ Q15Tables q15_tables_for(const TuneRequest& r) {
   t.pidf = coefficients_of<N>(p.coefficients);
   t.sigma_exp_adrc = a.coefficients.sigma_exp;
   t.tau_exp = a.coefficients.tau_exp;
+  t.fraction_bits = a.coefficients.fraction_bits;
   t.sigma_exp_pidf = p.coefficients.sigma_exp;
   t.command_exp = p.coefficients.command_exp;
   return t;
@@ -153,6 +155,7 @@ Json tune_json(const TuneRequest& r) {
     q["u_scale"] = r.scaling->u_full_scale;
     q["adrc"] = coefficient_json(t.adrc);
     if (d.order == 2) q["adrc"]["sigma_exp"] = t.sigma_exp_adrc;
+    if (d.order == 2) q["adrc"]["fraction_bits"] = t.fraction_bits;
     q["adrc"]["tau_exp"] = t.tau_exp;
     q["pidf"] = coefficient_json(t.pidf);
     if (d.order == 2) q["pidf"]["sigma_exp"] = t.sigma_exp_pidf;
@@ -204,7 +207,7 @@ std::string tune_text(const TuneRequest& r) {
     o << "Q15 (Y = " << format_number(r.scaling->y_full_scale) << ", U = " << format_number(r.scaling->u_full_scale)
       << "; coefficient = mantissa / 2^shift):\n";
     o << "  ADRC: tau_exp = " << t.tau_exp;
-    if (d.order == 2) o << ", sigma_exp = " << t.sigma_exp_adrc;
+    if (d.order == 2) o << ", sigma_exp = " << t.sigma_exp_adrc << ", fraction_bits = " << (t.fraction_bits ? "true" : "false");
     o << "\n";
     for (const auto& [name, c] : t.adrc) o << "    " << name << " = " << coefficient_text(c) << "\n";
     o << "  PIDF: command_exp = " << t.command_exp;

@@ -56,7 +56,7 @@ UsageError q15_error(Status status, const char* what, double y_full_scale, doubl
     case Status::kQ15StateOverflow:
       return {"--y-scale/--u-scale", prefix + "a state would need more headroom than its 32-bit format has; allowed: scales with a smaller Y/U"};
     case Status::kQ15SampleRateTooHigh:
-      return {"--h", prefix + "wo h is below the Q15 floor of 1e-3, where Q15 cannot hold 2 LSB of y; allowed: h >= 1e-3 / wo, or --arith float"};
+      return {"--h", prefix + "wo h is below the Q15 floor of 1e-3, where Q15 cannot hold 2 LSB of y; allowed: h >= 1e-3 / wo, or the float controllers"};
     default: return {"--y-scale/--u-scale", prefix + to_string(status) + "; allowed: other scales"};
   }
 }
