@@ -457,3 +457,15 @@ TEST(CliSim, AgainstDoubleReportsTheDifferenceOfTheTwoRuns) {
   EXPECT_EQ(s.exit_code, 2);
   EXPECT_NE(s.err.find("--against-double"), std::string::npos) << s.err;
 }
+
+// Below the Q15 floor (wo h < 1e-3) the Q15 design is refused, and the one
+// line names --h and what it allows (issue 17).
+TEST(CliTune, Q15FloorIsAUsageErrorThatNamesTheSamplePeriod) {
+  const CliResult r = run_cli(std::string("tune ") + kO2 + " --h 5e-5 --y-scale 2 --u-scale 8");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--h"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("Q15 floor"), std::string::npos) << r.err;
+  const CliResult ok = run_cli(std::string("tune ") + kO2 + " --h 1e-4 --y-scale 2 --u-scale 8 --json");
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_NE(ok.out.find("\"fraction_bits\": true"), std::string::npos) << ok.out;
+}
