@@ -198,7 +198,11 @@ template <int Order>
     const double sigma = internal::pow2(sigma_exp);
     c.a12 = internal::checked_coefficient(h * sigma, st);
     c.c1 = internal::checked_coefficient(b0 * h * h / (2.0 * yu), st);
-    c.c2 = internal::checked_coefficient(b0 * h / (yu * sigma), st);
+    const double c2 = b0 * h / (yu * sigma);
+    c.c2 = internal::checked_coefficient(c2, st);
+    // One unit of x2 stands for 1 / (c2 2^15) LSB of u in the disturbance
+    // estimate: above one LSB, x1 and x2 keep 16 more fraction bits.
+    c.fraction_bits = internal::cabs(c2) * 32768.0 < 1.0;
     c.l1 = internal::checked_coefficient(obs.observer_gains[0], st);
     c.l2 = internal::checked_coefficient(obs.observer_gains[1] / sigma, st);
     c.lw = internal::checked_coefficient(obs.observer_gains[2] * yu / (b0 * tau), st);
@@ -211,7 +215,6 @@ template <int Order>
                             !internal::disturbance_weight_in_format(c.c2, tau_exp))) {
     st = Status::kQ15CoefficientOverflow;
   }
-  if constexpr (Order == 2) c.fraction_bits = internal::cabs(b0 * h / (yu * internal::pow2(c.sigma_exp))) * 32768.0 < 1.0;
   if (st == Status::kOk && wo * h < kQ15MinObserverStep) st = Status::kQ15SampleRateTooHigh;
   out.status = st;
   return out;

@@ -280,14 +280,16 @@ Case slow_plant_tight_limit(std::mt19937& g, int order) {
   return c;
 }
 
-TEST(Q15Saturation, RandomSlowPlantsWithTightLimitsFollowDouble) {
-  std::mt19937 g(1616);
+/// Every family on 150 cases from make(g, order) that keep(c) accepts, each
+/// compared with double and held to bound_lsb(); prints the tally.
+template <typename Make, typename Keep>
+void check_random_cases(const char* label, std::mt19937& g, Make make, Keep keep) {
   int runs = 0, refused = 0, flagged = 0, sensitive = 0, beyond2 = 0;
   std::map<std::string, int> refusals;
   double worst = 0.0;
   for (int i = 0; i < 150; ++i) {
-    const Case c = slow_plant_tight_limit(g, 1 + i % 2);
-    if (c.h < 1e-5 || c.h > 1e-2 || adrc::validate(c.design, c.h) != Status::kOk) continue;
+    const Case c = make(g, 1 + i % 2);
+    if (!keep(c)) continue;
     for (Kind kind : {Kind::kAdrc, Kind::kPidf, Kind::kPidfExact}) {
       const Outcome o = compare(c, kind);
       if (!o.ran) {
@@ -303,18 +305,28 @@ TEST(Q15Saturation, RandomSlowPlantsWithTightLimitsFollowDouble) {
       // bound is 2 LSB plus twice what the quantisation alone does.
       if (o.dy_quantised_lsb > 1.0) ++sensitive;
       if (o.dy_lsb > 2.0) ++beyond2;
-      EXPECT_LE(o.dy_lsb, bound_lsb(o)) << "case " << i << " " << name_of(kind) << " order " << c.design.order
-                               << " Tset " << c.design.settling_time_s << " g " << c.design.observer_factor
-                               << " b0 " << c.design.b0 << " T " << c.plant_time_s << " h " << c.h << " limit "
-                               << c.u_max << " u_ff " << c.u_ff << " saturated " << o.saturated << " quantisation alone " << o.dy_quantised_lsb << " to quantised " << o.dy_to_quantised_lsb;
+      EXPECT_LE(o.dy_lsb, bound_lsb(o)) << label << " case " << i << " " << name_of(kind) << " order "
+                                        << c.design.order << " Tset " << c.design.settling_time_s << " g "
+                                        << c.design.observer_factor << " b0 " << c.design.b0 << " T "
+                                        << c.plant_time_s << " h " << c.h << " limits " << c.limited << " "
+                                        << c.u_min << " " << c.u_max << " rate " << c.rate_per_s << " u_ff "
+                                        << c.u_ff << " saturated " << o.saturated << " quantisation alone "
+                                        << o.dy_quantised_lsb << " to quantised " << o.dy_to_quantised_lsb;
       flagged += o.saturated ? 1 : 0;
     }
   }
-  std::printf("slow plants, tight limits: %d runs, %d refused, %d saturated, %d amplify the quantisation beyond 1 LSB; %d beyond 2 LSB; worst max|dy| = "
-              "%.2f LSB of y\n",
-              runs, refused, flagged, sensitive, beyond2, worst);
+  std::printf("%s: %d runs, %d refused, %d saturated, %d amplify the quantisation beyond 1 LSB; %d beyond 2 LSB; "
+              "worst max|dy| = %.2f LSB of y\n",
+              label, runs, refused, flagged, sensitive, beyond2, worst);
   for (const auto& [why, n] : refusals) std::printf("  refused %d: %s\n", n, why.c_str());
   EXPECT_GE(runs, 300);
+}
+
+TEST(Q15Saturation, RandomSlowPlantsWithTightLimitsFollowDouble) {
+  std::mt19937 g(1616);
+  check_random_cases("slow plants, tight limits", g, slow_plant_tight_limit, [](const Case& c) {
+    return c.h >= 1e-5 && c.h <= 1e-2 && adrc::validate(c.design, c.h) == Status::kOk;
+  });
 }
 
 /// A random design of any kind: orders 1 and 2, b0 of both signs, h from
@@ -348,40 +360,8 @@ Case random_case(std::mt19937& g, int order) {
 
 TEST(Q15Saturation, RandomDesignsFollowDouble) {
   std::mt19937 g(16);
-  int runs = 0, refused = 0, flagged = 0, sensitive = 0, beyond2 = 0;
-  std::map<std::string, int> refusals;
-  double worst = 0.0;
-  for (int i = 0; i < 150; ++i) {
-    const Case c = random_case(g, 1 + i % 2);
-    if (adrc::validate(c.design, c.h) != Status::kOk) continue;
-    for (Kind kind : {Kind::kAdrc, Kind::kPidf, Kind::kPidfExact}) {
-      const Outcome o = compare(c, kind);
-      if (!o.ran) {
-        ++refused;
-        refusals[std::string(name_of(kind)) + ": " + adrc::to_string(o.status)] += 1;
-        continue;
-      }
-      ++runs;
-      worst = std::max(worst, o.dy_lsb);
-      // The promise is 2 LSB. A loop that amplifies quantisation (the double
-      // loop fed the Q15 loop's rounded y, r and u moves by more than 1 LSB)
-      // amplifies the Q15 arithmetic's sub-LSB rounding alike: there the
-      // bound is 2 LSB plus twice what the quantisation alone does.
-      if (o.dy_quantised_lsb > 1.0) ++sensitive;
-      if (o.dy_lsb > 2.0) ++beyond2;
-      EXPECT_LE(o.dy_lsb, bound_lsb(o)) << "case " << i << " " << name_of(kind) << " order " << c.design.order
-                               << " Tset " << c.design.settling_time_s << " g " << c.design.observer_factor
-                               << " b0 " << c.design.b0 << " T " << c.plant_time_s << " h " << c.h << " limits "
-                               << c.limited << " " << c.u_min << " " << c.u_max << " rate " << c.rate_per_s
-                               << " u_ff " << c.u_ff << " saturated " << o.saturated << " quantisation alone " << o.dy_quantised_lsb << " to quantised " << o.dy_to_quantised_lsb;
-      flagged += o.saturated ? 1 : 0;
-    }
-  }
-  std::printf("random designs: %d runs, %d refused, %d saturated, %d amplify the quantisation beyond 1 LSB; %d beyond 2 LSB; worst max|dy| = "
-              "%.2f LSB of y\n",
-              runs, refused, flagged, sensitive, beyond2, worst);
-  for (const auto& [why, n] : refusals) std::printf("  refused %d: %s\n", n, why.c_str());
-  EXPECT_GE(runs, 300);
+  check_random_cases("random designs", g, random_case,
+                     [](const Case& c) { return adrc::validate(c.design, c.h) == Status::kOk; });
 }
 
 // ---------------------------------------------------------------------------

@@ -120,7 +120,10 @@ struct Adrc {
     x1 = store32(p1 + prod(c.l1, e), saturated);
     if (Order == 2) x2 = store32(x2 + prod(c.l2, e), saturated);
     w = store32(w - prod(c.lw, e), saturated);
-    // u = kr (r - x1) (- kv x2) + tau w + u_ff, exact, saturated once, limited.
+    return command(r, u_ff);
+  }
+  /// u = kr (r - x1) (- kv x2) + tau w + u_ff, exact, saturated once, limited.
+  i64 command(i64 r, i64 u_ff) {
     const i64 ff = u_ff * (i64{1} << (kF - 15));
     const i128 u = command_without_w(r) + static_cast<i128>(w) * pow2(c.tau_exp) + ff;
     ua = limit(sat32(u), ua, c.limits);
@@ -154,11 +157,7 @@ struct Adrc {
     x1 = store16(p + prod16(c.l1, e), f1);
     x2 = store16(q2 + prod16(c.l2, e), f2);
     w = store32(w - prod(c.lw, e), saturated);
-    const i64 ff = u_ff * (i64{1} << (kF - 15));
-    const i128 u = command_without_w(r) + static_cast<i128>(w) * pow2(c.tau_exp) + ff;
-    ua = limit(sat32(u), ua, c.limits);
-    um = ua - ff;
-    return out();
+    return command(r, u_ff);
   }
   void set_applied_command(i64 u) {
     const i64 a = u * (i64{1} << (kF - 15));
