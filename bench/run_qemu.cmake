@@ -6,7 +6,8 @@
 # -icount shift=0: one instruction per nanosecond of virtual time, so that
 # SysTick counts instructions; sleep=off: reproducible. Passes when the image
 # exits 0 and printed one well-formed BENCH line for each of the 8 step
-# paths; writes QEMU's version and the image's output to OUT. No timing is
+# paths and the fast-rate row (h_us=100: the order-2 Q15 ADRC's fraction
+# path); writes QEMU's version and the image's output to OUT. No timing is
 # asserted.
 cmake_minimum_required(VERSION 3.22)
 foreach(var QEMU MACHINE ELF CORE OUT)
@@ -40,4 +41,8 @@ endif()
 if(NOT n EQUAL 8)
   message(FATAL_ERROR "run_qemu: ${n} of 8 BENCH lines (${found})")
 endif()
-message("run_qemu: 8 BENCH lines from ${CORE}, kept in ${OUT}")
+set(fast_regex "BENCH core=${CORE} ctrl=adrc2 arith=q15 h_us=100 insn_per_step=[0-9]+(\\.[0-9]+)? state_bytes=[0-9]+ code_bytes=[0-9]+ stack_bytes=[0-9]+")
+if(NOT out MATCHES "(^|\n)${fast_regex}\n")
+  message(FATAL_ERROR "run_qemu: no fast-rate BENCH line (ctrl=adrc2 arith=q15 h_us=100)")
+endif()
+message("run_qemu: 9 BENCH lines from ${CORE}, kept in ${OUT}")

@@ -23,6 +23,10 @@ namespace adrc::bench {
 inline constexpr double kSamplePeriod_s = 1e-3;
 inline constexpr double kReference = 1.0;
 
+/// The fast-rate row: the order-2 scenario at h = 0.1 ms (a PWM-rate loop),
+/// where the order-2 Q15 ADRC's design sets fraction_bits (docs/fixed-point.md).
+inline constexpr double kFastSamplePeriod_s = 1e-4;
+
 /// Design, duration, Q15 full scales and command limit of one order.
 struct OrderScenario {
   AdrcDesign design;
@@ -78,34 +82,35 @@ class Plant {
 };
 
 // ---- Configuration as shipped: limits on, rate limit off ---------------------
+// (at the scenario's h unless the fast-rate row gives its own)
 
 template <int N>
-[[nodiscard]] Status configure(Adrc<float, N>& c) {
+[[nodiscard]] Status configure(Adrc<float, N>& c, double sample_period_s = kSamplePeriod_s) {
   const OrderScenario& s = scenario<N>();
   const auto lim = static_cast<float>(s.u_limit);
-  return c.configure(s.design, kSamplePeriod_s, OutputLimits<float>{-lim, lim});
+  return c.configure(s.design, sample_period_s, OutputLimits<float>{-lim, lim});
 }
 
 template <int N>
-[[nodiscard]] Status configure(Pidf<float, N>& c) {
+[[nodiscard]] Status configure(Pidf<float, N>& c, double sample_period_s = kSamplePeriod_s) {
   const OrderScenario& s = scenario<N>();
   const auto lim = static_cast<float>(s.u_limit);
   PidfOptions<float> options;
   options.limits = OutputLimits<float>{-lim, lim};
-  return c.configure(s.design, kSamplePeriod_s, options);
+  return c.configure(s.design, sample_period_s, options);
 }
 
 template <int N>
-[[nodiscard]] Status configure(Q15Adrc<N>& c) {
+[[nodiscard]] Status configure(Q15Adrc<N>& c, double sample_period_s = kSamplePeriod_s) {
   const OrderScenario& s = scenario<N>();
-  return c.configure(design_q15_adrc<N>(s.design, kSamplePeriod_s, s.scaling,
+  return c.configure(design_q15_adrc<N>(s.design, sample_period_s, s.scaling,
                                         OutputLimits<double>{-s.u_limit, s.u_limit}));
 }
 
 template <int N>
-[[nodiscard]] Status configure(Q15Pidf<N>& c) {
+[[nodiscard]] Status configure(Q15Pidf<N>& c, double sample_period_s = kSamplePeriod_s) {
   const OrderScenario& s = scenario<N>();
-  return c.configure(design_q15_pidf<N>(s.design, kSamplePeriod_s, s.scaling,
+  return c.configure(design_q15_pidf<N>(s.design, sample_period_s, s.scaling,
                                         OutputLimits<double>{-s.u_limit, s.u_limit}));
 }
 

@@ -185,17 +185,27 @@ const adrc::bench::StepFootprint& footprint(const char* name) {
   return adrc::bench::kStepFootprints[0];
 }
 
+/// The scenario's sample period, or the fast-rate row's (then the BENCH line
+/// says h_us= after arith=, and the run lasts as many seconds as the scenario).
+struct Rate {
+  double sample_period_s = adrc::bench::kSamplePeriod_s;
+  const char* h_us = nullptr;  // "100" for the fast-rate row
+};
+
 /// Runs the scenario of order `Order` with `Ctrl` and prints its BENCH line.
 template <typename Ctrl, typename Samples, int Order>
-void run(const char* ctrl_name, const char* arith, const char* path, StepFn<typename Samples::Sample> step,
-         StepFn<typename Samples::Sample> empty) {
+Ctrl run(const char* ctrl_name, const char* arith, const char* path, StepFn<typename Samples::Sample> step,
+         StepFn<typename Samples::Sample> empty, const Rate& rate = {}) {
   using S = typename Samples::Sample;
   const OrderScenario& s = adrc::bench::scenario<Order>();
-  const int ticks = s.ticks < kMaxTicks ? s.ticks : kMaxTicks;
+  const auto scenario_ticks =
+      static_cast<int>(s.ticks * (adrc::bench::kSamplePeriod_s / rate.sample_period_s) + 0.5);
+  const int ticks = scenario_ticks < kMaxTicks ? scenario_ticks : kMaxTicks;
   Ctrl ctrl;
-  check(adrc::bench::configure(ctrl) == adrc::Status::kOk, path);
+  check(adrc::bench::configure(ctrl, rate.sample_period_s) == adrc::Status::kOk, path);
+  const Ctrl configured = ctrl;
 
-  adrc::bench::Plant<float> plant(Order, adrc::bench::kSamplePeriod_s);
+  adrc::bench::Plant<float> plant(Order, rate.sample_period_s);
   const S r = Samples::from_value(static_cast<float>(adrc::bench::kReference), s.scaling);
   std::uint64_t step_counts = 0;
   std::uint64_t empty_counts = 0;
@@ -224,13 +234,17 @@ void run(const char* ctrl_name, const char* arith, const char* path, StepFn<type
       static_cast<double>(step_counts - empty_counts) * kInstructionsPerCount / static_cast<double>(calls);
   const float y_end = plant.y();
   check(replay_equal, "the timed replay gives the closed loop's commands");
-  check(ticks < s.ticks || (y_end > 0.99F && y_end < 1.01F), "the closed loop settles at r = 1");
+  check(ticks < scenario_ticks || (y_end > 0.99F && y_end < 1.01F), "the closed loop settles at r = 1");
 
   const auto& fp = footprint(path);
   sh::write("BENCH core=" ADRC_BENCH_CORE " ctrl=");
   sh::write(ctrl_name);
   sh::write(" arith=");
   sh::write(arith);
+  if (rate.h_us != nullptr) {
+    sh::write(" h_us=");
+    sh::write(rate.h_us);
+  }
   sh::write(" insn_per_step=");
   write_fixed(instructions, 2);
   sh::write(" state_bytes=");
@@ -250,6 +264,7 @@ void run(const char* ctrl_name, const char* arith, const char* path, StepFn<type
   sh::write("; y at the end ");
   write_fixed(static_cast<double>(y_end), 6);
   sh::write(replay_equal ? "; replay equals the closed loop\n" : "; REPLAY DIFFERS\n");
+  return configured;
 }
 
 }  // namespace
@@ -281,6 +296,12 @@ int main() {
                                        adrc_bench_empty_q15);
   run<adrc::Q15Pidf<2>, Q15Samples, 2>("pidf2", "q15", "pidf2_q15", adrc_bench_step_pidf2_q15,
                                        adrc_bench_empty_q15);
+  // The fast-rate row: the same step path at h = 0.1 ms, where the design
+  // sets fraction_bits (the order-2 Q15 ADRC's wide observer).
+  const adrc::Q15Adrc<2> fast = run<adrc::Q15Adrc<2>, Q15Samples, 2>(
+      "adrc2", "q15", "adrc2_q15", adrc_bench_step_adrc2_q15, adrc_bench_empty_q15,
+      Rate{adrc::bench::kFastSamplePeriod_s, "100"});
+  check(fast.coefficients().fraction_bits, "the fast-rate row takes the fraction path");
 
   sh::write(g_failures == 0 ? "bench: PASS\n" : "bench: FAIL\n");
   return g_failures == 0 ? 0 : 1;

@@ -33,6 +33,7 @@ struct FirmwareRun {
   std::string header;  // "adrc benchmark firmware, core ..., gcc ..."
   std::string qemu;    // "QEMU emulator version ..."
   std::map<std::string, Measurement> lines;  // key "adrc1/q15"
+  std::optional<Measurement> fast;           // ctrl=adrc2 arith=q15 h_us=100: the fraction path
 };
 
 const char* const kControllers[] = {"adrc1", "adrc2", "pidf1", "pidf2"};
@@ -46,10 +47,17 @@ std::optional<FirmwareRun> read_firmware(const std::string& path, const std::str
       "^BENCH core=" + core +
       " ctrl=(adrc1|adrc2|pidf1|pidf2) arith=(float|q15) insn_per_step=([0-9]+(\\.[0-9]+)?) "
       "state_bytes=([0-9]+) code_bytes=([0-9]+) stack_bytes=([0-9]+)$");
+  const std::regex fast(
+      "^BENCH core=" + core +
+      " ctrl=adrc2 arith=q15 h_us=100 insn_per_step=([0-9]+(\\.[0-9]+)?) "
+      "state_bytes=([0-9]+) code_bytes=([0-9]+) stack_bytes=([0-9]+)$");
   std::string line;
   while (std::getline(in, line)) {
     std::smatch m;
-    if (std::regex_match(line, m, bench)) {
+    if (std::regex_match(line, m, fast)) {
+      run.fast = Measurement{std::stod(m[1].str()), std::stol(m[3].str()), std::stol(m[4].str()),
+                             std::stol(m[5].str())};
+    } else if (std::regex_match(line, m, bench)) {
       run.lines[m[1].str() + "/" + m[2].str()] = {std::stod(m[3].str()), std::stol(m[5].str()),
                                                   std::stol(m[6].str()), std::stol(m[7].str())};
     } else if (line.rfind("adrc benchmark firmware", 0) == 0) {
@@ -110,8 +118,9 @@ int main(int argc, char** argv) {
     }
   }
   for (const auto* run : {&*m4f, &*m0}) {
-    if (run->lines.size() != 8) {
-      std::cerr << "adrc_bench_table: expected 8 BENCH lines per core, got " << run->lines.size() << "\n";
+    if (run->lines.size() != 8 || !run->fast) {
+      std::cerr << "adrc_bench_table: expected 8 BENCH lines and the fast-rate line per core, got "
+                << run->lines.size() << (run->fast ? " and it" : " without it") << "\n";
       return 1;
     }
   }
@@ -144,6 +153,12 @@ int main(int argc, char** argv) {
     }
   }
   md << "\nInstruction targets met: " << met << " of " << total << ".\n\n";
+  md << "The order-2 Q15 ADRC at h = 0.1 ms (the same scenario for as many seconds; its design sets\n"
+     << "`fraction_bits`, so the step takes the wide observer of `docs/fixed-point.md`): "
+     << fixed(m4f->fast->insn_per_step, 2) << " instructions per step on the Cortex-M4F, "
+     << fixed(m0->fast->insn_per_step, 2) << " on the Cortex-M0+ (at h = 1 ms: "
+     << fixed(m4f->lines.at("adrc2/q15").insn_per_step, 2) << " and " << fixed(m0->lines.at("adrc2/q15").insn_per_step, 2)
+     << ").\n\n";
 
   md << "## Memory\n\n"
      << "state: `sizeof` the controller (state, coefficients, limits); code: symbol sizes of the\n"

@@ -27,12 +27,19 @@ namespace adrc {
 
 namespace internal {
 
-/// What Adrc::step() reads besides the output stage, in load order (one
-/// load_block on a Cortex-M4F): the estimate [z, y_prev, (y', its error), w,
-/// its error] with w = f / b0 the disturbance in units of the command, the
-/// model's coefficients, the observer gains and the law
-/// u = kr (r - y - z) (- kd y') - w (order 2 keeps some gains apart, in
-/// AdrcRest, for want of registers).
+/// Order 2's observer gain of f and its law (the end of its block).
+template <typename T>
+struct AdrcRest {
+  T l_w = T(0);  ///< observer gain of w: L3 / b0
+  T kr = T(0);   ///< KP / b0
+  T kd = T(0);   ///< KD / b0
+};
+
+/// What Adrc::step() reads besides the gate, in load order (one load_block
+/// with the gate on a Cortex-M4F): the estimate [z, y_prev, (y', its error),
+/// w, its error] with w = f / b0 the disturbance in units of the command, the
+/// model's input s, the model's coefficients, the observer gains and the law
+/// u = kr (r - y - z) (- kd y') - w.
 template <typename T, int Order>
 struct AdrcBlock;
 
@@ -41,6 +48,7 @@ struct AdrcBlock<T, 1> {
   T z = T(0);                ///< x1 - y(k): the estimate of y as a deviation from the last measurement
   T y_prev = T(0);           ///< y(k), the measurement the deviation is taken from
   Compensated<T> w{};        ///< the disturbance estimate f / b0, units of u
+  T s = T(0);                ///< the model's input: the last applied command less its u_ff, plus w
   T gam = T(0);              ///< ZOH input gain b0 h (of u + w)
   T l_w = T(0);              ///< observer gain of w: L2 / b0
   T beta2 = T(0);            ///< 1 - L1 = beta^2: z = beta^2 (p - y)
@@ -53,11 +61,13 @@ struct AdrcBlock<T, 2> {
   T y_prev = T(0);
   Compensated<T> v{};        ///< the estimate of y'
   Compensated<T> w{};
+  T s = T(0);
   T h = T(0);
   T gam0 = T(0);             ///< b0 h^2 / 2 (of u + w)
   T gam1 = T(0);             ///< b0 h (of u + w)
   T beta3 = T(0);            ///< 1 - L1 = beta^3
   T l_v = T(0);              ///< observer gain of y'
+  AdrcRest<T> rest{};
 };
 
 /// The dynamic part of the block, as one tick computes it.
@@ -76,17 +86,6 @@ struct AdrcEstimate<T, 2> {
   Compensated<T> w{};
 };
 
-/// The rest of order 2's coefficients (order 1 has none).
-template <typename T, int Order>
-struct AdrcRest {};
-
-template <typename T>
-struct AdrcRest<T, 2> {
-  T l_w = T(0);  ///< observer gain of w: L3 / b0
-  T kr = T(0);   ///< KP / b0
-  T kd = T(0);   ///< KD / b0
-};
-
 }  // namespace internal
 
 /// Discrete ADRC. T is float or double; Order is 1 or 2.
@@ -98,12 +97,13 @@ struct AdrcRest<T, 2> {
 /// called from an interrupt. Reconfiguration (configure, retune, set_limits)
 /// must not run concurrently with step() (see docs/boards.md for the hand-off).
 template <typename T, int Order>
-class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
+class Adrc : public internal::FloatController<Adrc<T, Order>, T, internal::AdrcBlock<T, Order>> {
   static_assert(Order == 1 || Order == 2, "ADRC order must be 1 or 2");
-  using Base = internal::FloatController<Adrc<T, Order>, T>;
+  using Base = internal::FloatController<Adrc<T, Order>, T, internal::AdrcBlock<T, Order>>;
   friend Base;
   static constexpr bool kChecksItsInputs = true;  // see internal::FloatController
   using Base::out_;
+  using Base::fast_;
   using Block = internal::AdrcBlock<T, Order>;
 
  public:
@@ -121,7 +121,7 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
     set_coefficients(design, sample_period_s);
     this->reset_output(limits, sample_period_s);
     commit(Estimate{});
-    s_ = out_.u_applied;  // w = 0
+    fast_.blk.s = out_.u_applied;  // w = 0
     r_last_ = T(0);
     return Status::kOk;
   }
@@ -136,11 +136,11 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
     const Status status = check_design(design, sample_period_s);
     if (status != Status::kOk) return status;
     // The law's error term at the last reference and the current estimate.
-    const T e = (r_last_ - blk_.y_prev) - blk_.z;
+    const T e = (r_last_ - fast_.blk.y_prev) - fast_.blk.z;
     set_coefficients(design, sample_period_s);
-    const T u_law = s_ - blk_.w.value;
-    blk_.w = {proportional_gain() * e - derivative_term() - u_law, T(0)};
-    s_ = u_law + blk_.w.value;
+    const T u_law = fast_.blk.s - fast_.blk.w.value;
+    fast_.blk.w = {proportional_gain() * e - derivative_term() - u_law, T(0)};
+    fast_.blk.s = u_law + fast_.blk.w.value;
     this->change_sample_period(sample_period_s);
     return Status::kOk;
   }
@@ -148,7 +148,7 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
  private:
   /// One tick (Base::step): observer, control law, feed-forward, limits. The
   /// observer is fed the applied command less the feed-forward of its tick,
-  /// held as s_ = that command plus w (the model's input, which the law gives
+  /// held as fast_.blk.s = that command plus w (the model's input, which the law gives
   /// without rounding at the command's magnitude): u_ff acts on the plant as
   /// a known input outside the loop, so ADRC + u_ff equals its exact PIDF +
   /// u_ff (PidfExact), and a constant u_ff leaves no steady-state offset. The
@@ -161,17 +161,17 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
   template <bool kFeedForward>
   constexpr T step_impl(T r, T y, T u_ff) {
     // The tick's state and command, on one load of each block (Base: the fast path).
-    const auto& out = this->load_output();
-    const auto& b = internal::load_block<5, T>(blk_);
-    const Estimate x = observed(b, s_, y);
+    const auto& gated = this->load_gated();
+    const auto& b = gated.blk;
+    const Estimate x = observed(b, b.s, y);
     const T s_law = law_input(b, x, r);
     const T u_law = s_law - x.w.value;
     T u = u_law;
     if constexpr (kFeedForward) u += u_ff;
-    if (Base::inside_gate(u, out)) {
+    if (Base::inside_gate(u, gated)) {
       commit(x);
       out_.u_applied = u;
-      s_ = s_law;
+      fast_.blk.s = s_law;
       r_last_ = r;
       return u;
     }
@@ -193,40 +193,40 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
     // What the limits removed leaves the model's input (u_ff drops out: the
     // applied command less u_ff, plus w). Unlimited this is the fast path's
     // s_law bit for bit, and set_applied_command() forms the same sum.
-    s_ = s_law + (u_applied - u);
+    fast_.blk.s = s_law + (u_applied - u);
     return u_applied;
   }
 
   /// The law on the new estimate x without its disturbance term and
   /// feed-forward: u = this - w. r - x1 is formed as (r - y) - z, exact where
-  /// r and y are close. b is blk_ or its loaded copy.
+  /// r and y are close. b is fast_.blk or its loaded copy.
   constexpr T law_input(const Block& b, const Estimate& x, T r) const {
     if constexpr (Order == 1) {
       return b.kr * ((r - x.y_prev) - x.z);
     } else {
-      return rest_.kr * ((r - x.y_prev) - x.z) - rest_.kd * x.v.value;
+      return b.rest.kr * ((r - x.y_prev) - x.z) - b.rest.kd * x.v.value;
     }
   }
 
   /// KP / b0, and KD / b0 times the estimate of y' (0 for order 1).
   [[nodiscard]] constexpr T proportional_gain() const {
-    if constexpr (Order == 1) return blk_.kr;
-    else return rest_.kr;
+    if constexpr (Order == 1) return fast_.blk.kr;
+    else return fast_.blk.rest.kr;
   }
   [[nodiscard]] constexpr T derivative_term() const {
-    if constexpr (Order == 2) return rest_.kd * blk_.v.value;
+    if constexpr (Order == 2) return fast_.blk.rest.kd * fast_.blk.v.value;
     return T(0);
   }
 
   constexpr void commit(const Estimate& x) {  // scalar by scalar: stays in registers (no struct copy)
-    blk_.z = x.z;
-    blk_.y_prev = x.y_prev;
+    fast_.blk.z = x.z;
+    fast_.blk.y_prev = x.y_prev;
     if constexpr (Order == 2) {
-      blk_.v.value = x.v.value;
-      blk_.v.error = x.v.error;
+      fast_.blk.v.value = x.v.value;
+      fast_.blk.v.error = x.v.error;
     }
-    blk_.w.value = x.w.value;
-    blk_.w.error = x.w.error;
+    fast_.blk.w.value = x.w.value;
+    fast_.blk.w.error = x.w.error;
   }
 
   template <bool kFeedForward>
@@ -243,7 +243,7 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
   /// The observer then sees the reported command less the tick's feed-forward.
   constexpr void set_applied_command(T u_applied) {
     const T before = out_.u_applied;
-    if (this->accept_applied(u_applied)) s_ += u_applied - before;
+    if (this->accept_applied(u_applied)) fast_.blk.s += u_applied - before;
   }
 
   // Manual mode (Base::set_manual, set_automatic): step() applies the manual
@@ -261,16 +261,16 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
     x.w.value = -u0;
     commit(x);  // member-wise: no memset on the Cortex-M0+
     out_.u_applied = u0;
-    s_ = T(0);  // u0 + w with w = -u0
+    fast_.blk.s = T(0);  // u0 + w with w = -u0
   }
 
   /// The observer's estimate [y, (y'), f] (y as y(k) + z, the rest
   /// without their compensation terms).
   [[nodiscard]] constexpr State state() const {
     State x{};
-    x[0] = blk_.y_prev + blk_.z;
-    if constexpr (Order == 2) x[1] = blk_.v.value;
-    x[kStates - 1] = b0_ * blk_.w.value;
+    x[0] = fast_.blk.y_prev + fast_.blk.z;
+    if constexpr (Order == 2) x[1] = fast_.blk.v.value;
+    x[kStates - 1] = b0_ * fast_.blk.w.value;
     return x;
   }
 
@@ -290,13 +290,13 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
     Adrc probe;
     probe.set_coefficients(design, h);
     using internal::finite_sample;
-    const auto& b = probe.blk_;
+    const auto& b = probe.fast_.blk;
     bool ok = finite_sample(static_cast<T>(h)) && static_cast<T>(h) > T(0) && finite_sample(probe.b0_) &&
               probe.b0_ != T(0);
     if constexpr (Order == 1) {
       for (T c : {b.gam, b.l_w, b.beta2, b.kr}) ok = ok && finite_sample(c);
     } else {
-      const auto& r = probe.rest_;
+      const auto& r = b.rest;
       for (T c : {b.h, b.gam0, b.gam1, b.beta3, b.l_v, r.l_w, r.kr, r.kd}) ok = ok && finite_sample(c);
     }
     ok = ok && finite_sample(static_cast<T>(1.0 / design.b0));  // state() and retune scale by b0 and 1 / b0
@@ -309,19 +309,19 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
     const double beta = obs.beta;
     b0_ = static_cast<T>(design.b0);
     if constexpr (Order == 1) {
-      blk_.gam = static_cast<T>(design.b0 * h);
-      blk_.l_w = static_cast<T>(obs.observer_gains[1] / design.b0);
-      blk_.beta2 = static_cast<T>(beta * beta);
-      blk_.kr = static_cast<T>(gains.k_p / design.b0);
+      fast_.blk.gam = static_cast<T>(design.b0 * h);
+      fast_.blk.l_w = static_cast<T>(obs.observer_gains[1] / design.b0);
+      fast_.blk.beta2 = static_cast<T>(beta * beta);
+      fast_.blk.kr = static_cast<T>(gains.k_p / design.b0);
     } else {
-      blk_.h = static_cast<T>(h);
-      blk_.gam0 = static_cast<T>(design.b0 * h * h / 2.0);
-      blk_.gam1 = static_cast<T>(design.b0 * h);
-      blk_.beta3 = static_cast<T>(beta * beta * beta);
-      blk_.l_v = static_cast<T>(obs.observer_gains[1]);
-      rest_.l_w = static_cast<T>(obs.observer_gains[2] / design.b0);
-      rest_.kr = static_cast<T>(gains.k_p / design.b0);
-      rest_.kd = static_cast<T>(gains.k_d / design.b0);
+      fast_.blk.h = static_cast<T>(h);
+      fast_.blk.gam0 = static_cast<T>(design.b0 * h * h / 2.0);
+      fast_.blk.gam1 = static_cast<T>(design.b0 * h);
+      fast_.blk.beta3 = static_cast<T>(beta * beta * beta);
+      fast_.blk.l_v = static_cast<T>(obs.observer_gains[1]);
+      fast_.blk.rest.l_w = static_cast<T>(obs.observer_gains[2] / design.b0);
+      fast_.blk.rest.kr = static_cast<T>(gains.k_p / design.b0);
+      fast_.blk.rest.kd = static_cast<T>(gains.k_d / design.b0);
     }
   }
 
@@ -343,15 +343,12 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T> {
       const T q = (b.z + (b.y_prev - y)) + b.h * b.v.value + b.gam0 * s;
       x.z = b.beta3 * q;
       x.v = internal::compensated_add(b.v, b.gam1 * s - b.l_v * q);
-      x.w = internal::compensated_add(b.w, -rest_.l_w * q);
+      x.w = internal::compensated_add(b.w, -b.rest.l_w * q);
     }
     return x;
   }
 
-  Block blk_{};  // state and coefficients (set by configure), in load order
-  internal::AdrcRest<T, Order> rest_{};  // order 2's observer gains of y' and f and its law
   T b0_ = T(1);
-  T s_ = T(0);  // the model's input: the last applied command less its u_ff, plus w
   T r_last_ = T(0);  // the reference of the last tick (bumpless re-tuning)
 };
 

@@ -66,8 +66,8 @@ struct PidfOptions {
 
 namespace internal {
 
-/// What Pidf::step() reads besides the output stage, in load order (one
-/// load_block on a Cortex-M4F): the filter and integrator states and the
+/// What Pidf::step() reads besides the gate, in load order (one load_block
+/// with the gate on a Cortex-M4F): the filter and integrator states and the
 /// coefficients of the set-point-weight path. The filtered measurement is
 /// held as its deviation d = yf - y(k) from the last measurement and the
 /// integrator is summed with compensation (docs/controllers.md, "Keeping the
@@ -75,6 +75,16 @@ namespace internal {
 /// increments away.
 template <typename T, int Order>
 struct PidfBlock;
+
+/// Order 2's other coefficients (the end of its block).
+template <typename T>
+struct PidfRest {
+  T ad11m1 = T(0);  ///< filter: Ad[1][1] - 1 (near 0: keeps its digits)
+  T kih = T(0);
+  T kpb1 = T(0);
+  T kp = T(0);
+  T kd = T(0);
+};
 
 template <typename T>
 struct PidfBlock<T, 1> {
@@ -84,7 +94,7 @@ struct PidfBlock<T, 1> {
   Compensated<T> integral{};   ///< ki int(e), units of u
   T fb = T(0);                 ///< filter: 1 - exp(-h/Tf) (from expm1): d = g - fb g, g = d + y(k-1) - y(k)
   T kih = T(0);                ///< ki h / 2
-  T kpb = T(0);                ///< kp b
+  T kpb1 = T(0);               ///< kp (b - 1): u = kpb1 r + kp e + I, e = r - yf
   T kp = T(0);
 };
 
@@ -98,19 +108,7 @@ struct PidfBlock<T, 2> {
   T bd0 = T(0);                ///< filter: Bd[0], Bd[1], Ad[0][1]
   T bd1 = T(0);
   T ad01 = T(0);
-};
-
-/// Order 2's other coefficients (order 1 keeps them in the block; order 2's
-/// filter fills the block).
-template <typename T, int Order>
-struct PidfRest {};
-
-template <typename T>
-struct PidfRest<T, 2> {
-  T ad11m1 = T(0);  ///< filter: Ad[1][1] - 1 (near 0: keeps its digits)
-  T kih = T(0);
-  T kpb = T(0);
-  T kp = T(0);
+  PidfRest<T> rest{};
 };
 
 }  // namespace internal
@@ -118,12 +116,13 @@ struct PidfRest<T, 2> {
 /// Discrete PIDF. T is float or double; Order is 1 (PI, first-order filter)
 /// or 2 (PID, second-order filter). Same calling rules as Adrc.
 template <typename T, int Order>
-class Pidf : public internal::FloatController<Pidf<T, Order>, T> {
+class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfBlock<T, Order>> {
   static_assert(Order == 1 || Order == 2, "PIDF order must be 1 or 2");
-  using Base = internal::FloatController<Pidf<T, Order>, T>;
+  using Base = internal::FloatController<Pidf<T, Order>, T, internal::PidfBlock<T, Order>>;
   friend Base;
   static constexpr bool kChecksItsInputs = true;  // see internal::FloatController
   using Base::out_;
+  using Base::fast_;
   using Block = internal::PidfBlock<T, Order>;
 
  public:
@@ -150,10 +149,10 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T> {
     this->reset_output(options.limits, sample_period_s);
     anti_windup_ = options.anti_windup;
     commit({});
-    blk_.integral = {};
+    fast_.blk.integral = {};
     rd_ = T(0);
-    r_last_ = T(0);
-    blk_.e_prev = T(0);
+    r_prev_ = T(0);
+    fast_.blk.e_prev = T(0);
     set_resume(false);
     return Status::kOk;
   }
@@ -201,10 +200,10 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T> {
     options.reference_gains = reference;
     if (status == Status::kOk) status = check_coefficients(gains, sample_period_s, options);
     if (status != Status::kOk) return status;
-    const T p_old = proportional(r_last_) - derivative();
+    const T p_old = last_proportional() - derivative();
     set_coefficients(gains, sample_period_s, options);
     this->change_sample_period(sample_period_s);
-    add_to_integral(p_old - (proportional(r_last_) - derivative()));
+    add_to_integral(p_old - (last_proportional() - derivative()));
     return Status::kOk;
   }
 
@@ -217,39 +216,47 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T> {
   constexpr T step_impl(T r, T y, T u_ff) {
     // The fast path (Base) on one load of each block; its filter output is
     // the general path's too.
-    const auto& out = this->load_output();
-    const auto& b = internal::load_block<5, T>(blk_);
+    const auto& gated = this->load_gated();
+    const auto& b = gated.blk;
     const Filtered f = filtered(b, y);
-    const T yf = y + deviation_of(f);
     {
+      // kp (b r - yf) as kp (b - 1) r + kp e: e keeps the digits of r - yf
+      // (r - y and the deviation), and yf itself is not needed.
       const T error = (r - y) - deviation_of(f);
       const internal::Compensated<T> integral_next =
           internal::compensated_add(b.integral, kih_of(b) * (error + b.e_prev));
-      T u = (kpb_of(b) * r - kp_of(b) * yf) + integral_next.value;
-      if constexpr (Order == 2) u -= kd_ * f.dyf;
+      T u = (kpb1_of(b) * r + kp_of(b) * error) + integral_next.value;
+      if constexpr (Order == 2) u -= b.rest.kd * f.dyf;
       if constexpr (kFeedForward) u += u_ff;
-      if (Base::inside_gate(u, out)) {  // then apply(u) is u and tracking adds nothing
+      if (Base::inside_gate(u, gated)) {  // then apply(u) is u and tracking adds nothing
         commit(f);
-        blk_.e_prev = error;
-        blk_.integral.value = integral_next.value;
-        blk_.integral.error = integral_next.error;
-        r_last_ = r;
+        fast_.blk.e_prev = error;
+        fast_.blk.integral.value = integral_next.value;
+        fast_.blk.integral.error = integral_next.error;
         out_.u_applied = u;
         return u;
       }
     }
+    return step_general<kFeedForward>(r, y, u_ff);
+  }
+
+  /// The general path, out of line (the fast path then needs no saved
+  /// registers). It filters again from the untouched state: the same values.
+  template <bool kFeedForward>
+  [[gnu::noinline]] constexpr T step_general(T r, T y, T u_ff) {
+    const Filtered f = filtered(fast_.blk, y);
     if constexpr (kFeedForward) {
       if (!internal::finite_samples(r, y, u_ff)) return this->reject();
     } else {
       if (!internal::finite_samples(r, y)) return this->reject();
     }
     commit(f);
-    const T r_prev = r_last_;
-    r_last_ = r;
+    const T r_prev = r_prev_;
+    r_prev_ = r;
     if (this->manual()) {
       (void)this->manual_command();
       rd_ = T(0);
-      blk_.e_prev = (r - y) - deviation();
+      fast_.blk.e_prev = (r - y) - deviation();
       set_resume(true);
       return out_.u_applied;
     }
@@ -258,25 +265,25 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T> {
       // The filtered reference as its deviation rd = rf - r, as the measurement's.
       if constexpr (Order == 1) {
         const T g = rd_ + (r_prev - r);
-        rd_ = g - blk_.fb * g;
+        rd_ = g - fast_.blk.fb * g;
       }
       error = (r - y) + (rd_ - deviation());
     }
-    const T di = kih_of(blk_) * (error + blk_.e_prev);
-    blk_.e_prev = error;
+    const T di = kih_of(fast_.blk) * (error + fast_.blk.e_prev);
+    fast_.blk.e_prev = error;
     if (resume_) {  // first automatic tick after manual: continue from the manual command
-      blk_.integral = {out_.u_applied - proportional(r) + derivative() - di, T(0)};
+      fast_.blk.integral = {out_.u_applied - proportional(r, error) + derivative() - di, T(0)};
       set_resume(false);
     }
     add_to_integral(di);
-    T u = proportional(r) + blk_.integral.value - derivative();
+    T u = proportional(r, error) + fast_.blk.integral.value - derivative();
     if constexpr (kFeedForward) u += u_ff;
     if (!internal::finite_sample(u)) {
       // T overflowed: hold the command, restart the filter from y and continue
       // from the held command as after manual mode.
       commit({{}, y, T(0)});
       rd_ = T(0);
-      blk_.e_prev = r - y;
+      fast_.blk.e_prev = r - y;
       set_resume(true);
       return this->hold();
     }
@@ -298,59 +305,58 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T> {
   // command and keeps filtering y; the first automatic tick presets the
   // integrator so that the command continues from the manual one.
 
-  [[nodiscard]] constexpr T filtered_measurement() const { return blk_.y_prev + deviation(); }
+  [[nodiscard]] constexpr T filtered_measurement() const { return fast_.blk.y_prev + deviation(); }
   [[nodiscard]] constexpr T filtered_derivative() const {
-    if constexpr (Order == 2) return blk_.dyf;
+    if constexpr (Order == 2) return fast_.blk.dyf;
     return T(0);
   }
-  [[nodiscard]] constexpr T integral() const { return blk_.integral.value; }
+  [[nodiscard]] constexpr T integral() const { return fast_.blk.integral.value; }
 
  private:
   /// kCoefficientOverflow when a coefficient is not finite in T or h rounds
   /// to 0 in T (gains or sample periods far outside any practical range,
-  /// e.g. kp b > 3.4e38 or h < 1.4e-45 s in float).
+  /// e.g. kp (b - 1) > 3.4e38 or h < 1.4e-45 s in float).
   static constexpr Status check_coefficients(const PidfGains& gains, double h, const PidfOptions<T>& options) {
     Pidf probe;
     probe.set_coefficients(gains, h, options);
     using internal::finite_sample;
-    bool ok = finite_sample(static_cast<T>(h)) && static_cast<T>(h) > T(0) && finite_sample(probe.kp_of(probe.blk_)) &&
-              finite_sample(probe.kpb_of(probe.blk_)) && finite_sample(probe.kih_of(probe.blk_)) && finite_sample(probe.kd_) &&
+    bool ok = finite_sample(static_cast<T>(h)) && static_cast<T>(h) > T(0) && finite_sample(probe.kp_of(probe.fast_.blk)) &&
+              finite_sample(probe.kpb1_of(probe.fast_.blk)) && finite_sample(probe.kih_of(probe.fast_.blk)) && finite_sample(probe.kd_of(probe.fast_.blk)) &&
               finite_sample(probe.kpr_) && finite_sample(probe.kdr_) && finite_sample(probe.kdr_tf_) &&
-              filter_finite(probe.blk_, probe.rest_);
+              filter_finite(probe.fast_.blk);
     return ok ? Status::kOk : Status::kCoefficientOverflow;
   }
 
-  static constexpr bool filter_finite(const internal::PidfBlock<T, Order>& b,
-                                      [[maybe_unused]] const internal::PidfRest<T, Order>& rest) {
+  static constexpr bool filter_finite(const internal::PidfBlock<T, Order>& b) {
     using internal::finite_sample;
     if constexpr (Order == 1) return finite_sample(b.fb);
-    else return finite_sample(b.bd0) && finite_sample(b.bd1) && finite_sample(b.ad01) && finite_sample(rest.ad11m1);
+    else return finite_sample(b.bd0) && finite_sample(b.bd1) && finite_sample(b.ad01) && finite_sample(b.rest.ad11m1);
   }
 
   constexpr void set_coefficients(const PidfGains& g, double h, const PidfOptions<T>& options) {
     if constexpr (Order == 1) {
-      blk_.kp = static_cast<T>(g.kp);
-      blk_.kpb = static_cast<T>(g.kp * g.b);
+      fast_.blk.kp = static_cast<T>(g.kp);
+      fast_.blk.kpb1 = static_cast<T>(g.kp * (g.b - 1.0));
     } else {
-      rest_.kp = static_cast<T>(g.kp);
-      rest_.kpb = static_cast<T>(g.kp * g.b);
+      fast_.blk.rest.kp = static_cast<T>(g.kp);
+      fast_.blk.rest.kpb1 = static_cast<T>(g.kp * (g.b - 1.0));
     }
-    if constexpr (Order == 1) blk_.kih = static_cast<T>(g.ki * h / 2.0);
-    else rest_.kih = static_cast<T>(g.ki * h / 2.0);
-    kd_ = static_cast<T>(g.kd);
+    if constexpr (Order == 1) fast_.blk.kih = static_cast<T>(g.ki * h / 2.0);
+    else fast_.blk.rest.kih = static_cast<T>(g.ki * h / 2.0);
+    if constexpr (Order == 2) fast_.blk.rest.kd = static_cast<T>(g.kd);
     exact_reference_ = Order == 1 && options.reference_path == ReferencePath::kExact;
     set_resume(resume_);  // the gate follows exact_reference_
     kpr_ = static_cast<T>(options.reference_gains.kpr);
     kdr_tf_ = static_cast<T>(options.reference_gains.kdr / g.tf_s);
     kdr_ = static_cast<T>(options.reference_gains.kdr);
     if constexpr (Order == 1) {
-      blk_.fb = static_cast<T>(discretize_first_order(g.tf_s, h).b);
+      fast_.blk.fb = static_cast<T>(discretize_first_order(g.tf_s, h).b);
     } else {
       const SecondOrderFilter f = discretize_second_order(g.tf_s, g.d, h);
-      blk_.ad01 = static_cast<T>(f.ad[0][1]);
-      rest_.ad11m1 = static_cast<T>(f.ad[1][1] - 1.0);
-      blk_.bd0 = static_cast<T>(f.bd[0]);
-      blk_.bd1 = static_cast<T>(f.bd[1]);
+      fast_.blk.ad01 = static_cast<T>(f.ad[0][1]);
+      fast_.blk.rest.ad11m1 = static_cast<T>(f.ad[1][1] - 1.0);
+      fast_.blk.bd0 = static_cast<T>(f.bd[0]);
+      fast_.blk.bd1 = static_cast<T>(f.bd[1]);
     }
   }
 
@@ -364,7 +370,7 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T> {
   /// y(k)), the new deviation is g - Bd0 g + Ad01 yf' and yf' += (Ad11 - 1) yf' - Bd1 g
   /// (order 1: d = g - fb g; 1 - Bd0 = Ad00 and -Bd1 = Ad10 as the DC gain is 1). The fixed point [d, yf'] = [0, 0] for a constant y
   /// holds exactly in any precision, so the rounding of the coefficients
-  /// cannot bias the filter's DC gain. b is blk_ or its loaded copy.
+  /// cannot bias the filter's DC gain. b is fast_.blk or its loaded copy.
   constexpr Filtered filtered(const Block& b, T y) const {
     if constexpr (Order == 1) {
       const T g = b.d + (b.y_prev - y);
@@ -373,19 +379,19 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T> {
       const T dy = b.y_prev - y;
       const T g = b.d.value + dy;
       return {internal::compensated_add(b.d, (dy - b.bd0 * g) + b.ad01 * b.dyf), y,
-              b.dyf + (rest_.ad11m1 * b.dyf - b.bd1 * g)};
+              b.dyf + (b.rest.ad11m1 * b.dyf - b.bd1 * g)};
     }
   }
 
   constexpr void commit(const Filtered& f) {  // scalar by scalar: stays in registers
     if constexpr (Order == 1) {
-      blk_.d = f.d;
+      fast_.blk.d = f.d;
     } else {
-      blk_.d.value = f.d.value;
-      blk_.d.error = f.d.error;
-      blk_.dyf = f.dyf;
+      fast_.blk.d.value = f.d.value;
+      fast_.blk.d.error = f.d.error;
+      fast_.blk.dyf = f.dyf;
     }
-    blk_.y_prev = f.y;
+    fast_.blk.y_prev = f.y;
   }
 
   /// The filtered measurement less y(k) (without its compensation term).
@@ -394,25 +400,29 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T> {
     else return f.d.value;
   }
   [[nodiscard]] constexpr T deviation() const {
-    if constexpr (Order == 1) return blk_.d;
-    else return blk_.d.value;
+    if constexpr (Order == 1) return fast_.blk.d;
+    else return fast_.blk.d.value;
   }
 
   /// The integrator's sum, compensated.
-  constexpr void add_to_integral(T d) { blk_.integral = internal::compensated_add(blk_.integral, d); }
+  constexpr void add_to_integral(T d) { fast_.blk.integral = internal::compensated_add(fast_.blk.integral, d); }
 
-  /// kp b and kp: in the block for order 1, in rest_ for order 2.
-  constexpr T kpb_of(const Block& b) const {
-    if constexpr (Order == 1) return b.kpb;
-    else return rest_.kpb;
+  /// kp (b - 1), ki h / 2, kp and kd: in the block, order 2's in its rest.
+  static constexpr T kpb1_of(const Block& b) {
+    if constexpr (Order == 1) return b.kpb1;
+    else return b.rest.kpb1;
   }
-  constexpr T kih_of(const Block& b) const {
+  static constexpr T kih_of(const Block& b) {
     if constexpr (Order == 1) return b.kih;
-    else return rest_.kih;
+    else return b.rest.kih;
   }
-  constexpr T kp_of(const Block& b) const {
+  static constexpr T kp_of(const Block& b) {
     if constexpr (Order == 1) return b.kp;
-    else return rest_.kp;
+    else return b.rest.kp;
+  }
+  static constexpr T kd_of(const Block& b) {
+    if constexpr (Order == 2) return b.rest.kd;
+    return T(0);
   }
 
   /// resume_ and the exact reference path take the general path.
@@ -423,23 +433,30 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T> {
 
   /// kd yf' (order 2; nothing to compute for order 1).
   [[nodiscard]] constexpr T derivative() const {
-    if constexpr (Order == 2) return kd_ * blk_.dyf;
+    if constexpr (Order == 2) return fast_.blk.rest.kd * fast_.blk.dyf;
     return T(0);
   }
 
   /// The non-integrating part of the command apart from the D term, at the
-  /// state of the last tick (r is that tick's reference).
-  [[nodiscard]] constexpr T proportional(T r) const {
-    const T yf = blk_.y_prev + deviation();
-    if (exact_reference_) return kpr_ * (r + rd_) - kp_of(blk_) * yf - kdr_tf_ * rd_;
-    return kpb_of(blk_) * r - kp_of(blk_) * yf;
+  /// state of the last tick: r is that tick's reference and error its r - yf
+  /// (with the filtered reference on the exact path, which uses neither r - yf nor b).
+  [[nodiscard]] constexpr T proportional(T r, T error) const {
+    if (exact_reference_) {
+      const T yf = fast_.blk.y_prev + deviation();
+      return kpr_ * (r + rd_) - kp_of(fast_.blk) * yf - kdr_tf_ * rd_;
+    }
+    return kpb1_of(fast_.blk) * r + kp_of(fast_.blk) * error;
+  }
+  /// proportional() of the last tick (re-tuning). The fast path keeps no
+  /// reference: on the set-point-weight path it is e(k) + yf(k), to the rounding of r.
+  [[nodiscard]] constexpr T last_proportional() const {
+    const T e = fast_.blk.e_prev;
+    if (exact_reference_) return proportional(r_prev_, e);
+    return proportional((e + deviation()) + fast_.blk.y_prev, e);
   }
 
-  internal::PidfBlock<T, Order> blk_{};  // states and coefficients, in load order
-  internal::PidfRest<T, Order> rest_{};  // order 2's kp b and kp
   T rd_ = T(0);        // filtered reference less r (order 1, exact reference path)
-  T r_last_ = T(0);    // reference of the last tick (bumpless re-tuning)
-  T kd_ = T(0);
+  T r_prev_ = T(0);    // reference of the last tick (exact reference path; the fast path does not keep it)
   T kpr_ = T(0);
   T kdr_ = T(0);
   T kdr_tf_ = T(0);    // kdr / Tf

@@ -46,7 +46,21 @@ template <typename T>
 }
 
 
-template <typename Derived, typename T>
+/// The fast path's reads, at the start of every float controller (offset 0,
+/// so that one VLDM from the object's address loads them all on a
+/// Cortex-M4F): the gate's two bounds, then the derived controller's block
+/// (states and coefficients in load order).
+template <typename T, typename Block>
+struct GatedBlock {
+  T gate_min = -std::numeric_limits<T>::infinity();  ///< u_min, or NaN: see the fast path above
+  T gate_max = std::numeric_limits<T>::infinity();
+  Block blk{};
+};
+
+/// The block of a controller without a fast path (PidfExact).
+struct NoBlock {};
+
+template <typename Derived, typename T, typename Block = NoBlock>
 class FloatController {
  public:
   /// One tick: reference r, measurement y. Returns the applied (limited)
@@ -94,12 +108,9 @@ class FloatController {
   [[nodiscard]] constexpr T applied_command() const { return out_.u_applied; }
 
  protected:
-  /// What every step() reads of the output stage, in load order (one
-  /// load_block<2, T>() on a Cortex-M4F).
+  /// The output stage.
   struct Output {
-    T u_applied = T(0);                                ///< the limited command of the last tick
-    T gate_min = -std::numeric_limits<T>::infinity();  ///< u_min, or NaN: see the fast path above
-    T gate_max = std::numeric_limits<T>::infinity();
+    T u_applied = T(0);  ///< the limited command of the last tick
   };
   /// Limits and sample period of a new configuration; resets the output stage.
   constexpr void reset_output(const OutputLimits<T>& limits, double sample_period_s) {
@@ -131,11 +142,12 @@ class FloatController {
   }
   /// The fast path's test: u strictly between the bounds (so finite, and
   /// what apply() returns unchanged) and nothing that needs the general path.
-  [[nodiscard]] static constexpr bool inside_gate(T u, const Output& out) {
-    return u < out.gate_max && u > out.gate_min;
+  [[nodiscard]] static constexpr bool inside_gate(T u, const GatedBlock<T, Block>& gated) {
+    return u < gated.gate_max && u > gated.gate_min;
   }
-  /// The output stage's block, for the fast path.
-  [[nodiscard]] constexpr decltype(auto) load_output() const { return load_block<2, T>(out_); }
+  /// The gate and the derived controller's block, for the fast path: one
+  /// VLDM into s2 onwards where the core has it (load_block).
+  [[nodiscard]] constexpr decltype(auto) load_gated() const { return load_block<2, T>(fast_); }
   /// The manual command, limited by the limits in force (they may have
   /// changed, or set_applied_command() reported a value outside them, since
   /// set_manual()).
@@ -171,6 +183,7 @@ class FloatController {
     return manual_command();
   }
 
+  GatedBlock<T, Block> fast_{};  // first: at the object's address
   Output out_{};
   T sample_period_s_ = T(0);
 
@@ -183,8 +196,8 @@ class FloatController {
   constexpr void set_slow(std::uint8_t bit, bool on) {
     slow_ = static_cast<std::uint8_t>(on ? (slow_ | bit) : (slow_ & ~bit));
     const T nan = std::numeric_limits<T>::quiet_NaN();
-    out_.gate_min = slow_ != 0 ? nan : u_min_;
-    out_.gate_max = slow_ != 0 ? nan : u_max_;
+    fast_.gate_min = slow_ != 0 ? nan : u_min_;
+    fast_.gate_max = slow_ != 0 ? nan : u_max_;
   }
   constexpr void set_mode(Mode mode) {
     set_slow(kSlowManual, mode == Mode::kManual);

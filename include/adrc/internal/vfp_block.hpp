@@ -1,14 +1,17 @@
 // adrc/internal/vfp_block.hpp: loads a block of consecutive floats into
 // registers with one instruction where the core allows it.
 //
-// The float controllers keep what step() reads in load order, so that on a
-// Cortex-M4F/M7 one VLDM fetches it all; GCC 12 emits one VLDR per value
-// (11 instead of 2 for Adrc<float, 1>, docs/benchmarks.md). load_block<First,
-// N>() copies a block of N floats: on Thumb-2 cores with a single-precision
-// FPU, for the (First, N) pairs specialised below, with one VLDM into
-// s<First> .. s<First + N - 1> (caller-saved registers, so no stack use);
-// everywhere else (host, Cortex-M0+, double, constant evaluation) as a plain
-// copy. Both give the same values: only the loading differs.
+// The float controllers keep what step() reads in load order at the start of
+// the object (internal::GatedBlock: the gate's bounds, then the controller's
+// states and coefficients), so that on a Cortex-M4F/M7 one VLDM from the
+// object's address fetches it all; GCC 12 emits one VLDR per value
+// (docs/benchmarks.md). load_block<First, N>() copies a block of N floats: on
+// Thumb-2 cores with a single-precision FPU, for the (First, N) pairs
+// specialised below, with one VLDM into s<First> .. s<First + N - 1>
+// (s2 .. s12 are caller-saved; order 2's 17 values reach s18, and the
+// compiler saves s16 .. s21 with one VPUSH and one VPOP); everywhere else
+// (host, Cortex-M0+, double, constant evaluation) as a plain copy. Both give
+// the same values: only the loading differs.
 #pragma once
 
 #include <array>
@@ -29,71 +32,33 @@ struct VfpBlock {
 #define ADRC_VFP_REG(n) register float v##n asm("s" #n)
 
 template <>
-struct VfpBlock<2, 3> {  // the limiter's block: applied command, bounds
-  static constexpr bool kAvailable = true;
-  template <typename Block>
-  static std::array<float, 3> load(const Block& b) {
-    ADRC_VFP_REG(2); ADRC_VFP_REG(3); ADRC_VFP_REG(4);
-    asm("vldm %3, {%0, %1, %2}" : "=t"(v2), "=t"(v3), "=t"(v4) : "r"(&b), "m"(b));
-    return {v2, v3, v4};
-  }
-};
-
-template <>
-struct VfpBlock<5, 8> {  // Adrc<float, 1>
-  static constexpr bool kAvailable = true;
-  template <typename Block>
-  static std::array<float, 8> load(const Block& b) {
-    ADRC_VFP_REG(5); ADRC_VFP_REG(6); ADRC_VFP_REG(7); ADRC_VFP_REG(8); ADRC_VFP_REG(9); ADRC_VFP_REG(10);
-    ADRC_VFP_REG(11); ADRC_VFP_REG(12);
-    asm("vldm %8, {%0, %1, %2, %3, %4, %5, %6, %7}"
-        : "=t"(v5), "=t"(v6), "=t"(v7), "=t"(v8), "=t"(v9), "=t"(v10), "=t"(v11), "=t"(v12)
-        : "r"(&b), "m"(b));
-    return {v5, v6, v7, v8, v9, v10, v11, v12};
-  }
-};
-
-template <>
-struct VfpBlock<5, 9> {  // Pidf<float, 1>
-  static constexpr bool kAvailable = true;
-  template <typename Block>
-  static std::array<float, 9> load(const Block& b) {
-    ADRC_VFP_REG(5); ADRC_VFP_REG(6); ADRC_VFP_REG(7); ADRC_VFP_REG(8); ADRC_VFP_REG(9); ADRC_VFP_REG(10);
-    ADRC_VFP_REG(11); ADRC_VFP_REG(12); ADRC_VFP_REG(13);
-    asm("vldm %9, {%0, %1, %2, %3, %4, %5, %6, %7, %8}"
-        : "=t"(v5), "=t"(v6), "=t"(v7), "=t"(v8), "=t"(v9), "=t"(v10), "=t"(v11), "=t"(v12), "=t"(v13)
-        : "r"(&b), "m"(b));
-    return {v5, v6, v7, v8, v9, v10, v11, v12, v13};
-  }
-};
-
-template <>
-struct VfpBlock<5, 10> {  // Pidf<float, 2>
-  static constexpr bool kAvailable = true;
-  template <typename Block>
-  static std::array<float, 10> load(const Block& b) {
-    ADRC_VFP_REG(5); ADRC_VFP_REG(6); ADRC_VFP_REG(7); ADRC_VFP_REG(8); ADRC_VFP_REG(9); ADRC_VFP_REG(10);
-    ADRC_VFP_REG(11); ADRC_VFP_REG(12); ADRC_VFP_REG(13); ADRC_VFP_REG(14);
-    asm("vldm %10, {%0, %1, %2, %3, %4, %5, %6, %7, %8, %9}"
-        : "=t"(v5), "=t"(v6), "=t"(v7), "=t"(v8), "=t"(v9), "=t"(v10), "=t"(v11), "=t"(v12), "=t"(v13),
-          "=t"(v14)
-        : "r"(&b), "m"(b));
-    return {v5, v6, v7, v8, v9, v10, v11, v12, v13, v14};
-  }
-};
-
-template <>
-struct VfpBlock<5, 11> {  // Adrc<float, 2>
+struct VfpBlock<2, 11> {  // Adrc<float, 1>, Pidf<float, 1>: the gate and the block
   static constexpr bool kAvailable = true;
   template <typename Block>
   static std::array<float, 11> load(const Block& b) {
-    ADRC_VFP_REG(5); ADRC_VFP_REG(6); ADRC_VFP_REG(7); ADRC_VFP_REG(8); ADRC_VFP_REG(9); ADRC_VFP_REG(10);
-    ADRC_VFP_REG(11); ADRC_VFP_REG(12); ADRC_VFP_REG(13); ADRC_VFP_REG(14); ADRC_VFP_REG(15);
+    ADRC_VFP_REG(2); ADRC_VFP_REG(3); ADRC_VFP_REG(4); ADRC_VFP_REG(5); ADRC_VFP_REG(6); ADRC_VFP_REG(7); ADRC_VFP_REG(8);
+    ADRC_VFP_REG(9); ADRC_VFP_REG(10); ADRC_VFP_REG(11); ADRC_VFP_REG(12);
     asm("vldm %11, {%0, %1, %2, %3, %4, %5, %6, %7, %8, %9, %10}"
-        : "=t"(v5), "=t"(v6), "=t"(v7), "=t"(v8), "=t"(v9), "=t"(v10), "=t"(v11), "=t"(v12), "=t"(v13),
-          "=t"(v14), "=t"(v15)
+        : "=t"(v2), "=t"(v3), "=t"(v4), "=t"(v5), "=t"(v6), "=t"(v7), "=t"(v8), "=t"(v9), "=t"(v10),
+          "=t"(v11), "=t"(v12)
         : "r"(&b), "m"(b));
-    return {v5, v6, v7, v8, v9, v10, v11, v12, v13, v14, v15};
+    return {v2, v3, v4, v5, v6, v7, v8, v9, v10, v11, v12};
+  }
+};
+
+template <>
+struct VfpBlock<2, 17> {  // Adrc<float, 2>, Pidf<float, 2>: the gate and the block
+  static constexpr bool kAvailable = true;
+  template <typename Block>
+  static std::array<float, 17> load(const Block& b) {
+    ADRC_VFP_REG(2); ADRC_VFP_REG(3); ADRC_VFP_REG(4); ADRC_VFP_REG(5); ADRC_VFP_REG(6); ADRC_VFP_REG(7); ADRC_VFP_REG(8);
+    ADRC_VFP_REG(9); ADRC_VFP_REG(10); ADRC_VFP_REG(11); ADRC_VFP_REG(12); ADRC_VFP_REG(13); ADRC_VFP_REG(14); ADRC_VFP_REG(15);
+    ADRC_VFP_REG(16); ADRC_VFP_REG(17); ADRC_VFP_REG(18);
+    asm("vldm %17, {%0, %1, %2, %3, %4, %5, %6, %7, %8, %9, %10, %11, %12, %13, %14, %15, %16}"
+        : "=t"(v2), "=t"(v3), "=t"(v4), "=t"(v5), "=t"(v6), "=t"(v7), "=t"(v8), "=t"(v9), "=t"(v10),
+          "=t"(v11), "=t"(v12), "=t"(v13), "=t"(v14), "=t"(v15), "=t"(v16), "=t"(v17), "=t"(v18)
+        : "r"(&b), "m"(b));
+    return {v2, v3, v4, v5, v6, v7, v8, v9, v10, v11, v12, v13, v14, v15, v16, v17, v18};
   }
 };
 
