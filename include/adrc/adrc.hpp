@@ -88,6 +88,26 @@ struct AdrcEstimate<T, 2> {
 
 }  // namespace internal
 
+/// A float (or double) ADRC's coefficient set, from Adrc<T, Order>::design():
+/// what configure() and apply() install, computed in double once (in main,
+/// or at compile time: design() is constexpr). Order 1 leaves the order-2
+/// members 0. Trivially copyable; not meant to be edited (apply() trusts a
+/// set whose status is kOk).
+template <typename T, int Order>
+struct AdrcCoefficients {
+  T gam0 = T(0);             ///< ZOH gain of u + w into y: b0 h (order 1), b0 h^2 / 2 (order 2)
+  T gam1 = T(0);             ///< into y': b0 h (order 2)
+  T h = T(0);                ///< of y' into y: h (order 2)
+  T beta_n = T(0);           ///< 1 - L1 = beta^(Order + 1), beta = exp(-wo h)
+  T l_v = T(0);              ///< observer gain of y': L2 (order 2)
+  T l_w = T(0);              ///< observer gain of w = f / b0: L_last / b0
+  T kr = T(0);               ///< KP / b0
+  T kd = T(0);               ///< KD / b0 (order 2), seconds
+  T b0 = T(1);
+  T sample_period_s = T(0);
+  TickLimits<T> limits{};
+};
+
 /// Discrete ADRC. T is float or double; Order is 1 or 2.
 ///
 /// Per tick: `u = ctrl.step(r, y)` or `ctrl.step(r, y, u_ff)`; the returned
@@ -112,37 +132,94 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T, internal::AdrcB
   using State = std::array<T, kStates>;
   using Estimate = internal::AdrcEstimate<T, Order>;
 
+  using Coefficients = AdrcCoefficients<T, Order>;
+
+  /// Designs the coefficient set for sample period h and the limits, in
+  /// double (constexpr: a set computed at compile time costs no double code
+  /// in the firmware). Status as configure() would return it.
+  [[nodiscard]] static constexpr Designed<Coefficients> design(const AdrcDesign& design, double sample_period_s,
+                                                               const OutputLimits<T>& limits = {}) {
+    Designed<Coefficients> out;
+    out.status = validate_for_order(design, sample_period_s, Order);
+    if (out.status != Status::kOk) return out;
+    const Designed<TickLimits<T>> lim = design_tick_limits(limits, sample_period_s);
+    out.status = lim.status;
+    if (out.status != Status::kOk) return out;
+    out.coefficients = coefficients_for(design, sample_period_s);
+    out.coefficients.limits = lim.coefficients;
+    if (!fits(out.coefficients, design)) out.status = Status::kCoefficientOverflow;
+    return out;
+  }
+
   /// Validates and applies a design for sample period h; resets the state.
-  /// On an error nothing changes.
+  /// On an error nothing changes. design() + configure(set).
   [[nodiscard]] constexpr Status configure(const AdrcDesign& design, double sample_period_s,
                                            const OutputLimits<T>& limits = {}) {
-    const Status status = check(design, sample_period_s, limits);
-    if (status != Status::kOk) return status;
-    set_coefficients(design, sample_period_s);
-    this->reset_output(limits, sample_period_s);
+    return configure(Adrc::design(design, sample_period_s, limits));
+  }
+
+  /// Installs a coefficient set and resets the state (start-up: a set
+  /// designed at compile time). On an error (the set's status) nothing changes.
+  [[nodiscard]] constexpr Status configure(const Designed<Coefficients>& set) {
+    if (set.status != Status::kOk) return set.status;
+    install(set.coefficients);
+    this->reset_output(set.coefficients.limits, set.coefficients.sample_period_s);
     commit(Estimate{});
     fast_.blk.s = out_.u_applied;  // w = 0
     r_last_ = T(0);
     return Status::kOk;
   }
 
-  /// Changes the design at run time without a jump of the command, at any
-  /// time (in a transient too): the disturbance estimate is preset so that
-  /// the new law gives, at the last reference and the current estimate, the
-  /// command the old one gave (less u_ff: bumpless with feed-forward too).
-  /// The same rule as Q15Adrc::retune (docs/controllers.md). The limits and
-  /// the mode are kept. On an error nothing changes.
-  [[nodiscard]] constexpr Status retune(const AdrcDesign& design, double sample_period_s) {
-    const Status status = check_design(design, sample_period_s);
-    if (status != Status::kOk) return status;
+  /// Installs a new coefficient set at run time without a jump of the
+  /// command, at any time (in a transient too), in O(1) and without double
+  /// arithmetic: the disturbance estimate is preset so that the new law
+  /// gives, at the last reference and the current estimate, the command the
+  /// old one gave (less u_ff: bumpless with feed-forward too). The same rule
+  /// as Q15Adrc::retune (docs/controllers.md). The set's limits and sample
+  /// period replace the old ones; the mode is kept. On an error (the set's
+  /// status) nothing changes.
+  [[nodiscard]] constexpr Status apply(const Designed<Coefficients>& set) {
+    if (set.status != Status::kOk) return set.status;
     // The law's error term at the last reference and the current estimate.
     const T e = (r_last_ - fast_.blk.y_prev) - fast_.blk.z;
-    set_coefficients(design, sample_period_s);
+    install(set.coefficients);
+    this->install_output(set.coefficients.limits, set.coefficients.sample_period_s);
     const T u_law = fast_.blk.s - fast_.blk.w.value;
     fast_.blk.w = {proportional_gain() * e - derivative_term() - u_law, T(0)};
     fast_.blk.s = u_law + fast_.blk.w.value;
-    this->change_sample_period(sample_period_s);
     return Status::kOk;
+  }
+
+  /// Changes the design at run time, bumpless as apply(); the limits and the
+  /// mode are kept. design() with the limits in force + apply(). On an error
+  /// nothing changes.
+  [[nodiscard]] constexpr Status retune(const AdrcDesign& design, double sample_period_s) {
+    return apply(Adrc::design(design, sample_period_s, this->limits()));
+  }
+
+  /// The coefficient set in force (apply() of it changes nothing).
+  [[nodiscard]] constexpr Coefficients coefficients() const {
+    Coefficients c;
+    const auto& b = fast_.blk;
+    if constexpr (Order == 1) {
+      c.gam0 = b.gam;
+      c.beta_n = b.beta2;
+      c.l_w = b.l_w;
+      c.kr = b.kr;
+    } else {
+      c.gam0 = b.gam0;
+      c.gam1 = b.gam1;
+      c.h = b.h;
+      c.beta_n = b.beta3;
+      c.l_v = b.l_v;
+      c.l_w = b.rest.l_w;
+      c.kr = b.rest.kr;
+      c.kd = b.rest.kd;
+    }
+    c.b0 = b0_;
+    c.sample_period_s = this->sample_period_s();
+    c.limits = this->tick_limits();
+    return c;
   }
 
  private:
@@ -189,7 +266,7 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T, internal::AdrcB
     }
     commit(x);
     r_last_ = r;
-    const T u_applied = this->apply(u);
+    const T u_applied = this->limit_command(u);
     // What the limits removed leaves the model's input (u_ff drops out: the
     // applied command less u_ff, plus w). Unlimited this is the fast path's
     // s_law bit for bit, and set_applied_command() forms the same sum.
@@ -275,53 +352,60 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T, internal::AdrcB
   }
 
  private:
-  static constexpr Status check(const AdrcDesign& design, double h, const OutputLimits<T>& limits) {
-    const Status status = check_design(design, h);
-    if (status != Status::kOk) return status;
-    return validate(limits);
-  }
-
-  /// The design for this order, and its coefficients finite in T with h and
-  /// b0 not rounded to 0 (kCoefficientOverflow: designs far outside any
-  /// practical range, e.g. |b0| < 3e-39 or h < 1.4e-45 s in float).
-  static constexpr Status check_design(const AdrcDesign& design, double h) {
-    const Status status = validate_for_order(design, h, Order);
-    if (status != Status::kOk) return status;
-    Adrc probe;
-    probe.set_coefficients(design, h);
+  /// Every coefficient finite in T, h and b0 not rounded to 0, 1 / b0
+  /// finite (state() and apply() scale by b0 and 1 / b0); else the design is
+  /// refused with kCoefficientOverflow (designs far outside any practical
+  /// range, e.g. |b0| < 3e-39 or h < 1.4e-45 s in float).
+  static constexpr bool fits(const Coefficients& c, const AdrcDesign& design) {
     using internal::finite_sample;
-    const auto& b = probe.fast_.blk;
-    bool ok = finite_sample(static_cast<T>(h)) && static_cast<T>(h) > T(0) && finite_sample(probe.b0_) &&
-              probe.b0_ != T(0);
-    if constexpr (Order == 1) {
-      for (T c : {b.gam, b.l_w, b.beta2, b.kr}) ok = ok && finite_sample(c);
-    } else {
-      const auto& r = b.rest;
-      for (T c : {b.h, b.gam0, b.gam1, b.beta3, b.l_v, r.l_w, r.kr, r.kd}) ok = ok && finite_sample(c);
-    }
-    ok = ok && finite_sample(static_cast<T>(1.0 / design.b0));  // state() and retune scale by b0 and 1 / b0
-    return ok ? Status::kOk : Status::kCoefficientOverflow;
+    bool ok = finite_sample(c.sample_period_s) && c.sample_period_s > T(0) && finite_sample(c.b0) && c.b0 != T(0);
+    for (T v : {c.gam0, c.gam1, c.h, c.beta_n, c.l_v, c.l_w, c.kr, c.kd}) ok = ok && finite_sample(v);
+    return ok && finite_sample(static_cast<T>(1.0 / design.b0));
   }
 
-  constexpr void set_coefficients(const AdrcDesign& design, double h) {
+  /// The coefficients of a validated design, in double, rounded once to T.
+  static constexpr Coefficients coefficients_for(const AdrcDesign& design, double h) {
     const AdrcGains gains = adrc_gains(design);
     const DiscreteObserver obs = discrete_observer(design, h);
     const double beta = obs.beta;
-    b0_ = static_cast<T>(design.b0);
+    Coefficients c;
+    c.b0 = static_cast<T>(design.b0);
+    c.sample_period_s = static_cast<T>(h);
+    c.kr = static_cast<T>(gains.k_p / design.b0);
     if constexpr (Order == 1) {
-      fast_.blk.gam = static_cast<T>(design.b0 * h);
-      fast_.blk.l_w = static_cast<T>(obs.observer_gains[1] / design.b0);
-      fast_.blk.beta2 = static_cast<T>(beta * beta);
-      fast_.blk.kr = static_cast<T>(gains.k_p / design.b0);
+      c.gam0 = static_cast<T>(design.b0 * h);
+      c.l_w = static_cast<T>(obs.observer_gains[1] / design.b0);
+      c.beta_n = static_cast<T>(beta * beta);
     } else {
-      fast_.blk.h = static_cast<T>(h);
-      fast_.blk.gam0 = static_cast<T>(design.b0 * h * h / 2.0);
-      fast_.blk.gam1 = static_cast<T>(design.b0 * h);
-      fast_.blk.beta3 = static_cast<T>(beta * beta * beta);
-      fast_.blk.l_v = static_cast<T>(obs.observer_gains[1]);
-      fast_.blk.rest.l_w = static_cast<T>(obs.observer_gains[2] / design.b0);
-      fast_.blk.rest.kr = static_cast<T>(gains.k_p / design.b0);
-      fast_.blk.rest.kd = static_cast<T>(gains.k_d / design.b0);
+      c.h = static_cast<T>(h);
+      c.gam0 = static_cast<T>(design.b0 * h * h / 2.0);
+      c.gam1 = static_cast<T>(design.b0 * h);
+      c.beta_n = static_cast<T>(beta * beta * beta);
+      c.l_v = static_cast<T>(obs.observer_gains[1]);
+      c.l_w = static_cast<T>(obs.observer_gains[2] / design.b0);
+      c.kd = static_cast<T>(gains.k_d / design.b0);
+    }
+    return c;
+  }
+
+  /// The set's coefficients into the block (the limits: install_output()).
+  constexpr void install(const Coefficients& c) {
+    auto& b = fast_.blk;
+    b0_ = c.b0;
+    if constexpr (Order == 1) {
+      b.gam = c.gam0;
+      b.l_w = c.l_w;
+      b.beta2 = c.beta_n;
+      b.kr = c.kr;
+    } else {
+      b.h = c.h;
+      b.gam0 = c.gam0;
+      b.gam1 = c.gam1;
+      b.beta3 = c.beta_n;
+      b.l_v = c.l_v;
+      b.rest.l_w = c.l_w;
+      b.rest.kr = c.kr;
+      b.rest.kd = c.kd;
     }
   }
 

@@ -34,6 +34,31 @@ template <typename T>
   return Status::kOk;
 }
 
+/// Limits as a float controller's tick applies them, part of every float
+/// coefficient set: the bounds, the rate as configured and its per-tick step
+/// rate_per_s h (computed in double by the design function, so that apply()
+/// needs no double arithmetic; infinity: no rate limit).
+template <typename T>
+struct TickLimits {
+  T u_min = -std::numeric_limits<T>::infinity();
+  T u_max = std::numeric_limits<T>::infinity();
+  T rate_per_s = std::numeric_limits<T>::infinity();
+  T max_step = std::numeric_limits<T>::infinity();  ///< rate_per_s h, units of u per tick
+};
+
+/// Validates limits (validate()) and computes their per-tick step for sample period h.
+template <typename T>
+[[nodiscard]] constexpr Designed<TickLimits<T>> design_tick_limits(const OutputLimits<T>& limits, double h) {
+  Designed<TickLimits<T>> out;
+  out.status = validate(limits);
+  if (out.status != Status::kOk) return out;
+  const double per_tick = static_cast<double>(limits.rate_per_s) * h;
+  const bool limited = internal::is_finite(per_tick);
+  out.coefficients = {limits.u_min, limits.u_max, limits.rate_per_s,
+                      limited ? static_cast<T>(per_tick) : std::numeric_limits<T>::infinity()};
+  return out;
+}
+
 namespace internal {
 
 /// True when all three are finite, in one comparison: x - x is 0 for every

@@ -113,6 +113,31 @@ struct PidfBlock<T, 2> {
 
 }  // namespace internal
 
+/// A float (or double) PIDF's coefficient set, from Pidf<T, Order>::design():
+/// what configure() and apply() install, computed in double once (constexpr).
+/// Order 1 uses fb of the filter, order 2 bd0, bd1, ad01, ad11m1 and kd.
+/// Trivially copyable; not meant to be edited (apply() trusts a set whose
+/// status is kOk).
+template <typename T, int Order>
+struct PidfCoefficients {
+  T fb = T(0);       ///< order 1's filter: 1 - exp(-h / Tf)
+  T bd0 = T(0);      ///< order 2's filter: Bd[0], Bd[1], Ad[0][1], Ad[1][1] - 1
+  T bd1 = T(0);
+  T ad01 = T(0);
+  T ad11m1 = T(0);
+  T kih = T(0);      ///< ki h / 2 (trapezoid)
+  T kpb1 = T(0);     ///< kp (b - 1)
+  T kp = T(0);
+  T kd = T(0);       ///< order 2
+  T kpr = T(0);      ///< exact reference path (order 1): kpr, kdr, kdr / Tf
+  T kdr = T(0);
+  T kdr_tf = T(0);
+  ReferencePath reference_path = ReferencePath::kSetpointWeight;
+  AntiWindup anti_windup = AntiWindup::kTracking;
+  T sample_period_s = T(0);
+  TickLimits<T> limits{};
+};
+
 /// Discrete PIDF. T is float or double; Order is 1 (PI, first-order filter)
 /// or 2 (PID, second-order filter). Same calling rules as Adrc.
 template <typename T, int Order>
@@ -128,14 +153,19 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
  public:
   static constexpr int kOrder = Order;
 
-  /// From raw gains. On an error nothing changes.
-  [[nodiscard]] constexpr Status configure(const PidfGains& gains, double sample_period_s,
-                                           const PidfOptions<T>& options = {}) {
+  using Coefficients = PidfCoefficients<T, Order>;
+
+  /// Designs the coefficient set from raw gains for sample period h, in
+  /// double (constexpr). Status as configure() would return it.
+  [[nodiscard]] static constexpr Designed<Coefficients> design(const PidfGains& gains, double sample_period_s,
+                                                               const PidfOptions<T>& options = {}) {
+    Designed<Coefficients> out;
     Status status = validate(gains, Order);
     if (status == Status::kOk && (!internal::is_finite(sample_period_s) || sample_period_s <= 0.0)) {
       status = Status::kInvalidSamplePeriod;
     }
-    if (status == Status::kOk) status = validate(options.limits);
+    const Designed<TickLimits<T>> lim = design_tick_limits(options.limits, sample_period_s);
+    if (status == Status::kOk) status = lim.status;
     if (status == Status::kOk && Order == 2 && options.reference_path == ReferencePath::kExact) {
       status = Status::kExactReferenceNeedsOrder1;
     }
@@ -143,11 +173,43 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
         !(internal::is_finite(options.reference_gains.kpr) && internal::is_finite(options.reference_gains.kdr))) {
       status = Status::kInvalidGain;
     }
-    if (status == Status::kOk) status = check_coefficients(gains, sample_period_s, options);
-    if (status != Status::kOk) return status;
-    set_coefficients(gains, sample_period_s, options);
-    this->reset_output(options.limits, sample_period_s);
-    anti_windup_ = options.anti_windup;
+    out.status = status;
+    if (status != Status::kOk) return out;
+    out.coefficients = coefficients_for(gains, sample_period_s, options);
+    out.coefficients.limits = lim.coefficients;
+    if (!fits(out.coefficients)) out.status = Status::kCoefficientOverflow;
+    return out;
+  }
+
+  /// The same from an ADRC design through the paper's equivalence formulas
+  /// (and, on the exact reference path, its reference gains).
+  [[nodiscard]] static constexpr Designed<Coefficients> design(const AdrcDesign& design, double sample_period_s,
+                                                               PidfOptions<T> options = {}) {
+    Designed<Coefficients> out;
+    out.status = validate_for_order(design, sample_period_s, Order);
+    if (out.status != Status::kOk) return out;
+    if (options.reference_path == ReferencePath::kExact) options.reference_gains = exact_reference_path(design);
+    return Pidf::design(pidf_equivalent(design), sample_period_s, options);
+  }
+
+  /// From raw gains: design() + configure(set). On an error nothing changes.
+  [[nodiscard]] constexpr Status configure(const PidfGains& gains, double sample_period_s,
+                                           const PidfOptions<T>& options = {}) {
+    return configure(Pidf::design(gains, sample_period_s, options));
+  }
+
+  /// From an ADRC design through the paper's equivalence formulas.
+  [[nodiscard]] constexpr Status configure(const AdrcDesign& design, double sample_period_s,
+                                           const PidfOptions<T>& options = {}) {
+    return configure(Pidf::design(design, sample_period_s, options));
+  }
+
+  /// Installs a coefficient set and resets the state (start-up: a set
+  /// designed at compile time). On an error (the set's status) nothing changes.
+  [[nodiscard]] constexpr Status configure(const Designed<Coefficients>& set) {
+    if (set.status != Status::kOk) return set.status;
+    install(set.coefficients);
+    this->reset_output(set.coefficients.limits, set.coefficients.sample_period_s);
     commit({});
     fast_.blk.integral = {};
     rd_ = T(0);
@@ -157,54 +219,76 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
     return Status::kOk;
   }
 
-  /// From an ADRC design through the paper's equivalence formulas.
-  [[nodiscard]] constexpr Status configure(const AdrcDesign& design, double sample_period_s,
-                                           PidfOptions<T> options = {}) {
-    const Status status = validate_for_order(design, sample_period_s, Order);
-    if (status != Status::kOk) return status;
-    if (options.reference_path == ReferencePath::kExact) options.reference_gains = exact_reference_path(design);
-    return configure(pidf_equivalent(design), sample_period_s, options);
+  /// Installs a new coefficient set at run time, in O(1) and without double
+  /// arithmetic: the integrator absorbs the change of the proportional and
+  /// derivative terms at the last reference and filter state, so the
+  /// command does not jump (in steady state the next command equals the
+  /// last one). The set's limits, anti-windup mode, reference path and
+  /// sample period replace the old ones; the mode is kept. On an error (the
+  /// set's status) nothing changes.
+  [[nodiscard]] constexpr Status apply(const Designed<Coefficients>& set) {
+    if (set.status != Status::kOk) return set.status;
+    const T r_last = last_reference();
+    const T p_old = last_proportional() - derivative();
+    const bool was_exact = exact_reference_;
+    install(set.coefficients);
+    this->install_output(set.coefficients.limits, set.coefficients.sample_period_s);
+    r_prev_ = r_last;
+    if (!was_exact) rd_ = T(0);  // the filtered reference starts at r
+    add_to_integral(p_old - (last_proportional() - derivative()));
+    return Status::kOk;
   }
 
-  /// New gains at run time; the integrator absorbs the change of the
-  /// proportional and derivative terms at the last reference and filter
-  /// state, so the command does not jump
-  /// (in steady state the next command equals the last one). The limits and
-  /// the anti-windup mode are kept. A controller on the exact reference path
+  /// New gains at run time, bumpless as apply(); the limits and the
+  /// anti-windup mode are kept. A controller on the exact reference path
   /// needs the reference gains that belong to the new gains: it is refused
   /// with kReferenceGainsRequired (re-tune it from its AdrcDesign).
   /// On an error nothing changes.
   [[nodiscard]] constexpr Status retune(const PidfGains& gains, double sample_period_s) {
     if (exact_reference_) return Status::kReferenceGainsRequired;
-    return retune_with(gains, sample_period_s, {});
+    return apply(Pidf::design(gains, sample_period_s, options_in_force()));
   }
 
   /// New design at run time, through the paper's equivalence formulas (and,
-  /// on the exact reference path, its reference gains); bumpless as above.
+  /// on the exact reference path, its reference gains); bumpless as apply().
   [[nodiscard]] constexpr Status retune(const AdrcDesign& design, double sample_period_s) {
-    const Status status = validate_for_order(design, sample_period_s, Order);
-    if (status != Status::kOk) return status;
-    const ReferencePathGains reference = exact_reference_ ? exact_reference_path(design) : ReferencePathGains{};
-    return retune_with(pidf_equivalent(design), sample_period_s, reference);
+    return apply(Pidf::design(design, sample_period_s, options_in_force()));
+  }
+
+  /// The coefficient set in force (apply() of it changes nothing).
+  [[nodiscard]] constexpr Coefficients coefficients() const {
+    Coefficients c;
+    const auto& b = fast_.blk;
+    if constexpr (Order == 1) {
+      c.fb = b.fb;
+    } else {
+      c.bd0 = b.bd0;
+      c.bd1 = b.bd1;
+      c.ad01 = b.ad01;
+      c.ad11m1 = b.rest.ad11m1;
+      c.kd = b.rest.kd;
+    }
+    c.kih = kih_of(b);
+    c.kpb1 = kpb1_of(b);
+    c.kp = kp_of(b);
+    c.kpr = kpr_;
+    c.kdr = kdr_;
+    c.kdr_tf = kdr_tf_;
+    c.reference_path = exact_reference_ ? ReferencePath::kExact : ReferencePath::kSetpointWeight;
+    c.anti_windup = anti_windup_;
+    c.sample_period_s = this->sample_period_s();
+    c.limits = this->tick_limits();
+    return c;
   }
 
  private:
-  [[nodiscard]] constexpr Status retune_with(const PidfGains& gains, double sample_period_s,
-                                             const ReferencePathGains& reference) {
-    Status status = validate(gains, Order);
-    if (status == Status::kOk && (!internal::is_finite(sample_period_s) || sample_period_s <= 0.0)) {
-      status = Status::kInvalidSamplePeriod;
-    }
+  /// The options of the configuration in force (re-tuning keeps them).
+  [[nodiscard]] constexpr PidfOptions<T> options_in_force() const {
     PidfOptions<T> options;
+    options.limits = this->limits();
+    options.anti_windup = anti_windup_;
     options.reference_path = exact_reference_ ? ReferencePath::kExact : ReferencePath::kSetpointWeight;
-    options.reference_gains = reference;
-    if (status == Status::kOk) status = check_coefficients(gains, sample_period_s, options);
-    if (status != Status::kOk) return status;
-    const T p_old = last_proportional() - derivative();
-    set_coefficients(gains, sample_period_s, options);
-    this->change_sample_period(sample_period_s);
-    add_to_integral(p_old - (last_proportional() - derivative()));
-    return Status::kOk;
+    return options;
   }
 
   /// One tick (Base::step; see Adrc::step for the contract). The fast path
@@ -228,7 +312,7 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
       T u = (kpb1_of(b) * r + kp_of(b) * error) + integral_next.value;
       if constexpr (Order == 2) u -= b.rest.kd * f.dyf;
       if constexpr (kFeedForward) u += u_ff;
-      if (Base::inside_gate(u, gated)) {  // then apply(u) is u and tracking adds nothing
+      if (Base::inside_gate(u, gated)) {  // then limit_command(u) is u and tracking adds nothing
         commit(f);
         fast_.blk.e_prev = error;
         fast_.blk.integral.value = integral_next.value;
@@ -287,7 +371,7 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
       set_resume(true);
       return this->hold();
     }
-    const T u_lim = this->apply(u);
+    const T u_lim = this->limit_command(u);
     if (anti_windup_ == AntiWindup::kTracking) add_to_integral(u_lim - u);
     return u_lim;
   }
@@ -313,51 +397,68 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
   [[nodiscard]] constexpr T integral() const { return fast_.blk.integral.value; }
 
  private:
-  /// kCoefficientOverflow when a coefficient is not finite in T or h rounds
-  /// to 0 in T (gains or sample periods far outside any practical range,
-  /// e.g. kp (b - 1) > 3.4e38 or h < 1.4e-45 s in float).
-  static constexpr Status check_coefficients(const PidfGains& gains, double h, const PidfOptions<T>& options) {
-    Pidf probe;
-    probe.set_coefficients(gains, h, options);
+  /// False (kCoefficientOverflow) when a coefficient is not finite in T or
+  /// h rounds to 0 in T (gains or sample periods far outside any practical
+  /// range, e.g. kp (b - 1) > 3.4e38 or h < 1.4e-45 s in float).
+  static constexpr bool fits(const Coefficients& c) {
     using internal::finite_sample;
-    bool ok = finite_sample(static_cast<T>(h)) && static_cast<T>(h) > T(0) && finite_sample(probe.kp_of(probe.fast_.blk)) &&
-              finite_sample(probe.kpb1_of(probe.fast_.blk)) && finite_sample(probe.kih_of(probe.fast_.blk)) && finite_sample(probe.kd_of(probe.fast_.blk)) &&
-              finite_sample(probe.kpr_) && finite_sample(probe.kdr_) && finite_sample(probe.kdr_tf_) &&
-              filter_finite(probe.fast_.blk);
-    return ok ? Status::kOk : Status::kCoefficientOverflow;
-  }
-
-  static constexpr bool filter_finite(const internal::PidfBlock<T, Order>& b) {
-    using internal::finite_sample;
-    if constexpr (Order == 1) return finite_sample(b.fb);
-    else return finite_sample(b.bd0) && finite_sample(b.bd1) && finite_sample(b.ad01) && finite_sample(b.rest.ad11m1);
-  }
-
-  constexpr void set_coefficients(const PidfGains& g, double h, const PidfOptions<T>& options) {
-    if constexpr (Order == 1) {
-      fast_.blk.kp = static_cast<T>(g.kp);
-      fast_.blk.kpb1 = static_cast<T>(g.kp * (g.b - 1.0));
-    } else {
-      fast_.blk.rest.kp = static_cast<T>(g.kp);
-      fast_.blk.rest.kpb1 = static_cast<T>(g.kp * (g.b - 1.0));
+    bool ok = finite_sample(c.sample_period_s) && c.sample_period_s > T(0);
+    for (T v : {c.fb, c.bd0, c.bd1, c.ad01, c.ad11m1, c.kih, c.kpb1, c.kp, c.kd, c.kpr, c.kdr, c.kdr_tf}) {
+      ok = ok && finite_sample(v);
     }
-    if constexpr (Order == 1) fast_.blk.kih = static_cast<T>(g.ki * h / 2.0);
-    else fast_.blk.rest.kih = static_cast<T>(g.ki * h / 2.0);
-    if constexpr (Order == 2) fast_.blk.rest.kd = static_cast<T>(g.kd);
-    exact_reference_ = Order == 1 && options.reference_path == ReferencePath::kExact;
-    set_resume(resume_);  // the gate follows exact_reference_
-    kpr_ = static_cast<T>(options.reference_gains.kpr);
-    kdr_tf_ = static_cast<T>(options.reference_gains.kdr / g.tf_s);
-    kdr_ = static_cast<T>(options.reference_gains.kdr);
+    return ok;
+  }
+
+  /// The coefficients of validated gains, in double, rounded once to T.
+  static constexpr Coefficients coefficients_for(const PidfGains& g, double h, const PidfOptions<T>& options) {
+    Coefficients c;
+    c.kp = static_cast<T>(g.kp);
+    c.kpb1 = static_cast<T>(g.kp * (g.b - 1.0));
+    c.kih = static_cast<T>(g.ki * h / 2.0);
+    if constexpr (Order == 2) c.kd = static_cast<T>(g.kd);
+    c.reference_path = Order == 1 ? options.reference_path : ReferencePath::kSetpointWeight;
+    c.anti_windup = options.anti_windup;
+    c.kpr = static_cast<T>(options.reference_gains.kpr);
+    c.kdr_tf = static_cast<T>(options.reference_gains.kdr / g.tf_s);
+    c.kdr = static_cast<T>(options.reference_gains.kdr);
+    c.sample_period_s = static_cast<T>(h);
     if constexpr (Order == 1) {
-      fast_.blk.fb = static_cast<T>(discretize_first_order(g.tf_s, h).b);
+      c.fb = static_cast<T>(discretize_first_order(g.tf_s, h).b);
     } else {
       const SecondOrderFilter f = discretize_second_order(g.tf_s, g.d, h);
-      fast_.blk.ad01 = static_cast<T>(f.ad[0][1]);
-      fast_.blk.rest.ad11m1 = static_cast<T>(f.ad[1][1] - 1.0);
-      fast_.blk.bd0 = static_cast<T>(f.bd[0]);
-      fast_.blk.bd1 = static_cast<T>(f.bd[1]);
+      c.ad01 = static_cast<T>(f.ad[0][1]);
+      c.ad11m1 = static_cast<T>(f.ad[1][1] - 1.0);
+      c.bd0 = static_cast<T>(f.bd[0]);
+      c.bd1 = static_cast<T>(f.bd[1]);
     }
+    return c;
+  }
+
+  /// The set's coefficients, reference path and anti-windup mode (the
+  /// limits: install_output()).
+  constexpr void install(const Coefficients& c) {
+    auto& b = fast_.blk;
+    if constexpr (Order == 1) {
+      b.fb = c.fb;
+      b.kp = c.kp;
+      b.kpb1 = c.kpb1;
+      b.kih = c.kih;
+    } else {
+      b.bd0 = c.bd0;
+      b.bd1 = c.bd1;
+      b.ad01 = c.ad01;
+      b.rest.ad11m1 = c.ad11m1;
+      b.rest.kp = c.kp;
+      b.rest.kpb1 = c.kpb1;
+      b.rest.kih = c.kih;
+      b.rest.kd = c.kd;
+    }
+    kpr_ = c.kpr;
+    kdr_ = c.kdr;
+    kdr_tf_ = c.kdr_tf;
+    anti_windup_ = c.anti_windup;
+    exact_reference_ = Order == 1 && c.reference_path == ReferencePath::kExact;
+    set_resume(resume_);  // the gate follows exact_reference_
   }
 
   /// The filter's new state: the deviation d = yf - y(k), y(k), yf'.
@@ -449,10 +550,11 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
   }
   /// proportional() of the last tick (re-tuning). The fast path keeps no
   /// reference: on the set-point-weight path it is e(k) + yf(k), to the rounding of r.
-  [[nodiscard]] constexpr T last_proportional() const {
-    const T e = fast_.blk.e_prev;
-    if (exact_reference_) return proportional(r_prev_, e);
-    return proportional((e + deviation()) + fast_.blk.y_prev, e);
+  [[nodiscard]] constexpr T last_proportional() const { return proportional(last_reference(), fast_.blk.e_prev); }
+  /// The reference of the last tick.
+  [[nodiscard]] constexpr T last_reference() const {
+    if (exact_reference_) return r_prev_;
+    return (fast_.blk.e_prev + deviation()) + fast_.blk.y_prev;
   }
 
   T rd_ = T(0);        // filtered reference less r (order 1, exact reference path)

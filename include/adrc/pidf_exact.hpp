@@ -207,6 +207,26 @@ template <int Order>
   return e;
 }
 
+/// A float (or double) exact PIDF's coefficient set, from
+/// PidfExact<T, Order>::design(): what configure() and apply() install
+/// (constexpr). Trivially copyable; not meant to be edited.
+template <typename T, int Order>
+struct PidfExactCoefficients {
+  std::array<std::array<T, Order>, Order> af{};  ///< Af - I
+  std::array<T, Order> bf_residual{};            ///< bf + (Af - I)[.][0]: 0 for order 1
+  std::array<T, Order> gf{};
+  T ki_h = T(0);
+  T gi = T(0);
+  T kp = T(0);
+  T kd = T(0);
+  T kr = T(0);
+  T preset_i = T(0);  ///< c1 / b0
+  T dc = T(1);        ///< DC gain of the observer's y estimate: yf = x1 / dc, yf' = x2 / dc
+  T inv_dc = T(1);
+  T sample_period_s = T(0);
+  TickLimits<T> limits{};
+};
+
 /// The exact discrete PID as a runtime controller (float or double), order 1
 /// (PI, first-order filter) or 2 (PID, second-order filter with one zero);
 /// same calling rules as Adrc. Its states are the PID's filtered measurement
@@ -220,38 +240,99 @@ class PidfExact : public internal::FloatController<PidfExact<T, Order>, T> {
   using Base::out_;
 
  public:
-  [[nodiscard]] constexpr Status configure(const AdrcDesign& design, double sample_period_s,
-                                           const OutputLimits<T>& limits = {}) {
-    Status status = validate_for_order(design, sample_period_s, Order);
-    if (status == Status::kOk) status = validate(limits);
-    if (status != Status::kOk) return status;
+  using Coefficients = PidfExactCoefficients<T, Order>;
+
+  /// Designs the coefficient set for sample period h and the limits, in
+  /// double (constexpr). Status as configure() would return it.
+  [[nodiscard]] static constexpr Designed<Coefficients> design(const AdrcDesign& design, double sample_period_s,
+                                                               const OutputLimits<T>& limits = {}) {
+    Designed<Coefficients> out;
+    out.status = validate_for_order(design, sample_period_s, Order);
+    if (out.status != Status::kOk) return out;
+    const Designed<TickLimits<T>> lim = design_tick_limits(limits, sample_period_s);
+    out.status = lim.status;
+    if (out.status != Status::kOk) return out;
     const ExactDiscretePid<Order> e = exact_discrete_pid<Order>(design, sample_period_s);
-    if (!fits(e, sample_period_s)) return Status::kCoefficientOverflow;
+    if (!fits(e, sample_period_s)) {
+      out.status = Status::kCoefficientOverflow;
+      return out;
+    }
+    auto& c = out.coefficients;
     for (unsigned i = 0; i < Order; ++i) {
       // bf y = -(Af - I)_i0 (yf - y) + (bf + (Af - I)_i0) y: the residual is 0 for order 1.
-      bf_residual_[i] = static_cast<T>(e.bf[i] + (e.af[i][0] - (i == 0 ? 1.0 : 0.0)));
-      gf_[i] = static_cast<T>(e.gf[i]);
-      for (unsigned j = 0; j < Order; ++j) af_[i][j] = static_cast<T>(e.af[i][j] - (i == j ? 1.0 : 0.0));
+      c.bf_residual[i] = static_cast<T>(e.bf[i] + (e.af[i][0] - (i == 0 ? 1.0 : 0.0)));
+      c.gf[i] = static_cast<T>(e.gf[i]);
+      for (unsigned j = 0; j < Order; ++j) c.af[i][j] = static_cast<T>(e.af[i][j] - (i == j ? 1.0 : 0.0));
     }
-    ki_h_ = static_cast<T>(e.ki_h);
-    gi_ = static_cast<T>(e.gi);
-    kp_ = static_cast<T>(e.kp);
-    kd_ = static_cast<T>(e.kd);
-    kr_ = static_cast<T>(e.kr);
-    preset_i_ = static_cast<T>(e.c[0] / e.b0);
-    inv_dc_ = static_cast<T>(1.0 / e.dc);
-    this->reset_output(limits, sample_period_s);
+    c.ki_h = static_cast<T>(e.ki_h);
+    c.gi = static_cast<T>(e.gi);
+    c.kp = static_cast<T>(e.kp);
+    c.kd = static_cast<T>(e.kd);
+    c.kr = static_cast<T>(e.kr);
+    c.preset_i = static_cast<T>(e.c[0] / e.b0);
+    c.dc = static_cast<T>(e.dc);
+    c.inv_dc = static_cast<T>(1.0 / e.dc);
+    c.sample_period_s = static_cast<T>(sample_period_s);
+    c.limits = lim.coefficients;
+    return out;
+  }
+
+  /// design() + configure(set). On an error nothing changes.
+  [[nodiscard]] constexpr Status configure(const AdrcDesign& design, double sample_period_s,
+                                           const OutputLimits<T>& limits = {}) {
+    return configure(PidfExact::design(design, sample_period_s, limits));
+  }
+
+  /// Installs a coefficient set and resets the state. On an error (the set's
+  /// status) nothing changes.
+  [[nodiscard]] constexpr Status configure(const Designed<Coefficients>& set) {
+    if (set.status != Status::kOk) return set.status;
+    c_ = set.coefficients;
+    this->reset_output(c_.limits, c_.sample_period_s);
     yf0_ = {};
     yf1_ = {};
     integral_ = {};
     v_ = T(0);
+    r_last_ = T(0);
     return Status::kOk;
   }
+
+  /// Installs a new coefficient set at run time without a jump of the
+  /// command, in O(1) and without double arithmetic, as Adrc::apply() does
+  /// in the observer's coordinates: the filter states, which are the
+  /// estimate of y (and y') over the design's DC gain, are rescaled to the
+  /// new one, the integrator absorbs the change of the command at the last
+  /// reference and the current states (less u_ff), and the feed v follows.
+  /// The set's limits and sample period replace the old ones; the mode is
+  /// kept. On an error (the set's status) nothing changes.
+  [[nodiscard]] constexpr Status apply(const Designed<Coefficients>& set) {
+    if (set.status != Status::kOk) return set.status;
+    const T law_old = c_.kr * r_last_ + feedback();
+    const T kr_old = c_.kr;
+    const T rescale = c_.dc / set.coefficients.dc;  // exactly 1 for the same DC gain
+    c_ = set.coefficients;
+    this->install_output(c_.limits, c_.sample_period_s);
+    yf0_ = {yf0_.value * rescale, yf0_.error * rescale};
+    yf1_ = {yf1_.value * rescale, yf1_.error * rescale};
+    integral_ = internal::compensated_add(integral_, law_old - (c_.kr * r_last_ + feedback()));
+    v_ += (c_.kr - kr_old) * r_last_;  // v = u_a - u_ff - feedback: the feedback moved by (kr_old - kr) r
+    return Status::kOk;
+  }
+
+  /// Changes the design at run time, bumpless as apply(); the limits and the
+  /// mode are kept. On an error nothing changes.
+  [[nodiscard]] constexpr Status retune(const AdrcDesign& design, double sample_period_s) {
+    return apply(PidfExact::design(design, sample_period_s, this->limits()));
+  }
+
+  /// The coefficient set in force.
+  [[nodiscard]] constexpr Coefficients coefficients() const { return c_; }
 
  private:
   /// One tick after the input check (Base::step; see Adrc::step for the contract).
   template <bool kFeedForward>
   constexpr T step_impl(T r, T y, T u_ff) {
+    r_last_ = r;
     if (this->manual()) {
       (void)this->manual_command();
       preset_from(y);
@@ -262,28 +343,28 @@ class PidfExact : public internal::FloatController<PidfExact<T, Order>, T> {
     // yf - y is exact from the compensated sum, so fast sample rates keep
     // their digits (docs/controllers.md, "Keeping the digits").
     const T g = (yf0_.value - y) - yf0_.error;
-    T d0 = af_[0][0] * g + gf_[0] * v_;
+    T d0 = c_.af[0][0] * g + c_.gf[0] * v_;
     if constexpr (Order == 2) {
-      d0 += af_[0][1] * yf1_.value + bf_residual_[0] * y;
+      d0 += c_.af[0][1] * yf1_.value + c_.bf_residual[0] * y;
       yf1_ = internal::compensated_add(
-          yf1_, ((af_[1][0] * g + af_[1][1] * yf1_.value) + bf_residual_[1] * y) + gf_[1] * v_);
+          yf1_, ((c_.af[1][0] * g + c_.af[1][1] * yf1_.value) + c_.bf_residual[1] * y) + c_.gf[1] * v_);
     }
     yf0_ = internal::compensated_add(yf0_, d0);
-    integral_ = internal::compensated_add(integral_, gi_ * v_ - ki_h_ * yf0_.value);
+    integral_ = internal::compensated_add(integral_, c_.gi * v_ - c_.ki_h * yf0_.value);
     const T fb = feedback();
-    T u = kr_ * r + fb;
+    T u = c_.kr * r + fb;
     if constexpr (kFeedForward) u += u_ff;
     if (!internal::finite_sample(u)) {  // T overflowed: hold the command, restart from y
       (void)this->hold();
       preset_from(y);
       return out_.u_applied;
     }
-    const T u_a = this->apply(u);
+    const T u_a = this->limit_command(u);
     // v sees the applied command less u_ff, as the ADRC's observer does:
     // u_a - u_ff - fb, formed as kr r + (u_a - u) so that it is kr r to the
     // last bit while no limit acts (not a difference of two commands, which
     // would round at the command's magnitude).
-    v_ = kr_ * r + (u_a - u);
+    v_ = c_.kr * r + (u_a - u);
     return u_a;
   }
 
@@ -300,9 +381,9 @@ class PidfExact : public internal::FloatController<PidfExact<T, Order>, T> {
  private:
   /// The ADRC's preset [y, (0), -b0 u] in PID coordinates.
   constexpr void preset_from(T y) {
-    yf0_ = {y * inv_dc_, T(0)};
+    yf0_ = {y * c_.inv_dc, T(0)};
     yf1_ = {};
-    integral_ = {out_.u_applied - preset_i_ * y, T(0)};
+    integral_ = {out_.u_applied - c_.preset_i * y, T(0)};
     v_ = out_.u_applied - feedback();
   }
 
@@ -321,8 +402,8 @@ class PidfExact : public internal::FloatController<PidfExact<T, Order>, T> {
 
   /// -kp yf (- kd yf') + I: the command without the reference feedthrough.
   [[nodiscard]] constexpr T feedback() const {
-    T fb = integral_.value - kp_ * yf0_.value;
-    if constexpr (Order == 2) fb -= kd_ * yf1_.value;
+    T fb = integral_.value - c_.kp * yf0_.value;
+    if constexpr (Order == 2) fb -= c_.kd * yf1_.value;
     return fb;
   }
 
@@ -331,16 +412,8 @@ class PidfExact : public internal::FloatController<PidfExact<T, Order>, T> {
                                      // small against it at high sample rates (the accuracy map)
   internal::Compensated<T> integral_{};
   T v_ = T(0);  // u_a - (u - kr r) of the last tick
-  std::array<std::array<T, Order>, Order> af_{};  // Af - I
-  std::array<T, Order> bf_residual_{};            // bf + (Af - I)[.][0]: 0 for order 1
-  std::array<T, Order> gf_{};
-  T ki_h_ = T(0);
-  T gi_ = T(0);
-  T kp_ = T(0);
-  T kd_ = T(0);
-  T kr_ = T(0);
-  T preset_i_ = T(0);  // c1 / b0
-  T inv_dc_ = T(1);
+  T r_last_ = T(0);  // the reference of the last tick (bumpless apply)
+  Coefficients c_{};
 };
 
 template <typename T>

@@ -151,11 +151,9 @@ struct Q15AdrcCoefficients {
   Q15Limits limits{};
 };
 
+/// What the Q15 design functions return (the same as the float ones').
 template <typename Coefficients>
-struct Q15Design {
-  Status status = Status::kOk;
-  Coefficients coefficients{};
-};
+using Q15Design = Designed<Coefficients>;
 
 /// Designs a Q15 ADRC of the given order for sample period h and the scaling.
 /// Rejects what validate(design, h) rejects, invalid scales or limits, and

@@ -43,6 +43,17 @@ enum class [[nodiscard]] Status : std::uint8_t {
   kQ15SampleRateTooHigh,    ///< wo*h below the Q15 floor (1e-3): the formats cannot hold 2 LSB of y there
 };
 
+/// What a design function returns: its status and, when the status is kOk,
+/// the coefficient set that apply() / configure() install (trivially
+/// copyable: computed in main or at compile time, handed to the interrupt).
+/// On an error the coefficients are unspecified and every controller refuses
+/// the set with its status.
+template <typename Coefficients>
+struct Designed {
+  Status status = Status::kOk;
+  Coefficients coefficients{};
+};
+
 /// Short, stable name of a status (for logs and the command line).
 [[nodiscard]] constexpr const char* to_string(Status status) {
   switch (status) {

@@ -83,11 +83,17 @@ class FloatController {
 
   /// New output limits while running; the state is kept. On an error nothing changes.
   [[nodiscard]] constexpr Status set_limits(const OutputLimits<T>& limits) {
-    const Status status = validate(limits);
-    if (status != Status::kOk) return status;
-    set_limiter(limits, static_cast<double>(sample_period_s_));
+    const Designed<TickLimits<T>> d = design_tick_limits(limits, static_cast<double>(sample_period_s_));
+    if (d.status != Status::kOk) return d.status;
+    install_limits(d.coefficients);
     return Status::kOk;
   }
+  /// The limits in force, as configured.
+  [[nodiscard]] constexpr OutputLimits<T> limits() const { return {lim_.u_min, lim_.u_max, lim_.rate_per_s}; }
+  /// The limits in force with their per-tick step.
+  [[nodiscard]] constexpr TickLimits<T> tick_limits() const { return lim_; }
+  /// The sample period in force, seconds.
+  [[nodiscard]] constexpr T sample_period_s() const { return sample_period_s_; }
 
   /// Manual mode: from now on step() applies u_manual (magnitude-limited) and
   /// tracks the plant, so that the return to automatic continues from it.
@@ -112,36 +118,36 @@ class FloatController {
   struct Output {
     T u_applied = T(0);  ///< the limited command of the last tick
   };
-  /// Limits and sample period of a new configuration; resets the output stage.
-  constexpr void reset_output(const OutputLimits<T>& limits, double sample_period_s) {
-    sample_period_s_ = static_cast<T>(sample_period_s);
-    set_limiter(limits, sample_period_s);
+  /// Limits and sample period of a new configuration (from a coefficient
+  /// set); resets the output stage.
+  constexpr void reset_output(const TickLimits<T>& limits, T sample_period_s) {
+    install_output(limits, sample_period_s);
     out_.u_applied = clamp(T(0));  // inside the limits from the start
     set_mode(Mode::kAutomatic);
     fault_ = false;
   }
-  /// A new sample period: the rate limit per tick follows it.
-  constexpr void change_sample_period(double sample_period_s) {
-    // From the rate as configured: a round trip through max_step / h would
-    // move it by a rounding error at every re-tune.
-    set_limiter({u_min_, u_max_, rate_per_s_}, sample_period_s);
-    sample_period_s_ = static_cast<T>(sample_period_s);
+  /// The limits and sample period of a coefficient set, the state kept (no
+  /// double arithmetic: the set carries the per-tick rate step).
+  constexpr void install_output(const TickLimits<T>& limits, T sample_period_s) {
+    sample_period_s_ = sample_period_s;
+    install_limits(limits);
   }
   /// Limits u against the last applied command and stores the result.
   /// u_lim = sat_mag(u_prev + sat_rate(u - u_prev)), Herbst's rule.
-  constexpr T apply(T u) {
+  constexpr T limit_command(T u) {
     if (rate_limited()) {
       const T du = u - out_.u_applied;
-      u = du > max_step_ ? out_.u_applied + max_step_ : (du < -max_step_ ? out_.u_applied - max_step_ : u);
+      const T max_step = lim_.max_step;
+      u = du > max_step ? out_.u_applied + max_step : (du < -max_step ? out_.u_applied - max_step : u);
     }
     out_.u_applied = clamp(u);
     return out_.u_applied;
   }
   [[nodiscard]] constexpr T clamp(T u) const {
-    return u < u_min_ ? u_min_ : (u > u_max_ ? u_max_ : u);
+    return u < lim_.u_min ? lim_.u_min : (u > lim_.u_max ? lim_.u_max : u);
   }
   /// The fast path's test: u strictly between the bounds (so finite, and
-  /// what apply() returns unchanged) and nothing that needs the general path.
+  /// what limit_command() returns unchanged) and nothing that needs the general path.
   [[nodiscard]] static constexpr bool inside_gate(T u, const GatedBlock<T, Block>& gated) {
     return u < gated.gate_max && u > gated.gate_min;
   }
@@ -196,27 +202,19 @@ class FloatController {
   constexpr void set_slow(std::uint8_t bit, bool on) {
     slow_ = static_cast<std::uint8_t>(on ? (slow_ | bit) : (slow_ & ~bit));
     const T nan = std::numeric_limits<T>::quiet_NaN();
-    fast_.gate_min = slow_ != 0 ? nan : u_min_;
-    fast_.gate_max = slow_ != 0 ? nan : u_max_;
+    fast_.gate_min = slow_ != 0 ? nan : lim_.u_min;
+    fast_.gate_max = slow_ != 0 ? nan : lim_.u_max;
   }
   constexpr void set_mode(Mode mode) {
     set_slow(kSlowManual, mode == Mode::kManual);
   }
-  /// Bounds and the largest change per tick (rate_per_s * h) of validated limits.
-  constexpr void set_limiter(const OutputLimits<T>& limits, double sample_period_s) {
-    u_min_ = limits.u_min;
-    u_max_ = limits.u_max;
-    rate_per_s_ = limits.rate_per_s;
-    const double per_tick = static_cast<double>(limits.rate_per_s) * sample_period_s;
-    const bool limited = is_finite(per_tick);
-    max_step_ = limited ? static_cast<T>(per_tick) : std::numeric_limits<T>::infinity();
-    set_slow(kSlowRateLimit, limited);
+  /// Validated limits with their per-tick step (TickLimits).
+  constexpr void install_limits(const TickLimits<T>& limits) {
+    lim_ = limits;
+    set_slow(kSlowRateLimit, limits.max_step < std::numeric_limits<T>::infinity());
   }
 
-  T u_min_ = -std::numeric_limits<T>::infinity();     // magnitude bounds
-  T u_max_ = std::numeric_limits<T>::infinity();
-  T max_step_ = std::numeric_limits<T>::infinity();    // per tick; infinity: no rate limit
-  T rate_per_s_ = std::numeric_limits<T>::infinity();  // as configured, so that a new h does not round it
+  TickLimits<T> lim_{};  // bounds, the rate as configured (a new h does not round it) and its step per tick
   std::uint8_t slow_ = 0;  // kSlow* bits: the reasons for a NaN gate
   bool fault_ = false;
 };
