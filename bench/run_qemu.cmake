@@ -6,8 +6,8 @@
 # -icount shift=0: one instruction per nanosecond of virtual time, so that
 # SysTick counts instructions; sleep=off: reproducible. Passes when the image
 # exits 0 and printed one well-formed BENCH line for each of the 8 step
-# paths and the fast-rate row (h_us=100: the order-2 Q15 ADRC's fraction
-# path); writes QEMU's version and the image's output to OUT. No timing is
+# paths, the fast-rate row (h_us=100: the order-2 Q15 ADRC's fraction
+# path) and one op=apply line for each controller; writes QEMU's version and the image's output to OUT. No timing is
 # asserted.
 cmake_minimum_required(VERSION 3.22)
 foreach(var QEMU MACHINE ELF CORE OUT)
@@ -45,4 +45,16 @@ set(fast_regex "BENCH core=${CORE} ctrl=adrc2 arith=q15 h_us=100 insn_per_step=[
 if(NOT out MATCHES "(^|\n)${fast_regex}\n")
   message(FATAL_ERROR "run_qemu: no fast-rate BENCH line (ctrl=adrc2 arith=q15 h_us=100)")
 endif()
-message("run_qemu: 9 BENCH lines from ${CORE}, kept in ${OUT}")
+set(apply_regex "BENCH core=${CORE} ctrl=(adrc1|adrc2|pidf1|pidf2) arith=(float|q15) op=apply insn_per_call=[0-9]+(\\.[0-9]+)?")
+set(found_apply "")
+foreach(line IN LISTS lines)
+  if(line MATCHES "^${apply_regex}$")
+    list(APPEND found_apply "${CMAKE_MATCH_1}/${CMAKE_MATCH_2}")
+  endif()
+endforeach()
+list(REMOVE_DUPLICATES found_apply)
+list(LENGTH found_apply n_apply)
+if(NOT n_apply EQUAL 8)
+  message(FATAL_ERROR "run_qemu: ${n_apply} of 8 op=apply BENCH lines (${found_apply})")
+endif()
+message("run_qemu: 17 BENCH lines from ${CORE}, kept in ${OUT}")

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <array>
+#include <type_traits>
 
 #include "adrc/adrc.hpp"
 #include "adrc/discretization.hpp"
@@ -53,7 +54,7 @@ constexpr const OrderScenario& scenario() {
 template <typename T>
 class Plant {
  public:
-  Plant(int order, double sample_period_s) {
+  constexpr Plant(int order, double sample_period_s) {
     if (order == 1) {
       const FirstOrderFilter f = discretize_first_order(1.0, sample_period_s);
       a00_ = static_cast<T>(f.a);
@@ -68,7 +69,7 @@ class Plant {
       b1_ = static_cast<T>(f.bd[1]);
     }
   }
-  [[nodiscard]] T y() const { return x0_; }
+  [[nodiscard]] constexpr T y() const { return x0_; }
   /// Holds u over one sample period.
   void advance(T u) {
     const T x0 = a00_ * x0_ + a01_ * x1_ + b0_ * u;
@@ -82,56 +83,117 @@ class Plant {
 };
 
 // ---- Configuration as shipped: limits on, rate limit off ---------------------
-// (at the scenario's h unless the fast-rate row gives its own)
+// Coefficient sets computed at compile time (docs/controllers.md, "Design,
+// then apply"): the firmware links no double arithmetic for them.
+
+/// Which set: the scenario's; the scenario's design with half the settling
+/// time (the other set of the apply() benchmark); the scenario at the fast
+/// row's h.
+enum class Variant { kScenario, kFaster, kFastRate };
+
+template <typename Ctrl>
+struct Design;
+
+template <typename T, int N>
+struct Design<Adrc<T, N>> {
+  static constexpr auto of(const AdrcDesign& d, double h, double u_limit, const Q15Scaling&) {
+    return Adrc<T, N>::design(d, h, OutputLimits<T>{static_cast<T>(-u_limit), static_cast<T>(u_limit)});
+  }
+};
+
+template <typename T, int N>
+struct Design<Pidf<T, N>> {
+  static constexpr auto of(const AdrcDesign& d, double h, double u_limit, const Q15Scaling&) {
+    PidfOptions<T> options;
+    options.limits = OutputLimits<T>{static_cast<T>(-u_limit), static_cast<T>(u_limit)};
+    return Pidf<T, N>::design(d, h, options);
+  }
+};
 
 template <int N>
-[[nodiscard]] Status configure(Adrc<float, N>& c, double sample_period_s = kSamplePeriod_s) {
-  const OrderScenario& s = scenario<N>();
-  const auto lim = static_cast<float>(s.u_limit);
-  return c.configure(s.design, sample_period_s, OutputLimits<float>{-lim, lim});
+struct Design<Q15Adrc<N>> {
+  static constexpr auto of(const AdrcDesign& d, double h, double u_limit, const Q15Scaling& scaling) {
+    return Q15Adrc<N>::design(d, h, scaling, OutputLimits<double>{-u_limit, u_limit});
+  }
+};
+
+template <int N>
+struct Design<Q15Pidf<N>> {
+  static constexpr auto of(const AdrcDesign& d, double h, double u_limit, const Q15Scaling& scaling) {
+    return Q15Pidf<N>::design(d, h, scaling, OutputLimits<double>{-u_limit, u_limit});
+  }
+};
+
+/// The coefficient set of `Ctrl` (of order N) for a variant.
+template <typename Ctrl, int N>
+constexpr auto designed(Variant v) {
+  const OrderScenario& s = kScenarios[N - 1];
+  AdrcDesign d = s.design;
+  if (v == Variant::kFaster) d.settling_time_s *= 0.5;
+  const double h = v == Variant::kFastRate ? kFastSamplePeriod_s : kSamplePeriod_s;
+  return Design<Ctrl>::of(d, h, s.u_limit, s.scaling);
 }
 
-template <int N>
-[[nodiscard]] Status configure(Pidf<float, N>& c, double sample_period_s = kSamplePeriod_s) {
-  const OrderScenario& s = scenario<N>();
-  const auto lim = static_cast<float>(s.u_limit);
-  PidfOptions<float> options;
-  options.limits = OutputLimits<float>{-lim, lim};
-  return c.configure(s.design, sample_period_s, options);
+/// The sets, evaluated at compile time (a set that fails its design does not
+/// compile: every benchmark configuration is valid).
+template <typename Ctrl, int N, Variant V>
+inline constexpr auto kSet = designed<Ctrl, N>(V);
+
+template <typename Ctrl, int N, Variant V>
+constexpr bool valid_set() {
+  static_assert(kSet<Ctrl, N, V>.status == Status::kOk, "a benchmark design is refused");
+  return true;
 }
 
-template <int N>
-[[nodiscard]] Status configure(Q15Adrc<N>& c, double sample_period_s = kSamplePeriod_s) {
-  const OrderScenario& s = scenario<N>();
-  return c.configure(design_q15_adrc<N>(s.design, sample_period_s, s.scaling,
-                                        OutputLimits<double>{-s.u_limit, s.u_limit}));
+template <template <typename, int> class C, typename T, int N>
+[[nodiscard]] Status configure(C<T, N>& c, Variant v = Variant::kScenario) {
+  static_assert(valid_set<C<T, N>, N, Variant::kScenario>() && valid_set<C<T, N>, N, Variant::kFaster>());
+  return c.configure(v == Variant::kFaster ? kSet<C<T, N>, N, Variant::kFaster> : kSet<C<T, N>, N, Variant::kScenario>);
 }
 
-template <int N>
-[[nodiscard]] Status configure(Q15Pidf<N>& c, double sample_period_s = kSamplePeriod_s) {
-  const OrderScenario& s = scenario<N>();
-  return c.configure(design_q15_pidf<N>(s.design, sample_period_s, s.scaling,
-                                        OutputLimits<double>{-s.u_limit, s.u_limit}));
+template <template <int> class C, int N>
+[[nodiscard]] Status configure(C<N>& c, Variant v = Variant::kScenario) {
+  static_assert(valid_set<C<N>, N, Variant::kScenario>() && valid_set<C<N>, N, Variant::kFaster>());
+  if constexpr (std::is_same_v<C<N>, Q15Adrc<2>>) {
+    static_assert(valid_set<C<N>, N, Variant::kFastRate>());
+    if (v == Variant::kFastRate) return c.configure(kSet<C<N>, N, Variant::kFastRate>);
+  }
+  return c.configure(v == Variant::kFaster ? kSet<C<N>, N, Variant::kFaster> : kSet<C<N>, N, Variant::kScenario>);
 }
 
 // ---- Samples: what step() takes and returns ----------------------------------
 
+/// The Q15 full scales in float (for the samples' conversions: no double at
+/// run time). constexpr: float_scaling(scenario<N>().scaling) in a constant.
+struct FloatScaling {
+  float y_full_scale = 1.0F;
+  float u_full_scale = 1.0F;
+};
+constexpr FloatScaling float_scaling(const Q15Scaling& s) {
+  return {static_cast<float>(s.y_full_scale), static_cast<float>(s.u_full_scale)};
+}
+
 /// Float controllers take engineering units.
 struct FloatSamples {
   using Sample = float;
-  [[nodiscard]] static Sample from_value(float v, const Q15Scaling&) { return v; }
-  [[nodiscard]] static float to_value(Sample s, const Q15Scaling&) { return s; }
+  [[nodiscard]] static Sample from_value(float v, const FloatScaling&) { return v; }
+  [[nodiscard]] static float to_value(Sample s, const FloatScaling&) { return s; }
 };
 
 /// Q15 controllers take raw Q15 of the full scales (y and r: Y, u: U),
 /// rounded to nearest.
+/// In float (the firmware links no double arithmetic): v / Y * 2^15
+/// rounded half away from zero and saturated; raw / 2^15 * U.
 struct Q15Samples {
   using Sample = std::int16_t;
-  [[nodiscard]] static Sample from_value(float v, const Q15Scaling& s) {
-    return Q15::from_double(static_cast<double>(v) / s.y_full_scale).raw();
+  [[nodiscard]] static Sample from_value(float v, const FloatScaling& s) {
+    const float x = v / s.y_full_scale * 32768.0F;
+    if (!(x < 32767.0F)) return 32767;  // and NaN
+    if (x <= -32768.0F) return -32768;
+    return static_cast<Sample>(x < 0.0F ? x - 0.5F : x + 0.5F);
   }
-  [[nodiscard]] static float to_value(Sample raw, const Q15Scaling& s) {
-    return static_cast<float>(Q15::from_raw(raw).to_double() * s.u_full_scale);
+  [[nodiscard]] static float to_value(Sample raw, const FloatScaling& s) {
+    return static_cast<float>(raw) / 32768.0F * s.u_full_scale;
   }
 };
 

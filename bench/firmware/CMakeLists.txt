@@ -43,7 +43,8 @@ add_custom_command(OUTPUT ${footprint_cpp}
   VERBATIM)
 
 # Second link: the image that runs; its sizes are checked against the table.
-adrc_add_firmware(adrc_bench_${board} BOARD ${board}
+# NO_SOFT_DOUBLE: every coefficient set is designed at compile time.
+adrc_add_firmware(adrc_bench_${board} BOARD ${board} NO_SOFT_DOUBLE
   SOURCES $<TARGET_OBJECTS:adrc_bench_objects> ${footprint_cpp})
 target_include_directories(adrc_bench_${board} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_custom_command(TARGET adrc_bench_${board} POST_BUILD

@@ -17,9 +17,17 @@
 // - SysTick runs free (24 bits, no interrupt) at the core clock; its counts
 //   are converted to instructions (1e9 / counter Hz each).
 //
+// - apply(): the same empty-call subtraction over calls that alternate two
+//   coefficient sets (the scenario's and one with half its settling time).
+// - Every coefficient set is computed at compile time (bench/scenario.hpp),
+//   the plant and the output use float and integers only: the image links
+//   no double arithmetic (checked after the build, NO_SOFT_DOUBLE).
+//
 // Prints one line per measurement:
 //   BENCH core=<m4f|m0plus> ctrl=<...> arith=<float|q15> insn_per_step=<x>
 //         state_bytes=<sizeof> code_bytes=<n> stack_bytes=<n>
+//   BENCH core=<...> ctrl=adrc2 arith=q15 h_us=100 insn_per_step=<x> ...  (the fast-rate row)
+//   BENCH core=<...> ctrl=<...> arith=<...> op=apply insn_per_call=<x>
 // (one line each), and exits through semihosting with 0 when every check passed.
 #include <cstdint>
 #include <cstring>
@@ -67,11 +75,29 @@ extern "C" {
   return static_cast<adrc::Q15Pidf<2>*>(c)->step(Q15::from_raw(r), Q15::from_raw(y)).raw();
 }
 
-// The empty calls, with the step paths' signatures: a single `bx lr` each
-// (written in assembly so that no compiler can add to it). What they return
-// is never used.
+// ---- apply(): the coefficient set through a pointer, one function each ------
+#define ADRC_BENCH_APPLY(name, type)                                                   \
+  [[gnu::noipa]] int adrc_bench_apply_##name(void* c, const void* set) {                \
+    using Ctrl = type;                                                                 \
+    return static_cast<int>(                                                           \
+        static_cast<Ctrl*>(c)->apply(*static_cast<const adrc::Designed<Ctrl::Coefficients>*>(set))); \
+  }
+ADRC_BENCH_APPLY(adrc1_float, adrc::Adrc1f)
+ADRC_BENCH_APPLY(adrc2_float, adrc::Adrc2f)
+ADRC_BENCH_APPLY(pidf1_float, adrc::Pidf1f)
+ADRC_BENCH_APPLY(pidf2_float, adrc::Pidf2f)
+ADRC_BENCH_APPLY(adrc1_q15, adrc::Q15Adrc<1>)
+ADRC_BENCH_APPLY(adrc2_q15, adrc::Q15Adrc<2>)
+ADRC_BENCH_APPLY(pidf1_q15, adrc::Q15Pidf<1>)
+ADRC_BENCH_APPLY(pidf2_q15, adrc::Q15Pidf<2>)
+#undef ADRC_BENCH_APPLY
+
+// The empty calls, with the step paths' and apply's signatures: a single
+// `bx lr` each (written in assembly so that no compiler can add to it). What
+// they return is never used.
 float adrc_bench_empty_float(void* c, float r, float y);
 std::int16_t adrc_bench_empty_q15(void* c, std::int16_t r, std::int16_t y);
+int adrc_bench_empty_apply(void* c, const void* set);
 }
 
 asm(R"(
@@ -91,6 +117,12 @@ adrc_bench_empty_float:
 adrc_bench_empty_q15:
   bx lr
   .size adrc_bench_empty_q15, . - adrc_bench_empty_q15
+  .global adrc_bench_empty_apply
+  .type adrc_bench_empty_apply, %function
+  .thumb_func
+adrc_bench_empty_apply:
+  bx lr
+  .size adrc_bench_empty_apply, . - adrc_bench_empty_apply
   .popsection
 )");
 
@@ -130,7 +162,6 @@ inline std::uint32_t read() { return reg(cm::kSysTickCvr); }
 constexpr int kChunk = 250;                   // ticks recorded, then replayed and timed
 constexpr int kRepeats = ADRC_BENCH_REPEATS;  // timed replays per chunk
 constexpr int kMaxTicks = ADRC_BENCH_MAX_TICKS;
-constexpr double kInstructionsPerCount = 1e9 / static_cast<double>(adrc::board::kCounterHz);
 
 template <typename S>
 using StepFn = S (*)(void*, S, S);
@@ -162,19 +193,32 @@ void check(bool ok, const char* what) {
   }
 }
 
-/// value with `decimals` decimals (0 ... 6), rounded to nearest.
-void write_fixed(double value, int decimals) {
-  if (value < 0.0) {
-    sh::write("-");
-    value = -value;
-  }
+/// scaled / 10^decimals with `decimals` decimals (integers only).
+void write_scaled(std::uint64_t scaled, int decimals) {
   std::uint64_t scale = 1;
   for (int i = 0; i < decimals; ++i) scale *= 10U;
-  const auto scaled = static_cast<std::uint64_t>(value * static_cast<double>(scale) + 0.5);
   sh::write_uint(scaled / scale);
   if (decimals == 0) return;
   sh::write(".");
   for (std::uint64_t digit = scale / 10U; digit > 0U; digit /= 10U) sh::write_uint((scaled / digit) % 10U);
+}
+
+/// A float with 6 decimals, rounded to nearest (float arithmetic only).
+void write_float6(float value) {
+  if (value < 0.0F) {
+    sh::write("-");
+    value = -value;
+  }
+  write_scaled(static_cast<std::uint32_t>(value * 1e6F + 0.5F), 6);  // |value| < 4294 here
+}
+
+/// Hundredths of an instruction per call: counts of the calls less those of
+/// the empty calls, at 1e9 / counter Hz instructions per count (-icount
+/// shift=0), rounded to nearest; integers only.
+std::uint64_t centi_instructions(std::uint64_t counts, std::uint64_t empty_counts, std::uint64_t calls) {
+  const std::uint64_t net = counts > empty_counts ? counts - empty_counts : 0U;
+  const std::uint64_t den = static_cast<std::uint64_t>(adrc::board::kCounterHz) * calls;
+  return (net * 100000000000ULL + den / 2U) / den;
 }
 
 const adrc::bench::StepFootprint& footprint(const char* name) {
@@ -185,12 +229,20 @@ const adrc::bench::StepFootprint& footprint(const char* name) {
   return adrc::bench::kStepFootprints[0];
 }
 
-/// The scenario's sample period, or the fast-rate row's (then the BENCH line
-/// says h_us= after arith=, and the run lasts as many seconds as the scenario).
+/// The scenario at its own sample period, or at the fast-rate row's (then
+/// the BENCH line says h_us= after arith=, and the run lasts as many seconds
+/// as the scenario: kFastRatio times the ticks).
 struct Rate {
-  double sample_period_s = adrc::bench::kSamplePeriod_s;
+  bool fast = false;
   const char* h_us = nullptr;  // "100" for the fast-rate row
 };
+constexpr int kFastRatio = 10;  // kSamplePeriod_s / kFastSamplePeriod_s
+static_assert(adrc::bench::kSamplePeriod_s == kFastRatio * adrc::bench::kFastSamplePeriod_s);
+
+/// The nominal plant at each sample period, discretised at compile time.
+constexpr adrc::bench::Plant<float> kPlants[3] = {{1, adrc::bench::kSamplePeriod_s},
+                                                  {2, adrc::bench::kSamplePeriod_s},
+                                                  {2, adrc::bench::kFastSamplePeriod_s}};
 
 /// Runs the scenario of order `Order` with `Ctrl` and prints its BENCH line.
 template <typename Ctrl, typename Samples, int Order>
@@ -198,15 +250,16 @@ Ctrl run(const char* ctrl_name, const char* arith, const char* path, StepFn<type
          StepFn<typename Samples::Sample> empty, const Rate& rate = {}) {
   using S = typename Samples::Sample;
   const OrderScenario& s = adrc::bench::scenario<Order>();
-  const auto scenario_ticks =
-      static_cast<int>(s.ticks * (adrc::bench::kSamplePeriod_s / rate.sample_period_s) + 0.5);
+  constexpr adrc::bench::FloatScaling fs = adrc::bench::float_scaling(adrc::bench::scenario<Order>().scaling);
+  const int scenario_ticks = rate.fast ? s.ticks * kFastRatio : s.ticks;
   const int ticks = scenario_ticks < kMaxTicks ? scenario_ticks : kMaxTicks;
   Ctrl ctrl;
-  check(adrc::bench::configure(ctrl, rate.sample_period_s) == adrc::Status::kOk, path);
+  const auto variant = rate.fast ? adrc::bench::Variant::kFastRate : adrc::bench::Variant::kScenario;
+  check(adrc::bench::configure(ctrl, variant) == adrc::Status::kOk, path);
   const Ctrl configured = ctrl;
 
-  adrc::bench::Plant<float> plant(Order, rate.sample_period_s);
-  const S r = Samples::from_value(static_cast<float>(adrc::bench::kReference), s.scaling);
+  adrc::bench::Plant<float> plant = rate.fast ? kPlants[2] : kPlants[Order - 1];
+  const S r = Samples::from_value(static_cast<float>(adrc::bench::kReference), fs);
   std::uint64_t step_counts = 0;
   std::uint64_t empty_counts = 0;
   bool replay_equal = true;
@@ -215,9 +268,9 @@ Ctrl run(const char* ctrl_name, const char* arith, const char* path, StepFn<type
     S u{};
     for (int k = 0; k < kChunk; ++k) {  // the closed loop, not timed
       g_r<S>[k] = r;
-      g_y<S>[k] = Samples::from_value(plant.y(), s.scaling);
+      g_y<S>[k] = Samples::from_value(plant.y(), fs);
       u = step(&ctrl, r, g_y<S>[k]);
-      plant.advance(Samples::to_value(u, s.scaling));
+      plant.advance(Samples::to_value(u, fs));
     }
     for (int rep = 0; rep < kRepeats; ++rep) {  // the same calls, timed
       ctrl = before;
@@ -230,8 +283,7 @@ Ctrl run(const char* ctrl_name, const char* arith, const char* path, StepFn<type
     }
   }
   const auto calls = static_cast<std::uint64_t>(kRepeats) * static_cast<std::uint64_t>(ticks);
-  const double instructions =
-      static_cast<double>(step_counts - empty_counts) * kInstructionsPerCount / static_cast<double>(calls);
+  const std::uint64_t instructions = centi_instructions(step_counts, empty_counts, calls);
   const float y_end = plant.y();
   check(replay_equal, "the timed replay gives the closed loop's commands");
   check(ticks < scenario_ticks || (y_end > 0.99F && y_end < 1.01F), "the closed loop settles at r = 1");
@@ -246,7 +298,7 @@ Ctrl run(const char* ctrl_name, const char* arith, const char* path, StepFn<type
     sh::write(rate.h_us);
   }
   sh::write(" insn_per_step=");
-  write_fixed(instructions, 2);
+  write_scaled(instructions, 2);
   sh::write(" state_bytes=");
   sh::write_uint(sizeof(Ctrl));
   sh::write(" code_bytes=");
@@ -262,9 +314,56 @@ Ctrl run(const char* ctrl_name, const char* arith, const char* path, StepFn<type
   sh::write(", empty ");
   sh::write_uint(empty_counts);
   sh::write("; y at the end ");
-  write_fixed(static_cast<double>(y_end), 6);
+  write_float6(y_end);
   sh::write(replay_equal ? "; replay equals the closed loop\n" : "; REPLAY DIFFERS\n");
   return configured;
+}
+
+using ApplyFn = int (*)(void*, const void*);
+
+/// Counts of n calls fn(ctrl, set), alternating the two sets.
+[[gnu::noipa]] std::uint32_t time_apply(ApplyFn fn, void* ctrl, const void* a, const void* b, int n) {
+  const std::uint32_t start = counter::read();
+  for (int k = 0; k < n; ++k) g_sink<int> = fn(ctrl, (k & 1) != 0 ? b : a);
+  const std::uint32_t stop = counter::read();
+  return (start - stop) & counter::kMask;
+}
+
+/// apply() of `Ctrl` in the scenario's steady state, alternating the
+/// scenario's set and the faster one; prints its BENCH line.
+template <typename Ctrl, typename Samples, int Order>
+void run_apply(const char* ctrl_name, const char* arith, StepFn<typename Samples::Sample> step, ApplyFn apply) {
+  using S = typename Samples::Sample;
+  using adrc::bench::kSet;
+  using adrc::bench::Variant;
+  const OrderScenario& s = adrc::bench::scenario<Order>();
+  constexpr adrc::bench::FloatScaling fs = adrc::bench::float_scaling(adrc::bench::scenario<Order>().scaling);
+  Ctrl ctrl;
+  check(adrc::bench::configure(ctrl) == adrc::Status::kOk, "apply: configure");
+  adrc::bench::Plant<float> plant = kPlants[Order - 1];
+  const S r = Samples::from_value(static_cast<float>(adrc::bench::kReference), fs);
+  for (int k = 0; k < s.ticks; ++k) {  // settled
+    plant.advance(Samples::to_value(step(&ctrl, r, Samples::from_value(plant.y(), fs)), fs));
+  }
+  const auto& a = kSet<Ctrl, Order, Variant::kScenario>;
+  const auto& b = kSet<Ctrl, Order, Variant::kFaster>;
+  constexpr int kCalls = 200;
+  std::uint64_t counts = 0;
+  std::uint64_t empty_counts = 0;
+  for (int rep = 0; rep < kRepeats; ++rep) {
+    const Ctrl before = ctrl;
+    counts += time_apply(apply, &ctrl, &a, &b, kCalls);
+    check(g_sink<int> == 0, "apply() accepts the benchmark's sets");
+    ctrl = before;
+    empty_counts += time_apply(adrc_bench_empty_apply, &ctrl, &a, &b, kCalls);
+  }
+  sh::write("BENCH core=" ADRC_BENCH_CORE " ctrl=");
+  sh::write(ctrl_name);
+  sh::write(" arith=");
+  sh::write(arith);
+  sh::write(" op=apply insn_per_call=");
+  write_scaled(centi_instructions(counts, empty_counts, static_cast<std::uint64_t>(kRepeats) * kCalls), 2);
+  sh::write("\n");
 }
 
 }  // namespace
@@ -277,7 +376,7 @@ int main() {
   sh::write(", counter ");
   sh::write_uint(adrc::board::kCounterHz);
   sh::write(" Hz = ");
-  write_fixed(kInstructionsPerCount, 4);
+  write_scaled((1000000000ULL * 10000ULL + adrc::board::kCounterHz / 2U) / adrc::board::kCounterHz, 4);
   sh::write(" instructions per count under -icount shift=0; gcc " __VERSION__ " " ADRC_BENCH_OPT_FLAGS "\n");
 
   run<adrc::Adrc1f, FloatSamples, 1>("adrc1", "float", "adrc1_float", adrc_bench_step_adrc1_float,
@@ -300,8 +399,17 @@ int main() {
   // sets fraction_bits (the order-2 Q15 ADRC's wide observer).
   const adrc::Q15Adrc<2> fast = run<adrc::Q15Adrc<2>, Q15Samples, 2>(
       "adrc2", "q15", "adrc2_q15", adrc_bench_step_adrc2_q15, adrc_bench_empty_q15,
-      Rate{adrc::bench::kFastSamplePeriod_s, "100"});
+      Rate{true, "100"});
   check(fast.coefficients().fraction_bits, "the fast-rate row takes the fraction path");
+
+  run_apply<adrc::Adrc1f, FloatSamples, 1>("adrc1", "float", adrc_bench_step_adrc1_float, adrc_bench_apply_adrc1_float);
+  run_apply<adrc::Adrc2f, FloatSamples, 2>("adrc2", "float", adrc_bench_step_adrc2_float, adrc_bench_apply_adrc2_float);
+  run_apply<adrc::Pidf1f, FloatSamples, 1>("pidf1", "float", adrc_bench_step_pidf1_float, adrc_bench_apply_pidf1_float);
+  run_apply<adrc::Pidf2f, FloatSamples, 2>("pidf2", "float", adrc_bench_step_pidf2_float, adrc_bench_apply_pidf2_float);
+  run_apply<adrc::Q15Adrc<1>, Q15Samples, 1>("adrc1", "q15", adrc_bench_step_adrc1_q15, adrc_bench_apply_adrc1_q15);
+  run_apply<adrc::Q15Adrc<2>, Q15Samples, 2>("adrc2", "q15", adrc_bench_step_adrc2_q15, adrc_bench_apply_adrc2_q15);
+  run_apply<adrc::Q15Pidf<1>, Q15Samples, 1>("pidf1", "q15", adrc_bench_step_pidf1_q15, adrc_bench_apply_pidf1_q15);
+  run_apply<adrc::Q15Pidf<2>, Q15Samples, 2>("pidf2", "q15", adrc_bench_step_pidf2_q15, adrc_bench_apply_pidf2_q15);
 
   sh::write(g_failures == 0 ? "bench: PASS\n" : "bench: FAIL\n");
   return g_failures == 0 ? 0 : 1;

@@ -37,19 +37,20 @@ template <typename Ctrl, typename Samples, int Order>
 void bm_step(benchmark::State& state) {
   using S = typename Samples::Sample;
   const adrc::bench::OrderScenario& s = adrc::bench::scenario<Order>();
+  constexpr adrc::bench::FloatScaling fs = adrc::bench::float_scaling(adrc::bench::scenario<Order>().scaling);
   Ctrl initial;
   if (adrc::bench::configure(initial) != adrc::Status::kOk) {
     state.SkipWithError("configure failed");
     return;
   }
-  const S r = Samples::from_value(static_cast<float>(adrc::bench::kReference), s.scaling);
+  const S r = Samples::from_value(static_cast<float>(adrc::bench::kReference), fs);
   std::vector<S> y(static_cast<std::size_t>(s.ticks));
   {
     Ctrl c = initial;
     adrc::bench::Plant<float> plant(Order, adrc::bench::kSamplePeriod_s);
     for (auto& yk : y) {
-      yk = Samples::from_value(plant.y(), s.scaling);
-      plant.advance(Samples::to_value(call_step(c, r, yk), s.scaling));
+      yk = Samples::from_value(plant.y(), fs);
+      plant.advance(Samples::to_value(call_step(c, r, yk), fs));
     }
   }
   for (auto _ : state) {

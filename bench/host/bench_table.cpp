@@ -34,6 +34,7 @@ struct FirmwareRun {
   std::string qemu;    // "QEMU emulator version ..."
   std::map<std::string, Measurement> lines;  // key "adrc1/q15"
   std::optional<Measurement> fast;           // ctrl=adrc2 arith=q15 h_us=100: the fraction path
+  std::map<std::string, double> apply;       // op=apply insn_per_call, key "adrc1/q15"
 };
 
 const char* const kControllers[] = {"adrc1", "adrc2", "pidf1", "pidf2"};
@@ -51,10 +52,14 @@ std::optional<FirmwareRun> read_firmware(const std::string& path, const std::str
       "^BENCH core=" + core +
       " ctrl=adrc2 arith=q15 h_us=100 insn_per_step=([0-9]+(\\.[0-9]+)?) "
       "state_bytes=([0-9]+) code_bytes=([0-9]+) stack_bytes=([0-9]+)$");
+  const std::regex apply("^BENCH core=" + core +
+                          " ctrl=(adrc1|adrc2|pidf1|pidf2) arith=(float|q15) op=apply insn_per_call=([0-9]+(\\.[0-9]+)?)$");
   std::string line;
   while (std::getline(in, line)) {
     std::smatch m;
-    if (std::regex_match(line, m, fast)) {
+    if (std::regex_match(line, m, apply)) {
+      run.apply[m[1].str() + "/" + m[2].str()] = std::stod(m[3].str());
+    } else if (std::regex_match(line, m, fast)) {
       run.fast = Measurement{std::stod(m[1].str()), std::stol(m[3].str()), std::stol(m[4].str()),
                              std::stol(m[5].str())};
     } else if (std::regex_match(line, m, bench)) {
@@ -118,9 +123,9 @@ int main(int argc, char** argv) {
     }
   }
   for (const auto* run : {&*m4f, &*m0}) {
-    if (run->lines.size() != 8 || !run->fast) {
-      std::cerr << "adrc_bench_table: expected 8 BENCH lines and the fast-rate line per core, got "
-                << run->lines.size() << (run->fast ? " and it" : " without it") << "\n";
+    if (run->lines.size() != 8 || !run->fast || run->apply.size() != 8) {
+      std::cerr << "adrc_bench_table: expected 8 BENCH lines, the fast-rate line and 8 op=apply lines per core, got "
+                << run->lines.size() << (run->fast ? " with it" : " without it") << " and " << run->apply.size() << "\n";
       return 1;
     }
   }
@@ -159,6 +164,24 @@ int main(int argc, char** argv) {
      << fixed(m0->fast->insn_per_step, 2) << " on the Cortex-M0+ (at h = 1 ms: "
      << fixed(m4f->lines.at("adrc2/q15").insn_per_step, 2) << " and " << fixed(m0->lines.at("adrc2/q15").insn_per_step, 2)
      << ").\n\n";
+
+  md << "## apply() against step()\n\n"
+     << "Instructions per `apply()` of a coefficient set designed at compile time (alternating the\n"
+     << "scenario's set and one with half its settling time, in the settled loop; the same\n"
+     << "empty-call subtraction), and the ratio to the controller's own step (issue 18: at most 2).\n\n"
+     << "| controller | arith | apply M4F | / step | apply M0+ | / step |\n| --- | --- | ---: | ---: | ---: | ---: |\n";
+  int apply_met = 0;
+  for (const char* arith : kAriths) {
+    for (const char* ctrl : kControllers) {
+      const std::string key = std::string(ctrl) + "/" + arith;
+      const double ra = m4f->apply.at(key) / m4f->lines.at(key).insn_per_step;
+      const double rb = m0->apply.at(key) / m0->lines.at(key).insn_per_step;
+      apply_met += (ra <= 2.0 ? 1 : 0) + (rb <= 2.0 ? 1 : 0);
+      md << "| " << ctrl << " | " << arith << " | " << fixed(m4f->apply.at(key), 2) << " | " << fixed(ra, 2) << " | "
+         << fixed(m0->apply.at(key), 2) << " | " << fixed(rb, 2) << " |\n";
+    }
+  }
+  md << "\napply() within twice the step: " << apply_met << " of 16.\n\n";
 
   md << "## Memory\n\n"
      << "state: `sizeof` the controller (state, coefficients, limits); code: symbol sizes of the\n"

@@ -6,12 +6,15 @@
 #     Declares a board: an OBJECT library adrc_board_<board> with the board's
 #     sources and the shared start-up, semihosting and SysTick code.
 #
-#   adrc_add_firmware(<name> BOARD <board> SOURCES <src>... [LIBS <lib>...] [ALLOW_HEAP])
+#   adrc_add_firmware(<name> BOARD <board> SOURCES <src>... [LIBS <lib>...] [ALLOW_HEAP]
+#                     [NO_SOFT_DOUBLE])
 #     <name>.elf for <board>, linked with adrc::core and the strict warnings,
 #     -fstack-usage files beside the objects, a map file, the size printed, and
 #     a post-build check that fails the build when the image uses the heap or
 #     exceptions (check_no_heap.cmake; ALLOW_HEAP skips it, only for the test
-#     of that check). Boards with a UF2 family also get <name>.bin and <name>.uf2.
+#     of that check). NO_SOFT_DOUBLE adds a post-build check that fails when the
+#     image links a double-precision run-time routine (check_no_soft_double.cmake).
+#     Boards with a UF2 family also get <name>.bin and <name>.uf2.
 #
 #   adrc_add_qemu_test(<test> FIRMWARE <name> [TIMEOUT <s>]
 #                      [EXPECT_EXIT <status> EXPECT_OUTPUT <regex>])
@@ -41,7 +44,7 @@ function(adrc_add_board board)
 endfunction()
 
 function(adrc_add_firmware name)
-  cmake_parse_arguments(ARG "ALLOW_HEAP" "BOARD" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "ALLOW_HEAP;NO_SOFT_DOUBLE" "BOARD" "SOURCES;LIBS" ${ARGN})
   get_property(common GLOBAL PROPERTY ADRC_BOARDS_COMMON_DIR)
   set(lib adrc_board_${ARG_BOARD})
   if(NOT TARGET ${lib})
@@ -63,6 +66,12 @@ function(adrc_add_firmware name)
     add_custom_command(TARGET ${name} POST_BUILD
       COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DELF=$<TARGET_FILE:${name}>
               -P ${common}/check_no_heap.cmake
+      VERBATIM)
+  endif()
+  if(ARG_NO_SOFT_DOUBLE)
+    add_custom_command(TARGET ${name} POST_BUILD
+      COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DELF=$<TARGET_FILE:${name}>
+              -P ${common}/check_no_soft_double.cmake
       VERBATIM)
   endif()
 

@@ -232,7 +232,7 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
     const T p_old = last_proportional() - derivative();
     const bool was_exact = exact_reference_;
     install(set.coefficients);
-    this->install_output(set.coefficients.limits, set.coefficients.sample_period_s);
+    this->install_output(set.coefficients.limits, set.coefficients.sample_period_s, resume_ || exact_reference_);
     r_prev_ = r_last;
     if (!was_exact) rd_ = T(0);  // the filtered reference starts at r
     add_to_integral(p_old - (last_proportional() - derivative()));
@@ -458,8 +458,7 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
     kdr_tf_ = c.kdr_tf;
     anti_windup_ = c.anti_windup;
     exact_reference_ = Order == 1 && c.reference_path == ReferencePath::kExact;
-    set_resume(resume_);  // the gate follows exact_reference_
-  }
+  }  // the gate follows exact_reference_ in install_output() or set_resume()
 
   /// The filter's new state: the deviation d = yf - y(k), y(k), yf'.
   struct Filtered {

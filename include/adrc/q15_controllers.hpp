@@ -224,6 +224,13 @@ class Q15Adrc {
  public:
   using Coefficients = Q15AdrcCoefficients<Order>;
 
+  /// design_q15_adrc() for this order (constexpr), as the float controllers' design().
+  [[nodiscard]] static constexpr Q15Design<Coefficients> design(const AdrcDesign& design, double sample_period_s,
+                                                                const Q15Scaling& scaling,
+                                                                const OutputLimits<double>& limits = {}) {
+    return design_q15_adrc<Order>(design, sample_period_s, scaling, limits);
+  }
+
   /// Takes a design from design_q15_adrc(); a failed design is refused with
   /// its status and nothing changes. Resets the state and the saturation flag.
   [[nodiscard]] constexpr Status configure(const Q15Design<Coefficients>& design) {
@@ -241,12 +248,16 @@ class Q15Adrc {
     return Status::kOk;
   }
 
-  /// New coefficients while running: x2 is carried over to the new sigma
-  /// (order 2), and w is preset so that the command at the
-  /// last reference and the current estimate does not change (u_model, the
-  /// command without the last u_ff, is what the new w reproduces, so the
-  /// change is bumpless with u_ff active too).
-  [[nodiscard]] constexpr Status retune(const Q15Design<Coefficients>& design) {
+  /// New coefficients while running, in O(1) (integer arithmetic only): x2
+  /// is carried over to the new sigma (order 2), and w is preset so that the
+  /// command at the last reference and the current estimate does not change
+  /// (u_model, the command without the last u_ff, is what the new w
+  /// reproduces, so the change is bumpless with u_ff active too). The set's
+  /// limits replace the old ones. On an error nothing changes.
+  [[nodiscard]] constexpr Status retune(const Q15Design<Coefficients>& design) { return apply(design); }
+
+  /// The same as retune(Q15Design): the name every controller shares.
+  [[nodiscard]] constexpr Status apply(const Q15Design<Coefficients>& design) {
     const Status status = internal::check_design(design);
     if (status != Status::kOk) return status;
     if constexpr (Order == 2) {  // x2 = y'/(Y sigma): carried over to the new sigma
@@ -482,6 +493,20 @@ class Q15Pidf {
  public:
   using Coefficients = Q15PidfCoefficients<Order>;
 
+  /// design_q15_pidf() for this order (constexpr), from an ADRC design or raw gains.
+  [[nodiscard]] static constexpr Q15Design<Coefficients> design(const AdrcDesign& design, double sample_period_s,
+                                                                const Q15Scaling& scaling,
+                                                                const OutputLimits<double>& limits = {},
+                                                                AntiWindup anti_windup = AntiWindup::kTracking) {
+    return design_q15_pidf<Order>(design, sample_period_s, scaling, limits, anti_windup);
+  }
+  [[nodiscard]] static constexpr Q15Design<Coefficients> design(const PidfGains& gains, double sample_period_s,
+                                                                const Q15Scaling& scaling,
+                                                                const OutputLimits<double>& limits = {},
+                                                                AntiWindup anti_windup = AntiWindup::kTracking) {
+    return design_q15_pidf<Order>(gains, sample_period_s, scaling, limits, anti_windup);
+  }
+
   [[nodiscard]] constexpr Status configure(const Q15Design<Coefficients>& design) {
     const Status status = internal::check_design(design);
     if (status != Status::kOk) return status;
@@ -499,8 +524,12 @@ class Q15Pidf {
   /// New coefficients while running; v = yf'/(Y sigma) is carried over to
   /// the new sigma (order 2), and the integrator absorbs the change of the
   /// proportional and derivative terms at the last reference (u_ff is
-  /// outside the integrator and needs nothing).
-  [[nodiscard]] constexpr Status retune(const Q15Design<Coefficients>& design) {
+  /// outside the integrator and needs nothing). O(1), integer arithmetic
+  /// only; the set's limits replace the old ones. On an error nothing changes.
+  [[nodiscard]] constexpr Status retune(const Q15Design<Coefficients>& design) { return apply(design); }
+
+  /// The same as retune(Q15Design): the name every controller shares.
+  [[nodiscard]] constexpr Status apply(const Q15Design<Coefficients>& design) {
     const Status status = internal::check_design(design);
     if (status != Status::kOk) return status;
     const std::int64_t before = proportional(r_last_);

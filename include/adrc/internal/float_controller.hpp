@@ -132,6 +132,16 @@ class FloatController {
     sample_period_s_ = sample_period_s;
     install_limits(limits);
   }
+  /// The same with the derived controller's reason for the general path
+  /// (set_derived_slow()), the gate computed once.
+  constexpr void install_output(const TickLimits<T>& limits, T sample_period_s, bool derived_slow) {
+    sample_period_s_ = sample_period_s;
+    lim_ = limits;
+    const auto rate = static_cast<std::uint8_t>(limits.max_step < std::numeric_limits<T>::infinity() ? kSlowRateLimit : 0);
+    const auto derived = static_cast<std::uint8_t>(derived_slow ? kSlowDerived : 0);
+    slow_ = static_cast<std::uint8_t>((slow_ & kSlowManual) | rate | derived);
+    update_gate();
+  }
   /// Limits u against the last applied command and stores the result.
   /// u_lim = sat_mag(u_prev + sat_rate(u - u_prev)), Herbst's rule.
   constexpr T limit_command(T u) {
@@ -201,6 +211,9 @@ class FloatController {
   constexpr Derived& self() { return static_cast<Derived&>(*this); }
   constexpr void set_slow(std::uint8_t bit, bool on) {
     slow_ = static_cast<std::uint8_t>(on ? (slow_ | bit) : (slow_ & ~bit));
+    update_gate();
+  }
+  constexpr void update_gate() {
     const T nan = std::numeric_limits<T>::quiet_NaN();
     fast_.gate_min = slow_ != 0 ? nan : lim_.u_min;
     fast_.gate_max = slow_ != 0 ? nan : lim_.u_max;
