@@ -21,6 +21,7 @@ function(adrc_add_gtest name)
 endfunction()
 
 add_subdirectory(core)
+add_subdirectory(docs)  # every code block of README.md and docs/ compiles
 if(ADRC_BUILD_SIM)
   add_subdirectory(sim)
 endif()
