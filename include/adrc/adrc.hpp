@@ -255,15 +255,35 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T, internal::AdrcB
     if (this->manual()) {
       if (!finite_inputs<kFeedForward>(r, y, u_ff)) return this->reject();
       preset(y, this->manual_command());
+      this->track(y);
       r_last_ = r;
       return out_.u_applied;
     }
     if (!internal::finite_sample(u)) {
       if (!finite_inputs<kFeedForward>(r, y, u_ff)) return this->reject();
       preset(y, this->hold());  // T overflowed: hold the command, restart the observer from y
+      this->set_resuming(true);
       r_last_ = r;
       return out_.u_applied;
     }
+    Estimate xr = x;
+    if (this->resuming()) {
+      // The first automatic tick after manual mode (or a held command):
+      // the disturbance estimate is preset so that the command continues
+      // from the applied one, whatever r and y (u_ff included).
+      T target = out_.u_applied;
+      if constexpr (kFeedForward) target -= u_ff;
+      xr.w = {s_law - target, T(0)};
+      u = s_law - xr.w.value;
+      if constexpr (kFeedForward) u += u_ff;
+      this->set_resuming(false);
+    }
+    return finish(xr, s_law, u, r);
+  }
+
+  /// The general path's end: keep the estimate, limit the command, feed the
+  /// observer what the limits left.
+  constexpr T finish(const Estimate& x, T s_law, T u, T r) {
     commit(x);
     r_last_ = r;
     const T u_applied = this->limit_command(u);

@@ -215,7 +215,7 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
     rd_ = T(0);
     r_prev_ = T(0);
     fast_.blk.e_prev = T(0);
-    set_resume(false);
+    this->set_derived_slow(exact_reference_);
     return Status::kOk;
   }
 
@@ -232,7 +232,7 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
     const T p_old = last_proportional() - derivative();
     const bool was_exact = exact_reference_;
     install(set.coefficients);
-    this->install_output(set.coefficients.limits, set.coefficients.sample_period_s, resume_ || exact_reference_);
+    this->install_output(set.coefficients.limits, set.coefficients.sample_period_s, exact_reference_);
     r_prev_ = r_last;
     if (!was_exact) rd_ = T(0);  // the filtered reference starts at r
     add_to_integral(p_old - (last_proportional() - derivative()));
@@ -341,7 +341,7 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
       (void)this->manual_command();
       rd_ = T(0);
       fast_.blk.e_prev = (r - y) - deviation();
-      set_resume(true);
+      this->track(y);
       return out_.u_applied;
     }
     T error = (r - y) - deviation();
@@ -355,9 +355,11 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
     }
     const T di = kih_of(fast_.blk) * (error + fast_.blk.e_prev);
     fast_.blk.e_prev = error;
-    if (resume_) {  // first automatic tick after manual: continue from the manual command
-      fast_.blk.integral = {out_.u_applied - proportional(r, error) + derivative() - di, T(0)};
-      set_resume(false);
+    if (this->resuming()) {  // first automatic tick after manual: continue from the manual command
+      T target = out_.u_applied;
+      if constexpr (kFeedForward) target -= u_ff;
+      fast_.blk.integral = {target - proportional(r, error) + derivative() - di, T(0)};
+      this->set_resuming(false);
     }
     add_to_integral(di);
     T u = proportional(r, error) + fast_.blk.integral.value - derivative();
@@ -368,7 +370,7 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
       commit({{}, y, T(0)});
       rd_ = T(0);
       fast_.blk.e_prev = r - y;
-      set_resume(true);
+      this->set_resuming(true);
       return this->hold();
     }
     const T u_lim = this->limit_command(u);
@@ -458,7 +460,7 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
     kdr_tf_ = c.kdr_tf;
     anti_windup_ = c.anti_windup;
     exact_reference_ = Order == 1 && c.reference_path == ReferencePath::kExact;
-  }  // the gate follows exact_reference_ in install_output() or set_resume()
+  }  // the gate follows exact_reference_ in install_output() or configure()
 
   /// The filter's new state: the deviation d = yf - y(k), y(k), yf'.
   struct Filtered {
@@ -525,11 +527,6 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
     return T(0);
   }
 
-  /// resume_ and the exact reference path take the general path.
-  constexpr void set_resume(bool on) {
-    resume_ = on;
-    this->set_derived_slow(resume_ || exact_reference_);
-  }
 
   /// kd yf' (order 2; nothing to compute for order 1).
   [[nodiscard]] constexpr T derivative() const {
@@ -563,7 +560,6 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
   T kdr_tf_ = T(0);    // kdr / Tf
   AntiWindup anti_windup_ = AntiWindup::kTracking;
   bool exact_reference_ = false;
-  bool resume_ = false;  // set by manual mode: preset the integrator on the next automatic tick
 };
 
 using Pidf1f = Pidf<float, 1>;

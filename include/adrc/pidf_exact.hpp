@@ -336,6 +336,7 @@ class PidfExact : public internal::FloatController<PidfExact<T, Order>, T> {
     if (this->manual()) {
       (void)this->manual_command();
       preset_from(y);
+      this->track(y);
       return out_.u_applied;
     }
     // yfv += (Af - I) yfv + bf y + gf v, all from the previous values, with
@@ -351,12 +352,23 @@ class PidfExact : public internal::FloatController<PidfExact<T, Order>, T> {
     }
     yf0_ = internal::compensated_add(yf0_, d0);
     integral_ = internal::compensated_add(integral_, c_.gi * v_ - c_.ki_h * yf0_.value);
-    const T fb = feedback();
+    T fb = feedback();
+    if (this->resuming()) {
+      // The first automatic tick after manual mode (or a held command): the
+      // integrator is preset so that the command continues from the applied
+      // one, whatever r and y (u_ff included), as the ADRC's disturbance estimate.
+      T target = out_.u_applied;
+      if constexpr (kFeedForward) target -= u_ff;
+      integral_ = {integral_.value + (target - (c_.kr * r + fb)), T(0)};
+      fb = feedback();
+      this->set_resuming(false);
+    }
     T u = c_.kr * r + fb;
     if constexpr (kFeedForward) u += u_ff;
     if (!internal::finite_sample(u)) {  // T overflowed: hold the command, restart from y
       (void)this->hold();
       preset_from(y);
+      this->set_resuming(true);
       return out_.u_applied;
     }
     const T u_a = this->limit_command(u);

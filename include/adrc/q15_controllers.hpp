@@ -244,6 +244,7 @@ class Q15Adrc {
     u_model_ = 0;
     r_last_ = 0;
     mode_ = Mode::kAutomatic;
+    resume_ = false;
     saturated_ = false;
     return Status::kOk;
   }
@@ -297,6 +298,7 @@ class Q15Adrc {
       observe(sy, sat);
     }
     const std::int32_t ff = q15_to_state(u_ff.raw());
+    if (__builtin_expect(resume_, 0)) resume_from_applied(r.raw(), ff);
     const std::int64_t u = command_without_w(r.raw()) + internal::times_pow2(w_, exp_[0]) + ff;
     u_applied_ = internal::limit_command_wide(u, u_applied_, limits_);
     // |u_applied| <= 2^30 and |ff| <= 2^30 with u_max, ff < 2^30: the difference fits.
@@ -315,8 +317,11 @@ class Q15Adrc {
 
   /// Manual mode: step() applies u (magnitude-limited) and presets the
   /// observer; there is no u_ff in manual mode (u_model = u).
+  /// The first automatic tick after manual mode continues from the manual
+  /// command (within one unit of w, below 1 LSB of u), as in every family.
   constexpr void set_manual(Q15 u) {
     mode_ = Mode::kManual;
+    resume_ = true;
     u_applied_ = internal::clamp_command(q15_to_state(u.raw()), limits_);
     u_model_ = u_applied_;
   }
@@ -360,6 +365,17 @@ class Q15Adrc {
   }
 
  private:
+  /// The first automatic tick after manual mode: w is preset so that the
+  /// command (with this tick's u_ff) equals the applied one, at this tick's
+  /// reference and estimate; out of line (once per switch).
+  [[gnu::cold, gnu::noinline]] constexpr void resume_from_applied(std::int16_t r, std::int32_t ff) {
+    const std::int64_t rest = static_cast<std::int64_t>(u_applied_) - ff - command_without_w(r);
+    const int shift = exp_[0];
+    const std::int64_t half = shift > 0 ? (std::int64_t{1} << (shift - 1)) : 0;  // round to nearest
+    w_ = internal::saturate_report((rest + half) >> shift, saturated_);
+    resume_ = false;
+  }
+
   /// The manual-mode tick, out of line (GCC then inlines step()'s automatic path).
   [[gnu::cold, gnu::noinline]] constexpr Q15 step_manual(std::int32_t sy) {
     // Limits may have changed (retune) or set_applied_command() reported a
@@ -471,6 +487,7 @@ class Q15Adrc {
   Mode mode_ = Mode::kAutomatic;
   bool saturated_ = false;
   bool wide_ = false;  // order 2 with fraction_bits: x1, x2 carry frac_
+  bool resume_ = false;  // set by set_manual(): the next automatic tick continues from u_applied
 };
 
 /// Q15 PIDF of order 1 (PI, first-order filter) or 2 (PID, second-order filter).
@@ -570,8 +587,8 @@ class Q15Pidf {
     const std::int64_t di = mul_exact(k_[kKih], error + e_prev_);
     e_prev_ = error;
     std::int64_t integral_sum = integral_;
-    if (resume_) {  // first automatic tick: continue from the manual command
-      integral_sum = u_applied_ - p - di;
+    if (resume_) {  // first automatic tick: continue from the manual command (u_ff included)
+      integral_sum = static_cast<std::int64_t>(u_applied_) - p - di - to_command(u_ff.raw());
       resume_ = false;
     }
     integral_sum += di;
@@ -595,6 +612,7 @@ class Q15Pidf {
   }
   constexpr void set_manual(Q15 u) {
     mode_ = Mode::kManual;
+    resume_ = true;
     u_applied_ = internal::clamp_command(to_command(u.raw()), limits_);
   }
   constexpr void set_automatic() { mode_ = Mode::kAutomatic; }

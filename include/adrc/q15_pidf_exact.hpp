@@ -147,6 +147,7 @@ class Q15PidfExact {
     integral_ = u_applied_ = 0;
     v_ = 0;
     mode_ = Mode::kAutomatic;
+    resume_ = false;
     saturated_ = false;
     return Status::kOk;
   }
@@ -181,9 +182,16 @@ class Q15PidfExact {
       yf_[i] = internal::saturate_report(d, sat);
     }
     integral_ = internal::saturate_report(integral_ + mul_exact(c_.gi, v_) - mul_exact(c_.ki_h, yf_[0]), sat);
-    const std::int64_t fb = feedback();
     const std::int32_t ff = to_command(u_ff.raw());
-    const std::int64_t u = mul_exact(c_.kr, q15_to_state(r.raw())) + fb + ff;
+    const std::int64_t reference = mul_exact(c_.kr, q15_to_state(r.raw()));
+    if (__builtin_expect(resume_, 0)) {
+      // The first automatic tick after manual mode: the integrator is preset
+      // so that the command (with this tick's u_ff) equals the applied one.
+      integral_ = internal::saturate_report(integral_ + (u_applied_ - ff) - (reference + feedback()), sat);
+      resume_ = false;
+    }
+    const std::int64_t fb = feedback();
+    const std::int64_t u = reference + fb + ff;
     u_applied_ = internal::limit_command_wide(u, u_applied_, c_.limits);
     v_ = saturate_v(u_applied_ - ff - fb, sat);
     saturated_ = saturated_ || sat;
@@ -195,10 +203,13 @@ class Q15PidfExact {
     v_ = saturate_v(v_ + applied - u_applied_, saturated_);
     u_applied_ = applied;
   }
+  /// The first automatic tick after manual mode continues from the manual command.
   constexpr void set_manual(Q15 u) {
     mode_ = Mode::kManual;
+    resume_ = true;
     u_applied_ = internal::clamp_command(to_command(u.raw()), c_.limits);
   }
+  [[nodiscard]] constexpr Mode mode() const { return mode_; }
   constexpr void set_automatic() { mode_ = Mode::kAutomatic; }
   [[nodiscard]] constexpr Q15 applied_command() const {
     return internal::command_to_q15(u_applied_, kStateFracBits - c_.command_exp);
@@ -237,6 +248,7 @@ class Q15PidfExact {
   Coefficients c_{};
   Mode mode_ = Mode::kAutomatic;
   bool saturated_ = false;
+  bool resume_ = false;  // set by set_manual(): the next automatic tick continues from u_applied
 };
 
 }  // namespace adrc

@@ -204,7 +204,8 @@ double on_q15_grid(double x, double fs) { return adrc::Q15::from_double(x / fs).
 
 /// `retune(ctrl)` performs the draw's re-tune (the family's own call). With
 /// `grid`, the controller sees r, y and u_ff rounded to Q15 and its command
-/// is rounded to Q15 before the plant (the interfaces of a Q15 controller).
+/// is rounded to Q15 before the plant (the interfaces of a Q15 controller),
+/// and so is the manual command.
 template <typename Ctrl, typename T, typename Retune>
 Run run_floating(const Draw& d, Ctrl& c, Retune retune, const adrc::Q15Scaling* grid = nullptr) {
   return closed_loop(
@@ -220,7 +221,10 @@ Run run_floating(const Draw& d, Ctrl& c, Retune retune, const adrc::Q15Scaling* 
         return grid != nullptr ? on_q15_grid(u, grid->u_full_scale) : u;
       },
       [&](const Event& e) {
-        if (e.manual_on) c.set_manual(static_cast<T>(d.u_manual));
+        // The manual command too is on the Q15 grid behind the interfaces:
+        // the first automatic tick continues from it.
+        const double u_manual = grid != nullptr ? on_q15_grid(d.u_manual, grid->u_full_scale) : d.u_manual;
+        if (e.manual_on) c.set_manual(static_cast<T>(u_manual));
         if (e.manual_off) c.set_automatic();
         if (e.retune) {
           EXPECT_EQ(retune(c), adrc::Status::kOk) << d.describe();

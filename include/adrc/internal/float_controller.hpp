@@ -97,14 +97,24 @@ class FloatController {
 
   /// Manual mode: from now on step() applies u_manual (magnitude-limited) and
   /// tracks the plant, so that the return to automatic continues from it.
+  /// The first automatic tick after manual mode continues from the manual
+  /// command (every family: docs/controllers.md, "Switching").
   constexpr void set_manual(T u_manual) {
     if (!finite_sample(u_manual)) {
       fault_ = true;
       return;
     }
-    set_mode(Mode::kManual);
+    slow_ = static_cast<std::uint8_t>(slow_ | kSlowManual | kSlowResume);
+    update_gate();
     out_.u_applied = clamp(u_manual);
   }
+  /// Set-point tracking: while in manual mode, tracked_setpoint() follows
+  /// the measurement, for the application to start its reference from when
+  /// it returns to automatic (industrial blocks' PV tracking). Off by default.
+  constexpr void set_setpoint_tracking(bool on) { setpoint_tracking_ = on; }
+  [[nodiscard]] constexpr bool setpoint_tracking() const { return setpoint_tracking_; }
+  /// The last measurement seen in manual mode with set-point tracking on (0 before).
+  [[nodiscard]] constexpr T tracked_setpoint() const { return tracked_setpoint_; }
   constexpr void set_automatic() { set_mode(Mode::kAutomatic); }
   [[nodiscard]] constexpr Mode mode() const { return manual() ? Mode::kManual : Mode::kAutomatic; }
 
@@ -123,8 +133,10 @@ class FloatController {
   constexpr void reset_output(const TickLimits<T>& limits, T sample_period_s) {
     install_output(limits, sample_period_s);
     out_.u_applied = clamp(T(0));  // inside the limits from the start
+    slow_ = static_cast<std::uint8_t>(slow_ & ~kSlowResume);
     set_mode(Mode::kAutomatic);
     fault_ = false;
+    tracked_setpoint_ = T(0);
   }
   /// The limits and sample period of a coefficient set, the state kept (no
   /// double arithmetic: the set carries the per-tick rate step).
@@ -139,7 +151,7 @@ class FloatController {
     lim_ = limits;
     const auto rate = static_cast<std::uint8_t>(limits.max_step < std::numeric_limits<T>::infinity() ? kSlowRateLimit : 0);
     const auto derived = static_cast<std::uint8_t>(derived_slow ? kSlowDerived : 0);
-    slow_ = static_cast<std::uint8_t>((slow_ & kSlowManual) | rate | derived);
+    slow_ = static_cast<std::uint8_t>((slow_ & (kSlowManual | kSlowResume)) | rate | derived);
     update_gate();
   }
   /// Limits u against the last applied command and stores the result.
@@ -191,8 +203,17 @@ class FloatController {
   }
   [[nodiscard]] constexpr bool manual() const { return (slow_ & kSlowManual) != 0; }
   [[nodiscard]] constexpr bool rate_limited() const { return (slow_ & kSlowRateLimit) != 0; }
-  /// A reason of the derived controller (Pidf: resume after manual, exact reference path).
+  /// A reason of the derived controller for the general path (Pidf: the exact reference path).
   constexpr void set_derived_slow(bool on) { set_slow(kSlowDerived, on); }
+  /// The next automatic tick continues from the applied command (set by
+  /// set_manual() and by a held command after an overflow; the derived
+  /// controller presets its integrating state on that tick and ends it).
+  [[nodiscard]] constexpr bool resuming() const { return (slow_ & kSlowResume) != 0; }
+  constexpr void set_resuming(bool on) { set_slow(kSlowResume, on); }
+  /// A manual tick's measurement, for set-point tracking.
+  constexpr void track(T y) {
+    if (setpoint_tracking_) tracked_setpoint_ = y;
+  }
   /// A non-finite input: the state is untouched; raises fault(), the output obeys the limits.
   constexpr T reject() {
     fault_ = true;
@@ -207,6 +228,7 @@ class FloatController {
   static constexpr std::uint8_t kSlowManual = 1;
   static constexpr std::uint8_t kSlowRateLimit = 2;
   static constexpr std::uint8_t kSlowDerived = 4;
+  static constexpr std::uint8_t kSlowResume = 8;
 
   constexpr Derived& self() { return static_cast<Derived&>(*this); }
   constexpr void set_slow(std::uint8_t bit, bool on) {
@@ -230,6 +252,8 @@ class FloatController {
   TickLimits<T> lim_{};  // bounds, the rate as configured (a new h does not round it) and its step per tick
   std::uint8_t slow_ = 0;  // kSlow* bits: the reasons for a NaN gate
   bool fault_ = false;
+  bool setpoint_tracking_ = false;
+  T tracked_setpoint_ = T(0);
 };
 
 }  // namespace adrc::internal
