@@ -3,6 +3,7 @@
 # machine's absolute paths are written here.
 set(CMAKE_SYSTEM_NAME Generic)
 set(CMAKE_SYSTEM_PROCESSOR arm)
+set(ADRC_TARGET_ARCH arm)
 
 find_program(ADRC_ARM_GCC arm-none-eabi-gcc REQUIRED)
 find_program(ADRC_ARM_GXX arm-none-eabi-g++ REQUIRED)

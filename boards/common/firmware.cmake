@@ -1,10 +1,12 @@
 # Functions to build firmware images for a board and to run them under QEMU.
 #
 #   adrc_add_board(<board> SOURCES <src>... LINKER_SCRIPT <ld>
-#                  [QEMU_MACHINE <machine>]
+#                  [QEMU_MACHINE <machine> [QEMU_ARGS <arg>...]]
 #                  [UF2_FAMILY_ID <id> UF2_BASE <address> UF2_LIMIT <address>])
 #     Declares a board: an OBJECT library adrc_board_<board> with the board's
-#     sources and the shared start-up, semihosting and SysTick code.
+#     sources and the shared start-up, semihosting and tick code of its
+#     architecture (Cortex-M: startup.cpp, systick.cpp; RISC-V: riscv/).
+#     QEMU_ARGS follow `-M <machine>` on QEMU's command line (`-bios none`).
 #
 #   adrc_add_firmware(<name> BOARD <board> SOURCES <src>... [LIBS <lib>...] [ALLOW_HEAP])
 #     <name>.elf for <board>, linked with adrc::core and the strict warnings,
@@ -21,20 +23,33 @@
 #     something matching EXPECT_OUTPUT: for tests of the failure paths.
 
 set_property(GLOBAL PROPERTY ADRC_BOARDS_COMMON_DIR "${CMAKE_CURRENT_LIST_DIR}")
-find_program(ADRC_ARM_SIZE arm-none-eabi-size REQUIRED)
+# The architecture comes from the toolchain file (toolchains/: ADRC_TARGET_ARCH);
+# cache entries, so that the functions below see them from every directory.
+if(ADRC_TARGET_ARCH STREQUAL "riscv")
+  set(ADRC_TARGET_LIBC c CACHE INTERNAL "C library linked into images (picolibc)")
+  set(ADRC_ARCH_SOURCES riscv/startup.cpp semihosting.cpp riscv/mtimer.cpp CACHE INTERNAL "")
+  find_program(ADRC_QEMU_SYSTEM qemu-system-riscv32 REQUIRED)
+  find_program(ADRC_TARGET_SIZE riscv64-unknown-elf-size REQUIRED)
+else()
+  set(ADRC_TARGET_LIBC c_nano CACHE INTERNAL "C library linked into images (newlib-nano)")
+  set(ADRC_ARCH_SOURCES startup.cpp semihosting.cpp systick.cpp CACHE INTERNAL "")
+  find_program(ADRC_QEMU_SYSTEM qemu-system-arm REQUIRED)
+  find_program(ADRC_TARGET_SIZE arm-none-eabi-size REQUIRED)
+endif()
 
 function(adrc_add_board board)
-  cmake_parse_arguments(ARG "" "LINKER_SCRIPT;QEMU_MACHINE;UF2_FAMILY_ID;UF2_BASE;UF2_LIMIT" "SOURCES" ${ARGN})
+  cmake_parse_arguments(ARG "" "LINKER_SCRIPT;QEMU_MACHINE;UF2_FAMILY_ID;UF2_BASE;UF2_LIMIT" "SOURCES;QEMU_ARGS" ${ARGN})
   get_property(common GLOBAL PROPERTY ADRC_BOARDS_COMMON_DIR)
   set(lib adrc_board_${board})
-  add_library(${lib} OBJECT ${ARG_SOURCES}
-    ${common}/startup.cpp ${common}/semihosting.cpp ${common}/systick.cpp)
+  list(TRANSFORM ADRC_ARCH_SOURCES PREPEND ${common}/ OUTPUT_VARIABLE arch_sources)
+  add_library(${lib} OBJECT ${ARG_SOURCES} ${arch_sources})
   target_include_directories(${lib} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${common}/include)
   target_link_libraries(${lib} PUBLIC adrc::core PRIVATE adrc_warnings)
   target_compile_options(${lib} PRIVATE -fstack-usage)
   set_target_properties(${lib} PROPERTIES
     ADRC_LINKER_SCRIPT "${CMAKE_CURRENT_SOURCE_DIR}/${ARG_LINKER_SCRIPT}"
     ADRC_QEMU_MACHINE "${ARG_QEMU_MACHINE}"
+    ADRC_QEMU_ARGS "${ARG_QEMU_ARGS}"
     ADRC_UF2_FAMILY_ID "${ARG_UF2_FAMILY_ID}"
     ADRC_UF2_BASE "${ARG_UF2_BASE}"
     ADRC_UF2_LIMIT "${ARG_UF2_LIMIT}")
@@ -54,11 +69,12 @@ function(adrc_add_firmware name)
   target_compile_options(${name} PRIVATE -fstack-usage)
   target_link_options(${name} PRIVATE -nostdlib "-T${script}" "-L${common}"
     "-Wl,-Map=$<TARGET_FILE_DIR:${name}>/${name}.map")
-  # memcpy/memset from newlib-nano, soft-float and 64-bit division from libgcc.
+  # memcpy/memset from newlib-nano (picolibc on RISC-V), soft-float and
+  # 64-bit division from libgcc.
   target_link_libraries(${name} PRIVATE ${lib} adrc::core adrc_warnings
-    -Wl,--start-group ${ARG_LIBS} c_nano gcc -Wl,--end-group)
+    -Wl,--start-group ${ARG_LIBS} ${ADRC_TARGET_LIBC} gcc -Wl,--end-group)
   add_custom_command(TARGET ${name} POST_BUILD
-    COMMAND ${ADRC_ARM_SIZE} $<TARGET_FILE:${name}> VERBATIM)
+    COMMAND ${ADRC_TARGET_SIZE} $<TARGET_FILE:${name}> VERBATIM)
   if(NOT ARG_ALLOW_HEAP)
     add_custom_command(TARGET ${name} POST_BUILD
       COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DELF=$<TARGET_FILE:${name}>
@@ -82,10 +98,10 @@ endfunction()
 
 function(adrc_add_qemu_test test)
   cmake_parse_arguments(ARG "" "FIRMWARE;TIMEOUT;EXPECT_EXIT;EXPECT_OUTPUT" "" ${ARGN})
-  find_program(ADRC_QEMU_SYSTEM_ARM qemu-system-arm REQUIRED)
   get_property(common GLOBAL PROPERTY ADRC_BOARDS_COMMON_DIR)
   get_target_property(board ${ARG_FIRMWARE} ADRC_BOARD)
   get_target_property(machine adrc_board_${board} ADRC_QEMU_MACHINE)
+  get_target_property(machine_args adrc_board_${board} ADRC_QEMU_ARGS)
   if(NOT machine)
     message(FATAL_ERROR "adrc_add_qemu_test(${test}): board '${board}' has no QEMU machine")
   endif()
@@ -97,7 +113,7 @@ function(adrc_add_qemu_test test)
   # WFI, virtual time jumps straight to the next timer event instead of
   # following the host's clock, so every run gives the same counts (with
   # sleep=on a busy host made the 1 kHz tick miss periods).
-  set(qemu ${ADRC_QEMU_SYSTEM_ARM} -M ${machine} -nographic -monitor none -serial stdio
+  set(qemu ${ADRC_QEMU_SYSTEM} -M ${machine} ${machine_args} -nographic -monitor none -serial stdio
       -semihosting-config enable=on,target=native -icount shift=0,sleep=off
       -kernel $<TARGET_FILE:${ARG_FIRMWARE}>)
   if(DEFINED ARG_EXPECT_EXIT)

@@ -15,6 +15,7 @@ SECTIONS
     KEEP(*(.vectors))
     *(.text .text.*)
     *(.rodata .rodata.*)
+    *(.srodata .srodata.*)   /* RISC-V: small constants */
     . = ALIGN(4);
     __preinit_array_start = .;
     KEEP(*(.preinit_array))
@@ -36,6 +37,7 @@ SECTIONS
     . = ALIGN(4);
     __data_start = .;
     *(.data .data.*)
+    *(.sdata .sdata.*)       /* RISC-V: small data */
     . = ALIGN(4);
     __data_end = .;
   } > DATA AT> DATA_LOAD
@@ -46,11 +48,14 @@ SECTIONS
     . = ALIGN(4);
     __bss_start = .;
     *(.bss .bss.*)
+    *(.sbss .sbss.*)         /* RISC-V: small zero-initialised data */
     *(COMMON)
     . = ALIGN(4);
     __bss_end = .;
   } > DATA
   PROVIDE(end = __bss_end);  /* heap start for newlib's sbrk, if linked */
+  PROVIDE(__heap_start = __bss_end);  /* picolibc's sbrk: an empty heap */
+  PROVIDE(__heap_end = __bss_end);
 
   /* Reserves the stack so that the link fails when it does not fit. */
   .stack (NOLOAD) :

@@ -1,4 +1,5 @@
-// Semihosting calls (Arm "Semihosting for AArch32 and AArch64", v2.0).
+// Semihosting calls (Arm "Semihosting for AArch32 and AArch64", v2.0; on
+// RISC-V the same calls through the trap of "RISC-V Semihosting", v0.2).
 #include "adrc/board/semihosting.hpp"
 
 namespace adrc::board::semihosting {
@@ -10,6 +11,24 @@ constexpr std::uint32_t kAdpStoppedApplicationExit = 0x20026;
 
 std::uint32_t call(std::uint32_t operation, const void* argument) {
   std::uint32_t result = 0;
+#if defined(__riscv)
+  // The RISC-V semihosting trap: EBREAK between two marker instructions,
+  // uncompressed and within one page (RISC-V Semihosting, v0.2).
+  register std::uint32_t a0 asm("a0") = operation;
+  register const void* a1 asm("a1") = argument;
+  asm volatile(
+      ".option push\n\t"
+      ".option norvc\n\t"
+      ".balign 16\n\t"
+      "slli x0, x0, 0x1f\n\t"
+      "ebreak\n\t"
+      "srai x0, x0, 7\n\t"
+      ".option pop"
+      : "+r"(a0)
+      : "r"(a1)
+      : "memory");
+  result = a0;
+#else
   asm volatile(
       "mov r0, %1\n\t"
       "mov r1, %2\n\t"
@@ -18,6 +37,7 @@ std::uint32_t call(std::uint32_t operation, const void* argument) {
       : "=r"(result)
       : "r"(operation), "r"(argument)
       : "r0", "r1", "memory");
+#endif
   return result;
 }
 

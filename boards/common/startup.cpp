@@ -58,7 +58,7 @@ void Reset_Handler() noexcept {
   sh::write_hex(frame[6]);
   sh::write(" lr ");
   sh::write_hex(frame[5]);
-#if __ARM_ARCH_7EM__ || __ARM_ARCH_7M__
+#if __ARM_ARCH_7EM__ || __ARM_ARCH_7M__ || __ARM_ARCH_8M_MAIN__
   sh::write(" cfsr ");
   sh::write_hex(adrc::board::cortex_m::reg(adrc::board::cortex_m::kScbCfsr));
 #endif

@@ -1,19 +1,14 @@
-# Target tests: images for the core's QEMU board, run by ctest under QEMU
-# (the result is the image's exit status); the m0plus build also builds them
-# for the RP2040, whose UF2 is checked on the host.
+# Target tests: images for the core's QEMU board (boards/CMakeLists.txt), run
+# by ctest under QEMU (the result is the image's exit status); the m0plus
+# build also builds them for the RP2040, whose UF2 is checked on the host.
 if(NOT COMMAND adrc_add_firmware)
   return()  # boards/ was skipped (not the project's own cross build)
 endif()
 option(ADRC_TARGET_DELIBERATE_FAILURE
   "Add a target test that fails, to show that a failing image fails ctest" OFF)
 
-if(ADRC_TARGET_CORE STREQUAL "m4f")
-  set(qemu_board stm32f4)
-  set(build_only_boards "")
-else()
-  set(qemu_board microbit)
-  set(build_only_boards rp2040)
-endif()
+get_property(qemu_board GLOBAL PROPERTY ADRC_QEMU_BOARD)
+get_property(build_only_boards GLOBAL PROPERTY ADRC_BUILD_ONLY_BOARDS)
 
 foreach(test tuning_target_test tick_loop_target_test controllers_target_test q15_bit_exact_target_test
              fixed_point_target_test)
@@ -24,10 +19,16 @@ foreach(test tuning_target_test tick_loop_target_test controllers_target_test q1
   endforeach()
 endforeach()
 
-# The failure paths fail: a HardFault exits 3, a failed check exits 1.
+# The failure paths fail: a HardFault (RISC-V: an illegal-instruction
+# exception) exits 3, a failed check exits 1.
+if(ADRC_TARGET_ARCH STREQUAL "riscv")
+  set(fault_report "FAULT: illegal instruction")
+else()
+  set(fault_report "FAULT: HardFault")
+endif()
 adrc_add_firmware(fault_target_test_${qemu_board} BOARD ${qemu_board} SOURCES fault_target_test.cpp)
 adrc_add_qemu_test(fault_exits_3_${qemu_board} FIRMWARE fault_target_test_${qemu_board}
-  EXPECT_EXIT 3 EXPECT_OUTPUT "FAULT: HardFault")
+  EXPECT_EXIT 3 EXPECT_OUTPUT "${fault_report}")
 adrc_add_firmware(failing_target_test_${qemu_board} BOARD ${qemu_board} SOURCES failing_target_test.cpp)
 adrc_add_qemu_test(failed_check_exits_1_${qemu_board} FIRMWARE failing_target_test_${qemu_board}
   EXPECT_EXIT 1 EXPECT_OUTPUT "FAIL deliberately failing check")
@@ -36,8 +37,13 @@ if(ADRC_TARGET_DELIBERATE_FAILURE)
 endif()
 
 # The post-build heap check rejects an image that calls malloc.
+if(ADRC_TARGET_ARCH STREQUAL "riscv")
+  set(heap_probe_libs "")  # picolibc's sbrk needs no system library
+else()
+  set(heap_probe_libs nosys)
+endif()
 adrc_add_firmware(heap_probe_${qemu_board} BOARD ${qemu_board} SOURCES heap_probe.cpp
-  ALLOW_HEAP LIBS nosys)
+  ALLOW_HEAP LIBS ${heap_probe_libs})
 get_property(boards_common GLOBAL PROPERTY ADRC_BOARDS_COMMON_DIR)
 add_test(NAME heap_check_rejects_malloc_${qemu_board}
   COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DELF=$<TARGET_FILE:heap_probe_${qemu_board}>
@@ -87,11 +93,13 @@ ExternalProject_Add(adrc_target_host_tools
   INSTALL_COMMAND ""
   BUILD_BYPRODUCTS ${host_tools_dir}/closed_loop_check)
 get_target_property(closed_loop_machine adrc_board_${qemu_board} ADRC_QEMU_MACHINE)
-find_program(ADRC_QEMU_SYSTEM_ARM qemu-system-arm REQUIRED)
+get_target_property(closed_loop_machine_args adrc_board_${qemu_board} ADRC_QEMU_ARGS)
+list(JOIN closed_loop_machine_args "|" closed_loop_machine_args)
 set(closed_loop_output ${CMAKE_CURRENT_BINARY_DIR}/closed_loop_${qemu_board}.txt)
 set(closed_loop_summary ${CMAKE_CURRENT_BINARY_DIR}/closed_loop_${qemu_board}.md)
 add_test(NAME closed_loop_${qemu_board}
-  COMMAND ${CMAKE_COMMAND} -DQEMU=${ADRC_QEMU_SYSTEM_ARM} -DMACHINE=${closed_loop_machine}
+  COMMAND ${CMAKE_COMMAND} -DQEMU=${ADRC_QEMU_SYSTEM} -DMACHINE=${closed_loop_machine}
+          "-DMACHINE_ARGS=${closed_loop_machine_args}"
           -DELF=$<TARGET_FILE:closed_loop_target_test_${qemu_board}> -DOUT=${closed_loop_output}
           -DCHECKER=${host_tools_dir}/closed_loop_check -DSUMMARY=${closed_loop_summary}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/run_and_check.cmake)
@@ -114,8 +122,10 @@ configure_file(demo.sh.in ${CMAKE_BINARY_DIR}/boards/demo.sh @ONLY
 # filter coefficients call __aeabi_lmul (measured numbers: docs/reliability.md).
 if(ADRC_TARGET_CORE STREQUAL "m4f")
   set(adrc_stack_bound 112)
-else()
+elseif(ADRC_TARGET_CORE STREQUAL "m0plus")
   set(adrc_stack_bound 160)
+else()
+  set(adrc_stack_bound 256)
 endif()
 set(stack_test stack_usage_target_test_${qemu_board})
 adrc_add_firmware(${stack_test} BOARD ${qemu_board} SOURCES stack_usage_target_test.cpp)

@@ -55,8 +55,14 @@ inline constexpr int kClosedLoopExperimentCount =
 }
 
 /// The core clock of the real chip each build stands for, for the CPU load:
-/// STM32F405 at 168 MHz (m4f), RP2040 at 125 MHz (m0plus).
+/// STM32F405 at 168 MHz (m4f), RP2040 at 125 MHz (m0plus), STM32F103 at
+/// 72 MHz (m3), STM32H743 at 480 MHz (m7), RP2350 at 150 MHz (m33), ESP32-C3
+/// at 160 MHz (rv32).
 inline constexpr double kStm32f405ClockHz = 168e6;
 inline constexpr double kRp2040ClockHz = 125e6;
+inline constexpr double kStm32f103ClockHz = 72e6;
+inline constexpr double kStm32h743ClockHz = 480e6;
+inline constexpr double kRp2350ClockHz = 150e6;
+inline constexpr double kEsp32c3ClockHz = 160e6;
 
 }  // namespace adrc::target_test

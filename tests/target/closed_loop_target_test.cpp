@@ -8,50 +8,41 @@
 //   TIMING <name> ...        the tick loop's statistics (SysTick entry to the
 //                            end of actuate, with the simulated plant)
 // and afterwards the cost of one tick without the plant (CPU load):
-//   LOAD core=<m4f|m0plus> chip=<...> clock_hz=<...> ctrl=<...> arith=<...> insn_per_tick=<x>
+//   LOAD core=<m4f|m0plus|m3|m7|m33|rv32> chip=<...> clock_hz=<...> ctrl=<...> arith=<...> insn_per_tick=<x>
 // (ctrl=none: the tick loop alone, the command being the measurement).
 // The host checker (host/closed_loop_check.cpp) compares the T lines with the
 // double-precision reference; this image checks only that the runs work.
 //
-// insn_per_tick: SysTick_Handler (the board's, with its counter read) calling
+// insn_per_tick: the tick interrupt's handler (SysTick_Handler, or on RISC-V
+// the machine-timer handler that the trap handler calls, with the board's
+// counter read) calling
 // TickLoop::on_tick with measure() reading a recorded measurement and
 // actuate() storing the command, as an ADC read and a PWM write would;
-// called back to back from main with SysTick free running (no interrupt),
-// minus an empty call, over the same closed loop (each chunk recorded, then
-// replayed from the controller's state before it). Under -icount shift=0 one
-// instruction is one nanosecond, so SysTick at the core clock counts
-// instructions; the exception entry and return are not instructions and are
-// not counted.
+// called back to back from main with the tick interrupt off, minus an empty
+// call, over the same closed loop (each chunk recorded, then replayed from
+// the controller's state before it), timed by board::free_counter: SysTick
+// free running at the core clock (under -icount shift=0 one instruction is
+// one nanosecond, so it counts instructions) or RISC-V's minstret. The
+// exception entry and return (Cortex-M: not instructions) and the RISC-V trap
+// handler's register saves are not counted.
 #include <atomic>
 #include <cstdint>
 #include <cstring>
 #include <type_traits>
 
 #include "adrc/adrc.hpp"
-#include "adrc/board/cortex_m.hpp"
-#include "adrc/board/vectors.hpp"
+#include "adrc/board/core.hpp"
 #include "adrc/discretization.hpp"
 #include "adrc/pidf.hpp"
 #include "adrc/q15_controllers.hpp"
 #include "adrc/tick_loop.hpp"
 #include "board.hpp"
+#include "adrc/board/free_counter.hpp"  // after board.hpp, whose clock it uses
 #include "closed_loop_experiments.hpp"
 #include "target_check.hpp"
 
 extern "C" void adrc_closed_loop_empty();
-asm(R"(
-  .pushsection .text.adrc_closed_loop_empty,"ax",%progbits
-  .syntax unified
-  .thumb
-  .balign 4
-  .global adrc_closed_loop_empty
-  .type adrc_closed_loop_empty, %function
-  .thumb_func
-adrc_closed_loop_empty:
-  bx lr
-  .size adrc_closed_loop_empty, . - adrc_closed_loop_empty
-  .popsection
-)");
+ADRC_BOARD_EMPTY_FUNCTION(adrc_closed_loop_empty);
 
 namespace {
 
@@ -62,6 +53,22 @@ using namespace adrc::target_test;
 constexpr const char* kCore = "m0plus";
 constexpr const char* kChip = "RP2040";
 constexpr double kChipClockHz = kRp2040ClockHz;
+#elif defined(__riscv)
+constexpr const char* kCore = "rv32";
+constexpr const char* kChip = "ESP32-C3";
+constexpr double kChipClockHz = kEsp32c3ClockHz;
+#elif defined(__ARM_ARCH_8M_MAIN__)
+constexpr const char* kCore = "m33";
+constexpr const char* kChip = "RP2350";
+constexpr double kChipClockHz = kRp2350ClockHz;
+#elif defined(__ARM_ARCH_7M__)
+constexpr const char* kCore = "m3";
+constexpr const char* kChip = "STM32F103";
+constexpr double kChipClockHz = kStm32f103ClockHz;
+#elif defined(__ARM_FP) && (__ARM_FP & 8)
+constexpr const char* kCore = "m7";
+constexpr const char* kChip = "STM32H743";
+constexpr double kChipClockHz = kStm32h743ClockHz;
 #else
 constexpr const char* kCore = "m4f";
 constexpr const char* kChip = "STM32F405";
@@ -73,7 +80,7 @@ constexpr TickLoopConfig kConfig = tick_loop_config(board::kCounterHz, kTickHz);
 static_assert(validate(kConfig) == Status::kOk);
 // The tick runs at the h every experiment's controller is designed for.
 static_assert(check_sample_period(kConfig, board::kCounterHz, kClosedLoopH_s) == Status::kOk);
-constexpr double kInstructionsPerCount = 1e9 / static_cast<double>(board::kCounterHz);
+constexpr double kInstructionsPerCount = 1e9 / static_cast<double>(board::kCounterHz);  // the tick loop's counter
 
 // ---- Output lines, built in a buffer and written with one semihosting call --
 class Line {
@@ -329,7 +336,7 @@ void run_closed_loop(const ClosedLoopExperiment& e) {
 
   check(board::start_tick(kTickHz, on_systick), "start_tick(1 kHz)");
   while (app.done() < e.ticks) {
-    board::cortex_m::wfi();
+    board::core::wait_for_interrupt();
     drain(e);
   }
   board::stop_tick();
@@ -348,25 +355,10 @@ void run_closed_loop(const ClosedLoopExperiment& e) {
 
 // ---- Phase 2: the cost of one tick without the plant -------------------------
 
-namespace counter {
-namespace cm = board::cortex_m;
-constexpr std::uint32_t kMask = cm::kSysTickMaxReload;
-void start() {  // free running over 2^24 counts, no interrupt
-  cm::reg(cm::kSysTickCsr) = 0U;
-  cm::reg(cm::kSysTickRvr) = kMask;
-  cm::reg(cm::kSysTickCvr) = 0U;
-  cm::reg(cm::kSysTickCsr) = cm::kSysTickClkSourceCpu | cm::kSysTickEnable;
-  while (cm::reg(cm::kSysTickCvr) == 0U) {  // QEMU reads 0 until the first reload
-  }
-}
-}  // namespace counter
-
 [[gnu::noipa]] std::uint32_t time_calls(void (*fn)(), int n) {
-  namespace cm = board::cortex_m;
-  const std::uint32_t start = cm::reg(cm::kSysTickCvr);
+  const std::uint32_t start = board::free_counter::read();
   for (int i = 0; i < n; ++i) fn();
-  const std::uint32_t stop = cm::reg(cm::kSysTickCvr);
-  return (start - stop) & counter::kMask;
+  return board::free_counter::elapsed(start, board::free_counter::read());
 }
 
 constexpr int kChunk = 250;
@@ -404,10 +396,11 @@ void run_tick_cost(const ClosedLoopExperiment& e, const char* ctrl_name) {
   check(loop.status() == Status::kOk, "tick loop configuration");
   g_loop = &loop;
   g_loop_tick = tick_thunk<Loop>;
-  // Install the handler, then let SysTick run free without interrupts.
+  // Install the handler, then stop the tick interrupt and time with the free
+  // counter (SysTick running free on Cortex-M, minstret on RISC-V).
   check(board::start_tick(kTickHz, on_systick), "start_tick");
   board::stop_tick();
-  counter::start();
+  board::free_counter::start();
 
   Plant plant(e.design.order, kClosedLoopH_s);
   std::uint64_t tick_counts = 0;
@@ -425,13 +418,13 @@ void run_tick_cost(const ClosedLoopExperiment& e, const char* ctrl_name) {
     for (int rep = 0; rep < kRepeats; ++rep) {  // the same ticks through the interrupt handler
       ctrl = before;
       app.next = 0;
-      tick_counts += time_calls(SysTick_Handler, n);
+      tick_counts += time_calls(board::core::kTickInterruptHandler, n);
     }
     replay_equal = replay_equal && g_actuator<S> == u;
     for (int rep = 0; rep < kRepeats; ++rep) empty_counts += time_calls(adrc_closed_loop_empty, n);
   }
   check(replay_equal, "the replayed ticks give the closed loop's commands");
-  const double per_tick = static_cast<double>(tick_counts - empty_counts) * kInstructionsPerCount /
+  const double per_tick = static_cast<double>(tick_counts - empty_counts) * board::free_counter::kInstructionsPerCount /
                           (static_cast<double>(kRepeats) * e.ticks);
   Line().str("LOAD core=").str(kCore).str(" chip=").str(kChip).str(" clock_hz=").fixed(kChipClockHz, 0)
       .str(" ctrl=").str(ctrl_name).str(" arith=").str(e.arithmetic == Arithmetic::kFloat ? "float" : "q15")

@@ -1,12 +1,14 @@
-// The failure path: an undefined instruction must end in HardFault_Handler,
-// which reports and exits with status 3 (the test expects exactly that).
+// The failure path: an undefined instruction must end in the start-up's fault
+// report (HardFault_Handler; RISC-V: the trap handler), which exits with
+// status 3 (the test expects exactly that).
+#include "adrc/board/core.hpp"
 #include "board.hpp"
 #include "target_check.hpp"
 
 int main() {
   adrc::board::init();
   adrc::target_test::sh::write("fault_target_test: executing an undefined instruction\n");
-  asm volatile("udf #0");
+  adrc::board::core::execute_undefined_instruction();
   adrc::target_test::sh::write("not reached\n");
   return 0;
 }

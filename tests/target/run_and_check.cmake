@@ -1,8 +1,9 @@
 # Runs an image under QEMU, keeps its output, then (optionally) checks the
 # output with a host program.
 #
-#   cmake -DQEMU=<qemu-system-arm> -DMACHINE=<machine> -DELF=<image> -DOUT=<file>
-#         [-DCHECKER=<host program> -DSUMMARY=<file>] -P run_and_check.cmake
+#   cmake -DQEMU=<qemu-system-arm|riscv32> -DMACHINE=<machine> [-DMACHINE_ARGS=<a>|<b>...]
+#         -DELF=<image> -DOUT=<file> [-DCHECKER=<host program> -DSUMMARY=<file>]
+#         -P run_and_check.cmake
 #
 # Fails when the image does not exit with 0 (its own checks) or the checker
 # fails (`CHECKER OUT SUMMARY`). Same QEMU options as adrc_add_qemu_test():
@@ -13,8 +14,9 @@ foreach(var QEMU MACHINE ELF OUT)
     message(FATAL_ERROR "run_and_check.cmake: -D${var}=... is required")
   endif()
 endforeach()
+string(REPLACE "|" ";" machine_args "${MACHINE_ARGS}")
 execute_process(
-  COMMAND "${QEMU}" -M "${MACHINE}" -nographic -monitor none -serial null
+  COMMAND "${QEMU}" -M "${MACHINE}" ${machine_args} -nographic -monitor none -serial null
           -semihosting-config enable=on,target=native -icount shift=0,sleep=off -kernel "${ELF}"
   OUTPUT_VARIABLE out ERROR_VARIABLE out RESULT_VARIABLE rc)  # semihosting text is on stderr
 file(WRITE "${OUT}" "${out}")

@@ -11,6 +11,7 @@
 #include <cstdint>
 
 #include "adrc/adrc.hpp"
+#include "adrc/board/core.hpp"
 #include "adrc/pidf.hpp"
 #include "adrc/pidf_exact.hpp"
 #include "adrc/q15_controllers.hpp"
@@ -92,8 +93,7 @@ constexpr std::uint32_t kWindowWords = 256;  // 1 KiB below the caller
 /// Deepest stack use of `probe`, in bytes below this function's stack pointer.
 /// No interrupt is enabled in this image, so nothing else writes there.
 [[gnu::noinline]] std::uint32_t measure(Probe probe) {
-  std::uint32_t sp = 0;
-  asm volatile("mov %0, sp" : "=r"(sp));
+  const std::uintptr_t sp = adrc::board::core::stack_pointer();
   auto* const window = reinterpret_cast<volatile std::uint32_t*>(sp - kWindowWords * 4U);
   for (std::uint32_t i = 0; i < kWindowWords; ++i) window[i] = kPaint;
   probe();

@@ -1,4 +1,5 @@
-// On the target: the tick loop driven by the real SysTick interrupt at 1 kHz
+// On the target: the tick loop driven by the real tick interrupt at 1 kHz
+// (SysTick; RISC-V: the machine timer)
 // for 100 ticks, running the paper's ADRC in float on the simulated plant;
 // main() hands over a new set-point after 50 ticks. Reports the execution
 // time per tick (min/max/mean, in counter counts and in instructions: under
@@ -6,7 +7,7 @@
 // of the step alone and of on_tick back to back, over 1000 calls.
 #include <cstdint>
 
-#include "adrc/board/cortex_m.hpp"
+#include "adrc/board/core.hpp"
 #include "adrc/tick_loop.hpp"
 #include "board.hpp"
 #include "paper_loop.hpp"
@@ -83,7 +84,7 @@ void run_ticks() {
   check(board::start_tick(kTickHz, on_systick), "start_tick(1 kHz)");
   std::uint32_t published = 0;
   while (g_loop.stats().ticks < kTicks) {
-    board::cortex_m::wfi();
+    board::core::wait_for_interrupt();
     if (published == 0 && g_loop.stats().ticks >= kSwitchAfterTicks) {
       published = g_loop.publish(Params{2.0f});
     }

@@ -1,12 +1,14 @@
 // On the target: bandwidth tuning and Herbst's discrete observer for the
 // paper's case (order 1, Tset = 1 s, g = 10, b0 = 1, h = 1 ms) against the
-// golden values, in double (soft-float on both cores); the closed loop
+// golden values, in double (soft-float except on the M7); the closed loop
 // against tests/golden/o1_paper_discrete_step.csv in double and in float
-// (the M4F's FPU, the M0+'s soft-float); IEEE-754 float arithmetic bit-exact,
+// (the FPU where the core has one, else soft-float); IEEE-754 float arithmetic bit-exact,
 // and the float loop bit-exact with the host where no FMA is used.
 #include <cstdint>
 
+#if defined(__ARM_FP)
 #include "adrc/board/cortex_m.hpp"
+#endif
 #include "adrc/status.hpp"
 #include "adrc/tuning.hpp"
 #include "board.hpp"

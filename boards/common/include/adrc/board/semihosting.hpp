@@ -2,7 +2,8 @@
 // need (text out, exit status), without newlib's stdio (which pulls malloc).
 //
 // Semihosting traps to a debugger or to QEMU (-semihosting-config
-// enable=on,target=native) through `bkpt 0xab`. On a board with no debugger
+// enable=on,target=native) through `bkpt 0xab` (RISC-V: `ebreak` between two
+// marker instructions). On a board with no debugger
 // attached the trap is a HardFault: use board::log() there, not this.
 // Not reentrant: call from one context at a time (main, or a fault handler).
 #pragma once

@@ -1,0 +1,34 @@
+// adrc/board/cmsdk_uart.hpp: the Arm CMSDK APB UART of the MPS2 FPGA images
+// (AN385, AN500, AN505), transmit only, polled (Arm CoreLink SDK Technical
+// Reference Manual, "APB UART": DATA 0x00, STATE 0x04, CTRL 0x08, BAUDDIV 0x10).
+#pragma once
+
+#include <cstdint>
+
+#include "adrc/board/cortex_m.hpp"
+
+namespace adrc::board::cmsdk_uart {
+
+inline constexpr std::uintptr_t kData = 0x00;
+inline constexpr std::uintptr_t kState = 0x04;
+inline constexpr std::uintptr_t kCtrl = 0x08;
+inline constexpr std::uintptr_t kBauddiv = 0x10;
+inline constexpr std::uint32_t kStateTxFull = 1U << 0;
+inline constexpr std::uint32_t kCtrlTxEnable = 1U << 0;
+
+/// BAUDDIV = pclk / baud (at least 16), then the transmitter on.
+inline void init(std::uintptr_t base, std::uint32_t pclk_hz, std::uint32_t baud) {
+  cortex_m::reg(base + kBauddiv) = pclk_hz / baud;
+  cortex_m::reg(base + kCtrl) = kCtrlTxEnable;
+}
+
+/// Writes text, waiting while the transmit buffer is full. Main context.
+inline void write(std::uintptr_t base, const char* text) {
+  for (; *text != '\0'; ++text) {
+    while ((cortex_m::reg(base + kState) & kStateTxFull) != 0U) {
+    }
+    cortex_m::reg(base + kData) = static_cast<std::uint8_t>(*text);
+  }
+}
+
+}  // namespace adrc::board::cmsdk_uart

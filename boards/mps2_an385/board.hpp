@@ -1,0 +1,33 @@
+// boards/mps2_an385/board.hpp: Arm MPS2 with the AN385 FPGA image
+// (Cortex-M3, ARMv7-M), as QEMU's mps2-an385 models it: the stand-in for
+// STM32F1 / F2 (Cortex-M3) firmware.
+//
+// Clock: the FPGA's fixed 25 MHz system clock (core, SysTick and the APB
+// peripherals); nothing to configure.
+// Log: UART0 (CMSDK APB UART at 0x40004000), 115200 8N1; QEMU's first -serial.
+#pragma once
+
+#include <cstdint>
+
+namespace adrc::board {
+
+inline constexpr const char* kBoardName = "mps2_an385";
+inline constexpr std::uint32_t kCoreClockHz = 25'000'000;
+/// Rate of cycle_count(): the core clock (SysTick; QEMU's DWT reads 0).
+inline constexpr std::uint32_t kCounterHz = kCoreClockHz;
+inline constexpr std::uint32_t kLogBaud = 115'200;
+
+/// UART0. Main context, once, before anything else here.
+void init();
+
+/// Always true: the FPGA image runs at its fixed clock.
+[[nodiscard]] bool clock_configured();
+
+/// Writes text to UART0, polling (blocking until queued). Main context.
+void log(const char* text);
+
+}  // namespace adrc::board
+
+// cycle_count(), cycle_counter_is_dwt(), start_tick(), stop_tick(): SysTick
+// counts the cycles.
+#include "adrc/board/systick_counter.hpp"  // after kCoreClockHz, which it uses
