@@ -2,8 +2,9 @@
 #
 # Cross builds (toolchains/*.cmake and ADRC_BUILD_BENCH=ON): the benchmark
 # firmware of the core (bench/firmware/).
-# Host builds (preset bench): Google Benchmark (adrc_bench_host), the two cross
-# builds of the firmware at -O2 (ExternalProject on this same source tree), and
+# Host builds (preset bench): Google Benchmark (adrc_bench_host), one cross
+# build of the firmware per core at -O2 (ExternalProject on this same source
+# tree: m4f, m0plus, m3, m7, m33, rv32), and
 # ctest entries that run the images under QEMU, run the host benchmark and
 # write the table ${CMAKE_BINARY_DIR}/benchmarks.md:
 #   cmake --workflow --preset bench      (or: bash bench/run.sh)
@@ -37,27 +38,39 @@ add_executable(adrc_bench_table host/bench_table.cpp)
 target_link_libraries(adrc_bench_table PRIVATE adrc_warnings nlohmann_json::nlohmann_json)
 
 # ---- Firmware: one cross build per core, run under QEMU ------------------------
+# core, toolchain file, QEMU board (boards/CMakeLists.txt), QEMU program, machine
+set(bench_cores m4f m0plus m3 m7 m33 rv32)
+set(bench_m4f    cortex-m4f    stm32f4    qemu-system-arm     netduinoplus2)
+set(bench_m0plus cortex-m0plus microbit   qemu-system-arm     microbit)
+set(bench_m3     cortex-m3     mps2_an385 qemu-system-arm     mps2-an385)
+set(bench_m7     cortex-m7     mps2_an500 qemu-system-arm     mps2-an500)
+set(bench_m33    cortex-m33    mps2_an505 qemu-system-arm     mps2-an505)
+set(bench_rv32   rv32imac      riscv_virt qemu-system-riscv32 virt|-bios|none)
 include(ExternalProject)
 find_program(ADRC_QEMU_SYSTEM_ARM qemu-system-arm REQUIRED)
+find_program(ADRC_QEMU_SYSTEM_RISCV32 qemu-system-riscv32 REQUIRED)
 # With a Makefile generator, $(MAKE) joins the outer build's jobs.
 if(CMAKE_GENERATOR MATCHES "Makefiles")
   set(bench_build_command "$(MAKE)")
 else()
   set(bench_build_command ${CMAKE_COMMAND} --build <BINARY_DIR> --target)
 endif()
-foreach(core m4f m0plus)
-  if(core STREQUAL "m4f")
-    set(board stm32f4)
-    set(machine netduinoplus2)
+set(bench_results "")
+foreach(core IN LISTS bench_cores)
+  list(GET bench_${core} 0 toolchain)
+  list(GET bench_${core} 1 board)
+  list(GET bench_${core} 2 qemu_program)
+  list(GET bench_${core} 3 machine)
+  if(qemu_program STREQUAL "qemu-system-riscv32")
+    set(qemu ${ADRC_QEMU_SYSTEM_RISCV32})
   else()
-    set(board microbit)
-    set(machine microbit)
+    set(qemu ${ADRC_QEMU_SYSTEM_ARM})
   endif()
   set(binary_dir ${CMAKE_CURRENT_BINARY_DIR}/firmware-${core})
   ExternalProject_Add(adrc_bench_firmware_${core}
     SOURCE_DIR ${PROJECT_SOURCE_DIR}
     BINARY_DIR ${binary_dir}
-    CMAKE_ARGS -DCMAKE_TOOLCHAIN_FILE=${PROJECT_SOURCE_DIR}/toolchains/cortex-${core}.cmake
+    CMAKE_ARGS -DCMAKE_TOOLCHAIN_FILE=${PROJECT_SOURCE_DIR}/toolchains/${toolchain}.cmake
                -DCMAKE_BUILD_TYPE=Release -DADRC_BUILD_BENCH=ON -DADRC_BUILD_TESTS=OFF -DADRC_INSTALL=OFF
     CMAKE_CACHE_ARGS "-DCMAKE_CXX_FLAGS_RELEASE:STRING=${ADRC_BENCH_FIRMWARE_FLAGS}"
     BUILD_COMMAND ${bench_build_command} adrc_bench_${board}
@@ -65,15 +78,15 @@ foreach(core m4f m0plus)
     INSTALL_COMMAND ""
     BUILD_BYPRODUCTS ${binary_dir}/bench/firmware/adrc_bench_${board}.elf)
   add_test(NAME bench_firmware_${core}
-    COMMAND ${CMAKE_COMMAND} -DQEMU=${ADRC_QEMU_SYSTEM_ARM} -DMACHINE=${machine}
+    COMMAND ${CMAKE_COMMAND} -DQEMU=${qemu} "-DMACHINE=${machine}"
             -DELF=${binary_dir}/bench/firmware/adrc_bench_${board}.elf -DCORE=${core}
             -DOUT=${results}/${core}.txt -P ${CMAKE_CURRENT_SOURCE_DIR}/run_qemu.cmake)
   set_tests_properties(bench_firmware_${core} PROPERTIES TIMEOUT 600 LABELS "bench;${core}"
     FIXTURES_SETUP bench_results)
+  list(APPEND bench_results ${core}=${results}/${core}.txt)
 endforeach()
 
 # ---- The table -----------------------------------------------------------------
 add_test(NAME bench_table
-  COMMAND adrc_bench_table ${CMAKE_BINARY_DIR}/benchmarks.md ${results}/m4f.txt ${results}/m0plus.txt
-          ${results}/host.json)
+  COMMAND adrc_bench_table ${CMAKE_BINARY_DIR}/benchmarks.md ${results}/host.json ${bench_results})
 set_tests_properties(bench_table PROPERTIES TIMEOUT 60 LABELS bench FIXTURES_REQUIRED bench_results)

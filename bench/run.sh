@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Re-runs the benchmarks and prints the table (build/bench/benchmarks.md).
 #   bash bench/run.sh           everything, as `cmake --workflow --preset bench`
-#   bash bench/run.sh --quick   only the firmware (both cores, QEMU) and the
+#   bash bench/run.sh --quick   only the firmware (every core, QEMU) and the
 #                               table; host results from the last full run
 # Builds with JOBS parallel jobs (default 1). From any directory.
 set -euo pipefail
@@ -11,12 +11,13 @@ if [ ! -f build/bench/CMakeCache.txt ]; then
   cmake --preset bench >/dev/null
 fi
 if [ "${1:-}" = "--quick" ]; then
-  cmake --build build/bench -j "$jobs" --target adrc_bench_firmware_m4f adrc_bench_firmware_m0plus adrc_bench_table
+  cmake --build build/bench -j "$jobs" --target adrc_bench_firmware_m4f adrc_bench_firmware_m0plus \
+    adrc_bench_firmware_m3 adrc_bench_firmware_m7 adrc_bench_firmware_m33 adrc_bench_firmware_rv32 adrc_bench_table
   ctest --test-dir build/bench -R '^bench_(firmware_.*|table)$' -FS bench_results --output-on-failure >/dev/null
 else
   cmake --build build/bench -j "$jobs"
   ctest --test-dir build/bench --output-on-failure >/dev/null
 fi
-grep -h '^BENCH ' build/bench/bench/results/m4f.txt build/bench/bench/results/m0plus.txt
+grep -h '^BENCH ' build/bench/bench/results/{m4f,m0plus,m3,m7,m33,rv32}.txt
 echo
 cat build/bench/benchmarks.md

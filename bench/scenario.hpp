@@ -84,19 +84,20 @@ class Plant {
 // ---- Configuration as shipped: limits on, rate limit off ---------------------
 // (at the scenario's h unless the fast-rate row gives its own)
 
-template <int N>
-[[nodiscard]] Status configure(Adrc<float, N>& c, double sample_period_s = kSamplePeriod_s) {
+// T is float or double (the double rows run on cores with a double FPU).
+template <typename T, int N>
+[[nodiscard]] Status configure(Adrc<T, N>& c, double sample_period_s = kSamplePeriod_s) {
   const OrderScenario& s = scenario<N>();
-  const auto lim = static_cast<float>(s.u_limit);
-  return c.configure(s.design, sample_period_s, OutputLimits<float>{-lim, lim});
+  const auto lim = static_cast<T>(s.u_limit);
+  return c.configure(s.design, sample_period_s, OutputLimits<T>{-lim, lim});
 }
 
-template <int N>
-[[nodiscard]] Status configure(Pidf<float, N>& c, double sample_period_s = kSamplePeriod_s) {
+template <typename T, int N>
+[[nodiscard]] Status configure(Pidf<T, N>& c, double sample_period_s = kSamplePeriod_s) {
   const OrderScenario& s = scenario<N>();
-  const auto lim = static_cast<float>(s.u_limit);
-  PidfOptions<float> options;
-  options.limits = OutputLimits<float>{-lim, lim};
+  const auto lim = static_cast<T>(s.u_limit);
+  PidfOptions<T> options;
+  options.limits = OutputLimits<T>{-lim, lim};
   return c.configure(s.design, sample_period_s, options);
 }
 
@@ -121,6 +122,13 @@ struct FloatSamples {
   using Sample = float;
   [[nodiscard]] static Sample from_value(float v, const Q15Scaling&) { return v; }
   [[nodiscard]] static float to_value(Sample s, const Q15Scaling&) { return s; }
+};
+
+/// Double controllers too (the plant stays in float).
+struct DoubleSamples {
+  using Sample = double;
+  [[nodiscard]] static Sample from_value(float v, const Q15Scaling&) { return static_cast<double>(v); }
+  [[nodiscard]] static float to_value(Sample s, const Q15Scaling&) { return static_cast<float>(s); }
 };
 
 /// Q15 controllers take raw Q15 of the full scales (y and r: Y, u: U),

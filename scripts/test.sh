@@ -2,7 +2,8 @@
 # Runs every test of the project: host (GoogleTest, GCC), host with Clang 14
 # under ASan+UBSan (preset host-sanitize, which is also the Clang build at
 # -Werror: the preset host-clang, the same without sanitizers, is not run
-# again), the firmware tests on QEMU for Cortex-M4F and Cortex-M0+,
+# again), the firmware tests on QEMU for Cortex-M4F, Cortex-M0+, Cortex-M3,
+# Cortex-M7, Cortex-M33 and RV32IMAC,
 # every public header through Clang for both cores
 # (scripts/clang-cross-headers.sh), the fuzz targets and static analysis
 # (scripts/extra-checks.sh), then builds and runs the benchmarks once.
@@ -12,7 +13,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/deps.sh
 
-presets=(host host-sanitize m4f m0plus)
+presets=(host host-sanitize m4f m0plus m3 m7 m33 rv32)
 summary=()
 status=0
 for preset in "${presets[@]}"; do
@@ -52,7 +53,7 @@ fi
 echo "=== benchmarks (workflow preset bench: docs/benchmarks.md) ==="
 start=$SECONDS
 if cmake --workflow --preset bench >build/test-bench.log 2>&1; then
-  grep -h '^BENCH ' build/bench/bench/results/m4f.txt build/bench/bench/results/m0plus.txt
+  grep -h '^BENCH ' build/bench/bench/results/{m4f,m0plus,m3,m7,m33,rv32}.txt
   summary+=("bench: ran, table in build/bench/benchmarks.md ($((SECONDS - start)) s)")
 else
   tail -30 build/test-bench.log

@@ -20,9 +20,12 @@ set(CMAKE_C_COMPILER "${ADRC_RISCV_GCC}")
 set(CMAKE_CXX_COMPILER "${ADRC_RISCV_GXX}")
 set(CMAKE_ASM_COMPILER "${ADRC_RISCV_GCC}")
 
-file(GLOB ADRC_RISCV_CXX_HEADERS LIST_DIRECTORIES true /usr/include/newlib/c++/12*)
-list(SORT ADRC_RISCV_CXX_HEADERS)
-list(POP_BACK ADRC_RISCV_CXX_HEADERS ADRC_RISCV_CXX_HEADERS)
+file(GLOB cxx_header_dirs LIST_DIRECTORIES true /usr/include/newlib/c++/12*)
+set(ADRC_RISCV_CXX_HEADERS "")
+if(cxx_header_dirs)
+  list(SORT cxx_header_dirs)
+  list(GET cxx_header_dirs -1 ADRC_RISCV_CXX_HEADERS)  # the newest 12.x
+endif()
 if(NOT EXISTS "${ADRC_RISCV_CXX_HEADERS}/array" OR
    NOT EXISTS "${ADRC_RISCV_CXX_HEADERS}/arm-none-eabi/thumb/v7/nofp/bits/c++config.h")
   message(FATAL_ERROR "toolchains/riscv64-unknown-elf.cmake: no libstdc++ 12 headers under "
@@ -39,7 +42,9 @@ set(ADRC_TARGET_COMMON_FLAGS
 set(CMAKE_C_FLAGS_INIT "${ADRC_CPU_FLAGS} --specs=picolibc.specs -ffunction-sections -fdata-sections")
 set(CMAKE_CXX_FLAGS_INIT "${ADRC_CPU_FLAGS} ${ADRC_RISCV_CXX_INCLUDES} ${ADRC_TARGET_COMMON_FLAGS}")
 set(CMAKE_ASM_FLAGS_INIT "${ADRC_CPU_FLAGS}")
-set(CMAKE_EXE_LINKER_FLAGS_INIT "${ADRC_CPU_FLAGS} --specs=picolibc.specs -Wl,--gc-sections -nostartfiles")
+# (CMake passes the C++ flags, with the specs, to the link as well.)
+# A RAM image has one RWX segment by design (boards/riscv_virt): no warning.
+set(CMAKE_EXE_LINKER_FLAGS_INIT "${ADRC_CPU_FLAGS} -Wl,--gc-sections -Wl,--no-warn-rwx-segments -nostartfiles")
 
 set(CMAKE_FIND_ROOT_PATH_MODE_PROGRAM NEVER)
 set(CMAKE_FIND_ROOT_PATH_MODE_LIBRARY ONLY)

@@ -5,13 +5,18 @@ if(NOT COMMAND adrc_add_firmware)
   message(STATUS "adrc: bench firmware skipped (needs boards/, a top-level build with toolchains/*.cmake)")
   return()
 endif()
-if(ADRC_TARGET_CORE STREQUAL "m4f")
-  set(board stm32f4)
-else()
-  set(board microbit)  # QEMU's Cortex-M0 with the RP2040's instruction set (ARMv6-M)
-endif()
+# The core's QEMU board (boards/CMakeLists.txt): for m0plus the microbit,
+# QEMU's Cortex-M0 with the RP2040's instruction set (ARMv6-M).
+get_property(board GLOBAL PROPERTY ADRC_QEMU_BOARD)
 
 set(steps adrc1_float adrc2_float pidf1_float pidf2_float adrc1_q15 adrc2_q15 pidf1_q15 pidf2_q15)
+# The double controllers where the FPU has double precision (Cortex-M7).
+if(ADRC_TARGET_CORE STREQUAL "m7")
+  set(bench_double 1)
+  list(APPEND steps adrc1_double adrc2_double pidf1_double pidf2_double)
+else()
+  set(bench_double 0)
+endif()
 list(JOIN steps "|" steps_arg)
 
 # One object file for both links, so that the sizes measured in the first
@@ -23,13 +28,14 @@ target_compile_options(adrc_bench_objects PRIVATE -fstack-usage)
 string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type)
 string(STRIP "${CMAKE_CXX_FLAGS_${build_type}}" opt_flags)
 target_compile_definitions(adrc_bench_objects PRIVATE ADRC_BENCH_CORE="${ADRC_TARGET_CORE}"
-  ADRC_BENCH_OPT_FLAGS="${opt_flags}")
+  ADRC_BENCH_OPT_FLAGS="${opt_flags}" ADRC_BENCH_DOUBLE=${bench_double})
 set(su ${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/adrc_bench_objects.dir/bench_firmware.cpp.su)
 
 # First link: footprints zero; step_footprint.cmake reads the sizes from it.
 adrc_add_firmware(adrc_bench_probe_${board} BOARD ${board}
   SOURCES $<TARGET_OBJECTS:adrc_bench_objects> step_footprint_placeholder.cpp)
 target_include_directories(adrc_bench_probe_${board} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(adrc_bench_probe_${board} PRIVATE ADRC_BENCH_DOUBLE=${bench_double})
 
 set(footprint_cpp ${CMAKE_CURRENT_BINARY_DIR}/step_footprint.cpp)
 set(footprint_args -DNM=${CMAKE_NM} -DOBJDUMP=${CMAKE_OBJDUMP} -DSU=${su} -DSTEPS=${steps_arg}
@@ -46,6 +52,7 @@ add_custom_command(OUTPUT ${footprint_cpp}
 adrc_add_firmware(adrc_bench_${board} BOARD ${board}
   SOURCES $<TARGET_OBJECTS:adrc_bench_objects> ${footprint_cpp})
 target_include_directories(adrc_bench_${board} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(adrc_bench_${board} PRIVATE ADRC_BENCH_DOUBLE=${bench_double})
 add_custom_command(TARGET adrc_bench_${board} POST_BUILD
   COMMAND ${CMAKE_COMMAND} -DMODE=check -DELF=$<TARGET_FILE:adrc_bench_${board}> ${footprint_args}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/step_footprint.cmake

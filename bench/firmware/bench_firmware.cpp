@@ -2,7 +2,7 @@
 // controller (ADRC and PIDF, order 1 and 2, float and Q15) on the core this
 // image is built for, under QEMU with -icount shift=0 (one instruction is one
 // nanosecond of virtual time, so SysTick, counting at the core clock, counts
-// instructions). Method (docs/benchmarks.md):
+// instructions; on RISC-V minstret counts them). Method (docs/benchmarks.md):
 //
 // - The scenario (bench/scenario.hpp) runs in closed loop with the plant
 //   simulated here, in chunks of kChunk ticks. Each chunk records r(k) and
@@ -14,24 +14,28 @@
 //   over the same data calling an empty function (one `bx lr`) is timed as
 //   well and subtracted. So insn_per_step counts the instructions executed
 //   inside adrc_bench_step_<ctrl>_<arith>() apart from one return.
-// - SysTick runs free (24 bits, no interrupt) at the core clock; its counts
-//   are converted to instructions (1e9 / counter Hz each).
+// - The counter is adrc/board/free_counter.hpp: SysTick running free (24
+//   bits, no interrupt) at the core clock, its counts converted to
+//   instructions (1e9 / core clock Hz each), or RISC-V's minstret.
+// - On cores with a double-precision FPU (ADRC_BENCH_DOUBLE: the M7) the
+//   double controllers are measured as well (arith=double).
 //
 // Prints one line per measurement:
-//   BENCH core=<m4f|m0plus> ctrl=<...> arith=<float|q15> insn_per_step=<x>
+//   BENCH core=<m4f|m0plus|m3|m7|m33|rv32> ctrl=<...> arith=<float|double|q15> insn_per_step=<x>
 //         state_bytes=<sizeof> code_bytes=<n> stack_bytes=<n>
 // (one line each), and exits through semihosting with 0 when every check passed.
 #include <cstdint>
 #include <cstring>
 
-#include "adrc/board/cortex_m.hpp"
+#include "adrc/board/core.hpp"
 #include "adrc/board/semihosting.hpp"
 #include "board.hpp"
+#include "adrc/board/free_counter.hpp"  // after board.hpp, whose clock it uses
 #include "scenario.hpp"
 #include "step_footprint.hpp"
 
 #ifndef ADRC_BENCH_CORE
-#error "ADRC_BENCH_CORE (m4f or m0plus) is defined by bench/firmware/CMakeLists.txt"
+#error "ADRC_BENCH_CORE (m4f, m0plus, ...) is defined by bench/firmware/CMakeLists.txt"
 #endif
 #ifndef ADRC_BENCH_OPT_FLAGS
 #define ADRC_BENCH_OPT_FLAGS "?"
@@ -54,6 +58,20 @@ extern "C" {
 [[gnu::noipa]] float adrc_bench_step_pidf2_float(void* c, float r, float y) {
   return static_cast<adrc::Pidf2f*>(c)->step(r, y);
 }
+#if ADRC_BENCH_DOUBLE
+[[gnu::noipa]] double adrc_bench_step_adrc1_double(void* c, double r, double y) {
+  return static_cast<adrc::Adrc1d*>(c)->step(r, y);
+}
+[[gnu::noipa]] double adrc_bench_step_adrc2_double(void* c, double r, double y) {
+  return static_cast<adrc::Adrc2d*>(c)->step(r, y);
+}
+[[gnu::noipa]] double adrc_bench_step_pidf1_double(void* c, double r, double y) {
+  return static_cast<adrc::Pidf1d*>(c)->step(r, y);
+}
+[[gnu::noipa]] double adrc_bench_step_pidf2_double(void* c, double r, double y) {
+  return static_cast<adrc::Pidf2d*>(c)->step(r, y);
+}
+#endif
 [[gnu::noipa]] std::int16_t adrc_bench_step_adrc1_q15(void* c, std::int16_t r, std::int16_t y) {
   return static_cast<adrc::Q15Adrc<1>*>(c)->step(Q15::from_raw(r), Q15::from_raw(y)).raw();
 }
@@ -67,57 +85,26 @@ extern "C" {
   return static_cast<adrc::Q15Pidf<2>*>(c)->step(Q15::from_raw(r), Q15::from_raw(y)).raw();
 }
 
-// The empty calls, with the step paths' signatures: a single `bx lr` each
+// The empty calls, with the step paths' signatures: a single return each
 // (written in assembly so that no compiler can add to it). What they return
 // is never used.
 float adrc_bench_empty_float(void* c, float r, float y);
+double adrc_bench_empty_double(void* c, double r, double y);
 std::int16_t adrc_bench_empty_q15(void* c, std::int16_t r, std::int16_t y);
 }
-
-asm(R"(
-  .pushsection .text.adrc_bench_empty,"ax",%progbits
-  .syntax unified
-  .thumb
-  .balign 4
-  .global adrc_bench_empty_float
-  .type adrc_bench_empty_float, %function
-  .thumb_func
-adrc_bench_empty_float:
-  bx lr
-  .size adrc_bench_empty_float, . - adrc_bench_empty_float
-  .global adrc_bench_empty_q15
-  .type adrc_bench_empty_q15, %function
-  .thumb_func
-adrc_bench_empty_q15:
-  bx lr
-  .size adrc_bench_empty_q15, . - adrc_bench_empty_q15
-  .popsection
-)");
+ADRC_BOARD_EMPTY_FUNCTION(adrc_bench_empty_float);
+ADRC_BOARD_EMPTY_FUNCTION(adrc_bench_empty_double);
+ADRC_BOARD_EMPTY_FUNCTION(adrc_bench_empty_q15);
 
 namespace {
 
 namespace sh = adrc::board::semihosting;
+using adrc::bench::DoubleSamples;
 using adrc::bench::FloatSamples;
 using adrc::bench::OrderScenario;
 using adrc::bench::Q15Samples;
 
-// ---- The counter: SysTick free-running at the core clock, no interrupt --------
-namespace counter {
-using adrc::board::cortex_m::reg;
-namespace cm = adrc::board::cortex_m;
-constexpr std::uint32_t kMask = cm::kSysTickMaxReload;  // 24-bit down-counter, period 2^24
-
-void start() {
-  reg(cm::kSysTickCsr) = 0U;
-  reg(cm::kSysTickRvr) = kMask;
-  reg(cm::kSysTickCvr) = 0U;
-  reg(cm::kSysTickCsr) = cm::kSysTickClkSourceCpu | cm::kSysTickEnable;
-  // QEMU's SysTick reads 0 until its first reload.
-  while (reg(cm::kSysTickCvr) == 0U) {
-  }
-}
-inline std::uint32_t read() { return reg(cm::kSysTickCvr); }
-}  // namespace counter
+namespace counter = adrc::board::free_counter;
 
 // bench/profile.py builds this image with fewer ticks (ADRC_BENCH_MAX_TICKS,
 // a multiple of kChunk) and one replay (ADRC_BENCH_REPEATS) to trace it.
@@ -130,7 +117,7 @@ inline std::uint32_t read() { return reg(cm::kSysTickCvr); }
 constexpr int kChunk = 250;                   // ticks recorded, then replayed and timed
 constexpr int kRepeats = ADRC_BENCH_REPEATS;  // timed replays per chunk
 constexpr int kMaxTicks = ADRC_BENCH_MAX_TICKS;
-constexpr double kInstructionsPerCount = 1e9 / static_cast<double>(adrc::board::kCounterHz);
+constexpr double kInstructionsPerCount = counter::kInstructionsPerCount;
 
 template <typename S>
 using StepFn = S (*)(void*, S, S);
@@ -147,8 +134,7 @@ template <typename S>
 [[gnu::noipa]] std::uint32_t time_calls(StepFn<S> fn, void* ctrl, const S* r, const S* y, int n) {
   const std::uint32_t start = counter::read();
   for (int k = 0; k < n; ++k) g_sink<S> = fn(ctrl, r[k], y[k]);
-  const std::uint32_t stop = counter::read();
-  return (start - stop) & counter::kMask;
+  return counter::elapsed(start, counter::read());
 }
 
 int g_failures = 0;
@@ -274,11 +260,15 @@ int main() {
   counter::start();
   sh::write("adrc benchmark firmware, core " ADRC_BENCH_CORE ", board ");
   sh::write(adrc::board::kBoardName);
-  sh::write(", counter ");
-  sh::write_uint(adrc::board::kCounterHz);
+#if defined(__riscv)
+  sh::write(", counter minstret = 1 instruction per count; gcc " __VERSION__ " " ADRC_BENCH_OPT_FLAGS "\n");
+#else
+  sh::write(", counter SysTick at ");
+  sh::write_uint(adrc::board::kCoreClockHz);
   sh::write(" Hz = ");
   write_fixed(kInstructionsPerCount, 4);
   sh::write(" instructions per count under -icount shift=0; gcc " __VERSION__ " " ADRC_BENCH_OPT_FLAGS "\n");
+#endif
 
   run<adrc::Adrc1f, FloatSamples, 1>("adrc1", "float", "adrc1_float", adrc_bench_step_adrc1_float,
                                      adrc_bench_empty_float);
@@ -288,6 +278,16 @@ int main() {
                                      adrc_bench_empty_float);
   run<adrc::Pidf2f, FloatSamples, 2>("pidf2", "float", "pidf2_float", adrc_bench_step_pidf2_float,
                                      adrc_bench_empty_float);
+#if ADRC_BENCH_DOUBLE
+  run<adrc::Adrc1d, DoubleSamples, 1>("adrc1", "double", "adrc1_double", adrc_bench_step_adrc1_double,
+                                      adrc_bench_empty_double);
+  run<adrc::Adrc2d, DoubleSamples, 2>("adrc2", "double", "adrc2_double", adrc_bench_step_adrc2_double,
+                                      adrc_bench_empty_double);
+  run<adrc::Pidf1d, DoubleSamples, 1>("pidf1", "double", "pidf1_double", adrc_bench_step_pidf1_double,
+                                      adrc_bench_empty_double);
+  run<adrc::Pidf2d, DoubleSamples, 2>("pidf2", "double", "pidf2_double", adrc_bench_step_pidf2_double,
+                                      adrc_bench_empty_double);
+#endif
   run<adrc::Q15Adrc<1>, Q15Samples, 1>("adrc1", "q15", "adrc1_q15", adrc_bench_step_adrc1_q15,
                                        adrc_bench_empty_q15);
   run<adrc::Q15Adrc<2>, Q15Samples, 2>("adrc2", "q15", "adrc2_q15", adrc_bench_step_adrc2_q15,

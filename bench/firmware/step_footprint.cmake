@@ -9,7 +9,8 @@
 #   code_bytes  = sum of the symbol sizes (nm -S) of all functions reached;
 #   stack_bytes = deepest stack along the calls: a function's own frame from
 #                 the -fstack-usage files (.su) where it has one, else from
-#                 its disassembly (push, vpush and sub sp, all counted: an
+#                 its disassembly (push, vpush and sub sp; RISC-V addi sp,
+#                 sp, -n; all counted: an
 #                 upper bound for library routines such as libgcc's), plus
 #                 the deepest of its callees.
 # generate: writes OUT (the table kStepFootprints) and, with DISASM_DIR,
@@ -47,7 +48,10 @@ foreach(su IN LISTS su_files)
   endif()
   file(STRINGS "${su}" su_lines)
   foreach(line IN LISTS su_lines)
+    # The name alone, or (riscv64-unknown-elf-gcc) a signature "float name(void*, ...)".
     if(line MATCHES "^[^:]*:[0-9]+:[0-9]+:([A-Za-z_][A-Za-z0-9_]*)\t([0-9]+)\t")
+      set(su_frame_${CMAKE_MATCH_1} "${CMAKE_MATCH_2}")
+    elseif(line MATCHES "^[^:]*:[0-9]+:[0-9]+:[^\t(]* ([A-Za-z_][A-Za-z0-9_]*)\\([^\t]*\t([0-9]+)\t")
       set(su_frame_${CMAKE_MATCH_1} "${CMAKE_MATCH_2}")
     endif()
   endforeach()
@@ -77,6 +81,11 @@ function(analyse fn)
       if(NOT CMAKE_MATCH_3 STREQUAL fn AND DEFINED sym_size_${CMAKE_MATCH_3})
         list(APPEND callees "${CMAKE_MATCH_3}")
       endif()
+    elseif(code MATCHES "\t(j|jal|beq|bne|blt|bge|bltu|bgeu|beqz|bnez|blez|bgez|bltz|bgtz|bgt|ble|bgtu|bleu)\t([a-z0-9]+,)*[0-9a-f]+ <([^>+]+)")
+      # RISC-V: jal / j (calls and tail calls) and the conditional branches.
+      if(NOT CMAKE_MATCH_3 STREQUAL fn AND DEFINED sym_size_${CMAKE_MATCH_3})
+        list(APPEND callees "${CMAKE_MATCH_3}")
+      endif()
     endif()
     if(code MATCHES "\t(push|stmdb)(\\.w)?\t(sp!, )?\\{([^}]*)\\}")
       string(REPLACE "," ";" regs "${CMAKE_MATCH_4}")
@@ -95,6 +104,8 @@ function(analyse fn)
       math(EXPR pushed "${pushed} + ${width} * (${last} - ${first} + 1)")
     elseif(code MATCHES "\tsub(w|\\.w)?\tsp, (sp, )?#([0-9]+)")
       math(EXPR pushed "${pushed} + ${CMAKE_MATCH_3}")
+    elseif(code MATCHES "\tadd(i)?\tsp,sp,-([0-9]+)")  # RISC-V (objdump writes addi as add)
+      math(EXPR pushed "${pushed} + ${CMAKE_MATCH_2}")
     endif()
   endforeach()
   list(REMOVE_DUPLICATES callees)

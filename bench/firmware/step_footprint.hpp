@@ -8,6 +8,10 @@
 
 #include <cstdint>
 
+#ifndef ADRC_BENCH_DOUBLE
+#error "ADRC_BENCH_DOUBLE (0 or 1) is defined by bench/firmware/CMakeLists.txt"
+#endif
+
 namespace adrc::bench {
 
 struct StepFootprint {
@@ -16,7 +20,8 @@ struct StepFootprint {
   std::uint32_t stack_bytes;  ///< deepest stack along those calls (.su, else disassembly)
 };
 
-inline constexpr int kStepPaths = 8;
+/// 8 (float and Q15), 12 with the double paths (ADRC_BENCH_DOUBLE).
+inline constexpr int kStepPaths = ADRC_BENCH_DOUBLE ? 12 : 8;
 extern const StepFootprint kStepFootprints[kStepPaths];
 
 }  // namespace adrc::bench

@@ -1,13 +1,14 @@
 // bench/host/bench_table.cpp: the Markdown table of the benchmark results.
 //
-//   adrc_bench_table <out.md> <m4f.txt> <m0plus.txt> <host.json>
+//   adrc_bench_table <out.md> <host.json> <core>=<core.txt>...
 //
-// m4f.txt, m0plus.txt: the QEMU output of the benchmark firmware as kept by
-// bench/run_qemu.cmake (its BENCH lines and header); host.json: Google
-// Benchmark's JSON output of adrc_bench_host (optional: without it the host
-// section says so). Writes out.md and prints it.
-// Compares with the targets of the benchmark issue; asserts nothing (the
-// benchmark is not a test): exits 1 only when an input is missing or malformed.
+// <core>.txt: the QEMU output of the benchmark firmware of one core (m4f,
+// m0plus, m3, m7, m33, rv32) as kept by bench/run_qemu.cmake (its BENCH lines
+// and header); host.json: Google Benchmark's JSON output of adrc_bench_host
+// (optional: without it the host section says so). Writes out.md and prints it.
+// Compares with the targets of the benchmark issue (M4F and M0+); asserts
+// nothing (the benchmark is not a test): exits 1 only when an input is
+// missing or malformed.
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -16,6 +17,7 @@
 #include <regex>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -37,7 +39,25 @@ struct FirmwareRun {
 };
 
 const char* const kControllers[] = {"adrc1", "adrc2", "pidf1", "pidf2"};
-const char* const kAriths[] = {"q15", "float"};
+const char* const kAriths[] = {"q15", "float", "double"};
+
+/// How the table names a core, and the QEMU machine it ran on.
+struct CoreName {
+  const char* core;
+  const char* name;
+  const char* machine;
+};
+constexpr CoreName kCoreNames[] = {
+    {"m4f", "Cortex-M4F", "netduinoplus2"}, {"m0plus", "Cortex-M0+", "microbit (Cortex-M0)"},
+    {"m3", "Cortex-M3", "mps2-an385"},      {"m7", "Cortex-M7", "mps2-an500"},
+    {"m33", "Cortex-M33", "mps2-an505"},    {"rv32", "RV32IMAC", "riscv32 virt"},
+};
+const CoreName* core_name(const std::string& core) {
+  for (const auto& c : kCoreNames) {
+    if (core == c.core) return &c;
+  }
+  return nullptr;
+}
 
 std::optional<FirmwareRun> read_firmware(const std::string& path, const std::string& core) {
   std::ifstream in(path);
@@ -45,7 +65,7 @@ std::optional<FirmwareRun> read_firmware(const std::string& path, const std::str
   FirmwareRun run;
   const std::regex bench(
       "^BENCH core=" + core +
-      " ctrl=(adrc1|adrc2|pidf1|pidf2) arith=(float|q15) insn_per_step=([0-9]+(\\.[0-9]+)?) "
+      " ctrl=(adrc1|adrc2|pidf1|pidf2) arith=(float|double|q15) insn_per_step=([0-9]+(\\.[0-9]+)?) "
       "state_bytes=([0-9]+) code_bytes=([0-9]+) stack_bytes=([0-9]+)$");
   const std::regex fast(
       "^BENCH core=" + core +
@@ -76,7 +96,7 @@ std::optional<double> insn_target(const std::string& core, const std::string& ct
     if (arith == "q15") return order1 ? 30.0 : 45.0;
     return order1 ? 24.0 : 32.0;
   }
-  if (arith == "q15") return order1 ? 80.0 : 130.0;
+  if (core == "m0plus" && arith == "q15") return order1 ? 80.0 : 130.0;
   return std::nullopt;
 }
 
@@ -97,30 +117,41 @@ std::string verdict(double value, std::optional<double> target, int& met, int& t
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 5) {
-    std::cerr << "usage: adrc_bench_table <out.md> <m4f.txt> <m0plus.txt> <host.json>\n";
+  if (argc < 4) {
+    std::cerr << "usage: adrc_bench_table <out.md> <host.json> <core>=<core.txt>...\n";
     return 1;
   }
-  const auto m4f = read_firmware(argv[2], "m4f");
-  const auto m0 = read_firmware(argv[3], "m0plus");
-  if (!m4f || !m0) {
-    std::cerr << "adrc_bench_table: a firmware result is missing (run the bench_firmware_* tests first)\n";
-    return 1;
+  std::vector<std::pair<std::string, FirmwareRun>> runs;
+  for (int i = 3; i < argc; ++i) {
+    const std::string arg = argv[i];
+    const auto eq = arg.find('=');
+    const std::string core = arg.substr(0, eq);
+    if (eq == std::string::npos || core_name(core) == nullptr) {
+      std::cerr << "adrc_bench_table: '" << arg << "' is not <core>=<file> with a known core\n";
+      return 1;
+    }
+    const auto run = read_firmware(arg.substr(eq + 1), core);
+    if (!run) {
+      std::cerr << "adrc_bench_table: no result for " << core << " (run the bench_firmware_* tests first)\n";
+      return 1;
+    }
+    const std::size_t expected = core == "m7" ? 12U : 8U;
+    if (run->lines.size() != expected || !run->fast) {
+      std::cerr << "adrc_bench_table: " << core << ": expected " << expected
+                << " BENCH lines and the fast-rate line, got " << run->lines.size()
+                << (run->fast ? " and it" : " without it") << "\n";
+      return 1;
+    }
+    runs.emplace_back(core, *run);
   }
-  std::ifstream host_in(argv[4]);
+  const char* const host_path = argv[2];
+  std::ifstream host_in(host_path);
   nlohmann::json host;
   if (host_in) {
     try {
       host_in >> host;
     } catch (const std::exception& e) {
-      std::cerr << "adrc_bench_table: " << argv[4] << ": " << e.what() << "\n";
-      return 1;
-    }
-  }
-  for (const auto* run : {&*m4f, &*m0}) {
-    if (run->lines.size() != 8 || !run->fast) {
-      std::cerr << "adrc_bench_table: expected 8 BENCH lines and the fast-rate line per core, got "
-                << run->lines.size() << (run->fast ? " and it" : " without it") << "\n";
+      std::cerr << "adrc_bench_table: " << host_path << ": " << e.what() << "\n";
       return 1;
     }
   }
@@ -128,66 +159,70 @@ int main(int argc, char** argv) {
   std::ostringstream md;
   md << "# Benchmark results\n\n"
      << "Written by `cmake --workflow --preset bench` (test `bench_table`, `bench/host/bench_table.cpp`);\n"
-     << "method and analysis in `docs/benchmarks.md`.\n\n"
-     << "- Cortex-M4F: " << m4f->header << "\n"
-     << "- Cortex-M0+: " << m0->header << "\n"
-     << "- " << (m4f->qemu.empty() ? "QEMU version not recorded" : m4f->qemu) << ", `-icount shift=0,sleep=off`\n\n";
+     << "method and analysis in `docs/benchmarks.md`.\n\n";
+  for (const auto& [core, run] : runs) md << "- " << core_name(core)->name << ": " << run.header << "\n";
+  md << "- " << (runs.front().second.qemu.empty() ? "QEMU version not recorded" : runs.front().second.qemu)
+     << ", `-icount shift=0,sleep=off`\n\n";
 
   md << "## Instructions per step()\n\n"
      << "Closed-loop scenario of `bench/scenario.hpp`, limits on, rate limit off, input checks on;\n"
      << "instructions executed inside the step function minus an empty call (QEMU counts\n"
-     << "instructions, not cycles). Cortex-M0+ code runs on QEMU's Cortex-M0 (`microbit`).\n\n"
-     << "| controller | arith | Cortex-M4F | target | Cortex-M0+ | target |\n"
-     << "| --- | --- | ---: | --- | ---: | --- |\n";
+     << "instructions, not cycles; SysTick under `-icount shift=0` on the Cortex-M cores, minstret on\n"
+     << "RV32). Cortex-M0+ code runs on QEMU's Cortex-M0 (`microbit`). double: only where the FPU\n"
+     << "has double precision (Cortex-M7).\n\n"
+     << "| core (QEMU machine) | controller | arith | instructions per step | target |\n"
+     << "| --- | --- | --- | ---: | --- |\n";
   int met = 0;
   int total = 0;
-  for (const char* arith : kAriths) {
-    for (const char* ctrl : kControllers) {
-      const std::string key = std::string(ctrl) + "/" + arith;
-      const Measurement& a = m4f->lines.at(key);
-      const Measurement& b = m0->lines.at(key);
-      md << "| " << ctrl << " | " << arith << " | " << fixed(a.insn_per_step, 2) << " | "
-         << verdict(a.insn_per_step, insn_target("m4f", ctrl, arith), met, total) << " | "
-         << fixed(b.insn_per_step, 2) << " | " << verdict(b.insn_per_step, insn_target("m0plus", ctrl, arith), met, total)
-         << " |\n";
+  for (const auto& [core, run] : runs) {
+    const CoreName* name = core_name(core);
+    for (const char* arith : kAriths) {
+      for (const char* ctrl : kControllers) {
+        const auto it = run.lines.find(std::string(ctrl) + "/" + arith);
+        if (it == run.lines.end()) continue;
+        md << "| " << name->name << " (" << name->machine << ") | " << ctrl << " | " << arith << " | "
+           << fixed(it->second.insn_per_step, 2) << " | "
+           << verdict(it->second.insn_per_step, insn_target(core, ctrl, arith), met, total) << " |\n";
+      }
     }
   }
-  md << "\nInstruction targets met: " << met << " of " << total << ".\n\n";
+  md << "\nInstruction targets met: " << met << " of " << total << " (targets exist for the Cortex-M4F and the\n"
+     << "Cortex-M0+ only).\n\n";
   md << "The order-2 Q15 ADRC at h = 0.1 ms (the same scenario for as many seconds; its design sets\n"
-     << "`fraction_bits`, so the step takes the wide observer of `docs/fixed-point.md`): "
-     << fixed(m4f->fast->insn_per_step, 2) << " instructions per step on the Cortex-M4F, "
-     << fixed(m0->fast->insn_per_step, 2) << " on the Cortex-M0+ (at h = 1 ms: "
-     << fixed(m4f->lines.at("adrc2/q15").insn_per_step, 2) << " and " << fixed(m0->lines.at("adrc2/q15").insn_per_step, 2)
-     << ").\n\n";
+     << "`fraction_bits`, so the step takes the wide observer of `docs/fixed-point.md`), against h = 1 ms:\n\n"
+     << "| core | adrc2 q15, h = 0.1 ms | adrc2 q15, h = 1 ms |\n| --- | ---: | ---: |\n";
+  for (const auto& [core, run] : runs) {
+    md << "| " << core_name(core)->name << " | " << fixed(run.fast->insn_per_step, 2) << " | "
+       << fixed(run.lines.at("adrc2/q15").insn_per_step, 2) << " |\n";
+  }
 
-  md << "## Memory\n\n"
+  md << "\n## Memory\n\n"
      << "state: `sizeof` the controller (state, coefficients, limits); code: symbol sizes of the\n"
      << "step function and everything it calls (libgcc included); stack: deepest frame sum along\n"
      << "those calls (`-fstack-usage`, libgcc from its disassembly).\n\n"
-     << "| controller | arith | state bytes | RAM target | code bytes M4F | code bytes M0+ | stack bytes M4F | stack bytes M0+ |\n"
-     << "| --- | --- | ---: | --- | ---: | ---: | ---: | ---: |\n";
+     << "| core | controller | arith | state bytes | RAM target | code bytes | stack bytes |\n"
+     << "| --- | --- | --- | ---: | --- | ---: | ---: |\n";
   int ram_met = 0;
   int ram_total = 0;
-  for (const char* arith : kAriths) {
-    for (const char* ctrl : kControllers) {
-      const std::string key = std::string(ctrl) + "/" + arith;
-      const Measurement& a = m4f->lines.at(key);
-      const Measurement& b = m0->lines.at(key);
-      std::optional<double> ram;
-      if (std::string(arith) == "q15") ram = std::string(ctrl).back() == '1' ? 32.0 : 48.0;
-      const std::string state = a.state_bytes == b.state_bytes
-                                    ? std::to_string(a.state_bytes)
-                                    : std::to_string(a.state_bytes) + " / " + std::to_string(b.state_bytes);
-      md << "| " << ctrl << " | " << arith << " | " << state << " | "
-         << (ram ? verdict(static_cast<double>(a.state_bytes), ram, ram_met, ram_total) : std::string("-")) << " | "
-         << a.code_bytes << " | " << b.code_bytes << " | " << a.stack_bytes << " | " << b.stack_bytes << " |\n";
+  for (const auto& [core, run] : runs) {
+    for (const char* arith : kAriths) {
+      for (const char* ctrl : kControllers) {
+        const auto it = run.lines.find(std::string(ctrl) + "/" + arith);
+        if (it == run.lines.end()) continue;
+        const Measurement& m = it->second;
+        std::optional<double> ram;
+        if (std::string(arith) == "q15") ram = std::string(ctrl).back() == '1' ? 32.0 : 48.0;
+        md << "| " << core_name(core)->name << " | " << ctrl << " | " << arith << " | " << m.state_bytes << " | "
+           << (ram ? verdict(static_cast<double>(m.state_bytes), ram, ram_met, ram_total) : std::string("-"))
+           << " | " << m.code_bytes << " | " << m.stack_bytes << " |\n";
+      }
     }
   }
   md << "\nRAM targets met: " << ram_met << " of " << ram_total << ".\n\n";
 
   md << "## Host throughput (Google Benchmark)\n\n";
   if (!host.contains("context")) {
-    md << "Not run (no " << argv[4] << ").\n";
+    md << "Not run (no " << host_path << ").\n";
     std::ofstream out(argv[1]);
     out << md.str();
     std::cout << md.str();

@@ -120,12 +120,19 @@ configure_file(demo.sh.in ${CMAKE_BINARY_DIR}/boards/demo.sh @ONLY
 # sums and products spill to the stack (80 to 112 bytes), its float steps
 # call libgcc's soft-float routines (32 bytes more), and the exact PIDs' wide
 # filter coefficients call __aeabi_lmul (measured numbers: docs/reliability.md).
-if(ADRC_TARGET_CORE STREQUAL "m4f")
+# Issue 19's cores, from the same measurements: Cortex-M7 112 (the order-2
+# Q15 ADRC at 112 in the call graph, 84 measured), Cortex-M33 128 (116 in
+# the call graph), Cortex-M3 160 (soft-float like the M0+: order-2 PIDF 120
+# in the call graph, 152 measured with libgcc), RV32IMAC 192 (soft-float:
+# order-2 PIDF 160 in the call graph, 188 measured with libgcc).
+if(ADRC_TARGET_CORE STREQUAL "m4f" OR ADRC_TARGET_CORE STREQUAL "m7")
   set(adrc_stack_bound 112)
-elseif(ADRC_TARGET_CORE STREQUAL "m0plus")
-  set(adrc_stack_bound 160)
+elseif(ADRC_TARGET_CORE STREQUAL "m33")
+  set(adrc_stack_bound 128)
+elseif(ADRC_TARGET_CORE STREQUAL "rv32")
+  set(adrc_stack_bound 192)
 else()
-  set(adrc_stack_bound 256)
+  set(adrc_stack_bound 160)
 endif()
 set(stack_test stack_usage_target_test_${qemu_board})
 adrc_add_firmware(${stack_test} BOARD ${qemu_board} SOURCES stack_usage_target_test.cpp)

@@ -94,7 +94,7 @@ void run_ticks() {
   const TickStats stats = g_loop.stats();
   sh::write("tick loop: ");
   sh::write_uint(stats.ticks);
-  sh::write(" ticks at 1 kHz from SysTick, period ");
+  sh::write(" ticks at 1 kHz from the tick interrupt, period ");
   sh::write_uint(kConfig.period_counts);
   sh::write(" counts\n");
   report("  min  ", stats.min_counts);

@@ -57,16 +57,13 @@ void adrc_machine_timer_handler() noexcept;  // mtimer.cpp
 // the registers the handler uses (all caller-saved ones, as it calls out) and
 // returns with mret; mtvec needs 4-byte alignment (direct mode).
 [[gnu::interrupt("machine"), gnu::aligned(4)]] void adrc_trap_handler() {
-  std::uint32_t cause;
-  asm volatile("csrr %0, mcause" : "=r"(cause));
+  const std::uint32_t cause = adrc::board::riscv::read_mcause();
   if (cause == (adrc::board::riscv::kMcauseInterrupt | adrc::board::riscv::kMcauseMachineTimer)) {
     adrc_machine_timer_handler();
     return;
   }
-  std::uint32_t epc;
-  std::uint32_t tval;
-  asm volatile("csrr %0, mepc" : "=r"(epc));
-  asm volatile("csrr %0, mtval" : "=r"(tval));
+  const std::uint32_t epc = adrc::board::riscv::read_mepc();
+  const std::uint32_t tval = adrc::board::riscv::read_mtval();
   if ((cause & adrc::board::riscv::kMcauseInterrupt) != 0U) {
     sh::write("\nFAULT: unexpected interrupt ");
     sh::write_uint(cause & ~adrc::board::riscv::kMcauseInterrupt);
@@ -112,7 +109,10 @@ asm(R"(
 _start:
   la sp, __stack_top
   la t0, adrc_trap_handler
+  .option push
+  .option arch, +zicsr
   csrw mtvec, t0
+  .option pop
   j adrc_riscv_reset
   .size _start, . - _start
   .popsection
