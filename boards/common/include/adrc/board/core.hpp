@@ -50,9 +50,6 @@ inline void execute_undefined_instruction() {
 #endif
 }
 
-/// What the fault report prints first, for the test that expects it.
-inline constexpr const char* kFaultReportPrefix = "FAULT: ";
-
 /// The tick interrupt's handler as a plain function (no trap entry or
 /// exception stacking): SysTick_Handler on Cortex-M, the machine-timer
 /// handler that the RISC-V trap handler calls.
