@@ -41,7 +41,8 @@ fi
 
 echo "=== extra checks (fuzzing, clang-tidy, cppcheck: docs/reliability.md) ==="
 start=$SECONDS
-if bash scripts/extra-checks.sh; then
+# 30 s per fuzz target here (the CI budget; 60 s by default in extra-checks.sh).
+if ADRC_FUZZ_SECONDS="${ADRC_FUZZ_SECONDS:-30}" bash scripts/extra-checks.sh; then
   summary+=("extra checks: ok ($((SECONDS - start)) s)")
 else
   summary+=("extra checks: FAILED ($((SECONDS - start)) s)")

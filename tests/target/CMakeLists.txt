@@ -80,7 +80,11 @@ foreach(board IN LISTS build_only_boards)
 endforeach()
 include(ExternalProject)
 find_program(ADRC_HOST_CXX NAMES c++ g++ clang++ REQUIRED)
-set(host_tools_dir ${CMAKE_CURRENT_BINARY_DIR}/host)
+# The cross presets share one build of it (CMakePresets.json sets the
+# directory under build/): it is the same host program for every core.
+set(ADRC_TARGET_HOST_TOOLS_DIR "${CMAKE_CURRENT_BINARY_DIR}/host" CACHE PATH
+  "Build directory of the target tests' host tools (closed_loop_check)")
+set(host_tools_dir ${ADRC_TARGET_HOST_TOOLS_DIR})
 ExternalProject_Add(adrc_target_host_tools
   SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/host
   BINARY_DIR ${host_tools_dir}
