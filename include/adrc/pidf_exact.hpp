@@ -388,6 +388,13 @@ class PidfExact : public internal::FloatController<PidfExact<T, Order>, T> {
     if (this->accept_applied(u_applied)) v_ += u_applied - before;
   }
   [[nodiscard]] constexpr T filtered_measurement() const { return yf0_.value; }
+  /// The filter's second state yf' (order 2; 0 for order 1).
+  [[nodiscard]] constexpr T filtered_derivative() const {
+    if constexpr (Order == 2) return yf1_.value;
+    return T(0);
+  }
+  /// The reference of the last tick.
+  [[nodiscard]] constexpr T last_reference() const { return r_last_; }
   [[nodiscard]] constexpr T integral() const { return integral_.value; }
 
  private:
