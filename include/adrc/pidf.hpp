@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <type_traits>
 
+#include "adrc/anti_windup.hpp"
 #include "adrc/discretization.hpp"
 #include "adrc/internal/float_controller.hpp"
 #include "adrc/limits.hpp"
@@ -22,12 +23,6 @@
 #include "adrc/tuning.hpp"
 
 namespace adrc {
-
-/// What the integrator does when the command is limited.
-enum class AntiWindup : std::uint8_t {
-  kTracking,  ///< the integrator tracks the applied command: I += u_applied - u
-  kNone,      ///< no protection (for comparisons only)
-};
 
 /// How the reference enters (order 1 only offers kExact).
 enum class ReferencePath : std::uint8_t {
@@ -40,6 +35,10 @@ template <typename T>
 struct PidfOptions {
   OutputLimits<T> limits{};
   AntiWindup anti_windup = AntiWindup::kTracking;
+  /// kTracking's time Tt, seconds, >= h; 0: the default, adrc_tracking_time_s()
+  /// from an ADRC design (the PIDF then saturates like the ADRC),
+  /// default_tracking_time_s() from raw gains.
+  double tracking_time_s = 0.0;
   ReferencePath reference_path = ReferencePath::kSetpointWeight;
   ReferencePathGains reference_gains{};  ///< used with ReferencePath::kExact
 };
@@ -134,6 +133,8 @@ struct PidfCoefficients {
   T kdr_tf = T(0);
   ReferencePath reference_path = ReferencePath::kSetpointWeight;
   AntiWindup anti_windup = AntiWindup::kTracking;
+  T track = T(1);              ///< kTracking: h / Tt, the share of u_applied - u the integrator takes per tick
+  T tracking_time_s = T(0);    ///< Tt as configured (0: the default, re-derived by re-tuning)
   T sample_period_s = T(0);
   TickLimits<T> limits{};
 };
@@ -173,9 +174,18 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
         !(internal::is_finite(options.reference_gains.kpr) && internal::is_finite(options.reference_gains.kdr))) {
       status = Status::kInvalidGain;
     }
+    // The default is never shorter than h (at wo h > 2 the ADRC's own would be).
+    const double tt = options.tracking_time_s == 0.0 ? internal::cmax(default_tracking_time_s(gains, Order), sample_period_s)
+                                                      : options.tracking_time_s;
+    if (status == Status::kOk && !(internal::is_finite(options.tracking_time_s) && options.tracking_time_s >= 0.0 &&
+                                   (tt == 0.0 || tt >= sample_period_s))) {
+      status = Status::kInvalidTrackingTime;
+    }
     out.status = status;
     if (status != Status::kOk) return out;
     out.coefficients = coefficients_for(gains, sample_period_s, options);
+    out.coefficients.track = tt == 0.0 ? T(1) : static_cast<T>(sample_period_s / tt);
+    out.coefficients.tracking_time_s = static_cast<T>(options.tracking_time_s);
     out.coefficients.limits = lim.coefficients;
     if (!fits(out.coefficients)) out.status = Status::kCoefficientOverflow;
     return out;
@@ -189,7 +199,11 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
     out.status = validate_for_order(design, sample_period_s, Order);
     if (out.status != Status::kOk) return out;
     if (options.reference_path == ReferencePath::kExact) options.reference_gains = exact_reference_path(design);
-    return Pidf::design(pidf_equivalent(design), sample_period_s, options);
+    Designed<Coefficients> set = Pidf::design(
+        pidf_equivalent(design), sample_period_s,
+        with_tracking_time(options, internal::cmax(adrc_tracking_time_s(design), sample_period_s)));
+    set.coefficients.tracking_time_s = static_cast<T>(options.tracking_time_s);  // 0 stays "the default"
+    return set;
   }
 
   /// From raw gains: design() + configure(set). On an error nothing changes.
@@ -276,17 +290,26 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
     c.kdr_tf = kdr_tf_;
     c.reference_path = exact_reference_ ? ReferencePath::kExact : ReferencePath::kSetpointWeight;
     c.anti_windup = anti_windup_;
+    c.track = track_;
+    c.tracking_time_s = tracking_time_s_;
     c.sample_period_s = this->sample_period_s();
     c.limits = this->tick_limits();
     return c;
   }
 
  private:
+  /// options with tracking_time_s set to `tt` where it is 0 (the default).
+  static constexpr PidfOptions<T> with_tracking_time(PidfOptions<T> options, double tt) {
+    if (options.tracking_time_s == 0.0) options.tracking_time_s = tt;
+    return options;
+  }
+
   /// The options of the configuration in force (re-tuning keeps them).
   [[nodiscard]] constexpr PidfOptions<T> options_in_force() const {
     PidfOptions<T> options;
     options.limits = this->limits();
     options.anti_windup = anti_windup_;
+    options.tracking_time_s = static_cast<double>(tracking_time_s_);
     options.reference_path = exact_reference_ ? ReferencePath::kExact : ReferencePath::kSetpointWeight;
     return options;
   }
@@ -361,6 +384,7 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
       fast_.blk.integral = {target - proportional(r, error) + derivative() - di, T(0)};
       this->set_resuming(false);
     }
+    const internal::Compensated<T> before_di = fast_.blk.integral;
     add_to_integral(di);
     T u = proportional(r, error) + fast_.blk.integral.value - derivative();
     if constexpr (kFeedForward) u += u_ff;
@@ -374,7 +398,11 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
       return this->hold();
     }
     const T u_lim = this->limit_command(u);
-    if (anti_windup_ == AntiWindup::kTracking) add_to_integral(u_lim - u);
+    if (anti_windup_ == AntiWindup::kTracking) {
+      add_to_integral(track_ * (u_lim - u));
+    } else if (anti_windup_ == AntiWindup::kClamping && ((u_lim < u && di > T(0)) || (u_lim > u && di < T(0)))) {
+      fast_.blk.integral = before_di;  // this tick's integration would push the command further into the limit
+    }
     return u_lim;
   }
 
@@ -384,7 +412,9 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
   /// anti-windup the integrator follows it.
   constexpr void set_applied_command(T u_applied) {
     const T before = out_.u_applied;
-    if (this->accept_applied(u_applied) && anti_windup_ == AntiWindup::kTracking) add_to_integral(u_applied - before);
+    if (this->accept_applied(u_applied) && anti_windup_ == AntiWindup::kTracking) {
+      add_to_integral(track_ * (u_applied - before));
+    }
   }
 
   // Manual mode (Base::set_manual, set_automatic): step() applies the manual
@@ -459,6 +489,8 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
     kdr_ = c.kdr;
     kdr_tf_ = c.kdr_tf;
     anti_windup_ = c.anti_windup;
+    track_ = c.track;
+    tracking_time_s_ = c.tracking_time_s;
     exact_reference_ = Order == 1 && c.reference_path == ReferencePath::kExact;
   }  // the gate follows exact_reference_ in install_output() or configure()
 
@@ -559,6 +591,8 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
   T kdr_ = T(0);
   T kdr_tf_ = T(0);    // kdr / Tf
   AntiWindup anti_windup_ = AntiWindup::kTracking;
+  T track_ = T(1);            // kTracking: h / Tt
+  T tracking_time_s_ = T(0);  // Tt as configured (0: the default)
   bool exact_reference_ = false;
 };
 

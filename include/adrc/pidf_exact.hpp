@@ -19,6 +19,7 @@
 
 #include <array>
 
+#include "adrc/anti_windup.hpp"
 #include "adrc/internal/float_controller.hpp"
 #include "adrc/limits.hpp"
 #include "adrc/mode.hpp"
@@ -223,6 +224,9 @@ struct PidfExactCoefficients {
   T preset_i = T(0);  ///< c1 / b0
   T dc = T(1);        ///< DC gain of the observer's y estimate: yf = x1 / dc, yf' = x2 / dc
   T inv_dc = T(1);
+  AntiWindup anti_windup = AntiWindup::kTracking;
+  T feed_scale = T(1);        ///< kTracking: adrc_tracking_time_s / Tt, on the limits' correction of the feed
+  T tracking_time_s = T(0);   ///< Tt as configured (0: the ADRC's own)
   T sample_period_s = T(0);
   TickLimits<T> limits{};
 };
@@ -244,14 +248,24 @@ class PidfExact : public internal::FloatController<PidfExact<T, Order>, T> {
 
   /// Designs the coefficient set for sample period h and the limits, in
   /// double (constexpr). Status as configure() would return it.
+  /// anti_windup: kTracking (the default) tracks like the ADRC, with its
+  /// own time unless tracking_time_s (>= h) sets another; kClamping and
+  /// kNone feed the unlimited command back instead (docs/controllers.md).
   [[nodiscard]] static constexpr Designed<Coefficients> design(const AdrcDesign& design, double sample_period_s,
-                                                               const OutputLimits<T>& limits = {}) {
+                                                               const OutputLimits<T>& limits = {},
+                                                               AntiWindup anti_windup = AntiWindup::kTracking,
+                                                               double tracking_time_s = 0.0) {
     Designed<Coefficients> out;
     out.status = validate_for_order(design, sample_period_s, Order);
     if (out.status != Status::kOk) return out;
     const Designed<TickLimits<T>> lim = design_tick_limits(limits, sample_period_s);
     out.status = lim.status;
     if (out.status != Status::kOk) return out;
+    if (!(internal::is_finite(tracking_time_s) && tracking_time_s >= 0.0 &&
+          (tracking_time_s == 0.0 || tracking_time_s >= sample_period_s))) {
+      out.status = Status::kInvalidTrackingTime;
+      return out;
+    }
     const ExactDiscretePid<Order> e = exact_discrete_pid<Order>(design, sample_period_s);
     if (!fits(e, sample_period_s)) {
       out.status = Status::kCoefficientOverflow;
@@ -272,6 +286,9 @@ class PidfExact : public internal::FloatController<PidfExact<T, Order>, T> {
     c.preset_i = static_cast<T>(e.c[0] / e.b0);
     c.dc = static_cast<T>(e.dc);
     c.inv_dc = static_cast<T>(1.0 / e.dc);
+    c.anti_windup = anti_windup;
+    c.feed_scale = tracking_time_s == 0.0 ? T(1) : static_cast<T>(adrc_tracking_time_s(design) / tracking_time_s);
+    c.tracking_time_s = static_cast<T>(tracking_time_s);
     c.sample_period_s = static_cast<T>(sample_period_s);
     c.limits = lim.coefficients;
     return out;
@@ -279,8 +296,10 @@ class PidfExact : public internal::FloatController<PidfExact<T, Order>, T> {
 
   /// design() + configure(set). On an error nothing changes.
   [[nodiscard]] constexpr Status configure(const AdrcDesign& design, double sample_period_s,
-                                           const OutputLimits<T>& limits = {}) {
-    return configure(PidfExact::design(design, sample_period_s, limits));
+                                           const OutputLimits<T>& limits = {},
+                                           AntiWindup anti_windup = AntiWindup::kTracking,
+                                           double tracking_time_s = 0.0) {
+    return configure(PidfExact::design(design, sample_period_s, limits, anti_windup, tracking_time_s));
   }
 
   /// Installs a coefficient set and resets the state. On an error (the set's
@@ -322,7 +341,8 @@ class PidfExact : public internal::FloatController<PidfExact<T, Order>, T> {
   /// Changes the design at run time, bumpless as apply(); the limits and the
   /// mode are kept. On an error nothing changes.
   [[nodiscard]] constexpr Status retune(const AdrcDesign& design, double sample_period_s) {
-    return apply(PidfExact::design(design, sample_period_s, this->limits()));
+    return apply(PidfExact::design(design, sample_period_s, this->limits(), c_.anti_windup,
+                                   static_cast<double>(c_.tracking_time_s)));
   }
 
   /// The coefficient set in force.
@@ -351,8 +371,11 @@ class PidfExact : public internal::FloatController<PidfExact<T, Order>, T> {
           yf1_, ((c_.af[1][0] * g + c_.af[1][1] * yf1_.value) + c_.bf_residual[1] * y) + c_.gf[1] * v_);
     }
     yf0_ = internal::compensated_add(yf0_, d0);
-    integral_ = internal::compensated_add(integral_, c_.gi * v_ - c_.ki_h * yf0_.value);
+    const internal::Compensated<T> before_di = integral_;
+    const T di = c_.gi * v_ - c_.ki_h * yf0_.value;
+    integral_ = internal::compensated_add(integral_, di);
     T fb = feedback();
+    bool resumed = false;
     if (this->resuming()) {
       // The first automatic tick after manual mode (or a held command): the
       // integrator is preset so that the command continues from the applied
@@ -362,6 +385,7 @@ class PidfExact : public internal::FloatController<PidfExact<T, Order>, T> {
       integral_ = {integral_.value + (target - (c_.kr * r + fb)), T(0)};
       fb = feedback();
       this->set_resuming(false);
+      resumed = true;
     }
     T u = c_.kr * r + fb;
     if constexpr (kFeedForward) u += u_ff;
@@ -376,7 +400,13 @@ class PidfExact : public internal::FloatController<PidfExact<T, Order>, T> {
     // u_a - u_ff - fb, formed as kr r + (u_a - u) so that it is kr r to the
     // last bit while no limit acts (not a difference of two commands, which
     // would round at the command's magnitude).
-    v_ = c_.kr * r + (u_a - u);
+    v_ = c_.kr * r;
+    if (c_.anti_windup == AntiWindup::kTracking) {
+      v_ += c_.feed_scale * (u_a - u);
+    } else if (c_.anti_windup == AntiWindup::kClamping && !resumed &&
+               ((u_a < u && di > T(0)) || (u_a > u && di < T(0)))) {
+      integral_ = before_di;  // this tick's integration would push the command further into the limit
+    }
     return u_a;
   }
 
@@ -385,7 +415,9 @@ class PidfExact : public internal::FloatController<PidfExact<T, Order>, T> {
   /// The command really applied last tick (external limit).
   constexpr void set_applied_command(T u_applied) {
     const T before = out_.u_applied;
-    if (this->accept_applied(u_applied)) v_ += u_applied - before;
+    if (this->accept_applied(u_applied) && c_.anti_windup == AntiWindup::kTracking) {
+      v_ += c_.feed_scale * (u_applied - before);
+    }
   }
   [[nodiscard]] constexpr T filtered_measurement() const { return yf0_.value; }
   /// The filter's second state yf' (order 2; 0 for order 1).

@@ -106,7 +106,7 @@ template <int Order>
 constexpr Status check_coefficients(const Q15PidfCoefficients<Order>& c) {
   const bool ok = coefficient_in_format(c.fb) && coefficient_in_format(c.a01) && coefficient_in_format(c.a11m1) &&
                   coefficient_in_format(c.b1) && coefficient_in_format(c.kih) && coefficient_in_format(c.kpb) &&
-                  coefficient_in_format(c.kp) && coefficient_in_format(c.kv);
+                  coefficient_in_format(c.kp) && coefficient_in_format(c.kv) && coefficient_in_format(c.track);
   if (!ok) return Status::kQ15CoefficientOverflow;
   if (c.command_exp > 13) return Status::kQ15StateOverflow;
   return limits_in_format(c.limits, kStateFracBits - c.command_exp) ? Status::kOk : Status::kInvalidLimits;
@@ -587,6 +587,7 @@ class Q15Pidf {
     const std::int64_t di = mul_exact(k_[kKih], error + e_prev_);
     e_prev_ = error;
     std::int64_t integral_sum = integral_;
+    const bool resumed = resume_;
     if (resume_) {  // first automatic tick: continue from the manual command (u_ff included)
       integral_sum = static_cast<std::int64_t>(u_applied_) - p - di - to_command(u_ff.raw());
       resume_ = false;
@@ -594,8 +595,13 @@ class Q15Pidf {
     integral_sum += di;
     const std::int64_t u = p + integral_sum + to_command(u_ff.raw());
     u_applied_ = internal::limit_command_wide(u, u_applied_, limits_);
-    // Tracking: the integrator absorbs exactly what the limits removed.
-    if (tracking_) integral_sum += u_applied_ - u;
+    if (anti_windup_ == AntiWindup::kTracking) {
+      // Tracking: the integrator absorbs h / Tt of what the limits removed.
+      integral_sum += mul_exact(track_, static_cast<std::int64_t>(u_applied_) - u);
+    } else if (anti_windup_ == AntiWindup::kClamping && !resumed &&
+               ((u_applied_ < u && di > 0) || (u_applied_ > u && di < 0))) {
+      integral_sum -= di;  // this tick's integration would push the command further into the limit
+    }
     integral_ = saturate_integral(integral_sum, sat);
     saturated_ = saturated_ || sat;
     return applied_command();
@@ -605,8 +611,9 @@ class Q15Pidf {
   /// the integrator follows it.
   constexpr void set_applied_command(Q15 u) {
     const std::int32_t applied = to_command(u.raw());
-    if (tracking_) {
-      integral_ = saturate_integral(integral_ + applied - u_applied_, saturated_);
+    if (anti_windup_ == AntiWindup::kTracking) {
+      integral_ = saturate_integral(integral_ + mul_exact(track_, static_cast<std::int64_t>(applied) - u_applied_),
+                                    saturated_);
     }
     u_applied_ = applied;
   }
@@ -633,7 +640,8 @@ class Q15Pidf {
     k_.unpack(c, kSlots);
     if constexpr (Order == 2) c.sigma_exp = sigma_exp_;
     c.command_exp = command_exp_;
-    c.tracking = tracking_;
+    c.anti_windup = anti_windup_;
+    c.track = track_;
     c.limits = limits_;
     return c;
   }
@@ -671,7 +679,8 @@ class Q15Pidf {
     k_.pack(c, kSlots);
     if constexpr (Order == 2) sigma_exp_ = c.sigma_exp;
     command_exp_ = c.command_exp;
-    tracking_ = c.tracking;
+    anti_windup_ = c.anti_windup;
+    track_ = c.track;
     limits_ = c.limits;
   }
   /// The filter in error form, e = y - yf.
@@ -713,7 +722,8 @@ class Q15Pidf {
   std::int16_t r_last_ = 0;
   std::uint8_t command_exp_ = 0;
   std::uint8_t sigma_exp_ = 0;  // order 2
-  bool tracking_ = true;
+  AntiWindup anti_windup_ = AntiWindup::kTracking;
+  Coefficient track_{16384, 14};  // kTracking: h / Tt
   bool resume_ = false;
   Mode mode_ = Mode::kAutomatic;
   bool saturated_ = false;

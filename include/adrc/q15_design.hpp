@@ -234,7 +234,8 @@ struct Q15PidfCoefficients {
   Coefficient kv{};     ///< kd sigma Y / (U 2^command_exp) (order 2)
   std::uint8_t sigma_exp = 0;
   std::uint8_t command_exp = 0;  ///< 0 .. 13
-  bool tracking = true;  ///< anti-windup by tracking the applied command
+  AntiWindup anti_windup = AntiWindup::kTracking;
+  Coefficient track{16384, 14};  ///< kTracking: h / Tt, the share of u_applied - u the integrator takes per tick
   Q15Limits limits{};
 };
 
@@ -243,7 +244,8 @@ struct Q15PidfCoefficients {
 template <int Order>
 [[nodiscard]] constexpr Q15Design<Q15PidfCoefficients<Order>> design_q15_pidf(
     const PidfGains& gains, double sample_period_s, const Q15Scaling& scaling,
-    const OutputLimits<double>& limits = {}, AntiWindup anti_windup = AntiWindup::kTracking) {
+    const OutputLimits<double>& limits = {}, AntiWindup anti_windup = AntiWindup::kTracking,
+    double tracking_time_s = 0.0) {
   Q15Design<Q15PidfCoefficients<Order>> out;
   Status st = validate(gains, Order);
   if (st == Status::kOk && (!internal::is_finite(sample_period_s) || sample_period_s <= 0.0)) {
@@ -254,7 +256,14 @@ template <int Order>
   const double h = sample_period_s;
   const double yu = scaling.y_full_scale / scaling.u_full_scale;
   auto& c = out.coefficients;
-  c.tracking = anti_windup == AntiWindup::kTracking;
+  c.anti_windup = anti_windup;
+  // kTracking's time: tracking_time_s, or the default of PidfOptions (float Pidf: the same rule).
+  const double tt = tracking_time_s == 0.0 ? internal::cmax(default_tracking_time_s(gains, Order), h) : tracking_time_s;
+  if (!(internal::is_finite(tracking_time_s) && tracking_time_s >= 0.0 && (tt == 0.0 || tt >= h))) {
+    out.status = Status::kInvalidTrackingTime;
+    return out;
+  }
+  c.track = internal::checked_coefficient(tt == 0.0 ? 1.0 : h / tt, st);
   // The command format sets the resolution of the command terms; their
   // range is not its concern (every sum is formed in 64 bits, the
   // integrator is 64 bits wide, the only 32-bit value in it is the limited
@@ -296,14 +305,18 @@ template <int Order>
 template <int Order>
 [[nodiscard]] constexpr Q15Design<Q15PidfCoefficients<Order>> design_q15_pidf(
     const AdrcDesign& design, double sample_period_s, const Q15Scaling& scaling,
-    const OutputLimits<double>& limits = {}, AntiWindup anti_windup = AntiWindup::kTracking) {
+    const OutputLimits<double>& limits = {}, AntiWindup anti_windup = AntiWindup::kTracking,
+    double tracking_time_s = 0.0) {
   Status st = validate_for_order(design, sample_period_s, Order);
   if (st != Status::kOk) {
     Q15Design<Q15PidfCoefficients<Order>> out;
     out.status = st;
     return out;
   }
-  auto out = design_q15_pidf<Order>(pidf_equivalent(design), sample_period_s, scaling, limits, anti_windup);
+  // kTracking by default with the ADRC's own tracking time (as the float Pidf).
+  auto out = design_q15_pidf<Order>(pidf_equivalent(design), sample_period_s, scaling, limits, anti_windup,
+                                    tracking_time_s == 0.0 ? internal::cmax(adrc_tracking_time_s(design), sample_period_s)
+                                                           : tracking_time_s);
   // An ADRC design's floor is its wo h (h / Tf stands in for it with raw gains
   // only); the floor is the raw function's last check, the coefficients are made.
   if (out.status == Status::kOk || out.status == Status::kQ15SampleRateTooHigh) {

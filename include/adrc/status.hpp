@@ -41,6 +41,7 @@ enum class [[nodiscard]] Status : std::uint8_t {
   kInvalidCounterFrequency, ///< a counter frequency of 0 Hz
   kTickPeriodMismatch,      ///< the tick period differs from the controllers' sample period
   kQ15SampleRateTooHigh,    ///< wo*h below the Q15 floor (1e-3): the formats cannot hold 2 LSB of y there
+  kInvalidTrackingTime,     ///< an anti-windup tracking time NaN, negative, or shorter than the sample period
 };
 
 /// What a design function returns: its status and, when the status is kOk,
@@ -84,6 +85,7 @@ struct Designed {
     case Status::kTickPeriodTooLong: return "tick period too long (two periods must fit in the counter's range)";
     case Status::kInvalidCounterFrequency: return "invalid counter frequency (must be > 0 Hz)";
     case Status::kTickPeriodMismatch: return "tick period differs from the controllers' sample period h";
+    case Status::kInvalidTrackingTime: return "invalid anti-windup tracking time (must be finite and at least the sample period h; 0 for the default)";
     case Status::kQ15SampleRateTooHigh: return "wo*h below 1e-3 (h/Tf below 2e-3 for raw PIDF gains): Q15 cannot hold 2 LSB of y there (use float, or a longer sample period)";
   }
   return "unknown status";

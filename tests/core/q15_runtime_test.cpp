@@ -154,7 +154,7 @@ template <int N>
 bool same(const adrc::Q15PidfCoefficients<N>& a, const adrc::Q15PidfCoefficients<N>& b) {
   return same(a.fb, b.fb) && same(a.a01, b.a01) && same(a.a11m1, b.a11m1) && same(a.b1, b.b1) &&
          same(a.kih, b.kih) && same(a.kpb, b.kpb) && same(a.kp, b.kp) && same(a.kv, b.kv) &&
-         a.sigma_exp == b.sigma_exp && a.command_exp == b.command_exp && a.tracking == b.tracking &&
+         a.sigma_exp == b.sigma_exp && a.command_exp == b.command_exp && a.anti_windup == b.anti_windup && a.track.mantissa == b.track.mantissa && a.track.shift == b.track.shift &&
          same(a.limits, b.limits);
 }
 

@@ -458,7 +458,7 @@ void pidf_paths() {
   }
   // The integrator without tracking winds up to its 64-bit range.
   d = base;
-  d.coefficients.tracking = false;
+  d.coefficients.anti_windup = adrc::AntiWindup::kNone;
   d.coefficients.kih = kHuge;
   EXPECT_TRUE(saturates(c, d, kPlusOne, kMinusOne, kZero, 20)) << "integrator";
   EXPECT_EQ(c.integral(), std::int64_t{1} << adrc::Q15Pidf<N>::kIntegralBits);

@@ -126,7 +126,7 @@ void run(FuzzedDataProvider& in) {
   {
     PidfOptions<float> o;
     o.limits = fuzz_limits<float>(in);
-    o.anti_windup = in.ConsumeBool() ? adrc::AntiWindup::kNone : adrc::AntiWindup::kTracking;
+    o.anti_windup = static_cast<adrc::AntiWindup>(in.ConsumeIntegralInRange<int>(0, 2));  // kTracking, kClamping, kNone
     o.reference_path = in.ConsumeIntegralInRange<int>(0, 3) == 3 ? ReferencePath::kExact : ReferencePath::kSetpointWeight;
     const Snapshot<Ctrl> before(c);
     Status s = Status::kOk;

@@ -28,7 +28,7 @@ using namespace adrc::fuzz;
 template <int N>
 Made<adrc::Q15PidfCoefficients<N>> fuzz_q15_design(FuzzedDataProvider& in) {
   const int kind = in.ConsumeIntegralInRange<int>(0, 3);
-  const auto anti_windup = in.ConsumeBool() ? adrc::AntiWindup::kTracking : adrc::AntiWindup::kNone;
+  const auto anti_windup = static_cast<adrc::AntiWindup>(in.ConsumeIntegralInRange<int>(0, 2));  // kTracking, kClamping, kNone
   if (kind == 3) {  // made directly: in the documented formats, or one rule broken
     const Broken broken = fuzz_broken(in);
     Made<adrc::Q15PidfCoefficients<N>> made;
@@ -44,7 +44,8 @@ Made<adrc::Q15PidfCoefficients<N>> fuzz_q15_design(FuzzedDataProvider& in) {
     c.kv = fuzz_raw_coefficient(in);
     c.sigma_exp = in.ConsumeIntegral<std::uint8_t>();
     c.command_exp = in.ConsumeIntegralInRange<std::uint8_t>(0, 13);
-    c.tracking = anti_windup == adrc::AntiWindup::kTracking;
+    c.anti_windup = anti_windup;
+    c.track = fuzz_raw_coefficient(in);
     c.limits = fuzz_raw_limits(in, adrc::kStateFracBits - c.command_exp);
     Coefficient* all[] = {&c.fb, &c.a01, &c.a11m1, &c.b1, &c.kih, &c.kpb, &c.kp, &c.kv};
     break_coefficient(in, broken, *all[in.ConsumeIntegralInRange<std::size_t>(0, 7)]);

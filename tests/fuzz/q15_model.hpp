@@ -81,13 +81,13 @@ struct Adrc {
   i64 x1 = 0, x2 = 0, w = 0, ua = 0, um = 0;  // state format; w scaled by 2^-tau_exp
   i64 f1 = 0, f2 = 0;  // order 2: x1 and x2 below one state unit, in units of 2^-16 (0 .. 65535)
   i64 r_last = 0;
-  bool manual = false, saturated = false;
+  bool manual = false, saturated = false, resume = false;
 
   void configure(const Q15AdrcCoefficients<Order>& k) {
     c = k;
     x1 = x2 = w = ua = um = r_last = 0;
     f1 = f2 = 0;
-    manual = saturated = false;
+    manual = saturated = resume = false;
   }
   i64 out() const { return sat16(static_cast<i64>(round_div(ua, kF - 15))); }
   /// c tau: the same mantissa, shift - tau_exp.
@@ -123,8 +123,16 @@ struct Adrc {
     return command(r, u_ff);
   }
   /// u = kr (r - x1) (- kv x2) + tau w + u_ff, exact, saturated once, limited.
+  /// The first automatic tick after manual mode presets w (rounded, ties up)
+  /// so that the command equals the applied one.
   i64 command(i64 r, i64 u_ff) {
     const i64 ff = u_ff * (i64{1} << (kF - 15));
+    if (resume) {
+      const i128 rest = static_cast<i128>(ua) - ff - command_without_w(r);
+      const i128 half = c.tau_exp > 0 ? pow2(c.tau_exp - 1) : 0;
+      w = store32(floor_div(rest + half, c.tau_exp), saturated);
+      resume = false;
+    }
     const i128 u = command_without_w(r) + static_cast<i128>(w) * pow2(c.tau_exp) + ff;
     ua = limit(sat32(u), ua, c.limits);
     um = ua - ff;
@@ -166,6 +174,7 @@ struct Adrc {
   }
   void set_manual(i64 u) {
     manual = true;
+    resume = true;
     ua = clamp(u * (i64{1} << (kF - 15)), c.limits);
     um = ua;
   }
@@ -238,25 +247,35 @@ struct Pidf {
     const i128 di = prod(c.kih, static_cast<i128>(error) + e_prev);
     e_prev = error;
     i128 integ = integral;
-    if (resume) {  // continue from the manual command
-      integ = ua - p - di;
+    const bool resumed = resume;
+    if (resume) {  // continue from the manual command (u_ff included)
+      integ = ua - p - di - to_command(u_ff);
       resume = false;
     }
     integ += di;
     const i128 u = p + integ + to_command(u_ff);
     const i64 u_lim = limit(sat32(u), ua, c.limits);
-    if (c.tracking) integ += u_lim - u;
+    if (c.anti_windup == adrc::AntiWindup::kTracking) {
+      integ += prod(c.track, static_cast<i128>(u_lim) - u);
+    } else if (c.anti_windup == adrc::AntiWindup::kClamping && !resumed &&
+               ((u_lim < u && di > 0) || (u_lim > u && di < 0))) {
+      integ -= di;
+    }
     integral = store_wide(integ, kIntegralBits, saturated);
     ua = u_lim;
     return out();
   }
   void set_applied_command(i64 u) {
     const i64 a = to_command(u);
-    if (c.tracking) integral = store_wide(static_cast<i128>(integral) + a - ua, kIntegralBits, saturated);
+    if (c.anti_windup == adrc::AntiWindup::kTracking) {
+      integral = store_wide(static_cast<i128>(integral) + prod(c.track, static_cast<i128>(a) - ua), kIntegralBits,
+                            saturated);
+    }
     ua = a;
   }
   void set_manual(i64 u) {
     manual = true;
+    resume = true;
     ua = clamp(to_command(u), c.limits);
   }
   /// Bumpless: the command terms move to the new command format, and the
@@ -286,12 +305,12 @@ struct PidfExact {
   Q15PidfExactCoefficients<Order> c{};
   i64 yf[2] = {0, 0};
   i64 integral = 0, v = 0, ua = 0;
-  bool manual = false, saturated = false;
+  bool manual = false, saturated = false, resume = false;
 
   void configure(const Q15PidfExactCoefficients<Order>& k) {
     c = k;
     yf[0] = yf[1] = integral = v = ua = 0;
-    manual = saturated = false;
+    manual = saturated = resume = false;
   }
   int lsb_shift() const { return kF - 15 - c.command_exp; }
   i64 out() const { return sat16(static_cast<i64>(round_div(ua, lsb_shift()))); }
@@ -320,9 +339,14 @@ struct PidfExact {
     yf[0] = next[0];
     yf[1] = next[1];
     integral = store32(integral + prod(c.gi, v) - prod(c.ki_h, yf[0]), saturated);
-    const i128 fb = feedback();
     const i64 ff = to_command(u_ff);
-    const i128 u = prod(c.kr, r * (i64{1} << (kF - 15))) + fb + ff;
+    const i128 reference = prod(c.kr, r * (i64{1} << (kF - 15)));
+    if (resume) {  // the first automatic tick after manual mode continues from the applied command
+      integral = store32(static_cast<i128>(integral) + (ua - ff) - (reference + feedback()), saturated);
+      resume = false;
+    }
+    const i128 fb = feedback();
+    const i128 u = reference + fb + ff;
     ua = limit(sat32(u), ua, c.limits);
     v = store_wide(ua - ff - fb, kFeedBits, saturated);
     return out();
@@ -334,6 +358,7 @@ struct PidfExact {
   }
   void set_manual(i64 u) {
     manual = true;
+    resume = true;
     ua = clamp(to_command(u), c.limits);
   }
 };

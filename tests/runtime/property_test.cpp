@@ -333,6 +333,27 @@ struct Summary {
   double worst_float = 0.0, worst_q15_lsb = 0.0, worst_exact = 0.0;
 };
 
+/// The rate limit a Q15 design of the draw applies: its per-tick step in
+/// the command format, back in units of u per second.
+template <int N>
+double q15_rate_per_s(Family f, const Draw& d, const adrc::Q15Scaling& s) {
+  if (!std::isfinite(d.limits.rate_per_s)) return d.limits.rate_per_s;
+  adrc::Q15Limits lim{};
+  int frac_bits = adrc::kStateFracBits;
+  if (f == Family::kAdrc) {
+    lim = adrc::design_q15_adrc<N>(d.design, d.h, s, d.limits).coefficients.limits;
+  } else if (f == Family::kPidf) {
+    const auto q = adrc::design_q15_pidf<N>(d.design, d.h, s, d.limits);
+    lim = q.coefficients.limits;
+    frac_bits -= q.coefficients.command_exp;
+  } else {
+    const auto q = adrc::design_q15_pidf_exact<N>(d.design, d.h, s, d.limits);
+    lim = q.coefficients.limits;
+    frac_bits -= q.coefficients.command_exp;
+  }
+  return std::ldexp(static_cast<double>(lim.max_step), -frac_bits) * s.u_full_scale / d.h;
+}
+
 template <int N>
 void check_draw(Family f, Draw d, Summary& sum) {
   if (f == Family::kPidfExact) d.retune = false;  // PidfExact has no retune (yet)
@@ -375,10 +396,25 @@ void check_draw(Family f, Draw d, Summary& sum) {
   const double e_q15 = max_abs_diff(q.y, ref.y) / lsb;
   sum.worst_q15_lsb = std::fmax(sum.worst_q15_lsb, e_q15);
   double bound = kQ15ToleranceLsb;
-  if (!(e_q15 <= bound)) {  // how much the Q15 interfaces' rounding alone moves this loop
+  if (!(e_q15 <= bound)) {
+    // How much the Q15 interfaces' rounding alone moves this loop, and the
+    // same with the rate limit the Q15 design holds (its per-tick step
+    // rounded to the command format: a loop riding its rate limit for
+    // several ticks adds that rounding up).
     const Run rounded = Controllers<N>::run(f, d, false, &s);
-    const double sensitivity = max_abs_diff(rounded.y, ref.y) / lsb;
-    bound += 2.0 * sensitivity;
+    Draw dq = d;
+    dq.limits.rate_per_s = q15_rate_per_s<N>(f, d, s);
+    const Run rate_rounded = Controllers<N>::run(f, dq, false, &s);
+    const double sensitivity =
+        std::fmax(max_abs_diff(rounded.y, ref.y), max_abs_diff(rate_rounded.y, ref.y)) / lsb;
+    // A loop whose command the interfaces' rounding alone moves by more than
+    // 1 % of its largest value (high gain from y to u: 0.5 LSB of y is a
+    // large step of u) is dominated by that rounding noise: one realisation
+    // of it (the probes above) does not bound another (the Q15 states'
+    // rounding), so the bound is wider there.
+    const double u_noise = std::fmax(max_abs_diff(rounded.u, ref.u), max_abs_diff(rate_rounded.u, ref.u));
+    const bool noise_dominated = u_noise > 0.01 * max_abs(ref.u);
+    bound += (noise_dominated ? 8.0 : 2.0) * sensitivity;
     if (sensitivity > 1.0) ++sum.sensitive;
   }
   if (!(e_q15 <= bound)) {

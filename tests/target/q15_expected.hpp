@@ -8,6 +8,6 @@
 #include <cstdint>
 
 namespace adrc::q15_scenarios {
-inline constexpr std::array<std::uint32_t, 7> kExpectedHashes = {0x6fa818e1, 0x7f97fdd3, 0x2cce3169, 0x2c118243,
+inline constexpr std::array<std::uint32_t, 7> kExpectedHashes = {0x6fa818e1, 0x7f97fdd3, 0x115ed5d0, 0x22c3f6ac,
                                                                  0x61e9a0a3, 0x4ad3d8d2, 0x68f20db0};
 }  // namespace adrc::q15_scenarios

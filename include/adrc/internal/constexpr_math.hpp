@@ -22,6 +22,7 @@ namespace adrc::internal {
 }
 
 [[nodiscard]] constexpr double cabs(double x) { return x < 0.0 ? -x : x; }
+[[nodiscard]] constexpr double cmax(double a, double b) { return a < b ? b : a; }
 
 /// 2^k exactly, for -1074 <= k <= 1023.
 [[nodiscard]] constexpr double pow2(int k) {
