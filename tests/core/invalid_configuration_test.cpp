@@ -55,6 +55,7 @@ struct Config {
   ReferencePath path = ReferencePath::kSetpointWeight;
   adrc::ReferencePathGains reference{};
   Q15Scaling scaling{2.0, 8.0};
+  double tracking_time_s = 0.0;  ///< the PIDFs' anti-windup tracking time (0: the default)
 };
 
 Config nominal(int order) {
@@ -221,6 +222,12 @@ const std::vector<Row>& table() {
          c.gains.b = 1e200;
        },
        0, {{kQ15Pidf, Status::kQ15StateOverflow}}},
+      {"G22", "anti-windup tracking time shorter than h (0.5 ms at h = 1 ms)", Kind::kDesign, kPidfs,
+       Status::kInvalidTrackingTime, [](Config& c, int) { c.tracking_time_s = 0.5e-3; }, 0, {}, false},  // retune keeps the time in force
+      {"G23", "anti-windup tracking time NaN", Kind::kGains, kPidfs, Status::kInvalidTrackingTime,
+       [](Config& c, int) { c.tracking_time_s = std::numeric_limits<double>::quiet_NaN(); }, 0, {}, false},
+      {"G24", "anti-windup tracking time negative", Kind::kGains, kPidfs, Status::kInvalidTrackingTime,
+       [](Config& c, int) { c.tracking_time_s = -1.0; }, 0, {}, false},
       // Q15 scaling and formats (q15_design.hpp, docs/fixed-point.md).
       {"S01", "Y 0", Kind::kScale, kQ15All, Status::kInvalidScale,
        [](Config& c, int) { c.scaling.y_full_scale = 0.0; }},
@@ -357,6 +364,7 @@ void check_pidf(const Row& row, const Config& cfg, Family f) {
   options.limits = limits_as<T>(cfg.limits);
   options.reference_path = cfg.path;
   options.reference_gains = cfg.reference;
+  options.tracking_time_s = cfg.tracking_time_s;
   const Status got = row.kind == Kind::kGains ? c.configure(cfg.gains, cfg.h, options)
                                               : c.configure(cfg.design, cfg.h, options);
   EXPECT_EQ(got, want) << "configure";
@@ -465,9 +473,11 @@ void check_q15_pidf(const Row& row, const Config& cfg, Family f) {
   if (row.kind == Kind::kMade) {
     design = made_design(row, start.coefficients);
   } else if (row.kind == Kind::kGains) {
-    design = adrc::design_q15_pidf<N>(cfg.gains, cfg.h, cfg.scaling, cfg.limits);
+    design = adrc::design_q15_pidf<N>(cfg.gains, cfg.h, cfg.scaling, cfg.limits, adrc::AntiWindup::kTracking,
+                                      cfg.tracking_time_s);
   } else {
-    design = adrc::design_q15_pidf<N>(cfg.design, cfg.h, cfg.scaling, cfg.limits);
+    design = adrc::design_q15_pidf<N>(cfg.design, cfg.h, cfg.scaling, cfg.limits, adrc::AntiWindup::kTracking,
+                                      cfg.tracking_time_s);
   }
   if (row.kind != Kind::kMade) {
     EXPECT_EQ(design.status, want) << "design_q15_pidf";
