@@ -244,6 +244,7 @@ class PidfExact : public internal::FloatController<PidfExact<T, Order>, T> {
   using Base::out_;
 
  public:
+  static constexpr int kOrder = Order;
   using Coefficients = PidfExactCoefficients<T, Order>;
 
   /// Designs the coefficient set for sample period h and the limits, in
@@ -471,5 +472,10 @@ template <typename T>
 using PidfExact1 = PidfExact<T, 1>;
 template <typename T>
 using PidfExact2 = PidfExact<T, 2>;
+// The naming rule of docs/architecture.md: family, order, arithmetic.
+using PidfExact1f = PidfExact<float, 1>;
+using PidfExact2f = PidfExact<float, 2>;
+using PidfExact1d = PidfExact<double, 1>;
+using PidfExact2d = PidfExact<double, 2>;
 
 }  // namespace adrc

@@ -222,6 +222,7 @@ class Q15Adrc {
   static_assert(Order == 1 || Order == 2, "ADRC order must be 1 or 2");
 
  public:
+  static constexpr int kOrder = Order;
   using Coefficients = Q15AdrcCoefficients<Order>;
 
   /// design_q15_adrc() for this order (constexpr), as the float controllers' design().
@@ -240,8 +241,8 @@ class Q15Adrc {
     x_ = {};
     frac_ = {};
     w_ = 0;
-    u_applied_ = 0;
-    u_model_ = 0;
+    u_applied_ = internal::clamp_command(0, limits_);  // inside the limits from the start, as the float controllers
+    u_model_ = u_applied_;
     r_last_ = 0;
     mode_ = Mode::kAutomatic;
     resume_ = false;
@@ -508,6 +509,7 @@ class Q15Pidf {
   static_assert(Order == 1 || Order == 2, "PIDF order must be 1 or 2");
 
  public:
+  static constexpr int kOrder = Order;
   using Coefficients = Q15PidfCoefficients<Order>;
 
   /// design_q15_pidf() for this order (constexpr), from an ADRC design or raw gains.
@@ -530,7 +532,7 @@ class Q15Pidf {
     load(design.coefficients);
     f_ = {};
     integral_ = e_prev_ = 0;
-    u_applied_ = 0;
+    u_applied_ = internal::clamp_command(0, limits_);  // inside the limits from the start
     r_last_ = 0;
     resume_ = false;
     mode_ = Mode::kAutomatic;
@@ -728,5 +730,11 @@ class Q15Pidf {
   Mode mode_ = Mode::kAutomatic;
   bool saturated_ = false;
 };
+
+// The naming rule of docs/architecture.md: family, order, arithmetic.
+using Adrc1q15 = Q15Adrc<1>;
+using Adrc2q15 = Q15Adrc<2>;
+using Pidf1q15 = Q15Pidf<1>;
+using Pidf2q15 = Q15Pidf<2>;
 
 }  // namespace adrc

@@ -133,6 +133,7 @@ class Q15PidfExact {
   static_assert(Order == 1 || Order == 2, "order must be 1 or 2");
 
  public:
+  static constexpr int kOrder = Order;
   using Coefficients = Q15PidfExactCoefficients<Order>;
 
   /// Takes a design from design_q15_pidf_exact() (or a set made by hand in
@@ -144,7 +145,8 @@ class Q15PidfExact {
     if (status != Status::kOk) return status;
     c_ = design.coefficients;
     yf_ = {};
-    integral_ = u_applied_ = 0;
+    integral_ = 0;
+    u_applied_ = internal::clamp_command(0, c_.limits);  // inside the limits from the start, as the float controllers
     v_ = 0;
     mode_ = Mode::kAutomatic;
     resume_ = false;
@@ -250,5 +252,8 @@ class Q15PidfExact {
   bool saturated_ = false;
   bool resume_ = false;  // set by set_manual(): the next automatic tick continues from u_applied
 };
+
+using PidfExact1q15 = Q15PidfExact<1>;  // the naming rule of docs/architecture.md
+using PidfExact2q15 = Q15PidfExact<2>;
 
 }  // namespace adrc

@@ -70,6 +70,17 @@ struct Floating {
   Ctrl c;
   double u_scale = 1.0;  // unused for floating point
   Status configure(const Case& k) { return c.configure(k.design, k.h); }
+  Status configure_limited(const Case& k, double lo, double hi) {
+    const adrc::OutputLimits<T> lim{static_cast<T>(lo), static_cast<T>(hi)};
+    if constexpr (std::is_same_v<Ctrl, adrc::Pidf<T, Ctrl::kOrder>>) {
+      adrc::PidfOptions<T> o;
+      o.limits = lim;
+      return c.configure(k.design, k.h, o);
+    } else {
+      return c.configure(k.design, k.h, lim);
+    }
+  }
+  double applied() const { return static_cast<double>(c.applied_command()); }
   double step(double r, double y, double ff) {
     return static_cast<double>(c.step(static_cast<T>(r), static_cast<T>(y), static_cast<T>(ff)));
   }
@@ -86,6 +97,8 @@ struct Fixed {
   Ctrl c;
   static adrc::Q15Scaling scaling() { return {kY, kU}; }
   Status configure(const Case& k);
+  Status configure_limited(const Case& k, double lo, double hi);
+  double applied() const { return c.applied_command().to_double() * kU; }
   double step(double r, double y, double ff) {
     using adrc::Q15;
     return c.step(Q15::from_double(r / kY), Q15::from_double(y / kY), Q15::from_double(ff / kU)).to_double() * kU;
@@ -119,6 +132,19 @@ template <>
 Status Fixed<adrc::Q15PidfExact<2>>::configure(const Case& k) {
   return c.configure(adrc::design_q15_pidf_exact<2>(k.design, k.h, scaling()));
 }
+#define ADRC_Q15_LIMITED(Type, design_fn)                                                       \
+  template <>                                                                                   \
+  Status Fixed<Type>::configure_limited(const Case& k, double lo, double hi) {                  \
+    return c.configure(design_fn(k.design, k.h, scaling(), adrc::OutputLimits<double>{lo, hi})); \
+  }
+ADRC_Q15_LIMITED(adrc::Q15Adrc<1>, adrc::design_q15_adrc<1>)
+ADRC_Q15_LIMITED(adrc::Q15Adrc<2>, adrc::design_q15_adrc<2>)
+ADRC_Q15_LIMITED(adrc::Q15Pidf<1>, adrc::design_q15_pidf<1>)
+ADRC_Q15_LIMITED(adrc::Q15Pidf<2>, adrc::design_q15_pidf<2>)
+ADRC_Q15_LIMITED(adrc::Q15PidfExact<1>, adrc::design_q15_pidf_exact<1>)
+ADRC_Q15_LIMITED(adrc::Q15PidfExact<2>, adrc::design_q15_pidf_exact<2>)
+#undef ADRC_Q15_LIMITED
+
 template <typename W>
 class Switching : public ::testing::Test {};
 
@@ -235,6 +261,26 @@ TYPED_TEST(Switching, RetuningInATransientKeepsTheCommandAtTheSwitch) {
     }
     EXPECT_EQ(checked, 60);
   }
+}
+
+// The contract's first rule: the command lies inside the limits from the
+// start (limits that exclude 0), before the first tick and at it.
+TYPED_TEST(Switching, TheCommandIsInsideTheLimitsFromTheStart) {
+  constexpr int kOrder = order_of<TypeParam>();
+  std::mt19937_64 rng(4000 + kOrder);
+  int checked = 0;
+  for (int i = 0; i < 20; ++i) {
+    const Case k = draw(rng, kOrder);
+    TypeParam w;
+    if (w.configure_limited(k, 0.5, 2.0) != Status::kOk) continue;
+    EXPECT_GE(w.applied(), 0.5 - TypeParam::lsb()) << "case " << i << " before the first tick";
+    EXPECT_LE(w.applied(), 2.0 + TypeParam::lsb()) << "case " << i;
+    const double u = w.step(k.r, 0.0, 0.0);
+    EXPECT_GE(u, 0.5 - TypeParam::lsb()) << "case " << i << " at the first tick";
+    EXPECT_LE(u, 2.0 + TypeParam::lsb()) << "case " << i;
+    ++checked;
+  }
+  EXPECT_GE(checked, 10);
 }
 
 }  // namespace

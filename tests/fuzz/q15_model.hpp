@@ -85,7 +85,8 @@ struct Adrc {
 
   void configure(const Q15AdrcCoefficients<Order>& k) {
     c = k;
-    x1 = x2 = w = ua = um = r_last = 0;
+    x1 = x2 = w = r_last = 0;
+    ua = um = clamp(0, c.limits);  // inside the limits from the start
     f1 = f2 = 0;
     manual = saturated = resume = false;
   }
@@ -214,7 +215,8 @@ struct Pidf {
 
   void configure(const Q15PidfCoefficients<Order>& k) {
     c = k;
-    yf = v = integral = e_prev = ua = r_last = 0;
+    yf = v = integral = e_prev = r_last = 0;
+    ua = clamp(0, c.limits);
     resume = manual = saturated = false;
   }
   int lsb_shift() const { return kF - 15 - c.command_exp; }  // command format to Q15
@@ -309,7 +311,8 @@ struct PidfExact {
 
   void configure(const Q15PidfExactCoefficients<Order>& k) {
     c = k;
-    yf[0] = yf[1] = integral = v = ua = 0;
+    yf[0] = yf[1] = integral = v = 0;
+    ua = clamp(0, c.limits);
     manual = saturated = resume = false;
   }
   int lsb_shift() const { return kF - 15 - c.command_exp; }
