@@ -160,6 +160,24 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
   /// double (constexpr). Status as configure() would return it.
   [[nodiscard]] static constexpr Designed<Coefficients> design(const PidfGains& gains, double sample_period_s,
                                                                const PidfOptions<T>& options = {}) {
+    return design_with(gains, sample_period_s, options, default_tracking_time_s(gains, Order));
+  }
+
+  /// The same from an ADRC design through the paper's equivalence formulas
+  /// (and, on the exact reference path, its reference gains).
+  [[nodiscard]] static constexpr Designed<Coefficients> design(const AdrcDesign& design, double sample_period_s,
+                                                               PidfOptions<T> options = {}) {
+    Designed<Coefficients> out;
+    out.status = validate_for_order(design, sample_period_s, Order);
+    if (out.status != Status::kOk) return out;
+    if (options.reference_path == ReferencePath::kExact) options.reference_gains = exact_reference_path(design);
+    return design_with(pidf_equivalent(design), sample_period_s, options, adrc_tracking_time_s(design));
+  }
+
+ private:
+  /// design() with `default_tt` as the tracking time where the options say 0.
+  [[nodiscard]] static constexpr Designed<Coefficients> design_with(const PidfGains& gains, double sample_period_s,
+                                                                    const PidfOptions<T>& options, double default_tt) {
     Designed<Coefficients> out;
     Status status = validate(gains, Order);
     if (status == Status::kOk && (!internal::is_finite(sample_period_s) || sample_period_s <= 0.0)) {
@@ -174,38 +192,26 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
         !(internal::is_finite(options.reference_gains.kpr) && internal::is_finite(options.reference_gains.kdr))) {
       status = Status::kInvalidGain;
     }
-    // The default is never shorter than h (at wo h > 2 the ADRC's own would be).
-    const double tt = options.tracking_time_s == 0.0 ? internal::cmax(default_tracking_time_s(gains, Order), sample_period_s)
-                                                      : options.tracking_time_s;
-    if (status == Status::kOk && !(internal::is_finite(options.tracking_time_s) && options.tracking_time_s >= 0.0 &&
-                                   (tt == 0.0 || tt >= sample_period_s))) {
+    // The default is never shorter than h (at wo h > 2 the ADRC's own would
+    // be); an infinite one (a design far outside any practical range) tracks nothing.
+    const double user_tt = options.tracking_time_s;
+    if (status == Status::kOk &&
+        !(internal::is_finite(user_tt) && user_tt >= 0.0 && (user_tt == 0.0 || user_tt >= sample_period_s))) {
       status = Status::kInvalidTrackingTime;
     }
+    const double tt = user_tt != 0.0 ? user_tt : (default_tt == 0.0 ? 0.0 : internal::cmax(default_tt, sample_period_s));
     out.status = status;
     if (status != Status::kOk) return out;
     out.coefficients = coefficients_for(gains, sample_period_s, options);
-    out.coefficients.track = tt == 0.0 ? T(1) : static_cast<T>(sample_period_s / tt);
+    out.coefficients.track = tt == 0.0 ? T(1) : (internal::is_finite(tt) ? static_cast<T>(sample_period_s / tt) : T(0));
     out.coefficients.tracking_time_s = static_cast<T>(options.tracking_time_s);
     out.coefficients.limits = lim.coefficients;
     if (!fits(out.coefficients)) out.status = Status::kCoefficientOverflow;
     return out;
   }
 
-  /// The same from an ADRC design through the paper's equivalence formulas
-  /// (and, on the exact reference path, its reference gains).
-  [[nodiscard]] static constexpr Designed<Coefficients> design(const AdrcDesign& design, double sample_period_s,
-                                                               PidfOptions<T> options = {}) {
-    Designed<Coefficients> out;
-    out.status = validate_for_order(design, sample_period_s, Order);
-    if (out.status != Status::kOk) return out;
-    if (options.reference_path == ReferencePath::kExact) options.reference_gains = exact_reference_path(design);
-    Designed<Coefficients> set = Pidf::design(
-        pidf_equivalent(design), sample_period_s,
-        with_tracking_time(options, internal::cmax(adrc_tracking_time_s(design), sample_period_s)));
-    set.coefficients.tracking_time_s = static_cast<T>(options.tracking_time_s);  // 0 stays "the default"
-    return set;
-  }
 
+ public:
   /// From raw gains: design() + configure(set). On an error nothing changes.
   [[nodiscard]] constexpr Status configure(const PidfGains& gains, double sample_period_s,
                                            const PidfOptions<T>& options = {}) {
@@ -298,12 +304,6 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
   }
 
  private:
-  /// options with tracking_time_s set to `tt` where it is 0 (the default).
-  static constexpr PidfOptions<T> with_tracking_time(PidfOptions<T> options, double tt) {
-    if (options.tracking_time_s == 0.0) options.tracking_time_s = tt;
-    return options;
-  }
-
   /// The options of the configuration in force (re-tuning keeps them).
   [[nodiscard]] constexpr PidfOptions<T> options_in_force() const {
     PidfOptions<T> options;
@@ -447,7 +447,7 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
     c.kp = static_cast<T>(g.kp);
     c.kpb1 = static_cast<T>(g.kp * (g.b - 1.0));
     c.kih = static_cast<T>(g.ki * h / 2.0);
-    if constexpr (Order == 2) c.kd = static_cast<T>(g.kd);
+    c.kd = static_cast<T>(g.kd);  // order 1 does not use it, but it must be finite in T as for order 2
     c.reference_path = Order == 1 ? options.reference_path : ReferencePath::kSetpointWeight;
     c.anti_windup = options.anti_windup;
     c.kpr = static_cast<T>(options.reference_gains.kpr);

@@ -288,7 +288,12 @@ class PidfExact : public internal::FloatController<PidfExact<T, Order>, T> {
     c.dc = static_cast<T>(e.dc);
     c.inv_dc = static_cast<T>(1.0 / e.dc);
     c.anti_windup = anti_windup;
-    c.feed_scale = tracking_time_s == 0.0 ? T(1) : static_cast<T>(adrc_tracking_time_s(design) / tracking_time_s);
+    const double feed_scale = tracking_time_s == 0.0 ? 1.0 : adrc_tracking_time_s(design) / tracking_time_s;
+    if (!internal::is_finite(static_cast<double>(static_cast<T>(feed_scale)))) {
+      out.status = Status::kCoefficientOverflow;  // a design far outside any practical range (wo about 0)
+      return out;
+    }
+    c.feed_scale = static_cast<T>(feed_scale);
     c.tracking_time_s = static_cast<T>(tracking_time_s);
     c.sample_period_s = static_cast<T>(sample_period_s);
     c.limits = lim.coefficients;

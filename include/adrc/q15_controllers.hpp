@@ -598,8 +598,10 @@ class Q15Pidf {
     const std::int64_t u = p + integral_sum + to_command(u_ff.raw());
     u_applied_ = internal::limit_command_wide(u, u_applied_, limits_);
     if (anti_windup_ == AntiWindup::kTracking) {
-      // Tracking: the integrator absorbs h / Tt of what the limits removed.
-      integral_sum += mul_exact(track_, static_cast<std::int64_t>(u_applied_) - u);
+      // Tracking: the integrator absorbs h / Tt of what the limits removed
+      // (the difference held to +-2^47, the range of mul_exact(); beyond it
+      // the integrator saturates anyway).
+      integral_sum += mul_exact(track_, internal::saturate_report_wide(static_cast<std::int64_t>(u_applied_) - u, 47, sat));
     } else if (anti_windup_ == AntiWindup::kClamping && !resumed &&
                ((u_applied_ < u && di > 0) || (u_applied_ > u && di < 0))) {
       integral_sum -= di;  // this tick's integration would push the command further into the limit

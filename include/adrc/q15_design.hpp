@@ -241,11 +241,33 @@ struct Q15PidfCoefficients {
 
 /// Designs a Q15 PIDF from raw gains (order 1: PI with a first-order filter,
 /// order 2: PID with a second-order filter).
+namespace internal {
+template <int Order>
+constexpr Q15Design<Q15PidfCoefficients<Order>> design_q15_pidf_with(const PidfGains& gains, double sample_period_s,
+                                                                     const Q15Scaling& scaling,
+                                                                     const OutputLimits<double>& limits,
+                                                                     AntiWindup anti_windup, double tracking_time_s,
+                                                                     double default_tt);
+}  // namespace internal
+
+/// tracking_time_s: kTracking's Tt (>= h), 0 for the default of PidfOptions.
 template <int Order>
 [[nodiscard]] constexpr Q15Design<Q15PidfCoefficients<Order>> design_q15_pidf(
     const PidfGains& gains, double sample_period_s, const Q15Scaling& scaling,
     const OutputLimits<double>& limits = {}, AntiWindup anti_windup = AntiWindup::kTracking,
     double tracking_time_s = 0.0) {
+  return internal::design_q15_pidf_with<Order>(gains, sample_period_s, scaling, limits, anti_windup, tracking_time_s,
+                                               default_tracking_time_s(gains, Order));
+}
+
+namespace internal {
+/// design_q15_pidf() with `default_tt` as the tracking time where tracking_time_s is 0.
+template <int Order>
+constexpr Q15Design<Q15PidfCoefficients<Order>> design_q15_pidf_with(const PidfGains& gains, double sample_period_s,
+                                                                     const Q15Scaling& scaling,
+                                                                     const OutputLimits<double>& limits,
+                                                                     AntiWindup anti_windup, double tracking_time_s,
+                                                                     double default_tt) {
   Q15Design<Q15PidfCoefficients<Order>> out;
   Status st = validate(gains, Order);
   if (st == Status::kOk && (!internal::is_finite(sample_period_s) || sample_period_s <= 0.0)) {
@@ -258,12 +280,12 @@ template <int Order>
   auto& c = out.coefficients;
   c.anti_windup = anti_windup;
   // kTracking's time: tracking_time_s, or the default of PidfOptions (float Pidf: the same rule).
-  const double tt = tracking_time_s == 0.0 ? internal::cmax(default_tracking_time_s(gains, Order), h) : tracking_time_s;
-  if (!(internal::is_finite(tracking_time_s) && tracking_time_s >= 0.0 && (tt == 0.0 || tt >= h))) {
+  if (!(is_finite(tracking_time_s) && tracking_time_s >= 0.0 && (tracking_time_s == 0.0 || tracking_time_s >= h))) {
     out.status = Status::kInvalidTrackingTime;
     return out;
   }
-  c.track = internal::checked_coefficient(tt == 0.0 ? 1.0 : h / tt, st);
+  const double tt = tracking_time_s != 0.0 ? tracking_time_s : (default_tt == 0.0 ? 0.0 : cmax(default_tt, h));
+  c.track = tt == 0.0 ? Coefficient{16384, 14} : (is_finite(tt) ? checked_coefficient(h / tt, st) : Coefficient{});
   // The command format sets the resolution of the command terms; their
   // range is not its concern (every sum is formed in 64 bits, the
   // integrator is 64 bits wide, the only 32-bit value in it is the limited
@@ -300,6 +322,7 @@ template <int Order>
   out.status = st;
   return out;
 }
+}  // namespace internal
 
 /// From an ADRC design through the paper's PIDF equivalent.
 template <int Order>
@@ -314,9 +337,8 @@ template <int Order>
     return out;
   }
   // kTracking by default with the ADRC's own tracking time (as the float Pidf).
-  auto out = design_q15_pidf<Order>(pidf_equivalent(design), sample_period_s, scaling, limits, anti_windup,
-                                    tracking_time_s == 0.0 ? internal::cmax(adrc_tracking_time_s(design), sample_period_s)
-                                                           : tracking_time_s);
+  auto out = internal::design_q15_pidf_with<Order>(pidf_equivalent(design), sample_period_s, scaling, limits,
+                                                   anti_windup, tracking_time_s, adrc_tracking_time_s(design));
   // An ADRC design's floor is its wo h (h / Tf stands in for it with raw gains
   // only); the floor is the raw function's last check, the coefficients are made.
   if (out.status == Status::kOk || out.status == Status::kQ15SampleRateTooHigh) {

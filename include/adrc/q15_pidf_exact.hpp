@@ -189,7 +189,8 @@ class Q15PidfExact {
     if (__builtin_expect(resume_, 0)) {
       // The first automatic tick after manual mode: the integrator is preset
       // so that the command (with this tick's u_ff) equals the applied one.
-      integral_ = internal::saturate_report(integral_ + (u_applied_ - ff) - (reference + feedback()), sat);
+      integral_ = internal::saturate_report(
+          static_cast<std::int64_t>(integral_) + (static_cast<std::int64_t>(u_applied_) - ff) - (reference + feedback()), sat);
       resume_ = false;
     }
     const std::int64_t fb = feedback();

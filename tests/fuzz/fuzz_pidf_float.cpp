@@ -65,7 +65,7 @@ Status expected_gains_status(const PidfGains& g, int order) {
 template <int N>
 bool pidf_overflows(const PidfGains& g, double h, const PidfOptions<float>& o) {
   bool bad = overflows<float>(h) || static_cast<float>(h) == 0.0F || overflows<float>(g.kp) ||
-             overflows<float>(g.kp * g.b) || overflows<float>(g.ki * h / 2.0) || overflows<float>(g.kd) ||
+             overflows<float>(g.kp * (g.b - 1.0)) || overflows<float>(g.ki * h / 2.0) || overflows<float>(g.kd) ||
              overflows<float>(o.reference_gains.kpr) || overflows<float>(o.reference_gains.kdr) ||
              overflows<float>(o.reference_gains.kdr / g.tf_s);
   if (N == 1) {

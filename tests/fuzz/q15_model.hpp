@@ -258,7 +258,7 @@ struct Pidf {
     const i128 u = p + integ + to_command(u_ff);
     const i64 u_lim = limit(sat32(u), ua, c.limits);
     if (c.anti_windup == adrc::AntiWindup::kTracking) {
-      integ += prod(c.track, static_cast<i128>(u_lim) - u);
+      integ += prod(c.track, store_wide(static_cast<i128>(u_lim) - u, 47, saturated));
     } else if (c.anti_windup == adrc::AntiWindup::kClamping && !resumed &&
                ((u_lim < u && di > 0) || (u_lim > u && di < 0))) {
       integ -= di;
