@@ -597,7 +597,9 @@ class Q15Pidf {
     integral_sum += di;
     const std::int64_t u = p + integral_sum + to_command(u_ff.raw());
     u_applied_ = internal::limit_command_wide(u, u_applied_, limits_);
-    if (anti_windup_ == AntiWindup::kTracking) {
+    if (u == u_applied_) {
+      // Not limited (every tick of a loop inside its limits): nothing to track or clamp.
+    } else if (anti_windup_ == AntiWindup::kTracking) {
       // Tracking: the integrator absorbs h / Tt of what the limits removed
       // (the difference held to +-2^47, the range of mul_exact(); beyond it
       // the integrator saturates anyway).
