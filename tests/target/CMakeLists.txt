@@ -129,8 +129,10 @@ configure_file(demo.sh.in ${CMAKE_BINARY_DIR}/boards/demo.sh @ONLY
 # the call graph), Cortex-M3 160 (soft-float like the M0+: order-2 PIDF 120
 # in the call graph, 152 measured with libgcc), RV32IMAC 192 (soft-float:
 # order-2 PIDF 160 in the call graph, 188 measured with libgcc).
+# Issue 20's anti-windup modes (the tracking product on limited ticks) took
+# Q15Pidf<2> on the M4F to 116 in the call graph: the M4F and M7 bound is 120.
 if(ADRC_TARGET_CORE STREQUAL "m4f" OR ADRC_TARGET_CORE STREQUAL "m7")
-  set(adrc_stack_bound 112)
+  set(adrc_stack_bound 120)
 elseif(ADRC_TARGET_CORE STREQUAL "m33")
   set(adrc_stack_bound 128)
 elseif(ADRC_TARGET_CORE STREQUAL "rv32")
