@@ -14,7 +14,8 @@ add_library(adrc_sim STATIC
   src/closed_loop.cpp
   src/simulate.cpp
   src/golden.cpp
-  src/accuracy_map.cpp)
+  src/accuracy_map.cpp
+  src/margins.cpp)
 add_library(adrc::sim ALIAS adrc_sim)
 target_compile_features(adrc_sim PUBLIC cxx_std_17)
 target_include_directories(adrc_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -41,3 +42,5 @@ endif()
 # The accuracy map runs millions of ticks per point: optimised in every
 # preset (the Debug build would take minutes; the arithmetic is the same).
 set_source_files_properties(src/accuracy_map.cpp PROPERTIES COMPILE_OPTIONS "-O2")
+# The margins scan thousands of frequencies per loop: optimised as well.
+set_source_files_properties(src/margins.cpp PROPERTIES COMPILE_OPTIONS "-O2")

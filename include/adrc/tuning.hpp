@@ -10,6 +10,7 @@
 #include "adrc/internal/ieee754_required.hpp"  // first: stops -ffast-math builds
 
 #include <array>
+#include <cstdint>
 
 #include "adrc/internal/constexpr_math.hpp"
 #include "adrc/status.hpp"
@@ -58,10 +59,75 @@ struct DiscreteObserver {
   std::array<double, 3> observer_gains{};  ///< discrete L; entry 2 is 0 for order 1
 };
 
-/// Upper bounds on the sample period (docs/theory.md, "How large may h be").
+/// Which controller a sample-period bound is for. Adrc and PidfExact run
+/// the same discrete loop (exact equivalence, docs/theory.md section 9) and
+/// share one bound; Pidf, the paper's PIDF discretised on its own, has its own.
+enum class Family : std::uint8_t { kAdrc, kPidf, kPidfExact };
+
+/// The computation delay between sampling y(k) and applying u(k).
+enum class Latency : std::uint8_t {
+  kNone,       ///< u(k) applied at t = k h (computed right after the sample, small against h)
+  kOneSample,  ///< u(k) applied at t = (k + 1) h (computed during the tick, written at the next one)
+};
+
+/// The observer bound: wo h <= 10 (beyond, the observer is deadbeat and g loses its meaning).
+inline constexpr double kMaxWoH = 10.0;
+/// The caps of the state feedback on the exact ZOH integrator chain, kept
+/// from the pole placement (docs/theory.md, section 5): order 1's pole
+/// 1 - wc h stays >= 0, order 2's negative pole stays above -0.371 (it
+/// reaches -1 at wc h = 1, at the plant's ZOH zero z = -1, where no margin
+/// of the loop gain sees it). The margin bound max_wc_h() never exceeds them.
 inline constexpr double kMaxWcH_Order1 = 1.0;
 inline constexpr double kMaxWcH_Order2 = 0.75;
-inline constexpr double kMaxWoH = 10.0;
+
+namespace internal {
+
+/// The margin bound on wc h (docs/theory.md, section 5): the largest wc h at
+/// which the loop on the model plant y^(n) = b0 u keeps a gain margin >= 2
+/// (and a lower gain margin <= 1/2) and a phase margin >= 30 deg for every
+/// smaller h, at the observer factors kBoundG. Measured by
+/// sim/experiments/sample_period_margins, multiplied by 0.97 (the
+/// interpolation between nodes is within 1 % of the truth) and rounded down.
+/// [family: 0 Adrc/PidfExact, 1 Pidf][order - 1][latency][node].
+inline constexpr int kBoundNodes = 25;
+inline constexpr double kBoundG[kBoundNodes] = {0.1, 0.2, 0.3, 0.5, 0.7, 1, 1.1, 1.2, 1.3, 1.4, 1.5, 1.75, 2, 2.5, 3, 4, 5, 7, 10, 15, 20, 30, 50, 70, 100};
+inline constexpr double kBoundWcH[2][2][2][kBoundNodes] = {
+    // Adrc / PidfExact
+    {{{1.655, 1.48, 1.355, 1.178, 1.055, 0.923, 0.8876, 0.8555, 0.8262, 0.7993, 0.7744, 0.7197, 0.6735, 0.5993, 0.542, 0.4582, 0.3994, 0.3214, 0.2521, 0.1889, 0.1529, 0.1125, 0.07562, 0.05786, 0.04337},
+     {1.94, 1.285, 0.921, 0.6069, 0.4523, 0.3461, 0.3247, 0.3072, 0.2926, 0.2801, 0.2694, 0.248, 0.2318, 0.2083, 0.1914, 0.1659, 0.1425, 0.1117, 0.08469, 0.0605, 0.04709, 0.03264, 0.02023, 0.01466, 0.01037}},
+    {{0.97, 0.97, 0.97, 0.97, 0.97, 0.9004, 0.836, 0.756, 0.6537, 0.587, 0.5407, 0.472, 0.4362, 0.4012, 0.3843, 0.3665, 0.3562, 0.3341, 0.298, 0.2711, 0.2618, 0.258, 0.194, 0.1385, 0.097},
+     {0.97, 0.6397, 0.3079, 0.1087, 0.05454, 0.03359, 0.03198, 0.03154, 0.03185, 0.03264, 0.03373, 0.03711, 0.04074, 0.0474, 0.05276, 0.06001, 0.06405, 0.06694, 0.06579, 0.05594, 0.04668, 0.03513, 0.02355, 0.01772, 0.01293}}},
+    // Pidf
+    {{{5.554, 3.152, 2.345, 1.657, 1.327, 1.048, 0.9839, 0.9279, 0.8788, 0.8353, 0.7965, 0.7151, 0.6502, 0.5524, 0.4815, 0.3848, 0.3212, 0.2421, 0.1772, 0.1226, 0.09387, 0.06389, 0.039, 0.02806, 0.01976},
+     {2.544, 1.385, 0.9679, 0.6101, 0.4638, 0.3589, 0.3373, 0.3193, 0.3042, 0.2912, 0.2799, 0.2571, 0.2395, 0.2134, 0.1944, 0.1633, 0.1388, 0.1072, 0.08028, 0.05669, 0.04384, 0.03018, 0.0186, 0.01344, 0.009495}},
+    {{1.707, 1.078, 0.7499, 0.4279, 0.2876, 0.2089, 0.199, 0.1931, 0.1897, 0.1878, 0.187, 0.1867, 0.1869, 0.1859, 0.1828, 0.1734, 0.1629, 0.1437, 0.1213, 0.09651, 0.08041, 0.06074, 0.04134, 0.0316, 0.02352},
+     {1.046, 0.4466, 0.2365, 0.09203, 0.04864, 0.03131, 0.03011, 0.02994, 0.03043, 0.03136, 0.03256, 0.03612, 0.03984, 0.04651, 0.0517, 0.05832, 0.06162, 0.06331, 0.06137, 0.056, 0.05111, 0.0436, 0.03364, 0.0272, 0.02109}}}};
+
+}  // namespace internal
+
+/// The largest wc h of the margin bound for a design of this order and
+/// observer factor g (finite, > 0), for a family and latency: between the
+/// nodes of the table linear in 1/g (exact for a constant wo h), below the
+/// first node the first node's value, above the last a constant wo h; never
+/// above kMaxWcH_Order1 / kMaxWcH_Order2. Order other than 2 reads as order 1.
+[[nodiscard]] constexpr double max_wc_h(int order, double g, Family family = Family::kAdrc,
+                                        Latency latency = Latency::kNone) {
+  using internal::kBoundG;
+  using internal::kBoundNodes;
+  const auto& t = internal::kBoundWcH[family == Family::kPidf ? 1 : 0][order == 2 ? 1 : 0]
+                                     [latency == Latency::kOneSample ? 1 : 0];
+  const double cap = order == 2 ? kMaxWcH_Order2 : kMaxWcH_Order1;
+  double x = t[0];
+  if (g >= kBoundG[kBoundNodes - 1]) {
+    x = t[kBoundNodes - 1] * (kBoundG[kBoundNodes - 1] / g);
+  } else if (g > kBoundG[0]) {
+    int i = 0;
+    while (g >= kBoundG[i + 1]) ++i;
+    const double s = (1.0 / kBoundG[i] - 1.0 / g) / (1.0 / kBoundG[i] - 1.0 / kBoundG[i + 1]);
+    x = t[i] + s * (t[i + 1] - t[i]);
+  }
+  return x < cap ? x : cap;
+}
 
 /// Checks the continuous design: order, settling time, g, b0, and that the
 /// derived gains are finite.
@@ -84,28 +150,50 @@ inline constexpr double kMaxWoH = 10.0;
   return Status::kOk;
 }
 
-/// Checks the design for a sample period h as well: h finite and > 0,
-/// wc*h <= kMaxWcH_Order1 / kMaxWcH_Order2 and wo*h <= kMaxWoH.
-[[nodiscard]] constexpr Status validate(const AdrcDesign& design, double sample_period_s) {
+/// The largest sample period, s, that validate(design, h, family, latency)
+/// accepts: min(max_wc_h(...) / wc, kMaxWoH / wo). The design must be valid.
+[[nodiscard]] constexpr double max_sample_period_s(const AdrcDesign& design, Family family = Family::kAdrc,
+                                                   Latency latency = Latency::kNone) {
+  const double wc = (design.order == 1 ? 4.0 : 6.0) / design.settling_time_s;
+  const double by_loop = max_wc_h(design.order, design.observer_factor, family, latency) / wc;
+  const double by_observer = kMaxWoH / (design.observer_factor * wc);
+  return by_loop < by_observer ? by_loop : by_observer;
+}
+
+/// Checks the design for a sample period h of a controller family with a
+/// computation latency: h finite and > 0, and h <= max_sample_period_s(),
+/// so that the loop on the model plant keeps a gain margin >= 2 and a phase
+/// margin >= 30 deg (docs/theory.md, section 5). Else kSamplePeriodTooLarge.
+[[nodiscard]] constexpr Status validate(const AdrcDesign& design, double sample_period_s, Family family,
+                                        Latency latency = Latency::kNone) {
   const Status status = validate(design);
   if (status != Status::kOk) return status;
   if (!internal::is_finite(sample_period_s) || sample_period_s <= 0.0) {
     return Status::kInvalidSamplePeriod;
   }
-  const double wc = (design.order == 1 ? 4.0 : 6.0) / design.settling_time_s;
-  const double max_wc_h = design.order == 1 ? kMaxWcH_Order1 : kMaxWcH_Order2;
-  if (wc * sample_period_s > max_wc_h) return Status::kSamplePeriodTooLarge;
-  if (design.observer_factor * wc * sample_period_s > kMaxWoH) return Status::kSamplePeriodTooLarge;
+  if (sample_period_s > max_sample_period_s(design, family, latency)) return Status::kSamplePeriodTooLarge;
   return Status::kOk;
 }
 
-/// validate(design, h) for a controller of order `controller_order`: a
-/// design of the other supported order is kOrderMismatch (an unsupported
-/// order stays kInvalidOrder).
+/// The ADRC's (and PidfExact's) bound with a computation latency.
+[[nodiscard]] constexpr Status validate(const AdrcDesign& design, double sample_period_s, Latency latency) {
+  return validate(design, sample_period_s, Family::kAdrc, latency);
+}
+
+/// The ADRC's (and PidfExact's) bound without latency: what Adrc and
+/// PidfExact's configure() check.
+[[nodiscard]] constexpr Status validate(const AdrcDesign& design, double sample_period_s) {
+  return validate(design, sample_period_s, Family::kAdrc, Latency::kNone);
+}
+
+/// validate(design, h, family, latency) for a controller of order
+/// `controller_order`: a design of the other supported order is
+/// kOrderMismatch (an unsupported order stays kInvalidOrder).
 [[nodiscard]] constexpr Status validate_for_order(const AdrcDesign& design, double sample_period_s,
-                                                  int controller_order) {
+                                                  int controller_order, Family family = Family::kAdrc,
+                                                  Latency latency = Latency::kNone) {
   if ((design.order == 1 || design.order == 2) && design.order != controller_order) return Status::kOrderMismatch;
-  return validate(design, sample_period_s);
+  return validate(design, sample_period_s, family, latency);
 }
 
 /// Bandwidth tuning: order 1 KP = wc = 4/Tset, L = [2 wo, wo^2];

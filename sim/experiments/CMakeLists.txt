@@ -22,3 +22,4 @@ adrc_sim_experiment(exact_vs_paper_pidf)
 # The accuracy map of docs/fixed-point.md (float and Q15 against double over
 # the design space); sim/experiments/accuracy_map.sh <build-dir> draws it.
 adrc_sim_experiment(accuracy_map)
+adrc_sim_experiment(sample_period_margins)

@@ -2,6 +2,7 @@
 // for ADRC, never from ADRC for the PIDF).
 #include "adrc_sim/controllers.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "adrc_sim/discretize.hpp"
@@ -59,8 +60,12 @@ StateSpace adrc_continuous(const adrc::AdrcDesign& design) {
 }
 
 StateSpace adrc_discrete_observer_form(const adrc::AdrcDesign& design, double sample_period_s) {
-  if (adrc::validate(design, sample_period_s) != adrc::Status::kOk) {
-    throw std::invalid_argument("ADRC design or sample period rejected by adrc::validate");
+  // The model exists beyond the margin bound of adrc::validate(design, h)
+  // (margins are computed past it), but not beyond the observer's wo h bound.
+  require_valid(design);
+  if (!std::isfinite(sample_period_s) || !(sample_period_s > 0.0) ||
+      adrc::adrc_gains(design).wo_rad_s * sample_period_s > adrc::kMaxWoH) {
+    throw std::invalid_argument("ADRC sample period not finite and > 0, or wo h > adrc::kMaxWoH");
   }
   const AdrcParts p = adrc_parts(design);
   const adrc::DiscreteObserver obs = adrc::discrete_observer(design, sample_period_s);

@@ -27,6 +27,11 @@ std::string after(const std::string& text, const std::string& marker) {
   return pos == std::string::npos ? std::string() : text.substr(pos + marker.size());
 }
 
+std::pair<double, double> split_pair(const std::string& s) {
+  const auto comma = s.find(',');
+  return {std::strtod(s.substr(0, comma).c_str(), nullptr), std::strtod(s.substr(comma + 1).c_str(), nullptr)};
+}
+
 std::string one_line(std::string s) {
   for (char& c : s) {
     if (c == '\n' || c == '\r') c = ' ';
@@ -83,6 +88,27 @@ CLI::Option* CommandLine::add_choice(CLI::App* sub, const std::string& name, std
   return sub->add_option(name, value, help)->check(CLI::Validator(check, "", ""))->type_name(type);
 }
 
+CLI::Option* CommandLine::add_pair(CLI::App* sub, const std::string& name, std::string& value, const std::string& help,
+                                   const std::string& what) {
+  allowed_[name] = what;
+  auto check = [what](std::string& s) -> std::string {
+    const auto comma = s.find(',');
+    double a = 0.0, b = 0.0;
+    const bool ok = comma != std::string::npos && parse_finite(s.substr(0, comma), a) &&
+                    parse_finite(s.substr(comma + 1), b) && a >= 0.0;
+    return ok ? std::string() : "got '" + s + "'; allowed: " + what;
+  };
+  return sub->add_option(name, value, help)->check(CLI::Validator(check, "", ""))->type_name("T,V");
+}
+
+void CommandLine::add_plant_options(CLI::App* sub) {
+  add_order(sub, "--plant-order", plant_order_, "plant: 1 = K/(T s + 1), 2 = K/(T^2 s^2 + 2 D T s + 1)")->required();
+  add_number(sub, "--K", k_, "plant gain K", Range::kAny)->required();
+  add_number(sub, "--T", t_, "plant time constant T, s", Range::kPositive)->required();
+  add_number(sub, "--D", d_, "plant damping D (plant order 2 only; default 1)", Range::kNonNegative);
+  add_number(sub, "--delay", delay_, "dead time of the plant, s (default 0)", Range::kNonNegative);
+}
+
 void CommandLine::add_design_options(CLI::App* sub) {
   add_order(sub, "--order", order_, "order of the ADRC model y^(n) = f + b0 u")->required();
   add_number(sub, "--tsettle", tsettle_, "desired 2 % settling time of the closed loop, s", Range::kPositive)->required();
@@ -120,10 +146,7 @@ CommandLine::CommandLine()
                                     "k,t,r,y,u (semantics of tests/golden/README.md)");
   add_design_options(sim_);
   add_number(sim_, "--h", h_, "sample period (tick), s", Range::kPositive)->required();
-  add_order(sim_, "--plant-order", plant_order_, "plant: 1 = K/(T s + 1), 2 = K/(T^2 s^2 + 2 D T s + 1)")->required();
-  add_number(sim_, "--K", k_, "plant gain K", Range::kAny)->required();
-  add_number(sim_, "--T", t_, "plant time constant T, s", Range::kPositive)->required();
-  add_number(sim_, "--D", d_, "plant damping D (plant order 2 only; default 1)", Range::kNonNegative);
+  add_plant_options(sim_);
   add_number(sim_, "--r", r_, "reference step, applied from t = 0", Range::kAny)->required();
   add_number(sim_, "--duration", duration_, "simulated time, s: ticks k = 0 .. round(duration / h)", Range::kPositive)
       ->required();
@@ -153,6 +176,45 @@ CommandLine::CommandLine()
   sim_->add_flag("--against-double", against_double_,
                  "also run the same controller in double on the same plant and print, on stderr, max |y - y_double| "
                  "and max |u - u_double| (absolute, per |r|, and in LSB for q15)");
+  auto* noise = add_number(sim_, "--noise", noise_,
+                           "measurement noise: standard deviation of the Gaussian noise added to the y the controller "
+                           "sees, units of y (adds the CSV column y_measured)",
+                           Range::kNonNegative);
+  allowed_["--seed"] = "an integer >= 0";
+  sim_->add_option("--seed", seed_, "seed of the noise (default 1)")->type_name("N")->needs(noise);
+  add_pair(sim_, "--load-step", load_step_, "load disturbance V added to the plant input from time T, s",
+           "T,V: a time >= 0 s and a finite value, separated by a comma");
+  add_number(sim_, "--rate", rate_, "rate limit of the command, units of u per second (adrc, pidf, pidf-exact)",
+             Range::kPositive);
+  add_pair(sim_, "--manual-until", manual_until_,
+           "manual mode until time T with command U, then automatic (adrc, pidf, pidf-exact)",
+           "T,U: a time >= 0 s and a finite command, separated by a comma");
+
+  check_ = app_.add_subcommand("check", "the margins of a design at sample period h on a plant model with dead time "
+                                        "and computation latency (docs/tuning.md)");
+  add_design_options(check_);
+  add_number(check_, "--h", h_, "sample period (tick), s", Range::kPositive)->required();
+  add_plant_options(check_);
+  allowed_["--latency"] = "0 or 1";
+  check_->add_option("--latency", latency_, "samples of computation delay: 0 or 1 (default 0)")
+      ->check(CLI::Validator(
+          [](std::string& v) { return v == "0" || v == "1" ? std::string() : "got '" + v + "'; allowed: 0 or 1"; }, "",
+          ""))
+      ->type_name("0|1");
+  add_choice(check_, "--controller", controller_,
+             "adrc (adrc::Adrc), pidf (adrc::Pidf), pidf-exact (adrc::PidfExact); default adrc",
+             {"adrc", "pidf", "pidf-exact"});
+  check_->add_flag("--json", json_, "print one JSON object instead of text");
+
+  identify_ = app_.add_subcommand("identify", "fit K / (T s + 1)^n e^(-s L) to a step or bump test (CSV t,u,y) and "
+                                              "suggest a design with its margins (docs/tuning.md)");
+  allowed_["--csv"] = "a readable CSV file with the header t,u,y";
+  identify_->add_option("--csv", csv_, "the test: CSV with a header line and columns t, u, y")
+      ->required()
+      ->type_name("FILE");
+  add_order(identify_, "--order", order_, "model order: 1 = K/(T s + 1) e^(-s L), 2 = K/(T s + 1)^2 e^(-s L)")
+      ->required();
+  identify_->add_flag("--json", json_, "print one JSON object instead of text");
 }
 
 TuneArgs CommandLine::tune_args() const {
@@ -198,6 +260,22 @@ SimArgs CommandLine::sim_args() const {
   }
   if (sim_->count("--y-scale") != 0) s.y_full_scale = y_scale_;
   if (sim_->count("--u-scale") != 0) s.u_full_scale = u_scale_;
+  if (sim_->count("--delay") != 0) s.delay_s = delay_;
+  if (sim_->count("--noise") != 0) {
+    s.noise_sigma = noise_;
+    s.seed = seed_;
+  }
+  if (sim_->count("--load-step") != 0) s.load_step = split_pair(load_step_);
+  if (sim_->count("--rate") != 0) s.rate_per_s = rate_;
+  if (sim_->count("--manual-until") != 0) s.manual_until = split_pair(manual_until_);
+  if (s.controller == ControllerKind::kSuggested) {
+    for (const char* name : {"--rate", "--manual-until"}) {
+      if (sim_->count(name) != 0) {
+        throw UsageError(name, "the suggested controller has no limits or manual mode; allowed: --controller adrc, pidf or pidf-exact");
+      }
+    }
+  }
+  if (s.delay_s / h_ > 1e6) throw UsageError("--delay", "longer than 1e6 ticks; allowed: delay / h <= 1e6");
   a.output = output_;
   a.against_double = against_double_;
   if (against_double_ && s.controller == ControllerKind::kSuggested) {
@@ -206,9 +284,37 @@ SimArgs CommandLine::sim_args() const {
   return a;
 }
 
+CheckArgs CommandLine::check_args() const {
+  CheckArgs a;
+  CheckRequest& r = a.request;
+  r.design = {order_, tsettle_, g_, b0_};
+  r.sample_period_s = h_;
+  if (plant_order_ == 1 && check_->count("--D") != 0) {
+    throw UsageError("--D", "the damping applies to --plant-order 2 only; allowed: no --D with --plant-order 1");
+  }
+  r.plant = {plant_order_, k_, t_, d_};
+  r.delay_s = check_->count("--delay") != 0 ? delay_ : 0.0;
+  r.latency = check_->count("--latency") != 0 ? latency_ : 0;
+  r.controller = controller_ == "pidf" ? ControllerKind::kPidf
+                 : controller_ == "pidf-exact" ? ControllerKind::kPidfExact
+                                               : ControllerKind::kAdrc;
+  a.json = json_;
+  return a;
+}
+
+IdentifyArgs CommandLine::identify_args() const {
+  IdentifyArgs a;
+  a.csv = csv_;
+  a.order = order_;
+  a.json = json_;
+  return a;
+}
+
 std::string CommandLine::selected_name() const {
   if (tune_->parsed()) return "adrc tune";
   if (sim_->parsed()) return "adrc sim";
+  if (check_->parsed()) return "adrc check";
+  if (identify_->parsed()) return "adrc identify";
   return "adrc";
 }
 
@@ -231,7 +337,7 @@ std::string CommandLine::describe(const CLI::ParseError& e) const {
   }
   if (dynamic_cast<const CLI::RequiredError*>(&e) != nullptr) {
     if (what.rfind("A subcommand", 0) == 0 || what.rfind("Requires", 0) == 0) {
-      return "a subcommand is required; allowed: tune, sim (see 'adrc --help')";
+      return "a subcommand is required; allowed: tune, sim, check, identify (see 'adrc --help')";
     }
     const std::string name = what.substr(0, what.find(' '));
     return name + ": missing (required)" + allowed_for(name);

@@ -12,6 +12,8 @@
 
 #include "adrc_tools/closed_loop_run.hpp"
 #include "adrc_tools/design_report.hpp"
+#include "adrc_tools/identify.hpp"
+#include "adrc_tools/loop_check.hpp"
 
 namespace adrc::tools::cli {
 
@@ -30,6 +32,19 @@ struct SimArgs {
   bool against_double = false;  ///< also run the controller in double and report the difference on stderr
 };
 
+/// What `adrc check` was given.
+struct CheckArgs {
+  CheckRequest request;
+  bool json = false;
+};
+
+/// What `adrc identify` was given.
+struct IdentifyArgs {
+  std::string csv;
+  int order = 1;
+  bool json = false;
+};
+
 /// Adds the subcommands; the parsed values land in `tune` and `sim` once
 /// finish_tune() / finish_sim() have run after a successful parse.
 class CommandLine {
@@ -38,14 +53,18 @@ class CommandLine {
   CLI::App& app() { return app_; }
   [[nodiscard]] bool tune_selected() const { return tune_->parsed(); }
   [[nodiscard]] bool sim_selected() const { return sim_->parsed(); }
+  [[nodiscard]] bool check_selected() const { return check_->parsed(); }
+  [[nodiscard]] bool identify_selected() const { return identify_->parsed(); }
   /// Collects the parsed values (optional options, cross-option checks);
   /// throws UsageError.
   [[nodiscard]] TuneArgs tune_args() const;
   [[nodiscard]] SimArgs sim_args() const;
+  [[nodiscard]] CheckArgs check_args() const;
+  [[nodiscard]] IdentifyArgs identify_args() const;
   /// The one-line message for a CLI11 parse error, naming the option and
   /// what it allows.
   [[nodiscard]] std::string describe(const CLI::ParseError& error) const;
-  /// "adrc tune", "adrc sim" or "adrc".
+  /// "adrc tune", "adrc sim", "adrc check", "adrc identify" or "adrc".
   [[nodiscard]] std::string selected_name() const;
 
  private:
@@ -56,15 +75,25 @@ class CommandLine {
   CLI::Option* add_choice(CLI::App* sub, const std::string& name, std::string& value, const std::string& help,
                           const std::vector<std::string>& choices);
   [[nodiscard]] std::string allowed_for(const std::string& name) const;
+  void add_plant_options(CLI::App* sub);
+  /// "T,V": two finite numbers separated by a comma.
+  CLI::Option* add_pair(CLI::App* sub, const std::string& name, std::string& value, const std::string& help,
+                        const std::string& what);
 
   CLI::App app_;
   std::map<std::string, std::string> allowed_;  ///< option name -> what it allows
   CLI::App* tune_ = nullptr;
   CLI::App* sim_ = nullptr;
+  CLI::App* check_ = nullptr;
+  CLI::App* identify_ = nullptr;
   // Raw values; presence is read from the CLI::Option counts.
   int order_ = 1, plant_order_ = 1;
   double tsettle_ = 0, g_ = 0, b0_ = 0, h_ = 0, y_scale_ = 0, u_scale_ = 0, umin_ = 0, umax_ = 0, u_ff_ = 0;
   double k_ = 0, t_ = 0, d_ = 1, r_ = 0, duration_ = 0;
+  double delay_ = 0, noise_ = 0, rate_ = 0;
+  int latency_ = 0;
+  unsigned long long seed_ = 1;
+  std::string load_step_, manual_until_, csv_;
   bool json_ = false, against_double_ = false;
   std::string emit_, controller_, arith_, output_;
 };

@@ -1,8 +1,12 @@
 // adrc: the host command line of the adrc library.
 //   adrc tune  --order N --tsettle S --g G --b0 B [--h H] [--y-scale Y --u-scale U] [--json | --emit cpp]
+//   adrc check --order N --tsettle S --g G --b0 B --h H --plant-order M --K K --T T [--D D] [--delay S]
+//              [--latency 0|1] [--controller adrc|pidf|pidf-exact] [--json]
+//   adrc identify --csv FILE --order 1|2 [--json]
 //   adrc sim   --order N --tsettle S --g G --b0 B --h H --plant-order M --K K --T T [--D D] --r R
 //              --duration D [--umin U --umax U] --controller adrc|pidf|pidf-exact|suggested --arith double|float|q15
 //              [--y-scale Y --u-scale U] [--u-ff U] [--against-double] [-o FILE]
+//              [--delay S] [--noise SIGMA [--seed N]] [--load-step T,V] [--rate R] [--manual-until T,U]
 // Invalid input exits with status 2 and one line on stderr that names the
 // option and what it allows; `adrc <subcommand> --help` lists the options.
 #include <cmath>
@@ -13,6 +17,8 @@
 
 #include "adrc_tools/closed_loop_run.hpp"
 #include "adrc_tools/design_report.hpp"
+#include "adrc_tools/identify.hpp"
+#include "adrc_tools/loop_check.hpp"
 #include "adrc_tools/usage_error.hpp"
 #include "cli_options.hpp"
 
@@ -61,6 +67,26 @@ void report_against_double(const adrc::tools::cli::SimArgs& a, const adrc::tools
   std::fprintf(stderr, "\n");
 }
 
+int run_check(const adrc::tools::cli::CheckArgs& a) {
+  const adrc::tools::CheckResult result = adrc::tools::check_loop(a.request);
+  if (a.json) {
+    std::printf("%s\n", adrc::tools::check_json(a.request, result).dump(2).c_str());
+  } else {
+    std::fputs(adrc::tools::check_text(a.request, result).c_str(), stdout);
+  }
+  return 0;
+}
+
+int run_identify(const adrc::tools::cli::IdentifyArgs& a) {
+  const adrc::tools::Identified model = adrc::tools::identify_csv(a.csv, a.order);
+  if (a.json) {
+    std::printf("%s\n", adrc::tools::identify_json(model).dump(2).c_str());
+  } else {
+    std::fputs(adrc::tools::identify_text(model).c_str(), stdout);
+  }
+  return 0;
+}
+
 int run_sim(const adrc::tools::cli::SimArgs& a) {
   const adrc::tools::RunResult result = adrc::tools::run_closed_loop(a.spec);
   if (a.against_double) report_against_double(a, result);
@@ -78,8 +104,9 @@ int run_sim(const adrc::tools::cli::SimArgs& a) {
 
 int main(int argc, char** argv) {
   adrc::tools::cli::CommandLine cli;
-  if (argc > 1 && argv[1][0] != '-' && std::string(argv[1]) != "tune" && std::string(argv[1]) != "sim") {
-    std::fprintf(stderr, "adrc: %s: unknown subcommand; allowed: tune, sim (see 'adrc --help')\n", argv[1]);
+  const std::string first = argc > 1 ? argv[1] : "";
+  if (argc > 1 && argv[1][0] != '-' && first != "tune" && first != "sim" && first != "check" && first != "identify") {
+    std::fprintf(stderr, "adrc: %s: unknown subcommand; allowed: tune, sim, check, identify (see 'adrc --help')\n", argv[1]);
     return kUsageExit;
   }
   try {
@@ -95,6 +122,8 @@ int main(int argc, char** argv) {
   }
   try {
     if (cli.tune_selected()) return run_tune(cli.tune_args(), command_line_of(argc, argv));
+    if (cli.check_selected()) return run_check(cli.check_args());
+    if (cli.identify_selected()) return run_identify(cli.identify_args());
     return run_sim(cli.sim_args());
   } catch (const adrc::tools::UsageError& e) {
     std::fprintf(stderr, "%s: %s\n", cli.selected_name().c_str(), e.what());

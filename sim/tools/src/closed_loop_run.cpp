@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <random>
 #include <type_traits>
 #include <vector>
 
@@ -17,6 +18,7 @@
 #include "adrc/q15_pidf_exact.hpp"
 #include "adrc_sim/controllers.hpp"
 #include "adrc_sim/discretize.hpp"
+#include "adrc_sim/margins.hpp"
 #include "adrc_sim/plants.hpp"
 #include "adrc_tools/usage_error.hpp"
 
@@ -29,7 +31,15 @@ template <typename T, typename Ctrl>
 struct FloatAdaptor {
   Ctrl* ctrl;
   std::optional<double> u_ff;
+  std::size_t automatic_from = 0;  ///< manual mode before this tick
+  std::size_t tick = 0;
   double step(double r, double y) {
+    if (tick == 0 && automatic_from > 0) ctrl->set_manual(static_cast<T>(manual_u));
+    if (tick++ == automatic_from && automatic_from > 0) ctrl->set_automatic();
+    return step_now(r, y);
+  }
+  double manual_u = 0.0;
+  double step_now(double r, double y) {
     if (u_ff) return static_cast<double>(ctrl->step(static_cast<T>(r), static_cast<T>(y), static_cast<T>(*u_ff)));
     return static_cast<double>(ctrl->step(static_cast<T>(r), static_cast<T>(y)));
   }
@@ -42,7 +52,12 @@ struct Q15Adaptor {
   Ctrl* ctrl;
   Q15Scaling scaling;
   std::optional<double> u_ff;
+  std::size_t automatic_from = 0;
+  std::size_t tick = 0;
+  double manual_u = 0.0;
   double step(double r, double y) {
+    if (tick == 0 && automatic_from > 0) ctrl->set_manual(Q15::from_double(manual_u / scaling.u_full_scale));
+    if (tick++ == automatic_from && automatic_from > 0) ctrl->set_automatic();
     const Q15 rq = Q15::from_double(r / scaling.y_full_scale);
     const Q15 yq = Q15::from_double(y / scaling.y_full_scale);
     if (u_ff) return ctrl->step(rq, yq, Q15::from_double(*u_ff / scaling.u_full_scale)).to_double() * scaling.u_full_scale;
@@ -55,6 +70,7 @@ OutputLimits<T> limits_of(const RunSpec& s) {
   OutputLimits<T> l;
   if (s.u_min) l.u_min = static_cast<T>(*s.u_min);
   if (s.u_max) l.u_max = static_cast<T>(*s.u_max);
+  if (s.rate_per_s) l.rate_per_s = static_cast<T>(*s.rate_per_s);
   return l;
 }
 
@@ -71,37 +87,82 @@ void require_ok(Status status, const RunSpec& s) {
   throw design_error(status, s.design);
 }
 
+/// The first tick at or after time t.
+std::size_t tick_at(double t, double h) { return static_cast<std::size_t>(std::ceil(t / h - 1e-9)); }
+
+/// The loop of adrc_sim::simulate_discrete (tick semantics of
+/// tests/golden/README.md) with a dead time (the plant input over
+/// [kh, kh + theta h) is the command of m + 1 ticks before, then of m ticks
+/// before, integrated exactly), measurement noise, a load step at the plant
+/// input and the controller's manual mode (set up by the adaptor).
 template <typename Ctrl>
-adrc_sim::Trajectory simulate(Ctrl& ctrl, const RunSpec& s) {
-  return adrc_sim::simulate_discrete(ctrl, s.plant, s.sample_period_s, tick_count(s.duration_s, s.sample_period_s),
-                                     s.r, sim_limits_of(s));
+adrc_sim::Trajectory simulate(Ctrl& ctrl, const RunSpec& s, std::vector<double>* y_measured = nullptr) {
+  const double h = s.sample_period_s;
+  const std::size_t n = tick_count(s.duration_s, h);
+  const adrc_sim::Limits limits = sim_limits_of(s);
+  const adrc_sim::DelayedPlant p = adrc_sim::discretize_with_delay(s.plant, h, s.delay_s);
+  const auto m = static_cast<std::size_t>(p.whole_samples);
+  const Eigen::Index np = s.plant.states();
+  std::vector<double> applied(n, 0.0);  // plant-input commands, by tick
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(p.fraction.states());  // [x; v(k-1)]
+  std::mt19937_64 rng(s.seed);
+  std::normal_distribution<double> noise(0.0, s.noise_sigma > 0.0 ? s.noise_sigma : 1.0);
+  const std::size_t load_from = s.load_step ? tick_at(s.load_step->first, h) : n;
+  adrc_sim::Trajectory out;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double y = (p.fraction.c * x)(0);
+    const double ym = s.noise_sigma > 0.0 ? y + noise(rng) : y;
+    double u = ctrl.step(s.r, ym);
+    u = std::clamp(u, limits.umin, limits.umax);
+    if constexpr (adrc_sim::internal::HasAppliedHook<Ctrl>::value) ctrl.applied(u);
+    out.t.push_back(static_cast<double>(k) * h);
+    out.r.push_back(s.r);
+    out.y.push_back(y);
+    out.u.push_back(u);
+    if (y_measured != nullptr && s.noise_sigma > 0.0) y_measured->push_back(ym);
+    applied[k] = u;
+    const double v = (k >= m ? applied[k - m] : 0.0) + (k >= load_from ? s.load_step->second : 0.0);
+    x = p.fraction.a * x + p.fraction.b.col(0) * v;
+  }
+  (void)np;
+  return out;
+}
+
+/// The adaptor with the run's manual mode (manual from tick 0 to the first tick at T).
+template <typename Adaptor>
+Adaptor& with_manual(Adaptor& a, const RunSpec& s) {
+  if (s.manual_until) {
+    a.automatic_from = std::max<std::size_t>(1, tick_at(s.manual_until->first, s.sample_period_s));
+    a.manual_u = s.manual_until->second;
+  }
+  return a;
 }
 
 template <typename T, int N>
-adrc_sim::Trajectory run_floating(const RunSpec& s) {
+adrc_sim::Trajectory run_floating(const RunSpec& s, std::vector<double>* y_measured) {
   const double h = s.sample_period_s;
   if (s.controller == ControllerKind::kAdrc) {
     Adrc<T, N> ctrl;
     require_ok(ctrl.configure(s.design, h, limits_of<T>(s)), s);
     FloatAdaptor<T, Adrc<T, N>> a{&ctrl, s.u_ff};
-    return simulate(a, s);
+    return simulate(with_manual(a, s), s, y_measured);
   }
   if (s.controller == ControllerKind::kPidfExact) {
     PidfExact<T, N> ctrl;
     require_ok(ctrl.configure(s.design, h, limits_of<T>(s)), s);
     FloatAdaptor<T, PidfExact<T, N>> a{&ctrl, s.u_ff};
-    return simulate(a, s);
+    return simulate(with_manual(a, s), s, y_measured);
   }
   Pidf<T, N> ctrl;
   PidfOptions<T> options;
   options.limits = limits_of<T>(s);
   require_ok(ctrl.configure(s.design, h, options), s);
   FloatAdaptor<T, Pidf<T, N>> a{&ctrl, s.u_ff};
-  return simulate(a, s);
+  return simulate(with_manual(a, s), s, y_measured);
 }
 
 template <int N>
-adrc_sim::Trajectory run_q15(const RunSpec& s, const Q15Scaling& scaling) {
+adrc_sim::Trajectory run_q15(const RunSpec& s, const Q15Scaling& scaling, std::vector<double>* y_measured) {
   const double h = s.sample_period_s;
   const OutputLimits<double> limits = limits_of<double>(s);
   if (s.controller == ControllerKind::kAdrc) {
@@ -110,7 +171,7 @@ adrc_sim::Trajectory run_q15(const RunSpec& s, const Q15Scaling& scaling) {
     Q15Adrc<N> ctrl;
     (void)ctrl.configure(design);
     Q15Adaptor<Q15Adrc<N>> a{&ctrl, scaling, s.u_ff};
-    return simulate(a, s);
+    return simulate(with_manual(a, s), s, y_measured);
   }
   if (s.controller == ControllerKind::kPidfExact) {
     const auto exact = design_q15_pidf_exact<N>(s.design, h, scaling, limits);
@@ -118,14 +179,14 @@ adrc_sim::Trajectory run_q15(const RunSpec& s, const Q15Scaling& scaling) {
     Q15PidfExact<N> ctrl;
     (void)ctrl.configure(exact);
     Q15Adaptor<Q15PidfExact<N>> a{&ctrl, scaling, s.u_ff};
-    return simulate(a, s);
+    return simulate(with_manual(a, s), s, y_measured);
   }
   const auto design = design_q15_pidf<N>(s.design, h, scaling, limits);
   if (design.status != Status::kOk) throw q15_error(design.status, "PIDF", scaling.y_full_scale, scaling.u_full_scale);
   Q15Pidf<N> ctrl;
   (void)ctrl.configure(design);
   Q15Adaptor<Q15Pidf<N>> a{&ctrl, scaling, s.u_ff};
-  return simulate(a, s);
+  return simulate(with_manual(a, s), s, y_measured);
 }
 
 double largest_abs(const std::vector<double>& v) {
@@ -164,8 +225,12 @@ Q15Scaling default_q15_scaling(const RunSpec& spec) {
 }
 
 RunResult run_closed_loop(const RunSpec& s) {
-  const Status status = validate(s.design, s.sample_period_s);
-  if (status != Status::kOk) throw design_error(status, s.design);
+  const Family family = s.controller == ControllerKind::kPidf ? Family::kPidf : Family::kAdrc;
+  const Status status = validate(s.design, s.sample_period_s, family);
+  if (status != Status::kOk) throw design_error(status, s.design, family);
+  if (!std::isfinite(s.delay_s) || s.delay_s < 0.0) throw UsageError("--delay", "allowed: a finite number >= 0 s");
+  if (!std::isfinite(s.noise_sigma) || s.noise_sigma < 0.0) throw UsageError("--noise", "allowed: a finite number >= 0");
+  if (s.rate_per_s && !(*s.rate_per_s > 0.0)) throw UsageError("--rate", "allowed: a finite number > 0");
   if (s.u_min && s.u_max && !(*s.u_min < *s.u_max)) {
     throw UsageError("--umin/--umax", "umin is not below umax; allowed: limits with umin < umax");
   }
@@ -180,15 +245,15 @@ RunResult run_closed_loop(const RunSpec& s) {
       throw UsageError("--arith", "the suggested controller runs in double only (it has no float or Q15 runtime); allowed: double");
     }
     adrc_sim::LinearController ctrl(suggested_discrete(s.design.order, s.sample_period_s));
-    out.trajectory = simulate(ctrl, s);
+    out.trajectory = simulate(ctrl, s, &out.y_measured);
     return out;
   }
   switch (s.arithmetic) {
     case Arithmetic::kDouble:
-      out.trajectory = order1 ? run_floating<double, 1>(s) : run_floating<double, 2>(s);
+      out.trajectory = order1 ? run_floating<double, 1>(s, &out.y_measured) : run_floating<double, 2>(s, &out.y_measured);
       break;
     case Arithmetic::kFloat:
-      out.trajectory = order1 ? run_floating<float, 1>(s) : run_floating<float, 2>(s);
+      out.trajectory = order1 ? run_floating<float, 1>(s, &out.y_measured) : run_floating<float, 2>(s, &out.y_measured);
       break;
     case Arithmetic::kQ15: {
       Q15Scaling scaling{};
@@ -206,7 +271,7 @@ RunResult run_closed_loop(const RunSpec& s) {
       if (s.u_ff && !(std::fabs(*s.u_ff) < scaling.u_full_scale)) {
         throw UsageError("--u-ff", "the feed-forward lies outside the Q15 command range; allowed: |u_ff| < U (--u-scale)");
       }
-      out.trajectory = order1 ? run_q15<1>(s, scaling) : run_q15<2>(s, scaling);
+      out.trajectory = order1 ? run_q15<1>(s, scaling, &out.y_measured) : run_q15<2>(s, scaling, &out.y_measured);
       out.scaling = scaling;
       break;
     }
@@ -214,10 +279,13 @@ RunResult run_closed_loop(const RunSpec& s) {
   return out;
 }
 
-void write_csv(std::FILE* out, const adrc_sim::Trajectory& t) {
-  std::fputs("k,t,r,y,u\n", out);
+void write_csv(std::FILE* out, const adrc_sim::Trajectory& t, const std::vector<double>& y_measured) {
+  const bool measured = !y_measured.empty();
+  std::fputs(measured ? "k,t,r,y,u,y_measured\n" : "k,t,r,y,u\n", out);
   for (std::size_t k = 0; k < t.t.size(); ++k) {
-    std::fprintf(out, "%zu,%.17g,%.17g,%.17g,%.17g\n", k, t.t[k], t.r[k], t.y[k], t.u[k]);
+    std::fprintf(out, "%zu,%.17g,%.17g,%.17g,%.17g", k, t.t[k], t.r[k], t.y[k], t.u[k]);
+    if (measured) std::fprintf(out, ",%.17g", y_measured[k]);
+    std::fputc('\n', out);
   }
 }
 

@@ -16,13 +16,7 @@ std::string format_number(double value) {
   return buf;
 }
 
-double max_sample_period_s(const AdrcDesign& design) {
-  const AdrcGains g = adrc_gains(design);
-  const double max_wc_h = design.order == 1 ? kMaxWcH_Order1 : kMaxWcH_Order2;
-  return std::min(max_wc_h / g.wc_rad_s, kMaxWoH / g.wo_rad_s);
-}
-
-UsageError design_error(Status status, const AdrcDesign& design) {
+UsageError design_error(Status status, const AdrcDesign& design, Family family) {
   switch (status) {
     case Status::kInvalidOrder: return {"--order", "not a supported order; allowed: 1 or 2"};
     case Status::kInvalidSettlingTime:
@@ -32,9 +26,11 @@ UsageError design_error(Status status, const AdrcDesign& design) {
     case Status::kInvalidB0: return {"--b0", "1/b0 is not finite; allowed: a finite non-zero number with a finite 1/b0"};
     case Status::kInvalidSamplePeriod: return {"--h", "not a sample period; allowed: a finite number > 0 s"};
     case Status::kSamplePeriodTooLarge:
-      return {"--h", "too large for this design; allowed: h <= " + format_number(max_sample_period_s(design)) +
-                         " s (wc*h <= " + format_number(design.order == 1 ? kMaxWcH_Order1 : kMaxWcH_Order2) +
-                         " and wo*h <= " + format_number(kMaxWoH) + ")"};
+      return {"--h", std::string("too large for this design") + (family == Family::kPidf ? " with pidf" : "") +
+                         "; allowed: h <= " + format_number(max_sample_period_s(design, family)) +
+                         " s (wc*h <= " + format_number(max_wc_h(design.order, design.observer_factor, family)) +
+                         ": gain margin >= 2 and phase margin >= 30 deg on the model plant, and wo*h <= " +
+                         format_number(kMaxWoH) + ")"};
     default: return {"--order", std::string(to_string(status)) + "; allowed: a design adrc::validate accepts"};
   }
 }

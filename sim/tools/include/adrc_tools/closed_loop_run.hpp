@@ -13,6 +13,8 @@
 #include <cstddef>
 #include <cstdio>
 #include <optional>
+#include <utility>
+#include <vector>
 
 #include "adrc/q15_design.hpp"
 #include "adrc/tuning.hpp"
@@ -57,10 +59,19 @@ struct RunSpec {
   Arithmetic arithmetic = Arithmetic::kDouble;
   /// Q15 full scales; each one not given defaults to default_q15_scaling().
   std::optional<double> y_full_scale, u_full_scale;
+  // What practitioners simulate besides the step (adrc sim --delay, --noise,
+  // --load-step, --rate, --manual-until):
+  double delay_s = 0.0;                ///< dead time between the applied command and the plant input, s
+  double noise_sigma = 0.0;            ///< Gaussian noise on the y the controller sees (std::mt19937_64, seed)
+  unsigned long long seed = 1;
+  std::optional<std::pair<double, double>> load_step;     ///< (T, V): V added to the plant input from t >= T
+  std::optional<double> rate_per_s;                       ///< rate limit of the controller's command, units of u / s
+  std::optional<std::pair<double, double>> manual_until;  ///< (T, U): manual with command U while t < T
 };
 
 struct RunResult {
   adrc_sim::Trajectory trajectory;  ///< y is the plant output, u the applied command
+  std::vector<double> y_measured;   ///< with noise: what the controller saw
   std::optional<Q15Scaling> scaling;  ///< the full scales used (Q15 runs)
 };
 
@@ -76,8 +87,8 @@ struct RunResult {
 /// core rejects the design, the limits or the Q15 scaling.
 [[nodiscard]] RunResult run_closed_loop(const RunSpec& spec);
 
-/// CSV with the header `k,t,r,y,u`, one row per tick, numbers in %.17g.
-void write_csv(std::FILE* out, const adrc_sim::Trajectory& trajectory);
+/// CSV with the header `k,t,r,y,u` (and y_measured when given), one row per tick, numbers in %.17g.
+void write_csv(std::FILE* out, const adrc_sim::Trajectory& trajectory, const std::vector<double>& y_measured = {});
 
 /// Step-response figures of merit for a constant reference r != 0.
 struct StepMetrics {

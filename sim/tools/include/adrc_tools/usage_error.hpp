@@ -22,14 +22,11 @@ class UsageError : public std::runtime_error {
   std::string option_;
 };
 
-/// The UsageError for a status that adrc::validate(design, h) returned: names
-/// the option (--order, --tsettle, --g, --b0, --h) and, for a too large h,
-/// the largest h the design allows.
-[[nodiscard]] UsageError design_error(Status status, const AdrcDesign& design);
-
-/// The largest sample period adrc::validate(design, h) accepts (s):
-/// min(kMaxWcH / wc, kMaxWoH / wo). The design must be valid.
-[[nodiscard]] double max_sample_period_s(const AdrcDesign& design);
+/// The UsageError for a status that adrc::validate(design, h, family)
+/// returned: names the option (--order, --tsettle, --g, --b0, --h) and, for
+/// a too large h, the largest h the design allows for that family
+/// (adrc::max_sample_period_s).
+[[nodiscard]] UsageError design_error(Status status, const AdrcDesign& design, Family family = Family::kAdrc);
 
 /// The UsageError for a status of design_q15_adrc / design_q15_pidf, naming
 /// --y-scale/--u-scale (or --umin/--umax for limits) and the scales tried.
