@@ -42,5 +42,6 @@ endif()
 # The accuracy map runs millions of ticks per point: optimised in every
 # preset (the Debug build would take minutes; the arithmetic is the same).
 set_source_files_properties(src/accuracy_map.cpp PROPERTIES COMPILE_OPTIONS "-O2")
-# The margins scan thousands of frequencies per loop: optimised as well.
-set_source_files_properties(src/margins.cpp PROPERTIES COMPILE_OPTIONS "-O2")
+# The margins scan thousands of frequencies per loop and take the closed
+# loop's eigenvalues for every stability verdict: optimised as well.
+set_source_files_properties(src/margins.cpp src/eigenvalues.cpp PROPERTIES COMPILE_OPTIONS "-O2")

@@ -5,9 +5,11 @@
 // >= 30 deg for every sample period up to it. Prints one row per g; the core's
 // table in include/adrc/tuning.hpp is this program's output, rounded down.
 //   cmake --build build/host -j1 --target sample_period_margins
-//   build/host/sim/experiments/sample_period_margins
+//   build/host/sim/experiments/sample_period_margins            (all rows, about 10 min)
+//   build/host/sim/experiments/sample_period_margins pidf 2 1   (one family, order, latency)
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "adrc_sim/controllers.hpp"
 #include "adrc_sim/margins.hpp"
@@ -32,7 +34,7 @@ Check margins_at(int order, double g, double x, bool pidf, int latency) {
 
 /// Largest x with the margins for every x' <= x: a scan from small x, then bisection.
 double bound(int order, double g, bool pidf, int latency) {
-  double lo = 1e-3;
+  double lo = 1e-4;
   if (!margins_at(order, g, lo, pidf, latency).ok) return 0.0;
   double hi = lo;
   const double x_max = 10.0 / g * (1.0 - 1e-12);  // wo h <= 10
@@ -52,14 +54,19 @@ double bound(int order, double g, bool pidf, int latency) {
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
+  // Optional: family (adrc|pidf), order and latency of one row, e.g. `pidf 2 1`.
+  const std::string only = argc == 4 ? std::string(argv[1]) + argv[2] + argv[3] : std::string();
   // The g nodes of the core's table (include/adrc/tuning.hpp, kBoundNodes).
   const double gs[] = {0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1, 1.1, 1.2, 1.3, 1.4, 1.5, 1.75, 2, 2.5,
-                      3, 4, 5, 7, 10, 15, 20, 30, 50, 70, 100, 150, 200, 300, 500, 1000};
+                      3, 4, 5, 7, 10, 15, 20, 30, 50, 70, 100, 150, 200, 300, 500};
   std::printf("family      order latency      g   max wc*h   max wo*h   GM at bound  PM at bound  GM_low  midpoint in 1/g: true / interpolated\n");
   for (int pidf = 0; pidf < 2; ++pidf) {
     for (int order = 1; order <= 2; ++order) {
       for (int latency = 0; latency <= 1; ++latency) {
+        if (!only.empty() && only != std::string(pidf ? "pidf" : "adrc") + std::to_string(order) + std::to_string(latency)) {
+          continue;
+        }
         double prev_g = 0.0, prev_x = 0.0;
         for (double g : gs) {
           const double x = bound(order, g, pidf != 0, latency);

@@ -120,6 +120,36 @@ double peak(F f, const std::vector<double>& grid) {
   return std::max(best_value, f(0.5 * (a + b)));
 }
 
+/// A similar matrix D^-1 A D with D diagonal of powers of two, rows and
+/// columns of comparable norms (Parlett and Reinsch): the eigenvalues of a
+/// loop with gains of 1/h^2 next to entries of h are accurate only after it.
+Eigen::MatrixXd balanced(Eigen::MatrixXd a) {
+  const Eigen::Index n = a.rows();
+  bool converged = false;
+  for (int sweep = 0; sweep < 100 && !converged; ++sweep) {
+    converged = true;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      double c = 0.0, r = 0.0;
+      for (Eigen::Index j = 0; j < n; ++j) {
+        if (j == i) continue;
+        c += std::fabs(a(j, i));
+        r += std::fabs(a(i, j));
+      }
+      if (c == 0.0 || r == 0.0) continue;
+      double f = 1.0;
+      const double total = c + r;
+      while (c < r / 2.0) { c *= 2.0; r /= 2.0; f *= 2.0; }
+      while (c >= r * 2.0) { c /= 2.0; r *= 2.0; f /= 2.0; }
+      if (c + r < 0.95 * total) {
+        converged = false;
+        a.row(i) /= f;
+        a.col(i) *= f;
+      }
+    }
+  }
+  return a;
+}
+
 }  // namespace
 
 DelayedPlant discretize_with_delay(const StateSpace& continuous_plant, double sample_period_s, double delay_s) {
@@ -201,7 +231,7 @@ bool closed_loop_stable(const StateSpace& controller, const StateSpace& plant, d
     return m.stable && m.delay_margin_s > p.whole_samples * controller.sample_period_s;
   }
   const StateSpace cl = close_loop(controller, as_state_space(p));
-  const Eigen::VectorXcd ev = eigenvalues(cl.a);
+  const Eigen::VectorXcd ev = eigenvalues(balanced(cl.a));
   double radius = 0.0;
   for (Eigen::Index i = 0; i < ev.size(); ++i) radius = std::max(radius, std::abs(ev(i)));
   return radius < 1.0;
@@ -243,20 +273,26 @@ LoopMargins loop_margins(const StateSpace& controller, const StateSpace& plant, 
   // Gain margins: crossings of the negative real axis (and z = -1).
   m.gain_margin = kInf;
   m.gain_margin_low = 0.0;
-  auto critical = [&](Complex l) {
+  auto critical = [&](Complex l, double w) {
     if (!(l.real() < 0.0)) return;
     const double k = -1.0 / l.real();
-    if (k > 1.0) m.gain_margin = std::min(m.gain_margin, k);
+    if (k > 1.0 && k < m.gain_margin) {
+      m.gain_margin = k;
+      m.gain_margin_rad_s = w;
+    }
     if (k < 1.0) m.gain_margin_low = std::max(m.gain_margin_low, k);
   };
   auto im = [&](double w) { return loop.at(w).imag(); };
   double prev = im(dense[0]);
   for (std::size_t i = 1; i < dense.size(); ++i) {
     const double cur = im(dense[i]);
-    if ((prev > 0.0) != (cur > 0.0)) critical(loop.at(bisect_log(im, dense[i - 1], dense[i])));
+    if ((prev > 0.0) != (cur > 0.0)) {
+      const double w = bisect_log(im, dense[i - 1], dense[i]);
+      critical(loop.at(w), w);
+    }
     prev = cur;
   }
-  critical(Complex(loop.at(w_nyquist).real(), 0.0));
+  critical(Complex(loop.at(w_nyquist).real(), 0.0), w_nyquist);
 
   // Phase margin at the crossovers.
   m.phase_margin_deg = kInf;
@@ -277,11 +313,15 @@ LoopMargins loop_margins(const StateSpace& controller, const StateSpace& plant, 
     m.delay_margin_s = kInf;
     return m;
   }
+  // F falls by one sample over theta in [0, 1] (F(1) = F(0) - 1); where it
+  // would fall below 0 the phase wraps by 2 pi and F jumps up by 2 pi / (w h)
+  // >= 2 samples: a value above F(0) + 1/2 is past the crossing too.
   const double n = std::floor(f0);
   double lo = 0.0, hi = 1.0;
   for (int i = 0; i < 40; ++i) {
     const double mid = 0.5 * (lo + hi);
-    if (samples_at(mid) >= n) lo = mid; else hi = mid;
+    const double f = samples_at(mid);
+    if (f >= n && f <= f0 + 0.5) lo = mid; else hi = mid;
   }
   m.delay_margin_s = (n + 0.5 * (lo + hi)) * h;
   return m;

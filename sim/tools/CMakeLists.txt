@@ -12,7 +12,8 @@ add_library(adrc_tools STATIC
   src/loop_check.cpp
   src/identify.cpp)
 # The identification fits thousands of simulated responses: optimised.
-set_source_files_properties(src/identify.cpp PROPERTIES COMPILE_OPTIONS "-O2")
+# The closed-loop runs of the tests take hundreds of thousands of ticks: optimised too.
+set_source_files_properties(src/identify.cpp src/closed_loop_run.cpp PROPERTIES COMPILE_OPTIONS "-O2")
 target_include_directories(adrc_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(adrc_tools PUBLIC adrc::sim nlohmann_json::nlohmann_json)
 if(TARGET adrc_warnings)

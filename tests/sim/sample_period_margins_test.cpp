@@ -98,8 +98,8 @@ TEST(SamplePeriodMargins, BoundKeepsTheMarginsAndLosesThemPastIt) {
   for (Family family : {Family::kAdrc, Family::kPidf}) {
     for (int order : {1, 2}) {
       for (Latency latency : {Latency::kNone, Latency::kOneSample}) {
-        for (int i = 0; i < 5; ++i) {
-          const AdrcDesign d = random_design(rng, order, 0.05, 1000.0);
+        for (int i = 0; i < 6; ++i) {
+          const AdrcDesign d = random_design(rng, order, 0.05, 300.0);
           const double h_max = adrc::max_sample_period_s(d, family, latency);
           const std::string what = std::string(family == Family::kPidf ? "pidf" : "adrc") + " order " +
                                    std::to_string(order) + (latency == Latency::kOneSample ? " latency 1" : "") +

@@ -20,3 +20,10 @@ if(ADRC_BUILD_EXPERIMENTS)
       ${PROJECT_SOURCE_DIR}/sim/experiments/paper_figures.sh ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/paper)
   set_tests_properties(paper_figures_pipeline PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS figures)
 endif()
+
+# adrc check against closed-loop simulation, adrc identify on synthetic tests,
+# the scenario options of adrc sim (library level; the command line in cli_test).
+adrc_add_gtest(check_test check_test.cpp LIBS adrc_tools adrc::sim)
+adrc_add_gtest(identify_test identify_test.cpp LIBS adrc_tools adrc::sim)
+adrc_add_gtest(sim_scenario_test sim_scenario_test.cpp LIBS adrc_tools adrc::sim)
+set_source_files_properties(check_test.cpp identify_test.cpp sim_scenario_test.cpp PROPERTIES COMPILE_OPTIONS "-O2")

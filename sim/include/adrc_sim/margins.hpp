@@ -49,6 +49,7 @@ struct LoopMargins {
   bool stable = false;            ///< all closed-loop poles inside the unit circle
   double gain_margin = 0.0;       ///< > 1; +inf when no gain increase destabilises
   double gain_margin_low = 0.0;   ///< < 1; 0 when no gain decrease destabilises
+  double gain_margin_rad_s = 0.0; ///< the frequency of gain_margin (0 if infinite)
   double phase_margin_deg = 0.0;  ///< +inf without a gain crossover
   double crossover_rad_s = 0.0;   ///< the crossover of phase_margin_deg (0 if none)
   double delay_margin_s = 0.0;    ///< +inf without a gain crossover

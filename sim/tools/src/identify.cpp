@@ -3,6 +3,8 @@
 #include "adrc_tools/identify.hpp"
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -88,6 +90,17 @@ Fit fit_at(const StepTest& d, const std::vector<double>& w, double h, int order,
   return f;
 }
 
+/// Up to 3 significant digits, rounded up: a number to type.
+double rounded_up(double t) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", t);
+  const double r = std::strtod(buf, nullptr);
+  if (r >= t) return r;
+  const double scale = std::pow(10.0, std::floor(std::log10(t)) - 2.0);
+  std::snprintf(buf, sizeof buf, "%.3g", r + scale);
+  return std::strtod(buf, nullptr);
+}
+
 /// The fastest settling time (bisection in log Tset) for which the loop on
 /// the identified model keeps GM >= 2, PM >= 45 deg, Ms <= 1.7 and stays
 /// stable with twice the dead time plus two samples.
@@ -114,16 +127,18 @@ CheckRequest suggest(const Identified& m, double g) {
     }
     return adrc_sim::closed_loop_stable(ctrl, plant, 2.0 * q.delay_s + 2.0 * q.sample_period_s);
   };
-  double lo = std::log(0.05 * span), hi = std::log(50.0 * span);
-  if (!good(std::exp(hi))) return request_for(std::exp(hi));
-  for (int i = 0; i < 14; ++i) {
+  // No faster than a fifth of the open-loop settling time (about 4 T for
+  // order 1, 5.8 T for order 2, plus the dead time): the command's first
+  // peak stays within about five times its final value.
+  const double open_loop = (m.order == 1 ? 4.0 : 5.83) * m.time_constant_s + m.delay_s;
+  double lo = std::log(open_loop / 5.0), hi = std::log(50.0 * span);
+  if (good(std::exp(lo))) return request_for(rounded_up(std::exp(lo)));
+  if (!good(std::exp(hi))) return request_for(rounded_up(std::exp(hi)));
+  for (int i = 0; i < 10; ++i) {
     const double mid = 0.5 * (lo + hi);
     if (good(std::exp(mid))) hi = mid; else lo = mid;
   }
-  // Rounded up to 3 significant digits, a number to type.
-  const double t = std::exp(hi);
-  const double scale = std::pow(10.0, std::floor(std::log10(t)) - 2.0);
-  return request_for(std::ceil(t / scale) * scale);
+  return request_for(rounded_up(std::exp(hi)));
 }
 
 }  // namespace
