@@ -19,7 +19,7 @@ enum class [[nodiscard]] Status : std::uint8_t {
   kInvalidObserverFactor,   ///< observer multiplier g non-finite or <= 0
   kInvalidB0,               ///< b0 zero or non-finite
   kInvalidSamplePeriod,     ///< sample period non-finite or <= 0
-  kSamplePeriodTooLarge,    ///< wc*h or wo*h beyond the bound of docs/theory.md
+  kSamplePeriodTooLarge,    ///< h beyond adrc::max_sample_period_s (the margin bound of docs/theory.md, section 5)
   kInvalidLimits,           ///< umin >= umax, or a NaN limit
   kInvalidRateLimit,        ///< rate limit NaN or <= 0 (use infinity for "off")
   kInvalidGain,             ///< a raw PIDF gain or reference-path gain non-finite, or b < 0
@@ -63,7 +63,7 @@ struct Designed {
     case Status::kInvalidObserverFactor: return "invalid observer factor g (must be finite and > 0)";
     case Status::kInvalidB0: return "invalid b0 (must be finite and non-zero)";
     case Status::kInvalidSamplePeriod: return "invalid sample period (must be finite and > 0)";
-    case Status::kSamplePeriodTooLarge: return "sample period too large (need wc*h <= 1 for order 1, <= 0.75 for order 2, and wo*h <= 10)";
+    case Status::kSamplePeriodTooLarge: return "sample period too large (need h <= adrc::max_sample_period_s: gain margin >= 2 and phase margin >= 30 deg on the model plant)";
     case Status::kInvalidLimits: return "invalid output limits (need umin < umax, no NaN)";
     case Status::kInvalidRateLimit: return "invalid rate limit (must be > 0; infinity turns it off)";
     case Status::kInvalidGain: return "invalid PIDF gain (kp, ki, kd, kpr, kdr must be finite; set-point weight b finite and >= 0)";

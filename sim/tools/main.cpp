@@ -91,12 +91,12 @@ int run_sim(const adrc::tools::cli::SimArgs& a) {
   const adrc::tools::RunResult result = adrc::tools::run_closed_loop(a.spec);
   if (a.against_double) report_against_double(a, result);
   if (a.output.empty() || a.output == "-") {
-    adrc::tools::write_csv(stdout, result.trajectory);
+    adrc::tools::write_csv(stdout, result.trajectory, result.y_measured);
     return 0;
   }
   const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(a.output.c_str(), "w"), &std::fclose);
   if (!file) throw adrc::tools::UsageError("--output", "cannot open '" + a.output + "' for writing; allowed: a writable file, or - for stdout");
-  adrc::tools::write_csv(file.get(), result.trajectory);
+  adrc::tools::write_csv(file.get(), result.trajectory, result.y_measured);
   return 0;
 }
 

@@ -47,8 +47,7 @@ inline double fuzz_sample_period(FuzzedDataProvider& in, const AdrcDesign& d) {
                       in_range(d.observer_factor, 1e-100, 1e100) && d.observer_factor > 0.0;
   if (!usable || in.ConsumeIntegralInRange<int>(0, 7) == 7) return parameter(in, 1e-6, 1.0);
   const double wc = (d.order == 2 ? 6.0 : 4.0) / d.settling_time_s;
-  const double bound = std::fmin((d.order == 2 ? kMaxWcH_Order2 : kMaxWcH_Order1) / wc,
-                                 kMaxWoH / (d.observer_factor * wc));
+  const double bound = std::fmin(max_wc_h(d.order, d.observer_factor) / wc, kMaxWoH / (d.observer_factor * wc));
   return bound * log_uniform(in, 1e-4, 1.25);
 }
 
@@ -90,13 +89,17 @@ inline Status expected_design_status(const AdrcDesign& d, int order) {
   return Status::kOk;
 }
 
-inline Status expected_design_status(const AdrcDesign& d, int order, double h) {
+/// The bound on h: the margin table's wc h (adrc::max_wc_h, which the
+/// test sim_sample_period_margins_test checks against the loop's margins;
+/// a table cannot be written out twice) and wo h <= 10. `family` is the
+/// controller's (adrc::Pidf checks Family::kPidf once pidf.hpp passes it).
+inline Status expected_design_status(const AdrcDesign& d, int order, double h, Family family = Family::kAdrc) {
   const Status s = expected_design_status(d, order);
   if (s != Status::kOk) return s;
   if (!std::isfinite(h) || h <= 0.0) return Status::kInvalidSamplePeriod;
   const double wc = (order == 2 ? 6.0 : 4.0) / d.settling_time_s;
-  if (wc * h > (order == 2 ? kMaxWcH_Order2 : kMaxWcH_Order1)) return Status::kSamplePeriodTooLarge;
-  if (d.observer_factor * wc * h > kMaxWoH) return Status::kSamplePeriodTooLarge;
+  const double h_max = std::fmin(max_wc_h(order, d.observer_factor, family) / wc, kMaxWoH / (d.observer_factor * wc));
+  if (h > h_max) return Status::kSamplePeriodTooLarge;
   return Status::kOk;
 }
 

@@ -1,6 +1,8 @@
 // The exact discrete PI (order 1) against the discrete ADRC: the same
 // command, tick by tick, to 1e-12 relative in double over 10,000 ticks, for
-// h from 1e-4 to 0.1 times the settling time: with r = 0 and an arbitrary
+// h from 1e-4 times the settling time to the largest h that adrc::validate
+// accepts (0.063 Tset for order 1, 0.0497 Tset for order 2 at g = 10; the
+// list's 0.1 is beyond it and runs at the bound): with r = 0 and an arbitrary
 // measurement, with reference steps in closed loop, and with output limits
 // active (the saturated responses are identical too).
 #include <gtest/gtest.h>
@@ -20,6 +22,11 @@ namespace {
 constexpr adrc::AdrcDesign kDesign{1, 1.0, 10.0, 1.0};
 constexpr adrc::AdrcDesign kDesign2{2, 5.0, 10.0, 1.0};
 const double kRelativePeriods[] = {1e-4, 3e-4, 1e-3, 3e-3, 1e-2, 3e-2, 0.1};  // h / Tset
+
+/// rel * Tset, or the largest sample period the design allows if that is smaller.
+double period_for(double rel, const adrc::AdrcDesign& d) {
+  return std::fmin(rel * d.settling_time_s, adrc::max_sample_period_s(d));
+}
 constexpr int kTicks = 10000;
 
 double worst_relative(const std::vector<double>& a, const std::vector<double>& b) {
@@ -29,7 +36,7 @@ double worst_relative(const std::vector<double>& a, const std::vector<double>& b
 template <int N>
 void check_measurement_response(const adrc::AdrcDesign& d) {
   for (double rel : kRelativePeriods) {
-    const double h = rel * d.settling_time_s;
+    const double h = period_for(rel, d);
     adrc::Adrc<double, N> adrc;
     adrc::PidfExact<double, N> pid;
     ASSERT_EQ(adrc.configure(d, h), adrc::Status::kOk);
@@ -41,8 +48,8 @@ void check_measurement_response(const adrc::AdrcDesign& d) {
       up.push_back(pid.step(0.0, y));
     }
     const double rel_err = worst_relative(ua, up);
-    std::printf("order %d h/Tset %g: y-path max relative difference %.2g\n", N, rel, rel_err);
-    EXPECT_LE(rel_err, 1e-12) << "order " << N << " h/Tset = " << rel;
+    std::printf("order %d h/Tset %g: y-path max relative difference %.2g\n", N, h / d.settling_time_s, rel_err);
+    EXPECT_LE(rel_err, 1e-12) << "order " << N << " h/Tset = " << h / d.settling_time_s;
   }
 }
 
@@ -52,7 +59,7 @@ TEST(PidfExact, MeasurementResponseEqualsAdrcOrder2) { check_measurement_respons
 template <int N>
 void check_closed_loop(const adrc::AdrcDesign& d) {
   for (double rel : kRelativePeriods) {
-    const double h = rel * d.settling_time_s;
+    const double h = period_for(rel, d);
     for (bool limited : {false, true}) {
       adrc::OutputLimits<double> lim;
       if (limited) lim = {-1.5, 1.5, 20.0};

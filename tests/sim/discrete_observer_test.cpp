@@ -65,9 +65,7 @@ ErrorDynamics error_dynamics(const adrc::AdrcDesign& d, double h) {
 
 // Sample periods from the largest validate() accepts down by four decades.
 std::vector<double> periods_for(const adrc::AdrcDesign& d) {
-  const adrc::AdrcGains g = adrc::adrc_gains(d);
-  const double max_wc_h = d.order == 1 ? adrc::kMaxWcH_Order1 : adrc::kMaxWcH_Order2;
-  const double h_max = std::min(max_wc_h / g.wc_rad_s, adrc::kMaxWoH / g.wo_rad_s);
+  const double h_max = adrc::max_sample_period_s(d);
   std::vector<double> hs;
   for (double f : {1.0, 0.5, 0.2, 0.1, 1e-2, 1e-3, 1e-4}) {
     const double h = f * h_max * (1.0 - 1e-15);

@@ -24,9 +24,20 @@ constexpr AdrcDesign kO1{1, 1.0, 10.0, 1.0};
 constexpr AdrcDesign kO2{2, 5.0, 10.0, 1.0};
 static_assert(validate(kO1) == Status::kOk);
 static_assert(validate(kO2, 0.002) == Status::kOk);
-static_assert(validate(AdrcDesign{1, 1.0, 10.0, 1.0}, 0.25) == Status::kOk);  // wc h = 1, wo h = 10
+// The margin bound (docs/theory.md, section 5): order 1, g = 10 keeps GM >= 2
+// and PM >= 30 deg up to wc h = 0.2521 (h = 0.063 s); at h = 0.25 (the old
+// bound, wc h = 1) its gain margin is 1.34.
+static_assert(validate(AdrcDesign{1, 1.0, 10.0, 1.0}, 0.063) == Status::kOk);
+static_assert(validate(AdrcDesign{1, 1.0, 10.0, 1.0}, 0.0631) == Status::kSamplePeriodTooLarge);
+static_assert(validate(AdrcDesign{1, 1.0, 10.0, 1.0}, 0.25) == Status::kSamplePeriodTooLarge);
 static_assert(validate(AdrcDesign{1, 1.0, 20.0, 1.0}, 0.25) == Status::kSamplePeriodTooLarge);
-static_assert(validate(AdrcDesign{2, 6.0, 10.0, 1.0}, 0.75) == Status::kOk);  // wc h = 0.75
+static_assert(validate(AdrcDesign{2, 6.0, 10.0, 1.0}, 0.298) == Status::kOk);  // wc = 1
+static_assert(validate(AdrcDesign{2, 6.0, 10.0, 1.0}, 0.75) == Status::kSamplePeriodTooLarge);
+// Pidf's own bound is tighter; one sample of latency tightens both.
+static_assert(validate(AdrcDesign{2, 6.0, 10.0, 1.0}, 0.2, adrc::Family::kPidf) == Status::kSamplePeriodTooLarge);
+static_assert(validate(AdrcDesign{2, 6.0, 10.0, 1.0}, 0.08, adrc::Family::kPidf) == Status::kOk);
+static_assert(validate(AdrcDesign{2, 6.0, 10.0, 1.0}, 0.08, adrc::Latency::kOneSample) == Status::kSamplePeriodTooLarge);
+static_assert(validate(AdrcDesign{2, 6.0, 10.0, 1.0}, 0.065, adrc::Latency::kOneSample) == Status::kOk);
 static_assert(validate(AdrcDesign{0, 1.0, 10.0, 1.0}) == Status::kInvalidOrder);
 static_assert(validate(AdrcDesign{1, 1.0, 10.0, 0.0}) == Status::kInvalidB0);
 constexpr double kAbs(double x) { return x < 0.0 ? -x : x; }
@@ -104,42 +115,53 @@ TEST(SimTuningCore, RejectsInvalidSamplePeriod) {
 }
 
 // ---- The bound on h, on both sides ----------------------------------------------
-struct Bound {
-  AdrcDesign design;
-  double h;  // exactly at the bound (the products are exact in binary)
-};
+constexpr adrc::Family kFamilies[] = {adrc::Family::kAdrc, adrc::Family::kPidf, adrc::Family::kPidfExact};
+constexpr adrc::Latency kLatencies[] = {adrc::Latency::kNone, adrc::Latency::kOneSample};
 
 TEST(SimTuningCore, AcceptsTheSamePeriodBoundOnBothSides) {
-  const Bound bounds[] = {
-      {{1, 1.0, 5.0, 1.0}, 0.25},    // order 1: wc = 4, wc h = 1 (wo h = 5)
-      {{1, 1.0, 20.0, 1.0}, 0.125},  // order 1: wo = 80, wo h = 10 (wc h = 0.5)
-      {{2, 6.0, 4.0, 1.0}, 0.75},    // order 2: wc = 1, wc h = 0.75 (wo h = 3)
-      {{2, 6.0, 16.0, 1.0}, 0.625},  // order 2: wo = 16, wo h = 10 (wc h = 0.625)
-  };
-  for (const Bound& b : bounds) {
-    EXPECT_EQ(validate(b.design, b.h), Status::kOk) << b.h;
-    EXPECT_EQ(validate(b.design, std::nextafter(b.h, 0.0)), Status::kOk) << b.h;
-    EXPECT_EQ(validate(b.design, std::nextafter(b.h, kInf)), Status::kSamplePeriodTooLarge) << b.h;
+  for (int order : {1, 2}) {
+    for (double g : {0.05, 0.1, 0.5, 1.0, 1.15, 2.0, 5.0, 10.0, 30.0, 500.0, 2000.0}) {
+      for (adrc::Family family : kFamilies) {
+        for (adrc::Latency latency : kLatencies) {
+          const AdrcDesign d{order, 2.0, g, -3.0};
+          const double h = adrc::max_sample_period_s(d, family, latency);
+          EXPECT_EQ(validate(d, h, family, latency), Status::kOk) << order << " " << g;
+          EXPECT_EQ(validate(d, std::nextafter(h, 0.0), family, latency), Status::kOk) << order << " " << g;
+          EXPECT_EQ(validate(d, std::nextafter(h, kInf), family, latency), Status::kSamplePeriodTooLarge)
+              << order << " " << g;
+          // The table's bound, under the pole-placement caps; the observer's wo h <= 10 does not bind.
+          const double wc = (order == 1 ? 4.0 : 6.0) / d.settling_time_s;
+          const double x = adrc::max_wc_h(order, g, family, latency);
+          EXPECT_LE(x, order == 1 ? adrc::kMaxWcH_Order1 : adrc::kMaxWcH_Order2);
+          EXPECT_GT(x, 0.0);
+          EXPECT_NEAR(h, x / wc, 1e-15 * h);
+          EXPECT_LT(g * x, adrc::kMaxWoH);
+        }
+      }
+      // Adrc and PidfExact run the same loop: one bound. Without a family, the ADRC's without latency.
+      const AdrcDesign d{order, 1.0, g, 1.0};
+      EXPECT_EQ(adrc::max_sample_period_s(d, adrc::Family::kPidfExact), adrc::max_sample_period_s(d));
+      EXPECT_EQ(validate(d, 1e-3), validate(d, 1e-3, adrc::Family::kAdrc, adrc::Latency::kNone));
+    }
   }
-  // Exactly the numbers of tuning.hpp.
+  // The pole-placement caps, kept from the first bound.
   EXPECT_EQ(adrc::kMaxWcH_Order1, 1.0);
   EXPECT_EQ(adrc::kMaxWcH_Order2, 0.75);
   EXPECT_EQ(adrc::kMaxWoH, 10.0);
 }
 
-TEST(SimTuningCore, BoundHoldsForManyDesigns) {
-  for (int order : {1, 2}) {
-    for (double g : {0.5, 1.0, 2.0, 5.0, 10.0, 30.0}) {
-      for (double tset : {1e-3, 0.1, 1.0, 10.0, 1e3}) {
-        const AdrcDesign d{order, tset, g, 1.0};
-        const adrc::AdrcGains gains = adrc::adrc_gains(d);
-        const double max_wc_h = order == 1 ? adrc::kMaxWcH_Order1 : adrc::kMaxWcH_Order2;
-        const double h_max = std::min(max_wc_h / gains.wc_rad_s, adrc::kMaxWoH / gains.wo_rad_s);
-        EXPECT_EQ(validate(d, h_max * (1.0 - 1e-12)), Status::kOk);
-        EXPECT_EQ(validate(d, h_max * (1.0 + 1e-12)), Status::kSamplePeriodTooLarge);
-      }
-    }
+TEST(SimTuningCore, BoundIsTheTableAtItsNodes) {
+  // At a node the bound is the table's entry, between nodes linear in 1/g.
+  using adrc::internal::kBoundG;
+  using adrc::internal::kBoundWcH;
+  for (int i = 0; i < adrc::internal::kBoundNodes; ++i) {
+    const double x = std::fmin(kBoundWcH[0][1][0][i], adrc::kMaxWcH_Order2);
+    EXPECT_EQ(adrc::max_wc_h(2, kBoundG[i]), x) << kBoundG[i];
   }
+  const double g = 2.0 / (1.0 / 5.0 + 1.0 / 7.0);  // midway in 1/g between the nodes 5 and 7
+  EXPECT_NEAR(adrc::max_wc_h(1, g, adrc::Family::kPidf), 0.5 * (0.3212 + 0.2421), 1e-12);
+  // Above the last node: a constant wo h.
+  EXPECT_NEAR(adrc::max_wc_h(1, 1000.0) * 1000.0, adrc::max_wc_h(1, 500.0) * 500.0, 1e-12);
 }
 
 }  // namespace

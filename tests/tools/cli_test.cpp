@@ -348,6 +348,7 @@ TEST_P(CliRejects, WithOneLineNamingTheOption) {
 
 const std::string kTune = std::string("tune ") + kO1;
 const std::string kSimBase = std::string("sim ") + kO1 + " --h 0.001 --plant-order 1 --K 1 --T 1 --r 1 --duration 1";
+const std::string kCheckBase = std::string("check ") + kO1 + " --h 0.001";
 
 INSTANTIATE_TEST_SUITE_P(
     BadOptions, CliRejects,
@@ -385,7 +386,25 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{kSimBase + " --controller adrc --arith double --y-scale 2", "--y-scale"},
         BadInput{kSimBase + " --controller adrc --arith q15 --u-scale 1e-6", "--u-scale"},
         BadInput{kSimBase + " --controller adrc --arith q15 --u-scale 1 --umax 2", "--u-scale"},
-        BadInput{kSimBase + " --controller adrc --arith double -o /nonexistent/dir/x.csv", "--output"}),
+        BadInput{kSimBase + " --controller adrc --arith double -o /nonexistent/dir/x.csv", "--output"},
+        // The margin bound (issue 20): order 1, g = 10 allows h <= 0.063 s; pidf less.
+        BadInput{std::string("sim ") + kO1 + " --h 0.25 --plant-order 1 --K 1 --T 1 --r 1 --duration 1 --controller adrc --arith double", "--h"},
+        BadInput{std::string("sim ") + kO1 + " --h 0.05 --plant-order 1 --K 1 --T 1 --r 1 --duration 1 --controller pidf --arith double", "--h"},
+        BadInput{kSimBase + " --controller adrc --arith double --delay -1", "--delay"},
+        BadInput{kSimBase + " --controller adrc --arith double --noise -0.1", "--noise"},
+        BadInput{kSimBase + " --controller adrc --arith double --seed 3", "--seed"},
+        BadInput{kSimBase + " --controller adrc --arith double --load-step 0.5", "--load-step"},
+        BadInput{kSimBase + " --controller adrc --arith double --load-step 0.5,abc", "--load-step"},
+        BadInput{kSimBase + " --controller adrc --arith double --rate 0", "--rate"},
+        BadInput{kSimBase + " --controller suggested --arith double --rate 1", "--rate"},
+        BadInput{kSimBase + " --controller adrc --arith double --manual-until -1,0.5", "--manual-until"},
+        BadInput{kCheckBase, "--plant-order"},
+        BadInput{kCheckBase + " --plant-order 1 --K 1 --T 1 --latency 2", "--latency"},
+        BadInput{kCheckBase + " --plant-order 1 --K 1 --T 1 --delay nan", "--delay"},
+        BadInput{kCheckBase + " --plant-order 1 --K 1 --T 1 --controller suggested", "--controller"},
+        BadInput{std::string("check ") + kO1 + " --h 0.5 --plant-order 1 --K 1 --T 1", "--h"},  // wo h = 20
+        BadInput{"identify --order 1", "--csv"}, BadInput{"identify --csv /nonexistent.csv --order 1", "--csv"},
+        BadInput{"identify --csv x.csv --order 3", "--order"}),
     [](const ::testing::TestParamInfo<BadInput>& param_info) { return "case" + std::to_string(param_info.index); });
 
 }  // namespace
@@ -468,4 +487,90 @@ TEST(CliTune, Q15FloorIsAUsageErrorThatNamesTheSamplePeriod) {
   const CliResult ok = run_cli(std::string("tune ") + kO2 + " --h 1e-4 --y-scale 2 --u-scale 8 --json");
   EXPECT_EQ(ok.exit_code, 0) << ok.err;
   EXPECT_NE(ok.out.find("\"fraction_bits\": true"), std::string::npos) << ok.out;
+}
+
+// ---- adrc check, adrc identify, the scenario options of adrc sim (issue 20) -----
+
+TEST(CliCheck, JsonHasTheDocumentedKeys) {
+  const CliResult r = run_cli(std::string("check ") + kO1 + " --h 0.001 --plant-order 1 --K 1 --T 1 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"gain_margin", "gain_margin_low", "phase_margin_deg", "delay_margin_s", "ms", "mt",
+                          "noise_gain", "stable", "warnings", "max_h"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_TRUE(j["stable"].get<bool>());
+  EXPECT_TRUE(j["warnings"].empty());
+  EXPECT_NEAR(j["delay_margin_s"].get<double>(), 0.054, 1e-3);  // issue 20: 54 ms at g = 10
+}
+
+TEST(CliCheck, WarnsAboutTheIssuesLoops) {
+  // Order 2 at h = 0.5 (the old bound allowed 0.625): gain margin 1.11, Ms 9.9.
+  const CliResult r = run_cli(std::string("check ") + kO2 + " --h 0.5 --plant-order 2 --K 1 --T 1 --D 1 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["gain_margin"].get<double>(), 1.11, 0.01);
+  std::string all;
+  for (const auto& w : j["warnings"]) all += w.get<std::string>() + "\n";
+  for (const char* part : {"beyond the bound", "gain margin 1.11 < 2", "Ms = 9.88 > 2", "below 3 samples"}) {
+    EXPECT_NE(all.find(part), std::string::npos) << part << " in " << all;
+  }
+  // One sample of latency: order 1 at h = 0.1 diverges.
+  const CliResult l = run_cli(std::string("check ") + kO1 + " --h 0.1 --plant-order 1 --K 1 --T 1 --latency 1");
+  ASSERT_EQ(l.exit_code, 0) << l.err;
+  EXPECT_NE(l.out.find("stable:           no"), std::string::npos) << l.out;
+  EXPECT_NE(l.out.find("warning: the closed loop is unstable"), std::string::npos) << l.out;
+}
+
+TEST(CliIdentify, JsonOfAStepTest) {
+  // y = 2 (1 - exp(-(t - 0.3 - 1) / 0.5)) for t >= 1.3: K = 2, T = 0.5, L = 0.3.
+  const std::string path = temp_path("step.csv");
+  {
+    std::ofstream out(path);
+    out << "t,u,y\n";
+    for (int k = 0; k <= 600; ++k) {
+      const double t = 0.01 * k;
+      const double y = t >= 1.3 ? 2.0 * (1.0 - std::exp(-(t - 1.3) / 0.5)) : 0.0;
+      out << format_number(t) << "," << (t >= 1.0 ? 1 : 0) << "," << format_number(y) << "\n";
+    }
+  }
+  const CliResult r = run_cli("identify --csv " + path + " --order 1 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["K"].get<double>(), 2.0, 1e-3);
+  EXPECT_NEAR(j["T"].get<double>(), 0.5, 1e-3);
+  EXPECT_NEAR(j["delay_s"].get<double>(), 0.3, 1e-3);
+  EXPECT_NEAR(j["b0"].get<double>(), 4.0, 1e-2);
+  EXPECT_TRUE(j["suggested"].contains("tsettle") && j["suggested"].contains("g"));
+  EXPECT_TRUE(j["check"]["stable"].get<bool>());
+  std::remove(path.c_str());
+}
+
+TEST(CliSim, ScenarioOptionsChangeTheRun) {
+  const std::string base = std::string("sim ") + kO1 +
+                           " --h 0.001 --plant-order 1 --K 1 --T 1 --r 1 --duration 3 --controller adrc --arith double";
+  const CliResult plain = run_cli(base);
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  const Csv p = parse_csv(plain.out);
+  // Dead time: y stays 0 for 0.2 s.
+  const CliResult delayed = run_cli(base + " --delay 0.2");
+  ASSERT_EQ(delayed.exit_code, 0) << delayed.err;
+  const Csv d = parse_csv(delayed.out);
+  EXPECT_EQ(d.rows[200][3], 0.0);
+  EXPECT_GT(d.rows[210][3], 0.0);
+  EXPECT_GT(p.rows[200][3], 0.5);
+  // Noise: the column y_measured, y itself the plant's.
+  const CliResult noisy = run_cli(base + " --noise 0.01 --seed 3");
+  ASSERT_EQ(noisy.exit_code, 0) << noisy.err;
+  const Csv n = parse_csv(noisy.out);
+  EXPECT_EQ(n.header, "k,t,r,y,u,y_measured");
+  EXPECT_NE(n.rows[100][5], n.rows[100][3]);
+  // Load step, rate limit, manual mode: each leaves its mark.
+  const Csv ls = parse_csv(run_cli(base + " --load-step 2,-0.5").out);
+  EXPECT_NEAR(ls.rows.back()[4], 1.5, 0.05);
+  const Csv rl = parse_csv(run_cli(base + " --rate 2").out);
+  EXPECT_NEAR(rl.rows[1][4], 2.0 * 0.002, 1e-12);  // two ticks at 2 per second
+  const Csv mu = parse_csv(run_cli(base + " --manual-until 1,0.3").out);
+  EXPECT_EQ(mu.rows[999][4], 0.3);
+  EXPECT_NE(mu.rows[1001][4], 0.3);
 }

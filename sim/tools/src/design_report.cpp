@@ -140,6 +140,12 @@ Json tune_json(const TuneRequest& r) {
     j["exact_reference"] = {{"kpr", e.kpr}, {"kdr", e.kdr}};
   }
   j["max_h"] = max_sample_period_s(d);
+  j["max_h_by_family"] = {
+      {"adrc", max_sample_period_s(d, Family::kAdrc)},
+      {"pidf", max_sample_period_s(d, Family::kPidf)},
+      {"pidf_exact", max_sample_period_s(d, Family::kPidfExact)},
+      {"adrc_latency_1", max_sample_period_s(d, Family::kAdrc, Latency::kOneSample)},
+      {"pidf_latency_1", max_sample_period_s(d, Family::kPidf, Latency::kOneSample)}};
   if (r.sample_period_s) {
     const DiscreteObserver o = discrete_observer(d, *r.sample_period_s);
     j["discrete"] = {{"h", o.sample_period_s}, {"beta", o.beta}, {"L", observer_gains(o.observer_gains, d.order)}};
@@ -178,7 +184,11 @@ std::string tune_text(const TuneRequest& r) {
   o << "  wc = " << format_number(g.wc_rad_s) << " rad/s (closed loop)\n";
   o << "  wo = " << format_number(g.wo_rad_s) << " rad/s (observer)\n";
   o << "  L  = " << list_text(observer_gains(g.observer_gains, d.order)) << " (continuous observer gains)\n";
-  o << "  largest sample period allowed: h <= " << format_number(max_sample_period_s(d)) << " s\n";
+  o << "  largest sample period allowed: h <= " << format_number(max_sample_period_s(d)) << " s"
+    << " (adrc and pidf-exact; pidf: " << format_number(max_sample_period_s(d, Family::kPidf))
+    << " s; with one sample of latency: " << format_number(max_sample_period_s(d, Family::kAdrc, Latency::kOneSample))
+    << " s and " << format_number(max_sample_period_s(d, Family::kPidf, Latency::kOneSample))
+    << " s; gain margin >= 2, phase margin >= 30 deg on the model plant)\n";
   o << "PIDF equivalent: u = kp (b r - yf) + ki int(r - yf) dt" << (d.order == 2 ? " - kd yf'" : "")
     << (d.order == 1 ? ", yf = y / (Tf s + 1)" : ", yf = y / (Tf^2 s^2 + 2 d Tf s + 1)") << "\n";
   o << "  kp = " << format_number(p.kp) << "\n";
