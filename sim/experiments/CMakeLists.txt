@@ -23,3 +23,10 @@ adrc_sim_experiment(exact_vs_paper_pidf)
 # the design space); sim/experiments/accuracy_map.sh <build-dir> draws it.
 adrc_sim_experiment(accuracy_map)
 adrc_sim_experiment(sample_period_margins)
+
+# The observer factor's trade-off of docs/tuning.md (settling time, delay
+# margin, noise gain against g); plot_tuning.py draws the figure.
+adrc_sim_experiment(tuning_tradeoff)
+target_link_libraries(tuning_tradeoff PRIVATE adrc_tools)
+# The bench step test of docs/tuning.md's worked example (CSV t,u,y on stdout).
+adrc_sim_experiment(bench_step_test)

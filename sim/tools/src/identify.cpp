@@ -90,6 +90,13 @@ Fit fit_at(const StepTest& d, const std::vector<double>& w, double h, int order,
   return f;
 }
 
+/// To 4 significant digits: the b0 to type (the fit is not better than that).
+double four_digits(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", x);
+  return std::strtod(buf, nullptr);
+}
+
 /// Up to 3 significant digits, rounded up: a number to type.
 double rounded_up(double t) {
   char buf[32];
@@ -112,7 +119,7 @@ CheckRequest suggest(const Identified& m, double g) {
   const double span = m.order * m.time_constant_s + m.delay_s;
   auto request_for = [&](double tset) {
     CheckRequest q = r;
-    q.design = {m.order, tset, g, m.b0};
+    q.design = {m.order, tset, g, four_digits(m.b0)};
     q.sample_period_s = std::min(m.sample_period_s, tset / 100.0);
     return q;
   };
@@ -301,7 +308,8 @@ std::string identify_text(const Identified& m) {
   o << "  b0 = K / T" << (m.order == 2 ? "^2" : "") << " = " << format_number(m.b0) << "\n";
   o << "  fit: rms(y - model) = " << format_number(m.fit_rms) << "\n";
   o << "suggested design: --order " << m.order << " --tsettle " << format_number(m.suggested.design.settling_time_s)
-    << " --g " << format_number(m.suggested.design.observer_factor) << " --b0 " << format_number(m.b0) << " --h "
+    << " --g " << format_number(m.suggested.design.observer_factor) << " --b0 "
+    << format_number(m.suggested.design.b0) << " --h "
     << format_number(m.suggested.sample_period_s) << "\n";
   o << "its margins on the identified model (adrc check):\n" << check_text(m.suggested, m.check);
   return o.str();
