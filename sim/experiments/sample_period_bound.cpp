@@ -1,6 +1,7 @@
-// The numbers behind the bounds on the sample period in adrc/tuning.hpp
+// The numbers behind the caps on the sample period in adrc/tuning.hpp
 // (kMaxWcH_Order1 = 1, kMaxWcH_Order2 = 0.75, kMaxWoH = 10), quoted in
-// docs/theory.md, "How large may h be".
+// docs/theory.md, "How large may h be" (the caps of the margin bound; the
+// margin bound itself comes from sample_period_margins.cpp).
 //
 // 1. The control law alone on the exact ZOH model (perfect state knowledge):
 //    order 1 pole 1 - wc h; order 2 eigenvalues of Phi - Gam [KP, KD] of the
