@@ -182,6 +182,14 @@ struct FloatSamples {
 
 /// Q15 controllers take raw Q15 of the full scales (y and r: Y, u: U),
 /// rounded to nearest.
+/// Double controllers too (the double rows run on cores with a double FPU;
+/// the plant stays in float).
+struct DoubleSamples {
+  using Sample = double;
+  [[nodiscard]] static Sample from_value(float v, const FloatScaling&) { return static_cast<double>(v); }
+  [[nodiscard]] static float to_value(Sample s, const FloatScaling&) { return static_cast<float>(s); }
+};
+
 /// In float (the firmware links no double arithmetic): v / Y * 2^15
 /// rounded half away from zero and saturated; raw / 2^15 * U.
 struct Q15Samples {

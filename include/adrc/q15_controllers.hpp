@@ -106,7 +106,7 @@ template <int Order>
 constexpr Status check_coefficients(const Q15PidfCoefficients<Order>& c) {
   const bool ok = coefficient_in_format(c.fb) && coefficient_in_format(c.a01) && coefficient_in_format(c.a11m1) &&
                   coefficient_in_format(c.b1) && coefficient_in_format(c.kih) && coefficient_in_format(c.kpb) &&
-                  coefficient_in_format(c.kp) && coefficient_in_format(c.kv);
+                  coefficient_in_format(c.kp) && coefficient_in_format(c.kv) && coefficient_in_format(c.track);
   if (!ok) return Status::kQ15CoefficientOverflow;
   if (c.command_exp > 13) return Status::kQ15StateOverflow;
   return limits_in_format(c.limits, kStateFracBits - c.command_exp) ? Status::kOk : Status::kInvalidLimits;
@@ -222,6 +222,7 @@ class Q15Adrc {
   static_assert(Order == 1 || Order == 2, "ADRC order must be 1 or 2");
 
  public:
+  static constexpr int kOrder = Order;
   using Coefficients = Q15AdrcCoefficients<Order>;
 
   /// design_q15_adrc() for this order (constexpr), as the float controllers' design().
@@ -240,10 +241,11 @@ class Q15Adrc {
     x_ = {};
     frac_ = {};
     w_ = 0;
-    u_applied_ = 0;
-    u_model_ = 0;
+    u_applied_ = internal::clamp_command(0, limits_);  // inside the limits from the start, as the float controllers
+    u_model_ = u_applied_;
     r_last_ = 0;
     mode_ = Mode::kAutomatic;
+    resume_ = false;
     saturated_ = false;
     return Status::kOk;
   }
@@ -297,6 +299,7 @@ class Q15Adrc {
       observe(sy, sat);
     }
     const std::int32_t ff = q15_to_state(u_ff.raw());
+    if (__builtin_expect(resume_, 0)) resume_from_applied(r.raw(), ff);
     const std::int64_t u = command_without_w(r.raw()) + internal::times_pow2(w_, exp_[0]) + ff;
     u_applied_ = internal::limit_command_wide(u, u_applied_, limits_);
     // |u_applied| <= 2^30 and |ff| <= 2^30 with u_max, ff < 2^30: the difference fits.
@@ -315,8 +318,11 @@ class Q15Adrc {
 
   /// Manual mode: step() applies u (magnitude-limited) and presets the
   /// observer; there is no u_ff in manual mode (u_model = u).
+  /// The first automatic tick after manual mode continues from the manual
+  /// command (within one unit of w, below 1 LSB of u), as in every family.
   constexpr void set_manual(Q15 u) {
     mode_ = Mode::kManual;
+    resume_ = true;
     u_applied_ = internal::clamp_command(q15_to_state(u.raw()), limits_);
     u_model_ = u_applied_;
   }
@@ -360,6 +366,17 @@ class Q15Adrc {
   }
 
  private:
+  /// The first automatic tick after manual mode: w is preset so that the
+  /// command (with this tick's u_ff) equals the applied one, at this tick's
+  /// reference and estimate; out of line (once per switch).
+  [[gnu::cold, gnu::noinline]] constexpr void resume_from_applied(std::int16_t r, std::int32_t ff) {
+    const std::int64_t rest = static_cast<std::int64_t>(u_applied_) - ff - command_without_w(r);
+    const int shift = exp_[0];
+    const std::int64_t half = shift > 0 ? (std::int64_t{1} << (shift - 1)) : 0;  // round to nearest
+    w_ = internal::saturate_report((rest + half) >> shift, saturated_);
+    resume_ = false;
+  }
+
   /// The manual-mode tick, out of line (GCC then inlines step()'s automatic path).
   [[gnu::cold, gnu::noinline]] constexpr Q15 step_manual(std::int32_t sy) {
     // Limits may have changed (retune) or set_applied_command() reported a
@@ -471,6 +488,7 @@ class Q15Adrc {
   Mode mode_ = Mode::kAutomatic;
   bool saturated_ = false;
   bool wide_ = false;  // order 2 with fraction_bits: x1, x2 carry frac_
+  bool resume_ = false;  // set by set_manual(): the next automatic tick continues from u_applied
 };
 
 /// Q15 PIDF of order 1 (PI, first-order filter) or 2 (PID, second-order filter).
@@ -491,6 +509,7 @@ class Q15Pidf {
   static_assert(Order == 1 || Order == 2, "PIDF order must be 1 or 2");
 
  public:
+  static constexpr int kOrder = Order;
   using Coefficients = Q15PidfCoefficients<Order>;
 
   /// design_q15_pidf() for this order (constexpr), from an ADRC design or raw gains.
@@ -513,7 +532,7 @@ class Q15Pidf {
     load(design.coefficients);
     f_ = {};
     integral_ = e_prev_ = 0;
-    u_applied_ = 0;
+    u_applied_ = internal::clamp_command(0, limits_);  // inside the limits from the start
     r_last_ = 0;
     resume_ = false;
     mode_ = Mode::kAutomatic;
@@ -570,15 +589,21 @@ class Q15Pidf {
     const std::int64_t di = mul_exact(k_[kKih], error + e_prev_);
     e_prev_ = error;
     std::int64_t integral_sum = integral_;
-    if (resume_) {  // first automatic tick: continue from the manual command
-      integral_sum = u_applied_ - p - di;
+    const bool resumed = resume_;
+    if (resume_) {  // first automatic tick: continue from the manual command (u_ff included)
+      integral_sum = static_cast<std::int64_t>(u_applied_) - p - di - to_command(u_ff.raw());
       resume_ = false;
     }
     integral_sum += di;
     const std::int64_t u = p + integral_sum + to_command(u_ff.raw());
     u_applied_ = internal::limit_command_wide(u, u_applied_, limits_);
-    // Tracking: the integrator absorbs exactly what the limits removed.
-    if (tracking_) integral_sum += u_applied_ - u;
+    if (anti_windup_ == AntiWindup::kTracking) {
+      // Tracking: the integrator absorbs h / Tt of what the limits removed.
+      integral_sum += mul_exact(track_, static_cast<std::int64_t>(u_applied_) - u);
+    } else if (anti_windup_ == AntiWindup::kClamping && !resumed &&
+               ((u_applied_ < u && di > 0) || (u_applied_ > u && di < 0))) {
+      integral_sum -= di;  // this tick's integration would push the command further into the limit
+    }
     integral_ = saturate_integral(integral_sum, sat);
     saturated_ = saturated_ || sat;
     return applied_command();
@@ -588,13 +613,15 @@ class Q15Pidf {
   /// the integrator follows it.
   constexpr void set_applied_command(Q15 u) {
     const std::int32_t applied = to_command(u.raw());
-    if (tracking_) {
-      integral_ = saturate_integral(integral_ + applied - u_applied_, saturated_);
+    if (anti_windup_ == AntiWindup::kTracking) {
+      integral_ = saturate_integral(integral_ + mul_exact(track_, static_cast<std::int64_t>(applied) - u_applied_),
+                                    saturated_);
     }
     u_applied_ = applied;
   }
   constexpr void set_manual(Q15 u) {
     mode_ = Mode::kManual;
+    resume_ = true;
     u_applied_ = internal::clamp_command(to_command(u.raw()), limits_);
   }
   constexpr void set_automatic() { mode_ = Mode::kAutomatic; }
@@ -615,7 +642,8 @@ class Q15Pidf {
     k_.unpack(c, kSlots);
     if constexpr (Order == 2) c.sigma_exp = sigma_exp_;
     c.command_exp = command_exp_;
-    c.tracking = tracking_;
+    c.anti_windup = anti_windup_;
+    c.track = track_;
     c.limits = limits_;
     return c;
   }
@@ -653,7 +681,8 @@ class Q15Pidf {
     k_.pack(c, kSlots);
     if constexpr (Order == 2) sigma_exp_ = c.sigma_exp;
     command_exp_ = c.command_exp;
-    tracking_ = c.tracking;
+    anti_windup_ = c.anti_windup;
+    track_ = c.track;
     limits_ = c.limits;
   }
   /// The filter in error form, e = y - yf.
@@ -695,10 +724,17 @@ class Q15Pidf {
   std::int16_t r_last_ = 0;
   std::uint8_t command_exp_ = 0;
   std::uint8_t sigma_exp_ = 0;  // order 2
-  bool tracking_ = true;
+  AntiWindup anti_windup_ = AntiWindup::kTracking;
+  Coefficient track_{16384, 14};  // kTracking: h / Tt
   bool resume_ = false;
   Mode mode_ = Mode::kAutomatic;
   bool saturated_ = false;
 };
+
+// The naming rule of docs/architecture.md: family, order, arithmetic.
+using Adrc1q15 = Q15Adrc<1>;
+using Adrc2q15 = Q15Adrc<2>;
+using Pidf1q15 = Q15Pidf<1>;
+using Pidf2q15 = Q15Pidf<2>;
 
 }  // namespace adrc
