@@ -1,0 +1,380 @@
+/* adrc/adrc.h: the C API (C99) of the adrc library, for C-only firmware
+ * (STM32CubeMX projects, pico-sdk C projects). Link the CMake target adrc::c.
+ *
+ * Every controller of the C++ API the C API wraps is an opaque storage type
+ * here, of the C++ object's exact size and alignment (checked by
+ * static_assert in src/adrc_c.cpp; sizes per core: docs/c-api.md):
+ *
+ *   type             C++ object              command, measurement
+ *   adrc_adrc1f      adrc::Adrc<float, 1>    float, engineering units
+ *   adrc_adrc2f      adrc::Adrc<float, 2>
+ *   adrc_pidf1f      adrc::Pidf<float, 1>
+ *   adrc_pidf2f      adrc::Pidf<float, 2>
+ *   adrc_q15adrc1    adrc::Q15Adrc<1>        int16_t, raw Q15 of full scale
+ *   adrc_q15adrc2    adrc::Q15Adrc<2>
+ *   adrc_q15pidf1    adrc::Q15Pidf<1>
+ *   adrc_q15pidf2    adrc::Q15Pidf<2>
+ *
+ * and each has a coefficient set, <type>_set (adrc::Designed<Coefficients>:
+ * a status and the coefficients), which <type>_design*() fill (in double,
+ * once, at start-up: not in the tick) and <type>_init_from_set() (start-up,
+ * resets the state) or <type>_apply() (at run time: bumpless, O(1), no
+ * double arithmetic) install. A set is plain bytes: it can be copied with
+ * memcpy or '=', kept in flash, and designed in main for a tick interrupt.
+ *
+ * Rules, as in the C++ API (docs/controllers.md): call an init function
+ * before any other function of a controller; step() may run in an interrupt,
+ * but nothing that changes a controller (init, apply, set_limits, set_manual,
+ * set_automatic, set_applied_command, clear_*) may run concurrently with its
+ * step(). No function allocates, none blocks; step() has bounded time.
+ * A function that returns adrc_status leaves the controller unchanged on an
+ * error (init: the controller is left unconfigured, its commands 0).
+ * Pointer arguments must not be NULL, except where a NULL is documented.
+ */
+#ifndef ADRC_ADRC_H
+#define ADRC_ADRC_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ---- Status codes: adrc::Status, value for value ------------------------- */
+
+/** The result of a design, init or apply (docs/reliability.md has the table). */
+typedef enum adrc_status {
+  ADRC_STATUS_OK = 0,
+  ADRC_STATUS_INVALID_ORDER,                 /**< order other than 1 or 2 */
+  ADRC_STATUS_INVALID_SETTLING_TIME,         /**< settling time non-finite or <= 0 */
+  ADRC_STATUS_INVALID_OBSERVER_FACTOR,       /**< observer factor g non-finite or <= 0 */
+  ADRC_STATUS_INVALID_B0,                    /**< b0 zero or non-finite */
+  ADRC_STATUS_INVALID_SAMPLE_PERIOD,         /**< sample period non-finite or <= 0 */
+  ADRC_STATUS_SAMPLE_PERIOD_TOO_LARGE,       /**< wc h or wo h beyond the bound of docs/theory.md */
+  ADRC_STATUS_INVALID_LIMITS,                /**< u_min >= u_max, or a NaN limit */
+  ADRC_STATUS_INVALID_RATE_LIMIT,            /**< rate limit NaN or <= 0 (infinity: off) */
+  ADRC_STATUS_INVALID_GAIN,                  /**< a raw PIDF gain non-finite, or b < 0 */
+  ADRC_STATUS_INVALID_FILTER,                /**< a raw PIDF Tf or d non-finite or <= 0 */
+  ADRC_STATUS_INVALID_SCALE,                 /**< a Q15 full scale non-finite or <= 0 */
+  ADRC_STATUS_Q15_COEFFICIENT_UNDERFLOW,     /**< a Q15 coefficient too small for its format */
+  ADRC_STATUS_Q15_COEFFICIENT_OVERFLOW,      /**< a Q15 coefficient too large for its format */
+  ADRC_STATUS_Q15_STATE_OVERFLOW,            /**< a Q15 state could overflow within full scale */
+  ADRC_STATUS_COEFFICIENT_OVERFLOW,          /**< a float coefficient not finite in float */
+  ADRC_STATUS_ORDER_MISMATCH,                /**< the design's order is not the controller's */
+  ADRC_STATUS_EXACT_REFERENCE_NEEDS_ORDER1,  /**< (not reachable from the C API) */
+  ADRC_STATUS_MIXED_GAIN_SIGNS,              /**< PIDF gains kp, ki, kd not all of one sign */
+  ADRC_STATUS_REFERENCE_GAINS_REQUIRED,      /**< (not reachable from the C API) */
+  ADRC_STATUS_LIMIT_BEYOND_FULL_SCALE,       /**< a finite Q15 limit outside +-1 full scale of U */
+  ADRC_STATUS_RATE_LIMIT_TOO_SMALL,          /**< a Q15 rate limit below one unit of the command per tick */
+  ADRC_STATUS_INVALID_TICK_PERIOD,           /**< (tick loop: not part of the C API) */
+  ADRC_STATUS_INVALID_COUNTER_MASK,          /**< (tick loop) */
+  ADRC_STATUS_TICK_PERIOD_TOO_LONG,          /**< (tick loop) */
+  ADRC_STATUS_INVALID_COUNTER_FREQUENCY,     /**< (tick loop) */
+  ADRC_STATUS_TICK_PERIOD_MISMATCH,          /**< (tick loop) */
+  ADRC_STATUS_Q15_SAMPLE_RATE_TOO_HIGH,      /**< wo h below the Q15 floor 1e-3 */
+  ADRC_STATUS_INVALID_TRACKING_TIME,         /**< anti-windup tracking time NaN, < 0, or in (0, h) */
+  ADRC_STATUS_NOT_A_SET = 100               /**< C API only: init_from_set / apply given a set that no
+                                                  design function filled (e.g. zero-initialised) */
+} adrc_status;
+
+/** A short, stable English description of a status (static storage, never NULL). */
+const char* adrc_status_string(adrc_status status);
+
+/* ---- Designs, limits, options -------------------------------------------- */
+
+/** Bandwidth tuning (adrc::AdrcDesign). */
+typedef struct adrc_design {
+  int order;               /**< 1 or 2, and the controller's order */
+  double settling_time_s;  /**< desired 2 % settling time of the closed loop, s, > 0 */
+  double observer_factor;  /**< g: observer poles g times faster than the loop, > 0 (10 is usual) */
+  double b0;               /**< input gain of the model y^(n) = f + b0 u, non-zero */
+} adrc_design;
+
+/** Raw PI / PID gains with set-point weight and measurement filter (adrc::PidfGains):
+ *  u = kp (b r - yf) + ki int(r - yf) dt - kd yf'. */
+typedef struct adrc_pidf_gains {
+  double kp;    /**< units of u per unit of y */
+  double ki;    /**< per second */
+  double kd;    /**< seconds (order 2; 0 for order 1) */
+  double tf_s;  /**< filter time constant, s, > 0 */
+  double d;     /**< filter damping (order 2), > 0 */
+  double b;     /**< set-point weight on the proportional term, >= 0 */
+} adrc_pidf_gains;
+
+/** Command limits of a float controller, units of u (adrc::OutputLimits<float>).
+ *  Infinities switch a limit off: adrc_limits_f_none(). */
+typedef struct adrc_limits_f {
+  float u_min;       /**< lowest command */
+  float u_max;       /**< highest command, > u_min */
+  float rate_per_s;  /**< largest |du/dt|, units of u per second, > 0 */
+} adrc_limits_f;
+
+/** Command limits of a Q15 controller, engineering units of u (adrc::OutputLimits<double>);
+ *  a finite bound must lie within +-u_full_scale. Infinities: adrc_limits_d_none(). */
+typedef struct adrc_limits_d {
+  double u_min;
+  double u_max;
+  double rate_per_s;
+} adrc_limits_d;
+
+/** Q15 full-scale ranges: Q15 1.0 stands for this many engineering units (adrc::Q15Scaling). */
+typedef struct adrc_q15_scaling {
+  double y_full_scale;  /**< measurement and reference, > 0 */
+  double u_full_scale;  /**< command, > 0 */
+} adrc_q15_scaling;
+
+/** What a PIDF's integrator does while the command is limited (adrc::AntiWindup). */
+typedef enum adrc_anti_windup {
+  ADRC_ANTI_WINDUP_TRACKING = 0,  /**< back-calculation with tracking time Tt (the default) */
+  ADRC_ANTI_WINDUP_CLAMPING = 1,  /**< conditional integration */
+  ADRC_ANTI_WINDUP_NONE = 2       /**< no protection (comparisons only) */
+} adrc_anti_windup;
+
+/** PIDF options (adrc::PidfOptions; the exact reference path is C++ only).
+ *  adrc_pidf_options_default(): no limits, tracking with the default time. */
+typedef struct adrc_pidf_options_f {
+  adrc_limits_f limits;
+  adrc_anti_windup anti_windup;
+  double tracking_time_s;  /**< kTracking's Tt, s, >= h; 0: the default (the ADRC's own from a design) */
+} adrc_pidf_options_f;
+
+/** Limits that impose nothing (u_min = -inf, u_max = +inf, rate = +inf). */
+adrc_limits_f adrc_limits_f_none(void);
+adrc_limits_d adrc_limits_d_none(void);
+adrc_pidf_options_f adrc_pidf_options_default(void);
+
+/* ---- Opaque storage -------------------------------------------------------
+ * Sizes in bytes; the same on the host (x86-64), Cortex-M4F and Cortex-M0+
+ * (and every 32-bit core of the project). Do not touch the members. */
+#define ADRC_ADRC1F_SIZE 84
+#define ADRC_ADRC2F_SIZE 108
+#define ADRC_PIDF1F_SIZE 112
+#define ADRC_PIDF2F_SIZE 136
+#define ADRC_Q15ADRC1_SIZE 52
+#define ADRC_Q15ADRC2_SIZE 72
+#define ADRC_Q15PIDF1_SIZE 72
+#define ADRC_Q15PIDF2_SIZE 80
+#define ADRC_ADRCF_SET_SIZE 60   /* adrc_adrc1f_set and adrc_adrc2f_set */
+#define ADRC_PIDFF_SET_SIZE 84   /* adrc_pidf1f_set and adrc_pidf2f_set */
+#define ADRC_Q15ADRC_SET_SIZE 52 /* adrc_q15adrc1_set and adrc_q15adrc2_set */
+#define ADRC_Q15PIDF_SET_SIZE 56 /* adrc_q15pidf1_set and adrc_q15pidf2_set */
+
+/* ADRC_STORAGE_(name, size, alignment type): a struct of exactly `size`
+ * bytes aligned as the C++ object (the union's second member). */
+#define ADRC_STORAGE_(name, size, align_type) \
+  typedef struct name {                      \
+    union {                                  \
+      unsigned char bytes[size];             \
+      align_type align;                      \
+    } opaque_;                               \
+  } name
+
+ADRC_STORAGE_(adrc_adrc1f, ADRC_ADRC1F_SIZE, float);
+ADRC_STORAGE_(adrc_adrc2f, ADRC_ADRC2F_SIZE, float);
+ADRC_STORAGE_(adrc_pidf1f, ADRC_PIDF1F_SIZE, float);
+ADRC_STORAGE_(adrc_pidf2f, ADRC_PIDF2F_SIZE, float);
+ADRC_STORAGE_(adrc_q15adrc1, ADRC_Q15ADRC1_SIZE, int32_t);
+ADRC_STORAGE_(adrc_q15adrc2, ADRC_Q15ADRC2_SIZE, int32_t);
+ADRC_STORAGE_(adrc_q15pidf1, ADRC_Q15PIDF1_SIZE, int64_t);
+ADRC_STORAGE_(adrc_q15pidf2, ADRC_Q15PIDF2_SIZE, int64_t);
+ADRC_STORAGE_(adrc_adrc1f_set, ADRC_ADRCF_SET_SIZE, float);
+ADRC_STORAGE_(adrc_adrc2f_set, ADRC_ADRCF_SET_SIZE, float);
+ADRC_STORAGE_(adrc_pidf1f_set, ADRC_PIDFF_SET_SIZE, float);
+ADRC_STORAGE_(adrc_pidf2f_set, ADRC_PIDFF_SET_SIZE, float);
+ADRC_STORAGE_(adrc_q15adrc1_set, ADRC_Q15ADRC_SET_SIZE, int32_t);
+ADRC_STORAGE_(adrc_q15adrc2_set, ADRC_Q15ADRC_SET_SIZE, int32_t);
+ADRC_STORAGE_(adrc_q15pidf1_set, ADRC_Q15PIDF_SET_SIZE, int32_t);
+ADRC_STORAGE_(adrc_q15pidf2_set, ADRC_Q15PIDF_SET_SIZE, int32_t);
+
+/* ---- Float controllers ----------------------------------------------------
+ * For each of adrc_adrc1f, adrc_adrc2f, adrc_pidf1f, adrc_pidf2f (shown for
+ * X = adrc_adrc1f):
+ *
+ *   X_design(set, design, h, limits)   fill a set (limits NULL: none); returns its status
+ *   X_init(ctrl, design, h, limits)    design + init_from_set
+ *   X_init_from_set(ctrl, set)         install the set, reset the state (start-up)
+ *   X_apply(ctrl, set)                 install the set while running: bumpless, O(1)
+ *   X_step(ctrl, r, y)                 one tick: the applied (limited) command
+ *   X_step_ff(ctrl, r, y, u_ff)        the same with feed-forward u_ff added before limiting
+ *   X_set_limits(ctrl, limits)         new limits, the state kept
+ *   X_set_manual(ctrl, u)              manual mode: step() applies u (limited) and tracks
+ *   X_set_automatic(ctrl)              back to automatic, continuing from the manual command
+ *   X_is_manual(ctrl)
+ *   X_set_applied_command(ctrl, u)     the command really applied (an external limit)
+ *   X_applied_command(ctrl)            the last applied command
+ *   X_fault(ctrl), X_clear_fault(ctrl) sticky flag: a NaN or infinite input, which
+ *                                      leaves the state untouched and returns the last command
+ *
+ * The PIDFs take adrc_pidf_options_f (NULL: adrc_pidf_options_default())
+ * instead of limits, and have X_design_gains / X_init_gains from raw gains. */
+
+adrc_status adrc_adrc1f_design(adrc_adrc1f_set* set, const adrc_design* design, double sample_period_s,
+                               const adrc_limits_f* limits);
+adrc_status adrc_adrc1f_init(adrc_adrc1f* ctrl, const adrc_design* design, double sample_period_s,
+                             const adrc_limits_f* limits);
+adrc_status adrc_adrc1f_init_from_set(adrc_adrc1f* ctrl, const adrc_adrc1f_set* set);
+adrc_status adrc_adrc1f_apply(adrc_adrc1f* ctrl, const adrc_adrc1f_set* set);
+float adrc_adrc1f_step(adrc_adrc1f* ctrl, float r, float y);
+float adrc_adrc1f_step_ff(adrc_adrc1f* ctrl, float r, float y, float u_ff);
+adrc_status adrc_adrc1f_set_limits(adrc_adrc1f* ctrl, const adrc_limits_f* limits);
+void adrc_adrc1f_set_manual(adrc_adrc1f* ctrl, float u_manual);
+void adrc_adrc1f_set_automatic(adrc_adrc1f* ctrl);
+bool adrc_adrc1f_is_manual(const adrc_adrc1f* ctrl);
+void adrc_adrc1f_set_applied_command(adrc_adrc1f* ctrl, float u_applied);
+float adrc_adrc1f_applied_command(const adrc_adrc1f* ctrl);
+bool adrc_adrc1f_fault(const adrc_adrc1f* ctrl);
+void adrc_adrc1f_clear_fault(adrc_adrc1f* ctrl);
+
+adrc_status adrc_adrc2f_design(adrc_adrc2f_set* set, const adrc_design* design, double sample_period_s,
+                               const adrc_limits_f* limits);
+adrc_status adrc_adrc2f_init(adrc_adrc2f* ctrl, const adrc_design* design, double sample_period_s,
+                             const adrc_limits_f* limits);
+adrc_status adrc_adrc2f_init_from_set(adrc_adrc2f* ctrl, const adrc_adrc2f_set* set);
+adrc_status adrc_adrc2f_apply(adrc_adrc2f* ctrl, const adrc_adrc2f_set* set);
+float adrc_adrc2f_step(adrc_adrc2f* ctrl, float r, float y);
+float adrc_adrc2f_step_ff(adrc_adrc2f* ctrl, float r, float y, float u_ff);
+adrc_status adrc_adrc2f_set_limits(adrc_adrc2f* ctrl, const adrc_limits_f* limits);
+void adrc_adrc2f_set_manual(adrc_adrc2f* ctrl, float u_manual);
+void adrc_adrc2f_set_automatic(adrc_adrc2f* ctrl);
+bool adrc_adrc2f_is_manual(const adrc_adrc2f* ctrl);
+void adrc_adrc2f_set_applied_command(adrc_adrc2f* ctrl, float u_applied);
+float adrc_adrc2f_applied_command(const adrc_adrc2f* ctrl);
+bool adrc_adrc2f_fault(const adrc_adrc2f* ctrl);
+void adrc_adrc2f_clear_fault(adrc_adrc2f* ctrl);
+
+adrc_status adrc_pidf1f_design(adrc_pidf1f_set* set, const adrc_design* design, double sample_period_s,
+                               const adrc_pidf_options_f* options);
+adrc_status adrc_pidf1f_design_gains(adrc_pidf1f_set* set, const adrc_pidf_gains* gains, double sample_period_s,
+                                     const adrc_pidf_options_f* options);
+adrc_status adrc_pidf1f_init(adrc_pidf1f* ctrl, const adrc_design* design, double sample_period_s,
+                             const adrc_pidf_options_f* options);
+adrc_status adrc_pidf1f_init_gains(adrc_pidf1f* ctrl, const adrc_pidf_gains* gains, double sample_period_s,
+                                   const adrc_pidf_options_f* options);
+adrc_status adrc_pidf1f_init_from_set(adrc_pidf1f* ctrl, const adrc_pidf1f_set* set);
+adrc_status adrc_pidf1f_apply(adrc_pidf1f* ctrl, const adrc_pidf1f_set* set);
+float adrc_pidf1f_step(adrc_pidf1f* ctrl, float r, float y);
+float adrc_pidf1f_step_ff(adrc_pidf1f* ctrl, float r, float y, float u_ff);
+adrc_status adrc_pidf1f_set_limits(adrc_pidf1f* ctrl, const adrc_limits_f* limits);
+void adrc_pidf1f_set_manual(adrc_pidf1f* ctrl, float u_manual);
+void adrc_pidf1f_set_automatic(adrc_pidf1f* ctrl);
+bool adrc_pidf1f_is_manual(const adrc_pidf1f* ctrl);
+void adrc_pidf1f_set_applied_command(adrc_pidf1f* ctrl, float u_applied);
+float adrc_pidf1f_applied_command(const adrc_pidf1f* ctrl);
+bool adrc_pidf1f_fault(const adrc_pidf1f* ctrl);
+void adrc_pidf1f_clear_fault(adrc_pidf1f* ctrl);
+
+adrc_status adrc_pidf2f_design(adrc_pidf2f_set* set, const adrc_design* design, double sample_period_s,
+                               const adrc_pidf_options_f* options);
+adrc_status adrc_pidf2f_design_gains(adrc_pidf2f_set* set, const adrc_pidf_gains* gains, double sample_period_s,
+                                     const adrc_pidf_options_f* options);
+adrc_status adrc_pidf2f_init(adrc_pidf2f* ctrl, const adrc_design* design, double sample_period_s,
+                             const adrc_pidf_options_f* options);
+adrc_status adrc_pidf2f_init_gains(adrc_pidf2f* ctrl, const adrc_pidf_gains* gains, double sample_period_s,
+                                   const adrc_pidf_options_f* options);
+adrc_status adrc_pidf2f_init_from_set(adrc_pidf2f* ctrl, const adrc_pidf2f_set* set);
+adrc_status adrc_pidf2f_apply(adrc_pidf2f* ctrl, const adrc_pidf2f_set* set);
+float adrc_pidf2f_step(adrc_pidf2f* ctrl, float r, float y);
+float adrc_pidf2f_step_ff(adrc_pidf2f* ctrl, float r, float y, float u_ff);
+adrc_status adrc_pidf2f_set_limits(adrc_pidf2f* ctrl, const adrc_limits_f* limits);
+void adrc_pidf2f_set_manual(adrc_pidf2f* ctrl, float u_manual);
+void adrc_pidf2f_set_automatic(adrc_pidf2f* ctrl);
+bool adrc_pidf2f_is_manual(const adrc_pidf2f* ctrl);
+void adrc_pidf2f_set_applied_command(adrc_pidf2f* ctrl, float u_applied);
+float adrc_pidf2f_applied_command(const adrc_pidf2f* ctrl);
+bool adrc_pidf2f_fault(const adrc_pidf2f* ctrl);
+void adrc_pidf2f_clear_fault(adrc_pidf2f* ctrl);
+
+/* ---- Q15 controllers ------------------------------------------------------
+ * r, y, u_ff and the command are raw Q15 (int16_t: value / full scale *
+ * 32768). For each of adrc_q15adrc1, adrc_q15adrc2, adrc_q15pidf1,
+ * adrc_q15pidf2 the float functions above, with the scaling and the limits
+ * (engineering units; NULL: none) in the design, and without set_limits
+ * (new limits: design a set with them and apply it) and without the fault
+ * flag (a Q15 input cannot be NaN). Instead:
+ *
+ *   X_saturated(ctrl), X_clear_saturation(ctrl)   sticky flag: an internal state
+ *       saturated to its range since init or the last clear (docs/fixed-point.md)
+ *
+ * The PIDFs take the anti-windup mode (tracking with the default time, or
+ * clamping, or none) after the limits. */
+
+adrc_status adrc_q15adrc1_design(adrc_q15adrc1_set* set, const adrc_design* design, double sample_period_s,
+                                 const adrc_q15_scaling* scaling, const adrc_limits_d* limits);
+adrc_status adrc_q15adrc1_init(adrc_q15adrc1* ctrl, const adrc_design* design, double sample_period_s,
+                               const adrc_q15_scaling* scaling, const adrc_limits_d* limits);
+adrc_status adrc_q15adrc1_init_from_set(adrc_q15adrc1* ctrl, const adrc_q15adrc1_set* set);
+adrc_status adrc_q15adrc1_apply(adrc_q15adrc1* ctrl, const adrc_q15adrc1_set* set);
+int16_t adrc_q15adrc1_step(adrc_q15adrc1* ctrl, int16_t r, int16_t y);
+int16_t adrc_q15adrc1_step_ff(adrc_q15adrc1* ctrl, int16_t r, int16_t y, int16_t u_ff);
+void adrc_q15adrc1_set_manual(adrc_q15adrc1* ctrl, int16_t u_manual);
+void adrc_q15adrc1_set_automatic(adrc_q15adrc1* ctrl);
+bool adrc_q15adrc1_is_manual(const adrc_q15adrc1* ctrl);
+void adrc_q15adrc1_set_applied_command(adrc_q15adrc1* ctrl, int16_t u_applied);
+int16_t adrc_q15adrc1_applied_command(const adrc_q15adrc1* ctrl);
+bool adrc_q15adrc1_saturated(const adrc_q15adrc1* ctrl);
+void adrc_q15adrc1_clear_saturation(adrc_q15adrc1* ctrl);
+
+adrc_status adrc_q15adrc2_design(adrc_q15adrc2_set* set, const adrc_design* design, double sample_period_s,
+                                 const adrc_q15_scaling* scaling, const adrc_limits_d* limits);
+adrc_status adrc_q15adrc2_init(adrc_q15adrc2* ctrl, const adrc_design* design, double sample_period_s,
+                               const adrc_q15_scaling* scaling, const adrc_limits_d* limits);
+adrc_status adrc_q15adrc2_init_from_set(adrc_q15adrc2* ctrl, const adrc_q15adrc2_set* set);
+adrc_status adrc_q15adrc2_apply(adrc_q15adrc2* ctrl, const adrc_q15adrc2_set* set);
+int16_t adrc_q15adrc2_step(adrc_q15adrc2* ctrl, int16_t r, int16_t y);
+int16_t adrc_q15adrc2_step_ff(adrc_q15adrc2* ctrl, int16_t r, int16_t y, int16_t u_ff);
+void adrc_q15adrc2_set_manual(adrc_q15adrc2* ctrl, int16_t u_manual);
+void adrc_q15adrc2_set_automatic(adrc_q15adrc2* ctrl);
+bool adrc_q15adrc2_is_manual(const adrc_q15adrc2* ctrl);
+void adrc_q15adrc2_set_applied_command(adrc_q15adrc2* ctrl, int16_t u_applied);
+int16_t adrc_q15adrc2_applied_command(const adrc_q15adrc2* ctrl);
+bool adrc_q15adrc2_saturated(const adrc_q15adrc2* ctrl);
+void adrc_q15adrc2_clear_saturation(adrc_q15adrc2* ctrl);
+
+adrc_status adrc_q15pidf1_design(adrc_q15pidf1_set* set, const adrc_design* design, double sample_period_s,
+                                 const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
+                                 adrc_anti_windup anti_windup);
+adrc_status adrc_q15pidf1_design_gains(adrc_q15pidf1_set* set, const adrc_pidf_gains* gains, double sample_period_s,
+                                       const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
+                                       adrc_anti_windup anti_windup);
+adrc_status adrc_q15pidf1_init(adrc_q15pidf1* ctrl, const adrc_design* design, double sample_period_s,
+                               const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
+                               adrc_anti_windup anti_windup);
+adrc_status adrc_q15pidf1_init_from_set(adrc_q15pidf1* ctrl, const adrc_q15pidf1_set* set);
+adrc_status adrc_q15pidf1_apply(adrc_q15pidf1* ctrl, const adrc_q15pidf1_set* set);
+int16_t adrc_q15pidf1_step(adrc_q15pidf1* ctrl, int16_t r, int16_t y);
+int16_t adrc_q15pidf1_step_ff(adrc_q15pidf1* ctrl, int16_t r, int16_t y, int16_t u_ff);
+void adrc_q15pidf1_set_manual(adrc_q15pidf1* ctrl, int16_t u_manual);
+void adrc_q15pidf1_set_automatic(adrc_q15pidf1* ctrl);
+bool adrc_q15pidf1_is_manual(const adrc_q15pidf1* ctrl);
+void adrc_q15pidf1_set_applied_command(adrc_q15pidf1* ctrl, int16_t u_applied);
+int16_t adrc_q15pidf1_applied_command(const adrc_q15pidf1* ctrl);
+bool adrc_q15pidf1_saturated(const adrc_q15pidf1* ctrl);
+void adrc_q15pidf1_clear_saturation(adrc_q15pidf1* ctrl);
+
+adrc_status adrc_q15pidf2_design(adrc_q15pidf2_set* set, const adrc_design* design, double sample_period_s,
+                                 const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
+                                 adrc_anti_windup anti_windup);
+adrc_status adrc_q15pidf2_design_gains(adrc_q15pidf2_set* set, const adrc_pidf_gains* gains, double sample_period_s,
+                                       const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
+                                       adrc_anti_windup anti_windup);
+adrc_status adrc_q15pidf2_init(adrc_q15pidf2* ctrl, const adrc_design* design, double sample_period_s,
+                               const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
+                               adrc_anti_windup anti_windup);
+adrc_status adrc_q15pidf2_init_from_set(adrc_q15pidf2* ctrl, const adrc_q15pidf2_set* set);
+adrc_status adrc_q15pidf2_apply(adrc_q15pidf2* ctrl, const adrc_q15pidf2_set* set);
+int16_t adrc_q15pidf2_step(adrc_q15pidf2* ctrl, int16_t r, int16_t y);
+int16_t adrc_q15pidf2_step_ff(adrc_q15pidf2* ctrl, int16_t r, int16_t y, int16_t u_ff);
+void adrc_q15pidf2_set_manual(adrc_q15pidf2* ctrl, int16_t u_manual);
+void adrc_q15pidf2_set_automatic(adrc_q15pidf2* ctrl);
+bool adrc_q15pidf2_is_manual(const adrc_q15pidf2* ctrl);
+void adrc_q15pidf2_set_applied_command(adrc_q15pidf2* ctrl, int16_t u_applied);
+int16_t adrc_q15pidf2_applied_command(const adrc_q15pidf2* ctrl);
+bool adrc_q15pidf2_saturated(const adrc_q15pidf2* ctrl);
+void adrc_q15pidf2_clear_saturation(adrc_q15pidf2* ctrl);
+
+#ifdef __cplusplus
+}  /* extern "C" */
+#endif
+
+#endif /* ADRC_ADRC_H */

@@ -1,0 +1,312 @@
+// src/adrc_c.cpp: the C API (include/adrc/adrc.h) over the C++ controllers.
+//
+// Each opaque C type holds the C++ object itself: an init function
+// constructs it in the storage (placement new: no heap) and every other
+// function reaches it through std::launder. A coefficient set holds the
+// bytes of adrc::Designed<Coefficients> (trivially copyable), plus a marker
+// in the padding after the status byte, so that a set no design function
+// filled (a zero-initialised one) is refused instead of installing zero
+// coefficients. No exceptions, no heap, no static state.
+#include "adrc/adrc.h"
+
+#include <cstddef>
+#include <cstring>
+#include <limits>
+#include <new>
+#include <type_traits>
+
+#include "adrc/adrc.hpp"
+#include "adrc/pidf.hpp"
+#include "adrc/q15_controllers.hpp"
+#include "adrc/status.hpp"
+
+namespace {
+
+// ---- The C enums mirror the C++ ones -------------------------------------------
+#define ADRC_C_STATUSES(X)                                          \
+  X(OK, kOk)                                                        \
+  X(INVALID_ORDER, kInvalidOrder)                                   \
+  X(INVALID_SETTLING_TIME, kInvalidSettlingTime)                    \
+  X(INVALID_OBSERVER_FACTOR, kInvalidObserverFactor)                \
+  X(INVALID_B0, kInvalidB0)                                         \
+  X(INVALID_SAMPLE_PERIOD, kInvalidSamplePeriod)                    \
+  X(SAMPLE_PERIOD_TOO_LARGE, kSamplePeriodTooLarge)                 \
+  X(INVALID_LIMITS, kInvalidLimits)                                 \
+  X(INVALID_RATE_LIMIT, kInvalidRateLimit)                          \
+  X(INVALID_GAIN, kInvalidGain)                                     \
+  X(INVALID_FILTER, kInvalidFilter)                                 \
+  X(INVALID_SCALE, kInvalidScale)                                   \
+  X(Q15_COEFFICIENT_UNDERFLOW, kQ15CoefficientUnderflow)            \
+  X(Q15_COEFFICIENT_OVERFLOW, kQ15CoefficientOverflow)              \
+  X(Q15_STATE_OVERFLOW, kQ15StateOverflow)                          \
+  X(COEFFICIENT_OVERFLOW, kCoefficientOverflow)                     \
+  X(ORDER_MISMATCH, kOrderMismatch)                                 \
+  X(EXACT_REFERENCE_NEEDS_ORDER1, kExactReferenceNeedsOrder1)       \
+  X(MIXED_GAIN_SIGNS, kMixedGainSigns)                              \
+  X(REFERENCE_GAINS_REQUIRED, kReferenceGainsRequired)              \
+  X(LIMIT_BEYOND_FULL_SCALE, kLimitBeyondFullScale)                 \
+  X(RATE_LIMIT_TOO_SMALL, kRateLimitTooSmall)                       \
+  X(INVALID_TICK_PERIOD, kInvalidTickPeriod)                        \
+  X(INVALID_COUNTER_MASK, kInvalidCounterMask)                      \
+  X(TICK_PERIOD_TOO_LONG, kTickPeriodTooLong)                       \
+  X(INVALID_COUNTER_FREQUENCY, kInvalidCounterFrequency)            \
+  X(TICK_PERIOD_MISMATCH, kTickPeriodMismatch)                      \
+  X(Q15_SAMPLE_RATE_TOO_HIGH, kQ15SampleRateTooHigh)                \
+  X(INVALID_TRACKING_TIME, kInvalidTrackingTime)
+
+#define ADRC_C_CHECK_STATUS(c_name, cpp_name)                                                       \
+  static_assert(static_cast<int>(ADRC_STATUS_##c_name) == static_cast<int>(adrc::Status::cpp_name), \
+                "adrc.h: ADRC_STATUS_" #c_name " differs from adrc::Status::" #cpp_name);
+ADRC_C_STATUSES(ADRC_C_CHECK_STATUS)
+#undef ADRC_C_CHECK_STATUS
+
+constexpr bool same_text(const char* a, const char* b) {
+  while (*a != '\0' && *a == *b) {
+    ++a;
+    ++b;
+  }
+  return *a == *b;
+}
+// The last code is the last C++ code: a code appended to adrc::Status (with its
+// to_string() text) must be added to adrc.h too.
+constexpr int kStatusCount = static_cast<int>(ADRC_STATUS_INVALID_TRACKING_TIME) + 1;
+static_assert(same_text(adrc::to_string(static_cast<adrc::Status>(kStatusCount)), "unknown status"),
+              "adrc::Status has a code that adrc.h's adrc_status lacks");
+static_assert(static_cast<int>(ADRC_STATUS_NOT_A_SET) >= kStatusCount, "ADRC_STATUS_NOT_A_SET clashes");
+
+static_assert(static_cast<int>(ADRC_ANTI_WINDUP_TRACKING) == static_cast<int>(adrc::AntiWindup::kTracking));
+static_assert(static_cast<int>(ADRC_ANTI_WINDUP_CLAMPING) == static_cast<int>(adrc::AntiWindup::kClamping));
+static_assert(static_cast<int>(ADRC_ANTI_WINDUP_NONE) == static_cast<int>(adrc::AntiWindup::kNone));
+
+// ---- Storage: exactly the C++ objects ----------------------------------------------
+template <typename Storage, typename Object>
+constexpr bool same_layout() {
+  return sizeof(Storage) == sizeof(Object) && alignof(Storage) == alignof(Object) &&
+         std::is_trivially_destructible_v<Object> && std::is_trivially_copyable_v<Object>;
+}
+#define ADRC_C_CHECK_STORAGE(c_type, cpp_type)                                                   \
+  static_assert(same_layout<c_type, cpp_type>(),                                                \
+                "adrc.h: " #c_type " must have the size and alignment of " #cpp_type            \
+                " (update its ADRC_*_SIZE macro and the table in docs/c-api.md)");
+ADRC_C_CHECK_STORAGE(adrc_adrc1f, adrc::Adrc1f)
+ADRC_C_CHECK_STORAGE(adrc_adrc2f, adrc::Adrc2f)
+ADRC_C_CHECK_STORAGE(adrc_pidf1f, adrc::Pidf1f)
+ADRC_C_CHECK_STORAGE(adrc_pidf2f, adrc::Pidf2f)
+ADRC_C_CHECK_STORAGE(adrc_q15adrc1, adrc::Q15Adrc<1>)
+ADRC_C_CHECK_STORAGE(adrc_q15adrc2, adrc::Q15Adrc<2>)
+ADRC_C_CHECK_STORAGE(adrc_q15pidf1, adrc::Q15Pidf<1>)
+ADRC_C_CHECK_STORAGE(adrc_q15pidf2, adrc::Q15Pidf<2>)
+ADRC_C_CHECK_STORAGE(adrc_adrc1f_set, adrc::Designed<adrc::Adrc1f::Coefficients>)
+ADRC_C_CHECK_STORAGE(adrc_adrc2f_set, adrc::Designed<adrc::Adrc2f::Coefficients>)
+ADRC_C_CHECK_STORAGE(adrc_pidf1f_set, adrc::Designed<adrc::Pidf1f::Coefficients>)
+ADRC_C_CHECK_STORAGE(adrc_pidf2f_set, adrc::Designed<adrc::Pidf2f::Coefficients>)
+ADRC_C_CHECK_STORAGE(adrc_q15adrc1_set, adrc::Designed<adrc::Q15Adrc<1>::Coefficients>)
+ADRC_C_CHECK_STORAGE(adrc_q15adrc2_set, adrc::Designed<adrc::Q15Adrc<2>::Coefficients>)
+ADRC_C_CHECK_STORAGE(adrc_q15pidf1_set, adrc::Designed<adrc::Q15Pidf<1>::Coefficients>)
+ADRC_C_CHECK_STORAGE(adrc_q15pidf2_set, adrc::Designed<adrc::Q15Pidf<2>::Coefficients>)
+#undef ADRC_C_CHECK_STORAGE
+
+template <typename Object, typename Storage>
+Object* object(Storage* s) {
+  return std::launder(reinterpret_cast<Object*>(s->opaque_.bytes));
+}
+template <typename Object, typename Storage>
+const Object* object(const Storage* s) {
+  return std::launder(reinterpret_cast<const Object*>(s->opaque_.bytes));
+}
+/// A fresh (unconfigured) controller in the storage.
+template <typename Object, typename Storage>
+Object* construct(Storage* s) {
+  return ::new (static_cast<void*>(s->opaque_.bytes)) Object{};
+}
+
+// The set marker: three bytes of the padding between Designed's status (one
+// byte, at offset 0) and its coefficients.
+constexpr unsigned char kSetMarker[3] = {0xAD, 0x5C, 0xC5};
+
+template <typename Coefficients, typename SetStorage>
+adrc_status store_set(SetStorage* out, const adrc::Designed<Coefficients>& set) {
+  using D = adrc::Designed<Coefficients>;
+  static_assert(std::is_standard_layout_v<D> && offsetof(D, coefficients) >= 1 + sizeof kSetMarker,
+                "no room for the set marker");
+  static_assert(sizeof(adrc::Status) == 1);
+  std::memcpy(out->opaque_.bytes, &set, sizeof set);
+  std::memcpy(out->opaque_.bytes + 1, kSetMarker, sizeof kSetMarker);
+  return static_cast<adrc_status>(set.status);
+}
+
+/// The set's bytes as the C++ value; kNotASet (and `set` untouched) without the marker.
+template <typename Coefficients, typename SetStorage>
+bool load_set(const SetStorage* in, adrc::Designed<Coefficients>& set) {
+  if (std::memcmp(in->opaque_.bytes + 1, kSetMarker, sizeof kSetMarker) != 0) return false;
+  std::memcpy(&set, in->opaque_.bytes, sizeof set);
+  return true;
+}
+
+adrc_status to_c(adrc::Status s) { return static_cast<adrc_status>(s); }
+
+adrc::AdrcDesign to_cpp(const adrc_design& d) { return {d.order, d.settling_time_s, d.observer_factor, d.b0}; }
+adrc::PidfGains to_cpp(const adrc_pidf_gains& g) { return {g.kp, g.ki, g.kd, g.tf_s, g.d, g.b}; }
+adrc::Q15Scaling to_cpp(const adrc_q15_scaling& s) { return {s.y_full_scale, s.u_full_scale}; }
+adrc::AntiWindup to_cpp(adrc_anti_windup a) {
+  switch (a) {
+    case ADRC_ANTI_WINDUP_TRACKING: return adrc::AntiWindup::kTracking;
+    case ADRC_ANTI_WINDUP_CLAMPING: return adrc::AntiWindup::kClamping;
+    case ADRC_ANTI_WINDUP_NONE: return adrc::AntiWindup::kNone;
+  }
+  return adrc::AntiWindup::kTracking;  // a value outside the enum: the default
+}
+adrc::OutputLimits<float> to_cpp(const adrc_limits_f* l) {
+  if (l == nullptr) return {};
+  return {l->u_min, l->u_max, l->rate_per_s};
+}
+adrc::OutputLimits<double> to_cpp(const adrc_limits_d* l) {
+  if (l == nullptr) return {};
+  return {l->u_min, l->u_max, l->rate_per_s};
+}
+adrc::PidfOptions<float> to_cpp(const adrc_pidf_options_f* o) {
+  adrc::PidfOptions<float> options;
+  if (o != nullptr) {
+    options.limits = to_cpp(&o->limits);
+    options.anti_windup = to_cpp(o->anti_windup);
+    options.tracking_time_s = o->tracking_time_s;
+  }
+  return options;
+}
+
+// ---- The functions every controller shares ------------------------------------------
+template <typename Object, typename Storage, typename SetStorage>
+adrc_status init_from_set(Storage* c, const SetStorage* s) {
+  adrc::Designed<typename Object::Coefficients> set;
+  Object* o = construct<Object>(c);
+  if (!load_set(s, set)) return ADRC_STATUS_NOT_A_SET;
+  return to_c(o->configure(set));
+}
+template <typename Object, typename Storage, typename SetStorage>
+adrc_status apply(Storage* c, const SetStorage* s) {
+  adrc::Designed<typename Object::Coefficients> set;
+  if (!load_set(s, set)) return ADRC_STATUS_NOT_A_SET;
+  return to_c(object<Object>(c)->apply(set));
+}
+template <typename Object, typename Storage, typename Set>
+adrc_status init_with(Storage* c, const Set& set) {
+  return to_c(construct<Object>(c)->configure(set));
+}
+
+}  // namespace
+
+// ---- The C functions ------------------------------------------------------------------
+extern "C" {
+
+const char* adrc_status_string(adrc_status status) {
+  if (status == ADRC_STATUS_NOT_A_SET) return "not a coefficient set (fill it with a design function first)";
+  return adrc::to_string(static_cast<adrc::Status>(status));
+}
+
+adrc_limits_f adrc_limits_f_none(void) {
+  constexpr float inf = std::numeric_limits<float>::infinity();
+  return {-inf, inf, inf};
+}
+adrc_limits_d adrc_limits_d_none(void) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  return {-inf, inf, inf};
+}
+adrc_pidf_options_f adrc_pidf_options_default(void) {
+  return {adrc_limits_f_none(), ADRC_ANTI_WINDUP_TRACKING, 0.0};
+}
+
+// What every controller of a family has, for C type X and C++ type T.
+#define ADRC_C_COMMON(X, T, Value, to_value, from_value)                                                     \
+  adrc_status X##_init_from_set(X* c, const X##_set* set) { return init_from_set<T>(c, set); }             \
+  adrc_status X##_apply(X* c, const X##_set* set) { return apply<T>(c, set); }                             \
+  Value X##_step(X* c, Value r, Value y) { return from_value(object<T>(c)->step(to_value(r), to_value(y))); } \
+  Value X##_step_ff(X* c, Value r, Value y, Value u_ff) {                                                  \
+    return from_value(object<T>(c)->step(to_value(r), to_value(y), to_value(u_ff)));                       \
+  }                                                                                                         \
+  void X##_set_manual(X* c, Value u) { object<T>(c)->set_manual(to_value(u)); }                            \
+  void X##_set_automatic(X* c) { object<T>(c)->set_automatic(); }                                          \
+  bool X##_is_manual(const X* c) { return object<T>(c)->mode() == adrc::Mode::kManual; }                   \
+  void X##_set_applied_command(X* c, Value u) { object<T>(c)->set_applied_command(to_value(u)); }         \
+  Value X##_applied_command(const X* c) { return from_value(object<T>(c)->applied_command()); }
+
+#define ADRC_C_SAME(v) (v)
+#define ADRC_C_Q15_IN(v) adrc::Q15::from_raw(v)
+#define ADRC_C_Q15_OUT(v) (v).raw()
+
+#define ADRC_C_FLOAT(X, T)                                                                              \
+  ADRC_C_COMMON(X, T, float, ADRC_C_SAME, ADRC_C_SAME)                                                  \
+  adrc_status X##_set_limits(X* c, const adrc_limits_f* limits) {                                       \
+    return to_c(object<T>(c)->set_limits(to_cpp(limits)));                                              \
+  }                                                                                                      \
+  bool X##_fault(const X* c) { return object<T>(c)->fault(); }                                          \
+  void X##_clear_fault(X* c) { object<T>(c)->clear_fault(); }
+
+#define ADRC_C_Q15(X, T)                                             \
+  ADRC_C_COMMON(X, T, int16_t, ADRC_C_Q15_IN, ADRC_C_Q15_OUT)        \
+  bool X##_saturated(const X* c) { return object<T>(c)->saturated(); } \
+  void X##_clear_saturation(X* c) { object<T>(c)->clear_saturation(); }
+
+// ---- Float ADRC ----
+#define ADRC_C_FLOAT_ADRC(X, T)                                                                              \
+  ADRC_C_FLOAT(X, T)                                                                                         \
+  adrc_status X##_design(X##_set* set, const adrc_design* design, double h, const adrc_limits_f* limits) {   \
+    return store_set(set, T::design(to_cpp(*design), h, to_cpp(limits)));                                   \
+  }                                                                                                          \
+  adrc_status X##_init(X* c, const adrc_design* design, double h, const adrc_limits_f* limits) {             \
+    return init_with<T>(c, T::design(to_cpp(*design), h, to_cpp(limits)));                                  \
+  }
+ADRC_C_FLOAT_ADRC(adrc_adrc1f, adrc::Adrc1f)
+ADRC_C_FLOAT_ADRC(adrc_adrc2f, adrc::Adrc2f)
+
+// ---- Float PIDF ----
+#define ADRC_C_FLOAT_PIDF(X, T)                                                                                   \
+  ADRC_C_FLOAT(X, T)                                                                                              \
+  adrc_status X##_design(X##_set* set, const adrc_design* design, double h, const adrc_pidf_options_f* options) { \
+    return store_set(set, T::design(to_cpp(*design), h, to_cpp(options)));                                       \
+  }                                                                                                               \
+  adrc_status X##_design_gains(X##_set* set, const adrc_pidf_gains* gains, double h,                              \
+                               const adrc_pidf_options_f* options) {                                              \
+    return store_set(set, T::design(to_cpp(*gains), h, to_cpp(options)));                                        \
+  }                                                                                                               \
+  adrc_status X##_init(X* c, const adrc_design* design, double h, const adrc_pidf_options_f* options) {           \
+    return init_with<T>(c, T::design(to_cpp(*design), h, to_cpp(options)));                                      \
+  }                                                                                                               \
+  adrc_status X##_init_gains(X* c, const adrc_pidf_gains* gains, double h, const adrc_pidf_options_f* options) {  \
+    return init_with<T>(c, T::design(to_cpp(*gains), h, to_cpp(options)));                                       \
+  }
+ADRC_C_FLOAT_PIDF(adrc_pidf1f, adrc::Pidf1f)
+ADRC_C_FLOAT_PIDF(adrc_pidf2f, adrc::Pidf2f)
+
+// ---- Q15 ADRC ----
+#define ADRC_C_Q15_ADRC(X, T)                                                                        \
+  ADRC_C_Q15(X, T)                                                                                   \
+  adrc_status X##_design(X##_set* set, const adrc_design* design, double h,                          \
+                         const adrc_q15_scaling* scaling, const adrc_limits_d* limits) {             \
+    return store_set(set, T::design(to_cpp(*design), h, to_cpp(*scaling), to_cpp(limits)));         \
+  }                                                                                                  \
+  adrc_status X##_init(X* c, const adrc_design* design, double h, const adrc_q15_scaling* scaling,  \
+                       const adrc_limits_d* limits) {                                                \
+    return init_with<T>(c, T::design(to_cpp(*design), h, to_cpp(*scaling), to_cpp(limits)));        \
+  }
+ADRC_C_Q15_ADRC(adrc_q15adrc1, adrc::Q15Adrc<1>)
+ADRC_C_Q15_ADRC(adrc_q15adrc2, adrc::Q15Adrc<2>)
+
+// ---- Q15 PIDF ----
+#define ADRC_C_Q15_PIDF(X, T)                                                                                     \
+  ADRC_C_Q15(X, T)                                                                                                \
+  adrc_status X##_design(X##_set* set, const adrc_design* design, double h, const adrc_q15_scaling* scaling,     \
+                         const adrc_limits_d* limits, adrc_anti_windup aw) {                                      \
+    return store_set(set, T::design(to_cpp(*design), h, to_cpp(*scaling), to_cpp(limits), to_cpp(aw)));          \
+  }                                                                                                               \
+  adrc_status X##_design_gains(X##_set* set, const adrc_pidf_gains* gains, double h,                              \
+                               const adrc_q15_scaling* scaling, const adrc_limits_d* limits, adrc_anti_windup aw) { \
+    return store_set(set, T::design(to_cpp(*gains), h, to_cpp(*scaling), to_cpp(limits), to_cpp(aw)));           \
+  }                                                                                                               \
+  adrc_status X##_init(X* c, const adrc_design* design, double h, const adrc_q15_scaling* scaling,               \
+                       const adrc_limits_d* limits, adrc_anti_windup aw) {                                        \
+    return init_with<T>(c, T::design(to_cpp(*design), h, to_cpp(*scaling), to_cpp(limits), to_cpp(aw)));         \
+  }
+ADRC_C_Q15_PIDF(adrc_q15pidf1, adrc::Q15Pidf<1>)
+ADRC_C_Q15_PIDF(adrc_q15pidf2, adrc::Q15Pidf<2>)
+
+}  // extern "C"
