@@ -46,6 +46,17 @@ if(ADRC_IS_TOP_LEVEL)
     -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Wdouble-promotion -Werror)
 endif()
 
+# ---- The C API (include/adrc/adrc.h): compiled C++, a static library --------
+# adrc::c, for C firmware; adrc::core stays header-only. Built only where
+# something links it (EXCLUDE_FROM_ALL). Needs no C++ run-time library: a C
+# project links it with its C compiler (docs/c-api.md).
+add_library(adrc_c STATIC EXCLUDE_FROM_ALL src/adrc_c.cpp)
+add_library(adrc::c ALIAS adrc_c)
+target_link_libraries(adrc_c PUBLIC adrc_core)
+if(TARGET adrc_warnings)
+  target_link_libraries(adrc_c PRIVATE $<BUILD_INTERFACE:adrc_warnings>)
+endif()
+
 if(ADRC_BUILD_SIM)
   add_subdirectory(sim)
 endif()

@@ -305,6 +305,10 @@ ADRC_C_Q15_ADRC(adrc_q15adrc2, adrc::Q15Adrc<2>)
   adrc_status X##_init(X* c, const adrc_design* design, double h, const adrc_q15_scaling* scaling,               \
                        const adrc_limits_d* limits, adrc_anti_windup aw) {                                        \
     return init_with<T>(c, T::design(to_cpp(*design), h, to_cpp(*scaling), to_cpp(limits), to_cpp(aw)));         \
+  }                                                                                                               \
+  adrc_status X##_init_gains(X* c, const adrc_pidf_gains* gains, double h, const adrc_q15_scaling* scaling,      \
+                             const adrc_limits_d* limits, adrc_anti_windup aw) {                                  \
+    return init_with<T>(c, T::design(to_cpp(*gains), h, to_cpp(*scaling), to_cpp(limits), to_cpp(aw)));          \
   }
 ADRC_C_Q15_PIDF(adrc_q15pidf1, adrc::Q15Pidf<1>)
 ADRC_C_Q15_PIDF(adrc_q15pidf2, adrc::Q15Pidf<2>)

@@ -2,6 +2,7 @@
 if(CMAKE_CROSSCOMPILING)
   if(ADRC_BUILD_BOARDS)
     add_subdirectory(target)
+    add_subdirectory(c_api)  # the C API's firmware test (m4f, m0plus)
   endif()
   return()
 endif()
@@ -22,6 +23,7 @@ endfunction()
 
 add_subdirectory(core)
 add_subdirectory(docs)  # every code block of README.md and docs/ compiles
+add_subdirectory(c_api)  # the C API from C99 (gcc, clang) against the C++ API
 if(ADRC_BUILD_SIM)
   add_subdirectory(sim)
 endif()

@@ -340,6 +340,9 @@ adrc_status adrc_q15pidf1_design_gains(adrc_q15pidf1_set* set, const adrc_pidf_g
 adrc_status adrc_q15pidf1_init(adrc_q15pidf1* ctrl, const adrc_design* design, double sample_period_s,
                                const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
                                adrc_anti_windup anti_windup);
+adrc_status adrc_q15pidf1_init_gains(adrc_q15pidf1* ctrl, const adrc_pidf_gains* gains, double sample_period_s,
+                                     const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
+                                     adrc_anti_windup anti_windup);
 adrc_status adrc_q15pidf1_init_from_set(adrc_q15pidf1* ctrl, const adrc_q15pidf1_set* set);
 adrc_status adrc_q15pidf1_apply(adrc_q15pidf1* ctrl, const adrc_q15pidf1_set* set);
 int16_t adrc_q15pidf1_step(adrc_q15pidf1* ctrl, int16_t r, int16_t y);
@@ -361,6 +364,9 @@ adrc_status adrc_q15pidf2_design_gains(adrc_q15pidf2_set* set, const adrc_pidf_g
 adrc_status adrc_q15pidf2_init(adrc_q15pidf2* ctrl, const adrc_design* design, double sample_period_s,
                                const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
                                adrc_anti_windup anti_windup);
+adrc_status adrc_q15pidf2_init_gains(adrc_q15pidf2* ctrl, const adrc_pidf_gains* gains, double sample_period_s,
+                                     const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
+                                     adrc_anti_windup anti_windup);
 adrc_status adrc_q15pidf2_init_from_set(adrc_q15pidf2* ctrl, const adrc_q15pidf2_set* set);
 adrc_status adrc_q15pidf2_apply(adrc_q15pidf2* ctrl, const adrc_q15pidf2_set* set);
 int16_t adrc_q15pidf2_step(adrc_q15pidf2* ctrl, int16_t r, int16_t y);
