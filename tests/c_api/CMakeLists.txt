@@ -1,0 +1,59 @@
+# The C API (include/adrc/adrc.h, adrc::c) tested from C: the closed-loop
+# scenario (c_api_scenario.c, C99) stepped in lockstep with the C++ API
+# (c_api_reference.cpp) and compared bit for bit.
+#   host:  c_api_gcc, c_api_clang: the C sources compiled by gcc and by clang
+#          as -std=c99 -Wall -Wextra -Wpedantic -Werror;
+#   cross (m4f, m0plus): c_api_firmware_<board>: the same as a C firmware under QEMU.
+enable_language(C)
+set(c_api_headers ${PROJECT_SOURCE_DIR}/include/adrc/adrc.h ${CMAKE_CURRENT_SOURCE_DIR}/c_api_reference.h)
+
+if(CMAKE_CROSSCOMPILING)
+  if(NOT COMMAND adrc_add_firmware OR NOT (ADRC_TARGET_CORE STREQUAL "m4f" OR ADRC_TARGET_CORE STREQUAL "m0plus"))
+    return()  # the C firmware runs on the two cores the C API is for
+  endif()
+  get_property(qemu_board GLOBAL PROPERTY ADRC_QEMU_BOARD)
+  set(name c_api_firmware_${qemu_board})
+  adrc_add_firmware(${name} BOARD ${qemu_board}
+    SOURCES c_api_target_main.c c_api_scenario.c c_api_reference.cpp c_api_target_io.cpp
+    LIBS adrc::c)
+  set_target_properties(${name} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  adrc_add_qemu_test(${name} FIRMWARE ${name} TIMEOUT 120)
+  return()
+endif()
+
+# Host: the C sources by each C compiler, through custom commands (one CMake
+# build has one C compiler), linked with the C++ reference and adrc::c.
+find_program(ADRC_C_API_GCC NAMES gcc)
+find_program(ADRC_C_API_CLANG NAMES clang-14 clang)
+add_library(c_api_reference OBJECT c_api_reference.cpp)
+target_link_libraries(c_api_reference PRIVATE adrc::core adrc_warnings)
+target_include_directories(c_api_reference PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+set(c_api_c_flags -std=c99 -Wall -Wextra -Wpedantic -Werror -O1 -g)
+foreach(cc IN ITEMS gcc clang)
+  if(cc STREQUAL "gcc")
+    set(compiler ${ADRC_C_API_GCC})
+  else()
+    set(compiler ${ADRC_C_API_CLANG})
+  endif()
+  if(NOT compiler)
+    message(WARNING "c_api_${cc}: no ${cc} found; the test is not built")
+    continue()
+  endif()
+  set(objects "")
+  foreach(src IN ITEMS c_api_scenario c_api_host_main)
+    set(obj ${CMAKE_CURRENT_BINARY_DIR}/${cc}/${src}.o)
+    add_custom_command(OUTPUT ${obj}
+      COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/${cc}
+      COMMAND ${compiler} ${c_api_c_flags} -I${PROJECT_SOURCE_DIR}/include -I${CMAKE_CURRENT_SOURCE_DIR}
+              -c ${CMAKE_CURRENT_SOURCE_DIR}/${src}.c -o ${obj}
+      DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${src}.c ${c_api_headers}
+      COMMENT "C99 (${cc}): ${src}.c" VERBATIM)
+    list(APPEND objects ${obj})
+  endforeach()
+  add_executable(c_api_test_${cc} ${objects} $<TARGET_OBJECTS:c_api_reference>)
+  set_target_properties(c_api_test_${cc} PROPERTIES LINKER_LANGUAGE CXX)
+  target_link_libraries(c_api_test_${cc} PRIVATE adrc::c)
+  add_test(NAME c_api_${cc} COMMAND c_api_test_${cc})
+  set_tests_properties(c_api_${cc} PROPERTIES TIMEOUT 60)
+endforeach()
