@@ -409,8 +409,11 @@ static float q15_of(float v, double full_scale) {
   return (float)(int16_t)(x < 0.0f ? x - 0.5f : x + 0.5f);
 }
 
-/* One case: returns failures; the hash takes every command and flag. */
-static int run_case(int kind, int src, void (*print)(const char*), uint32_t* hash) {
+/* One case: returns failures; its hash (printed, and folded into *total)
+ * takes every command and flag. */
+static int run_case(int kind, int src, void (*print)(const char*), uint32_t* total) {
+  uint32_t case_hash = 2166136261u;
+  uint32_t* hash = &case_hash;
   static any a; /* static: the firmware's stack stays small */
   any_set s;
   plant p = {0.0f, 0.0f};
@@ -522,6 +525,7 @@ static int run_case(int kind, int src, void (*print)(const char*), uint32_t* has
   put(&line, ", hash ");
   put_hex(&line, *hash);
   print(line.s);
+  *total = fnv1a(*total, hash, sizeof *hash);
   return failures;
 }
 
