@@ -6,18 +6,37 @@
 #   cross (m4f, m0plus): c_api_firmware_<board>: the same as a C firmware under QEMU.
 enable_language(C)
 set(c_api_headers ${PROJECT_SOURCE_DIR}/include/adrc/adrc.h ${CMAKE_CURRENT_SOURCE_DIR}/c_api_reference.h)
+# c_api_sets.h: the scenario's start-up sets, designed on the build host by
+# c_api_emit_sets.c through the C API and written as C initialisers (a set
+# precomputed at build time); the case "init_from_set(host-built set)" runs
+# from them, on the host and in the firmware.
+set(c_api_sets ${CMAKE_CURRENT_BINARY_DIR}/generated/c_api_sets.h)
 
 if(CMAKE_CROSSCOMPILING)
   if(NOT COMMAND adrc_add_firmware OR NOT (ADRC_TARGET_CORE STREQUAL "m4f" OR ADRC_TARGET_CORE STREQUAL "m0plus"))
     return()  # the C firmware runs on the two cores the C API is for
   endif()
+  # The emitter with the build host's compilers (the same sources as adrc::c).
+  find_program(ADRC_HOST_CC NAMES cc gcc clang REQUIRED)
+  find_program(ADRC_HOST_CXX NAMES c++ g++ clang++ REQUIRED)
+  set(emit_dir ${CMAKE_CURRENT_BINARY_DIR}/host_emitter)
+  add_custom_command(OUTPUT ${c_api_sets}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${emit_dir} ${CMAKE_CURRENT_BINARY_DIR}/generated
+    COMMAND ${ADRC_HOST_CXX} -std=c++17 -O1 -I${PROJECT_SOURCE_DIR}/include -c ${PROJECT_SOURCE_DIR}/src/adrc_c.cpp
+            -o ${emit_dir}/adrc_c.o
+    COMMAND ${ADRC_HOST_CC} -std=c99 -O1 -I${PROJECT_SOURCE_DIR}/include -I${CMAKE_CURRENT_SOURCE_DIR}
+            -c ${CMAKE_CURRENT_SOURCE_DIR}/c_api_emit_sets.c -o ${emit_dir}/c_api_emit_sets.o
+    COMMAND ${ADRC_HOST_CXX} ${emit_dir}/c_api_emit_sets.o ${emit_dir}/adrc_c.o -o ${emit_dir}/c_api_emit_sets
+    COMMAND ${emit_dir}/c_api_emit_sets ${c_api_sets}
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/c_api_emit_sets.c ${PROJECT_SOURCE_DIR}/src/adrc_c.cpp ${c_api_headers}
+    COMMENT "c_api_sets.h: the sets designed on the build host" VERBATIM)
   get_property(qemu_board GLOBAL PROPERTY ADRC_QEMU_BOARD)
   set(name c_api_firmware_${qemu_board})
   adrc_add_firmware(${name} BOARD ${qemu_board}
-    SOURCES c_api_target_main.c c_api_scenario.c c_api_reference.cpp c_api_target_io.cpp
+    SOURCES c_api_target_main.c c_api_scenario.c c_api_reference.cpp c_api_target_io.cpp ${c_api_sets}
     LIBS adrc::c)
   set_target_properties(${name} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
   adrc_add_qemu_test(${name} FIRMWARE ${name} TIMEOUT 120)
   return()
 endif()
@@ -29,6 +48,14 @@ find_program(ADRC_C_API_CLANG NAMES clang-14 clang)
 add_library(c_api_reference OBJECT c_api_reference.cpp)
 target_link_libraries(c_api_reference PRIVATE adrc::core adrc_warnings)
 target_include_directories(c_api_reference PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_executable(c_api_emit_sets c_api_emit_sets.c)
+target_link_libraries(c_api_emit_sets PRIVATE adrc::c)
+set_target_properties(c_api_emit_sets PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF LINKER_LANGUAGE CXX)
+target_include_directories(c_api_emit_sets PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_custom_command(OUTPUT ${c_api_sets}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/generated
+  COMMAND c_api_emit_sets ${c_api_sets}
+  DEPENDS c_api_emit_sets COMMENT "c_api_sets.h: the sets designed on the build host" VERBATIM)
 set(c_api_c_flags -std=c99 -Wall -Wextra -Wpedantic -Werror -O1 -g)
 foreach(cc IN ITEMS gcc clang)
   if(cc STREQUAL "gcc")
@@ -46,8 +73,8 @@ foreach(cc IN ITEMS gcc clang)
     add_custom_command(OUTPUT ${obj}
       COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/${cc}
       COMMAND ${compiler} ${c_api_c_flags} -I${PROJECT_SOURCE_DIR}/include -I${CMAKE_CURRENT_SOURCE_DIR}
-              -c ${CMAKE_CURRENT_SOURCE_DIR}/${src}.c -o ${obj}
-      DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${src}.c ${c_api_headers}
+              -I${CMAKE_CURRENT_BINARY_DIR}/generated -c ${CMAKE_CURRENT_SOURCE_DIR}/${src}.c -o ${obj}
+      DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${src}.c ${c_api_headers} ${c_api_sets}
       COMMENT "C99 (${cc}): ${src}.c" VERBATIM)
     list(APPEND objects ${obj})
   endforeach()

@@ -14,6 +14,7 @@
 
 #include "adrc/adrc.h"
 #include "c_api_reference.h"
+#include "c_api_sets.h" /* generated at build time: the sets precomputed on the build host */
 
 
 /* Text without stdio (the firmware links no printf): a line buffer. */
@@ -65,7 +66,7 @@ static void start(text* t, const char* a, const char* b, const char* c) {
 }
 
 enum { kTicks = 3500 };
-enum source { SRC_SET, SRC_INIT, SRC_GAINS_SET, SRC_GAINS_INIT };
+enum source { SRC_SET, SRC_INIT, SRC_EMITTED, SRC_GAINS_SET, SRC_GAINS_INIT };
 
 /* One controller of any kind, through the C API. */
 typedef struct any {
@@ -200,6 +201,20 @@ static adrc_status apply(any* a, const any_set* s) {
     case C_API_Q15ADRC2: return adrc_q15adrc2_apply(&a->c.q15adrc2, &s->q15adrc2);
     case C_API_Q15PIDF1: return adrc_q15pidf1_apply(&a->c.q15pidf1, &s->q15pidf1);
     default: return adrc_q15pidf2_apply(&a->c.q15pidf2, &s->q15pidf2);
+  }
+}
+
+/* init from the set designed on the build host (c_api_sets.h, const: in flash). */
+static adrc_status init_emitted(any* a) {
+  switch (a->kind) {
+    case C_API_ADRC1F: return adrc_adrc1f_init_from_set(&a->c.adrc1f, &c_api_emitted_adrc1f);
+    case C_API_ADRC2F: return adrc_adrc2f_init_from_set(&a->c.adrc2f, &c_api_emitted_adrc2f);
+    case C_API_PIDF1F: return adrc_pidf1f_init_from_set(&a->c.pidf1f, &c_api_emitted_pidf1f);
+    case C_API_PIDF2F: return adrc_pidf2f_init_from_set(&a->c.pidf2f, &c_api_emitted_pidf2f);
+    case C_API_Q15ADRC1: return adrc_q15adrc1_init_from_set(&a->c.q15adrc1, &c_api_emitted_q15adrc1);
+    case C_API_Q15ADRC2: return adrc_q15adrc2_init_from_set(&a->c.q15adrc2, &c_api_emitted_q15adrc2);
+    case C_API_Q15PIDF1: return adrc_q15pidf1_init_from_set(&a->c.q15pidf1, &c_api_emitted_q15pidf1);
+    default: return adrc_q15pidf2_init_from_set(&a->c.q15pidf2, &c_api_emitted_q15pidf2);
   }
 }
 
@@ -387,8 +402,8 @@ static uint32_t fnv1a(uint32_t h, const void* p, size_t n) {
 
 static const char* const kKindNames[C_API_KINDS] = {"adrc1f", "adrc2f", "pidf1f", "pidf2f",
                                                    "q15adrc1", "q15adrc2", "q15pidf1", "q15pidf2"};
-static const char* const kSourceNames[] = {"design+init_from_set", "init", "design_gains+init_from_set",
-                                           "init_gains"};
+static const char* const kSourceNames[] = {"design+init_from_set", "init", "init_from_set(host-built set)",
+                                           "design_gains+init_from_set", "init_gains"};
 
 /* Plant per order (b0 of the design): order 1 y' = 5 u - y; order 2
  * y'' = u - 2 y' - y; explicit Euler at h in float. */
@@ -426,6 +441,8 @@ static int run_case(int kind, int src, void (*print)(const char*), uint32_t* tot
   if (src == SRC_SET || src == SRC_GAINS_SET) {
     st = design(kind, &s, from_gains ? 3 : 0);
     if (st == ADRC_STATUS_OK) st = init_from_set(&a, &s);
+  } else if (src == SRC_EMITTED) {
+    st = init_emitted(&a);
   } else {
     st = init_direct(&a, from_gains);
   }
