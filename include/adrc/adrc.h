@@ -145,8 +145,9 @@ adrc_limits_d adrc_limits_d_none(void);
 adrc_pidf_options_f adrc_pidf_options_default(void);
 
 /* ---- Opaque storage -------------------------------------------------------
- * Sizes in bytes; the same on the host (x86-64), Cortex-M4F and Cortex-M0+
- * (and every 32-bit core of the project). Do not touch the members. */
+ * Sizes in bytes, the same on the host (x86-64), Cortex-M4F and Cortex-M0+
+ * (src/adrc_c.cpp's static_asserts hold them to the C++ objects in every
+ * build of adrc::c). Do not touch the members. */
 #define ADRC_ADRC1F_SIZE 84
 #define ADRC_ADRC2F_SIZE 108
 #define ADRC_PIDF1F_SIZE 112
