@@ -4,7 +4,6 @@
 #   host:  c_api_gcc, c_api_clang: the C sources compiled by gcc and by clang
 #          as -std=c99 -Wall -Wextra -Wpedantic -Werror;
 #   cross (m4f, m0plus): c_api_firmware_<board>: the same as a C firmware under QEMU.
-enable_language(C)
 set(c_api_headers ${PROJECT_SOURCE_DIR}/include/adrc/adrc.h ${CMAKE_CURRENT_SOURCE_DIR}/c_api_reference.h)
 # c_api_sets.h: the scenario's start-up sets, designed on the build host by
 # c_api_emit_sets.c through the C API and written as C initialisers (a set
@@ -16,6 +15,7 @@ if(CMAKE_CROSSCOMPILING)
   if(NOT COMMAND adrc_add_firmware OR NOT (ADRC_TARGET_CORE STREQUAL "m4f" OR ADRC_TARGET_CORE STREQUAL "m0plus"))
     return()  # the C firmware runs on the two cores the C API is for
   endif()
+  enable_language(C)  # the firmware's C sources (the host builds its C by custom commands)
   # The emitter with the build host's compilers (the same sources as adrc::c).
   find_program(ADRC_HOST_CC NAMES cc gcc clang REQUIRED)
   find_program(ADRC_HOST_CXX NAMES c++ g++ clang++ REQUIRED)
@@ -43,15 +43,22 @@ endif()
 
 # Host: the C sources by each C compiler, through custom commands (one CMake
 # build has one C compiler), linked with the C++ reference and adrc::c.
-find_program(ADRC_C_API_GCC NAMES gcc)
+find_program(ADRC_C_API_GCC NAMES gcc REQUIRED)
 find_program(ADRC_C_API_CLANG NAMES clang-14 clang)
 add_library(c_api_reference OBJECT c_api_reference.cpp)
 target_link_libraries(c_api_reference PRIVATE adrc::core adrc_warnings)
 target_include_directories(c_api_reference PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-add_executable(c_api_emit_sets c_api_emit_sets.c)
+# (Custom commands, not CMake's C language: with another C than C++
+# compiler, as in host-sanitize, CMake would link the C compiler's run-time
+# libraries into the C++ compiler's sanitizer build.)
+set(emit_obj ${CMAKE_CURRENT_BINARY_DIR}/c_api_emit_sets.o)
+add_custom_command(OUTPUT ${emit_obj}
+  COMMAND ${ADRC_C_API_GCC} -std=c99 -Wall -Wextra -Wpedantic -Werror -O1 -I${PROJECT_SOURCE_DIR}/include
+          -I${CMAKE_CURRENT_SOURCE_DIR} -c ${CMAKE_CURRENT_SOURCE_DIR}/c_api_emit_sets.c -o ${emit_obj}
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/c_api_emit_sets.c ${c_api_headers} VERBATIM)
+add_executable(c_api_emit_sets ${emit_obj})
 target_link_libraries(c_api_emit_sets PRIVATE adrc::c)
-set_target_properties(c_api_emit_sets PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF LINKER_LANGUAGE CXX)
-target_include_directories(c_api_emit_sets PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+set_target_properties(c_api_emit_sets PROPERTIES LINKER_LANGUAGE CXX)
 add_custom_command(OUTPUT ${c_api_sets}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/generated
   COMMAND c_api_emit_sets ${c_api_sets}
