@@ -9,16 +9,23 @@
 // coefficients. No exceptions, no heap, no static state.
 #include "adrc/adrc.h"
 
+#include <array>
 #include <cstddef>
 #include <cstring>
 #include <limits>
 #include <new>
+#include <string_view>
 #include <type_traits>
 
 #include "adrc/adrc.hpp"
 #include "adrc/pidf.hpp"
 #include "adrc/q15_controllers.hpp"
 #include "adrc/status.hpp"
+
+// The C functions are stamped out per type by macros that paste names
+// (X##_step): no template can give a C symbol its name, and a pasted name
+// cannot be parenthesised.
+// NOLINTBEGIN(cppcoreguidelines-macro-usage, bugprone-macro-parentheses)
 
 namespace {
 
@@ -60,13 +67,7 @@ namespace {
 ADRC_C_STATUSES(ADRC_C_CHECK_STATUS)
 #undef ADRC_C_CHECK_STATUS
 
-constexpr bool same_text(const char* a, const char* b) {
-  while (*a != '\0' && *a == *b) {
-    ++a;
-    ++b;
-  }
-  return *a == *b;
-}
+constexpr bool same_text(std::string_view a, std::string_view b) { return a == b; }
 // The last code is the last C++ code: a code appended to adrc::Status (with its
 // to_string() text) must be added to adrc.h too.
 constexpr int kStatusCount = static_cast<int>(ADRC_STATUS_INVALID_TRACKING_TIME) + 1;
@@ -106,40 +107,51 @@ ADRC_C_CHECK_STORAGE(adrc_q15pidf1_set, adrc::Designed<adrc::Q15Pidf<1>::Coeffic
 ADRC_C_CHECK_STORAGE(adrc_q15pidf2_set, adrc::Designed<adrc::Q15Pidf<2>::Coefficients>)
 #undef ADRC_C_CHECK_STORAGE
 
+// The C storage is a union of a byte array and an alignment member; its
+// address is the object's. reinterpret_cast + launder are how a C++ object
+// in C-owned storage is reached (NOLINT: the C API's one purpose).
 template <typename Object, typename Storage>
 Object* object(Storage* s) {
-  return std::launder(reinterpret_cast<Object*>(s->opaque_.bytes));
+  return std::launder(reinterpret_cast<Object*>(&s->opaque_));  // NOLINT(cppcoreguidelines-pro-type-reinterpret-cast)
 }
 template <typename Object, typename Storage>
 const Object* object(const Storage* s) {
-  return std::launder(reinterpret_cast<const Object*>(s->opaque_.bytes));
+  return std::launder(reinterpret_cast<const Object*>(&s->opaque_));  // NOLINT(cppcoreguidelines-pro-type-reinterpret-cast)
 }
-/// A fresh (unconfigured) controller in the storage.
+/// A fresh (unconfigured) controller in the storage: placement new into the
+/// caller's storage, no allocation and nothing to own (NOLINT: the check
+/// takes every new for an allocation).
 template <typename Object, typename Storage>
 Object* construct(Storage* s) {
-  return ::new (static_cast<void*>(s->opaque_.bytes)) Object{};
+  return ::new (static_cast<void*>(&s->opaque_)) Object{};  // NOLINT(cppcoreguidelines-owning-memory)
 }
 
 // The set marker: three bytes of the padding between Designed's status (one
 // byte, at offset 0) and its coefficients.
-constexpr unsigned char kSetMarker[3] = {0xAD, 0x5C, 0xC5};
+constexpr std::array<unsigned char, 3> kSetMarker = {0xAD, 0x5C, 0xC5};
 
 template <typename Coefficients, typename SetStorage>
 adrc_status store_set(SetStorage* out, const adrc::Designed<Coefficients>& set) {
   using D = adrc::Designed<Coefficients>;
-  static_assert(std::is_standard_layout_v<D> && offsetof(D, coefficients) >= 1 + sizeof kSetMarker,
+  static_assert(std::is_standard_layout_v<D> && offsetof(D, coefficients) >= 1 + kSetMarker.size(),
                 "no room for the set marker");
-  static_assert(sizeof(adrc::Status) == 1);
-  std::memcpy(out->opaque_.bytes, &set, sizeof set);
-  std::memcpy(out->opaque_.bytes + 1, kSetMarker, sizeof kSetMarker);
+  static_assert(sizeof(adrc::Status) == 1 && sizeof(SetStorage) == sizeof(D));
+  std::array<unsigned char, sizeof(D)> bytes{};
+  std::memcpy(bytes.data(), &set, sizeof set);
+  for (std::size_t i = 0; i < kSetMarker.size(); ++i) bytes[1 + i] = kSetMarker[i];
+  std::memcpy(&out->opaque_, bytes.data(), bytes.size());
   return static_cast<adrc_status>(set.status);
 }
 
-/// The set's bytes as the C++ value; kNotASet (and `set` untouched) without the marker.
+/// The set's bytes as the C++ value; false (and `set` untouched) without the marker.
 template <typename Coefficients, typename SetStorage>
 bool load_set(const SetStorage* in, adrc::Designed<Coefficients>& set) {
-  if (std::memcmp(in->opaque_.bytes + 1, kSetMarker, sizeof kSetMarker) != 0) return false;
-  std::memcpy(&set, in->opaque_.bytes, sizeof set);
+  std::array<unsigned char, sizeof(adrc::Designed<Coefficients>)> bytes{};
+  std::memcpy(bytes.data(), &in->opaque_, bytes.size());
+  for (std::size_t i = 0; i < kSetMarker.size(); ++i) {
+    if (bytes[1 + i] != kSetMarker[i]) return false;
+  }
+  std::memcpy(&set, bytes.data(), bytes.size());
   return true;
 }
 
@@ -217,17 +229,17 @@ adrc_pidf_options_f adrc_pidf_options_default(void) {
 
 // What every controller of a family has, for C type X and C++ type T.
 #define ADRC_C_COMMON(X, T, Value, to_value, from_value)                                                     \
-  adrc_status X##_init_from_set(X* c, const X##_set* set) { return init_from_set<T>(c, set); }             \
-  adrc_status X##_apply(X* c, const X##_set* set) { return apply<T>(c, set); }                             \
-  Value X##_step(X* c, Value r, Value y) { return from_value(object<T>(c)->step(to_value(r), to_value(y))); } \
-  Value X##_step_ff(X* c, Value r, Value y, Value u_ff) {                                                  \
-    return from_value(object<T>(c)->step(to_value(r), to_value(y), to_value(u_ff)));                       \
+  adrc_status X##_init_from_set(X* ctrl, const X##_set* set) { return init_from_set<T>(ctrl, set); }             \
+  adrc_status X##_apply(X* ctrl, const X##_set* set) { return apply<T>(ctrl, set); }                             \
+  Value X##_step(X* ctrl, Value r, Value y) { return from_value(object<T>(ctrl)->step(to_value(r), to_value(y))); } \
+  Value X##_step_ff(X* ctrl, Value r, Value y, Value u_ff) {                                                  \
+    return from_value(object<T>(ctrl)->step(to_value(r), to_value(y), to_value(u_ff)));                       \
   }                                                                                                         \
-  void X##_set_manual(X* c, Value u) { object<T>(c)->set_manual(to_value(u)); }                            \
-  void X##_set_automatic(X* c) { object<T>(c)->set_automatic(); }                                          \
-  bool X##_is_manual(const X* c) { return object<T>(c)->mode() == adrc::Mode::kManual; }                   \
-  void X##_set_applied_command(X* c, Value u) { object<T>(c)->set_applied_command(to_value(u)); }         \
-  Value X##_applied_command(const X* c) { return from_value(object<T>(c)->applied_command()); }
+  void X##_set_manual(X* ctrl, Value u_manual) { object<T>(ctrl)->set_manual(to_value(u_manual)); }                            \
+  void X##_set_automatic(X* ctrl) { object<T>(ctrl)->set_automatic(); }                                          \
+  bool X##_is_manual(const X* ctrl) { return object<T>(ctrl)->mode() == adrc::Mode::kManual; }                   \
+  void X##_set_applied_command(X* ctrl, Value u_applied) { object<T>(ctrl)->set_applied_command(to_value(u_applied)); }         \
+  Value X##_applied_command(const X* ctrl) { return from_value(object<T>(ctrl)->applied_command()); }
 
 #define ADRC_C_SAME(v) (v)
 #define ADRC_C_Q15_IN(v) adrc::Q15::from_raw(v)
@@ -235,25 +247,25 @@ adrc_pidf_options_f adrc_pidf_options_default(void) {
 
 #define ADRC_C_FLOAT(X, T)                                                                              \
   ADRC_C_COMMON(X, T, float, ADRC_C_SAME, ADRC_C_SAME)                                                  \
-  adrc_status X##_set_limits(X* c, const adrc_limits_f* limits) {                                       \
-    return to_c(object<T>(c)->set_limits(to_cpp(limits)));                                              \
+  adrc_status X##_set_limits(X* ctrl, const adrc_limits_f* limits) {                                       \
+    return to_c(object<T>(ctrl)->set_limits(to_cpp(limits)));                                              \
   }                                                                                                      \
-  bool X##_fault(const X* c) { return object<T>(c)->fault(); }                                          \
-  void X##_clear_fault(X* c) { object<T>(c)->clear_fault(); }
+  bool X##_fault(const X* ctrl) { return object<T>(ctrl)->fault(); }                                          \
+  void X##_clear_fault(X* ctrl) { object<T>(ctrl)->clear_fault(); }
 
 #define ADRC_C_Q15(X, T)                                             \
   ADRC_C_COMMON(X, T, int16_t, ADRC_C_Q15_IN, ADRC_C_Q15_OUT)        \
-  bool X##_saturated(const X* c) { return object<T>(c)->saturated(); } \
-  void X##_clear_saturation(X* c) { object<T>(c)->clear_saturation(); }
+  bool X##_saturated(const X* ctrl) { return object<T>(ctrl)->saturated(); } \
+  void X##_clear_saturation(X* ctrl) { object<T>(ctrl)->clear_saturation(); }
 
 // ---- Float ADRC ----
 #define ADRC_C_FLOAT_ADRC(X, T)                                                                              \
   ADRC_C_FLOAT(X, T)                                                                                         \
-  adrc_status X##_design(X##_set* set, const adrc_design* design, double h, const adrc_limits_f* limits) {   \
-    return store_set(set, T::design(to_cpp(*design), h, to_cpp(limits)));                                   \
+  adrc_status X##_design(X##_set* set, const adrc_design* design, double sample_period_s, const adrc_limits_f* limits) {   \
+    return store_set(set, T::design(to_cpp(*design), sample_period_s, to_cpp(limits)));                                   \
   }                                                                                                          \
-  adrc_status X##_init(X* c, const adrc_design* design, double h, const adrc_limits_f* limits) {             \
-    return init_with<T>(c, T::design(to_cpp(*design), h, to_cpp(limits)));                                  \
+  adrc_status X##_init(X* ctrl, const adrc_design* design, double sample_period_s, const adrc_limits_f* limits) {             \
+    return init_with<T>(ctrl, T::design(to_cpp(*design), sample_period_s, to_cpp(limits)));                                  \
   }
 ADRC_C_FLOAT_ADRC(adrc_adrc1f, adrc::Adrc1f)
 ADRC_C_FLOAT_ADRC(adrc_adrc2f, adrc::Adrc2f)
@@ -261,18 +273,18 @@ ADRC_C_FLOAT_ADRC(adrc_adrc2f, adrc::Adrc2f)
 // ---- Float PIDF ----
 #define ADRC_C_FLOAT_PIDF(X, T)                                                                                   \
   ADRC_C_FLOAT(X, T)                                                                                              \
-  adrc_status X##_design(X##_set* set, const adrc_design* design, double h, const adrc_pidf_options_f* options) { \
-    return store_set(set, T::design(to_cpp(*design), h, to_cpp(options)));                                       \
+  adrc_status X##_design(X##_set* set, const adrc_design* design, double sample_period_s, const adrc_pidf_options_f* options) { \
+    return store_set(set, T::design(to_cpp(*design), sample_period_s, to_cpp(options)));                                       \
   }                                                                                                               \
-  adrc_status X##_design_gains(X##_set* set, const adrc_pidf_gains* gains, double h,                              \
+  adrc_status X##_design_gains(X##_set* set, const adrc_pidf_gains* gains, double sample_period_s,                              \
                                const adrc_pidf_options_f* options) {                                              \
-    return store_set(set, T::design(to_cpp(*gains), h, to_cpp(options)));                                        \
+    return store_set(set, T::design(to_cpp(*gains), sample_period_s, to_cpp(options)));                                        \
   }                                                                                                               \
-  adrc_status X##_init(X* c, const adrc_design* design, double h, const adrc_pidf_options_f* options) {           \
-    return init_with<T>(c, T::design(to_cpp(*design), h, to_cpp(options)));                                      \
+  adrc_status X##_init(X* ctrl, const adrc_design* design, double sample_period_s, const adrc_pidf_options_f* options) {           \
+    return init_with<T>(ctrl, T::design(to_cpp(*design), sample_period_s, to_cpp(options)));                                      \
   }                                                                                                               \
-  adrc_status X##_init_gains(X* c, const adrc_pidf_gains* gains, double h, const adrc_pidf_options_f* options) {  \
-    return init_with<T>(c, T::design(to_cpp(*gains), h, to_cpp(options)));                                       \
+  adrc_status X##_init_gains(X* ctrl, const adrc_pidf_gains* gains, double sample_period_s, const adrc_pidf_options_f* options) {  \
+    return init_with<T>(ctrl, T::design(to_cpp(*gains), sample_period_s, to_cpp(options)));                                       \
   }
 ADRC_C_FLOAT_PIDF(adrc_pidf1f, adrc::Pidf1f)
 ADRC_C_FLOAT_PIDF(adrc_pidf2f, adrc::Pidf2f)
@@ -280,13 +292,13 @@ ADRC_C_FLOAT_PIDF(adrc_pidf2f, adrc::Pidf2f)
 // ---- Q15 ADRC ----
 #define ADRC_C_Q15_ADRC(X, T)                                                                        \
   ADRC_C_Q15(X, T)                                                                                   \
-  adrc_status X##_design(X##_set* set, const adrc_design* design, double h,                          \
+  adrc_status X##_design(X##_set* set, const adrc_design* design, double sample_period_s,                          \
                          const adrc_q15_scaling* scaling, const adrc_limits_d* limits) {             \
-    return store_set(set, T::design(to_cpp(*design), h, to_cpp(*scaling), to_cpp(limits)));         \
+    return store_set(set, T::design(to_cpp(*design), sample_period_s, to_cpp(*scaling), to_cpp(limits)));         \
   }                                                                                                  \
-  adrc_status X##_init(X* c, const adrc_design* design, double h, const adrc_q15_scaling* scaling,  \
+  adrc_status X##_init(X* ctrl, const adrc_design* design, double sample_period_s, const adrc_q15_scaling* scaling,  \
                        const adrc_limits_d* limits) {                                                \
-    return init_with<T>(c, T::design(to_cpp(*design), h, to_cpp(*scaling), to_cpp(limits)));        \
+    return init_with<T>(ctrl, T::design(to_cpp(*design), sample_period_s, to_cpp(*scaling), to_cpp(limits)));        \
   }
 ADRC_C_Q15_ADRC(adrc_q15adrc1, adrc::Q15Adrc<1>)
 ADRC_C_Q15_ADRC(adrc_q15adrc2, adrc::Q15Adrc<2>)
@@ -294,23 +306,25 @@ ADRC_C_Q15_ADRC(adrc_q15adrc2, adrc::Q15Adrc<2>)
 // ---- Q15 PIDF ----
 #define ADRC_C_Q15_PIDF(X, T)                                                                                     \
   ADRC_C_Q15(X, T)                                                                                                \
-  adrc_status X##_design(X##_set* set, const adrc_design* design, double h, const adrc_q15_scaling* scaling,     \
-                         const adrc_limits_d* limits, adrc_anti_windup aw) {                                      \
-    return store_set(set, T::design(to_cpp(*design), h, to_cpp(*scaling), to_cpp(limits), to_cpp(aw)));          \
+  adrc_status X##_design(X##_set* set, const adrc_design* design, double sample_period_s, const adrc_q15_scaling* scaling,     \
+                         const adrc_limits_d* limits, adrc_anti_windup anti_windup) {                                      \
+    return store_set(set, T::design(to_cpp(*design), sample_period_s, to_cpp(*scaling), to_cpp(limits), to_cpp(anti_windup)));          \
   }                                                                                                               \
-  adrc_status X##_design_gains(X##_set* set, const adrc_pidf_gains* gains, double h,                              \
-                               const adrc_q15_scaling* scaling, const adrc_limits_d* limits, adrc_anti_windup aw) { \
-    return store_set(set, T::design(to_cpp(*gains), h, to_cpp(*scaling), to_cpp(limits), to_cpp(aw)));           \
+  adrc_status X##_design_gains(X##_set* set, const adrc_pidf_gains* gains, double sample_period_s,                              \
+                               const adrc_q15_scaling* scaling, const adrc_limits_d* limits, adrc_anti_windup anti_windup) { \
+    return store_set(set, T::design(to_cpp(*gains), sample_period_s, to_cpp(*scaling), to_cpp(limits), to_cpp(anti_windup)));           \
   }                                                                                                               \
-  adrc_status X##_init(X* c, const adrc_design* design, double h, const adrc_q15_scaling* scaling,               \
-                       const adrc_limits_d* limits, adrc_anti_windup aw) {                                        \
-    return init_with<T>(c, T::design(to_cpp(*design), h, to_cpp(*scaling), to_cpp(limits), to_cpp(aw)));         \
+  adrc_status X##_init(X* ctrl, const adrc_design* design, double sample_period_s, const adrc_q15_scaling* scaling,               \
+                       const adrc_limits_d* limits, adrc_anti_windup anti_windup) {                                        \
+    return init_with<T>(ctrl, T::design(to_cpp(*design), sample_period_s, to_cpp(*scaling), to_cpp(limits), to_cpp(anti_windup)));         \
   }                                                                                                               \
-  adrc_status X##_init_gains(X* c, const adrc_pidf_gains* gains, double h, const adrc_q15_scaling* scaling,      \
-                             const adrc_limits_d* limits, adrc_anti_windup aw) {                                  \
-    return init_with<T>(c, T::design(to_cpp(*gains), h, to_cpp(*scaling), to_cpp(limits), to_cpp(aw)));          \
+  adrc_status X##_init_gains(X* ctrl, const adrc_pidf_gains* gains, double sample_period_s, const adrc_q15_scaling* scaling,      \
+                             const adrc_limits_d* limits, adrc_anti_windup anti_windup) {                                  \
+    return init_with<T>(ctrl, T::design(to_cpp(*gains), sample_period_s, to_cpp(*scaling), to_cpp(limits), to_cpp(anti_windup)));          \
   }
 ADRC_C_Q15_PIDF(adrc_q15pidf1, adrc::Q15Pidf<1>)
 ADRC_C_Q15_PIDF(adrc_q15pidf2, adrc::Q15Pidf<2>)
 
 }  // extern "C"
+
+// NOLINTEND(cppcoreguidelines-macro-usage, bugprone-macro-parentheses)

@@ -148,6 +148,8 @@ adrc_pidf_options_f adrc_pidf_options_default(void);
  * Sizes in bytes, the same on the host (x86-64), Cortex-M4F and Cortex-M0+
  * (src/adrc_c.cpp's static_asserts hold them to the C++ objects in every
  * build of adrc::c). Do not touch the members. */
+/* C has no constexpr: the sizes are macros (for clang-tidy's C++ checks:)
+ * NOLINTBEGIN(cppcoreguidelines-macro-usage) */
 #define ADRC_ADRC1F_SIZE 84
 #define ADRC_ADRC2F_SIZE 108
 #define ADRC_PIDF1F_SIZE 112
@@ -187,6 +189,7 @@ ADRC_STORAGE_(adrc_q15adrc1_set, ADRC_Q15ADRC_SET_SIZE, int32_t);
 ADRC_STORAGE_(adrc_q15adrc2_set, ADRC_Q15ADRC_SET_SIZE, int32_t);
 ADRC_STORAGE_(adrc_q15pidf1_set, ADRC_Q15PIDF_SET_SIZE, int32_t);
 ADRC_STORAGE_(adrc_q15pidf2_set, ADRC_Q15PIDF_SET_SIZE, int32_t);
+/* NOLINTEND(cppcoreguidelines-macro-usage) */
 
 /* ---- Float controllers ----------------------------------------------------
  * For each of adrc_adrc1f, adrc_adrc2f, adrc_pidf1f, adrc_pidf2f (shown for
