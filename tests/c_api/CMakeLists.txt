@@ -22,7 +22,7 @@ if(CMAKE_CROSSCOMPILING)
   set(emit_dir ${CMAKE_CURRENT_BINARY_DIR}/host_emitter)
   add_custom_command(OUTPUT ${c_api_sets}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${emit_dir} ${CMAKE_CURRENT_BINARY_DIR}/generated
-    COMMAND ${ADRC_HOST_CXX} -std=c++17 -O1 -I${PROJECT_SOURCE_DIR}/include -c ${PROJECT_SOURCE_DIR}/src/adrc_c.cpp
+    COMMAND ${ADRC_HOST_CXX} -std=c++17 -O0 -I${PROJECT_SOURCE_DIR}/include -c ${PROJECT_SOURCE_DIR}/src/adrc_c.cpp
             -o ${emit_dir}/adrc_c.o
     COMMAND ${ADRC_HOST_CC} -std=c99 -O1 -I${PROJECT_SOURCE_DIR}/include -I${CMAKE_CURRENT_SOURCE_DIR}
             -c ${CMAKE_CURRENT_SOURCE_DIR}/c_api_emit_sets.c -o ${emit_dir}/c_api_emit_sets.o
