@@ -168,7 +168,7 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
   [[nodiscard]] static constexpr Designed<Coefficients> design(const AdrcDesign& design, double sample_period_s,
                                                                PidfOptions<T> options = {}) {
     Designed<Coefficients> out;
-    out.status = validate_for_order(design, sample_period_s, Order);
+    out.status = validate_for_order(design, sample_period_s, Order, Family::kPidf);  // its own bound (docs/theory.md)
     if (out.status != Status::kOk) return out;
     if (options.reference_path == ReferencePath::kExact) options.reference_gains = exact_reference_path(design);
     return design_with(pidf_equivalent(design), sample_period_s, options, adrc_tracking_time_s(design));
@@ -553,10 +553,6 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
   static constexpr T kp_of(const Block& b) {
     if constexpr (Order == 1) return b.kp;
     else return b.rest.kp;
-  }
-  static constexpr T kd_of(const Block& b) {
-    if constexpr (Order == 2) return b.rest.kd;
-    return T(0);
   }
 
 

@@ -299,7 +299,7 @@ class Q15Adrc {
       observe(sy, sat);
     }
     const std::int32_t ff = q15_to_state(u_ff.raw());
-    if (__builtin_expect(resume_, 0)) resume_from_applied(r.raw(), ff);
+    if (__builtin_expect(resume_ ? 1 : 0, 0) != 0) resume_from_applied(r.raw(), ff);
     const std::int64_t u = command_without_w(r.raw()) + internal::times_pow2(w_, exp_[0]) + ff;
     u_applied_ = internal::limit_command_wide(u, u_applied_, limits_);
     // |u_applied| <= 2^30 and |ff| <= 2^30 with u_max, ff < 2^30: the difference fits.

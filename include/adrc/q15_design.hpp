@@ -330,7 +330,7 @@ template <int Order>
     const AdrcDesign& design, double sample_period_s, const Q15Scaling& scaling,
     const OutputLimits<double>& limits = {}, AntiWindup anti_windup = AntiWindup::kTracking,
     double tracking_time_s = 0.0) {
-  Status st = validate_for_order(design, sample_period_s, Order);
+  Status st = validate_for_order(design, sample_period_s, Order, Family::kPidf);  // the PIDF's own bound
   if (st != Status::kOk) {
     Q15Design<Q15PidfCoefficients<Order>> out;
     out.status = st;

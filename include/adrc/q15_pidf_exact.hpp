@@ -186,7 +186,7 @@ class Q15PidfExact {
     integral_ = internal::saturate_report(integral_ + mul_exact(c_.gi, v_) - mul_exact(c_.ki_h, yf_[0]), sat);
     const std::int32_t ff = to_command(u_ff.raw());
     const std::int64_t reference = mul_exact(c_.kr, q15_to_state(r.raw()));
-    if (__builtin_expect(resume_, 0)) {
+    if (__builtin_expect(resume_ ? 1 : 0, 0) != 0) {
       // The first automatic tick after manual mode: the integrator is preset
       // so that the command (with this tick's u_ff) equals the applied one.
       integral_ = internal::saturate_report(

@@ -329,6 +329,7 @@ struct Summary {
   int runs = 0, unstable = 0, q15_refused = 0, q15_runs = 0;
   int float_failures = 0, q15_failures = 0, exact_failures = 0;
   int sensitive = 0;  // loops that the interfaces' rounding alone moves by more than 1 LSB
+  int beyond_pidf_bound = 0;  // PIDF draws beyond the PIDF's own sample-period bound (skipped)
   int q15_exceeding = 0;  // Q15 runs beyond the bound (at most kQ15Exceeding, by at most kQ15ExcessLsb)
   double worst_float = 0.0, worst_q15_lsb = 0.0, worst_exact = 0.0;
 };
@@ -356,6 +357,14 @@ double q15_rate_per_s(Family f, const Draw& d, const adrc::Q15Scaling& s) {
 
 template <int N>
 void check_draw(Family f, Draw d, Summary& sum) {
+  // The draws reach the ADRC's bound on h; the PIDF's own (docs/theory.md) is
+  // lower at high g: such draws are not PIDF configurations (counted).
+  if (f == Family::kPidf &&
+      (adrc::validate_for_order(d.design, d.h, N, adrc::Family::kPidf) != adrc::Status::kOk ||
+       (d.retune && adrc::validate_for_order(d.design2, d.h, N, adrc::Family::kPidf) != adrc::Status::kOk))) {
+    ++sum.beyond_pidf_bound;
+    return;
+  }
   if (f == Family::kPidfExact) d.retune = false;  // PidfExact has no retune (yet)
   const Run ref = Controllers<N>::run(f, d, false);
   const double y_scale = std::fmax(std::fabs(d.r), max_abs(ref.y));
@@ -435,10 +444,12 @@ void check_family(Family f, unsigned seed) {
     if (d.design.order == 1) check_draw<1>(f, d, sum);
     else check_draw<2>(f, d, sum);
   }
-  std::printf("%s: %d draws, %d closed loops compared (%d unstable skipped); worst float %.3g of |r|; Q15 %d runs "
+  std::printf("%s: %d draws, %d closed loops compared (%d unstable skipped, %d beyond the PIDF's bound); worst float "
+              "%.3g of |r|; Q15 %d runs "
               "(%d designs refused), worst %.3g LSB of y (%d loops move > 1 LSB from the interfaces' rounding alone); "
               "ADRC vs exact PIDF %.3g; failures: float %d, Q15 %d, exact %d\n",
-              name_of(f), kDrawsPerFamily, sum.runs, sum.unstable, sum.worst_float, sum.q15_runs, sum.q15_refused,
+              name_of(f), kDrawsPerFamily, sum.runs, sum.unstable, sum.beyond_pidf_bound, sum.worst_float, sum.q15_runs,
+              sum.q15_refused,
               sum.worst_q15_lsb, sum.sensitive, sum.worst_exact, sum.float_failures, sum.q15_failures,
               sum.exact_failures);
   EXPECT_EQ(sum.float_failures + sum.q15_failures + sum.exact_failures, 0);
