@@ -140,14 +140,16 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T, internal::AdrcB
   [[nodiscard]] static constexpr Designed<Coefficients> design(const AdrcDesign& design, double sample_period_s,
                                                                const OutputLimits<T>& limits = {}) {
     Designed<Coefficients> out;
-    out.status = validate_for_order(design, sample_period_s, Order);
-    if (out.status != Status::kOk) return out;
-    const Designed<TickLimits<T>> lim = design_tick_limits(limits, sample_period_s);
-    out.status = lim.status;
+    out.status = validate_for_order(design, sample_period_s, Order);  // the design first, then the limits
     if (out.status != Status::kOk) return out;
     out.coefficients = coefficients_for(design, sample_period_s);
+    if (!fits(out.coefficients, design)) {
+      out.status = Status::kCoefficientOverflow;
+      return out;
+    }
+    const Designed<TickLimits<T>> lim = design_tick_limits(limits, sample_period_s);
+    out.status = lim.status;
     out.coefficients.limits = lim.coefficients;
-    if (!fits(out.coefficients, design)) out.status = Status::kCoefficientOverflow;
     return out;
   }
 

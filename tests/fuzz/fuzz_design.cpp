@@ -184,7 +184,7 @@ void run(FuzzedDataProvider& in) {
   check_q15_adrc<N>(d, h, sc, l);
   // design_q15_pidf from the ADRC design: refuses what validate() refuses.
   const auto qp = adrc::design_q15_pidf<N>(d, h, sc, l);
-  const Status pidf_expected = expected_design_status(d, N, h, Family::kPidf);  // the PIDF's own bound
+  const Status pidf_expected = expected_design_status(d, N, h, adrc::Family::kPidf);  // the PIDF's own bound
   if (pidf_expected != Status::kOk) ADRC_FUZZ_CHECK(qp.status == pidf_expected);
 
   // Raw PIDF gains.

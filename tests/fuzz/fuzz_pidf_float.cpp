@@ -136,7 +136,7 @@ void run(FuzzedDataProvider& in) {
     if (in.ConsumeBool()) {  // from an ADRC design, through the paper's equivalence
       const AdrcDesign d = fuzz_design(in, N);
       const double hd = fuzz_sample_period(in, d);
-      expected = expected_design_status(d, N, hd, Family::kPidf);
+      expected = expected_design_status(d, N, hd, adrc::Family::kPidf);
       if (expected == Status::kOk) {
         if (used.reference_path == ReferencePath::kExact) used.reference_gains = adrc::exact_reference_path(d);
         expected = expected_status<N>(adrc::pidf_equivalent(d), hd, used);
@@ -245,7 +245,7 @@ void run(FuzzedDataProvider& in) {
         s = c.retune(d, hg);
         trace("retune design ts g b0", d.settling_time_s, d.observer_factor, d.b0);
         trace("retune design order h", d.order, hg, static_cast<double>(s));
-        expected = expected_design_status(d, N, hg, Family::kPidf);
+        expected = expected_design_status(d, N, hg, adrc::Family::kPidf);
         if (expected == Status::kOk) {
           const PidfGains g = adrc::pidf_equivalent(d);
           PidfOptions<float> ref = current;
