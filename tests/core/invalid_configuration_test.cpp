@@ -152,6 +152,8 @@ const std::vector<Row>& table() {
          c.design.observer_factor = 100.0;
          set_h_for(c, 0.2);
        }},
+      {"D25", "h within the old bound but without the margins (the paper's designs: order 1 at h = 0.25 s, order 2 at 0.5 s; the margin bounds are 0.063 s and 0.248 s)",
+       Kind::kDesign, kAll, Status::kSamplePeriodTooLarge, [](Config& c, int n) { c.h = n == 1 ? 0.25 : 0.5; }},
       // The float controllers: a valid design whose coefficients float cannot hold.
       {"F01", "a coefficient beyond float's range (b0 = 1e-39: 1/b0 > 3.4e38)", Kind::kDesign,
        kAdrcFloat | kPidfFloat | kPidfExactFloat, Status::kCoefficientOverflow,
