@@ -21,6 +21,7 @@
 #include "adrc/q15_design.hpp"
 #include "adrc/q15_pidf_exact.hpp"
 #include "plant.hpp"
+#include "typed_test_names.hpp"
 
 namespace {
 
@@ -170,7 +171,7 @@ using Wrapped = ::testing::Types<
     Floating<adrc::PidfExact<float, 2>>, Floating<adrc::PidfExact<double, 1>>, Floating<adrc::PidfExact<double, 2>>,
     Fixed<adrc::Q15Adrc<1>>, Fixed<adrc::Q15Adrc<2>>, Fixed<adrc::Q15Pidf<1>>, Fixed<adrc::Q15Pidf<2>>,
     Fixed<adrc::Q15PidfExact<1>>, Fixed<adrc::Q15PidfExact<2>>>;
-TYPED_TEST_SUITE(Switching, Wrapped);
+TYPED_TEST_SUITE(Switching, Wrapped, adrc::test::TypeIndexNames);
 
 TYPED_TEST(Switching, TheFirstAutomaticTickContinuesFromTheManualCommand) {
   constexpr int kOrder = order_of<TypeParam>();

@@ -137,6 +137,11 @@ elseif(ADRC_TARGET_CORE STREQUAL "m33")
   set(adrc_stack_bound 128)
 elseif(ADRC_TARGET_CORE STREQUAL "rv32")
   set(adrc_stack_bound 192)
+elseif(ADRC_TARGET_CORE STREQUAL "m0plus")
+  # Pidf<float, 2> measured 168 (its general path out of line since issue
+  # 17's one-block layout, and issue 20's anti-windup modes, on top of
+  # libgcc's soft-float routines): 176.
+  set(adrc_stack_bound 176)
 else()
   set(adrc_stack_bound 160)
 endif()
