@@ -90,7 +90,9 @@ namespace internal {
 /// interpolation between nodes is within 1 % of the truth) and rounded down.
 /// [family: 0 Adrc/PidfExact, 1 Pidf][order - 1][latency][node].
 inline constexpr int kBoundNodes = 33;
+// NOLINTNEXTLINE(cppcoreguidelines-avoid-c-arrays,hicpp-avoid-c-arrays,modernize-avoid-c-arrays): a constexpr table indexed by int in max_wc_h()
 inline constexpr double kBoundG[kBoundNodes] = {0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1, 1.1, 1.2, 1.3, 1.4, 1.5, 1.75, 2, 2.5, 3, 4, 5, 7, 10, 15, 20, 30, 50, 70, 100, 150, 200, 300, 500};
+// NOLINTNEXTLINE(cppcoreguidelines-avoid-c-arrays,hicpp-avoid-c-arrays,modernize-avoid-c-arrays): [family][order - 1][latency][node], constexpr
 inline constexpr double kBoundWcH[2][2][2][kBoundNodes] = {
     // Adrc / PidfExact
     {{{1.655, 1.48, 1.355, 1.257, 1.178, 1.112, 1.055, 1.006, 0.9622, 0.923, 0.8876, 0.8555, 0.8262, 0.7993, 0.7744, 0.7197, 0.6735, 0.5993, 0.542, 0.4582, 0.3994, 0.3214, 0.2521, 0.1889, 0.1529, 0.1125, 0.07562, 0.05786, 0.04337, 0.0311, 0.0245, 0.01744, 0.01131},
