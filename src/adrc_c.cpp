@@ -105,6 +105,7 @@ ADRC_C_CHECK_STORAGE(adrc_q15adrc1_set, adrc::Designed<adrc::Q15Adrc<1>::Coeffic
 ADRC_C_CHECK_STORAGE(adrc_q15adrc2_set, adrc::Designed<adrc::Q15Adrc<2>::Coefficients>)
 ADRC_C_CHECK_STORAGE(adrc_q15pidf1_set, adrc::Designed<adrc::Q15Pidf<1>::Coefficients>)
 ADRC_C_CHECK_STORAGE(adrc_q15pidf2_set, adrc::Designed<adrc::Q15Pidf<2>::Coefficients>)
+ADRC_C_CHECK_STORAGE(adrc_q15_limits, adrc::Designed<adrc::Q15Limits>)
 #undef ADRC_C_CHECK_STORAGE
 
 // The C storage is a union of a byte array and an alignment member; its
@@ -223,6 +224,10 @@ adrc_limits_d adrc_limits_d_none(void) {
   constexpr double inf = std::numeric_limits<double>::infinity();
   return {-inf, inf, inf};
 }
+adrc_status adrc_q15_limits_design(adrc_q15_limits* out, const adrc_limits_d* limits,
+                                   const adrc_q15_scaling* scaling, double sample_period_s) {
+  return store_set(out, adrc::design_q15_limits(to_cpp(limits), to_cpp(*scaling), sample_period_s));
+}
 adrc_pidf_options_f adrc_pidf_options_default(void) {
   return {adrc_limits_f_none(), ADRC_ANTI_WINDUP_TRACKING, 0.0};
 }
@@ -256,7 +261,12 @@ adrc_pidf_options_f adrc_pidf_options_default(void) {
 #define ADRC_C_Q15(X, T)                                             \
   ADRC_C_COMMON(X, T, int16_t, ADRC_C_Q15_IN, ADRC_C_Q15_OUT)        \
   bool X##_saturated(const X* ctrl) { return object<T>(ctrl)->saturated(); } \
-  void X##_clear_saturation(X* ctrl) { object<T>(ctrl)->clear_saturation(); }
+  void X##_clear_saturation(X* ctrl) { object<T>(ctrl)->clear_saturation(); } \
+  adrc_status X##_set_limits(X* ctrl, const adrc_q15_limits* limits) {     \
+    adrc::Designed<adrc::Q15Limits> set;                                   \
+    if (!load_set(limits, set)) return ADRC_STATUS_NOT_A_SET;              \
+    return to_c(object<T>(ctrl)->set_limits(set));                        \
+  }
 
 // ---- Float ADRC ----
 #define ADRC_C_FLOAT_ADRC(X, T)                                                                              \

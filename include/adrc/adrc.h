@@ -162,6 +162,7 @@ adrc_pidf_options_f adrc_pidf_options_default(void);
 #define ADRC_PIDFF_SET_SIZE 84   /* adrc_pidf1f_set and adrc_pidf2f_set */
 #define ADRC_Q15ADRC_SET_SIZE 52 /* adrc_q15adrc1_set and adrc_q15adrc2_set */
 #define ADRC_Q15PIDF_SET_SIZE 56 /* adrc_q15pidf1_set and adrc_q15pidf2_set */
+#define ADRC_Q15_LIMITS_SIZE 16  /* adrc_q15_limits */
 
 /* ADRC_STORAGE_(name, size, alignment type): a struct of exactly `size`
  * bytes aligned as the C++ object (the union's second member). */
@@ -189,6 +190,7 @@ ADRC_STORAGE_(adrc_q15adrc1_set, ADRC_Q15ADRC_SET_SIZE, int32_t);
 ADRC_STORAGE_(adrc_q15adrc2_set, ADRC_Q15ADRC_SET_SIZE, int32_t);
 ADRC_STORAGE_(adrc_q15pidf1_set, ADRC_Q15PIDF_SET_SIZE, int32_t);
 ADRC_STORAGE_(adrc_q15pidf2_set, ADRC_Q15PIDF_SET_SIZE, int32_t);
+ADRC_STORAGE_(adrc_q15_limits, ADRC_Q15_LIMITS_SIZE, int32_t);
 /* NOLINTEND(cppcoreguidelines-macro-usage) */
 
 /* ---- Float controllers ----------------------------------------------------
@@ -293,15 +295,22 @@ void adrc_pidf2f_clear_fault(adrc_pidf2f* ctrl);
  * r, y, u_ff and the command are raw Q15 (int16_t: value / full scale *
  * 32768). For each of adrc_q15adrc1, adrc_q15adrc2, adrc_q15pidf1,
  * adrc_q15pidf2 the float functions above, with the scaling and the limits
- * (engineering units; NULL: none) in the design, and without set_limits
- * (new limits: design a set with them and apply it) and without the fault
- * flag (a Q15 input cannot be NaN). Instead:
+ * (engineering units; NULL: none) in the design, with set_limits taking
+ * limits designed beforehand (adrc_q15_limits_design: double arithmetic, in
+ * start-up code; X_set_limits then installs them in O(1) with integers only),
+ * and without the fault flag (a Q15 input cannot be NaN). Instead:
  *
  *   X_saturated(ctrl), X_clear_saturation(ctrl)   sticky flag: an internal state
  *       saturated to its range since init or the last clear (docs/fixed-point.md)
  *
  * The PIDFs take the anti-windup mode (tracking with the default time, or
  * clamping, or none) after the limits. */
+
+/** Limits for X_set_limits of the Q15 controllers (adrc::design_q15_limits):
+ *  limits in engineering units (NULL: none), the controller's scaling and
+ *  sample period. Returns the status, which X_set_limits returns again. */
+adrc_status adrc_q15_limits_design(adrc_q15_limits* out, const adrc_limits_d* limits,
+                                   const adrc_q15_scaling* scaling, double sample_period_s);
 
 adrc_status adrc_q15adrc1_design(adrc_q15adrc1_set* set, const adrc_design* design, double sample_period_s,
                                  const adrc_q15_scaling* scaling, const adrc_limits_d* limits);
@@ -318,6 +327,7 @@ void adrc_q15adrc1_set_applied_command(adrc_q15adrc1* ctrl, int16_t u_applied);
 int16_t adrc_q15adrc1_applied_command(const adrc_q15adrc1* ctrl);
 bool adrc_q15adrc1_saturated(const adrc_q15adrc1* ctrl);
 void adrc_q15adrc1_clear_saturation(adrc_q15adrc1* ctrl);
+adrc_status adrc_q15adrc1_set_limits(adrc_q15adrc1* ctrl, const adrc_q15_limits* limits);
 
 adrc_status adrc_q15adrc2_design(adrc_q15adrc2_set* set, const adrc_design* design, double sample_period_s,
                                  const adrc_q15_scaling* scaling, const adrc_limits_d* limits);
@@ -334,6 +344,7 @@ void adrc_q15adrc2_set_applied_command(adrc_q15adrc2* ctrl, int16_t u_applied);
 int16_t adrc_q15adrc2_applied_command(const adrc_q15adrc2* ctrl);
 bool adrc_q15adrc2_saturated(const adrc_q15adrc2* ctrl);
 void adrc_q15adrc2_clear_saturation(adrc_q15adrc2* ctrl);
+adrc_status adrc_q15adrc2_set_limits(adrc_q15adrc2* ctrl, const adrc_q15_limits* limits);
 
 adrc_status adrc_q15pidf1_design(adrc_q15pidf1_set* set, const adrc_design* design, double sample_period_s,
                                  const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
@@ -358,6 +369,7 @@ void adrc_q15pidf1_set_applied_command(adrc_q15pidf1* ctrl, int16_t u_applied);
 int16_t adrc_q15pidf1_applied_command(const adrc_q15pidf1* ctrl);
 bool adrc_q15pidf1_saturated(const adrc_q15pidf1* ctrl);
 void adrc_q15pidf1_clear_saturation(adrc_q15pidf1* ctrl);
+adrc_status adrc_q15pidf1_set_limits(adrc_q15pidf1* ctrl, const adrc_q15_limits* limits);
 
 adrc_status adrc_q15pidf2_design(adrc_q15pidf2_set* set, const adrc_design* design, double sample_period_s,
                                  const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
@@ -382,6 +394,7 @@ void adrc_q15pidf2_set_applied_command(adrc_q15pidf2* ctrl, int16_t u_applied);
 int16_t adrc_q15pidf2_applied_command(const adrc_q15pidf2* ctrl);
 bool adrc_q15pidf2_saturated(const adrc_q15pidf2* ctrl);
 void adrc_q15pidf2_clear_saturation(adrc_q15pidf2* ctrl);
+adrc_status adrc_q15pidf2_set_limits(adrc_q15pidf2* ctrl, const adrc_q15_limits* limits);
 
 #ifdef __cplusplus
 }  /* extern "C" */

@@ -73,6 +73,20 @@ constexpr std::int32_t rescale_command(std::int32_t v, int d) {
   return static_cast<std::int32_t>((static_cast<std::int64_t>(v) + (std::int64_t{1} << (-d - 1))) >> -d);
 }
 
+/// Limits in a command format with e fractional bits to one with e + d
+/// (|d| <= 13, the formats' range). The bounds are whole Q15 values of U, so
+/// they convert exactly; the rate step is rescaled (rounded to nearest, ties
+/// up, saturated). kRateLimitTooSmall, and `out` unchanged, when a rate limit
+/// would round to no step at all.
+constexpr Status convert_limits(const Q15Limits& in, int d, Q15Limits& out) {
+  const std::int32_t step = in.max_step == 0 ? 0 : rescale_command(in.max_step, d);
+  if (in.max_step != 0 && step <= 0) return Status::kRateLimitTooSmall;
+  out.u_min = rescale_command(in.u_min, d);
+  out.u_max = rescale_command(in.u_max, d);
+  out.max_step = step;
+  return Status::kOk;
+}
+
 /// A coefficient in its documented format (fixed_point.hpp).
 constexpr bool coefficient_in_format(const Coefficient& c) {
   return c.mantissa >= -32767 && c.shift <= 62;
@@ -254,22 +268,38 @@ class Q15Adrc {
   /// is carried over to the new sigma (order 2), and w is preset so that the
   /// command at the last reference and the current estimate does not change
   /// (u_model, the command without the last u_ff, is what the new w
-  /// reproduces, so the change is bumpless with u_ff active too). The set's
-  /// limits replace the old ones. On an error nothing changes.
-  [[nodiscard]] constexpr Status retune(const Q15Design<Coefficients>& design) { return apply(design); }
-
-  /// The same as retune(Q15Design): the name every controller shares.
+  /// reproduces, so the change is bumpless with u_ff active too, in a
+  /// transient as in steady state: within one unit of w, below 1 LSB of u).
+  /// The set's limits replace the old ones. On an error nothing changes.
   [[nodiscard]] constexpr Status apply(const Q15Design<Coefficients>& design) {
     const Status status = internal::check_design(design);
     if (status != Status::kOk) return status;
-    if constexpr (Order == 2) {  // x2 = y'/(Y sigma): carried over to the new sigma
-      x_[1] = internal::rescale_state(x_[1], exp_[1] - design.coefficients.sigma_exp, saturated_);
-      frac_[1] = 0;  // the fraction below one unit of the old scale is dropped
-    }
-    load(design.coefficients);
-    preset_disturbance(r_last_);
+    install(design.coefficients, design.coefficients.limits);
     return Status::kOk;
   }
+
+  /// apply() with the limits in force kept (the set's own are ignored), as
+  /// the float controllers' retune(): a new tuning, the same actuator.
+  [[nodiscard]] constexpr Status retune(const Q15Design<Coefficients>& design) {
+    const Status status = internal::check_design(design);
+    if (status != Status::kOk) return status;
+    install(design.coefficients, limits_);
+    return Status::kOk;
+  }
+
+  /// New limits while running, from design_q15_limits() (the state format
+  /// is this controller's command format: installed as they are), O(1); the
+  /// state is kept, the next tick's command obeys them. A set whose status
+  /// is not kOk, or whose bounds are outside full scale or crossed, is
+  /// refused with that status (kInvalidLimits) and nothing changes.
+  [[nodiscard]] constexpr Status set_limits(const Designed<Q15Limits>& limits) {
+    if (limits.status != Status::kOk) return limits.status;
+    if (!internal::limits_in_format(limits.coefficients, kStateFracBits)) return Status::kInvalidLimits;
+    limits_ = limits.coefficients;
+    return Status::kOk;
+  }
+  /// The limits in force (state format).
+  [[nodiscard]] constexpr Q15Limits limits() const { return limits_; }
 
   /// One tick: returns the applied command (Q15 of U). u_ff is added before
   /// limiting; the observer sees the limited command minus u_ff.
@@ -396,6 +426,17 @@ class Q15Adrc {
       &Coefficients::c1, &Coefficients::l1, &Coefficients::lw, &Coefficients::kr,
       &Coefficients::a12, &Coefficients::c2, &Coefficients::l2, &Coefficients::kv};
 
+  /// apply()'s work: the new coefficients and `limits`, bumpless (see apply()).
+  constexpr void install(const Coefficients& c, const Q15Limits& limits) {
+    const Q15Limits kept = limits;  // `limits` may be limits_ itself
+    if constexpr (Order == 2) {  // x2 = y'/(Y sigma): carried over to the new sigma
+      x_[1] = internal::rescale_state(x_[1], exp_[1] - c.sigma_exp, saturated_);
+      frac_[1] = 0;  // the fraction below one unit of the old scale is dropped
+    }
+    load(c);
+    limits_ = kept;
+    preset_disturbance(r_last_);
+  }
   constexpr void load(const Coefficients& c) {
     k_.pack(c, kSlots);
     exp_[0] = c.tau_exp;
@@ -543,25 +584,47 @@ class Q15Pidf {
   /// New coefficients while running; v = yf'/(Y sigma) is carried over to
   /// the new sigma (order 2), and the integrator absorbs the change of the
   /// proportional and derivative terms at the last reference (u_ff is
-  /// outside the integrator and needs nothing). O(1), integer arithmetic
-  /// only; the set's limits replace the old ones. On an error nothing changes.
-  [[nodiscard]] constexpr Status retune(const Q15Design<Coefficients>& design) { return apply(design); }
-
-  /// The same as retune(Q15Design): the name every controller shares.
+  /// outside the integrator and needs nothing): bumpless in a transient as
+  /// in steady state. O(1), integer arithmetic only; the set's limits
+  /// replace the old ones. On an error nothing changes.
   [[nodiscard]] constexpr Status apply(const Q15Design<Coefficients>& design) {
     const Status status = internal::check_design(design);
     if (status != Status::kOk) return status;
-    const std::int64_t before = proportional(r_last_);
-    // A new command_exp changes the command format: carry the command terms over.
-    const int d = command_exp_ - design.coefficients.command_exp;
-    if constexpr (Order == 2) {  // v = yf'/(Y sigma): carried over to the new sigma
-      f_[1] = internal::rescale_state(f_[1], sigma_exp_ - design.coefficients.sigma_exp, saturated_);
-    }
-    load(design.coefficients);
-    u_applied_ = internal::saturate_report(rescale(u_applied_, d), saturated_);
-    integral_ = saturate_integral(rescale(integral_, d) + rescale(before, d) - proportional(r_last_), saturated_);
+    install(design.coefficients, design.coefficients.limits);
     return Status::kOk;
   }
+
+  /// apply() with the limits in force kept (converted to the set's command
+  /// format; the set's own limits are ignored), as the float controllers'
+  /// retune(). kRateLimitTooSmall, nothing changed, when the rate limit in
+  /// force rounds to no step in the new format.
+  [[nodiscard]] constexpr Status retune(const Q15Design<Coefficients>& design) {
+    Status status = internal::check_design(design);
+    if (status != Status::kOk) return status;
+    Q15Limits kept{};
+    status = internal::convert_limits(limits_, command_exp_ - design.coefficients.command_exp, kept);
+    if (status != Status::kOk) return status;
+    install(design.coefficients, kept);
+    return Status::kOk;
+  }
+
+  /// New limits while running, from design_q15_limits() (state format),
+  /// converted to the command format in O(1) (the rate step rounded to it);
+  /// the state is kept, the next tick's command obeys them. Refused with
+  /// the set's status, kInvalidLimits (bounds outside full scale or
+  /// crossed) or kRateLimitTooSmall (the step rounds to nothing), and
+  /// nothing changes.
+  [[nodiscard]] constexpr Status set_limits(const Designed<Q15Limits>& limits) {
+    if (limits.status != Status::kOk) return limits.status;
+    if (!internal::limits_in_format(limits.coefficients, kStateFracBits)) return Status::kInvalidLimits;
+    Q15Limits converted{};
+    const Status status = internal::convert_limits(limits.coefficients, -command_exp_, converted);
+    if (status != Status::kOk) return status;
+    limits_ = converted;
+    return Status::kOk;
+  }
+  /// The limits in force (command format: raw / 2^(30 - command_exp) of U).
+  [[nodiscard]] constexpr Q15Limits limits() const { return limits_; }
 
   /// One tick. Scaling and overflow behaviour: every product is exact
   /// (mul_exact()); each state's new value is summed in 64 bits and
@@ -639,7 +702,13 @@ class Q15Pidf {
   [[nodiscard]] constexpr Q15 applied_command() const {
     return internal::command_to_q15(u_applied_, kStateFracBits - command_exp_);
   }
+  /// yf (state format: yf / Y).
   [[nodiscard]] constexpr std::int32_t filtered_measurement() const { return f_[0]; }
+  /// v = yf' / (Y sigma) (order 2; 0 for order 1).
+  [[nodiscard]] constexpr std::int32_t filtered_derivative() const {
+    if constexpr (Order == 2) return f_[1];
+    return 0;
+  }
   /// The coefficients in use (the slots order 1 does not use read 0).
   [[nodiscard]] constexpr Coefficients coefficients() const {
     Coefficients c;
@@ -681,6 +750,21 @@ class Q15Pidf {
       &Coefficients::fb, &Coefficients::kih, &Coefficients::kpb, &Coefficients::kp,
       &Coefficients::a01, &Coefficients::a11m1, &Coefficients::b1, &Coefficients::kv};
 
+  /// apply()'s work: the new coefficients and `limits` (in the set's
+  /// command format), bumpless (see apply()).
+  constexpr void install(const Coefficients& c, const Q15Limits& limits) {
+    const std::int64_t before = proportional(r_last_);
+    // A new command_exp changes the command format: carry the command terms over.
+    const int d = command_exp_ - c.command_exp;
+    if constexpr (Order == 2) {  // v = yf'/(Y sigma): carried over to the new sigma
+      f_[1] = internal::rescale_state(f_[1], sigma_exp_ - c.sigma_exp, saturated_);
+    }
+    const Q15Limits kept = limits;  // `limits` may be limits_ itself
+    load(c);
+    limits_ = kept;
+    u_applied_ = internal::saturate_report(rescale(u_applied_, d), saturated_);
+    integral_ = saturate_integral(rescale(integral_, d) + rescale(before, d) - proportional(r_last_), saturated_);
+  }
   constexpr void load(const Coefficients& c) {
     k_.pack(c, kSlots);
     if constexpr (Order == 2) sigma_exp_ = c.sigma_exp;

@@ -155,6 +155,29 @@ struct Q15AdrcCoefficients {
 template <typename Coefficients>
 using Q15Design = Designed<Coefficients>;
 
+/// Output limits for a Q15 controller's set_limits(), designed in double
+/// (start-up code, or constexpr at compile time): u_min, u_max in engineering
+/// units of u (whole Q15 values of U after rounding to nearest), the rate in
+/// units of u per second, as a step per tick of sample_period_s. The result
+/// is in the state format (2^30 = U, as Q15Adrc uses it); each controller
+/// converts it to its own command format in set_limits(), in O(1).
+/// Refuses what design_q15_adrc() refuses for its limits argument (with the
+/// same status): invalid scaling or sample period, invalid limits, a finite
+/// limit beyond full scale, a rate below one state-format unit per tick.
+[[nodiscard]] constexpr Designed<Q15Limits> design_q15_limits(const OutputLimits<double>& limits,
+                                                              const Q15Scaling& scaling, double sample_period_s) {
+  Designed<Q15Limits> out;
+  Status st = validate(scaling);
+  if (st == Status::kOk && !(internal::is_finite(sample_period_s) && sample_period_s > 0.0)) {
+    st = Status::kInvalidSamplePeriod;
+  }
+  if (st == Status::kOk) {
+    st = internal::make_q15_limits(limits, scaling.u_full_scale, sample_period_s, kStateFracBits, out.coefficients);
+  }
+  out.status = st;
+  return out;
+}
+
 /// Designs a Q15 ADRC of the given order for sample period h and the scaling.
 /// Rejects what validate(design, h) rejects, invalid scales or limits, and
 /// coefficients or state ranges the formats cannot hold (docs/fixed-point.md).

@@ -36,6 +36,8 @@ struct Q15PidfExactCoefficients {
   Coefficient kr{};     ///< KP Y / (b0 U 2^command_exp)
   Coefficient preset{}; ///< c1 Y / (b0 U 2^command_exp): manual preset of I
   Coefficient inv_dc{}; ///< 1 / dc: manual preset of yf
+  WideCoefficient dc{};          ///< dc, the observer's DC gain (yf = x1 / dc): apply() rescales yf
+  WideCoefficient inv_dc_wide{}; ///< 1 / dc in 31 bits, for the same rescaling
   std::uint8_t sigma_exp = 0;
   std::uint8_t command_exp = 0;
   Q15Limits limits{};
@@ -84,6 +86,8 @@ template <int Order>
   c.kr = internal::checked_coefficient(e.kr * yu * cs, st);
   c.preset = internal::checked_coefficient(e.c[0] / e.b0 * yu * cs, st);
   c.inv_dc = internal::checked_coefficient(1.0 / e.dc, st);
+  c.dc = internal::checked_wide_coefficient(e.dc, st);
+  c.inv_dc_wide = internal::checked_wide_coefficient(1.0 / e.dc, st);
   if (st == Status::kOk && adrc_gains(design).wo_rad_s * h < kQ15MinObserverStep) st = Status::kQ15SampleRateTooHigh;
   out.status = st;
   return out;
@@ -105,7 +109,7 @@ template <int Order>
 constexpr Status check_coefficients(const Q15PidfExactCoefficients<Order>& c) {
   bool ok = coefficient_in_format(c.ki_h) && coefficient_in_format(c.gi) && coefficient_in_format(c.kp) &&
             coefficient_in_format(c.kd) && coefficient_in_format(c.kr) && coefficient_in_format(c.preset) &&
-            coefficient_in_format(c.inv_dc);
+            coefficient_in_format(c.inv_dc) && coefficient_in_format(c.dc) && coefficient_in_format(c.inv_dc_wide);
   for (unsigned i = 0; i < static_cast<unsigned>(Order); ++i) {
     ok = ok && coefficient_in_format(c.bf[i]) && coefficient_in_format(c.gf[i]);
     for (unsigned j = 0; j < static_cast<unsigned>(Order); ++j) ok = ok && coefficient_in_format(c.af[i][j]);
@@ -136,6 +140,13 @@ class Q15PidfExact {
   static constexpr int kOrder = Order;
   using Coefficients = Q15PidfExactCoefficients<Order>;
 
+  /// design_q15_pidf_exact() for this order (constexpr), as the other controllers' design().
+  [[nodiscard]] static constexpr Q15Design<Coefficients> design(const AdrcDesign& design, double sample_period_s,
+                                                                const Q15Scaling& scaling,
+                                                                const OutputLimits<double>& limits = {}) {
+    return design_q15_pidf_exact<Order>(design, sample_period_s, scaling, limits);
+  }
+
   /// Takes a design from design_q15_pidf_exact() (or a set made by hand in
   /// the same formats); anything else is refused with its status and nothing
   /// changes. Resets the state and the saturation flag.
@@ -148,11 +159,55 @@ class Q15PidfExact {
     integral_ = 0;
     u_applied_ = internal::clamp_command(0, c_.limits);  // inside the limits from the start, as the float controllers
     v_ = 0;
+    r_last_ = 0;
     mode_ = Mode::kAutomatic;
     resume_ = false;
     saturated_ = false;
     return Status::kOk;
   }
+
+  /// New coefficients while running, O(1), integer arithmetic only: the
+  /// filter states are rescaled to the new DC gain of the observer's
+  /// estimate (yf = x1 / dc: x1 is kept) and yf' to the new sigma, the
+  /// command terms are carried over to a new command format, the
+  /// integrator absorbs the change of the command at the last reference
+  /// (bumpless in a transient as in steady state, to the integrator's
+  /// rounding: below 1 LSB of u), and the feed v follows (v = u_a - u_ff -
+  /// feedback). The set's limits replace the old ones. On an error nothing
+  /// changes.
+  [[nodiscard]] constexpr Status apply(const Q15Design<Coefficients>& design) {
+    const Status status = check(design);
+    if (status != Status::kOk) return status;
+    install(design.coefficients, design.coefficients.limits);
+    return Status::kOk;
+  }
+
+  /// apply() with the limits in force kept (converted to the set's command
+  /// format), as the float controllers' retune(). kRateLimitTooSmall,
+  /// nothing changed, when the rate limit in force rounds to no step there.
+  [[nodiscard]] constexpr Status retune(const Q15Design<Coefficients>& design) {
+    Status status = check(design);
+    if (status != Status::kOk) return status;
+    Q15Limits kept{};
+    status = internal::convert_limits(c_.limits, c_.command_exp - design.coefficients.command_exp, kept);
+    if (status != Status::kOk) return status;
+    install(design.coefficients, kept);
+    return Status::kOk;
+  }
+
+  /// New limits while running, from design_q15_limits() (state format),
+  /// converted to the command format in O(1), as Q15Pidf::set_limits().
+  [[nodiscard]] constexpr Status set_limits(const Designed<Q15Limits>& limits) {
+    if (limits.status != Status::kOk) return limits.status;
+    if (!internal::limits_in_format(limits.coefficients, kStateFracBits)) return Status::kInvalidLimits;
+    Q15Limits converted{};
+    const Status status = internal::convert_limits(limits.coefficients, -c_.command_exp, converted);
+    if (status != Status::kOk) return status;
+    c_.limits = converted;
+    return Status::kOk;
+  }
+  /// The limits in force (command format).
+  [[nodiscard]] constexpr Q15Limits limits() const { return c_.limits; }
 
   /// One tick. Scaling and overflow behaviour: every product is exact
   /// (mul_exact(), rounded to nearest, ties up); each state's new value is
@@ -162,6 +217,7 @@ class Q15PidfExact {
   constexpr Q15 step(Q15 r, Q15 y, Q15 u_ff = Q15{}) {
     const std::int32_t sy = q15_to_state(y.raw());
     bool sat = false;
+    r_last_ = r.raw();
     if (mode_ == Mode::kManual) {
       // set_applied_command() may have reported a value outside the limits
       // since set_manual(): the output obeys the limits in force.
@@ -222,6 +278,20 @@ class Q15PidfExact {
   [[nodiscard]] constexpr bool saturated() const { return saturated_; }
   constexpr void clear_saturation() { saturated_ = false; }
 
+  /// The coefficient set in force.
+  [[nodiscard]] constexpr Coefficients coefficients() const { return c_; }
+  /// yf (state format: yf / Y).
+  [[nodiscard]] constexpr std::int32_t filtered_measurement() const { return yf_[0]; }
+  /// yf' / (Y sigma) (order 2; 0 for order 1).
+  [[nodiscard]] constexpr std::int32_t filtered_derivative() const {
+    if constexpr (Order == 2) return yf_[1];
+    return 0;
+  }
+  /// The integrator (command format).
+  [[nodiscard]] constexpr std::int32_t integral() const { return integral_; }
+  /// The feed v (command format, 64 bits).
+  [[nodiscard]] constexpr std::int64_t feed() const { return v_; }
+
   /// The range of v: +-2^kFeedBits in the command format (64 bits).
   static constexpr int kFeedBits = 47;
 
@@ -234,6 +304,44 @@ class Q15PidfExact {
   static constexpr std::int64_t saturate_v(std::int64_t v, bool& saturated) {
     return internal::saturate_report_wide(v, kFeedBits, saturated);
   }
+  static constexpr Status check(const Q15Design<Coefficients>& design) {
+    return design.status != Status::kOk ? design.status : internal::check_coefficients(design.coefficients);
+  }
+  /// v in a command format to one with d more fractional bits (d < 0:
+  /// rounded to nearest, ties up), 64 bits: |v| <= 2^47, |d| <= 13.
+  static constexpr std::int64_t rescale(std::int64_t v, int d) {
+    if (d >= 0) return v * (std::int64_t{1} << d);
+    return (v + (std::int64_t{1} << (-d - 1))) >> -d;
+  }
+  /// apply()'s work: the new coefficients and `limits` (in the set's
+  /// command format), bumpless (see apply()).
+  constexpr void install(const Coefficients& c, const Q15Limits& limits) {
+    const Q15Limits kept = limits;  // `limits` may be c_.limits itself
+    const std::int64_t law_old = reference(r_last_) + feedback();
+    const std::int64_t reference_old = reference(r_last_);
+    const int d = c_.command_exp - c.command_exp;
+    // yf = x1 / dc: x1 = dc_old yf kept, yf = x1 / dc_new (two roundings of
+    // 2^-31 relative; order 2 yf' likewise, then to the new sigma).
+    for (unsigned i = 0; i < static_cast<unsigned>(Order); ++i) {
+      const std::int64_t x = mul_exact(c_.dc, yf_[i]);
+      yf_[i] = internal::saturate_report(mul_exact(c.inv_dc_wide, x), saturated_);
+    }
+    if constexpr (Order == 2) {
+      yf_[1] = internal::rescale_state(yf_[1], static_cast<int>(c_.sigma_exp) - static_cast<int>(c.sigma_exp),
+                                       saturated_);
+    }
+    c_ = c;
+    c_.limits = kept;
+    u_applied_ = internal::saturate_report(rescale(u_applied_, d), saturated_);
+    const std::int64_t reference_new = reference(r_last_);
+    integral_ = 0;
+    const std::int64_t rest = reference_new + feedback();  // the new law without its integrator
+    integral_ = internal::saturate_report(rescale(law_old, d) - rest, saturated_);
+    // v + feedback = u_a - u_ff: the feedback moved by reference_old - reference_new.
+    v_ = saturate_v(rescale(v_ - reference_old, d) + reference_new, saturated_);
+  }
+  /// kr r, command format, exact.
+  constexpr std::int64_t reference(std::int16_t r) const { return mul_exact(c_.kr, q15_to_state(r)); }
   constexpr std::int32_t to_command(std::int16_t u) const {
     return static_cast<std::int32_t>(u) * (std::int32_t{1} << (kStateFracBits - 15 - c_.command_exp));
   }
@@ -248,6 +356,7 @@ class Q15PidfExact {
   std::int32_t integral_ = 0;             // command format
   std::int64_t v_ = 0;                    // command format, |v| <= 2^kFeedBits
   std::int32_t u_applied_ = 0;            // command format
+  std::int16_t r_last_ = 0;               // the last tick's reference (bumpless apply)
   Coefficients c_{};
   Mode mode_ = Mode::kAutomatic;
   bool saturated_ = false;

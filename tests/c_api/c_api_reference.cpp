@@ -82,7 +82,7 @@ int event_float(T& c, int event, float arg) {
 template <int N, typename T>
 int event_q15(T& c, int event, float arg) {
   switch (event) {
-    case C_API_EV_LIMITS: return static_cast<int>(c.apply(T::design(design_a(N), SCN_H, kScaling, limits_b_d())));
+    case C_API_EV_LIMITS: return static_cast<int>(c.set_limits(adrc::design_q15_limits(limits_b_d(), kScaling, SCN_H)));
     case C_API_EV_MANUAL: c.set_manual(q15_of(arg)); return 0;
     case C_API_EV_AUTOMATIC: c.set_automatic(); return 0;
     case C_API_EV_RETUNE: return static_cast<int>(c.apply(T::design(design_b(N), SCN_H, kScaling, limits_b_d())));

@@ -300,8 +300,16 @@ static int event(any* a, int ev, float arg) {
   switch (ev) {
     case C_API_EV_LIMITS: {
       if (C_API_IS_Q15(a->kind)) {
-        const adrc_status st = design(a->kind, &s, 1);
-        return st != ADRC_STATUS_OK ? (int)st : (int)apply(a, &s);
+        const adrc_limits_d ld = limits_b_d();
+        adrc_q15_limits l;
+        const adrc_status st = adrc_q15_limits_design(&l, &ld, &kScaling, SCN_H);
+        if (st != ADRC_STATUS_OK) return (int)st;
+        switch (a->kind) {
+          case C_API_Q15ADRC1: return (int)adrc_q15adrc1_set_limits(&a->c.q15adrc1, &l);
+          case C_API_Q15ADRC2: return (int)adrc_q15adrc2_set_limits(&a->c.q15adrc2, &l);
+          case C_API_Q15PIDF1: return (int)adrc_q15pidf1_set_limits(&a->c.q15pidf1, &l);
+          default: return (int)adrc_q15pidf2_set_limits(&a->c.q15pidf2, &l);
+        }
       }
       const adrc_limits_f l = limits_b_f();
       switch (a->kind) {
@@ -381,6 +389,29 @@ static int failed_calls(any* a) {
     if (a->kind == C_API_Q15ADRC1) {
       if (adrc_q15adrc1_design(&s.q15adrc1, &d, SCN_H, &kScaling, NULL) != ADRC_STATUS_INVALID_SETTLING_TIME) ++failures;
       if (adrc_q15adrc1_apply(&a->c.q15adrc1, &s.q15adrc1) != ADRC_STATUS_INVALID_SETTLING_TIME) ++failures;
+    }
+    {
+      adrc_limits_d crossed = adrc_limits_d_none();
+      adrc_q15_limits l;
+      adrc_status st = ADRC_STATUS_OK;
+      memset(&l, 0, sizeof l);
+      switch (a->kind) { /* zeroed: no design filled it */
+        case C_API_Q15ADRC1: st = adrc_q15adrc1_set_limits(&a->c.q15adrc1, &l); break;
+        case C_API_Q15ADRC2: st = adrc_q15adrc2_set_limits(&a->c.q15adrc2, &l); break;
+        case C_API_Q15PIDF1: st = adrc_q15pidf1_set_limits(&a->c.q15pidf1, &l); break;
+        default: st = adrc_q15pidf2_set_limits(&a->c.q15pidf2, &l); break;
+      }
+      if (st != ADRC_STATUS_NOT_A_SET) ++failures;
+      crossed.u_min = 1.0;
+      crossed.u_max = -1.0;
+      if (adrc_q15_limits_design(&l, &crossed, &kScaling, SCN_H) != ADRC_STATUS_INVALID_LIMITS) ++failures;
+      switch (a->kind) {
+        case C_API_Q15ADRC1: st = adrc_q15adrc1_set_limits(&a->c.q15adrc1, &l); break;
+        case C_API_Q15ADRC2: st = adrc_q15adrc2_set_limits(&a->c.q15adrc2, &l); break;
+        case C_API_Q15PIDF1: st = adrc_q15pidf1_set_limits(&a->c.q15pidf1, &l); break;
+        default: st = adrc_q15pidf2_set_limits(&a->c.q15pidf2, &l); break;
+      }
+      if (st != ADRC_STATUS_INVALID_LIMITS) ++failures;
     }
     return failures;
   }

@@ -279,26 +279,26 @@ TYPED_TEST(Q15Case, FullScaleSetpointJumpsStayWithinTheLimitsAndSettle) {
   EXPECT_NEAR(p.y(), 1.0, 2e-3);
 }
 
-TYPED_TEST(Q15Case, LimitsChangedByRetuneHoldFromTheNextTick) {
+TYPED_TEST(Q15Case, LimitsChangedByApplyHoldFromTheNextTick) {
   constexpr int n = TypeParam::kOrder;
   typename TypeParam::Ctrl c;
   ASSERT_EQ(c.configure(TypeParam::make({-1.9, 1.9})), Status::kOk);
   auto p = plant(n);
   run_q15(c, p, 1.5, 3 * settling_ticks(n), {-1.9, 1.9}, [](int, Q15 y) { return y; });
   const OutputLimits<double> narrow{-0.5, 0.5};
-  ASSERT_EQ(c.retune(TypeParam::make(narrow)), Status::kOk);
+  ASSERT_EQ(c.apply(TypeParam::make(narrow)), Status::kOk);
   run_q15(c, p, 1.5, 200, narrow, [](int, Q15 y) { return y; });
   EXPECT_EQ(c.applied_command().raw(), Q15::from_double(0.25).raw());
   // Manual, then narrower limits and an external clamp outside them.
   c.set_manual(Q15::from_double(0.2));
   const OutputLimits<double> narrower{-0.2, 0.2};
-  ASSERT_EQ(c.retune(TypeParam::make(narrower)), Status::kOk);
+  ASSERT_EQ(c.apply(TypeParam::make(narrower)), Status::kOk);
   run_q15(c, p, 1.5, 10, narrower, [](int, Q15 y) { return y; });
   c.set_applied_command(Q15::from_double(0.9));
   run_q15(c, p, 1.5, 10, narrower, [](int, Q15 y) { return y; });
   EXPECT_EQ(c.applied_command().raw(), Q15::from_double(0.1).raw());
   // Automatic again with the full limits: settles.
-  ASSERT_EQ(c.retune(TypeParam::make({-1.9, 1.9})), Status::kOk);
+  ASSERT_EQ(c.apply(TypeParam::make({-1.9, 1.9})), Status::kOk);
   c.set_automatic();
   run_q15(c, p, 1.5, 4 * settling_ticks(n), {-1.9, 1.9}, [](int, Q15 y) { return y; });
   EXPECT_NEAR(p.y(), 1.5, 2e-3);

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <type_traits>
 
 #include "plant.hpp"
 #include "typed_test_names.hpp"
@@ -159,7 +160,9 @@ bool same(const adrc::Q15PidfCoefficients<N>& a, const adrc::Q15PidfCoefficients
 }
 
 // The controllers keep their coefficients packed (docs/controllers.md): what
-// they read back is the design's set, after configure() and after retune().
+// they read back is the design's set, after configure() and after apply();
+// after retune() the set's coefficients with the limits in force (in the
+// set's command format).
 TYPED_TEST(Q15Runtime, CoefficientsReadBackAsDesigned) {
   using K = Kind<TypeParam>;
   TypeParam c;
@@ -170,9 +173,19 @@ TYPED_TEST(Q15Runtime, CoefficientsReadBackAsDesigned) {
   other.settling_time_s *= 0.7;
   other.b0 = 1.3;
   const auto second = K::make(other);
-  ASSERT_EQ(c.retune(second), Status::kOk);
+  ASSERT_EQ(c.apply(second), Status::kOk);
   EXPECT_TRUE(same(c.coefficients(), second.coefficients));
   EXPECT_FALSE(same(first.coefficients, second.coefficients));  // the check can tell two sets apart
+
+  ASSERT_EQ(c.retune(first), Status::kOk);  // first's tuning, second's limits (none)
+  auto expected = first.coefficients;
+  int d = 0;
+  if constexpr (!std::is_same_v<TypeParam, adrc::Q15Adrc<K::kOrder>>) {
+    d = second.coefficients.command_exp - first.coefficients.command_exp;
+  }
+  ASSERT_EQ(adrc::internal::convert_limits(second.coefficients.limits, d, expected.limits), Status::kOk);
+  EXPECT_TRUE(same(c.coefficients(), expected));
+  EXPECT_FALSE(same(c.coefficients(), first.coefficients));  // the limits differ
 }
 
 TYPED_TEST(Q15Runtime, SensorStuckAtTheRailsKeepsOutputBoundedAndRecovers) {

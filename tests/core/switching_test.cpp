@@ -6,7 +6,8 @@
 // - re-tuning in a transient does not bump the command: the law at the
 //   switch instant (the last reference and the current state, read through
 //   the public accessors) gives the last command before and after
-//   (float: 1e-5, double: 1e-11 of the largest command).
+//   (float: 1e-5, double: 1e-11 of the largest command, Q15: 1 LSB).
+// The controllers' wrappers and the random cases: controller_wrappers.hpp.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -20,158 +21,20 @@
 #include "adrc/q15_controllers.hpp"
 #include "adrc/q15_design.hpp"
 #include "adrc/q15_pidf_exact.hpp"
+#include "controller_wrappers.hpp"
 #include "plant.hpp"
 #include "typed_test_names.hpp"
 
 namespace {
 
-using adrc::AdrcDesign;
 using adrc::Status;
-
-/// A random case: design (b0 of both signs), sample period, plant off the
-/// model by up to 2x, reference, feed-forward, switch tick in the transient.
-struct Case {
-  AdrcDesign design;
-  AdrcDesign retuned;
-  double h = 1e-3;
-  double plant_gain = 1.0;
-  double plant_time_s = 1.0;
-  double r = 1.0;
-  double u_ff = 0.0;
-  double u_manual = 0.0;
-  int ticks_before = 0;  // automatic ticks before the switch (in the transient)
-  int manual_ticks = 0;
-};
-
-Case draw(std::mt19937_64& rng, int order) {
-  std::uniform_real_distribution<double> u01(0.0, 1.0);
-  Case c;
-  const double sign = u01(rng) < 0.5 ? -1.0 : 1.0;
-  const double tsettle = order == 1 ? 0.5 + 1.5 * u01(rng) : 3.0 + 4.0 * u01(rng);
-  const double g = 4.0 + 12.0 * u01(rng);
-  const double b0 = sign * (0.5 + 1.5 * u01(rng));
-  c.design = {order, tsettle, g, b0};
-  c.retuned = {order, tsettle * (0.5 + u01(rng)), g * (0.7 + 0.6 * u01(rng)), b0 * (0.8 + 0.4 * u01(rng))};
-  const double wo = g * (order == 1 ? 4.0 : 6.0) / tsettle;
-  c.h = std::pow(10.0, -2.0 - 2.0 * u01(rng)) / wo * 10.0;  // wo h from 1e-3 to 0.1
-  c.plant_gain = sign * (0.5 + 1.5 * u01(rng)) * std::fabs(b0);  // K / T^n near b0 with T = 1
-  c.plant_time_s = 1.0;
-  c.r = (u01(rng) < 0.5 ? -1.0 : 1.0) * (0.2 + u01(rng));
-  c.u_ff = u01(rng) < 0.5 ? 0.0 : 0.3 * (u01(rng) - 0.5);
-  c.u_manual = 2.0 * (u01(rng) - 0.5);
-  const int settle_ticks = static_cast<int>(tsettle / c.h);
-  c.ticks_before = 1 + static_cast<int>(u01(rng) * 0.3 * settle_ticks);
-  c.manual_ticks = 1 + static_cast<int>(u01(rng) * 0.1 * settle_ticks);
-  return c;
-}
-
-/// A float or double controller behind a common interface.
-template <typename Ctrl, typename T = typename std::decay_t<decltype(std::declval<Ctrl>().applied_command())>>
-struct Floating {
-  Ctrl c;
-  double u_scale = 1.0;  // unused for floating point
-  Status configure(const Case& k) { return c.configure(k.design, k.h); }
-  Status configure_limited(const Case& k, double lo, double hi) {
-    const adrc::OutputLimits<T> lim{static_cast<T>(lo), static_cast<T>(hi)};
-    if constexpr (std::is_same_v<Ctrl, adrc::Pidf<T, Ctrl::kOrder>>) {
-      adrc::PidfOptions<T> o;
-      o.limits = lim;
-      return c.configure(k.design, k.h, o);
-    } else {
-      return c.configure(k.design, k.h, lim);
-    }
-  }
-  double applied() const { return static_cast<double>(c.applied_command()); }
-  double step(double r, double y, double ff) {
-    return static_cast<double>(c.step(static_cast<T>(r), static_cast<T>(y), static_cast<T>(ff)));
-  }
-  void set_manual(double u) { c.set_manual(static_cast<T>(u)); }
-  void set_automatic() { c.set_automatic(); }
-  Status retune(const Case& k) { return c.retune(k.retuned, k.h); }
-  static constexpr double lsb() { return 0.0; }
-};
-
-/// A Q15 controller: y and r at full scale 4, u at full scale 16.
-template <typename Ctrl>
-struct Fixed {
-  static constexpr double kY = 4.0, kU = 16.0;
-  Ctrl c;
-  static adrc::Q15Scaling scaling() { return {kY, kU}; }
-  Status configure(const Case& k);
-  Status configure_limited(const Case& k, double lo, double hi);
-  double applied() const { return c.applied_command().to_double() * kU; }
-  double step(double r, double y, double ff) {
-    using adrc::Q15;
-    return c.step(Q15::from_double(r / kY), Q15::from_double(y / kY), Q15::from_double(ff / kU)).to_double() * kU;
-  }
-  void set_manual(double u) { c.set_manual(adrc::Q15::from_double(u / kU)); }
-  void set_automatic() { c.set_automatic(); }
-  static constexpr double lsb() { return kU / 32768.0; }
-};
-
-template <>
-Status Fixed<adrc::Q15Adrc<1>>::configure(const Case& k) {
-  return c.configure(adrc::design_q15_adrc<1>(k.design, k.h, scaling()));
-}
-template <>
-Status Fixed<adrc::Q15Adrc<2>>::configure(const Case& k) {
-  return c.configure(adrc::design_q15_adrc<2>(k.design, k.h, scaling()));
-}
-template <>
-Status Fixed<adrc::Q15Pidf<1>>::configure(const Case& k) {
-  return c.configure(adrc::design_q15_pidf<1>(k.design, k.h, scaling()));
-}
-template <>
-Status Fixed<adrc::Q15Pidf<2>>::configure(const Case& k) {
-  return c.configure(adrc::design_q15_pidf<2>(k.design, k.h, scaling()));
-}
-template <>
-Status Fixed<adrc::Q15PidfExact<1>>::configure(const Case& k) {
-  return c.configure(adrc::design_q15_pidf_exact<1>(k.design, k.h, scaling()));
-}
-template <>
-Status Fixed<adrc::Q15PidfExact<2>>::configure(const Case& k) {
-  return c.configure(adrc::design_q15_pidf_exact<2>(k.design, k.h, scaling()));
-}
-#define ADRC_Q15_LIMITED(Type, design_fn)                                                       \
-  template <>                                                                                   \
-  Status Fixed<Type>::configure_limited(const Case& k, double lo, double hi) {                  \
-    return c.configure(design_fn(k.design, k.h, scaling(), adrc::OutputLimits<double>{lo, hi})); \
-  }
-ADRC_Q15_LIMITED(adrc::Q15Adrc<1>, adrc::design_q15_adrc<1>)
-ADRC_Q15_LIMITED(adrc::Q15Adrc<2>, adrc::design_q15_adrc<2>)
-ADRC_Q15_LIMITED(adrc::Q15Pidf<1>, adrc::design_q15_pidf<1>)
-ADRC_Q15_LIMITED(adrc::Q15Pidf<2>, adrc::design_q15_pidf<2>)
-ADRC_Q15_LIMITED(adrc::Q15PidfExact<1>, adrc::design_q15_pidf_exact<1>)
-ADRC_Q15_LIMITED(adrc::Q15PidfExact<2>, adrc::design_q15_pidf_exact<2>)
-#undef ADRC_Q15_LIMITED
+using adrc::test::Case;
+using adrc::test::draw;
+using adrc::test::order_of;
 
 template <typename W>
 class Switching : public ::testing::Test {};
-
-template <typename Ctrl>
-struct OrderOf;
-template <template <typename, int> class C, typename T, int N>
-struct OrderOf<C<T, N>> {
-  static constexpr int kValue = N;
-};
-template <template <int> class C, int N>
-struct OrderOf<C<N>> {
-  static constexpr int kValue = N;
-};
-template <typename W>
-constexpr int order_of() {
-  return OrderOf<decltype(W{}.c)>::kValue;
-}
-
-using Wrapped = ::testing::Types<
-    Floating<adrc::Adrc<float, 1>>, Floating<adrc::Adrc<float, 2>>, Floating<adrc::Adrc<double, 1>>,
-    Floating<adrc::Adrc<double, 2>>, Floating<adrc::Pidf<float, 1>>, Floating<adrc::Pidf<float, 2>>,
-    Floating<adrc::Pidf<double, 1>>, Floating<adrc::Pidf<double, 2>>, Floating<adrc::PidfExact<float, 1>>,
-    Floating<adrc::PidfExact<float, 2>>, Floating<adrc::PidfExact<double, 1>>, Floating<adrc::PidfExact<double, 2>>,
-    Fixed<adrc::Q15Adrc<1>>, Fixed<adrc::Q15Adrc<2>>, Fixed<adrc::Q15Pidf<1>>, Fixed<adrc::Q15Pidf<2>>,
-    Fixed<adrc::Q15PidfExact<1>>, Fixed<adrc::Q15PidfExact<2>>>;
-TYPED_TEST_SUITE(Switching, Wrapped, adrc::test::TypeIndexNames);
+TYPED_TEST_SUITE(Switching, adrc::test::AllControllers, adrc::test::TypeIndexNames);
 
 TYPED_TEST(Switching, TheFirstAutomaticTickContinuesFromTheManualCommand) {
   constexpr int kOrder = order_of<TypeParam>();
@@ -230,38 +93,75 @@ double law(const adrc::PidfExact<T, N>& c, double r) {
          static_cast<double>(k.kd) * static_cast<double>(c.filtered_derivative());
 }
 
+// The Q15 laws in units of the Q15 LSB of u, from the raw states and the
+// coefficients in force (Coefficient::value(): exact in double), at the Q15
+// reference r: what the integer step would compute at that instant.
+constexpr double kQ15Unit = 32768.0;  // state format units (2^30 = U) per Q15 LSB of u
+inline double state_of(adrc::Q15 r) { return static_cast<double>(adrc::q15_to_state(r.raw())); }
+template <int N>
+double law_lsb(const adrc::Q15Adrc<N>& c, adrc::Q15 r) {
+  const auto k = c.coefficients();
+  double u = k.kr.value() * (state_of(r) - c.x1()) + static_cast<double>(c.w()) * std::ldexp(1.0, k.tau_exp);
+  if constexpr (N == 2) u -= k.kv.value() * c.x2();
+  return u / kQ15Unit;
+}
+template <int N>
+double law_lsb(const adrc::Q15Pidf<N>& c, adrc::Q15 r) {
+  const auto k = c.coefficients();
+  double u = k.kpb.value() * state_of(r) - k.kp.value() * c.filtered_measurement() + static_cast<double>(c.integral());
+  if constexpr (N == 2) u -= k.kv.value() * c.filtered_derivative();
+  return u / std::ldexp(kQ15Unit, -k.command_exp);
+}
+template <int N>
+double law_lsb(const adrc::Q15PidfExact<N>& c, adrc::Q15 r) {
+  const auto k = c.coefficients();
+  double u = k.kr.value() * state_of(r) + c.integral() - k.kp.value() * c.filtered_measurement();
+  if constexpr (N == 2) u -= k.kd.value() * c.filtered_derivative();
+  return u / std::ldexp(kQ15Unit, -k.command_exp);
+}
+
 // The law at the switch instant (the last reference, the current state)
 // gives the last command, before and after a re-tune in a transient: the
 // command has no jump to take at the next tick (what the next tick adds is
-// the new law's answer to the new measurement).
+// the new law's answer to the new measurement). Float 1e-5, double 1e-11 of
+// the largest command; Q15 1 LSB of u (and the law before reproduces the
+// applied command less u_ff within 1 LSB: the reading is the controller's).
 TYPED_TEST(Switching, RetuningInATransientKeepsTheCommandAtTheSwitch) {
-  if constexpr (TypeParam::lsb() != 0.0) {
-    GTEST_SKIP() << "Q15: q15_runtime_test checks its re-tune";
-  } else {
-    constexpr int kOrder = order_of<TypeParam>();
-    std::mt19937_64 rng(3000 + kOrder);
-    int checked = 0;
-    for (int i = 0; i < 60; ++i) {
-      const Case k = draw(rng, kOrder);
-      TypeParam w;
-      ASSERT_EQ(w.configure(k), Status::kOk);
-      adrc::test::Plant plant(kOrder, k.plant_gain, k.plant_time_s, 1.0, k.h);
-      double u = 0.0, largest = 0.0;
-      for (int t = 0; t < k.ticks_before; ++t) {
-        u = w.step(k.r, plant.y(), k.u_ff);
-        largest = std::max(largest, std::fabs(u));
-        plant.advance(u);
-      }
+  constexpr int kOrder = order_of<TypeParam>();
+  std::mt19937_64 rng(3000 + kOrder);
+  int checked = 0;
+  for (int i = 0; i < 60; ++i) {
+    const Case k = draw(rng, kOrder);
+    TypeParam w;
+    if (w.configure(k) != Status::kOk) continue;  // a Q15 design refused (the Q15 floor)
+    adrc::test::Plant plant(kOrder, k.plant_gain, k.plant_time_s, 1.0, k.h);
+    double u = 0.0, largest = 0.0;
+    for (int t = 0; t < k.ticks_before; ++t) {
+      u = w.step(k.r, plant.y(), k.u_ff);
+      largest = std::max(largest, std::fabs(u));
+      plant.advance(u);
+    }
+    if constexpr (TypeParam::lsb() != 0.0) {
+      const adrc::Q15 r = adrc::Q15::from_double(k.r / TypeParam::kY);
+      const double u_lsb = w.c.applied_command().raw() - adrc::Q15::from_double(k.u_ff / TypeParam::kU).raw();
+      const double before = law_lsb(w.c, r);
+      const Status retuned = w.retune(k);
+      if (retuned != Status::kOk) continue;  // the new design refused in Q15
+      const double after = law_lsb(w.c, r);
+      EXPECT_NEAR(before, u_lsb, 1.0) << "case " << i << " (the law reproduces the last command)";
+      EXPECT_NEAR(after, before, 1.0) << "case " << i << ": the law at the switch moved (LSB of u)";
+    } else {
       const double before = law(w.c, k.r);
       ASSERT_EQ(w.retune(k), Status::kOk);
       const double after = law(w.c, k.r);
-      const double tol = (std::is_same_v<decltype(w.c.applied_command()), float> ? 1e-5 : 1e-11) * std::max(largest, 1.0);
+      const double tol =
+          (std::is_same_v<decltype(w.c.applied_command()), float> ? 1e-5 : 1e-11) * std::max(largest, 1.0);
       EXPECT_NEAR(before, u - k.u_ff, tol) << "case " << i << " (the law reproduces the last command)";
       EXPECT_NEAR(after, before, tol) << "case " << i << ": the law at the switch moved";
-      ++checked;
     }
-    EXPECT_EQ(checked, 60);
+    ++checked;
   }
+  EXPECT_GE(checked, TypeParam::lsb() != 0.0 ? 30 : 60);
 }
 
 // The contract's first rule: the command lies inside the limits from the

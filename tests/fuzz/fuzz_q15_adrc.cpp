@@ -1,14 +1,14 @@
 // fuzz_q15_adrc: adrc::Q15Adrc<1> and <2> against the int64 re-implementation
 // of tests/fuzz/q15_model.hpp (docs/fixed-point.md), under arbitrary designs
 // (design_q15_adrc, or coefficient sets made directly: in the documented
-// formats, or with one rule broken, which configure() and retune() must
+// formats, or with one rule broken, which configure() and apply() must
 // refuse with the documented status) and arbitrary input sequences: step (also runs of up to 4096 ticks
 // with the inputs stuck, e.g. at the rails), set_manual, set_automatic,
-// retune, set_applied_command, preset, interleaved.
+// apply, set_applied_command, preset, interleaved.
 //
 // Checked after every operation: the controller's output and states (x1, x2,
 // w, applied command) equal the model's bit for bit; a refused configure or
-// retune changes nothing; every output lies in [u_min, u_max] (the limits
+// apply changes nothing; every output lies in [u_min, u_max] (the limits
 // are whole Q15 values). UBSan aborts on any
 // undefined behaviour (e.g. a signed overflow) in the library or the model.
 #include <cstddef>
@@ -87,7 +87,7 @@ void run(FuzzedDataProvider& in) {
   const auto accept = [&](const Made<adrc::Q15AdrcCoefficients<N>>& made, bool is_retune) {
     const auto& q = made.design;
     const Snapshot<Ctrl> before(c);
-    const Status s = is_retune ? c.retune(q) : c.configure(q);
+    const Status s = is_retune ? c.apply(q) : c.configure(q);  // apply(): the set with its limits, as the model
     ADRC_FUZZ_CHECK(s == made.expected);
     if (s != Status::kOk) {
       ADRC_FUZZ_CHECK(before.same_as(c));

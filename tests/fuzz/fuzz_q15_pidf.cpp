@@ -102,7 +102,7 @@ void run(FuzzedDataProvider& in) {
   const auto accept = [&](const Made<adrc::Q15PidfCoefficients<N>>& made, bool is_retune) {
     const auto& q = made.design;
     const Snapshot<Ctrl> before(c);
-    const Status s = is_retune ? c.retune(q) : c.configure(q);
+    const Status s = is_retune ? c.apply(q) : c.configure(q);  // apply(): the set with its limits, as the model
     ADRC_FUZZ_CHECK(s == made.expected);
     if (s != Status::kOk) {
       ADRC_FUZZ_CHECK(before.same_as(c));
