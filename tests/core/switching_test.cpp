@@ -6,7 +6,8 @@
 // - re-tuning in a transient does not bump the command: the law at the
 //   switch instant (the last reference and the current state, read through
 //   the public accessors) gives the last command before and after
-//   (float: 1e-5, double: 1e-11 of the largest command, Q15: 1 LSB).
+//   (float: 1e-6 of the largest command, the order-2 PIDF 5e-6; double:
+//   1e-11; Q15: 1 LSB).
 // The controllers' wrappers and the random cases: controller_wrappers.hpp.
 #include <gtest/gtest.h>
 
@@ -123,8 +124,8 @@ double law_lsb(const adrc::Q15PidfExact<N>& c, adrc::Q15 r) {
 // The law at the switch instant (the last reference, the current state)
 // gives the last command, before and after a re-tune in a transient: the
 // command has no jump to take at the next tick (what the next tick adds is
-// the new law's answer to the new measurement). Float 1e-5, double 1e-11 of
-// the largest command; Q15 1 LSB of u (and the law before reproduces the
+// the new law's answer to the new measurement). Float 1e-6 (Pidf<float, 2>
+// 5e-6), double 1e-11 of the largest command; Q15 1 LSB of u (and the law before reproduces the
 // applied command less u_ff within 1 LSB: the reading is the controller's).
 TYPED_TEST(Switching, RetuningInATransientKeepsTheCommandAtTheSwitch) {
   constexpr int kOrder = order_of<TypeParam>();
@@ -154,8 +155,13 @@ TYPED_TEST(Switching, RetuningInATransientKeepsTheCommandAtTheSwitch) {
       const double before = law(w.c, k.r);
       ASSERT_EQ(w.retune(k), Status::kOk);
       const double after = law(w.c, k.r);
-      const double tol =
-          (std::is_same_v<decltype(w.c.applied_command()), float> ? 1e-5 : 1e-11) * std::max(largest, 1.0);
+      // Float: 1e-6 of the largest command, except the order-2 PIDF, whose
+      // derivative term (up to ~50 times the command in these transients)
+      // is rounded in float where the integrator absorbs it: 5e-6 (worst
+      // measured 3.1e-6).
+      constexpr bool kFloat = std::is_same_v<decltype(w.c.applied_command()), float>;
+      constexpr bool kPidf2f = std::is_same_v<decltype(w.c), adrc::Pidf<float, 2>>;
+      const double tol = (kFloat ? (kPidf2f ? 5e-6 : 1e-6) : 1e-11) * std::max(largest, 1.0);
       EXPECT_NEAR(before, u - k.u_ff, tol) << "case " << i << " (the law reproduces the last command)";
       EXPECT_NEAR(after, before, tol) << "case " << i << ": the law at the switch moved";
     }
