@@ -85,8 +85,18 @@ endif()
 
 if(ADRC_INSTALL)
   include(CMakePackageConfigHelpers)
-  install(TARGETS adrc_core EXPORT adrcTargets)
+  # adrc::c installed as its source: an INTERFACE target that compiles
+  # src/adrc_c.cpp into the consumer with the consumer's toolchain and flags
+  # (a firmware project's cross compiler), rather than a library built for
+  # the machine that ran the install.
+  add_library(adrc_c_installed INTERFACE)
+  set_target_properties(adrc_c_installed PROPERTIES EXPORT_NAME c)
+  target_link_libraries(adrc_c_installed INTERFACE adrc_core)
+  target_sources(adrc_c_installed INTERFACE
+    $<INSTALL_INTERFACE:$<INSTALL_PREFIX>/${CMAKE_INSTALL_DATADIR}/adrc/src/adrc_c.cpp>)
+  install(TARGETS adrc_core adrc_c_installed EXPORT adrcTargets)
   install(DIRECTORY include/adrc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(FILES src/adrc_c.cpp DESTINATION ${CMAKE_INSTALL_DATADIR}/adrc/src)
   install(EXPORT adrcTargets NAMESPACE adrc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/adrc)
   configure_package_config_file(cmake/adrcConfig.cmake.in
     ${CMAKE_CURRENT_BINARY_DIR}/adrcConfig.cmake

@@ -1,5 +1,5 @@
 # ctest driver: cmake -DMODE=<find_package|add_subdirectory|fetchcontent>
-#   -DSOURCE_DIR=<adrc source> -DWORK_DIR=<scratch> -P run_consumer.cmake
+#   -DSOURCE_DIR=<adrc source> -DPROJECT_DIR=<consumer project> -DWORK_DIR=<scratch> -P run_consumer.cmake
 # Builds the consumer project the way a user would and runs it.
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
@@ -18,7 +18,7 @@ if(MODE STREQUAL "find_package")
   run(${CMAKE_COMMAND} --install "${WORK_DIR}/adrc-build")
   list(APPEND consumer_args -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix)
 endif()
-run(${CMAKE_COMMAND} -S "${CMAKE_CURRENT_LIST_DIR}/project" -B "${WORK_DIR}/consumer-build" ${consumer_args})
+run(${CMAKE_COMMAND} -S "${PROJECT_DIR}" -B "${WORK_DIR}/consumer-build" ${consumer_args})
 run(${CMAKE_COMMAND} --build "${WORK_DIR}/consumer-build")
 run("${WORK_DIR}/consumer-build/consumer")
 message(STATUS "consumer via ${MODE}: built and ran")
