@@ -4,8 +4,10 @@
 // the measurement, runs the user's step (one controller or a cascade) with the
 // current parameters, writes the command, and times itself on the board's
 // free-running counter. The main context hands new parameters (set-points,
-// gains, limits) to the interrupt with publish() and reads the timing with
-// stats(); neither side ever waits for the other.
+// limits, coefficient sets) to the interrupt with publish() and reads the
+// timing with stats(); neither side ever waits for the other. An App with an
+// on_params() hook is told when a tick takes up new parameters, at the start
+// of that tick (gain scheduling: it applies the new coefficient set there).
 //
 // Header-only C++17: no heap, no exceptions, no locks, no blocking in on_tick.
 // Atomics are 32-bit loads and stores only (no read-modify-write), so that
@@ -18,6 +20,7 @@
 #include <atomic>
 #include <cstdint>
 #include <type_traits>
+#include <utility>
 
 #include "adrc/internal/constexpr_math.hpp"
 #include "adrc/status.hpp"
@@ -113,12 +116,37 @@ constexpr bool TickLoopConfig::valid() const { return validate(*this) == Status:
   return Status::kOk;
 }
 
+namespace internal {
+
+/// Whether App has the optional hook `on_params(const Params&)` (the
+/// detection idiom: true when the call is well-formed).
+template <typename App, typename Params, typename = void>
+struct HasOnParams : std::false_type {};
+template <typename App, typename Params>
+struct HasOnParams<App, Params, std::void_t<decltype(std::declval<App&>().on_params(std::declval<const Params&>()))>>
+    : std::true_type {};
+
+}  // namespace internal
+
 /// The tick loop.
 ///
 /// App must provide, called from on_tick in this order:
 ///   M measure();                          // read the sensor(s)
 ///   C step(const Params& p, const M& y);  // controllers, cascades: returns the command
 ///   void actuate(const C& u);             // write the actuator(s)
+/// and may provide (detected at compile time; an App without it compiles
+/// to the loop without it, at no cost):
+///   void on_params(const Params& p);      // new parameters arrived
+/// on_params is called in the tick that takes up a publication, once per
+/// publication taken up (the latest of those made since the previous tick:
+/// see below), before measure(), with the parameters that this tick's step
+/// will see; never for the initial parameters (configure the controllers
+/// before starting the timer) and never in a tick without a new
+/// publication. It is the start of the tick: the place to install a new
+/// coefficient set, e.g. `ctrl.apply(p.set)` with Params holding an
+/// adrc::Designed<...> (trivially copyable; apply() is O(1) and computes
+/// nothing in double), so that the step of the same tick runs with it.
+/// It runs in the tick ISR and counts in the tick's execution time.
 /// Clock must provide `std::uint32_t now()`: the same free-running up-counter
 /// that the caller of on_tick reads its `now` from.
 /// Params: trivially copyable (copied between the contexts), e.g. a struct
@@ -187,6 +215,7 @@ class TickLoop {
     if (sequence != applied_.load(std::memory_order_relaxed)) {
       active_ = slots_[sequence & 1u];
       applied_.store(sequence, std::memory_order_release);
+      if constexpr (internal::HasOnParams<App, Params>::value) app_.on_params(static_cast<const Params&>(active_));
     }
     const auto measurement = app_.measure();
     const auto command = app_.step(static_cast<const Params&>(active_), measurement);

@@ -1,6 +1,7 @@
 // Tick loop on the host with a simulated counter: timing statistics, counter
 // wrap-around, overrun detection (re-entry, missed ticks, overlong ticks),
-// the parameter hand-off, and no heap use per tick.
+// the parameter hand-off, the on_params hook (coefficient sets applied at
+// the start of a tick), and no heap use per tick.
 #include "adrc/tick_loop.hpp"
 
 #include <gtest/gtest.h>
@@ -10,7 +11,10 @@
 #include <limits>
 #include <new>
 #include <string>
+#include <type_traits>
 #include <vector>
+
+#include "adrc/adrc.hpp"
 
 namespace {
 
@@ -486,6 +490,199 @@ TEST(TickLoopHandOff, StatsReadFromTheStepAreThoseOfThePreviousTicks) {
   loop.on_tick(kPeriod);
   EXPECT_EQ(app.ticks_seen, 1u);
   EXPECT_EQ(loop.stats().ticks, 2u);
+}
+
+// ---- The on_params hook ----------------------------------------------------
+
+// An App without the hook is detected as such; FakeApp (above) is one, and
+// the tests above are its unchanged behaviour.
+static_assert(!adrc::internal::HasOnParams<FakeApp, Params>::value);
+
+// Records the order of the hooks: 'P' on_params (with the set-point it got),
+// 'M' measure, 'S' step (with the set-point it saw), 'A' actuate.
+struct HookedApp {
+  adrc::TickLoop<Params, HookedApp, FakeClock>* loop = nullptr;
+  bool publish_in_step = false;
+  std::string events;
+  std::vector<double> hook_setpoints;
+  std::vector<double> step_setpoints;
+  void on_params(const Params& p) {
+    events += 'P';
+    hook_setpoints.push_back(p.setpoint);
+  }
+  double measure() {
+    events += 'M';
+    return 0.0;
+  }
+  double step(const Params& p, double) {
+    events += 'S';
+    step_setpoints.push_back(p.setpoint);
+    if (publish_in_step) {
+      publish_in_step = false;
+      loop->publish(Params{-7.0, 1.0});  // a higher-priority writer, during the tick
+    }
+    return p.setpoint;
+  }
+  void actuate(double) { events += 'A'; }
+};
+static_assert(adrc::internal::HasOnParams<HookedApp, Params>::value);
+
+// A hook with another parameter type is not the hook.
+struct WrongHookApp {
+  void on_params(const std::string&) {}
+};
+static_assert(!adrc::internal::HasOnParams<WrongHookApp, Params>::value);
+
+class TickLoopHookTest : public ::testing::Test {
+ protected:
+  TickLoopHookTest() { app.loop = &loop; }
+  void tick(std::uint32_t k) { loop.on_tick(k * kPeriod); }
+
+  FakeClock clock;
+  HookedApp app;
+  adrc::TickLoop<Params, HookedApp, FakeClock> loop{app, clock, adrc::TickLoopConfig{kPeriod}, Params{1.0, 1.0}};
+};
+
+TEST_F(TickLoopHookTest, IsNotCalledForTheInitialParameters) {
+  for (std::uint32_t k = 0; k < 5; ++k) tick(k);
+  EXPECT_EQ(app.events, "MSAMSAMSAMSAMSA");
+  EXPECT_TRUE(app.hook_setpoints.empty());
+}
+
+TEST_F(TickLoopHookTest, IsCalledOnceBeforeMeasureInTheTickThatTakesUpAPublication) {
+  tick(0);
+  loop.publish(Params{2.0, 1.0});
+  EXPECT_EQ(app.events, "MSA");  // not at publish()
+  tick(1);
+  tick(2);
+  tick(3);
+  EXPECT_EQ(app.events, "MSAPMSAMSAMSA");
+  ASSERT_EQ(app.hook_setpoints.size(), 1u);
+  EXPECT_EQ(app.hook_setpoints[0], 2.0);
+  EXPECT_EQ(app.step_setpoints[1], 2.0);  // the step of the same tick sees them
+  EXPECT_EQ(loop.applied_sequence(), 1u);
+}
+
+TEST_F(TickLoopHookTest, SeveralPublicationsBetweenTwoTicksGiveOneCallWithTheLatest) {
+  loop.publish(Params{10.0, 1.0});
+  loop.publish(Params{20.0, 1.0});
+  loop.publish(Params{30.0, 1.0});
+  tick(0);
+  EXPECT_EQ(app.events, "PMSA");
+  ASSERT_EQ(app.hook_setpoints.size(), 1u);
+  EXPECT_EQ(app.hook_setpoints[0], 30.0);
+  // One publication per tick, alternating the slots: one call each.
+  for (std::uint32_t k = 1; k <= 6; ++k) {
+    loop.publish(Params{static_cast<double>(k), 1.0});
+    tick(k);
+  }
+  ASSERT_EQ(app.hook_setpoints.size(), 7u);
+  for (std::size_t i = 1; i < 7; ++i) {
+    EXPECT_EQ(app.hook_setpoints[i], static_cast<double>(i));
+    EXPECT_EQ(app.step_setpoints[i], static_cast<double>(i));
+  }
+}
+
+TEST_F(TickLoopHookTest, APublicationDuringATickReachesTheHookInTheNextTick) {
+  app.publish_in_step = true;
+  tick(0);
+  EXPECT_EQ(app.events, "MSA");
+  tick(1);
+  EXPECT_EQ(app.events, "MSAPMSA");
+  ASSERT_EQ(app.hook_setpoints.size(), 1u);
+  EXPECT_EQ(app.hook_setpoints[0], -7.0);
+}
+
+// Re-entry: the nested call runs no hook, so the hook runs once, in the
+// outer tick.
+struct ReenteringHookedApp {
+  adrc::TickLoop<Params, ReenteringHookedApp, FakeClock>* loop = nullptr;
+  int hook_calls = 0;
+  int steps = 0;
+  void on_params(const Params&) { ++hook_calls; }
+  double measure() const { return 0.0; }
+  double step(const Params&, double) {
+    ++steps;
+    loop->on_tick(0);  // a nested interrupt calling the tick again
+    return 0.0;
+  }
+  void actuate(double) {}
+};
+
+TEST(TickLoopHook, IsNotCalledByAReenteringTick) {
+  FakeClock clock;
+  ReenteringHookedApp app;
+  adrc::TickLoop<Params, ReenteringHookedApp, FakeClock> loop{app, clock, adrc::TickLoopConfig{kPeriod}, Params{}};
+  app.loop = &loop;
+  loop.publish(Params{3.0, 1.0});
+  loop.on_tick(0);
+  EXPECT_EQ(app.hook_calls, 1);
+  EXPECT_EQ(app.steps, 1);
+  EXPECT_EQ(loop.stats().reentries, 1u);
+}
+
+TEST(TickLoopHook, IsNotCalledByALoopWithARefusedConfiguration) {
+  FakeClock clock;
+  HookedApp app;
+  adrc::TickLoop<Params, HookedApp, FakeClock> loop{app, clock, adrc::TickLoopConfig{0}, Params{}};
+  loop.publish(Params{3.0, 1.0});
+  loop.on_tick(0);
+  loop.on_tick(kPeriod);
+  EXPECT_TRUE(app.events.empty());
+}
+
+// Gain scheduling: Params carry a coefficient set, the hook applies it, the
+// step of the same tick runs with it.
+using Adrc1f = adrc::Adrc<float, 1>;
+constexpr auto kSlowSet = Adrc1f::design(adrc::AdrcDesign{1, 1.0, 10.0, 1.0}, 1e-3);
+constexpr auto kFastSet = Adrc1f::design(adrc::AdrcDesign{1, 0.5, 10.0, 1.0}, 1e-3);
+static_assert(kSlowSet.status == adrc::Status::kOk && kFastSet.status == adrc::Status::kOk);
+
+struct ScheduledParams {
+  adrc::Designed<Adrc1f::Coefficients> set;
+  float r;
+};
+static_assert(std::is_trivially_copyable_v<ScheduledParams>);
+
+struct SchedulingApp {
+  Adrc1f ctrl;
+  float y = 0.0F;
+  float u = 0.0F;
+  int applied = 0;
+  float kr_in_step = 0.0F;
+  void on_params(const ScheduledParams& p) {
+    if (ctrl.apply(p.set) == adrc::Status::kOk) ++applied;
+  }
+  float measure() const { return y; }
+  float step(const ScheduledParams& p, float measurement) {
+    kr_in_step = ctrl.coefficients().kr;
+    return ctrl.step(p.r, measurement);
+  }
+  void actuate(float command) {
+    u = command;
+    y += 1e-3F * (command - y);  // a slow first-order plant
+  }
+};
+
+TEST(TickLoopHook, AppliesACoefficientSetAtTheStartOfTheTick) {
+  FakeClock clock;
+  SchedulingApp app;
+  ASSERT_EQ(app.ctrl.configure(kSlowSet), adrc::Status::kOk);
+  adrc::TickLoop<ScheduledParams, SchedulingApp, FakeClock> loop{app, clock, adrc::TickLoopConfig{kPeriod},
+                                                                 ScheduledParams{kSlowSet, 1.0F}};
+  std::uint32_t k = 0;
+  for (; k < 300; ++k) loop.on_tick(k * kPeriod);
+  EXPECT_EQ(app.kr_in_step, kSlowSet.coefficients.kr);
+  const float u_before = app.u;
+  loop.publish(ScheduledParams{kFastSet, 1.0F});
+  loop.on_tick(k++ * kPeriod);
+  EXPECT_EQ(app.applied, 1);
+  EXPECT_EQ(app.kr_in_step, kFastSet.coefficients.kr);  // the step of the taking-up tick
+  // Bumpless: the command moves by about one tick's change, not by the
+  // change of the gain times the error (kr doubles; r - y is about 0.25 here).
+  EXPECT_NEAR(app.u, u_before, 0.02F);
+  for (int i = 0; i < 10; ++i) loop.on_tick(k++ * kPeriod);
+  EXPECT_EQ(app.applied, 1);
 }
 
 TEST_F(TickLoopTest, OnTickDoesNotAllocate) {
