@@ -73,10 +73,15 @@ endif()
 # closed_loop_check (tests/target/host, built with the host's compiler as an
 # ExternalProject because it needs sim/ and Eigen) compares the printed
 # trajectories with the double-precision reference. One ctest entry runs both.
-adrc_add_firmware(closed_loop_target_test_${qemu_board} BOARD ${qemu_board}
+# NO_SOFT_DOUBLE: every controller is configured from a compile-time set and
+# the plant runs in float (closed_loop_firmware.hpp), so no image links a
+# double routine (on the M7 double would be FPU instructions, not libgcc's,
+# and the check still holds: there is no double at run time at all).
+adrc_add_firmware(closed_loop_target_test_${qemu_board} BOARD ${qemu_board} NO_SOFT_DOUBLE
   SOURCES closed_loop_target_test.cpp)
 foreach(board IN LISTS build_only_boards)
-  adrc_add_firmware(closed_loop_target_test_${board} BOARD ${board} SOURCES closed_loop_target_test.cpp)
+  adrc_add_firmware(closed_loop_target_test_${board} BOARD ${board} NO_SOFT_DOUBLE
+    SOURCES closed_loop_target_test.cpp)
 endforeach()
 include(ExternalProject)
 find_program(ADRC_HOST_CXX NAMES c++ g++ clang++ REQUIRED)

@@ -7,6 +7,13 @@
 // r = 1 from tick 0, h = 1 ms, ticks k = 0 ... duration / h (both ends), no limits.
 // Q15 full scales: y twice r; u about twice the largest command of the loop
 // (order 1: 4.5, order 2: 1.65, both PIDF at tick 0 or shortly after).
+//
+// Gain scheduling (gain_scheduling_target_test.cpp, the same checker): the
+// same loops, the controller switching every 500 ms between the design and
+// the one with half its settling time (order 1: Tset 1 s and 0.5 s, 2 s;
+// order 2: Tset 5 s and 2.5 s, 6 s): the main context publishes the other
+// compile-time set when 500, 1000, ... ticks have run, the tick that takes it
+// up applies it (TickLoop's on_params hook) before its step.
 #pragma once
 
 #include "adrc/q15_design.hpp"
@@ -24,6 +31,20 @@ struct ClosedLoopExperiment {
   AdrcDesign design;  ///< its order is the plant's
   int ticks;          ///< k = 0 ... ticks - 1
   Q15Scaling scaling; ///< Q15 only
+  /// Gain scheduling: every switch_period ticks (k = switch_period,
+  /// 2 switch_period, ... < ticks) the controller applies the other design,
+  /// `other` at the odd switches and `design` again at the even ones. 0: none.
+  int switch_period = 0;
+  AdrcDesign other{};  ///< the second design (the same order); switch_period > 0 only
+
+  /// The design in force from tick k on (the schedule above).
+  [[nodiscard]] constexpr const AdrcDesign& design_at(int k) const {
+    return switch_period > 0 && (k / switch_period) % 2 == 1 ? other : design;
+  }
+  /// Whether tick k is a switch (the tick that applies the other design).
+  [[nodiscard]] constexpr bool switches_at(int k) const {
+    return switch_period > 0 && k > 0 && k < ticks && k % switch_period == 0;
+  }
 };
 
 inline constexpr double kClosedLoopH_s = 0.001;
@@ -46,6 +67,31 @@ inline constexpr ClosedLoopExperiment kClosedLoopExperiments[] = {
 };
 inline constexpr int kClosedLoopExperimentCount =
     static_cast<int>(sizeof(kClosedLoopExperiments) / sizeof(kClosedLoopExperiments[0]));
+
+inline constexpr int kSwitchPeriod = 500;  ///< 500 ms at h = 1 ms
+inline constexpr AdrcDesign kClosedLoopOrder1Fast{1, 0.5, 10.0, 1.0};
+inline constexpr AdrcDesign kClosedLoopOrder2Fast{2, 2.5, 10.0, 1.0};
+
+inline constexpr ClosedLoopExperiment kGainSchedulingExperiments[] = {
+    {"adrc1_float_sched", Controller::kAdrc, Arithmetic::kFloat, kClosedLoopOrder1, 2001, kClosedLoopScaling1,
+     kSwitchPeriod, kClosedLoopOrder1Fast},
+    {"pidf1_float_sched", Controller::kPidf, Arithmetic::kFloat, kClosedLoopOrder1, 2001, kClosedLoopScaling1,
+     kSwitchPeriod, kClosedLoopOrder1Fast},
+    {"adrc2_float_sched", Controller::kAdrc, Arithmetic::kFloat, kClosedLoopOrder2, 6001, kClosedLoopScaling2,
+     kSwitchPeriod, kClosedLoopOrder2Fast},
+    {"pidf2_float_sched", Controller::kPidf, Arithmetic::kFloat, kClosedLoopOrder2, 6001, kClosedLoopScaling2,
+     kSwitchPeriod, kClosedLoopOrder2Fast},
+    {"adrc1_q15_sched", Controller::kAdrc, Arithmetic::kQ15, kClosedLoopOrder1, 2001, kClosedLoopScaling1,
+     kSwitchPeriod, kClosedLoopOrder1Fast},
+    {"pidf1_q15_sched", Controller::kPidf, Arithmetic::kQ15, kClosedLoopOrder1, 2001, kClosedLoopScaling1,
+     kSwitchPeriod, kClosedLoopOrder1Fast},
+    {"adrc2_q15_sched", Controller::kAdrc, Arithmetic::kQ15, kClosedLoopOrder2, 6001, kClosedLoopScaling2,
+     kSwitchPeriod, kClosedLoopOrder2Fast},
+    {"pidf2_q15_sched", Controller::kPidf, Arithmetic::kQ15, kClosedLoopOrder2, 6001, kClosedLoopScaling2,
+     kSwitchPeriod, kClosedLoopOrder2Fast},
+};
+inline constexpr int kGainSchedulingExperimentCount =
+    static_cast<int>(sizeof(kGainSchedulingExperiments) / sizeof(kGainSchedulingExperiments[0]));
 
 /// Tolerances of the comparison with the double-precision reference
 /// (docs/controllers.md, docs/fixed-point.md): float 1e-4 |r| in y,
