@@ -113,6 +113,27 @@ add_test(NAME closed_loop_${qemu_board}
           -DCHECKER=${host_tools_dir}/closed_loop_check -DSUMMARY=${closed_loop_summary}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/run_and_check.cmake)
 set_tests_properties(closed_loop_${qemu_board} PROPERTIES TIMEOUT 300 LABELS "target;${qemu_board}")
+
+# Gain scheduling (issue 18): the same loops switching every 500 ms between two
+# compile-time sets, published by main and applied by the tick's on_params
+# hook; the same checker in its gain_scheduling mode (y against the double
+# run with apply() at the same ticks, the switch ticks, no bump). About 4 s
+# under QEMU on the M4F: TIMEOUT 300 as the closed loop.
+adrc_add_firmware(gain_scheduling_target_test_${qemu_board} BOARD ${qemu_board} NO_SOFT_DOUBLE
+  SOURCES gain_scheduling_target_test.cpp)
+foreach(board IN LISTS build_only_boards)
+  adrc_add_firmware(gain_scheduling_target_test_${board} BOARD ${board} NO_SOFT_DOUBLE
+    SOURCES gain_scheduling_target_test.cpp)
+endforeach()
+add_test(NAME gain_scheduling_${qemu_board}
+  COMMAND ${CMAKE_COMMAND} -DQEMU=${ADRC_QEMU_SYSTEM} -DMACHINE=${closed_loop_machine}
+          "-DMACHINE_ARGS=${closed_loop_machine_args}"
+          -DELF=$<TARGET_FILE:gain_scheduling_target_test_${qemu_board}>
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/gain_scheduling_${qemu_board}.txt
+          -DCHECKER=${host_tools_dir}/closed_loop_check -DCHECKER_MODE=gain_scheduling
+          -DSUMMARY=${CMAKE_CURRENT_BINARY_DIR}/gain_scheduling_${qemu_board}.md
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/run_and_check.cmake)
+set_tests_properties(gain_scheduling_${qemu_board} PROPERTIES TIMEOUT 300 LABELS "target;${qemu_board}")
 # build/<preset>/boards/demo.sh: what scripts/demo.sh runs for this build.
 configure_file(demo.sh.in ${CMAKE_BINARY_DIR}/boards/demo.sh @ONLY
   FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)

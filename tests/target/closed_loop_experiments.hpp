@@ -10,8 +10,9 @@
 //
 // Gain scheduling (gain_scheduling_target_test.cpp, the same checker): the
 // same loops, the controller switching every 500 ms between the design and
-// the one with half its settling time (order 1: Tset 1 s and 0.5 s, 2 s;
-// order 2: Tset 5 s and 2.5 s, 6 s): the main context publishes the other
+// a faster one (order 1: Tset 1 s and 0.5 s, 2 s; order 2: Tset 5 s and
+// 3 s, 6 s; at 2.5 s the order-2 Q15 PIDF used 1.78 of its 2 LSB in y,
+// at 3 s 0.34): the main context publishes the other
 // compile-time set when 500, 1000, ... ticks have run, the tick that takes it
 // up applies it (TickLoop's on_params hook) before its step.
 #pragma once
@@ -70,7 +71,7 @@ inline constexpr int kClosedLoopExperimentCount =
 
 inline constexpr int kSwitchPeriod = 500;  ///< 500 ms at h = 1 ms
 inline constexpr AdrcDesign kClosedLoopOrder1Fast{1, 0.5, 10.0, 1.0};
-inline constexpr AdrcDesign kClosedLoopOrder2Fast{2, 2.5, 10.0, 1.0};
+inline constexpr AdrcDesign kClosedLoopOrder2Fast{2, 3.0, 10.0, 1.0};
 
 inline constexpr ClosedLoopExperiment kGainSchedulingExperiments[] = {
     {"adrc1_float_sched", Controller::kAdrc, Arithmetic::kFloat, kClosedLoopOrder1, 2001, kClosedLoopScaling1,

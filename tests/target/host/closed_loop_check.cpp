@@ -215,8 +215,8 @@ int main(int argc, char** argv) {
      << "| --- | ---: | ---: | ---: | ---: | --- |\n";
   std::ostringstream bumps;
   bumps << "| experiment | switches at | max abs(u(k) - u(k-1)) | double run | max excess over the double run "
-           "| bound (G tol_y, + 2 LSB u) | a restart (configure) instead | result |\n"
-        << "| --- | --- | ---: | ---: | ---: | ---: | ---: | --- |\n";
+           "| bound (G tol_y, + 2 LSB u) | double run, the tick before | a restart (configure) instead | result |\n"
+        << "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | --- |\n";
   const ClosedLoopExperiment* table =
       scheduling ? adrc::target_test::kGainSchedulingExperiments : adrc::target_test::kClosedLoopExperiments;
   const int count = scheduling ? adrc::target_test::kGainSchedulingExperimentCount
@@ -255,7 +255,7 @@ int main(int argc, char** argv) {
       const auto& sw = switches[e.name];
       bool at_plan = sw.size() == switch_refs.size();
       std::string ticks_text;
-      double jump = 0.0, jump_ref = 0.0, excess = -1e300, excess_bound = 0.0, restart = 0.0;
+      double jump = 0.0, jump_ref = 0.0, excess = -1e300, excess_bound = 0.0, restart = 0.0, before = 0.0;
       bool bumpless = true;
       for (std::size_t i = 0; at_plan && i < sw.size(); ++i) {
         const SwitchReference& sr = switch_refs[i];
@@ -276,6 +276,7 @@ int main(int argc, char** argv) {
           excess_bound = bound;
         }
         restart = std::fmax(restart, std::fabs(sr.u_restart - ref.u[k - 1]));
+        before = std::fmax(before, std::fabs(ref.u[k - 1] - ref.u[k - 2]));
       }
       if (sw.size() > 4) ticks_text = std::to_string(sw.front().k) + ", " + std::to_string(sw[1].k) + ", ... " +
                                       std::to_string(sw.back().k) + " (" + std::to_string(sw.size()) + ")";
@@ -283,7 +284,7 @@ int main(int argc, char** argv) {
       pass = pass && switch_pass;
       bumps << "| " << e.name << " | " << (at_plan ? ticks_text : "**not at the planned ticks**") << " | "
             << format("%.3g", jump) << " | " << format("%.3g", jump_ref) << " | " << format("%.3g", excess) << " | "
-            << format("%.3g", excess_bound) << " | " << format("%.3g", restart) << " | "
+            << format("%.3g", excess_bound) << " | " << format("%.3g", before) << " | " << format("%.3g", restart) << " | "
             << (switch_pass ? "pass" : "**FAIL**") << " |\n";
     }
     ok = ok && pass;
@@ -300,7 +301,8 @@ int main(int argc, char** argv) {
     md << "\nThe switches (the tick that applied the other set, from the S lines) and the command's jump\n"
        << "there, against the double run with apply() at the same ticks (the bound per switch:\n"
        << "(G(k) + G(k-1)) tol_y, + 2 LSB of u for Q15; G = abs(du/dy) of the double run's tick),\n"
-       << "and for comparison the jump had the set been installed with configure() (a restart):\n\n"
+       << "and for comparison the double run's largest change in the tick before a switch and the\n"
+       << "jump had the set been installed with configure() (a restart):\n\n"
        << bumps.str();
   }
 
