@@ -138,6 +138,26 @@ set_tests_properties(gain_scheduling_${qemu_board} PROPERTIES TIMEOUT 300 LABELS
 configure_file(demo.sh.in ${CMAKE_BINARY_DIR}/boards/demo.sh @ONLY
   FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
 
+# ---- The flash a compile-time design saves (docs/controllers.md) ---------------
+# design_flash_target_test.cpp twice: designed at run time (links the design's
+# double arithmetic) and from constexpr sets (NO_SOFT_DOUBLE); the ctest entry
+# runs both, requires the same command bits and prints DESIGN_FLASH with their
+# text + data sizes and the difference.
+adrc_add_firmware(design_flash_run_time_${qemu_board} BOARD ${qemu_board}
+  SOURCES design_flash_target_test.cpp)
+target_compile_definitions(design_flash_run_time_${qemu_board} PRIVATE ADRC_DESIGN_AT_RUN_TIME=1)
+adrc_add_firmware(design_flash_constexpr_${qemu_board} BOARD ${qemu_board} NO_SOFT_DOUBLE
+  SOURCES design_flash_target_test.cpp)
+target_compile_definitions(design_flash_constexpr_${qemu_board} PRIVATE ADRC_DESIGN_AT_RUN_TIME=0)
+add_test(NAME design_flash_${qemu_board}
+  COMMAND ${CMAKE_COMMAND} -DQEMU=${ADRC_QEMU_SYSTEM} -DMACHINE=${closed_loop_machine}
+          "-DMACHINE_ARGS=${closed_loop_machine_args}" -DSIZE=${ADRC_TARGET_SIZE} -DNM=${CMAKE_NM}
+          -DCORE=${ADRC_TARGET_CORE}
+          -DRUN_TIME_ELF=$<TARGET_FILE:design_flash_run_time_${qemu_board}>
+          -DCONSTEXPR_ELF=$<TARGET_FILE:design_flash_constexpr_${qemu_board}>
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/design_flash.cmake)
+set_tests_properties(design_flash_${qemu_board} PROPERTIES TIMEOUT 60 LABELS "target;${qemu_board}")
+
 # ---- Stack of every controller's step() (docs/reliability.md) -----------------
 # stack_usage_target_test wraps each step() in a noinline function. After the
 # link, check_stack_usage.cmake reads the object's -fstack-usage file and
