@@ -119,6 +119,7 @@ set_tests_properties(closed_loop_${qemu_board} PROPERTIES TIMEOUT 300 LABELS "ta
 # hook; the same checker in its gain_scheduling mode (y against the double
 # run with apply() at the same ticks, the switch ticks, no bump). About 4 s
 # under QEMU on the M4F: TIMEOUT 300 as the closed loop.
+set(gain_scheduling_summary ${CMAKE_CURRENT_BINARY_DIR}/gain_scheduling_${qemu_board}.md)
 adrc_add_firmware(gain_scheduling_target_test_${qemu_board} BOARD ${qemu_board} NO_SOFT_DOUBLE
   SOURCES gain_scheduling_target_test.cpp)
 foreach(board IN LISTS build_only_boards)
@@ -131,7 +132,7 @@ add_test(NAME gain_scheduling_${qemu_board}
           -DELF=$<TARGET_FILE:gain_scheduling_target_test_${qemu_board}>
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/gain_scheduling_${qemu_board}.txt
           -DCHECKER=${host_tools_dir}/closed_loop_check -DCHECKER_MODE=gain_scheduling
-          -DSUMMARY=${CMAKE_CURRENT_BINARY_DIR}/gain_scheduling_${qemu_board}.md
+          -DSUMMARY=${gain_scheduling_summary}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/run_and_check.cmake)
 set_tests_properties(gain_scheduling_${qemu_board} PROPERTIES TIMEOUT 300 LABELS "target;${qemu_board}")
 # build/<preset>/boards/demo.sh: what scripts/demo.sh runs for this build.

@@ -179,10 +179,13 @@ constexpr PlantCoefficients plant_coefficients(int order, double h) {
 inline constexpr PlantCoefficients kPlant1 = plant_coefficients(1, kClosedLoopH_s);
 inline constexpr PlantCoefficients kPlant2 = plant_coefficients(2, kClosedLoopH_s);
 
-/// A float sum with Kahan's compensation: `hi` is the value rounded to
-/// float, `lo` what the additions lost. Keeps the state to about one ulp over
-/// the 15000 ticks, where plain float additions of increments 1e-3 times
-/// smaller than the state could lose 15000 half-ulps.
+/// A float sum with Kahan's compensation: the value is hi - lo, `hi` it
+/// rounded to float, `lo` the rounding error of the additions (to be taken
+/// off the next increment). Keeps the state to about one ulp of hi over the
+/// 15000 ticks, where plain float additions of increments 1e-3 times smaller
+/// than the state could lose 15000 half-ulps; hi - lo (printed as both)
+/// carries about 48 bits, so that the host compares the plant's state, not
+/// its rounding to float.
 struct CompensatedFloat {
   float hi = 0.0F;
   float lo = 0.0F;
@@ -198,7 +201,10 @@ struct CompensatedFloat {
 template <int N>
 class FloatPlant {
  public:
+  /// The output rounded to float (what the sensor reads).
   [[nodiscard]] float y() const { return x0_.hi; }
+  /// The output's rounding error: y() - y_error() is the state to about 48 bits.
+  [[nodiscard]] float y_error() const { return x0_.lo; }
   /// Holds u over one sample period.
   void advance(float u) {
     if constexpr (N == 1) {
@@ -332,7 +338,8 @@ struct Record {
   std::int32_t k;
   std::uint32_t u;       ///< u(k): float bits or Q15 raw
   std::uint32_t u_prev;  ///< u(k - 1) (kSwitch)
-  std::uint32_t y;       ///< y(k), float bits (kTick)
+  std::uint32_t y;       ///< y(k) rounded to float, float bits (kTick)
+  std::uint32_t y_error; ///< its rounding error, float bits: y(k) = y - y_error (kTick)
 };
 inline constexpr std::uint32_t kRing = 64;  // records between two wake-ups of main: 1 or 2
 inline Record g_ring[kRing];
@@ -368,11 +375,13 @@ class LiveApp {
     }
     const S u = call_step(ctrl_, Io::in(p.r, scales_), y);
     if (switched_) {
-      push({Record::kSwitch, k, Io::bits(u), Io::bits(u_prev_), 0U});
+      push({Record::kSwitch, k, Io::bits(u), Io::bits(u_prev_), 0U, 0U});
       switched_ = false;
       switches_ += 1;
     }
-    if (k % kClosedLoopDecimation == 0) push({Record::kTick, k, Io::bits(u), 0U, float_bits(plant_.y())});
+    if (k % kClosedLoopDecimation == 0) {
+      push({Record::kTick, k, Io::bits(u), 0U, float_bits(plant_.y()), float_bits(plant_.y_error())});
+    }
     u_prev_ = u;
     stepped_ = true;
     done_.store(k + 1, std::memory_order_release);
@@ -409,7 +418,8 @@ class LiveApp {
   std::atomic<std::int32_t> done_{0};
 };
 
-/// Prints the records: `T <name> <k> <y float bits> <u>` and
+/// Prints the records: `T <name> <k> <y> <y error> <u>` (y and its rounding
+/// error as float bits: the plant's state is y - y error) and
 /// `S <name> <k> <u(k-1)> <u(k)>`, u as float bits or Q15 raw.
 inline void drain(const ClosedLoopExperiment& e) {
   Line line;
@@ -422,7 +432,7 @@ inline void drain(const ClosedLoopExperiment& e) {
     const Record r = g_ring[tail % kRing];
     g_ring_tail.store(tail + 1U, std::memory_order_release);
     if (r.kind == Record::kTick) {
-      line.str("T ").str(e.name).str(" ").sint(r.k).str(" ").hex(r.y).str(" ");
+      line.str("T ").str(e.name).str(" ").sint(r.k).str(" ").hex(r.y).str(" ").hex(r.y_error).str(" ");
       command(r.u);
     } else {
       line.str("S ").str(e.name).str(" ").sint(r.k).str(" ");

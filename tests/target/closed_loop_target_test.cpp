@@ -3,8 +3,10 @@
 // the real SysTick interrupt at 1 kHz; ADRC and PIDF, order 1 and 2, float and
 // Q15. Prints over semihosting, per experiment:
 //   EXPERIMENT <name> ticks=<n> decimation=<d>
-//   T <name> <k> <y> <u>     every 10th tick: y(k) the plant output (float
-//                            bits), u(k) the command (float bits, or Q15 raw)
+//   T <name> <k> <y> <e> <u> every 10th tick: y(k) the plant output rounded
+//                            to float and e its rounding error (float bits:
+//                            the output is y - e), u(k) the command (float
+//                            bits, or Q15 raw)
 //   TIMING <name> ...        the tick loop's statistics (SysTick entry to the
 //                            end of actuate, with the simulated plant)
 // and afterwards the cost of one tick without the plant (CPU load):

@@ -8,7 +8,7 @@
 // takes it up applies it in the App's on_params hook, before its step
 // (bumpless: apply()). Prints over semihosting, per experiment:
 //   EXPERIMENT <name> ticks=<n> decimation=<d> switch_period=<p>
-//   T <name> <k> <y> <u>       every 10th tick, as closed_loop_target_test
+//   T <name> <k> <y> <e> <u>   every 10th tick, as closed_loop_target_test
 //   S <name> <k> <u(k-1)> <u(k)>  the tick k that applied a new set
 //   TIMING <name> ...          the tick loop's statistics
 // The host checker (host/closed_loop_check.cpp, mode gain_scheduling)

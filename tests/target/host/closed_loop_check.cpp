@@ -169,10 +169,11 @@ int main(int argc, char** argv) {
     std::string tag;
     words >> tag;
     if (tag == "T") {
-      std::string name, y_hex;
+      std::string name, y_hex, y_error_hex;
       Sample s;
-      words >> name >> s.k >> y_hex >> s.u;
-      s.y = float_from_bits(std::stoull(y_hex, nullptr, 16));
+      words >> name >> s.k >> y_hex >> y_error_hex >> s.u;
+      // The plant's compensated state: y rounded to float less its rounding error.
+      s.y = float_from_bits(std::stoull(y_hex, nullptr, 16)) - float_from_bits(std::stoull(y_error_hex, nullptr, 16));
       samples[name].push_back(s);
     } else if (tag == "S") {
       std::string name;
