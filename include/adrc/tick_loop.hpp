@@ -137,12 +137,12 @@ struct HasOnParams<App, Params, std::void_t<decltype(std::declval<App&>().on_par
 /// and may provide (detected at compile time; an App without it compiles
 /// to the loop without it, at no cost):
 ///   void on_params(const Params& p);      // new parameters arrived
-/// on_params is called in the tick that takes up a publication, once per
-/// publication taken up (the latest of those made since the previous tick:
-/// see below), before measure(), with the parameters that this tick's step
-/// will see; never for the initial parameters (configure the controllers
-/// before starting the timer) and never in a tick without a new
-/// publication. It is the start of the tick: the place to install a new
+/// on_params is called once in each tick that takes up a new publication
+/// (one call for several publications made since the previous tick, with
+/// the latest: see below), before measure(), with the parameters that this
+/// tick's step will see; never for the initial parameters (configure the
+/// controllers before starting the timer), never in a tick without a new
+/// publication, never by a re-entering or refused on_tick(). It is the start of the tick: the place to install a new
 /// coefficient set, e.g. `ctrl.apply(p.set)` with Params holding an
 /// adrc::Designed<...> (trivially copyable; apply() is O(1) and computes
 /// nothing in double), so that the step of the same tick runs with it.
