@@ -73,10 +73,15 @@ endif()
 # closed_loop_check (tests/target/host, built with the host's compiler as an
 # ExternalProject because it needs sim/ and Eigen) compares the printed
 # trajectories with the double-precision reference. One ctest entry runs both.
-adrc_add_firmware(closed_loop_target_test_${qemu_board} BOARD ${qemu_board}
+# NO_SOFT_DOUBLE: every controller is configured from a compile-time set and
+# the plant runs in float (closed_loop_firmware.hpp), so no image links a
+# double routine (on the M7 double would be FPU instructions, not libgcc's,
+# and the check still holds: there is no double at run time at all).
+adrc_add_firmware(closed_loop_target_test_${qemu_board} BOARD ${qemu_board} NO_SOFT_DOUBLE
   SOURCES closed_loop_target_test.cpp)
 foreach(board IN LISTS build_only_boards)
-  adrc_add_firmware(closed_loop_target_test_${board} BOARD ${board} SOURCES closed_loop_target_test.cpp)
+  adrc_add_firmware(closed_loop_target_test_${board} BOARD ${board} NO_SOFT_DOUBLE
+    SOURCES closed_loop_target_test.cpp)
 endforeach()
 include(ExternalProject)
 find_program(ADRC_HOST_CXX NAMES c++ g++ clang++ REQUIRED)
@@ -108,9 +113,51 @@ add_test(NAME closed_loop_${qemu_board}
           -DCHECKER=${host_tools_dir}/closed_loop_check -DSUMMARY=${closed_loop_summary}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/run_and_check.cmake)
 set_tests_properties(closed_loop_${qemu_board} PROPERTIES TIMEOUT 300 LABELS "target;${qemu_board}")
+
+# Gain scheduling (issue 18): the same loops switching every 500 ms between two
+# compile-time sets, published by main and applied by the tick's on_params
+# hook; the same checker in its gain_scheduling mode (y against the double
+# run with apply() at the same ticks, the switch ticks, no bump). About 4 s
+# under QEMU on the M4F: TIMEOUT 300 as the closed loop.
+set(gain_scheduling_summary ${CMAKE_CURRENT_BINARY_DIR}/gain_scheduling_${qemu_board}.md)
+adrc_add_firmware(gain_scheduling_target_test_${qemu_board} BOARD ${qemu_board} NO_SOFT_DOUBLE
+  SOURCES gain_scheduling_target_test.cpp)
+foreach(board IN LISTS build_only_boards)
+  adrc_add_firmware(gain_scheduling_target_test_${board} BOARD ${board} NO_SOFT_DOUBLE
+    SOURCES gain_scheduling_target_test.cpp)
+endforeach()
+add_test(NAME gain_scheduling_${qemu_board}
+  COMMAND ${CMAKE_COMMAND} -DQEMU=${ADRC_QEMU_SYSTEM} -DMACHINE=${closed_loop_machine}
+          "-DMACHINE_ARGS=${closed_loop_machine_args}"
+          -DELF=$<TARGET_FILE:gain_scheduling_target_test_${qemu_board}>
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/gain_scheduling_${qemu_board}.txt
+          -DCHECKER=${host_tools_dir}/closed_loop_check -DCHECKER_MODE=gain_scheduling
+          -DSUMMARY=${gain_scheduling_summary}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/run_and_check.cmake)
+set_tests_properties(gain_scheduling_${qemu_board} PROPERTIES TIMEOUT 300 LABELS "target;${qemu_board}")
 # build/<preset>/boards/demo.sh: what scripts/demo.sh runs for this build.
 configure_file(demo.sh.in ${CMAKE_BINARY_DIR}/boards/demo.sh @ONLY
   FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+
+# ---- The flash a compile-time design saves (docs/controllers.md) ---------------
+# design_flash_target_test.cpp twice: designed at run time (links the design's
+# double arithmetic) and from constexpr sets (NO_SOFT_DOUBLE); the ctest entry
+# runs both, requires the same command bits and prints DESIGN_FLASH with their
+# text + data sizes and the difference.
+adrc_add_firmware(design_flash_run_time_${qemu_board} BOARD ${qemu_board}
+  SOURCES design_flash_target_test.cpp)
+target_compile_definitions(design_flash_run_time_${qemu_board} PRIVATE ADRC_DESIGN_AT_RUN_TIME=1)
+adrc_add_firmware(design_flash_constexpr_${qemu_board} BOARD ${qemu_board} NO_SOFT_DOUBLE
+  SOURCES design_flash_target_test.cpp)
+target_compile_definitions(design_flash_constexpr_${qemu_board} PRIVATE ADRC_DESIGN_AT_RUN_TIME=0)
+add_test(NAME design_flash_${qemu_board}
+  COMMAND ${CMAKE_COMMAND} -DQEMU=${ADRC_QEMU_SYSTEM} -DMACHINE=${closed_loop_machine}
+          "-DMACHINE_ARGS=${closed_loop_machine_args}" -DSIZE=${ADRC_TARGET_SIZE} -DNM=${CMAKE_NM}
+          -DCORE=${ADRC_TARGET_CORE}
+          -DRUN_TIME_ELF=$<TARGET_FILE:design_flash_run_time_${qemu_board}>
+          -DCONSTEXPR_ELF=$<TARGET_FILE:design_flash_constexpr_${qemu_board}>
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/design_flash.cmake)
+set_tests_properties(design_flash_${qemu_board} PROPERTIES TIMEOUT 60 LABELS "target;${qemu_board}")
 
 # ---- Stack of every controller's step() (docs/reliability.md) -----------------
 # stack_usage_target_test wraps each step() in a noinline function. After the
