@@ -85,6 +85,15 @@ struct PidfRest {
   T kd = T(0);
 };
 
+/// Order 2's ramp_lag, ramp_slope and inv_ramp_slope in force (apply());
+/// nothing for order 1 (an empty base: no bytes).
+template <typename T, int Order>
+struct PidfRamp {};
+template <typename T>
+struct PidfRamp<T, 2> {
+  std::array<T, 3> ramp_{};
+};
+
 template <typename T>
 struct PidfBlock<T, 1> {
   T d = T(0);                  ///< yf - y(k): the filtered measurement as a deviation
@@ -128,6 +137,9 @@ struct PidfCoefficients {
   T kpb1 = T(0);     ///< kp (b - 1)
   T kp = T(0);
   T kd = T(0);       ///< order 2
+  T ramp_lag = T(0);       ///< order 2, apply(): R = (Ad[1][1] - 1) / Bd[1], the filter's lag on a ramp
+  T ramp_slope = T(0);     ///< order 2, apply(): K = Ad[0][1] - Bd[0] R (yf' = s h / K on a ramp)
+  T inv_ramp_slope = T(0); ///< order 2, apply(): 1 / K
   T kpr = T(0);      ///< exact reference path (order 1): kpr, kdr, kdr / Tf
   T kdr = T(0);
   T kdr_tf = T(0);
@@ -142,7 +154,8 @@ struct PidfCoefficients {
 /// Discrete PIDF. T is float or double; Order is 1 (PI, first-order filter)
 /// or 2 (PID, second-order filter). Same calling rules as Adrc.
 template <typename T, int Order>
-class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfBlock<T, Order>> {
+class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfBlock<T, Order>>,
+             private internal::PidfRamp<T, Order> {
   static_assert(Order == 1 || Order == 2, "PIDF order must be 1 or 2");
   using Base = internal::FloatController<Pidf<T, Order>, T, internal::PidfBlock<T, Order>>;
   friend Base;
@@ -251,6 +264,7 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
     const T r_last = last_reference();
     const T p_old = last_proportional() - derivative();
     const bool was_exact = exact_reference_;
+    if constexpr (Order == 2) carry_filter_over(set.coefficients);
     install(set.coefficients);
     this->install_output(set.coefficients.limits, set.coefficients.sample_period_s, exact_reference_);
     r_prev_ = r_last;
@@ -287,6 +301,9 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
       c.ad01 = b.ad01;
       c.ad11m1 = b.rest.ad11m1;
       c.kd = b.rest.kd;
+      c.ramp_lag = this->ramp_[0];
+      c.ramp_slope = this->ramp_[1];
+      c.inv_ramp_slope = this->ramp_[2];
     }
     c.kih = kih_of(b);
     c.kpb1 = kpb1_of(b);
@@ -435,7 +452,8 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
   static constexpr bool fits(const Coefficients& c) {
     using internal::finite_sample;
     bool ok = finite_sample(c.sample_period_s) && c.sample_period_s > T(0);
-    for (T v : {c.fb, c.bd0, c.bd1, c.ad01, c.ad11m1, c.kih, c.kpb1, c.kp, c.kd, c.kpr, c.kdr, c.kdr_tf}) {
+    for (T v : {c.fb, c.bd0, c.bd1, c.ad01, c.ad11m1, c.kih, c.kpb1, c.kp, c.kd, c.ramp_lag, c.ramp_slope,
+                c.inv_ramp_slope, c.kpr, c.kdr, c.kdr_tf}) {
       ok = ok && finite_sample(v);
     }
     return ok;
@@ -462,6 +480,11 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
       c.ad11m1 = static_cast<T>(f.ad[1][1] - 1.0);
       c.bd0 = static_cast<T>(f.bd[0]);
       c.bd1 = static_cast<T>(f.bd[1]);
+      const double lag = (f.ad[1][1] - 1.0) / f.bd[1];
+      const double slope = f.ad[0][1] - f.bd[0] * lag;
+      c.ramp_lag = static_cast<T>(lag);
+      c.ramp_slope = static_cast<T>(slope);
+      c.inv_ramp_slope = static_cast<T>(1.0 / slope);
     }
     return c;
   }
@@ -485,6 +508,7 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
       b.rest.kih = c.kih;
       b.rest.kd = c.kd;
     }
+    if constexpr (Order == 2) this->ramp_ = {c.ramp_lag, c.ramp_slope, c.inv_ramp_slope};
     kpr_ = c.kpr;
     kdr_ = c.kdr;
     kdr_tf_ = c.kdr_tf;
@@ -536,6 +560,34 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
   [[nodiscard]] constexpr T deviation() const {
     if constexpr (Order == 1) return fast_.blk.d;
     else return fast_.blk.d.value;
+  }
+
+  /// Order 2: the filter's lag carried over to the new filter. A ramp
+  /// y(k) = y0 + s h k holds the discrete filter at its fixed point
+  /// yf' = s h / K, yf - y = s h + R yf', with R = (Ad11 - 1) / Bd1 (about
+  /// -2 d Tf: the filter's lag) and K = Ad01 - Bd0 R (exact for the
+  /// discrete filter in deviation form). The slope is read from yf' with
+  /// the old filter's K, and yf', yf - y are moved to the new filter's fixed
+  /// point for it; what differs from a ramp (the transient) is kept.
+  /// Without it the new filter started from the old one's lag: after a
+  /// switch in a transient the order-2 PIDF's command moved by up to 0.16 per
+  /// tick for tens of ticks, eight times its motion before (the
+  /// gain-scheduling target test); with it 0.007, as before the switch, and
+  /// on a ramp a re-tuned controller moves as one that ran the new design
+  /// all along (`PidfRetune.*`, 1e-10 in double). Nothing changes in steady
+  /// state (yf' = 0) or for the same filter. The set carries R, K and 1 / K
+  /// (computed in double by design()), so apply() multiplies only. Q15Pidf
+  /// does the same in its formats.
+  constexpr void carry_filter_over(const Coefficients& c) {
+    auto& b = fast_.blk;
+    const auto& ramp = this->ramp_;  // the filter in force
+    if (ramp[1] == T(0) || c.inv_ramp_slope == T(0)) return;  // not configured yet
+    if (ramp[0] == c.ramp_lag && ramp[1] == c.ramp_slope) return;  // the same filter: exactly nothing to do
+    const T dyf_new = b.dyf * ramp[1] * c.inv_ramp_slope;  // s h = yf' K_old
+    const T shift = c.ramp_lag * dyf_new - ramp[0] * b.dyf;
+    b.d = internal::compensated_add(b.d, shift);
+    b.dyf = dyf_new;
+    b.e_prev -= shift;  // r - yf: the last reference stays e(k) + yf(k) (last_reference())
   }
 
   /// The integrator's sum, compensated.

@@ -92,6 +92,13 @@ constexpr bool coefficient_in_format(const Coefficient& c) {
   return c.mantissa >= -32767 && c.shift <= 62;
 }
 
+/// A wide coefficient in its format, below 2^15 in magnitude (shift >= 16,
+/// or zero): so that each product is below 2^46 for a state-format input and
+/// 2^62 for a 64-bit input below 2^47, and the sums cannot overflow int64.
+constexpr bool coefficient_in_format(const WideCoefficient& c) {
+  return c.mantissa == 0 || (c.shift >= 16 && c.shift <= 62);
+}
+
 /// Limits a controller can use: u_min < u_max inside the command format's
 /// full scale [-1, 1), a non-negative step.
 constexpr bool limits_in_format(const Q15Limits& l, int frac_bits) {
@@ -120,7 +127,9 @@ template <int Order>
 constexpr Status check_coefficients(const Q15PidfCoefficients<Order>& c) {
   const bool ok = coefficient_in_format(c.fb) && coefficient_in_format(c.a01) && coefficient_in_format(c.a11m1) &&
                   coefficient_in_format(c.b1) && coefficient_in_format(c.kih) && coefficient_in_format(c.kpb) &&
-                  coefficient_in_format(c.kp) && coefficient_in_format(c.kv) && coefficient_in_format(c.track);
+                  coefficient_in_format(c.kp) && coefficient_in_format(c.kv) && coefficient_in_format(c.track) &&
+                  coefficient_in_format(c.lag) && coefficient_in_format(c.slope) &&
+                  coefficient_in_format(c.inv_slope);
   if (!ok) return Status::kQ15CoefficientOverflow;
   if (c.command_exp > 13) return Status::kQ15StateOverflow;
   return limits_in_format(c.limits, kStateFracBits - c.command_exp) ? Status::kOk : Status::kInvalidLimits;
@@ -713,7 +722,11 @@ class Q15Pidf {
   [[nodiscard]] constexpr Coefficients coefficients() const {
     Coefficients c;
     k_.unpack(c, kSlots);
-    if constexpr (Order == 2) c.sigma_exp = sigma_exp_;
+    if constexpr (Order == 2) {
+      c.sigma_exp = sigma_exp_;
+      c.slope = wide_[0];
+      c.inv_slope = wide_[1];
+    }
     c.command_exp = command_exp_;
     c.anti_windup = anti_windup_;
     c.track = track_;
@@ -744,11 +757,11 @@ class Q15Pidf {
     return applied_command();
   }
 
-  // Slots of k_: the four gains of order 1, then the four order 2 adds.
-  static constexpr std::size_t kFb = 0, kKih = 1, kKpb = 2, kKp = 3, kA01 = 4, kA11m1 = 5, kB1 = 6, kKv = 7;
-  static constexpr std::array<Coefficient Coefficients::*, 8> kSlots{
+  // Slots of k_: the four gains of order 1, then the five order 2 adds.
+  static constexpr std::size_t kFb = 0, kKih = 1, kKpb = 2, kKp = 3, kA01 = 4, kA11m1 = 5, kB1 = 6, kKv = 7, kLag = 8;
+  static constexpr std::array<Coefficient Coefficients::*, 9> kSlots{
       &Coefficients::fb, &Coefficients::kih, &Coefficients::kpb, &Coefficients::kp,
-      &Coefficients::a01, &Coefficients::a11m1, &Coefficients::b1, &Coefficients::kv};
+      &Coefficients::a01, &Coefficients::a11m1, &Coefficients::b1, &Coefficients::kv, &Coefficients::lag};
 
   /// apply()'s work: the new coefficients and `limits` (in the set's
   /// command format), bumpless (see apply()).
@@ -756,18 +769,30 @@ class Q15Pidf {
     const std::int64_t before = proportional(r_last_);
     // A new command_exp changes the command format: carry the command terms over.
     const int d = command_exp_ - c.command_exp;
-    if constexpr (Order == 2) {  // v = yf'/(Y sigma): carried over to the new sigma
-      f_[1] = internal::rescale_state(f_[1], sigma_exp_ - c.sigma_exp, saturated_);
+    std::int64_t lag_old = 0;  // R_old yf' in the state format (the old sigma)
+    if constexpr (Order == 2) {  // v = yf'/(Y sigma): to the new filter's slope and sigma
+      lag_old = mul_exact(k_[kLag], f_[1]);
+      f_[1] = carried_derivative(f_[1], wide_[0], c.inv_slope, sigma_exp_ - c.sigma_exp);
     }
     const Q15Limits kept = limits;  // `limits` may be limits_ itself
     load(c);
     limits_ = kept;
+    if constexpr (Order == 2) {
+      // The filter's lag carried over, as Pidf::carry_filter_over(): on a
+      // ramp yf - y = s h + R yf'; yf moves by R_new yf' - R_old yf' (lag =
+      // R sigma, v = yf' / (Y sigma) in each filter's own scale).
+      f_[0] = internal::saturate_report(static_cast<std::int64_t>(f_[0]) + mul_exact(k_[kLag], f_[1]) - lag_old,
+                                        saturated_);
+    }
     u_applied_ = internal::saturate_report(rescale(u_applied_, d), saturated_);
     integral_ = saturate_integral(rescale(integral_, d) + rescale(before, d) - proportional(r_last_), saturated_);
   }
   constexpr void load(const Coefficients& c) {
     k_.pack(c, kSlots);
-    if constexpr (Order == 2) sigma_exp_ = c.sigma_exp;
+    if constexpr (Order == 2) {
+      sigma_exp_ = c.sigma_exp;
+      wide_ = {c.slope, c.inv_slope};
+    }
     command_exp_ = c.command_exp;
     anti_windup_ = c.anti_windup;
     track_ = c.track;
@@ -786,6 +811,19 @@ class Q15Pidf {
     }
   }
   [[gnu::cold, gnu::noinline]] constexpr void filter_wide(std::int64_t e, bool& sat) { filter(e, sat); }
+  /// v = yf' / (Y sigma) carried over to a new filter (apply()): on a ramp
+  /// v K sigma = s h (Q15PidfCoefficients::slope, inv_slope), so the new
+  /// filter's v is (v slope_old) inv_slope_new: two exact products
+  /// (mul_exact(), rounded to nearest, ties up; |v slope| < 2^46),
+  /// saturated (reported). Where a set has no slope (a set made by hand, or
+  /// one a wide coefficient cannot hold) v is only moved to the new sigma
+  /// (d_sigma = sigma_exp_old - sigma_exp_new).
+  constexpr std::int32_t carried_derivative(std::int32_t v, WideCoefficient slope_old, WideCoefficient inv_slope_new,
+                                            int d_sigma) {
+    if (slope_old.mantissa == 0 || inv_slope_new.mantissa == 0) return internal::rescale_state(v, d_sigma, saturated_);
+    return internal::saturate_report(mul_exact(inv_slope_new, mul_exact(slope_old, v)), saturated_);
+  }
+
   /// v (command format with e fractional bits) to e + d fractional bits,
   /// exact for d >= 0, rounded to nearest (ties up) for d < 0; 64 bits.
   static constexpr std::int64_t rescale(std::int64_t v, int d) {
@@ -807,7 +845,8 @@ class Q15Pidf {
   std::int64_t integral_ = 0;  // command format, |I| <= 2^kIntegralBits
   std::int64_t e_prev_ = 0;  // r - yf of the last tick (trapezoid): |r - yf| < 3 2^30, 64 bits
   std::int32_t u_applied_ = 0;  // limited command, command format
-  internal::PackedCoefficients<Order == 1 ? 4U : 8U> k_{};
+  internal::PackedCoefficients<Order == 1 ? 4U : 9U> k_{};
+  std::array<WideCoefficient, Order == 2 ? 2 : 0> wide_{};  // slope, inv_slope (order 2: apply())
   Q15Limits limits_{};
   std::int16_t r_last_ = 0;
   std::uint8_t command_exp_ = 0;

@@ -255,6 +255,9 @@ struct Q15PidfCoefficients {
   Coefficient kpb{};    ///< kp b Y / (U 2^command_exp)
   Coefficient kp{};     ///< kp Y / (U 2^command_exp)
   Coefficient kv{};     ///< kd sigma Y / (U 2^command_exp) (order 2)
+  Coefficient lag{};    ///< R sigma, R = (Ad[1][1] - 1) / Bd[1]: the filter's ramp lag (order 2; apply())
+  WideCoefficient slope{};      ///< K sigma, K = Ad[0][1] - Bd[0] R: yf' = s h / K on a ramp (order 2; apply(); 0: none)
+  WideCoefficient inv_slope{};  ///< 1 / (K sigma) (order 2; apply(); 0: none)
   std::uint8_t sigma_exp = 0;
   std::uint8_t command_exp = 0;  ///< 0 .. 13
   AntiWindup anti_windup = AntiWindup::kTracking;
@@ -338,6 +341,15 @@ constexpr Q15Design<Q15PidfCoefficients<Order>> design_q15_pidf_with(const PidfG
     c.a01 = internal::checked_coefficient(f.ad[0][1] * sigma, st);
     c.a11m1 = internal::checked_coefficient(f.ad[1][1] - 1.0, st);
     c.b1 = internal::checked_coefficient(f.bd[1] / sigma, st);
+    const double lag = (f.ad[1][1] - 1.0) / f.bd[1];
+    c.lag = internal::checked_coefficient(lag * sigma, st);
+    // For apply() only: left 0 (apply() then keeps yf' as it is) where a
+    // wide coefficient cannot hold them, rather than refusing the design.
+    const double slope = (f.ad[0][1] - f.bd[0] * lag) * sigma;
+    if (slope > pow2(-30) && slope < 32768.0 && 1.0 / slope < 32768.0) {
+      c.slope = make_wide_coefficient(slope);
+      c.inv_slope = make_wide_coefficient(1.0 / slope);
+    }
     c.kv = internal::checked_coefficient(gains.kd * sigma * yu * cs, st);
   }
   // Last check (the ADRC-design overload below relies on it): the floor.

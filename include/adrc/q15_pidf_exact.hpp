@@ -95,13 +95,6 @@ template <int Order>
 
 namespace internal {
 
-/// A wide coefficient in its format, below 2^15 in magnitude (shift >= 16,
-/// or zero): so that each product is below 2^46 for a state-format input and
-/// 2^62 for the 64-bit feed v, and the filter's sums cannot overflow int64.
-constexpr bool coefficient_in_format(const WideCoefficient& c) {
-  return c.mantissa == 0 || (c.shift >= 16 && c.shift <= 62);
-}
-
 /// What a Q15PidfExact can run without undefined behaviour (the rules of
 /// check_coefficients() in adrc/q15_controllers.hpp, with the wide filter
 /// coefficients).

@@ -216,6 +216,8 @@ namespace scale {
 /// c / 2 and c * 2 with the mantissa kept (exact).
 adrc::Coefficient halved(adrc::Coefficient c) { return {c.mantissa, static_cast<std::uint8_t>(c.shift + 1)}; }
 adrc::Coefficient doubled(adrc::Coefficient c) { return {c.mantissa, static_cast<std::uint8_t>(c.shift - 1)}; }
+adrc::WideCoefficient halved_wide(adrc::WideCoefficient c) { return {c.mantissa, static_cast<std::uint8_t>(c.shift + 1)}; }
+adrc::WideCoefficient doubled_wide(adrc::WideCoefficient c) { return {c.mantissa, static_cast<std::uint8_t>(c.shift - 1)}; }
 
 /// Runs two copies of a controller through a step, re-tunes one of them
 /// mid-transient to `retuned` and returns the largest difference of their
@@ -268,6 +270,9 @@ TEST(Q15Retune, DerivativeStateFollowsANewScalePidf) {
   c.a01 = halved(c.a01);  // Ad[0][1] sigma
   c.b1 = doubled(c.b1);   // Bd[1] / sigma
   c.kv = halved(c.kv);    // kd sigma Y / U
+  c.lag = halved(c.lag);  // R sigma
+  c.slope = halved_wide(c.slope);  // K sigma
+  c.inv_slope = doubled_wide(c.inv_slope);
   const int worst = largest_difference_after_retune<adrc::Q15Pidf<2>>(d, e);
   std::printf("PIDF 2, sigma halved by retune: max |du| = %d LSB of u\n", worst);
   EXPECT_LE(worst, 2);

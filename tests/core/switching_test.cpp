@@ -170,6 +170,59 @@ TYPED_TEST(Switching, RetuningInATransientKeepsTheCommandAtTheSwitch) {
   EXPECT_GE(checked, TypeParam::lsb() != 0.0 ? 30 : 60);
 }
 
+// The order-2 PIDF's filter lag is carried over by a re-tune: on a ramp of
+// y, a controller re-tuned from design A to B moves its command, tick for
+// tick afterwards, as a controller that ran B all along (their filters then
+// hold the same state: the ramp's fixed point of B's filter; the commands
+// differ by a constant, the integrators'). Before, the re-tuned filter
+// started from A's lag and its command moved up to 8 times faster than
+// B's for tens of ticks (the gain-scheduling target test). Float 1e-5,
+// double 1e-10 of the largest command per tick; Q15 3 LSB.
+template <typename W>
+class PidfRetune : public ::testing::Test {};
+using OrderTwoPidfs = ::testing::Types<adrc::test::Floating<adrc::Pidf<float, 2>>, adrc::test::Floating<adrc::Pidf<double, 2>>,
+                                       adrc::test::Fixed<adrc::Q15Pidf<2>>>;
+TYPED_TEST_SUITE(PidfRetune, OrderTwoPidfs, adrc::test::TypeIndexNames);
+
+TYPED_TEST(PidfRetune, OnARampTheReTunedFilterMovesAsTheNewOne) {
+  std::mt19937_64 rng(5100);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  int checked = 0;
+  for (int i = 0; i < 30; ++i) {
+    Case k = draw(rng, 2);
+    k.u_ff = 0.0;
+    TypeParam retuned;
+    TypeParam fresh;
+    Case fresh_case = k;
+    fresh_case.design = k.retuned;
+    if (retuned.configure(k) != Status::kOk || fresh.configure(fresh_case) != Status::kOk) continue;
+    const double tf_ticks = k.design.settling_time_s / k.h;  // long enough for both filters to reach the ramp
+    const int ramp_ticks = static_cast<int>(std::min(4.0 * tf_ticks, 20000.0));
+    const double slope_per_tick = (0.5 + u01(rng)) / ramp_ticks;  // y from 0 to about 1
+    const double r = 2.0;
+    double y = 0.0, last_a = 0.0, last_b = 0.0, largest = 0.0;
+    for (int t = 0; t < ramp_ticks; ++t, y += slope_per_tick) {
+      last_a = retuned.step(r, y, 0.0);
+      last_b = fresh.step(r, y, 0.0);
+    }
+    if (retuned.retune(k) != Status::kOk) continue;  // a Q15 design refused
+    double worst = 0.0;
+    for (int t = 0; t < 50; ++t, y += slope_per_tick) {
+      const double a = retuned.step(r, y, 0.0);
+      const double b = fresh.step(r, y, 0.0);
+      largest = std::max({largest, std::fabs(a), std::fabs(b)});
+      worst = std::max(worst, std::fabs((a - last_a) - (b - last_b)));
+      last_a = a;
+      last_b = b;
+    }
+    const double tol = TypeParam::lsb() > 0.0 ? 3.0 * TypeParam::lsb()
+                       : (std::is_same_v<decltype(retuned.c.applied_command()), float> ? 1e-5 : 1e-10) * std::max(largest, 1.0);
+    EXPECT_LE(worst, tol) << "case " << i << ": the re-tuned command moves unlike the new controller's";
+    ++checked;
+  }
+  EXPECT_GE(checked, 15);
+}
+
 // The contract's first rule: the command lies inside the limits from the
 // start (limits that exclude 0), before the first tick and at it.
 TYPED_TEST(Switching, TheCommandIsInsideTheLimitsFromTheStart) {

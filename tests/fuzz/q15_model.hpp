@@ -286,12 +286,19 @@ struct Pidf {
     const i128 before = proportional(r_last);
     const int d = c.command_exp - k.command_exp;  // fractional bits gained
     const auto rescale = [d](i128 x) { return d >= 0 ? x * pow2(d) : round_div(x, -d); };
-    if (Order == 2) {  // v = yf'/(Y sigma) to the new sigma
-      const int ds = c.sigma_exp - k.sigma_exp;
-      v = ds >= 0 ? store32(static_cast<i128>(v) * pow2(ds > 62 ? 62 : ds), saturated)
-                  : (ds < -62 ? 0 : static_cast<i64>(round_div(v, -ds)));
+    i128 lag_old = 0;  // the filter's ramp lag R yf' (docs/fixed-point.md), old sigma
+    if (Order == 2) {  // v = yf'/(Y sigma) to the new filter's slope (and sigma)
+      lag_old = prod(c.lag, v);
+      if (c.slope.mantissa != 0 && k.inv_slope.mantissa != 0) {
+        v = store32(prod(k.inv_slope, prod(c.slope, v)), saturated);
+      } else {
+        const int ds = c.sigma_exp - k.sigma_exp;
+        v = ds >= 0 ? store32(static_cast<i128>(v) * pow2(ds > 62 ? 62 : ds), saturated)
+                    : (ds < -62 ? 0 : static_cast<i64>(round_div(v, -ds)));
+      }
     }
     c = k;
+    if (Order == 2) yf = store32(static_cast<i128>(yf) + prod(c.lag, v) - lag_old, saturated);  // the new filter's lag
     ua = store32(rescale(ua), saturated);
     integral = store_wide(rescale(integral) + rescale(before) - proportional(r_last), kIntegralBits, saturated);
   }
