@@ -39,8 +39,8 @@ struct OrderScenario {
 /// Order 1: Tset 1 s, g 10, b0 1; the largest command is 4.5 (PIDF, tick 0).
 /// Order 2: Tset 5 s, g 10, b0 1; the largest command is 1.65 (PIDF).
 inline constexpr std::array<OrderScenario, 2> kScenarios{{
-    {AdrcDesign{1, 1.0, 10.0, 1.0}, 2000, Q15Scaling{2.0, 8.0}, 6.0},
-    {AdrcDesign{2, 5.0, 10.0, 1.0}, 15000, Q15Scaling{2.0, 4.0}, 3.0},
+    {AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, 2000, Q15Scaling{adrc::YFullScale{2.0}, adrc::UFullScale{8.0}}, 6.0},
+    {AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, 15000, Q15Scaling{adrc::YFullScale{2.0}, adrc::UFullScale{4.0}}, 3.0},
 }};
 
 template <int Order>
@@ -97,7 +97,7 @@ struct Design;
 template <typename T, int N>
 struct Design<Adrc<T, N>> {
   static constexpr auto of(const AdrcDesign& d, double h, double u_limit, const Q15Scaling&) {
-    return Adrc<T, N>::design(d, h, OutputLimits<T>{static_cast<T>(-u_limit), static_cast<T>(u_limit)});
+    return Adrc<T, N>::design(d, adrc::Seconds{h}, OutputLimits<T>{static_cast<T>(-u_limit), static_cast<T>(u_limit)});
   }
 };
 
@@ -106,21 +106,21 @@ struct Design<Pidf<T, N>> {
   static constexpr auto of(const AdrcDesign& d, double h, double u_limit, const Q15Scaling&) {
     PidfOptions<T> options;
     options.limits = OutputLimits<T>{static_cast<T>(-u_limit), static_cast<T>(u_limit)};
-    return Pidf<T, N>::design(d, h, options);
+    return Pidf<T, N>::design(d, adrc::Seconds{h}, options);
   }
 };
 
 template <int N>
 struct Design<Q15Adrc<N>> {
   static constexpr auto of(const AdrcDesign& d, double h, double u_limit, const Q15Scaling& scaling) {
-    return Q15Adrc<N>::design(d, h, scaling, OutputLimits<double>{-u_limit, u_limit});
+    return Q15Adrc<N>::design(d, adrc::Seconds{h}, scaling, OutputLimits<double>{-u_limit, u_limit});
   }
 };
 
 template <int N>
 struct Design<Q15Pidf<N>> {
   static constexpr auto of(const AdrcDesign& d, double h, double u_limit, const Q15Scaling& scaling) {
-    return Q15Pidf<N>::design(d, h, scaling, OutputLimits<double>{-u_limit, u_limit});
+    return Q15Pidf<N>::design(d, adrc::Seconds{h}, scaling, OutputLimits<double>{-u_limit, u_limit});
   }
 };
 

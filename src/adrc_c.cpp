@@ -157,9 +157,9 @@ bool load_set(const SetStorage* in, adrc::Designed<Coefficients>& set) {
 
 adrc_status to_c(adrc::Status s) { return static_cast<adrc_status>(s); }
 
-adrc::AdrcDesign to_cpp(const adrc_design& d) { return {d.order, d.settling_time_s, d.observer_factor, d.b0}; }
+adrc::AdrcDesign to_cpp(const adrc_design& d) { return {d.order, adrc::Seconds{d.settling_time_s}, adrc::ObserverFactor{d.observer_factor}, adrc::InputGain{d.b0}}; }
 adrc::PidfGains to_cpp(const adrc_pidf_gains& g) { return {g.kp, g.ki, g.kd, g.tf_s, g.d, g.b}; }
-adrc::Q15Scaling to_cpp(const adrc_q15_scaling& s) { return {s.y_full_scale, s.u_full_scale}; }
+adrc::Q15Scaling to_cpp(const adrc_q15_scaling& s) { return {adrc::YFullScale{s.y_full_scale}, adrc::UFullScale{s.u_full_scale}}; }
 adrc::AntiWindup to_cpp(adrc_anti_windup a) {
   switch (a) {
     case ADRC_ANTI_WINDUP_TRACKING: return adrc::AntiWindup::kTracking;
@@ -170,18 +170,20 @@ adrc::AntiWindup to_cpp(adrc_anti_windup a) {
 }
 adrc::OutputLimits<float> to_cpp(const adrc_limits_f* l) {
   if (l == nullptr) return {};
-  return {l->u_min, l->u_max, l->rate_per_s};
+  adrc::OutputLimits<float> limits{l->u_min, l->u_max};
+  limits.rate_per_s = l->rate_per_s;  // in float: PerSecond's double would cost soft-double code here
+  return limits;
 }
 adrc::OutputLimits<double> to_cpp(const adrc_limits_d* l) {
   if (l == nullptr) return {};
-  return {l->u_min, l->u_max, l->rate_per_s};
+  return {l->u_min, l->u_max, adrc::PerSecond{l->rate_per_s}};
 }
 adrc::PidfOptions<float> to_cpp(const adrc_pidf_options_f* o) {
   adrc::PidfOptions<float> options;
   if (o != nullptr) {
     options.limits = to_cpp(&o->limits);
     options.anti_windup = to_cpp(o->anti_windup);
-    options.tracking_time_s = o->tracking_time_s;
+    options.tracking_time_s = adrc::Seconds{o->tracking_time_s};
   }
   return options;
 }
@@ -262,10 +264,10 @@ adrc_pidf_options_f adrc_pidf_options_default(void) {
 #define ADRC_C_FLOAT_ADRC(X, T)                                                                              \
   ADRC_C_FLOAT(X, T)                                                                                         \
   adrc_status X##_design(X##_set* set, const adrc_design* design, double sample_period_s, const adrc_limits_f* limits) {   \
-    return store_set(set, T::design(to_cpp(*design), sample_period_s, to_cpp(limits)));                                   \
+    return store_set(set, T::design(to_cpp(*design), adrc::Seconds{sample_period_s}, to_cpp(limits)));                                   \
   }                                                                                                          \
   adrc_status X##_init(X* ctrl, const adrc_design* design, double sample_period_s, const adrc_limits_f* limits) {             \
-    return init_with<T>(ctrl, T::design(to_cpp(*design), sample_period_s, to_cpp(limits)));                                  \
+    return init_with<T>(ctrl, T::design(to_cpp(*design), adrc::Seconds{sample_period_s}, to_cpp(limits)));                                  \
   }
 ADRC_C_FLOAT_ADRC(adrc_adrc1f, adrc::Adrc1f)
 ADRC_C_FLOAT_ADRC(adrc_adrc2f, adrc::Adrc2f)
@@ -274,17 +276,17 @@ ADRC_C_FLOAT_ADRC(adrc_adrc2f, adrc::Adrc2f)
 #define ADRC_C_FLOAT_PIDF(X, T)                                                                                   \
   ADRC_C_FLOAT(X, T)                                                                                              \
   adrc_status X##_design(X##_set* set, const adrc_design* design, double sample_period_s, const adrc_pidf_options_f* options) { \
-    return store_set(set, T::design(to_cpp(*design), sample_period_s, to_cpp(options)));                                       \
+    return store_set(set, T::design(to_cpp(*design), adrc::Seconds{sample_period_s}, to_cpp(options)));                                       \
   }                                                                                                               \
   adrc_status X##_design_gains(X##_set* set, const adrc_pidf_gains* gains, double sample_period_s,                              \
                                const adrc_pidf_options_f* options) {                                              \
-    return store_set(set, T::design(to_cpp(*gains), sample_period_s, to_cpp(options)));                                        \
+    return store_set(set, T::design(to_cpp(*gains), adrc::Seconds{sample_period_s}, to_cpp(options)));                                        \
   }                                                                                                               \
   adrc_status X##_init(X* ctrl, const adrc_design* design, double sample_period_s, const adrc_pidf_options_f* options) {           \
-    return init_with<T>(ctrl, T::design(to_cpp(*design), sample_period_s, to_cpp(options)));                                      \
+    return init_with<T>(ctrl, T::design(to_cpp(*design), adrc::Seconds{sample_period_s}, to_cpp(options)));                                      \
   }                                                                                                               \
   adrc_status X##_init_gains(X* ctrl, const adrc_pidf_gains* gains, double sample_period_s, const adrc_pidf_options_f* options) {  \
-    return init_with<T>(ctrl, T::design(to_cpp(*gains), sample_period_s, to_cpp(options)));                                       \
+    return init_with<T>(ctrl, T::design(to_cpp(*gains), adrc::Seconds{sample_period_s}, to_cpp(options)));                                       \
   }
 ADRC_C_FLOAT_PIDF(adrc_pidf1f, adrc::Pidf1f)
 ADRC_C_FLOAT_PIDF(adrc_pidf2f, adrc::Pidf2f)
@@ -294,11 +296,11 @@ ADRC_C_FLOAT_PIDF(adrc_pidf2f, adrc::Pidf2f)
   ADRC_C_Q15(X, T)                                                                                   \
   adrc_status X##_design(X##_set* set, const adrc_design* design, double sample_period_s,                          \
                          const adrc_q15_scaling* scaling, const adrc_limits_d* limits) {             \
-    return store_set(set, T::design(to_cpp(*design), sample_period_s, to_cpp(*scaling), to_cpp(limits)));         \
+    return store_set(set, T::design(to_cpp(*design), adrc::Seconds{sample_period_s}, to_cpp(*scaling), to_cpp(limits)));         \
   }                                                                                                  \
   adrc_status X##_init(X* ctrl, const adrc_design* design, double sample_period_s, const adrc_q15_scaling* scaling,  \
                        const adrc_limits_d* limits) {                                                \
-    return init_with<T>(ctrl, T::design(to_cpp(*design), sample_period_s, to_cpp(*scaling), to_cpp(limits)));        \
+    return init_with<T>(ctrl, T::design(to_cpp(*design), adrc::Seconds{sample_period_s}, to_cpp(*scaling), to_cpp(limits)));        \
   }
 ADRC_C_Q15_ADRC(adrc_q15adrc1, adrc::Q15Adrc<1>)
 ADRC_C_Q15_ADRC(adrc_q15adrc2, adrc::Q15Adrc<2>)
@@ -308,19 +310,19 @@ ADRC_C_Q15_ADRC(adrc_q15adrc2, adrc::Q15Adrc<2>)
   ADRC_C_Q15(X, T)                                                                                                \
   adrc_status X##_design(X##_set* set, const adrc_design* design, double sample_period_s, const adrc_q15_scaling* scaling,     \
                          const adrc_limits_d* limits, adrc_anti_windup anti_windup) {                                      \
-    return store_set(set, T::design(to_cpp(*design), sample_period_s, to_cpp(*scaling), to_cpp(limits), to_cpp(anti_windup)));          \
+    return store_set(set, T::design(to_cpp(*design), adrc::Seconds{sample_period_s}, to_cpp(*scaling), to_cpp(limits), to_cpp(anti_windup)));          \
   }                                                                                                               \
   adrc_status X##_design_gains(X##_set* set, const adrc_pidf_gains* gains, double sample_period_s,                              \
                                const adrc_q15_scaling* scaling, const adrc_limits_d* limits, adrc_anti_windup anti_windup) { \
-    return store_set(set, T::design(to_cpp(*gains), sample_period_s, to_cpp(*scaling), to_cpp(limits), to_cpp(anti_windup)));           \
+    return store_set(set, T::design(to_cpp(*gains), adrc::Seconds{sample_period_s}, to_cpp(*scaling), to_cpp(limits), to_cpp(anti_windup)));           \
   }                                                                                                               \
   adrc_status X##_init(X* ctrl, const adrc_design* design, double sample_period_s, const adrc_q15_scaling* scaling,               \
                        const adrc_limits_d* limits, adrc_anti_windup anti_windup) {                                        \
-    return init_with<T>(ctrl, T::design(to_cpp(*design), sample_period_s, to_cpp(*scaling), to_cpp(limits), to_cpp(anti_windup)));         \
+    return init_with<T>(ctrl, T::design(to_cpp(*design), adrc::Seconds{sample_period_s}, to_cpp(*scaling), to_cpp(limits), to_cpp(anti_windup)));         \
   }                                                                                                               \
   adrc_status X##_init_gains(X* ctrl, const adrc_pidf_gains* gains, double sample_period_s, const adrc_q15_scaling* scaling,      \
                              const adrc_limits_d* limits, adrc_anti_windup anti_windup) {                                  \
-    return init_with<T>(ctrl, T::design(to_cpp(*gains), sample_period_s, to_cpp(*scaling), to_cpp(limits), to_cpp(anti_windup)));          \
+    return init_with<T>(ctrl, T::design(to_cpp(*gains), adrc::Seconds{sample_period_s}, to_cpp(*scaling), to_cpp(limits), to_cpp(anti_windup)));          \
   }
 ADRC_C_Q15_PIDF(adrc_q15pidf1, adrc::Q15Pidf<1>)
 ADRC_C_Q15_PIDF(adrc_q15pidf2, adrc::Q15Pidf<2>)

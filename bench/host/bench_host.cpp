@@ -90,13 +90,13 @@ std::vector<SweepCase> sweep_cases() {
     if (e.design.order == 1) {
       adrc::Adrc1d a;
       adrc::Pidf1d p;
-      if (a.configure(e.design, h) != adrc::Status::kOk || p.configure(e.design, h) != adrc::Status::kOk) continue;
+      if (a.configure(e.design, adrc::Seconds{h}) != adrc::Status::kOk || p.configure(e.design, adrc::Seconds{h}) != adrc::Status::kOk) continue;
       s.adrc_scaling = scaling_of(a, s);
       s.pidf_scaling = scaling_of(p, s);
     } else {
       adrc::Adrc2d a;
       adrc::Pidf2d p;
-      if (a.configure(e.design, h) != adrc::Status::kOk || p.configure(e.design, h) != adrc::Status::kOk) continue;
+      if (a.configure(e.design, adrc::Seconds{h}) != adrc::Status::kOk || p.configure(e.design, adrc::Seconds{h}) != adrc::Status::kOk) continue;
       s.adrc_scaling = scaling_of(a, s);
       s.pidf_scaling = scaling_of(p, s);
     }
@@ -118,22 +118,22 @@ double run_case(const SweepCase& s, Arith arith) {
   if (arith == Arith::kDouble) {
     adrc::Adrc<double, N> a;
     adrc::Pidf<double, N> p;
-    if (a.configure(s.e.design, h) == adrc::Status::kOk) sum += simulate(a, s);
-    if (p.configure(s.e.design, h) == adrc::Status::kOk) sum += simulate(p, s);
+    if (a.configure(s.e.design, adrc::Seconds{h}) == adrc::Status::kOk) sum += simulate(a, s);
+    if (p.configure(s.e.design, adrc::Seconds{h}) == adrc::Status::kOk) sum += simulate(p, s);
   } else if (arith == Arith::kFloat) {
     adrc::Adrc<float, N> a;
     adrc::Pidf<float, N> p;
     adrc::test::FloatAdaptor<adrc::Adrc<float, N>> aa{&a};
     adrc::test::FloatAdaptor<adrc::Pidf<float, N>> pa{&p};
-    if (a.configure(s.e.design, h) == adrc::Status::kOk) sum += simulate(aa, s);
-    if (p.configure(s.e.design, h) == adrc::Status::kOk) sum += simulate(pa, s);
+    if (a.configure(s.e.design, adrc::Seconds{h}) == adrc::Status::kOk) sum += simulate(aa, s);
+    if (p.configure(s.e.design, adrc::Seconds{h}) == adrc::Status::kOk) sum += simulate(pa, s);
   } else {
     adrc::Q15Adrc<N> a;
     adrc::Q15Pidf<N> p;
     adrc::test::Q15Adaptor<adrc::Q15Adrc<N>> aa{&a, s.adrc_scaling};
     adrc::test::Q15Adaptor<adrc::Q15Pidf<N>> pa{&p, s.pidf_scaling};
-    if (a.configure(adrc::design_q15_adrc<N>(s.e.design, h, s.adrc_scaling)) == adrc::Status::kOk) sum += simulate(aa, s);
-    if (p.configure(adrc::design_q15_pidf<N>(s.e.design, h, s.pidf_scaling)) == adrc::Status::kOk) sum += simulate(pa, s);
+    if (a.configure(adrc::design_q15_adrc<N>(s.e.design, adrc::Seconds{h}, s.adrc_scaling)) == adrc::Status::kOk) sum += simulate(aa, s);
+    if (p.configure(adrc::design_q15_pidf<N>(s.e.design, adrc::Seconds{h}, s.pidf_scaling)) == adrc::Status::kOk) sum += simulate(pa, s);
   }
   return sum;
 }

@@ -20,7 +20,9 @@ constexpr unsigned kPwmPin = 15;
 constexpr std::uint16_t kPwmWrap = 4095;
 // Order 1, settling time 0.5 s, g = 10, b0 = 5 (y in volts per second per
 // unit of duty); h = 1 ms; y full scale 3.3 V, u full scale 1 (duty), u in [0, 1].
-constexpr auto kSet = adrc::Q15Adrc<1>::design({1, 0.5, 10.0, 5.0}, 0.001, {3.3, 1.0}, {0.0, 1.0});
+using namespace adrc::literals;
+constexpr auto kSet = adrc::Q15Adrc<1>::design({1, 0.5_s, adrc::ObserverFactor{10}, adrc::InputGain{5}}, 1_ms,
+                                               {adrc::YFullScale{3.3}, adrc::UFullScale{1}}, {0.0, 1.0});
 static_assert(kSet.status == adrc::Status::kOk, "the design is refused");
 
 adrc::Q15Adrc<1> controller;

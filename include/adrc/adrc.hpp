@@ -22,6 +22,7 @@
 #include "adrc/mode.hpp"
 #include "adrc/status.hpp"
 #include "adrc/tuning.hpp"
+#include "adrc/units.hpp"
 
 namespace adrc {
 
@@ -137,17 +138,18 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T, internal::AdrcB
   /// Designs the coefficient set for sample period h and the limits, in
   /// double (constexpr: a set computed at compile time costs no double code
   /// in the firmware). Status as configure() would return it.
-  [[nodiscard]] static constexpr Designed<Coefficients> design(const AdrcDesign& design, double sample_period_s,
+  [[nodiscard]] static constexpr Designed<Coefficients> design(const AdrcDesign& design, Seconds sample_period,
                                                                const OutputLimits<T>& limits = {}) {
+    const double h = sample_period.value();
     Designed<Coefficients> out;
-    out.status = validate_for_order(design, sample_period_s, Order);  // the design first, then the limits
+    out.status = validate_for_order(design, sample_period, Order);  // the design first, then the limits
     if (out.status != Status::kOk) return out;
-    out.coefficients = coefficients_for(design, sample_period_s);
+    out.coefficients = coefficients_for(design, h);
     if (!fits(out.coefficients, design)) {
       out.status = Status::kCoefficientOverflow;
       return out;
     }
-    const Designed<TickLimits<T>> lim = design_tick_limits(limits, sample_period_s);
+    const Designed<TickLimits<T>> lim = design_tick_limits(limits, h);
     out.status = lim.status;
     out.coefficients.limits = lim.coefficients;
     return out;
@@ -155,9 +157,9 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T, internal::AdrcB
 
   /// Validates and applies a design for sample period h; resets the state.
   /// On an error nothing changes. design() + configure(set).
-  [[nodiscard]] constexpr Status configure(const AdrcDesign& design, double sample_period_s,
+  [[nodiscard]] constexpr Status configure(const AdrcDesign& design, Seconds sample_period,
                                            const OutputLimits<T>& limits = {}) {
-    return configure(Adrc::design(design, sample_period_s, limits));
+    return configure(Adrc::design(design, sample_period, limits));
   }
 
   /// Installs a coefficient set and resets the state (start-up: a set
@@ -195,8 +197,8 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T, internal::AdrcB
   /// Changes the design at run time, bumpless as apply(); the limits and the
   /// mode are kept. design() with the limits in force + apply(). On an error
   /// nothing changes.
-  [[nodiscard]] constexpr Status retune(const AdrcDesign& design, double sample_period_s) {
-    return apply(Adrc::design(design, sample_period_s, this->limits()));
+  [[nodiscard]] constexpr Status retune(const AdrcDesign& design, Seconds sample_period) {
+    return apply(Adrc::design(design, sample_period, this->limits()));
   }
 
   /// The coefficient set in force (apply() of it changes nothing).

@@ -8,13 +8,23 @@
 
 #include "adrc/internal/constexpr_math.hpp"
 #include "adrc/status.hpp"
+#include "adrc/units.hpp"
 
 namespace adrc {
 
 /// Limits on the command a controller applies. Infinite values switch a limit
-/// off; the defaults impose none.
+/// off; the defaults impose none. Built as `{}` (none), `{lo, hi}` (bounds
+/// only) or `{lo, hi, PerSecond{r}}`: the rate is named, so that a bare
+/// number (a per-tick step, say) does not compile in its place.
 template <typename T>
 struct OutputLimits {
+  /// No limits.
+  constexpr OutputLimits() = default;
+  /// Magnitude bounds lo < hi, units of u; no rate limit.
+  constexpr OutputLimits(T lo, T hi) : u_min(lo), u_max(hi) {}
+  /// Magnitude bounds and a rate limit in units of u per second (rounded once to T).
+  constexpr OutputLimits(T lo, T hi, PerSecond rate) : u_min(lo), u_max(hi), rate_per_s(static_cast<T>(rate.value())) {}
+
   T u_min = -std::numeric_limits<T>::infinity();       ///< lowest command, units of u
   T u_max = std::numeric_limits<T>::infinity();        ///< highest command, > u_min
   T rate_per_s = std::numeric_limits<T>::infinity();   ///< largest |du/dt|, units of u per second, > 0

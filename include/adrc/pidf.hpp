@@ -21,6 +21,7 @@
 #include "adrc/mode.hpp"
 #include "adrc/status.hpp"
 #include "adrc/tuning.hpp"
+#include "adrc/units.hpp"
 
 namespace adrc {
 
@@ -35,10 +36,11 @@ template <typename T>
 struct PidfOptions {
   OutputLimits<T> limits{};
   AntiWindup anti_windup = AntiWindup::kTracking;
-  /// kTracking's time Tt, seconds, >= h; 0: the default, adrc_tracking_time_s()
+  /// kTracking's time Tt, >= h; 0 s: the default, adrc_tracking_time_s()
   /// from an ADRC design (the PIDF then saturates like the ADRC),
-  /// default_tracking_time_s() from raw gains.
-  double tracking_time_s = 0.0;
+  /// default_tracking_time_s() from raw gains. A Seconds, as every duration
+  /// of a configuration: `options.tracking_time_s = 50_ms`.
+  Seconds tracking_time_s{};
   ReferencePath reference_path = ReferencePath::kSetpointWeight;
   ReferencePathGains reference_gains{};  ///< used with ReferencePath::kExact
 };
@@ -158,20 +160,20 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
 
   /// Designs the coefficient set from raw gains for sample period h, in
   /// double (constexpr). Status as configure() would return it.
-  [[nodiscard]] static constexpr Designed<Coefficients> design(const PidfGains& gains, double sample_period_s,
+  [[nodiscard]] static constexpr Designed<Coefficients> design(const PidfGains& gains, Seconds sample_period,
                                                                const PidfOptions<T>& options = {}) {
-    return design_with(gains, sample_period_s, options, default_tracking_time_s(gains, Order));
+    return design_with(gains, sample_period.value(), options, default_tracking_time_s(gains, Order));
   }
 
   /// The same from an ADRC design through the paper's equivalence formulas
   /// (and, on the exact reference path, its reference gains).
-  [[nodiscard]] static constexpr Designed<Coefficients> design(const AdrcDesign& design, double sample_period_s,
+  [[nodiscard]] static constexpr Designed<Coefficients> design(const AdrcDesign& design, Seconds sample_period,
                                                                PidfOptions<T> options = {}) {
     Designed<Coefficients> out;
-    out.status = validate_for_order(design, sample_period_s, Order, Family::kPidf);  // its own bound (docs/theory.md)
+    out.status = validate_for_order(design, sample_period, Order, Family::kPidf);  // its own bound (docs/theory.md)
     if (out.status != Status::kOk) return out;
     if (options.reference_path == ReferencePath::kExact) options.reference_gains = exact_reference_path(design);
-    return design_with(pidf_equivalent(design), sample_period_s, options, adrc_tracking_time_s(design));
+    return design_with(pidf_equivalent(design), sample_period.value(), options, adrc_tracking_time_s(design));
   }
 
  private:
@@ -194,7 +196,7 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
     }
     // The default is never shorter than h (at wo h > 2 the ADRC's own would
     // be); an infinite one (a design far outside any practical range) tracks nothing.
-    const double user_tt = options.tracking_time_s;
+    const double user_tt = options.tracking_time_s.value();
     if (status == Status::kOk &&
         !(internal::is_finite(user_tt) && user_tt >= 0.0 && (user_tt == 0.0 || user_tt >= sample_period_s))) {
       status = Status::kInvalidTrackingTime;
@@ -204,7 +206,7 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
     if (status != Status::kOk) return out;
     out.coefficients = coefficients_for(gains, sample_period_s, options);
     out.coefficients.track = tt == 0.0 ? T(1) : (internal::is_finite(tt) ? static_cast<T>(sample_period_s / tt) : T(0));
-    out.coefficients.tracking_time_s = static_cast<T>(options.tracking_time_s);
+    out.coefficients.tracking_time_s = static_cast<T>(user_tt);
     out.coefficients.limits = lim.coefficients;
     if (!fits(out.coefficients)) out.status = Status::kCoefficientOverflow;
     return out;
@@ -213,15 +215,15 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
 
  public:
   /// From raw gains: design() + configure(set). On an error nothing changes.
-  [[nodiscard]] constexpr Status configure(const PidfGains& gains, double sample_period_s,
+  [[nodiscard]] constexpr Status configure(const PidfGains& gains, Seconds sample_period,
                                            const PidfOptions<T>& options = {}) {
-    return configure(Pidf::design(gains, sample_period_s, options));
+    return configure(Pidf::design(gains, sample_period, options));
   }
 
   /// From an ADRC design through the paper's equivalence formulas.
-  [[nodiscard]] constexpr Status configure(const AdrcDesign& design, double sample_period_s,
+  [[nodiscard]] constexpr Status configure(const AdrcDesign& design, Seconds sample_period,
                                            const PidfOptions<T>& options = {}) {
-    return configure(Pidf::design(design, sample_period_s, options));
+    return configure(Pidf::design(design, sample_period, options));
   }
 
   /// Installs a coefficient set and resets the state (start-up: a set
@@ -264,15 +266,15 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
   /// needs the reference gains that belong to the new gains: it is refused
   /// with kReferenceGainsRequired (re-tune it from its AdrcDesign).
   /// On an error nothing changes.
-  [[nodiscard]] constexpr Status retune(const PidfGains& gains, double sample_period_s) {
+  [[nodiscard]] constexpr Status retune(const PidfGains& gains, Seconds sample_period) {
     if (exact_reference_) return Status::kReferenceGainsRequired;
-    return apply(Pidf::design(gains, sample_period_s, options_in_force()));
+    return apply(Pidf::design(gains, sample_period, options_in_force()));
   }
 
   /// New design at run time, through the paper's equivalence formulas (and,
   /// on the exact reference path, its reference gains); bumpless as apply().
-  [[nodiscard]] constexpr Status retune(const AdrcDesign& design, double sample_period_s) {
-    return apply(Pidf::design(design, sample_period_s, options_in_force()));
+  [[nodiscard]] constexpr Status retune(const AdrcDesign& design, Seconds sample_period) {
+    return apply(Pidf::design(design, sample_period, options_in_force()));
   }
 
   /// The coefficient set in force (apply() of it changes nothing).
@@ -309,7 +311,7 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
     PidfOptions<T> options;
     options.limits = this->limits();
     options.anti_windup = anti_windup_;
-    options.tracking_time_s = static_cast<double>(tracking_time_s_);
+    options.tracking_time_s = Seconds{static_cast<double>(tracking_time_s_)};
     options.reference_path = exact_reference_ ? ReferencePath::kExact : ReferencePath::kSetpointWeight;
     return options;
   }

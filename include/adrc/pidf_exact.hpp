@@ -25,6 +25,7 @@
 #include "adrc/mode.hpp"
 #include "adrc/status.hpp"
 #include "adrc/tuning.hpp"
+#include "adrc/units.hpp"
 
 namespace adrc {
 
@@ -250,14 +251,16 @@ class PidfExact : public internal::FloatController<PidfExact<T, Order>, T> {
   /// Designs the coefficient set for sample period h and the limits, in
   /// double (constexpr). Status as configure() would return it.
   /// anti_windup: kTracking (the default) tracks like the ADRC, with its
-  /// own time unless tracking_time_s (>= h) sets another; kClamping and
+  /// own time unless tracking_time (>= h) sets another; kClamping and
   /// kNone feed the unlimited command back instead (docs/controllers.md).
-  [[nodiscard]] static constexpr Designed<Coefficients> design(const AdrcDesign& design, double sample_period_s,
+  [[nodiscard]] static constexpr Designed<Coefficients> design(const AdrcDesign& design, Seconds sample_period,
                                                                const OutputLimits<T>& limits = {},
                                                                AntiWindup anti_windup = AntiWindup::kTracking,
-                                                               double tracking_time_s = 0.0) {
+                                                               Seconds tracking_time = Seconds{0.0}) {
+    const double sample_period_s = sample_period.value();
+    const double tracking_time_s = tracking_time.value();
     Designed<Coefficients> out;
-    out.status = validate_for_order(design, sample_period_s, Order);
+    out.status = validate_for_order(design, sample_period, Order);
     if (out.status != Status::kOk) return out;
     const Designed<TickLimits<T>> lim = design_tick_limits(limits, sample_period_s);
     out.status = lim.status;
@@ -301,11 +304,11 @@ class PidfExact : public internal::FloatController<PidfExact<T, Order>, T> {
   }
 
   /// design() + configure(set). On an error nothing changes.
-  [[nodiscard]] constexpr Status configure(const AdrcDesign& design, double sample_period_s,
+  [[nodiscard]] constexpr Status configure(const AdrcDesign& design, Seconds sample_period,
                                            const OutputLimits<T>& limits = {},
                                            AntiWindup anti_windup = AntiWindup::kTracking,
-                                           double tracking_time_s = 0.0) {
-    return configure(PidfExact::design(design, sample_period_s, limits, anti_windup, tracking_time_s));
+                                           Seconds tracking_time = Seconds{0.0}) {
+    return configure(PidfExact::design(design, sample_period, limits, anti_windup, tracking_time));
   }
 
   /// Installs a coefficient set and resets the state. On an error (the set's
@@ -346,9 +349,9 @@ class PidfExact : public internal::FloatController<PidfExact<T, Order>, T> {
 
   /// Changes the design at run time, bumpless as apply(); the limits and the
   /// mode are kept. On an error nothing changes.
-  [[nodiscard]] constexpr Status retune(const AdrcDesign& design, double sample_period_s) {
-    return apply(PidfExact::design(design, sample_period_s, this->limits(), c_.anti_windup,
-                                   static_cast<double>(c_.tracking_time_s)));
+  [[nodiscard]] constexpr Status retune(const AdrcDesign& design, Seconds sample_period) {
+    return apply(PidfExact::design(design, sample_period, this->limits(), c_.anti_windup,
+                                   Seconds{static_cast<double>(c_.tracking_time_s)}));
   }
 
   /// The coefficient set in force.

@@ -31,6 +31,7 @@
 #include "adrc/mode.hpp"
 #include "adrc/q15_design.hpp"
 #include "adrc/status.hpp"
+#include "adrc/units.hpp"
 
 namespace adrc {
 
@@ -226,10 +227,10 @@ class Q15Adrc {
   using Coefficients = Q15AdrcCoefficients<Order>;
 
   /// design_q15_adrc() for this order (constexpr), as the float controllers' design().
-  [[nodiscard]] static constexpr Q15Design<Coefficients> design(const AdrcDesign& design, double sample_period_s,
+  [[nodiscard]] static constexpr Q15Design<Coefficients> design(const AdrcDesign& design, Seconds sample_period,
                                                                 const Q15Scaling& scaling,
                                                                 const OutputLimits<double>& limits = {}) {
-    return design_q15_adrc<Order>(design, sample_period_s, scaling, limits);
+    return design_q15_adrc<Order>(design, sample_period, scaling, limits);
   }
 
   /// Takes a design from design_q15_adrc(); a failed design is refused with
@@ -513,17 +514,17 @@ class Q15Pidf {
   using Coefficients = Q15PidfCoefficients<Order>;
 
   /// design_q15_pidf() for this order (constexpr), from an ADRC design or raw gains.
-  [[nodiscard]] static constexpr Q15Design<Coefficients> design(const AdrcDesign& design, double sample_period_s,
+  [[nodiscard]] static constexpr Q15Design<Coefficients> design(const AdrcDesign& design, Seconds sample_period,
                                                                 const Q15Scaling& scaling,
                                                                 const OutputLimits<double>& limits = {},
                                                                 AntiWindup anti_windup = AntiWindup::kTracking) {
-    return design_q15_pidf<Order>(design, sample_period_s, scaling, limits, anti_windup);
+    return design_q15_pidf<Order>(design, sample_period, scaling, limits, anti_windup);
   }
-  [[nodiscard]] static constexpr Q15Design<Coefficients> design(const PidfGains& gains, double sample_period_s,
+  [[nodiscard]] static constexpr Q15Design<Coefficients> design(const PidfGains& gains, Seconds sample_period,
                                                                 const Q15Scaling& scaling,
                                                                 const OutputLimits<double>& limits = {},
                                                                 AntiWindup anti_windup = AntiWindup::kTracking) {
-    return design_q15_pidf<Order>(gains, sample_period_s, scaling, limits, anti_windup);
+    return design_q15_pidf<Order>(gains, sample_period, scaling, limits, anti_windup);
   }
 
   [[nodiscard]] constexpr Status configure(const Q15Design<Coefficients>& design) {

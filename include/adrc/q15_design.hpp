@@ -19,13 +19,21 @@
 #include "adrc/pidf.hpp"
 #include "adrc/status.hpp"
 #include "adrc/tuning.hpp"
+#include "adrc/units.hpp"
 
 namespace adrc {
 
 /// Full-scale ranges: Q15 value 1.0 means this many engineering units.
+/// Built from named quantities, `Q15Scaling{YFullScale{2.0}, UFullScale{12.0}}`,
+/// so that Y and U cannot be swapped (brace-initialisation from bare doubles
+/// does not compile); the fields stay plain doubles for the code that reads them.
 struct Q15Scaling {
-  double y_full_scale = 1.0;  ///< measurement and reference, > 0
-  double u_full_scale = 1.0;  ///< command, > 0
+  /// Both full scales 1.
+  constexpr Q15Scaling() = default;
+  constexpr Q15Scaling(YFullScale y, UFullScale u) : y_full_scale(y.value()), u_full_scale(u.value()) {}
+
+  double y_full_scale = 1.0;  ///< measurement and reference, units of y, > 0
+  double u_full_scale = 1.0;  ///< command, units of u, > 0
 };
 
 [[nodiscard]] constexpr Status validate(const Q15Scaling& s) {
@@ -160,10 +168,11 @@ using Q15Design = Designed<Coefficients>;
 /// coefficients or state ranges the formats cannot hold (docs/fixed-point.md).
 template <int Order>
 [[nodiscard]] constexpr Q15Design<Q15AdrcCoefficients<Order>> design_q15_adrc(
-    const AdrcDesign& design, double sample_period_s, const Q15Scaling& scaling,
+    const AdrcDesign& design, Seconds sample_period, const Q15Scaling& scaling,
     const OutputLimits<double>& limits = {}) {
+  const double sample_period_s = sample_period.value();
   Q15Design<Q15AdrcCoefficients<Order>> out;
-  Status st = validate_for_order(design, sample_period_s, Order);
+  Status st = validate_for_order(design, sample_period, Order);
   if (st == Status::kOk) st = validate(scaling);
   if (st == Status::kOk) {
     st = internal::make_q15_limits(limits, scaling.u_full_scale, sample_period_s, kStateFracBits,
@@ -250,14 +259,14 @@ constexpr Q15Design<Q15PidfCoefficients<Order>> design_q15_pidf_with(const PidfG
                                                                      double default_tt);
 }  // namespace internal
 
-/// tracking_time_s: kTracking's Tt (>= h), 0 for the default of PidfOptions.
+/// tracking_time: kTracking's Tt (>= h), 0 s for the default of PidfOptions.
 template <int Order>
 [[nodiscard]] constexpr Q15Design<Q15PidfCoefficients<Order>> design_q15_pidf(
-    const PidfGains& gains, double sample_period_s, const Q15Scaling& scaling,
+    const PidfGains& gains, Seconds sample_period, const Q15Scaling& scaling,
     const OutputLimits<double>& limits = {}, AntiWindup anti_windup = AntiWindup::kTracking,
-    double tracking_time_s = 0.0) {
-  return internal::design_q15_pidf_with<Order>(gains, sample_period_s, scaling, limits, anti_windup, tracking_time_s,
-                                               default_tracking_time_s(gains, Order));
+    Seconds tracking_time = Seconds{0.0}) {
+  return internal::design_q15_pidf_with<Order>(gains, sample_period.value(), scaling, limits, anti_windup,
+                                               tracking_time.value(), default_tracking_time_s(gains, Order));
 }
 
 namespace internal {
@@ -327,10 +336,11 @@ constexpr Q15Design<Q15PidfCoefficients<Order>> design_q15_pidf_with(const PidfG
 /// From an ADRC design through the paper's PIDF equivalent.
 template <int Order>
 [[nodiscard]] constexpr Q15Design<Q15PidfCoefficients<Order>> design_q15_pidf(
-    const AdrcDesign& design, double sample_period_s, const Q15Scaling& scaling,
+    const AdrcDesign& design, Seconds sample_period, const Q15Scaling& scaling,
     const OutputLimits<double>& limits = {}, AntiWindup anti_windup = AntiWindup::kTracking,
-    double tracking_time_s = 0.0) {
-  Status st = validate_for_order(design, sample_period_s, Order, Family::kPidf);  // the PIDF's own bound
+    Seconds tracking_time = Seconds{0.0}) {
+  const double sample_period_s = sample_period.value();
+  Status st = validate_for_order(design, sample_period, Order, Family::kPidf);  // the PIDF's own bound
   if (st != Status::kOk) {
     Q15Design<Q15PidfCoefficients<Order>> out;
     out.status = st;
@@ -338,7 +348,7 @@ template <int Order>
   }
   // kTracking by default with the ADRC's own tracking time (as the float Pidf).
   auto out = internal::design_q15_pidf_with<Order>(pidf_equivalent(design), sample_period_s, scaling, limits,
-                                                   anti_windup, tracking_time_s, adrc_tracking_time_s(design));
+                                                   anti_windup, tracking_time.value(), adrc_tracking_time_s(design));
   // An ADRC design's floor is its wo h (h / Tf stands in for it with raw gains
   // only); the floor is the raw function's last check, the coefficients are made.
   if (out.status == Status::kOk || out.status == Status::kQ15SampleRateTooHigh) {

@@ -19,6 +19,7 @@
 #include "adrc/pidf_exact.hpp"
 #include "adrc/q15_controllers.hpp"
 #include "adrc/q15_design.hpp"
+#include "adrc/units.hpp"
 
 namespace adrc {
 
@@ -44,13 +45,13 @@ struct Q15PidfExactCoefficients {
 /// Designs the Q15 exact discrete PID of an ADRC design (docs/fixed-point.md).
 template <int Order>
 [[nodiscard]] constexpr Q15Design<Q15PidfExactCoefficients<Order>> design_q15_pidf_exact(
-    const AdrcDesign& design, double sample_period_s, const Q15Scaling& scaling,
+    const AdrcDesign& design, Seconds sample_period, const Q15Scaling& scaling,
     const OutputLimits<double>& limits = {}) {
   Q15Design<Q15PidfExactCoefficients<Order>> out;
-  Status st = validate_for_order(design, sample_period_s, Order);
+  Status st = validate_for_order(design, sample_period, Order);
   if (st == Status::kOk) st = validate(scaling);
   if (st != Status::kOk) { out.status = st; return out; }
-  const double h = sample_period_s;
+  const double h = sample_period.value();
   const double yu = scaling.y_full_scale / scaling.u_full_scale;
   const ExactDiscretePid<Order> e = exact_discrete_pid<Order>(design, h);
   auto& c = out.coefficients;

@@ -21,6 +21,7 @@
 
 #include "adrc/internal/constexpr_math.hpp"
 #include "adrc/status.hpp"
+#include "adrc/units.hpp"
 
 namespace adrc {
 
@@ -86,7 +87,7 @@ constexpr bool TickLoopConfig::valid() const { return validate(*this) == Status:
 }
 
 /// Checks that the tick runs at the controllers' sample period: the period
-/// period_counts / counter_hz, in seconds, equals sample_period_s (the h the
+/// period_counts / counter_hz, in seconds, equals sample_period (the h the
 /// controllers were configured with) within the relative tolerance
 /// |period - h| <= relative_tolerance * h. The mistake it catches: the
 /// design says 1 ms, the timer runs at 2 ms (or a tick rate that does not
@@ -94,15 +95,16 @@ constexpr bool TickLoopConfig::valid() const { return validate(*this) == Status:
 ///
 /// Returns, in this order: validate(config)'s refusal;
 /// kInvalidCounterFrequency for counter_hz 0; kInvalidSamplePeriod for a
-/// sample_period_s that is not finite and > 0; kTickPeriodMismatch when the
+/// sample_period that is not finite and > 0; kTickPeriodMismatch when the
 /// periods differ by more than the tolerance (always for a negative or NaN
 /// tolerance); otherwise kOk. The default, 1e-6 (1 ns in 1 ms), accepts the
 /// rounding of h in double and refuses a period rounded to whole counts by
 /// more than that. Any context; constexpr, so a constexpr configuration can
 /// be checked with static_assert.
 [[nodiscard]] constexpr Status check_sample_period(const TickLoopConfig& config, std::uint32_t counter_hz,
-                                                   double sample_period_s,
+                                                   Seconds sample_period,
                                                    double relative_tolerance = 1e-6) {
+  const double sample_period_s = sample_period.value();
   const Status status = validate(config);
   if (status != Status::kOk) return status;
   if (counter_hz == 0u) return Status::kInvalidCounterFrequency;

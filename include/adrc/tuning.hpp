@@ -14,13 +14,25 @@
 
 #include "adrc/internal/constexpr_math.hpp"
 #include "adrc/status.hpp"
+#include "adrc/units.hpp"
 
 namespace adrc {
 
 /// What the user chooses: the three numbers of bandwidth tuning and the order.
+/// Built from named quantities, so that two of them cannot be swapped:
+///   AdrcDesign{1, 1.0_s, ObserverFactor{10}, InputGain{1}}
+/// (brace-initialisation from bare doubles does not compile). The fields
+/// stay plain doubles, in SI units, for the code that reads them.
 struct AdrcDesign {
+  /// The defaults: order 1, settling time 1 s, g = 10, b0 = 1.
+  constexpr AdrcDesign() = default;
+  /// Order n (1 or 2), the desired 2 % settling time, the observer factor g
+  /// and the input gain b0 (ranges below; validate() checks them).
+  constexpr AdrcDesign(int n, Seconds settling_time, ObserverFactor g, InputGain input_gain)
+      : order(n), settling_time_s(settling_time.value()), observer_factor(g.value()), b0(input_gain.value()) {}
+
   int order = 1;                 ///< 1 or 2: order of the integrator-chain model
-  double settling_time_s = 1.0;  ///< desired 2 % settling time of the closed loop, > 0
+  double settling_time_s = 1.0;  ///< desired 2 % settling time of the closed loop, s, > 0
   double observer_factor = 10.0; ///< g: observer poles g times faster than the loop, > 0
   double b0 = 1.0;               ///< input gain of the model y^(n) = f + b0 u, non-zero
 };
@@ -166,8 +178,9 @@ inline constexpr double kBoundWcH[2][2][2][kBoundNodes] = {
 /// computation latency: h finite and > 0, and h <= max_sample_period_s(),
 /// so that the loop on the model plant keeps a gain margin >= 2 and a phase
 /// margin >= 30 deg (docs/theory.md, section 5). Else kSamplePeriodTooLarge.
-[[nodiscard]] constexpr Status validate(const AdrcDesign& design, double sample_period_s, Family family,
+[[nodiscard]] constexpr Status validate(const AdrcDesign& design, Seconds sample_period, Family family,
                                         Latency latency = Latency::kNone) {
+  const double sample_period_s = sample_period.value();
   const Status status = validate(design);
   if (status != Status::kOk) return status;
   if (!internal::is_finite(sample_period_s) || sample_period_s <= 0.0) {
@@ -178,24 +191,24 @@ inline constexpr double kBoundWcH[2][2][2][kBoundNodes] = {
 }
 
 /// The ADRC's (and PidfExact's) bound with a computation latency.
-[[nodiscard]] constexpr Status validate(const AdrcDesign& design, double sample_period_s, Latency latency) {
-  return validate(design, sample_period_s, Family::kAdrc, latency);
+[[nodiscard]] constexpr Status validate(const AdrcDesign& design, Seconds sample_period, Latency latency) {
+  return validate(design, sample_period, Family::kAdrc, latency);
 }
 
 /// The ADRC's (and PidfExact's) bound without latency: what Adrc and
 /// PidfExact's configure() check.
-[[nodiscard]] constexpr Status validate(const AdrcDesign& design, double sample_period_s) {
-  return validate(design, sample_period_s, Family::kAdrc, Latency::kNone);
+[[nodiscard]] constexpr Status validate(const AdrcDesign& design, Seconds sample_period) {
+  return validate(design, sample_period, Family::kAdrc, Latency::kNone);
 }
 
 /// validate(design, h, family, latency) for a controller of order
 /// `controller_order`: a design of the other supported order is
 /// kOrderMismatch (an unsupported order stays kInvalidOrder).
-[[nodiscard]] constexpr Status validate_for_order(const AdrcDesign& design, double sample_period_s,
+[[nodiscard]] constexpr Status validate_for_order(const AdrcDesign& design, Seconds sample_period,
                                                   int controller_order, Family family = Family::kAdrc,
                                                   Latency latency = Latency::kNone) {
   if ((design.order == 1 || design.order == 2) && design.order != controller_order) return Status::kOrderMismatch;
-  return validate(design, sample_period_s, family, latency);
+  return validate(design, sample_period, family, latency);
 }
 
 /// Bandwidth tuning: order 1 KP = wc = 4/Tset, L = [2 wo, wo^2];

@@ -52,7 +52,7 @@ std::vector<double> setpoint_weight_step(const adrc::AdrcDesign& d, double h, st
 }  // namespace
 
 int main() {
-  const adrc::AdrcDesign d{1, 1.0, 10.0, 1.0};
+  const adrc::AdrcDesign d{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
   const auto plant = adrc_sim::first_order_plant(1.0, 1.0);
   std::printf("| h / Tset | reference step: max abs(y_paper - y_exact) | load step: max abs(y_paper - y_exact) | max abs(y_adrc - y_exact), both | reference step, exact PI with set-point weight: max abs(y - y_exact) |\n");
   std::printf("|---|---|---|---|---|\n");
@@ -61,8 +61,8 @@ int main() {
     adrc::Pidf1d paper;
     adrc::PidfExact1<double> exact;
     adrc::Adrc1d adrc;
-    if (paper.configure(d, h) != adrc::Status::kOk || exact.configure(d, h) != adrc::Status::kOk ||
-        adrc.configure(d, h) != adrc::Status::kOk) {
+    if (paper.configure(d, adrc::Seconds{h}) != adrc::Status::kOk || exact.configure(d, adrc::Seconds{h}) != adrc::Status::kOk ||
+        adrc.configure(d, adrc::Seconds{h}) != adrc::Status::kOk) {
       return 1;
     }
     const auto tp = adrc_sim::simulate_discrete(paper, plant, h, ticks, 1.0);
@@ -71,9 +71,9 @@ int main() {
     adrc::Pidf1d paper_l;
     adrc::PidfExact1<double> exact_l;
     adrc::Adrc1d adrc_l;
-    (void)paper_l.configure(d, h);
-    (void)exact_l.configure(d, h);
-    (void)adrc_l.configure(d, h);
+    (void)paper_l.configure(d, adrc::Seconds{h});
+    (void)exact_l.configure(d, adrc::Seconds{h});
+    (void)adrc_l.configure(d, adrc::Seconds{h});
     const auto lp = load_response(paper_l, h, ticks);
     const auto le = load_response(exact_l, h, ticks);
     const auto la = load_response(adrc_l, h, ticks);

@@ -54,8 +54,8 @@ struct Paper {
 };
 
 const Paper kPapers[] = {
-    {1, {1, 1.0, 10.0, 1.0}, 2.0, {0.1, 0.2, 0.5, 1, 2, 5, 10}, 2, 1e-2, 1e4},
-    {2, {2, 5.0, 10.0, 1.0}, 15.0, {0.1, 0.2, 0.5, 1, 2, 5}, 15, 1e-3, 1e3},
+    {1, {1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, 2.0, {0.1, 0.2, 0.5, 1, 2, 5, 10}, 2, 1e-2, 1e4},
+    {2, {2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, 15.0, {0.1, 0.2, 0.5, 1, 2, 5}, 15, 1e-3, 1e3},
 };
 
 /// A sweep: the text's plants (K/(T s + 1), K/(T^2 s^2 + 2 T s + 1)) or the
@@ -229,8 +229,8 @@ std::vector<std::vector<Complex>> measure_runtime(const Paper& p, const std::vec
                                                   double amplitude = 1.0) {
   adrc::Adrc<T, N> a;
   adrc::Pidf<T, N> pf;
-  if (a.configure(p.design, kSamplePeriod_s) != adrc::Status::kOk ||
-      pf.configure(p.design, kSamplePeriod_s) != adrc::Status::kOk) {
+  if (a.configure(p.design, adrc::Seconds{kSamplePeriod_s}) != adrc::Status::kOk ||
+      pf.configure(p.design, adrc::Seconds{kSamplePeriod_s}) != adrc::Status::kOk) {
     throw std::runtime_error("paper design rejected");
   }
   const T amp = static_cast<T>(amplitude);

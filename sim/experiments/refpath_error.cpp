@@ -46,15 +46,15 @@ int main() {
   std::printf("order     g   max| |Cr_pidf|/|Cr_adrc| - 1 |   at w*Tset   max|Cr_pidf - Cr_adrc|/|Cr_adrc|   (Tset 5, b0 4)\n");
   for (int order : {1, 2}) {
     for (double g : {0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 30.0}) {
-      const Worst w1 = measure({order, 1.0, g, 1.0});
-      const Worst w5 = measure({order, 5.0, g, 4.0});
+      const Worst w1 = measure({order, adrc::Seconds{1.0}, adrc::ObserverFactor{g}, adrc::InputGain{1.0}});
+      const Worst w5 = measure({order, adrc::Seconds{5.0}, adrc::ObserverFactor{g}, adrc::InputGain{4.0}});
       std::printf("%5d %5.1f   %28.4f   %9.3g   %33.4f   %14.4f\n", order, g, w1.magnitude, w1.w_tset_at_magnitude,
                   w1.complex_rel, w5.magnitude);
     }
   }
   // Two facts about the PIDF gains quoted next to the table: where the
   // set-point weight b crosses 1, and the range of the order-2 filter damping d.
-  const auto b_minus_1 = [](int order, double g) { return adrc::pidf_equivalent({order, 1.0, g, 1.0}).b - 1.0; };
+  const auto b_minus_1 = [](int order, double g) { return adrc::pidf_equivalent({order, adrc::Seconds{1.0}, adrc::ObserverFactor{g}, adrc::InputGain{1.0}}).b - 1.0; };
   for (int order : {1, 2}) {
     double lo = 0.01;  // b > 1 here
     double hi = 100.0; // b < 1 here
@@ -67,14 +67,14 @@ int main() {
   double d_min = 10.0;
   double g_at_min = 0.0;
   for (double g : adrc_sim::logspace(1e-3, 1e3, 60001)) {
-    const double d = adrc::pidf_equivalent({2, 1.0, g, 1.0}).d;
+    const double d = adrc::pidf_equivalent({2, adrc::Seconds{1.0}, adrc::ObserverFactor{g}, adrc::InputGain{1.0}}).d;
     if (d < d_min) {
       d_min = d;
       g_at_min = g;
     }
   }
   std::printf("order 2 filter damping d: %.4f at g = 0.001, minimum %.4f at g = %.3f, %.4f at g = 0.5, %.4f at g = 30, %.4f at g = 1000\n",
-              adrc::pidf_equivalent({2, 1.0, 1e-3, 1.0}).d, d_min, g_at_min, adrc::pidf_equivalent({2, 1.0, 0.5, 1.0}).d,
-              adrc::pidf_equivalent({2, 1.0, 30.0, 1.0}).d, adrc::pidf_equivalent({2, 1.0, 1e3, 1.0}).d);
+              adrc::pidf_equivalent({2, adrc::Seconds{1.0}, adrc::ObserverFactor{1e-3}, adrc::InputGain{1.0}}).d, d_min, g_at_min, adrc::pidf_equivalent({2, adrc::Seconds{1.0}, adrc::ObserverFactor{0.5}, adrc::InputGain{1.0}}).d,
+              adrc::pidf_equivalent({2, adrc::Seconds{1.0}, adrc::ObserverFactor{30.0}, adrc::InputGain{1.0}}).d, adrc::pidf_equivalent({2, adrc::Seconds{1.0}, adrc::ObserverFactor{1e3}, adrc::InputGain{1.0}}).d);
   return 0;
 }

@@ -98,19 +98,19 @@ int main() {
   std::printf("   spectral radius reaches 1 at x = %.12f\n", x_unit);
 
   std::printf("\n2. Discrete ADRC closed with the ZOH integrator chain (b0 = 1, g = 10)\n");
-  print_loop("order 1", {1, 4.0, 10.0, 1.0}, 0.1);
-  print_loop("order 1", {1, 4.0, 10.0, 1.0}, 1.0);
-  print_loop("order 2", {2, 6.0, 10.0, 1.0}, 0.5);
-  print_loop("order 2", {2, 6.0, 10.0, 1.0}, 0.75);
-  print_loop("order 2", {2, 6.0, 3.0, 1.0}, 0.75);
+  print_loop("order 1", {1, adrc::Seconds{4.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, 0.1);
+  print_loop("order 1", {1, adrc::Seconds{4.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, 1.0);
+  print_loop("order 2", {2, adrc::Seconds{6.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, 0.5);
+  print_loop("order 2", {2, adrc::Seconds{6.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, 0.75);
+  print_loop("order 2", {2, adrc::Seconds{6.0}, adrc::ObserverFactor{3.0}, adrc::InputGain{1.0}}, 0.75);
 
   std::printf("\n3. Observer at wo h = 10\n");
   const double beta = std::exp(-10.0);
   std::printf("   beta = exp(-10) = %.4e\n", beta);
   std::printf("   error after n + 1 steps is of order beta; float epsilon = %.3e\n",
               static_cast<double>(std::numeric_limits<float>::epsilon()));
-  const adrc::DiscreteObserver o1 = adrc::discrete_observer({1, 4.0, 10.0, 1.0}, 1.0);
-  const adrc::DiscreteObserver o2 = adrc::discrete_observer({2, 6.0, 20.0, 1.0}, 0.5);
+  const adrc::DiscreteObserver o1 = adrc::discrete_observer({1, adrc::Seconds{4.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, 1.0);
+  const adrc::DiscreteObserver o2 = adrc::discrete_observer({2, adrc::Seconds{6.0}, adrc::ObserverFactor{20.0}, adrc::InputGain{1.0}}, 0.5);
   const double h1 = o1.sample_period_s;
   const double h2 = o2.sample_period_s;
   std::printf("   order 1: relative distance of L from deadbeat [1, 1/h]: %.3e, %.3e\n",

@@ -24,7 +24,7 @@ struct Check {
 
 Check margins_at(int order, double g, double x, bool pidf, int latency) {
   const double tset = 1.0;
-  const adrc::AdrcDesign d{order, tset, g, 1.0};
+  const adrc::AdrcDesign d{order, adrc::Seconds{tset}, adrc::ObserverFactor{g}, adrc::InputGain{1.0}};
   const double wc = (order == 1 ? 4.0 : 6.0) / tset;
   const double h = x / wc;
   const auto ctrl = pidf ? adrc_sim::pidf_discrete(d, h) : adrc_sim::adrc_discrete(d, h);

@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
     std::printf("| --- | --- | --- | --- | --- | --- | --- |\n");
     for (double g : gs) {
       adrc::tools::RunSpec s;
-      s.design = {order, tset, g, 1.0};
+      s.design = {order, adrc::Seconds{tset}, adrc::ObserverFactor{g}, adrc::InputGain{1.0}};
       s.sample_period_s = 1e-3;
       s.plant = adrc::tools::make_plant({order, 1.0, 1.0, 1.0});
       s.r = 1.0;

@@ -89,7 +89,7 @@ double on_grid(double x, double full_scale) { return adrc::Q15::from_double(x / 
 
 template <typename T>
 adrc::OutputLimits<T> limits_of(const adrc::OutputLimits<double>& l) {
-  return {static_cast<T>(l.u_min), static_cast<T>(l.u_max), static_cast<T>(l.rate_per_s)};
+  return {static_cast<T>(l.u_min), static_cast<T>(l.u_max), adrc::PerSecond{l.rate_per_s}};
 }
 
 /// The family's floating-point controller in T.
@@ -99,7 +99,7 @@ template <typename T, int N>
 struct Floating<MapFamily::kAdrc, T, N> {
   adrc::Adrc<T, N> c;
   adrc::Status configure(const adrc::AdrcDesign& d, double h, const adrc::OutputLimits<double>& l) {
-    return c.configure(d, h, limits_of<T>(l));
+    return c.configure(d, adrc::Seconds{h}, limits_of<T>(l));
   }
 };
 template <typename T, int N>
@@ -108,23 +108,23 @@ struct Floating<MapFamily::kPidf, T, N> {
   adrc::Status configure(const adrc::AdrcDesign& d, double h, const adrc::OutputLimits<double>& l) {
     adrc::PidfOptions<T> o;
     o.limits = limits_of<T>(l);
-    return c.configure(d, h, o);
+    return c.configure(d, adrc::Seconds{h}, o);
   }
 };
 template <typename T, int N>
 struct Floating<MapFamily::kPidfExact, T, N> {
   adrc::PidfExact<T, N> c;
   adrc::Status configure(const adrc::AdrcDesign& d, double h, const adrc::OutputLimits<double>& l) {
-    return c.configure(d, h, limits_of<T>(l));
+    return c.configure(d, adrc::Seconds{h}, limits_of<T>(l));
   }
 };
 
 /// The family's Q15 design for the scaling.
 template <MapFamily F, int N>
 auto q15_design(const adrc::AdrcDesign& d, double h, const adrc::Q15Scaling& s, const adrc::OutputLimits<double>& l) {
-  if constexpr (F == MapFamily::kAdrc) return adrc::design_q15_adrc<N>(d, h, s, l);
-  else if constexpr (F == MapFamily::kPidf) return adrc::design_q15_pidf<N>(d, h, s, l);
-  else return adrc::design_q15_pidf_exact<N>(d, h, s, l);
+  if constexpr (F == MapFamily::kAdrc) return adrc::design_q15_adrc<N>(d, adrc::Seconds{h}, s, l);
+  else if constexpr (F == MapFamily::kPidf) return adrc::design_q15_pidf<N>(d, adrc::Seconds{h}, s, l);
+  else return adrc::design_q15_pidf_exact<N>(d, adrc::Seconds{h}, s, l);
 }
 template <MapFamily F, int N>
 auto q15_controller() {
@@ -176,7 +176,7 @@ MapResult run_point(const MapPoint& p, MapResult m) {
   m.float_interface = max_abs_diff(run_floating<F, double, N>(p, m, lim, Rounding::kFloat).y, ref.y) /
                       std::fabs(kReference);
 
-  m.scaling = {2.0 * y_max, 2.0 * max_abs(ref.u)};
+  m.scaling = {adrc::YFullScale{2.0 * y_max}, adrc::UFullScale{2.0 * max_abs(ref.u)}};
   if (p.limited) m.scaling.u_full_scale = std::max(m.scaling.u_full_scale, lim.u_max);
   const auto design = q15_design<F, N>(m.design, m.sample_period_s, m.scaling, lim);
   m.q15_status = design.status;
@@ -243,12 +243,12 @@ std::vector<MapPoint> accuracy_grid(bool full) {
 
 MapResult map_point(const MapPoint& p, MapFamily family) {
   MapResult m;
-  m.design = p.order == 1 ? adrc::AdrcDesign{1, 1.0, p.g, p.b0_sign} : adrc::AdrcDesign{2, 5.0, p.g, p.b0_sign};
+  m.design = p.order == 1 ? adrc::AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{p.g}, adrc::InputGain{p.b0_sign}} : adrc::AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{p.g}, adrc::InputGain{p.b0_sign}};
   const double wo = adrc::adrc_gains(m.design).wo_rad_s;
   m.sample_period_s = p.wo_h / wo;
   const double duration_s = p.order == 1 ? 4.0 : 20.0;
   m.ticks = static_cast<std::size_t>(std::lround(duration_s / m.sample_period_s)) + 1;
-  m.design_status = adrc::validate(m.design, m.sample_period_s);
+  m.design_status = adrc::validate(m.design, adrc::Seconds{m.sample_period_s});
   if (m.design_status != adrc::Status::kOk) return m;
   return p.order == 1 ? run_family<1>(p, family, m) : run_family<2>(p, family, m);
 }

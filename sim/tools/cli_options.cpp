@@ -219,9 +219,9 @@ CommandLine::CommandLine()
 
 TuneArgs CommandLine::tune_args() const {
   TuneArgs a;
-  a.request.design = {order_, tsettle_, g_, b0_};
+  a.request.design = {order_, adrc::Seconds{tsettle_}, adrc::ObserverFactor{g_}, adrc::InputGain{b0_}};
   if (tune_->count("--h") != 0) a.request.sample_period_s = h_;
-  if (tune_->count("--y-scale") != 0) a.request.scaling = Q15Scaling{y_scale_, u_scale_};
+  if (tune_->count("--y-scale") != 0) a.request.scaling = Q15Scaling{adrc::YFullScale{y_scale_}, adrc::UFullScale{u_scale_}};
   if (tune_->count("--umin") != 0) a.request.limits.u_min = umin_;
   if (tune_->count("--umax") != 0) a.request.limits.u_max = umax_;
   a.json = json_;
@@ -233,7 +233,7 @@ TuneArgs CommandLine::tune_args() const {
 SimArgs CommandLine::sim_args() const {
   SimArgs a;
   RunSpec& s = a.spec;
-  s.design = {order_, tsettle_, g_, b0_};
+  s.design = {order_, adrc::Seconds{tsettle_}, adrc::ObserverFactor{g_}, adrc::InputGain{b0_}};
   s.sample_period_s = h_;
   if (plant_order_ == 1 && sim_->count("--D") != 0) {
     throw UsageError("--D", "the damping applies to --plant-order 2 only; allowed: no --D with --plant-order 1");
@@ -287,7 +287,7 @@ SimArgs CommandLine::sim_args() const {
 CheckArgs CommandLine::check_args() const {
   CheckArgs a;
   CheckRequest& r = a.request;
-  r.design = {order_, tsettle_, g_, b0_};
+  r.design = {order_, adrc::Seconds{tsettle_}, adrc::ObserverFactor{g_}, adrc::InputGain{b0_}};
   r.sample_period_s = h_;
   if (plant_order_ == 1 && check_->count("--D") != 0) {
     throw UsageError("--D", "the damping applies to --plant-order 2 only; allowed: no --D with --plant-order 1");

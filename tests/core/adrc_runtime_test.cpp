@@ -31,7 +31,7 @@ class AdrcRuntime : public ::testing::Test {
   using Ctrl = adrc::Adrc<Real, kOrder>;
   static constexpr double kH = 0.001;
   static AdrcDesign design() {
-    return kOrder == 1 ? AdrcDesign{1, 1.0, 10.0, 1.0} : AdrcDesign{2, 5.0, 10.0, 1.0};
+    return kOrder == 1 ? AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}} : AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
   }
   static adrc::test::Plant plant() { return {kOrder, 1.0, 1.0, 1.0, kH}; }
   /// Runs the closed loop for n ticks at reference r; returns the last command.
@@ -53,22 +53,22 @@ TYPED_TEST(AdrcRuntime, RejectsInvalidConfigurationAndKeepsTheOldOne) {
   using T = typename TestFixture::Real;
 
   typename TestFixture::Ctrl c;
-  ASSERT_EQ(c.configure(TestFixture::design(), TestFixture::kH), Status::kOk);
+  ASSERT_EQ(c.configure(TestFixture::design(), adrc::Seconds{TestFixture::kH}), Status::kOk);
   auto p = TestFixture::plant();
   TestFixture::run(c, p, T(1), 100);
   const auto state = c.state();
   AdrcDesign wrong_order = TestFixture::design();
   wrong_order.order = 3 - TestFixture::kOrder;
-  EXPECT_EQ(c.configure(wrong_order, TestFixture::kH), Status::kOrderMismatch);
-  EXPECT_EQ(c.configure(TestFixture::design(), 1.0), Status::kSamplePeriodTooLarge);
-  EXPECT_EQ(c.configure(TestFixture::design(), TestFixture::kH, OutputLimits<T>{T(1), T(1)}),
+  EXPECT_EQ(c.configure(wrong_order, adrc::Seconds{TestFixture::kH}), Status::kOrderMismatch);
+  EXPECT_EQ(c.configure(TestFixture::design(), adrc::Seconds{1.0}), Status::kSamplePeriodTooLarge);
+  EXPECT_EQ(c.configure(TestFixture::design(), adrc::Seconds{TestFixture::kH}, OutputLimits<T>{T(1), T(1)}),
             Status::kInvalidLimits);
-  EXPECT_EQ(c.configure(TestFixture::design(), TestFixture::kH, OutputLimits<T>{T(-1), T(1), T(0)}),
+  EXPECT_EQ(c.configure(TestFixture::design(), adrc::Seconds{TestFixture::kH}, OutputLimits<T>{T(-1), T(1), adrc::PerSecond{0}}),
             Status::kInvalidRateLimit);
   EXPECT_EQ(c.set_limits(OutputLimits<T>{T(2), T(-2)}), Status::kInvalidLimits);
   AdrcDesign bad_b0 = TestFixture::design();
   bad_b0.b0 = 0.0;
-  EXPECT_EQ(c.retune(bad_b0, TestFixture::kH), Status::kInvalidB0);
+  EXPECT_EQ(c.retune(bad_b0, adrc::Seconds{TestFixture::kH}), Status::kInvalidB0);
   EXPECT_EQ(c.state(), state);
 }
 
@@ -80,8 +80,8 @@ TYPED_TEST(AdrcRuntime, FastPathGivesTheGeneralPathsCommands) {
   // bits, through the limit at 1.05 (reached after the step) and manual mode.
   const T inf = std::numeric_limits<T>::infinity();
   typename TestFixture::Ctrl fast, general;
-  ASSERT_EQ(fast.configure(TestFixture::design(), TestFixture::kH, OutputLimits<T>{-inf, T(1.05)}), Status::kOk);
-  ASSERT_EQ(general.configure(TestFixture::design(), TestFixture::kH, OutputLimits<T>{-inf, T(1.05), T(1e30)}),
+  ASSERT_EQ(fast.configure(TestFixture::design(), adrc::Seconds{TestFixture::kH}, OutputLimits<T>{-inf, T(1.05)}), Status::kOk);
+  ASSERT_EQ(general.configure(TestFixture::design(), adrc::Seconds{TestFixture::kH}, OutputLimits<T>{-inf, T(1.05), adrc::PerSecond{1e30}}),
             Status::kOk);
   const auto same_state = [](const auto& a, const auto& b) { return a.state() == b.state(); };
   const int limited = adrc::test::expect_fast_path_matches_general(fast, general, TestFixture::plant(),
@@ -93,7 +93,7 @@ TYPED_TEST(AdrcRuntime, FirstCommandAnswersFirstMeasurementWithoutDelay) {
   using T = typename TestFixture::Real;
 
   typename TestFixture::Ctrl c;
-  ASSERT_EQ(c.configure(TestFixture::design(), TestFixture::kH), Status::kOk);
+  ASSERT_EQ(c.configure(TestFixture::design(), adrc::Seconds{TestFixture::kH}), Status::kOk);
   const auto gains = adrc::adrc_gains(TestFixture::design());
   EXPECT_NEAR(static_cast<double>(c.step(T(1), T(0))), gains.k_p, 1e-6 * gains.k_p);
 }
@@ -102,7 +102,7 @@ TYPED_TEST(AdrcRuntime, TracksStepAndRejectsLoadDisturbance) {
   using T = typename TestFixture::Real;
 
   typename TestFixture::Ctrl c;
-  ASSERT_EQ(c.configure(TestFixture::design(), TestFixture::kH), Status::kOk);
+  ASSERT_EQ(c.configure(TestFixture::design(), adrc::Seconds{TestFixture::kH}), Status::kOk);
   auto p = TestFixture::plant();
   const int n = static_cast<int>(TestFixture::settle_ticks());
   TestFixture::run(c, p, T(1), n);
@@ -116,8 +116,8 @@ TYPED_TEST(AdrcRuntime, OutputStaysWithinMagnitudeAndRateLimits) {
   using T = typename TestFixture::Real;
 
   typename TestFixture::Ctrl c;
-  const OutputLimits<T> limits{T(-0.5), T(1.5), T(100)};  // 0.1 per tick
-  ASSERT_EQ(c.configure(TestFixture::design(), TestFixture::kH, limits), Status::kOk);
+  const OutputLimits<T> limits{T(-0.5), T(1.5), adrc::PerSecond{100}};  // 0.1 per tick
+  ASSERT_EQ(c.configure(TestFixture::design(), adrc::Seconds{TestFixture::kH}, limits), Status::kOk);
   auto p = TestFixture::plant();
   T u_prev = T(0);
   for (int k = 0; k < 3000; ++k) {
@@ -135,7 +135,7 @@ TYPED_TEST(AdrcRuntime, NonFiniteInputLeavesStateUntouchedAndRaisesFault) {
   using T = typename TestFixture::Real;
 
   typename TestFixture::Ctrl c;
-  ASSERT_EQ(c.configure(TestFixture::design(), TestFixture::kH), Status::kOk);
+  ASSERT_EQ(c.configure(TestFixture::design(), adrc::Seconds{TestFixture::kH}), Status::kOk);
   auto p = TestFixture::plant();
   TestFixture::run(c, p, T(1), 200);
   const auto state = c.state();
@@ -163,7 +163,7 @@ TYPED_TEST(AdrcRuntime, ManualToAutomaticIsBumpless) {
   using T = typename TestFixture::Real;
 
   typename TestFixture::Ctrl c;
-  ASSERT_EQ(c.configure(TestFixture::design(), TestFixture::kH), Status::kOk);
+  ASSERT_EQ(c.configure(TestFixture::design(), adrc::Seconds{TestFixture::kH}), Status::kOk);
   auto p = TestFixture::plant();
   const T u_manual = T(0.7);
   c.set_manual(u_manual);
@@ -184,14 +184,14 @@ TYPED_TEST(AdrcRuntime, RetuneInSteadyStateDoesNotMoveTheCommand) {
   using T = typename TestFixture::Real;
 
   typename TestFixture::Ctrl c;
-  ASSERT_EQ(c.configure(TestFixture::design(), TestFixture::kH), Status::kOk);
+  ASSERT_EQ(c.configure(TestFixture::design(), adrc::Seconds{TestFixture::kH}), Status::kOk);
   adrc::test::Plant p{TestFixture::kOrder, 2.0, 1.0, 1.0, TestFixture::kH};
   const T u_before = TestFixture::run(c, p, T(1), static_cast<int>(2 * TestFixture::settle_ticks()));
   AdrcDesign faster = TestFixture::design();
   faster.settling_time_s *= 0.8;
   faster.observer_factor = 5.0;
   faster.b0 = 1.5;
-  ASSERT_EQ(c.retune(faster, TestFixture::kH), Status::kOk);
+  ASSERT_EQ(c.retune(faster, adrc::Seconds{TestFixture::kH}), Status::kOk);
   const T u_after = c.step(T(1), static_cast<T>(p.y()));
   EXPECT_LE(std::fabs(static_cast<double>(u_after - u_before)), 1e-6);
 }
@@ -201,8 +201,8 @@ TYPED_TEST(AdrcRuntime, ExternalClampTellsTheObserverLikeAnInternalLimit) {
   // A downstream clamp at 1.0 reported through set_applied_command() must act
   // exactly like the controller's own limit: the same trajectory, tick by tick.
   typename TestFixture::Ctrl told, internal;
-  ASSERT_EQ(told.configure(TestFixture::design(), TestFixture::kH), Status::kOk);
-  ASSERT_EQ(internal.configure(TestFixture::design(), TestFixture::kH,
+  ASSERT_EQ(told.configure(TestFixture::design(), adrc::Seconds{TestFixture::kH}), Status::kOk);
+  ASSERT_EQ(internal.configure(TestFixture::design(), adrc::Seconds{TestFixture::kH},
                                OutputLimits<T>{-std::numeric_limits<T>::infinity(), T(1)}),
             Status::kOk);
   auto p1 = TestFixture::plant();
@@ -221,7 +221,7 @@ TYPED_TEST(AdrcRuntime, ExternalClampTellsTheObserverLikeAnInternalLimit) {
 // Constexpr configuration: firmware can keep a checked controller in flash.
 constexpr adrc::Adrc1f make_paper_controller() {
   adrc::Adrc1f c;
-  (void)c.configure(AdrcDesign{1, 1.0, 10.0, 1.0}, 0.001);
+  (void)c.configure(AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, adrc::Seconds{0.001});
   return c;
 }
 constexpr adrc::Adrc1f kPaperController = make_paper_controller();

@@ -28,7 +28,7 @@ TEST(AntiWindup, TheDefaultTrackingTimeIsTheAdrcsOwn) {
   for (int order : {1, 2}) {
     for (double g : {2.0, 3.0, 5.0, 10.0, 20.0, 40.0}) {
       for (double tsettle : {0.01, 1.0, 5.0}) {
-        const AdrcDesign d{order, tsettle, g, 1.0};
+        const AdrcDesign d{order, adrc::Seconds{tsettle}, adrc::ObserverFactor{g}, adrc::InputGain{1.0}};
         const double wo = adrc::adrc_gains(d).wo_rad_s;
         const double h = 1e-4 / wo;  // wo h = 1e-4: the continuous limit
         const double gi = order == 1 ? adrc::exact_discrete_pid<1>(d, h).gi : adrc::exact_discrete_pid<2>(d, h).gi;
@@ -76,18 +76,18 @@ class NoiseNearTheLimit : public ::testing::TestWithParam<NoiseCase> {};
 
 TEST_P(NoiseNearTheLimit, PidfDefaultTracksLikeTheAdrc) {
   const NoiseCase nc = GetParam();
-  const AdrcDesign d{nc.order, nc.order == 1 ? 1.0 : 5.0, 10.0, 1.0};
+  const AdrcDesign d{nc.order, adrc::Seconds{nc.order == 1 ? 1.0 : 5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
   const adrc::OutputLimits<double> lim{-10.0, 1.2};
-  const auto adrc = [&](auto& c, double h) { return c.configure(d, h, lim); };
+  const auto adrc = [&](auto& c, double h) { return c.configure(d, adrc::Seconds{h}, lim); };
   const auto pidf = [&](AntiWindup mode) {
     return [=](auto& c, double h) {
       adrc::PidfOptions<double> o;
       o.limits = lim;
       o.anti_windup = mode;
-      return c.configure(d, h, o);
+      return c.configure(d, adrc::Seconds{h}, o);
     };
   };
-  const auto exact = [&](AntiWindup mode) { return [=](auto& c, double h) { return c.configure(d, h, lim, mode); }; };
+  const auto exact = [&](AntiWindup mode) { return [=](auto& c, double h) { return c.configure(d, adrc::Seconds{h}, lim, mode); }; };
   double e_adrc = 0.0, e_pidf = 0.0, e_clamp = 0.0, e_exact = 0.0;
   if (nc.order == 1) {
     e_adrc = mean_error_percent<adrc::Adrc1d>(1, nc.sigma, adrc);
@@ -106,8 +106,8 @@ TEST_P(NoiseNearTheLimit, PidfDefaultTracksLikeTheAdrc) {
     const auto fast = [&](auto& c, double h) {
       adrc::PidfOptions<double> o;
       o.limits = lim;
-      o.tracking_time_s = h;
-      return c.configure(d, h, o);
+      o.tracking_time_s = adrc::Seconds{h};
+      return c.configure(d, adrc::Seconds{h}, o);
     };
     e_fast = nc.order == 1 ? mean_error_percent<adrc::Pidf1d>(1, nc.sigma, fast)
                            : mean_error_percent<adrc::Pidf2d>(2, nc.sigma, fast);
@@ -146,7 +146,7 @@ TEST(AntiWindup, EveryModeOfPidfAndPidfExactLimitsTheWindupButNone) {
   for (int order : {1, 2}) {
     // Tset 1 s for both orders: the step asks for several times the steady
     // command of 1 at first, and the limit of 1.5 holds it there for a while.
-    const AdrcDesign d{order, 1.0, 10.0, 1.0};
+    const AdrcDesign d{order, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
     const adrc::OutputLimits<double> lim{-1.5, 1.5};
     double pidf[3] = {}, exact[3] = {};
     for (int m = 0; m < 3; ++m) {
@@ -155,9 +155,9 @@ TEST(AntiWindup, EveryModeOfPidfAndPidfExactLimitsTheWindupButNone) {
         adrc::PidfOptions<double> o;
         o.limits = lim;
         o.anti_windup = mode;
-        return c.configure(d, h, o);
+        return c.configure(d, adrc::Seconds{h}, o);
       };
-      const auto e = [&](auto& c, double h) { return c.configure(d, h, lim, mode); };
+      const auto e = [&](auto& c, double h) { return c.configure(d, adrc::Seconds{h}, lim, mode); };
       pidf[m] = order == 1 ? overshoot<adrc::Pidf1d>(1, p) : overshoot<adrc::Pidf2d>(2, p);
       exact[m] = order == 1 ? overshoot<adrc::PidfExact<double, 1>>(1, e) : overshoot<adrc::PidfExact<double, 2>>(2, e);
     }
@@ -172,19 +172,19 @@ TEST(AntiWindup, EveryModeOfPidfAndPidfExactLimitsTheWindupButNone) {
 }
 
 TEST(AntiWindup, ATrackingTimeShorterThanTheSamplePeriodIsRefused) {
-  const AdrcDesign d{1, 1.0, 10.0, 1.0};
+  const AdrcDesign d{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
   adrc::PidfOptions<double> o;
-  o.tracking_time_s = 0.5e-3;
+  o.tracking_time_s = adrc::Seconds{0.5e-3};
   adrc::Pidf1d p;
-  EXPECT_EQ(p.configure(d, 1e-3, o), Status::kInvalidTrackingTime);
-  o.tracking_time_s = -1.0;
-  EXPECT_EQ(p.configure(d, 1e-3, o), Status::kInvalidTrackingTime);
-  o.tracking_time_s = std::nan("");
-  EXPECT_EQ(p.configure(d, 1e-3, o), Status::kInvalidTrackingTime);
+  EXPECT_EQ(p.configure(d, adrc::Seconds{1e-3}, o), Status::kInvalidTrackingTime);
+  o.tracking_time_s = adrc::Seconds{-1.0};
+  EXPECT_EQ(p.configure(d, adrc::Seconds{1e-3}, o), Status::kInvalidTrackingTime);
+  o.tracking_time_s = adrc::Seconds{std::nan("")};
+  EXPECT_EQ(p.configure(d, adrc::Seconds{1e-3}, o), Status::kInvalidTrackingTime);
   adrc::PidfExact<double, 1> e;
-  EXPECT_EQ(e.configure(d, 1e-3, {}, AntiWindup::kTracking, 0.5e-3), Status::kInvalidTrackingTime);
-  EXPECT_EQ(e.configure(d, 1e-3, {}, AntiWindup::kTracking, 2e-3), Status::kOk);
-  EXPECT_EQ(adrc::design_q15_pidf<1>(d, 1e-3, {2.0, 8.0}, {}, AntiWindup::kTracking, 0.5e-3).status,
+  EXPECT_EQ(e.configure(d, adrc::Seconds{1e-3}, {}, AntiWindup::kTracking, adrc::Seconds{0.5e-3}), Status::kInvalidTrackingTime);
+  EXPECT_EQ(e.configure(d, adrc::Seconds{1e-3}, {}, AntiWindup::kTracking, adrc::Seconds{2e-3}), Status::kOk);
+  EXPECT_EQ(adrc::design_q15_pidf<1>(d, adrc::Seconds{1e-3}, adrc::Q15Scaling{adrc::YFullScale{2.0}, adrc::UFullScale{8.0}}, {}, AntiWindup::kTracking, adrc::Seconds{0.5e-3}).status,
             Status::kInvalidTrackingTime);
 }
 

@@ -31,7 +31,7 @@ using adrc::Q15;
 using adrc::Status;
 
 constexpr double kH = 1e-3;
-AdrcDesign design(int order) { return order == 1 ? AdrcDesign{1, 1.0, 10.0, 1.0} : AdrcDesign{2, 5.0, 10.0, 1.0}; }
+AdrcDesign design(int order) { return order == 1 ? AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}} : AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}; }
 int settling_ticks(int order) { return order == 1 ? 1000 : 5000; }
 adrc::test::Plant plant(int order) { return {order, 1.0, 1.0, 1.0, kH}; }
 
@@ -72,11 +72,11 @@ double run(C& c, adrc::test::Plant& p, float r, int n, const OutputLimits<float>
 template <typename C>
 Status configure_with_limits(C& c, int n, const OutputLimits<float>& l) {
   if constexpr (std::is_same_v<C, adrc::Adrc1f> || std::is_same_v<C, adrc::Adrc2f>) {
-    return c.configure(design(n), kH, l);
+    return c.configure(design(n), adrc::Seconds{kH}, l);
   } else {
     adrc::PidfOptions<float> o;
     o.limits = l;
-    return c.configure(design(n), kH, o);
+    return c.configure(design(n), adrc::Seconds{kH}, o);
   }
 }
 
@@ -116,7 +116,7 @@ TYPED_TEST(FloatCase, NonFiniteInputOnEveryEntryPointChangesNothing) {
 TYPED_TEST(FloatCase, SensorGlitchOf1e30IsSurvivedWithinTheLimits) {
   TypeParam c;
   const int n = order_of<TypeParam>();
-  const OutputLimits<float> l{-1.9F, 1.9F, 50.0F};
+  const OutputLimits<float> l{-1.9F, 1.9F, adrc::PerSecond{50.0}};
   ASSERT_EQ(configure_with_limits(c, n, l), Status::kOk);
   auto p = plant(n);
   run(c, p, 1.0F, 2 * settling_ticks(n), l, [](int, float y) { return y; });
@@ -147,7 +147,7 @@ TYPED_TEST(FloatCase, OverflowRaisesFaultHoldsTheCommandAndRecovers) {
 TYPED_TEST(FloatCase, FullScaleSetpointJumpsStayWithinTheLimitsAndSettle) {
   TypeParam c;
   const int n = order_of<TypeParam>();
-  const OutputLimits<float> l{-2.0F, 2.0F, 100.0F};
+  const OutputLimits<float> l{-2.0F, 2.0F, adrc::PerSecond{100.0}};
   ASSERT_EQ(configure_with_limits(c, n, l), Status::kOk);
   auto p = plant(n);
   float last = c.applied_command();
@@ -170,16 +170,16 @@ TYPED_TEST(FloatCase, LimitsChangedWhileRunningHoldFromTheNextTick) {
   const int n = order_of<TypeParam>();
   const OutputLimits<float> wide{-5.0F, 5.0F};
   if constexpr (std::is_same_v<TypeParam, adrc::Adrc1f> || std::is_same_v<TypeParam, adrc::Adrc2f>) {
-    ASSERT_EQ(c.configure(design(n), kH, wide), Status::kOk);
+    ASSERT_EQ(c.configure(design(n), adrc::Seconds{kH}, wide), Status::kOk);
   } else {
     adrc::PidfOptions<float> o;
     o.limits = wide;
-    ASSERT_EQ(c.configure(design(n), kH, o), Status::kOk);
+    ASSERT_EQ(c.configure(design(n), adrc::Seconds{kH}, o), Status::kOk);
   }
   auto p = plant(n);
   run(c, p, 1.5F, 2 * settling_ticks(n), wide, [](int, float y) { return y; });  // u settles at 1.5
   // Narrower than the command in force: the very next command obeys them.
-  const OutputLimits<float> narrow{-0.5F, 0.5F, 10.0F};
+  const OutputLimits<float> narrow{-0.5F, 0.5F, adrc::PerSecond{10.0}};
   ASSERT_EQ(c.set_limits(narrow), Status::kOk);
   run(c, p, 1.5F, 100, narrow, [](int, float y) { return y; });
   EXPECT_EQ(c.applied_command(), 0.5F);  // saturated: the plant cannot reach 1.5
@@ -192,7 +192,7 @@ TYPED_TEST(FloatCase, LimitsChangedWhileRunningHoldFromTheNextTick) {
   c.set_applied_command(3.0F);
   EXPECT_EQ(c.step(1.5F, static_cast<float>(p.y())), 0.2F);
   // Back to automatic with wide limits and a rate limit: moves at the rate, then settles.
-  ASSERT_EQ(c.set_limits({-5.0F, 5.0F, 10.0F}), Status::kOk);
+  ASSERT_EQ(c.set_limits({-5.0F, 5.0F, adrc::PerSecond{10.0}}), Status::kOk);
   c.set_automatic();
   float last = c.applied_command();
   for (int k = 0; k < 3 * settling_ticks(n); ++k) {
@@ -206,7 +206,7 @@ TYPED_TEST(FloatCase, LimitsChangedWhileRunningHoldFromTheNextTick) {
 
 // ---- Q15: rails, set-point jumps, limits ------------------------------------
 
-constexpr adrc::Q15Scaling kScaling{2.0, 2.0};  // |y| and |u| up to 2
+constexpr adrc::Q15Scaling kScaling{adrc::YFullScale{2.0}, adrc::UFullScale{2.0}};  // |y| and |u| up to 2
 const OutputLimits<double> kQ15Limits{-1.9, 1.9};
 
 template <typename C>
@@ -215,13 +215,13 @@ template <int N>
 struct Q15AdrcOf {
   using Ctrl = adrc::Q15Adrc<N>;
   static constexpr int kOrder = N;
-  static auto make(const OutputLimits<double>& l) { return adrc::design_q15_adrc<N>(design(N), kH, kScaling, l); }
+  static auto make(const OutputLimits<double>& l) { return adrc::design_q15_adrc<N>(design(N), adrc::Seconds{kH}, kScaling, l); }
 };
 template <int N>
 struct Q15PidfOf {
   using Ctrl = adrc::Q15Pidf<N>;
   static constexpr int kOrder = N;
-  static auto make(const OutputLimits<double>& l) { return adrc::design_q15_pidf<N>(design(N), kH, kScaling, l); }
+  static auto make(const OutputLimits<double>& l) { return adrc::design_q15_pidf<N>(design(N), adrc::Seconds{kH}, kScaling, l); }
 };
 using Q15Controllers = ::testing::Types<Q15AdrcOf<1>, Q15AdrcOf<2>, Q15PidfOf<1>, Q15PidfOf<2>>;
 TYPED_TEST_SUITE(Q15Case, Q15Controllers, adrc::test::TypeIndexNames);
@@ -263,7 +263,7 @@ TYPED_TEST(Q15Case, SensorStuckAtEitherRailFor5000TicksThenRecovers) {
 TYPED_TEST(Q15Case, FullScaleSetpointJumpsStayWithinTheLimitsAndSettle) {
   constexpr int n = TypeParam::kOrder;
   typename TypeParam::Ctrl c;
-  ASSERT_EQ(c.configure(TypeParam::make({-2.0, 2.0, 100.0})), Status::kOk);  // the whole Q15 range, 0.1 per tick
+  ASSERT_EQ(c.configure(TypeParam::make({-2.0, 2.0, adrc::PerSecond{100.0}})), Status::kOk);  // the whole Q15 range, 0.1 per tick
   auto p = plant(n);
   std::int16_t last = 0;
   for (int jump = 0; jump < 20; ++jump) {
@@ -378,7 +378,7 @@ TEST(TickLoopThreads, PublicationsFromAnotherThreadAreNeverTorn) {
   // double buffer is for.
   App app;
   Clock clock;
-  ASSERT_EQ(app.ctrl.configure(design(1), kH, {-1.0F, 1.0F}), Status::kOk);
+  ASSERT_EQ(app.ctrl.configure(design(1), adrc::Seconds{kH}, {-1.0F, 1.0F}), Status::kOk);
   adrc::TickLoop<Params, App, Clock> loop(app, clock, adrc::TickLoopConfig{1000}, params_for(0));
   std::atomic<bool> in_tick{false};
   std::atomic<bool> done{false};

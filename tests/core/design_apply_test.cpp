@@ -21,61 +21,61 @@ using adrc::AdrcDesign;
 using adrc::Status;
 
 // Sets computed at compile time (the firmware pattern of docs/controllers.md).
-constexpr AdrcDesign kOrder1{1, 1.0, 10.0, 1.0};
-constexpr AdrcDesign kOrder2{2, 5.0, 10.0, 1.0};
-constexpr auto kAdrc1Set = adrc::Adrc1f::design(kOrder1, 1e-3, {-6.0F, 6.0F});
-constexpr auto kAdrc2Set = adrc::Adrc2d::design(kOrder2, 1e-3, {-3.0, 3.0, 20.0});
-constexpr auto kPidf1Set = adrc::Pidf1f::design(kOrder1, 1e-3);
-constexpr auto kPidf2Set = adrc::Pidf2d::design(kOrder2, 1e-4);
-constexpr auto kExact1Set = adrc::PidfExact<float, 1>::design(kOrder1, 1e-3);
-constexpr auto kExact2Set = adrc::PidfExact<double, 2>::design(kOrder2, 1e-3);
+constexpr AdrcDesign kOrder1{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
+constexpr AdrcDesign kOrder2{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
+constexpr auto kAdrc1Set = adrc::Adrc1f::design(kOrder1, adrc::Seconds{1e-3}, {-6.0F, 6.0F});
+constexpr auto kAdrc2Set = adrc::Adrc2d::design(kOrder2, adrc::Seconds{1e-3}, {-3.0, 3.0, adrc::PerSecond{20.0}});
+constexpr auto kPidf1Set = adrc::Pidf1f::design(kOrder1, adrc::Seconds{1e-3});
+constexpr auto kPidf2Set = adrc::Pidf2d::design(kOrder2, adrc::Seconds{1e-4});
+constexpr auto kExact1Set = adrc::PidfExact<float, 1>::design(kOrder1, adrc::Seconds{1e-3});
+constexpr auto kExact2Set = adrc::PidfExact<double, 2>::design(kOrder2, adrc::Seconds{1e-3});
 static_assert(kAdrc1Set.status == Status::kOk && kAdrc2Set.status == Status::kOk && kPidf1Set.status == Status::kOk &&
               kPidf2Set.status == Status::kOk && kExact1Set.status == Status::kOk && kExact2Set.status == Status::kOk);
 static_assert(std::is_trivially_copyable_v<decltype(kAdrc1Set)> && std::is_trivially_copyable_v<decltype(kPidf2Set)> &&
               std::is_trivially_copyable_v<decltype(kExact2Set)>);
 // A refused design says why, at compile time too.
-static_assert(adrc::Adrc1f::design(kOrder2, 1e-3).status == Status::kOrderMismatch);
-static_assert(adrc::Pidf1f::design(kOrder1, -1.0).status == Status::kInvalidSamplePeriod);
-static_assert(adrc::PidfExact<float, 2>::design(kOrder2, 1e-3, {1.0F, -1.0F}).status == Status::kInvalidLimits);
+static_assert(adrc::Adrc1f::design(kOrder2, adrc::Seconds{1e-3}).status == Status::kOrderMismatch);
+static_assert(adrc::Pidf1f::design(kOrder1, adrc::Seconds{-1.0}).status == Status::kInvalidSamplePeriod);
+static_assert(adrc::PidfExact<float, 2>::design(kOrder2, adrc::Seconds{1e-3}, {1.0F, -1.0F}).status == Status::kInvalidLimits);
 
 template <typename Ctrl>
 struct Family;
 
 template <typename T, int N>
 struct Family<adrc::Adrc<T, N>> {
-  static constexpr AdrcDesign design(double tsettle_s) { return {N, tsettle_s, 10.0, 1.0}; }
+  static constexpr AdrcDesign design(double tsettle_s) { return {N, adrc::Seconds{tsettle_s}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}; }
   static auto designed(double tsettle_s, double h, const adrc::OutputLimits<T>& lim) {
-    return adrc::Adrc<T, N>::design(design(tsettle_s), h, lim);
+    return adrc::Adrc<T, N>::design(design(tsettle_s), adrc::Seconds{h}, lim);
   }
   static Status configure(adrc::Adrc<T, N>& c, double tsettle_s, double h, const adrc::OutputLimits<T>& lim) {
-    return c.configure(design(tsettle_s), h, lim);
+    return c.configure(design(tsettle_s), adrc::Seconds{h}, lim);
   }
 };
 
 template <typename T, int N>
 struct Family<adrc::Pidf<T, N>> {
-  static constexpr AdrcDesign design(double tsettle_s) { return {N, tsettle_s, 10.0, 1.0}; }
+  static constexpr AdrcDesign design(double tsettle_s) { return {N, adrc::Seconds{tsettle_s}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}; }
   static adrc::PidfOptions<T> options(const adrc::OutputLimits<T>& lim) {
     adrc::PidfOptions<T> o;
     o.limits = lim;
     return o;
   }
   static auto designed(double tsettle_s, double h, const adrc::OutputLimits<T>& lim) {
-    return adrc::Pidf<T, N>::design(design(tsettle_s), h, options(lim));
+    return adrc::Pidf<T, N>::design(design(tsettle_s), adrc::Seconds{h}, options(lim));
   }
   static Status configure(adrc::Pidf<T, N>& c, double tsettle_s, double h, const adrc::OutputLimits<T>& lim) {
-    return c.configure(design(tsettle_s), h, options(lim));
+    return c.configure(design(tsettle_s), adrc::Seconds{h}, options(lim));
   }
 };
 
 template <typename T, int N>
 struct Family<adrc::PidfExact<T, N>> {
-  static constexpr AdrcDesign design(double tsettle_s) { return {N, tsettle_s, 10.0, 1.0}; }
+  static constexpr AdrcDesign design(double tsettle_s) { return {N, adrc::Seconds{tsettle_s}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}; }
   static auto designed(double tsettle_s, double h, const adrc::OutputLimits<T>& lim) {
-    return adrc::PidfExact<T, N>::design(design(tsettle_s), h, lim);
+    return adrc::PidfExact<T, N>::design(design(tsettle_s), adrc::Seconds{h}, lim);
   }
   static Status configure(adrc::PidfExact<T, N>& c, double tsettle_s, double h, const adrc::OutputLimits<T>& lim) {
-    return c.configure(design(tsettle_s), h, lim);
+    return c.configure(design(tsettle_s), adrc::Seconds{h}, lim);
   }
 };
 
@@ -136,7 +136,7 @@ TYPED_TEST(DesignApply, RetuneIsApplyOfTheDesignWithTheLimitsInForce) {
   const int at = this->ticks() / 5;  // in the transient
   const auto by_retune = [&](int k, TypeParam& c) {
     if (k == at) {
-      ASSERT_EQ(c.retune(F::design(0.5 * this->kOrder), this->kH), Status::kOk);
+      ASSERT_EQ(c.retune(F::design(0.5 * this->kOrder), adrc::Seconds{this->kH}), Status::kOk);
     }
   };
   const auto by_apply = [&](int k, TypeParam& c) {
@@ -181,7 +181,7 @@ TYPED_TEST(DesignApply, ApplyIsBumplessInSteadyStateAndInstallsTheNewLimits) {
     plant.advance(static_cast<double>(u));
   }
   const T y = static_cast<T>(plant.y());
-  const auto set = F::designed(0.4 * this->kOrder, this->kH, {T(-2), T(2), T(50)});
+  const auto set = F::designed(0.4 * this->kOrder, this->kH, {T(-2), T(2), adrc::PerSecond{50}});
   ASSERT_EQ(c.apply(set), Status::kOk);
   EXPECT_EQ(c.limits().u_max, T(2));
   EXPECT_EQ(c.limits().rate_per_s, T(50));

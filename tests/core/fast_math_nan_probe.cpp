@@ -73,27 +73,27 @@ void probe(const char* name, Ctrl& ctrl, adrc::Status configured, T u_min, T u_m
 
 template <typename T, int N>
 void probe_all(const char* adrc_name, const char* pidf_name, const char* exact_name) {
-  const adrc::AdrcDesign design = N == 1 ? adrc::AdrcDesign{1, 1.0, 10.0, 1.0} : adrc::AdrcDesign{2, 5.0, 10.0, 1.0};
+  const adrc::AdrcDesign design = N == 1 ? adrc::AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}} : adrc::AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
   const adrc::OutputLimits<T> limits{T(-6), T(6)};
   {
     adrc::Adrc<T, N> c;
-    probe(adrc_name, c, c.configure(design, 1e-3, limits), limits.u_min, limits.u_max);
+    probe(adrc_name, c, c.configure(design, adrc::Seconds{1e-3}, limits), limits.u_min, limits.u_max);
     adrc::Adrc<T, N> unlimited;
-    probe(adrc_name, unlimited, unlimited.configure(design, 1e-3), -std::numeric_limits<T>::max(),
+    probe(adrc_name, unlimited, unlimited.configure(design, adrc::Seconds{1e-3}), -std::numeric_limits<T>::max(),
           std::numeric_limits<T>::max());
   }
   {
     adrc::Pidf<T, N> c;
     adrc::PidfOptions<T> options;
     options.limits = limits;
-    probe(pidf_name, c, c.configure(design, 1e-3, options), limits.u_min, limits.u_max);
+    probe(pidf_name, c, c.configure(design, adrc::Seconds{1e-3}, options), limits.u_min, limits.u_max);
     adrc::Pidf<T, N> unlimited;
-    probe(pidf_name, unlimited, unlimited.configure(design, 1e-3), -std::numeric_limits<T>::max(),
+    probe(pidf_name, unlimited, unlimited.configure(design, adrc::Seconds{1e-3}), -std::numeric_limits<T>::max(),
           std::numeric_limits<T>::max());
   }
   {
     adrc::PidfExact<T, N> c;
-    probe(exact_name, c, c.configure(design, 1e-3, limits), limits.u_min, limits.u_max);
+    probe(exact_name, c, c.configure(design, adrc::Seconds{1e-3}, limits), limits.u_min, limits.u_max);
   }
 }
 

@@ -24,7 +24,7 @@ using adrc::Status;
 constexpr double kH = 0.001;
 
 AdrcDesign design_of(int order, double b0 = 1.0) {
-  return order == 1 ? AdrcDesign{1, 1.0, 10.0, b0} : AdrcDesign{2, 5.0, 10.0, b0};
+  return order == 1 ? AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{b0}} : AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{b0}};
 }
 
 /// Runs ctrl in closed loop on the plant K / (T s + 1)^n (K = b0 T^n, so
@@ -62,10 +62,10 @@ TEST(FeedForward, ConstantFeedForwardLeavesNoSteadyStateOffset) {
         adrc::Adrc<double, 1> a1;
         adrc::Adrc<double, 2> a2;
         if (order == 1) {
-          ASSERT_EQ(a1.configure(design_of(1, b0), kH), Status::kOk);
+          ASSERT_EQ(a1.configure(design_of(1, b0), adrc::Seconds{kH}), Status::kOk);
           run(a1, 1, b0, 0.5, ticks, [&](int) { return ff; }, y, u);
         } else {
-          ASSERT_EQ(a2.configure(design_of(2, b0), kH), Status::kOk);
+          ASSERT_EQ(a2.configure(design_of(2, b0), adrc::Seconds{kH}), Status::kOk);
           run(a2, 2, b0, 0.5, ticks, [&](int) { return ff; }, y, u);
         }
         EXPECT_NEAR(y.back(), 0.5, 1e-6) << "order " << order << " b0 " << b0 << " u_ff " << ff;
@@ -81,10 +81,10 @@ TEST(FeedForward, FloatAdrcSettlesOnTheReferenceWithFeedForward) {
     adrc::Adrc1f a1;
     adrc::Adrc2f a2;
     if (order == 1) {
-      ASSERT_EQ(a1.configure(design_of(1), kH), Status::kOk);
+      ASSERT_EQ(a1.configure(design_of(1), adrc::Seconds{kH}), Status::kOk);
       run(a1, 1, 1.0, 0.5, ticks, [](int) { return 0.4F; }, y, u);
     } else {
-      ASSERT_EQ(a2.configure(design_of(2), kH), Status::kOk);
+      ASSERT_EQ(a2.configure(design_of(2), adrc::Seconds{kH}), Status::kOk);
       run(a2, 2, 1.0, 0.5, ticks, [](int) { return 0.4F; }, y, u);
     }
     EXPECT_NEAR(y.back(), 0.5, 1e-4) << "order " << order;
@@ -103,8 +103,8 @@ double adrc_vs_exact(double b0, const OutputLimits<double>& lim, int ff_kind) {
   }
   adrc::Adrc<double, N> a;
   adrc::PidfExact<double, N> p;
-  EXPECT_EQ(a.configure(design_of(N, b0), kH, lim), Status::kOk);
-  EXPECT_EQ(p.configure(design_of(N, b0), kH, lim), Status::kOk);
+  EXPECT_EQ(a.configure(design_of(N, b0), adrc::Seconds{kH}, lim), Status::kOk);
+  EXPECT_EQ(p.configure(design_of(N, b0), adrc::Seconds{kH}, lim), Status::kOk);
   std::vector<double> ya, ua, yp, up;
   const auto ff = [&](int k) { return ffs[static_cast<std::size_t>(k)]; };
   run(a, N, b0, 1.0, static_cast<int>(ffs.size()), ff, ya, ua);
@@ -119,7 +119,7 @@ TEST(FeedForward, AdrcEqualsExactPidfWithConstantRampAndRandomFeedForward) {
   for (int kind : {0, 1, 2}) {
     for (double b0 : {1.0, -1.5}) {
       for (bool limited : {false, true}) {
-        const OutputLimits<double> lim = limited ? OutputLimits<double>{-1.2, 1.2, 30.0} : OutputLimits<double>{};
+        const OutputLimits<double> lim = limited ? OutputLimits<double>{-1.2, 1.2, adrc::PerSecond{30.0}} : OutputLimits<double>{};
         EXPECT_LE(adrc_vs_exact<1>(b0, lim, kind), 1e-12) << "order 1 ff " << kind << " b0 " << b0 << " lim " << limited;
         EXPECT_LE(adrc_vs_exact<2>(b0, lim, kind), 1e-12) << "order 2 ff " << kind << " b0 " << b0 << " lim " << limited;
       }
@@ -131,8 +131,8 @@ TEST(FeedForward, AdrcWithFeedForwardIsAdrcWithoutItPlusTheFeedForwardOnTheMeasu
   // Open loop in y: the same measurement sequence, with and without u_ff:
   // the commands differ by exactly u_ff (to rounding) when no limit acts.
   adrc::Adrc<double, 2> with, without;
-  ASSERT_EQ(with.configure(design_of(2), kH), Status::kOk);
-  ASSERT_EQ(without.configure(design_of(2), kH), Status::kOk);
+  ASSERT_EQ(with.configure(design_of(2), adrc::Seconds{kH}), Status::kOk);
+  ASSERT_EQ(without.configure(design_of(2), adrc::Seconds{kH}), Status::kOk);
   double worst = 0.0;
   for (int k = 0; k < 5000; ++k) {
     const double y = std::sin(0.01 * k);
@@ -144,7 +144,7 @@ TEST(FeedForward, AdrcWithFeedForwardIsAdrcWithoutItPlusTheFeedForwardOnTheMeasu
 
 TEST(FeedForward, RetuneWithFeedForwardIsBumpless) {
   adrc::Adrc<double, 1> a;
-  ASSERT_EQ(a.configure(design_of(1), kH), Status::kOk);
+  ASSERT_EQ(a.configure(design_of(1), adrc::Seconds{kH}), Status::kOk);
   adrc::test::Plant p(1, 1.0, 1.0, 1.0, kH);
   double u = 0.0;
   for (int k = 0; k < 6000; ++k) {
@@ -153,7 +153,7 @@ TEST(FeedForward, RetuneWithFeedForwardIsBumpless) {
   }
   AdrcDesign other = design_of(1);
   other.b0 = 2.0;
-  ASSERT_EQ(a.retune(other, kH), Status::kOk);
+  ASSERT_EQ(a.retune(other, adrc::Seconds{kH}), Status::kOk);
   const double next = a.step(0.5, p.y(), 0.4);
   EXPECT_NEAR(next, u, 1e-6);
 }
@@ -164,14 +164,14 @@ TEST(FeedForward, RetuneInATransientIsBumpless) {
   // corrected for b0 only). Now the new law continues from the last command.
   for (double ff : {0.0, 0.3}) {
     adrc::Adrc<float, 1> a;
-    ASSERT_EQ(a.configure(design_of(1), kH), Status::kOk);
+    ASSERT_EQ(a.configure(design_of(1), adrc::Seconds{kH}), Status::kOk);
     adrc::test::Plant p(1, 1.0, 1.0, 1.0, kH);
     float u = 0.0F;
     while (p.y() < 0.535) {
       u = a.step(1.0F, static_cast<float>(p.y()), static_cast<float>(ff));
       p.advance(static_cast<double>(u));
     }
-    ASSERT_EQ(a.retune(AdrcDesign{1, 0.5, 10.0, 1.0}, kH), Status::kOk);
+    ASSERT_EQ(a.retune(AdrcDesign{1, adrc::Seconds{0.5}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, adrc::Seconds{kH}), Status::kOk);
     const float next = a.step(1.0F, static_cast<float>(p.y()), static_cast<float>(ff));
     EXPECT_NEAR(next, u, 0.02) << "u_ff " << ff;  // one tick of the transient: about 0.01
   }
@@ -182,17 +182,17 @@ TEST(PidfRetune, ExactReferencePathRetunedFromADesignAnswersLikeAFreshController
   // from a fresh controller by 0.135 |r| over the next step.
   adrc::PidfOptions<double> opt;
   opt.reference_path = adrc::ReferencePath::kExact;
-  const AdrcDesign first{1, 1.0, 10.0, 1.0};
-  const AdrcDesign second{1, 2.0, 10.0, 1.0};
+  const AdrcDesign first{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
+  const AdrcDesign second{1, adrc::Seconds{2.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
   adrc::Pidf<double, 1> retuned, fresh;
-  ASSERT_EQ(retuned.configure(first, kH, opt), Status::kOk);
-  ASSERT_EQ(fresh.configure(second, kH, opt), Status::kOk);
+  ASSERT_EQ(retuned.configure(first, adrc::Seconds{kH}, opt), Status::kOk);
+  ASSERT_EQ(fresh.configure(second, adrc::Seconds{kH}, opt), Status::kOk);
   adrc::test::Plant p1(1, 1.0, 1.0, 1.0, kH), p2(1, 1.0, 1.0, 1.0, kH);
   for (int k = 0; k < 10000; ++k) {  // both to the steady state at r = 0.5
     p1.advance(retuned.step(0.5, p1.y()));
     p2.advance(fresh.step(0.5, p2.y()));
   }
-  ASSERT_EQ(retuned.retune(second, kH), Status::kOk);
+  ASSERT_EQ(retuned.retune(second, adrc::Seconds{kH}), Status::kOk);
   double worst = 0.0;
   for (int k = 0; k < 6000; ++k) {  // a step to r = 1.5
     p1.advance(retuned.step(1.5, p1.y()));
@@ -206,12 +206,12 @@ TEST(PidfRetune, RawGainRetuneOfTheExactReferencePathIsRefusedAndChangesNothing)
   adrc::PidfOptions<double> opt;
   opt.reference_path = adrc::ReferencePath::kExact;
   adrc::Pidf<double, 1> c;
-  ASSERT_EQ(c.configure(design_of(1), kH, opt), Status::kOk);
+  ASSERT_EQ(c.configure(design_of(1), adrc::Seconds{kH}, opt), Status::kOk);
   (void)c.step(1.0, 0.2);
   const double integral = c.integral();
-  EXPECT_EQ(c.retune(adrc::pidf_equivalent(AdrcDesign{1, 2.0, 10.0, 1.0}), kH), Status::kReferenceGainsRequired);
+  EXPECT_EQ(c.retune(adrc::pidf_equivalent(AdrcDesign{1, adrc::Seconds{2.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}), adrc::Seconds{kH}), Status::kReferenceGainsRequired);
   EXPECT_EQ(c.integral(), integral);
-  EXPECT_EQ(c.retune(AdrcDesign{2, 2.0, 10.0, 1.0}, kH), Status::kOrderMismatch);
+  EXPECT_EQ(c.retune(AdrcDesign{2, adrc::Seconds{2.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, adrc::Seconds{kH}), Status::kOrderMismatch);
 }
 
 /// Every family runs a reverse-acting design (b0 < 0) like the mirror image
@@ -239,16 +239,16 @@ TEST(ReverseActing, EveryFamilyAcceptsNegativeB0AndMirrorsTheDirectLoop) {
   for (int order : {1, 2}) {
     const auto with_b0 = [&](double b0) { return design_of(order, b0); };
     if (order == 1) {
-      check_mirror([&](double b0) { adrc::Pidf<double, 1> c; EXPECT_EQ(c.configure(with_b0(b0), kH), Status::kOk); return c; }, 1);
-      check_mirror([&](double b0) { adrc::Adrc<double, 1> c; EXPECT_EQ(c.configure(with_b0(b0), kH), Status::kOk); return c; }, 1);
-      check_mirror([&](double b0) { adrc::PidfExact<double, 1> c; EXPECT_EQ(c.configure(with_b0(b0), kH), Status::kOk); return c; }, 1);
+      check_mirror([&](double b0) { adrc::Pidf<double, 1> c; EXPECT_EQ(c.configure(with_b0(b0), adrc::Seconds{kH}), Status::kOk); return c; }, 1);
+      check_mirror([&](double b0) { adrc::Adrc<double, 1> c; EXPECT_EQ(c.configure(with_b0(b0), adrc::Seconds{kH}), Status::kOk); return c; }, 1);
+      check_mirror([&](double b0) { adrc::PidfExact<double, 1> c; EXPECT_EQ(c.configure(with_b0(b0), adrc::Seconds{kH}), Status::kOk); return c; }, 1);
       adrc::PidfOptions<double> opt;
       opt.reference_path = adrc::ReferencePath::kExact;
-      check_mirror([&](double b0) { adrc::Pidf<double, 1> c; EXPECT_EQ(c.configure(with_b0(b0), kH, opt), Status::kOk); return c; }, 1);
+      check_mirror([&](double b0) { adrc::Pidf<double, 1> c; EXPECT_EQ(c.configure(with_b0(b0), adrc::Seconds{kH}, opt), Status::kOk); return c; }, 1);
     } else {
-      check_mirror([&](double b0) { adrc::Pidf<double, 2> c; EXPECT_EQ(c.configure(with_b0(b0), kH), Status::kOk); return c; }, 2);
-      check_mirror([&](double b0) { adrc::Adrc<double, 2> c; EXPECT_EQ(c.configure(with_b0(b0), kH), Status::kOk); return c; }, 2);
-      check_mirror([&](double b0) { adrc::PidfExact<double, 2> c; EXPECT_EQ(c.configure(with_b0(b0), kH), Status::kOk); return c; }, 2);
+      check_mirror([&](double b0) { adrc::Pidf<double, 2> c; EXPECT_EQ(c.configure(with_b0(b0), adrc::Seconds{kH}), Status::kOk); return c; }, 2);
+      check_mirror([&](double b0) { adrc::Adrc<double, 2> c; EXPECT_EQ(c.configure(with_b0(b0), adrc::Seconds{kH}), Status::kOk); return c; }, 2);
+      check_mirror([&](double b0) { adrc::PidfExact<double, 2> c; EXPECT_EQ(c.configure(with_b0(b0), adrc::Seconds{kH}), Status::kOk); return c; }, 2);
     }
   }
 }
@@ -256,9 +256,9 @@ TEST(ReverseActing, EveryFamilyAcceptsNegativeB0AndMirrorsTheDirectLoop) {
 TEST(ReverseActing, MixedGainSignsAreRefused) {
   adrc::Pidf<double, 2> c;
   adrc::PidfGains g = adrc::pidf_equivalent(design_of(2, -1.0));
-  EXPECT_EQ(c.configure(g, kH), Status::kOk);
+  EXPECT_EQ(c.configure(g, adrc::Seconds{kH}), Status::kOk);
   g.kd = -g.kd;
-  EXPECT_EQ(c.configure(g, kH), Status::kMixedGainSigns);
+  EXPECT_EQ(c.configure(g, adrc::Seconds{kH}), Status::kMixedGainSigns);
 }
 
 }  // namespace

@@ -54,13 +54,13 @@ struct Config {
   PidfGains gains;
   ReferencePath path = ReferencePath::kSetpointWeight;
   adrc::ReferencePathGains reference{};
-  Q15Scaling scaling{2.0, 8.0};
+  Q15Scaling scaling{adrc::YFullScale{2.0}, adrc::UFullScale{8.0}};
   double tracking_time_s = 0.0;  ///< the PIDFs' anti-windup tracking time (0: the default)
 };
 
 Config nominal(int order) {
   Config c;
-  c.design = order == 1 ? AdrcDesign{1, 1.0, 10.0, 1.0} : AdrcDesign{2, 5.0, 10.0, 1.0};
+  c.design = order == 1 ? AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}} : AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
   c.gains = adrc::pidf_equivalent(c.design);
   return c;
 }
@@ -253,14 +253,14 @@ const std::vector<Row>& table() {
        "a coefficient >= 32767 (Y/U = 1e-9: b0 h U / Y = 1e6, also the exact PID's wide gf; PIDF: ki h Y / (2 U) "
        "underflows)",
        Kind::kScale, kQ15All, Status::kQ15CoefficientOverflow,
-       [](Config& c, int) { c.scaling = {1e-5, 1e4}; },
+       [](Config& c, int) { c.scaling = {adrc::YFullScale{1e-5}, adrc::UFullScale{1e4}}; },
        0, {{kQ15Pidf, Status::kQ15CoefficientUnderflow}}},
       {"S11", "a coefficient below one state LSB per full-scale input (h = 1e-12 s)", Kind::kScale,
        kQ15All, Status::kQ15CoefficientUnderflow, [](Config& c, int) { c.h = 1e-12; }},
       {"S12", "a state that could overflow: ADRC tau > 2^12, PIDF command format > 13 bits (Y/U = 1e3)",
        Kind::kScale, kQ15All, Status::kQ15StateOverflow,
        [](Config& c, int) {
-         c.scaling = {1e3, 1.0};
+         c.scaling = {adrc::YFullScale{1e3}, adrc::UFullScale{1.0}};
          c.limits = {};
        }},
       {"S13", "a finite limit whose ratio to U overflows (u_max = DBL_MAX, U = 0.5)", Kind::kScale, kQ15All,
@@ -314,7 +314,9 @@ std::array<unsigned char, sizeof(C)> bytes_of(const C& c) {
 
 template <typename T>
 OutputLimits<T> limits_as(const OutputLimits<double>& l) {
-  return {static_cast<T>(l.u_min), static_cast<T>(l.u_max), static_cast<T>(l.rate_per_s)};
+  OutputLimits<T> out{static_cast<T>(l.u_min), static_cast<T>(l.u_max)};
+  out.rate_per_s = static_cast<T>(l.rate_per_s);
+  return out;
 }
 
 /// Runs a controller for 200 ticks on the paper's plant, so that its state is not the initial one.
@@ -328,13 +330,13 @@ template <typename T, int N>
 void check_adrc(const Row& row, const Config& cfg, Family f) {
   const Status want = expected_for(row, f);
   adrc::Adrc<T, N> c;
-  ASSERT_EQ(c.configure(nominal(N).design, 1e-3, limits_as<T>(nominal(N).limits)), Status::kOk);
+  ASSERT_EQ(c.configure(nominal(N).design, adrc::Seconds{1e-3}, limits_as<T>(nominal(N).limits)), Status::kOk);
   run_a_while(N, [&](double y) { return static_cast<double>(c.step(T(1), static_cast<T>(y))); });
   const auto before = bytes_of(c);
-  EXPECT_EQ(c.configure(cfg.design, cfg.h, limits_as<T>(cfg.limits)), want) << "configure";
+  EXPECT_EQ(c.configure(cfg.design, adrc::Seconds{cfg.h}, limits_as<T>(cfg.limits)), want) << "configure";
   EXPECT_EQ(bytes_of(c), before) << "configure changed a refused controller";
   if (row.kind == Kind::kDesign && row.retune_too) {
-    EXPECT_EQ(c.retune(cfg.design, cfg.h), want) << "retune";
+    EXPECT_EQ(c.retune(cfg.design, adrc::Seconds{cfg.h}), want) << "retune";
     EXPECT_EQ(bytes_of(c), before) << "retune changed the controller";
   }
   if (row.kind == Kind::kLimits) {
@@ -349,15 +351,15 @@ void check_pidf(const Row& row, const Config& cfg, Family f) {
   adrc::Pidf<T, N> c;
   PidfOptions<T> nominal_options;
   nominal_options.limits = limits_as<T>(nominal(N).limits);
-  ASSERT_EQ(c.configure(nominal(N).design, 1e-3, nominal_options), Status::kOk);
+  ASSERT_EQ(c.configure(nominal(N).design, adrc::Seconds{1e-3}, nominal_options), Status::kOk);
   run_a_while(N, [&](double y) { return static_cast<double>(c.step(T(1), static_cast<T>(y))); });
   if (row.kind == Kind::kRetune) {  // running on the row's path, then re-tuned from raw gains
     PidfOptions<T> running = nominal_options;
     running.reference_path = cfg.path;
-    ASSERT_EQ(c.configure(cfg.design, cfg.h, running), Status::kOk);
+    ASSERT_EQ(c.configure(cfg.design, adrc::Seconds{cfg.h}, running), Status::kOk);
     run_a_while(N, [&](double y) { return static_cast<double>(c.step(T(1), static_cast<T>(y))); });
     const auto running_bytes = bytes_of(c);
-    EXPECT_EQ(c.retune(cfg.gains, cfg.h), want) << "retune";
+    EXPECT_EQ(c.retune(cfg.gains, adrc::Seconds{cfg.h}), want) << "retune";
     EXPECT_EQ(bytes_of(c), running_bytes) << "retune changed the controller";
     return;
   }
@@ -366,17 +368,17 @@ void check_pidf(const Row& row, const Config& cfg, Family f) {
   options.limits = limits_as<T>(cfg.limits);
   options.reference_path = cfg.path;
   options.reference_gains = cfg.reference;
-  options.tracking_time_s = cfg.tracking_time_s;
-  const Status got = row.kind == Kind::kGains ? c.configure(cfg.gains, cfg.h, options)
-                                              : c.configure(cfg.design, cfg.h, options);
+  options.tracking_time_s = adrc::Seconds{cfg.tracking_time_s};
+  const Status got = row.kind == Kind::kGains ? c.configure(cfg.gains, adrc::Seconds{cfg.h}, options)
+                                              : c.configure(cfg.design, adrc::Seconds{cfg.h}, options);
   EXPECT_EQ(got, want) << "configure";
   EXPECT_EQ(bytes_of(c), before) << "configure changed a refused controller";
   if (row.kind == Kind::kGains && row.retune_too) {
-    EXPECT_EQ(c.retune(cfg.gains, cfg.h), want) << "retune";
+    EXPECT_EQ(c.retune(cfg.gains, adrc::Seconds{cfg.h}), want) << "retune";
     EXPECT_EQ(bytes_of(c), before) << "retune changed the controller";
   }
   if (row.kind == Kind::kDesign && row.retune_too) {
-    EXPECT_EQ(c.retune(cfg.design, cfg.h), want) << "retune from a design";
+    EXPECT_EQ(c.retune(cfg.design, adrc::Seconds{cfg.h}), want) << "retune from a design";
     EXPECT_EQ(bytes_of(c), before) << "retune changed the controller";
   }
   if (row.kind == Kind::kLimits) {
@@ -389,10 +391,10 @@ template <typename T, int N>
 void check_pidf_exact(const Row& row, const Config& cfg, Family f) {
   const Status want = expected_for(row, f);
   adrc::PidfExact<T, N> c;
-  ASSERT_EQ(c.configure(nominal(N).design, 1e-3, limits_as<T>(nominal(N).limits)), Status::kOk);
+  ASSERT_EQ(c.configure(nominal(N).design, adrc::Seconds{1e-3}, limits_as<T>(nominal(N).limits)), Status::kOk);
   run_a_while(N, [&](double y) { return static_cast<double>(c.step(T(1), static_cast<T>(y))); });
   const auto before = bytes_of(c);
-  EXPECT_EQ(c.configure(cfg.design, cfg.h, limits_as<T>(cfg.limits)), want) << "configure";
+  EXPECT_EQ(c.configure(cfg.design, adrc::Seconds{cfg.h}, limits_as<T>(cfg.limits)), want) << "configure";
   EXPECT_EQ(bytes_of(c), before) << "configure changed a refused controller";
   if (row.kind == Kind::kLimits) {
     EXPECT_EQ(c.set_limits(limits_as<T>(cfg.limits)), want) << "set_limits";
@@ -441,7 +443,7 @@ adrc::Q15Design<Coefficients> made_design(const Row& row, Coefficients c) {
 template <int N>
 void check_q15_adrc(const Row& row, const Config& cfg, Family f) {
   const Status want = expected_for(row, f);
-  const auto start = adrc::design_q15_adrc<N>(nominal(N).design, 1e-3, nominal(N).scaling, nominal(N).limits);
+  const auto start = adrc::design_q15_adrc<N>(nominal(N).design, adrc::Seconds{1e-3}, nominal(N).scaling, nominal(N).limits);
   adrc::Q15Adrc<N> c;
   ASSERT_EQ(c.configure(start), Status::kOk);
   const double ys = nominal(N).scaling.y_full_scale, us = nominal(N).scaling.u_full_scale;
@@ -450,7 +452,7 @@ void check_q15_adrc(const Row& row, const Config& cfg, Family f) {
   });
   const auto before = bytes_of(c);
   const auto design = row.kind == Kind::kMade ? made_design(row, start.coefficients)
-                                              : adrc::design_q15_adrc<N>(cfg.design, cfg.h, cfg.scaling, cfg.limits);
+                                              : adrc::design_q15_adrc<N>(cfg.design, adrc::Seconds{cfg.h}, cfg.scaling, cfg.limits);
   if (row.kind != Kind::kMade) {
     EXPECT_EQ(design.status, want) << "design_q15_adrc";
   }
@@ -463,7 +465,7 @@ void check_q15_adrc(const Row& row, const Config& cfg, Family f) {
 template <int N>
 void check_q15_pidf(const Row& row, const Config& cfg, Family f) {
   const Status want = expected_for(row, f);
-  const auto start = adrc::design_q15_pidf<N>(nominal(N).design, 1e-3, nominal(N).scaling, nominal(N).limits);
+  const auto start = adrc::design_q15_pidf<N>(nominal(N).design, adrc::Seconds{1e-3}, nominal(N).scaling, nominal(N).limits);
   adrc::Q15Pidf<N> c;
   ASSERT_EQ(c.configure(start), Status::kOk);
   const double ys = nominal(N).scaling.y_full_scale, us = nominal(N).scaling.u_full_scale;
@@ -475,11 +477,11 @@ void check_q15_pidf(const Row& row, const Config& cfg, Family f) {
   if (row.kind == Kind::kMade) {
     design = made_design(row, start.coefficients);
   } else if (row.kind == Kind::kGains) {
-    design = adrc::design_q15_pidf<N>(cfg.gains, cfg.h, cfg.scaling, cfg.limits, adrc::AntiWindup::kTracking,
-                                      cfg.tracking_time_s);
+    design = adrc::design_q15_pidf<N>(cfg.gains, adrc::Seconds{cfg.h}, cfg.scaling, cfg.limits, adrc::AntiWindup::kTracking,
+                                      adrc::Seconds{cfg.tracking_time_s});
   } else {
-    design = adrc::design_q15_pidf<N>(cfg.design, cfg.h, cfg.scaling, cfg.limits, adrc::AntiWindup::kTracking,
-                                      cfg.tracking_time_s);
+    design = adrc::design_q15_pidf<N>(cfg.design, adrc::Seconds{cfg.h}, cfg.scaling, cfg.limits, adrc::AntiWindup::kTracking,
+                                      adrc::Seconds{cfg.tracking_time_s});
   }
   if (row.kind != Kind::kMade) {
     EXPECT_EQ(design.status, want) << "design_q15_pidf";
@@ -493,7 +495,7 @@ void check_q15_pidf(const Row& row, const Config& cfg, Family f) {
 template <int N>
 void check_q15_pidf_exact(const Row& row, const Config& cfg, Family f) {
   const Status want = expected_for(row, f);
-  const auto start = adrc::design_q15_pidf_exact<N>(nominal(N).design, 1e-3, nominal(N).scaling, nominal(N).limits);
+  const auto start = adrc::design_q15_pidf_exact<N>(nominal(N).design, adrc::Seconds{1e-3}, nominal(N).scaling, nominal(N).limits);
   adrc::Q15PidfExact<N> c;
   ASSERT_EQ(c.configure(start), Status::kOk);
   const double ys = nominal(N).scaling.y_full_scale, us = nominal(N).scaling.u_full_scale;
@@ -503,7 +505,7 @@ void check_q15_pidf_exact(const Row& row, const Config& cfg, Family f) {
   const auto before = bytes_of(c);
   const auto design = row.kind == Kind::kMade
                           ? made_design(row, start.coefficients)
-                          : adrc::design_q15_pidf_exact<N>(cfg.design, cfg.h, cfg.scaling, cfg.limits);
+                          : adrc::design_q15_pidf_exact<N>(cfg.design, adrc::Seconds{cfg.h}, cfg.scaling, cfg.limits);
   if (row.kind != Kind::kMade) {
     EXPECT_EQ(design.status, want) << "design_q15_pidf_exact";
   }
@@ -548,17 +550,17 @@ TEST(InvalidConfiguration, TheNominalConfigurationIsAccepted) {
   // So that every refusal above is caused by the row's change alone.
   for (int n : {1, 2}) {
     const Config c = nominal(n);
-    EXPECT_EQ(adrc::validate(c.design, c.h), Status::kOk);
+    EXPECT_EQ(adrc::validate(c.design, adrc::Seconds{c.h}), Status::kOk);
     EXPECT_EQ(adrc::validate(c.gains, n), Status::kOk);
     EXPECT_EQ(adrc::validate(c.limits), Status::kOk);
   }
-  EXPECT_EQ(adrc::design_q15_adrc<1>(nominal(1).design, 1e-3, nominal(1).scaling, nominal(1).limits).status,
+  EXPECT_EQ(adrc::design_q15_adrc<1>(nominal(1).design, adrc::Seconds{1e-3}, nominal(1).scaling, nominal(1).limits).status,
             Status::kOk);
-  EXPECT_EQ(adrc::design_q15_adrc<2>(nominal(2).design, 1e-3, nominal(2).scaling, nominal(2).limits).status,
+  EXPECT_EQ(adrc::design_q15_adrc<2>(nominal(2).design, adrc::Seconds{1e-3}, nominal(2).scaling, nominal(2).limits).status,
             Status::kOk);
-  EXPECT_EQ(adrc::design_q15_pidf<1>(nominal(1).gains, 1e-3, nominal(1).scaling, nominal(1).limits).status,
+  EXPECT_EQ(adrc::design_q15_pidf<1>(nominal(1).gains, adrc::Seconds{1e-3}, nominal(1).scaling, nominal(1).limits).status,
             Status::kOk);
-  EXPECT_EQ(adrc::design_q15_pidf<2>(nominal(2).gains, 1e-3, nominal(2).scaling, nominal(2).limits).status,
+  EXPECT_EQ(adrc::design_q15_pidf<2>(nominal(2).gains, adrc::Seconds{1e-3}, nominal(2).scaling, nominal(2).limits).status,
             Status::kOk);
 }
 
@@ -624,7 +626,7 @@ struct TickApp {
 TEST(InvalidConfiguration, EveryTickRowIsRefusedAndALoopWithItNeverRuns) {
   for (const TickRow& row : tick_table()) {
     SCOPED_TRACE(std::string(row.id) + ": " + row.what);
-    EXPECT_EQ(adrc::check_sample_period(row.config, row.counter_hz, row.h), row.expected);
+    EXPECT_EQ(adrc::check_sample_period(row.config, row.counter_hz, adrc::Seconds{row.h}), row.expected);
     EXPECT_EQ(adrc::validate(row.config), row.loop_refuses ? row.expected : Status::kOk);
     TickClock clock;
     TickApp app;
@@ -640,15 +642,15 @@ TEST(InvalidConfiguration, EveryTickRowIsRefusedAndALoopWithItNeverRuns) {
   }
   // T08 with the other non-finite and non-positive values of h.
   for (double h : {0.0, -1e-3, kInf, -kInf}) {
-    EXPECT_EQ(adrc::check_sample_period(adrc::TickLoopConfig{168'000}, kCounterHz, h), Status::kInvalidSamplePeriod);
+    EXPECT_EQ(adrc::check_sample_period(adrc::TickLoopConfig{168'000}, kCounterHz, adrc::Seconds{h}), Status::kInvalidSamplePeriod);
   }
 }
 
 TEST(InvalidConfiguration, TheNominalTickConfigurationIsAccepted) {
-  static_assert(adrc::check_sample_period(adrc::tick_loop_config(kCounterHz, 1000), kCounterHz, 1e-3) == Status::kOk);
-  static_assert(adrc::check_sample_period(adrc::tick_loop_config(16'000'000, 1000, 0x00FFFFFF), 16'000'000, 1e-3) ==
+  static_assert(adrc::check_sample_period(adrc::tick_loop_config(kCounterHz, 1000), kCounterHz, adrc::Seconds{1e-3}) == Status::kOk);
+  static_assert(adrc::check_sample_period(adrc::tick_loop_config(16'000'000, 1000, 0x00FFFFFF), 16'000'000, adrc::Seconds{1e-3}) ==
                 Status::kOk);
-  EXPECT_EQ(adrc::check_sample_period(adrc::tick_loop_config(kCounterHz, 1000), kCounterHz, 1e-3), Status::kOk);
+  EXPECT_EQ(adrc::check_sample_period(adrc::tick_loop_config(kCounterHz, 1000), kCounterHz, adrc::Seconds{1e-3}), Status::kOk);
 }
 
 TEST(InvalidConfiguration, TheTableIsTheOneInDocsReliability) {

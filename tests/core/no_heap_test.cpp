@@ -161,7 +161,7 @@ class Trap {
 };
 
 constexpr double kH = 1e-3;
-AdrcDesign design(int order) { return order == 1 ? AdrcDesign{1, 1.0, 10.0, 1.0} : AdrcDesign{2, 5.0, 10.0, 1.0}; }
+AdrcDesign design(int order) { return order == 1 ? AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}} : AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}; }
 
 double g_sink = 0.0;  // results, so that nothing is optimised away
 int g_bad_status = 0;
@@ -175,7 +175,7 @@ void expect_ok(Status s) {
 template <typename C, typename T, typename Configure, typename Retune>
 void exercise_float(int order, Configure&& configure, Retune&& retune) {
   C c;
-  configure(c, OutputLimits<T>{T(-1.9), T(1.9), T(50)});
+  configure(c, OutputLimits<T>{T(-1.9), T(1.9), adrc::PerSecond{50}});
   adrc::test::Plant p(order, 1.0, 1.0, 1.0, kH);
   for (int k = 0; k < 6000; ++k) {
     const T r = (k / 1000) % 2 == 0 ? T(1) : T(-0.5);
@@ -198,11 +198,11 @@ void exercise_float(int order, Configure&& configure, Retune&& retune) {
 
 template <int N>
 void exercise_float_controllers() {
-  const auto adrc_configure = [](auto& c, auto limits) { expect_ok(c.configure(design(N), kH, limits)); };
+  const auto adrc_configure = [](auto& c, auto limits) { expect_ok(c.configure(design(N), adrc::Seconds{kH}, limits)); };
   const auto adrc_retune = [](auto& c) {
     AdrcDesign d = design(N);
     d.b0 = 1.5;
-    expect_ok(c.retune(d, kH));
+    expect_ok(c.retune(d, adrc::Seconds{kH}));
   };
   exercise_float<adrc::Adrc<float, N>, float>(N, adrc_configure, adrc_retune);
   exercise_float<adrc::Adrc<double, N>, double>(N, adrc_configure, adrc_retune);
@@ -210,13 +210,13 @@ void exercise_float_controllers() {
     using Limits = decltype(limits);
     adrc::PidfOptions<std::remove_reference_t<decltype(limits.u_min)>> o;
     o.limits = limits;
-    expect_ok(c.configure(design(N), kH, o));
+    expect_ok(c.configure(design(N), adrc::Seconds{kH}, o));
     static_cast<void>(sizeof(Limits));
   };
   const auto pidf_retune = [](auto& c) {
     adrc::PidfGains g = adrc::pidf_equivalent(design(N));
     g.kp *= 1.2;
-    expect_ok(c.retune(g, kH));
+    expect_ok(c.retune(g, adrc::Seconds{kH}));
   };
   exercise_float<adrc::Pidf<float, N>, float>(N, pidf_configure, pidf_retune);
   exercise_float<adrc::Pidf<double, N>, double>(N, pidf_configure, pidf_retune);
@@ -227,11 +227,11 @@ void exercise_float_controllers() {
     o.reference_path = adrc::ReferencePath::kExact;
     o.reference_gains = adrc::exact_reference_path(design(N));
   }
-  expect_ok(raw.configure(adrc::pidf_equivalent(design(N)), kH, o));
+  expect_ok(raw.configure(adrc::pidf_equivalent(design(N)), adrc::Seconds{kH}, o));
   g_sink += static_cast<double>(raw.step(1.0F, 0.0F));
   // The exact discrete PID.
   adrc::PidfExact<float, N> exact;
-  expect_ok(exact.configure(design(N), kH, {-1.9F, 1.9F}));
+  expect_ok(exact.configure(design(N), adrc::Seconds{kH}, {-1.9F, 1.9F}));
   for (int k = 0; k < 1000; ++k) g_sink += static_cast<double>(exact.step(1.0F, 0.5F));
 }
 
@@ -239,9 +239,9 @@ void exercise_float_controllers() {
 /// while), manual and back, re-tune with other limits, external commands.
 template <typename C, typename Design>
 void exercise_q15(int order, Design&& make) {
-  const adrc::Q15Scaling scaling{2.0, 2.0};
+  const adrc::Q15Scaling scaling{adrc::YFullScale{2.0}, adrc::UFullScale{2.0}};
   C c;
-  expect_ok(c.configure(make(scaling, OutputLimits<double>{-1.9, 1.9, 50.0})));
+  expect_ok(c.configure(make(scaling, OutputLimits<double>{-1.9, 1.9, adrc::PerSecond{50.0}})));
   adrc::test::Plant p(order, 1.0, 1.0, 1.0, kH);
   for (int k = 0; k < 6000; ++k) {
     Q15 y = Q15::from_double(p.y() / 2.0);
@@ -260,16 +260,16 @@ void exercise_q15(int order, Design&& make) {
 template <int N>
 void exercise_q15_controllers() {
   exercise_q15<adrc::Q15Adrc<N>>(N, [](const adrc::Q15Scaling& s, const OutputLimits<double>& l) {
-    return adrc::design_q15_adrc<N>(design(N), kH, s, l);
+    return adrc::design_q15_adrc<N>(design(N), adrc::Seconds{kH}, s, l);
   });
   exercise_q15<adrc::Q15Pidf<N>>(N, [](const adrc::Q15Scaling& s, const OutputLimits<double>& l) {
-    return adrc::design_q15_pidf<N>(design(N), kH, s, l);
+    return adrc::design_q15_pidf<N>(design(N), adrc::Seconds{kH}, s, l);
   });
   exercise_q15<adrc::Q15Pidf<N>>(N, [](const adrc::Q15Scaling& s, const OutputLimits<double>& l) {
-    return adrc::design_q15_pidf<N>(adrc::pidf_equivalent(design(N)), kH, s, l, adrc::AntiWindup::kNone);
+    return adrc::design_q15_pidf<N>(adrc::pidf_equivalent(design(N)), adrc::Seconds{kH}, s, l, adrc::AntiWindup::kNone);
   });
   adrc::Q15PidfExact<N> exact;
-  expect_ok(exact.configure(adrc::design_q15_pidf_exact<N>(design(N), kH, {2.0, 2.0}, {-1.9, 1.9})));
+  expect_ok(exact.configure(adrc::design_q15_pidf_exact<N>(design(N), adrc::Seconds{kH}, {adrc::YFullScale{2.0}, adrc::UFullScale{2.0}}, {-1.9, 1.9})));
   for (int k = 0; k < 1000; ++k) g_sink += exact.step(Q15::from_double(0.5), Q15::from_double(0.25)).to_double();
 }
 
@@ -277,7 +277,7 @@ void exercise_q15_controllers() {
 void exercise_design_functions() {
   for (int n : {1, 2}) {
     const AdrcDesign d = design(n);
-    expect_ok(adrc::validate(d, kH));
+    expect_ok(adrc::validate(d, adrc::Seconds{kH}));
     const adrc::AdrcGains g = adrc::adrc_gains(d);
     const adrc::DiscreteObserver obs = adrc::discrete_observer(d, kH);
     const adrc::PidfGains pg = adrc::pidf_equivalent(d);
@@ -285,7 +285,7 @@ void exercise_design_functions() {
     g_sink += adrc::discretize_first_order(pg.tf_s, kH).b + adrc::discretize_second_order(pg.tf_s, 1.0, kH).bd[0];
     AdrcDesign bad = d;
     bad.b0 = 0.0;
-    g_sink += static_cast<double>(adrc::validate(bad, kH));
+    g_sink += static_cast<double>(adrc::validate(bad, adrc::Seconds{kH}));
   }
 }
 
@@ -313,7 +313,7 @@ void exercise_tick_loop() {
   Clock clock;
   App app;
   app.clock = &clock;
-  expect_ok(app.ctrl.configure(adrc::design_q15_adrc<1>(design(1), kH, {2.0, 2.0}, {-1.9, 1.9})));
+  expect_ok(app.ctrl.configure(adrc::design_q15_adrc<1>(design(1), adrc::Seconds{kH}, {adrc::YFullScale{2.0}, adrc::UFullScale{2.0}}, {-1.9, 1.9})));
   adrc::TickLoop<Params, App, Clock> loop(app, clock, adrc::tick_loop_config(1'000'000, 1000), Params{});
   for (std::uint32_t k = 0; k < 3000; ++k) {
     if (k % 100 == 0) loop.publish(Params{static_cast<double>(k % 7) * 0.1});

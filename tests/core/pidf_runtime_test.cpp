@@ -35,7 +35,7 @@ class PidfRuntime : public ::testing::Test {
   using Ctrl = adrc::Pidf<Real, kOrder>;
   static constexpr double kH = 0.001;
   static AdrcDesign design() {
-    return kOrder == 1 ? AdrcDesign{1, 1.0, 10.0, 1.0} : AdrcDesign{2, 5.0, 10.0, 1.0};
+    return kOrder == 1 ? AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}} : AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
   }
   static adrc::test::Plant plant() { return {kOrder, 1.0, 1.0, 1.0, kH}; }
   static int settle_ticks() { return kOrder == 1 ? 6000 : 30000; }
@@ -47,21 +47,21 @@ TYPED_TEST_SUITE(PidfRuntime, Cases, adrc::test::TypeIndexNames);
 TYPED_TEST(PidfRuntime, RejectsInvalidGains) {
   typename TestFixture::Ctrl c;
   PidfGains g = adrc::pidf_equivalent(TestFixture::design());
-  EXPECT_EQ(c.configure(g, TestFixture::kH), Status::kOk);
+  EXPECT_EQ(c.configure(g, adrc::Seconds{TestFixture::kH}), Status::kOk);
   PidfGains bad = g;
   bad.kp = -1.0;
-  EXPECT_EQ(c.configure(bad, TestFixture::kH), Status::kMixedGainSigns);
+  EXPECT_EQ(c.configure(bad, adrc::Seconds{TestFixture::kH}), Status::kMixedGainSigns);
   bad = g;
   bad.ki = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(c.configure(bad, TestFixture::kH), Status::kInvalidGain);
+  EXPECT_EQ(c.configure(bad, adrc::Seconds{TestFixture::kH}), Status::kInvalidGain);
   bad = g;
   bad.tf_s = 0.0;
-  EXPECT_EQ(c.configure(bad, TestFixture::kH), Status::kInvalidFilter);
-  EXPECT_EQ(c.configure(g, 0.0), Status::kInvalidSamplePeriod);
+  EXPECT_EQ(c.configure(bad, adrc::Seconds{TestFixture::kH}), Status::kInvalidFilter);
+  EXPECT_EQ(c.configure(g, adrc::Seconds{0.0}), Status::kInvalidSamplePeriod);
   if (TestFixture::kOrder == 2) {
     bad = g;
     bad.d = 0.0;
-    EXPECT_EQ(c.configure(bad, TestFixture::kH), Status::kInvalidFilter);
+    EXPECT_EQ(c.configure(bad, adrc::Seconds{TestFixture::kH}), Status::kInvalidFilter);
   }
 }
 
@@ -76,8 +76,8 @@ TYPED_TEST(PidfRuntime, FastPathGivesTheGeneralPathsCommands) {
   o_fast.limits = adrc::OutputLimits<T>{-inf, T(1.05)};
   PidfOptions<T> o_general = o_fast;
   o_general.limits.rate_per_s = T(1e30);
-  ASSERT_EQ(fast.configure(TestFixture::design(), TestFixture::kH, o_fast), Status::kOk);
-  ASSERT_EQ(general.configure(TestFixture::design(), TestFixture::kH, o_general), Status::kOk);
+  ASSERT_EQ(fast.configure(TestFixture::design(), adrc::Seconds{TestFixture::kH}, o_fast), Status::kOk);
+  ASSERT_EQ(general.configure(TestFixture::design(), adrc::Seconds{TestFixture::kH}, o_general), Status::kOk);
   const auto same_state = [](const auto& a, const auto& b) {
     return a.integral() == b.integral() && a.filtered_measurement() == b.filtered_measurement();
   };
@@ -90,7 +90,7 @@ TYPED_TEST(PidfRuntime, TracksStepWithoutSteadyStateError) {
   using T = typename TestFixture::Real;
 
   typename TestFixture::Ctrl c;
-  ASSERT_EQ(c.configure(TestFixture::design(), TestFixture::kH), Status::kOk);
+  ASSERT_EQ(c.configure(TestFixture::design(), adrc::Seconds{TestFixture::kH}), Status::kOk);
   auto p = TestFixture::plant();
   for (int k = 0; k < TestFixture::settle_ticks(); ++k) {
     p.advance(static_cast<double>(c.step(T(1), static_cast<T>(p.y()))));
@@ -106,7 +106,7 @@ double overshoot_after_saturation(AntiWindup anti_windup) {
   PidfOptions<T> options;
   options.limits = {T(-1.2), T(1.2)};
   options.anti_windup = anti_windup;
-  EXPECT_EQ(c.configure(Fixture::design(), Fixture::kH, options), Status::kOk);
+  EXPECT_EQ(c.configure(Fixture::design(), adrc::Seconds{Fixture::kH}, options), Status::kOk);
   // The plant's gain is halved for 3 s (an actuator fault): the command sits
   // at its limit while the error integrates; then the fault clears.
   adrc::test::Plant p = Fixture::plant();
@@ -132,7 +132,7 @@ TYPED_TEST(PidfRuntime, NonFiniteInputLeavesStateUntouchedAndRaisesFault) {
   using T = typename TestFixture::Real;
 
   typename TestFixture::Ctrl c;
-  ASSERT_EQ(c.configure(TestFixture::design(), TestFixture::kH), Status::kOk);
+  ASSERT_EQ(c.configure(TestFixture::design(), adrc::Seconds{TestFixture::kH}), Status::kOk);
   auto p = TestFixture::plant();
   for (int k = 0; k < 200; ++k) p.advance(static_cast<double>(c.step(T(1), static_cast<T>(p.y()))));
   const T yf = c.filtered_measurement(), dyf = c.filtered_derivative(), integ = c.integral();
@@ -154,7 +154,7 @@ TYPED_TEST(PidfRuntime, ManualToAutomaticIsBumpless) {
   using T = typename TestFixture::Real;
 
   typename TestFixture::Ctrl c;
-  ASSERT_EQ(c.configure(TestFixture::design(), TestFixture::kH), Status::kOk);
+  ASSERT_EQ(c.configure(TestFixture::design(), adrc::Seconds{TestFixture::kH}), Status::kOk);
   auto p = TestFixture::plant();
   const T u_manual = T(0.7);
   c.set_manual(u_manual);
@@ -171,7 +171,7 @@ TYPED_TEST(PidfRuntime, RetuneInSteadyStateDoesNotMoveTheCommand) {
   using T = typename TestFixture::Real;
 
   typename TestFixture::Ctrl c;
-  ASSERT_EQ(c.configure(TestFixture::design(), TestFixture::kH), Status::kOk);
+  ASSERT_EQ(c.configure(TestFixture::design(), adrc::Seconds{TestFixture::kH}), Status::kOk);
   adrc::test::Plant p{TestFixture::kOrder, 2.0, 1.0, 1.0, TestFixture::kH};
   T u_before = T(0);
   double full_scale = 0.0;  // the largest command of the run
@@ -183,7 +183,7 @@ TYPED_TEST(PidfRuntime, RetuneInSteadyStateDoesNotMoveTheCommand) {
   AdrcDesign other = TestFixture::design();
   other.observer_factor = 4.0;
   other.b0 = 1.7;
-  ASSERT_EQ(c.retune(adrc::pidf_equivalent(other), TestFixture::kH), Status::kOk);
+  ASSERT_EQ(c.retune(adrc::pidf_equivalent(other), adrc::Seconds{TestFixture::kH}), Status::kOk);
   EXPECT_LE(std::fabs(static_cast<double>(c.step(T(1), static_cast<T>(p.y())) - u_before)), 1e-6 * full_scale);
 }
 
@@ -193,10 +193,10 @@ TEST(PidfExactReference, Order1ExactReferencePathTracksLikeAdrc) {
   adrc::Pidf1d pidf;
   PidfOptions<double> options;
   options.reference_path = adrc::ReferencePath::kExact;
-  const AdrcDesign d{1, 1.0, 10.0, 1.0};
-  ASSERT_EQ(pidf.configure(d, 0.0001, options), Status::kOk);
+  const AdrcDesign d{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
+  ASSERT_EQ(pidf.configure(d, adrc::Seconds{0.0001}, options), Status::kOk);
   adrc::Adrc1d ctrl;
-  ASSERT_EQ(ctrl.configure(d, 0.0001), Status::kOk);
+  ASSERT_EQ(ctrl.configure(d, adrc::Seconds{0.0001}), Status::kOk);
   adrc::test::Plant p1{1, 1.0, 1.0, 1.0, 0.0001}, p2{1, 1.0, 1.0, 1.0, 0.0001};
   double worst = 0;
   for (int k = 0; k < 20000; ++k) {

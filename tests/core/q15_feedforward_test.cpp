@@ -23,12 +23,12 @@ using adrc::Q15;
 using adrc::Status;
 
 constexpr double kH = 0.001;
-constexpr adrc::Q15Scaling kScaling{2.0, 8.0};
+constexpr adrc::Q15Scaling kScaling{adrc::YFullScale{2.0}, adrc::UFullScale{8.0}};
 constexpr double kLsbY = 2.0 / 32768.0, kLsbU = 8.0 / 32768.0;
 
 template <int N>
 AdrcDesign design() {
-  return N == 1 ? AdrcDesign{1, 1.0, 10.0, 1.0} : AdrcDesign{2, 5.0, 10.0, 1.0};
+  return N == 1 ? AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}} : AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
 }
 
 /// One closed-loop tick with the paper's plant (double), y quantised.
@@ -62,31 +62,31 @@ double steady_state_error(const Design& d) {
 constexpr double kSteadyBound = 2.0 * kLsbY + 1.0 * kLsbU;
 
 TEST(Q15FeedForward, ConstantFeedForwardLeavesNoSteadyStateErrorAdrc1) {
-  const double e = steady_state_error<adrc::Q15Adrc<1>, 1>(adrc::design_q15_adrc<1>(design<1>(), kH, kScaling));
+  const double e = steady_state_error<adrc::Q15Adrc<1>, 1>(adrc::design_q15_adrc<1>(design<1>(), adrc::Seconds{kH}, kScaling));
   std::printf("ADRC 1, u_ff = 0.4: steady-state |y - r| = %.3g\n", e);
   EXPECT_LE(e, kSteadyBound);
 }
 TEST(Q15FeedForward, ConstantFeedForwardLeavesNoSteadyStateErrorAdrc2) {
-  const double e = steady_state_error<adrc::Q15Adrc<2>, 2>(adrc::design_q15_adrc<2>(design<2>(), kH, kScaling));
+  const double e = steady_state_error<adrc::Q15Adrc<2>, 2>(adrc::design_q15_adrc<2>(design<2>(), adrc::Seconds{kH}, kScaling));
   std::printf("ADRC 2, u_ff = 0.4: steady-state |y - r| = %.3g\n", e);
   EXPECT_LE(e, kSteadyBound);
 }
 TEST(Q15FeedForward, ConstantFeedForwardLeavesNoSteadyStateErrorPidfExact1) {
   const double e =
-      steady_state_error<adrc::Q15PidfExact<1>, 1>(adrc::design_q15_pidf_exact<1>(design<1>(), kH, kScaling));
+      steady_state_error<adrc::Q15PidfExact<1>, 1>(adrc::design_q15_pidf_exact<1>(design<1>(), adrc::Seconds{kH}, kScaling));
   std::printf("exact PID 1, u_ff = 0.4: steady-state |y - r| = %.3g\n", e);
   EXPECT_LE(e, kSteadyBound);
 }
 TEST(Q15FeedForward, ConstantFeedForwardLeavesNoSteadyStateErrorPidfExact2) {
   const double e =
-      steady_state_error<adrc::Q15PidfExact<2>, 2>(adrc::design_q15_pidf_exact<2>(design<2>(), kH, kScaling));
+      steady_state_error<adrc::Q15PidfExact<2>, 2>(adrc::design_q15_pidf_exact<2>(design<2>(), adrc::Seconds{kH}, kScaling));
   std::printf("exact PID 2, u_ff = 0.4: steady-state |y - r| = %.3g\n", e);
   EXPECT_LE(e, kSteadyBound);
 }
 TEST(Q15FeedForward, ConstantFeedForwardLeavesNoSteadyStateErrorPidf) {
   // The PIDF already had these semantics (u_ff outside the integrator): a reference.
-  const double e1 = steady_state_error<adrc::Q15Pidf<1>, 1>(adrc::design_q15_pidf<1>(design<1>(), kH, kScaling));
-  const double e2 = steady_state_error<adrc::Q15Pidf<2>, 2>(adrc::design_q15_pidf<2>(design<2>(), kH, kScaling));
+  const double e1 = steady_state_error<adrc::Q15Pidf<1>, 1>(adrc::design_q15_pidf<1>(design<1>(), adrc::Seconds{kH}, kScaling));
+  const double e2 = steady_state_error<adrc::Q15Pidf<2>, 2>(adrc::design_q15_pidf<2>(design<2>(), adrc::Seconds{kH}, kScaling));
   EXPECT_LE(e1, kSteadyBound);
   EXPECT_LE(e2, kSteadyBound);
 }
@@ -97,8 +97,8 @@ template <int N>
 void adrc_equals_exact_pid_with_feed_forward(const adrc::OutputLimits<double>& limits) {
   adrc::Q15Adrc<N> a;
   adrc::Q15PidfExact<N> e;
-  ASSERT_EQ(a.configure(adrc::design_q15_adrc<N>(design<N>(), kH, kScaling, limits)), Status::kOk);
-  ASSERT_EQ(e.configure(adrc::design_q15_pidf_exact<N>(design<N>(), kH, kScaling, limits)), Status::kOk);
+  ASSERT_EQ(a.configure(adrc::design_q15_adrc<N>(design<N>(), adrc::Seconds{kH}, kScaling, limits)), Status::kOk);
+  ASSERT_EQ(e.configure(adrc::design_q15_pidf_exact<N>(design<N>(), adrc::Seconds{kH}, kScaling, limits)), Status::kOk);
   adrc::test::Plant pa{N, 1.0, 1.0, 1.0, kH}, pe = pa;
   const int ticks = N == 1 ? 6000 : 40000;
   double worst = 0.0;
@@ -128,12 +128,12 @@ struct Kind;
 template <int N>
 struct Kind<adrc::Q15Adrc<N>> {
   static constexpr int kOrder = N;
-  static auto make(const AdrcDesign& d) { return adrc::design_q15_adrc<N>(d, kH, kScaling); }
+  static auto make(const AdrcDesign& d) { return adrc::design_q15_adrc<N>(d, adrc::Seconds{kH}, kScaling); }
 };
 template <int N>
 struct Kind<adrc::Q15Pidf<N>> {
   static constexpr int kOrder = N;
-  static auto make(const AdrcDesign& d) { return adrc::design_q15_pidf<N>(d, kH, kScaling); }
+  static auto make(const AdrcDesign& d) { return adrc::design_q15_pidf<N>(d, adrc::Seconds{kH}, kScaling); }
 };
 
 template <typename Ctrl>
@@ -184,10 +184,10 @@ template <int N>
 void external_clamp_with_feed_forward() {
   adrc::Q15Adrc<N> told, internal;
   adrc::Q15PidfExact<N> told_e, internal_e;
-  ASSERT_EQ(told.configure(adrc::design_q15_adrc<N>(design<N>(), kH, kScaling)), Status::kOk);
-  ASSERT_EQ(internal.configure(adrc::design_q15_adrc<N>(design<N>(), kH, kScaling, {-8.0, 1.0})), Status::kOk);
-  ASSERT_EQ(told_e.configure(adrc::design_q15_pidf_exact<N>(design<N>(), kH, kScaling)), Status::kOk);
-  ASSERT_EQ(internal_e.configure(adrc::design_q15_pidf_exact<N>(design<N>(), kH, kScaling, {-8.0, 1.0})),
+  ASSERT_EQ(told.configure(adrc::design_q15_adrc<N>(design<N>(), adrc::Seconds{kH}, kScaling)), Status::kOk);
+  ASSERT_EQ(internal.configure(adrc::design_q15_adrc<N>(design<N>(), adrc::Seconds{kH}, kScaling, {-8.0, 1.0})), Status::kOk);
+  ASSERT_EQ(told_e.configure(adrc::design_q15_pidf_exact<N>(design<N>(), adrc::Seconds{kH}, kScaling)), Status::kOk);
+  ASSERT_EQ(internal_e.configure(adrc::design_q15_pidf_exact<N>(design<N>(), adrc::Seconds{kH}, kScaling, {-8.0, 1.0})),
             Status::kOk);
   adrc::test::Plant p1{N, 1.0, 1.0, 1.0, kH}, p2 = p1, p3 = p1, p4 = p1;
   const Q15 clamp = Q15::from_double(1.0 / 8.0);
@@ -245,7 +245,7 @@ int largest_difference_after_retune(const Design& d, const Design& retuned) {
 // changed to match), so nothing may change beyond the rounding; before the
 // fix x2 / v kept their old scale and the command jumped.
 TEST(Q15Retune, DerivativeStateFollowsANewScaleAdrc) {
-  auto d = adrc::design_q15_adrc<2>(design<2>(), kH, kScaling);
+  auto d = adrc::design_q15_adrc<2>(design<2>(), adrc::Seconds{kH}, kScaling);
   auto e = d;
   auto& c = e.coefficients;
   ASSERT_GE(c.sigma_exp, 1);
@@ -260,7 +260,7 @@ TEST(Q15Retune, DerivativeStateFollowsANewScaleAdrc) {
 }
 
 TEST(Q15Retune, DerivativeStateFollowsANewScalePidf) {
-  auto d = adrc::design_q15_pidf<2>(design<2>(), kH, kScaling);
+  auto d = adrc::design_q15_pidf<2>(design<2>(), adrc::Seconds{kH}, kScaling);
   auto e = d;
   auto& c = e.coefficients;
   ASSERT_GE(c.sigma_exp, 1);

@@ -17,11 +17,11 @@ using adrc::Q15;
 using adrc::Status;
 
 constexpr double kH = 0.001;
-constexpr adrc::Q15Scaling kScaling{2.0, 8.0};
+constexpr adrc::Q15Scaling kScaling{adrc::YFullScale{2.0}, adrc::UFullScale{8.0}};
 
 template <int N>
 AdrcDesign design() {
-  return N == 1 ? AdrcDesign{1, 1.0, 10.0, 1.0} : AdrcDesign{2, 5.0, 10.0, 1.0};
+  return N == 1 ? AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}} : AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
 }
 
 template <typename Ctrl>
@@ -29,14 +29,14 @@ struct Kind;
 template <int N>
 struct Kind<adrc::Q15Adrc<N>> {
   static constexpr int kOrder = N;
-  static auto make(const adrc::OutputLimits<double>& l) { return adrc::design_q15_adrc<N>(design<N>(), kH, kScaling, l); }
-  static auto make(const AdrcDesign& d) { return adrc::design_q15_adrc<N>(d, kH, kScaling); }
+  static auto make(const adrc::OutputLimits<double>& l) { return adrc::design_q15_adrc<N>(design<N>(), adrc::Seconds{kH}, kScaling, l); }
+  static auto make(const AdrcDesign& d) { return adrc::design_q15_adrc<N>(d, adrc::Seconds{kH}, kScaling); }
 };
 template <int N>
 struct Kind<adrc::Q15Pidf<N>> {
   static constexpr int kOrder = N;
-  static auto make(const adrc::OutputLimits<double>& l) { return adrc::design_q15_pidf<N>(design<N>(), kH, kScaling, l); }
-  static auto make(const AdrcDesign& d) { return adrc::design_q15_pidf<N>(d, kH, kScaling); }
+  static auto make(const adrc::OutputLimits<double>& l) { return adrc::design_q15_pidf<N>(design<N>(), adrc::Seconds{kH}, kScaling, l); }
+  static auto make(const AdrcDesign& d) { return adrc::design_q15_pidf<N>(d, adrc::Seconds{kH}, kScaling); }
 };
 
 template <typename Ctrl>
@@ -55,7 +55,7 @@ Q15 tick(Ctrl& c, adrc::test::Plant& p, double r) {
 TYPED_TEST(Q15Runtime, OutputStaysWithinMagnitudeAndRateLimits) {
   using K = Kind<TypeParam>;
   TypeParam c;
-  const adrc::OutputLimits<double> limits{-1.0, 2.0, 50.0};  // 0.05 units (205 LSB) per tick
+  const adrc::OutputLimits<double> limits{-1.0, 2.0, adrc::PerSecond{50.0}};  // 0.05 units (205 LSB) per tick
   ASSERT_EQ(c.configure(K::make(limits)), Status::kOk);
   adrc::test::Plant p{K::kOrder, 1.0, 1.0, 1.0, kH};
   const std::int16_t lo = Q15::from_double(-1.0 / 8.0).raw(), hi = Q15::from_double(2.0 / 8.0).raw();
@@ -163,7 +163,7 @@ bool same(const adrc::Q15PidfCoefficients<N>& a, const adrc::Q15PidfCoefficients
 TYPED_TEST(Q15Runtime, CoefficientsReadBackAsDesigned) {
   using K = Kind<TypeParam>;
   TypeParam c;
-  const auto first = K::make(adrc::OutputLimits<double>{-1.0, 2.0, 50.0});
+  const auto first = K::make(adrc::OutputLimits<double>{-1.0, 2.0, adrc::PerSecond{50.0}});
   ASSERT_EQ(c.configure(first), Status::kOk);
   EXPECT_TRUE(same(c.coefficients(), first.coefficients));
   AdrcDesign other = design<K::kOrder>();

@@ -46,7 +46,7 @@ const char* name_of(Kind k) { return k == Kind::kAdrc ? "adrc" : (k == Kind::kPi
 
 /// One closed-loop run: design, plant, reference step, limits, feed-forward.
 struct Case {
-  AdrcDesign design{1, 1.0, 10.0, 1.0};
+  AdrcDesign design{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
   double h = 1e-3;
   double plant_gain = 1.0;
   double plant_time_s = 1.0;
@@ -102,15 +102,15 @@ void run_double(const Case& c, Kind kind, double u_ff, std::vector<double>& y, s
   };
   if (kind == Kind::kAdrc) {
     adrc::Adrc<double, N> ctrl;
-    ASSERT_EQ(ctrl.configure(c.design, c.h), Status::kOk);
+    ASSERT_EQ(ctrl.configure(c.design, adrc::Seconds{c.h}), Status::kOk);
     loop(ctrl);
   } else if (kind == Kind::kPidf) {
     adrc::Pidf<double, N> ctrl;
-    ASSERT_EQ(ctrl.configure(c.design, c.h), Status::kOk);
+    ASSERT_EQ(ctrl.configure(c.design, adrc::Seconds{c.h}), Status::kOk);
     loop(ctrl);
   } else {
     adrc::PidfExact<double, N> ctrl;
-    ASSERT_EQ(ctrl.configure(c.design, c.h), Status::kOk);
+    ASSERT_EQ(ctrl.configure(c.design, adrc::Seconds{c.h}), Status::kOk);
     loop(ctrl);
   }
 }
@@ -141,7 +141,7 @@ Outcome compare(const Case& c, Kind kind) {
   }
   const double u_ff = Q15::from_double(c.u_ff / u_fs).to_double() * u_fs;
   run_double<N>(c, kind, u_ff, yd, ud);
-  const adrc::Q15Scaling s{2.0 * std::max(max_abs(yd), std::fabs(c.r)), u_fs};
+  const adrc::Q15Scaling s{adrc::YFullScale{2.0 * std::max(max_abs(yd), std::fabs(c.r))}, adrc::UFullScale{u_fs}};
   Outcome out;
   std::vector<double> yq, u_quantised;
   {
@@ -175,13 +175,13 @@ Outcome compare(const Case& c, Kind kind) {
   };
   if (kind == Kind::kAdrc) {
     adrc::Q15Adrc<N> ctrl;
-    loop(ctrl, adrc::design_q15_adrc<N>(c.design, c.h, s, l));
+    loop(ctrl, adrc::design_q15_adrc<N>(c.design, adrc::Seconds{c.h}, s, l));
   } else if (kind == Kind::kPidf) {
     adrc::Q15Pidf<N> ctrl;
-    loop(ctrl, adrc::design_q15_pidf<N>(c.design, c.h, s, l));
+    loop(ctrl, adrc::design_q15_pidf<N>(c.design, adrc::Seconds{c.h}, s, l));
   } else {
     adrc::Q15PidfExact<N> ctrl;
-    loop(ctrl, adrc::design_q15_pidf_exact<N>(c.design, c.h, s, l));
+    loop(ctrl, adrc::design_q15_pidf_exact<N>(c.design, adrc::Seconds{c.h}, s, l));
   }
   return out;
 }
@@ -205,7 +205,7 @@ double steady_command(const Case& c) { return c.r / c.plant_gain; }
 // ADRC's command sum saturated term by term and the loop deviated by 2284 LSB.
 TEST(Q15Saturation, SaturatedOrderOneFollowsDouble) {
   Case c;
-  c.design = AdrcDesign{1, 0.2, 10.0, 1.0};  // KP = 20: KP r / b0 = 20, 6.7 x U
+  c.design = AdrcDesign{1, adrc::Seconds{0.2}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};  // KP = 20: KP r / b0 = 20, 6.7 x U
   c.h = 1e-3;
   c.plant_gain = 1.0;
   c.plant_time_s = 1.0;
@@ -231,7 +231,7 @@ TEST(Q15Saturation, SaturatedOrderOneFollowsDouble) {
 // for about 4 s. Before the fix the ADRC deviated by 10114 LSB.
 TEST(Q15Saturation, SaturatedOrderTwoFollowsDouble) {
   Case c;
-  c.design = AdrcDesign{2, 1.0, 10.0, 1.0 / 9.0};
+  c.design = AdrcDesign{2, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0 / 9.0}};
   c.h = 1e-3;
   c.plant_gain = 1.0;
   c.plant_time_s = 3.0;
@@ -262,7 +262,7 @@ Case slow_plant_tight_limit(std::mt19937& g, int order) {
   c.plant_time_s = tc * std::uniform_real_distribution<double>(2.0, 10.0)(g);
   c.plant_gain = sign * log_uniform(g, 0.2, 5.0);
   const double b0 = order == 1 ? c.plant_gain / c.plant_time_s : c.plant_gain / (c.plant_time_s * c.plant_time_s);
-  c.design = AdrcDesign{order, tset, std::uniform_real_distribution<double>(4.0, 15.0)(g), b0};
+  c.design = AdrcDesign{order, adrc::Seconds{tset}, adrc::ObserverFactor{std::uniform_real_distribution<double>(4.0, 15.0)(g)}, adrc::InputGain{b0}};
   c.r = std::bernoulli_distribution(0.5)(g) ? 1.0 : -0.7;
   const double uss = std::fabs(steady_command(c));
   const double m = std::uniform_real_distribution<double>(1.05, 1.6)(g) * uss;
@@ -325,7 +325,7 @@ void check_random_cases(const char* label, std::mt19937& g, Make make, Keep keep
 TEST(Q15Saturation, RandomSlowPlantsWithTightLimitsFollowDouble) {
   std::mt19937 g(1616);
   check_random_cases("slow plants, tight limits", g, slow_plant_tight_limit, [](const Case& c) {
-    return c.h >= 1e-5 && c.h <= 1e-2 && adrc::validate(c.design, c.h) == Status::kOk;
+    return c.h >= 1e-5 && c.h <= 1e-2 && adrc::validate(c.design, adrc::Seconds{c.h}) == Status::kOk;
   });
 }
 
@@ -341,7 +341,7 @@ Case random_case(std::mt19937& g, int order) {
   c.plant_time_s = tc * log_uniform(g, order == 1 ? 0.2 : 0.5, 10.0);
   c.plant_gain = sign * log_uniform(g, 0.1, 10.0);
   const double b0 = order == 1 ? c.plant_gain / c.plant_time_s : c.plant_gain / (c.plant_time_s * c.plant_time_s);
-  c.design = AdrcDesign{order, tset, std::uniform_real_distribution<double>(3.0, 15.0)(g), b0};
+  c.design = AdrcDesign{order, adrc::Seconds{tset}, adrc::ObserverFactor{std::uniform_real_distribution<double>(3.0, 15.0)(g)}, adrc::InputGain{b0}};
   c.r = std::bernoulli_distribution(0.5)(g) ? 1.0 : -0.6;
   const double uss = std::fabs(steady_command(c));
   const int limits = std::uniform_int_distribution<int>(0, 2)(g);  // off, loose, tight
@@ -361,7 +361,7 @@ Case random_case(std::mt19937& g, int order) {
 TEST(Q15Saturation, RandomDesignsFollowDouble) {
   std::mt19937 g(16);
   check_random_cases("random designs", g, random_case,
-                     [](const Case& c) { return adrc::validate(c.design, c.h) == Status::kOk; });
+                     [](const Case& c) { return adrc::validate(c.design, adrc::Seconds{c.h}) == Status::kOk; });
 }
 
 // ---------------------------------------------------------------------------
@@ -372,13 +372,13 @@ TEST(Q15Saturation, RandomDesignsFollowDouble) {
 namespace flag {
 
 constexpr double kH = 1e-3;
-constexpr adrc::Q15Scaling kScaling{2.0, 8.0};
+constexpr adrc::Q15Scaling kScaling{adrc::YFullScale{2.0}, adrc::UFullScale{8.0}};
 constexpr adrc::Coefficient kHuge{32767, 0};          // 32767: saturates any product it is in
 constexpr adrc::Coefficient kOvershoot{31130, 14};  // 1.9: yf + 1.9 (y - yf) leaves +-1 but not +-2
 
 template <int N>
 AdrcDesign design() {
-  return N == 1 ? AdrcDesign{1, 1.0, 10.0, 1.0} : AdrcDesign{2, 5.0, 10.0, 1.0};
+  return N == 1 ? AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}} : AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
 }
 
 const Q15 kPlusOne = Q15::from_raw(32767), kMinusOne = Q15::from_raw(-32768), kZero{};
@@ -398,7 +398,7 @@ bool saturates(Ctrl& c, const Design& d, Q15 r, Q15 y, Q15 u_ff = Q15{}, int tic
 
 template <int N>
 void adrc_paths() {
-  const auto base = adrc::design_q15_adrc<N>(design<N>(), kH, kScaling);
+  const auto base = adrc::design_q15_adrc<N>(design<N>(), adrc::Seconds{kH}, kScaling);
   adrc::Q15Adrc<N> c;
   EXPECT_FALSE(saturates(c, base, kPlusOne, kMinusOne, kZero, 100)) << "a full-scale error alone";
   auto d = base;
@@ -439,7 +439,7 @@ TEST(Q15SaturationFlag, EveryAdrcPathSetsIt) {
 
 template <int N>
 void pidf_paths() {
-  const auto base = adrc::design_q15_pidf<N>(design<N>(), kH, kScaling);
+  const auto base = adrc::design_q15_pidf<N>(design<N>(), adrc::Seconds{kH}, kScaling);
   adrc::Q15Pidf<N> c;
   EXPECT_FALSE(saturates(c, base, kPlusOne, kMinusOne, kZero, 100)) << "a full-scale error alone";
   auto d = base;
@@ -473,7 +473,7 @@ TEST(Q15SaturationFlag, EveryPidfPathSetsIt) {
 
 template <int N>
 void exact_paths() {
-  const auto base = adrc::design_q15_pidf_exact<N>(design<N>(), kH, kScaling);
+  const auto base = adrc::design_q15_pidf_exact<N>(design<N>(), adrc::Seconds{kH}, kScaling);
   adrc::Q15PidfExact<N> c;
   EXPECT_FALSE(saturates(c, base, kPlusOne, kMinusOne, kZero, 100)) << "a full-scale error alone";
   auto d = base;
@@ -518,8 +518,8 @@ void exact_pid_follows_adrc_through_a_held_error() {
   const adrc::OutputLimits<double> limits{-2.0, 2.0};
   adrc::Q15Adrc<N> a;
   adrc::Q15PidfExact<N> e;
-  ASSERT_EQ(a.configure(adrc::design_q15_adrc<N>(design<N>(), kH, kScaling, limits)), Status::kOk);
-  ASSERT_EQ(e.configure(adrc::design_q15_pidf_exact<N>(design<N>(), kH, kScaling, limits)), Status::kOk);
+  ASSERT_EQ(a.configure(adrc::design_q15_adrc<N>(design<N>(), adrc::Seconds{kH}, kScaling, limits)), Status::kOk);
+  ASSERT_EQ(e.configure(adrc::design_q15_pidf_exact<N>(design<N>(), adrc::Seconds{kH}, kScaling, limits)), Status::kOk);
   int worst = 0;
   for (int k = 0; k < 3000; ++k) {
     const Q15 r = Q15::from_raw(16000);
@@ -547,10 +547,10 @@ TEST(Q15SaturationFlag, CommandLimitsDoNotSetIt) {
   adrc::Q15Pidf<2> p;
   adrc::Q15PidfExact<2> e;
   const adrc::OutputLimits<double> tight{-0.5, 0.5};
-  EXPECT_FALSE(saturates(a, adrc::design_q15_adrc<2>(design<2>(), kH, kScaling, tight), kPlusOne, kMinusOne, kZero, 5000));
-  EXPECT_FALSE(saturates(p, adrc::design_q15_pidf<2>(design<2>(), kH, kScaling, tight), kPlusOne, kMinusOne, kZero, 5000));
+  EXPECT_FALSE(saturates(a, adrc::design_q15_adrc<2>(design<2>(), adrc::Seconds{kH}, kScaling, tight), kPlusOne, kMinusOne, kZero, 5000));
+  EXPECT_FALSE(saturates(p, adrc::design_q15_pidf<2>(design<2>(), adrc::Seconds{kH}, kScaling, tight), kPlusOne, kMinusOne, kZero, 5000));
   EXPECT_FALSE(
-      saturates(e, adrc::design_q15_pidf_exact<2>(design<2>(), kH, kScaling, tight), kPlusOne, kMinusOne, kZero, 5000));
+      saturates(e, adrc::design_q15_pidf_exact<2>(design<2>(), adrc::Seconds{kH}, kScaling, tight), kPlusOne, kMinusOne, kZero, 5000));
 }
 
 }  // namespace flag

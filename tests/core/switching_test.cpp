@@ -50,8 +50,9 @@ Case draw(std::mt19937_64& rng, int order) {
   const double tsettle = order == 1 ? 0.5 + 1.5 * u01(rng) : 3.0 + 4.0 * u01(rng);
   const double g = 4.0 + 12.0 * u01(rng);
   const double b0 = sign * (0.5 + 1.5 * u01(rng));
-  c.design = {order, tsettle, g, b0};
-  c.retuned = {order, tsettle * (0.5 + u01(rng)), g * (0.7 + 0.6 * u01(rng)), b0 * (0.8 + 0.4 * u01(rng))};
+  c.design = {order, adrc::Seconds{tsettle}, adrc::ObserverFactor{g}, adrc::InputGain{b0}};
+  c.retuned = {order, adrc::Seconds{tsettle * (0.5 + u01(rng))}, adrc::ObserverFactor{g * (0.7 + 0.6 * u01(rng))},
+                adrc::InputGain{b0 * (0.8 + 0.4 * u01(rng))}};
   const double wo = g * (order == 1 ? 4.0 : 6.0) / tsettle;
   c.h = std::pow(10.0, -2.0 - 2.0 * u01(rng)) / wo * 10.0;  // wo h from 1e-3 to 0.1
   c.plant_gain = sign * (0.5 + 1.5 * u01(rng)) * std::fabs(b0);  // K / T^n near b0 with T = 1
@@ -70,15 +71,15 @@ template <typename Ctrl, typename T = typename std::decay_t<decltype(std::declva
 struct Floating {
   Ctrl c;
   double u_scale = 1.0;  // unused for floating point
-  Status configure(const Case& k) { return c.configure(k.design, k.h); }
+  Status configure(const Case& k) { return c.configure(k.design, adrc::Seconds{k.h}); }
   Status configure_limited(const Case& k, double lo, double hi) {
     const adrc::OutputLimits<T> lim{static_cast<T>(lo), static_cast<T>(hi)};
     if constexpr (std::is_same_v<Ctrl, adrc::Pidf<T, Ctrl::kOrder>>) {
       adrc::PidfOptions<T> o;
       o.limits = lim;
-      return c.configure(k.design, k.h, o);
+      return c.configure(k.design, adrc::Seconds{k.h}, o);
     } else {
-      return c.configure(k.design, k.h, lim);
+      return c.configure(k.design, adrc::Seconds{k.h}, lim);
     }
   }
   double applied() const { return static_cast<double>(c.applied_command()); }
@@ -87,7 +88,7 @@ struct Floating {
   }
   void set_manual(double u) { c.set_manual(static_cast<T>(u)); }
   void set_automatic() { c.set_automatic(); }
-  Status retune(const Case& k) { return c.retune(k.retuned, k.h); }
+  Status retune(const Case& k) { return c.retune(k.retuned, adrc::Seconds{k.h}); }
   static constexpr double lsb() { return 0.0; }
 };
 
@@ -96,7 +97,7 @@ template <typename Ctrl>
 struct Fixed {
   static constexpr double kY = 4.0, kU = 16.0;
   Ctrl c;
-  static adrc::Q15Scaling scaling() { return {kY, kU}; }
+  static adrc::Q15Scaling scaling() { return {adrc::YFullScale{kY}, adrc::UFullScale{kU}}; }
   Status configure(const Case& k);
   Status configure_limited(const Case& k, double lo, double hi);
   double applied() const { return c.applied_command().to_double() * kU; }
@@ -111,32 +112,32 @@ struct Fixed {
 
 template <>
 Status Fixed<adrc::Q15Adrc<1>>::configure(const Case& k) {
-  return c.configure(adrc::design_q15_adrc<1>(k.design, k.h, scaling()));
+  return c.configure(adrc::design_q15_adrc<1>(k.design, adrc::Seconds{k.h}, scaling()));
 }
 template <>
 Status Fixed<adrc::Q15Adrc<2>>::configure(const Case& k) {
-  return c.configure(adrc::design_q15_adrc<2>(k.design, k.h, scaling()));
+  return c.configure(adrc::design_q15_adrc<2>(k.design, adrc::Seconds{k.h}, scaling()));
 }
 template <>
 Status Fixed<adrc::Q15Pidf<1>>::configure(const Case& k) {
-  return c.configure(adrc::design_q15_pidf<1>(k.design, k.h, scaling()));
+  return c.configure(adrc::design_q15_pidf<1>(k.design, adrc::Seconds{k.h}, scaling()));
 }
 template <>
 Status Fixed<adrc::Q15Pidf<2>>::configure(const Case& k) {
-  return c.configure(adrc::design_q15_pidf<2>(k.design, k.h, scaling()));
+  return c.configure(adrc::design_q15_pidf<2>(k.design, adrc::Seconds{k.h}, scaling()));
 }
 template <>
 Status Fixed<adrc::Q15PidfExact<1>>::configure(const Case& k) {
-  return c.configure(adrc::design_q15_pidf_exact<1>(k.design, k.h, scaling()));
+  return c.configure(adrc::design_q15_pidf_exact<1>(k.design, adrc::Seconds{k.h}, scaling()));
 }
 template <>
 Status Fixed<adrc::Q15PidfExact<2>>::configure(const Case& k) {
-  return c.configure(adrc::design_q15_pidf_exact<2>(k.design, k.h, scaling()));
+  return c.configure(adrc::design_q15_pidf_exact<2>(k.design, adrc::Seconds{k.h}, scaling()));
 }
 #define ADRC_Q15_LIMITED(Type, design_fn)                                                       \
   template <>                                                                                   \
   Status Fixed<Type>::configure_limited(const Case& k, double lo, double hi) {                  \
-    return c.configure(design_fn(k.design, k.h, scaling(), adrc::OutputLimits<double>{lo, hi})); \
+    return c.configure(design_fn(k.design, adrc::Seconds{k.h}, scaling(), adrc::OutputLimits<double>{lo, hi})); \
   }
 ADRC_Q15_LIMITED(adrc::Q15Adrc<1>, adrc::design_q15_adrc<1>)
 ADRC_Q15_LIMITED(adrc::Q15Adrc<2>, adrc::design_q15_adrc<2>)

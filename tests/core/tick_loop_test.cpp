@@ -154,24 +154,24 @@ TEST(TickLoopSamplePeriod, OneMillisecondDesignOnATwoMillisecondTimerIsAMismatch
   using adrc::Status;
   constexpr std::uint32_t kCounterHz = 168'000'000;
   constexpr auto k2ms = adrc::tick_loop_config(kCounterHz, 500);
-  static_assert(adrc::check_sample_period(k2ms, kCounterHz, 1e-3) == Status::kTickPeriodMismatch);
-  static_assert(adrc::check_sample_period(k2ms, kCounterHz, 2e-3) == Status::kOk);
-  EXPECT_EQ(adrc::check_sample_period(k2ms, kCounterHz, 1e-3), Status::kTickPeriodMismatch);
+  static_assert(adrc::check_sample_period(k2ms, kCounterHz, adrc::Seconds{1e-3}) == Status::kTickPeriodMismatch);
+  static_assert(adrc::check_sample_period(k2ms, kCounterHz, adrc::Seconds{2e-3}) == Status::kOk);
+  EXPECT_EQ(adrc::check_sample_period(k2ms, kCounterHz, adrc::Seconds{1e-3}), Status::kTickPeriodMismatch);
   // The counter's frequency wrong by a factor 2 is the same mistake.
-  EXPECT_EQ(adrc::check_sample_period(adrc::tick_loop_config(kCounterHz, 1000), kCounterHz / 2, 1e-3),
+  EXPECT_EQ(adrc::check_sample_period(adrc::tick_loop_config(kCounterHz, 1000), kCounterHz / 2, adrc::Seconds{1e-3}),
             Status::kTickPeriodMismatch);
 }
 
 TEST(TickLoopSamplePeriod, AgreementIsAccepted) {
   using adrc::Status;
-  static_assert(adrc::check_sample_period(adrc::tick_loop_config(168'000'000, 1000), 168'000'000, 1e-3) ==
+  static_assert(adrc::check_sample_period(adrc::tick_loop_config(168'000'000, 1000), 168'000'000, adrc::Seconds{1e-3}) ==
                 Status::kOk);
   static_assert(adrc::check_sample_period(adrc::tick_loop_config(125'000'000, 1000, 0x00FFFFFF), 125'000'000,
-                                          0.001) == Status::kOk);
-  static_assert(adrc::check_sample_period(adrc::tick_loop_config(16'000'000, 100), 16'000'000, 0.01) == Status::kOk);
+                                          adrc::Seconds{0.001}) == Status::kOk);
+  static_assert(adrc::check_sample_period(adrc::tick_loop_config(16'000'000, 100), 16'000'000, adrc::Seconds{0.01}) == Status::kOk);
   // h as a design computes it, 1.0 / 1000 rounded: within the default tolerance.
   volatile double hz = 1000.0;
-  EXPECT_EQ(adrc::check_sample_period(adrc::tick_loop_config(168'000'000, 1000), 168'000'000, 1.0 / hz), Status::kOk);
+  EXPECT_EQ(adrc::check_sample_period(adrc::tick_loop_config(168'000'000, 1000), 168'000'000, adrc::Seconds{1.0 / hz}), Status::kOk);
 }
 
 TEST(TickLoopSamplePeriod, ARoundedDownPeriodIsAMismatchUnlessTheToleranceCoversIt) {
@@ -179,9 +179,9 @@ TEST(TickLoopSamplePeriod, ARoundedDownPeriodIsAMismatchUnlessTheToleranceCovers
   // 16 MHz / 3 kHz = 5333.33 counts, rounded to 5333: 6.25e-5 short.
   constexpr auto config = adrc::tick_loop_config(16'000'000, 3000);
   static_assert(config.period_counts == 5333);
-  EXPECT_EQ(adrc::check_sample_period(config, 16'000'000, 1.0 / 3000.0), Status::kTickPeriodMismatch);
-  EXPECT_EQ(adrc::check_sample_period(config, 16'000'000, 1.0 / 3000.0, 1e-4), Status::kOk);
-  EXPECT_EQ(adrc::check_sample_period(config, 16'000'000, 1.0 / 3000.0, 6e-5), Status::kTickPeriodMismatch);
+  EXPECT_EQ(adrc::check_sample_period(config, 16'000'000, adrc::Seconds{1.0 / 3000.0}), Status::kTickPeriodMismatch);
+  EXPECT_EQ(adrc::check_sample_period(config, 16'000'000, adrc::Seconds{1.0 / 3000.0}, 1e-4), Status::kOk);
+  EXPECT_EQ(adrc::check_sample_period(config, 16'000'000, adrc::Seconds{1.0 / 3000.0}, 6e-5), Status::kTickPeriodMismatch);
 }
 
 TEST(TickLoopSamplePeriod, RefusesWhatItCannotCompare) {
@@ -189,17 +189,17 @@ TEST(TickLoopSamplePeriod, RefusesWhatItCannotCompare) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
   const auto good = adrc::tick_loop_config(168'000'000, 1000);
-  EXPECT_EQ(adrc::check_sample_period(adrc::TickLoopConfig{0}, 168'000'000, 1e-3), Status::kInvalidTickPeriod);
-  EXPECT_EQ(adrc::check_sample_period(adrc::TickLoopConfig{1}, 168'000'000, 1e-3), Status::kInvalidTickPeriod);
-  EXPECT_EQ(adrc::check_sample_period(adrc::TickLoopConfig{1000, 6}, 168'000'000, 1e-3),
+  EXPECT_EQ(adrc::check_sample_period(adrc::TickLoopConfig{0}, 168'000'000, adrc::Seconds{1e-3}), Status::kInvalidTickPeriod);
+  EXPECT_EQ(adrc::check_sample_period(adrc::TickLoopConfig{1}, 168'000'000, adrc::Seconds{1e-3}), Status::kInvalidTickPeriod);
+  EXPECT_EQ(adrc::check_sample_period(adrc::TickLoopConfig{1000, 6}, 168'000'000, adrc::Seconds{1e-3}),
             Status::kInvalidCounterMask);
-  EXPECT_EQ(adrc::check_sample_period(good, 0, 1e-3), Status::kInvalidCounterFrequency);
+  EXPECT_EQ(adrc::check_sample_period(good, 0, adrc::Seconds{1e-3}), Status::kInvalidCounterFrequency);
   for (double h : {0.0, -1e-3, nan, inf, -inf}) {
-    EXPECT_EQ(adrc::check_sample_period(good, 168'000'000, h), Status::kInvalidSamplePeriod) << h;
+    EXPECT_EQ(adrc::check_sample_period(good, 168'000'000, adrc::Seconds{h}), Status::kInvalidSamplePeriod) << h;
   }
-  EXPECT_EQ(adrc::check_sample_period(good, 168'000'000, 1e-3, nan), Status::kTickPeriodMismatch);
-  EXPECT_EQ(adrc::check_sample_period(good, 168'000'000, 1e-3, -1.0), Status::kTickPeriodMismatch);
-  EXPECT_EQ(adrc::check_sample_period(good, 168'000'000, 1e-3, 0.0), Status::kOk);  // exact
+  EXPECT_EQ(adrc::check_sample_period(good, 168'000'000, adrc::Seconds{1e-3}, nan), Status::kTickPeriodMismatch);
+  EXPECT_EQ(adrc::check_sample_period(good, 168'000'000, adrc::Seconds{1e-3}, -1.0), Status::kTickPeriodMismatch);
+  EXPECT_EQ(adrc::check_sample_period(good, 168'000'000, adrc::Seconds{1e-3}, 0.0), Status::kOk);  // exact
 }
 
 // A loop made with a refused configuration never runs: before, a period of

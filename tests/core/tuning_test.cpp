@@ -10,14 +10,14 @@ namespace {
 using adrc::AdrcDesign;
 using adrc::Status;
 
-constexpr AdrcDesign kPaperOrder1{1, 1.0, 10.0, 1.0};
-constexpr AdrcDesign kPaperOrder2{2, 5.0, 10.0, 1.0};
+constexpr AdrcDesign kPaperOrder1{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
+constexpr AdrcDesign kPaperOrder2{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
 
 // Compile-time checks: a firmware configuration can be verified by static_assert.
 static_assert(adrc::validate(kPaperOrder1) == Status::kOk);
-static_assert(adrc::validate(kPaperOrder1, 0.001) == Status::kOk);
-static_assert(adrc::validate(AdrcDesign{3, 1.0, 10.0, 1.0}) == Status::kInvalidOrder);
-static_assert(adrc::validate(kPaperOrder1, 0.5) == Status::kSamplePeriodTooLarge);
+static_assert(adrc::validate(kPaperOrder1, adrc::Seconds{0.001}) == Status::kOk);
+static_assert(adrc::validate(AdrcDesign{3, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}) == Status::kInvalidOrder);
+static_assert(adrc::validate(kPaperOrder1, adrc::Seconds{0.5}) == Status::kSamplePeriodTooLarge);
 static_assert(adrc::adrc_gains(kPaperOrder1).k_p == 4.0);
 static_assert(adrc::adrc_gains(kPaperOrder1).wo_rad_s == 40.0);
 static_assert(adrc::adrc_gains(kPaperOrder2).k_d == 2.4);
@@ -26,7 +26,7 @@ static_assert(adrc::discrete_observer(kPaperOrder1, 0.001).beta > 0.960789439152
 static_assert(adrc::pidf_equivalent(kPaperOrder1).b == 0.175);
 
 TEST(Tuning, ConstexprAndRuntimeAgree) {
-  const AdrcDesign runtime_design{1, 1.0, 10.0, 1.0};
+  const AdrcDesign runtime_design{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
   constexpr auto compile_time = adrc::discrete_observer(kPaperOrder1, 0.001);
   const auto run_time = adrc::discrete_observer(runtime_design, 0.001);
   EXPECT_EQ(compile_time.beta, run_time.beta);

@@ -41,10 +41,10 @@ void run(FuzzedDataProvider& in) {
   using Ctrl = adrc::Adrc<float, N>;
   Ctrl c;
   // A valid start, so that refused configurations are checked on a running controller.
-  const AdrcDesign nominal = N == 1 ? AdrcDesign{1, 1.0, 10.0, 1.0} : AdrcDesign{2, 5.0, 10.0, 1.0};
+  const AdrcDesign nominal = N == 1 ? AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}} : AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
   double h = 1e-3;
   OutputLimits<float> limits{-2.0F, 2.0F};
-  ADRC_FUZZ_CHECK(c.configure(nominal, h, limits) == Status::kOk);
+  ADRC_FUZZ_CHECK(c.configure(nominal, adrc::Seconds{h}, limits) == Status::kOk);
   for (int k = 0; k < 3; ++k) (void)c.step(1.0F, 0.1F * static_cast<float>(k));
   bool envelope = true;  // every accepted configuration and input so far in the sensible ranges
 
@@ -56,7 +56,7 @@ void run(FuzzedDataProvider& in) {
     if (expected == Status::kOk && adrc_overflows<float>(d, hd)) expected = Status::kCoefficientOverflow;
     if (expected == Status::kOk) expected = expected_limits_status(l);
     const Snapshot<Ctrl> before(c);
-    const Status s = c.configure(d, hd, l);
+    const Status s = c.configure(d, adrc::Seconds{hd}, l);
     if (tracing()) {
       std::fprintf(stderr, "configure order %d ts %.17g g %.17g b0 %.17g h %.17g limits %.9g %.9g %.9g: %s\n", d.order,
                    d.settling_time_s, d.observer_factor, d.b0, hd, static_cast<double>(l.u_min),
@@ -114,7 +114,7 @@ void run(FuzzedDataProvider& in) {
       const AdrcDesign d = fuzz_design(in, N);
       const double hd = fuzz_sample_period(in, d);
       const Snapshot<Ctrl> before(c);
-      const Status s = c.retune(d, hd);
+      const Status s = c.retune(d, adrc::Seconds{hd});
       trace("retune ts g b0", d.settling_time_s, d.observer_factor, d.b0);
       trace("retune order h", d.order, hd);
       Status expected = expected_design_status(d, N, hd);

@@ -55,7 +55,7 @@ void check_limits(const adrc::Q15Limits& l, int frac_bits) {
 }
 
 Q15Scaling fuzz_scaling(FuzzedDataProvider& in) {
-  return {parameter(in, 1e-3, 1e3), parameter(in, 1e-3, 1e3)};
+  return {adrc::YFullScale{parameter(in, 1e-3, 1e3)}, adrc::UFullScale{parameter(in, 1e-3, 1e3)}};
 }
 
 Status expected_scaling_status(const Q15Scaling& s) {
@@ -66,7 +66,7 @@ Status expected_scaling_status(const Q15Scaling& s) {
 
 template <int N>
 void check_q15_adrc(const AdrcDesign& d, double h, const Q15Scaling& sc, const OutputLimits<double>& l) {
-  const auto q = adrc::design_q15_adrc<N>(d, h, sc, l);
+  const auto q = adrc::design_q15_adrc<N>(d, adrc::Seconds{h}, sc, l);
   Status before = expected_design_status(d, N, h);
   if (before == Status::kOk) before = expected_scaling_status(sc);
   if (before == Status::kOk) before = expected_limits_status(l);
@@ -108,7 +108,7 @@ void check_q15_adrc(const AdrcDesign& d, double h, const Q15Scaling& sc, const O
 
 template <int N>
 void check_q15_pidf(const PidfGains& pg, double h, const Q15Scaling& sc, const OutputLimits<double>& l) {
-  const auto q = adrc::design_q15_pidf<N>(pg, h, sc, l);
+  const auto q = adrc::design_q15_pidf<N>(pg, adrc::Seconds{h}, sc, l);
   Status before = adrc::validate(pg, N);
   if (before == Status::kOk && (!std::isfinite(h) || h <= 0.0)) before = Status::kInvalidSamplePeriod;
   if (before == Status::kOk) before = expected_scaling_status(sc);
@@ -152,7 +152,7 @@ void run(FuzzedDataProvider& in) {
   const double h = fuzz_sample_period(in, d);
   trace("design ts g b0", d.settling_time_s, d.observer_factor, d.b0);
   trace("design order h", d.order, h);
-  const Status s = adrc::validate(d, h);
+  const Status s = adrc::validate(d, adrc::Seconds{h});
   if (d.order == 1 || d.order == 2) {
     ADRC_FUZZ_CHECK(adrc::validate(d) == expected_design_status(d, d.order));
     ADRC_FUZZ_CHECK(s == expected_design_status(d, d.order, h));
@@ -183,7 +183,7 @@ void run(FuzzedDataProvider& in) {
   const OutputLimits<double> l = fuzz_limits<double>(in);
   check_q15_adrc<N>(d, h, sc, l);
   // design_q15_pidf from the ADRC design: refuses what validate() refuses.
-  const auto qp = adrc::design_q15_pidf<N>(d, h, sc, l);
+  const auto qp = adrc::design_q15_pidf<N>(d, adrc::Seconds{h}, sc, l);
   const Status pidf_expected = expected_design_status(d, N, h, adrc::Family::kPidf);  // the PIDF's own bound
   if (pidf_expected != Status::kOk) ADRC_FUZZ_CHECK(qp.status == pidf_expected);
 

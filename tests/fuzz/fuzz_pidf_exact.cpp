@@ -33,7 +33,7 @@ using adrc::Status;
 using adrc::WideCoefficient;
 using namespace adrc::fuzz;
 
-AdrcDesign nominal(int order) { return order == 1 ? AdrcDesign{1, 1.0, 10.0, 1.0} : AdrcDesign{2, 5.0, 10.0, 1.0}; }
+AdrcDesign nominal(int order) { return order == 1 ? AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}} : AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}; }
 
 // ---- float --------------------------------------------------------------------
 
@@ -47,7 +47,7 @@ void run_float(FuzzedDataProvider& in) {
   using Ctrl = adrc::PidfExact<float, N>;
   Ctrl c;
   OutputLimits<float> limits{-2.0F, 2.0F};
-  ADRC_FUZZ_CHECK(c.configure(nominal(N), 1e-3, limits) == Status::kOk);
+  ADRC_FUZZ_CHECK(c.configure(nominal(N), adrc::Seconds{1e-3}, limits) == Status::kOk);
   for (int k = 0; k < 3; ++k) (void)c.step(1.0F, 0.1F * static_cast<float>(k));
   bool envelope = true;
 
@@ -57,7 +57,7 @@ void run_float(FuzzedDataProvider& in) {
     const OutputLimits<float> l = fuzz_limits<float>(in);
     const Status design_status = expected_design_status(d, N, h);
     const Snapshot<Ctrl> before(c);
-    const Status s = c.configure(d, h, l);
+    const Status s = c.configure(d, adrc::Seconds{h}, l);
     trace("configure ts g b0", d.settling_time_s, d.observer_factor, d.b0);
     trace("configure order h status", d.order, h, static_cast<double>(s));
     // The design's rules first, then the limits; a valid design outside the
@@ -162,7 +162,7 @@ Made<adrc::Q15PidfExactCoefficients<N>> fuzz_q15_design(FuzzedDataProvider& in) 
   const auto l = fuzz_q15_limits(in, s.u_full_scale);
   const AdrcDesign d = fuzz_design(in, N);
   const double h = fuzz_sample_period(in, d);
-  const auto q = adrc::design_q15_pidf_exact<N>(d, h, s, l);
+  const auto q = adrc::design_q15_pidf_exact<N>(d, adrc::Seconds{h}, s, l);
   trace("design ts g b0", d.settling_time_s, d.observer_factor, d.b0);
   trace("design order h status", d.order, h, static_cast<double>(q.status));
   if (q.status == Status::kOk) {  // design_q15_pidf_exact() makes only sets in the formats
@@ -179,7 +179,7 @@ void run_q15(FuzzedDataProvider& in) {
   using Ctrl = adrc::Q15PidfExact<N>;
   Ctrl c;
   model::PidfExact<N> m;
-  const auto start = adrc::design_q15_pidf_exact<N>(nominal(N), 1e-3, {2.0, 8.0}, {-6.0, 6.0});
+  const auto start = adrc::design_q15_pidf_exact<N>(nominal(N), adrc::Seconds{1e-3}, {adrc::YFullScale{2.0}, adrc::UFullScale{8.0}}, {-6.0, 6.0});
   ADRC_FUZZ_CHECK(c.configure(start) == Status::kOk);
   m.configure(start.coefficients);
   adrc::Q15Limits limits = start.coefficients.limits;

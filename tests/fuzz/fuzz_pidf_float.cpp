@@ -113,11 +113,11 @@ template <int N>
 void run(FuzzedDataProvider& in) {
   using Ctrl = adrc::Pidf<float, N>;
   Ctrl c;
-  const AdrcDesign nominal = N == 1 ? AdrcDesign{1, 1.0, 10.0, 1.0} : AdrcDesign{2, 5.0, 10.0, 1.0};
+  const AdrcDesign nominal = N == 1 ? AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}} : AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
   double h = 1e-3;
   PidfOptions<float> options;
   options.limits = {-2.0F, 2.0F};
-  ADRC_FUZZ_CHECK(c.configure(nominal, h, options) == Status::kOk);
+  ADRC_FUZZ_CHECK(c.configure(nominal, adrc::Seconds{h}, options) == Status::kOk);
   for (int k = 0; k < 3; ++k) (void)c.step(1.0F, 0.1F * static_cast<float>(k));
   OutputLimits<float> limits = options.limits;
   PidfOptions<float> current = options;  // the reference path in force, for retune()
@@ -141,7 +141,7 @@ void run(FuzzedDataProvider& in) {
         if (used.reference_path == ReferencePath::kExact) used.reference_gains = adrc::exact_reference_path(d);
         expected = expected_status<N>(adrc::pidf_equivalent(d), hd, used);
       }
-      s = c.configure(d, hd, o);
+      s = c.configure(d, adrc::Seconds{hd}, o);
       h = hd;
       in_envelope = design_in_envelope(d, hd) && d.b0 > 0.0;
       trace("configure design ts g b0", d.settling_time_s, d.observer_factor, d.b0);
@@ -154,7 +154,7 @@ void run(FuzzedDataProvider& in) {
       }
       used = o;
       expected = expected_status<N>(g, hg, o);
-      s = c.configure(g, hg, o);
+      s = c.configure(g, adrc::Seconds{hg}, o);
       h = hg;
       in_envelope = gains_in_envelope(g, hg) &&
                     (o.reference_path != ReferencePath::kExact ||
@@ -228,7 +228,7 @@ void run(FuzzedDataProvider& in) {
       if (in.ConsumeBool()) {
         const PidfGains g = fuzz_gains(in);
         hg = in.ConsumeBool() ? h : parameter(in, 1e-6, 1.0);
-        s = c.retune(g, hg);
+        s = c.retune(g, adrc::Seconds{hg});
         trace("retune kp ki kd", g.kp, g.ki, g.kd);
         trace("retune b tf d", g.b, g.tf_s, g.d);
         trace("retune h", hg, 0.0, static_cast<double>(s));
@@ -242,7 +242,7 @@ void run(FuzzedDataProvider& in) {
       } else {
         const AdrcDesign d = fuzz_design(in, N);
         hg = in.ConsumeBool() ? h : fuzz_sample_period(in, d);
-        s = c.retune(d, hg);
+        s = c.retune(d, adrc::Seconds{hg});
         trace("retune design ts g b0", d.settling_time_s, d.observer_factor, d.b0);
         trace("retune design order h", d.order, hg, static_cast<double>(s));
         expected = expected_design_status(d, N, hg, adrc::Family::kPidf);

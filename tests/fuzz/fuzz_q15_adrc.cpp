@@ -58,7 +58,7 @@ Made<adrc::Q15AdrcCoefficients<N>> fuzz_q15_design(FuzzedDataProvider& in) {
   const double h = fuzz_sample_period(in, d);
   const adrc::Q15Scaling s = fuzz_q15_scaling(in);
   const auto l = fuzz_q15_limits(in, s.u_full_scale);
-  const auto q = adrc::design_q15_adrc<N>(d, h, s, l);
+  const auto q = adrc::design_q15_adrc<N>(d, adrc::Seconds{h}, s, l);
   trace("design ts g b0", d.settling_time_s, d.observer_factor, d.b0);
   trace("design order h status", d.order, h, static_cast<double>(q.status));
   return {q, q.status};
@@ -79,8 +79,8 @@ void run(FuzzedDataProvider& in) {
   using Ctrl = adrc::Q15Adrc<N>;
   Ctrl c;
   model::Adrc<N> m;
-  const AdrcDesign nominal = N == 1 ? AdrcDesign{1, 1.0, 10.0, 1.0} : AdrcDesign{2, 5.0, 10.0, 1.0};
-  const auto start = adrc::design_q15_adrc<N>(nominal, 1e-3, {2.0, 8.0}, {-6.0, 6.0});
+  const AdrcDesign nominal = N == 1 ? AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}} : AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
+  const auto start = adrc::design_q15_adrc<N>(nominal, adrc::Seconds{1e-3}, {adrc::YFullScale{2.0}, adrc::UFullScale{8.0}}, {-6.0, 6.0});
   ADRC_FUZZ_CHECK(c.configure(start) == Status::kOk);
   m.configure(start.coefficients);
 

@@ -65,7 +65,7 @@ Made<adrc::Q15PidfCoefficients<N>> fuzz_q15_design(FuzzedDataProvider& in) {
     g.tf_s = parameter(in, 1e-3, 1.0);
     g.d = N == 2 ? parameter(in, 0.3, 3.0) : 0.0;
     const double h = parameter(in, 1e-5, 1e-2);
-    const auto q = adrc::design_q15_pidf<N>(g, h, s, l, anti_windup);
+    const auto q = adrc::design_q15_pidf<N>(g, adrc::Seconds{h}, s, l, anti_windup);
     trace("gains kp ki kd", g.kp, g.ki, g.kd);
     trace("gains b tf d", g.b, g.tf_s, g.d);
     trace("h status", h, static_cast<double>(q.status));
@@ -73,7 +73,7 @@ Made<adrc::Q15PidfCoefficients<N>> fuzz_q15_design(FuzzedDataProvider& in) {
   }
   const AdrcDesign d = fuzz_design(in, N);
   const double h = fuzz_sample_period(in, d);
-  const auto q = adrc::design_q15_pidf<N>(d, h, s, l, anti_windup);
+  const auto q = adrc::design_q15_pidf<N>(d, adrc::Seconds{h}, s, l, anti_windup);
   trace("design ts g b0", d.settling_time_s, d.observer_factor, d.b0);
   trace("design order h status", d.order, h, static_cast<double>(q.status));
   return {q, q.status};
@@ -92,8 +92,8 @@ void run(FuzzedDataProvider& in) {
   using Ctrl = adrc::Q15Pidf<N>;
   Ctrl c;
   model::Pidf<N> m;
-  const AdrcDesign nominal = N == 1 ? AdrcDesign{1, 1.0, 10.0, 1.0} : AdrcDesign{2, 5.0, 10.0, 1.0};
-  const auto start = adrc::design_q15_pidf<N>(nominal, 1e-3, {2.0, 8.0}, {-6.0, 6.0});
+  const AdrcDesign nominal = N == 1 ? AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}} : AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
+  const auto start = adrc::design_q15_pidf<N>(nominal, adrc::Seconds{1e-3}, {adrc::YFullScale{2.0}, adrc::UFullScale{8.0}}, {-6.0, 6.0});
   ADRC_FUZZ_CHECK(c.configure(start) == Status::kOk);
   m.configure(start.coefficients);
   adrc::Q15Limits limits = start.coefficients.limits;

@@ -13,7 +13,7 @@
 namespace adrc::fuzz {
 
 inline Q15Scaling fuzz_q15_scaling(FuzzedDataProvider& in) {
-  return {parameter(in, 0.1, 100.0), parameter(in, 0.1, 100.0)};
+  return {adrc::YFullScale{parameter(in, 0.1, 100.0)}, adrc::UFullScale{parameter(in, 0.1, 100.0)}};
 }
 
 /// Limits in engineering units, mostly inside the command's full scale.

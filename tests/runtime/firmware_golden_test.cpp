@@ -43,17 +43,17 @@ adrc::OutputLimits<double> limits_of(const GoldenCase& c) {
 template <typename T>
 adrc::OutputLimits<T> limits_in(const GoldenCase& c) {
   const auto l = limits_of(c);
-  return {static_cast<T>(l.u_min), static_cast<T>(l.u_max), static_cast<T>(l.rate_per_s)};
+  return {static_cast<T>(l.u_min), static_cast<T>(l.u_max), adrc::PerSecond{l.rate_per_s}};
 }
 
 adrc::Q15Scaling scaling_of(const GoldenCase& c) {
-  return {c.raw.at("y_full_scale").get<double>(), c.raw.at("u_full_scale").get<double>()};
+  return {adrc::YFullScale{c.raw.at("y_full_scale").get<double>()}, adrc::UFullScale{c.raw.at("u_full_scale").get<double>()}};
 }
 
 template <template <typename, int> class Ctrl, typename T, int N>
 adrc_sim::Trajectory run_floating(const GoldenCase& c, std::size_t ticks) {
   Ctrl<T, N> ctrl;
-  EXPECT_EQ(ctrl.configure(c.design, c.sample_period_s, limits_in<T>(c)), adrc::Status::kOk) << c.name;
+  EXPECT_EQ(ctrl.configure(c.design, adrc::Seconds{c.sample_period_s}, limits_in<T>(c)), adrc::Status::kOk) << c.name;
   if constexpr (std::is_same_v<T, double>) {
     return adrc_sim::simulate_discrete(ctrl, plant_of(c), c.sample_period_s, ticks, c.r);
   } else {
@@ -85,10 +85,10 @@ Errors errors_of(const GoldenCase& c, const adrc_sim::CsvTable& golden) {
   const adrc::Q15Scaling s = scaling_of(c);
   adrc_sim::Trajectory q;
   if constexpr (std::is_same_v<Ctrl<double, N>, adrc::Adrc<double, N>>) {
-    q = run_q15<adrc::Q15Adrc<N>>(c, adrc::design_q15_adrc<N>(c.design, c.sample_period_s, s, limits_of(c)), ticks);
+    q = run_q15<adrc::Q15Adrc<N>>(c, adrc::design_q15_adrc<N>(c.design, adrc::Seconds{c.sample_period_s}, s, limits_of(c)), ticks);
   } else {
     q = run_q15<adrc::Q15PidfExact<N>>(
-        c, adrc::design_q15_pidf_exact<N>(c.design, c.sample_period_s, s, limits_of(c)), ticks);
+        c, adrc::design_q15_pidf_exact<N>(c.design, adrc::Seconds{c.sample_period_s}, s, limits_of(c)), ticks);
   }
   const double y_scale = std::fmax(std::fabs(c.r), adrc::test::max_abs(y));
   return {adrc::test::max_abs_diff(d.y, y) / y_scale, adrc::test::max_abs_diff(d.u, u) / adrc::test::max_abs(u),

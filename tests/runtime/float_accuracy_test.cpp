@@ -28,7 +28,7 @@ struct Rate {
 };
 
 adrc::AdrcDesign paper(int order) {
-  return order == 1 ? adrc::AdrcDesign{1, 1.0, 10.0, 1.0} : adrc::AdrcDesign{2, 5.0, 10.0, 1.0};
+  return order == 1 ? adrc::AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}} : adrc::AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
 }
 
 /// The sample periods: 1 ms, 0.1 ms, then down to wo h = 1e-4.
@@ -43,8 +43,8 @@ double float_vs_double(double h) {
   const auto ticks = static_cast<std::size_t>(std::lround(e.duration_s / h)) + 1;
   Ctrl<double, N> d;
   Ctrl<float, N> f;
-  EXPECT_EQ(d.configure(e.design, h), adrc::Status::kOk);
-  EXPECT_EQ(f.configure(e.design, h), adrc::Status::kOk);
+  EXPECT_EQ(d.configure(e.design, adrc::Seconds{h}), adrc::Status::kOk);
+  EXPECT_EQ(f.configure(e.design, adrc::Seconds{h}), adrc::Status::kOk);
   adrc::test::FloatAdaptor<Ctrl<float, N>> a{&f};
   const auto ref = adrc_sim::simulate_discrete(d, adrc::test::plant_of(e), h, ticks, e.r);
   const auto got = adrc_sim::simulate_discrete(a, adrc::test::plant_of(e), h, ticks, e.r);
@@ -75,7 +75,7 @@ TEST(FloatAccuracy, PidfExactFollowsDoubleAtEverySampleRate) { check_every_rate<
 template <template <typename, int> class Ctrl, typename T, int N>
 double ramp(double h, int ticks) {
   Ctrl<T, N> c;
-  EXPECT_EQ(c.configure(paper(N), h), adrc::Status::kOk);
+  EXPECT_EQ(c.configure(paper(N), adrc::Seconds{h}), adrc::Status::kOk);
   const T r = T(1), y = T(1.0 - 1.0 / 1048576.0);
   c.set_manual(T(5));
   for (int k = 0; k < ticks; ++k) (void)c.step(r, r);

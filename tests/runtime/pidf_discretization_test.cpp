@@ -28,7 +28,7 @@ constexpr double kPi = 3.14159265358979323846;
 template <int N>
 std::complex<double> measured_response(const adrc::AdrcDesign& d, double w, bool reference_channel) {
   adrc::Pidf<double, N> c;
-  EXPECT_EQ(c.configure(d, kH), adrc::Status::kOk);
+  EXPECT_EQ(c.configure(d, adrc::Seconds{kH}), adrc::Status::kOk);
   const double period = 2.0 * kPi / w;
   const int settle = static_cast<int>(std::ceil(std::fmax(2.0 * period, 1.0) / kH));
   const int window = static_cast<int>(std::lround(4.0 * period / kH));
@@ -63,16 +63,16 @@ void check_frequency_response(const adrc::AdrcDesign& d) {
 }
 
 TEST(PidfDiscretization, FrequencyResponseMatchesContinuousOrder1) {
-  check_frequency_response<1>(adrc::AdrcDesign{1, 1.0, 10.0, 1.0});
+  check_frequency_response<1>(adrc::AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}});
 }
 TEST(PidfDiscretization, FrequencyResponseMatchesContinuousOrder2) {
-  check_frequency_response<2>(adrc::AdrcDesign{2, 5.0, 10.0, 1.0});
+  check_frequency_response<2>(adrc::AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}});
 }
 
 template <int N>
 double worst_closed_loop_gap(const adrc::test::Experiment& e) {
   adrc::Pidf<float, N> c;
-  EXPECT_EQ(c.configure(e.design, kH), adrc::Status::kOk);
+  EXPECT_EQ(c.configure(e.design, adrc::Seconds{kH}), adrc::Status::kOk);
   adrc::test::FloatAdaptor<adrc::Pidf<float, N>> a{&c};
   const auto ticks = static_cast<std::size_t>(std::lround(e.duration_s / kH)) + 1;
   const auto discrete = adrc_sim::simulate_discrete(a, adrc::test::plant_of(e), kH, ticks, e.r);
@@ -102,18 +102,18 @@ namespace {
 /// integrator) is not. docs/controllers.md quotes these figures.
 template <int N>
 double measurement_path_gap(double h, bool exact) {
-  const adrc::AdrcDesign d = N == 1 ? adrc::AdrcDesign{1, 1.0, 10.0, 1.0} : adrc::AdrcDesign{2, 5.0, 10.0, 1.0};
+  const adrc::AdrcDesign d = N == 1 ? adrc::AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}} : adrc::AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
   const adrc::test::Experiment e{d, N, 1.0, 1.0, 1.0, N == 1 ? 2.0 : 15.0, 1.0};
   adrc::Adrc<double, N> loop;
-  EXPECT_EQ(loop.configure(d, h), adrc::Status::kOk);
+  EXPECT_EQ(loop.configure(d, adrc::Seconds{h}), adrc::Status::kOk);
   const auto ticks = static_cast<std::size_t>(std::lround(e.duration_s / h)) + 1;
   const auto run = adrc_sim::simulate_discrete(loop, adrc::test::plant_of(e), h, ticks, e.r);
   adrc::Adrc<double, N> a;
   adrc::Pidf<double, N> p;
   adrc::PidfExact<double, N> x;
-  EXPECT_EQ(a.configure(d, h), adrc::Status::kOk);
-  EXPECT_EQ(p.configure(d, h), adrc::Status::kOk);
-  EXPECT_EQ(x.configure(d, h), adrc::Status::kOk);
+  EXPECT_EQ(a.configure(d, adrc::Seconds{h}), adrc::Status::kOk);
+  EXPECT_EQ(p.configure(d, adrc::Seconds{h}), adrc::Status::kOk);
+  EXPECT_EQ(x.configure(d, adrc::Seconds{h}), adrc::Status::kOk);
   std::vector<double> ua, up;
   for (double y : run.y) {
     ua.push_back(a.step(0.0, y));

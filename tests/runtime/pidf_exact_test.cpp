@@ -19,8 +19,8 @@
 
 namespace {
 
-constexpr adrc::AdrcDesign kDesign{1, 1.0, 10.0, 1.0};
-constexpr adrc::AdrcDesign kDesign2{2, 5.0, 10.0, 1.0};
+constexpr adrc::AdrcDesign kDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
+constexpr adrc::AdrcDesign kDesign2{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
 const double kRelativePeriods[] = {1e-4, 3e-4, 1e-3, 3e-3, 1e-2, 3e-2, 0.1};  // h / Tset
 
 /// rel * Tset, or the largest sample period the design allows if that is smaller.
@@ -39,8 +39,8 @@ void check_measurement_response(const adrc::AdrcDesign& d) {
     const double h = period_for(rel, d);
     adrc::Adrc<double, N> adrc;
     adrc::PidfExact<double, N> pid;
-    ASSERT_EQ(adrc.configure(d, h), adrc::Status::kOk);
-    ASSERT_EQ(pid.configure(d, h), adrc::Status::kOk);
+    ASSERT_EQ(adrc.configure(d, adrc::Seconds{h}), adrc::Status::kOk);
+    ASSERT_EQ(pid.configure(d, adrc::Seconds{h}), adrc::Status::kOk);
     std::vector<double> ua, up;
     for (int k = 0; k < kTicks; ++k) {  // r = 0, y an arbitrary signal
       const double y = std::sin(0.37 * k) + 0.3 * std::cos(0.011 * k) + ((k * 7919) % 13) / 13.0;
@@ -62,11 +62,11 @@ void check_closed_loop(const adrc::AdrcDesign& d) {
     const double h = period_for(rel, d);
     for (bool limited : {false, true}) {
       adrc::OutputLimits<double> lim;
-      if (limited) lim = {-1.5, 1.5, 20.0};
+      if (limited) lim = {-1.5, 1.5, adrc::PerSecond{20.0}};
       adrc::Adrc<double, N> adrc;
       adrc::PidfExact<double, N> pid;
-      ASSERT_EQ(adrc.configure(d, h, lim), adrc::Status::kOk);
-      ASSERT_EQ(pid.configure(d, h, lim), adrc::Status::kOk);
+      ASSERT_EQ(adrc.configure(d, adrc::Seconds{h}, lim), adrc::Status::kOk);
+      ASSERT_EQ(pid.configure(d, adrc::Seconds{h}, lim), adrc::Status::kOk);
       std::vector<double> r(kTicks);
       for (int k = 0; k < kTicks; ++k) r[static_cast<std::size_t>(k)] = (k / 2500) % 2 == 0 ? 1.0 : -0.5;
       const auto plant = N == 1 ? adrc_sim::first_order_plant(1.0, 1.0) : adrc_sim::second_order_plant(1.0, 1.0, 1.0);

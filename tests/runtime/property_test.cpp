@@ -108,7 +108,7 @@ Draw draw(std::mt19937_64& rng, int index) {
   const double g = log_uniform(3.0, 20.0);
   const double wc = wc_h / d.h;
   const double b0 = (u01(rng) < 0.5 ? -1.0 : 1.0) * log_uniform(0.1, 1000.0);
-  d.design = {order, (order == 1 ? 4.0 : 6.0) / wc, g, b0};
+  d.design = {order, adrc::Seconds{(order == 1 ? 4.0 : 6.0) / wc}, adrc::ObserverFactor{g}, adrc::InputGain{b0}};
   // The plant K / (T s + 1) or K / (T^2 s^2 + 2 D T s + 1): T from 5 x faster
   // to 5 x slower than 1 / wc, its high-frequency gain K / T^n within 2 x of b0.
   d.plant_time_s = log_uniform(0.2, 5.0) / wc;
@@ -119,7 +119,7 @@ Draw draw(std::mt19937_64& rng, int index) {
   d.limit_kind = static_cast<int>(u01(rng) * 3.0);
   if (d.limit_kind == 1) {
     const double bound = (3.0 + 3.0 * u01(rng)) * u_ss;
-    d.limits = {-bound, bound, 20.0 * u_ss * wc};
+    d.limits = {-bound, bound, adrc::PerSecond{20.0 * u_ss * wc}};
   } else if (d.limit_kind == 2) {
     const double bound = (1.05 + 0.55 * u01(rng)) * u_ss;
     d.limits = {-bound, bound};
@@ -255,62 +255,62 @@ Run run_q15(const Draw& d, Ctrl& c, const adrc::Q15Scaling& s, Retune retune) {
 template <int N>
 struct Controllers {
   static Run run(Family f, const Draw& d, bool single, const adrc::Q15Scaling* grid = nullptr) {
-    const auto by_design = [&](auto& c) { return c.retune(d.design2, d.h); };
+    const auto by_design = [&](auto& c) { return c.retune(d.design2, adrc::Seconds{d.h}); };
     const auto none = [](auto&) { return adrc::Status::kOk; };  // PidfExact has no retune: no draw asks it
     if (f == Family::kAdrc) {
       if (single) {
         adrc::Adrc<float, N> c;
-        EXPECT_EQ(c.configure(d.design, d.h, float_limits(d)), adrc::Status::kOk) << d.describe();
+        EXPECT_EQ(c.configure(d.design, adrc::Seconds{d.h}, float_limits(d)), adrc::Status::kOk) << d.describe();
         return run_floating<decltype(c), float>(d, c, by_design);
       }
       adrc::Adrc<double, N> c;
-      EXPECT_EQ(c.configure(d.design, d.h, d.limits), adrc::Status::kOk) << d.describe();
+      EXPECT_EQ(c.configure(d.design, adrc::Seconds{d.h}, d.limits), adrc::Status::kOk) << d.describe();
       return run_floating<decltype(c), double>(d, c, by_design, grid);
     }
     if (f == Family::kPidfExact) {
       if (single) {
         adrc::PidfExact<float, N> c;
-        EXPECT_EQ(c.configure(d.design, d.h, float_limits(d)), adrc::Status::kOk) << d.describe();
+        EXPECT_EQ(c.configure(d.design, adrc::Seconds{d.h}, float_limits(d)), adrc::Status::kOk) << d.describe();
         return run_floating<decltype(c), float>(d, c, none);
       }
       adrc::PidfExact<double, N> c;
-      EXPECT_EQ(c.configure(d.design, d.h, d.limits), adrc::Status::kOk) << d.describe();
+      EXPECT_EQ(c.configure(d.design, adrc::Seconds{d.h}, d.limits), adrc::Status::kOk) << d.describe();
       return run_floating<decltype(c), double>(d, c, none, grid);
     }
     if (single) {
       adrc::Pidf<float, N> c;
       adrc::PidfOptions<float> o;
       o.limits = float_limits(d);
-      EXPECT_EQ(c.configure(d.design, d.h, o), adrc::Status::kOk) << d.describe();
+      EXPECT_EQ(c.configure(d.design, adrc::Seconds{d.h}, o), adrc::Status::kOk) << d.describe();
       return run_floating<decltype(c), float>(d, c, by_design);
     }
     adrc::Pidf<double, N> c;
     adrc::PidfOptions<double> o;
     o.limits = d.limits;
-    EXPECT_EQ(c.configure(d.design, d.h, o), adrc::Status::kOk) << d.describe();
+    EXPECT_EQ(c.configure(d.design, adrc::Seconds{d.h}, o), adrc::Status::kOk) << d.describe();
     return run_floating<decltype(c), double>(d, c, by_design, grid);
   }
 
   /// The Q15 run, or the design's refusal status.
   static adrc::Status run_q15_of(Family f, const Draw& d, const adrc::Q15Scaling& s, Run& out) {
     if (f == Family::kAdrc) {
-      const auto q = adrc::design_q15_adrc<N>(d.design, d.h, s, d.limits);
-      const auto q2 = adrc::design_q15_adrc<N>(d.design2, d.h, s, d.limits);
+      const auto q = adrc::design_q15_adrc<N>(d.design, adrc::Seconds{d.h}, s, d.limits);
+      const auto q2 = adrc::design_q15_adrc<N>(d.design2, adrc::Seconds{d.h}, s, d.limits);
       if (q.status != adrc::Status::kOk) return q.status;
       if (d.retune && q2.status != adrc::Status::kOk) return q2.status;
       adrc::Q15Adrc<N> c;
       EXPECT_EQ(c.configure(q), adrc::Status::kOk);
       out = run_q15(d, c, s, [&](auto& ctrl) { return ctrl.retune(q2); });
     } else if (f == Family::kPidf) {
-      const auto q = adrc::design_q15_pidf<N>(d.design, d.h, s, d.limits);
-      const auto q2 = adrc::design_q15_pidf<N>(d.design2, d.h, s, d.limits);
+      const auto q = adrc::design_q15_pidf<N>(d.design, adrc::Seconds{d.h}, s, d.limits);
+      const auto q2 = adrc::design_q15_pidf<N>(d.design2, adrc::Seconds{d.h}, s, d.limits);
       if (q.status != adrc::Status::kOk) return q.status;
       if (d.retune && q2.status != adrc::Status::kOk) return q2.status;
       adrc::Q15Pidf<N> c;
       EXPECT_EQ(c.configure(q), adrc::Status::kOk);
       out = run_q15(d, c, s, [&](auto& ctrl) { return ctrl.retune(q2); });
     } else {
-      const auto q = adrc::design_q15_pidf_exact<N>(d.design, d.h, s, d.limits);
+      const auto q = adrc::design_q15_pidf_exact<N>(d.design, adrc::Seconds{d.h}, s, d.limits);
       if (q.status != adrc::Status::kOk) return q.status;
       adrc::Q15PidfExact<N> c;
       EXPECT_EQ(c.configure(q), adrc::Status::kOk);
@@ -320,8 +320,9 @@ struct Controllers {
   }
 
   static adrc::OutputLimits<float> float_limits(const Draw& d) {
-    return {static_cast<float>(d.limits.u_min), static_cast<float>(d.limits.u_max),
-            static_cast<float>(d.limits.rate_per_s)};
+    adrc::OutputLimits<float> out{static_cast<float>(d.limits.u_min), static_cast<float>(d.limits.u_max)};
+    out.rate_per_s = static_cast<float>(d.limits.rate_per_s);
+    return out;
   }
 };
 
@@ -342,13 +343,13 @@ double q15_rate_per_s(Family f, const Draw& d, const adrc::Q15Scaling& s) {
   adrc::Q15Limits lim{};
   int frac_bits = adrc::kStateFracBits;
   if (f == Family::kAdrc) {
-    lim = adrc::design_q15_adrc<N>(d.design, d.h, s, d.limits).coefficients.limits;
+    lim = adrc::design_q15_adrc<N>(d.design, adrc::Seconds{d.h}, s, d.limits).coefficients.limits;
   } else if (f == Family::kPidf) {
-    const auto q = adrc::design_q15_pidf<N>(d.design, d.h, s, d.limits);
+    const auto q = adrc::design_q15_pidf<N>(d.design, adrc::Seconds{d.h}, s, d.limits);
     lim = q.coefficients.limits;
     frac_bits -= q.coefficients.command_exp;
   } else {
-    const auto q = adrc::design_q15_pidf_exact<N>(d.design, d.h, s, d.limits);
+    const auto q = adrc::design_q15_pidf_exact<N>(d.design, adrc::Seconds{d.h}, s, d.limits);
     lim = q.coefficients.limits;
     frac_bits -= q.coefficients.command_exp;
   }
@@ -360,8 +361,8 @@ void check_draw(Family f, Draw d, Summary& sum) {
   // The draws reach the ADRC's bound on h; the PIDF's own (docs/theory.md) is
   // lower at high g: such draws are not PIDF configurations (counted).
   if (f == Family::kPidf &&
-      (adrc::validate_for_order(d.design, d.h, N, adrc::Family::kPidf) != adrc::Status::kOk ||
-       (d.retune && adrc::validate_for_order(d.design2, d.h, N, adrc::Family::kPidf) != adrc::Status::kOk))) {
+      (adrc::validate_for_order(d.design, adrc::Seconds{d.h}, N, adrc::Family::kPidf) != adrc::Status::kOk ||
+       (d.retune && adrc::validate_for_order(d.design2, adrc::Seconds{d.h}, N, adrc::Family::kPidf) != adrc::Status::kOk))) {
     ++sum.beyond_pidf_bound;
     return;
   }
@@ -393,7 +394,7 @@ void check_draw(Family f, Draw d, Summary& sum) {
 
   // Q15 with the documented scaling rule: Y twice the largest |y| or |r|, U
   // twice the largest command (the limit's bound when limited) and u_ff.
-  const adrc::Q15Scaling s{2.0 * y_scale, d.u_full_scale(max_abs(ref.u))};
+  const adrc::Q15Scaling s{adrc::YFullScale{2.0 * y_scale}, adrc::UFullScale{d.u_full_scale(max_abs(ref.u))}};
   Run q;
   const adrc::Status st = Controllers<N>::run_q15_of(f, d, s, q);
   if (st != adrc::Status::kOk) {

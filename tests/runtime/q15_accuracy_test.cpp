@@ -60,21 +60,21 @@ Result compare(const Scenario& s, double h, Kind kind) {
   adrc_sim::Trajectory ref;
   if (kind == Kind::kAdrc) {
     adrc::Adrc<double, N> c;
-    EXPECT_EQ(c.configure(s.e.design, h, lim), adrc::Status::kOk);
+    EXPECT_EQ(c.configure(s.e.design, adrc::Seconds{h}, lim), adrc::Status::kOk);
     ref = adrc_sim::simulate_discrete(c, plant, h, ticks, s.e.r);
   } else if (kind == Kind::kPidf) {
     adrc::Pidf<double, N> c;
     adrc::PidfOptions<double> o;
     o.limits = lim;
-    EXPECT_EQ(c.configure(s.e.design, h, o), adrc::Status::kOk);
+    EXPECT_EQ(c.configure(s.e.design, adrc::Seconds{h}, o), adrc::Status::kOk);
     ref = adrc_sim::simulate_discrete(c, plant, h, ticks, s.e.r);
   } else {
     adrc::PidfExact<double, N> c;
-    EXPECT_EQ(c.configure(s.e.design, h, lim), adrc::Status::kOk);
+    EXPECT_EQ(c.configure(s.e.design, adrc::Seconds{h}, lim), adrc::Status::kOk);
     ref = adrc_sim::simulate_discrete(c, plant, h, ticks, s.e.r);
   }
-  const adrc::Q15Scaling scaling{2.0 * std::fmax(adrc::test::max_abs(ref.y), std::fabs(s.e.r)),
-                                 2.0 * adrc::test::max_abs(ref.u)};
+  const adrc::Q15Scaling scaling{adrc::YFullScale{2.0 * std::fmax(adrc::test::max_abs(ref.y), std::fabs(s.e.r))},
+                                 adrc::UFullScale{2.0 * adrc::test::max_abs(ref.u)}};
   adrc_sim::Trajectory q;
   auto run_q15 = [&](auto& c, const auto& d) {
     EXPECT_EQ(d.status, adrc::Status::kOk) << adrc::to_string(d.status);
@@ -84,13 +84,13 @@ Result compare(const Scenario& s, double h, Kind kind) {
   };
   if (kind == Kind::kAdrc) {
     adrc::Q15Adrc<N> c;
-    run_q15(c, adrc::design_q15_adrc<N>(s.e.design, h, scaling, lim));
+    run_q15(c, adrc::design_q15_adrc<N>(s.e.design, adrc::Seconds{h}, scaling, lim));
   } else if (kind == Kind::kPidf) {
     adrc::Q15Pidf<N> c;
-    run_q15(c, adrc::design_q15_pidf<N>(s.e.design, h, scaling, lim));
+    run_q15(c, adrc::design_q15_pidf<N>(s.e.design, adrc::Seconds{h}, scaling, lim));
   } else {
     adrc::Q15PidfExact<N> c;
-    run_q15(c, adrc::design_q15_pidf_exact<N>(s.e.design, h, scaling, lim));
+    run_q15(c, adrc::design_q15_pidf_exact<N>(s.e.design, adrc::Seconds{h}, scaling, lim));
   }
   return {adrc::test::max_abs_diff(q.y, ref.y) / (scaling.y_full_scale / 32768.0),
           adrc::test::max_abs_diff(q.u, ref.u) / (scaling.u_full_scale / 32768.0)};
@@ -119,7 +119,7 @@ INSTANTIATE_TEST_SUITE_P(GoldenAndSweeps, Q15Accuracy,
 // Steady state: |y - r| <= 2 LSB of y + |P(0)| * 1 LSB of u after a long run.
 template <typename Ctrl, typename Design>
 void check_steady_state(const Design& make, const Experiment& e, double h, const char* what) {
-  const adrc::Q15Scaling scaling{2.0, 2.0 * 8.0};
+  const adrc::Q15Scaling scaling{adrc::YFullScale{2.0}, adrc::UFullScale{2.0 * 8.0}};
   Ctrl c;
   ASSERT_EQ(c.configure(make(scaling)), adrc::Status::kOk);
   adrc::test::Q15Adaptor<Ctrl> a{&c, scaling};
@@ -136,11 +136,11 @@ TEST(Q15SteadyState, NoSteadyStateErrorOrLimitCycleBeyondResolution) {
   const double h = 1e-3;
   for (const auto& e : adrc::test::paper_sweeps()) {
     if (e.design.order == 1) {
-      check_steady_state<adrc::Q15Adrc<1>>([&](adrc::Q15Scaling s) { return adrc::design_q15_adrc<1>(e.design, h, s); }, e, h, "adrc1");
-      check_steady_state<adrc::Q15Pidf<1>>([&](adrc::Q15Scaling s) { return adrc::design_q15_pidf<1>(e.design, h, s); }, e, h, "pidf1");
+      check_steady_state<adrc::Q15Adrc<1>>([&](adrc::Q15Scaling s) { return adrc::design_q15_adrc<1>(e.design, adrc::Seconds{h}, s); }, e, h, "adrc1");
+      check_steady_state<adrc::Q15Pidf<1>>([&](adrc::Q15Scaling s) { return adrc::design_q15_pidf<1>(e.design, adrc::Seconds{h}, s); }, e, h, "pidf1");
     } else {
-      check_steady_state<adrc::Q15Adrc<2>>([&](adrc::Q15Scaling s) { return adrc::design_q15_adrc<2>(e.design, h, s); }, e, h, "adrc2");
-      check_steady_state<adrc::Q15Pidf<2>>([&](adrc::Q15Scaling s) { return adrc::design_q15_pidf<2>(e.design, h, s); }, e, h, "pidf2");
+      check_steady_state<adrc::Q15Adrc<2>>([&](adrc::Q15Scaling s) { return adrc::design_q15_adrc<2>(e.design, adrc::Seconds{h}, s); }, e, h, "adrc2");
+      check_steady_state<adrc::Q15Pidf<2>>([&](adrc::Q15Scaling s) { return adrc::design_q15_pidf<2>(e.design, adrc::Seconds{h}, s); }, e, h, "pidf2");
     }
   }
 }
@@ -150,12 +150,12 @@ TEST(Q15SteadyState, NoSteadyStateErrorOrLimitCycleBeyondResolution) {
 // command; a 16-bit integrator with the same gain stalls.
 TEST(Q15DeadBand, OneLsbErrorKeepsIntegrating) {
   const double h = 1e-4;
-  const adrc::AdrcDesign d{1, 1.0, 10.0, 1.0};
-  const adrc::Q15Scaling scaling{2.0, 16.0};
+  const adrc::AdrcDesign d{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
+  const adrc::Q15Scaling scaling{adrc::YFullScale{2.0}, adrc::UFullScale{16.0}};
   adrc::Q15Pidf<1> pidf;
-  ASSERT_EQ(pidf.configure(adrc::design_q15_pidf<1>(d, h, scaling)), adrc::Status::kOk);
+  ASSERT_EQ(pidf.configure(adrc::design_q15_pidf<1>(d, adrc::Seconds{h}, scaling)), adrc::Status::kOk);
   adrc::Q15Adrc<1> adrc1;
-  ASSERT_EQ(adrc1.configure(adrc::design_q15_adrc<1>(d, h, scaling)), adrc::Status::kOk);
+  ASSERT_EQ(adrc1.configure(adrc::design_q15_adrc<1>(d, adrc::Seconds{h}, scaling)), adrc::Status::kOk);
   const adrc::Q15 r = adrc::Q15::from_raw(1), y = adrc::Q15::from_raw(0);  // the plant does not move
   const std::int64_t i0 = pidf.integral();
   adrc::Q15 u_pidf{}, u_adrc{};

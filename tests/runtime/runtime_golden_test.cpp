@@ -34,7 +34,7 @@ adrc::OutputLimits<T> limits_of(const GoldenCase& c) {
 template <typename T, int N>
 adrc_sim::Trajectory run_case(const GoldenCase& c, std::size_t ticks) {
   adrc::Adrc<T, N> ctrl;
-  EXPECT_EQ(ctrl.configure(c.design, c.sample_period_s, limits_of<T>(c)), adrc::Status::kOk);
+  EXPECT_EQ(ctrl.configure(c.design, adrc::Seconds{c.sample_period_s}, limits_of<T>(c)), adrc::Status::kOk);
   if constexpr (std::is_same_v<T, double>) {
     return adrc_sim::simulate_discrete(ctrl, plant_of(c), c.sample_period_s, ticks, c.r);
   } else {

@@ -69,7 +69,7 @@ std::vector<double> periods_for(const adrc::AdrcDesign& d) {
   std::vector<double> hs;
   for (double f : {1.0, 0.5, 0.2, 0.1, 1e-2, 1e-3, 1e-4}) {
     const double h = f * h_max * (1.0 - 1e-15);
-    if (adrc::validate(d, h) == adrc::Status::kOk) hs.push_back(h);
+    if (adrc::validate(d, adrc::Seconds{h}) == adrc::Status::kOk) hs.push_back(h);
   }
   return hs;
 }
@@ -125,7 +125,7 @@ TEST(SimDiscreteObserver, EigenvaluesAreBeta) {
 TEST(SimDiscreteObserver, ErrorDecaysToZeroInTheLoop) {
   // The observer form of the discrete ADRC on its own model: the estimate of
   // a constant disturbance converges (end-to-end check of the current observer).
-  const adrc::AdrcDesign d{2, 1.0, 10.0, 2.0};
+  const adrc::AdrcDesign d{2, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{2.0}};
   const double h = 0.01;
   const ErrorDynamics e = error_dynamics(d, h);
   Eigen::VectorXd err = Eigen::VectorXd::Ones(3);

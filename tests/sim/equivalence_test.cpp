@@ -87,7 +87,7 @@ TEST(SimEquivalence, ReferencePathAgreesAtBothEnds) {
 
 TEST(SimEquivalence, ReferencePathDiffersAtMidFrequencies) {
   // The approximation is real: order 1, Tset 1, g 10 differs by > 10 % somewhere.
-  const adrc::AdrcDesign d{1, 1.0, 10.0, 1.0};
+  const adrc::AdrcDesign d{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
   const adrc_sim::StateSpace adrc = adrc_sim::adrc_continuous(d);
   const adrc_sim::StateSpace pidf = adrc_sim::pidf_equivalent(d);
   double worst = 0.0;

@@ -60,7 +60,7 @@ void expect_rel(double actual, const nlohmann::json& expected, const std::string
 TEST_P(SimGolden, GainsMatch) {
   const GoldenCase& c = GetParam();
   const nlohmann::json& j = c.raw;
-  ASSERT_EQ(adrc::validate(c.design, c.sample_period_s), adrc::Status::kOk);
+  ASSERT_EQ(adrc::validate(c.design, adrc::Seconds{c.sample_period_s}), adrc::Status::kOk);
   const adrc::AdrcGains g = adrc::adrc_gains(c.design);
   expect_rel(g.k_p, j.at("KP"), "KP");
   expect_rel(g.k_d, j.at("KD"), "KD");

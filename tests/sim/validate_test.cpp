@@ -20,26 +20,26 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // ---- Compile time ------------------------------------------------------------
-constexpr AdrcDesign kO1{1, 1.0, 10.0, 1.0};
-constexpr AdrcDesign kO2{2, 5.0, 10.0, 1.0};
+constexpr AdrcDesign kO1{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
+constexpr AdrcDesign kO2{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
 static_assert(validate(kO1) == Status::kOk);
-static_assert(validate(kO2, 0.002) == Status::kOk);
+static_assert(validate(kO2, adrc::Seconds{0.002}) == Status::kOk);
 // The margin bound (docs/theory.md, section 5): order 1, g = 10 keeps GM >= 2
 // and PM >= 30 deg up to wc h = 0.2521 (h = 0.063 s); at h = 0.25 (the old
 // bound, wc h = 1) its gain margin is 1.34.
-static_assert(validate(AdrcDesign{1, 1.0, 10.0, 1.0}, 0.063) == Status::kOk);
-static_assert(validate(AdrcDesign{1, 1.0, 10.0, 1.0}, 0.0631) == Status::kSamplePeriodTooLarge);
-static_assert(validate(AdrcDesign{1, 1.0, 10.0, 1.0}, 0.25) == Status::kSamplePeriodTooLarge);
-static_assert(validate(AdrcDesign{1, 1.0, 20.0, 1.0}, 0.25) == Status::kSamplePeriodTooLarge);
-static_assert(validate(AdrcDesign{2, 6.0, 10.0, 1.0}, 0.298) == Status::kOk);  // wc = 1
-static_assert(validate(AdrcDesign{2, 6.0, 10.0, 1.0}, 0.75) == Status::kSamplePeriodTooLarge);
+static_assert(validate(AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, adrc::Seconds{0.063}) == Status::kOk);
+static_assert(validate(AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, adrc::Seconds{0.0631}) == Status::kSamplePeriodTooLarge);
+static_assert(validate(AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, adrc::Seconds{0.25}) == Status::kSamplePeriodTooLarge);
+static_assert(validate(AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{20.0}, adrc::InputGain{1.0}}, adrc::Seconds{0.25}) == Status::kSamplePeriodTooLarge);
+static_assert(validate(AdrcDesign{2, adrc::Seconds{6.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, adrc::Seconds{0.298}) == Status::kOk);  // wc = 1
+static_assert(validate(AdrcDesign{2, adrc::Seconds{6.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, adrc::Seconds{0.75}) == Status::kSamplePeriodTooLarge);
 // Pidf's own bound is tighter; one sample of latency tightens both.
-static_assert(validate(AdrcDesign{2, 6.0, 10.0, 1.0}, 0.2, adrc::Family::kPidf) == Status::kSamplePeriodTooLarge);
-static_assert(validate(AdrcDesign{2, 6.0, 10.0, 1.0}, 0.08, adrc::Family::kPidf) == Status::kOk);
-static_assert(validate(AdrcDesign{2, 6.0, 10.0, 1.0}, 0.08, adrc::Latency::kOneSample) == Status::kSamplePeriodTooLarge);
-static_assert(validate(AdrcDesign{2, 6.0, 10.0, 1.0}, 0.065, adrc::Latency::kOneSample) == Status::kOk);
-static_assert(validate(AdrcDesign{0, 1.0, 10.0, 1.0}) == Status::kInvalidOrder);
-static_assert(validate(AdrcDesign{1, 1.0, 10.0, 0.0}) == Status::kInvalidB0);
+static_assert(validate(AdrcDesign{2, adrc::Seconds{6.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, adrc::Seconds{0.2}, adrc::Family::kPidf) == Status::kSamplePeriodTooLarge);
+static_assert(validate(AdrcDesign{2, adrc::Seconds{6.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, adrc::Seconds{0.08}, adrc::Family::kPidf) == Status::kOk);
+static_assert(validate(AdrcDesign{2, adrc::Seconds{6.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, adrc::Seconds{0.08}, adrc::Latency::kOneSample) == Status::kSamplePeriodTooLarge);
+static_assert(validate(AdrcDesign{2, adrc::Seconds{6.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, adrc::Seconds{0.065}, adrc::Latency::kOneSample) == Status::kOk);
+static_assert(validate(AdrcDesign{0, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}) == Status::kInvalidOrder);
+static_assert(validate(AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{0.0}}) == Status::kInvalidB0);
 constexpr double kAbs(double x) { return x < 0.0 ? -x : x; }
 static_assert(adrc::adrc_gains(kO1).k_p == 4.0 && adrc::adrc_gains(kO1).observer_gains[1] == 1600.0);
 static_assert(kAbs(adrc::adrc_gains(kO2).k_p - 1.44) < 1e-15 && kAbs(adrc::adrc_gains(kO2).k_d - 2.4) < 1e-15);
@@ -58,22 +58,22 @@ TEST(SimTuningCore, ConstexprEqualsRuntime) {
   for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(kCt.observer_gains[i], rt.observer_gains[i]);
   constexpr adrc::PidfGains kP = adrc::pidf_equivalent(kO2);
   volatile double g = 10.0;
-  const adrc::PidfGains p = adrc::pidf_equivalent({2, 5.0, g, 1.0});
+  const adrc::PidfGains p = adrc::pidf_equivalent({2, adrc::Seconds{5.0}, adrc::ObserverFactor{g}, adrc::InputGain{1.0}});
   EXPECT_EQ(kP.kp, p.kp);
   EXPECT_EQ(kP.tf_s, p.tf_s);
   EXPECT_EQ(kP.d, p.d);
 }
 
 // ---- Rejections ----------------------------------------------------------------
-AdrcDesign with_order(int order) { return {order, 1.0, 10.0, 1.0}; }
-AdrcDesign with_tset(double t) { return {1, t, 10.0, 1.0}; }
-AdrcDesign with_g(double g) { return {2, 1.0, g, 1.0}; }
-AdrcDesign with_b0(double b0) { return {1, 1.0, 10.0, b0}; }
+AdrcDesign with_order(int order) { return {order, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}; }
+AdrcDesign with_tset(double t) { return {1, adrc::Seconds{t}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}; }
+AdrcDesign with_g(double g) { return {2, adrc::Seconds{1.0}, adrc::ObserverFactor{g}, adrc::InputGain{1.0}}; }
+AdrcDesign with_b0(double b0) { return {1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{b0}}; }
 
 TEST(SimTuningCore, RejectsInvalidOrder) {
   for (int order : {0, -1, 3, 4, std::numeric_limits<int>::max(), std::numeric_limits<int>::min()}) {
     EXPECT_EQ(validate(with_order(order)), Status::kInvalidOrder) << order;
-    EXPECT_EQ(validate(with_order(order), 1e-3), Status::kInvalidOrder) << order;
+    EXPECT_EQ(validate(with_order(order), adrc::Seconds{1e-3}), Status::kInvalidOrder) << order;
   }
   EXPECT_EQ(validate(with_order(1)), Status::kOk);
   EXPECT_EQ(validate(with_order(2)), Status::kOk);
@@ -108,10 +108,10 @@ TEST(SimTuningCore, RejectsInvalidB0) {
 
 TEST(SimTuningCore, RejectsInvalidSamplePeriod) {
   for (double h : {0.0, -0.0, -1e-3, kNaN, kInf, -kInf}) {
-    EXPECT_EQ(validate(with_order(1), h), Status::kInvalidSamplePeriod) << h;
+    EXPECT_EQ(validate(with_order(1), adrc::Seconds{h}), Status::kInvalidSamplePeriod) << h;
   }
   // The design is checked first.
-  EXPECT_EQ(validate(with_b0(0.0), kNaN), Status::kInvalidB0);
+  EXPECT_EQ(validate(with_b0(0.0), adrc::Seconds{kNaN}), Status::kInvalidB0);
 }
 
 // ---- The bound on h, on both sides ----------------------------------------------
@@ -123,11 +123,11 @@ TEST(SimTuningCore, AcceptsTheSamePeriodBoundOnBothSides) {
     for (double g : {0.05, 0.1, 0.5, 1.0, 1.15, 2.0, 5.0, 10.0, 30.0, 500.0, 2000.0}) {
       for (adrc::Family family : kFamilies) {
         for (adrc::Latency latency : kLatencies) {
-          const AdrcDesign d{order, 2.0, g, -3.0};
+          const AdrcDesign d{order, adrc::Seconds{2.0}, adrc::ObserverFactor{g}, adrc::InputGain{-3.0}};
           const double h = adrc::max_sample_period_s(d, family, latency);
-          EXPECT_EQ(validate(d, h, family, latency), Status::kOk) << order << " " << g;
-          EXPECT_EQ(validate(d, std::nextafter(h, 0.0), family, latency), Status::kOk) << order << " " << g;
-          EXPECT_EQ(validate(d, std::nextafter(h, kInf), family, latency), Status::kSamplePeriodTooLarge)
+          EXPECT_EQ(validate(d, adrc::Seconds{h}, family, latency), Status::kOk) << order << " " << g;
+          EXPECT_EQ(validate(d, adrc::Seconds{std::nextafter(h, 0.0)}, family, latency), Status::kOk) << order << " " << g;
+          EXPECT_EQ(validate(d, adrc::Seconds{std::nextafter(h, kInf)}, family, latency), Status::kSamplePeriodTooLarge)
               << order << " " << g;
           // The table's bound, under the pole-placement caps; the observer's wo h <= 10 does not bind.
           const double wc = (order == 1 ? 4.0 : 6.0) / d.settling_time_s;
@@ -139,9 +139,9 @@ TEST(SimTuningCore, AcceptsTheSamePeriodBoundOnBothSides) {
         }
       }
       // Adrc and PidfExact run the same loop: one bound. Without a family, the ADRC's without latency.
-      const AdrcDesign d{order, 1.0, g, 1.0};
+      const AdrcDesign d{order, adrc::Seconds{1.0}, adrc::ObserverFactor{g}, adrc::InputGain{1.0}};
       EXPECT_EQ(adrc::max_sample_period_s(d, adrc::Family::kPidfExact), adrc::max_sample_period_s(d));
-      EXPECT_EQ(validate(d, 1e-3), validate(d, 1e-3, adrc::Family::kAdrc, adrc::Latency::kNone));
+      EXPECT_EQ(validate(d, adrc::Seconds{1e-3}), validate(d, adrc::Seconds{1e-3}, adrc::Family::kAdrc, adrc::Latency::kNone));
     }
   }
   // The pole-placement caps, kept from the first bound.

@@ -29,10 +29,10 @@ struct ClosedLoopExperiment {
 inline constexpr double kClosedLoopH_s = 0.001;
 inline constexpr double kClosedLoopR = 1.0;
 inline constexpr int kClosedLoopDecimation = 10;  ///< every 10th tick is printed
-inline constexpr AdrcDesign kClosedLoopOrder1{1, 1.0, 10.0, 1.0};
-inline constexpr AdrcDesign kClosedLoopOrder2{2, 5.0, 10.0, 1.0};
-inline constexpr Q15Scaling kClosedLoopScaling1{2.0, 8.0};
-inline constexpr Q15Scaling kClosedLoopScaling2{2.0, 4.0};
+inline constexpr AdrcDesign kClosedLoopOrder1{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
+inline constexpr AdrcDesign kClosedLoopOrder2{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
+inline constexpr Q15Scaling kClosedLoopScaling1{adrc::YFullScale{2.0}, adrc::UFullScale{8.0}};
+inline constexpr Q15Scaling kClosedLoopScaling2{adrc::YFullScale{2.0}, adrc::UFullScale{4.0}};
 
 inline constexpr ClosedLoopExperiment kClosedLoopExperiments[] = {
     {"adrc1_float", Controller::kAdrc, Arithmetic::kFloat, kClosedLoopOrder1, 2001, kClosedLoopScaling1},

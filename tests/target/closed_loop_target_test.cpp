@@ -79,7 +79,7 @@ constexpr std::uint32_t kTickHz = 1000;
 constexpr TickLoopConfig kConfig = tick_loop_config(board::kCounterHz, kTickHz);
 static_assert(validate(kConfig) == Status::kOk);
 // The tick runs at the h every experiment's controller is designed for.
-static_assert(check_sample_period(kConfig, board::kCounterHz, kClosedLoopH_s) == Status::kOk);
+static_assert(check_sample_period(kConfig, board::kCounterHz, adrc::Seconds{kClosedLoopH_s}) == Status::kOk);
 constexpr double kInstructionsPerCount = 1e9 / static_cast<double>(board::kCounterHz);  // the tick loop's counter
 
 // ---- Output lines, built in a buffer and written with one semihosting call --
@@ -197,19 +197,19 @@ struct Q15Io {
 
 template <int N>
 Status configure(Adrc<float, N>& c, const ClosedLoopExperiment& e) {
-  return c.configure(e.design, kClosedLoopH_s);
+  return c.configure(e.design, adrc::Seconds{kClosedLoopH_s});
 }
 template <int N>
 Status configure(Pidf<float, N>& c, const ClosedLoopExperiment& e) {
-  return c.configure(e.design, kClosedLoopH_s);
+  return c.configure(e.design, adrc::Seconds{kClosedLoopH_s});
 }
 template <int N>
 Status configure(Q15Adrc<N>& c, const ClosedLoopExperiment& e) {
-  return c.configure(design_q15_adrc<N>(e.design, kClosedLoopH_s, e.scaling));
+  return c.configure(design_q15_adrc<N>(e.design, adrc::Seconds{kClosedLoopH_s}, e.scaling));
 }
 template <int N>
 Status configure(Q15Pidf<N>& c, const ClosedLoopExperiment& e) {
-  return c.configure(design_q15_pidf<N>(e.design, kClosedLoopH_s, e.scaling));
+  return c.configure(design_q15_pidf<N>(e.design, adrc::Seconds{kClosedLoopH_s}, e.scaling));
 }
 
 /// No controller: the command is the measurement. Its tick is the tick loop's

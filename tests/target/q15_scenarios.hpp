@@ -14,18 +14,18 @@
 namespace adrc::q15_scenarios {
 
 inline constexpr double kH = 0.001;
-inline constexpr Q15Scaling kScaling{2.0, 8.0};
-inline constexpr OutputLimits<double> kLimits{-3.0, 3.0, 2000.0};  // |u| <= 3, 2 units per tick
-inline constexpr AdrcDesign kOrder1{1, 1.0, 10.0, 1.0};
-inline constexpr AdrcDesign kOrder2{2, 5.0, 10.0, 1.0};
-inline constexpr auto kAdrc1 = design_q15_adrc<1>(kOrder1, kH, kScaling, kLimits);
-inline constexpr auto kAdrc2 = design_q15_adrc<2>(kOrder2, kH, kScaling, kLimits);
-inline constexpr auto kPidf1 = design_q15_pidf<1>(kOrder1, kH, kScaling, kLimits);
-inline constexpr auto kPidf2 = design_q15_pidf<2>(kOrder2, kH, kScaling, kLimits);
-inline constexpr auto kExact1 = design_q15_pidf_exact<1>(kOrder1, kH, kScaling, kLimits);
-inline constexpr auto kExact2 = design_q15_pidf_exact<2>(kOrder2, kH, kScaling, kLimits);
+inline constexpr Q15Scaling kScaling{adrc::YFullScale{2.0}, adrc::UFullScale{8.0}};
+inline constexpr OutputLimits<double> kLimits{-3.0, 3.0, adrc::PerSecond{2000.0}};  // |u| <= 3, 2 units per tick
+inline constexpr AdrcDesign kOrder1{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
+inline constexpr AdrcDesign kOrder2{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
+inline constexpr auto kAdrc1 = design_q15_adrc<1>(kOrder1, adrc::Seconds{kH}, kScaling, kLimits);
+inline constexpr auto kAdrc2 = design_q15_adrc<2>(kOrder2, adrc::Seconds{kH}, kScaling, kLimits);
+inline constexpr auto kPidf1 = design_q15_pidf<1>(kOrder1, adrc::Seconds{kH}, kScaling, kLimits);
+inline constexpr auto kPidf2 = design_q15_pidf<2>(kOrder2, adrc::Seconds{kH}, kScaling, kLimits);
+inline constexpr auto kExact1 = design_q15_pidf_exact<1>(kOrder1, adrc::Seconds{kH}, kScaling, kLimits);
+inline constexpr auto kExact2 = design_q15_pidf_exact<2>(kOrder2, adrc::Seconds{kH}, kScaling, kLimits);
 /// The order-2 ADRC at h = 0.1 ms (wo h = 1.2e-3): x1 and x2 with fraction bits.
-inline constexpr auto kAdrc2Fast = design_q15_adrc<2>(kOrder2, 1e-4, kScaling, {-3.0, 3.0, 20000.0});
+inline constexpr auto kAdrc2Fast = design_q15_adrc<2>(kOrder2, adrc::Seconds{1e-4}, kScaling, {-3.0, 3.0, adrc::PerSecond{20000.0}});
 static_assert(kAdrc2Fast.status == Status::kOk && kAdrc2Fast.coefficients.fraction_bits);
 static_assert(!kAdrc2.coefficients.fraction_bits);
 static_assert(kExact1.status == Status::kOk && kExact2.status == Status::kOk);

@@ -123,25 +123,26 @@ void set_inputs(int path, bool is_float) {
 
 int main() {
   using namespace adrc::target_test;
-  const adrc::AdrcDesign d1{1, 1.0, 10.0, 1.0}, d2{2, 5.0, 10.0, 1.0};
+  const adrc::AdrcDesign d1{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}},
+                   d2{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
   constexpr double kH = 1e-3;
-  const adrc::OutputLimits<float> lf{-1.5F, 1.5F, 100.0F};
-  const adrc::OutputLimits<double> lq{-1.5, 1.5, 100.0};
-  const adrc::Q15Scaling sc{2.0, 2.0};
+  const adrc::OutputLimits<float> lf{-1.5F, 1.5F, adrc::PerSecond{100.0}};
+  const adrc::OutputLimits<double> lq{-1.5, 1.5, adrc::PerSecond{100.0}};
+  const adrc::Q15Scaling sc{adrc::YFullScale{2.0}, adrc::UFullScale{2.0}};
   adrc::PidfOptions<float> po;
   po.limits = lf;
-  bool ok = g_adrc1f.configure(d1, kH, lf) == adrc::Status::kOk;
-  ok = ok && g_adrc2f.configure(d2, kH, lf) == adrc::Status::kOk;
-  ok = ok && g_pidf1f.configure(d1, kH, po) == adrc::Status::kOk;
-  ok = ok && g_pidf2f.configure(d2, kH, po) == adrc::Status::kOk;
-  ok = ok && g_exact1f.configure(d1, kH, lf) == adrc::Status::kOk;
-  ok = ok && g_exact2f.configure(d2, kH, lf) == adrc::Status::kOk;
-  ok = ok && g_q15adrc1.configure(adrc::design_q15_adrc<1>(d1, kH, sc, lq)) == adrc::Status::kOk;
-  ok = ok && g_q15adrc2.configure(adrc::design_q15_adrc<2>(d2, kH, sc, lq)) == adrc::Status::kOk;
-  ok = ok && g_q15pidf1.configure(adrc::design_q15_pidf<1>(d1, kH, sc, lq)) == adrc::Status::kOk;
-  ok = ok && g_q15pidf2.configure(adrc::design_q15_pidf<2>(d2, kH, sc, lq)) == adrc::Status::kOk;
-  ok = ok && g_q15exact1.configure(adrc::design_q15_pidf_exact<1>(d1, kH, sc, lq)) == adrc::Status::kOk;
-  ok = ok && g_q15exact2.configure(adrc::design_q15_pidf_exact<2>(d2, kH, sc, lq)) == adrc::Status::kOk;
+  bool ok = g_adrc1f.configure(d1, adrc::Seconds{kH}, lf) == adrc::Status::kOk;
+  ok = ok && g_adrc2f.configure(d2, adrc::Seconds{kH}, lf) == adrc::Status::kOk;
+  ok = ok && g_pidf1f.configure(d1, adrc::Seconds{kH}, po) == adrc::Status::kOk;
+  ok = ok && g_pidf2f.configure(d2, adrc::Seconds{kH}, po) == adrc::Status::kOk;
+  ok = ok && g_exact1f.configure(d1, adrc::Seconds{kH}, lf) == adrc::Status::kOk;
+  ok = ok && g_exact2f.configure(d2, adrc::Seconds{kH}, lf) == adrc::Status::kOk;
+  ok = ok && g_q15adrc1.configure(adrc::design_q15_adrc<1>(d1, adrc::Seconds{kH}, sc, lq)) == adrc::Status::kOk;
+  ok = ok && g_q15adrc2.configure(adrc::design_q15_adrc<2>(d2, adrc::Seconds{kH}, sc, lq)) == adrc::Status::kOk;
+  ok = ok && g_q15pidf1.configure(adrc::design_q15_pidf<1>(d1, adrc::Seconds{kH}, sc, lq)) == adrc::Status::kOk;
+  ok = ok && g_q15pidf2.configure(adrc::design_q15_pidf<2>(d2, adrc::Seconds{kH}, sc, lq)) == adrc::Status::kOk;
+  ok = ok && g_q15exact1.configure(adrc::design_q15_pidf_exact<1>(d1, adrc::Seconds{kH}, sc, lq)) == adrc::Status::kOk;
+  ok = ok && g_q15exact2.configure(adrc::design_q15_pidf_exact<2>(d2, adrc::Seconds{kH}, sc, lq)) == adrc::Status::kOk;
   check(ok, "every controller configures");
 
   Entry entries[] = {

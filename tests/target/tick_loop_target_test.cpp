@@ -25,7 +25,7 @@ constexpr std::uint32_t kBenchCalls = 1000;
 constexpr TickLoopConfig kConfig = tick_loop_config(board::kCounterHz, kTickHz);
 static_assert(validate(kConfig) == Status::kOk);
 // The tick runs at the h the paper's controller was designed for.
-static_assert(check_sample_period(kConfig, board::kCounterHz, kPaperSamplePeriod_s) == Status::kOk);
+static_assert(check_sample_period(kConfig, board::kCounterHz, adrc::Seconds{kPaperSamplePeriod_s}) == Status::kOk);
 
 struct Params {
   float setpoint_r = 1.0f;

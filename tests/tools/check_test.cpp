@@ -67,7 +67,7 @@ TEST(AdrcCheck, MarginsAgreeWithClosedLoopSimulation) {
     const double kp = log_uniform(rng, 0.3, 3.0) * (std::uniform_int_distribution<int>(0, 3)(rng) == 0 ? -1.0 : 1.0);
     q.plant = {order, kp, tp, order == 2 ? log_uniform(rng, 0.5, 2.0) : 1.0};
     const double b0 = kp / std::pow(tp, order) * log_uniform(rng, 0.7, 1.4);
-    q.design = {order, tp * order * log_uniform(rng, 0.5, 4.0), log_uniform(rng, 3.0, 20.0), b0};
+    q.design = {order, adrc::Seconds{tp * order * log_uniform(rng, 0.5, 4.0)}, adrc::ObserverFactor{log_uniform(rng, 3.0, 20.0)}, adrc::InputGain{b0}};
     const int kind = std::uniform_int_distribution<int>(0, 2)(rng);
     q.controller = kind == 0 ? ControllerKind::kAdrc : kind == 1 ? ControllerKind::kPidf : ControllerKind::kPidfExact;
     q.latency = std::uniform_int_distribution<int>(0, 3)(rng) == 0 ? 1 : 0;
@@ -99,7 +99,7 @@ TEST(AdrcCheck, MarginsAgreeWithClosedLoopSimulation) {
 // The figures of issue 20, as adrc check reports them.
 TEST(AdrcCheck, ReportsTheIssuesFigures) {
   CheckRequest q;
-  q.design = {2, 5.0, 10.0, 1.0};
+  q.design = {2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
   q.plant = {2, 1.0, 1.0, 1.0};
   q.sample_period_s = 0.5;
   const auto r = adrc::tools::check_loop(q);
@@ -110,7 +110,7 @@ TEST(AdrcCheck, ReportsTheIssuesFigures) {
   q.sample_period_s = 0.53;
   EXPECT_FALSE(adrc::tools::check_loop(q).margins.stable);  // diverges (y = -7.3e5 at 300 s)
   CheckRequest o1;
-  o1.design = {1, 1.0, 10.0, 1.0};
+  o1.design = {1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
   o1.plant = {1, 1.0, 1.0, 1.0};
   o1.sample_period_s = 0.25;
   const auto r1 = adrc::tools::check_loop(o1);

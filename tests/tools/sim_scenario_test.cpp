@@ -19,7 +19,7 @@ using adrc::tools::RunSpec;
 
 RunSpec paper_order1(ControllerKind kind) {
   RunSpec s;
-  s.design = {1, 1.0, 10.0, 1.0};
+  s.design = {1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
   s.sample_period_s = 0.01;
   s.plant = adrc::tools::make_plant({1, 1.0, 1.0, 1.0});
   s.r = 1.0;
@@ -36,7 +36,7 @@ TEST(SimScenario, DeadTimeMatchesTheDelayStatePlant) {
     s.delay_s = delay;
     const auto tool = adrc::tools::run_closed_loop(s).trajectory;
     adrc::Adrc<double, 1> ctrl;
-    ASSERT_EQ(ctrl.configure(s.design, s.sample_period_s), adrc::Status::kOk);
+    ASSERT_EQ(ctrl.configure(s.design, adrc::Seconds{s.sample_period_s}), adrc::Status::kOk);
     struct Adaptor {
       adrc::Adrc<double, 1>* c;
       double step(double r, double y) { return c->step(r, y); }

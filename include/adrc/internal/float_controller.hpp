@@ -89,7 +89,11 @@ class FloatController {
     return Status::kOk;
   }
   /// The limits in force, as configured.
-  [[nodiscard]] constexpr OutputLimits<T> limits() const { return {lim_.u_min, lim_.u_max, lim_.rate_per_s}; }
+  [[nodiscard]] constexpr OutputLimits<T> limits() const {
+    OutputLimits<T> out{lim_.u_min, lim_.u_max};
+    out.rate_per_s = lim_.rate_per_s;  // in T, no round trip through double
+    return out;
+  }
   /// The limits in force with their per-tick step.
   [[nodiscard]] constexpr TickLimits<T> tick_limits() const { return lim_; }
   /// The sample period in force, seconds.

@@ -143,20 +143,20 @@ adrc_sim::Trajectory run_floating(const RunSpec& s, std::vector<double>* y_measu
   const double h = s.sample_period_s;
   if (s.controller == ControllerKind::kAdrc) {
     Adrc<T, N> ctrl;
-    require_ok(ctrl.configure(s.design, h, limits_of<T>(s)), s);
+    require_ok(ctrl.configure(s.design, adrc::Seconds{h}, limits_of<T>(s)), s);
     FloatAdaptor<T, Adrc<T, N>> a{&ctrl, s.u_ff};
     return simulate(with_manual(a, s), s, y_measured);
   }
   if (s.controller == ControllerKind::kPidfExact) {
     PidfExact<T, N> ctrl;
-    require_ok(ctrl.configure(s.design, h, limits_of<T>(s)), s);
+    require_ok(ctrl.configure(s.design, adrc::Seconds{h}, limits_of<T>(s)), s);
     FloatAdaptor<T, PidfExact<T, N>> a{&ctrl, s.u_ff};
     return simulate(with_manual(a, s), s, y_measured);
   }
   Pidf<T, N> ctrl;
   PidfOptions<T> options;
   options.limits = limits_of<T>(s);
-  require_ok(ctrl.configure(s.design, h, options), s);
+  require_ok(ctrl.configure(s.design, adrc::Seconds{h}, options), s);
   FloatAdaptor<T, Pidf<T, N>> a{&ctrl, s.u_ff};
   return simulate(with_manual(a, s), s, y_measured);
 }
@@ -166,7 +166,7 @@ adrc_sim::Trajectory run_q15(const RunSpec& s, const Q15Scaling& scaling, std::v
   const double h = s.sample_period_s;
   const OutputLimits<double> limits = limits_of<double>(s);
   if (s.controller == ControllerKind::kAdrc) {
-    const auto design = design_q15_adrc<N>(s.design, h, scaling, limits);
+    const auto design = design_q15_adrc<N>(s.design, adrc::Seconds{h}, scaling, limits);
     if (design.status != Status::kOk) throw q15_error(design.status, "ADRC", scaling.y_full_scale, scaling.u_full_scale);
     Q15Adrc<N> ctrl;
     (void)ctrl.configure(design);
@@ -174,14 +174,14 @@ adrc_sim::Trajectory run_q15(const RunSpec& s, const Q15Scaling& scaling, std::v
     return simulate(with_manual(a, s), s, y_measured);
   }
   if (s.controller == ControllerKind::kPidfExact) {
-    const auto exact = design_q15_pidf_exact<N>(s.design, h, scaling, limits);
+    const auto exact = design_q15_pidf_exact<N>(s.design, adrc::Seconds{h}, scaling, limits);
     if (exact.status != Status::kOk) throw q15_error(exact.status, "exact PID", scaling.y_full_scale, scaling.u_full_scale);
     Q15PidfExact<N> ctrl;
     (void)ctrl.configure(exact);
     Q15Adaptor<Q15PidfExact<N>> a{&ctrl, scaling, s.u_ff};
     return simulate(with_manual(a, s), s, y_measured);
   }
-  const auto design = design_q15_pidf<N>(s.design, h, scaling, limits);
+  const auto design = design_q15_pidf<N>(s.design, adrc::Seconds{h}, scaling, limits);
   if (design.status != Status::kOk) throw q15_error(design.status, "PIDF", scaling.y_full_scale, scaling.u_full_scale);
   Q15Pidf<N> ctrl;
   (void)ctrl.configure(design);
@@ -216,7 +216,7 @@ Q15Scaling default_q15_scaling(const RunSpec& spec) {
   const adrc_sim::Trajectory t = run_closed_loop(in_double).trajectory;
   const double y_max = std::max(largest_abs(t.y), std::fabs(spec.r));
   const double u_max = largest_abs(t.u);
-  Q15Scaling scaling{y_max > 0.0 ? 2.0 * y_max : 1.0, u_max > 0.0 ? 2.0 * u_max : 1.0};
+  Q15Scaling scaling{adrc::YFullScale{y_max > 0.0 ? 2.0 * y_max : 1.0}, adrc::UFullScale{u_max > 0.0 ? 2.0 * u_max : 1.0}};
   for (const auto& limit : {spec.u_min, spec.u_max}) {
     if (limit) scaling.u_full_scale = std::max(scaling.u_full_scale, std::fabs(*limit));
   }
@@ -226,7 +226,7 @@ Q15Scaling default_q15_scaling(const RunSpec& spec) {
 
 RunResult run_closed_loop(const RunSpec& s) {
   const Family family = s.controller == ControllerKind::kPidf ? Family::kPidf : Family::kAdrc;
-  const Status status = validate(s.design, s.sample_period_s, family);
+  const Status status = validate(s.design, adrc::Seconds{s.sample_period_s}, family);
   if (status != Status::kOk) throw design_error(status, s.design, family);
   if (!std::isfinite(s.delay_s) || s.delay_s < 0.0) throw UsageError("--delay", "allowed: a finite number >= 0 s");
   if (!std::isfinite(s.noise_sigma) || s.noise_sigma < 0.0) throw UsageError("--noise", "allowed: a finite number >= 0");
@@ -258,7 +258,7 @@ RunResult run_closed_loop(const RunSpec& s) {
     case Arithmetic::kQ15: {
       Q15Scaling scaling{};
       if (s.y_full_scale && s.u_full_scale) {
-        scaling = {*s.y_full_scale, *s.u_full_scale};
+        scaling = {adrc::YFullScale{*s.y_full_scale}, adrc::UFullScale{*s.u_full_scale}};
       } else {
         scaling = default_q15_scaling(s);
         if (s.y_full_scale) scaling.y_full_scale = *s.y_full_scale;

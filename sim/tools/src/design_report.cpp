@@ -46,8 +46,8 @@ struct Q15Tables {
 template <int N>
 Q15Tables q15_tables_for(const TuneRequest& r) {
   Q15Tables t;
-  const auto a = design_q15_adrc<N>(r.design, *r.sample_period_s, *r.scaling, r.limits);
-  const auto p = design_q15_pidf<N>(r.design, *r.sample_period_s, *r.scaling, r.limits);
+  const auto a = design_q15_adrc<N>(r.design, adrc::Seconds{*r.sample_period_s}, *r.scaling, r.limits);
+  const auto p = design_q15_pidf<N>(r.design, adrc::Seconds{*r.sample_period_s}, *r.scaling, r.limits);
   t.adrc_status = a.status;
   t.pidf_status = p.status;
   t.adrc = coefficients_of<N>(a.coefficients);
@@ -105,7 +105,7 @@ std::string limit_literal(double x, bool as_float) {
 
 void check(const TuneRequest& r) {
   Status status = validate(r.design);
-  if (status == Status::kOk && r.sample_period_s) status = validate(r.design, *r.sample_period_s);
+  if (status == Status::kOk && r.sample_period_s) status = validate(r.design, adrc::Seconds{*r.sample_period_s});
   if (status != Status::kOk) throw design_error(status, r.design);
   if (validate(r.limits) != Status::kOk) throw UsageError("--umin/--umax", "umin is not below umax; allowed: limits with umin < umax");
   if (!r.scaling) return;
@@ -242,8 +242,9 @@ std::string tune_cpp(const TuneRequest& r, const std::string& command_line) {
   o << "\nnamespace adrc_config {\n\n";
   o << "/// Order " << n << ", 2 % settling time " << format_number(d.settling_time_s) << " s, observer factor g = "
     << format_number(d.observer_factor) << ", b0 = " << format_number(d.b0) << ".\n";
-  o << "inline constexpr adrc::AdrcDesign kDesign{" << n << ", " << cpp_double(d.settling_time_s) << ", "
-    << cpp_double(d.observer_factor) << ", " << cpp_double(d.b0) << "};\n";
+  o << "inline constexpr adrc::AdrcDesign kDesign{" << n << ", adrc::Seconds{" << cpp_double(d.settling_time_s)
+    << "}, adrc::ObserverFactor{" << cpp_double(d.observer_factor) << "}, adrc::InputGain{" << cpp_double(d.b0)
+    << "}};\n";
   o << "static_assert(adrc::validate(kDesign) == adrc::Status::kOk, \"ADRC design rejected\");\n";
   o << "// KP = " << format_number(g.k_p) << ", KD = " << format_number(g.k_d) << ", wc = " << format_number(g.wc_rad_s)
     << " rad/s, wo = " << format_number(g.wo_rad_s) << " rad/s\n\n";
@@ -255,8 +256,8 @@ std::string tune_cpp(const TuneRequest& r, const std::string& command_line) {
     const DiscreteObserver ob = discrete_observer(d, *r.sample_period_s);
     o << "\n/// Sample period (tick), s. Discrete observer: beta = " << format_number(ob.beta)
       << ", L = " << list_text(observer_gains(ob.observer_gains, d.order)) << ".\n";
-    o << "inline constexpr double kSamplePeriod_s = " << cpp_double(*r.sample_period_s) << ";\n";
-    o << "static_assert(adrc::validate(kDesign, kSamplePeriod_s) == adrc::Status::kOk, \"sample period too large\");\n";
+    o << "inline constexpr adrc::Seconds kSamplePeriod{" << cpp_double(*r.sample_period_s) << "};\n";
+    o << "static_assert(adrc::validate(kDesign, kSamplePeriod) == adrc::Status::kOk, \"sample period too large\");\n";
   }
   o << "\n/// Command limits, units of u.\n";
   o << "inline constexpr adrc::OutputLimits<float> kLimits{" << limit_literal(r.limits.u_min, true) << ", "
@@ -264,15 +265,15 @@ std::string tune_cpp(const TuneRequest& r, const std::string& command_line) {
   o << "static_assert(adrc::validate(kLimits) == adrc::Status::kOk, \"limits rejected\");\n";
   if (r.scaling && r.sample_period_s) {
     o << "\n/// Q15 full scales: Q15 1.0 = Y units of y and r, U units of u.\n";
-    o << "inline constexpr adrc::Q15Scaling kQ15Scaling{" << cpp_double(r.scaling->y_full_scale) << ", "
-      << cpp_double(r.scaling->u_full_scale) << "};\n";
+    o << "inline constexpr adrc::Q15Scaling kQ15Scaling{adrc::YFullScale{" << cpp_double(r.scaling->y_full_scale)
+      << "}, adrc::UFullScale{" << cpp_double(r.scaling->u_full_scale) << "}};\n";
     o << "inline constexpr adrc::OutputLimits<double> kQ15Limits{" << limit_literal(r.limits.u_min, false) << ", "
       << limit_literal(r.limits.u_max, false) << "};\n";
     o << "inline constexpr auto kQ15Adrc = adrc::design_q15_adrc<" << n
-      << ">(kDesign, kSamplePeriod_s, kQ15Scaling, kQ15Limits);\n";
+      << ">(kDesign, kSamplePeriod, kQ15Scaling, kQ15Limits);\n";
     o << "static_assert(kQ15Adrc.status == adrc::Status::kOk, \"Q15 ADRC design rejected\");\n";
     o << "inline constexpr auto kQ15Pidf = adrc::design_q15_pidf<" << n
-      << ">(kDesign, kSamplePeriod_s, kQ15Scaling, kQ15Limits);\n";
+      << ">(kDesign, kSamplePeriod, kQ15Scaling, kQ15Limits);\n";
     o << "static_assert(kQ15Pidf.status == adrc::Status::kOk, \"Q15 PIDF design rejected\");\n";
   }
   o << "\n}  // namespace adrc_config\n\n";
@@ -280,7 +281,7 @@ std::string tune_cpp(const TuneRequest& r, const std::string& command_line) {
   if (r.sample_period_s) {
     o << "//   adrc::Adrc<float, " << n
       << "> ctrl;  // or adrc::Pidf<float, " << n << "> with kPidfGains\n"
-      << "//   if (ctrl.configure(adrc_config::kDesign, adrc_config::kSamplePeriod_s, adrc_config::kLimits) != adrc::Status::kOk) { /* ... */ }\n"
+      << "//   if (ctrl.configure(adrc_config::kDesign, adrc_config::kSamplePeriod, adrc_config::kLimits) != adrc::Status::kOk) { /* ... */ }\n"
       << "//   float u = ctrl.step(r, y);\n";
   } else {
     o << "//   (give --h to emit the sample period that configure() needs)\n";

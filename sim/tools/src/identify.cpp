@@ -119,7 +119,7 @@ CheckRequest suggest(const Identified& m, double g) {
   const double span = m.order * m.time_constant_s + m.delay_s;
   auto request_for = [&](double tset) {
     CheckRequest q = r;
-    q.design = {m.order, tset, g, four_digits(m.b0)};
+    q.design = {m.order, adrc::Seconds{tset}, adrc::ObserverFactor{g}, adrc::InputGain{four_digits(m.b0)}};
     q.sample_period_s = std::min(m.sample_period_s, tset / 100.0);
     return q;
   };

@@ -65,7 +65,7 @@ std::string format(const char* fmt, double v) {
 
 template <typename Ctrl>
 adrc_sim::Trajectory reference_with(Ctrl& c, const ClosedLoopExperiment& e) {
-  if (c.configure(e.design, adrc::target_test::kClosedLoopH_s) != adrc::Status::kOk) return {};
+  if (c.configure(e.design, adrc::Seconds{adrc::target_test::kClosedLoopH_s}) != adrc::Status::kOk) return {};
   const adrc_sim::StateSpace plant = e.design.order == 1 ? adrc_sim::first_order_plant(1.0, 1.0)
                                                          : adrc_sim::second_order_plant(1.0, 1.0, 1.0);
   return adrc_sim::simulate_discrete(c, plant, adrc::target_test::kClosedLoopH_s,
