@@ -55,6 +55,41 @@ endforeach()
 set_tests_properties(compile_status_ignored PROPERTIES
   PASS_REGULAR_EXPRESSION "ignoring return value|unused-result|nodiscard")
 
+# Configuration mistakes do not compile (docs/controllers.md, "Named
+# quantities"): each case of compile_checks/named_quantities.cpp must be
+# refused with a diagnostic naming the types it confuses (a case that
+# compiles, or fails for another reason, fails its test); the control case,
+# the correct forms, must compile. Syntax only, with the compiler of the build.
+set(ADRC_NAMED_QUANTITIES_ARGS -DCXX=${CMAKE_CXX_COMPILER} -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include
+    -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/compile_checks/named_quantities.cpp)
+# <case> <regex the diagnostics must match>: "A to B" as both GCC and Clang word it.
+set(ADRC_COMPILE_MISTAKES
+  DESIGN_FROM_DOUBLES          "[^ ]*double[^ ]* to [^ ]*adrc::Seconds"
+  G_B0_SWAPPED                 "[^ ]*adrc::InputGain[^ ]* to [^ ]*adrc::ObserverFactor"
+  SETTLING_TIME_G_SWAPPED      "[^ ]*adrc::ObserverFactor[^ ]* to [^ ]*adrc::Seconds"
+  CONFIGURE_BARE_PERIOD        "[^ ]*double[^ ]* to [^ ]*adrc::Seconds"
+  CONFIGURE_BRACED_PERIOD      "initializer list argument to [^ ]*adrc::Seconds|adrc::Seconds[^ ]* from initializer list would use explicit constructor"
+  PER_SECOND_AS_PERIOD         "[^ ]*adrc::PerSecond[^ ]* to [^ ]*adrc::Seconds"
+  DESIGN_BARE_PERIOD           "[^ ]*double[^ ]* to [^ ]*(const )?adrc::Seconds"
+  RETUNE_BARE_PERIOD           "[^ ]*double[^ ]* to [^ ]*(const )?adrc::Seconds"
+  VALIDATE_BARE_PERIOD         "[^ ]*double[^ ]* to [^ ]*adrc::Seconds"
+  Q15_BARE_PERIOD              "[^ ]*double[^ ]* to [^ ]*adrc::Seconds"
+  TICK_LOOP_BARE_PERIOD        "[^ ]*double[^ ]* to [^ ]*(const )?adrc::Seconds"
+  TRACKING_TIME_BARE           "[^ ]*double[^ ]* to [^ ]*adrc::Seconds"
+  RATE_BARE                    "[^ ]*float[^ ]* to [^ ]*adrc::PerSecond"
+  SCALING_FROM_DOUBLES         "[^ ]*double[^ ]* to [^ ]*adrc::YFullScale"
+  SCALING_Y_U_SWAPPED          "[^ ]*adrc::UFullScale[^ ]* to [^ ]*adrc::YFullScale"
+  SECONDS_AS_DOUBLE            "[^ ]*adrc::Seconds[^ ]* to [^ ]*const double")
+add_test(NAME compile_mistake_control_compiles
+         COMMAND ${CMAKE_COMMAND} ${ADRC_NAMED_QUANTITIES_ARGS} -P ${CMAKE_CURRENT_SOURCE_DIR}/compile_mistake.cmake)
+while(ADRC_COMPILE_MISTAKES)
+  list(POP_FRONT ADRC_COMPILE_MISTAKES case expect)
+  string(TOLOWER "${case}" name)
+  add_test(NAME compile_mistake_${name}
+           COMMAND ${CMAKE_COMMAND} ${ADRC_NAMED_QUANTITIES_ARGS} -DCASE=${case} "-DEXPECT=${expect}"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/compile_mistake.cmake)
+endwhile()
+
 # The fast-math flags (docs/reliability.md, section 8): every public header
 # refuses the flags that remove IEEE 754 semantics, with a message naming
 # them; the rest of -ffast-math keeps every float controller's NaN protection.
