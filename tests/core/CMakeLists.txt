@@ -14,6 +14,7 @@ add_library(header_check OBJECT ${ADRC_HEADER_CHECK_SOURCES})
 target_link_libraries(header_check PRIVATE adrc::core adrc_warnings)
 
 adrc_add_gtest(tuning_test tuning_test.cpp)
+adrc_add_gtest(units_test units_test.cpp)
 adrc_add_gtest(adrc_runtime_test adrc_runtime_test.cpp)
 adrc_add_gtest(pidf_runtime_test pidf_runtime_test.cpp)
 adrc_add_gtest(feed_forward_test feed_forward_test.cpp)
