@@ -79,7 +79,8 @@ struct SweepCase {
 template <typename Ctrl>
 adrc::Q15Scaling scaling_of(Ctrl& c, const SweepCase& s) {
   const adrc_sim::Trajectory t = adrc_sim::simulate_discrete(c, s.plant, adrc::bench::kSamplePeriod_s, s.ticks, s.e.r);
-  return {2.0 * std::fmax(adrc::test::max_abs(t.y), std::fabs(s.e.r)), 2.0 * adrc::test::max_abs(t.u)};
+  return {adrc::YFullScale{2.0 * std::fmax(adrc::test::max_abs(t.y), std::fabs(s.e.r))},
+          adrc::UFullScale{2.0 * adrc::test::max_abs(t.u)}};
 }
 
 std::vector<SweepCase> sweep_cases() {

@@ -23,7 +23,8 @@ struct OutputLimits {
   /// Magnitude bounds lo < hi, units of u; no rate limit.
   constexpr OutputLimits(T lo, T hi) : u_min(lo), u_max(hi) {}
   /// Magnitude bounds and a rate limit in units of u per second (rounded once to T).
-  constexpr OutputLimits(T lo, T hi, PerSecond rate) : u_min(lo), u_max(hi), rate_per_s(static_cast<T>(rate.value())) {}
+  constexpr OutputLimits(T lo, T hi, PerSecond rate)
+      : u_min(lo), u_max(hi), rate_per_s(static_cast<T>(rate.value())) {}
 
   T u_min = -std::numeric_limits<T>::infinity();       ///< lowest command, units of u
   T u_max = std::numeric_limits<T>::infinity();        ///< highest command, > u_min

@@ -30,6 +30,7 @@ namespace adrc {
 struct Q15Scaling {
   /// Both full scales 1.
   constexpr Q15Scaling() = default;
+  /// Y, the full scale of y and r, and U, that of u (engineering units, > 0).
   constexpr Q15Scaling(YFullScale y, UFullScale u) : y_full_scale(y.value()), u_full_scale(u.value()) {}
 
   double y_full_scale = 1.0;  ///< measurement and reference, units of y, > 0

@@ -19,8 +19,11 @@
 // constexpr designs), and carry no checks: validate() and the design
 // functions refuse out-of-range values as before. Durations have literals in
 // adrc::literals: 1_ms, 0.5_s, 50_us (integer and floating forms). No other
-// header is needed; no allocation, any context.
+// header is needed (the IEEE 754 guard every public header starts with
+// aside); no allocation, any context.
 #pragma once
+
+#include "adrc/internal/ieee754_required.hpp"  // first: stops -ffast-math builds
 
 namespace adrc {
 

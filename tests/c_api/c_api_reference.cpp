@@ -18,9 +18,11 @@ adrc::AdrcDesign design_a(int n) { return {n, adrc::Seconds{SCN_TSETTLE_A(n)}, a
 adrc::AdrcDesign design_b(int n) { return {n, adrc::Seconds{SCN_TSETTLE_B(n)}, adrc::ObserverFactor{SCN_G}, adrc::InputGain{SCN_B0(n)}}; }
 adrc::PidfGains gains(int n) { return {SCN_KP(n), SCN_KI(n), SCN_KD(n), SCN_TF(n), SCN_D(n), SCN_BW}; }
 constexpr float kInf = std::numeric_limits<float>::infinity();
-adrc::OutputLimits<float> limits_a_f() { return {-static_cast<float>(SCN_UMAX_A), static_cast<float>(SCN_UMAX_A), adrc::PerSecond{kInf}}; }
+adrc::OutputLimits<float> limits_a_f() {
+  return {-static_cast<float>(SCN_UMAX_A), static_cast<float>(SCN_UMAX_A), adrc::PerSecond{std::numeric_limits<double>::infinity()}};
+}
 adrc::OutputLimits<float> limits_b_f() {
-  return {-static_cast<float>(SCN_UMAX_B), static_cast<float>(SCN_UMAX_B), adrc::PerSecond{static_cast<float>(SCN_RATE_B)}};
+  return {-static_cast<float>(SCN_UMAX_B), static_cast<float>(SCN_UMAX_B), adrc::PerSecond{SCN_RATE_B}};
 }
 adrc::OutputLimits<double> limits_a_d() { return {-SCN_UMAX_A, SCN_UMAX_A, adrc::PerSecond{static_cast<double>(kInf)}}; }
 adrc::OutputLimits<double> limits_b_d() { return {-SCN_UMAX_B, SCN_UMAX_B, adrc::PerSecond{SCN_RATE_B}}; }
