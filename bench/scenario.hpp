@@ -39,8 +39,10 @@ struct OrderScenario {
 /// Order 1: Tset 1 s, g 10, b0 1; the largest command is 4.5 (PIDF, tick 0).
 /// Order 2: Tset 5 s, g 10, b0 1; the largest command is 1.65 (PIDF).
 inline constexpr std::array<OrderScenario, 2> kScenarios{{
-    {AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, 2000, Q15Scaling{adrc::YFullScale{2.0}, adrc::UFullScale{8.0}}, 6.0},
-    {AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, 15000, Q15Scaling{adrc::YFullScale{2.0}, adrc::UFullScale{4.0}}, 3.0},
+    {AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, 2000,
+     Q15Scaling{adrc::YFullScale{2.0}, adrc::UFullScale{8.0}}, 6.0},
+    {AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, 15000,
+     Q15Scaling{adrc::YFullScale{2.0}, adrc::UFullScale{4.0}}, 3.0},
 }};
 
 template <int Order>

@@ -157,9 +157,13 @@ bool load_set(const SetStorage* in, adrc::Designed<Coefficients>& set) {
 
 adrc_status to_c(adrc::Status s) { return static_cast<adrc_status>(s); }
 
-adrc::AdrcDesign to_cpp(const adrc_design& d) { return {d.order, adrc::Seconds{d.settling_time_s}, adrc::ObserverFactor{d.observer_factor}, adrc::InputGain{d.b0}}; }
+adrc::AdrcDesign to_cpp(const adrc_design& d) {
+  return {d.order, adrc::Seconds{d.settling_time_s}, adrc::ObserverFactor{d.observer_factor}, adrc::InputGain{d.b0}};
+}
 adrc::PidfGains to_cpp(const adrc_pidf_gains& g) { return {g.kp, g.ki, g.kd, g.tf_s, g.d, g.b}; }
-adrc::Q15Scaling to_cpp(const adrc_q15_scaling& s) { return {adrc::YFullScale{s.y_full_scale}, adrc::UFullScale{s.u_full_scale}}; }
+adrc::Q15Scaling to_cpp(const adrc_q15_scaling& s) {
+  return {adrc::YFullScale{s.y_full_scale}, adrc::UFullScale{s.u_full_scale}};
+}
 adrc::AntiWindup to_cpp(adrc_anti_windup a) {
   switch (a) {
     case ADRC_ANTI_WINDUP_TRACKING: return adrc::AntiWindup::kTracking;
@@ -261,68 +265,80 @@ adrc_pidf_options_f adrc_pidf_options_default(void) {
   void X##_clear_saturation(X* ctrl) { object<T>(ctrl)->clear_saturation(); }
 
 // ---- Float ADRC ----
-#define ADRC_C_FLOAT_ADRC(X, T)                                                                              \
-  ADRC_C_FLOAT(X, T)                                                                                         \
-  adrc_status X##_design(X##_set* set, const adrc_design* design, double sample_period_s, const adrc_limits_f* limits) {   \
-    return store_set(set, T::design(to_cpp(*design), adrc::Seconds{sample_period_s}, to_cpp(limits)));                                   \
-  }                                                                                                          \
-  adrc_status X##_init(X* ctrl, const adrc_design* design, double sample_period_s, const adrc_limits_f* limits) {             \
-    return init_with<T>(ctrl, T::design(to_cpp(*design), adrc::Seconds{sample_period_s}, to_cpp(limits)));                                  \
+#define ADRC_C_FLOAT_ADRC(X, T)                                                                                   \
+  ADRC_C_FLOAT(X, T)                                                                                              \
+  adrc_status X##_design(X##_set* set, const adrc_design* design, double sample_period_s,                         \
+                         const adrc_limits_f* limits) {                                                           \
+    return store_set(set, T::design(to_cpp(*design), adrc::Seconds{sample_period_s}, to_cpp(limits)));            \
+  }                                                                                                               \
+  adrc_status X##_init(X* ctrl, const adrc_design* design, double sample_period_s, const adrc_limits_f* limits) { \
+    return init_with<T>(ctrl, T::design(to_cpp(*design), adrc::Seconds{sample_period_s}, to_cpp(limits)));        \
   }
 ADRC_C_FLOAT_ADRC(adrc_adrc1f, adrc::Adrc1f)
 ADRC_C_FLOAT_ADRC(adrc_adrc2f, adrc::Adrc2f)
 
 // ---- Float PIDF ----
-#define ADRC_C_FLOAT_PIDF(X, T)                                                                                   \
-  ADRC_C_FLOAT(X, T)                                                                                              \
-  adrc_status X##_design(X##_set* set, const adrc_design* design, double sample_period_s, const adrc_pidf_options_f* options) { \
-    return store_set(set, T::design(to_cpp(*design), adrc::Seconds{sample_period_s}, to_cpp(options)));                                       \
-  }                                                                                                               \
-  adrc_status X##_design_gains(X##_set* set, const adrc_pidf_gains* gains, double sample_period_s,                              \
-                               const adrc_pidf_options_f* options) {                                              \
-    return store_set(set, T::design(to_cpp(*gains), adrc::Seconds{sample_period_s}, to_cpp(options)));                                        \
-  }                                                                                                               \
-  adrc_status X##_init(X* ctrl, const adrc_design* design, double sample_period_s, const adrc_pidf_options_f* options) {           \
-    return init_with<T>(ctrl, T::design(to_cpp(*design), adrc::Seconds{sample_period_s}, to_cpp(options)));                                      \
-  }                                                                                                               \
-  adrc_status X##_init_gains(X* ctrl, const adrc_pidf_gains* gains, double sample_period_s, const adrc_pidf_options_f* options) {  \
-    return init_with<T>(ctrl, T::design(to_cpp(*gains), adrc::Seconds{sample_period_s}, to_cpp(options)));                                       \
+#define ADRC_C_FLOAT_PIDF(X, T)                                                                             \
+  ADRC_C_FLOAT(X, T)                                                                                        \
+  adrc_status X##_design(X##_set* set, const adrc_design* design, double sample_period_s,                   \
+                         const adrc_pidf_options_f* options) {                                              \
+    return store_set(set, T::design(to_cpp(*design), adrc::Seconds{sample_period_s}, to_cpp(options)));     \
+  }                                                                                                         \
+  adrc_status X##_design_gains(X##_set* set, const adrc_pidf_gains* gains, double sample_period_s,          \
+                               const adrc_pidf_options_f* options) {                                        \
+    return store_set(set, T::design(to_cpp(*gains), adrc::Seconds{sample_period_s}, to_cpp(options)));      \
+  }                                                                                                         \
+  adrc_status X##_init(X* ctrl, const adrc_design* design, double sample_period_s,                          \
+                       const adrc_pidf_options_f* options) {                                                \
+    return init_with<T>(ctrl, T::design(to_cpp(*design), adrc::Seconds{sample_period_s}, to_cpp(options))); \
+  }                                                                                                         \
+  adrc_status X##_init_gains(X* ctrl, const adrc_pidf_gains* gains, double sample_period_s,                 \
+                             const adrc_pidf_options_f* options) {                                          \
+    return init_with<T>(ctrl, T::design(to_cpp(*gains), adrc::Seconds{sample_period_s}, to_cpp(options)));  \
   }
 ADRC_C_FLOAT_PIDF(adrc_pidf1f, adrc::Pidf1f)
 ADRC_C_FLOAT_PIDF(adrc_pidf2f, adrc::Pidf2f)
 
 // ---- Q15 ADRC ----
-#define ADRC_C_Q15_ADRC(X, T)                                                                        \
-  ADRC_C_Q15(X, T)                                                                                   \
-  adrc_status X##_design(X##_set* set, const adrc_design* design, double sample_period_s,                          \
-                         const adrc_q15_scaling* scaling, const adrc_limits_d* limits) {             \
-    return store_set(set, T::design(to_cpp(*design), adrc::Seconds{sample_period_s}, to_cpp(*scaling), to_cpp(limits)));         \
-  }                                                                                                  \
-  adrc_status X##_init(X* ctrl, const adrc_design* design, double sample_period_s, const adrc_q15_scaling* scaling,  \
-                       const adrc_limits_d* limits) {                                                \
-    return init_with<T>(ctrl, T::design(to_cpp(*design), adrc::Seconds{sample_period_s}, to_cpp(*scaling), to_cpp(limits)));        \
+#define ADRC_C_Q15_ADRC(X, T)                                                                                          \
+  ADRC_C_Q15(X, T)                                                                                                     \
+  adrc_status X##_design(X##_set* set, const adrc_design* design, double sample_period_s,                              \
+                         const adrc_q15_scaling* scaling, const adrc_limits_d* limits) {                               \
+    return store_set(set,                                                                                              \
+                     T::design(to_cpp(*design), adrc::Seconds{sample_period_s}, to_cpp(*scaling), to_cpp(limits)));    \
+  }                                                                                                                    \
+  adrc_status X##_init(X* ctrl, const adrc_design* design, double sample_period_s, const adrc_q15_scaling* scaling,    \
+                       const adrc_limits_d* limits) {                                                                  \
+    return init_with<T>(ctrl,                                                                                          \
+                        T::design(to_cpp(*design), adrc::Seconds{sample_period_s}, to_cpp(*scaling), to_cpp(limits))); \
   }
 ADRC_C_Q15_ADRC(adrc_q15adrc1, adrc::Q15Adrc<1>)
 ADRC_C_Q15_ADRC(adrc_q15adrc2, adrc::Q15Adrc<2>)
 
 // ---- Q15 PIDF ----
-#define ADRC_C_Q15_PIDF(X, T)                                                                                     \
-  ADRC_C_Q15(X, T)                                                                                                \
-  adrc_status X##_design(X##_set* set, const adrc_design* design, double sample_period_s, const adrc_q15_scaling* scaling,     \
-                         const adrc_limits_d* limits, adrc_anti_windup anti_windup) {                                      \
-    return store_set(set, T::design(to_cpp(*design), adrc::Seconds{sample_period_s}, to_cpp(*scaling), to_cpp(limits), to_cpp(anti_windup)));          \
-  }                                                                                                               \
-  adrc_status X##_design_gains(X##_set* set, const adrc_pidf_gains* gains, double sample_period_s,                              \
-                               const adrc_q15_scaling* scaling, const adrc_limits_d* limits, adrc_anti_windup anti_windup) { \
-    return store_set(set, T::design(to_cpp(*gains), adrc::Seconds{sample_period_s}, to_cpp(*scaling), to_cpp(limits), to_cpp(anti_windup)));           \
-  }                                                                                                               \
-  adrc_status X##_init(X* ctrl, const adrc_design* design, double sample_period_s, const adrc_q15_scaling* scaling,               \
-                       const adrc_limits_d* limits, adrc_anti_windup anti_windup) {                                        \
-    return init_with<T>(ctrl, T::design(to_cpp(*design), adrc::Seconds{sample_period_s}, to_cpp(*scaling), to_cpp(limits), to_cpp(anti_windup)));         \
-  }                                                                                                               \
-  adrc_status X##_init_gains(X* ctrl, const adrc_pidf_gains* gains, double sample_period_s, const adrc_q15_scaling* scaling,      \
-                             const adrc_limits_d* limits, adrc_anti_windup anti_windup) {                                  \
-    return init_with<T>(ctrl, T::design(to_cpp(*gains), adrc::Seconds{sample_period_s}, to_cpp(*scaling), to_cpp(limits), to_cpp(anti_windup)));          \
+#define ADRC_C_Q15_PIDF(X, T)                                                                                          \
+  ADRC_C_Q15(X, T)                                                                                                     \
+  adrc_status X##_design(X##_set* set, const adrc_design* design, double sample_period_s,                              \
+                         const adrc_q15_scaling* scaling, const adrc_limits_d* limits, adrc_anti_windup anti_windup) { \
+    return store_set(set, T::design(to_cpp(*design), adrc::Seconds{sample_period_s}, to_cpp(*scaling), to_cpp(limits), \
+                                    to_cpp(anti_windup)));                                                             \
+  }                                                                                                                    \
+  adrc_status X##_design_gains(X##_set* set, const adrc_pidf_gains* gains, double sample_period_s,                     \
+                               const adrc_q15_scaling* scaling, const adrc_limits_d* limits,                           \
+                               adrc_anti_windup anti_windup) {                                                         \
+    return store_set(set, T::design(to_cpp(*gains), adrc::Seconds{sample_period_s}, to_cpp(*scaling), to_cpp(limits),  \
+                                    to_cpp(anti_windup)));                                                             \
+  }                                                                                                                    \
+  adrc_status X##_init(X* ctrl, const adrc_design* design, double sample_period_s, const adrc_q15_scaling* scaling,    \
+                       const adrc_limits_d* limits, adrc_anti_windup anti_windup) {                                    \
+    return init_with<T>(ctrl, T::design(to_cpp(*design), adrc::Seconds{sample_period_s}, to_cpp(*scaling),             \
+                                        to_cpp(limits), to_cpp(anti_windup)));                                         \
+  }                                                                                                                    \
+  adrc_status X##_init_gains(X* ctrl, const adrc_pidf_gains* gains, double sample_period_s,                            \
+                             const adrc_q15_scaling* scaling, const adrc_limits_d* limits,                             \
+                             adrc_anti_windup anti_windup) {                                                           \
+    return init_with<T>(ctrl, T::design(to_cpp(*gains), adrc::Seconds{sample_period_s}, to_cpp(*scaling),              \
+                                        to_cpp(limits), to_cpp(anti_windup)));                                         \
   }
 ADRC_C_Q15_PIDF(adrc_q15pidf1, adrc::Q15Pidf<1>)
 ADRC_C_Q15_PIDF(adrc_q15pidf2, adrc::Q15Pidf<2>)

@@ -91,13 +91,17 @@ std::vector<SweepCase> sweep_cases() {
     if (e.design.order == 1) {
       adrc::Adrc1d a;
       adrc::Pidf1d p;
-      if (a.configure(e.design, adrc::Seconds{h}) != adrc::Status::kOk || p.configure(e.design, adrc::Seconds{h}) != adrc::Status::kOk) continue;
+      if (a.configure(e.design, adrc::Seconds{h}) != adrc::Status::kOk ||
+          p.configure(e.design, adrc::Seconds{h}) != adrc::Status::kOk)
+        continue;
       s.adrc_scaling = scaling_of(a, s);
       s.pidf_scaling = scaling_of(p, s);
     } else {
       adrc::Adrc2d a;
       adrc::Pidf2d p;
-      if (a.configure(e.design, adrc::Seconds{h}) != adrc::Status::kOk || p.configure(e.design, adrc::Seconds{h}) != adrc::Status::kOk) continue;
+      if (a.configure(e.design, adrc::Seconds{h}) != adrc::Status::kOk ||
+          p.configure(e.design, adrc::Seconds{h}) != adrc::Status::kOk)
+        continue;
       s.adrc_scaling = scaling_of(a, s);
       s.pidf_scaling = scaling_of(p, s);
     }
@@ -133,8 +137,10 @@ double run_case(const SweepCase& s, Arith arith) {
     adrc::Q15Pidf<N> p;
     adrc::test::Q15Adaptor<adrc::Q15Adrc<N>> aa{&a, s.adrc_scaling};
     adrc::test::Q15Adaptor<adrc::Q15Pidf<N>> pa{&p, s.pidf_scaling};
-    if (a.configure(adrc::design_q15_adrc<N>(s.e.design, adrc::Seconds{h}, s.adrc_scaling)) == adrc::Status::kOk) sum += simulate(aa, s);
-    if (p.configure(adrc::design_q15_pidf<N>(s.e.design, adrc::Seconds{h}, s.pidf_scaling)) == adrc::Status::kOk) sum += simulate(pa, s);
+    if (a.configure(adrc::design_q15_adrc<N>(s.e.design, adrc::Seconds{h}, s.adrc_scaling)) == adrc::Status::kOk)
+      sum += simulate(aa, s);
+    if (p.configure(adrc::design_q15_pidf<N>(s.e.design, adrc::Seconds{h}, s.pidf_scaling)) == adrc::Status::kOk)
+      sum += simulate(pa, s);
   }
   return sum;
 }

@@ -61,7 +61,8 @@ int main() {
     adrc::Pidf1d paper;
     adrc::PidfExact1<double> exact;
     adrc::Adrc1d adrc;
-    if (paper.configure(d, adrc::Seconds{h}) != adrc::Status::kOk || exact.configure(d, adrc::Seconds{h}) != adrc::Status::kOk ||
+    if (paper.configure(d, adrc::Seconds{h}) != adrc::Status::kOk ||
+        exact.configure(d, adrc::Seconds{h}) != adrc::Status::kOk ||
         adrc.configure(d, adrc::Seconds{h}) != adrc::Status::kOk) {
       return 1;
     }

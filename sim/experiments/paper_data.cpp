@@ -54,8 +54,10 @@ struct Paper {
 };
 
 const Paper kPapers[] = {
-    {1, {1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, 2.0, {0.1, 0.2, 0.5, 1, 2, 5, 10}, 2, 1e-2, 1e4},
-    {2, {2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, 15.0, {0.1, 0.2, 0.5, 1, 2, 5}, 15, 1e-3, 1e3},
+    {1, {1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, 2.0,
+     {0.1, 0.2, 0.5, 1, 2, 5, 10}, 2, 1e-2, 1e4},
+    {2, {2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, 15.0,
+     {0.1, 0.2, 0.5, 1, 2, 5}, 15, 1e-3, 1e3},
 };
 
 /// A sweep: the text's plants (K/(T s + 1), K/(T^2 s^2 + 2 T s + 1)) or the

@@ -54,7 +54,9 @@ int main() {
   }
   // Two facts about the PIDF gains quoted next to the table: where the
   // set-point weight b crosses 1, and the range of the order-2 filter damping d.
-  const auto b_minus_1 = [](int order, double g) { return adrc::pidf_equivalent({order, adrc::Seconds{1.0}, adrc::ObserverFactor{g}, adrc::InputGain{1.0}}).b - 1.0; };
+  const auto b_minus_1 = [](int order, double g) {
+    return adrc::pidf_equivalent({order, adrc::Seconds{1.0}, adrc::ObserverFactor{g}, adrc::InputGain{1.0}}).b - 1.0;
+  };
   for (int order : {1, 2}) {
     double lo = 0.01;  // b > 1 here
     double hi = 100.0; // b < 1 here
@@ -73,8 +75,12 @@ int main() {
       g_at_min = g;
     }
   }
-  std::printf("order 2 filter damping d: %.4f at g = 0.001, minimum %.4f at g = %.3f, %.4f at g = 0.5, %.4f at g = 30, %.4f at g = 1000\n",
-              adrc::pidf_equivalent({2, adrc::Seconds{1.0}, adrc::ObserverFactor{1e-3}, adrc::InputGain{1.0}}).d, d_min, g_at_min, adrc::pidf_equivalent({2, adrc::Seconds{1.0}, adrc::ObserverFactor{0.5}, adrc::InputGain{1.0}}).d,
-              adrc::pidf_equivalent({2, adrc::Seconds{1.0}, adrc::ObserverFactor{30.0}, adrc::InputGain{1.0}}).d, adrc::pidf_equivalent({2, adrc::Seconds{1.0}, adrc::ObserverFactor{1e3}, adrc::InputGain{1.0}}).d);
+  std::printf(
+      "order 2 filter damping d: %.4f at g = 0.001, minimum %.4f at g = %.3f, %.4f at g = 0.5, %.4f at g = 30, %.4f at "
+      "g = 1000\n",
+      adrc::pidf_equivalent({2, adrc::Seconds{1.0}, adrc::ObserverFactor{1e-3}, adrc::InputGain{1.0}}).d, d_min,
+      g_at_min, adrc::pidf_equivalent({2, adrc::Seconds{1.0}, adrc::ObserverFactor{0.5}, adrc::InputGain{1.0}}).d,
+      adrc::pidf_equivalent({2, adrc::Seconds{1.0}, adrc::ObserverFactor{30.0}, adrc::InputGain{1.0}}).d,
+      adrc::pidf_equivalent({2, adrc::Seconds{1.0}, adrc::ObserverFactor{1e3}, adrc::InputGain{1.0}}).d);
   return 0;
 }

@@ -109,8 +109,10 @@ int main() {
   std::printf("   beta = exp(-10) = %.4e\n", beta);
   std::printf("   error after n + 1 steps is of order beta; float epsilon = %.3e\n",
               static_cast<double>(std::numeric_limits<float>::epsilon()));
-  const adrc::DiscreteObserver o1 = adrc::discrete_observer({1, adrc::Seconds{4.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, 1.0);
-  const adrc::DiscreteObserver o2 = adrc::discrete_observer({2, adrc::Seconds{6.0}, adrc::ObserverFactor{20.0}, adrc::InputGain{1.0}}, 0.5);
+  const adrc::DiscreteObserver o1 =
+      adrc::discrete_observer({1, adrc::Seconds{4.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, 1.0);
+  const adrc::DiscreteObserver o2 =
+      adrc::discrete_observer({2, adrc::Seconds{6.0}, adrc::ObserverFactor{20.0}, adrc::InputGain{1.0}}, 0.5);
   const double h1 = o1.sample_period_s;
   const double h2 = o2.sample_period_s;
   std::printf("   order 1: relative distance of L from deadbeat [1, 1/h]: %.3e, %.3e\n",

@@ -122,9 +122,12 @@ struct Floating<MapFamily::kPidfExact, T, N> {
 /// The family's Q15 design for the scaling.
 template <MapFamily F, int N>
 auto q15_design(const adrc::AdrcDesign& d, double h, const adrc::Q15Scaling& s, const adrc::OutputLimits<double>& l) {
-  if constexpr (F == MapFamily::kAdrc) return adrc::design_q15_adrc<N>(d, adrc::Seconds{h}, s, l);
-  else if constexpr (F == MapFamily::kPidf) return adrc::design_q15_pidf<N>(d, adrc::Seconds{h}, s, l);
-  else return adrc::design_q15_pidf_exact<N>(d, adrc::Seconds{h}, s, l);
+  if constexpr (F == MapFamily::kAdrc)
+    return adrc::design_q15_adrc<N>(d, adrc::Seconds{h}, s, l);
+  else if constexpr (F == MapFamily::kPidf)
+    return adrc::design_q15_pidf<N>(d, adrc::Seconds{h}, s, l);
+  else
+    return adrc::design_q15_pidf_exact<N>(d, adrc::Seconds{h}, s, l);
 }
 template <MapFamily F, int N>
 auto q15_controller() {
@@ -243,7 +246,9 @@ std::vector<MapPoint> accuracy_grid(bool full) {
 
 MapResult map_point(const MapPoint& p, MapFamily family) {
   MapResult m;
-  m.design = p.order == 1 ? adrc::AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{p.g}, adrc::InputGain{p.b0_sign}} : adrc::AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{p.g}, adrc::InputGain{p.b0_sign}};
+  m.design = p.order == 1
+                 ? adrc::AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{p.g}, adrc::InputGain{p.b0_sign}}
+                 : adrc::AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{p.g}, adrc::InputGain{p.b0_sign}};
   const double wo = adrc::adrc_gains(m.design).wo_rad_s;
   m.sample_period_s = p.wo_h / wo;
   const double duration_s = p.order == 1 ? 4.0 : 20.0;

@@ -221,7 +221,8 @@ TuneArgs CommandLine::tune_args() const {
   TuneArgs a;
   a.request.design = {order_, adrc::Seconds{tsettle_}, adrc::ObserverFactor{g_}, adrc::InputGain{b0_}};
   if (tune_->count("--h") != 0) a.request.sample_period_s = h_;
-  if (tune_->count("--y-scale") != 0) a.request.scaling = Q15Scaling{adrc::YFullScale{y_scale_}, adrc::UFullScale{u_scale_}};
+  if (tune_->count("--y-scale") != 0)
+    a.request.scaling = Q15Scaling{adrc::YFullScale{y_scale_}, adrc::UFullScale{u_scale_}};
   if (tune_->count("--umin") != 0) a.request.limits.u_min = umin_;
   if (tune_->count("--umax") != 0) a.request.limits.u_max = umax_;
   a.json = json_;

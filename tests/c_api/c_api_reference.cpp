@@ -14,17 +14,24 @@ namespace {
 
 using adrc::Q15;
 
-adrc::AdrcDesign design_a(int n) { return {n, adrc::Seconds{SCN_TSETTLE_A(n)}, adrc::ObserverFactor{SCN_G}, adrc::InputGain{SCN_B0(n)}}; }
-adrc::AdrcDesign design_b(int n) { return {n, adrc::Seconds{SCN_TSETTLE_B(n)}, adrc::ObserverFactor{SCN_G}, adrc::InputGain{SCN_B0(n)}}; }
+adrc::AdrcDesign design_a(int n) {
+  return {n, adrc::Seconds{SCN_TSETTLE_A(n)}, adrc::ObserverFactor{SCN_G}, adrc::InputGain{SCN_B0(n)}};
+}
+adrc::AdrcDesign design_b(int n) {
+  return {n, adrc::Seconds{SCN_TSETTLE_B(n)}, adrc::ObserverFactor{SCN_G}, adrc::InputGain{SCN_B0(n)}};
+}
 adrc::PidfGains gains(int n) { return {SCN_KP(n), SCN_KI(n), SCN_KD(n), SCN_TF(n), SCN_D(n), SCN_BW}; }
 constexpr float kInf = std::numeric_limits<float>::infinity();
 adrc::OutputLimits<float> limits_a_f() {
-  return {-static_cast<float>(SCN_UMAX_A), static_cast<float>(SCN_UMAX_A), adrc::PerSecond{std::numeric_limits<double>::infinity()}};
+  return {-static_cast<float>(SCN_UMAX_A), static_cast<float>(SCN_UMAX_A),
+          adrc::PerSecond{std::numeric_limits<double>::infinity()}};
 }
 adrc::OutputLimits<float> limits_b_f() {
   return {-static_cast<float>(SCN_UMAX_B), static_cast<float>(SCN_UMAX_B), adrc::PerSecond{SCN_RATE_B}};
 }
-adrc::OutputLimits<double> limits_a_d() { return {-SCN_UMAX_A, SCN_UMAX_A, adrc::PerSecond{static_cast<double>(kInf)}}; }
+adrc::OutputLimits<double> limits_a_d() {
+  return {-SCN_UMAX_A, SCN_UMAX_A, adrc::PerSecond{static_cast<double>(kInf)}};
+}
 adrc::OutputLimits<double> limits_b_d() { return {-SCN_UMAX_B, SCN_UMAX_B, adrc::PerSecond{SCN_RATE_B}}; }
 constexpr adrc::Q15Scaling kScaling{adrc::YFullScale{SCN_Y_FS}, adrc::UFullScale{SCN_U_FS}};
 
@@ -84,10 +91,12 @@ int event_float(T& c, int event, float arg) {
 template <int N, typename T>
 int event_q15(T& c, int event, float arg) {
   switch (event) {
-    case C_API_EV_LIMITS: return static_cast<int>(c.apply(T::design(design_a(N), adrc::Seconds{SCN_H}, kScaling, limits_b_d())));
+    case C_API_EV_LIMITS:
+      return static_cast<int>(c.apply(T::design(design_a(N), adrc::Seconds{SCN_H}, kScaling, limits_b_d())));
     case C_API_EV_MANUAL: c.set_manual(q15_of(arg)); return 0;
     case C_API_EV_AUTOMATIC: c.set_automatic(); return 0;
-    case C_API_EV_RETUNE: return static_cast<int>(c.apply(T::design(design_b(N), adrc::Seconds{SCN_H}, kScaling, limits_b_d())));
+    case C_API_EV_RETUNE:
+      return static_cast<int>(c.apply(T::design(design_b(N), adrc::Seconds{SCN_H}, kScaling, limits_b_d())));
     case C_API_EV_APPLIED: c.set_applied_command(q15_of(arg)); return 0;
     case C_API_EV_CLEAR: c.clear_saturation(); return 0;
     default: return -1;
@@ -108,14 +117,22 @@ int c_api_ref_init(int kind, int from_gains) {
     case C_API_ADRC2F: return init_float_adrc(adrc2f);
     case C_API_PIDF1F: return init_float_pidf(pidf1f, from_gains);
     case C_API_PIDF2F: return init_float_pidf(pidf2f, from_gains);
-    case C_API_Q15ADRC1: return static_cast<int>(q15adrc1.configure(adrc::Q15Adrc<1>::design(design_a(1), adrc::Seconds{SCN_H}, kScaling, limits_a_d())));
-    case C_API_Q15ADRC2: return static_cast<int>(q15adrc2.configure(adrc::Q15Adrc<2>::design(design_a(2), adrc::Seconds{SCN_H}, kScaling, limits_a_d())));
+    case C_API_Q15ADRC1:
+      return static_cast<int>(
+          q15adrc1.configure(adrc::Q15Adrc<1>::design(design_a(1), adrc::Seconds{SCN_H}, kScaling, limits_a_d())));
+    case C_API_Q15ADRC2:
+      return static_cast<int>(
+          q15adrc2.configure(adrc::Q15Adrc<2>::design(design_a(2), adrc::Seconds{SCN_H}, kScaling, limits_a_d())));
     case C_API_Q15PIDF1:
-      return static_cast<int>(from_gains != 0 ? q15pidf1.configure(adrc::Q15Pidf<1>::design(gains(1), adrc::Seconds{SCN_H}, kScaling, limits_a_d()))
-                                              : q15pidf1.configure(adrc::Q15Pidf<1>::design(design_a(1), adrc::Seconds{SCN_H}, kScaling, limits_a_d())));
+      return static_cast<int>(from_gains != 0 ? q15pidf1.configure(adrc::Q15Pidf<1>::design(
+                                                    gains(1), adrc::Seconds{SCN_H}, kScaling, limits_a_d()))
+                                              : q15pidf1.configure(adrc::Q15Pidf<1>::design(
+                                                    design_a(1), adrc::Seconds{SCN_H}, kScaling, limits_a_d())));
     case C_API_Q15PIDF2:
-      return static_cast<int>(from_gains != 0 ? q15pidf2.configure(adrc::Q15Pidf<2>::design(gains(2), adrc::Seconds{SCN_H}, kScaling, limits_a_d()))
-                                              : q15pidf2.configure(adrc::Q15Pidf<2>::design(design_a(2), adrc::Seconds{SCN_H}, kScaling, limits_a_d())));
+      return static_cast<int>(from_gains != 0 ? q15pidf2.configure(adrc::Q15Pidf<2>::design(
+                                                    gains(2), adrc::Seconds{SCN_H}, kScaling, limits_a_d()))
+                                              : q15pidf2.configure(adrc::Q15Pidf<2>::design(
+                                                    design_a(2), adrc::Seconds{SCN_H}, kScaling, limits_a_d())));
     default: return -1;
   }
 }

@@ -31,7 +31,8 @@ class AdrcRuntime : public ::testing::Test {
   using Ctrl = adrc::Adrc<Real, kOrder>;
   static constexpr double kH = 0.001;
   static AdrcDesign design() {
-    return kOrder == 1 ? AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}} : AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
+    return kOrder == 1 ? AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}
+                       : AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
   }
   static adrc::test::Plant plant() { return {kOrder, 1.0, 1.0, 1.0, kH}; }
   /// Runs the closed loop for n ticks at reference r; returns the last command.
@@ -63,7 +64,8 @@ TYPED_TEST(AdrcRuntime, RejectsInvalidConfigurationAndKeepsTheOldOne) {
   EXPECT_EQ(c.configure(TestFixture::design(), adrc::Seconds{1.0}), Status::kSamplePeriodTooLarge);
   EXPECT_EQ(c.configure(TestFixture::design(), adrc::Seconds{TestFixture::kH}, OutputLimits<T>{T(1), T(1)}),
             Status::kInvalidLimits);
-  EXPECT_EQ(c.configure(TestFixture::design(), adrc::Seconds{TestFixture::kH}, OutputLimits<T>{T(-1), T(1), adrc::PerSecond{0}}),
+  EXPECT_EQ(c.configure(TestFixture::design(), adrc::Seconds{TestFixture::kH},
+                        OutputLimits<T>{T(-1), T(1), adrc::PerSecond{0}}),
             Status::kInvalidRateLimit);
   EXPECT_EQ(c.set_limits(OutputLimits<T>{T(2), T(-2)}), Status::kInvalidLimits);
   AdrcDesign bad_b0 = TestFixture::design();
@@ -80,8 +82,10 @@ TYPED_TEST(AdrcRuntime, FastPathGivesTheGeneralPathsCommands) {
   // bits, through the limit at 1.05 (reached after the step) and manual mode.
   const T inf = std::numeric_limits<T>::infinity();
   typename TestFixture::Ctrl fast, general;
-  ASSERT_EQ(fast.configure(TestFixture::design(), adrc::Seconds{TestFixture::kH}, OutputLimits<T>{-inf, T(1.05)}), Status::kOk);
-  ASSERT_EQ(general.configure(TestFixture::design(), adrc::Seconds{TestFixture::kH}, OutputLimits<T>{-inf, T(1.05), adrc::PerSecond{1e30}}),
+  ASSERT_EQ(fast.configure(TestFixture::design(), adrc::Seconds{TestFixture::kH}, OutputLimits<T>{-inf, T(1.05)}),
+            Status::kOk);
+  ASSERT_EQ(general.configure(TestFixture::design(), adrc::Seconds{TestFixture::kH},
+                              OutputLimits<T>{-inf, T(1.05), adrc::PerSecond{1e30}}),
             Status::kOk);
   const auto same_state = [](const auto& a, const auto& b) { return a.state() == b.state(); };
   const int limited = adrc::test::expect_fast_path_matches_general(fast, general, TestFixture::plant(),
@@ -221,7 +225,8 @@ TYPED_TEST(AdrcRuntime, ExternalClampTellsTheObserverLikeAnInternalLimit) {
 // Constexpr configuration: firmware can keep a checked controller in flash.
 constexpr adrc::Adrc1f make_paper_controller() {
   adrc::Adrc1f c;
-  (void)c.configure(AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, adrc::Seconds{0.001});
+  (void)c.configure(AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}},
+                    adrc::Seconds{0.001});
   return c;
 }
 constexpr adrc::Adrc1f kPaperController = make_paper_controller();

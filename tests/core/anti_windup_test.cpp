@@ -76,7 +76,8 @@ class NoiseNearTheLimit : public ::testing::TestWithParam<NoiseCase> {};
 
 TEST_P(NoiseNearTheLimit, PidfDefaultTracksLikeTheAdrc) {
   const NoiseCase nc = GetParam();
-  const AdrcDesign d{nc.order, adrc::Seconds{nc.order == 1 ? 1.0 : 5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
+  const AdrcDesign d{nc.order, adrc::Seconds{nc.order == 1 ? 1.0 : 5.0}, adrc::ObserverFactor{10.0},
+                     adrc::InputGain{1.0}};
   const adrc::OutputLimits<double> lim{-10.0, 1.2};
   const auto adrc = [&](auto& c, double h) { return c.configure(d, adrc::Seconds{h}, lim); };
   const auto pidf = [&](AntiWindup mode) {
@@ -87,7 +88,9 @@ TEST_P(NoiseNearTheLimit, PidfDefaultTracksLikeTheAdrc) {
       return c.configure(d, adrc::Seconds{h}, o);
     };
   };
-  const auto exact = [&](AntiWindup mode) { return [=](auto& c, double h) { return c.configure(d, adrc::Seconds{h}, lim, mode); }; };
+  const auto exact = [&](AntiWindup mode) {
+    return [=](auto& c, double h) { return c.configure(d, adrc::Seconds{h}, lim, mode); };
+  };
   double e_adrc = 0.0, e_pidf = 0.0, e_clamp = 0.0, e_exact = 0.0;
   if (nc.order == 1) {
     e_adrc = mean_error_percent<adrc::Adrc1d>(1, nc.sigma, adrc);
@@ -182,10 +185,14 @@ TEST(AntiWindup, ATrackingTimeShorterThanTheSamplePeriodIsRefused) {
   o.tracking_time_s = adrc::Seconds{std::nan("")};
   EXPECT_EQ(p.configure(d, adrc::Seconds{1e-3}, o), Status::kInvalidTrackingTime);
   adrc::PidfExact<double, 1> e;
-  EXPECT_EQ(e.configure(d, adrc::Seconds{1e-3}, {}, AntiWindup::kTracking, adrc::Seconds{0.5e-3}), Status::kInvalidTrackingTime);
-  EXPECT_EQ(e.configure(d, adrc::Seconds{1e-3}, {}, AntiWindup::kTracking, adrc::Seconds{2e-3}), Status::kOk);
-  EXPECT_EQ(adrc::design_q15_pidf<1>(d, adrc::Seconds{1e-3}, adrc::Q15Scaling{adrc::YFullScale{2.0}, adrc::UFullScale{8.0}}, {}, AntiWindup::kTracking, adrc::Seconds{0.5e-3}).status,
+  EXPECT_EQ(e.configure(d, adrc::Seconds{1e-3}, {}, AntiWindup::kTracking, adrc::Seconds{0.5e-3}),
             Status::kInvalidTrackingTime);
+  EXPECT_EQ(e.configure(d, adrc::Seconds{1e-3}, {}, AntiWindup::kTracking, adrc::Seconds{2e-3}), Status::kOk);
+  EXPECT_EQ(
+      adrc::design_q15_pidf<1>(d, adrc::Seconds{1e-3}, adrc::Q15Scaling{adrc::YFullScale{2.0}, adrc::UFullScale{8.0}},
+                               {}, AntiWindup::kTracking, adrc::Seconds{0.5e-3})
+          .status,
+      Status::kInvalidTrackingTime);
 }
 
 }  // namespace

@@ -31,7 +31,10 @@ using adrc::Q15;
 using adrc::Status;
 
 constexpr double kH = 1e-3;
-AdrcDesign design(int order) { return order == 1 ? AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}} : AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}; }
+AdrcDesign design(int order) {
+  return order == 1 ? AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}
+                    : AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
+}
 int settling_ticks(int order) { return order == 1 ? 1000 : 5000; }
 adrc::test::Plant plant(int order) { return {order, 1.0, 1.0, 1.0, kH}; }
 
@@ -215,13 +218,17 @@ template <int N>
 struct Q15AdrcOf {
   using Ctrl = adrc::Q15Adrc<N>;
   static constexpr int kOrder = N;
-  static auto make(const OutputLimits<double>& l) { return adrc::design_q15_adrc<N>(design(N), adrc::Seconds{kH}, kScaling, l); }
+  static auto make(const OutputLimits<double>& l) {
+    return adrc::design_q15_adrc<N>(design(N), adrc::Seconds{kH}, kScaling, l);
+  }
 };
 template <int N>
 struct Q15PidfOf {
   using Ctrl = adrc::Q15Pidf<N>;
   static constexpr int kOrder = N;
-  static auto make(const OutputLimits<double>& l) { return adrc::design_q15_pidf<N>(design(N), adrc::Seconds{kH}, kScaling, l); }
+  static auto make(const OutputLimits<double>& l) {
+    return adrc::design_q15_pidf<N>(design(N), adrc::Seconds{kH}, kScaling, l);
+  }
 };
 using Q15Controllers = ::testing::Types<Q15AdrcOf<1>, Q15AdrcOf<2>, Q15PidfOf<1>, Q15PidfOf<2>>;
 TYPED_TEST_SUITE(Q15Case, Q15Controllers, adrc::test::TypeIndexNames);
@@ -263,7 +270,8 @@ TYPED_TEST(Q15Case, SensorStuckAtEitherRailFor5000TicksThenRecovers) {
 TYPED_TEST(Q15Case, FullScaleSetpointJumpsStayWithinTheLimitsAndSettle) {
   constexpr int n = TypeParam::kOrder;
   typename TypeParam::Ctrl c;
-  ASSERT_EQ(c.configure(TypeParam::make({-2.0, 2.0, adrc::PerSecond{100.0}})), Status::kOk);  // the whole Q15 range, 0.1 per tick
+  ASSERT_EQ(c.configure(TypeParam::make({-2.0, 2.0, adrc::PerSecond{100.0}})),
+            Status::kOk);  // the whole Q15 range, 0.1 per tick
   auto p = plant(n);
   std::int16_t last = 0;
   for (int jump = 0; jump < 20; ++jump) {

@@ -36,14 +36,17 @@ static_assert(std::is_trivially_copyable_v<decltype(kAdrc1Set)> && std::is_trivi
 // A refused design says why, at compile time too.
 static_assert(adrc::Adrc1f::design(kOrder2, adrc::Seconds{1e-3}).status == Status::kOrderMismatch);
 static_assert(adrc::Pidf1f::design(kOrder1, adrc::Seconds{-1.0}).status == Status::kInvalidSamplePeriod);
-static_assert(adrc::PidfExact<float, 2>::design(kOrder2, adrc::Seconds{1e-3}, {1.0F, -1.0F}).status == Status::kInvalidLimits);
+static_assert(adrc::PidfExact<float, 2>::design(kOrder2, adrc::Seconds{1e-3}, {1.0F, -1.0F}).status ==
+              Status::kInvalidLimits);
 
 template <typename Ctrl>
 struct Family;
 
 template <typename T, int N>
 struct Family<adrc::Adrc<T, N>> {
-  static constexpr AdrcDesign design(double tsettle_s) { return {N, adrc::Seconds{tsettle_s}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}; }
+  static constexpr AdrcDesign design(double tsettle_s) {
+    return {N, adrc::Seconds{tsettle_s}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
+  }
   static auto designed(double tsettle_s, double h, const adrc::OutputLimits<T>& lim) {
     return adrc::Adrc<T, N>::design(design(tsettle_s), adrc::Seconds{h}, lim);
   }
@@ -54,7 +57,9 @@ struct Family<adrc::Adrc<T, N>> {
 
 template <typename T, int N>
 struct Family<adrc::Pidf<T, N>> {
-  static constexpr AdrcDesign design(double tsettle_s) { return {N, adrc::Seconds{tsettle_s}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}; }
+  static constexpr AdrcDesign design(double tsettle_s) {
+    return {N, adrc::Seconds{tsettle_s}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
+  }
   static adrc::PidfOptions<T> options(const adrc::OutputLimits<T>& lim) {
     adrc::PidfOptions<T> o;
     o.limits = lim;
@@ -70,7 +75,9 @@ struct Family<adrc::Pidf<T, N>> {
 
 template <typename T, int N>
 struct Family<adrc::PidfExact<T, N>> {
-  static constexpr AdrcDesign design(double tsettle_s) { return {N, adrc::Seconds{tsettle_s}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}; }
+  static constexpr AdrcDesign design(double tsettle_s) {
+    return {N, adrc::Seconds{tsettle_s}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
+  }
   static auto designed(double tsettle_s, double h, const adrc::OutputLimits<T>& lim) {
     return adrc::PidfExact<T, N>::design(design(tsettle_s), adrc::Seconds{h}, lim);
   }

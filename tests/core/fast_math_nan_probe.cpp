@@ -73,7 +73,9 @@ void probe(const char* name, Ctrl& ctrl, adrc::Status configured, T u_min, T u_m
 
 template <typename T, int N>
 void probe_all(const char* adrc_name, const char* pidf_name, const char* exact_name) {
-  const adrc::AdrcDesign design = N == 1 ? adrc::AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}} : adrc::AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
+  const adrc::AdrcDesign design =
+      N == 1 ? adrc::AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}
+             : adrc::AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
   const adrc::OutputLimits<T> limits{T(-6), T(6)};
   {
     adrc::Adrc<T, N> c;

@@ -24,7 +24,8 @@ using adrc::Status;
 constexpr double kH = 0.001;
 
 AdrcDesign design_of(int order, double b0 = 1.0) {
-  return order == 1 ? AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{b0}} : AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{b0}};
+  return order == 1 ? AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{b0}}
+                    : AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{b0}};
 }
 
 /// Runs ctrl in closed loop on the plant K / (T s + 1)^n (K = b0 T^n, so
@@ -119,7 +120,8 @@ TEST(FeedForward, AdrcEqualsExactPidfWithConstantRampAndRandomFeedForward) {
   for (int kind : {0, 1, 2}) {
     for (double b0 : {1.0, -1.5}) {
       for (bool limited : {false, true}) {
-        const OutputLimits<double> lim = limited ? OutputLimits<double>{-1.2, 1.2, adrc::PerSecond{30.0}} : OutputLimits<double>{};
+        const OutputLimits<double> lim =
+            limited ? OutputLimits<double>{-1.2, 1.2, adrc::PerSecond{30.0}} : OutputLimits<double>{};
         EXPECT_LE(adrc_vs_exact<1>(b0, lim, kind), 1e-12) << "order 1 ff " << kind << " b0 " << b0 << " lim " << limited;
         EXPECT_LE(adrc_vs_exact<2>(b0, lim, kind), 1e-12) << "order 2 ff " << kind << " b0 " << b0 << " lim " << limited;
       }
@@ -171,7 +173,9 @@ TEST(FeedForward, RetuneInATransientIsBumpless) {
       u = a.step(1.0F, static_cast<float>(p.y()), static_cast<float>(ff));
       p.advance(static_cast<double>(u));
     }
-    ASSERT_EQ(a.retune(AdrcDesign{1, adrc::Seconds{0.5}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, adrc::Seconds{kH}), Status::kOk);
+    ASSERT_EQ(a.retune(AdrcDesign{1, adrc::Seconds{0.5}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}},
+                       adrc::Seconds{kH}),
+              Status::kOk);
     const float next = a.step(1.0F, static_cast<float>(p.y()), static_cast<float>(ff));
     EXPECT_NEAR(next, u, 0.02) << "u_ff " << ff;  // one tick of the transient: about 0.01
   }
@@ -209,9 +213,14 @@ TEST(PidfRetune, RawGainRetuneOfTheExactReferencePathIsRefusedAndChangesNothing)
   ASSERT_EQ(c.configure(design_of(1), adrc::Seconds{kH}, opt), Status::kOk);
   (void)c.step(1.0, 0.2);
   const double integral = c.integral();
-  EXPECT_EQ(c.retune(adrc::pidf_equivalent(AdrcDesign{1, adrc::Seconds{2.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}), adrc::Seconds{kH}), Status::kReferenceGainsRequired);
+  EXPECT_EQ(c.retune(adrc::pidf_equivalent(
+                         AdrcDesign{1, adrc::Seconds{2.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}),
+                     adrc::Seconds{kH}),
+            Status::kReferenceGainsRequired);
   EXPECT_EQ(c.integral(), integral);
-  EXPECT_EQ(c.retune(AdrcDesign{2, adrc::Seconds{2.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, adrc::Seconds{kH}), Status::kOrderMismatch);
+  EXPECT_EQ(
+      c.retune(AdrcDesign{2, adrc::Seconds{2.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, adrc::Seconds{kH}),
+      Status::kOrderMismatch);
 }
 
 /// Every family runs a reverse-acting design (b0 < 0) like the mirror image
@@ -239,16 +248,58 @@ TEST(ReverseActing, EveryFamilyAcceptsNegativeB0AndMirrorsTheDirectLoop) {
   for (int order : {1, 2}) {
     const auto with_b0 = [&](double b0) { return design_of(order, b0); };
     if (order == 1) {
-      check_mirror([&](double b0) { adrc::Pidf<double, 1> c; EXPECT_EQ(c.configure(with_b0(b0), adrc::Seconds{kH}), Status::kOk); return c; }, 1);
-      check_mirror([&](double b0) { adrc::Adrc<double, 1> c; EXPECT_EQ(c.configure(with_b0(b0), adrc::Seconds{kH}), Status::kOk); return c; }, 1);
-      check_mirror([&](double b0) { adrc::PidfExact<double, 1> c; EXPECT_EQ(c.configure(with_b0(b0), adrc::Seconds{kH}), Status::kOk); return c; }, 1);
+      check_mirror(
+          [&](double b0) {
+            adrc::Pidf<double, 1> c;
+            EXPECT_EQ(c.configure(with_b0(b0), adrc::Seconds{kH}), Status::kOk);
+            return c;
+          },
+          1);
+      check_mirror(
+          [&](double b0) {
+            adrc::Adrc<double, 1> c;
+            EXPECT_EQ(c.configure(with_b0(b0), adrc::Seconds{kH}), Status::kOk);
+            return c;
+          },
+          1);
+      check_mirror(
+          [&](double b0) {
+            adrc::PidfExact<double, 1> c;
+            EXPECT_EQ(c.configure(with_b0(b0), adrc::Seconds{kH}), Status::kOk);
+            return c;
+          },
+          1);
       adrc::PidfOptions<double> opt;
       opt.reference_path = adrc::ReferencePath::kExact;
-      check_mirror([&](double b0) { adrc::Pidf<double, 1> c; EXPECT_EQ(c.configure(with_b0(b0), adrc::Seconds{kH}, opt), Status::kOk); return c; }, 1);
+      check_mirror(
+          [&](double b0) {
+            adrc::Pidf<double, 1> c;
+            EXPECT_EQ(c.configure(with_b0(b0), adrc::Seconds{kH}, opt), Status::kOk);
+            return c;
+          },
+          1);
     } else {
-      check_mirror([&](double b0) { adrc::Pidf<double, 2> c; EXPECT_EQ(c.configure(with_b0(b0), adrc::Seconds{kH}), Status::kOk); return c; }, 2);
-      check_mirror([&](double b0) { adrc::Adrc<double, 2> c; EXPECT_EQ(c.configure(with_b0(b0), adrc::Seconds{kH}), Status::kOk); return c; }, 2);
-      check_mirror([&](double b0) { adrc::PidfExact<double, 2> c; EXPECT_EQ(c.configure(with_b0(b0), adrc::Seconds{kH}), Status::kOk); return c; }, 2);
+      check_mirror(
+          [&](double b0) {
+            adrc::Pidf<double, 2> c;
+            EXPECT_EQ(c.configure(with_b0(b0), adrc::Seconds{kH}), Status::kOk);
+            return c;
+          },
+          2);
+      check_mirror(
+          [&](double b0) {
+            adrc::Adrc<double, 2> c;
+            EXPECT_EQ(c.configure(with_b0(b0), adrc::Seconds{kH}), Status::kOk);
+            return c;
+          },
+          2);
+      check_mirror(
+          [&](double b0) {
+            adrc::PidfExact<double, 2> c;
+            EXPECT_EQ(c.configure(with_b0(b0), adrc::Seconds{kH}), Status::kOk);
+            return c;
+          },
+          2);
     }
   }
 }

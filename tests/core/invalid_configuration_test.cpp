@@ -60,7 +60,8 @@ struct Config {
 
 Config nominal(int order) {
   Config c;
-  c.design = order == 1 ? AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}} : AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
+  c.design = order == 1 ? AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}
+                        : AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
   c.gains = adrc::pidf_equivalent(c.design);
   return c;
 }
@@ -443,7 +444,8 @@ adrc::Q15Design<Coefficients> made_design(const Row& row, Coefficients c) {
 template <int N>
 void check_q15_adrc(const Row& row, const Config& cfg, Family f) {
   const Status want = expected_for(row, f);
-  const auto start = adrc::design_q15_adrc<N>(nominal(N).design, adrc::Seconds{1e-3}, nominal(N).scaling, nominal(N).limits);
+  const auto start =
+      adrc::design_q15_adrc<N>(nominal(N).design, adrc::Seconds{1e-3}, nominal(N).scaling, nominal(N).limits);
   adrc::Q15Adrc<N> c;
   ASSERT_EQ(c.configure(start), Status::kOk);
   const double ys = nominal(N).scaling.y_full_scale, us = nominal(N).scaling.u_full_scale;
@@ -451,8 +453,9 @@ void check_q15_adrc(const Row& row, const Config& cfg, Family f) {
     return c.step(adrc::Q15::from_double(1.0 / ys), adrc::Q15::from_double(y / ys)).to_double() * us;
   });
   const auto before = bytes_of(c);
-  const auto design = row.kind == Kind::kMade ? made_design(row, start.coefficients)
-                                              : adrc::design_q15_adrc<N>(cfg.design, adrc::Seconds{cfg.h}, cfg.scaling, cfg.limits);
+  const auto design = row.kind == Kind::kMade
+                          ? made_design(row, start.coefficients)
+                          : adrc::design_q15_adrc<N>(cfg.design, adrc::Seconds{cfg.h}, cfg.scaling, cfg.limits);
   if (row.kind != Kind::kMade) {
     EXPECT_EQ(design.status, want) << "design_q15_adrc";
   }
@@ -465,7 +468,8 @@ void check_q15_adrc(const Row& row, const Config& cfg, Family f) {
 template <int N>
 void check_q15_pidf(const Row& row, const Config& cfg, Family f) {
   const Status want = expected_for(row, f);
-  const auto start = adrc::design_q15_pidf<N>(nominal(N).design, adrc::Seconds{1e-3}, nominal(N).scaling, nominal(N).limits);
+  const auto start =
+      adrc::design_q15_pidf<N>(nominal(N).design, adrc::Seconds{1e-3}, nominal(N).scaling, nominal(N).limits);
   adrc::Q15Pidf<N> c;
   ASSERT_EQ(c.configure(start), Status::kOk);
   const double ys = nominal(N).scaling.y_full_scale, us = nominal(N).scaling.u_full_scale;
@@ -477,11 +481,11 @@ void check_q15_pidf(const Row& row, const Config& cfg, Family f) {
   if (row.kind == Kind::kMade) {
     design = made_design(row, start.coefficients);
   } else if (row.kind == Kind::kGains) {
-    design = adrc::design_q15_pidf<N>(cfg.gains, adrc::Seconds{cfg.h}, cfg.scaling, cfg.limits, adrc::AntiWindup::kTracking,
-                                      adrc::Seconds{cfg.tracking_time_s});
+    design = adrc::design_q15_pidf<N>(cfg.gains, adrc::Seconds{cfg.h}, cfg.scaling, cfg.limits,
+                                      adrc::AntiWindup::kTracking, adrc::Seconds{cfg.tracking_time_s});
   } else {
-    design = adrc::design_q15_pidf<N>(cfg.design, adrc::Seconds{cfg.h}, cfg.scaling, cfg.limits, adrc::AntiWindup::kTracking,
-                                      adrc::Seconds{cfg.tracking_time_s});
+    design = adrc::design_q15_pidf<N>(cfg.design, adrc::Seconds{cfg.h}, cfg.scaling, cfg.limits,
+                                      adrc::AntiWindup::kTracking, adrc::Seconds{cfg.tracking_time_s});
   }
   if (row.kind != Kind::kMade) {
     EXPECT_EQ(design.status, want) << "design_q15_pidf";
@@ -495,7 +499,8 @@ void check_q15_pidf(const Row& row, const Config& cfg, Family f) {
 template <int N>
 void check_q15_pidf_exact(const Row& row, const Config& cfg, Family f) {
   const Status want = expected_for(row, f);
-  const auto start = adrc::design_q15_pidf_exact<N>(nominal(N).design, adrc::Seconds{1e-3}, nominal(N).scaling, nominal(N).limits);
+  const auto start =
+      adrc::design_q15_pidf_exact<N>(nominal(N).design, adrc::Seconds{1e-3}, nominal(N).scaling, nominal(N).limits);
   adrc::Q15PidfExact<N> c;
   ASSERT_EQ(c.configure(start), Status::kOk);
   const double ys = nominal(N).scaling.y_full_scale, us = nominal(N).scaling.u_full_scale;
@@ -554,14 +559,18 @@ TEST(InvalidConfiguration, TheNominalConfigurationIsAccepted) {
     EXPECT_EQ(adrc::validate(c.gains, n), Status::kOk);
     EXPECT_EQ(adrc::validate(c.limits), Status::kOk);
   }
-  EXPECT_EQ(adrc::design_q15_adrc<1>(nominal(1).design, adrc::Seconds{1e-3}, nominal(1).scaling, nominal(1).limits).status,
-            Status::kOk);
-  EXPECT_EQ(adrc::design_q15_adrc<2>(nominal(2).design, adrc::Seconds{1e-3}, nominal(2).scaling, nominal(2).limits).status,
-            Status::kOk);
-  EXPECT_EQ(adrc::design_q15_pidf<1>(nominal(1).gains, adrc::Seconds{1e-3}, nominal(1).scaling, nominal(1).limits).status,
-            Status::kOk);
-  EXPECT_EQ(adrc::design_q15_pidf<2>(nominal(2).gains, adrc::Seconds{1e-3}, nominal(2).scaling, nominal(2).limits).status,
-            Status::kOk);
+  EXPECT_EQ(
+      adrc::design_q15_adrc<1>(nominal(1).design, adrc::Seconds{1e-3}, nominal(1).scaling, nominal(1).limits).status,
+      Status::kOk);
+  EXPECT_EQ(
+      adrc::design_q15_adrc<2>(nominal(2).design, adrc::Seconds{1e-3}, nominal(2).scaling, nominal(2).limits).status,
+      Status::kOk);
+  EXPECT_EQ(
+      adrc::design_q15_pidf<1>(nominal(1).gains, adrc::Seconds{1e-3}, nominal(1).scaling, nominal(1).limits).status,
+      Status::kOk);
+  EXPECT_EQ(
+      adrc::design_q15_pidf<2>(nominal(2).gains, adrc::Seconds{1e-3}, nominal(2).scaling, nominal(2).limits).status,
+      Status::kOk);
 }
 
 // The T rows: tick-loop configurations (adrc::validate(TickLoopConfig)) and
@@ -642,15 +651,18 @@ TEST(InvalidConfiguration, EveryTickRowIsRefusedAndALoopWithItNeverRuns) {
   }
   // T08 with the other non-finite and non-positive values of h.
   for (double h : {0.0, -1e-3, kInf, -kInf}) {
-    EXPECT_EQ(adrc::check_sample_period(adrc::TickLoopConfig{168'000}, kCounterHz, adrc::Seconds{h}), Status::kInvalidSamplePeriod);
+    EXPECT_EQ(adrc::check_sample_period(adrc::TickLoopConfig{168'000}, kCounterHz, adrc::Seconds{h}),
+              Status::kInvalidSamplePeriod);
   }
 }
 
 TEST(InvalidConfiguration, TheNominalTickConfigurationIsAccepted) {
-  static_assert(adrc::check_sample_period(adrc::tick_loop_config(kCounterHz, 1000), kCounterHz, adrc::Seconds{1e-3}) == Status::kOk);
-  static_assert(adrc::check_sample_period(adrc::tick_loop_config(16'000'000, 1000, 0x00FFFFFF), 16'000'000, adrc::Seconds{1e-3}) ==
+  static_assert(adrc::check_sample_period(adrc::tick_loop_config(kCounterHz, 1000), kCounterHz, adrc::Seconds{1e-3}) ==
                 Status::kOk);
-  EXPECT_EQ(adrc::check_sample_period(adrc::tick_loop_config(kCounterHz, 1000), kCounterHz, adrc::Seconds{1e-3}), Status::kOk);
+  static_assert(adrc::check_sample_period(adrc::tick_loop_config(16'000'000, 1000, 0x00FFFFFF), 16'000'000,
+                                          adrc::Seconds{1e-3}) == Status::kOk);
+  EXPECT_EQ(adrc::check_sample_period(adrc::tick_loop_config(kCounterHz, 1000), kCounterHz, adrc::Seconds{1e-3}),
+            Status::kOk);
 }
 
 TEST(InvalidConfiguration, TheTableIsTheOneInDocsReliability) {

@@ -161,7 +161,10 @@ class Trap {
 };
 
 constexpr double kH = 1e-3;
-AdrcDesign design(int order) { return order == 1 ? AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}} : AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}; }
+AdrcDesign design(int order) {
+  return order == 1 ? AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}
+                    : AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
+}
 
 double g_sink = 0.0;  // results, so that nothing is optimised away
 int g_bad_status = 0;
@@ -198,7 +201,9 @@ void exercise_float(int order, Configure&& configure, Retune&& retune) {
 
 template <int N>
 void exercise_float_controllers() {
-  const auto adrc_configure = [](auto& c, auto limits) { expect_ok(c.configure(design(N), adrc::Seconds{kH}, limits)); };
+  const auto adrc_configure = [](auto& c, auto limits) {
+    expect_ok(c.configure(design(N), adrc::Seconds{kH}, limits));
+  };
   const auto adrc_retune = [](auto& c) {
     AdrcDesign d = design(N);
     d.b0 = 1.5;
@@ -269,7 +274,8 @@ void exercise_q15_controllers() {
     return adrc::design_q15_pidf<N>(adrc::pidf_equivalent(design(N)), adrc::Seconds{kH}, s, l, adrc::AntiWindup::kNone);
   });
   adrc::Q15PidfExact<N> exact;
-  expect_ok(exact.configure(adrc::design_q15_pidf_exact<N>(design(N), adrc::Seconds{kH}, {adrc::YFullScale{2.0}, adrc::UFullScale{2.0}}, {-1.9, 1.9})));
+  expect_ok(exact.configure(adrc::design_q15_pidf_exact<N>(
+      design(N), adrc::Seconds{kH}, {adrc::YFullScale{2.0}, adrc::UFullScale{2.0}}, {-1.9, 1.9})));
   for (int k = 0; k < 1000; ++k) g_sink += exact.step(Q15::from_double(0.5), Q15::from_double(0.25)).to_double();
 }
 
@@ -313,7 +319,8 @@ void exercise_tick_loop() {
   Clock clock;
   App app;
   app.clock = &clock;
-  expect_ok(app.ctrl.configure(adrc::design_q15_adrc<1>(design(1), adrc::Seconds{kH}, {adrc::YFullScale{2.0}, adrc::UFullScale{2.0}}, {-1.9, 1.9})));
+  expect_ok(app.ctrl.configure(adrc::design_q15_adrc<1>(design(1), adrc::Seconds{kH},
+                                                        {adrc::YFullScale{2.0}, adrc::UFullScale{2.0}}, {-1.9, 1.9})));
   adrc::TickLoop<Params, App, Clock> loop(app, clock, adrc::tick_loop_config(1'000'000, 1000), Params{});
   for (std::uint32_t k = 0; k < 3000; ++k) {
     if (k % 100 == 0) loop.publish(Params{static_cast<double>(k % 7) * 0.1});

@@ -35,7 +35,8 @@ class PidfRuntime : public ::testing::Test {
   using Ctrl = adrc::Pidf<Real, kOrder>;
   static constexpr double kH = 0.001;
   static AdrcDesign design() {
-    return kOrder == 1 ? AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}} : AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
+    return kOrder == 1 ? AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}
+                       : AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
   }
   static adrc::test::Plant plant() { return {kOrder, 1.0, 1.0, 1.0, kH}; }
   static int settle_ticks() { return kOrder == 1 ? 6000 : 30000; }

@@ -28,7 +28,8 @@ constexpr double kLsbY = 2.0 / 32768.0, kLsbU = 8.0 / 32768.0;
 
 template <int N>
 AdrcDesign design() {
-  return N == 1 ? AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}} : AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
+  return N == 1 ? AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}
+                : AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
 }
 
 /// One closed-loop tick with the paper's plant (double), y quantised.
@@ -62,31 +63,35 @@ double steady_state_error(const Design& d) {
 constexpr double kSteadyBound = 2.0 * kLsbY + 1.0 * kLsbU;
 
 TEST(Q15FeedForward, ConstantFeedForwardLeavesNoSteadyStateErrorAdrc1) {
-  const double e = steady_state_error<adrc::Q15Adrc<1>, 1>(adrc::design_q15_adrc<1>(design<1>(), adrc::Seconds{kH}, kScaling));
+  const double e =
+      steady_state_error<adrc::Q15Adrc<1>, 1>(adrc::design_q15_adrc<1>(design<1>(), adrc::Seconds{kH}, kScaling));
   std::printf("ADRC 1, u_ff = 0.4: steady-state |y - r| = %.3g\n", e);
   EXPECT_LE(e, kSteadyBound);
 }
 TEST(Q15FeedForward, ConstantFeedForwardLeavesNoSteadyStateErrorAdrc2) {
-  const double e = steady_state_error<adrc::Q15Adrc<2>, 2>(adrc::design_q15_adrc<2>(design<2>(), adrc::Seconds{kH}, kScaling));
+  const double e =
+      steady_state_error<adrc::Q15Adrc<2>, 2>(adrc::design_q15_adrc<2>(design<2>(), adrc::Seconds{kH}, kScaling));
   std::printf("ADRC 2, u_ff = 0.4: steady-state |y - r| = %.3g\n", e);
   EXPECT_LE(e, kSteadyBound);
 }
 TEST(Q15FeedForward, ConstantFeedForwardLeavesNoSteadyStateErrorPidfExact1) {
-  const double e =
-      steady_state_error<adrc::Q15PidfExact<1>, 1>(adrc::design_q15_pidf_exact<1>(design<1>(), adrc::Seconds{kH}, kScaling));
+  const double e = steady_state_error<adrc::Q15PidfExact<1>, 1>(
+      adrc::design_q15_pidf_exact<1>(design<1>(), adrc::Seconds{kH}, kScaling));
   std::printf("exact PID 1, u_ff = 0.4: steady-state |y - r| = %.3g\n", e);
   EXPECT_LE(e, kSteadyBound);
 }
 TEST(Q15FeedForward, ConstantFeedForwardLeavesNoSteadyStateErrorPidfExact2) {
-  const double e =
-      steady_state_error<adrc::Q15PidfExact<2>, 2>(adrc::design_q15_pidf_exact<2>(design<2>(), adrc::Seconds{kH}, kScaling));
+  const double e = steady_state_error<adrc::Q15PidfExact<2>, 2>(
+      adrc::design_q15_pidf_exact<2>(design<2>(), adrc::Seconds{kH}, kScaling));
   std::printf("exact PID 2, u_ff = 0.4: steady-state |y - r| = %.3g\n", e);
   EXPECT_LE(e, kSteadyBound);
 }
 TEST(Q15FeedForward, ConstantFeedForwardLeavesNoSteadyStateErrorPidf) {
   // The PIDF already had these semantics (u_ff outside the integrator): a reference.
-  const double e1 = steady_state_error<adrc::Q15Pidf<1>, 1>(adrc::design_q15_pidf<1>(design<1>(), adrc::Seconds{kH}, kScaling));
-  const double e2 = steady_state_error<adrc::Q15Pidf<2>, 2>(adrc::design_q15_pidf<2>(design<2>(), adrc::Seconds{kH}, kScaling));
+  const double e1 =
+      steady_state_error<adrc::Q15Pidf<1>, 1>(adrc::design_q15_pidf<1>(design<1>(), adrc::Seconds{kH}, kScaling));
+  const double e2 =
+      steady_state_error<adrc::Q15Pidf<2>, 2>(adrc::design_q15_pidf<2>(design<2>(), adrc::Seconds{kH}, kScaling));
   EXPECT_LE(e1, kSteadyBound);
   EXPECT_LE(e2, kSteadyBound);
 }
@@ -185,7 +190,8 @@ void external_clamp_with_feed_forward() {
   adrc::Q15Adrc<N> told, internal;
   adrc::Q15PidfExact<N> told_e, internal_e;
   ASSERT_EQ(told.configure(adrc::design_q15_adrc<N>(design<N>(), adrc::Seconds{kH}, kScaling)), Status::kOk);
-  ASSERT_EQ(internal.configure(adrc::design_q15_adrc<N>(design<N>(), adrc::Seconds{kH}, kScaling, {-8.0, 1.0})), Status::kOk);
+  ASSERT_EQ(internal.configure(adrc::design_q15_adrc<N>(design<N>(), adrc::Seconds{kH}, kScaling, {-8.0, 1.0})),
+            Status::kOk);
   ASSERT_EQ(told_e.configure(adrc::design_q15_pidf_exact<N>(design<N>(), adrc::Seconds{kH}, kScaling)), Status::kOk);
   ASSERT_EQ(internal_e.configure(adrc::design_q15_pidf_exact<N>(design<N>(), adrc::Seconds{kH}, kScaling, {-8.0, 1.0})),
             Status::kOk);

@@ -21,7 +21,8 @@ constexpr adrc::Q15Scaling kScaling{adrc::YFullScale{2.0}, adrc::UFullScale{8.0}
 
 template <int N>
 AdrcDesign design() {
-  return N == 1 ? AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}} : AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
+  return N == 1 ? AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}
+                : AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
 }
 
 template <typename Ctrl>
@@ -29,13 +30,17 @@ struct Kind;
 template <int N>
 struct Kind<adrc::Q15Adrc<N>> {
   static constexpr int kOrder = N;
-  static auto make(const adrc::OutputLimits<double>& l) { return adrc::design_q15_adrc<N>(design<N>(), adrc::Seconds{kH}, kScaling, l); }
+  static auto make(const adrc::OutputLimits<double>& l) {
+    return adrc::design_q15_adrc<N>(design<N>(), adrc::Seconds{kH}, kScaling, l);
+  }
   static auto make(const AdrcDesign& d) { return adrc::design_q15_adrc<N>(d, adrc::Seconds{kH}, kScaling); }
 };
 template <int N>
 struct Kind<adrc::Q15Pidf<N>> {
   static constexpr int kOrder = N;
-  static auto make(const adrc::OutputLimits<double>& l) { return adrc::design_q15_pidf<N>(design<N>(), adrc::Seconds{kH}, kScaling, l); }
+  static auto make(const adrc::OutputLimits<double>& l) {
+    return adrc::design_q15_pidf<N>(design<N>(), adrc::Seconds{kH}, kScaling, l);
+  }
   static auto make(const AdrcDesign& d) { return adrc::design_q15_pidf<N>(d, adrc::Seconds{kH}, kScaling); }
 };
 

@@ -205,7 +205,8 @@ double steady_command(const Case& c) { return c.r / c.plant_gain; }
 // ADRC's command sum saturated term by term and the loop deviated by 2284 LSB.
 TEST(Q15Saturation, SaturatedOrderOneFollowsDouble) {
   Case c;
-  c.design = AdrcDesign{1, adrc::Seconds{0.2}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};  // KP = 20: KP r / b0 = 20, 6.7 x U
+  c.design = AdrcDesign{1, adrc::Seconds{0.2}, adrc::ObserverFactor{10.0},
+                        adrc::InputGain{1.0}};  // KP = 20: KP r / b0 = 20, 6.7 x U
   c.h = 1e-3;
   c.plant_gain = 1.0;
   c.plant_time_s = 1.0;
@@ -262,7 +263,9 @@ Case slow_plant_tight_limit(std::mt19937& g, int order) {
   c.plant_time_s = tc * std::uniform_real_distribution<double>(2.0, 10.0)(g);
   c.plant_gain = sign * log_uniform(g, 0.2, 5.0);
   const double b0 = order == 1 ? c.plant_gain / c.plant_time_s : c.plant_gain / (c.plant_time_s * c.plant_time_s);
-  c.design = AdrcDesign{order, adrc::Seconds{tset}, adrc::ObserverFactor{std::uniform_real_distribution<double>(4.0, 15.0)(g)}, adrc::InputGain{b0}};
+  c.design =
+      AdrcDesign{order, adrc::Seconds{tset}, adrc::ObserverFactor{std::uniform_real_distribution<double>(4.0, 15.0)(g)},
+                 adrc::InputGain{b0}};
   c.r = std::bernoulli_distribution(0.5)(g) ? 1.0 : -0.7;
   const double uss = std::fabs(steady_command(c));
   const double m = std::uniform_real_distribution<double>(1.05, 1.6)(g) * uss;
@@ -341,7 +344,9 @@ Case random_case(std::mt19937& g, int order) {
   c.plant_time_s = tc * log_uniform(g, order == 1 ? 0.2 : 0.5, 10.0);
   c.plant_gain = sign * log_uniform(g, 0.1, 10.0);
   const double b0 = order == 1 ? c.plant_gain / c.plant_time_s : c.plant_gain / (c.plant_time_s * c.plant_time_s);
-  c.design = AdrcDesign{order, adrc::Seconds{tset}, adrc::ObserverFactor{std::uniform_real_distribution<double>(3.0, 15.0)(g)}, adrc::InputGain{b0}};
+  c.design =
+      AdrcDesign{order, adrc::Seconds{tset}, adrc::ObserverFactor{std::uniform_real_distribution<double>(3.0, 15.0)(g)},
+                 adrc::InputGain{b0}};
   c.r = std::bernoulli_distribution(0.5)(g) ? 1.0 : -0.6;
   const double uss = std::fabs(steady_command(c));
   const int limits = std::uniform_int_distribution<int>(0, 2)(g);  // off, loose, tight
@@ -378,7 +383,8 @@ constexpr adrc::Coefficient kOvershoot{31130, 14};  // 1.9: yf + 1.9 (y - yf) le
 
 template <int N>
 AdrcDesign design() {
-  return N == 1 ? AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}} : AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
+  return N == 1 ? AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}
+                : AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
 }
 
 const Q15 kPlusOne = Q15::from_raw(32767), kMinusOne = Q15::from_raw(-32768), kZero{};
@@ -547,10 +553,12 @@ TEST(Q15SaturationFlag, CommandLimitsDoNotSetIt) {
   adrc::Q15Pidf<2> p;
   adrc::Q15PidfExact<2> e;
   const adrc::OutputLimits<double> tight{-0.5, 0.5};
-  EXPECT_FALSE(saturates(a, adrc::design_q15_adrc<2>(design<2>(), adrc::Seconds{kH}, kScaling, tight), kPlusOne, kMinusOne, kZero, 5000));
-  EXPECT_FALSE(saturates(p, adrc::design_q15_pidf<2>(design<2>(), adrc::Seconds{kH}, kScaling, tight), kPlusOne, kMinusOne, kZero, 5000));
-  EXPECT_FALSE(
-      saturates(e, adrc::design_q15_pidf_exact<2>(design<2>(), adrc::Seconds{kH}, kScaling, tight), kPlusOne, kMinusOne, kZero, 5000));
+  EXPECT_FALSE(saturates(a, adrc::design_q15_adrc<2>(design<2>(), adrc::Seconds{kH}, kScaling, tight), kPlusOne,
+                         kMinusOne, kZero, 5000));
+  EXPECT_FALSE(saturates(p, adrc::design_q15_pidf<2>(design<2>(), adrc::Seconds{kH}, kScaling, tight), kPlusOne,
+                         kMinusOne, kZero, 5000));
+  EXPECT_FALSE(saturates(e, adrc::design_q15_pidf_exact<2>(design<2>(), adrc::Seconds{kH}, kScaling, tight), kPlusOne,
+                         kMinusOne, kZero, 5000));
 }
 
 }  // namespace flag

@@ -52,7 +52,7 @@ Case draw(std::mt19937_64& rng, int order) {
   const double b0 = sign * (0.5 + 1.5 * u01(rng));
   c.design = {order, adrc::Seconds{tsettle}, adrc::ObserverFactor{g}, adrc::InputGain{b0}};
   c.retuned = {order, adrc::Seconds{tsettle * (0.5 + u01(rng))}, adrc::ObserverFactor{g * (0.7 + 0.6 * u01(rng))},
-                adrc::InputGain{b0 * (0.8 + 0.4 * u01(rng))}};
+               adrc::InputGain{b0 * (0.8 + 0.4 * u01(rng))}};
   const double wo = g * (order == 1 ? 4.0 : 6.0) / tsettle;
   c.h = std::pow(10.0, -2.0 - 2.0 * u01(rng)) / wo * 10.0;  // wo h from 1e-3 to 0.1
   c.plant_gain = sign * (0.5 + 1.5 * u01(rng)) * std::fabs(b0);  // K / T^n near b0 with T = 1
@@ -134,9 +134,9 @@ template <>
 Status Fixed<adrc::Q15PidfExact<2>>::configure(const Case& k) {
   return c.configure(adrc::design_q15_pidf_exact<2>(k.design, adrc::Seconds{k.h}, scaling()));
 }
-#define ADRC_Q15_LIMITED(Type, design_fn)                                                       \
-  template <>                                                                                   \
-  Status Fixed<Type>::configure_limited(const Case& k, double lo, double hi) {                  \
+#define ADRC_Q15_LIMITED(Type, design_fn)                                                                       \
+  template <>                                                                                                   \
+  Status Fixed<Type>::configure_limited(const Case& k, double lo, double hi) {                                  \
     return c.configure(design_fn(k.design, adrc::Seconds{k.h}, scaling(), adrc::OutputLimits<double>{lo, hi})); \
   }
 ADRC_Q15_LIMITED(adrc::Q15Adrc<1>, adrc::design_q15_adrc<1>)

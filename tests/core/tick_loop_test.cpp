@@ -164,14 +164,16 @@ TEST(TickLoopSamplePeriod, OneMillisecondDesignOnATwoMillisecondTimerIsAMismatch
 
 TEST(TickLoopSamplePeriod, AgreementIsAccepted) {
   using adrc::Status;
-  static_assert(adrc::check_sample_period(adrc::tick_loop_config(168'000'000, 1000), 168'000'000, adrc::Seconds{1e-3}) ==
-                Status::kOk);
+  static_assert(adrc::check_sample_period(adrc::tick_loop_config(168'000'000, 1000), 168'000'000,
+                                          adrc::Seconds{1e-3}) == Status::kOk);
   static_assert(adrc::check_sample_period(adrc::tick_loop_config(125'000'000, 1000, 0x00FFFFFF), 125'000'000,
                                           adrc::Seconds{0.001}) == Status::kOk);
-  static_assert(adrc::check_sample_period(adrc::tick_loop_config(16'000'000, 100), 16'000'000, adrc::Seconds{0.01}) == Status::kOk);
+  static_assert(adrc::check_sample_period(adrc::tick_loop_config(16'000'000, 100), 16'000'000, adrc::Seconds{0.01}) ==
+                Status::kOk);
   // h as a design computes it, 1.0 / 1000 rounded: within the default tolerance.
   volatile double hz = 1000.0;
-  EXPECT_EQ(adrc::check_sample_period(adrc::tick_loop_config(168'000'000, 1000), 168'000'000, adrc::Seconds{1.0 / hz}), Status::kOk);
+  EXPECT_EQ(adrc::check_sample_period(adrc::tick_loop_config(168'000'000, 1000), 168'000'000, adrc::Seconds{1.0 / hz}),
+            Status::kOk);
 }
 
 TEST(TickLoopSamplePeriod, ARoundedDownPeriodIsAMismatchUnlessTheToleranceCoversIt) {
@@ -181,7 +183,8 @@ TEST(TickLoopSamplePeriod, ARoundedDownPeriodIsAMismatchUnlessTheToleranceCovers
   static_assert(config.period_counts == 5333);
   EXPECT_EQ(adrc::check_sample_period(config, 16'000'000, adrc::Seconds{1.0 / 3000.0}), Status::kTickPeriodMismatch);
   EXPECT_EQ(adrc::check_sample_period(config, 16'000'000, adrc::Seconds{1.0 / 3000.0}, 1e-4), Status::kOk);
-  EXPECT_EQ(adrc::check_sample_period(config, 16'000'000, adrc::Seconds{1.0 / 3000.0}, 6e-5), Status::kTickPeriodMismatch);
+  EXPECT_EQ(adrc::check_sample_period(config, 16'000'000, adrc::Seconds{1.0 / 3000.0}, 6e-5),
+            Status::kTickPeriodMismatch);
 }
 
 TEST(TickLoopSamplePeriod, RefusesWhatItCannotCompare) {
@@ -189,8 +192,10 @@ TEST(TickLoopSamplePeriod, RefusesWhatItCannotCompare) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
   const auto good = adrc::tick_loop_config(168'000'000, 1000);
-  EXPECT_EQ(adrc::check_sample_period(adrc::TickLoopConfig{0}, 168'000'000, adrc::Seconds{1e-3}), Status::kInvalidTickPeriod);
-  EXPECT_EQ(adrc::check_sample_period(adrc::TickLoopConfig{1}, 168'000'000, adrc::Seconds{1e-3}), Status::kInvalidTickPeriod);
+  EXPECT_EQ(adrc::check_sample_period(adrc::TickLoopConfig{0}, 168'000'000, adrc::Seconds{1e-3}),
+            Status::kInvalidTickPeriod);
+  EXPECT_EQ(adrc::check_sample_period(adrc::TickLoopConfig{1}, 168'000'000, adrc::Seconds{1e-3}),
+            Status::kInvalidTickPeriod);
   EXPECT_EQ(adrc::check_sample_period(adrc::TickLoopConfig{1000, 6}, 168'000'000, adrc::Seconds{1e-3}),
             Status::kInvalidCounterMask);
   EXPECT_EQ(adrc::check_sample_period(good, 0, adrc::Seconds{1e-3}), Status::kInvalidCounterFrequency);

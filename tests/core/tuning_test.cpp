@@ -16,7 +16,8 @@ constexpr AdrcDesign kPaperOrder2{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10
 // Compile-time checks: a firmware configuration can be verified by static_assert.
 static_assert(adrc::validate(kPaperOrder1) == Status::kOk);
 static_assert(adrc::validate(kPaperOrder1, adrc::Seconds{0.001}) == Status::kOk);
-static_assert(adrc::validate(AdrcDesign{3, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}) == Status::kInvalidOrder);
+static_assert(adrc::validate(AdrcDesign{3, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}) ==
+              Status::kInvalidOrder);
 static_assert(adrc::validate(kPaperOrder1, adrc::Seconds{0.5}) == Status::kSamplePeriodTooLarge);
 static_assert(adrc::adrc_gains(kPaperOrder1).k_p == 4.0);
 static_assert(adrc::adrc_gains(kPaperOrder1).wo_rad_s == 40.0);

@@ -59,9 +59,8 @@ static_assert(adrc::OutputLimits<double>{-1.0, 1.0, adrc::PerSecond{0.1}}.rate_p
 
 // A pure change of the interface: 1_ms and Seconds{0.001} are the same h.
 constexpr auto kByLiteral = adrc::Adrc1f::design({1, 1_s, adrc::ObserverFactor{10}, adrc::InputGain{1}}, 1_ms, kRated);
-constexpr auto kByValue =
-    adrc::Adrc1f::design({1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}},
-                         adrc::Seconds{0.001}, kRated);
+constexpr auto kByValue = adrc::Adrc1f::design(
+    {1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, adrc::Seconds{0.001}, kRated);
 static_assert(kByLiteral.status == adrc::Status::kOk);
 static_assert(kByLiteral.coefficients.l_w == kByValue.coefficients.l_w &&
               kByLiteral.coefficients.beta_n == kByValue.coefficients.beta_n &&

@@ -41,7 +41,9 @@ void run(FuzzedDataProvider& in) {
   using Ctrl = adrc::Adrc<float, N>;
   Ctrl c;
   // A valid start, so that refused configurations are checked on a running controller.
-  const AdrcDesign nominal = N == 1 ? AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}} : AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
+  const AdrcDesign nominal = N == 1
+                                 ? AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}
+                                 : AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
   double h = 1e-3;
   OutputLimits<float> limits{-2.0F, 2.0F};
   ADRC_FUZZ_CHECK(c.configure(nominal, adrc::Seconds{h}, limits) == Status::kOk);

@@ -33,7 +33,10 @@ using adrc::Status;
 using adrc::WideCoefficient;
 using namespace adrc::fuzz;
 
-AdrcDesign nominal(int order) { return order == 1 ? AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}} : AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}; }
+AdrcDesign nominal(int order) {
+  return order == 1 ? AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}
+                    : AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
+}
 
 // ---- float --------------------------------------------------------------------
 
@@ -179,7 +182,8 @@ void run_q15(FuzzedDataProvider& in) {
   using Ctrl = adrc::Q15PidfExact<N>;
   Ctrl c;
   model::PidfExact<N> m;
-  const auto start = adrc::design_q15_pidf_exact<N>(nominal(N), adrc::Seconds{1e-3}, {adrc::YFullScale{2.0}, adrc::UFullScale{8.0}}, {-6.0, 6.0});
+  const auto start = adrc::design_q15_pidf_exact<N>(nominal(N), adrc::Seconds{1e-3},
+                                                    {adrc::YFullScale{2.0}, adrc::UFullScale{8.0}}, {-6.0, 6.0});
   ADRC_FUZZ_CHECK(c.configure(start) == Status::kOk);
   m.configure(start.coefficients);
   adrc::Q15Limits limits = start.coefficients.limits;

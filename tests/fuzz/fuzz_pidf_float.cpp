@@ -113,7 +113,9 @@ template <int N>
 void run(FuzzedDataProvider& in) {
   using Ctrl = adrc::Pidf<float, N>;
   Ctrl c;
-  const AdrcDesign nominal = N == 1 ? AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}} : AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
+  const AdrcDesign nominal = N == 1
+                                 ? AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}
+                                 : AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
   double h = 1e-3;
   PidfOptions<float> options;
   options.limits = {-2.0F, 2.0F};

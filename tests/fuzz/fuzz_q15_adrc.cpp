@@ -79,8 +79,11 @@ void run(FuzzedDataProvider& in) {
   using Ctrl = adrc::Q15Adrc<N>;
   Ctrl c;
   model::Adrc<N> m;
-  const AdrcDesign nominal = N == 1 ? AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}} : AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
-  const auto start = adrc::design_q15_adrc<N>(nominal, adrc::Seconds{1e-3}, {adrc::YFullScale{2.0}, adrc::UFullScale{8.0}}, {-6.0, 6.0});
+  const AdrcDesign nominal = N == 1
+                                 ? AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}
+                                 : AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
+  const auto start = adrc::design_q15_adrc<N>(nominal, adrc::Seconds{1e-3},
+                                              {adrc::YFullScale{2.0}, adrc::UFullScale{8.0}}, {-6.0, 6.0});
   ADRC_FUZZ_CHECK(c.configure(start) == Status::kOk);
   m.configure(start.coefficients);
 

@@ -47,7 +47,8 @@ adrc::OutputLimits<T> limits_in(const GoldenCase& c) {
 }
 
 adrc::Q15Scaling scaling_of(const GoldenCase& c) {
-  return {adrc::YFullScale{c.raw.at("y_full_scale").get<double>()}, adrc::UFullScale{c.raw.at("u_full_scale").get<double>()}};
+  return {adrc::YFullScale{c.raw.at("y_full_scale").get<double>()},
+          adrc::UFullScale{c.raw.at("u_full_scale").get<double>()}};
 }
 
 template <template <typename, int> class Ctrl, typename T, int N>
@@ -85,7 +86,8 @@ Errors errors_of(const GoldenCase& c, const adrc_sim::CsvTable& golden) {
   const adrc::Q15Scaling s = scaling_of(c);
   adrc_sim::Trajectory q;
   if constexpr (std::is_same_v<Ctrl<double, N>, adrc::Adrc<double, N>>) {
-    q = run_q15<adrc::Q15Adrc<N>>(c, adrc::design_q15_adrc<N>(c.design, adrc::Seconds{c.sample_period_s}, s, limits_of(c)), ticks);
+    q = run_q15<adrc::Q15Adrc<N>>(
+        c, adrc::design_q15_adrc<N>(c.design, adrc::Seconds{c.sample_period_s}, s, limits_of(c)), ticks);
   } else {
     q = run_q15<adrc::Q15PidfExact<N>>(
         c, adrc::design_q15_pidf_exact<N>(c.design, adrc::Seconds{c.sample_period_s}, s, limits_of(c)), ticks);

@@ -63,10 +63,12 @@ void check_frequency_response(const adrc::AdrcDesign& d) {
 }
 
 TEST(PidfDiscretization, FrequencyResponseMatchesContinuousOrder1) {
-  check_frequency_response<1>(adrc::AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}});
+  check_frequency_response<1>(
+      adrc::AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}});
 }
 TEST(PidfDiscretization, FrequencyResponseMatchesContinuousOrder2) {
-  check_frequency_response<2>(adrc::AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}});
+  check_frequency_response<2>(
+      adrc::AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}});
 }
 
 template <int N>
@@ -102,7 +104,9 @@ namespace {
 /// integrator) is not. docs/controllers.md quotes these figures.
 template <int N>
 double measurement_path_gap(double h, bool exact) {
-  const adrc::AdrcDesign d = N == 1 ? adrc::AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}} : adrc::AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
+  const adrc::AdrcDesign d =
+      N == 1 ? adrc::AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}
+             : adrc::AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
   const adrc::test::Experiment e{d, N, 1.0, 1.0, 1.0, N == 1 ? 2.0 : 15.0, 1.0};
   adrc::Adrc<double, N> loop;
   EXPECT_EQ(loop.configure(d, adrc::Seconds{h}), adrc::Status::kOk);

@@ -362,7 +362,8 @@ void check_draw(Family f, Draw d, Summary& sum) {
   // lower at high g: such draws are not PIDF configurations (counted).
   if (f == Family::kPidf &&
       (adrc::validate_for_order(d.design, adrc::Seconds{d.h}, N, adrc::Family::kPidf) != adrc::Status::kOk ||
-       (d.retune && adrc::validate_for_order(d.design2, adrc::Seconds{d.h}, N, adrc::Family::kPidf) != adrc::Status::kOk))) {
+       (d.retune &&
+        adrc::validate_for_order(d.design2, adrc::Seconds{d.h}, N, adrc::Family::kPidf) != adrc::Status::kOk))) {
     ++sum.beyond_pidf_bound;
     return;
   }

@@ -136,11 +136,15 @@ TEST(Q15SteadyState, NoSteadyStateErrorOrLimitCycleBeyondResolution) {
   const double h = 1e-3;
   for (const auto& e : adrc::test::paper_sweeps()) {
     if (e.design.order == 1) {
-      check_steady_state<adrc::Q15Adrc<1>>([&](adrc::Q15Scaling s) { return adrc::design_q15_adrc<1>(e.design, adrc::Seconds{h}, s); }, e, h, "adrc1");
-      check_steady_state<adrc::Q15Pidf<1>>([&](adrc::Q15Scaling s) { return adrc::design_q15_pidf<1>(e.design, adrc::Seconds{h}, s); }, e, h, "pidf1");
+      check_steady_state<adrc::Q15Adrc<1>>(
+          [&](adrc::Q15Scaling s) { return adrc::design_q15_adrc<1>(e.design, adrc::Seconds{h}, s); }, e, h, "adrc1");
+      check_steady_state<adrc::Q15Pidf<1>>(
+          [&](adrc::Q15Scaling s) { return adrc::design_q15_pidf<1>(e.design, adrc::Seconds{h}, s); }, e, h, "pidf1");
     } else {
-      check_steady_state<adrc::Q15Adrc<2>>([&](adrc::Q15Scaling s) { return adrc::design_q15_adrc<2>(e.design, adrc::Seconds{h}, s); }, e, h, "adrc2");
-      check_steady_state<adrc::Q15Pidf<2>>([&](adrc::Q15Scaling s) { return adrc::design_q15_pidf<2>(e.design, adrc::Seconds{h}, s); }, e, h, "pidf2");
+      check_steady_state<adrc::Q15Adrc<2>>(
+          [&](adrc::Q15Scaling s) { return adrc::design_q15_adrc<2>(e.design, adrc::Seconds{h}, s); }, e, h, "adrc2");
+      check_steady_state<adrc::Q15Pidf<2>>(
+          [&](adrc::Q15Scaling s) { return adrc::design_q15_pidf<2>(e.design, adrc::Seconds{h}, s); }, e, h, "pidf2");
     }
   }
 }

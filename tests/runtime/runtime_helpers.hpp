@@ -36,12 +36,18 @@ inline std::vector<Experiment> paper_sweeps() {
   const double o1[] = {0.1, 0.2, 0.5, 1, 2, 5, 10};
   const double o2[] = {0.1, 0.2, 0.5, 1, 2, 5};
   for (double v : o1) {
-    out.push_back({AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, 1, v, 1.0, 1.0, 2.0, 1.0});
-    if (v != 1.0) out.push_back({AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, 1, 1.0, v, 1.0, 2.0, 1.0});
+    out.push_back({AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, 1, v, 1.0, 1.0,
+                   2.0, 1.0});
+    if (v != 1.0)
+      out.push_back({AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, 1, 1.0, v,
+                     1.0, 2.0, 1.0});
   }
   for (double v : o2) {
-    out.push_back({AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, 2, v, 1.0, 1.0, 15.0, 1.0});
-    if (v >= 0.5 && v != 1.0) out.push_back({AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, 2, 1.0, v, 1.0, 15.0, 1.0});
+    out.push_back({AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, 2, v, 1.0, 1.0,
+                   15.0, 1.0});
+    if (v >= 0.5 && v != 1.0)
+      out.push_back({AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, 2, 1.0, v,
+                     1.0, 15.0, 1.0});
   }
   return out;
 }

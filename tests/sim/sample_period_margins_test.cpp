@@ -30,7 +30,8 @@ double log_uniform(std::mt19937_64& rng, double lo, double hi) {
 
 AdrcDesign random_design(std::mt19937_64& rng, int order, double g_lo, double g_hi) {
   const double sign = std::uniform_int_distribution<int>(0, 1)(rng) == 0 ? 1.0 : -1.0;
-  return {order, adrc::Seconds{log_uniform(rng, 1e-2, 1e2)}, adrc::ObserverFactor{log_uniform(rng, g_lo, g_hi)}, adrc::InputGain{sign * log_uniform(rng, 0.1, 10.0)}};
+  return {order, adrc::Seconds{log_uniform(rng, 1e-2, 1e2)}, adrc::ObserverFactor{log_uniform(rng, g_lo, g_hi)},
+          adrc::InputGain{sign * log_uniform(rng, 0.1, 10.0)}};
 }
 
 double wc_of(const AdrcDesign& d) { return (d.order == 1 ? 4.0 : 6.0) / d.settling_time_s; }
@@ -106,7 +107,8 @@ TEST(SamplePeriodMargins, BoundKeepsTheMarginsAndLosesThemPastIt) {
                                    " g " + std::to_string(d.observer_factor) + " Tset " +
                                    std::to_string(d.settling_time_s) + " b0 " + std::to_string(d.b0);
           ASSERT_EQ(adrc::validate(d, adrc::Seconds{h_max}, family, latency), adrc::Status::kOk) << what;
-          ASSERT_EQ(adrc::validate(d, adrc::Seconds{h_max * (1.0 + 1e-12)}, family, latency), adrc::Status::kSamplePeriodTooLarge)
+          ASSERT_EQ(adrc::validate(d, adrc::Seconds{h_max * (1.0 + 1e-12)}, family, latency),
+                    adrc::Status::kSamplePeriodTooLarge)
               << what;
           for (double f : {0.05, 0.3, 0.6, 0.85, 1.0}) {
             const Verdict v = margins_on_model_plant(family, d, f * h_max, latency);
@@ -135,9 +137,12 @@ TEST(SamplePeriodMargins, RejectsThePeriodsOfTheIssue) {
   EXPECT_EQ(adrc::validate(o2, adrc::Seconds{0.2}), adrc::Status::kOk);
   const AdrcDesign o1{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
   EXPECT_EQ(adrc::validate(o1, adrc::Seconds{0.25}), adrc::Status::kSamplePeriodTooLarge);  // gain margin 1.34, PM 30
-  EXPECT_EQ(adrc::validate(o1, adrc::Seconds{0.1}, Latency::kOneSample), adrc::Status::kSamplePeriodTooLarge);  // diverges
-  EXPECT_EQ(adrc::validate(o1, adrc::Seconds{0.09}, Family::kPidf), adrc::Status::kSamplePeriodTooLarge);  // Pidf diverges
-  static_assert(adrc::validate(AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, adrc::Seconds{0.01}, Latency::kOneSample) == adrc::Status::kOk);
+  EXPECT_EQ(adrc::validate(o1, adrc::Seconds{0.1}, Latency::kOneSample),
+            adrc::Status::kSamplePeriodTooLarge);  // diverges
+  EXPECT_EQ(adrc::validate(o1, adrc::Seconds{0.09}, Family::kPidf),
+            adrc::Status::kSamplePeriodTooLarge);  // Pidf diverges
+  static_assert(adrc::validate(AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}},
+                               adrc::Seconds{0.01}, Latency::kOneSample) == adrc::Status::kOk);
   static_assert(adrc::max_wc_h(1, 10.0) > 0.2 && adrc::max_wc_h(1, 10.0) < 0.26);
 }
 

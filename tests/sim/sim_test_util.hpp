@@ -29,7 +29,8 @@ inline std::vector<adrc::AdrcDesign> design_grid() {
   for (int order : {1, 2}) {
     for (double g : {0.5, 2.0, 5.0, 10.0, 30.0}) {
       for (double tset : {0.1, 1.0, 10.0}) {
-        for (double b0 : {0.5, 1.0, 4.0}) designs.push_back({order, adrc::Seconds{tset}, adrc::ObserverFactor{g}, adrc::InputGain{b0}});
+        for (double b0 : {0.5, 1.0, 4.0})
+          designs.push_back({order, adrc::Seconds{tset}, adrc::ObserverFactor{g}, adrc::InputGain{b0}});
       }
     }
   }

@@ -33,7 +33,8 @@ TEST(SimStateSpace, ZohOfIntegratorChainIsClosedForm) {
   // formulas.md section 5, for the ESO model with its disturbance state.
   for (int order : {1, 2}) {
     for (double h : {1e-4, 1e-3, 0.01, 0.5}) {
-      const adrc_sim::AdrcParts p = adrc_sim::adrc_parts({order, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{3.0}});
+      const adrc_sim::AdrcParts p =
+          adrc_sim::adrc_parts({order, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{3.0}});
       const adrc_sim::ZohMatrices z = adrc_sim::zoh_matrices(p.a, p.b, h);
       Eigen::MatrixXd phi;
       Eigen::VectorXd gam;
@@ -94,7 +95,8 @@ TEST(SimStateSpace, ComparisonControllersHaveTheirTransferFunctions) {
 TEST(SimStateSpace, PidfHasItsTransferFunction) {
   // Cr = kp b + ki/s, Cy = -(kp + ki/s + kd s) / filter(s).
   for (int order : {1, 2}) {
-    const adrc::PidfGains g = adrc::pidf_equivalent({order, adrc::Seconds{2.0}, adrc::ObserverFactor{7.0}, adrc::InputGain{0.8}});
+    const adrc::PidfGains g =
+        adrc::pidf_equivalent({order, adrc::Seconds{2.0}, adrc::ObserverFactor{7.0}, adrc::InputGain{0.8}});
     const StateSpace c = adrc_sim::pidf(g, order);
     for (double w : adrc_sim::logspace(1e-3, 1e4, 80)) {
       const Complex s = kJ * w;
@@ -151,7 +153,8 @@ TEST(SimStateSpace, DiscreteAdrcTendsToContinuousAsHShrinks) {
 
 TEST(SimClosedLoop, InterconnectionGivesTheGangOfSeven) {
   const StateSpace plant = adrc_sim::second_order_plant(2.0, 0.5, 0.7);
-  const StateSpace ctrl = adrc_sim::adrc_continuous({2, adrc::Seconds{3.0}, adrc::ObserverFactor{8.0}, adrc::InputGain{8.0}});
+  const StateSpace ctrl =
+      adrc_sim::adrc_continuous({2, adrc::Seconds{3.0}, adrc::ObserverFactor{8.0}, adrc::InputGain{8.0}});
   const StateSpace loop = adrc_sim::close_loop(ctrl, plant);
   const std::vector<double> w = adrc_sim::logspace(1e-2, 1e3, 60);
   const adrc_sim::GangOfSeven g = adrc_sim::gang_of_seven(plant, ctrl, w);
@@ -188,7 +191,8 @@ TEST(SimClosedLoop, SecondOrderTSweepHasTheRobustnessLimitOfFormulas) {
   // formulas.md section 4: with the second-order plant, T = 0.1, 0.2, 0.3 give
   // an unstable loop (largest real parts about +13.4 and +4.5 for the first
   // two), T = 0.5 and the nominal T = 1 a stable one.
-  const StateSpace ctrl = adrc_sim::adrc_continuous({2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}});
+  const StateSpace ctrl =
+      adrc_sim::adrc_continuous({2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}});
   const auto re = [&](double t) { return largest_real_part(adrc_sim::close_loop(ctrl, adrc_sim::second_order_plant(1.0, t, 1.0))); };
   std::printf("largest real part: T 0.1 %.3f, 0.2 %.3f, 0.3 %.3f, 0.5 %.3f, 1 %.3f\n", re(0.1), re(0.2), re(0.3),
               re(0.5), re(1.0));
@@ -299,10 +303,18 @@ TEST(SimStateSpace, RejectsMalformedSystems) {
   bad.b = Eigen::MatrixXd::Zero(2, 1);
   EXPECT_THROW(adrc_sim::check_dimensions(bad), std::invalid_argument);
   EXPECT_THROW((void)adrc_sim::zoh(adrc_sim::first_order_plant(1.0, 1.0), 0.0), std::invalid_argument);
-  EXPECT_THROW((void)adrc_sim::adrc_continuous({3, adrc::Seconds{1.0}, adrc::ObserverFactor{1.0}, adrc::InputGain{1.0}}), std::invalid_argument);
-  EXPECT_THROW((void)adrc_sim::adrc_discrete({1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, 0.5), std::invalid_argument);  // wc h = 2
-  EXPECT_THROW(adrc_sim::LinearController(adrc_sim::adrc_continuous({1, adrc::Seconds{1.0}, adrc::ObserverFactor{1.0}, adrc::InputGain{1.0}})), std::invalid_argument);
-  EXPECT_THROW((void)adrc_sim::pidf_exact_reference({2, adrc::Seconds{1.0}, adrc::ObserverFactor{1.0}, adrc::InputGain{1.0}}), std::invalid_argument);
+  EXPECT_THROW(
+      (void)adrc_sim::adrc_continuous({3, adrc::Seconds{1.0}, adrc::ObserverFactor{1.0}, adrc::InputGain{1.0}}),
+      std::invalid_argument);
+  EXPECT_THROW(
+      (void)adrc_sim::adrc_discrete({1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, 0.5),
+      std::invalid_argument);  // wc h = 2
+  EXPECT_THROW(adrc_sim::LinearController(
+                   adrc_sim::adrc_continuous({1, adrc::Seconds{1.0}, adrc::ObserverFactor{1.0}, adrc::InputGain{1.0}})),
+               std::invalid_argument);
+  EXPECT_THROW(
+      (void)adrc_sim::pidf_exact_reference({2, adrc::Seconds{1.0}, adrc::ObserverFactor{1.0}, adrc::InputGain{1.0}}),
+      std::invalid_argument);
 }
 
 }  // namespace

@@ -27,19 +27,31 @@ static_assert(validate(kO2, adrc::Seconds{0.002}) == Status::kOk);
 // The margin bound (docs/theory.md, section 5): order 1, g = 10 keeps GM >= 2
 // and PM >= 30 deg up to wc h = 0.2521 (h = 0.063 s); at h = 0.25 (the old
 // bound, wc h = 1) its gain margin is 1.34.
-static_assert(validate(AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, adrc::Seconds{0.063}) == Status::kOk);
-static_assert(validate(AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, adrc::Seconds{0.0631}) == Status::kSamplePeriodTooLarge);
-static_assert(validate(AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, adrc::Seconds{0.25}) == Status::kSamplePeriodTooLarge);
-static_assert(validate(AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{20.0}, adrc::InputGain{1.0}}, adrc::Seconds{0.25}) == Status::kSamplePeriodTooLarge);
-static_assert(validate(AdrcDesign{2, adrc::Seconds{6.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, adrc::Seconds{0.298}) == Status::kOk);  // wc = 1
-static_assert(validate(AdrcDesign{2, adrc::Seconds{6.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, adrc::Seconds{0.75}) == Status::kSamplePeriodTooLarge);
+static_assert(validate(AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}},
+                       adrc::Seconds{0.063}) == Status::kOk);
+static_assert(validate(AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}},
+                       adrc::Seconds{0.0631}) == Status::kSamplePeriodTooLarge);
+static_assert(validate(AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}},
+                       adrc::Seconds{0.25}) == Status::kSamplePeriodTooLarge);
+static_assert(validate(AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{20.0}, adrc::InputGain{1.0}},
+                       adrc::Seconds{0.25}) == Status::kSamplePeriodTooLarge);
+static_assert(validate(AdrcDesign{2, adrc::Seconds{6.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}},
+                       adrc::Seconds{0.298}) == Status::kOk);  // wc = 1
+static_assert(validate(AdrcDesign{2, adrc::Seconds{6.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}},
+                       adrc::Seconds{0.75}) == Status::kSamplePeriodTooLarge);
 // Pidf's own bound is tighter; one sample of latency tightens both.
-static_assert(validate(AdrcDesign{2, adrc::Seconds{6.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, adrc::Seconds{0.2}, adrc::Family::kPidf) == Status::kSamplePeriodTooLarge);
-static_assert(validate(AdrcDesign{2, adrc::Seconds{6.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, adrc::Seconds{0.08}, adrc::Family::kPidf) == Status::kOk);
-static_assert(validate(AdrcDesign{2, adrc::Seconds{6.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, adrc::Seconds{0.08}, adrc::Latency::kOneSample) == Status::kSamplePeriodTooLarge);
-static_assert(validate(AdrcDesign{2, adrc::Seconds{6.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, adrc::Seconds{0.065}, adrc::Latency::kOneSample) == Status::kOk);
-static_assert(validate(AdrcDesign{0, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}) == Status::kInvalidOrder);
-static_assert(validate(AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{0.0}}) == Status::kInvalidB0);
+static_assert(validate(AdrcDesign{2, adrc::Seconds{6.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}},
+                       adrc::Seconds{0.2}, adrc::Family::kPidf) == Status::kSamplePeriodTooLarge);
+static_assert(validate(AdrcDesign{2, adrc::Seconds{6.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}},
+                       adrc::Seconds{0.08}, adrc::Family::kPidf) == Status::kOk);
+static_assert(validate(AdrcDesign{2, adrc::Seconds{6.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}},
+                       adrc::Seconds{0.08}, adrc::Latency::kOneSample) == Status::kSamplePeriodTooLarge);
+static_assert(validate(AdrcDesign{2, adrc::Seconds{6.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}},
+                       adrc::Seconds{0.065}, adrc::Latency::kOneSample) == Status::kOk);
+static_assert(validate(AdrcDesign{0, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}) ==
+              Status::kInvalidOrder);
+static_assert(validate(AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{0.0}}) ==
+              Status::kInvalidB0);
 constexpr double kAbs(double x) { return x < 0.0 ? -x : x; }
 static_assert(adrc::adrc_gains(kO1).k_p == 4.0 && adrc::adrc_gains(kO1).observer_gains[1] == 1600.0);
 static_assert(kAbs(adrc::adrc_gains(kO2).k_p - 1.44) < 1e-15 && kAbs(adrc::adrc_gains(kO2).k_d - 2.4) < 1e-15);
@@ -58,14 +70,17 @@ TEST(SimTuningCore, ConstexprEqualsRuntime) {
   for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(kCt.observer_gains[i], rt.observer_gains[i]);
   constexpr adrc::PidfGains kP = adrc::pidf_equivalent(kO2);
   volatile double g = 10.0;
-  const adrc::PidfGains p = adrc::pidf_equivalent({2, adrc::Seconds{5.0}, adrc::ObserverFactor{g}, adrc::InputGain{1.0}});
+  const adrc::PidfGains p =
+      adrc::pidf_equivalent({2, adrc::Seconds{5.0}, adrc::ObserverFactor{g}, adrc::InputGain{1.0}});
   EXPECT_EQ(kP.kp, p.kp);
   EXPECT_EQ(kP.tf_s, p.tf_s);
   EXPECT_EQ(kP.d, p.d);
 }
 
 // ---- Rejections ----------------------------------------------------------------
-AdrcDesign with_order(int order) { return {order, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}; }
+AdrcDesign with_order(int order) {
+  return {order, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
+}
 AdrcDesign with_tset(double t) { return {1, adrc::Seconds{t}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}; }
 AdrcDesign with_g(double g) { return {2, adrc::Seconds{1.0}, adrc::ObserverFactor{g}, adrc::InputGain{1.0}}; }
 AdrcDesign with_b0(double b0) { return {1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{b0}}; }
@@ -126,7 +141,8 @@ TEST(SimTuningCore, AcceptsTheSamePeriodBoundOnBothSides) {
           const AdrcDesign d{order, adrc::Seconds{2.0}, adrc::ObserverFactor{g}, adrc::InputGain{-3.0}};
           const double h = adrc::max_sample_period_s(d, family, latency);
           EXPECT_EQ(validate(d, adrc::Seconds{h}, family, latency), Status::kOk) << order << " " << g;
-          EXPECT_EQ(validate(d, adrc::Seconds{std::nextafter(h, 0.0)}, family, latency), Status::kOk) << order << " " << g;
+          EXPECT_EQ(validate(d, adrc::Seconds{std::nextafter(h, 0.0)}, family, latency), Status::kOk)
+              << order << " " << g;
           EXPECT_EQ(validate(d, adrc::Seconds{std::nextafter(h, kInf)}, family, latency), Status::kSamplePeriodTooLarge)
               << order << " " << g;
           // The table's bound, under the pole-placement caps; the observer's wo h <= 10 does not bind.
@@ -141,7 +157,8 @@ TEST(SimTuningCore, AcceptsTheSamePeriodBoundOnBothSides) {
       // Adrc and PidfExact run the same loop: one bound. Without a family, the ADRC's without latency.
       const AdrcDesign d{order, adrc::Seconds{1.0}, adrc::ObserverFactor{g}, adrc::InputGain{1.0}};
       EXPECT_EQ(adrc::max_sample_period_s(d, adrc::Family::kPidfExact), adrc::max_sample_period_s(d));
-      EXPECT_EQ(validate(d, adrc::Seconds{1e-3}), validate(d, adrc::Seconds{1e-3}, adrc::Family::kAdrc, adrc::Latency::kNone));
+      EXPECT_EQ(validate(d, adrc::Seconds{1e-3}),
+                validate(d, adrc::Seconds{1e-3}, adrc::Family::kAdrc, adrc::Latency::kNone));
     }
   }
   // The pole-placement caps, kept from the first bound.

@@ -48,7 +48,7 @@ float settle(int order, int ticks, Step&& step) {
 int main() {
   using namespace adrc::target_test;
   const AdrcDesign d1{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}},
-                   d2{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
+      d2{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
   const adrc::Q15Scaling scaling{adrc::YFullScale{2.0}, adrc::UFullScale{8.0}};
 
   adrc::Adrc1f a1;
@@ -85,16 +85,20 @@ int main() {
     };
   };
   adrc::Q15Adrc<1> qa1;
-  check(qa1.configure(adrc::design_q15_adrc<1>(d1, adrc::Seconds{kH}, scaling)) == adrc::Status::kOk, "adrc1 q15 configures");
+  check(qa1.configure(adrc::design_q15_adrc<1>(d1, adrc::Seconds{kH}, scaling)) == adrc::Status::kOk,
+        "adrc1 q15 configures");
   check_rel(static_cast<double>(settle(1, 4000, q15_step(qa1))), 1.0, 1e-3, "adrc1 q15 settles");
   adrc::Q15Adrc<2> qa2;
-  check(qa2.configure(adrc::design_q15_adrc<2>(d2, adrc::Seconds{kH}, scaling)) == adrc::Status::kOk, "adrc2 q15 configures");
+  check(qa2.configure(adrc::design_q15_adrc<2>(d2, adrc::Seconds{kH}, scaling)) == adrc::Status::kOk,
+        "adrc2 q15 configures");
   check_rel(static_cast<double>(settle(2, 20000, q15_step(qa2))), 1.0, 1e-3, "adrc2 q15 settles");
   adrc::Q15Pidf<1> qp1;
-  check(qp1.configure(adrc::design_q15_pidf<1>(d1, adrc::Seconds{kH}, scaling)) == adrc::Status::kOk, "pidf1 q15 configures");
+  check(qp1.configure(adrc::design_q15_pidf<1>(d1, adrc::Seconds{kH}, scaling)) == adrc::Status::kOk,
+        "pidf1 q15 configures");
   check_rel(static_cast<double>(settle(1, 4000, q15_step(qp1))), 1.0, 1e-3, "pidf1 q15 settles");
   adrc::Q15Pidf<2> qp2;
-  check(qp2.configure(adrc::design_q15_pidf<2>(d2, adrc::Seconds{kH}, scaling)) == adrc::Status::kOk, "pidf2 q15 configures");
+  check(qp2.configure(adrc::design_q15_pidf<2>(d2, adrc::Seconds{kH}, scaling)) == adrc::Status::kOk,
+        "pidf2 q15 configures");
   check_rel(static_cast<double>(settle(2, 20000, q15_step(qp2))), 1.0, 1e-3, "pidf2 q15 settles");
   return finish("controllers_target_test");
 }

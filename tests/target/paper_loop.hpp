@@ -9,7 +9,8 @@
 
 namespace adrc::target_test {
 
-inline constexpr AdrcDesign kPaperDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};  // order, Tset, g, b0
+inline constexpr AdrcDesign kPaperDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0},
+                                         adrc::InputGain{1.0}};  // order, Tset, g, b0
 inline constexpr double kPaperSamplePeriod_s = 0.001;
 
 /// The controller: u(k) from r(k) and y(k); the observer sees the u it gave.

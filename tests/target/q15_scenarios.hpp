@@ -25,7 +25,8 @@ inline constexpr auto kPidf2 = design_q15_pidf<2>(kOrder2, adrc::Seconds{kH}, kS
 inline constexpr auto kExact1 = design_q15_pidf_exact<1>(kOrder1, adrc::Seconds{kH}, kScaling, kLimits);
 inline constexpr auto kExact2 = design_q15_pidf_exact<2>(kOrder2, adrc::Seconds{kH}, kScaling, kLimits);
 /// The order-2 ADRC at h = 0.1 ms (wo h = 1.2e-3): x1 and x2 with fraction bits.
-inline constexpr auto kAdrc2Fast = design_q15_adrc<2>(kOrder2, adrc::Seconds{1e-4}, kScaling, {-3.0, 3.0, adrc::PerSecond{20000.0}});
+inline constexpr auto kAdrc2Fast =
+    design_q15_adrc<2>(kOrder2, adrc::Seconds{1e-4}, kScaling, {-3.0, 3.0, adrc::PerSecond{20000.0}});
 static_assert(kAdrc2Fast.status == Status::kOk && kAdrc2Fast.coefficients.fraction_bits);
 static_assert(!kAdrc2.coefficients.fraction_bits);
 static_assert(kExact1.status == Status::kOk && kExact2.status == Status::kOk);

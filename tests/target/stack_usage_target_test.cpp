@@ -124,7 +124,7 @@ void set_inputs(int path, bool is_float) {
 int main() {
   using namespace adrc::target_test;
   const adrc::AdrcDesign d1{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}},
-                   d2{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
+      d2{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
   constexpr double kH = 1e-3;
   const adrc::OutputLimits<float> lf{-1.5F, 1.5F, adrc::PerSecond{100.0}};
   const adrc::OutputLimits<double> lq{-1.5, 1.5, adrc::PerSecond{100.0}};

@@ -38,10 +38,13 @@ volatile float g_tenth = 0.1f;
 volatile float g_fifth = 0.2f;
 
 void check_design() {
-  const AdrcDesign design{1, adrc::Seconds{g_settling_time_s}, adrc::ObserverFactor{g_observer_factor}, adrc::InputGain{g_b0}};
+  const AdrcDesign design{1, adrc::Seconds{g_settling_time_s}, adrc::ObserverFactor{g_observer_factor},
+                          adrc::InputGain{g_b0}};
   const double h = g_sample_period_s;
   check(validate(design, adrc::Seconds{h}) == Status::kOk, "validate(paper design, adrc::Seconds{h}) == kOk");
-  check(validate(AdrcDesign{3, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}) == Status::kInvalidOrder, "order 3 rejected");
+  check(validate(AdrcDesign{3, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}) ==
+            Status::kInvalidOrder,
+        "order 3 rejected");
   const AdrcGains gains = adrc_gains(design);
   check_rel(gains.k_p, 4.0, kTol, "KP");
   check_rel(gains.wo_rad_s, 40.0, kTol, "wo");
@@ -67,7 +70,8 @@ constexpr GoldenRow kGolden[] = {{0, 0.0, 4.0},
 
 template <typename T>
 void check_closed_loop(double y_tol, double u_tol, const char* y_name, const char* u_name) {
-  const AdrcDesign design{1, adrc::Seconds{g_settling_time_s}, adrc::ObserverFactor{g_observer_factor}, adrc::InputGain{g_b0}};
+  const AdrcDesign design{1, adrc::Seconds{g_settling_time_s}, adrc::ObserverFactor{g_observer_factor},
+                          adrc::InputGain{g_b0}};
   const double h = g_sample_period_s;
   PaperAdrc<T> controller(adrc_gains(design), discrete_observer(design, h), design.b0);
   FirstOrderPlant<T> plant(1.0, 1.0, h);
@@ -101,7 +105,8 @@ void check_float_bits() {
 #else
   // Without FMA the float loop performs the host's IEEE-754 operations one by
   // one: bit-exact after 1000 and 2000 ticks (bits from the host build).
-  const AdrcDesign design{1, adrc::Seconds{g_settling_time_s}, adrc::ObserverFactor{g_observer_factor}, adrc::InputGain{g_b0}};
+  const AdrcDesign design{1, adrc::Seconds{g_settling_time_s}, adrc::ObserverFactor{g_observer_factor},
+                          adrc::InputGain{g_b0}};
   PaperAdrc<float> controller(adrc_gains(design), discrete_observer(design, g_sample_period_s), 1.0);
   FirstOrderPlant<float> plant(1.0, 1.0, g_sample_period_s);
   for (int k = 0; k <= 2000; ++k) {

@@ -67,7 +67,8 @@ TEST(AdrcCheck, MarginsAgreeWithClosedLoopSimulation) {
     const double kp = log_uniform(rng, 0.3, 3.0) * (std::uniform_int_distribution<int>(0, 3)(rng) == 0 ? -1.0 : 1.0);
     q.plant = {order, kp, tp, order == 2 ? log_uniform(rng, 0.5, 2.0) : 1.0};
     const double b0 = kp / std::pow(tp, order) * log_uniform(rng, 0.7, 1.4);
-    q.design = {order, adrc::Seconds{tp * order * log_uniform(rng, 0.5, 4.0)}, adrc::ObserverFactor{log_uniform(rng, 3.0, 20.0)}, adrc::InputGain{b0}};
+    q.design = {order, adrc::Seconds{tp * order * log_uniform(rng, 0.5, 4.0)},
+                adrc::ObserverFactor{log_uniform(rng, 3.0, 20.0)}, adrc::InputGain{b0}};
     const int kind = std::uniform_int_distribution<int>(0, 2)(rng);
     q.controller = kind == 0 ? ControllerKind::kAdrc : kind == 1 ? ControllerKind::kPidf : ControllerKind::kPidfExact;
     q.latency = std::uniform_int_distribution<int>(0, 3)(rng) == 0 ? 1 : 0;

@@ -177,11 +177,12 @@ TEST(CliTune, JsonWithScalesHasTheQ15Coefficients) {
 TEST(CliTune, EmitsAConstexprConfiguration) {
   const CliResult r = run_cli(std::string("tune ") + kO1 + " --h 0.001 --umin -1.5 --umax 1.5 --emit cpp");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* expected : {"inline constexpr adrc::AdrcDesign kDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, "
-                               "adrc::InputGain{1.0}};",
-                               "inline constexpr adrc::Seconds kSamplePeriod{0.001};",
-                               "inline constexpr adrc::OutputLimits<float> kLimits{-1.5f, 1.5f};",
-                               "adrc::pidf_equivalent(kDesign)", "static_assert("}) {
+  for (const char* expected :
+       {"inline constexpr adrc::AdrcDesign kDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, "
+        "adrc::InputGain{1.0}};",
+        "inline constexpr adrc::Seconds kSamplePeriod{0.001};",
+        "inline constexpr adrc::OutputLimits<float> kLimits{-1.5f, 1.5f};", "adrc::pidf_equivalent(kDesign)",
+        "static_assert("}) {
     EXPECT_NE(r.out.find(expected), std::string::npos) << "missing '" << expected << "' in\n" << r.out;
   }
 }

@@ -76,7 +76,8 @@ TEST(AdrcIdentify, RecoversKnownPlants) {
     EXPECT_GE(m.check.margins.gain_margin, 2.0) << what;
     EXPECT_GE(m.check.margins.phase_margin_deg, 45.0) << what;
     EXPECT_GT(m.check.margins.delay_margin_s, m.delay_s) << what;
-    EXPECT_EQ(adrc::validate(m.suggested.design, adrc::Seconds{m.suggested.sample_period_s}), adrc::Status::kOk) << what;
+    EXPECT_EQ(adrc::validate(m.suggested.design, adrc::Seconds{m.suggested.sample_period_s}), adrc::Status::kOk)
+        << what;
   }
 }
 

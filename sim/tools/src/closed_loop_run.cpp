@@ -216,7 +216,8 @@ Q15Scaling default_q15_scaling(const RunSpec& spec) {
   const adrc_sim::Trajectory t = run_closed_loop(in_double).trajectory;
   const double y_max = std::max(largest_abs(t.y), std::fabs(spec.r));
   const double u_max = largest_abs(t.u);
-  Q15Scaling scaling{adrc::YFullScale{y_max > 0.0 ? 2.0 * y_max : 1.0}, adrc::UFullScale{u_max > 0.0 ? 2.0 * u_max : 1.0}};
+  Q15Scaling scaling{adrc::YFullScale{y_max > 0.0 ? 2.0 * y_max : 1.0},
+                     adrc::UFullScale{u_max > 0.0 ? 2.0 * u_max : 1.0}};
   for (const auto& limit : {spec.u_min, spec.u_max}) {
     if (limit) scaling.u_full_scale = std::max(scaling.u_full_scale, std::fabs(*limit));
   }

@@ -279,9 +279,9 @@ std::string tune_cpp(const TuneRequest& r, const std::string& command_line) {
   o << "\n}  // namespace adrc_config\n\n";
   o << "// Use, once at start-up and then per tick:\n";
   if (r.sample_period_s) {
-    o << "//   adrc::Adrc<float, " << n
-      << "> ctrl;  // or adrc::Pidf<float, " << n << "> with kPidfGains\n"
-      << "//   if (ctrl.configure(adrc_config::kDesign, adrc_config::kSamplePeriod, adrc_config::kLimits) != adrc::Status::kOk) { /* ... */ }\n"
+    o << "//   adrc::Adrc<float, " << n << "> ctrl;  // or adrc::Pidf<float, " << n << "> with kPidfGains\n"
+      << "//   if (ctrl.configure(adrc_config::kDesign, adrc_config::kSamplePeriod, adrc_config::kLimits) != "
+         "adrc::Status::kOk) { /* ... */ }\n"
       << "//   float u = ctrl.step(r, y);\n";
   } else {
     o << "//   (give --h to emit the sample period that configure() needs)\n";

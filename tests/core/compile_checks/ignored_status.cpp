@@ -6,7 +6,10 @@
 
 namespace {
 // A user's own function: it is not marked [[nodiscard]]; the type is.
-adrc::Status configure_loop(adrc::Adrc1f& c) { return c.configure(adrc::AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, adrc::Seconds{1e-3}); }
+adrc::Status configure_loop(adrc::Adrc1f& c) {
+  return c.configure(adrc::AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}},
+                     adrc::Seconds{1e-3});
+}
 }  // namespace
 
 int main() {
