@@ -19,6 +19,7 @@
 #include "adrc/pidf_exact.hpp"
 #include "adrc/q15_controllers.hpp"
 #include "adrc/q15_design.hpp"
+#include "adrc/units.hpp"
 
 namespace adrc {
 
@@ -46,13 +47,13 @@ struct Q15PidfExactCoefficients {
 /// Designs the Q15 exact discrete PID of an ADRC design (docs/fixed-point.md).
 template <int Order>
 [[nodiscard]] constexpr Q15Design<Q15PidfExactCoefficients<Order>> design_q15_pidf_exact(
-    const AdrcDesign& design, double sample_period_s, const Q15Scaling& scaling,
+    const AdrcDesign& design, Seconds sample_period, const Q15Scaling& scaling,
     const OutputLimits<double>& limits = {}) {
   Q15Design<Q15PidfExactCoefficients<Order>> out;
-  Status st = validate_for_order(design, sample_period_s, Order);
+  Status st = validate_for_order(design, sample_period, Order);
   if (st == Status::kOk) st = validate(scaling);
   if (st != Status::kOk) { out.status = st; return out; }
-  const double h = sample_period_s;
+  const double h = sample_period.value();
   const double yu = scaling.y_full_scale / scaling.u_full_scale;
   const ExactDiscretePid<Order> e = exact_discrete_pid<Order>(design, h);
   auto& c = out.coefficients;
@@ -134,10 +135,10 @@ class Q15PidfExact {
   using Coefficients = Q15PidfExactCoefficients<Order>;
 
   /// design_q15_pidf_exact() for this order (constexpr), as the other controllers' design().
-  [[nodiscard]] static constexpr Q15Design<Coefficients> design(const AdrcDesign& design, double sample_period_s,
+  [[nodiscard]] static constexpr Q15Design<Coefficients> design(const AdrcDesign& design, Seconds sample_period,
                                                                 const Q15Scaling& scaling,
                                                                 const OutputLimits<double>& limits = {}) {
-    return design_q15_pidf_exact<Order>(design, sample_period_s, scaling, limits);
+    return design_q15_pidf_exact<Order>(design, sample_period, scaling, limits);
   }
 
   /// Takes a design from design_q15_pidf_exact() (or a set made by hand in

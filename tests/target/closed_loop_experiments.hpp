@@ -19,6 +19,7 @@
 
 #include "adrc/q15_design.hpp"
 #include "adrc/tuning.hpp"
+#include "adrc/units.hpp"
 
 namespace adrc::target_test {
 
@@ -49,12 +50,13 @@ struct ClosedLoopExperiment {
 };
 
 inline constexpr double kClosedLoopH_s = 0.001;
+inline constexpr Seconds kClosedLoopH{kClosedLoopH_s};  ///< the same, as the configuration takes it
 inline constexpr double kClosedLoopR = 1.0;
 inline constexpr int kClosedLoopDecimation = 10;  ///< every 10th tick is printed
-inline constexpr AdrcDesign kClosedLoopOrder1{1, 1.0, 10.0, 1.0};
-inline constexpr AdrcDesign kClosedLoopOrder2{2, 5.0, 10.0, 1.0};
-inline constexpr Q15Scaling kClosedLoopScaling1{2.0, 8.0};
-inline constexpr Q15Scaling kClosedLoopScaling2{2.0, 4.0};
+inline constexpr AdrcDesign kClosedLoopOrder1{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
+inline constexpr AdrcDesign kClosedLoopOrder2{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
+inline constexpr Q15Scaling kClosedLoopScaling1{adrc::YFullScale{2.0}, adrc::UFullScale{8.0}};
+inline constexpr Q15Scaling kClosedLoopScaling2{adrc::YFullScale{2.0}, adrc::UFullScale{4.0}};
 
 inline constexpr ClosedLoopExperiment kClosedLoopExperiments[] = {
     {"adrc1_float", Controller::kAdrc, Arithmetic::kFloat, kClosedLoopOrder1, 2001, kClosedLoopScaling1},
@@ -70,8 +72,8 @@ inline constexpr int kClosedLoopExperimentCount =
     static_cast<int>(sizeof(kClosedLoopExperiments) / sizeof(kClosedLoopExperiments[0]));
 
 inline constexpr int kSwitchPeriod = 500;  ///< 500 ms at h = 1 ms
-inline constexpr AdrcDesign kClosedLoopOrder1Fast{1, 0.5, 10.0, 1.0};
-inline constexpr AdrcDesign kClosedLoopOrder2Fast{2, 3.0, 10.0, 1.0};
+inline constexpr AdrcDesign kClosedLoopOrder1Fast{1, Seconds{0.5}, ObserverFactor{10.0}, InputGain{1.0}};
+inline constexpr AdrcDesign kClosedLoopOrder2Fast{2, Seconds{3.0}, ObserverFactor{10.0}, InputGain{1.0}};
 
 inline constexpr ClosedLoopExperiment kGainSchedulingExperiments[] = {
     {"adrc1_float_sched", Controller::kAdrc, Arithmetic::kFloat, kClosedLoopOrder1, 2001, kClosedLoopScaling1,

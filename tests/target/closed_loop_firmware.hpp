@@ -65,7 +65,7 @@ inline constexpr std::uint32_t kTickHz = 1000;
 inline constexpr TickLoopConfig kConfig = tick_loop_config(board::kCounterHz, kTickHz);
 static_assert(validate(kConfig) == Status::kOk);
 // The tick runs at the h every experiment's controller is designed for.
-static_assert(check_sample_period(kConfig, board::kCounterHz, kClosedLoopH_s) == Status::kOk);
+static_assert(check_sample_period(kConfig, board::kCounterHz, kClosedLoopH) == Status::kOk);
 
 /// A count of a counter at `hz` is 1e9 / hz instructions under -icount
 /// shift=0: num / den, reduced so that the products below stay far inside
@@ -292,9 +292,9 @@ struct ControllerOf<Controller::kPidf, Arithmetic::kQ15, N> {
 template <typename Ctrl>
 constexpr Designed<typename Ctrl::Coefficients> design_set(const ClosedLoopExperiment& e, const AdrcDesign& design) {
   if constexpr (std::is_same_v<Ctrl, Q15Adrc<Ctrl::kOrder>> || std::is_same_v<Ctrl, Q15Pidf<Ctrl::kOrder>>) {
-    return Ctrl::design(design, kClosedLoopH_s, e.scaling);
+    return Ctrl::design(design, kClosedLoopH, e.scaling);
   } else {
-    return Ctrl::design(design, kClosedLoopH_s);
+    return Ctrl::design(design, kClosedLoopH);
   }
 }
 

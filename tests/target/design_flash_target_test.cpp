@@ -25,17 +25,17 @@
 namespace {
 
 using Ctrl = adrc::Adrc<float, 1>;
-constexpr double kSamplePeriod_s = 0.001;
-constexpr adrc::AdrcDesign kSlow{1, 1.0, 10.0, 1.0};
-constexpr adrc::AdrcDesign kFast{1, 0.5, 10.0, 1.0};
+constexpr adrc::Seconds kSamplePeriod{0.001};
+constexpr adrc::AdrcDesign kSlow{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
+constexpr adrc::AdrcDesign kFast{1, adrc::Seconds{0.5}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
 
 #if ADRC_DESIGN_AT_RUN_TIME
 // Read at run time (volatile), so that the compiler cannot fold the design.
 volatile double g_settling_time_s = 1.0;
 #else
 // The pattern: the sets in flash, their status checked at compile time.
-constexpr auto kSlowSet = Ctrl::design(kSlow, kSamplePeriod_s);
-constexpr auto kFastSet = Ctrl::design(kFast, kSamplePeriod_s);
+constexpr auto kSlowSet = Ctrl::design(kSlow, kSamplePeriod);
+constexpr auto kFastSet = Ctrl::design(kFast, kSamplePeriod);
 static_assert(kSlowSet.status == adrc::Status::kOk && kFastSet.status == adrc::Status::kOk);
 #endif
 
@@ -50,7 +50,7 @@ int main() {
   adrc::AdrcDesign fast = kFast;
   slow.settling_time_s = g_settling_time_s;
   fast.settling_time_s = g_settling_time_s * 0.5;
-  check(ctrl.configure(slow, kSamplePeriod_s) == adrc::Status::kOk, "configure(design, h)");
+  check(ctrl.configure(slow, kSamplePeriod) == adrc::Status::kOk, "configure(design, h)");
 #else
   check(ctrl.configure(kSlowSet) == adrc::Status::kOk, "configure(set)");
 #endif
@@ -59,7 +59,7 @@ int main() {
   for (int k = 0; k < 1000; ++k) {
     if (k == 500) {
 #if ADRC_DESIGN_AT_RUN_TIME
-      check(ctrl.apply(Ctrl::design(fast, kSamplePeriod_s)) == adrc::Status::kOk, "apply(design(...))");
+      check(ctrl.apply(Ctrl::design(fast, kSamplePeriod)) == adrc::Status::kOk, "apply(design(...))");
 #else
       check(ctrl.apply(kFastSet) == adrc::Status::kOk, "apply(set)");
 #endif

@@ -110,7 +110,7 @@ struct ScheduledController {
       switches->push_back(s);
     }
     if (e->switches_at(tick)) {
-      const auto set = Ctrl::design(e->design_at(tick), adrc::target_test::kClosedLoopH_s);
+      const auto set = Ctrl::design(e->design_at(tick), adrc::target_test::kClosedLoopH);
       Ctrl restarted;
       if (c.apply(set) != adrc::Status::kOk || restarted.configure(set) != adrc::Status::kOk) return std::nan("");
       switches->back().gain = direct_gain(c, r, y);
@@ -125,7 +125,7 @@ adrc_sim::Trajectory reference_with(const ClosedLoopExperiment& e, std::vector<S
   ScheduledController<Ctrl> sc;
   sc.e = &e;
   sc.switches = &switches;
-  if (sc.c.configure(e.design, adrc::target_test::kClosedLoopH_s) != adrc::Status::kOk) return {};
+  if (sc.c.configure(e.design, adrc::target_test::kClosedLoopH) != adrc::Status::kOk) return {};
   const adrc_sim::StateSpace plant = e.design.order == 1 ? adrc_sim::first_order_plant(1.0, 1.0)
                                                          : adrc_sim::second_order_plant(1.0, 1.0, 1.0);
   return adrc_sim::simulate_discrete(sc, plant, adrc::target_test::kClosedLoopH_s,
