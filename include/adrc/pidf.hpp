@@ -454,8 +454,7 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
   static constexpr bool fits(const Coefficients& c) {
     using internal::finite_sample;
     bool ok = finite_sample(c.sample_period_s) && c.sample_period_s > T(0);
-    for (T v : {c.fb, c.bd0, c.bd1, c.ad01, c.ad11m1, c.kih, c.kpb1, c.kp, c.kd, c.ramp_lag, c.ramp_slope,
-                c.inv_ramp_slope, c.kpr, c.kdr, c.kdr_tf}) {
+    for (T v : {c.fb, c.bd0, c.bd1, c.ad01, c.ad11m1, c.kih, c.kpb1, c.kp, c.kd, c.kpr, c.kdr, c.kdr_tf}) {
       ok = ok && finite_sample(v);
     }
     return ok;
@@ -482,11 +481,17 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
       c.ad11m1 = static_cast<T>(f.ad[1][1] - 1.0);
       c.bd0 = static_cast<T>(f.bd[0]);
       c.bd1 = static_cast<T>(f.bd[1]);
+      // For apply() only: left 0 (apply() then keeps the filter's state as
+      // it is) where T cannot hold them, rather than refusing the design.
       const double lag = (f.ad[1][1] - 1.0) / f.bd[1];
       const double slope = f.ad[0][1] - f.bd[0] * lag;
-      c.ramp_lag = static_cast<T>(lag);
-      c.ramp_slope = static_cast<T>(slope);
-      c.inv_ramp_slope = static_cast<T>(1.0 / slope);
+      const T ramp[3] = {static_cast<T>(lag), static_cast<T>(slope), static_cast<T>(1.0 / slope)};
+      if (internal::finite_sample(ramp[0]) && internal::finite_sample(ramp[1]) && internal::finite_sample(ramp[2]) &&
+          ramp[1] != T(0) && ramp[2] != T(0)) {
+        c.ramp_lag = ramp[0];
+        c.ramp_slope = ramp[1];
+        c.inv_ramp_slope = ramp[2];
+      }
     }
     return c;
   }

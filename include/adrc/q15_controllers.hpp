@@ -107,6 +107,16 @@ constexpr bool limits_in_format(const Q15Limits& l, int frac_bits) {
   return l.u_min < l.u_max && l.u_min >= -full && l.u_max < full && l.max_step >= 0;
 }
 
+/// Limits from design_q15_limits() (state format) for a controller whose
+/// command format has 30 - command_exp fractional bits: the set's status,
+/// kInvalidLimits (bounds outside full scale or crossed) or
+/// kRateLimitTooSmall (convert_limits()); `out` is written only on kOk.
+constexpr Status limits_for_format(const Designed<Q15Limits>& limits, int command_exp, Q15Limits& out) {
+  if (limits.status != Status::kOk) return limits.status;
+  if (!limits_in_format(limits.coefficients, kStateFracBits)) return Status::kInvalidLimits;
+  return convert_limits(limits.coefficients, -command_exp, out);
+}
+
 /// What a Q15Adrc can run without undefined behaviour: design_q15_adrc()
 /// only makes such sets; a set made by hand is checked against the same rules.
 template <int Order>
@@ -303,10 +313,7 @@ class Q15Adrc {
   /// is not kOk, or whose bounds are outside full scale or crossed, is
   /// refused with that status (kInvalidLimits) and nothing changes.
   [[nodiscard]] constexpr Status set_limits(const Designed<Q15Limits>& limits) {
-    if (limits.status != Status::kOk) return limits.status;
-    if (!internal::limits_in_format(limits.coefficients, kStateFracBits)) return Status::kInvalidLimits;
-    limits_ = limits.coefficients;
-    return Status::kOk;
+    return internal::limits_for_format(limits, 0, limits_);
   }
   /// The limits in force (state format).
   [[nodiscard]] constexpr Q15Limits limits() const { return limits_; }
@@ -625,13 +632,7 @@ class Q15Pidf {
   /// crossed) or kRateLimitTooSmall (the step rounds to nothing), and
   /// nothing changes.
   [[nodiscard]] constexpr Status set_limits(const Designed<Q15Limits>& limits) {
-    if (limits.status != Status::kOk) return limits.status;
-    if (!internal::limits_in_format(limits.coefficients, kStateFracBits)) return Status::kInvalidLimits;
-    Q15Limits converted{};
-    const Status status = internal::convert_limits(limits.coefficients, -command_exp_, converted);
-    if (status != Status::kOk) return status;
-    limits_ = converted;
-    return Status::kOk;
+    return internal::limits_for_format(limits, command_exp_, limits_);
   }
   /// The limits in force (command format: raw / 2^(30 - command_exp) of U).
   [[nodiscard]] constexpr Q15Limits limits() const { return limits_; }

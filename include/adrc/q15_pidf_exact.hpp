@@ -192,13 +192,7 @@ class Q15PidfExact {
   /// New limits while running, from design_q15_limits() (state format),
   /// converted to the command format in O(1), as Q15Pidf::set_limits().
   [[nodiscard]] constexpr Status set_limits(const Designed<Q15Limits>& limits) {
-    if (limits.status != Status::kOk) return limits.status;
-    if (!internal::limits_in_format(limits.coefficients, kStateFracBits)) return Status::kInvalidLimits;
-    Q15Limits converted{};
-    const Status status = internal::convert_limits(limits.coefficients, -c_.command_exp, converted);
-    if (status != Status::kOk) return status;
-    c_.limits = converted;
-    return Status::kOk;
+    return internal::limits_for_format(limits, c_.command_exp, c_.limits);
   }
   /// The limits in force (command format).
   [[nodiscard]] constexpr Q15Limits limits() const { return c_.limits; }
@@ -311,8 +305,8 @@ class Q15PidfExact {
   /// command format), bumpless (see apply()).
   constexpr void install(const Coefficients& c, const Q15Limits& limits) {
     const Q15Limits kept = limits;  // `limits` may be c_.limits itself
-    const std::int64_t law_old = reference(r_last_) + feedback();
-    const std::int64_t reference_old = reference(r_last_);
+    const std::int64_t law_old = reference_term(r_last_) + feedback();
+    const std::int64_t reference_old = reference_term(r_last_);
     const int d = c_.command_exp - c.command_exp;
     // yf = x1 / dc: x1 = dc_old yf kept, yf = x1 / dc_new (two roundings of
     // 2^-31 relative; order 2 yf' likewise, then to the new sigma).
@@ -327,7 +321,7 @@ class Q15PidfExact {
     c_ = c;
     c_.limits = kept;
     u_applied_ = internal::saturate_report(rescale(u_applied_, d), saturated_);
-    const std::int64_t reference_new = reference(r_last_);
+    const std::int64_t reference_new = reference_term(r_last_);
     integral_ = 0;
     const std::int64_t rest = reference_new + feedback();  // the new law without its integrator
     integral_ = internal::saturate_report(rescale(law_old, d) - rest, saturated_);
@@ -335,7 +329,7 @@ class Q15PidfExact {
     v_ = saturate_v(rescale(v_ - reference_old, d) + reference_new, saturated_);
   }
   /// kr r, command format, exact.
-  constexpr std::int64_t reference(std::int16_t r) const { return mul_exact(c_.kr, q15_to_state(r)); }
+  constexpr std::int64_t reference_term(std::int16_t r) const { return mul_exact(c_.kr, q15_to_state(r)); }
   constexpr std::int32_t to_command(std::int16_t u) const {
     return static_cast<std::int32_t>(u) * (std::int32_t{1} << (kStateFracBits - 15 - c_.command_exp));
   }

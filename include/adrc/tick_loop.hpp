@@ -144,8 +144,9 @@ struct HasOnParams<App, Params, std::void_t<decltype(std::declval<App&>().on_par
 /// the latest: see below), before measure(), with the parameters that this
 /// tick's step will see; never for the initial parameters (configure the
 /// controllers before starting the timer), never in a tick without a new
-/// publication, never by a re-entering or refused on_tick(). It is the start of the tick: the place to install a new
-/// coefficient set, e.g. `ctrl.apply(p.set)` with Params holding an
+/// publication, never by a re-entering or refused on_tick(). It is the
+/// start of the tick: the place to install a new coefficient set, e.g.
+/// `ctrl.apply(p.set)` with Params holding an
 /// adrc::Designed<...> (trivially copyable; apply() is O(1) and computes
 /// nothing in double), so that the step of the same tick runs with it.
 /// It runs in the tick ISR and counts in the tick's execution time.
