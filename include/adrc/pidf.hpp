@@ -485,7 +485,7 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
       // it is) where T cannot hold them, rather than refusing the design.
       const double lag = (f.ad[1][1] - 1.0) / f.bd[1];
       const double slope = f.ad[0][1] - f.bd[0] * lag;
-      const T ramp[3] = {static_cast<T>(lag), static_cast<T>(slope), static_cast<T>(1.0 / slope)};
+      const std::array<T, 3> ramp{static_cast<T>(lag), static_cast<T>(slope), static_cast<T>(1.0 / slope)};
       if (internal::finite_sample(ramp[0]) && internal::finite_sample(ramp[1]) && internal::finite_sample(ramp[2]) &&
           ramp[1] != T(0) && ramp[2] != T(0)) {
         c.ramp_lag = ramp[0];
