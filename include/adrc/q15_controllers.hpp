@@ -74,6 +74,15 @@ constexpr std::int32_t rescale_command(std::int32_t v, int d) {
   return static_cast<std::int32_t>((static_cast<std::int64_t>(v) + (std::int64_t{1} << (-d - 1))) >> -d);
 }
 
+/// A 64-bit value in a command format with e fractional bits to e + d
+/// fractional bits: exact for d >= 0 (|v| < 2^49, d <= 13: below 2^62),
+/// rounded to nearest (ties up) for d < 0. The integrators', feeds' and
+/// command sums' change of format in apply().
+constexpr std::int64_t rescale_command_wide(std::int64_t v, int d) {
+  if (d >= 0) return v * (std::int64_t{1} << d);
+  return (v + (std::int64_t{1} << (-d - 1))) >> -d;
+}
+
 /// Limits in a command format with e fractional bits to one with e + d
 /// (|d| <= 13, the formats' range). The bounds are whole Q15 values of U, so
 /// they convert exactly; the rate step is rescaled (rounded to nearest, ties
@@ -786,8 +795,11 @@ class Q15Pidf {
       f_[0] = internal::saturate_report(static_cast<std::int64_t>(f_[0]) + mul_exact(k_[kLag], f_[1]) - lag_old,
                                         saturated_);
     }
-    u_applied_ = internal::saturate_report(rescale(u_applied_, d), saturated_);
-    integral_ = saturate_integral(rescale(integral_, d) + rescale(before, d) - proportional(r_last_), saturated_);
+    using internal::rescale_command_wide;
+    u_applied_ = internal::saturate_report(rescale_command_wide(u_applied_, d), saturated_);
+    integral_ = saturate_integral(rescale_command_wide(integral_, d) + rescale_command_wide(before, d) -
+                                      proportional(r_last_),
+                                  saturated_);
   }
   constexpr void load(const Coefficients& c) {
     k_.pack(c, kSlots);
@@ -826,12 +838,6 @@ class Q15Pidf {
     return internal::saturate_report(mul_exact(inv_slope_new, mul_exact(slope_old, v)), saturated_);
   }
 
-  /// v (command format with e fractional bits) to e + d fractional bits,
-  /// exact for d >= 0, rounded to nearest (ties up) for d < 0; 64 bits.
-  static constexpr std::int64_t rescale(std::int64_t v, int d) {
-    if (d >= 0) return v * (std::int64_t{1} << d);  // |v| < 2^49, d <= 13: below 2^62
-    return (v + (std::int64_t{1} << (-d - 1))) >> -d;
-  }
   /// A Q15 command in the command format (exact: command_exp <= 13).
   constexpr std::int32_t to_command(std::int16_t u) const {
     return static_cast<std::int32_t>(u) * (std::int32_t{1} << (kStateFracBits - 15 - command_exp_));

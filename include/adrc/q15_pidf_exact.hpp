@@ -145,8 +145,7 @@ class Q15PidfExact {
   /// the same formats); anything else is refused with its status and nothing
   /// changes. Resets the state and the saturation flag.
   [[nodiscard]] constexpr Status configure(const Q15Design<Coefficients>& design) {
-    const Status status =
-        design.status != Status::kOk ? design.status : internal::check_coefficients(design.coefficients);
+    const Status status = check(design);
     if (status != Status::kOk) return status;
     c_ = design.coefficients;
     yf_ = {};
@@ -292,21 +291,18 @@ class Q15PidfExact {
   static constexpr std::int64_t saturate_v(std::int64_t v, bool& saturated) {
     return internal::saturate_report_wide(v, kFeedBits, saturated);
   }
+  /// A set's status, or its formats' check (internal::check_design() does
+  /// not see this header's check_coefficients()).
   static constexpr Status check(const Q15Design<Coefficients>& design) {
     return design.status != Status::kOk ? design.status : internal::check_coefficients(design.coefficients);
-  }
-  /// v in a command format to one with d more fractional bits (d < 0:
-  /// rounded to nearest, ties up), 64 bits: |v| <= 2^47, |d| <= 13.
-  static constexpr std::int64_t rescale(std::int64_t v, int d) {
-    if (d >= 0) return v * (std::int64_t{1} << d);
-    return (v + (std::int64_t{1} << (-d - 1))) >> -d;
   }
   /// apply()'s work: the new coefficients and `limits` (in the set's
   /// command format), bumpless (see apply()).
   constexpr void install(const Coefficients& c, const Q15Limits& limits) {
+    using internal::rescale_command_wide;
     const Q15Limits kept = limits;  // `limits` may be c_.limits itself
-    const std::int64_t law_old = reference_term(r_last_) + feedback();
     const std::int64_t reference_old = reference_term(r_last_);
+    const std::int64_t law_old = reference_old + feedback();
     const int d = c_.command_exp - c.command_exp;
     // yf = x1 / dc: x1 = dc_old yf kept, yf = x1 / dc_new (two roundings of
     // 2^-31 relative; order 2 yf' likewise, then to the new sigma).
@@ -320,13 +316,12 @@ class Q15PidfExact {
     }
     c_ = c;
     c_.limits = kept;
-    u_applied_ = internal::saturate_report(rescale(u_applied_, d), saturated_);
+    u_applied_ = internal::saturate_report(rescale_command_wide(u_applied_, d), saturated_);
     const std::int64_t reference_new = reference_term(r_last_);
-    integral_ = 0;
-    const std::int64_t rest = reference_new + feedback();  // the new law without its integrator
-    integral_ = internal::saturate_report(rescale(law_old, d) - rest, saturated_);
+    const std::int64_t rest = reference_new + (feedback() - integral_);  // the new law without its integrator
+    integral_ = internal::saturate_report(rescale_command_wide(law_old, d) - rest, saturated_);
     // v + feedback = u_a - u_ff: the feedback moved by reference_old - reference_new.
-    v_ = saturate_v(rescale(v_ - reference_old, d) + reference_new, saturated_);
+    v_ = saturate_v(rescale_command_wide(v_ - reference_old, d) + reference_new, saturated_);
   }
   /// kr r, command format, exact.
   constexpr std::int64_t reference_term(std::int16_t r) const { return mul_exact(c_.kr, q15_to_state(r)); }

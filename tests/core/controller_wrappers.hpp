@@ -113,8 +113,10 @@ struct Fixed {
   static constexpr double kY = 4.0, kU = 16.0;
   Ctrl c;
   static adrc::Q15Scaling scaling() { return {adrc::YFullScale{kY}, adrc::UFullScale{kU}}; }
-  Status configure(const Case& k);
-  Status configure_limited(const Case& k, double lo, double hi);
+  Status configure(const Case& k) { return c.configure(Ctrl::design(k.design, adrc::Seconds{k.h}, scaling())); }
+  Status configure_limited(const Case& k, double lo, double hi) {
+    return c.configure(Ctrl::design(k.design, adrc::Seconds{k.h}, scaling(), adrc::OutputLimits<double>{lo, hi}));
+  }
   double applied() const { return c.applied_command().to_double() * kU; }
   double step(double r, double y, double ff) {
     using adrc::Q15;
@@ -136,44 +138,6 @@ struct Fixed {
   }
   static constexpr double lsb() { return kU / 32768.0; }
 };
-
-template <>
-Status Fixed<adrc::Q15Adrc<1>>::configure(const Case& k) {
-  return c.configure(adrc::design_q15_adrc<1>(k.design, adrc::Seconds{k.h}, scaling()));
-}
-template <>
-Status Fixed<adrc::Q15Adrc<2>>::configure(const Case& k) {
-  return c.configure(adrc::design_q15_adrc<2>(k.design, adrc::Seconds{k.h}, scaling()));
-}
-template <>
-Status Fixed<adrc::Q15Pidf<1>>::configure(const Case& k) {
-  return c.configure(adrc::design_q15_pidf<1>(k.design, adrc::Seconds{k.h}, scaling()));
-}
-template <>
-Status Fixed<adrc::Q15Pidf<2>>::configure(const Case& k) {
-  return c.configure(adrc::design_q15_pidf<2>(k.design, adrc::Seconds{k.h}, scaling()));
-}
-template <>
-Status Fixed<adrc::Q15PidfExact<1>>::configure(const Case& k) {
-  return c.configure(adrc::design_q15_pidf_exact<1>(k.design, adrc::Seconds{k.h}, scaling()));
-}
-template <>
-Status Fixed<adrc::Q15PidfExact<2>>::configure(const Case& k) {
-  return c.configure(adrc::design_q15_pidf_exact<2>(k.design, adrc::Seconds{k.h}, scaling()));
-}
-#define ADRC_Q15_LIMITED(Type, design_fn)                                                       \
-  template <>                                                                                   \
-  Status Fixed<Type>::configure_limited(const Case& k, double lo, double hi) {                  \
-    return c.configure(design_fn(k.design, adrc::Seconds{k.h}, scaling(), adrc::OutputLimits<double>{lo, hi})); \
-  }
-ADRC_Q15_LIMITED(adrc::Q15Adrc<1>, adrc::design_q15_adrc<1>)
-ADRC_Q15_LIMITED(adrc::Q15Adrc<2>, adrc::design_q15_adrc<2>)
-ADRC_Q15_LIMITED(adrc::Q15Pidf<1>, adrc::design_q15_pidf<1>)
-ADRC_Q15_LIMITED(adrc::Q15Pidf<2>, adrc::design_q15_pidf<2>)
-ADRC_Q15_LIMITED(adrc::Q15PidfExact<1>, adrc::design_q15_pidf_exact<1>)
-ADRC_Q15_LIMITED(adrc::Q15PidfExact<2>, adrc::design_q15_pidf_exact<2>)
-#undef ADRC_Q15_LIMITED
-
 
 /// The order of a wrapped controller.
 template <typename Ctrl>
