@@ -65,11 +65,77 @@ struct PidfOptions {
   return Status::kOk;
 }
 
+/// The coefficients step() multiplies with, in the order it loads them: the
+/// end of the controller's block (internal::PidfBlock), so that apply()
+/// installs them with one struct copy. Order 1 (fb is the filter's
+/// 1 - exp(-h / Tf)):
+template <typename T, int Order>
+struct PidfLaw;
+template <typename T>
+struct PidfLaw<T, 1> {
+  T fb = T(0);    ///< filter: 1 - exp(-h / Tf) (from expm1): d = g - fb g, g = d + y(k-1) - y(k)
+  T kih = T(0);   ///< ki h / 2 (trapezoid)
+  T kpb1 = T(0);  ///< kp (b - 1): u = kpb1 r + kp e + I, e = r - yf
+  T kp = T(0);
+};
+/// Order 2: the second-order filter's Bd[0], Bd[1], Ad[0][1] and
+/// Ad[1][1] - 1, then the gains and kd.
+template <typename T>
+struct PidfLaw<T, 2> {
+  T bd0 = T(0);
+  T bd1 = T(0);
+  T ad01 = T(0);
+  T ad11m1 = T(0);  ///< Ad[1][1] - 1 (near 0: keeps its digits)
+  T kih = T(0);
+  T kpb1 = T(0);
+  T kp = T(0);
+  T kd = T(0);
+};
+
+/// Order 2's filter on a ramp, for apply() (all 0 for order 1, and where T
+/// cannot hold them: apply() then keeps the filter's state as it is).
+template <typename T>
+struct PidfRampLag {
+  T lag = T(0);        ///< R = (Ad[1][1] - 1) / Bd[1], the filter's lag on a ramp
+  T slope = T(0);      ///< K = Ad[0][1] - Bd[0] R (yf' = s h / K on a ramp)
+  T inv_slope = T(0);  ///< 1 / K
+};
+
+/// What only the general path reads: the reference path with its gains and
+/// the anti-windup (one struct: apply() installs it with one copy).
+template <typename T>
+struct PidfPaths {
+  T kpr = T(0);  ///< exact reference path (order 1): kpr, kdr, kdr / Tf
+  T kdr = T(0);
+  T kdr_tf = T(0);
+  T track = T(1);            ///< kTracking: h / Tt, the share of u_applied - u the integrator takes per tick
+  T tracking_time_s = T(0);  ///< Tt as configured (0: the default, re-derived by re-tuning)
+  ReferencePath reference_path = ReferencePath::kSetpointWeight;
+  AntiWindup anti_windup = AntiWindup::kTracking;
+  /// Derived by design() from the limits and the reference path: whether
+  /// every tick takes the general path (a rate limit, the exact reference
+  /// path). One of the reasons a set is not to be edited by hand.
+  std::uint8_t general_path = 0;
+};
+
+/// A float (or double) PIDF's coefficient set, from Pidf<T, Order>::design():
+/// what configure() and apply() install, computed in double once (constexpr).
+/// Trivially copyable; not meant to be edited (apply() trusts a set whose
+/// status is kOk). Each part is a copy of what the controller holds.
+template <typename T, int Order>
+struct PidfCoefficients {
+  PidfLaw<T, Order> law{};
+  T sample_period_s = T(0);
+  TickLimits<T> limits{};
+  PidfRampLag<T> ramp{};  ///< order 2
+  PidfPaths<T> paths{};
+};
+
 namespace internal {
 
 /// What Pidf::step() reads besides the gate, in load order (one load_block
-/// with the gate on a Cortex-M4F): the filter and integrator states and the
-/// coefficients of the set-point-weight path. The filtered measurement is
+/// with the gate on a Cortex-M4F): the filter and integrator states, then the
+/// law (PidfLaw). The filtered measurement is
 /// held as its deviation d = yf - y(k) from the last measurement and the
 /// integrator is summed with compensation (docs/controllers.md, "Keeping the
 /// digits"), so that fast sample rates do not round the small per-tick
@@ -77,35 +143,13 @@ namespace internal {
 template <typename T, int Order>
 struct PidfBlock;
 
-/// Order 2's other coefficients (the end of its block).
-template <typename T>
-struct PidfRest {
-  T ad11m1 = T(0);  ///< filter: Ad[1][1] - 1 (near 0: keeps its digits)
-  T kih = T(0);
-  T kpb1 = T(0);
-  T kp = T(0);
-  T kd = T(0);
-};
-
-/// Order 2's ramp_lag, ramp_slope and inv_ramp_slope in force (apply());
-/// nothing for order 1 (an empty base: no bytes).
-template <typename T, int Order>
-struct PidfRamp {};
-template <typename T>
-struct PidfRamp<T, 2> {
-  std::array<T, 3> ramp_{};
-};
-
 template <typename T>
 struct PidfBlock<T, 1> {
   T d = T(0);                  ///< yf - y(k): the filtered measurement as a deviation
   T y_prev = T(0);             ///< y(k)
   T e_prev = T(0);             ///< integrated error of the last tick (trapezoid)
   Compensated<T> integral{};   ///< ki int(e), units of u
-  T fb = T(0);                 ///< filter: 1 - exp(-h/Tf) (from expm1): d = g - fb g, g = d + y(k-1) - y(k)
-  T kih = T(0);                ///< ki h / 2
-  T kpb1 = T(0);               ///< kp (b - 1): u = kpb1 r + kp e + I, e = r - yf
-  T kp = T(0);
+  PidfLaw<T, 1> law{};
 };
 
 template <typename T>
@@ -115,43 +159,19 @@ struct PidfBlock<T, 2> {
   T dyf = T(0);                ///< yf' (a decaying state: plain sums keep it within the targets)
   T e_prev = T(0);
   Compensated<T> integral{};
-  T bd0 = T(0);                ///< filter: Bd[0], Bd[1], Ad[0][1]
-  T bd1 = T(0);
-  T ad01 = T(0);
-  PidfRest<T> rest{};
+  PidfLaw<T, 2> law{};
+};
+
+/// Order 2's PidfRampLag in force (apply()); nothing for order 1 (an empty
+/// base: no bytes).
+template <typename T, int Order>
+struct PidfRamp {};
+template <typename T>
+struct PidfRamp<T, 2> {
+  PidfRampLag<T> ramp_{};
 };
 
 }  // namespace internal
-
-/// A float (or double) PIDF's coefficient set, from Pidf<T, Order>::design():
-/// what configure() and apply() install, computed in double once (constexpr).
-/// Order 1 uses fb of the filter, order 2 bd0, bd1, ad01, ad11m1 and kd.
-/// Trivially copyable; not meant to be edited (apply() trusts a set whose
-/// status is kOk).
-template <typename T, int Order>
-struct PidfCoefficients {
-  T fb = T(0);       ///< order 1's filter: 1 - exp(-h / Tf)
-  T bd0 = T(0);      ///< order 2's filter: Bd[0], Bd[1], Ad[0][1], Ad[1][1] - 1
-  T bd1 = T(0);
-  T ad01 = T(0);
-  T ad11m1 = T(0);
-  T kih = T(0);      ///< ki h / 2 (trapezoid)
-  T kpb1 = T(0);     ///< kp (b - 1)
-  T kp = T(0);
-  T kd = T(0);       ///< order 2
-  T ramp_lag = T(0);       ///< order 2, apply(): R = (Ad[1][1] - 1) / Bd[1], the filter's lag on a ramp
-  T ramp_slope = T(0);     ///< order 2, apply(): K = Ad[0][1] - Bd[0] R (yf' = s h / K on a ramp)
-  T inv_ramp_slope = T(0); ///< order 2, apply(): 1 / K
-  T kpr = T(0);      ///< exact reference path (order 1): kpr, kdr, kdr / Tf
-  T kdr = T(0);
-  T kdr_tf = T(0);
-  ReferencePath reference_path = ReferencePath::kSetpointWeight;
-  AntiWindup anti_windup = AntiWindup::kTracking;
-  T track = T(1);              ///< kTracking: h / Tt, the share of u_applied - u the integrator takes per tick
-  T tracking_time_s = T(0);    ///< Tt as configured (0: the default, re-derived by re-tuning)
-  T sample_period_s = T(0);
-  TickLimits<T> limits{};
-};
 
 /// Discrete PIDF. T is float or double; Order is 1 (PI, first-order filter)
 /// or 2 (PID, second-order filter). Same calling rules as Adrc.
@@ -218,10 +238,12 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
     out.status = status;
     if (status != Status::kOk) return out;
     out.coefficients = coefficients_for(gains, sample_period_s, options);
-    out.coefficients.track = tt == 0.0 ? T(1) : (internal::is_finite(tt) ? static_cast<T>(sample_period_s / tt) : T(0));
-    out.coefficients.tracking_time_s = static_cast<T>(user_tt);
+    out.coefficients.paths.track = tt == 0.0 ? T(1) : (internal::is_finite(tt) ? static_cast<T>(sample_period_s / tt) : T(0));
+    out.coefficients.paths.tracking_time_s = static_cast<T>(user_tt);
     out.coefficients.limits = lim.coefficients;
-    if (!fits(out.coefficients)) out.status = Status::kCoefficientOverflow;
+    out.coefficients.paths.general_path =
+        Base::standing_reasons(lim.coefficients, out.coefficients.paths.reference_path == ReferencePath::kExact);
+    if (!fits(out.coefficients, gains.kd)) out.status = Status::kCoefficientOverflow;
     return out;
   }
 
@@ -250,7 +272,7 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
     rd_ = T(0);
     r_prev_ = T(0);
     fast_.blk.e_prev = T(0);
-    this->set_derived_slow(exact_reference_);
+    this->set_derived_slow(exact_reference());
     return Status::kOk;
   }
 
@@ -263,15 +285,23 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
   /// set's status) nothing changes.
   [[nodiscard]] constexpr Status apply(const Designed<Coefficients>& set) {
     if (set.status != Status::kOk) return set.status;
+    const Coefficients& c = set.coefficients;
     const T r_last = last_reference();
     const T p_old = last_proportional() - derivative();
-    const bool was_exact = exact_reference_;
-    if constexpr (Order == 2) carry_filter_over(set.coefficients);
-    install(set.coefficients);
-    this->install_output(set.coefficients.limits, set.coefficients.sample_period_s, exact_reference_);
-    r_prev_ = r_last;
-    if (!was_exact) rd_ = T(0);  // the filtered reference starts at r
-    add_to_integral(p_old - (last_proportional() - derivative()));
+    if constexpr (Order == 2) carry_filter_over(c);
+    const bool exact = Order == 1 && c.paths.reference_path == ReferencePath::kExact;
+    // rd_ is 0 whenever the exact path is not in force (the filtered
+    // reference starts at r when it comes into force), r_prev_ is kept only
+    // while it is.
+    if (exact_reference() && !exact) rd_ = T(0);
+    if (exact) r_prev_ = r_last;
+    const T p_new = proportional_for(c.law, c.paths, exact, r_last, fast_.blk.e_prev) - derivative_for(c.law);
+    // A plain sum: one rounding per apply() (the compensation is for the
+    // per-tick increments), and exactly nothing for the same law.
+    fast_.blk.integral.value += p_old - p_new;
+    // The parameters last, each part one copy.
+    install(c);
+    this->install_output(c.limits, c.sample_period_s, c.paths.general_path);
     return Status::kOk;
   }
 
@@ -281,7 +311,7 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
   /// with kReferenceGainsRequired (re-tune it from its AdrcDesign).
   /// On an error nothing changes.
   [[nodiscard]] constexpr Status retune(const PidfGains& gains, Seconds sample_period) {
-    if (exact_reference_) return Status::kReferenceGainsRequired;
+    if (exact_reference()) return Status::kReferenceGainsRequired;
     return apply(Pidf::design(gains, sample_period, options_in_force()));
   }
 
@@ -294,29 +324,9 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
   /// The coefficient set in force (apply() of it changes nothing).
   [[nodiscard]] constexpr Coefficients coefficients() const {
     Coefficients c;
-    const auto& b = fast_.blk;
-    if constexpr (Order == 1) {
-      c.fb = b.fb;
-    } else {
-      c.bd0 = b.bd0;
-      c.bd1 = b.bd1;
-      c.ad01 = b.ad01;
-      c.ad11m1 = b.rest.ad11m1;
-      c.kd = b.rest.kd;
-      c.ramp_lag = this->ramp_[0];
-      c.ramp_slope = this->ramp_[1];
-      c.inv_ramp_slope = this->ramp_[2];
-    }
-    c.kih = kih_of(b);
-    c.kpb1 = kpb1_of(b);
-    c.kp = kp_of(b);
-    c.kpr = kpr_;
-    c.kdr = kdr_;
-    c.kdr_tf = kdr_tf_;
-    c.reference_path = exact_reference_ ? ReferencePath::kExact : ReferencePath::kSetpointWeight;
-    c.anti_windup = anti_windup_;
-    c.track = track_;
-    c.tracking_time_s = tracking_time_s_;
+    c.law = fast_.blk.law;
+    if constexpr (Order == 2) c.ramp = this->ramp_;
+    c.paths = paths_;
     c.sample_period_s = this->sample_period_s();
     c.limits = this->tick_limits();
     return c;
@@ -327,9 +337,9 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
   [[nodiscard]] constexpr PidfOptions<T> options_in_force() const {
     PidfOptions<T> options;
     options.limits = this->limits();
-    options.anti_windup = anti_windup_;
-    options.tracking_time_s = Seconds{static_cast<double>(tracking_time_s_)};
-    options.reference_path = exact_reference_ ? ReferencePath::kExact : ReferencePath::kSetpointWeight;
+    options.anti_windup = paths_.anti_windup;
+    options.tracking_time_s = Seconds{static_cast<double>(paths_.tracking_time_s)};
+    options.reference_path = exact_reference() ? ReferencePath::kExact : ReferencePath::kSetpointWeight;
     return options;
   }
 
@@ -350,9 +360,9 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
       // (r - y and the deviation), and yf itself is not needed.
       const T error = (r - y) - deviation_of(f);
       const internal::Compensated<T> integral_next =
-          internal::compensated_add(b.integral, kih_of(b) * (error + b.e_prev));
-      T u = (kpb1_of(b) * r + kp_of(b) * error) + integral_next.value;
-      if constexpr (Order == 2) u -= b.rest.kd * f.dyf;
+          internal::compensated_add(b.integral, b.law.kih * (error + b.e_prev));
+      T u = (b.law.kpb1 * r + b.law.kp * error) + integral_next.value;
+      if constexpr (Order == 2) u -= b.law.kd * f.dyf;
       if constexpr (kFeedForward) u += u_ff;
       if (Base::inside_gate(u, gated)) {  // then limit_command(u) is u and tracking adds nothing
         commit(f);
@@ -387,15 +397,15 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
       return out_.u_applied;
     }
     T error = (r - y) - deviation();
-    if (exact_reference_) {
+    if (exact_reference()) {
       // The filtered reference as its deviation rd = rf - r, as the measurement's.
       if constexpr (Order == 1) {
         const T g = rd_ + (r_prev - r);
-        rd_ = g - fast_.blk.fb * g;
+        rd_ = g - fast_.blk.law.fb * g;
       }
       error = (r - y) + (rd_ - deviation());
     }
-    const T di = kih_of(fast_.blk) * (error + fast_.blk.e_prev);
+    const T di = fast_.blk.law.kih * (error + fast_.blk.e_prev);
     fast_.blk.e_prev = error;
     if (this->resuming()) {  // first automatic tick after manual: continue from the manual command
       T target = out_.u_applied;
@@ -417,9 +427,9 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
       return this->hold();
     }
     const T u_lim = this->limit_command(u);
-    if (anti_windup_ == AntiWindup::kTracking) {
-      add_to_integral(track_ * (u_lim - u));
-    } else if (anti_windup_ == AntiWindup::kClamping && ((u_lim < u && di > T(0)) || (u_lim > u && di < T(0)))) {
+    if (paths_.anti_windup == AntiWindup::kTracking) {
+      add_to_integral(paths_.track * (u_lim - u));
+    } else if (paths_.anti_windup == AntiWindup::kClamping && ((u_lim < u && di > T(0)) || (u_lim > u && di < T(0)))) {
       fast_.blk.integral = before_di;  // this tick's integration would push the command further into the limit
     }
     return u_lim;
@@ -431,8 +441,8 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
   /// anti-windup the integrator follows it.
   constexpr void set_applied_command(T u_applied) {
     const T before = out_.u_applied;
-    if (this->accept_applied(u_applied) && anti_windup_ == AntiWindup::kTracking) {
-      add_to_integral(track_ * (u_applied - before));
+    if (this->accept_applied(u_applied) && paths_.anti_windup == AntiWindup::kTracking) {
+      add_to_integral(paths_.track * (u_applied - before));
     }
   }
 
@@ -451,11 +461,18 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
   /// False (kCoefficientOverflow) when a coefficient is not finite in T or
   /// h rounds to 0 in T (gains or sample periods far outside any practical
   /// range, e.g. kp (b - 1) > 3.4e38 or h < 1.4e-45 s in float).
-  static constexpr bool fits(const Coefficients& c) {
+  static constexpr bool fits(const Coefficients& c, double kd) {
     using internal::finite_sample;
+    const PidfLaw<T, Order>& l = c.law;
     bool ok = finite_sample(c.sample_period_s) && c.sample_period_s > T(0);
-    for (T v : {c.fb, c.bd0, c.bd1, c.ad01, c.ad11m1, c.kih, c.kpb1, c.kp, c.kd, c.kpr, c.kdr, c.kdr_tf}) {
+    // kd must be finite in T for order 1 as well, which does not hold it.
+    for (T v : {static_cast<T>(kd), l.kih, l.kpb1, l.kp, c.paths.kpr, c.paths.kdr, c.paths.kdr_tf}) {
       ok = ok && finite_sample(v);
+    }
+    if constexpr (Order == 1) {
+      ok = ok && finite_sample(l.fb);
+    } else {
+      for (T v : {l.bd0, l.bd1, l.ad01, l.ad11m1}) ok = ok && finite_sample(v);
     }
     return ok;
   }
@@ -463,67 +480,45 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
   /// The coefficients of validated gains, in double, rounded once to T.
   static constexpr Coefficients coefficients_for(const PidfGains& g, double h, const PidfOptions<T>& options) {
     Coefficients c;
-    c.kp = static_cast<T>(g.kp);
-    c.kpb1 = static_cast<T>(g.kp * (g.b - 1.0));
-    c.kih = static_cast<T>(g.ki * h / 2.0);
-    c.kd = static_cast<T>(g.kd);  // order 1 does not use it, but it must be finite in T as for order 2
-    c.reference_path = Order == 1 ? options.reference_path : ReferencePath::kSetpointWeight;
-    c.anti_windup = options.anti_windup;
-    c.kpr = static_cast<T>(options.reference_gains.kpr);
-    c.kdr_tf = static_cast<T>(options.reference_gains.kdr / g.tf_s);
-    c.kdr = static_cast<T>(options.reference_gains.kdr);
+    PidfLaw<T, Order>& l = c.law;
+    l.kp = static_cast<T>(g.kp);
+    l.kpb1 = static_cast<T>(g.kp * (g.b - 1.0));
+    l.kih = static_cast<T>(g.ki * h / 2.0);
+    c.paths.reference_path = Order == 1 ? options.reference_path : ReferencePath::kSetpointWeight;
+    c.paths.anti_windup = options.anti_windup;
+    c.paths.kpr = static_cast<T>(options.reference_gains.kpr);
+    c.paths.kdr_tf = static_cast<T>(options.reference_gains.kdr / g.tf_s);
+    c.paths.kdr = static_cast<T>(options.reference_gains.kdr);
     c.sample_period_s = static_cast<T>(h);
     if constexpr (Order == 1) {
-      c.fb = static_cast<T>(discretize_first_order(g.tf_s, h).b);
+      l.fb = static_cast<T>(discretize_first_order(g.tf_s, h).b);
     } else {
+      l.kd = static_cast<T>(g.kd);
       const SecondOrderFilter f = discretize_second_order(g.tf_s, g.d, h);
-      c.ad01 = static_cast<T>(f.ad[0][1]);
-      c.ad11m1 = static_cast<T>(f.ad[1][1] - 1.0);
-      c.bd0 = static_cast<T>(f.bd[0]);
-      c.bd1 = static_cast<T>(f.bd[1]);
+      l.ad01 = static_cast<T>(f.ad[0][1]);
+      l.ad11m1 = static_cast<T>(f.ad[1][1] - 1.0);
+      l.bd0 = static_cast<T>(f.bd[0]);
+      l.bd1 = static_cast<T>(f.bd[1]);
       // For apply() only: left 0 (apply() then keeps the filter's state as
       // it is) where T cannot hold them, rather than refusing the design.
       const double lag = (f.ad[1][1] - 1.0) / f.bd[1];
       const double slope = f.ad[0][1] - f.bd[0] * lag;
-      const std::array<T, 3> ramp{static_cast<T>(lag), static_cast<T>(slope), static_cast<T>(1.0 / slope)};
-      if (internal::finite_sample(ramp[0]) && internal::finite_sample(ramp[1]) && internal::finite_sample(ramp[2]) &&
-          ramp[1] != T(0) && ramp[2] != T(0)) {
-        c.ramp_lag = ramp[0];
-        c.ramp_slope = ramp[1];
-        c.inv_ramp_slope = ramp[2];
+      const PidfRampLag<T> ramp{static_cast<T>(lag), static_cast<T>(slope), static_cast<T>(1.0 / slope)};
+      if (internal::finite_sample(ramp.lag) && internal::finite_sample(ramp.slope) &&
+          internal::finite_sample(ramp.inv_slope) && ramp.slope != T(0) && ramp.inv_slope != T(0)) {
+        c.ramp = ramp;
       }
     }
     return c;
   }
 
-  /// The set's coefficients, reference path and anti-windup mode (the
-  /// limits: install_output()).
+  /// The set's law, ramp lag and paths, one struct copy each (the limits:
+  /// install_output()).
   constexpr void install(const Coefficients& c) {
-    auto& b = fast_.blk;
-    if constexpr (Order == 1) {
-      b.fb = c.fb;
-      b.kp = c.kp;
-      b.kpb1 = c.kpb1;
-      b.kih = c.kih;
-    } else {
-      b.bd0 = c.bd0;
-      b.bd1 = c.bd1;
-      b.ad01 = c.ad01;
-      b.rest.ad11m1 = c.ad11m1;
-      b.rest.kp = c.kp;
-      b.rest.kpb1 = c.kpb1;
-      b.rest.kih = c.kih;
-      b.rest.kd = c.kd;
-    }
-    if constexpr (Order == 2) this->ramp_ = {c.ramp_lag, c.ramp_slope, c.inv_ramp_slope};
-    kpr_ = c.kpr;
-    kdr_ = c.kdr;
-    kdr_tf_ = c.kdr_tf;
-    anti_windup_ = c.anti_windup;
-    track_ = c.track;
-    tracking_time_s_ = c.tracking_time_s;
-    exact_reference_ = Order == 1 && c.reference_path == ReferencePath::kExact;
-  }  // the gate follows exact_reference_ in install_output() or configure()
+    internal::copy_block(fast_.blk.law, c.law);
+    if constexpr (Order == 2) internal::copy_block(this->ramp_, c.ramp);
+    internal::copy_block(paths_, c.paths);
+  }  // the gate follows exact_reference() in install_output() or configure()
 
   /// The filter's new state: the deviation d = yf - y(k), y(k), yf'.
   struct Filtered {
@@ -539,12 +534,12 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
   constexpr Filtered filtered(const Block& b, T y) const {
     if constexpr (Order == 1) {
       const T g = b.d + (b.y_prev - y);
-      return {g - b.fb * g, y, T(0)};
+      return {g - b.law.fb * g, y, T(0)};
     } else {
       const T dy = b.y_prev - y;
       const T g = b.d.value + dy;
-      return {internal::compensated_add(b.d, (dy - b.bd0 * g) + b.ad01 * b.dyf), y,
-              b.dyf + (b.rest.ad11m1 * b.dyf - b.bd1 * g)};
+      return {internal::compensated_add(b.d, (dy - b.law.bd0 * g) + b.law.ad01 * b.dyf), y,
+              b.dyf + (b.law.ad11m1 * b.dyf - b.law.bd1 * g)};
     }
   }
 
@@ -587,12 +582,15 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
   /// does the same in its formats.
   constexpr void carry_filter_over(const Coefficients& c) {
     auto& b = fast_.blk;
-    const auto& ramp = this->ramp_;  // the filter in force
-    if (ramp[1] == T(0) || c.inv_ramp_slope == T(0)) return;  // not configured yet
-    if (ramp[0] == c.ramp_lag && ramp[1] == c.ramp_slope) return;  // the same filter: exactly nothing to do
-    const T dyf_new = b.dyf * ramp[1] * c.inv_ramp_slope;  // s h = yf' K_old
-    const T shift = c.ramp_lag * dyf_new - ramp[0] * b.dyf;
-    b.d = internal::compensated_add(b.d, shift);
+    const PidfRampLag<T>& ramp = this->ramp_;  // the filter in force
+    // K_old / K_new; 0 where either set has no ramp (not configured yet, or
+    // not representable: the state is kept as it is).
+    const T ratio = ramp.slope * c.ramp.inv_slope;
+    if (ratio == T(0)) return;
+    if (ramp.lag == c.ramp.lag && ramp.slope == c.ramp.slope) return;  // the same filter: exactly nothing to do
+    const T dyf_new = b.dyf * ratio;  // s h = yf' K_old
+    const T shift = c.ramp.lag * dyf_new - ramp.lag * b.dyf;
+    b.d.value += shift;  // a plain sum: one rounding per apply(), the compensation kept for the ticks
     b.dyf = dyf_new;
     b.e_prev -= shift;  // r - yf: the last reference stays e(k) + yf(k) (last_reference())
   }
@@ -600,55 +598,46 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
   /// The integrator's sum, compensated.
   constexpr void add_to_integral(T d) { fast_.blk.integral = internal::compensated_add(fast_.blk.integral, d); }
 
-  /// kp (b - 1), ki h / 2, kp and kd: in the block, order 2's in its rest.
-  static constexpr T kpb1_of(const Block& b) {
-    if constexpr (Order == 1) return b.kpb1;
-    else return b.rest.kpb1;
-  }
-  static constexpr T kih_of(const Block& b) {
-    if constexpr (Order == 1) return b.kih;
-    else return b.rest.kih;
-  }
-  static constexpr T kp_of(const Block& b) {
-    if constexpr (Order == 1) return b.kp;
-    else return b.rest.kp;
-  }
-
-
-  /// kd yf' (order 2; nothing to compute for order 1).
-  [[nodiscard]] constexpr T derivative() const {
-    if constexpr (Order == 2) return fast_.blk.rest.kd * fast_.blk.dyf;
+  /// kd yf' (order 2; nothing to compute for order 1), with the law in force or `law`.
+  [[nodiscard]] constexpr T derivative() const { return derivative_for(fast_.blk.law); }
+  [[nodiscard]] constexpr T derivative_for(const PidfLaw<T, Order>& law) const {
+    if constexpr (Order == 2) return law.kd * fast_.blk.dyf;
     return T(0);
   }
 
   /// The non-integrating part of the command apart from the D term, at the
   /// state of the last tick: r is that tick's reference and error its r - yf
   /// (with the filtered reference on the exact path, which uses neither r - yf nor b).
+  /// With the law and paths in force, or with `law` and `paths` (apply()).
   [[nodiscard]] constexpr T proportional(T r, T error) const {
-    if (exact_reference_) {
+    return proportional_for(fast_.blk.law, paths_, exact_reference(), r, error);
+  }
+  [[nodiscard]] constexpr T proportional_for(const PidfLaw<T, Order>& law, const PidfPaths<T>& paths, bool exact,
+                                             T r, T error) const {
+    if (exact) {
       const T yf = fast_.blk.y_prev + deviation();
-      return kpr_ * (r + rd_) - kp_of(fast_.blk) * yf - kdr_tf_ * rd_;
+      return paths.kpr * (r + rd_) - law.kp * yf - paths.kdr_tf * rd_;
     }
-    return kpb1_of(fast_.blk) * r + kp_of(fast_.blk) * error;
+    return law.kpb1 * r + law.kp * error;
   }
   /// proportional() of the last tick (re-tuning). The fast path keeps no
   /// reference: on the set-point-weight path it is e(k) + yf(k), to the rounding of r.
   [[nodiscard]] constexpr T last_proportional() const { return proportional(last_reference(), fast_.blk.e_prev); }
   /// The reference of the last tick.
   [[nodiscard]] constexpr T last_reference() const {
-    if (exact_reference_) return r_prev_;
+    if (exact_reference()) return r_prev_;
     return (fast_.blk.e_prev + deviation()) + fast_.blk.y_prev;
   }
 
-  T rd_ = T(0);        // filtered reference less r (order 1, exact reference path)
+  T rd_ = T(0);        // filtered reference less r (order 1, exact reference path; 0 on the other)
   T r_prev_ = T(0);    // reference of the last tick (exact reference path; the fast path does not keep it)
-  T kpr_ = T(0);
-  T kdr_ = T(0);
-  T kdr_tf_ = T(0);    // kdr / Tf
-  AntiWindup anti_windup_ = AntiWindup::kTracking;
-  T track_ = T(1);            // kTracking: h / Tt
-  T tracking_time_s_ = T(0);  // Tt as configured (0: the default)
-  bool exact_reference_ = false;
+  PidfPaths<T> paths_{};  // the reference path with its gains and the anti-windup in force
+
+  /// The exact reference path is in force (order 1 only).
+  [[nodiscard]] constexpr bool exact_reference() const {
+    if constexpr (Order == 1) return paths_.reference_path == ReferencePath::kExact;
+    return false;
+  }
 };
 
 using Pidf1f = Pidf<float, 1>;

@@ -5,6 +5,7 @@
 // and retune(design, h) are design() followed by configure(set) / apply(set).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <type_traits>
 #include <vector>
@@ -195,6 +196,43 @@ TYPED_TEST(DesignApply, ApplyIsBumplessInSteadyStateAndInstallsTheNewLimits) {
   const T after = c.step(T(1), y);
   const double eps = std::is_same_v<T, float> ? 1e-5 : 1e-10;
   EXPECT_NEAR(static_cast<double>(after), static_cast<double>(u), eps);
+}
+
+// The set's rate limit binds from the first tick after apply() (the float
+// controllers' sets carry whether they need the general path, so apply()
+// does not test the limits).
+TYPED_TEST(DesignApply, ARateLimitOfTheAppliedSetBindsOnTheNextTick) {
+  using T = typename TestFixture::Sample;
+  using F = typename TestFixture::Fam;
+  TypeParam c;
+  ASSERT_EQ(F::configure(c, 1.0 * this->kOrder, this->kH, this->limits()), Status::kOk);
+  adrc::test::Plant plant(this->kOrder, 1.0, 1.0, 1.0, this->kH);
+  T u = T(0);
+  for (int k = 0; k < 10 * this->ticks(); ++k) {
+    u = c.step(T(1), static_cast<T>(plant.y()));
+    plant.advance(static_cast<double>(u));
+  }
+  const double step_per_tick = 5.0 * this->kH;
+  ASSERT_EQ(c.apply(F::designed(1.0 * this->kOrder, this->kH, {T(-4), T(4), adrc::PerSecond{5}})), Status::kOk);
+  double worst = 0.0;
+  for (int k = 0; k < 50; ++k) {  // a reference step that asks for a fast change of u
+    const T next = c.step(T(3), static_cast<T>(plant.y()));
+    worst = std::max(worst, std::abs(static_cast<double>(next) - static_cast<double>(u)));
+    u = next;
+    plant.advance(static_cast<double>(u));
+  }
+  EXPECT_LE(worst, step_per_tick * (1.0 + 1e-5));
+  EXPECT_GT(worst, 0.5 * step_per_tick);  // the step did move the command
+  // And a set without a rate limit frees it again.
+  ASSERT_EQ(c.apply(F::designed(1.0 * this->kOrder, this->kH, this->limits())), Status::kOk);
+  worst = 0.0;
+  for (int k = 0; k < 50; ++k) {
+    const T next = c.step(T(-3), static_cast<T>(plant.y()));
+    worst = std::max(worst, std::abs(static_cast<double>(next) - static_cast<double>(u)));
+    u = next;
+    plant.advance(static_cast<double>(u));
+  }
+  EXPECT_GT(worst, 10.0 * step_per_tick);
 }
 
 TYPED_TEST(DesignApply, ARefusedSetChangesNothing) {

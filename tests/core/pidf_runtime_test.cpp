@@ -208,4 +208,43 @@ TEST(PidfExactReference, Order1ExactReferencePathTracksLikeAdrc) {
   EXPECT_LT(worst, 2e-3);
 }
 
+// apply() switches the order-1 PIDF's reference path both ways, bumpless:
+// after the switch in steady state the controller answers a reference step
+// as one that ran on the new path all along (the filtered reference starts
+// at r: a stale r(k-1) or filtered reference would show as a kick).
+TEST(PidfExactReference, ApplySwitchesThePathAndAnswersAsTheNewPath) {
+  const AdrcDesign d{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
+  const adrc::Seconds h{0.001};
+  PidfOptions<double> exact_options;
+  exact_options.reference_path = adrc::ReferencePath::kExact;
+  const auto exact_set = adrc::Pidf1d::design(d, h, exact_options);
+  const auto weight_set = adrc::Pidf1d::design(d, h);
+  ASSERT_EQ(exact_set.status, Status::kOk);
+  ASSERT_EQ(weight_set.status, Status::kOk);
+  for (const bool to_exact : {true, false}) {
+    adrc::Pidf1d switched, reference;
+    ASSERT_EQ(switched.configure(to_exact ? weight_set : exact_set), Status::kOk);
+    ASSERT_EQ(reference.configure(to_exact ? exact_set : weight_set), Status::kOk);
+    adrc::test::Plant p1{1, 1.0, 1.0, 1.0, h.value()}, p2{1, 1.0, 1.0, 1.0, h.value()};
+    for (int k = 0; k < 20000; ++k) {  // both settled at r = 0.5
+      p1.advance(switched.step(0.5, p1.y()));
+      p2.advance(reference.step(0.5, p2.y()));
+    }
+    const double u_before = switched.applied_command();
+    ASSERT_EQ(switched.apply(to_exact ? exact_set : weight_set), Status::kOk);
+    double worst = 0.0;
+    for (int k = 0; k < 3000; ++k) {  // then a reference step
+      const double u1 = switched.step(1.5, p1.y());
+      const double u2 = reference.step(1.5, p2.y());
+      if (k == 0) {
+        EXPECT_GT(std::fabs(u1 - u_before), 0.1) << "the step moves the command";
+      }
+      worst = std::fmax(worst, std::fabs(u1 - u2));
+      p1.advance(u1);
+      p2.advance(u2);
+    }
+    EXPECT_LT(worst, 1e-9) << (to_exact ? "to the exact path" : "to the set-point weight");
+  }
+}
+
 }  // namespace

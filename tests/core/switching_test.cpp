@@ -81,10 +81,11 @@ double law(const adrc::Adrc<T, N>& c, double r) {
 }
 template <typename T, int N>
 double law(const adrc::Pidf<T, N>& c, double r) {
-  const auto k = c.coefficients();
+  const auto k = c.coefficients().law;
   const double yf = static_cast<double>(c.filtered_measurement());
-  return static_cast<double>(k.kpb1) * r + static_cast<double>(k.kp) * (r - yf) + static_cast<double>(c.integral()) -
-         static_cast<double>(k.kd) * static_cast<double>(c.filtered_derivative());
+  double u = static_cast<double>(k.kpb1) * r + static_cast<double>(k.kp) * (r - yf) + static_cast<double>(c.integral());
+  if constexpr (N == 2) u -= static_cast<double>(k.kd) * static_cast<double>(c.filtered_derivative());
+  return u;
 }
 template <typename T, int N>
 double law(const adrc::PidfExact<T, N>& c, double r) {

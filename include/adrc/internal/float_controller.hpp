@@ -148,14 +148,18 @@ class FloatController {
     sample_period_s_ = sample_period_s;
     install_limits(limits);
   }
-  /// The same with the derived controller's reason for the general path
-  /// (set_derived_slow()), the gate computed once.
-  constexpr void install_output(const TickLimits<T>& limits, T sample_period_s, bool derived_slow) {
-    sample_period_s_ = sample_period_s;
-    lim_ = limits;
+  /// What a coefficient set records of its own reasons for the general path
+  /// (a rate limit, the derived controller's reason: set_derived_slow()),
+  /// computed by its design function, so that apply() need not test them.
+  [[nodiscard]] static constexpr std::uint8_t standing_reasons(const TickLimits<T>& limits, bool derived_slow) {
     const auto rate = static_cast<std::uint8_t>(limits.max_step < std::numeric_limits<T>::infinity() ? kSlowRateLimit : 0);
-    const auto derived = static_cast<std::uint8_t>(derived_slow ? kSlowDerived : 0);
-    slow_ = static_cast<std::uint8_t>((slow_ & (kSlowManual | kSlowResume)) | rate | derived);
+    return static_cast<std::uint8_t>(rate | (derived_slow ? kSlowDerived : 0));
+  }
+  /// install_output() with the set's standing_reasons(), the gate computed once.
+  constexpr void install_output(const TickLimits<T>& limits, T sample_period_s, std::uint8_t reasons) {
+    sample_period_s_ = sample_period_s;
+    copy_block(lim_, limits);
+    slow_ = static_cast<std::uint8_t>((slow_ & (kSlowManual | kSlowResume)) | reasons);
     update_gate();
   }
   /// Limits u against the last applied command and stores the result.
@@ -226,6 +230,17 @@ class FloatController {
 
   GatedBlock<T, Block> fast_{};  // first: at the object's address
   Output out_{};
+
+ private:
+  std::uint8_t slow_ = 0;  // kSlow* bits: the reasons for a NaN gate
+  bool fault_ = false;
+  bool setpoint_tracking_ = false;
+  T tracked_setpoint_ = T(0);
+
+ protected:
+  // Last, in the order of a coefficient set's sample_period_s and limits
+  // (apply() copies them as they lie), followed by the derived controller's
+  // own parameters.
   T sample_period_s_ = T(0);
 
  private:
@@ -254,10 +269,6 @@ class FloatController {
   }
 
   TickLimits<T> lim_{};  // bounds, the rate as configured (a new h does not round it) and its step per tick
-  std::uint8_t slow_ = 0;  // kSlow* bits: the reasons for a NaN gate
-  bool fault_ = false;
-  bool setpoint_tracking_ = false;
-  T tracked_setpoint_ = T(0);
 };
 
 }  // namespace adrc::internal

@@ -11,7 +11,8 @@
 // (s2 .. s12 are caller-saved; order 2's 17 values reach s18, and the
 // compiler saves s16 .. s21 with one VPUSH and one VPOP); everywhere else
 // (host, Cortex-M0+, double, constant evaluation) as a plain copy. Both give
-// the same values: only the loading differs.
+// the same values: only the loading differs. copy_block() copies a block of
+// words the same way (one VLDM and one VSTM).
 #pragma once
 
 #include <array>
@@ -22,6 +23,11 @@ namespace adrc::internal {
 
 template <int First, std::size_t N>
 struct VfpBlock {
+  static constexpr bool kAvailable = false;
+};
+
+template <std::size_t N>
+struct VfpCopy {
   static constexpr bool kAvailable = false;
 };
 
@@ -63,6 +69,27 @@ struct VfpBlock<2, 17> {  // Adrc<float, 2>, Pidf<float, 2>: the gate and the bl
 };
 
 #undef ADRC_VFP_REG
+
+// Copies of N words through s0 .. s<N-1> (caller-saved): one VLDM and one
+// VSTM, whatever else holds the integer registers (copy_block()).
+#define ADRC_VFP_COPY(n, list, ...)                                               \
+  template <>                                                                     \
+  struct VfpCopy<n> {                                                             \
+    static constexpr bool kAvailable = true;                                      \
+    template <typename Block>                                                     \
+    static void copy(Block& dst, const Block& src) {                              \
+      asm volatile("vldm %[s], {" list "}\n\tvstm %[d], {" list "}"               \
+                   : "=m"(dst)                                                    \
+                   : [d] "r"(&dst), [s] "r"(&src), "m"(src)                       \
+                   : __VA_ARGS__);                                                \
+    }                                                                             \
+  };
+ADRC_VFP_COPY(3, "s0-s2", "s0", "s1", "s2")
+ADRC_VFP_COPY(4, "s0-s3", "s0", "s1", "s2", "s3")
+ADRC_VFP_COPY(5, "s0-s4", "s0", "s1", "s2", "s3", "s4")
+ADRC_VFP_COPY(6, "s0-s5", "s0", "s1", "s2", "s3", "s4", "s5")
+ADRC_VFP_COPY(8, "s0-s7", "s0", "s1", "s2", "s3", "s4", "s5", "s6", "s7")
+#undef ADRC_VFP_COPY
 #endif
 
 /// True where load_block<First, T, Block>() loads with one VLDM.
@@ -84,6 +111,24 @@ template <int First, typename T, typename Block>
     }
   }
   return block;
+}
+
+/// dst = src for a trivially copyable block of whole words (parameters that
+/// apply() installs): where the core has a single-precision FPU and the size
+/// is specialised above, one VLDM and one VSTM (GCC copies such a struct
+/// member by member when the integer registers are taken); elsewhere, and
+/// in constant evaluation, a plain assignment. The same bytes either way.
+template <typename Block>
+constexpr void copy_block(Block& dst, const Block& src) {
+  static_assert(std::is_trivially_copyable_v<Block>, "a block is copied as its bytes");
+  constexpr std::size_t kWords = sizeof(Block) / 4;
+  if constexpr (sizeof(Block) % 4 == 0 && VfpCopy<kWords>::kAvailable) {
+    if (!__builtin_is_constant_evaluated()) {
+      VfpCopy<kWords>::copy(dst, src);
+      return;
+    }
+  }
+  dst = src;
 }
 
 }  // namespace adrc::internal
