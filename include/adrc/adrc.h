@@ -158,7 +158,8 @@ adrc_pidf_options_f adrc_pidf_options_default(void);
 #define ADRC_Q15ADRC2_SIZE 72
 #define ADRC_Q15PIDF1_SIZE 72
 #define ADRC_Q15PIDF2_SIZE 104
-#define ADRC_ADRCF_SET_SIZE 60   /* adrc_adrc1f_set and adrc_adrc2f_set */
+#define ADRC_ADRC1F_SET_SIZE 44
+#define ADRC_ADRC2F_SET_SIZE 60
 #define ADRC_PIDF1F_SET_SIZE 76
 #define ADRC_PIDF2F_SET_SIZE 92
 #define ADRC_Q15ADRC_SET_SIZE 52 /* adrc_q15adrc1_set and adrc_q15adrc2_set */
@@ -183,8 +184,8 @@ ADRC_STORAGE_(adrc_q15adrc1, ADRC_Q15ADRC1_SIZE, int32_t);
 ADRC_STORAGE_(adrc_q15adrc2, ADRC_Q15ADRC2_SIZE, int32_t);
 ADRC_STORAGE_(adrc_q15pidf1, ADRC_Q15PIDF1_SIZE, int64_t);
 ADRC_STORAGE_(adrc_q15pidf2, ADRC_Q15PIDF2_SIZE, int64_t);
-ADRC_STORAGE_(adrc_adrc1f_set, ADRC_ADRCF_SET_SIZE, float);
-ADRC_STORAGE_(adrc_adrc2f_set, ADRC_ADRCF_SET_SIZE, float);
+ADRC_STORAGE_(adrc_adrc1f_set, ADRC_ADRC1F_SET_SIZE, float);
+ADRC_STORAGE_(adrc_adrc2f_set, ADRC_ADRC2F_SET_SIZE, float);
 ADRC_STORAGE_(adrc_pidf1f_set, ADRC_PIDF1F_SET_SIZE, float);
 ADRC_STORAGE_(adrc_pidf2f_set, ADRC_PIDF2F_SET_SIZE, float);
 ADRC_STORAGE_(adrc_q15adrc1_set, ADRC_Q15ADRC_SET_SIZE, int32_t);

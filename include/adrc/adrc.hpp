@@ -26,21 +26,38 @@
 
 namespace adrc {
 
-namespace internal {
-
-/// Order 2's observer gain of f and its law (the end of its block).
+/// The coefficients step() multiplies with, in the order it loads them: the
+/// end of the controller's block (internal::AdrcBlock), so that apply()
+/// installs them with one copy. Order 1:
+template <typename T, int Order>
+struct AdrcLaw;
 template <typename T>
-struct AdrcRest {
-  T l_w = T(0);  ///< observer gain of w: L3 / b0
-  T kr = T(0);   ///< KP / b0
-  T kd = T(0);   ///< KD / b0
+struct AdrcLaw<T, 1> {
+  T gam = T(0);    ///< ZOH input gain b0 h (of u + w)
+  T l_w = T(0);    ///< observer gain of w = f / b0: L2 / b0
+  T beta2 = T(0);  ///< 1 - L1 = beta^2, beta = exp(-wo h): z = beta^2 (p - y)
+  T kr = T(0);     ///< KP / b0
 };
+/// Order 2.
+template <typename T>
+struct AdrcLaw<T, 2> {
+  T h = T(0);      ///< of y' into y: h
+  T gam0 = T(0);   ///< b0 h^2 / 2 (of u + w into y)
+  T gam1 = T(0);   ///< b0 h (into y')
+  T beta3 = T(0);  ///< 1 - L1 = beta^3
+  T l_v = T(0);    ///< observer gain of y': L2
+  T l_w = T(0);    ///< observer gain of w: L3 / b0
+  T kr = T(0);     ///< KP / b0
+  T kd = T(0);     ///< KD / b0, seconds
+};
+
+namespace internal {
 
 /// What Adrc::step() reads besides the gate, in load order (one load_block
 /// with the gate on a Cortex-M4F): the estimate [z, y_prev, (y', its error),
 /// w, its error] with w = f / b0 the disturbance in units of the command, the
-/// model's input s, the model's coefficients, the observer gains and the law
-/// u = kr (r - y - z) (- kd y') - w.
+/// model's input s, then the law (AdrcLaw: the model's coefficients, the
+/// observer gains and the law u = kr (r - y - z) (- kd y') - w).
 template <typename T, int Order>
 struct AdrcBlock;
 
@@ -50,10 +67,7 @@ struct AdrcBlock<T, 1> {
   T y_prev = T(0);           ///< y(k), the measurement the deviation is taken from
   Compensated<T> w{};        ///< the disturbance estimate f / b0, units of u
   T s = T(0);                ///< the model's input: the last applied command less its u_ff, plus w
-  T gam = T(0);              ///< ZOH input gain b0 h (of u + w)
-  T l_w = T(0);              ///< observer gain of w: L2 / b0
-  T beta2 = T(0);            ///< 1 - L1 = beta^2: z = beta^2 (p - y)
-  T kr = T(0);               ///< KP / b0
+  AdrcLaw<T, 1> law{};
 };
 
 template <typename T>
@@ -63,12 +77,7 @@ struct AdrcBlock<T, 2> {
   Compensated<T> v{};        ///< the estimate of y'
   Compensated<T> w{};
   T s = T(0);
-  T h = T(0);
-  T gam0 = T(0);             ///< b0 h^2 / 2 (of u + w)
-  T gam1 = T(0);             ///< b0 h (of u + w)
-  T beta3 = T(0);            ///< 1 - L1 = beta^3
-  T l_v = T(0);              ///< observer gain of y'
-  AdrcRest<T> rest{};
+  AdrcLaw<T, 2> law{};
 };
 
 /// The dynamic part of the block, as one tick computes it.
@@ -91,22 +100,15 @@ struct AdrcEstimate<T, 2> {
 
 /// A float (or double) ADRC's coefficient set, from Adrc<T, Order>::design():
 /// what configure() and apply() install, computed in double once (in main,
-/// or at compile time: design() is constexpr). Order 1 leaves the order-2
-/// members 0. Trivially copyable; not meant to be edited (apply() trusts a
-/// set whose status is kOk).
+/// or at compile time: design() is constexpr). Trivially copyable; not meant
+/// to be edited (apply() trusts a set whose status is kOk). Each part is a
+/// copy of what the controller holds.
 template <typename T, int Order>
 struct AdrcCoefficients {
-  T gam0 = T(0);             ///< ZOH gain of u + w into y: b0 h (order 1), b0 h^2 / 2 (order 2)
-  T gam1 = T(0);             ///< into y': b0 h (order 2)
-  T h = T(0);                ///< of y' into y: h (order 2)
-  T beta_n = T(0);           ///< 1 - L1 = beta^(Order + 1), beta = exp(-wo h)
-  T l_v = T(0);              ///< observer gain of y': L2 (order 2)
-  T l_w = T(0);              ///< observer gain of w = f / b0: L_last / b0
-  T kr = T(0);               ///< KP / b0
-  T kd = T(0);               ///< KD / b0 (order 2), seconds
-  T b0 = T(1);
+  AdrcLaw<T, Order> law{};
   T sample_period_s = T(0);
   TickLimits<T> limits{};
+  T b0 = T(1);
 };
 
 /// Discrete ADRC. T is float or double; Order is 1 or 2.
@@ -204,22 +206,7 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T, internal::AdrcB
   /// The coefficient set in force (apply() of it changes nothing).
   [[nodiscard]] constexpr Coefficients coefficients() const {
     Coefficients c;
-    const auto& b = fast_.blk;
-    if constexpr (Order == 1) {
-      c.gam0 = b.gam;
-      c.beta_n = b.beta2;
-      c.l_w = b.l_w;
-      c.kr = b.kr;
-    } else {
-      c.gam0 = b.gam0;
-      c.gam1 = b.gam1;
-      c.h = b.h;
-      c.beta_n = b.beta3;
-      c.l_v = b.l_v;
-      c.l_w = b.rest.l_w;
-      c.kr = b.rest.kr;
-      c.kd = b.rest.kd;
-    }
+    c.law = fast_.blk.law;
     c.b0 = b0_;
     c.sample_period_s = this->sample_period_s();
     c.limits = this->tick_limits();
@@ -303,19 +290,18 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T, internal::AdrcB
   /// r and y are close. b is fast_.blk or its loaded copy.
   constexpr T law_input(const Block& b, const Estimate& x, T r) const {
     if constexpr (Order == 1) {
-      return b.kr * ((r - x.y_prev) - x.z);
+      return b.law.kr * ((r - x.y_prev) - x.z);
     } else {
-      return b.rest.kr * ((r - x.y_prev) - x.z) - b.rest.kd * x.v.value;
+      return b.law.kr * ((r - x.y_prev) - x.z) - b.law.kd * x.v.value;
     }
   }
 
   /// KP / b0, and KD / b0 times the estimate of y' (0 for order 1).
   [[nodiscard]] constexpr T proportional_gain() const {
-    if constexpr (Order == 1) return fast_.blk.kr;
-    else return fast_.blk.rest.kr;
+    return fast_.blk.law.kr;
   }
   [[nodiscard]] constexpr T derivative_term() const {
-    if constexpr (Order == 2) return fast_.blk.rest.kd * fast_.blk.v.value;
+    if constexpr (Order == 2) return fast_.blk.law.kd * fast_.blk.v.value;
     return T(0);
   }
 
@@ -383,7 +369,13 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T, internal::AdrcB
   static constexpr bool fits(const Coefficients& c, const AdrcDesign& design) {
     using internal::finite_sample;
     bool ok = finite_sample(c.sample_period_s) && c.sample_period_s > T(0) && finite_sample(c.b0) && c.b0 != T(0);
-    for (T v : {c.gam0, c.gam1, c.h, c.beta_n, c.l_v, c.l_w, c.kr, c.kd}) ok = ok && finite_sample(v);
+    const AdrcLaw<T, Order>& l = c.law;
+    for (T v : {l.l_w, l.kr}) ok = ok && finite_sample(v);
+    if constexpr (Order == 1) {
+      for (T v : {l.gam, l.beta2}) ok = ok && finite_sample(v);
+    } else {
+      for (T v : {l.h, l.gam0, l.gam1, l.beta3, l.l_v, l.kd}) ok = ok && finite_sample(v);
+    }
     return ok && finite_sample(static_cast<T>(1.0 / design.b0));
   }
 
@@ -395,42 +387,29 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T, internal::AdrcB
     Coefficients c;
     c.b0 = static_cast<T>(design.b0);
     c.sample_period_s = static_cast<T>(h);
-    c.kr = static_cast<T>(gains.k_p / design.b0);
+    AdrcLaw<T, Order>& l = c.law;
+    l.kr = static_cast<T>(gains.k_p / design.b0);
     if constexpr (Order == 1) {
-      c.gam0 = static_cast<T>(design.b0 * h);
-      c.l_w = static_cast<T>(obs.observer_gains[1] / design.b0);
-      c.beta_n = static_cast<T>(beta * beta);
+      l.gam = static_cast<T>(design.b0 * h);
+      l.l_w = static_cast<T>(obs.observer_gains[1] / design.b0);
+      l.beta2 = static_cast<T>(beta * beta);
     } else {
-      c.h = static_cast<T>(h);
-      c.gam0 = static_cast<T>(design.b0 * h * h / 2.0);
-      c.gam1 = static_cast<T>(design.b0 * h);
-      c.beta_n = static_cast<T>(beta * beta * beta);
-      c.l_v = static_cast<T>(obs.observer_gains[1]);
-      c.l_w = static_cast<T>(obs.observer_gains[2] / design.b0);
-      c.kd = static_cast<T>(gains.k_d / design.b0);
+      l.h = static_cast<T>(h);
+      l.gam0 = static_cast<T>(design.b0 * h * h / 2.0);
+      l.gam1 = static_cast<T>(design.b0 * h);
+      l.beta3 = static_cast<T>(beta * beta * beta);
+      l.l_v = static_cast<T>(obs.observer_gains[1]);
+      l.l_w = static_cast<T>(obs.observer_gains[2] / design.b0);
+      l.kd = static_cast<T>(gains.k_d / design.b0);
     }
     return c;
   }
 
-  /// The set's coefficients into the block (the limits: install_output()).
+  /// The set's law into the block and its b0, one copy each (the limits:
+  /// install_output()).
   constexpr void install(const Coefficients& c) {
-    auto& b = fast_.blk;
+    internal::copy_block(fast_.blk.law, c.law);
     b0_ = c.b0;
-    if constexpr (Order == 1) {
-      b.gam = c.gam0;
-      b.l_w = c.l_w;
-      b.beta2 = c.beta_n;
-      b.kr = c.kr;
-    } else {
-      b.h = c.h;
-      b.gam0 = c.gam0;
-      b.gam1 = c.gam1;
-      b.beta3 = c.beta_n;
-      b.l_v = c.l_v;
-      b.rest.l_w = c.l_w;
-      b.rest.kr = c.kr;
-      b.rest.kd = c.kd;
-    }
   }
 
   /// Current observer in deviation form: predict with the command u the law
@@ -444,14 +423,14 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T, internal::AdrcB
     x.y_prev = y;
     // s: the model's input, u + w (f = b0 w enters like the command).
     if constexpr (Order == 1) {
-      const T q = (b.z + (b.y_prev - y)) + b.gam * s;
-      x.z = b.beta2 * q;
-      x.w = internal::compensated_add(b.w, -b.l_w * q);
+      const T q = (b.z + (b.y_prev - y)) + b.law.gam * s;
+      x.z = b.law.beta2 * q;
+      x.w = internal::compensated_add(b.w, -b.law.l_w * q);
     } else {
-      const T q = (b.z + (b.y_prev - y)) + b.h * b.v.value + b.gam0 * s;
-      x.z = b.beta3 * q;
-      x.v = internal::compensated_add(b.v, b.gam1 * s - b.l_v * q);
-      x.w = internal::compensated_add(b.w, -b.rest.l_w * q);
+      const T q = (b.z + (b.y_prev - y)) + b.law.h * b.v.value + b.law.gam0 * s;
+      x.z = b.law.beta3 * q;
+      x.v = internal::compensated_add(b.v, b.law.gam1 * s - b.law.l_v * q);
+      x.w = internal::compensated_add(b.w, -b.law.l_w * q);
     }
     return x;
   }

@@ -74,9 +74,9 @@ template <typename T, int N>
 double law(const adrc::Adrc<T, N>& c, double r) {
   const auto k = c.coefficients();
   const auto x = c.state();
-  double u = static_cast<double>(k.kr) * (r - static_cast<double>(x[0])) -
+  double u = static_cast<double>(k.law.kr) * (r - static_cast<double>(x[0])) -
              static_cast<double>(x[N]) / static_cast<double>(k.b0);
-  if constexpr (N == 2) u -= static_cast<double>(k.kd) * static_cast<double>(x[1]);
+  if constexpr (N == 2) u -= static_cast<double>(k.law.kd) * static_cast<double>(x[1]);
   return u;
 }
 template <typename T, int N>

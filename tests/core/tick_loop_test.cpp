@@ -662,7 +662,7 @@ struct SchedulingApp {
   }
   float measure() const { return y; }
   float step(const ScheduledParams& p, float measurement) {
-    kr_in_step = ctrl.coefficients().kr;
+    kr_in_step = ctrl.coefficients().law.kr;
     return ctrl.step(p.r, measurement);
   }
   void actuate(float command) {
@@ -679,12 +679,12 @@ TEST(TickLoopHook, AppliesACoefficientSetAtTheStartOfTheTick) {
                                                                  ScheduledParams{kSlowSet, 1.0F}};
   std::uint32_t k = 0;
   for (; k < 300; ++k) loop.on_tick(k * kPeriod);
-  EXPECT_EQ(app.kr_in_step, kSlowSet.coefficients.kr);
+  EXPECT_EQ(app.kr_in_step, kSlowSet.coefficients.law.kr);
   const float u_before = app.u;
   loop.publish(ScheduledParams{kFastSet, 1.0F});
   loop.on_tick(k++ * kPeriod);
   EXPECT_EQ(app.applied, 1);
-  EXPECT_EQ(app.kr_in_step, kFastSet.coefficients.kr);  // the step of the taking-up tick
+  EXPECT_EQ(app.kr_in_step, kFastSet.coefficients.law.kr);  // the step of the taking-up tick
   // Bumpless: the command moves by about one tick's change, not by the
   // change of the gain times the error (kr doubles; r - y is about 0.25 here).
   EXPECT_NEAR(app.u, u_before, 0.02F);

@@ -62,8 +62,8 @@ constexpr auto kByLiteral = adrc::Adrc1f::design({1, 1_s, adrc::ObserverFactor{1
 constexpr auto kByValue = adrc::Adrc1f::design(
     {1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, adrc::Seconds{0.001}, kRated);
 static_assert(kByLiteral.status == adrc::Status::kOk);
-static_assert(kByLiteral.coefficients.l_w == kByValue.coefficients.l_w &&
-              kByLiteral.coefficients.beta_n == kByValue.coefficients.beta_n &&
+static_assert(kByLiteral.coefficients.law.l_w == kByValue.coefficients.law.l_w &&
+              kByLiteral.coefficients.law.beta2 == kByValue.coefficients.law.beta2 &&
               kByLiteral.coefficients.limits.max_step == kByValue.coefficients.limits.max_step);
 
 TEST(Units, TheLimitsInForceReadBackAsConfigured) {

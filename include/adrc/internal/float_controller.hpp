@@ -264,7 +264,7 @@ class FloatController {
   }
   /// Validated limits with their per-tick step (TickLimits).
   constexpr void install_limits(const TickLimits<T>& limits) {
-    lim_ = limits;
+    copy_block(lim_, limits);
     set_slow(kSlowRateLimit, limits.max_step < std::numeric_limits<T>::infinity());
   }
 
