@@ -118,6 +118,20 @@ class DesignApply : public ::testing::Test {
     return u;
   }
   int ticks() const { return kOrder == 1 ? 1500 : 6000; }
+
+  /// `ticks` ticks at reference r on `plant`, from the last command u; returns
+  /// the largest change of the command from one tick to the next (u is left
+  /// at the last command).
+  static double run_on(Ctrl& c, adrc::test::Plant& plant, Sample r, int ticks, Sample& u) {
+    double largest = 0.0;
+    for (int k = 0; k < ticks; ++k) {
+      const Sample next = c.step(r, static_cast<Sample>(plant.y()));
+      largest = std::max(largest, std::abs(static_cast<double>(next) - static_cast<double>(u)));
+      u = next;
+      plant.advance(static_cast<double>(u));
+    }
+    return largest;
+  }
 };
 
 using Controllers = ::testing::Types<adrc::Adrc<float, 1>, adrc::Adrc<float, 2>, adrc::Adrc<double, 1>,
@@ -184,10 +198,7 @@ TYPED_TEST(DesignApply, ApplyIsBumplessInSteadyStateAndInstallsTheNewLimits) {
   ASSERT_EQ(F::configure(c, 1.0 * this->kOrder, this->kH, this->limits()), Status::kOk);
   adrc::test::Plant plant(this->kOrder, 1.0, 1.0, 1.0, this->kH);
   T u = T(0);
-  for (int k = 0; k < 40 * this->ticks(); ++k) {  // settled
-    u = c.step(T(1), static_cast<T>(plant.y()));
-    plant.advance(static_cast<double>(u));
-  }
+  (void)this->run_on(c, plant, T(1), 40 * this->ticks(), u);  // settled
   const T y = static_cast<T>(plant.y());
   const auto set = F::designed(0.4 * this->kOrder, this->kH, {T(-2), T(2), adrc::PerSecond{50}});
   ASSERT_EQ(c.apply(set), Status::kOk);
@@ -208,30 +219,15 @@ TYPED_TEST(DesignApply, ARateLimitOfTheAppliedSetBindsOnTheNextTick) {
   ASSERT_EQ(F::configure(c, 1.0 * this->kOrder, this->kH, this->limits()), Status::kOk);
   adrc::test::Plant plant(this->kOrder, 1.0, 1.0, 1.0, this->kH);
   T u = T(0);
-  for (int k = 0; k < 10 * this->ticks(); ++k) {
-    u = c.step(T(1), static_cast<T>(plant.y()));
-    plant.advance(static_cast<double>(u));
-  }
+  (void)this->run_on(c, plant, T(1), 10 * this->ticks(), u);
   const double step_per_tick = 5.0 * this->kH;
   ASSERT_EQ(c.apply(F::designed(1.0 * this->kOrder, this->kH, {T(-4), T(4), adrc::PerSecond{5}})), Status::kOk);
-  double worst = 0.0;
-  for (int k = 0; k < 50; ++k) {  // a reference step that asks for a fast change of u
-    const T next = c.step(T(3), static_cast<T>(plant.y()));
-    worst = std::max(worst, std::abs(static_cast<double>(next) - static_cast<double>(u)));
-    u = next;
-    plant.advance(static_cast<double>(u));
-  }
+  double worst = this->run_on(c, plant, T(3), 50, u);  // a reference step that asks for a fast change of u
   EXPECT_LE(worst, step_per_tick * (1.0 + 1e-5));
   EXPECT_GT(worst, 0.5 * step_per_tick);  // the step did move the command
   // And a set without a rate limit frees it again.
   ASSERT_EQ(c.apply(F::designed(1.0 * this->kOrder, this->kH, this->limits())), Status::kOk);
-  worst = 0.0;
-  for (int k = 0; k < 50; ++k) {
-    const T next = c.step(T(-3), static_cast<T>(plant.y()));
-    worst = std::max(worst, std::abs(static_cast<double>(next) - static_cast<double>(u)));
-    u = next;
-    plant.advance(static_cast<double>(u));
-  }
+  worst = this->run_on(c, plant, T(-3), 50, u);
   EXPECT_GT(worst, 10.0 * step_per_tick);
 }
 
