@@ -8,7 +8,10 @@
 // rate limit) and tight (1.05-1.6 x the steady-state command), feed-forward
 // on (a constant plus a sinusoid) and off, a second reference step, a
 // manual interval (limited loops) and a re-tune to a second design mid-run
-// (ADRC and PIDF: every arithmetic gets the same events at the same tick).
+// (ADRC and PIDF: every arithmetic gets the same events at the same tick),
+// and for the PIDF every anti-windup mode: tracking with its default time
+// or a drawn one, clamping, none (drawn from a stream of their own, so the
+// other draws are those of before).
 // Deterministic: seeded per family, so a failure names the draw to rerun.
 #include <gtest/gtest.h>
 
@@ -31,8 +34,9 @@ namespace {
 
 constexpr int kDrawsPerFamily = 1000;
 /// Float against double: max |y_float - y_double| in units of max(|r|, |y|)
-/// (measured worst over these draws: 2.3e-6, ADRC; 5.4e-5 before the
-/// deviation form and the compensated sums). A wrong feature (feed-forward,
+/// (measured worst over these draws: 2.2e-6 ADRC, 8.2e-6 PIDF, a clamping
+/// draw with tight limits, 9.7e-7 before the anti-windup draws; 5.4e-5
+/// before the deviation form and the compensated sums). A wrong feature (feed-forward,
 /// limits, rate, signs) gives errors of order 1.
 constexpr double kFloatTolerance = 2e-5;
 /// Q15 against double: max |y_q15 - y_double| in LSB of y: the promise, 2,
@@ -70,6 +74,8 @@ struct Draw {
   bool retune = false;  // re-tune to design2 at retune_tick
   std::size_t retune_tick = 0;
   adrc::AdrcDesign design2;
+  adrc::AntiWindup anti_windup = adrc::AntiWindup::kTracking;  // the PIDF family's
+  double tracking_time_s = 0.0;  // kTracking: 0 for the default, else >= h
 
   /// The Q15 full scale of u: twice the limit's bound, or of the command
   /// (known after the double run: `largest`), and of u_ff.
@@ -84,15 +90,16 @@ struct Draw {
     return ff_offset + ff_amplitude * std::sin(ff_w_rad_s * h * static_cast<double>(k));
   }
   [[nodiscard]] std::string describe() const {
-    char buf[400];
+    char buf[512];
     std::snprintf(buf, sizeof buf,
                   "draw %d: order %d Tset %.4g g %.3g b0 %.4g h %.3g | plant K %.4g T %.4g D %.3g | r %.3g | limits "
                   "%d [%.4g, %.4g] rate %.4g | ff %d (%.3g + %.3g sin) | ticks %zu | manual %d (%.4g) | retune %d "
-                  "(Tset %.4g g %.3g b0 %.4g)",
+                  "(Tset %.4g g %.3g b0 %.4g) | anti-windup %d Tt %.3g",
                   index, design.order, design.settling_time_s, design.observer_factor, design.b0, h, plant_gain,
                   plant_time_s, plant_damping, r, limit_kind, limits.u_min, limits.u_max, limits.rate_per_s,
                   feed_forward ? 1 : 0, ff_offset, ff_amplitude, ticks, manual ? 1 : 0, u_manual, retune ? 1 : 0,
-                  design2.settling_time_s, design2.observer_factor, design2.b0);
+                  design2.settling_time_s, design2.observer_factor, design2.b0, static_cast<int>(anti_windup),
+                  tracking_time_s);
     return buf;
   }
 };
@@ -142,6 +149,16 @@ Draw draw(std::mt19937_64& rng, int index) {
   d.design2.settling_time_s *= log_uniform(0.7, 1.4);
   d.design2.observer_factor *= log_uniform(0.8, 1.25);
   d.design2.b0 *= log_uniform(0.8, 1.25);
+  // The PIDF's anti-windup: half the draws the default, the rest a drawn
+  // tracking time (0.1 to 10 x the settling time), clamping or none.
+  std::mt19937_64 aw_rng(0x5eedULL + static_cast<unsigned long long>(index));
+  std::uniform_real_distribution<double> aw01(0.0, 1.0);
+  const double pick = aw01(aw_rng);
+  if (pick >= 0.5 && pick < 0.7) {
+    d.tracking_time_s = std::fmax(d.h, d.design.settling_time_s * std::pow(10.0, 2.0 * aw01(aw_rng) - 1.0));
+  } else if (pick >= 0.7) {
+    d.anti_windup = pick < 0.85 ? adrc::AntiWindup::kClamping : adrc::AntiWindup::kNone;
+  }
   return d;
 }
 
@@ -281,12 +298,16 @@ struct Controllers {
       adrc::Pidf<float, N> c;
       adrc::PidfOptions<float> o;
       o.limits = float_limits(d);
+      o.anti_windup = d.anti_windup;
+      o.tracking_time_s = adrc::Seconds{d.tracking_time_s};
       EXPECT_EQ(c.configure(d.design, adrc::Seconds{d.h}, o), adrc::Status::kOk) << d.describe();
       return run_floating<decltype(c), float>(d, c, by_design);
     }
     adrc::Pidf<double, N> c;
     adrc::PidfOptions<double> o;
     o.limits = d.limits;
+    o.anti_windup = d.anti_windup;
+    o.tracking_time_s = adrc::Seconds{d.tracking_time_s};
     EXPECT_EQ(c.configure(d.design, adrc::Seconds{d.h}, o), adrc::Status::kOk) << d.describe();
     return run_floating<decltype(c), double>(d, c, by_design, grid);
   }
@@ -302,8 +323,9 @@ struct Controllers {
       EXPECT_EQ(c.configure(q), adrc::Status::kOk);
       out = run_q15(d, c, s, [&](auto& ctrl) { return ctrl.retune(q2); });
     } else if (f == Family::kPidf) {
-      const auto q = adrc::design_q15_pidf<N>(d.design, adrc::Seconds{d.h}, s, d.limits);
-      const auto q2 = adrc::design_q15_pidf<N>(d.design2, adrc::Seconds{d.h}, s, d.limits);
+      const adrc::Seconds tt{d.tracking_time_s};
+      const auto q = adrc::design_q15_pidf<N>(d.design, adrc::Seconds{d.h}, s, d.limits, d.anti_windup, tt);
+      const auto q2 = adrc::design_q15_pidf<N>(d.design2, adrc::Seconds{d.h}, s, d.limits, d.anti_windup, tt);
       if (q.status != adrc::Status::kOk) return q.status;
       if (d.retune && q2.status != adrc::Status::kOk) return q2.status;
       adrc::Q15Pidf<N> c;
