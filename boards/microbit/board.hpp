@@ -7,10 +7,14 @@
 // internal RC oscillator until then).
 // Log: UART0 on P0.24 (TX, the USB interface chip's input), 115200 8N1;
 // QEMU's first -serial.
+// Board interface (adrc/board/board_api.hpp): init() starts the crystal
+// oscillator and UART0; clock_configured() is true if the crystal oscillator
+// reported started.
 #pragma once
 
 #include <cstdint>
 
+#include "adrc/board/board_api.hpp"
 #include "adrc/board/systick.hpp"
 
 namespace adrc::board {
@@ -20,15 +24,6 @@ inline constexpr std::uint32_t kCoreClockHz = 16'000'000;
 /// Rate of cycle_count(): the core clock (ARMv6-M has no DWT cycle counter).
 inline constexpr std::uint32_t kCounterHz = kCoreClockHz;
 inline constexpr std::uint32_t kLogBaud = 115'200;
-
-/// Crystal oscillator and UART0. Main context, once, before anything else here.
-void init();
-
-/// True if the crystal oscillator reported started.
-[[nodiscard]] bool clock_configured();
-
-/// Writes text to UART0, polling (blocking until sent). Main context.
-void log(const char* text);
 
 }  // namespace adrc::board
 

@@ -5,9 +5,13 @@
 // Clock: the FPGA's fixed 25 MHz system clock (core, SysTick and the APB
 // peripherals); nothing to configure.
 // Log: UART0 (CMSDK APB UART at 0x40004000), 115200 8N1; QEMU's first -serial.
+// Board interface (adrc/board/board_api.hpp): init() sets up UART0;
+// clock_configured() is always true: the FPGA image runs at its fixed clock.
 #pragma once
 
 #include <cstdint>
+
+#include "adrc/board/board_api.hpp"
 
 namespace adrc::board {
 
@@ -16,15 +20,6 @@ inline constexpr std::uint32_t kCoreClockHz = 25'000'000;
 /// Rate of cycle_count(): the core clock (SysTick; QEMU's DWT reads 0).
 inline constexpr std::uint32_t kCounterHz = kCoreClockHz;
 inline constexpr std::uint32_t kLogBaud = 115'200;
-
-/// UART0. Main context, once, before anything else here.
-void init();
-
-/// Always true: the FPGA image runs at its fixed clock.
-[[nodiscard]] bool clock_configured();
-
-/// Writes text to UART0, polling (blocking until queued). Main context.
-void log(const char* text);
 
 }  // namespace adrc::board
 

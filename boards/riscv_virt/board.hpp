@@ -6,24 +6,20 @@
 // Timer: the CLINT's mtime at 10 MHz (the machine's timebase) is the tick
 // and the board's counter; minstret counts instructions (free_counter.hpp).
 // Log: UART0 (NS16550A at 0x10000000); QEMU's first -serial.
+// Board interface (adrc/board/board_api.hpp): init() sets up UART0 (8N1, FIFO
+// on); clock_configured() is always true: there is no clock tree to configure
+// on this machine.
 #pragma once
 
 #include <cstdint>
+
+#include "adrc/board/board_api.hpp"
 
 namespace adrc::board {
 
 inline constexpr const char* kBoardName = "riscv_virt";
 /// Rate of cycle_count(): mtime, 10 MHz on QEMU's virt machine.
 inline constexpr std::uint32_t kCounterHz = 10'000'000;
-
-/// UART0 (8N1, FIFO on). Main context, once, before anything else here.
-void init();
-
-/// Always true: there is no clock tree to configure on this machine.
-[[nodiscard]] bool clock_configured();
-
-/// Writes text to UART0, polling (blocking until queued). Main context.
-void log(const char* text);
 
 }  // namespace adrc::board
 

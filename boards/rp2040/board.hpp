@@ -6,10 +6,14 @@
 // Clock: init() runs XOSC 12 MHz -> PLL_SYS (VCO 1500 MHz, / 6 / 2) -> clk_sys
 // 125 MHz, clk_peri = clk_sys. Log: UART0 (PL011) on GPIO0 (TX) / GPIO1 (RX),
 // 115200 8N1. There is no RP2040 in QEMU: this board is built, not run, in CI.
+// Board interface (adrc/board/board_api.hpp): init() starts the crystal, the
+// PLL, clk_sys, clk_peri and UART0; clock_configured() is true if every
+// oscillator, PLL and clock switch reported ready.
 #pragma once
 
 #include <cstdint>
 
+#include "adrc/board/board_api.hpp"
 #include "adrc/board/systick.hpp"
 
 namespace adrc::board {
@@ -35,15 +39,6 @@ inline constexpr std::uint32_t kCoreClockHz = kClock.sysclk_hz;
 /// Rate of cycle_count(): the core clock (ARMv6-M has no DWT cycle counter).
 inline constexpr std::uint32_t kCounterHz = kCoreClockHz;
 inline constexpr std::uint32_t kLogBaud = 115'200;
-
-/// Crystal, PLL, clk_sys, clk_peri, UART0. Main context, once, first.
-void init();
-
-/// True if every oscillator, PLL and clock switch reported ready.
-[[nodiscard]] bool clock_configured();
-
-/// Writes text to UART0, polling (blocking while the FIFO is full). Main context.
-void log(const char* text);
 
 }  // namespace adrc::board
 

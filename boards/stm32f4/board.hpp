@@ -5,10 +5,14 @@
 // needed). QEMU models no RCC: its registers read 0, the PLL never reports
 // lock, and the core runs at 168 MHz anyway (clock_configured() says false).
 // Log: USART1 on PA9 (TX) / PA10 (RX), 115200 8N1; QEMU's first -serial.
+// Board interface (adrc/board/board_api.hpp): init() sets up the clock tree,
+// flash wait states, USART1 and the DWT cycle counter; clock_configured() is
+// true if the PLL locked and SYSCLK switched to it (false on QEMU).
 #pragma once
 
 #include <cstdint>
 
+#include "adrc/board/board_api.hpp"
 #include "adrc/board/systick.hpp"
 
 namespace adrc::board {
@@ -35,16 +39,6 @@ inline constexpr std::uint32_t kCoreClockHz = kClock.sysclk_hz;
 /// Rate of cycle_count(): the core clock (DWT or SysTick, both count cycles).
 inline constexpr std::uint32_t kCounterHz = kCoreClockHz;
 inline constexpr std::uint32_t kLogBaud = 115'200;
-
-/// Clock tree, flash wait states, USART1, DWT cycle counter. Main context,
-/// once, before anything else here.
-void init();
-
-/// True if the PLL locked and SYSCLK switched to it (false on QEMU).
-[[nodiscard]] bool clock_configured();
-
-/// Writes text to USART1, polling (blocking until sent). Main context.
-void log(const char* text);
 
 /// Free-running core-cycle counter (wraps modulo 2^32): the DWT cycle counter
 /// where it runs, else the SysTick-extended count (then valid only while the
