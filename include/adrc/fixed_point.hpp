@@ -419,10 +419,12 @@ constexpr std::int64_t times_pow2(std::int32_t x, int k) {
 
 /// Wide coefficient times a state-format x, exact: round(x m / 2^shift),
 /// ties up, NOT saturated (|m x| < 2^62: one SMULL on the Cortex-M4).
+/// floor((p + 2^(s-1)) / 2^s) is formed as (floor(p / 2^(s-1)) + 1) / 2
+/// (the same integer): one 64-bit shift by a variable amount, not two.
 [[nodiscard]] constexpr std::int64_t mul_exact(WideCoefficient c, std::int32_t x) {
   const std::int64_t p = static_cast<std::int64_t>(x) * c.mantissa;
   if (c.shift == 0) return p;
-  return (p + (std::int64_t{1} << (c.shift - 1))) >> c.shift;
+  return ((p >> (c.shift - 1)) + 1) >> 1;
 }
 
 /// The same for a 64-bit x with |x| <= 2^47: mul_exact(c, int32 x) when x
@@ -432,7 +434,9 @@ constexpr std::int64_t times_pow2(std::int32_t x, int k) {
 /// s < 16 (a gain above 2^15 times a value beyond int32: no design makes
 /// one) the result saturates at +-2^62.
 [[nodiscard]] constexpr std::int64_t mul_exact(WideCoefficient c, std::int64_t x) {
-  if (x >= INT32_MIN && x <= INT32_MAX) return mul_exact(c, static_cast<std::int32_t>(x));
+  // The test on the truncated value: GCC then multiplies that (one SMULL).
+  const auto low = static_cast<std::int32_t>(static_cast<std::uint32_t>(static_cast<std::uint64_t>(x)));
+  if (low == x) return mul_exact(c, low);
   const std::int64_t a = (x >> 16) * c.mantissa;
   const std::int64_t b = (x & 0xFFFF) * c.mantissa;
   const int s = c.shift;

@@ -26,6 +26,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 
 #include "adrc/fixed_point.hpp"
 #include "adrc/mode.hpp"
@@ -78,9 +79,34 @@ constexpr std::int32_t rescale_command(std::int32_t v, int d) {
 /// fractional bits: exact for d >= 0 (|v| < 2^49, d <= 13: below 2^62),
 /// rounded to nearest (ties up) for d < 0. The integrators', feeds' and
 /// command sums' change of format in apply().
+///
+/// On the two 32-bit words (|d| <= 31): GCC's 64-bit shifts by a variable
+/// amount also handle amounts of 32 and more (a library call on ARMv6-M).
+/// The rounding is floor(v / 2^k) plus bit k - 1 of v (k = -d): the carry
+/// of v + 2^(k-1) into bit k.
 constexpr std::int64_t rescale_command_wide(std::int64_t v, int d) {
-  if (d >= 0) return v * (std::int64_t{1} << d);
-  return (v + (std::int64_t{1} << (-d - 1))) >> -d;
+  const auto lo = static_cast<std::uint32_t>(static_cast<std::uint64_t>(v));
+  const auto hi = static_cast<std::uint32_t>(static_cast<std::uint64_t>(v) >> 32);
+  if (d > 0) return from_words(static_cast<std::int32_t>((hi << d) | (lo >> (32 - d))), lo << d);
+  if (d < 0) {
+    const int k = -d;
+    const std::int64_t down = from_words(static_cast<std::int32_t>(hi) >> k, (lo >> k) | (hi << (32 - k)));
+    return down + ((lo >> (k - 1)) & 1U);
+  }
+  return v;
+}
+
+/// rescale_command_wide() of an int32, saturated to int32 and reported
+/// (`saturated` set when that changed the value): in 32 bits, |d| <= 31.
+constexpr std::int32_t rescale_command_report(std::int32_t v, int d, bool& saturated) {
+  if (d >= 0) {
+    const auto shifted = static_cast<std::int32_t>(static_cast<std::uint32_t>(v) << d);
+    if ((shifted >> d) == v) return shifted;  // nothing but sign bits shifted out
+    saturated = true;
+    return v < 0 ? INT32_MIN : INT32_MAX;
+  }
+  const int k = -d;
+  return (v >> k) + ((v >> (k - 1)) & 1);  // |v >> k| <= 2^30: no overflow
 }
 
 /// Limits in a command format with e fractional bits to one with e + d
@@ -110,9 +136,10 @@ constexpr bool coefficient_in_format(const WideCoefficient& c) {
 }
 
 /// Limits a controller can use: u_min < u_max inside the command format's
-/// full scale [-1, 1), a non-negative step.
+/// full scale [-1, 1), a non-negative step. frac_bits <= 30 (every
+/// format's): 2^frac_bits is formed in 32 bits.
 constexpr bool limits_in_format(const Q15Limits& l, int frac_bits) {
-  const std::int64_t full = std::int64_t{1} << frac_bits;
+  const std::int32_t full = std::int32_t{1} << frac_bits;
   return l.u_min < l.u_max && l.u_min >= -full && l.u_max < full && l.max_step >= 0;
 }
 
@@ -174,18 +201,24 @@ struct PackedCoefficients {
   /// Slot i holds the member slots[i] of a coefficient set: pack() copies
   /// the first N of them in, unpack() back out (one table names the slots
   /// for both directions).
-  template <typename Set, std::size_t M>
-  constexpr void pack(const Set& c, const std::array<Coefficient Set::*, M>& slots) {
-    static_assert(M >= N, "a slot table names every packed slot");
-    for (std::size_t i = 0; i < N; ++i) {
-      mantissa[i] = (c.*slots[i]).mantissa;
-      shift[i] = (c.*slots[i]).shift;
-    }
+  /// pack() is unrolled (a fold over the slots: constant offsets, two
+  /// loads and two stores a slot, where a loop reads the member offsets
+  /// from the table); `Slots` is the table, a static constexpr member.
+  template <const auto& Slots, typename Set>
+  constexpr void pack(const Set& c) {
+    static_assert(Slots.size() >= N, "a slot table names every packed slot");
+    pack_slots<Slots>(c, std::make_index_sequence<N>{});
   }
   template <typename Set, std::size_t M>
   constexpr void unpack(Set& c, const std::array<Coefficient Set::*, M>& slots) const {
     static_assert(M >= N, "a slot table names every packed slot");
     for (std::size_t i = 0; i < N; ++i) c.*slots[i] = (*this)[i];
+  }
+
+ private:
+  template <const auto& Slots, typename Set, std::size_t... I>
+  constexpr void pack_slots(const Set& c, std::index_sequence<I...> /*slots*/) {
+    ((mantissa[I] = (c.*Slots[I]).mantissa, shift[I] = (c.*Slots[I]).shift), ...);
   }
 };
 
@@ -464,7 +497,7 @@ class Q15Adrc {
     preset_disturbance(r_last_);
   }
   constexpr void load(const Coefficients& c) {
-    k_.pack(c, kSlots);
+    k_.template pack<kSlots>(c);
     exp_[0] = c.tau_exp;
     if constexpr (Order == 2) exp_[1] = c.sigma_exp;
     wide_ = Order == 2 && c.fraction_bits;
@@ -785,9 +818,8 @@ class Q15Pidf {
       lag_old = mul_exact(k_[kLag], f_[1]);
       f_[1] = carried_derivative(f_[1], wide_[0], c.inv_slope, sigma_exp_ - c.sigma_exp);
     }
-    const Q15Limits kept = limits;  // `limits` may be limits_ itself
-    load(c);
-    limits_ = kept;
+    load_gains(c);
+    limits_ = limits;  // after load_gains(), which leaves limits_ alone: `limits` may be limits_ itself
     if constexpr (Order == 2) {
       // The filter's lag carried over, as Pidf::carry_filter_over(): on a
       // ramp yf - y = s h + R yf'; yf moves by R_new yf' - R_old yf' (lag =
@@ -795,22 +827,33 @@ class Q15Pidf {
       f_[0] = internal::saturate_report(static_cast<std::int64_t>(f_[0]) + mul_exact(k_[kLag], f_[1]) - lag_old,
                                         saturated_);
     }
-    using internal::rescale_command_wide;
-    u_applied_ = internal::saturate_report(rescale_command_wide(u_applied_, d), saturated_);
-    integral_ = saturate_integral(rescale_command_wide(integral_, d) + rescale_command_wide(before, d) -
-                                      proportional(r_last_),
-                                  saturated_);
+    // The integrator takes the old P and D terms (in the new format) minus
+    // the new ones. A change of format scales the sum of integrator and old
+    // terms at once where it is exact (d >= 0: a shift left distributes
+    // over the sum); d < 0 rounds each of the two as before.
+    std::int64_t carried = integral_ + before;
+    if (d != 0) {
+      using internal::rescale_command_wide;
+      u_applied_ = internal::rescale_command_report(u_applied_, d, saturated_);
+      carried = d > 0 ? rescale_command_wide(carried, d)
+                      : rescale_command_wide(integral_, d) + rescale_command_wide(before, d);
+    }
+    integral_ = saturate_integral(carried - proportional(r_last_), saturated_);
   }
   constexpr void load(const Coefficients& c) {
-    k_.pack(c, kSlots);
+    load_gains(c);
+    limits_ = c.limits;
+  }
+  /// Everything of a set but its limits.
+  constexpr void load_gains(const Coefficients& c) {
+    k_.template pack<kSlots>(c);
     if constexpr (Order == 2) {
       sigma_exp_ = c.sigma_exp;
       wide_ = {c.slope, c.inv_slope};
     }
     command_exp_ = c.command_exp;
     anti_windup_ = c.anti_windup;
-    track_ = c.track;
-    limits_ = c.limits;
+    track_ = Coefficient{c.track.mantissa, c.track.shift};  // the two members (a plain copy is a memcpy() call on ARMv6-M)
   }
   /// The filter in error form, e = y - yf.
   template <typename Error>
