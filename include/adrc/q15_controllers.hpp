@@ -830,7 +830,8 @@ class Q15Pidf {
     // The integrator takes the old P and D terms (in the new format) minus
     // the new ones. A change of format scales the sum of integrator and old
     // terms at once where it is exact (d >= 0: a shift left distributes
-    // over the sum); d < 0 rounds each of the two as before.
+    // over the sum); for d < 0 each of the two is rounded (to nearest,
+    // ties up), and so is the applied command (saturation reported).
     std::int64_t carried = integral_ + before;
     if (d != 0) {
       using internal::rescale_command_wide;
@@ -853,7 +854,8 @@ class Q15Pidf {
     }
     command_exp_ = c.command_exp;
     anti_windup_ = c.anti_windup;
-    track_ = Coefficient{c.track.mantissa, c.track.shift};  // the two members (a plain copy is a memcpy() call on ARMv6-M)
+    // The two members: a plain copy is a memcpy() call on ARMv6-M.
+    track_ = Coefficient{c.track.mantissa, c.track.shift};
   }
   /// The filter in error form, e = y - yf.
   template <typename Error>
