@@ -161,7 +161,16 @@ adrc_status to_c(adrc::Status s) { return static_cast<adrc_status>(s); }
 adrc::AdrcDesign to_cpp(const adrc_design& d) {
   return {d.order, adrc::Seconds{d.settling_time_s}, adrc::ObserverFactor{d.observer_factor}, adrc::InputGain{d.b0}};
 }
-adrc::PidfGains to_cpp(const adrc_pidf_gains& g) { return {g.kp, g.ki, g.kd, g.tf_s, g.d, g.b}; }
+adrc::PidfGains to_cpp(const adrc_pidf_gains& g) {
+  adrc::PidfGains out;
+  out.kp = g.kp;
+  out.ki = g.ki;
+  out.kd = g.kd;
+  out.tf_s = g.tf_s;
+  out.d = g.d;
+  out.b = g.b;
+  return out;
+}
 adrc::Q15Scaling to_cpp(const adrc_q15_scaling& s) {
   return {adrc::YFullScale{s.y_full_scale}, adrc::UFullScale{s.u_full_scale}};
 }

@@ -49,7 +49,11 @@ struct AdrcGains {
 /// Gains of the equivalent PI (order 1) or PID (order 2) with set-point
 /// weight b and a low-pass on the measurement:
 /// u = kp (b r - yf) + ki int(r - yf) dt - kd d(yf)/dt.
+/// Set the members by name (`g.kp = 2.0; g.tf_s = 0.01;`): the explicit
+/// default constructor makes PidfGains no aggregate, so positional braces
+/// (`PidfGains{2.0, 0.5, ...}`, six doubles easy to swap) do not compile.
 struct PidfGains {
+  explicit constexpr PidfGains() = default;
   double kp = 0.0;    ///< proportional gain, units of u per unit of y
   double ki = 0.0;    ///< integral gain, per second
   double kd = 0.0;    ///< derivative gain, seconds (0 for order 1)

@@ -20,7 +20,16 @@ adrc::AdrcDesign design_a(int n) {
 adrc::AdrcDesign design_b(int n) {
   return {n, adrc::Seconds{SCN_TSETTLE_B(n)}, adrc::ObserverFactor{SCN_G}, adrc::InputGain{SCN_B0(n)}};
 }
-adrc::PidfGains gains(int n) { return {SCN_KP(n), SCN_KI(n), SCN_KD(n), SCN_TF(n), SCN_D(n), SCN_BW}; }
+adrc::PidfGains gains(int n) {
+  adrc::PidfGains g;
+  g.kp = SCN_KP(n);
+  g.ki = SCN_KI(n);
+  g.kd = SCN_KD(n);
+  g.tf_s = SCN_TF(n);
+  g.d = SCN_D(n);
+  g.b = SCN_BW;
+  return g;
+}
 constexpr float kInf = std::numeric_limits<float>::infinity();
 adrc::OutputLimits<float> limits_a_f() {
   return {-static_cast<float>(SCN_UMAX_A), static_cast<float>(SCN_UMAX_A),

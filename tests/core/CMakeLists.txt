@@ -81,7 +81,8 @@ set(ADRC_COMPILE_MISTAKES
   RATE_BARE                    "[^ ]*float[^ ]* to [^ ]*adrc::PerSecond"
   SCALING_FROM_DOUBLES         "[^ ]*double[^ ]* to [^ ]*adrc::YFullScale"
   SCALING_Y_U_SWAPPED          "[^ ]*adrc::UFullScale[^ ]* to [^ ]*adrc::YFullScale"
-  SECONDS_AS_DOUBLE            "[^ ]*adrc::Seconds[^ ]* to [^ ]*const double")
+  SECONDS_AS_DOUBLE            "[^ ]*adrc::Seconds[^ ]* to [^ ]*const double"
+  PIDF_GAINS_POSITIONAL        "call to [^ ]*adrc::PidfGains::PidfGains|initialization of [^ ]*(const )?adrc::PidfGains")
 add_test(NAME compile_mistake_control_compiles
          COMMAND ${CMAKE_COMMAND} ${ADRC_NAMED_QUANTITIES_ARGS} -P ${CMAKE_CURRENT_SOURCE_DIR}/compile_mistake.cmake)
 while(ADRC_COMPILE_MISTAKES)

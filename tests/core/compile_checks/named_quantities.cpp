@@ -110,6 +110,16 @@ adrc::Status run() {
   keep(adrc::check_sample_period(adrc::tick_loop_config(1'000'000, 1000), 1'000'000, 1_ms));
 #endif
 
+#if defined(CASE_PIDF_GAINS_POSITIONAL)
+  const adrc::PidfGains gains{2.0, 0.5, 0.0, 0.01};  // which is ki, which is Tf?
+#else
+  adrc::PidfGains gains;
+  gains.kp = 2.0;
+  gains.ki = 0.5;
+  gains.tf_s = 0.01;
+#endif
+  keep(adrc::Pidf1f::design(gains, 1_ms).status);
+
 #if defined(CASE_SECONDS_AS_DOUBLE)
   const double h_s = 1_ms;  // read it with value()
 #else
