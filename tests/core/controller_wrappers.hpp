@@ -67,16 +67,7 @@ struct Floating {
   Ctrl c;
   double u_scale = 1.0;  // unused for floating point
   Status configure(const Case& k) { return c.configure(k.design, adrc::Seconds{k.h}); }
-  Status configure_limited(const Case& k, double lo, double hi) {
-    const adrc::OutputLimits<T> lim{static_cast<T>(lo), static_cast<T>(hi)};
-    if constexpr (std::is_same_v<Ctrl, adrc::Pidf<T, Ctrl::kOrder>>) {
-      adrc::PidfOptions<T> o;
-      o.limits = lim;
-      return c.configure(k.design, adrc::Seconds{k.h}, o);
-    } else {
-      return c.configure(k.design, adrc::Seconds{k.h}, lim);
-    }
-  }
+  Status configure_limited(const Case& k, double lo, double hi) { return c.configure(designed(k.design, k.h, lo, hi)); }
   double applied() const { return static_cast<double>(c.applied_command()); }
   double step(double r, double y, double ff) {
     return static_cast<double>(c.step(static_cast<T>(r), static_cast<T>(y), static_cast<T>(ff)));
@@ -85,14 +76,17 @@ struct Floating {
   void set_automatic() { c.set_automatic(); }
   Status retune(const Case& k) { return c.retune(k.retuned, adrc::Seconds{k.h}); }
   /// apply() of the re-tuned design's set, with limits [lo, hi].
-  Status apply_limited(const Case& k, double lo, double hi) {
+  Status apply_limited(const Case& k, double lo, double hi) { return c.apply(designed(k.retuned, k.h, lo, hi)); }
+  /// The set of `design` with limits [lo, hi] (configure(set) is
+  /// configure(design, h, limits) bit for bit: design_apply_test).
+  static auto designed(const adrc::AdrcDesign& design, double h, double lo, double hi) {
     const adrc::OutputLimits<T> lim{static_cast<T>(lo), static_cast<T>(hi)};
     if constexpr (std::is_same_v<Ctrl, adrc::Pidf<T, Ctrl::kOrder>>) {
       adrc::PidfOptions<T> o;
       o.limits = lim;
-      return c.apply(Ctrl::design(k.retuned, adrc::Seconds{k.h}, o));
+      return Ctrl::design(design, adrc::Seconds{h}, o);
     } else {
-      return c.apply(Ctrl::design(k.retuned, adrc::Seconds{k.h}, lim));
+      return Ctrl::design(design, adrc::Seconds{h}, lim);
     }
   }
   Status set_limits(const Case&, double lo, double hi) {

@@ -224,9 +224,16 @@ TEST(PidfRetune, RawGainRetuneOfTheExactReferencePathIsRefusedAndChangesNothing)
 }
 
 /// Every family runs a reverse-acting design (b0 < 0) like the mirror image
-/// of the direct one: u(b0 < 0) = -u(-b0) on the mirrored plant.
-template <typename Make>
-void check_mirror(Make make, int order) {
+/// of the direct one: u(b0 < 0) = -u(-b0) on the mirrored plant. `options`:
+/// configure()'s arguments after the design and h.
+template <typename Ctrl, typename... Options>
+void check_mirror(const Options&... options) {
+  constexpr int order = Ctrl::kOrder;
+  const auto make = [&](double b0) {
+    Ctrl c;
+    EXPECT_EQ(c.configure(design_of(order, b0), adrc::Seconds{kH}, options...), Status::kOk);
+    return c;
+  };
   auto direct = make(1.0);
   auto reverse = make(-1.0);
   adrc::test::Plant pd(order, 1.0, 1.0, 1.0, kH), pr(order, -1.0, 1.0, 1.0, kH);
@@ -245,63 +252,15 @@ void check_mirror(Make make, int order) {
 TEST(ReverseActing, EveryFamilyAcceptsNegativeB0AndMirrorsTheDirectLoop) {
   // Seen before the fix: Pidf refused the gains of any design with b0 < 0
   // ("invalid PIDF gain (must be finite and >= 0)").
-  for (int order : {1, 2}) {
-    const auto with_b0 = [&](double b0) { return design_of(order, b0); };
-    if (order == 1) {
-      check_mirror(
-          [&](double b0) {
-            adrc::Pidf<double, 1> c;
-            EXPECT_EQ(c.configure(with_b0(b0), adrc::Seconds{kH}), Status::kOk);
-            return c;
-          },
-          1);
-      check_mirror(
-          [&](double b0) {
-            adrc::Adrc<double, 1> c;
-            EXPECT_EQ(c.configure(with_b0(b0), adrc::Seconds{kH}), Status::kOk);
-            return c;
-          },
-          1);
-      check_mirror(
-          [&](double b0) {
-            adrc::PidfExact<double, 1> c;
-            EXPECT_EQ(c.configure(with_b0(b0), adrc::Seconds{kH}), Status::kOk);
-            return c;
-          },
-          1);
-      adrc::PidfOptions<double> opt;
-      opt.reference_path = adrc::ReferencePath::kExact;
-      check_mirror(
-          [&](double b0) {
-            adrc::Pidf<double, 1> c;
-            EXPECT_EQ(c.configure(with_b0(b0), adrc::Seconds{kH}, opt), Status::kOk);
-            return c;
-          },
-          1);
-    } else {
-      check_mirror(
-          [&](double b0) {
-            adrc::Pidf<double, 2> c;
-            EXPECT_EQ(c.configure(with_b0(b0), adrc::Seconds{kH}), Status::kOk);
-            return c;
-          },
-          2);
-      check_mirror(
-          [&](double b0) {
-            adrc::Adrc<double, 2> c;
-            EXPECT_EQ(c.configure(with_b0(b0), adrc::Seconds{kH}), Status::kOk);
-            return c;
-          },
-          2);
-      check_mirror(
-          [&](double b0) {
-            adrc::PidfExact<double, 2> c;
-            EXPECT_EQ(c.configure(with_b0(b0), adrc::Seconds{kH}), Status::kOk);
-            return c;
-          },
-          2);
-    }
-  }
+  check_mirror<adrc::Pidf<double, 1>>();
+  check_mirror<adrc::Adrc<double, 1>>();
+  check_mirror<adrc::PidfExact<double, 1>>();
+  adrc::PidfOptions<double> opt;
+  opt.reference_path = adrc::ReferencePath::kExact;
+  check_mirror<adrc::Pidf<double, 1>>(opt);
+  check_mirror<adrc::Pidf<double, 2>>();
+  check_mirror<adrc::Adrc<double, 2>>();
+  check_mirror<adrc::PidfExact<double, 2>>();
 }
 
 TEST(ReverseActing, MixedGainSignsAreRefused) {

@@ -559,18 +559,14 @@ TEST(InvalidConfiguration, TheNominalConfigurationIsAccepted) {
     EXPECT_EQ(adrc::validate(c.gains, n), Status::kOk);
     EXPECT_EQ(adrc::validate(c.limits), Status::kOk);
   }
-  EXPECT_EQ(
-      adrc::design_q15_adrc<1>(nominal(1).design, adrc::Seconds{1e-3}, nominal(1).scaling, nominal(1).limits).status,
-      Status::kOk);
-  EXPECT_EQ(
-      adrc::design_q15_adrc<2>(nominal(2).design, adrc::Seconds{1e-3}, nominal(2).scaling, nominal(2).limits).status,
-      Status::kOk);
-  EXPECT_EQ(
-      adrc::design_q15_pidf<1>(nominal(1).gains, adrc::Seconds{1e-3}, nominal(1).scaling, nominal(1).limits).status,
-      Status::kOk);
-  EXPECT_EQ(
-      adrc::design_q15_pidf<2>(nominal(2).gains, adrc::Seconds{1e-3}, nominal(2).scaling, nominal(2).limits).status,
-      Status::kOk);
+  const auto q15_designs_pass = [](auto order) {
+    constexpr int n = decltype(order)::value;
+    const Config c = nominal(n);
+    EXPECT_EQ(adrc::design_q15_adrc<n>(c.design, adrc::Seconds{1e-3}, c.scaling, c.limits).status, Status::kOk);
+    EXPECT_EQ(adrc::design_q15_pidf<n>(c.gains, adrc::Seconds{1e-3}, c.scaling, c.limits).status, Status::kOk);
+  };
+  q15_designs_pass(std::integral_constant<int, 1>{});
+  q15_designs_pass(std::integral_constant<int, 2>{});
 }
 
 // The T rows: tick-loop configurations (adrc::validate(TickLoopConfig)) and

@@ -152,8 +152,7 @@ class FloatController {
   /// (a rate limit, the derived controller's reason: set_derived_slow()),
   /// computed by its design function, so that apply() need not test them.
   [[nodiscard]] static constexpr std::uint8_t standing_reasons(const TickLimits<T>& limits, bool derived_slow) {
-    const auto rate = static_cast<std::uint8_t>(limits.max_step < std::numeric_limits<T>::infinity() ? kSlowRateLimit : 0);
-    return static_cast<std::uint8_t>(rate | (derived_slow ? kSlowDerived : 0));
+    return static_cast<std::uint8_t>((rate_limited(limits) ? kSlowRateLimit : 0) | (derived_slow ? kSlowDerived : 0));
   }
   /// install_output() with the set's standing_reasons(), the gate computed once.
   constexpr void install_output(const TickLimits<T>& limits, T sample_period_s, std::uint8_t reasons) {
@@ -262,10 +261,14 @@ class FloatController {
   constexpr void set_mode(Mode mode) {
     set_slow(kSlowManual, mode == Mode::kManual);
   }
+  /// Limits with a rate limit: they need the general path.
+  [[nodiscard]] static constexpr bool rate_limited(const TickLimits<T>& limits) {
+    return limits.max_step < std::numeric_limits<T>::infinity();
+  }
   /// Validated limits with their per-tick step (TickLimits).
   constexpr void install_limits(const TickLimits<T>& limits) {
     copy_block(lim_, limits);
-    set_slow(kSlowRateLimit, limits.max_step < std::numeric_limits<T>::infinity());
+    set_slow(kSlowRateLimit, rate_limited(limits));
   }
 
   TickLimits<T> lim_{};  // bounds, the rate as configured (a new h does not round it) and its step per tick
