@@ -16,6 +16,7 @@
 #include "adrc/discretization.hpp"
 #include "adrc/pidf.hpp"
 #include "adrc/q15_controllers.hpp"
+#include "adrc/q15_pidf_exact.hpp"
 #include "adrc/q15_design.hpp"
 #include "adrc/tuning.hpp"
 
@@ -112,10 +113,10 @@ struct Design<Pidf<T, N>> {
   }
 };
 
-template <int N>
-struct Design<Q15Adrc<N>> {
+template <int N, Q15Precision P>
+struct Design<Q15Adrc<N, P>> {
   static constexpr auto of(const AdrcDesign& d, double h, double u_limit, const Q15Scaling& scaling) {
-    return Q15Adrc<N>::design(d, adrc::Seconds{h}, scaling, OutputLimits<double>{-u_limit, u_limit});
+    return Q15Adrc<N, P>::design(d, adrc::Seconds{h}, scaling, OutputLimits<double>{-u_limit, u_limit});
   }
 };
 
@@ -123,6 +124,13 @@ template <int N>
 struct Design<Q15Pidf<N>> {
   static constexpr auto of(const AdrcDesign& d, double h, double u_limit, const Q15Scaling& scaling) {
     return Q15Pidf<N>::design(d, adrc::Seconds{h}, scaling, OutputLimits<double>{-u_limit, u_limit});
+  }
+};
+
+template <int N, Q15Precision P>
+struct Design<Q15PidfExact<N, P>> {
+  static constexpr auto of(const AdrcDesign& d, double h, double u_limit, const Q15Scaling& scaling) {
+    return Q15PidfExact<N, P>::design(d, adrc::Seconds{h}, scaling, OutputLimits<double>{-u_limit, u_limit});
   }
 };
 
@@ -153,14 +161,29 @@ template <template <typename, int> class C, typename T, int N>
   return c.configure(v == Variant::kFaster ? kSet<C<T, N>, N, Variant::kFaster> : kSet<C<T, N>, N, Variant::kScenario>);
 }
 
-template <template <int> class C, int N>
-[[nodiscard]] Status configure(C<N>& c, Variant v = Variant::kScenario) {
-  static_assert(valid_set<C<N>, N, Variant::kScenario>() && valid_set<C<N>, N, Variant::kFaster>());
-  if constexpr (std::is_same_v<C<N>, Q15Adrc<2>>) {
-    static_assert(valid_set<C<N>, N, Variant::kFastRate>());
-    if (v == Variant::kFastRate) return c.configure(kSet<C<N>, N, Variant::kFastRate>);
+/// The Q15 controllers (Ctrl::kOrder): the scenario's set, the faster one,
+/// or the fast-rate row's (the order-2 ADRC of the extended precision).
+template <typename Ctrl>
+[[nodiscard]] Status configure_q15(Ctrl& c, Variant v = Variant::kScenario) {
+  constexpr int N = Ctrl::kOrder;
+  static_assert(valid_set<Ctrl, N, Variant::kScenario>() && valid_set<Ctrl, N, Variant::kFaster>());
+  if constexpr (std::is_same_v<Ctrl, Q15Adrc<2, Q15Precision::kExtended>>) {
+    static_assert(valid_set<Ctrl, N, Variant::kFastRate>());
+    if (v == Variant::kFastRate) return c.configure(kSet<Ctrl, N, Variant::kFastRate>);
   }
-  return c.configure(v == Variant::kFaster ? kSet<C<N>, N, Variant::kFaster> : kSet<C<N>, N, Variant::kScenario>);
+  return c.configure(v == Variant::kFaster ? kSet<Ctrl, N, Variant::kFaster> : kSet<Ctrl, N, Variant::kScenario>);
+}
+template <int N, Q15Precision P>
+[[nodiscard]] Status configure(Q15Adrc<N, P>& c, Variant v = Variant::kScenario) {
+  return configure_q15(c, v);
+}
+template <int N>
+[[nodiscard]] Status configure(Q15Pidf<N>& c, Variant v = Variant::kScenario) {
+  return configure_q15(c, v);
+}
+template <int N, Q15Precision P>
+[[nodiscard]] Status configure(Q15PidfExact<N, P>& c, Variant v = Variant::kScenario) {
+  return configure_q15(c, v);
 }
 
 // ---- Samples: what step() takes and returns ----------------------------------

@@ -59,7 +59,9 @@ namespace {
   X(INVALID_COUNTER_FREQUENCY, kInvalidCounterFrequency)            \
   X(TICK_PERIOD_MISMATCH, kTickPeriodMismatch)                      \
   X(Q15_SAMPLE_RATE_TOO_HIGH, kQ15SampleRateTooHigh)                \
-  X(INVALID_TRACKING_TIME, kInvalidTrackingTime)
+  X(INVALID_TRACKING_TIME, kInvalidTrackingTime)                    \
+  X(Q15_NEEDS_EXTENDED_PRECISION, kQ15NeedsExtendedPrecision)      \
+  X(INVALID_ANTI_WINDUP, kInvalidAntiWindup)
 
 #define ADRC_C_CHECK_STATUS(c_name, cpp_name)                                                       \
   static_assert(static_cast<int>(ADRC_STATUS_##c_name) == static_cast<int>(adrc::Status::cpp_name), \
@@ -70,7 +72,7 @@ ADRC_C_STATUSES(ADRC_C_CHECK_STATUS)
 constexpr bool same_text(std::string_view a, std::string_view b) { return a == b; }
 // The last code is the last C++ code: a code appended to adrc::Status (with its
 // to_string() text) must be added to adrc.h too.
-constexpr int kStatusCount = static_cast<int>(ADRC_STATUS_INVALID_TRACKING_TIME) + 1;
+constexpr int kStatusCount = static_cast<int>(ADRC_STATUS_INVALID_ANTI_WINDUP) + 1;
 static_assert(same_text(adrc::to_string(static_cast<adrc::Status>(kStatusCount)), "unknown status"),
               "adrc::Status has a code that adrc.h's adrc_status lacks");
 static_assert(static_cast<int>(ADRC_STATUS_NOT_A_SET) >= kStatusCount, "ADRC_STATUS_NOT_A_SET clashes");
@@ -80,14 +82,17 @@ static_assert(static_cast<int>(ADRC_ANTI_WINDUP_CLAMPING) == static_cast<int>(ad
 static_assert(static_cast<int>(ADRC_ANTI_WINDUP_NONE) == static_cast<int>(adrc::AntiWindup::kNone));
 
 // ---- Storage: exactly the C++ objects ----------------------------------------------
+// The storage holds the object: at least its size (the Q15 objects are
+// smaller on the Cortex-M0+, whose gains take 3 bytes instead of 4) and its
+// alignment.
 template <typename Storage, typename Object>
 constexpr bool same_layout() {
-  return sizeof(Storage) == sizeof(Object) && alignof(Storage) == alignof(Object) &&
+  return sizeof(Storage) >= sizeof(Object) && alignof(Storage) >= alignof(Object) &&
          std::is_trivially_destructible_v<Object> && std::is_trivially_copyable_v<Object>;
 }
 #define ADRC_C_CHECK_STORAGE(c_type, cpp_type)                                                   \
   static_assert(same_layout<c_type, cpp_type>(),                                                \
-                "adrc.h: " #c_type " must have the size and alignment of " #cpp_type            \
+                "adrc.h: " #c_type " must hold " #cpp_type " (size and alignment)"              \
                 " (update its ADRC_*_SIZE macro and the table in docs/c-api.md)");
 ADRC_C_CHECK_STORAGE(adrc_adrc1f, adrc::Adrc1f)
 ADRC_C_CHECK_STORAGE(adrc_adrc2f, adrc::Adrc2f)
@@ -136,7 +141,7 @@ adrc_status store_set(SetStorage* out, const adrc::Designed<Coefficients>& set) 
   using D = adrc::Designed<Coefficients>;
   static_assert(std::is_standard_layout_v<D> && offsetof(D, coefficients) >= 1 + kSetMarker.size(),
                 "no room for the set marker");
-  static_assert(sizeof(adrc::Status) == 1 && sizeof(SetStorage) == sizeof(D));
+  static_assert(sizeof(adrc::Status) == 1 && sizeof(SetStorage) >= sizeof(D));
   std::array<unsigned char, sizeof(D)> bytes{};
   std::memcpy(bytes.data(), &set, sizeof set);
   for (std::size_t i = 0; i < kSetMarker.size(); ++i) bytes[1 + i] = kSetMarker[i];

@@ -9,7 +9,9 @@ endif()
 # QEMU's Cortex-M0 with the RP2040's instruction set (ARMv6-M).
 get_property(board GLOBAL PROPERTY ADRC_QEMU_BOARD)
 
-set(steps adrc1_float adrc2_float pidf1_float pidf2_float adrc1_q15 adrc2_q15 pidf1_q15 pidf2_q15)
+set(steps adrc1_float adrc2_float pidf1_float pidf2_float
+          adrc1_q15 adrc2_q15 pidf1_q15 pidf2_q15 exact1_q15 exact2_q15 adrc2x_q15
+          adrc1_q15c adrc2_q15c pidf1_q15c pidf2_q15c exact1_q15c exact2_q15c adrc2x_q15c cmsis_q15)
 # The double controllers where the FPU has double precision (Cortex-M7).
 if(ADRC_TARGET_CORE STREQUAL "m7")
   set(bench_double 1)
@@ -27,8 +29,14 @@ target_link_libraries(adrc_bench_objects PRIVATE adrc_board_${board} adrc::core 
 target_compile_options(adrc_bench_objects PRIVATE -fstack-usage)
 string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type)
 string(STRIP "${CMAKE_CXX_FLAGS_${build_type}}" opt_flags)
+# The optimisation level for the BENCH lines: O2 or Os (the -O option in the flags).
+if(opt_flags MATCHES "-O(s|z|[0-3g])")
+  set(opt_name "O${CMAKE_MATCH_1}")
+else()
+  set(opt_name "O?")
+endif()
 target_compile_definitions(adrc_bench_objects PRIVATE ADRC_BENCH_CORE="${ADRC_TARGET_CORE}"
-  ADRC_BENCH_OPT_FLAGS="${opt_flags}" ADRC_BENCH_DOUBLE=${bench_double})
+  ADRC_BENCH_OPT_FLAGS="${opt_flags}" ADRC_BENCH_OPT="${opt_name}" ADRC_BENCH_DOUBLE=${bench_double})
 set(su ${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/adrc_bench_objects.dir/bench_firmware.cpp.su)
 
 # First link: footprints zero; step_footprint.cmake reads the sizes from it.

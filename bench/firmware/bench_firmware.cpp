@@ -26,14 +26,23 @@
 //   the plant and the output use float and integers only: the image links
 //   no double arithmetic (checked after the build, NO_SOFT_DOUBLE).
 //
-// Prints one line per measurement:
-//   BENCH core=<m4f|m0plus|m3|m7|m33|rv32> ctrl=<...> arith=<float|double|q15> insn_per_step=<x>
-//         state_bytes=<sizeof> code_bytes=<n> stack_bytes=<n>
-//   BENCH core=<...> ctrl=adrc2 arith=q15 h_us=100 insn_per_step=<x> ...  (the fast-rate row)
-//   BENCH core=<...> ctrl=<...> arith=<...> op=apply insn_per_call=<x>
+// - Every Q15 controller in two forms: form=runtime (the coefficient set in
+//   the object: configure(), apply()) and form=constexpr (Q15Fixed<Set>: the
+//   set a template argument, every gain an immediate, only the states in
+//   the object). The reference row (ctrl=arm_pid_q15 form=reference) is the
+//   three-coefficient recurrence of CMSIS-DSP's arm_pid_q15, written here
+//   from its published definition: y += A0 e + A1 e1 + A2 e2 in a 64-bit
+//   accumulator, saturated to Q15, for the PI of the order-1 scenario.
+//
+// Prints one line per measurement (opt= the optimisation level, O2 or Os):
+//   BENCH core=<m4f|m0plus|m3|m7|m33|rv32> ctrl=<...> arith=<float|double|q15> [form=<runtime|constexpr|reference>]
+//         opt=<O2|Os> insn_per_step=<x> state_bytes=<sizeof> code_bytes=<n> stack_bytes=<n>
+//   BENCH core=<...> ctrl=adrc2 arith=q15 h_us=100 form=... ...  (the fast-rate row: the extended precision)
+//   BENCH core=<...> ctrl=<...> arith=<...> opt=<...> op=apply insn_per_call=<x>
 // (one line each), and exits through semihosting with 0 when every check passed.
 #include <cstdint>
 #include <cstring>
+#include <type_traits>
 
 #include "adrc/board/core.hpp"
 #include "adrc/board/semihosting.hpp"
@@ -48,8 +57,12 @@
 #ifndef ADRC_BENCH_OPT_FLAGS
 #define ADRC_BENCH_OPT_FLAGS "?"
 #endif
+#ifndef ADRC_BENCH_OPT
+#define ADRC_BENCH_OPT "O2"
+#endif
 
 using adrc::Q15;
+#define ADRC_BENCH_COMMA ,
 
 // ---- The step paths: the controller's step() inlined into one function each --
 // noipa: never inlined into the timing loop, never specialised for its callers.
@@ -80,18 +93,69 @@ extern "C" {
   return static_cast<adrc::Pidf2d*>(c)->step(r, y);
 }
 #endif
-[[gnu::noipa]] std::int16_t adrc_bench_step_adrc1_q15(void* c, std::int16_t r, std::int16_t y) {
-  return static_cast<adrc::Q15Adrc<1>*>(c)->step(Q15::from_raw(r), Q15::from_raw(y)).raw();
+// Q15, run time: the set in the object.
+#define ADRC_BENCH_Q15_STEP(name, type)                                                     \
+  [[gnu::noipa]] std::int16_t adrc_bench_step_##name(void* c, std::int16_t r, std::int16_t y) { \
+    return static_cast<type*>(c)->step(Q15::from_raw(r), Q15::from_raw(y)).raw();           \
+  }
+ADRC_BENCH_Q15_STEP(adrc1_q15, adrc::Q15Adrc<1>)
+ADRC_BENCH_Q15_STEP(adrc2_q15, adrc::Q15Adrc<2>)
+ADRC_BENCH_Q15_STEP(pidf1_q15, adrc::Q15Pidf<1>)
+ADRC_BENCH_Q15_STEP(pidf2_q15, adrc::Q15Pidf<2>)
+ADRC_BENCH_Q15_STEP(exact1_q15, adrc::Q15PidfExact<1>)
+ADRC_BENCH_Q15_STEP(exact2_q15, adrc::Q15PidfExact<2>)
+ADRC_BENCH_Q15_STEP(adrc2x_q15, adrc::Q15Adrc<2 ADRC_BENCH_COMMA adrc::Q15Precision::kExtended>)
+}  // extern "C"
+
+// Q15, compile time: the set a template argument (the same designs).
+namespace adrc::bench {
+template <typename Ctrl, Variant V = Variant::kScenario>
+using Fixed = Q15Fixed<kSet<Ctrl, Ctrl::kOrder, V>>;
+using Adrc2x = Q15Adrc<2, Q15Precision::kExtended>;
+
+/// CMSIS-DSP's arm_pid_q15 by its published definition (the reference row):
+/// A0 = Kp + Ki + Kd, A1 = -(Kp + 2 Kd), A2 = Kd in Q15 (Ki per sample);
+/// y(k) = y(k-1) + A0 e(k) + A1 e(k-1) + A2 e(k-2), the sum in a 64-bit
+/// accumulator with y(k-1) in Q30, shifted back by 15 and saturated to Q15.
+/// The gains are the order-1 scenario's PI (kp, ki h) in Q15 of U per Y,
+/// scaled into range (the reference measures the recurrence, not a loop).
+struct CmsisPidQ15 {
+  std::int16_t a0 = 0, a1 = 0, a2 = 0;
+  std::int16_t e1 = 0, e2 = 0, y1 = 0;
+  std::int16_t step(std::int16_t r, std::int16_t y) {
+    const auto e = static_cast<std::int16_t>(internal::saturate_i16(r - y));
+    std::int64_t acc = static_cast<std::int64_t>(a0) * e;
+    acc += static_cast<std::int32_t>(a1) * e1 + static_cast<std::int32_t>(a2) * e2;
+    acc += static_cast<std::int64_t>(y1) << 15;
+    const std::int64_t out = acc >> 15;
+    y1 = static_cast<std::int16_t>(out > 32767 ? 32767 : (out < -32768 ? -32768 : out));
+    e2 = e1;
+    e1 = e;
+    return y1;
+  }
+};
+}  // namespace adrc::bench
+
+extern "C" {
+#define ADRC_BENCH_Q15_FIXED(name, type)                                                          \
+  [[gnu::noipa]] std::int16_t adrc_bench_step_##name(void* c, std::int16_t r, std::int16_t y) {   \
+    return static_cast<adrc::bench::Fixed<type>*>(c)->step(Q15::from_raw(r), Q15::from_raw(y)).raw(); \
+  }
+ADRC_BENCH_Q15_FIXED(adrc1_q15c, adrc::Q15Adrc<1>)
+ADRC_BENCH_Q15_FIXED(adrc2_q15c, adrc::Q15Adrc<2>)
+ADRC_BENCH_Q15_FIXED(pidf1_q15c, adrc::Q15Pidf<1>)
+ADRC_BENCH_Q15_FIXED(pidf2_q15c, adrc::Q15Pidf<2>)
+ADRC_BENCH_Q15_FIXED(exact1_q15c, adrc::Q15PidfExact<1>)
+ADRC_BENCH_Q15_FIXED(exact2_q15c, adrc::Q15PidfExact<2>)
+[[gnu::noipa]] std::int16_t adrc_bench_step_adrc2x_q15c(void* c, std::int16_t r, std::int16_t y) {
+  using Ctrl = adrc::bench::Fixed<adrc::bench::Adrc2x, adrc::bench::Variant::kFastRate>;
+  return static_cast<Ctrl*>(c)->step(Q15::from_raw(r), Q15::from_raw(y)).raw();
 }
-[[gnu::noipa]] std::int16_t adrc_bench_step_adrc2_q15(void* c, std::int16_t r, std::int16_t y) {
-  return static_cast<adrc::Q15Adrc<2>*>(c)->step(Q15::from_raw(r), Q15::from_raw(y)).raw();
+[[gnu::noipa]] std::int16_t adrc_bench_step_cmsis_q15(void* c, std::int16_t r, std::int16_t y) {
+  return static_cast<adrc::bench::CmsisPidQ15*>(c)->step(r, y);
 }
-[[gnu::noipa]] std::int16_t adrc_bench_step_pidf1_q15(void* c, std::int16_t r, std::int16_t y) {
-  return static_cast<adrc::Q15Pidf<1>*>(c)->step(Q15::from_raw(r), Q15::from_raw(y)).raw();
-}
-[[gnu::noipa]] std::int16_t adrc_bench_step_pidf2_q15(void* c, std::int16_t r, std::int16_t y) {
-  return static_cast<adrc::Q15Pidf<2>*>(c)->step(Q15::from_raw(r), Q15::from_raw(y)).raw();
-}
+#undef ADRC_BENCH_Q15_FIXED
+#undef ADRC_BENCH_Q15_STEP
 
 // ---- apply(): the coefficient set through a pointer, one function each ------
 #define ADRC_BENCH_APPLY(name, type)                                                   \
@@ -234,10 +298,37 @@ constexpr adrc::bench::Plant<float> kPlants[3] = {{1, adrc::bench::kSamplePeriod
                                                   {2, adrc::bench::kSamplePeriod_s},
                                                   {2, adrc::bench::kFastSamplePeriod_s}};
 
+/// How a row's controller is made ready: configure() with the scenario's
+/// set (run time), nothing (compile time: configured by its type), the
+/// reference's gains.
+template <typename T, typename = void>
+struct IsCompileTime : std::false_type {};
+template <typename T>
+struct IsCompileTime<T, std::enable_if_t<!T::kRuntime>> : std::true_type {};
+
+template <typename Ctrl>
+bool ready(Ctrl& ctrl, adrc::bench::Variant variant) {
+  if constexpr (std::is_same_v<Ctrl, adrc::bench::CmsisPidQ15>) {
+    // The order-1 scenario's PI in Q15 (U per Y: Y/U = 1/4), kp = 22.9 and
+    // ki h = 0.076: A0 = (kp + ki h) / 4 / 8 (scaled by 1/8 into range), A1 = -kp / 32.
+    ctrl.a0 = Q15::from_double((22.857 + 0.0762) / 32.0).raw();
+    ctrl.a1 = Q15::from_double(-22.857 / 32.0).raw();
+    ctrl.a2 = 0;
+    return true;
+  } else if constexpr (IsCompileTime<Ctrl>::value) {
+    static_cast<void>(ctrl);
+    static_cast<void>(variant);
+    return true;  // configured by its type
+  } else {
+    return adrc::bench::configure(ctrl, variant) == adrc::Status::kOk;
+  }
+}
+
 /// Runs the scenario of order `Order` with `Ctrl` and prints its BENCH line.
 template <typename Ctrl, typename Samples, int Order>
 Ctrl run(const char* ctrl_name, const char* arith, const char* path, StepFn<typename Samples::Sample> step,
-         StepFn<typename Samples::Sample> empty, const Rate& rate = {}) {
+         StepFn<typename Samples::Sample> empty, const Rate& rate = {}, const char* form = nullptr,
+         bool configured_by_type = false) {
   using S = typename Samples::Sample;
   const OrderScenario& s = adrc::bench::scenario<Order>();
   constexpr adrc::bench::FloatScaling fs = adrc::bench::float_scaling(adrc::bench::scenario<Order>().scaling);
@@ -245,8 +336,9 @@ Ctrl run(const char* ctrl_name, const char* arith, const char* path, StepFn<type
   const int ticks = scenario_ticks < kMaxTicks ? scenario_ticks : kMaxTicks;
   Ctrl ctrl;
   const auto variant = rate.fast ? adrc::bench::Variant::kFastRate : adrc::bench::Variant::kScenario;
-  check(adrc::bench::configure(ctrl, variant) == adrc::Status::kOk, path);
+  if (!configured_by_type) check(ready(ctrl, variant), path);
   const Ctrl configured = ctrl;
+  const bool reference = form != nullptr && std::strcmp(form, "reference") == 0;
 
   adrc::bench::Plant<float> plant = rate.fast ? kPlants[2] : kPlants[Order - 1];
   const S r = Samples::from_value(static_cast<float>(adrc::bench::kReference), fs);
@@ -276,7 +368,7 @@ Ctrl run(const char* ctrl_name, const char* arith, const char* path, StepFn<type
   const std::uint64_t instructions = centi_instructions(step_counts, empty_counts, calls);
   const float y_end = plant.y();
   check(replay_equal, "the timed replay gives the closed loop's commands");
-  check(ticks < scenario_ticks || (y_end > 0.99F && y_end < 1.01F), "the closed loop settles at r = 1");
+  check(reference || ticks < scenario_ticks || (y_end > 0.99F && y_end < 1.01F), "the closed loop settles at r = 1");
 
   const auto& fp = footprint(path);
   sh::write("BENCH core=" ADRC_BENCH_CORE " ctrl=");
@@ -287,7 +379,11 @@ Ctrl run(const char* ctrl_name, const char* arith, const char* path, StepFn<type
     sh::write(" h_us=");
     sh::write(rate.h_us);
   }
-  sh::write(" insn_per_step=");
+  if (form != nullptr) {
+    sh::write(" form=");
+    sh::write(form);
+  }
+  sh::write(" opt=" ADRC_BENCH_OPT " insn_per_step=");
   write_scaled(instructions, 2);
   sh::write(" state_bytes=");
   sh::write_uint(sizeof(Ctrl));
@@ -350,7 +446,7 @@ void run_apply(const char* ctrl_name, const char* arith, StepFn<typename Samples
   sh::write(ctrl_name);
   sh::write(" arith=");
   sh::write(arith);
-  sh::write(" op=apply insn_per_call=");
+  sh::write(" opt=" ADRC_BENCH_OPT " op=apply insn_per_call=");
   write_scaled(centi_instructions(counts, empty_counts, static_cast<std::uint64_t>(kRepeats) * kCalls), 2);
   sh::write("\n");
 }
@@ -390,20 +486,48 @@ int main() {
   run<adrc::Pidf2d, DoubleSamples, 2>("pidf2", "double", "pidf2_double", adrc_bench_step_pidf2_double,
                                       adrc_bench_empty_double);
 #endif
-  run<adrc::Q15Adrc<1>, Q15Samples, 1>("adrc1", "q15", "adrc1_q15", adrc_bench_step_adrc1_q15,
-                                       adrc_bench_empty_q15);
-  run<adrc::Q15Adrc<2>, Q15Samples, 2>("adrc2", "q15", "adrc2_q15", adrc_bench_step_adrc2_q15,
-                                       adrc_bench_empty_q15);
-  run<adrc::Q15Pidf<1>, Q15Samples, 1>("pidf1", "q15", "pidf1_q15", adrc_bench_step_pidf1_q15,
-                                       adrc_bench_empty_q15);
-  run<adrc::Q15Pidf<2>, Q15Samples, 2>("pidf2", "q15", "pidf2_q15", adrc_bench_step_pidf2_q15,
-                                       adrc_bench_empty_q15);
-  // The fast-rate row: the same step path at h = 0.1 ms, where the design
-  // sets fraction_bits (the order-2 Q15 ADRC's wide observer).
-  const adrc::Q15Adrc<2> fast = run<adrc::Q15Adrc<2>, Q15Samples, 2>(
-      "adrc2", "q15", "adrc2_q15", adrc_bench_step_adrc2_q15, adrc_bench_empty_q15,
-      Rate{true, "100"});
-  check(fast.coefficients().fraction_bits, "the fast-rate row takes the fraction path");
+  // Q15: every controller in both forms. The compile-time controllers are
+  // configured by their type (Q15Fixed); the bits are the run-time ones.
+  using adrc::bench::Fixed;
+  using adrc::bench::Variant;
+  const char* const kRun = "runtime";
+  const char* const kFixed = "constexpr";
+  run<adrc::Q15Adrc<1>, Q15Samples, 1>("adrc1", "q15", "adrc1_q15", adrc_bench_step_adrc1_q15, adrc_bench_empty_q15,
+                                       {}, kRun);
+  run<Fixed<adrc::Q15Adrc<1>>, Q15Samples, 1>("adrc1", "q15", "adrc1_q15c", adrc_bench_step_adrc1_q15c,
+                                              adrc_bench_empty_q15, {}, kFixed, true);
+  run<adrc::Q15Adrc<2>, Q15Samples, 2>("adrc2", "q15", "adrc2_q15", adrc_bench_step_adrc2_q15, adrc_bench_empty_q15,
+                                       {}, kRun);
+  run<Fixed<adrc::Q15Adrc<2>>, Q15Samples, 2>("adrc2", "q15", "adrc2_q15c", adrc_bench_step_adrc2_q15c,
+                                              adrc_bench_empty_q15, {}, kFixed, true);
+  run<adrc::Q15Pidf<1>, Q15Samples, 1>("pidf1", "q15", "pidf1_q15", adrc_bench_step_pidf1_q15, adrc_bench_empty_q15,
+                                       {}, kRun);
+  run<Fixed<adrc::Q15Pidf<1>>, Q15Samples, 1>("pidf1", "q15", "pidf1_q15c", adrc_bench_step_pidf1_q15c,
+                                              adrc_bench_empty_q15, {}, kFixed, true);
+  run<adrc::Q15Pidf<2>, Q15Samples, 2>("pidf2", "q15", "pidf2_q15", adrc_bench_step_pidf2_q15, adrc_bench_empty_q15,
+                                       {}, kRun);
+  run<Fixed<adrc::Q15Pidf<2>>, Q15Samples, 2>("pidf2", "q15", "pidf2_q15c", adrc_bench_step_pidf2_q15c,
+                                              adrc_bench_empty_q15, {}, kFixed, true);
+  run<adrc::Q15PidfExact<1>, Q15Samples, 1>("exact1", "q15", "exact1_q15", adrc_bench_step_exact1_q15,
+                                            adrc_bench_empty_q15, {}, kRun);
+  run<Fixed<adrc::Q15PidfExact<1>>, Q15Samples, 1>("exact1", "q15", "exact1_q15c", adrc_bench_step_exact1_q15c,
+                                                   adrc_bench_empty_q15, {}, kFixed, true);
+  run<adrc::Q15PidfExact<2>, Q15Samples, 2>("exact2", "q15", "exact2_q15", adrc_bench_step_exact2_q15,
+                                            adrc_bench_empty_q15, {}, kRun);
+  run<Fixed<adrc::Q15PidfExact<2>>, Q15Samples, 2>("exact2", "q15", "exact2_q15c", adrc_bench_step_exact2_q15c,
+                                                   adrc_bench_empty_q15, {}, kFixed, true);
+  // The fast-rate row: the order-2 ADRC at h = 0.1 ms, whose design needs
+  // the extended precision (x1 and x2 summed exactly).
+  static_assert(adrc::precision_of(adrc::bench::kSet<adrc::bench::Adrc2x, 2, Variant::kFastRate>.coefficients) ==
+                adrc::Q15Precision::kExtended);
+  run<adrc::bench::Adrc2x, Q15Samples, 2>("adrc2", "q15", "adrc2x_q15", adrc_bench_step_adrc2x_q15,
+                                          adrc_bench_empty_q15, Rate{true, "100"}, kRun);
+  run<Fixed<adrc::bench::Adrc2x, Variant::kFastRate>, Q15Samples, 2>(
+      "adrc2", "q15", "adrc2x_q15c", adrc_bench_step_adrc2x_q15c, adrc_bench_empty_q15, Rate{true, "100"}, kFixed,
+      true);
+  // The reference: CMSIS-DSP's recurrence in the order-1 scenario's loop.
+  run<adrc::bench::CmsisPidQ15, Q15Samples, 1>("arm_pid_q15", "q15", "cmsis_q15", adrc_bench_step_cmsis_q15,
+                                               adrc_bench_empty_q15, {}, "reference");
 
   run_apply<adrc::Adrc1f, FloatSamples, 1>("adrc1", "float", adrc_bench_step_adrc1_float, adrc_bench_apply_adrc1_float);
   run_apply<adrc::Adrc2f, FloatSamples, 2>("adrc2", "float", adrc_bench_step_adrc2_float, adrc_bench_apply_adrc2_float);

@@ -20,8 +20,9 @@ struct StepFootprint {
   std::uint32_t stack_bytes;  ///< deepest stack along those calls (.su, else disassembly)
 };
 
-/// 8 (float and Q15), 12 with the double paths (ADRC_BENCH_DOUBLE).
-inline constexpr int kStepPaths = ADRC_BENCH_DOUBLE ? 12 : 8;
+/// 4 float, 15 Q15 (7 run time, 7 compile time, the reference), 4 more with
+/// the double paths (ADRC_BENCH_DOUBLE).
+inline constexpr int kStepPaths = ADRC_BENCH_DOUBLE ? 23 : 19;
 extern const StepFootprint kStepFootprints[kStepPaths];
 
 }  // namespace adrc::bench

@@ -74,6 +74,8 @@ typedef enum adrc_status {
   ADRC_STATUS_TICK_PERIOD_MISMATCH,          /**< (tick loop) */
   ADRC_STATUS_Q15_SAMPLE_RATE_TOO_HIGH,      /**< wo h below the Q15 floor 1e-3 */
   ADRC_STATUS_INVALID_TRACKING_TIME,         /**< anti-windup tracking time NaN, < 0, or in (0, h) */
+  ADRC_STATUS_Q15_NEEDS_EXTENDED_PRECISION,  /**< an order-2 Q15 ADRC set that needs the extended precision */
+  ADRC_STATUS_INVALID_ANTI_WINDUP,           /**< an anti-windup mode outside adrc_anti_windup */
   ADRC_STATUS_NOT_A_SET = 100               /**< C API only: init_from_set / apply given a set that no
                                                   design function filled (e.g. zero-initialised) */
 } adrc_status;
@@ -155,16 +157,16 @@ adrc_pidf_options_f adrc_pidf_options_default(void);
 #define ADRC_PIDF1F_SIZE 108
 #define ADRC_PIDF2F_SIZE 144
 #define ADRC_Q15ADRC1_SIZE 52
-#define ADRC_Q15ADRC2_SIZE 72
-#define ADRC_Q15PIDF1_SIZE 72
-#define ADRC_Q15PIDF2_SIZE 104
+#define ADRC_Q15ADRC2_SIZE 68
+#define ADRC_Q15PIDF1_SIZE 60
+#define ADRC_Q15PIDF2_SIZE 88
 #define ADRC_ADRC1F_SET_SIZE 44
 #define ADRC_ADRC2F_SET_SIZE 60
 #define ADRC_PIDF1F_SET_SIZE 76
 #define ADRC_PIDF2F_SET_SIZE 92
-#define ADRC_Q15ADRC_SET_SIZE 52 /* adrc_q15adrc1_set and adrc_q15adrc2_set */
-#define ADRC_Q15PIDF_SET_SIZE 76 /* adrc_q15pidf1_set and adrc_q15pidf2_set */
-#define ADRC_Q15_LIMITS_SIZE 16  /* adrc_q15_limits */
+#define ADRC_Q15ADRC_SET_SIZE 44 /* adrc_q15adrc1_set and adrc_q15adrc2_set */
+#define ADRC_Q15PIDF_SET_SIZE 64 /* adrc_q15pidf1_set and adrc_q15pidf2_set */
+#define ADRC_Q15_LIMITS_SIZE 12  /* adrc_q15_limits */
 
 /* ADRC_STORAGE_(name, size, alignment type): a struct of exactly `size`
  * bytes aligned as the C++ object (the union's second member). */

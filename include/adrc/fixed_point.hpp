@@ -140,6 +140,66 @@ struct Coefficient {
   friend constexpr bool operator!=(const Coefficient& a, const Coefficient& b) { return !(a == b); }
 };
 
+/// A conversion factor of apply() (off the step path): mantissa / 2^shift
+/// with 31 significant bits, so that a state carried through one or two of
+/// them moves by less than its own rounding.
+struct WideCoefficient {
+  std::int32_t mantissa = 0;  ///< |mantissa| <= 2^31 - 1, normalised to >= 2^30 unless shift is 0
+  std::uint8_t shift = 0;     ///< 0 .. 62
+
+  [[nodiscard]] constexpr double value() const { return mantissa / internal::pow2(shift); }
+  friend constexpr bool operator==(const WideCoefficient& a, const WideCoefficient& b) {
+    return a.mantissa == b.mantissa && a.shift == b.shift;
+  }
+  friend constexpr bool operator!=(const WideCoefficient& a, const WideCoefficient& b) { return !(a == b); }
+};
+
+/// The wide coefficient nearest to c (zero when |c| < 2^-32 needs a shift
+/// above 62; saturated at 2^31 - 1 when |c| >= 2^31 - 0.5).
+[[nodiscard]] constexpr WideCoefficient make_wide_coefficient(double c) {
+  WideCoefficient k;
+  if (c == 0.0 || c != c) return k;
+  const double mag = internal::cabs(c);
+  int shift = 0;
+  while (shift < 62 && mag * internal::pow2(shift + 1) < 2147483647.5) ++shift;
+  k.shift = static_cast<std::uint8_t>(shift);
+  k.mantissa = static_cast<std::int32_t>(internal::round_saturate(c, shift, -2147483647, 2147483647));
+  return k;
+}
+
+namespace internal {
+
+/// round(x a) = round(x m / 2^s), ties towards +infinity, saturated to 32
+/// bits: exact (|x m| < 2^62).
+[[nodiscard]] constexpr std::int32_t product_any(std::int32_t x, WideCoefficient a) {
+  const std::int64_t p = static_cast<std::int64_t>(x) * a.mantissa;
+  return saturate_i32(a.shift == 0 ? p : (p + (std::int64_t{1} << (a.shift - 1))) >> a.shift);
+}
+
+/// round(x a b) in two roundings, both ties towards +infinity: t = x ma
+/// (exact), t' = round(t / 2^k) with the smallest k for which t / 2^k lies
+/// in [-2^31, 2^31) (so |t'| <= 2^31), then round(t' mb / 2^(sa + sb - k)),
+/// saturated to 32 bits (a net left shift saturates too). The first rounding
+/// is below 2^-31 of the result, relatively.
+[[nodiscard]] constexpr std::int32_t product_any(std::int32_t x, WideCoefficient a, WideCoefficient b) {
+  const std::int64_t full = static_cast<std::int64_t>(x) * a.mantissa;  // |full| < 2^62
+  int k = 0;
+  while ((full >> k) >= (std::int64_t{1} << 31) || (full >> k) < -(std::int64_t{1} << 31)) ++k;
+  const std::int64_t t = k == 0 ? full : (full + (std::int64_t{1} << (k - 1))) >> k;
+  const std::int64_t p = t * b.mantissa;  // |p| <= 2^31 (2^31 - 1) < 2^62
+  const int s = a.shift + b.shift - k;
+  if (s > 62) return 0;  // |p| / 2^s < 1/2
+  if (s > 0) return saturate_i32((p + (std::int64_t{1} << (s - 1))) >> s);
+  if (p == 0) return 0;
+  if (s < -31) return p > 0 ? INT32_MAX : INT32_MIN;
+  const std::int64_t limit = std::int64_t{1} << (31 + s);  // p 2^-s fits 32 bits for -limit <= p < limit
+  if (p >= limit) return INT32_MAX;
+  if (p < -limit) return INT32_MIN;
+  return static_cast<std::int32_t>(p * (std::int64_t{1} << -s));
+}
+
+}  // namespace internal
+
 /// The gains' shifts: 17 .. 32 (|gain| < 1/4; the product's two forms below).
 inline constexpr int kGainMinShift = 17;
 inline constexpr int kGainMaxShift = 32;
@@ -174,6 +234,15 @@ namespace internal {
 [[nodiscard]] constexpr std::int32_t gain_product(std::int32_t x, Coefficient g) {
   const std::int64_t p = static_cast<std::int64_t>(x) * g.mantissa + (std::int64_t{1} << (g.shift - 1));
   return static_cast<std::int32_t>(p >> g.shift);
+}
+
+/// round(x a / 2^s), ties towards +infinity, for a coefficient of any shift
+/// (0 .. 62: the exact PID's accessors, not the step), saturated to 32
+/// bits. Exact: |x a| < 2^46.
+[[nodiscard]] constexpr std::int32_t product_any(std::int32_t x, Coefficient a) {
+  if (a.mantissa == 0) return 0;
+  const std::int64_t p = static_cast<std::int64_t>(x) * a.mantissa;
+  return saturate_i32(a.shift == 0 ? p : (p + (std::int64_t{1} << (a.shift - 1))) >> a.shift);
 }
 
 #if defined(__ARM_ARCH_6M__) || defined(ADRC_Q15_SPLIT_MULTIPLY)

@@ -36,6 +36,7 @@
 
 #include "adrc/anti_windup.hpp"
 #include "adrc/fixed_point.hpp"
+#include "adrc/internal/q15_arithmetic.hpp"
 #include "adrc/internal/q15_engine.hpp"
 #include "adrc/mode.hpp"
 #include "adrc/q15_design.hpp"
@@ -50,47 +51,29 @@ template <typename... C>
 constexpr bool gains_in_format(const C&... c) {
   return (coefficient_in_format(c) && ...);
 }
+/// apply()'s conversions: shift 0 .. 62, mantissa not -2^31.
+constexpr bool any_shift_in_range(const WideCoefficient& c) { return c.mantissa != INT32_MIN && c.shift <= 62; }
 
 // ---- The ADRC ---------------------------------------------------------------
 
-/// x1 and x2 of the order-2 ADRC: 32-bit words (kStandard) or wide states
-/// that sum their increments exactly (kExtended, high sample rates).
-template <int Order, Q15Precision Precision>
-struct Q15AdrcEstimate {
-  std::int32_t x1 = 0;
-  std::int32_t x2 = 0;
-  [[nodiscard]] constexpr std::int32_t y() const { return x1; }
-  [[nodiscard]] constexpr std::int32_t dy() const { return x2; }
-};
-template <Q15Precision Precision>
-struct Q15AdrcEstimate<1, Precision> {
-  std::int32_t x1 = 0;
-  [[nodiscard]] constexpr std::int32_t y() const { return x1; }
-  [[nodiscard]] static constexpr std::int32_t dy() { return 0; }
-};
-template <>
-struct Q15AdrcEstimate<2, Q15Precision::kExtended> {
-  WideState x1{};
-  WideState x2{};
-  [[nodiscard]] constexpr std::int32_t y() const { return x1.hi; }
-  [[nodiscard]] constexpr std::int32_t dy() const { return x2.hi; }
-};
-
-/// The Q15 ADRC's law. States: x1 = y/Y (signal format), x2 = y'/(Y sigma)
-/// (order 2, the same format scaled by sigma), w = -f/(b0 U) (command
-/// format) and u_model = u_applied - u_ff of the last tick, what the
-/// observer is fed.
+/// The Q15 ADRC's law, in either arithmetic (adrc/internal/q15_arithmetic.hpp).
+/// States: x1 = y/Y (signal format), x2 = y'/(Y sigma) (order 2, the same
+/// format scaled by sigma), w = -f/(b0 U) (command format) and u_model =
+/// u_applied - u_ff of the last tick, what the observer is fed.
 template <int Order, Q15Precision Precision = Q15Precision::kStandard>
 struct Q15AdrcLaw {
   static_assert(Order == 1 || Order == 2, "ADRC order must be 1 or 2");
-  static_assert(Order == 2 || Precision == Q15Precision::kStandard, "the order-1 ADRC has one precision");
-  static constexpr bool kExtended = Precision == Q15Precision::kExtended;
+  static constexpr int kOrder = Order;
+  using A = Q15ArithmeticOf<Precision>;
+  static constexpr int kMaxCommandExp = A::kWide ? kMaxWideCommandExp : adrc::kMaxCommandExp;
+  using V = typename A::Value;
   using Coefficients = Q15AdrcCoefficients<Order>;
   // Slots. Order 1: c1, l1, lw, kr. Order 2: a12, c2, l1, l2, lw, kr, kv.
   static constexpr std::size_t kC1 = 0, kA12 = 0, kC2 = 1;
   static constexpr std::size_t kL1 = Order == 1 ? 1 : 2, kL2 = 3, kLw = Order == 1 ? 2 : 4;
   static constexpr std::size_t kKr = Order == 1 ? 3 : 5, kKv = 6;
-  using Table = GainTable<Order == 1 ? 4U : 7U>;
+  static constexpr int kL1Post = 2;  // l1 / 4, product << 2
+  using Table = typename A::template Table<Order == 1 ? 4U : 7U>;
   struct FormatsOrder1 {
     std::uint8_t command_exp = kMinCommandExp;
   };
@@ -99,28 +82,36 @@ struct Q15AdrcLaw {
     std::uint8_t sigma_exp = 0;
   };
   using Formats = std::conditional_t<Order == 1, FormatsOrder1, FormatsOrder2>;
-  struct State {
-    Q15AdrcEstimate<Order, Precision> x{};
-    std::int32_t w = 0;
+  struct StateOrder1 {
+    V x1 = 0;
+    V w = 0;
     std::int32_t u_model = 0;
   };
+  struct StateOrder2 {
+    V x1 = 0;
+    V x2 = 0;
+    V w = 0;
+    std::int32_t u_model = 0;
+  };
+  using State = std::conditional_t<Order == 1, StateOrder1, StateOrder2>;
   struct Tick {
-    std::int32_t u;
+    std::int32_t u;  // the command without u_ff, command format
+    V without_w;     // kr (r - x1) (- kv x2)
   };
 
   static constexpr Table table(const Coefficients& c) {
     Table t;
     if constexpr (Order == 1) {
-      t.set(kC1, c.c1);
+      A::set(t, kC1, c.c1, 0);
     } else {
-      t.set(kA12, c.a12);
-      t.set(kC2, c.c2);
-      t.set(kL2, c.l2);
-      t.set(kKv, c.kv);
+      A::set(t, kA12, c.a12, 0);
+      A::set(t, kC2, c.c2, 0);
+      A::set(t, kL2, c.l2, 0);
+      A::set(t, kKv, c.kv, 0);
     }
-    t.set(kL1, c.l1);
-    t.set(kLw, c.lw);
-    t.set(kKr, c.kr);
+    A::set(t, kL1, c.l1, kL1Post);
+    A::set(t, kLw, c.lw, 0);
+    A::set(t, kKr, c.kr, 0);
     return t;
   }
   static constexpr Formats formats(const Coefficients& c) {
@@ -132,41 +123,41 @@ struct Q15AdrcLaw {
   static constexpr Coefficients coefficients(const Table& t, const Formats& f, const Q15Limits& limits) {
     Coefficients c;
     if constexpr (Order == 1) {
-      c.c1 = t.get(kC1);
+      c.c1 = A::get(t, kC1, 0);
     } else {
-      c.a12 = t.get(kA12);
-      c.c2 = t.get(kC2);
-      c.l2 = t.get(kL2);
-      c.kv = t.get(kKv);
+      c.a12 = A::get(t, kA12, 0);
+      c.c2 = A::get(t, kC2, 0);
+      c.l2 = A::get(t, kL2, 0);
+      c.kv = A::get(t, kKv, 0);
       c.sigma_exp = f.sigma_exp;
-      c.precision = Precision;
     }
-    c.l1 = t.get(kL1);
-    c.lw = t.get(kLw);
-    c.kr = t.get(kKr);
+    c.l1 = A::get(t, kL1, kL1Post);
+    c.lw = A::get(t, kLw, 0);
+    c.kr = A::get(t, kKr, 0);
+    c.precision = Precision;
     c.command_exp = f.command_exp;
     c.limits = limits;
     return c;
   }
   static constexpr Status check(const Coefficients& c) {
-    bool ok = gains_in_format(c.l1, c.lw, c.kr);
+    if (static_cast<std::uint8_t>(c.precision) > static_cast<std::uint8_t>(Q15Precision::kExtended)) {
+      return Status::kQ15CoefficientOverflow;
+    }
+    if (!A::kWide && c.precision != Q15Precision::kStandard) return Status::kQ15NeedsExtendedPrecision;
+    bool ok = A::gain_ok(c.l1, kL1Post) && A::gain_ok(c.lw, 0) && A::gain_ok(c.kr, 0);
     if constexpr (Order == 1) {
-      ok = ok && gains_in_format(c.c1);
+      ok = ok && A::gain_ok(c.c1, 0);
     } else {
-      ok = ok && gains_in_format(c.a12, c.c2, c.l2, c.kv);
+      ok = ok && A::gain_ok(c.a12, 0) && A::gain_ok(c.c2, 0) && A::gain_ok(c.l2, 0) && A::gain_ok(c.kv, 0);
       if (c.sigma_exp > 62) return Status::kQ15StateOverflow;
-      if (static_cast<std::uint8_t>(c.precision) > static_cast<std::uint8_t>(Q15Precision::kExtended)) {
-        return Status::kQ15CoefficientOverflow;
-      }
-      if (!kExtended && c.precision != Q15Precision::kStandard) return Status::kQ15NeedsExtendedPrecision;
     }
     return ok ? Status::kOk : Status::kQ15CoefficientOverflow;
   }
 
   /// The observer (prediction with the last model command, correction with
-  /// y) and the law. Bounds, with |u_model| <= 2^29 (u_applied and u_ff each
-  /// within 2^(30 - command_exp), command_exp >= 2), |y|, |r| <= 2^28 and
-  /// every state inside 2^30, every gain below 1/4:
+  /// y) and the law. Bounds of the standard precision, with |u_model| <=
+  /// 2^29 (u_applied and u_ff each within 2^(30 - command_exp), command_exp
+  /// >= 2), |y|, |r| <= 2^28 and every state inside 2^30, every gain below 1/4:
   ///   q = u_model - w                        < 1.5 2^30
   ///   order 1: p = x1 + c1 q                 < 1.375 2^30
   ///   order 2: t2 = c2 q                     < 0.375 2^30
@@ -176,92 +167,65 @@ struct Q15AdrcLaw {
   ///   x2 = x2 + t2 + l2 e                    < 1.8 2^30, clamped
   ///   w = w - lw e                           < 1.41 2^30, clamped
   ///   u = kr (r - x1) (- kv x2) + w          < 1.57 2^30 (order 2: 1.82), plus u_ff < 2^28
-  /// kExtended (order 2): x1 and x2 sum the exact products (mul_wide()),
-  /// the prediction's integer part gives e; the same bounds hold for the
-  /// integer parts.
-  template <class G>
-  static constexpr Tick tick(State& s, const G& g, const Formats& /*f*/, std::int32_t r, std::int32_t y,
+  /// The extended precision clamps the operands x2 + t2/2 and p to the
+  /// states' range first (its gains may exceed 1/4), then the same lines hold
+  /// with every product below 2^60 (adrc/internal/q15_arithmetic.hpp).
+  static constexpr Tick tick(State& s, const Table& g, const Formats& /*f*/, std::int32_t r, std::int32_t y,
                              std::uint32_t& clamped) {
-    const std::int32_t q = s.u_model - s.w;
+    const V q = A::of(s.u_model) - s.w;
+    V p;
     if constexpr (Order == 1) {
-      const std::int32_t p = s.x.x1 + mul(q, g, kC1);
-      const std::int32_t e = y - p;
-      s.x.x1 = clamp_state(p + mul(e, g, kL1) * 4, clamped);
-      s.w = clamp_state(s.w - mul(e, g, kLw), clamped);
-    } else if constexpr (!kExtended) {
-      const std::int32_t t2 = mul(q, g, kC2);
-      const std::int32_t p = mul_add(s.x.x1, s.x.x2 + (t2 >> 1), g, kA12);
-      const std::int32_t e = y - p;
-      s.x.x1 = clamp_state(p + mul(e, g, kL1) * 4, clamped);
-      s.x.x2 = clamp_state(mul_add(s.x.x2 + t2, e, g, kL2), clamped);
-      s.w = clamp_state(s.w - mul(e, g, kLw), clamped);
+      p = A::operand(A::mul_add(s.x1, q, g, kC1), clamped);
     } else {
-      const std::int64_t t2 = mul_wide(q, g, kC2);
-      const std::int64_t x2 = s.x.x2.value();
-      const auto mid = static_cast<std::int32_t>((x2 + (t2 >> 1)) >> 32);  // x2 + t2 / 2, integer part
-      const std::int64_t p = s.x.x1.value() + mul_wide(mid, g, kA12);
-      const std::int32_t e = y - static_cast<std::int32_t>(p >> 32);
-      s.x.x1 = clamp_wide(p + mul_wide(e, g, kL1) * 4, clamped);
-      s.x.x2 = clamp_wide(x2 + t2 + mul_wide(e, g, kL2), clamped);
-      s.w = clamp_state(s.w - mul(e, g, kLw), clamped);
+      const V t2 = A::mul(q, g, kC2);
+      p = A::operand(A::mul_add(s.x1, A::operand(s.x2 + (t2 >> 1), clamped), g, kA12), clamped);
+      s.x2 = s.x2 + t2;  // the prediction of x2; corrected below
     }
-    return Tick{command_without_w(s, g, r) + s.w};
+    const V e = A::of(y) - p;
+    s.x1 = A::clamp(p + A::template post<kL1Post>(A::mul(e, g, kL1)), clamped);
+    if constexpr (Order == 2) s.x2 = A::clamp(A::mul_add(s.x2, e, g, kL2), clamped);
+    s.w = A::clamp(s.w - A::mul(e, g, kLw), clamped);
+    const V without_w = command_without_w(s, g, r);
+    return Tick{A::command(without_w + s.w, clamped), without_w};
   }
   /// kr (r - x1) (- kv x2): |r - x1| < 1.25 2^30, so < 0.32 2^30 (order 2: 0.57).
-  template <class G>
-  static constexpr std::int32_t command_without_w(const State& s, const G& g, std::int32_t r) {
-    std::int32_t u = mul(r - s.x.y(), g, kKr);
-    if constexpr (Order == 2) u -= mul(s.x.dy(), g, kKv);
+  static constexpr V command_without_w(const State& s, const Table& g, std::int32_t r) {
+    V u = A::mul(A::of(r) - s.x1, g, kKr);
+    if constexpr (Order == 2) u -= A::mul(s.x2, g, kKv);
     return u;
   }
-  template <class G>
-  static constexpr void commit(State& s, const G& /*g*/, const Formats& /*f*/, const Tick& /*t*/,
+  static constexpr void commit(State& s, const Table& /*g*/, const Formats& /*f*/, const Tick& /*t*/,
                                std::int32_t /*u*/, std::int32_t ua, std::int32_t ff, std::uint32_t& /*clamped*/) {
     s.u_model = ua - ff;
   }
   /// w such that the command (without u_ff) is `target`: exact, clamped.
-  template <class G>
-  static constexpr void resume(State& s, const G& /*g*/, const Formats& /*f*/, Tick& t, std::int32_t target,
+  static constexpr void resume(State& s, const Table& /*g*/, const Formats& /*f*/, Tick& t, std::int32_t target,
                                std::uint32_t& clamped) {
-    const std::int32_t without_w = t.u - s.w;  // < 0.57 2^30
-    s.w = clamp_state(target - without_w, clamped);
-    t.u = without_w + s.w;  // target itself unless the clamp acted
+    s.w = A::clamp(A::of(target) - t.without_w, clamped);
+    t.u = A::command(t.without_w + s.w, clamped);  // target itself unless a clamp acted
   }
   /// The observer at rest at y under the command ua (manual ticks, preset()).
   static constexpr void rest(State& s, std::int32_t y, std::int32_t ua) {
-    s.x = Q15AdrcEstimate<Order, Precision>{};
-    if constexpr (Order == 2 && kExtended) {
-      s.x.x1 = WideState::of_integer(y);
-    } else {
-      s.x.x1 = y;
-    }
-    s.w = ua;
+    s = State{};
+    s.x1 = A::of(y);
+    s.w = A::of(ua);
     s.u_model = ua;
   }
-  template <class G>
-  static constexpr void manual(State& s, const G& /*g*/, const Formats& /*f*/, std::int32_t /*r*/,
+  static constexpr void manual(State& s, const Table& /*g*/, const Formats& /*f*/, std::int32_t /*r*/,
                                std::int32_t y, std::int32_t ua, std::uint32_t& /*clamped*/) {
     rest(s, y, ua);
   }
-  template <class G>
-  static constexpr void applied(State& s, const G& /*g*/, const Formats& /*f*/, std::int32_t delta,
+  static constexpr void applied(State& s, const Table& /*g*/, const Formats& /*f*/, std::int32_t delta,
                                 std::uint32_t& clamped) {
     s.u_model = clamp_state(s.u_model + delta, clamped);
   }
-  /// apply(): w and u_model to the new command format, x2 to the new sigma,
-  /// then w such that the new law gives u_model at the last reference.
-  template <class G>
-  static constexpr void transfer(State& s, const G& /*g_old*/, const Formats& f_old, const G& g_new,
+  /// apply(): u_model to the new command format, x2 to the new sigma, then
+  /// w such that the new law gives u_model at the last reference.
+  static constexpr void transfer(State& s, const Table& /*g_old*/, const Formats& f_old, const Table& g_new,
                                  const Formats& f_new, std::int32_t r, std::int32_t /*ua*/, std::uint32_t& clamped) {
     s.u_model = rescale_command(s.u_model, f_old.command_exp, f_new.command_exp, clamped);
-    if constexpr (Order == 2) {
-      if constexpr (kExtended) {
-        s.x.x2 = WideState::of_integer(rescale_command(s.x.x2.hi, f_old.sigma_exp, f_new.sigma_exp, clamped));
-      } else {
-        s.x.x2 = rescale_command(s.x.x2, f_old.sigma_exp, f_new.sigma_exp, clamped);
-      }
-    }
-    s.w = clamp_state(s.u_model - command_without_w(s, g_new, r), clamped);
+    if constexpr (Order == 2) s.x2 = A::rescale(s.x2, f_old.sigma_exp - f_new.sigma_exp, clamped);
+    s.w = A::clamp(A::of(s.u_model) - command_without_w(s, g_new, r), clamped);
   }
   static constexpr void reset(State& s, std::int32_t ua) { rest(s, 0, ua); }
 };
@@ -274,19 +238,77 @@ struct Q15AdrcLaw {
 /// command format at high sample rates) held as i = I + ki h/2 e (the
 /// trapezoid's half step: I(k) = i(k-1) + ki h/2 e(k), i(k) = I(k) + ki h/2
 /// e(k), so no e(k-1) is stored).
-template <int Order>
+///
+/// Precision: the extended PIDF forms its proportional and derivative sum
+/// kp b r - kp yf (- kv v) in the 64-bit arithmetic (Q15Wide: any gain below
+/// 2^13, one rounding), where a design's derivative kick (kd yf' of a
+/// full-scale step) or proportional gain is beyond what the command format's
+/// 32-bit word holds; the sum then is clamped to four full scales of the
+/// command format (the limits act alike beyond). The rest is the standard law.
+template <int Order, Q15Precision Precision = Q15Precision::kStandard>
 struct Q15PidfLaw {
   static_assert(Order == 1 || Order == 2, "PIDF order must be 1 or 2");
+  static constexpr int kOrder = Order;
+  static constexpr bool kWideCommand = Precision == Q15Precision::kExtended;
+  static constexpr int kMaxCommandExp = adrc::kMaxCommandExp;  // the integrator's resolution
   using Coefficients = Q15PidfCoefficients<Order>;
-  // Slots: fb, ki_h, kpb, kp, track; order 2 adds a01, a11m1, b1, kv, lag, slope, inv_slope.
-  static constexpr std::size_t kFb = 0, kKih = 1, kKpb = 2, kKp = 3, kTrack = 4;
-  static constexpr std::size_t kA01 = 5, kA11m1 = 6, kB1 = 7, kKv = 8, kLag = 9, kSlope = 10, kInvSlope = 11;
-  using Table = GainTable<Order == 1 ? 5U : 12U>;
+  // Slots: fb, ki_h, track; order 2 adds a01, a11m1, b1; then the command's
+  // kpb, kp (and kv) in the standard table, or in the wide one (slots 0, 1, 2).
+  static constexpr std::size_t kFb = 0, kKih = 1, kTrack = 2;
+  static constexpr std::size_t kA01 = 3, kA11m1 = 4, kB1 = 5;
+  static constexpr std::size_t kFilterSlots = Order == 1 ? 3U : 6U;
+  static constexpr std::size_t kKpb = kWideCommand ? 0 : kFilterSlots, kKp = kKpb + 1, kKv = kKpb + 2;
+  static constexpr std::size_t kCommandSlots = Order == 1 ? 2U : 3U;
+  using Gains = GainTable<kWideCommand ? kFilterSlots : kFilterSlots + kCommandSlots>;
+  struct WideTable {
+    Gains g{};
+    WideGainTable<kCommandSlots> p{};
+  };
+  using Table = std::conditional_t<kWideCommand, WideTable, Gains>;
+  static constexpr const Gains& gains(const Table& t) {
+    if constexpr (kWideCommand) {
+      return t.g;
+    } else {
+      return t;
+    }
+  }
+  static constexpr Gains& gains(Table& t) {
+    if constexpr (kWideCommand) {
+      return t.g;
+    } else {
+      return t;
+    }
+  }
+  static constexpr void set_command_gain(Table& t, std::size_t i, Coefficient c) {
+    if constexpr (kWideCommand) {
+      Q15Wide::set(t.p, i, c, 0);
+    } else {
+      t.set(i, c);
+    }
+  }
+  static constexpr Coefficient command_gain(const Table& t, std::size_t i) {
+    if constexpr (kWideCommand) {
+      return Q15Wide::get(t.p, i, 0);
+    } else {
+      return t.get(i);
+    }
+  }
+  static constexpr bool command_gain_ok(Coefficient c) {
+    return kWideCommand ? Q15Wide::gain_ok(c, 0) : coefficient_in_format(c);
+  }
+  struct Ramp {  // order 2: apply()'s conversions (any shift)
+    WideCoefficient lag{}, slope{}, inv_slope{};
+    friend constexpr bool operator==(const Ramp& a, const Ramp& b) {
+      return a.lag == b.lag && a.slope == b.slope && a.inv_slope == b.inv_slope;
+    }
+  };
+  struct NoRamp {};
   struct Formats {
     std::uint8_t command_exp = kMinCommandExp;
     std::uint8_t sigma_exp = 0;  // order 2
     std::uint8_t error_shift = 0;
     AntiWindup anti_windup = AntiWindup::kTracking;
+    std::conditional_t<Order == 2, Ramp, NoRamp> ramp{};
   };
   struct State {
     std::int32_t yf = 0;
@@ -302,57 +324,65 @@ struct Q15PidfLaw {
 
   static constexpr Table table(const Coefficients& c) {
     Table t;
-    t.set(kFb, c.fb);
-    t.set(kKih, c.ki_h);
-    t.set(kKpb, c.kpb);
-    t.set(kKp, c.kp);
-    t.set(kTrack, c.track);
+    Gains& g = gains(t);
+    g.set(kFb, c.fb);
+    g.set(kKih, c.ki_h);
+    g.set(kTrack, c.track);
+    set_command_gain(t, kKpb, c.kpb);
+    set_command_gain(t, kKp, c.kp);
     if constexpr (Order == 2) {
-      t.set(kA01, c.a01);
-      t.set(kA11m1, c.a11m1);
-      t.set(kB1, c.b1);
-      t.set(kKv, c.kv);
-      t.set(kLag, c.lag);
-      t.set(kSlope, c.slope);
-      t.set(kInvSlope, c.inv_slope);
+      g.set(kA01, c.a01);
+      g.set(kA11m1, c.a11m1);
+      g.set(kB1, c.b1);
+      set_command_gain(t, kKv, c.kv);
     }
     return t;
   }
   static constexpr Formats formats(const Coefficients& c) {
     Formats f;
     f.command_exp = c.command_exp;
-    if constexpr (Order == 2) f.sigma_exp = c.sigma_exp;
+    if constexpr (Order == 2) {
+      f.sigma_exp = c.sigma_exp;
+      f.ramp = Ramp{c.lag, c.slope, c.inv_slope};
+    }
     f.error_shift = c.error_shift;
     f.anti_windup = c.anti_windup;
     return f;
   }
   static constexpr Coefficients coefficients(const Table& t, const Formats& f, const Q15Limits& limits) {
     Coefficients c;
-    c.fb = t.get(kFb);
-    c.ki_h = t.get(kKih);
-    c.kpb = t.get(kKpb);
-    c.kp = t.get(kKp);
-    c.track = t.get(kTrack);
+    const Gains& g = gains(t);
+    c.fb = g.get(kFb);
+    c.ki_h = g.get(kKih);
+    c.kpb = command_gain(t, kKpb);
+    c.kp = command_gain(t, kKp);
+    c.track = g.get(kTrack);
     if constexpr (Order == 2) {
-      c.a01 = t.get(kA01);
-      c.a11m1 = t.get(kA11m1);
-      c.b1 = t.get(kB1);
-      c.kv = t.get(kKv);
-      c.lag = t.get(kLag);
-      c.slope = t.get(kSlope);
-      c.inv_slope = t.get(kInvSlope);
+      c.a01 = g.get(kA01);
+      c.a11m1 = g.get(kA11m1);
+      c.b1 = g.get(kB1);
+      c.kv = command_gain(t, kKv);
+      c.lag = f.ramp.lag;
+      c.slope = f.ramp.slope;
+      c.inv_slope = f.ramp.inv_slope;
       c.sigma_exp = f.sigma_exp;
     }
     c.command_exp = f.command_exp;
     c.error_shift = f.error_shift;
     c.anti_windup = f.anti_windup;
+    c.precision = Precision;
     c.limits = limits;
     return c;
   }
   static constexpr Status check(const Coefficients& c) {
-    bool ok = gains_in_format(c.fb, c.ki_h, c.kpb, c.kp, c.track);
+    if (static_cast<std::uint8_t>(c.precision) > static_cast<std::uint8_t>(Q15Precision::kExtended)) {
+      return Status::kQ15CoefficientOverflow;
+    }
+    if (!kWideCommand && c.precision != Q15Precision::kStandard) return Status::kQ15NeedsExtendedPrecision;
+    bool ok = gains_in_format(c.fb, c.ki_h, c.track) && command_gain_ok(c.kpb) && command_gain_ok(c.kp);
     if constexpr (Order == 2) {
-      ok = ok && gains_in_format(c.a01, c.a11m1, c.b1, c.kv, c.lag, c.slope, c.inv_slope);
+      ok = ok && gains_in_format(c.a01, c.a11m1, c.b1) && command_gain_ok(c.kv) && any_shift_in_range(c.lag) &&
+           any_shift_in_range(c.slope) && any_shift_in_range(c.inv_slope) && filter_sum_fits(c.a01, c.fb);
       if (c.sigma_exp > 62) return Status::kQ15StateOverflow;
     }
     if (static_cast<std::uint8_t>(c.anti_windup) > static_cast<std::uint8_t>(AntiWindup::kNone)) {
@@ -366,31 +396,46 @@ struct Q15PidfLaw {
   /// |yf| stays within 2^28 + 2^17: fb << 2 < 1 moves yf towards y):
   ///   order 1: yf = yf + (fb e << 2)             between yf and y
   ///   order 2: e < 0.75 2^30 (yf kept in +-2^29: a 2 % overshoot needs 1.02 Y)
-  ///            yf = yf + a01 (v + fb e)          < 2^29 + 0.3 2^30, clamped to 2^29
+  ///            m = v + (fb e << 2)               < (1 + 0.75 fb') 2^30 (fb' = fb 4 < 1)
+  ///            yf = yf + (a01 m << 2)            < 2^29 + a01' (1 + 0.75 fb') 2^30 < 2^31
+  ///            (a01' = a01 4 < 1; check() holds a01' (1 + 0.75 fb') below 1.5), clamped to 2^29
   ///            (a01 fb = Bd[0]: yf's direct response to y, far below a01 at high rates)
-  ///            v = v + (a11m1 v << 3) + b1 e     |1 + a11m1 8| < 1: < 1.19 2^30, clamped
-  static constexpr void filter(State& s, const Table& g, std::int32_t y, std::uint32_t& clamped) {
+  ///            v = v + (a11m1 v << 3) + (b1 e << 1)   |1 + a11m1 8| < 1: < 1.375 2^30, clamped
+  static constexpr void filter(State& s, const Table& t, std::int32_t y, std::uint32_t& clamped) {
+    const Gains& g = gains(t);
     const std::int32_t e = y - s.yf;
     if constexpr (Order == 1) {
       s.yf += mul(e, g, kFb) * 4;
     } else {
-      const std::int32_t yf = mul_add(s.yf, mul_add(s.v, e, g, kFb), g, kA01);
-      s.v = clamp_state(mul_add(s.v + mul(s.v, g, kA11m1) * 8, e, g, kB1), clamped);
+      const std::int32_t yf = s.yf + mul(s.v + mul(e, g, kFb) * 4, g, kA01) * 4;
+      s.v = clamp_state(s.v + mul(s.v, g, kA11m1) * 8 + mul(e, g, kB1) * 2, clamped);
       s.yf = clamp_bits<30>(yf, clamped);
     }
   }
-  /// kp b r - kp yf (- kv v): < 2^27 (order 2: < 0.44 2^30).
-  static constexpr std::int32_t proportional(const State& s, const Table& g, std::int32_t r) {
-    std::int32_t p = mul(r, g, kKpb) - mul(s.yf, g, kKp);
-    if constexpr (Order == 2) p -= mul(s.v, g, kKv);
-    return p;
+  /// kp b r - kp yf (- kv v): < 2^27 (order 2: < 0.44 2^30). The extended
+  /// precision: in 64 bits (raw 2^16, each product below 2^60), clamped to
+  /// [-2^29, 2^29) (two full scales of U and more: the limits act alike
+  /// beyond, and u = p + I + u_ff stays below 2^31) and rounded to the word once.
+  static constexpr std::int32_t proportional(const State& s, const Table& t, std::int32_t r) {
+    if constexpr (kWideCommand) {
+      using W = Q15Wide;
+      W::Value p = W::mul(W::of(r), t.p, kKpb) - W::mul(W::of(s.yf), t.p, kKp);
+      if constexpr (Order == 2) p -= W::mul(W::of(s.v), t.p, kKv);
+      constexpr W::Value kMax = W::Value{1} << (29 + W::kFracBits);
+      p = p >= kMax ? kMax - (W::Value{1} << W::kFracBits) : (p < -kMax ? -kMax : p);
+      return W::raw(p);
+    } else {
+      std::int32_t p = mul(r, t, kKpb) - mul(s.yf, t, kKp);
+      if constexpr (Order == 2) p -= mul(s.v, t, kKv);
+      return p;
+    }
   }
   /// u = p + I(k), I(k) = i + ki h/2 (r - yf): |r - yf| < 1.25 2^30 (order 2:
   /// 0.75), so the half step is below 0.32 2^30 and u < 1.45 2^30 (order 2:
   /// 1.76), plus u_ff < 2^28.
   /// ki h/2 e, exact: e >> error_shift times the gain (units of 2^-32).
-  static constexpr std::int64_t half_step(const State& s, const Table& g, const Formats& f, std::int32_t r) {
-    return mul_wide((r - s.yf) >> f.error_shift, g, kKih);
+  static constexpr std::int64_t half_step(const State& s, const Table& t, const Formats& f, std::int32_t r) {
+    return mul_wide((r - s.yf) >> f.error_shift, gains(t), kKih);
   }
   static constexpr Tick tick(State& s, const Table& g, const Formats& f, std::int32_t r, std::int32_t y,
                              std::uint32_t& clamped) {
@@ -409,7 +454,7 @@ struct Q15PidfLaw {
     std::int64_t i = t.with_half + t.half;
     if (__builtin_expect(ua != u, 0)) {
       if (f.anti_windup == AntiWindup::kTracking) {
-        i += mul_wide(clamp_bits<30>(ua - u, clamped), g, kTrack) * 4;
+        i += mul_wide(clamp_bits<30>(ua - u, clamped), gains(g), kTrack) * 4;
       } else if (f.anti_windup == AntiWindup::kClamping && ((ua < u && t.half > 0) || (ua > u && t.half < 0))) {
         return;  // i keeps its value: no integration this tick
       }
@@ -432,7 +477,7 @@ struct Q15PidfLaw {
   static constexpr void applied(State& s, const Table& g, const Formats& f, std::int32_t delta,
                                 std::uint32_t& clamped) {
     if (f.anti_windup == AntiWindup::kTracking) {
-      s.i = clamp_wide(s.i.value() + mul_wide(clamp_bits<30>(delta, clamped), g, kTrack) * 4, clamped);
+      s.i = clamp_wide(s.i.value() + mul_wide(clamp_bits<30>(delta, clamped), gains(g), kTrack) * 4, clamped);
     }
   }
   /// apply(): order 2 first moves v to the new filter's slope and yf by the
@@ -440,22 +485,26 @@ struct Q15PidfLaw {
   /// apply"); then the law's command at the last reference r, p + I with
   /// I = i - ki h/2 e, is carried to the new command format, and i takes
   /// what makes the new law give it.
+  /// Order 2: v to the new filter's slope, yf by the change of its ramp lag
+  /// (nothing for the same filter). v K sigma = s h on a ramp of s per tick:
+  /// the new v is v slope_old inv_slope_new (one rounding), or v rescaled by
+  /// the change of sigma where a set has no ramp conversions; yf = y + R yf'.
+  static constexpr void carry_filter(State& s, const Formats& f_old, const Formats& f_new, std::uint32_t& clamped) {
+    if (f_old.ramp == f_new.ramp && f_old.sigma_exp == f_new.sigma_exp) return;
+    const std::int64_t lag_old = product_any(s.v, f_old.ramp.lag);
+    if (f_old.ramp.slope.mantissa != 0 && f_new.ramp.inv_slope.mantissa != 0) {
+      s.v = clamp_state(product_any(s.v, f_old.ramp.slope, f_new.ramp.inv_slope), clamped);
+    } else {
+      s.v = rescale_command(s.v, f_old.sigma_exp, f_new.sigma_exp, clamped);
+    }
+    const std::int64_t lag_new = product_any(s.v, f_new.ramp.lag);
+    s.yf = clamp_bits<30>(saturate_i32(s.yf + (lag_new - lag_old)), clamped);
+  }
   static constexpr void transfer(State& s, const Table& g_old, const Formats& f_old, const Table& g_new,
                                  const Formats& f_new, std::int32_t r, std::int32_t /*ua*/, std::uint32_t& clamped) {
     const std::int64_t law_old = (static_cast<std::int64_t>(proportional(s, g_old, r)) << 32) + s.i.value() -
                                  half_step(s, g_old, f_old, r);
-    if constexpr (Order == 2) {
-      const std::int32_t lag_old = clamp_bits<23>(mul(s.v, g_old, kLag), clamped) * 128;
-      if (g_old.get(kSlope).mantissa != 0 && g_new.get(kInvSlope).mantissa != 0) {
-        // v K sigma = s h on a ramp: the new v is (v slope_old) inv_slope_new, each << 7.
-        const std::int32_t slope = clamp_bits<23>(mul(s.v, g_old, kSlope), clamped) * 128;
-        s.v = clamp_state(clamp_bits<24>(mul(slope, g_new, kInvSlope), clamped) * 128, clamped);
-      } else {
-        s.v = rescale_command(s.v, f_old.sigma_exp, f_new.sigma_exp, clamped);
-      }
-      const std::int32_t lag_new = clamp_bits<23>(mul(s.v, g_new, kLag), clamped) * 128;
-      s.yf = clamp_bits<30>(clamp_state(s.yf + (lag_new - lag_old), clamped), clamped);
-    }
+    if constexpr (Order == 2) carry_filter(s, f_old, f_new, clamped);
     const std::int64_t law = rescale_wide(law_old, f_old.command_exp, f_new.command_exp, clamped);
     s.i = clamp_wide(law - (static_cast<std::int64_t>(proportional(s, g_new, r)) << 32) +
                          half_step(s, g_new, f_new, r),
@@ -478,10 +527,17 @@ class Q15AdrcInterface : public Q15Engine<Law, Source> {
   }
 
   /// Raw states: x1 (signal format, raw / 2^28 of Y), x2 (order 2: y'/(Y
-  /// sigma), the same format; 0 for order 1), w (-f/(b0 U), command format).
-  [[nodiscard]] constexpr std::int32_t x1() const { return Engine::state().x.y(); }
-  [[nodiscard]] constexpr std::int32_t x2() const { return Engine::state().x.dy(); }
-  [[nodiscard]] constexpr std::int32_t w() const { return Engine::state().w; }
+  /// sigma), the same format; 0 for order 1), w (-f/(b0 U), command format);
+  /// the extended precision's rounded to the word.
+  [[nodiscard]] constexpr std::int32_t x1() const { return Law::A::raw(Engine::state().x1); }
+  [[nodiscard]] constexpr std::int32_t x2() const {
+    if constexpr (Law::kOrder == 2) {
+      return Law::A::raw(Engine::state().x2);
+    } else {
+      return 0;
+    }
+  }
+  [[nodiscard]] constexpr std::int32_t w() const { return Law::A::raw(Engine::state().w); }
   /// The command the observer uses: the limited command minus the last tick's u_ff (command format).
   [[nodiscard]] constexpr std::int32_t model_command() const { return Engine::state().u_model; }
 };
@@ -511,9 +567,11 @@ class Q15PidfInterface : public Q15Engine<Law, Source> {
 /// at y = r, and ADRC + u_ff equals PIDF + u_ff).
 ///
 /// Precision: kStandard (the default) runs every state in one 32-bit word
-/// and refuses a set that needs more (kQ15NeedsExtendedPrecision: an order-2
-/// design at a high sample rate, docs/fixed-point.md); kExtended takes every
-/// set. A compile-time controller (Q15Fixed) picks the precision its set needs.
+/// and refuses a set that needs more (kQ15NeedsExtendedPrecision: a design
+/// at a high sample rate, whose states need fraction bits, or one whose
+/// gains the word cannot hold, docs/fixed-point.md); kExtended runs in 64
+/// bits and takes every set. A compile-time controller (Q15Fixed) picks the
+/// precision its set needs.
 template <int Order, Q15Precision Precision = Q15Precision::kStandard>
 class Q15Adrc : public internal::Q15AdrcInterface<internal::Q15AdrcLaw<Order, Precision>,
                                                   internal::Q15RuntimeSet<internal::Q15AdrcLaw<Order, Precision>>> {
@@ -532,11 +590,18 @@ class Q15Adrc : public internal::Q15AdrcInterface<internal::Q15AdrcLaw<Order, Pr
 };
 
 /// Q15 PIDF of order 1 (PI, first-order filter) or 2 (PID, second-order filter).
-template <int Order>
-class Q15Pidf : public internal::Q15PidfInterface<internal::Q15PidfLaw<Order>,
-                                                  internal::Q15RuntimeSet<internal::Q15PidfLaw<Order>>> {
+///
+/// Precision: kStandard (the default) forms the command in one 32-bit
+/// word and refuses a set whose proportional or derivative gain the word
+/// cannot hold (kQ15NeedsExtendedPrecision: a derivative kick of thousands
+/// of full scales of U, docs/fixed-point.md); kExtended forms that sum in 64
+/// bits and takes every set.
+template <int Order, Q15Precision Precision = Q15Precision::kStandard>
+class Q15Pidf : public internal::Q15PidfInterface<internal::Q15PidfLaw<Order, Precision>,
+                                                  internal::Q15RuntimeSet<internal::Q15PidfLaw<Order, Precision>>> {
  public:
   static constexpr int kOrder = Order;
+  static constexpr Q15Precision kPrecision = Precision;
   using Coefficients = Q15PidfCoefficients<Order>;
 
   /// design_q15_pidf() for this order (constexpr), from an ADRC design or raw gains.
@@ -569,8 +634,8 @@ struct Q15FamilyOf<Q15AdrcCoefficients<Order>> {
 };
 template <int Order>
 struct Q15FamilyOf<Q15PidfCoefficients<Order>> {
-  template <Q15Precision>
-  using LawOf = Q15PidfLaw<Order>;
+  template <Q15Precision P>
+  using LawOf = Q15PidfLaw<Order, P>;
   template <class Law, class Source>
   using Interface = Q15PidfInterface<Law, Source>;
 };

@@ -17,6 +17,7 @@
 #include "adrc/internal/ieee754_required.hpp"  // first: stops -ffast-math builds
 
 #include <cstdint>
+#include <type_traits>
 
 #include "adrc/anti_windup.hpp"
 #include "adrc/discretization.hpp"
@@ -56,7 +57,7 @@ struct Q15Scaling {
 /// moves by at most max_step LSB from one tick to the next: a rate of
 /// R units/s at sample period h is max_step = floor(R h / U 2^15), so the
 /// output never exceeds R (docs/fixed-point.md, "Limits").
-struct Q15Limits {
+struct alignas(4) Q15Limits {
   std::int16_t u_min = INT16_MIN;  ///< lowest command, Q15 raw of U
   std::int16_t u_max = INT16_MAX;  ///< highest command, Q15 raw of U, > u_min
   std::uint16_t max_step = 0;      ///< largest |change| of the command per tick, Q15 LSB; 0: none
@@ -70,8 +71,13 @@ struct Q15Limits {
 /// The command format's headroom: a command is raw / 2^(30 - command_exp)
 /// of U, so that a state of the command format (the ADRC's disturbance
 /// estimate, the PIDF's integrator) holds +-2^command_exp full scales.
+/// The standard precision keeps at least two raw units per LSB of the Q15
+/// command (command_exp <= 14); the extended one, whose values carry 16
+/// fraction bits more, goes to one (15), where the Q15 command is the raw
+/// word itself.
 inline constexpr int kMinCommandExp = 2;
 inline constexpr int kMaxCommandExp = 14;
+inline constexpr int kMaxWideCommandExp = 15;
 
 namespace internal {
 
@@ -108,6 +114,12 @@ constexpr Coefficient gain(double c, int post, Status& status) {
 constexpr Coefficient gain_or_zero(double c, int post, Status& status) {
   if (cabs(c) / pow2(post) < pow2(-(kGainMaxShift - 14))) return Coefficient{};
   return gain(c, post, status);
+}
+
+/// A value a WideCoefficient holds to 31 significant bits: finite, below
+/// 2^31 and not below 2^-31 (or 0).
+constexpr bool wide_resolved(double c) {
+  return c == 0.0 || (is_finite(c) && cabs(c) < 2147483647.0 && cabs(c) >= pow2(-31));
 }
 
 /// log2 of the largest c / 2^post a gain slot can hold: c / 2^post < 2^-2.
@@ -183,14 +195,29 @@ inline constexpr double kQ15MinFilterStep = 2e-3;
 template <typename Coefficients>
 using Q15Design = Designed<Coefficients>;
 
-/// Which arithmetic a coefficient set needs. kStandard: every state one
-/// 32-bit word. kExtended: the state that integrates the smallest increments
-/// (the order-2 ADRC's estimates of y and y', a PIDF's integrator) carries 16
-/// more fraction bits. A design function marks the sets that need it: high
-/// sample rates, where one unit of that state would stand for more than an
-/// LSB of u (docs/fixed-point.md). A controller of kStandard refuses such a
-/// set (kQ15NeedsExtendedPrecision); one of kExtended takes every set.
+/// Which arithmetic a coefficient set needs. kStandard: every value one
+/// 32-bit word, every gain below 2^-2 in its format. kExtended: 64-bit
+/// values (16 fraction bits and 16 integer bits more: the ADRC's states and
+/// sums, the PIDF's command sum) and gains up to 2^13. A design function
+/// takes the standard precision where its formats hold the design and marks
+/// the others: high sample rates, where one unit of a state would stand for
+/// more than an LSB of u, and designs whose gains the word cannot hold (a
+/// derivative kick of thousands of full scales of U), docs/fixed-point.md.
+/// A controller of kStandard refuses an extended set
+/// (kQ15NeedsExtendedPrecision); one of kExtended takes every set.
 enum class Q15Precision : std::uint8_t { kStandard, kExtended };
+
+/// Calls f with std::integral_constant<Q15Precision, p> (p as a
+/// compile-time value), for code that picks a controller type from a set's
+/// precision at run time (host tools, tests):
+///   with_q15_precision(set.coefficients.precision, [&](auto p) {
+///     adrc::Q15Adrc<2, p.value> c;  ...  });
+/// An out-of-range value is taken as kExtended (whose check() then refuses it).
+template <typename F>
+constexpr decltype(auto) with_q15_precision(Q15Precision p, F&& f) {
+  if (p == Q15Precision::kStandard) return f(std::integral_constant<Q15Precision, Q15Precision::kStandard>{});
+  return f(std::integral_constant<Q15Precision, Q15Precision::kExtended>{});
+}
 
 // ---- ADRC ---------------------------------------------------------------
 
@@ -203,18 +230,19 @@ struct Q15AdrcCoefficients;
 
 /// Order 1.
 template <>
-struct Q15AdrcCoefficients<1> {
+struct alignas(4) Q15AdrcCoefficients<1> {
   Coefficient c1{};  ///< b0 h U/Y 2^(command_exp - 2): the model's input gain
   Coefficient l1{};  ///< L1 / 4: the observer gain of x1 (product << 2)
   Coefficient lw{};  ///< L2 Y/(b0 U) 2^(2 - command_exp): the observer gain of w
   Coefficient kr{};  ///< KP Y/(b0 U) 2^(2 - command_exp): the control law's gain
   std::uint8_t command_exp = kMinCommandExp;  ///< the command format: raw / 2^(30 - command_exp) of U
+  Q15Precision precision = Q15Precision::kStandard;  ///< the arithmetic the set needs
   Q15Limits limits{};
 };
 
 /// Order 2.
 template <>
-struct Q15AdrcCoefficients<2> {
+struct alignas(4) Q15AdrcCoefficients<2> {
   Coefficient a12{};  ///< h sigma: the model's y' into y
   Coefficient c2{};   ///< b0 h U/(Y sigma) 2^(command_exp - 2): the model's input gain into y'
   Coefficient l1{};   ///< L1 / 4 (product << 2)
@@ -228,24 +256,32 @@ struct Q15AdrcCoefficients<2> {
   Q15Limits limits{};
 };
 
-/// The precision a coefficient set needs (only order-2 ADRC sets can need kExtended).
+/// The precision a coefficient set needs.
 template <typename Coefficients>
-[[nodiscard]] constexpr Q15Precision precision_of(const Coefficients& /*c*/) {
-  return Q15Precision::kStandard;
+[[nodiscard]] constexpr Q15Precision precision_of(const Coefficients& c) {
+  return c.precision;
 }
-[[nodiscard]] constexpr Q15Precision precision_of(const Q15AdrcCoefficients<2>& c) { return c.precision; }
 
 namespace internal {
 
 /// The largest disturbance estimate (|w| in full scales of U) the observer
-/// reaches from inputs within full scale: a rail-to-rail step of y (twice
-/// the peak of a full-scale step, 0.368 wo Y/(b0 U) for order 1 and 0.231
-/// wo^2 Y/(b0 U) for order 2, measured on the discrete observer), once more
-/// for the swing back, and the command's own +-2 full scales (w follows
-/// u_applied - u_ff in steady state).
+/// can reach from inputs within full scale (|y| <= Y, |u_applied - u_ff| <=
+/// 2 U): the discrete observer's gain from y to w in the l1 sense (the sum of
+/// |w| over its impulse response, the exact bound over all input sequences)
+/// is at most 0.815 wo Y/(b0 U) for order 1 and 0.684 wo^2 Y/(b0 U) for
+/// order 2 over 0 < wo h <= 10 (tests/core/q15_headroom_test.cpp sums it on
+/// a grid), and from the command it is 1 (a positive impulse response of
+/// DC gain 1): 0.82 (0.69) wo^N Y/(|b0| U) + 2, with a margin.
 constexpr double adrc_disturbance_bound(int order, double wo, double yu_over_b0) {
-  const double step_peak = (order == 1 ? 0.368 * wo : 0.231 * wo * wo) * cabs(yu_over_b0);
-  return 4.0 * step_peak + 2.5;
+  const double from_y = (order == 1 ? 0.82 * wo : 0.69 * wo * wo) * cabs(yu_over_b0);
+  return (from_y + 2.0) * 1.0001;
+}
+
+/// kOk or a status of the Q15 formats (a gain or a state they cannot hold):
+/// where the floor is crossed too, the floor's status replaces it.
+constexpr bool q15_format_status(Status s) {
+  return s == Status::kOk || s == Status::kQ15CoefficientUnderflow || s == Status::kQ15CoefficientOverflow ||
+         s == Status::kQ15StateOverflow;
 }
 
 /// The smallest command_exp for which `need` (a value in full scales of U
@@ -264,9 +300,106 @@ constexpr int command_exp_above(double g) {
 
 }  // namespace internal
 
+namespace internal {
+
+/// A gain of the extended precision (Q15Wide): c 2^post, any shift with
+/// 2 <= shift - post <= 62 (below 2^13 after the post-shift), or 0.
+constexpr Coefficient wide_gain(double c, int post, Status& status) {
+  if (c == 0.0) return Coefficient{};
+  const double v = c / pow2(post);
+  const Coefficient k = make_coefficient(v);
+  if (status != Status::kOk) return k;
+  if (!is_finite(v) || cabs(c) >= pow2(13)) status = Status::kQ15CoefficientOverflow;
+  else if (k.mantissa == 0 || k.shift - post > 62) status = Status::kQ15CoefficientUnderflow;
+  return k;
+}
+/// The gain of a precision: in the standard format (internal::gain) or the extended one.
+constexpr Coefficient gain_for(Q15Precision p, double c, int post, Status& status) {
+  return p == Q15Precision::kExtended ? wide_gain(c, post, status) : gain(c, post, status);
+}
+
+/// The Q15 ADRC's set in one precision (the limits aside). The standard
+/// precision fits every gain below 2^-2 in its format: the command format
+/// (command_exp) holds w's reachable range and keeps the gains into it
+/// below 2^-2, sigma holds x2's range and keeps l2 and c2 below 2^-2. The
+/// extended one holds the ranges alone (its gains may reach 2^13) and 16
+/// fraction bits more. kOk, or the status of what the precision cannot hold.
+template <int Order>
+constexpr Status adrc_set(const AdrcDesign& design, double h, const Q15Scaling& scaling, Q15Precision precision,
+                          Q15AdrcCoefficients<Order>& c) {
+  Status st = Status::kOk;
+  const bool wide = precision == Q15Precision::kExtended;
+  const double b0 = design.b0;
+  const double yu = scaling.y_full_scale / scaling.u_full_scale;  // Y / U
+  const AdrcGains g = adrc_gains(design);
+  const DiscreteObserver obs = discrete_observer(design, h);
+  const double wo = g.wo_rad_s;
+  const double w_bound = adrc_disturbance_bound(Order, wo, yu / b0);
+  const auto exp_for_gains = [&](double a, double b, double d) {
+    return wide ? kMinCommandExp : static_cast<int>(cmax(cmax(command_exp_above(a), command_exp_above(b)),
+                                                         command_exp_above(d)));
+  };
+  c.precision = precision;
+  const int max_exp = wide ? kMaxWideCommandExp : kMaxCommandExp;
+  if constexpr (Order == 1) {
+    const double lw = obs.observer_gains[1] * yu / b0, kr = g.k_p * yu / b0, c1 = b0 * h / yu;
+    int e = command_exp_for(w_bound);
+    const int e_gains = exp_for_gains(lw, kr, 0.0);
+    e = e_gains > e ? e_gains : e;
+    if (e > max_exp) return Status::kQ15StateOverflow;
+    c.command_exp = static_cast<std::uint8_t>(e);
+    const double up = pow2(e - 2), down = pow2(2 - e);
+    c.c1 = gain_for(precision, c1 * up, 0, st);
+    c.l1 = gain_for(precision, obs.observer_gains[0], 2, st);
+    c.lw = gain_for(precision, lw * down, 0, st);
+    c.kr = gain_for(precision, kr * down, 0, st);
+  } else {
+    const double lw = obs.observer_gains[2] * yu / b0, kr = g.k_p * yu / b0;
+    const double l2 = obs.observer_gains[1];
+    // x2 = y'/(Y sigma): sigma from x2's range (y' of a rail-to-rail step,
+    // 1.6 wo Y, within the four full scales of a state) and, in the standard
+    // format, from l2 = L2 / sigma below 2^-2 (its product then needs no
+    // shift after it) and c2 below 2^-2.
+    int sigma_exp = ceil_log2(wide ? 0.4 * wo : cmax(0.4 * wo, 4.0 * l2 * 1.0000001));
+    int e = 0;
+    for (;; ++sigma_exp) {
+      const double kv = g.k_d * pow2(sigma_exp) * yu / b0;
+      e = command_exp_for(w_bound);
+      const int e_gains = exp_for_gains(lw, kr, kv);
+      e = e_gains > e ? e_gains : e;
+      const double c2 = b0 * h / (yu * pow2(sigma_exp)) * pow2(e - 2);
+      if (wide || gain_fits(c2, 0) || sigma_exp > 62 || e > max_exp) break;
+    }
+    if (e > max_exp) return Status::kQ15StateOverflow;
+    if (sigma_exp > 62) return Status::kQ15StateOverflow;
+    const double sigma = pow2(sigma_exp);
+    c.command_exp = static_cast<std::uint8_t>(e);
+    c.sigma_exp = static_cast<std::uint8_t>(sigma_exp);
+    const double up = pow2(e - 2), down = pow2(2 - e);
+    const double c2 = b0 * h / (yu * sigma);
+    c.a12 = gain_for(precision, h * sigma, 0, st);
+    c.c2 = gain_for(precision, c2 * up, 0, st);
+    c.l1 = gain_for(precision, obs.observer_gains[0], 2, st);
+    c.l2 = gain_for(precision, l2 / sigma, 0, st);
+    c.lw = gain_for(precision, lw * down, 0, st);
+    c.kr = gain_for(precision, kr * down, 0, st);
+    c.kv = gain_for(precision, g.k_d * sigma * yu / b0 * down, 0, st);
+    // One unit of x2 stands for 1 / (c2 2^(e - 2)) units of the command in
+    // the disturbance estimate; at 2^-13 of an LSB of U per unit (c2 below
+    // 2^-14) the 32-bit x2 rounds away increments that move u by more than
+    // an LSB: x1 and x2 then need the extended precision's fraction bits.
+    if (!wide && st == Status::kOk && cabs(c2 * up) < pow2(-14)) st = Status::kQ15NeedsExtendedPrecision;
+  }
+  return st;
+}
+
+}  // namespace internal
+
 /// Designs a Q15 ADRC of the given order for sample period h and the scaling.
 /// Rejects what validate(design, h) rejects, invalid scales or limits, and
-/// gains or state ranges the formats cannot hold (docs/fixed-point.md).
+/// gains or state ranges the formats cannot hold (docs/fixed-point.md). The
+/// set is of the standard precision where its formats hold the design, else
+/// of the extended one (coefficients.precision says which).
 template <int Order>
 [[nodiscard]] constexpr Q15Design<Q15AdrcCoefficients<Order>> design_q15_adrc(
     const AdrcDesign& design, Seconds sample_period, const Q15Scaling& scaling,
@@ -276,71 +409,24 @@ template <int Order>
   Q15Design<Q15AdrcCoefficients<Order>> out;
   Status st = validate_for_order(design, sample_period, Order);
   if (st == Status::kOk) st = validate(scaling);
-  if (st == Status::kOk) st = internal::make_q15_limits(limits, scaling.u_full_scale, h, out.coefficients.limits);
+  Q15Limits q15_limits{};
+  if (st == Status::kOk) st = internal::make_q15_limits(limits, scaling.u_full_scale, h, q15_limits);
   if (st != Status::kOk) { out.status = st; return out; }
-  using internal::pow2;
-  const double b0 = design.b0;
-  const double yu = scaling.y_full_scale / scaling.u_full_scale;  // Y / U
-  const AdrcGains g = adrc_gains(design);
-  const DiscreteObserver obs = discrete_observer(design, h);
-  const double wo = g.wo_rad_s;
-  auto& c = out.coefficients;
-  // The command format: w's reachable range, and every gain into the
-  // command format below 2^-2 (its product then cannot overflow a sum).
-  const double w_bound = internal::adrc_disturbance_bound(Order, wo, yu / b0);
-  if constexpr (Order == 1) {
-    const double lw = obs.observer_gains[1] * yu / b0, kr = g.k_p * yu / b0, c1 = b0 * h / yu;
-    int e = internal::command_exp_for(w_bound);
-    e = internal::cmax(e, internal::cmax(internal::command_exp_above(lw), internal::command_exp_above(kr))) > e
-            ? static_cast<int>(internal::cmax(internal::command_exp_above(lw), internal::command_exp_above(kr)))
-            : e;
-    if (e > kMaxCommandExp) { out.status = Status::kQ15StateOverflow; return out; }
-    c.command_exp = static_cast<std::uint8_t>(e);
-    const double up = pow2(e - 2), down = pow2(2 - e);
-    c.c1 = internal::gain(c1 * up, 0, st);
-    c.l1 = internal::gain(obs.observer_gains[0], 2, st);
-    c.lw = internal::gain(lw * down, 0, st);
-    c.kr = internal::gain(kr * down, 0, st);
-  } else {
-    const double lw = obs.observer_gains[2] * yu / b0, kr = g.k_p * yu / b0;
-    const double l2 = obs.observer_gains[1];
-    // x2 = y'/(Y sigma): sigma from x2's range (y' of a rail-to-rail step,
-    // 1.6 wo Y, within the four full scales of a state) and from l2 = L2 /
-    // sigma below 2^-2 (its product then needs no shift after it).
-    int sigma_exp = internal::ceil_log2(internal::cmax(0.4 * wo, 4.0 * l2 * 1.0000001));
-    int e = 0;
-    for (;; ++sigma_exp) {
-      const double sigma = pow2(sigma_exp);
-      const double kv = g.k_d * sigma * yu / b0;
-      e = internal::command_exp_for(w_bound);
-      const int e_gains = static_cast<int>(internal::cmax(
-          internal::cmax(internal::command_exp_above(lw), internal::command_exp_above(kr)),
-          internal::command_exp_above(kv)));
-      e = e_gains > e ? e_gains : e;
-      // c2 = b0 h U/(Y sigma) 2^(e - 2) below 2^-2: a larger sigma if not.
-      const double c2 = b0 * h / (yu * sigma) * pow2(e - 2);
-      if (internal::gain_fits(c2, 0) || sigma_exp > 62 || e > kMaxCommandExp) break;
+  st = internal::adrc_set<Order>(design, h, scaling, Q15Precision::kStandard, out.coefficients);
+  if (st != Status::kOk) {
+    Q15AdrcCoefficients<Order> wide{};
+    const Status wide_status = internal::adrc_set<Order>(design, h, scaling, Q15Precision::kExtended, wide);
+    if (wide_status == Status::kOk || st == Status::kQ15NeedsExtendedPrecision) {
+      out.coefficients = wide;
+      st = wide_status;
     }
-    if (e > kMaxCommandExp) { out.status = Status::kQ15StateOverflow; return out; }
-    const double sigma = pow2(sigma_exp);
-    c.command_exp = static_cast<std::uint8_t>(e);
-    c.sigma_exp = static_cast<std::uint8_t>(sigma_exp);
-    const double up = pow2(e - 2), down = pow2(2 - e);
-    const double c2 = b0 * h / (yu * sigma);
-    c.a12 = internal::gain(h * sigma, 0, st);
-    c.c2 = internal::gain(c2 * up, 0, st);
-    c.l1 = internal::gain(obs.observer_gains[0], 2, st);
-    c.l2 = internal::gain(l2 / sigma, 0, st);
-    c.lw = internal::gain(lw * down, 0, st);
-    c.kr = internal::gain(kr * down, 0, st);
-    c.kv = internal::gain(g.k_d * sigma * yu / b0 * down, 0, st);
-    // One unit of x2 stands for 1 / (c2 2^(e - 2)) units of the command in
-    // the disturbance estimate; at 2^-13 of an LSB of U per unit (c2 below
-    // 2^-14) the 32-bit x2 rounds away increments that move u by more than
-    // an LSB: x1 and x2 then need 16 more fraction bits.
-    c.precision = internal::cabs(c2) < pow2(-14) ? Q15Precision::kExtended : Q15Precision::kStandard;
   }
-  if (st == Status::kOk && wo * h < kQ15MinObserverStep) st = Status::kQ15SampleRateTooHigh;
+  out.coefficients.limits = q15_limits;
+  // The floor first: below it the formats fail for that reason (a gain
+  // underflows), and the status says so.
+  if (internal::q15_format_status(st) && adrc_gains(design).wo_rad_s * h < kQ15MinObserverStep) {
+    st = Status::kQ15SampleRateTooHigh;
+  }
   out.status = st;
   return out;
 }
@@ -354,7 +440,7 @@ template <int Order>
 struct Q15PidfCoefficients;
 
 template <>
-struct Q15PidfCoefficients<1> {
+struct alignas(4) Q15PidfCoefficients<1> {
   Coefficient fb{};     ///< (1 - exp(-h/Tf)) / 4: the filter's gain (product << 2)
   Coefficient ki_h{};   ///< ki h Y/(2U) 2^(2 - command_exp + error_shift): the trapezoid's half step, of e >> error_shift
   Coefficient kpb{};    ///< kp b Y/U 2^(2 - command_exp)
@@ -363,31 +449,44 @@ struct Q15PidfCoefficients<1> {
   std::uint8_t command_exp = kMinCommandExp;
   std::uint8_t error_shift = 0;  ///< the integrator's input is e >> error_shift (0 .. 13: small ki h)
   AntiWindup anti_windup = AntiWindup::kTracking;
+  Q15Precision precision = Q15Precision::kStandard;  ///< always kStandard: order 1 has no derivative kick
   Q15Limits limits{};
 };
 
 template <>
-struct Q15PidfCoefficients<2> {
-  Coefficient fb{};      ///< Bd[0] / (Ad[0][1] sigma): the measurement's direct share, through a01
-  Coefficient a01{};     ///< Ad[0][1] sigma
+struct alignas(4) Q15PidfCoefficients<2> {
+  Coefficient fb{};      ///< Bd[0] / (Ad[0][1] sigma) / 4 (product << 2): the measurement's direct share, through a01
+  Coefficient a01{};     ///< Ad[0][1] sigma / 4 (product << 2)
   Coefficient a11m1{};   ///< (Ad[1][1] - 1) / 8 (product << 3)
-  Coefficient b1{};      ///< Bd[1] / sigma
+  Coefficient b1{};      ///< Bd[1] / sigma / 2 (product << 1)
   Coefficient ki_h{};    ///< ki h Y/(2U) 2^(2 - command_exp + error_shift), of e >> error_shift
   Coefficient kpb{};     ///< kp b Y/U 2^(2 - command_exp)
   Coefficient kp{};      ///< kp Y/U 2^(2 - command_exp)
   Coefficient kv{};      ///< kd sigma Y/U 2^(2 - command_exp)
   Coefficient track{};   ///< kTracking: h / Tt / 4 (product << 2)
-  Coefficient lag{};     ///< R sigma / 2^7, R = (Ad[1][1] - 1) / Bd[1]: the filter's ramp lag (apply())
-  Coefficient slope{};   ///< K sigma / 2^7, K = Ad[0][1] - Bd[0] R: yf' = s h / K on a ramp (apply(); 0: none)
-  Coefficient inv_slope{};  ///< 1 / (K sigma) / 2^7 (apply(); 0: none)
+  // apply()'s conversions (31-bit mantissas, not on the step path; all 0: none):
+  WideCoefficient lag{};     ///< R sigma, R = (Ad[1][1] - 1) / Bd[1]: the filter's ramp lag, yf = y + R yf'
+  WideCoefficient slope{};   ///< K sigma, K = Ad[0][1] - Bd[0] R: yf' = s h / K on a ramp of s per tick
+  WideCoefficient inv_slope{};  ///< 1 / (K sigma)
   std::uint8_t command_exp = kMinCommandExp;
   std::uint8_t sigma_exp = 0;  ///< v = yf'/(Y 2^sigma_exp)
   std::uint8_t error_shift = 0;  ///< the integrator's input is e >> error_shift
   AntiWindup anti_windup = AntiWindup::kTracking;
+  Q15Precision precision = Q15Precision::kStandard;  ///< kExtended: the command sum in 64 bits
   Q15Limits limits{};
 };
 
 namespace internal {
+
+/// The order-2 Q15 PIDF's filter keeps its yf line below 2^31: a01' (1 + 0.75 fb') < 1.5, with
+/// a01' = a01 4 and fb' = fb 4 (both below 1 in format), in integers:
+/// a = a01' 2^30, f = fb' 2^30, a (2^30 + 0.75 f) < 1.5 2^60.
+constexpr bool filter_sum_fits(Coefficient a01, Coefficient fb) {
+  if (!coefficient_in_format(a01) || !coefficient_in_format(fb)) return false;
+  const std::int64_t a = static_cast<std::int64_t>(a01.mantissa < 0 ? -a01.mantissa : a01.mantissa) << (32 - a01.shift);
+  const std::int64_t f = static_cast<std::int64_t>(fb.mantissa < 0 ? -fb.mantissa : fb.mantissa) << (32 - fb.shift);
+  return a * ((std::int64_t{1} << 30) + ((3 * f) >> 2)) < (std::int64_t{3} << 59);
+}
 
 /// design_q15_pidf() with `default_tt` as the tracking time where tracking_time_s is 0.
 template <int Order>
@@ -422,18 +521,30 @@ constexpr Q15Design<Q15PidfCoefficients<Order>> design_q15_pidf_with(const PidfG
   if constexpr (Order == 2) {
     f = discretize_second_order(gains.tf_s, gains.d, h);
     // v = yf'/(Y sigma): yf' of a rail-to-rail step peaks below 2/Tf, within
-    // the four full scales of a state; and b1 = Bd[1]/sigma below 2^-2.
-    const int sigma_exp = ceil_log2(cmax(0.5 / gains.tf_s, 4.0 * f.bd[1] * 1.0000001));
+    // the four full scales of a state; and b1 = Bd[1]/sigma below 2^-1 (its
+    // product << 1).
+    const int sigma_exp = ceil_log2(cmax(0.5 / gains.tf_s, 2.0 * f.bd[1] * 1.0000001));
     c.sigma_exp = static_cast<std::uint8_t>(sigma_exp);
     sigma = pow2(sigma_exp);
   }
   const double kv = gains.kd * sigma * yu;
-  // The command format: every gain into it below 2^-2.
+  // The command format: every gain into it below 2^-2 (the standard
+  // precision). Where it cannot hold them (a derivative kick or a
+  // proportional gain of more than 2^10 full scales of U per full scale of
+  // y), the extended precision forms the command sum in 64 bits and the
+  // format holds the integrator: the steady-state command less the
+  // proportional terms' share, kp (b + 1.25) + kp |b - 1| + 1 full scales.
   int e = command_exp_above(kp);
   e = command_exp_above(kpb) > e ? command_exp_above(kpb) : e;
   e = command_exp_above(kv) > e ? command_exp_above(kv) : e;
   e = e < kMinCommandExp ? kMinCommandExp : e;
-  if (e > kMaxCommandExp) { out.status = Status::kQ15StateOverflow; return out; }
+  if (e > kMaxCommandExp) {
+    c.precision = Q15Precision::kExtended;
+    const double kp_mag = cabs(gains.kp);
+    e = ceil_log2((kp_mag * (gains.b + 1.25) + kp_mag * cabs(gains.b - 1.0) + 1.0) * yu);
+    e = e < kMinCommandExp ? kMinCommandExp : e;
+    if (e > kMaxCommandExp) { out.status = Status::kQ15StateOverflow; return out; }
+  }
   c.command_exp = static_cast<std::uint8_t>(e);
   const double down = pow2(2 - e);
   // The integrator's gain with 15 significant bits: where ki h is tiny, the
@@ -445,32 +556,32 @@ constexpr Q15Design<Q15PidfCoefficients<Order>> design_q15_pidf_with(const PidfG
   if (ki_h != 0.0 && !gain_resolved(ki_h * down * pow2(error_shift), 0) && error_shift < 13) ++error_shift;
   c.error_shift = static_cast<std::uint8_t>(error_shift);
   c.ki_h = gain(ki_h * down * pow2(error_shift), 0, st);
-  c.kpb = gain(kpb * down, 0, st);
-  c.kp = gain(kp * down, 0, st);
+  c.kpb = gain_for(c.precision, kpb * down, 0, st);
+  c.kp = gain_for(c.precision, kp * down, 0, st);
   c.track = gain(track, 2, st);
   if constexpr (Order == 1) {
     c.fb = gain(discretize_first_order(gains.tf_s, h).b, 2, st);
   } else {
-    c.fb = gain(f.bd[0] / (f.ad[0][1] * sigma), 0, st);
-    c.a01 = gain(f.ad[0][1] * sigma, 0, st);
+    c.fb = gain(f.bd[0] / (f.ad[0][1] * sigma), 2, st);
+    c.a01 = gain(f.ad[0][1] * sigma, 2, st);
     c.a11m1 = gain(f.ad[1][1] - 1.0, 3, st);
-    c.b1 = gain(f.bd[1] / sigma, 0, st);
-    c.kv = gain(kv * down, 0, st);
-    const double lag = (f.ad[1][1] - 1.0) / f.bd[1];
-    Status ramp = Status::kOk;  // for apply() only: left 0 where the format cannot hold them
-    const Coefficient lag_c = gain(lag * sigma, 7, ramp);
-    const double slope = (f.ad[0][1] - f.bd[0] * lag) * sigma;
-    const Coefficient slope_c = gain(slope, 7, ramp);
-    const Coefficient inv_c = slope != 0.0 ? gain(1.0 / slope, 7, ramp) : Coefficient{};
-    if (ramp == Status::kOk && slope > 0.0) {
-      c.lag = lag_c;
-      c.slope = slope_c;
-      c.inv_slope = inv_c;
+    c.b1 = gain(f.bd[1] / sigma, 1, st);
+    c.kv = gain_for(c.precision, kv * down, 0, st);
+    // apply()'s ramp conversions, where they hold them (31 significant
+    // bits, |value| < 2^31); otherwise none (apply() then rescales v by the
+    // change of sigma alone).
+    const double lag = (f.ad[1][1] - 1.0) / f.bd[1] * sigma;
+    const double slope = (f.ad[0][1] - f.bd[0] * lag / sigma) * sigma;
+    if (slope > 0.0 && wide_resolved(lag) && wide_resolved(slope) && wide_resolved(1.0 / slope)) {
+      c.lag = make_wide_coefficient(lag);
+      c.slope = make_wide_coefficient(slope);
+      c.inv_slope = make_wide_coefficient(1.0 / slope);
     }
   }
-  // Last check (the ADRC-design overload below relies on it): the floor.
-  if (st == Status::kOk && h < kQ15MinFilterStep * gains.tf_s) st = Status::kQ15SampleRateTooHigh;
-  out.status = st;
+  if constexpr (Order == 2) {
+    if (st == Status::kOk && !filter_sum_fits(c.a01, c.fb)) st = Status::kQ15StateOverflow;
+  }
+  out.status = st;  // the floor is the callers' (h / Tf for raw gains, wo h for an ADRC design)
   return out;
 }
 
@@ -484,8 +595,13 @@ template <int Order>
     const PidfGains& gains, Seconds sample_period, const Q15Scaling& scaling,
     const OutputLimits<double>& limits = {}, AntiWindup anti_windup = AntiWindup::kTracking,
     Seconds tracking_time = Seconds{0.0}) {
-  return internal::design_q15_pidf_with<Order>(gains, sample_period.value(), scaling, limits, anti_windup,
-                                               tracking_time.value(), default_tracking_time_s(gains, Order));
+  auto out = internal::design_q15_pidf_with<Order>(gains, sample_period.value(), scaling, limits, anti_windup,
+                                                   tracking_time.value(), default_tracking_time_s(gains, Order));
+  // The floor (for raw gains h / Tf stands in for wo h) before the formats' statuses.
+  if (internal::q15_format_status(out.status) && sample_period.value() < kQ15MinFilterStep * gains.tf_s) {
+    out.status = Status::kQ15SampleRateTooHigh;
+  }
+  return out;
 }
 
 /// From an ADRC design through the paper's PIDF equivalent.
@@ -504,11 +620,10 @@ template <int Order>
   // kTracking by default with the ADRC's own tracking time (as the float Pidf).
   auto out = internal::design_q15_pidf_with<Order>(pidf_equivalent(design), sample_period_s, scaling, limits,
                                                    anti_windup, tracking_time.value(), adrc_tracking_time_s(design));
-  // An ADRC design's floor is its wo h (h / Tf stands in for it with raw gains
-  // only); the floor is the raw function's last check, the gains are made.
-  if (out.status == Status::kOk || out.status == Status::kQ15SampleRateTooHigh) {
-    const bool below = adrc_gains(design).wo_rad_s * sample_period_s < kQ15MinObserverStep;
-    out.status = below ? Status::kQ15SampleRateTooHigh : Status::kOk;
+  // An ADRC design's floor is its wo h (h / Tf stands in for it with raw gains only).
+  if (internal::q15_format_status(out.status) &&
+      adrc_gains(design).wo_rad_s * sample_period_s < kQ15MinObserverStep) {
+    out.status = Status::kQ15SampleRateTooHigh;
   }
   return out;
 }

@@ -33,7 +33,7 @@ namespace adrc {
 ///   yf = x1 / dc, yf' = x2 / dc, I = w - (c1/b0) x1 (- (c2/b0) x2),
 ///   u = kr r + I - kp yf (- kd yf'),  v = u_applied - u_ff - (u - kr r).
 template <int Order>
-struct Q15PidfExactCoefficients {
+struct alignas(4) Q15PidfExactCoefficients {
   Q15AdrcCoefficients<Order> adrc{};  ///< the observer and the law that run
   // The PID coordinates (accessors only, not on the step path: any shift 0 .. 62).
   Coefficient inv_dc{};   ///< 1 / dc: yf = x1 / dc
@@ -42,14 +42,10 @@ struct Q15PidfExactCoefficients {
   Coefficient kp{};       ///< kp Y/U 2^(2 - command_exp), on yf
   Coefficient kd{};       ///< kd sigma Y/U 2^(2 - command_exp), on yf' (order 2)
   std::uint8_t command_exp = kMinCommandExp;  ///< the ADRC's
-  Q15Precision precision = Q15Precision::kStandard;  ///< the ADRC's (order 2)
+  Q15Precision precision = Q15Precision::kStandard;  ///< the ADRC's
   Q15Limits limits{};
 };
 
-template <int Order>
-[[nodiscard]] constexpr Q15Precision precision_of(const Q15PidfExactCoefficients<Order>& c) {
-  return c.precision;
-}
 
 /// Designs the Q15 exact discrete PID of an ADRC design (docs/fixed-point.md).
 template <int Order>
@@ -65,7 +61,7 @@ template <int Order>
   c.adrc = a.coefficients;
   c.command_exp = a.coefficients.command_exp;
   c.limits = a.coefficients.limits;
-  if constexpr (Order == 2) c.precision = a.coefficients.precision;
+  c.precision = a.coefficients.precision;
   const double yu = scaling.y_full_scale / scaling.u_full_scale;
   const ExactDiscretePid<Order> e = exact_discrete_pid<Order>(design, sample_period.value());
   const double down = internal::pow2(2 - c.command_exp);
@@ -81,17 +77,6 @@ template <int Order>
 }
 
 namespace internal {
-
-/// The Q15 exact discrete PID's law: the ADRC's (its state, tick, limits,
-/// presets and apply()), with the PID coordinates read through the gains
-/// after the ADRC's in the table.
-/// round(x c) for a coefficient of any shift, in 64 bits, saturated (the
-/// exact PID's accessors: not on the step path).
-constexpr std::int32_t product_any(std::int32_t x, Coefficient c) {
-  if (c.mantissa == 0) return 0;
-  const std::int64_t p = static_cast<std::int64_t>(x) * c.mantissa;
-  return saturate_i32(c.shift == 0 ? p : (p + (std::int64_t{1} << (c.shift - 1))) >> c.shift);
-}
 
 /// The Q15 exact discrete PID's law: the ADRC's (its state, tick, limits,
 /// presets and apply()), with the PID coordinates of its state read
@@ -125,14 +110,13 @@ struct Q15PidfExactLaw : Q15AdrcLaw<Order, Precision> {
     c.kp = f.kp;
     c.kd = f.kd;
     c.command_exp = f.command_exp;
-    if constexpr (Order == 2) c.precision = Precision;
+    c.precision = Precision;
     c.limits = limits;
     return c;
   }
   static constexpr Status check(const Coefficients& c) {
-    if (c.command_exp != c.adrc.command_exp || c.limits != c.adrc.limits) return Status::kQ15CoefficientOverflow;
-    if constexpr (Order == 2) {
-      if (c.precision != c.adrc.precision) return Status::kQ15CoefficientOverflow;
+    if (c.command_exp != c.adrc.command_exp || c.limits != c.adrc.limits || c.precision != c.adrc.precision) {
+      return Status::kQ15CoefficientOverflow;
     }
     return Adrc::check(c.adrc);
   }
@@ -143,15 +127,23 @@ struct Q15PidfExactLaw : Q15AdrcLaw<Order, Precision> {
   }
 
   // The PID coordinates of the ADRC's state (the accessors).
+  static constexpr std::int32_t x1(const typename Adrc::State& s) { return Adrc::A::raw(s.x1); }
+  static constexpr std::int32_t x2(const typename Adrc::State& s) {
+    if constexpr (Order == 2) {
+      return Adrc::A::raw(s.x2);
+    } else {
+      return 0;
+    }
+  }
   static constexpr std::int32_t yf(const typename Adrc::State& s, const Formats& f) {
-    return product_any(s.x.y(), f.inv_dc);
+    return product_any(x1(s), f.inv_dc);
   }
   static constexpr std::int32_t yd(const typename Adrc::State& s, const Formats& f) {
-    return product_any(s.x.dy(), f.inv_dc);
+    return product_any(x2(s), f.inv_dc);
   }
   static constexpr std::int32_t integral(const typename Adrc::State& s, const Formats& f) {
-    std::int64_t i = static_cast<std::int64_t>(s.w) - product_any(s.x.y(), f.preset1);
-    if constexpr (Order == 2) i -= product_any(s.x.dy(), f.preset2);
+    std::int64_t i = static_cast<std::int64_t>(Adrc::A::raw(s.w)) - product_any(x1(s), f.preset1);
+    if constexpr (Order == 2) i -= product_any(x2(s), f.preset2);
     return saturate_i32(i);
   }
   static constexpr std::int32_t feed(const typename Adrc::State& s, const Formats& f) {
@@ -161,9 +153,13 @@ struct Q15PidfExactLaw : Q15AdrcLaw<Order, Precision> {
   }
 };
 
-/// What a Q15 exact PID adds to the engine, in both forms: its state in PID coordinates.
+/// What a Q15 exact PID adds to the engine, in both forms: the ADRC's
+/// (preset(), its raw states x1(), x2(), w(), the model command) and its
+/// state in PID coordinates (rounded through the coefficients of the PID
+/// coordinates: within an LSB of the command format for the integral, of the
+/// signal format times 2^-15 relative for yf and yf').
 template <class Law, class Source>
-class Q15PidfExactInterface : public Q15Engine<Law, Source> {
+class Q15PidfExactInterface : public Q15AdrcInterface<Law, Source> {
   using Engine = Q15Engine<Law, Source>;
 
  public:

@@ -34,7 +34,7 @@ enum class [[nodiscard]] Status : std::uint8_t {
   kMixedGainSigns,          ///< PIDF gains kp, ki, kd not all of one sign (reverse-acting loops have all <= 0)
   kReferenceGainsRequired,  ///< raw-gain retune of a Pidf on the exact reference path: retune from the AdrcDesign
   kLimitBeyondFullScale,    ///< a finite output limit outside +-1 full scale of the Q15 command
-  kRateLimitTooSmall,       ///< a Q15 rate limit below one unit of the command format per tick
+  kRateLimitTooSmall,       ///< a Q15 rate limit below one LSB of the Q15 command per tick
   kInvalidTickPeriod,       ///< a tick-loop period below 2 counter counts (0 from a tick rate of 0)
   kInvalidCounterMask,      ///< a tick-loop counter mask not of the form 2^n - 1 with n >= 2
   kTickPeriodTooLong,       ///< a tick-loop period above half the counter's range

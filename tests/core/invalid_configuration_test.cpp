@@ -256,8 +256,8 @@ const std::vector<Row>& table() {
        Kind::kScale, kQ15All, Status::kQ15CoefficientOverflow,
        [](Config& c, int) { c.scaling = {adrc::YFullScale{1e-5}, adrc::UFullScale{1e4}}; },
        0, {{kQ15Pidf, Status::kQ15CoefficientUnderflow}}},
-      {"S11", "a coefficient below one state LSB per full-scale input (h = 1e-12 s)", Kind::kScale,
-       kQ15All, Status::kQ15CoefficientUnderflow, [](Config& c, int) { c.h = 1e-12; }},
+      {"S11", "h = 1e-12 s, where gains underflow their format: the floor's status, the cause", Kind::kScale,
+       kQ15All, Status::kQ15SampleRateTooHigh, [](Config& c, int) { c.h = 1e-12; }},
       {"S12", "a state that could overflow: ADRC tau > 2^12, PIDF command format > 13 bits (Y/U = 1e3)",
        Kind::kScale, kQ15All, Status::kQ15StateOverflow,
        [](Config& c, int) {
@@ -280,16 +280,14 @@ const std::vector<Row>& table() {
          c.h = 1e-5;
        }},
       // Q15 coefficient sets made by hand (not by the design functions).
-      {"M01", "a coefficient shift above 62", Kind::kMade, kQ15All, Status::kQ15CoefficientOverflow,
-       nullptr},
+      {"M01", "a gain shift above 32 (below the gains' format)", Kind::kMade, kQ15All,
+       Status::kQ15CoefficientOverflow, nullptr},
       {"M02", "a mantissa of -32768", Kind::kMade, kQ15All, Status::kQ15CoefficientOverflow, nullptr},
-      {"M03", "ADRC tau_exp above 12, PIDF command_exp above 13", Kind::kMade, kQ15All,
-       Status::kQ15StateOverflow, nullptr},
+      {"M03", "a command_exp outside 2 .. 14", Kind::kMade, kQ15All, Status::kQ15StateOverflow, nullptr},
       {"M04", "limits with u_min >= u_max", Kind::kMade, kQ15All, Status::kInvalidLimits, nullptr},
-      {"M05", "limits outside +-1 full scale, or a negative rate step", Kind::kMade, kQ15All,
-       Status::kInvalidLimits, nullptr},
-      {"M06", "ADRC: a c1 shift below tau_exp (c1 tau not a coefficient); exact PID: a wide coefficient >= 2^15",
-       Kind::kMade, kQ15Adrc | kQ15PidfExact, Status::kQ15CoefficientOverflow, nullptr},
+      {"M05", "a PIDF anti-windup mode outside AntiWindup (7)", Kind::kMade, kQ15Pidf, Status::kInvalidAntiWindup,
+       nullptr},
+      {"M06", "a gain of 1/4 or more (shift 16)", Kind::kMade, kQ15All, Status::kQ15CoefficientOverflow, nullptr},
       // Re-tuning a running controller (configure() takes these; retune() must not).
       {"R01", "raw-gain retune of a Pidf on the exact reference path", Kind::kRetune, kPidfFloat | kPidfDouble,
        Status::kReferenceGainsRequired, [](Config& c, int) { c.path = ReferencePath::kExact; }, 1},
@@ -406,6 +404,9 @@ void check_pidf_exact(const Row& row, const Config& cfg, Family f) {
 template <typename C>
 constexpr bool kIsAdrcCoefficients =
     std::is_same_v<C, adrc::Q15AdrcCoefficients<1>> || std::is_same_v<C, adrc::Q15AdrcCoefficients<2>>;
+template <typename C>
+constexpr bool kIsExactCoefficients =
+    std::is_same_v<C, adrc::Q15PidfExactCoefficients<1>> || std::is_same_v<C, adrc::Q15PidfExactCoefficients<2>>;
 
 /// A hand-made coefficient set breaking the rule of an M row (valid otherwise).
 template <typename Coefficients>
@@ -414,30 +415,29 @@ adrc::Q15Design<Coefficients> made_design(const Row& row, Coefficients c) {
   adrc::Coefficient& k = [&c]() -> adrc::Coefficient& {
     if constexpr (kIsAdrcCoefficients<Coefficients>) {
       return c.kr;
+    } else if constexpr (kIsExactCoefficients<Coefficients>) {
+      return c.adrc.kr;
     } else {
       return c.kp;
     }
   }();
-  if (id == "M01") k.shift = 63;
+  if (id == "M01") k.shift = 33;
   if (id == "M02") k.mantissa = INT16_MIN;
   if (id == "M03") {
-    if constexpr (kIsAdrcCoefficients<Coefficients>) {
-      c.tau_exp = 13;
-    } else {
-      c.command_exp = 14;
+    c.command_exp = 15;
+    if constexpr (kIsExactCoefficients<Coefficients>) c.adrc.command_exp = 15;
+  }
+  if (id == "M04") {
+    c.limits.u_min = c.limits.u_max;
+    if constexpr (kIsExactCoefficients<Coefficients>) c.adrc.limits = c.limits;
+  }
+  if (id == "M05") {
+    if constexpr (std::is_same_v<Coefficients, adrc::Q15PidfCoefficients<1>> ||
+                  std::is_same_v<Coefficients, adrc::Q15PidfCoefficients<2>>) {
+      c.anti_windup = static_cast<adrc::AntiWindup>(7);
     }
   }
-  if (id == "M04") c.limits.u_min = c.limits.u_max;
-  if (id == "M05") c.limits.max_step = -1;
-  if (id == "M06") {
-    if constexpr (kIsAdrcCoefficients<Coefficients>) {
-      c.tau_exp = 2;
-      c.c1 = adrc::Coefficient{16384, 1};
-    } else if constexpr (std::is_same_v<Coefficients, adrc::Q15PidfExactCoefficients<1>> ||
-                         std::is_same_v<Coefficients, adrc::Q15PidfExactCoefficients<2>>) {
-      c.bf[0] = adrc::WideCoefficient{1 << 30, 15};
-    }
-  }
+  if (id == "M06") k.shift = 16;
   return {Status::kOk, c};
 }
 

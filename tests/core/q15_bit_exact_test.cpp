@@ -14,3 +14,8 @@ TEST(Q15BitExact, HostMatchesCommittedHashes) {
   std::printf("\n");
   EXPECT_EQ(hashes, adrc::q15_scenarios::kExpectedHashes);
 }
+
+// The compile-time form runs the same engine code: the same bits.
+TEST(Q15BitExact, CompileTimeControllersGiveTheRuntimeBits) {
+  EXPECT_EQ(adrc::q15_scenarios::run_all_fixed(), adrc::q15_scenarios::run_all());
+}

@@ -219,11 +219,26 @@ TEST(Q15FeedForward, ExternalClampActsLikeAnInternalLimit) {
 
 namespace scale {
 
-/// c / 2 and c * 2 with the mantissa kept (exact).
-adrc::Coefficient halved(adrc::Coefficient c) { return {c.mantissa, static_cast<std::uint8_t>(c.shift + 1)}; }
-adrc::Coefficient doubled(adrc::Coefficient c) { return {c.mantissa, static_cast<std::uint8_t>(c.shift - 1)}; }
-adrc::WideCoefficient halved_wide(adrc::WideCoefficient c) { return {c.mantissa, static_cast<std::uint8_t>(c.shift + 1)}; }
-adrc::WideCoefficient doubled_wide(adrc::WideCoefficient c) { return {c.mantissa, static_cast<std::uint8_t>(c.shift - 1)}; }
+/// c / 2 and c * 2 with the mantissa kept (exact; the shift stays in the
+/// gains' format 17 .. 32 for the designs below: checked).
+adrc::Coefficient halved(adrc::Coefficient c) {
+  EXPECT_LT(c.shift, adrc::kGainMaxShift);
+  return {c.mantissa, static_cast<std::uint8_t>(c.shift + 1)};
+}
+adrc::Coefficient doubled(adrc::Coefficient c) {
+  EXPECT_GT(c.shift, adrc::kGainMinShift);
+  return {c.mantissa, static_cast<std::uint8_t>(c.shift - 1)};
+}
+
+/// The same for apply()'s conversions (31-bit mantissas, shifts 0 .. 62).
+adrc::WideCoefficient halved_any(adrc::WideCoefficient c) {
+  EXPECT_LT(c.shift, 62);
+  return {c.mantissa, static_cast<std::uint8_t>(c.shift + 1)};
+}
+adrc::WideCoefficient doubled_any(adrc::WideCoefficient c) {
+  EXPECT_GT(c.shift, 0);
+  return {c.mantissa, static_cast<std::uint8_t>(c.shift - 1)};
+}
 
 /// Runs two copies of a controller through a step, re-tunes one of them
 /// mid-transient to `retuned` and returns the largest difference of their
@@ -275,10 +290,12 @@ TEST(Q15Retune, DerivativeStateFollowsANewScalePidf) {
   c.sigma_exp = static_cast<std::uint8_t>(c.sigma_exp - 1);
   c.a01 = halved(c.a01);  // Ad[0][1] sigma
   c.b1 = doubled(c.b1);   // Bd[1] / sigma
+  c.fb = doubled(c.fb);   // Bd[0] / (Ad[0][1] sigma)
   c.kv = halved(c.kv);    // kd sigma Y / U
-  c.lag = halved(c.lag);  // R sigma
-  c.slope = halved_wide(c.slope);  // K sigma
-  c.inv_slope = doubled_wide(c.inv_slope);
+  // apply()'s conversions (any shift 0 .. 62):
+  c.lag = halved_any(c.lag);  // R sigma
+  c.slope = halved_any(c.slope);  // K sigma
+  c.inv_slope = doubled_any(c.inv_slope);
   const int worst = largest_difference_after_retune<adrc::Q15Pidf<2>>(d, e);
   std::printf("PIDF 2, sigma halved by retune: max |du| = %d LSB of u\n", worst);
   EXPECT_LE(worst, 2);

@@ -61,7 +61,7 @@ Q15 tick(Ctrl& c, adrc::test::Plant& p, double r) {
 TYPED_TEST(Q15Runtime, OutputStaysWithinMagnitudeAndRateLimits) {
   using K = Kind<TypeParam>;
   TypeParam c;
-  const adrc::OutputLimits<double> limits{-1.0, 2.0, adrc::PerSecond{50.0}};  // 0.05 units (205 LSB) per tick
+  const adrc::OutputLimits<double> limits{-1.0, 2.0, adrc::PerSecond{50.0}};  // 0.05 units (204.8 LSB) per tick
   ASSERT_EQ(c.configure(K::make(limits)), Status::kOk);
   adrc::test::Plant p{K::kOrder, 1.0, 1.0, 1.0, kH};
   const std::int16_t lo = Q15::from_double(-1.0 / 8.0).raw(), hi = Q15::from_double(2.0 / 8.0).raw();
@@ -70,7 +70,7 @@ TYPED_TEST(Q15Runtime, OutputStaysWithinMagnitudeAndRateLimits) {
     const Q15 u = tick(c, p, (k / 1000) % 2 == 0 ? 1.0 : -0.5);
     ASSERT_GE(u.raw(), lo);
     ASSERT_LE(u.raw(), hi);
-    ASSERT_LE(std::abs(u.raw() - prev), 206) << k;  // the rate limit, plus the output's rounding
+    ASSERT_LE(std::abs(u.raw() - prev), 204) << k;  // the rate limit: never more than it allows (whole LSB)
     prev = u.raw();
   }
 }
@@ -144,30 +144,33 @@ TYPED_TEST(Q15Runtime, RefusedDesignKeepsTheController) {
   for (int k = 0; k < 500; ++k) ASSERT_EQ(tick(c, p, 1.0), tick(before, p2, 1.0)) << k;
 }
 
-bool same(const adrc::Coefficient& a, const adrc::Coefficient& b) {
-  return a.mantissa == b.mantissa && a.shift == b.shift;
-}
-bool same(const adrc::Q15Limits& a, const adrc::Q15Limits& b) {
-  return a.u_min == b.u_min && a.u_max == b.u_max && a.max_step == b.max_step;
-}
 template <int N>
 bool same(const adrc::Q15AdrcCoefficients<N>& a, const adrc::Q15AdrcCoefficients<N>& b) {
-  return same(a.a12, b.a12) && same(a.c1, b.c1) && same(a.c2, b.c2) && same(a.l1, b.l1) && same(a.l2, b.l2) &&
-         same(a.lw, b.lw) && same(a.kr, b.kr) && same(a.kv, b.kv) && a.sigma_exp == b.sigma_exp &&
-         a.tau_exp == b.tau_exp && same(a.limits, b.limits);
+  bool s = a.l1 == b.l1 && a.lw == b.lw && a.kr == b.kr && a.command_exp == b.command_exp && a.limits == b.limits;
+  if constexpr (N == 1) {
+    s = s && a.c1 == b.c1;
+  } else {
+    s = s && a.a12 == b.a12 && a.c2 == b.c2 && a.l2 == b.l2 && a.kv == b.kv && a.sigma_exp == b.sigma_exp &&
+        a.precision == b.precision;
+  }
+  return s;
 }
 template <int N>
 bool same(const adrc::Q15PidfCoefficients<N>& a, const adrc::Q15PidfCoefficients<N>& b) {
-  return same(a.fb, b.fb) && same(a.a01, b.a01) && same(a.a11m1, b.a11m1) && same(a.b1, b.b1) &&
-         same(a.kih, b.kih) && same(a.kpb, b.kpb) && same(a.kp, b.kp) && same(a.kv, b.kv) &&
-         a.sigma_exp == b.sigma_exp && a.command_exp == b.command_exp && a.anti_windup == b.anti_windup && a.track.mantissa == b.track.mantissa && a.track.shift == b.track.shift &&
-         same(a.limits, b.limits);
+  bool s = a.fb == b.fb && a.ki_h == b.ki_h && a.kpb == b.kpb && a.kp == b.kp && a.track == b.track &&
+           a.command_exp == b.command_exp && a.error_shift == b.error_shift && a.anti_windup == b.anti_windup &&
+           a.limits == b.limits;
+  if constexpr (N == 2) {
+    s = s && a.a01 == b.a01 && a.a11m1 == b.a11m1 && a.b1 == b.b1 && a.kv == b.kv && a.lag == b.lag &&
+        a.slope == b.slope && a.inv_slope == b.inv_slope && a.sigma_exp == b.sigma_exp;
+  }
+  return s;
 }
 
 // The controllers keep their coefficients packed (docs/controllers.md): what
 // they read back is the design's set, after configure() and after apply();
-// after retune() the set's coefficients with the limits in force (in the
-// set's command format).
+// after retune() the set's coefficients with the limits in force (Q15
+// values: the same in every command format).
 TYPED_TEST(Q15Runtime, CoefficientsReadBackAsDesigned) {
   using K = Kind<TypeParam>;
   TypeParam c;
@@ -184,11 +187,7 @@ TYPED_TEST(Q15Runtime, CoefficientsReadBackAsDesigned) {
 
   ASSERT_EQ(c.retune(first), Status::kOk);  // first's tuning, second's limits (none)
   auto expected = first.coefficients;
-  int d = 0;
-  if constexpr (!std::is_same_v<TypeParam, adrc::Q15Adrc<K::kOrder>>) {
-    d = second.coefficients.command_exp - first.coefficients.command_exp;
-  }
-  ASSERT_EQ(adrc::internal::convert_limits(second.coefficients.limits, d, expected.limits), Status::kOk);
+  expected.limits = second.coefficients.limits;
   EXPECT_TRUE(same(c.coefficients(), expected));
   EXPECT_FALSE(same(c.coefficients(), first.coefficients));  // the limits differ
 }
@@ -210,13 +209,15 @@ TYPED_TEST(Q15Runtime, SensorStuckAtTheRailsKeepsOutputBoundedAndRecovers) {
 
 }  // namespace
 
-// Q15Limits' defaults are "no limit": every Q15 command passes them unchanged.
-TEST(Q15LimitsDefaults, AreTheFullScaleOfTheStateFormat) {
+// Q15Limits' defaults are "no limit": the whole Q15 range, no rate limit.
+TEST(Q15LimitsDefaults, AreTheFullQ15Range) {
   const adrc::Q15Limits none{};
-  EXPECT_TRUE(adrc::internal::limits_in_format(none, adrc::kStateFracBits));
+  EXPECT_TRUE(adrc::internal::limits_in_format(none));
+  EXPECT_EQ(none.u_min, INT16_MIN);
+  EXPECT_EQ(none.u_max, INT16_MAX);
   EXPECT_EQ(none.max_step, 0);
-  for (const int q : {-32768, -1, 0, 1, 32767}) {
-    const std::int32_t u = adrc::q15_to_state(static_cast<std::int16_t>(q));
-    EXPECT_EQ(adrc::internal::limit_command(u, 0, none), u) << q;
-  }
+  // A controller configured without limits returns every command the law asks for.
+  adrc::Q15Adrc<1> c;
+  ASSERT_EQ(c.configure(adrc::design_q15_adrc<1>(design<1>(), adrc::Seconds{kH}, kScaling)), Status::kOk);
+  EXPECT_EQ(c.limits(), none);
 }

@@ -78,13 +78,16 @@ struct Limiter {
 /// the plant rounded to LSBs of u (the controller keeps the unrounded one).
 template <int N>
 void run_double(const Case& c, Kind kind, double u_ff, std::vector<double>& y, std::vector<double>& u,
-                double y_lsb = 0.0, double u_lsb = 0.0) {
+                double y_lsb = 0.0, double u_lsb = 0.0, double u_fs = 0.0) {
   const auto quantise = [](double v, double lsb) { return lsb > 0.0 ? std::round(v / lsb) * lsb : v; };
   Limiter lim;
   if (c.limited) {
     lim.lo = c.u_min;
     lim.hi = c.u_max;
     lim.step = c.rate_per_s * c.h;
+    // The Q15 rate limit is whole LSB of U per tick (floored): the reference
+    // limits alike once U is known.
+    if (u_fs > 0.0 && lim.step > 0.0) lim.step = std::floor(lim.step / (u_fs / 32768.0)) * (u_fs / 32768.0);
   }
   adrc::test::Plant p{N, c.plant_gain, c.plant_time_s, c.plant_damping, c.h};
   auto loop = [&](auto& ctrl) {
@@ -140,12 +143,12 @@ Outcome compare(const Case& c, Kind kind) {
     u_fs = 2.0 * std::max(max_abs(ud), std::fabs(c.u_ff));
   }
   const double u_ff = Q15::from_double(c.u_ff / u_fs).to_double() * u_fs;
-  run_double<N>(c, kind, u_ff, yd, ud);
+  run_double<N>(c, kind, u_ff, yd, ud, 0.0, 0.0, u_fs);
   const adrc::Q15Scaling s{adrc::YFullScale{2.0 * std::max(max_abs(yd), std::fabs(c.r))}, adrc::UFullScale{u_fs}};
   Outcome out;
   std::vector<double> yq, u_quantised;
   {
-    run_double<N>(c, kind, u_ff, yq, u_quantised, s.y_full_scale / 32768.0, s.u_full_scale / 32768.0);
+    run_double<N>(c, kind, u_ff, yq, u_quantised, s.y_full_scale / 32768.0, s.u_full_scale / 32768.0, u_fs);
     for (std::size_t k = 0; k < yq.size(); ++k) {
       out.dy_quantised_lsb = std::max(out.dy_quantised_lsb, std::fabs(yq[k] - yd[k]) / (s.y_full_scale / 32768.0));
     }
@@ -173,15 +176,20 @@ Outcome compare(const Case& c, Kind kind) {
     }
     ADRC_TEST_SATURATED(out, ctrl);
   };
+  // Each set on the controller of the precision it needs.
+  const auto run = [&](const auto& d, auto make) {
+    adrc::with_q15_precision(d.coefficients.precision, [&](auto precision) {
+      auto ctrl = make(precision);
+      loop(ctrl, d);
+    });
+  };
   if (kind == Kind::kAdrc) {
-    adrc::Q15Adrc<N> ctrl;
-    loop(ctrl, adrc::design_q15_adrc<N>(c.design, adrc::Seconds{c.h}, s, l));
+    run(adrc::design_q15_adrc<N>(c.design, adrc::Seconds{c.h}, s, l), [](auto q) { return adrc::Q15Adrc<N, q.value>{}; });
   } else if (kind == Kind::kPidf) {
-    adrc::Q15Pidf<N> ctrl;
-    loop(ctrl, adrc::design_q15_pidf<N>(c.design, adrc::Seconds{c.h}, s, l));
+    run(adrc::design_q15_pidf<N>(c.design, adrc::Seconds{c.h}, s, l), [](auto q) { return adrc::Q15Pidf<N, q.value>{}; });
   } else {
-    adrc::Q15PidfExact<N> ctrl;
-    loop(ctrl, adrc::design_q15_pidf_exact<N>(c.design, adrc::Seconds{c.h}, s, l));
+    run(adrc::design_q15_pidf_exact<N>(c.design, adrc::Seconds{c.h}, s, l),
+        [](auto q) { return adrc::Q15PidfExact<N, q.value>{}; });
   }
   return out;
 }
@@ -370,16 +378,16 @@ TEST(Q15Saturation, RandomDesignsFollowDouble) {
 }
 
 // ---------------------------------------------------------------------------
-// The saturation report (issue 16, item 3): saturated() is set when a state
-// or an internal sum saturated, never because the command limits act. Each
-// path is forced with a coefficient set made by hand in the documented
-// formats (configure() accepts it) with one coefficient far too large.
+// The saturation report: saturated() is set when a state was clamped to its
+// range, never because the command limits act. Each clamp is forced with a
+// coefficient set made by hand in the controllers' format (configure()
+// accepts it: every gain below 1/4) whose dynamics drive that state out.
 namespace flag {
 
 constexpr double kH = 1e-3;
 constexpr adrc::Q15Scaling kScaling{adrc::YFullScale{2.0}, adrc::UFullScale{8.0}};
-constexpr adrc::Coefficient kHuge{32767, 0};          // 32767: saturates any product it is in
-constexpr adrc::Coefficient kOvershoot{31130, 14};  // 1.9: yf + 1.9 (y - yf) leaves +-1 but not +-2
+constexpr adrc::Coefficient kLargest{32767, 17};  // just below 1/4: the largest gain in format
+constexpr adrc::Coefficient kNone{0, 32};         // zero
 
 template <int N>
 AdrcDesign design() {
@@ -402,45 +410,64 @@ bool saturates(Ctrl& c, const Design& d, Q15 r, Q15 y, Q15 u_ff = Q15{}, int tic
   return s;
 }
 
-template <int N>
-void adrc_paths() {
-  const auto base = adrc::design_q15_adrc<N>(design<N>(), adrc::Seconds{kH}, kScaling);
-  adrc::Q15Adrc<N> c;
-  EXPECT_FALSE(saturates(c, base, kPlusOne, kMinusOne, kZero, 100)) << "a full-scale error alone";
+/// The ADRC's clamps, on the ADRC's own set (`Set::coefficients` of the
+/// ADRC, or the exact PID's `.adrc`): `part` picks it out of a design.
+template <typename Ctrl, int N, typename Design, typename Part>
+void adrc_paths(const Design& base, Part part) {
+  Ctrl c;
+  EXPECT_FALSE(saturates(c, base, kPlusOne, kMinusOne, kZero, 2000)) << "a full-scale error alone";
+  // w integrates the error: with x1 held at 0 (l1 = 0, no model input) at a
+  // full-scale error it reaches its clamp.
   auto d = base;
-  d.coefficients.l1 = kHuge;  // x1 = p + L1 e
-  EXPECT_TRUE(saturates(c, d, kZero, kPlusOne)) << "x1";
-  d = base;
-  d.coefficients.lw = kHuge;  // w = w - lw e
-  EXPECT_TRUE(saturates(c, d, kZero, kPlusOne)) << "w";
-  d = base;
-  d.coefficients.c1 = adrc::Coefficient{32767, d.coefficients.tau_exp};  // the prediction x1 + c1 u - c1 tau w
-  EXPECT_EQ(c.configure(d), Status::kOk);
-  c.set_applied_command(Q15::from_raw(16384));  // u_model = 0.5, w = 0
-  (void)c.step(kZero, kZero);
-  EXPECT_TRUE(c.saturated()) << "prediction";
-  if constexpr (N == 2) {
-    d = base;
-    d.coefficients.l2 = kHuge;  // x2 = x2 + c2 q + l2 e
-    EXPECT_TRUE(saturates(c, d, kZero, kPlusOne)) << "x2";
+  part(d).l1 = kNone;
+  part(d).lw = kLargest;
+  if constexpr (N == 1) {
+    part(d).c1 = kNone;
+  } else {
+    part(d).c2 = kNone;
+    part(d).l2 = kNone;
   }
-  // retune(): the new w = (u_model - kr (r - x1) + kv x2) / tau beyond int32.
+  EXPECT_TRUE(saturates(c, d, kZero, kPlusOne, kZero, 40)) << "w";
+  // x1 integrates the model's input: with w held (lw = 0), no correction
+  // (l1 = 0), a law that ignores x1 (kr = 0), u_ff = -1/4 and limits that
+  // keep the command at +1/4 or more, the observer's input u_applied - u_ff
+  // stays a quarter of full scale above w and x1 drifts to its clamp.
   d = base;
-  d.coefficients.kr = kHuge;
-  ASSERT_EQ(c.configure(base), Status::kOk);
-  c.preset(kMinusOne, kZero);
-  (void)c.step(kPlusOne, kMinusOne);
-  EXPECT_FALSE(c.saturated());
-  ASSERT_EQ(c.retune(d), Status::kOk);
-  EXPECT_TRUE(c.saturated()) << "retune";
+  part(d).l1 = kNone;
+  part(d).lw = kNone;
+  part(d).kr = kNone;
+  if constexpr (N == 1) {
+    part(d).c1 = kLargest;
+  } else {
+    part(d).l2 = kNone;
+    part(d).kv = kNone;
+  }
+  const adrc::Q15Limits quarter{8192, 16384, 0};
+  d.coefficients.limits = quarter;
+  part(d).limits = quarter;
+  EXPECT_TRUE(saturates(c, d, kZero, kZero, Q15::from_raw(-8192), 4000)) << "x1";
   // configure() clears the flag.
   ASSERT_EQ(c.configure(base), Status::kOk);
   EXPECT_FALSE(c.saturated());
 }
 
+template <typename Ctrl, typename Design, typename Part>
+void adrc_order2_paths(const Design& base, Part part) {
+  Ctrl c;
+  auto d = base;
+  part(d).l1 = kNone;
+  part(d).l2 = kLargest;  // x2 = x2 + c2 q + l2 e
+  part(d).lw = kNone;
+  part(d).a12 = kNone;  // x1 held at 0: e = y
+  EXPECT_TRUE(saturates(c, d, kZero, kPlusOne, kZero, 40)) << "x2";
+}
+
 TEST(Q15SaturationFlag, EveryAdrcPathSetsIt) {
-  adrc_paths<1>();
-  adrc_paths<2>();
+  const auto own = [](auto& d) -> auto& { return d.coefficients; };
+  adrc_paths<adrc::Q15Adrc<1>, 1>(adrc::design_q15_adrc<1>(design<1>(), adrc::Seconds{kH}, kScaling), own);
+  const auto o2 = adrc::design_q15_adrc<2>(design<2>(), adrc::Seconds{kH}, kScaling);
+  adrc_paths<adrc::Q15Adrc<2>, 2>(o2, own);
+  adrc_order2_paths<adrc::Q15Adrc<2>>(o2, own);
 }
 
 template <int N>
@@ -450,24 +477,22 @@ void pidf_paths() {
   EXPECT_FALSE(saturates(c, base, kPlusOne, kMinusOne, kZero, 100)) << "a full-scale error alone";
   auto d = base;
   if constexpr (N == 2) {
-    d.coefficients.fb = kHuge;  // yf = yf + fb e + a01 v
-    EXPECT_TRUE(saturates(c, d, kZero, kPlusOne)) << "yf";
+    d.coefficients.b1 = kLargest;  // v = v + (a11 - 1) v + b1 e, with no decay
+    d.coefficients.a11m1 = kNone;
+    d.coefficients.a01 = kNone;
+    EXPECT_TRUE(saturates(c, d, kZero, kPlusOne, kZero, 40)) << "v";
     d = base;
-    d.coefficients.b1 = kHuge;  // v = v + (a11 - 1) v + b1 e
-    EXPECT_TRUE(saturates(c, d, kZero, kPlusOne)) << "v";
-    // The stored error r - yf is 64 bits wide: yf = 1.9 (inside the state
-    // range) and r = -1 give r - yf = -2.9, which a 32-bit word cannot hold.
-    d = base;
-    d.coefficients.fb = kOvershoot;
-    d.coefficients.a01 = d.coefficients.a11m1 = d.coefficients.b1 = adrc::Coefficient{};
-    EXPECT_FALSE(saturates(c, d, kMinusOne, kPlusOne, kZero, 1)) << "e_prev";
+    d.coefficients.a01 = kLargest;  // yf = yf + a01 (v + fb e): v grows, yf follows it past 2 Y
+    d.coefficients.b1 = kLargest;
+    d.coefficients.a11m1 = kNone;
+    EXPECT_TRUE(saturates(c, d, kZero, kPlusOne, kZero, 100)) << "yf";
   }
-  // The integrator without tracking winds up to its 64-bit range.
+  // The integrator without tracking winds up to its clamp.
   d = base;
   d.coefficients.anti_windup = adrc::AntiWindup::kNone;
-  d.coefficients.kih = kHuge;
-  EXPECT_TRUE(saturates(c, d, kPlusOne, kMinusOne, kZero, 20)) << "integrator";
-  EXPECT_EQ(c.integral(), std::int64_t{1} << adrc::Q15Pidf<N>::kIntegralBits);
+  d.coefficients.ki_h = kLargest;
+  EXPECT_TRUE(saturates(c, d, kPlusOne, kMinusOne, kZero, 40)) << "integrator";
+  EXPECT_EQ(c.integral(), (1 << 30) - 1);
   ASSERT_EQ(c.configure(base), Status::kOk);
   EXPECT_FALSE(c.saturated());
 }
@@ -477,38 +502,14 @@ TEST(Q15SaturationFlag, EveryPidfPathSetsIt) {
   pidf_paths<2>();
 }
 
-template <int N>
-void exact_paths() {
-  const auto base = adrc::design_q15_pidf_exact<N>(design<N>(), adrc::Seconds{kH}, kScaling);
-  adrc::Q15PidfExact<N> c;
-  EXPECT_FALSE(saturates(c, base, kPlusOne, kMinusOne, kZero, 100)) << "a full-scale error alone";
-  auto d = base;
-  d.coefficients.bf[0] = adrc::WideCoefficient{2147483647, 16};  // yf += (Af - I) yf + bf y + gf v
-  EXPECT_TRUE(saturates(c, d, kZero, kPlusOne)) << "yf";
-  if constexpr (N == 2) {
-    d = base;
-    d.coefficients.bf[1] = adrc::WideCoefficient{2147483647, 16};
-    EXPECT_TRUE(saturates(c, d, kZero, kPlusOne)) << "yf'";
-  }
-  d = base;
-  d.coefficients.ki_h = kHuge;  // I = I + gi v - ki h yf
-  EXPECT_TRUE(saturates(c, d, kZero, kPlusOne, kZero, 20)) << "integrator";
-  // v = u_a - u_ff - fb is 64 bits wide; with kp = 32767 it reaches 2^47.
-  d = base;
-  d.coefficients.kp = kHuge;
-  d.coefficients.bf[0] = adrc::WideCoefficient{2147483647, 31};  // yf follows y at once: kp yf = 2^45
-  EXPECT_TRUE(saturates(c, d, kZero, kPlusOne, kZero, 10)) << "v";
-  d = base;
-  d.coefficients.preset = kHuge;  // manual mode: I = u - preset y
-  EXPECT_EQ(c.configure(d), Status::kOk);
-  c.set_manual(kZero);
-  (void)c.step(kZero, kPlusOne);
-  EXPECT_TRUE(c.saturated()) << "manual preset";
-}
-
+// The exact PID runs the ADRC's observer and law: the same clamps.
 TEST(Q15SaturationFlag, EveryExactPidPathSetsIt) {
-  exact_paths<1>();
-  exact_paths<2>();
+  const auto adrc_part = [](auto& d) -> auto& { return d.coefficients.adrc; };
+  adrc_paths<adrc::Q15PidfExact<1>, 1>(adrc::design_q15_pidf_exact<1>(design<1>(), adrc::Seconds{kH}, kScaling),
+                                       adrc_part);
+  const auto o2 = adrc::design_q15_pidf_exact<2>(design<2>(), adrc::Seconds{kH}, kScaling);
+  adrc_paths<adrc::Q15PidfExact<2>, 2>(o2, adrc_part);
+  adrc_order2_paths<adrc::Q15PidfExact<2>>(o2, adrc_part);
 }
 
 // The exact PID's feed v = u_a - u_ff - fb is the reference feedthrough

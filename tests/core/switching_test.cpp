@@ -97,29 +97,36 @@ double law(const adrc::PidfExact<T, N>& c, double r) {
 
 // The Q15 laws in units of the Q15 LSB of u, from the raw states and the
 // coefficients in force (Coefficient::value(): exact in double), at the Q15
-// reference r: what the integer step would compute at that instant.
-constexpr double kQ15Unit = 32768.0;  // state format units (2^30 = U) per Q15 LSB of u
-inline double state_of(adrc::Q15 r) { return static_cast<double>(adrc::q15_to_state(r.raw())); }
-template <int N>
-double law_lsb(const adrc::Q15Adrc<N>& c, adrc::Q15 r) {
+// reference r: what the integer step would compute at that instant. r, y and
+// the estimates are in the signal format (2^28 = full scale), commands in the
+// command format (2^(30 - command_exp) = U: 2^(15 - command_exp) units per LSB).
+inline double signal_of(adrc::Q15 r) { return static_cast<double>(adrc::q15_to_signal(r.raw())); }
+inline double per_lsb(int command_exp) { return std::ldexp(1.0, 15 - command_exp); }
+template <int N, adrc::Q15Precision P>
+double law_lsb(const adrc::Q15Adrc<N, P>& c, adrc::Q15 r) {
   const auto k = c.coefficients();
-  double u = k.kr.value() * (state_of(r) - c.x1()) + static_cast<double>(c.w()) * std::ldexp(1.0, k.tau_exp);
+  double u = k.kr.value() * (signal_of(r) - c.x1()) + static_cast<double>(c.w());
   if constexpr (N == 2) u -= k.kv.value() * c.x2();
-  return u / kQ15Unit;
+  return u / per_lsb(k.command_exp);
 }
 template <int N>
 double law_lsb(const adrc::Q15Pidf<N>& c, adrc::Q15 r) {
   const auto k = c.coefficients();
-  double u = k.kpb.value() * state_of(r) - k.kp.value() * c.filtered_measurement() + static_cast<double>(c.integral());
+  // The integrator holds I + ki h/2 e: the law's I is that less the half step at the current state.
+  const double e = std::floor((signal_of(r) - c.filtered_measurement()) / std::ldexp(1.0, k.error_shift));
+  double u = k.kpb.value() * signal_of(r) - k.kp.value() * c.filtered_measurement() +
+             static_cast<double>(c.integral()) - k.ki_h.value() * e;
   if constexpr (N == 2) u -= k.kv.value() * c.filtered_derivative();
-  return u / std::ldexp(kQ15Unit, -k.command_exp);
+  return u / per_lsb(k.command_exp);
 }
-template <int N>
-double law_lsb(const adrc::Q15PidfExact<N>& c, adrc::Q15 r) {
-  const auto k = c.coefficients();
-  double u = k.kr.value() * state_of(r) + c.integral() - k.kp.value() * c.filtered_measurement();
-  if constexpr (N == 2) u -= k.kd.value() * c.filtered_derivative();
-  return u / std::ldexp(kQ15Unit, -k.command_exp);
+// The exact PID runs the ADRC's law on the ADRC's state (its PID
+// coordinates are read through rounded conversions).
+template <int N, adrc::Q15Precision P>
+double law_lsb(const adrc::Q15PidfExact<N, P>& c, adrc::Q15 r) {
+  const auto k = c.coefficients().adrc;
+  double u = k.kr.value() * (signal_of(r) - c.x1()) + static_cast<double>(c.w());
+  if constexpr (N == 2) u -= k.kv.value() * c.x2();
+  return u / per_lsb(k.command_exp);
 }
 
 // The law at the switch instant (the last reference, the current state)

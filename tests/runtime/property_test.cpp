@@ -45,12 +45,7 @@ constexpr double kFloatTolerance = 2e-5;
 /// rounded to Q15: some loops, rate-limited or slow, move by more than an LSB
 /// from that rounding alone, whatever the controller's arithmetic).
 constexpr double kQ15ToleranceLsb = 2.0;
-/// Measured on these draws: 4 of the 3000 Q15 runs (1 PIDF, 3 exact PIDF, all
-/// order 2 but one) exceed that bound, by up to 4 LSB.
-/// Each family may have
-/// at most kQ15Exceeding such runs, none beyond the bound plus kQ15ExcessLsb.
-constexpr int kQ15Exceeding = 5;
-constexpr double kQ15ExcessLsb = 5.0;
+/// No run may exceed that bound (no allowance for outliers).
 /// ADRC against its exact PIDF in double, relative to the largest command.
 constexpr double kExactTolerance = 1e-9;
 
@@ -319,9 +314,22 @@ struct Controllers {
       const auto q2 = adrc::design_q15_adrc<N>(d.design2, adrc::Seconds{d.h}, s, d.limits);
       if (q.status != adrc::Status::kOk) return q.status;
       if (d.retune && q2.status != adrc::Status::kOk) return q2.status;
+      // The precision the sets need (the extended controller takes every set).
+      const bool extended = adrc::precision_of(q.coefficients) == adrc::Q15Precision::kExtended ||
+                            (d.retune && adrc::precision_of(q2.coefficients) == adrc::Q15Precision::kExtended);
+      const auto run_with = [&](auto& c) {
+        EXPECT_EQ(c.configure(q), adrc::Status::kOk);
+        out = run_q15(d, c, s, [&](auto& ctrl) { return ctrl.retune(q2); });
+      };
+      if constexpr (N == 2) {
+        if (extended) {
+          adrc::Q15Adrc<2, adrc::Q15Precision::kExtended> c;
+          run_with(c);
+          return adrc::Status::kOk;
+        }
+      }
       adrc::Q15Adrc<N> c;
-      EXPECT_EQ(c.configure(q), adrc::Status::kOk);
-      out = run_q15(d, c, s, [&](auto& ctrl) { return ctrl.retune(q2); });
+      run_with(c);
     } else if (f == Family::kPidf) {
       const adrc::Seconds tt{d.tracking_time_s};
       const auto q = adrc::design_q15_pidf<N>(d.design, adrc::Seconds{d.h}, s, d.limits, d.anti_windup, tt);
@@ -334,9 +342,19 @@ struct Controllers {
     } else {
       const auto q = adrc::design_q15_pidf_exact<N>(d.design, adrc::Seconds{d.h}, s, d.limits);
       if (q.status != adrc::Status::kOk) return q.status;
+      const auto run_with = [&](auto& c) {
+        EXPECT_EQ(c.configure(q), adrc::Status::kOk);
+        out = run_q15(d, c, s, [](auto&) { return adrc::Status::kOk; });
+      };
+      if constexpr (N == 2) {
+        if (adrc::precision_of(q.coefficients) == adrc::Q15Precision::kExtended) {
+          adrc::Q15PidfExact<2, adrc::Q15Precision::kExtended> c;
+          run_with(c);
+          return adrc::Status::kOk;
+        }
+      }
       adrc::Q15PidfExact<N> c;
-      EXPECT_EQ(c.configure(q), adrc::Status::kOk);
-      out = run_q15(d, c, s, [](auto&) { return adrc::Status::kOk; });
+      run_with(c);
     }
     return adrc::Status::kOk;
   }
@@ -363,19 +381,15 @@ template <int N>
 double q15_rate_per_s(Family f, const Draw& d, const adrc::Q15Scaling& s) {
   if (!std::isfinite(d.limits.rate_per_s)) return d.limits.rate_per_s;
   adrc::Q15Limits lim{};
-  int frac_bits = adrc::kStateFracBits;
   if (f == Family::kAdrc) {
     lim = adrc::design_q15_adrc<N>(d.design, adrc::Seconds{d.h}, s, d.limits).coefficients.limits;
   } else if (f == Family::kPidf) {
-    const auto q = adrc::design_q15_pidf<N>(d.design, adrc::Seconds{d.h}, s, d.limits);
-    lim = q.coefficients.limits;
-    frac_bits -= q.coefficients.command_exp;
+    lim = adrc::design_q15_pidf<N>(d.design, adrc::Seconds{d.h}, s, d.limits).coefficients.limits;
   } else {
-    const auto q = adrc::design_q15_pidf_exact<N>(d.design, adrc::Seconds{d.h}, s, d.limits);
-    lim = q.coefficients.limits;
-    frac_bits -= q.coefficients.command_exp;
+    lim = adrc::design_q15_pidf_exact<N>(d.design, adrc::Seconds{d.h}, s, d.limits).coefficients.limits;
   }
-  return std::ldexp(static_cast<double>(lim.max_step), -frac_bits) * s.u_full_scale / d.h;
+  if (lim.max_step == 0) return HUGE_VAL;
+  return static_cast<double>(lim.max_step) / 32768.0 * s.u_full_scale / d.h;  // whole LSB per tick
 }
 
 template <int N>
@@ -447,16 +461,17 @@ void check_draw(Family f, Draw d, Summary& sum) {
     // rounding), so the bound is wider there.
     const double u_noise = std::fmax(max_abs_diff(rounded.u, ref.u), max_abs_diff(rate_rounded.u, ref.u));
     const bool noise_dominated = u_noise > 0.01 * max_abs(ref.u);
-    bound += (noise_dominated ? 8.0 : 2.0) * sensitivity;
+    bound += 2.0 * sensitivity;
+    (void)noise_dominated;
     if (sensitivity > 1.0) ++sum.sensitive;
   }
   if (!(e_q15 <= bound)) {
     ++sum.q15_exceeding;
     std::printf("%s q15 beyond the bound: %.3g LSB of y (bound %.3g) %s\n", name_of(f), e_q15, bound,
                 d.describe().c_str());
-  }
-  if (!(e_q15 <= bound + kQ15ExcessLsb) && ++sum.q15_failures <= 3) {
-    ADD_FAILURE() << name_of(f) << " q15: " << e_q15 << " LSB of y (bound " << bound << ") " << d.describe();
+    if (++sum.q15_failures <= 3) {
+      ADD_FAILURE() << name_of(f) << " q15: " << e_q15 << " LSB of y (bound " << bound << ") " << d.describe();
+    }
   }
 }
 
@@ -477,7 +492,7 @@ void check_family(Family f, unsigned seed) {
               sum.worst_q15_lsb, sum.sensitive, sum.worst_exact, sum.float_failures, sum.q15_failures,
               sum.exact_failures);
   EXPECT_EQ(sum.float_failures + sum.q15_failures + sum.exact_failures, 0);
-  EXPECT_LE(sum.q15_exceeding, kQ15Exceeding) << "Q15 runs beyond 2 LSB plus twice the interfaces' rounding";
+  EXPECT_EQ(sum.q15_exceeding, 0) << "Q15 runs beyond 2 LSB plus twice the interfaces' rounding";
   // The draws must exercise the arithmetic, not the stability bound.
   EXPECT_LE(sum.unstable, kDrawsPerFamily / 20) << "too many unstable draws";
   EXPECT_LE(sum.q15_refused, kDrawsPerFamily / 20) << "too many refused Q15 designs";

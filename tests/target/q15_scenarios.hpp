@@ -24,11 +24,11 @@ inline constexpr auto kPidf1 = design_q15_pidf<1>(kOrder1, adrc::Seconds{kH}, kS
 inline constexpr auto kPidf2 = design_q15_pidf<2>(kOrder2, adrc::Seconds{kH}, kScaling, kLimits);
 inline constexpr auto kExact1 = design_q15_pidf_exact<1>(kOrder1, adrc::Seconds{kH}, kScaling, kLimits);
 inline constexpr auto kExact2 = design_q15_pidf_exact<2>(kOrder2, adrc::Seconds{kH}, kScaling, kLimits);
-/// The order-2 ADRC at h = 0.1 ms (wo h = 1.2e-3): x1 and x2 with fraction bits.
+/// The order-2 ADRC at h = 0.1 ms (wo h = 1.2e-3): x1 and x2 summed exactly (kExtended).
 inline constexpr auto kAdrc2Fast =
     design_q15_adrc<2>(kOrder2, adrc::Seconds{1e-4}, kScaling, {-3.0, 3.0, adrc::PerSecond{20000.0}});
-static_assert(kAdrc2Fast.status == Status::kOk && kAdrc2Fast.coefficients.fraction_bits);
-static_assert(!kAdrc2.coefficients.fraction_bits);
+static_assert(kAdrc2Fast.status == Status::kOk && kAdrc2Fast.coefficients.precision == adrc::Q15Precision::kExtended);
+static_assert(kAdrc2.coefficients.precision == adrc::Q15Precision::kStandard);
 static_assert(kExact1.status == Status::kOk && kExact2.status == Status::kOk);
 static_assert(kAdrc1.status == Status::kOk && kAdrc2.status == Status::kOk);
 static_assert(kPidf1.status == Status::kOk && kPidf2.status == Status::kOk);
@@ -77,7 +77,7 @@ std::uint32_t run(Ctrl& c, std::uint32_t seed) {
 }
 
 /// Hashes of the controllers: ADRC 1, ADRC 2, PIDF 1, PIDF 2, exact PID 1, 2,
-/// and ADRC 2 with fraction bits.
+/// and ADRC 2 at the extended precision.
 inline std::array<std::uint32_t, 7> run_all() {
   std::array<std::uint32_t, 7> out{};
   Q15Adrc<1> a1;
@@ -86,13 +86,34 @@ inline std::array<std::uint32_t, 7> run_all() {
   Q15Pidf<2> p2;
   Q15PidfExact<1> e1;
   Q15PidfExact<2> e2;
-  Q15Adrc<2> a2f;
+  Q15Adrc<2, Q15Precision::kExtended> a2f;
   if (a2f.configure(kAdrc2Fast) != Status::kOk) return out;
   if (a1.configure(kAdrc1) != Status::kOk || a2.configure(kAdrc2) != Status::kOk ||
       p1.configure(kPidf1) != Status::kOk || p2.configure(kPidf2) != Status::kOk ||
       e1.configure(kExact1) != Status::kOk || e2.configure(kExact2) != Status::kOk) {
     return out;
   }
+  out[0] = run(a1, 1U);
+  out[1] = run(a2, 2U);
+  out[2] = run(p1, 3U);
+  out[3] = run(p2, 4U);
+  out[4] = run(e1, 5U);
+  out[5] = run(e2, 6U);
+  out[6] = run(a2f, 7U);
+  return out;
+}
+
+/// The same scenarios with the compile-time controllers (Q15Fixed: the set a
+/// template argument, every gain an immediate): the same hashes.
+inline std::array<std::uint32_t, 7> run_all_fixed() {
+  std::array<std::uint32_t, 7> out{};
+  Q15Fixed<kAdrc1> a1;
+  Q15Fixed<kAdrc2> a2;
+  Q15Fixed<kPidf1> p1;
+  Q15Fixed<kPidf2> p2;
+  Q15Fixed<kExact1> e1;
+  Q15Fixed<kExact2> e2;
+  Q15Fixed<kAdrc2Fast> a2f;
   out[0] = run(a1, 1U);
   out[1] = run(a2, 2U);
   out[2] = run(p1, 3U);

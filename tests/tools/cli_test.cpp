@@ -96,7 +96,7 @@ TEST(CliTune, TextHasGainsPidfObserverAndQ15) {
   EXPECT_TRUE(r.err.empty());
   for (const char* expected : {"KP = 4 1/s", "wc = 4 rad/s", "wo = 40 rad/s", "L  = [80, 1600]",
                                "kp = 22.857142857142858", "b  = 0.175", "beta = 0.9607894391523232",
-                               "Q15 (Y = 2, U = 8", "ADRC: tau_exp", "PIDF: command_exp", "kr = "}) {
+                               "Q15 (Y = 2, U = 8", "ADRC: command_exp", "PIDF: command_exp", "kr = "}) {
     EXPECT_NE(r.out.find(expected), std::string::npos) << "missing '" << expected << "' in\n" << r.out;
   }
 }
@@ -488,7 +488,7 @@ TEST(CliTune, Q15FloorIsAUsageErrorThatNamesTheSamplePeriod) {
   EXPECT_NE(r.err.find("Q15 floor"), std::string::npos) << r.err;
   const CliResult ok = run_cli(std::string("tune ") + kO2 + " --h 1e-4 --y-scale 2 --u-scale 8 --json");
   EXPECT_EQ(ok.exit_code, 0) << ok.err;
-  EXPECT_NE(ok.out.find("\"fraction_bits\": true"), std::string::npos) << ok.out;
+  EXPECT_NE(ok.out.find("\"precision\": \"extended\""), std::string::npos) << ok.out;
 }
 
 // ---- adrc check, adrc identify, the scenario options of adrc sim (issue 20) -----

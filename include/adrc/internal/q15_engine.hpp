@@ -61,12 +61,13 @@ namespace internal {
 constexpr std::int32_t q15_to_command(std::int16_t q, int e) {
   return static_cast<std::int32_t>(q) * (std::int32_t{1} << (15 - e));
 }
-/// A command-format value within full scale to Q15: round to nearest, ties up.
-/// |u| <= 2^(30 - e) (every limited command: the bounds are Q15 values), so
-/// the sum cannot overflow and the result is a Q15 value.
+/// A command-format value within full scale to Q15: round to nearest, ties
+/// up: ((2 u >> (15 - e)) + 1) >> 1 (e = 15: u itself). |u| <= 2^(30 - e)
+/// (every limited command: the bounds are Q15 values), so 2 u and the sum
+/// cannot overflow and the result is a Q15 value.
 constexpr std::int16_t command_to_q15(std::int32_t u, int e) {
-  const int k = 15 - e;  // 1 .. 13
-  return static_cast<std::int16_t>(((u >> (k - 1)) + 1) >> 1);
+  const int k = 15 - e;  // 0 .. 13
+  return static_cast<std::int16_t>((((u * 2) >> k) + 1) >> 1);
 }
 /// v in a command format with exponent e_from to one with e_to: exact for a
 /// finer format (the left shift saturates to the state range, reported),
@@ -74,7 +75,10 @@ constexpr std::int16_t command_to_q15(std::int32_t u, int e) {
 constexpr std::int32_t rescale_command(std::int32_t v, int e_from, int e_to, std::uint32_t& clamped) {
   const int d = e_from - e_to;  // raw_to = raw_from 2^d
   if (d == 0) return v;
-  if (d < 0) return static_cast<std::int32_t>((static_cast<std::int64_t>(v) + (std::int64_t{1} << (-d - 1))) >> -d);
+  if (d < 0) {
+    return d < -62 ? 0 : static_cast<std::int32_t>((static_cast<std::int64_t>(v) + (std::int64_t{1} << (-d - 1))) >> -d);
+  }
+  if (d > 31) return v == 0 ? 0 : clamp_state(v < 0 ? INT32_MIN : INT32_MAX, clamped);
   return clamp_state(saturate_i32(static_cast<std::int64_t>(v) * (std::int64_t{1} << d)), clamped);
 }
 
@@ -338,7 +342,7 @@ class Q15Engine : public Source, private LastReference<Source::kRuntime> {
   static constexpr Status check(const Designed<Coefficients>& d) {
     if (d.status != Status::kOk) return d.status;
     if (!limits_in_format(d.coefficients.limits)) return Status::kInvalidLimits;
-    if (d.coefficients.command_exp < kMinCommandExp || d.coefficients.command_exp > kMaxCommandExp) {
+    if (d.coefficients.command_exp < kMinCommandExp || d.coefficients.command_exp > Law::kMaxCommandExp) {
       return Status::kQ15StateOverflow;
     }
     return Law::check(d.coefficients);

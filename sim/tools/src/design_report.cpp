@@ -20,18 +20,18 @@ CoefficientList coefficients_of(const Q15AdrcCoefficients<N>& c) {
   if constexpr (N == 1) {
     return {{"c1", c.c1}, {"l1", c.l1}, {"lw", c.lw}, {"kr", c.kr}};
   } else {
-    return {{"a12", c.a12}, {"c1", c.c1}, {"c2", c.c2}, {"l1", c.l1},
-            {"l2", c.l2},   {"lw", c.lw}, {"kr", c.kr}, {"kv", c.kv}};
+    return {{"a12", c.a12}, {"c2", c.c2}, {"l1", c.l1}, {"l2", c.l2},
+            {"lw", c.lw},   {"kr", c.kr}, {"kv", c.kv}};
   }
 }
 
 template <int N>
 CoefficientList coefficients_of(const Q15PidfCoefficients<N>& c) {
   if constexpr (N == 1) {
-    return {{"fb", c.fb}, {"kih", c.kih}, {"kpb", c.kpb}, {"kp", c.kp}};
+    return {{"fb", c.fb}, {"ki_h", c.ki_h}, {"kpb", c.kpb}, {"kp", c.kp}, {"track", c.track}};
   } else {
-    return {{"fb", c.fb},   {"a01", c.a01}, {"a11m1", c.a11m1}, {"b1", c.b1},
-            {"kih", c.kih}, {"kpb", c.kpb}, {"kp", c.kp},       {"kv", c.kv}};
+    return {{"fb", c.fb},     {"a01", c.a01}, {"a11m1", c.a11m1}, {"b1", c.b1},    {"ki_h", c.ki_h},
+            {"kpb", c.kpb},   {"kp", c.kp},   {"kv", c.kv},       {"track", c.track}};
   }
 }
 
@@ -39,8 +39,8 @@ CoefficientList coefficients_of(const Q15PidfCoefficients<N>& c) {
 struct Q15Tables {
   Status adrc_status = Status::kOk, pidf_status = Status::kOk;
   CoefficientList adrc, pidf;
-  int sigma_exp_adrc = 0, tau_exp = 0, sigma_exp_pidf = 0, command_exp = 0;
-  bool fraction_bits = false;  ///< order-2 ADRC: x1, x2 with 16 more fraction bits
+  int sigma_exp_adrc = 0, command_exp_adrc = 0, sigma_exp_pidf = 0, command_exp = 0, error_shift = 0;
+  bool extended = false;  ///< order-2 ADRC: needs Q15Precision::kExtended (x1, x2 summed exactly)
 };
 
 template <int N>
@@ -52,11 +52,14 @@ Q15Tables q15_tables_for(const TuneRequest& r) {
   t.pidf_status = p.status;
   t.adrc = coefficients_of<N>(a.coefficients);
   t.pidf = coefficients_of<N>(p.coefficients);
-  t.sigma_exp_adrc = a.coefficients.sigma_exp;
-  t.tau_exp = a.coefficients.tau_exp;
-  t.fraction_bits = a.coefficients.fraction_bits;
-  t.sigma_exp_pidf = p.coefficients.sigma_exp;
+  if constexpr (N == 2) {
+    t.sigma_exp_adrc = a.coefficients.sigma_exp;
+    t.extended = a.coefficients.precision == Q15Precision::kExtended;
+    t.sigma_exp_pidf = p.coefficients.sigma_exp;
+  }
+  t.command_exp_adrc = a.coefficients.command_exp;
   t.command_exp = p.coefficients.command_exp;
+  t.error_shift = p.coefficients.error_shift;
   return t;
 }
 
@@ -161,11 +164,12 @@ Json tune_json(const TuneRequest& r) {
     q["u_scale"] = r.scaling->u_full_scale;
     q["adrc"] = coefficient_json(t.adrc);
     if (d.order == 2) q["adrc"]["sigma_exp"] = t.sigma_exp_adrc;
-    if (d.order == 2) q["adrc"]["fraction_bits"] = t.fraction_bits;
-    q["adrc"]["tau_exp"] = t.tau_exp;
+    if (d.order == 2) q["adrc"]["precision"] = t.extended ? "extended" : "standard";
+    q["adrc"]["command_exp"] = t.command_exp_adrc;
     q["pidf"] = coefficient_json(t.pidf);
     if (d.order == 2) q["pidf"]["sigma_exp"] = t.sigma_exp_pidf;
     q["pidf"]["command_exp"] = t.command_exp;
+    q["pidf"]["error_shift"] = t.error_shift;
     j["q15"] = q;
   }
   return j;
@@ -216,11 +220,13 @@ std::string tune_text(const TuneRequest& r) {
     const Q15Tables t = q15_tables(r);
     o << "Q15 (Y = " << format_number(r.scaling->y_full_scale) << ", U = " << format_number(r.scaling->u_full_scale)
       << "; coefficient = mantissa / 2^shift):\n";
-    o << "  ADRC: tau_exp = " << t.tau_exp;
-    if (d.order == 2) o << ", sigma_exp = " << t.sigma_exp_adrc << ", fraction_bits = " << (t.fraction_bits ? "true" : "false");
+    o << "  ADRC: command_exp = " << t.command_exp_adrc;
+    if (d.order == 2) {
+      o << ", sigma_exp = " << t.sigma_exp_adrc << ", precision = " << (t.extended ? "extended" : "standard");
+    }
     o << "\n";
     for (const auto& [name, c] : t.adrc) o << "    " << name << " = " << coefficient_text(c) << "\n";
-    o << "  PIDF: command_exp = " << t.command_exp;
+    o << "  PIDF: command_exp = " << t.command_exp << ", error_shift = " << t.error_shift;
     if (d.order == 2) o << ", sigma_exp = " << t.sigma_exp_pidf;
     o << "\n";
     for (const auto& [name, c] : t.pidf) o << "    " << name << " = " << coefficient_text(c) << "\n";
