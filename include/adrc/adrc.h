@@ -158,14 +158,14 @@ adrc_pidf_options_f adrc_pidf_options_default(void);
 #define ADRC_PIDF2F_SIZE 144
 #define ADRC_Q15ADRC1_SIZE 52
 #define ADRC_Q15ADRC2_SIZE 68
-#define ADRC_Q15PIDF1_SIZE 60
-#define ADRC_Q15PIDF2_SIZE 88
+#define ADRC_Q15PIDF1_SIZE 64
+#define ADRC_Q15PIDF2_SIZE 104
 #define ADRC_ADRC1F_SET_SIZE 44
 #define ADRC_ADRC2F_SET_SIZE 60
 #define ADRC_PIDF1F_SET_SIZE 76
 #define ADRC_PIDF2F_SET_SIZE 92
 #define ADRC_Q15ADRC_SET_SIZE 44 /* adrc_q15adrc1_set and adrc_q15adrc2_set */
-#define ADRC_Q15PIDF_SET_SIZE 64 /* adrc_q15pidf1_set and adrc_q15pidf2_set */
+#define ADRC_Q15PIDF_SET_SIZE 80 /* adrc_q15pidf1_set and adrc_q15pidf2_set */
 #define ADRC_Q15_LIMITS_SIZE 12  /* adrc_q15_limits */
 
 /* ADRC_STORAGE_(name, size, alignment type): a struct of exactly `size`

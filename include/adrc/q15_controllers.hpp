@@ -232,71 +232,62 @@ struct Q15AdrcLaw {
 
 // ---- The PIDF -----------------------------------------------------------------
 
-/// The Q15 PIDF's law. States: yf = yf/Y (signal format), v = yf'/(Y sigma)
-/// (order 2) and the integrator, command format, as a wide state (it sums
-/// the exact products: its increments ki h e are far below one unit of the
-/// command format at high sample rates) held as i = I + ki h/2 e (the
-/// trapezoid's half step: I(k) = i(k-1) + ki h/2 e(k), i(k) = I(k) + ki h/2
-/// e(k), so no e(k-1) is stored).
+/// The Q15 PIDF's law, in either arithmetic (adrc/internal/q15_arithmetic.hpp)
+/// for its filter and its command sum. States: yf = yf/Y (signal format), v
+/// = yf'/(Y sigma) (order 2) and the integrator, command format, as a wide
+/// state (it sums the exact products: its increments ki h e are far below
+/// one unit of the command format at high sample rates) held as i = I + ki
+/// h/2 e (the trapezoid's half step: I(k) = i(k-1) + ki h/2 e(k), i(k) =
+/// I(k) + ki h/2 e(k)), with e(k-1) kept for kClamping's undo.
 ///
-/// Precision: the extended PIDF forms its proportional and derivative sum
-/// kp b r - kp yf (- kv v) in the 64-bit arithmetic (Q15Wide: any gain below
-/// 2^13, one rounding), where a design's derivative kick (kd yf' of a
-/// full-scale step) or proportional gain is beyond what the command format's
-/// 32-bit word holds; the sum then is clamped to four full scales of the
-/// command format (the limits act alike beyond). The rest is the standard law.
+/// Precision: the extended PIDF runs its filter and its proportional and
+/// derivative sum in the 64-bit arithmetic (gains below 2^13), where a
+/// design's filter is faster than the sample rate (h / Tf beyond 1/2) or its
+/// derivative kick or proportional gain is beyond what the command format's
+/// 32-bit word holds; the sum then is clamped to two full scales of the
+/// command format and more (the limits act alike beyond). The integrator is
+/// the same in both.
 template <int Order, Q15Precision Precision = Q15Precision::kStandard>
 struct Q15PidfLaw {
   static_assert(Order == 1 || Order == 2, "PIDF order must be 1 or 2");
   static constexpr int kOrder = Order;
-  static constexpr bool kWideCommand = Precision == Q15Precision::kExtended;
+  using A = Q15ArithmeticOf<Precision>;
+  using V = typename A::Value;
+  static constexpr bool kWide = A::kWide;
   static constexpr int kMaxCommandExp = adrc::kMaxCommandExp;  // the integrator's resolution
   using Coefficients = Q15PidfCoefficients<Order>;
-  // Slots: fb, ki_h, track; order 2 adds a01, a11m1, b1; then the command's
-  // kpb, kp (and kv) in the standard table, or in the wide one (slots 0, 1, 2).
-  static constexpr std::size_t kFb = 0, kKih = 1, kTrack = 2;
-  static constexpr std::size_t kA01 = 3, kA11m1 = 4, kB1 = 5;
-  static constexpr std::size_t kFilterSlots = Order == 1 ? 3U : 6U;
-  static constexpr std::size_t kKpb = kWideCommand ? 0 : kFilterSlots, kKp = kKpb + 1, kKv = kKpb + 2;
-  static constexpr std::size_t kCommandSlots = Order == 1 ? 2U : 3U;
-  using Gains = GainTable<kWideCommand ? kFilterSlots : kFilterSlots + kCommandSlots>;
+  // The integrator's gains (in format, products exact: mul_wide) and the
+  // filter's and the command's (the precision's arithmetic). The standard
+  // precision keeps them in one table: fb, ki_h, track; order 2 adds a01,
+  // a11m1, b1; then kpb, kp (and kv).
+  static constexpr std::size_t kFilterSlots = Order == 1 ? 1U : 4U, kCommandSlots = Order == 1 ? 2U : 3U;
+  static constexpr std::size_t kKih = kWide ? 0 : 1, kTrack = kKih + 1;
+  static constexpr std::size_t kFb = 0, kA01 = kWide ? 1 : 3, kA11m1 = kA01 + 1, kB1 = kA01 + 2;
+  static constexpr std::size_t kKpb = kWide ? kFilterSlots : kFilterSlots + 2, kKp = kKpb + 1, kKv = kKpb + 2;
+  static constexpr int kFbPost = 2, kA01Post = 2, kA11m1Post = 3, kB1Post = 1;
+  using LawGains = typename A::template Table<kFilterSlots + kCommandSlots + (kWide ? 0U : 2U)>;
+  using IntegratorGains = GainTable<2>;
   struct WideTable {
-    Gains g{};
-    WideGainTable<kCommandSlots> p{};
+    IntegratorGains integrator{};
+    LawGains law{};
   };
-  using Table = std::conditional_t<kWideCommand, WideTable, Gains>;
-  static constexpr const Gains& gains(const Table& t) {
-    if constexpr (kWideCommand) {
-      return t.g;
+  using Table = std::conditional_t<kWide, WideTable, LawGains>;
+  /// The integrator's gains (ki_h, track) and the filter's and command's.
+  static constexpr const auto& integrator_gains(const Table& t) {
+    if constexpr (kWide) {
+      return t.integrator;
     } else {
       return t;
     }
   }
-  static constexpr Gains& gains(Table& t) {
-    if constexpr (kWideCommand) {
-      return t.g;
+  static constexpr const LawGains& law_gains(const Table& t) {
+    if constexpr (kWide) {
+      return t.law;
     } else {
       return t;
     }
   }
-  static constexpr void set_command_gain(Table& t, std::size_t i, Coefficient c) {
-    if constexpr (kWideCommand) {
-      Q15Wide::set(t.p, i, c, 0);
-    } else {
-      t.set(i, c);
-    }
-  }
-  static constexpr Coefficient command_gain(const Table& t, std::size_t i) {
-    if constexpr (kWideCommand) {
-      return Q15Wide::get(t.p, i, 0);
-    } else {
-      return t.get(i);
-    }
-  }
-  static constexpr bool command_gain_ok(Coefficient c) {
-    return kWideCommand ? Q15Wide::gain_ok(c, 0) : coefficient_in_format(c);
-  }
-  struct Ramp {  // order 2: apply()'s conversions (any shift)
+  struct Ramp {  // order 2: apply()'s conversions
     WideCoefficient lag{}, slope{}, inv_slope{};
     friend constexpr bool operator==(const Ramp& a, const Ramp& b) {
       return a.lag == b.lag && a.slope == b.slope && a.inv_slope == b.inv_slope;
@@ -310,31 +301,52 @@ struct Q15PidfLaw {
     AntiWindup anti_windup = AntiWindup::kTracking;
     std::conditional_t<Order == 2, Ramp, NoRamp> ramp{};
   };
-  struct State {
-    std::int32_t yf = 0;
-    std::int32_t v = 0;  // order 2
+  struct StateOrder1 {
+    V yf = 0;
+    std::int32_t e_prev = 0;  // the last tick's (r - yf) >> error_shift: kClamping's undo
     WideState i{};
   };
+  struct StateOrder2 {
+    V yf = 0;
+    V v = 0;
+    std::int32_t e_prev = 0;
+    WideState i{};
+  };
+  using State = std::conditional_t<Order == 1, StateOrder1, StateOrder2>;
   struct Tick {
     std::int32_t u;        // p + I, the integer part
     std::int32_t p;        // kp b r - kp yf (- kv v)
+    std::int32_t e;        // (r - yf) >> error_shift
     std::int64_t half;     // ki h/2 e(k), exact (units of 2^-32)
     std::int64_t with_half;  // I(k) = i(k-1) + half
   };
 
   static constexpr Table table(const Coefficients& c) {
     Table t;
-    Gains& g = gains(t);
-    g.set(kFb, c.fb);
-    g.set(kKih, c.ki_h);
-    g.set(kTrack, c.track);
-    set_command_gain(t, kKpb, c.kpb);
-    set_command_gain(t, kKp, c.kp);
+    auto& g = [&]() -> LawGains& {
+      if constexpr (kWide) {
+        return t.law;
+      } else {
+        return t;
+      }
+    }();
+    auto& ig = [&]() -> auto& {
+      if constexpr (kWide) {
+        return t.integrator;
+      } else {
+        return t;
+      }
+    }();
+    ig.set(kKih, c.ki_h);
+    ig.set(kTrack, c.track);
+    A::set(g, kFb, c.fb, Order == 1 ? 2 : kFbPost);
+    A::set(g, kKpb, c.kpb, 0);
+    A::set(g, kKp, c.kp, 0);
     if constexpr (Order == 2) {
-      g.set(kA01, c.a01);
-      g.set(kA11m1, c.a11m1);
-      g.set(kB1, c.b1);
-      set_command_gain(t, kKv, c.kv);
+      A::set(g, kA01, c.a01, kA01Post);
+      A::set(g, kA11m1, c.a11m1, kA11m1Post);
+      A::set(g, kB1, c.b1, kB1Post);
+      A::set(g, kKv, c.kv, 0);
     }
     return t;
   }
@@ -351,17 +363,17 @@ struct Q15PidfLaw {
   }
   static constexpr Coefficients coefficients(const Table& t, const Formats& f, const Q15Limits& limits) {
     Coefficients c;
-    const Gains& g = gains(t);
-    c.fb = g.get(kFb);
-    c.ki_h = g.get(kKih);
-    c.kpb = command_gain(t, kKpb);
-    c.kp = command_gain(t, kKp);
-    c.track = g.get(kTrack);
+    const LawGains& g = law_gains(t);
+    c.ki_h = integrator_gains(t).get(kKih);
+    c.track = integrator_gains(t).get(kTrack);
+    c.fb = A::get(g, kFb, Order == 1 ? 2 : kFbPost);
+    c.kpb = A::get(g, kKpb, 0);
+    c.kp = A::get(g, kKp, 0);
     if constexpr (Order == 2) {
-      c.a01 = g.get(kA01);
-      c.a11m1 = g.get(kA11m1);
-      c.b1 = g.get(kB1);
-      c.kv = command_gain(t, kKv);
+      c.a01 = A::get(g, kA01, kA01Post);
+      c.a11m1 = A::get(g, kA11m1, kA11m1Post);
+      c.b1 = A::get(g, kB1, kB1Post);
+      c.kv = A::get(g, kKv, 0);
       c.lag = f.ramp.lag;
       c.slope = f.ramp.slope;
       c.inv_slope = f.ramp.inv_slope;
@@ -378,11 +390,14 @@ struct Q15PidfLaw {
     if (static_cast<std::uint8_t>(c.precision) > static_cast<std::uint8_t>(Q15Precision::kExtended)) {
       return Status::kQ15CoefficientOverflow;
     }
-    if (!kWideCommand && c.precision != Q15Precision::kStandard) return Status::kQ15NeedsExtendedPrecision;
-    bool ok = gains_in_format(c.fb, c.ki_h, c.track) && command_gain_ok(c.kpb) && command_gain_ok(c.kp);
+    if (!kWide && c.precision != Q15Precision::kStandard) return Status::kQ15NeedsExtendedPrecision;
+    bool ok = gains_in_format(c.ki_h, c.track) && A::gain_ok(c.fb, Order == 1 ? 2 : kFbPost) &&
+              A::gain_ok(c.kpb, 0) && A::gain_ok(c.kp, 0);
     if constexpr (Order == 2) {
-      ok = ok && gains_in_format(c.a01, c.a11m1, c.b1) && command_gain_ok(c.kv) && any_shift_in_range(c.lag) &&
-           any_shift_in_range(c.slope) && any_shift_in_range(c.inv_slope) && filter_sum_fits(c.a01, c.fb);
+      ok = ok && A::gain_ok(c.a01, kA01Post) && A::gain_ok(c.a11m1, kA11m1Post) && A::gain_ok(c.b1, kB1Post) &&
+           A::gain_ok(c.kv, 0) && any_shift_in_range(c.lag) && any_shift_in_range(c.slope) &&
+           any_shift_in_range(c.inv_slope);
+      if (!kWide) ok = ok && filter_sum_fits(c.a01, c.fb);
       if (c.sigma_exp > 62) return Status::kQ15StateOverflow;
     }
     if (static_cast<std::uint8_t>(c.anti_windup) > static_cast<std::uint8_t>(AntiWindup::kNone)) {
@@ -392,73 +407,99 @@ struct Q15PidfLaw {
     return ok ? Status::kOk : Status::kQ15CoefficientOverflow;
   }
 
-  /// The measurement filter in error form, e = y - yf. Bounds (order 1:
-  /// |yf| stays within 2^28 + 2^17: fb << 2 < 1 moves yf towards y):
+  /// The measurement filter in error form, e = y - yf. Bounds of the
+  /// standard precision (order 1: |yf| stays within 2^28 + 2^17: fb << 2 < 1
+  /// moves yf towards y):
   ///   order 1: yf = yf + (fb e << 2)             between yf and y
   ///   order 2: e < 0.75 2^30 (yf kept in +-2^29: a 2 % overshoot needs 1.02 Y)
   ///            m = v + (fb e << 2)               < (1 + 0.75 fb') 2^30 (fb' = fb 4 < 1)
   ///            yf = yf + (a01 m << 2)            < 2^29 + a01' (1 + 0.75 fb') 2^30 < 2^31
-  ///            (a01' = a01 4 < 1; check() holds a01' (1 + 0.75 fb') below 1.5), clamped to 2^29
-  ///            (a01 fb = Bd[0]: yf's direct response to y, far below a01 at high rates)
+  ///            (a01' = a01 4 < 1; the design and check() hold a01' (1 + 0.75 fb')
+  ///            below 1.5), clamped to 2^29
   ///            v = v + (a11m1 v << 3) + (b1 e << 1)   |1 + a11m1 8| < 1: < 1.375 2^30, clamped
+  /// The extended precision clamps m to the states' range first (its gains
+  /// may reach 2^13), every product then below 2^60.
   static constexpr void filter(State& s, const Table& t, std::int32_t y, std::uint32_t& clamped) {
-    const Gains& g = gains(t);
-    const std::int32_t e = y - s.yf;
+    const LawGains& g = law_gains(t);
+    const V e = A::of(y) - s.yf;
     if constexpr (Order == 1) {
-      s.yf += mul(e, g, kFb) * 4;
+      s.yf += A::template post<2>(A::mul(e, g, kFb));
     } else {
-      const std::int32_t yf = s.yf + mul(s.v + mul(e, g, kFb) * 4, g, kA01) * 4;
-      s.v = clamp_state(s.v + mul(s.v, g, kA11m1) * 8 + mul(e, g, kB1) * 2, clamped);
-      s.yf = clamp_bits<30>(yf, clamped);
+      const V m = A::operand(s.v + A::template post<kFbPost>(A::mul(e, g, kFb)), clamped);
+      const V yf = s.yf + A::template post<kA01Post>(A::mul(m, g, kA01));
+      s.v = A::clamp(s.v + A::template post<kA11m1Post>(A::mul(s.v, g, kA11m1)) +
+                         A::template post<kB1Post>(A::mul(e, g, kB1)),
+                     clamped);
+      s.yf = clamp_filtered(yf, clamped);
+    }
+  }
+  /// yf kept in +-2^29 (two full scales: the order-2 filter's overshoot).
+  static constexpr V clamp_filtered(V yf, std::uint32_t& clamped) {
+    if constexpr (kWide) {
+      constexpr V kMax = V{1} << (29 + A::kFracBits);
+      if (__builtin_expect(yf >= kMax || yf < -kMax, 0)) {
+        clamped |= 1U;
+        return yf < 0 ? -kMax : kMax - (V{1} << A::kFracBits);
+      }
+      return yf;
+    } else {
+      return clamp_bits<30>(yf, clamped);
     }
   }
   /// kp b r - kp yf (- kv v): < 2^27 (order 2: < 0.44 2^30). The extended
-  /// precision: in 64 bits (raw 2^16, each product below 2^60), clamped to
-  /// [-2^29, 2^29) (two full scales of U and more: the limits act alike
-  /// beyond, and u = p + I + u_ff stays below 2^31) and rounded to the word once.
+  /// precision: in 64 bits, clamped to [-2^29, 2^29) (two full scales of U
+  /// and more: the limits act alike beyond, and u = p + I + u_ff stays below
+  /// 2^31) and rounded to the word once.
   static constexpr std::int32_t proportional(const State& s, const Table& t, std::int32_t r) {
-    if constexpr (kWideCommand) {
-      using W = Q15Wide;
-      W::Value p = W::mul(W::of(r), t.p, kKpb) - W::mul(W::of(s.yf), t.p, kKp);
-      if constexpr (Order == 2) p -= W::mul(W::of(s.v), t.p, kKv);
-      constexpr W::Value kMax = W::Value{1} << (29 + W::kFracBits);
-      p = p >= kMax ? kMax - (W::Value{1} << W::kFracBits) : (p < -kMax ? -kMax : p);
-      return W::raw(p);
-    } else {
-      std::int32_t p = mul(r, t, kKpb) - mul(s.yf, t, kKp);
-      if constexpr (Order == 2) p -= mul(s.v, t, kKv);
-      return p;
+    const LawGains& g = law_gains(t);
+    V p = A::mul(A::of(r), g, kKpb) - A::mul(s.yf, g, kKp);
+    if constexpr (Order == 2) p -= A::mul(s.v, g, kKv);
+    if constexpr (kWide) {
+      constexpr V kMax = V{1} << (29 + A::kFracBits);
+      p = p >= kMax ? kMax - (V{1} << A::kFracBits) : (p < -kMax ? -kMax : p);
     }
+    return A::raw(p);
   }
   /// u = p + I(k), I(k) = i + ki h/2 (r - yf): |r - yf| < 1.25 2^30 (order 2:
   /// 0.75), so the half step is below 0.32 2^30 and u < 1.45 2^30 (order 2:
   /// 1.76), plus u_ff < 2^28.
   /// ki h/2 e, exact: e >> error_shift times the gain (units of 2^-32).
+  static constexpr std::int32_t shifted_error(const State& s, const Formats& f, std::int32_t r) {
+    return (r - A::raw(s.yf)) >> f.error_shift;
+  }
+  static constexpr std::int64_t half_step(std::int32_t e, const Table& t) {
+    return mul_wide(e, integrator_gains(t), kKih);
+  }
   static constexpr std::int64_t half_step(const State& s, const Table& t, const Formats& f, std::int32_t r) {
-    return mul_wide((r - s.yf) >> f.error_shift, gains(t), kKih);
+    return half_step(shifted_error(s, f, r), t);
   }
   static constexpr Tick tick(State& s, const Table& g, const Formats& f, std::int32_t r, std::int32_t y,
                              std::uint32_t& clamped) {
     filter(s, g, y, clamped);
     const std::int32_t p = proportional(s, g, r);
-    const std::int64_t half = half_step(s, g, f, r);
+    const std::int32_t e = shifted_error(s, f, r);
+    const std::int64_t half = half_step(e, g);
     const std::int64_t with_half = s.i.value() + half;
-    return Tick{p + static_cast<std::int32_t>(with_half >> 32), p, half, with_half};
+    return Tick{p + static_cast<std::int32_t>(with_half >> 32), p, e, half, with_half};
   }
   /// The integrator's second half step, and what the limits ask of it:
   /// kTracking adds (track (u_a - u)) << 2, exactly (u_a - u clamped to
-  /// 2^29: beyond, the integrator is at its own clamp); kClamping skips a
-  /// step that would push the command further into the limit.
+  /// 2^29: beyond, the integrator is at its own clamp); kClamping undoes
+  /// this tick's integration ki h/2 (e(k-1) + e(k)) where it would push the
+  /// command further into the limit: I(k) = I(k-1), held as I(k-1) + ki h/2 e(k).
   static constexpr void commit(State& s, const Table& g, const Formats& f, const Tick& t, std::int32_t u,
                                std::int32_t ua, std::int32_t /*ff*/, std::uint32_t& clamped) {
     std::int64_t i = t.with_half + t.half;
     if (__builtin_expect(ua != u, 0)) {
       if (f.anti_windup == AntiWindup::kTracking) {
-        i += mul_wide(clamp_bits<30>(ua - u, clamped), gains(g), kTrack) * 4;
-      } else if (f.anti_windup == AntiWindup::kClamping && ((ua < u && t.half > 0) || (ua > u && t.half < 0))) {
-        return;  // i keeps its value: no integration this tick
+        i += mul_wide(clamp_bits<30>(ua - u, clamped), integrator_gains(g), kTrack) * 4;
+      } else if (f.anti_windup == AntiWindup::kClamping) {
+        const std::int64_t half_prev = half_step(s.e_prev, g);
+        const std::int64_t di = half_prev + t.half;
+        if ((ua < u && di > 0) || (ua > u && di < 0)) i = t.with_half - half_prev;
       }
     }
+    s.e_prev = t.e;
     s.i = clamp_wide(i, clamped);
   }
   /// i such that the command (without u_ff) is `target`: exact, clamped.
@@ -469,15 +510,17 @@ struct Q15PidfLaw {
     t.u = t.p + static_cast<std::int32_t>(t.with_half >> 32);
   }
   /// The manual tick: the filter follows y (the first automatic tick presets i).
-  static constexpr void manual(State& s, const Table& g, const Formats& /*f*/, std::int32_t /*r*/, std::int32_t y,
+  static constexpr void manual(State& s, const Table& g, const Formats& f, std::int32_t r, std::int32_t y,
                                std::int32_t /*ua*/, std::uint32_t& clamped) {
     filter(s, g, y, clamped);
+    s.e_prev = shifted_error(s, f, r);
   }
   /// set_applied_command(): with tracking the integrator follows the command.
   static constexpr void applied(State& s, const Table& g, const Formats& f, std::int32_t delta,
                                 std::uint32_t& clamped) {
     if (f.anti_windup == AntiWindup::kTracking) {
-      s.i = clamp_wide(s.i.value() + mul_wide(clamp_bits<30>(delta, clamped), gains(g), kTrack) * 4, clamped);
+      s.i = clamp_wide(s.i.value() + mul_wide(clamp_bits<30>(delta, clamped), integrator_gains(g), kTrack) * 4,
+                       clamped);
     }
   }
   /// apply(): order 2 first moves v to the new filter's slope and yf by the
@@ -489,16 +532,20 @@ struct Q15PidfLaw {
   /// (nothing for the same filter). v K sigma = s h on a ramp of s per tick:
   /// the new v is v slope_old inv_slope_new (one rounding), or v rescaled by
   /// the change of sigma where a set has no ramp conversions; yf = y + R yf'.
+  /// (The extended precision's fraction bits of v and yf are kept.)
   static constexpr void carry_filter(State& s, const Formats& f_old, const Formats& f_new, std::uint32_t& clamped) {
     if (f_old.ramp == f_new.ramp && f_old.sigma_exp == f_new.sigma_exp) return;
-    const std::int64_t lag_old = product_any(s.v, f_old.ramp.lag);
+    const std::int32_t v_old = A::raw(s.v);
+    const std::int64_t lag_old = product_any(v_old, f_old.ramp.lag);
+    std::int32_t v_new = 0;
     if (f_old.ramp.slope.mantissa != 0 && f_new.ramp.inv_slope.mantissa != 0) {
-      s.v = clamp_state(product_any(s.v, f_old.ramp.slope, f_new.ramp.inv_slope), clamped);
+      v_new = clamp_state(product_any(v_old, f_old.ramp.slope, f_new.ramp.inv_slope), clamped);
     } else {
-      s.v = rescale_command(s.v, f_old.sigma_exp, f_new.sigma_exp, clamped);
+      v_new = rescale_command(v_old, f_old.sigma_exp, f_new.sigma_exp, clamped);
     }
-    const std::int64_t lag_new = product_any(s.v, f_new.ramp.lag);
-    s.yf = clamp_bits<30>(saturate_i32(s.yf + (lag_new - lag_old)), clamped);
+    s.v = A::of(v_new);
+    const std::int64_t lag_new = product_any(v_new, f_new.ramp.lag);
+    s.yf = clamp_filtered(s.yf + A::of(saturate_i32(lag_new - lag_old)), clamped);
   }
   static constexpr void transfer(State& s, const Table& g_old, const Formats& f_old, const Table& g_new,
                                  const Formats& f_new, std::int32_t r, std::int32_t /*ua*/, std::uint32_t& clamped) {
@@ -506,8 +553,8 @@ struct Q15PidfLaw {
                                  half_step(s, g_old, f_old, r);
     if constexpr (Order == 2) carry_filter(s, f_old, f_new, clamped);
     const std::int64_t law = rescale_wide(law_old, f_old.command_exp, f_new.command_exp, clamped);
-    s.i = clamp_wide(law - (static_cast<std::int64_t>(proportional(s, g_new, r)) << 32) +
-                         half_step(s, g_new, f_new, r),
+    s.e_prev = shifted_error(s, f_new, r);
+    s.i = clamp_wide(law - (static_cast<std::int64_t>(proportional(s, g_new, r)) << 32) + half_step(s.e_prev, g_new),
                      clamped);
   }
   static constexpr void reset(State& s, std::int32_t /*ua*/) { s = State{}; }
@@ -548,10 +595,16 @@ class Q15PidfInterface : public Q15Engine<Law, Source> {
   using Engine = Q15Engine<Law, Source>;
 
  public:
-  /// yf (signal format, raw / 2^28 of Y).
-  [[nodiscard]] constexpr std::int32_t filtered_measurement() const { return Engine::state().yf; }
+  /// yf (signal format, raw / 2^28 of Y; the extended precision's rounded to the word).
+  [[nodiscard]] constexpr std::int32_t filtered_measurement() const { return Law::A::raw(Engine::state().yf); }
   /// v = yf' / (Y sigma) (order 2; 0 for order 1).
-  [[nodiscard]] constexpr std::int32_t filtered_derivative() const { return Engine::state().v; }
+  [[nodiscard]] constexpr std::int32_t filtered_derivative() const {
+    if constexpr (Law::kOrder == 2) {
+      return Law::A::raw(Engine::state().v);
+    } else {
+      return 0;
+    }
+  }
   /// The integrator held with its half step, I + ki h/2 e of the last tick
   /// (command format): the law's command at the last tick is p + integral() - ki h/2 e.
   [[nodiscard]] constexpr std::int32_t integral() const { return Engine::state().i.hi; }

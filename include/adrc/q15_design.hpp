@@ -388,7 +388,7 @@ constexpr Status adrc_set(const AdrcDesign& design, double h, const Q15Scaling& 
     // the disturbance estimate; at 2^-13 of an LSB of U per unit (c2 below
     // 2^-14) the 32-bit x2 rounds away increments that move u by more than
     // an LSB: x1 and x2 then need the extended precision's fraction bits.
-    if (!wide && st == Status::kOk && cabs(c2 * up) < pow2(-14)) st = Status::kQ15NeedsExtendedPrecision;
+    if (!wide && st == Status::kOk && cabs(c2) < pow2(-14)) st = Status::kQ15NeedsExtendedPrecision;
   }
   return st;
 }
@@ -488,7 +488,89 @@ constexpr bool filter_sum_fits(Coefficient a01, Coefficient fb) {
   return a * ((std::int64_t{1} << 30) + ((3 * f) >> 2)) < (std::int64_t{3} << 59);
 }
 
-/// design_q15_pidf() with `default_tt` as the tracking time where tracking_time_s is 0.
+/// The Q15 PIDF's set in one precision (limits, anti-windup mode and
+/// tracking gain aside). The standard precision fits every gain below 2^-2
+/// in its format (with the slots' post-shifts): the command format keeps
+/// the proportional and derivative gains below 2^-2, sigma holds v's range
+/// and keeps b1 below 2^-1, and the filter's yf line holds its bound. The
+/// extended one forms the filter and the command sum in 64 bits (gains up to
+/// 2^13): the command format holds the integrator alone. kOk, or the status
+/// of what the precision cannot hold.
+template <int Order>
+constexpr Status pidf_set(const PidfGains& gains, double h, const Q15Scaling& scaling, double track,
+                          Q15Precision precision, Q15PidfCoefficients<Order>& c) {
+  Status st = Status::kOk;
+  const bool wide = precision == Q15Precision::kExtended;
+  c.precision = precision;
+  const double yu = scaling.y_full_scale / scaling.u_full_scale;
+  const double kp = gains.kp * yu, kpb = gains.kp * gains.b * yu, ki_h = gains.ki * h / 2.0 * yu;
+  double sigma = 1.0;
+  SecondOrderFilter f{};
+  if constexpr (Order == 2) {
+    f = discretize_second_order(gains.tf_s, gains.d, h);
+    // v = yf'/(Y sigma): yf' of a rail-to-rail step peaks below 2/Tf, within
+    // the four full scales of a state; and (standard) b1 = Bd[1]/sigma below
+    // 2^-1 (its product << 1).
+    const int sigma_exp = ceil_log2(wide ? 0.5 / gains.tf_s : cmax(0.5 / gains.tf_s, 2.0 * f.bd[1] * 1.0000001));
+    if (sigma_exp > 62) return Status::kQ15StateOverflow;
+    c.sigma_exp = static_cast<std::uint8_t>(sigma_exp);
+    sigma = pow2(sigma_exp);
+  }
+  const double kv = gains.kd * sigma * yu;
+  // The command format. Standard: every gain into it below 2^-2. Extended:
+  // the integrator's range, the steady-state command less the proportional
+  // terms' share, kp (b + 1.25) + kp |b - 1| + 1 full scales.
+  int e = 0;
+  if (!wide) {
+    e = command_exp_above(kp);
+    e = command_exp_above(kpb) > e ? command_exp_above(kpb) : e;
+    e = command_exp_above(kv) > e ? command_exp_above(kv) : e;
+  } else {
+    const double kp_mag = cabs(gains.kp);
+    e = ceil_log2((kp_mag * (gains.b + 1.25) + kp_mag * cabs(gains.b - 1.0) + 1.0) * yu);
+  }
+  e = e < kMinCommandExp ? kMinCommandExp : e;
+  if (e > kMaxCommandExp) return Status::kQ15StateOverflow;
+  c.command_exp = static_cast<std::uint8_t>(e);
+  const double down = pow2(2 - e);
+  // The integrator's gain with 15 significant bits: where ki h is tiny, the
+  // error enters it shifted right (its bits below 2^-20 of Y are of no use
+  // to the integrator: the floor's bias of half of that is removed by the
+  // integral action itself), and the gain is that much larger.
+  int error_shift = 0;
+  while (ki_h != 0.0 && error_shift < 13 && !gain_resolved(ki_h * down * pow2(error_shift + 1), 0)) ++error_shift;
+  if (ki_h != 0.0 && !gain_resolved(ki_h * down * pow2(error_shift), 0) && error_shift < 13) ++error_shift;
+  c.error_shift = static_cast<std::uint8_t>(error_shift);
+  c.ki_h = gain(ki_h * down * pow2(error_shift), 0, st);
+  c.track = gain(track, 2, st);
+  c.kpb = gain_for(precision, kpb * down, 0, st);
+  c.kp = gain_for(precision, kp * down, 0, st);
+  if constexpr (Order == 1) {
+    c.fb = gain_for(precision, discretize_first_order(gains.tf_s, h).b, 2, st);
+  } else {
+    c.fb = gain_for(precision, f.bd[0] / (f.ad[0][1] * sigma), 2, st);
+    c.a01 = gain_for(precision, f.ad[0][1] * sigma, 2, st);
+    c.a11m1 = gain_for(precision, f.ad[1][1] - 1.0, 3, st);
+    c.b1 = gain_for(precision, f.bd[1] / sigma, 1, st);
+    c.kv = gain_for(precision, kv * down, 0, st);
+    // apply()'s ramp conversions, where they hold them (31 significant
+    // bits, |value| < 2^31); otherwise none (apply() then rescales v by the
+    // change of sigma alone).
+    const double lag = (f.ad[1][1] - 1.0) / f.bd[1] * sigma;
+    const double slope = (f.ad[0][1] - f.bd[0] * lag / sigma) * sigma;
+    if (slope > 0.0 && wide_resolved(lag) && wide_resolved(slope) && wide_resolved(1.0 / slope)) {
+      c.lag = make_wide_coefficient(lag);
+      c.slope = make_wide_coefficient(slope);
+      c.inv_slope = make_wide_coefficient(1.0 / slope);
+    }
+    if (!wide && st == Status::kOk && !filter_sum_fits(c.a01, c.fb)) st = Status::kQ15StateOverflow;
+  }
+  return st;
+}
+
+/// design_q15_pidf() with `default_tt` as the tracking time where
+/// tracking_time_s is 0: the standard precision where its formats hold the
+/// design, else the extended one.
 template <int Order>
 constexpr Q15Design<Q15PidfCoefficients<Order>> design_q15_pidf_with(const PidfGains& gains, double h,
                                                                      const Q15Scaling& scaling,
@@ -507,80 +589,23 @@ constexpr Q15Design<Q15PidfCoefficients<Order>> design_q15_pidf_with(const PidfG
       !(is_finite(tracking_time_s) && tracking_time_s >= 0.0 && (tracking_time_s == 0.0 || tracking_time_s >= h))) {
     st = Status::kInvalidTrackingTime;
   }
-  if (st == Status::kOk) st = make_q15_limits(limits, scaling.u_full_scale, h, out.coefficients.limits);
+  Q15Limits q15_limits{};
+  if (st == Status::kOk) st = make_q15_limits(limits, scaling.u_full_scale, h, q15_limits);
   if (st != Status::kOk) { out.status = st; return out; }
-  const double yu = scaling.y_full_scale / scaling.u_full_scale;
-  auto& c = out.coefficients;
-  c.anti_windup = anti_windup;
   // kTracking's time: tracking_time_s, or the default of PidfOptions (float Pidf: the same rule).
   const double tt = tracking_time_s != 0.0 ? tracking_time_s : (default_tt == 0.0 ? 0.0 : cmax(default_tt, h));
   const double track = anti_windup != AntiWindup::kTracking ? 0.0 : (tt == 0.0 ? 1.0 : (is_finite(tt) ? h / tt : 0.0));
-  const double kp = gains.kp * yu, kpb = gains.kp * gains.b * yu, ki_h = gains.ki * h / 2.0 * yu;
-  double sigma = 1.0;
-  SecondOrderFilter f{};
-  if constexpr (Order == 2) {
-    f = discretize_second_order(gains.tf_s, gains.d, h);
-    // v = yf'/(Y sigma): yf' of a rail-to-rail step peaks below 2/Tf, within
-    // the four full scales of a state; and b1 = Bd[1]/sigma below 2^-1 (its
-    // product << 1).
-    const int sigma_exp = ceil_log2(cmax(0.5 / gains.tf_s, 2.0 * f.bd[1] * 1.0000001));
-    c.sigma_exp = static_cast<std::uint8_t>(sigma_exp);
-    sigma = pow2(sigma_exp);
-  }
-  const double kv = gains.kd * sigma * yu;
-  // The command format: every gain into it below 2^-2 (the standard
-  // precision). Where it cannot hold them (a derivative kick or a
-  // proportional gain of more than 2^10 full scales of U per full scale of
-  // y), the extended precision forms the command sum in 64 bits and the
-  // format holds the integrator: the steady-state command less the
-  // proportional terms' share, kp (b + 1.25) + kp |b - 1| + 1 full scales.
-  int e = command_exp_above(kp);
-  e = command_exp_above(kpb) > e ? command_exp_above(kpb) : e;
-  e = command_exp_above(kv) > e ? command_exp_above(kv) : e;
-  e = e < kMinCommandExp ? kMinCommandExp : e;
-  if (e > kMaxCommandExp) {
-    c.precision = Q15Precision::kExtended;
-    const double kp_mag = cabs(gains.kp);
-    e = ceil_log2((kp_mag * (gains.b + 1.25) + kp_mag * cabs(gains.b - 1.0) + 1.0) * yu);
-    e = e < kMinCommandExp ? kMinCommandExp : e;
-    if (e > kMaxCommandExp) { out.status = Status::kQ15StateOverflow; return out; }
-  }
-  c.command_exp = static_cast<std::uint8_t>(e);
-  const double down = pow2(2 - e);
-  // The integrator's gain with 15 significant bits: where ki h is tiny, the
-  // error enters it shifted right (its bits below 2^-20 of Y are of no use
-  // to the integrator: the floor's bias of half of that is removed by the
-  // integral action itself), and the gain is that much larger.
-  int error_shift = 0;
-  while (ki_h != 0.0 && error_shift < 13 && !gain_resolved(ki_h * down * pow2(error_shift + 1), 0)) ++error_shift;
-  if (ki_h != 0.0 && !gain_resolved(ki_h * down * pow2(error_shift), 0) && error_shift < 13) ++error_shift;
-  c.error_shift = static_cast<std::uint8_t>(error_shift);
-  c.ki_h = gain(ki_h * down * pow2(error_shift), 0, st);
-  c.kpb = gain_for(c.precision, kpb * down, 0, st);
-  c.kp = gain_for(c.precision, kp * down, 0, st);
-  c.track = gain(track, 2, st);
-  if constexpr (Order == 1) {
-    c.fb = gain(discretize_first_order(gains.tf_s, h).b, 2, st);
-  } else {
-    c.fb = gain(f.bd[0] / (f.ad[0][1] * sigma), 2, st);
-    c.a01 = gain(f.ad[0][1] * sigma, 2, st);
-    c.a11m1 = gain(f.ad[1][1] - 1.0, 3, st);
-    c.b1 = gain(f.bd[1] / sigma, 1, st);
-    c.kv = gain_for(c.precision, kv * down, 0, st);
-    // apply()'s ramp conversions, where they hold them (31 significant
-    // bits, |value| < 2^31); otherwise none (apply() then rescales v by the
-    // change of sigma alone).
-    const double lag = (f.ad[1][1] - 1.0) / f.bd[1] * sigma;
-    const double slope = (f.ad[0][1] - f.bd[0] * lag / sigma) * sigma;
-    if (slope > 0.0 && wide_resolved(lag) && wide_resolved(slope) && wide_resolved(1.0 / slope)) {
-      c.lag = make_wide_coefficient(lag);
-      c.slope = make_wide_coefficient(slope);
-      c.inv_slope = make_wide_coefficient(1.0 / slope);
+  st = pidf_set<Order>(gains, h, scaling, track, Q15Precision::kStandard, out.coefficients);
+  if (st != Status::kOk) {
+    Q15PidfCoefficients<Order> wide{};
+    const Status wide_status = pidf_set<Order>(gains, h, scaling, track, Q15Precision::kExtended, wide);
+    if (wide_status == Status::kOk) {
+      out.coefficients = wide;
+      st = wide_status;
     }
   }
-  if constexpr (Order == 2) {
-    if (st == Status::kOk && !filter_sum_fits(c.a01, c.fb)) st = Status::kQ15StateOverflow;
-  }
+  out.coefficients.anti_windup = anti_windup;
+  out.coefficients.limits = q15_limits;
   out.status = st;  // the floor is the callers' (h / Tf for raw gains, wo h for an ADRC design)
   return out;
 }

@@ -129,11 +129,12 @@ auto q15_design(const adrc::AdrcDesign& d, double h, const adrc::Q15Scaling& s, 
   else
     return adrc::design_q15_pidf_exact<N>(d, adrc::Seconds{h}, s, l);
 }
-template <MapFamily F, int N>
+/// The family's Q15 controller of precision P.
+template <MapFamily F, int N, adrc::Q15Precision P>
 auto q15_controller() {
-  if constexpr (F == MapFamily::kAdrc) return adrc::Q15Adrc<N>{};
-  else if constexpr (F == MapFamily::kPidf) return adrc::Q15Pidf<N>{};
-  else return adrc::Q15PidfExact<N>{};
+  if constexpr (F == MapFamily::kAdrc) return adrc::Q15Adrc<N, P>{};
+  else if constexpr (F == MapFamily::kPidf) return adrc::Q15Pidf<N, P>{};
+  else return adrc::Q15PidfExact<N, P>{};
 }
 
 /// What the loop's signals are rounded to around a double controller: nothing,
@@ -184,14 +185,20 @@ MapResult run_point(const MapPoint& p, MapResult m) {
   const auto design = q15_design<F, N>(m.design, m.sample_period_s, m.scaling, lim);
   m.q15_status = design.status;
   if (design.status != adrc::Status::kOk) return m;
-  auto q = q15_controller<F, N>();
-  if (q.configure(design) != adrc::Status::kOk) return m;
   const adrc::Q15Scaling s = m.scaling;
-  const Run fixed = closed_loop(p, m.sample_period_s, m.ticks, [&](double r, double y) {
-    const adrc::Q15 rq = adrc::Q15::from_double(r / s.y_full_scale);
-    const adrc::Q15 yq = adrc::Q15::from_double(y / s.y_full_scale);
-    return q.step(rq, yq).to_double() * s.u_full_scale;
+  Run fixed;
+  bool configured = false;
+  adrc::with_q15_precision(design.coefficients.precision, [&](auto precision) {  // the precision the set needs
+    auto q = q15_controller<F, N, precision.value>();
+    configured = q.configure(design) == adrc::Status::kOk;
+    if (!configured) return;
+    fixed = closed_loop(p, m.sample_period_s, m.ticks, [&](double r, double y) {
+      const adrc::Q15 rq = adrc::Q15::from_double(r / s.y_full_scale);
+      const adrc::Q15 yq = adrc::Q15::from_double(y / s.y_full_scale);
+      return q.step(rq, yq).to_double() * s.u_full_scale;
+    });
   });
+  if (!configured) return m;
   const double lsb = s.y_full_scale / 32768.0;
   m.q15_error_lsb = max_abs_diff(fixed.y, ref.y) / lsb;
   const Run rounded = run_floating<F, double, N>(p, m, lim, Rounding::kQ15);

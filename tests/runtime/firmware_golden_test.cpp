@@ -85,12 +85,15 @@ Errors errors_of(const GoldenCase& c, const adrc_sim::CsvTable& golden) {
   const auto f = run_floating<Ctrl, float, N>(c, ticks);
   const adrc::Q15Scaling s = scaling_of(c);
   adrc_sim::Trajectory q;
+  // The set on the controller of the precision it needs.
   if constexpr (std::is_same_v<Ctrl<double, N>, adrc::Adrc<double, N>>) {
-    q = run_q15<adrc::Q15Adrc<N>>(
-        c, adrc::design_q15_adrc<N>(c.design, adrc::Seconds{c.sample_period_s}, s, limits_of(c)), ticks);
+    const auto set = adrc::design_q15_adrc<N>(c.design, adrc::Seconds{c.sample_period_s}, s, limits_of(c));
+    adrc::with_q15_precision(set.coefficients.precision,
+                             [&](auto p) { q = run_q15<adrc::Q15Adrc<N, p.value>>(c, set, ticks); });
   } else {
-    q = run_q15<adrc::Q15PidfExact<N>>(
-        c, adrc::design_q15_pidf_exact<N>(c.design, adrc::Seconds{c.sample_period_s}, s, limits_of(c)), ticks);
+    const auto set = adrc::design_q15_pidf_exact<N>(c.design, adrc::Seconds{c.sample_period_s}, s, limits_of(c));
+    adrc::with_q15_precision(set.coefficients.precision,
+                             [&](auto p) { q = run_q15<adrc::Q15PidfExact<N, p.value>>(c, set, ticks); });
   }
   const double y_scale = std::fmax(std::fabs(c.r), adrc::test::max_abs(y));
   return {adrc::test::max_abs_diff(d.y, y) / y_scale, adrc::test::max_abs_diff(d.u, u) / adrc::test::max_abs(u),

@@ -18,6 +18,8 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <map>
 #include <random>
 #include <string>
 #include <vector>
@@ -211,31 +213,44 @@ double max_abs_diff(const std::vector<double>& a, const std::vector<double>& b) 
   return m;
 }
 
-/// x rounded to the Q15 grid of full scale fs (as Q15::from_double, back in units).
-double on_q15_grid(double x, double fs) { return adrc::Q15::from_double(x / fs).to_double() * fs; }
+/// The Q15 interfaces' rounding around a double controller: the grid of
+/// the scaling, moved by `offset` LSB (0: the Q15 grid itself; another
+/// offset gives another realisation of the same rounding, whose errors have
+/// the same bound and distribution).
+struct Grid {
+  adrc::Q15Scaling scaling;
+  double offset = 0.0;
+};
+
+/// x rounded to the grid of full scale fs moved by offset LSB (offset 0: as
+/// Q15::from_double, back in units).
+double on_q15_grid(double x, double fs, double offset = 0.0) {
+  const double shift = offset * fs / 32768.0;
+  return adrc::Q15::from_double((x + shift) / fs).to_double() * fs - shift;
+}
 
 /// `retune(ctrl)` performs the draw's re-tune (the family's own call). With
 /// `grid`, the controller sees r, y and u_ff rounded to Q15 and its command
 /// is rounded to Q15 before the plant (the interfaces of a Q15 controller),
 /// and so is the manual command.
 template <typename Ctrl, typename T, typename Retune>
-Run run_floating(const Draw& d, Ctrl& c, Retune retune, const adrc::Q15Scaling* grid = nullptr) {
+Run run_floating(const Draw& d, Ctrl& c, Retune retune, const Grid* grid = nullptr) {
   return closed_loop(
       d,
       [&](double r, double y, double ff) {
         if (grid != nullptr) {
-          r = on_q15_grid(r, grid->y_full_scale);
-          y = on_q15_grid(y, grid->y_full_scale);
-          ff = on_q15_grid(ff, grid->u_full_scale);
+          r = on_q15_grid(r, grid->scaling.y_full_scale, grid->offset);
+          y = on_q15_grid(y, grid->scaling.y_full_scale, grid->offset);
+          ff = on_q15_grid(ff, grid->scaling.u_full_scale, grid->offset);
         }
         const T rt = static_cast<T>(r), yt = static_cast<T>(y), ft = static_cast<T>(ff);
         const auto u = static_cast<double>(d.feed_forward ? c.step(rt, yt, ft) : c.step(rt, yt));
-        return grid != nullptr ? on_q15_grid(u, grid->u_full_scale) : u;
+        return grid != nullptr ? on_q15_grid(u, grid->scaling.u_full_scale, grid->offset) : u;
       },
       [&](const Event& e) {
         // The manual command too is on the Q15 grid behind the interfaces:
         // the first automatic tick continues from it.
-        const double u_manual = grid != nullptr ? on_q15_grid(d.u_manual, grid->u_full_scale) : d.u_manual;
+        const double u_manual = grid != nullptr ? on_q15_grid(d.u_manual, grid->scaling.u_full_scale) : d.u_manual;
         if (e.manual_on) c.set_manual(static_cast<T>(u_manual));
         if (e.manual_off) c.set_automatic();
         if (e.retune) {
@@ -266,7 +281,7 @@ Run run_q15(const Draw& d, Ctrl& c, const adrc::Q15Scaling& s, Retune retune) {
 /// One family's controllers for one order, in each arithmetic.
 template <int N>
 struct Controllers {
-  static Run run(Family f, const Draw& d, bool single, const adrc::Q15Scaling* grid = nullptr) {
+  static Run run(Family f, const Draw& d, bool single, const Grid* grid = nullptr) {
     const auto by_design = [&](auto& c) { return c.retune(d.design2, adrc::Seconds{d.h}); };
     const auto none = [](auto&) { return adrc::Status::kOk; };  // PidfExact has no retune: no draw asks it
     if (f == Family::kAdrc) {
@@ -307,56 +322,40 @@ struct Controllers {
     return run_floating<decltype(c), double>(d, c, by_design, grid);
   }
 
-  /// The Q15 run, or the design's refusal status.
+  /// The Q15 run, or the design's refusal status. Each set runs on the
+  /// controller of the precision it needs (the extended one takes every set:
+  /// a retune to a set of the other precision runs on it).
+  template <template <int, adrc::Q15Precision> class Ctrl, typename Set, typename Retune>
+  static adrc::Status run_q15_with(const Draw& d, const adrc::Q15Scaling& s, const Set& q, const Set& q2,
+                                   Retune retune, Run& out) {
+    if (q.status != adrc::Status::kOk) return q.status;
+    if (d.retune && q2.status != adrc::Status::kOk) return q2.status;
+    const bool extended = q.coefficients.precision == adrc::Q15Precision::kExtended ||
+                          (d.retune && q2.coefficients.precision == adrc::Q15Precision::kExtended);
+    adrc::with_q15_precision(extended ? adrc::Q15Precision::kExtended : adrc::Q15Precision::kStandard,
+                             [&](auto p) {
+                               Ctrl<N, p.value> c;
+                               EXPECT_EQ(c.configure(q), adrc::Status::kOk);
+                               out = run_q15(d, c, s, [&](auto& ctrl) { return retune(ctrl); });
+                             });
+    return adrc::Status::kOk;
+  }
   static adrc::Status run_q15_of(Family f, const Draw& d, const adrc::Q15Scaling& s, Run& out) {
     if (f == Family::kAdrc) {
       const auto q = adrc::design_q15_adrc<N>(d.design, adrc::Seconds{d.h}, s, d.limits);
       const auto q2 = adrc::design_q15_adrc<N>(d.design2, adrc::Seconds{d.h}, s, d.limits);
-      if (q.status != adrc::Status::kOk) return q.status;
-      if (d.retune && q2.status != adrc::Status::kOk) return q2.status;
-      // The precision the sets need (the extended controller takes every set).
-      const bool extended = adrc::precision_of(q.coefficients) == adrc::Q15Precision::kExtended ||
-                            (d.retune && adrc::precision_of(q2.coefficients) == adrc::Q15Precision::kExtended);
-      const auto run_with = [&](auto& c) {
-        EXPECT_EQ(c.configure(q), adrc::Status::kOk);
-        out = run_q15(d, c, s, [&](auto& ctrl) { return ctrl.retune(q2); });
-      };
-      if constexpr (N == 2) {
-        if (extended) {
-          adrc::Q15Adrc<2, adrc::Q15Precision::kExtended> c;
-          run_with(c);
-          return adrc::Status::kOk;
-        }
-      }
-      adrc::Q15Adrc<N> c;
-      run_with(c);
-    } else if (f == Family::kPidf) {
+      return run_q15_with<adrc::Q15Adrc>(d, s, q, q2, [&](auto& ctrl) { return ctrl.retune(q2); }, out);
+    }
+    if (f == Family::kPidf) {
       const adrc::Seconds tt{d.tracking_time_s};
       const auto q = adrc::design_q15_pidf<N>(d.design, adrc::Seconds{d.h}, s, d.limits, d.anti_windup, tt);
       const auto q2 = adrc::design_q15_pidf<N>(d.design2, adrc::Seconds{d.h}, s, d.limits, d.anti_windup, tt);
-      if (q.status != adrc::Status::kOk) return q.status;
-      if (d.retune && q2.status != adrc::Status::kOk) return q2.status;
-      adrc::Q15Pidf<N> c;
-      EXPECT_EQ(c.configure(q), adrc::Status::kOk);
-      out = run_q15(d, c, s, [&](auto& ctrl) { return ctrl.retune(q2); });
-    } else {
-      const auto q = adrc::design_q15_pidf_exact<N>(d.design, adrc::Seconds{d.h}, s, d.limits);
-      if (q.status != adrc::Status::kOk) return q.status;
-      const auto run_with = [&](auto& c) {
-        EXPECT_EQ(c.configure(q), adrc::Status::kOk);
-        out = run_q15(d, c, s, [](auto&) { return adrc::Status::kOk; });
-      };
-      if constexpr (N == 2) {
-        if (adrc::precision_of(q.coefficients) == adrc::Q15Precision::kExtended) {
-          adrc::Q15PidfExact<2, adrc::Q15Precision::kExtended> c;
-          run_with(c);
-          return adrc::Status::kOk;
-        }
-      }
-      adrc::Q15PidfExact<N> c;
-      run_with(c);
+      return run_q15_with<adrc::Q15Pidf>(d, s, q, q2, [&](auto& ctrl) { return ctrl.retune(q2); }, out);
     }
-    return adrc::Status::kOk;
+    const auto q = adrc::design_q15_pidf_exact<N>(d.design, adrc::Seconds{d.h}, s, d.limits);
+    Draw no_retune = d;
+    no_retune.retune = false;
+    return run_q15_with<adrc::Q15PidfExact>(no_retune, s, q, q, [](auto&) { return adrc::Status::kOk; }, out);
   }
 
   static adrc::OutputLimits<float> float_limits(const Draw& d) {
@@ -373,6 +372,7 @@ struct Summary {
   int beyond_pidf_bound = 0;  // PIDF draws beyond the PIDF's own sample-period bound (skipped)
   int q15_exceeding = 0;  // Q15 runs beyond the bound (at most kQ15Exceeding, by at most kQ15ExcessLsb)
   double worst_float = 0.0, worst_q15_lsb = 0.0, worst_exact = 0.0;
+  std::map<adrc::Status, int> refusals;  // the Q15 designs' refusal statuses
 };
 
 /// The rate limit a Q15 design of the draw applies: its per-tick step in
@@ -436,6 +436,7 @@ void check_draw(Family f, Draw d, Summary& sum) {
   const adrc::Status st = Controllers<N>::run_q15_of(f, d, s, q);
   if (st != adrc::Status::kOk) {
     ++sum.q15_refused;
+    ++sum.refusals[st];
     return;
   }
   ++sum.q15_runs;
@@ -448,21 +449,24 @@ void check_draw(Family f, Draw d, Summary& sum) {
     // same with the rate limit the Q15 design holds (its per-tick step
     // rounded to the command format: a loop riding its rate limit for
     // several ticks adds that rounding up).
-    const Run rounded = Controllers<N>::run(f, d, false, &s);
+    // The interfaces' own effect: the largest of three realisations of
+    // their rounding (the Q15 grid and the grid moved by 1/3 and 2/3 LSB: a
+    // loop that amplifies rounding noise, high gain from y to u, moves by
+    // amounts one realisation does not bound), and the same with the rate
+    // limit the Q15 design holds (its per-tick step in whole LSB: a loop
+    // riding its rate limit for several ticks adds that rounding up).
+    double sensitivity = 0.0;
+    for (double offset : {0.0, 1.0 / 3.0, 2.0 / 3.0}) {
+      const Grid grid{s, offset};
+      const Run rounded = Controllers<N>::run(f, d, false, &grid);
+      sensitivity = std::fmax(sensitivity, max_abs_diff(rounded.y, ref.y) / lsb);
+    }
     Draw dq = d;
     dq.limits.rate_per_s = q15_rate_per_s<N>(f, d, s);
-    const Run rate_rounded = Controllers<N>::run(f, dq, false, &s);
-    const double sensitivity =
-        std::fmax(max_abs_diff(rounded.y, ref.y), max_abs_diff(rate_rounded.y, ref.y)) / lsb;
-    // A loop whose command the interfaces' rounding alone moves by more than
-    // 1 % of its largest value (high gain from y to u: 0.5 LSB of y is a
-    // large step of u) is dominated by that rounding noise: one realisation
-    // of it (the probes above) does not bound another (the Q15 states'
-    // rounding), so the bound is wider there.
-    const double u_noise = std::fmax(max_abs_diff(rounded.u, ref.u), max_abs_diff(rate_rounded.u, ref.u));
-    const bool noise_dominated = u_noise > 0.01 * max_abs(ref.u);
+    const Grid grid{s, 0.0};
+    const Run rate_rounded = Controllers<N>::run(f, dq, false, &grid);
+    sensitivity = std::fmax(sensitivity, max_abs_diff(rate_rounded.y, ref.y) / lsb);
     bound += 2.0 * sensitivity;
-    (void)noise_dominated;
     if (sensitivity > 1.0) ++sum.sensitive;
   }
   if (!(e_q15 <= bound)) {
@@ -475,8 +479,15 @@ void check_draw(Family f, Draw d, Summary& sum) {
   }
 }
 
+/// ADRC_PROPERTY_SEED (an integer added to each family's seed) draws other
+/// designs: the release checks run this test on seeds besides the default.
+unsigned seed_offset() {
+  const char* env = std::getenv("ADRC_PROPERTY_SEED");
+  return env != nullptr ? static_cast<unsigned>(std::strtoul(env, nullptr, 10)) : 0U;
+}
+
 void check_family(Family f, unsigned seed) {
-  std::mt19937_64 rng(seed);
+  std::mt19937_64 rng(seed + seed_offset());
   Summary sum;
   for (int i = 0; i < kDrawsPerFamily; ++i) {
     const Draw d = draw(rng, i);
@@ -491,6 +502,7 @@ void check_family(Family f, unsigned seed) {
               sum.q15_refused,
               sum.worst_q15_lsb, sum.sensitive, sum.worst_exact, sum.float_failures, sum.q15_failures,
               sum.exact_failures);
+  for (const auto& [status, n] : sum.refusals) std::printf("  Q15 refused %d: %s\n", n, adrc::to_string(status));
   EXPECT_EQ(sum.float_failures + sum.q15_failures + sum.exact_failures, 0);
   EXPECT_EQ(sum.q15_exceeding, 0) << "Q15 runs beyond 2 LSB plus twice the interfaces' rounding";
   // The draws must exercise the arithmetic, not the stability bound.

@@ -82,15 +82,25 @@ Result compare(const Scenario& s, double h, Kind kind) {
     adrc::test::Q15Adaptor<std::remove_reference_t<decltype(c)>> a{&c, scaling};
     q = adrc_sim::simulate_discrete(a, plant, h, ticks, s.e.r);
   };
+  // Each set on the controller of the precision it needs.
   if (kind == Kind::kAdrc) {
-    adrc::Q15Adrc<N> c;
-    run_q15(c, adrc::design_q15_adrc<N>(s.e.design, adrc::Seconds{h}, scaling, lim));
+    const auto d = adrc::design_q15_adrc<N>(s.e.design, adrc::Seconds{h}, scaling, lim);
+    adrc::with_q15_precision(d.coefficients.precision, [&](auto p) {
+      adrc::Q15Adrc<N, p.value> c;
+      run_q15(c, d);
+    });
   } else if (kind == Kind::kPidf) {
-    adrc::Q15Pidf<N> c;
-    run_q15(c, adrc::design_q15_pidf<N>(s.e.design, adrc::Seconds{h}, scaling, lim));
+    const auto d = adrc::design_q15_pidf<N>(s.e.design, adrc::Seconds{h}, scaling, lim);
+    adrc::with_q15_precision(d.coefficients.precision, [&](auto p) {
+      adrc::Q15Pidf<N, p.value> c;
+      run_q15(c, d);
+    });
   } else {
-    adrc::Q15PidfExact<N> c;
-    run_q15(c, adrc::design_q15_pidf_exact<N>(s.e.design, adrc::Seconds{h}, scaling, lim));
+    const auto d = adrc::design_q15_pidf_exact<N>(s.e.design, adrc::Seconds{h}, scaling, lim);
+    adrc::with_q15_precision(d.coefficients.precision, [&](auto p) {
+      adrc::Q15PidfExact<N, p.value> c;
+      run_q15(c, d);
+    });
   }
   return {adrc::test::max_abs_diff(q.y, ref.y) / (scaling.y_full_scale / 32768.0),
           adrc::test::max_abs_diff(q.u, ref.u) / (scaling.u_full_scale / 32768.0)};

@@ -165,28 +165,26 @@ template <int N>
 adrc_sim::Trajectory run_q15(const RunSpec& s, const Q15Scaling& scaling, std::vector<double>* y_measured) {
   const double h = s.sample_period_s;
   const OutputLimits<double> limits = limits_of<double>(s);
+  // The set on the controller of the precision it needs.
+  const auto run = [&](const auto& set, const char* family, auto make) {
+    if (set.status != Status::kOk) throw q15_error(set.status, family, scaling.y_full_scale, scaling.u_full_scale);
+    return with_q15_precision(set.coefficients.precision, [&](auto p) {
+      auto ctrl = make(p);
+      (void)ctrl.configure(set);
+      Q15Adaptor<decltype(ctrl)> a{&ctrl, scaling, s.u_ff};
+      return simulate(with_manual(a, s), s, y_measured);
+    });
+  };
   if (s.controller == ControllerKind::kAdrc) {
-    const auto design = design_q15_adrc<N>(s.design, adrc::Seconds{h}, scaling, limits);
-    if (design.status != Status::kOk) throw q15_error(design.status, "ADRC", scaling.y_full_scale, scaling.u_full_scale);
-    Q15Adrc<N> ctrl;
-    (void)ctrl.configure(design);
-    Q15Adaptor<Q15Adrc<N>> a{&ctrl, scaling, s.u_ff};
-    return simulate(with_manual(a, s), s, y_measured);
+    return run(design_q15_adrc<N>(s.design, adrc::Seconds{h}, scaling, limits), "ADRC",
+               [](auto p) { return Q15Adrc<N, p.value>{}; });
   }
   if (s.controller == ControllerKind::kPidfExact) {
-    const auto exact = design_q15_pidf_exact<N>(s.design, adrc::Seconds{h}, scaling, limits);
-    if (exact.status != Status::kOk) throw q15_error(exact.status, "exact PID", scaling.y_full_scale, scaling.u_full_scale);
-    Q15PidfExact<N> ctrl;
-    (void)ctrl.configure(exact);
-    Q15Adaptor<Q15PidfExact<N>> a{&ctrl, scaling, s.u_ff};
-    return simulate(with_manual(a, s), s, y_measured);
+    return run(design_q15_pidf_exact<N>(s.design, adrc::Seconds{h}, scaling, limits), "exact PID",
+               [](auto p) { return Q15PidfExact<N, p.value>{}; });
   }
-  const auto design = design_q15_pidf<N>(s.design, adrc::Seconds{h}, scaling, limits);
-  if (design.status != Status::kOk) throw q15_error(design.status, "PIDF", scaling.y_full_scale, scaling.u_full_scale);
-  Q15Pidf<N> ctrl;
-  (void)ctrl.configure(design);
-  Q15Adaptor<Q15Pidf<N>> a{&ctrl, scaling, s.u_ff};
-  return simulate(with_manual(a, s), s, y_measured);
+  return run(design_q15_pidf<N>(s.design, adrc::Seconds{h}, scaling, limits), "PIDF",
+             [](auto p) { return Q15Pidf<N, p.value>{}; });
 }
 
 double largest_abs(const std::vector<double>& v) {
