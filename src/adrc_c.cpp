@@ -81,6 +81,12 @@ static_assert(static_cast<int>(ADRC_ANTI_WINDUP_TRACKING) == static_cast<int>(ad
 static_assert(static_cast<int>(ADRC_ANTI_WINDUP_CLAMPING) == static_cast<int>(adrc::AntiWindup::kClamping));
 static_assert(static_cast<int>(ADRC_ANTI_WINDUP_NONE) == static_cast<int>(adrc::AntiWindup::kNone));
 
+// The extended-precision controllers of adrc_q15adrc1x ... adrc_q15pidf2x.
+using Q15Adrc1x = adrc::Q15Adrc<1, adrc::Q15Precision::kExtended>;
+using Q15Adrc2x = adrc::Q15Adrc<2, adrc::Q15Precision::kExtended>;
+using Q15Pidf1x = adrc::Q15Pidf<1, adrc::Q15Precision::kExtended>;
+using Q15Pidf2x = adrc::Q15Pidf<2, adrc::Q15Precision::kExtended>;
+
 // ---- Storage: exactly the C++ objects ----------------------------------------------
 // The storage holds the object: at least its size (the Q15 objects are
 // smaller on the Cortex-M0+, whose gains take 3 bytes instead of 4) and its
@@ -102,6 +108,10 @@ ADRC_C_CHECK_STORAGE(adrc_q15adrc1, adrc::Q15Adrc<1>)
 ADRC_C_CHECK_STORAGE(adrc_q15adrc2, adrc::Q15Adrc<2>)
 ADRC_C_CHECK_STORAGE(adrc_q15pidf1, adrc::Q15Pidf<1>)
 ADRC_C_CHECK_STORAGE(adrc_q15pidf2, adrc::Q15Pidf<2>)
+ADRC_C_CHECK_STORAGE(adrc_q15adrc1x, Q15Adrc1x)
+ADRC_C_CHECK_STORAGE(adrc_q15adrc2x, Q15Adrc2x)
+ADRC_C_CHECK_STORAGE(adrc_q15pidf1x, Q15Pidf1x)
+ADRC_C_CHECK_STORAGE(adrc_q15pidf2x, Q15Pidf2x)
 ADRC_C_CHECK_STORAGE(adrc_adrc1f_set, adrc::Designed<adrc::Adrc1f::Coefficients>)
 ADRC_C_CHECK_STORAGE(adrc_adrc2f_set, adrc::Designed<adrc::Adrc2f::Coefficients>)
 ADRC_C_CHECK_STORAGE(adrc_pidf1f_set, adrc::Designed<adrc::Pidf1f::Coefficients>)
@@ -338,6 +348,8 @@ ADRC_C_FLOAT_PIDF(adrc_pidf2f, adrc::Pidf2f)
   }
 ADRC_C_Q15_ADRC(adrc_q15adrc1, adrc::Q15Adrc<1>)
 ADRC_C_Q15_ADRC(adrc_q15adrc2, adrc::Q15Adrc<2>)
+ADRC_C_Q15_ADRC(adrc_q15adrc1x, Q15Adrc1x)
+ADRC_C_Q15_ADRC(adrc_q15adrc2x, Q15Adrc2x)
 
 // ---- Q15 PIDF ----
 #define ADRC_C_Q15_PIDF(X, T)                                                                                          \
@@ -366,6 +378,19 @@ ADRC_C_Q15_ADRC(adrc_q15adrc2, adrc::Q15Adrc<2>)
   }
 ADRC_C_Q15_PIDF(adrc_q15pidf1, adrc::Q15Pidf<1>)
 ADRC_C_Q15_PIDF(adrc_q15pidf2, adrc::Q15Pidf<2>)
+ADRC_C_Q15_PIDF(adrc_q15pidf1x, Q15Pidf1x)
+ADRC_C_Q15_PIDF(adrc_q15pidf2x, Q15Pidf2x)
+
+// Which precision a set needs (the set's bytes as the C++ set; false without the marker).
+#define ADRC_C_SET_EXTENDED(X, T)                                                       \
+  bool X##_set_extended(const X##_set* set) {                                          \
+    adrc::Designed<typename T::Coefficients> d;                                        \
+    return load_set(set, d) && d.coefficients.precision == adrc::Q15Precision::kExtended; \
+  }
+ADRC_C_SET_EXTENDED(adrc_q15adrc1, adrc::Q15Adrc<1>)
+ADRC_C_SET_EXTENDED(adrc_q15adrc2, adrc::Q15Adrc<2>)
+ADRC_C_SET_EXTENDED(adrc_q15pidf1, adrc::Q15Pidf<1>)
+ADRC_C_SET_EXTENDED(adrc_q15pidf2, adrc::Q15Pidf<2>)
 
 }  // extern "C"
 

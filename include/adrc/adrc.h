@@ -14,6 +14,7 @@
  *   adrc_q15adrc2    adrc::Q15Adrc<2>
  *   adrc_q15pidf1    adrc::Q15Pidf<1>
  *   adrc_q15pidf2    adrc::Q15Pidf<2>
+ *   adrc_q15adrc1x ... adrc_q15pidf2x   the same of Q15Precision::kExtended
  *
  * and each has a coefficient set, <type>_set (adrc::Designed<Coefficients>:
  * a status and the coefficients), which <type>_design*() fill (in double,
@@ -159,11 +160,15 @@ adrc_pidf_options_f adrc_pidf_options_default(void);
 #define ADRC_Q15ADRC1_SIZE 52
 #define ADRC_Q15ADRC2_SIZE 68
 #define ADRC_Q15PIDF1_SIZE 64
-#define ADRC_Q15PIDF2_SIZE 104
+#define ADRC_Q15PIDF2_SIZE 108
 #define ADRC_ADRC1F_SET_SIZE 44
 #define ADRC_ADRC2F_SET_SIZE 60
 #define ADRC_PIDF1F_SET_SIZE 76
 #define ADRC_PIDF2F_SET_SIZE 92
+#define ADRC_Q15ADRC1X_SIZE 64
+#define ADRC_Q15ADRC2X_SIZE 80
+#define ADRC_Q15PIDF1X_SIZE 72
+#define ADRC_Q15PIDF2X_SIZE 120
 #define ADRC_Q15ADRC_SET_SIZE 44 /* adrc_q15adrc1_set and adrc_q15adrc2_set */
 #define ADRC_Q15PIDF_SET_SIZE 80 /* adrc_q15pidf1_set and adrc_q15pidf2_set */
 #define ADRC_Q15_LIMITS_SIZE 12  /* adrc_q15_limits */
@@ -186,6 +191,10 @@ ADRC_STORAGE_(adrc_q15adrc1, ADRC_Q15ADRC1_SIZE, int32_t);
 ADRC_STORAGE_(adrc_q15adrc2, ADRC_Q15ADRC2_SIZE, int32_t);
 ADRC_STORAGE_(adrc_q15pidf1, ADRC_Q15PIDF1_SIZE, int64_t);
 ADRC_STORAGE_(adrc_q15pidf2, ADRC_Q15PIDF2_SIZE, int64_t);
+ADRC_STORAGE_(adrc_q15adrc1x, ADRC_Q15ADRC1X_SIZE, int64_t);
+ADRC_STORAGE_(adrc_q15adrc2x, ADRC_Q15ADRC2X_SIZE, int64_t);
+ADRC_STORAGE_(adrc_q15pidf1x, ADRC_Q15PIDF1X_SIZE, int64_t);
+ADRC_STORAGE_(adrc_q15pidf2x, ADRC_Q15PIDF2X_SIZE, int64_t);
 ADRC_STORAGE_(adrc_adrc1f_set, ADRC_ADRC1F_SET_SIZE, float);
 ADRC_STORAGE_(adrc_adrc2f_set, ADRC_ADRC2F_SET_SIZE, float);
 ADRC_STORAGE_(adrc_pidf1f_set, ADRC_PIDF1F_SET_SIZE, float);
@@ -195,6 +204,11 @@ ADRC_STORAGE_(adrc_q15adrc2_set, ADRC_Q15ADRC_SET_SIZE, int32_t);
 ADRC_STORAGE_(adrc_q15pidf1_set, ADRC_Q15PIDF_SET_SIZE, int32_t);
 ADRC_STORAGE_(adrc_q15pidf2_set, ADRC_Q15PIDF_SET_SIZE, int32_t);
 ADRC_STORAGE_(adrc_q15_limits, ADRC_Q15_LIMITS_SIZE, int32_t);
+/* The extended-precision controllers take the same sets. */
+typedef adrc_q15adrc1_set adrc_q15adrc1x_set;
+typedef adrc_q15adrc2_set adrc_q15adrc2x_set;
+typedef adrc_q15pidf1_set adrc_q15pidf1x_set;
+typedef adrc_q15pidf2_set adrc_q15pidf2x_set;
 /* NOLINTEND(cppcoreguidelines-macro-usage) */
 
 /* ---- Float controllers ----------------------------------------------------
@@ -399,6 +413,104 @@ int16_t adrc_q15pidf2_applied_command(const adrc_q15pidf2* ctrl);
 bool adrc_q15pidf2_saturated(const adrc_q15pidf2* ctrl);
 void adrc_q15pidf2_clear_saturation(adrc_q15pidf2* ctrl);
 adrc_status adrc_q15pidf2_set_limits(adrc_q15pidf2* ctrl, const adrc_q15_limits* limits);
+
+/* ---- Q15 controllers of the extended precision ----------------------------
+ * adrc_q15adrc1x, adrc_q15adrc2x, adrc_q15pidf1x, adrc_q15pidf2x are
+ * adrc::Q15Adrc<N, Q15Precision::kExtended> and adrc::Q15Pidf<N, ...>: 64-bit
+ * states and sums, for the sets a design marks extended (a high sample rate,
+ * or gains the standard 32-bit word cannot hold; docs/fixed-point.md). The
+ * standard types refuse such a set with ADRC_STATUS_Q15_NEEDS_EXTENDED_PRECISION;
+ * the extended ones take every set. X_set_extended(set) says which a set
+ * needs. The functions are those of the standard types above, with the
+ * same arguments. */
+bool adrc_q15adrc1_set_extended(const adrc_q15adrc1_set* set);
+bool adrc_q15adrc2_set_extended(const adrc_q15adrc2_set* set);
+bool adrc_q15pidf1_set_extended(const adrc_q15pidf1_set* set);
+bool adrc_q15pidf2_set_extended(const adrc_q15pidf2_set* set);
+
+adrc_status adrc_q15adrc1x_design(adrc_q15adrc1x_set* set, const adrc_design* design, double sample_period_s,
+                                  const adrc_q15_scaling* scaling, const adrc_limits_d* limits);
+adrc_status adrc_q15adrc1x_init(adrc_q15adrc1x* ctrl, const adrc_design* design, double sample_period_s,
+                                const adrc_q15_scaling* scaling, const adrc_limits_d* limits);
+adrc_status adrc_q15adrc1x_init_from_set(adrc_q15adrc1x* ctrl, const adrc_q15adrc1x_set* set);
+adrc_status adrc_q15adrc1x_apply(adrc_q15adrc1x* ctrl, const adrc_q15adrc1x_set* set);
+int16_t adrc_q15adrc1x_step(adrc_q15adrc1x* ctrl, int16_t r, int16_t y);
+int16_t adrc_q15adrc1x_step_ff(adrc_q15adrc1x* ctrl, int16_t r, int16_t y, int16_t u_ff);
+void adrc_q15adrc1x_set_manual(adrc_q15adrc1x* ctrl, int16_t u_manual);
+void adrc_q15adrc1x_set_automatic(adrc_q15adrc1x* ctrl);
+bool adrc_q15adrc1x_is_manual(const adrc_q15adrc1x* ctrl);
+void adrc_q15adrc1x_set_applied_command(adrc_q15adrc1x* ctrl, int16_t u_applied);
+int16_t adrc_q15adrc1x_applied_command(const adrc_q15adrc1x* ctrl);
+bool adrc_q15adrc1x_saturated(const adrc_q15adrc1x* ctrl);
+void adrc_q15adrc1x_clear_saturation(adrc_q15adrc1x* ctrl);
+adrc_status adrc_q15adrc1x_set_limits(adrc_q15adrc1x* ctrl, const adrc_q15_limits* limits);
+
+adrc_status adrc_q15adrc2x_design(adrc_q15adrc2x_set* set, const adrc_design* design, double sample_period_s,
+                                  const adrc_q15_scaling* scaling, const adrc_limits_d* limits);
+adrc_status adrc_q15adrc2x_init(adrc_q15adrc2x* ctrl, const adrc_design* design, double sample_period_s,
+                                const adrc_q15_scaling* scaling, const adrc_limits_d* limits);
+adrc_status adrc_q15adrc2x_init_from_set(adrc_q15adrc2x* ctrl, const adrc_q15adrc2x_set* set);
+adrc_status adrc_q15adrc2x_apply(adrc_q15adrc2x* ctrl, const adrc_q15adrc2x_set* set);
+int16_t adrc_q15adrc2x_step(adrc_q15adrc2x* ctrl, int16_t r, int16_t y);
+int16_t adrc_q15adrc2x_step_ff(adrc_q15adrc2x* ctrl, int16_t r, int16_t y, int16_t u_ff);
+void adrc_q15adrc2x_set_manual(adrc_q15adrc2x* ctrl, int16_t u_manual);
+void adrc_q15adrc2x_set_automatic(adrc_q15adrc2x* ctrl);
+bool adrc_q15adrc2x_is_manual(const adrc_q15adrc2x* ctrl);
+void adrc_q15adrc2x_set_applied_command(adrc_q15adrc2x* ctrl, int16_t u_applied);
+int16_t adrc_q15adrc2x_applied_command(const adrc_q15adrc2x* ctrl);
+bool adrc_q15adrc2x_saturated(const adrc_q15adrc2x* ctrl);
+void adrc_q15adrc2x_clear_saturation(adrc_q15adrc2x* ctrl);
+adrc_status adrc_q15adrc2x_set_limits(adrc_q15adrc2x* ctrl, const adrc_q15_limits* limits);
+
+adrc_status adrc_q15pidf1x_design(adrc_q15pidf1x_set* set, const adrc_design* design, double sample_period_s,
+                                  const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
+                                  adrc_anti_windup anti_windup);
+adrc_status adrc_q15pidf1x_design_gains(adrc_q15pidf1x_set* set, const adrc_pidf_gains* gains, double sample_period_s,
+                                        const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
+                                        adrc_anti_windup anti_windup);
+adrc_status adrc_q15pidf1x_init(adrc_q15pidf1x* ctrl, const adrc_design* design, double sample_period_s,
+                                const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
+                                adrc_anti_windup anti_windup);
+adrc_status adrc_q15pidf1x_init_gains(adrc_q15pidf1x* ctrl, const adrc_pidf_gains* gains, double sample_period_s,
+                                      const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
+                                      adrc_anti_windup anti_windup);
+adrc_status adrc_q15pidf1x_init_from_set(adrc_q15pidf1x* ctrl, const adrc_q15pidf1x_set* set);
+adrc_status adrc_q15pidf1x_apply(adrc_q15pidf1x* ctrl, const adrc_q15pidf1x_set* set);
+int16_t adrc_q15pidf1x_step(adrc_q15pidf1x* ctrl, int16_t r, int16_t y);
+int16_t adrc_q15pidf1x_step_ff(adrc_q15pidf1x* ctrl, int16_t r, int16_t y, int16_t u_ff);
+void adrc_q15pidf1x_set_manual(adrc_q15pidf1x* ctrl, int16_t u_manual);
+void adrc_q15pidf1x_set_automatic(adrc_q15pidf1x* ctrl);
+bool adrc_q15pidf1x_is_manual(const adrc_q15pidf1x* ctrl);
+void adrc_q15pidf1x_set_applied_command(adrc_q15pidf1x* ctrl, int16_t u_applied);
+int16_t adrc_q15pidf1x_applied_command(const adrc_q15pidf1x* ctrl);
+bool adrc_q15pidf1x_saturated(const adrc_q15pidf1x* ctrl);
+void adrc_q15pidf1x_clear_saturation(adrc_q15pidf1x* ctrl);
+adrc_status adrc_q15pidf1x_set_limits(adrc_q15pidf1x* ctrl, const adrc_q15_limits* limits);
+
+adrc_status adrc_q15pidf2x_design(adrc_q15pidf2x_set* set, const adrc_design* design, double sample_period_s,
+                                  const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
+                                  adrc_anti_windup anti_windup);
+adrc_status adrc_q15pidf2x_design_gains(adrc_q15pidf2x_set* set, const adrc_pidf_gains* gains, double sample_period_s,
+                                        const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
+                                        adrc_anti_windup anti_windup);
+adrc_status adrc_q15pidf2x_init(adrc_q15pidf2x* ctrl, const adrc_design* design, double sample_period_s,
+                                const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
+                                adrc_anti_windup anti_windup);
+adrc_status adrc_q15pidf2x_init_gains(adrc_q15pidf2x* ctrl, const adrc_pidf_gains* gains, double sample_period_s,
+                                      const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
+                                      adrc_anti_windup anti_windup);
+adrc_status adrc_q15pidf2x_init_from_set(adrc_q15pidf2x* ctrl, const adrc_q15pidf2x_set* set);
+adrc_status adrc_q15pidf2x_apply(adrc_q15pidf2x* ctrl, const adrc_q15pidf2x_set* set);
+int16_t adrc_q15pidf2x_step(adrc_q15pidf2x* ctrl, int16_t r, int16_t y);
+int16_t adrc_q15pidf2x_step_ff(adrc_q15pidf2x* ctrl, int16_t r, int16_t y, int16_t u_ff);
+void adrc_q15pidf2x_set_manual(adrc_q15pidf2x* ctrl, int16_t u_manual);
+void adrc_q15pidf2x_set_automatic(adrc_q15pidf2x* ctrl);
+bool adrc_q15pidf2x_is_manual(const adrc_q15pidf2x* ctrl);
+void adrc_q15pidf2x_set_applied_command(adrc_q15pidf2x* ctrl, int16_t u_applied);
+int16_t adrc_q15pidf2x_applied_command(const adrc_q15pidf2x* ctrl);
+bool adrc_q15pidf2x_saturated(const adrc_q15pidf2x* ctrl);
+void adrc_q15pidf2x_clear_saturation(adrc_q15pidf2x* ctrl);
+adrc_status adrc_q15pidf2x_set_limits(adrc_q15pidf2x* ctrl, const adrc_q15_limits* limits);
 
 #ifdef __cplusplus
 }  /* extern "C" */

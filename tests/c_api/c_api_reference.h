@@ -22,10 +22,11 @@ enum c_api_kind {
                              (kind) == C_API_Q15PIDF1 || (kind) == C_API_Q15PIDF2)
 #define C_API_ORDER(kind) (((kind) & 1) + 1)
 
-/* The scenario: h = 1 ms; design A (start), design B (re-tune: twice as fast). */
+/* The scenario: h = 1 ms; design A (start), design B (re-tune: faster). Every Q15 set
+ * of it is of the standard precision (the extended types: c_api_extended.c). */
 #define SCN_H 0.001
 #define SCN_TSETTLE_A(order) ((order) == 1 ? 0.5 : 1.0)
-#define SCN_TSETTLE_B(order) ((order) == 1 ? 0.25 : 0.5)
+#define SCN_TSETTLE_B(order) ((order) == 1 ? 0.25 : 0.6)
 #define SCN_G 10.0
 #define SCN_B0(order) ((order) == 1 ? 5.0 : 1.0)
 /* Raw PIDF gains (the "gains" cases): a PI for order 1, a PID for order 2. */
@@ -41,7 +42,7 @@ enum c_api_kind {
 #define SCN_RATE_B 50.0
 /* Q15 full scales of y and u. */
 #define SCN_Y_FS 2.0
-#define SCN_U_FS 4.0
+#define SCN_U_FS 16.0
 
 /* Events of the scenario (c_api_ref_event's `event`). */
 enum c_api_event {

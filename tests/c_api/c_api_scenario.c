@@ -621,7 +621,7 @@ static int refusals(void (*print)(const char*)) {
   EXPECT_STATUS(adrc_pidf2f_design_gains(&sp, &g, SCN_H, NULL), ADRC_STATUS_INVALID_FILTER);
   ld.u_max = 2.0 * SCN_U_FS;
   EXPECT_STATUS(adrc_q15adrc2_design(&sq, &d2, SCN_H, &kScaling, &ld), ADRC_STATUS_LIMIT_BEYOND_FULL_SCALE);
-  EXPECT_STATUS(adrc_q15adrc2_design(&sq, &d2, 1e-5, &kScaling, NULL), ADRC_STATUS_Q15_COEFFICIENT_UNDERFLOW);
+  EXPECT_STATUS(adrc_q15adrc2_design(&sq, &d2, 1e-5, &kScaling, NULL), ADRC_STATUS_Q15_SAMPLE_RATE_TOO_HIGH);
   EXPECT_STATUS(adrc_q15pidf1_design(&sqp, &d, 1e-5, &kScaling, NULL, ADRC_ANTI_WINDUP_TRACKING),
                 ADRC_STATUS_Q15_SAMPLE_RATE_TOO_HIGH);
   {

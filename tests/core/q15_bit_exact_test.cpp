@@ -17,5 +17,10 @@ TEST(Q15BitExact, HostMatchesCommittedHashes) {
 
 // The compile-time form runs the same engine code: the same bits.
 TEST(Q15BitExact, CompileTimeControllersGiveTheRuntimeBits) {
-  EXPECT_EQ(adrc::q15_scenarios::run_all_fixed(), adrc::q15_scenarios::run_all());
+  const auto fixed = adrc::q15_scenarios::run_all_fixed();
+  const auto runtime = adrc::q15_scenarios::run_all();
+  for (std::size_t i = 0; i < fixed.size(); ++i) {
+    EXPECT_NE(runtime[i], 0U) << adrc::q15_scenarios::kNames[i] << ": refused";
+    EXPECT_EQ(fixed[i], runtime[i]) << adrc::q15_scenarios::kNames[i];
+  }
 }

@@ -7,11 +7,8 @@
 int main() {
   using namespace adrc::target_test;
   const auto hashes = adrc::q15_scenarios::run_all();
-  const char* names[] = {"adrc1 q15 hash", "adrc2 q15 hash", "pidf1 q15 hash",
-                         "pidf2 q15 hash", "pidf-exact1 q15 hash", "pidf-exact2 q15 hash",
-                         "adrc2 q15 hash, fraction bits (h = 0.1 ms)"};
   for (unsigned i = 0; i < hashes.size(); ++i) {
-    check(hashes[i] == adrc::q15_scenarios::kExpectedHashes[i], names[i]);
+    check(hashes[i] == adrc::q15_scenarios::kExpectedHashes[i], adrc::q15_scenarios::kNames[i]);
   }
   return finish("q15_bit_exact_target_test");
 }

@@ -8,6 +8,7 @@
 #include <cstdint>
 
 namespace adrc::q15_scenarios {
-inline constexpr std::array<std::uint32_t, 7> kExpectedHashes = {0x6fa818e1, 0x7f97fdd3, 0x115ed5d0, 0x22c3f6ac,
-                                                                 0x61e9a0a3, 0x4ad3d8d2, 0x68f20db0};
+inline constexpr std::array<std::uint32_t, 11> kExpectedHashes = {
+    0x86ee1f8a, 0xdb71523a, 0x3980f2e2, 0xc32655e9, 0x8f0863f6, 0x1e6f21d1,
+    0x0da4d0b9, 0x5a8d3fdd, 0x083fb241, 0x6b00e715, 0xfc96182b};
 }  // namespace adrc::q15_scenarios

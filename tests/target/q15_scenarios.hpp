@@ -29,6 +29,13 @@ inline constexpr auto kAdrc2Fast =
     design_q15_adrc<2>(kOrder2, adrc::Seconds{1e-4}, kScaling, {-3.0, 3.0, adrc::PerSecond{20000.0}});
 static_assert(kAdrc2Fast.status == Status::kOk && kAdrc2Fast.coefficients.precision == adrc::Q15Precision::kExtended);
 static_assert(kAdrc2.coefficients.precision == adrc::Q15Precision::kStandard);
+/// An order-2 PIDF whose derivative kick the standard command word cannot
+/// hold (Tset 0.5 s, g 10, U = 4: kd yf' of a full-scale step near 2^15 U):
+/// the extended precision.
+inline constexpr auto kPidf2Wide =
+    design_q15_pidf<2>(AdrcDesign{2, adrc::Seconds{0.5}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}},
+                       adrc::Seconds{kH}, Q15Scaling{adrc::YFullScale{2.0}, adrc::UFullScale{4.0}}, kLimits);
+static_assert(kPidf2Wide.status == Status::kOk && kPidf2Wide.coefficients.precision == adrc::Q15Precision::kExtended);
 static_assert(kExact1.status == Status::kOk && kExact2.status == Status::kOk);
 static_assert(kAdrc1.status == Status::kOk && kAdrc2.status == Status::kOk);
 static_assert(kPidf1.status == Status::kOk && kPidf2.status == Status::kOk);
@@ -76,52 +83,45 @@ std::uint32_t run(Ctrl& c, std::uint32_t seed) {
   return hash.value;
 }
 
-/// Hashes of the controllers: ADRC 1, ADRC 2, PIDF 1, PIDF 2, exact PID 1, 2,
-/// and ADRC 2 at the extended precision.
-inline std::array<std::uint32_t, 7> run_all() {
-  std::array<std::uint32_t, 7> out{};
-  Q15Adrc<1> a1;
-  Q15Adrc<2> a2;
-  Q15Pidf<1> p1;
-  Q15Pidf<2> p2;
-  Q15PidfExact<1> e1;
-  Q15PidfExact<2> e2;
-  Q15Adrc<2, Q15Precision::kExtended> a2f;
-  if (a2f.configure(kAdrc2Fast) != Status::kOk) return out;
-  if (a1.configure(kAdrc1) != Status::kOk || a2.configure(kAdrc2) != Status::kOk ||
-      p1.configure(kPidf1) != Status::kOk || p2.configure(kPidf2) != Status::kOk ||
-      e1.configure(kExact1) != Status::kOk || e2.configure(kExact2) != Status::kOk) {
-    return out;
-  }
-  out[0] = run(a1, 1U);
-  out[1] = run(a2, 2U);
-  out[2] = run(p1, 3U);
-  out[3] = run(p2, 4U);
-  out[4] = run(e1, 5U);
-  out[5] = run(e2, 6U);
-  out[6] = run(a2f, 7U);
-  return out;
+/// The scenarios: each controller on its own design (the standard precision,
+/// and the extended one where the design needs it), then the extended
+/// controllers on the standard designs (they take every set: the 64-bit
+/// arithmetic on the same inputs).
+inline constexpr int kScenarios = 11;
+inline constexpr const char* kNames[kScenarios] = {
+    "adrc1",          "adrc2",          "pidf1",          "pidf2",          "pidf-exact1",
+    "pidf-exact2",    "adrc2 extended (h = 0.1 ms)",      "pidf2 extended (its gains)",
+    "adrc1 extended", "pidf1 extended", "pidf-exact2 extended"};
+using Hashes = std::array<std::uint32_t, kScenarios>;
+
+/// Runs the controller on the set; 0 where configure() refuses it.
+template <typename Ctrl, typename Set>
+std::uint32_t run_set(const Set& set, std::uint32_t seed) {
+  Ctrl c;
+  return c.configure(set) == Status::kOk ? run(c, seed) : 0U;
+}
+
+inline Hashes run_all() {
+  constexpr Q15Precision kX = Q15Precision::kExtended;
+  return {run_set<Q15Adrc<1>>(kAdrc1, 1U),          run_set<Q15Adrc<2>>(kAdrc2, 2U),
+          run_set<Q15Pidf<1>>(kPidf1, 3U),          run_set<Q15Pidf<2>>(kPidf2, 4U),
+          run_set<Q15PidfExact<1>>(kExact1, 5U),    run_set<Q15PidfExact<2>>(kExact2, 6U),
+          run_set<Q15Adrc<2, kX>>(kAdrc2Fast, 7U),  run_set<Q15Pidf<2, kX>>(kPidf2Wide, 8U),
+          run_set<Q15Adrc<1, kX>>(kAdrc1, 9U),      run_set<Q15Pidf<1, kX>>(kPidf1, 10U),
+          run_set<Q15PidfExact<2, kX>>(kExact2, 11U)};
 }
 
 /// The same scenarios with the compile-time controllers (Q15Fixed: the set a
-/// template argument, every gain an immediate): the same hashes.
-inline std::array<std::uint32_t, 7> run_all_fixed() {
-  std::array<std::uint32_t, 7> out{};
-  Q15Fixed<kAdrc1> a1;
-  Q15Fixed<kAdrc2> a2;
-  Q15Fixed<kPidf1> p1;
-  Q15Fixed<kPidf2> p2;
-  Q15Fixed<kExact1> e1;
-  Q15Fixed<kExact2> e2;
-  Q15Fixed<kAdrc2Fast> a2f;
-  out[0] = run(a1, 1U);
-  out[1] = run(a2, 2U);
-  out[2] = run(p1, 3U);
-  out[3] = run(p2, 4U);
-  out[4] = run(e1, 5U);
-  out[5] = run(e2, 6U);
-  out[6] = run(a2f, 7U);
-  return out;
+/// template argument, every gain an immediate, the precision the set's):
+/// the same hashes for the sets' own precision (the first eight).
+template <const auto& Set>
+std::uint32_t run_fixed(std::uint32_t seed) {
+  Q15Fixed<Set> c;
+  return run(c, seed);
+}
+inline std::array<std::uint32_t, 8> run_all_fixed() {
+  return {run_fixed<kAdrc1>(1U),  run_fixed<kAdrc2>(2U),  run_fixed<kPidf1>(3U),      run_fixed<kPidf2>(4U),
+          run_fixed<kExact1>(5U), run_fixed<kExact2>(6U), run_fixed<kAdrc2Fast>(7U), run_fixed<kPidf2Wide>(8U)};
 }
 
 }  // namespace adrc::q15_scenarios

@@ -96,7 +96,7 @@ TEST(CliTune, TextHasGainsPidfObserverAndQ15) {
   EXPECT_TRUE(r.err.empty());
   for (const char* expected : {"KP = 4 1/s", "wc = 4 rad/s", "wo = 40 rad/s", "L  = [80, 1600]",
                                "kp = 22.857142857142858", "b  = 0.175", "beta = 0.9607894391523232",
-                               "Q15 (Y = 2, U = 8", "ADRC: command_exp", "PIDF: command_exp", "kr = "}) {
+                               "Q15 (Y = 2, U = 8", "ADRC: precision = standard, command_exp", "PIDF: precision = standard, command_exp", "kr = "}) {
     EXPECT_NE(r.out.find(expected), std::string::npos) << "missing '" << expected << "' in\n" << r.out;
   }
 }
@@ -164,14 +164,21 @@ TEST(CliTune, JsonWithScalesHasTheQ15Coefficients) {
   ASSERT_TRUE(j.contains("q15"));
   EXPECT_EQ(j["q15"]["y_scale"].get<double>(), 2.0);
   EXPECT_EQ(j["q15"]["u_scale"].get<double>(), 4.0);
-  for (const char* name : {"a12", "c1", "c2", "l1", "l2", "lw", "kr", "kv"}) {
+  for (const char* name : {"a12", "c2", "l1", "l2", "lw", "kr", "kv"}) {  // the order-2 set's gains
     ASSERT_TRUE(j["q15"]["adrc"].contains(name)) << name;
     const auto& k = j["q15"]["adrc"][name];
     EXPECT_DOUBLE_EQ(k["value"].get<double>(), k["mantissa"].get<double>() / std::ldexp(1.0, k["shift"].get<int>()));
   }
-  for (const char* name : {"fb", "a01", "a11m1", "b1", "kih", "kpb", "kp", "kv"}) {
+  for (const char* name : {"fb", "a01", "a11m1", "b1", "ki_h", "kpb", "kp", "kv", "track"}) {
     EXPECT_TRUE(j["q15"]["pidf"].contains(name)) << name;
   }
+  // The formats the design chose, and the precision the set needs.
+  EXPECT_EQ(j["q15"]["adrc"]["precision"].get<std::string>(), "standard");
+  for (const char* name : {"command_exp", "sigma_exp"}) {
+    EXPECT_TRUE(j["q15"]["adrc"][name].is_number_integer()) << name;
+    EXPECT_TRUE(j["q15"]["pidf"][name].is_number_integer()) << name;
+  }
+  EXPECT_TRUE(j["q15"]["pidf"]["error_shift"].is_number_integer());
 }
 
 TEST(CliTune, EmitsAConstexprConfiguration) {

@@ -40,7 +40,7 @@ struct Q15Tables {
   Status adrc_status = Status::kOk, pidf_status = Status::kOk;
   CoefficientList adrc, pidf;
   int sigma_exp_adrc = 0, command_exp_adrc = 0, sigma_exp_pidf = 0, command_exp = 0, error_shift = 0;
-  bool extended = false;  ///< order-2 ADRC: needs Q15Precision::kExtended (x1, x2 summed exactly)
+  bool extended_adrc = false, extended_pidf = false;  ///< the sets need Q15Precision::kExtended
 };
 
 template <int N>
@@ -54,9 +54,10 @@ Q15Tables q15_tables_for(const TuneRequest& r) {
   t.pidf = coefficients_of<N>(p.coefficients);
   if constexpr (N == 2) {
     t.sigma_exp_adrc = a.coefficients.sigma_exp;
-    t.extended = a.coefficients.precision == Q15Precision::kExtended;
     t.sigma_exp_pidf = p.coefficients.sigma_exp;
   }
+  t.extended_adrc = a.coefficients.precision == Q15Precision::kExtended;
+  t.extended_pidf = p.coefficients.precision == Q15Precision::kExtended;
   t.command_exp_adrc = a.coefficients.command_exp;
   t.command_exp = p.coefficients.command_exp;
   t.error_shift = p.coefficients.error_shift;
@@ -164,12 +165,13 @@ Json tune_json(const TuneRequest& r) {
     q["u_scale"] = r.scaling->u_full_scale;
     q["adrc"] = coefficient_json(t.adrc);
     if (d.order == 2) q["adrc"]["sigma_exp"] = t.sigma_exp_adrc;
-    if (d.order == 2) q["adrc"]["precision"] = t.extended ? "extended" : "standard";
+    q["adrc"]["precision"] = t.extended_adrc ? "extended" : "standard";
     q["adrc"]["command_exp"] = t.command_exp_adrc;
     q["pidf"] = coefficient_json(t.pidf);
     if (d.order == 2) q["pidf"]["sigma_exp"] = t.sigma_exp_pidf;
     q["pidf"]["command_exp"] = t.command_exp;
     q["pidf"]["error_shift"] = t.error_shift;
+    q["pidf"]["precision"] = t.extended_pidf ? "extended" : "standard";
     j["q15"] = q;
   }
   return j;
@@ -220,13 +222,13 @@ std::string tune_text(const TuneRequest& r) {
     const Q15Tables t = q15_tables(r);
     o << "Q15 (Y = " << format_number(r.scaling->y_full_scale) << ", U = " << format_number(r.scaling->u_full_scale)
       << "; coefficient = mantissa / 2^shift):\n";
-    o << "  ADRC: command_exp = " << t.command_exp_adrc;
-    if (d.order == 2) {
-      o << ", sigma_exp = " << t.sigma_exp_adrc << ", precision = " << (t.extended ? "extended" : "standard");
-    }
+    o << "  ADRC: precision = " << (t.extended_adrc ? "extended" : "standard")
+      << ", command_exp = " << t.command_exp_adrc;
+    if (d.order == 2) o << ", sigma_exp = " << t.sigma_exp_adrc;
     o << "\n";
     for (const auto& [name, c] : t.adrc) o << "    " << name << " = " << coefficient_text(c) << "\n";
-    o << "  PIDF: command_exp = " << t.command_exp << ", error_shift = " << t.error_shift;
+    o << "  PIDF: precision = " << (t.extended_pidf ? "extended" : "standard") << ", command_exp = " << t.command_exp
+      << ", error_shift = " << t.error_shift;
     if (d.order == 2) o << ", sigma_exp = " << t.sigma_exp_pidf;
     o << "\n";
     for (const auto& [name, c] : t.pidf) o << "    " << name << " = " << coefficient_text(c) << "\n";
@@ -293,8 +295,11 @@ std::string tune_cpp(const TuneRequest& r, const std::string& command_line) {
     o << "//   (give --h to emit the sample period that configure() needs)\n";
   }
   if (r.scaling && r.sample_period_s) {
-    o << "//   adrc::Q15Adrc<" << n << "> q;  (void)q.configure(adrc_config::kQ15Adrc);\n"
-      << "//   adrc::Q15 uq = q.step(adrc::Q15::from_raw(r_raw), adrc::Q15::from_raw(y_raw));\n";
+    const Q15Tables t = q15_tables(r);
+    o << "//   adrc::Q15Fixed<adrc_config::kQ15Adrc> q;  // compile time: the set's gains and shifts are immediates\n"
+      << "//   adrc::Q15 uq = q.step(adrc::Q15::from_raw(r_raw), adrc::Q15::from_raw(y_raw));\n"
+      << "//   or at run time (apply(), gain scheduling): adrc::Q15Adrc<" << n << ", adrc::Q15Precision::"
+      << (t.extended_adrc ? "kExtended" : "kStandard") << "> q;  (void)q.configure(adrc_config::kQ15Adrc);\n";
   }
   return o.str();
 }
