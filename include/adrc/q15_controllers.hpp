@@ -170,8 +170,8 @@ struct Q15AdrcLaw {
   /// The extended precision clamps the operands x2 + t2/2 and p to the
   /// states' range first (its gains may exceed 1/4), then the same lines hold
   /// with every product below 2^60 (adrc/internal/q15_arithmetic.hpp).
-  static constexpr Tick tick(State& s, const Table& g, const Formats& /*f*/, std::int32_t r, std::int32_t y,
-                             std::uint32_t& clamped) {
+  static constexpr void observe(State& s, const Table& g, const Formats& /*f*/, std::int32_t y,
+                                std::uint32_t& clamped) {
     const V q = A::of(s.u_model) - s.w;
     V p;
     if constexpr (Order == 1) {
@@ -185,8 +185,12 @@ struct Q15AdrcLaw {
     s.x1 = A::clamp(p + A::template post<kL1Post>(A::mul(e, g, kL1)), clamped);
     if constexpr (Order == 2) s.x2 = A::clamp(A::mul_add(s.x2, e, g, kL2), clamped);
     s.w = A::clamp(s.w - A::mul(e, g, kLw), clamped);
+  }
+  /// The law on the observer's state (no state changes).
+  static constexpr Tick evaluate(const State& s, const Table& g, const Formats& /*f*/, std::int32_t r) {
     const V without_w = command_without_w(s, g, r);
-    return Tick{A::command(without_w + s.w, clamped), without_w};
+    std::uint32_t not_a_state = 0;  // the command's clamp (extended precision) is not a state's
+    return Tick{A::command(without_w + s.w, not_a_state), without_w};
   }
   /// kr (r - x1) (- kv x2): |r - x1| < 1.25 2^30, so < 0.32 2^30 (order 2: 0.57).
   static constexpr V command_without_w(const State& s, const Table& g, std::int32_t r) {
@@ -202,7 +206,8 @@ struct Q15AdrcLaw {
   static constexpr void resume(State& s, const Table& /*g*/, const Formats& /*f*/, Tick& t, std::int32_t target,
                                std::uint32_t& clamped) {
     s.w = A::clamp(A::of(target) - t.without_w, clamped);
-    t.u = A::command(t.without_w + s.w, clamped);  // target itself unless a clamp acted
+    std::uint32_t not_a_state = 0;
+    t.u = A::command(t.without_w + s.w, not_a_state);  // target itself unless a clamp acted
   }
   /// The observer at rest at y under the command ua (manual ticks, preset()).
   static constexpr void rest(State& s, std::int32_t y, std::int32_t ua) {
@@ -473,9 +478,12 @@ struct Q15PidfLaw {
   static constexpr std::int64_t half_step(const State& s, const Table& t, const Formats& f, std::int32_t r) {
     return half_step(shifted_error(s, f, r), t);
   }
-  static constexpr Tick tick(State& s, const Table& g, const Formats& f, std::int32_t r, std::int32_t y,
-                             std::uint32_t& clamped) {
+  static constexpr void observe(State& s, const Table& g, const Formats& /*f*/, std::int32_t y,
+                                std::uint32_t& clamped) {
     filter(s, g, y, clamped);
+  }
+  /// The law on the filtered state (no state changes).
+  static constexpr Tick evaluate(const State& s, const Table& g, const Formats& f, std::int32_t r) {
     const std::int32_t p = proportional(s, g, r);
     const std::int32_t e = shifted_error(s, f, r);
     const std::int64_t half = half_step(e, g);

@@ -12,9 +12,11 @@
 //   Law::Tick          what a tick hands from the law to its commit
 //   static Table table(const Coefficients&)            pack the gains
 //   static Status check(const Coefficients&)           formats a step relies on
-//   static Tick tick(State&, const Table&, r, y, clamped)
-//       the observer or filter and the law: Tick::u, the command without
-//       u_ff, command format
+//   static void observe(State&, const Table&, const Formats&, y, clamped)
+//       the observer or filter: the state takes the measurement
+//   static Tick evaluate(const State&, const Table&, const Formats&, r)
+//       the law on that state (no state changes): Tick::u, the command
+//       without u_ff, command format
 //   static void commit(State&, const Table&, const Tick&, u, u_applied, u_ff, clamped)
 //       what the state keeps of the limited command (u, u_applied with u_ff)
 //   static void resume(State&, const Table&, Tick&, target, clamped)
@@ -211,27 +213,19 @@ class Q15Engine : public Source, private LastReference<Source::kRuntime> {
     const int e = Source::command_exp();
     const std::int32_t ff = q15_to_command(u_ff.raw(), e);
     std::uint32_t clamped = 0;
-    const typename Law::Tick t = Law::tick(state_, Source::gains(), Source::formats(), q15_to_signal(r.raw()),
-                                           q15_to_signal(y.raw()), clamped);
-    // The first automatic tick after manual mode, a rate limit: out of line.
-    if (__builtin_expect(flags != 0, 0)) {
-      note_saturation(clamped);
-      return step_general(t, ff, r);
-    }
+    Law::observe(state_, Source::gains(), Source::formats(), q15_to_signal(y.raw()), clamped);
+    // The plain tick inline: the law's command inside the limits. The
+    // first automatic tick after manual mode, a rate limit, a command the
+    // limits clamp: out of line, from the observed state (the law is
+    // evaluated again there: nothing of this tick is handed over but u_ff).
+    if (__builtin_expect(flags != 0, 0)) return step_general(r, ff, clamped);
+    const typename Law::Tick t = Law::evaluate(state_, Source::gains(), Source::formats(), q15_to_signal(r.raw()));
     const std::int32_t u = t.u + ff;
-    std::int32_t ua = u;
-    bool limited = false;
-    if (__builtin_expect(u > Source::u_hi(), 0)) {
-      ua = Source::u_hi();
-      limited = true;
-    } else if (__builtin_expect(u < Source::u_lo(), 0)) {
-      ua = Source::u_lo();
-      limited = true;
-    }
-    limited_ = limited;
-    Law::commit(state_, Source::gains(), Source::formats(), t, u, ua, ff, clamped);
-    finish(r, ua, clamped);
-    return Q15::from_raw(command_to_q15(ua, e));
+    if (__builtin_expect(u > Source::u_hi() || u < Source::u_lo(), 0)) return step_general(r, ff, clamped);
+    limited_ = false;
+    Law::commit(state_, Source::gains(), Source::formats(), t, u, u, ff, clamped);
+    finish(r, u, clamped);
+    return Q15::from_raw(command_to_q15(u, e));
   }
 
   /// The command really applied last tick (an external limit, a driver's
@@ -391,9 +385,9 @@ class Q15Engine : public Source, private LastReference<Source::kRuntime> {
   /// then the rate limit from the last output by whole LSB (the output never
   /// moves by more than max_step; the bounds are Q15 values in the command
   /// format) and the magnitude limit.
-  [[gnu::noinline]] constexpr Q15 step_general(typename Law::Tick t, std::int32_t ff, Q15 r) {
+  [[gnu::noinline]] constexpr Q15 step_general(Q15 r, std::int32_t ff, std::uint32_t clamped) {
     const int e = Source::command_exp();
-    std::uint32_t clamped = 0;
+    typename Law::Tick t = Law::evaluate(state_, Source::gains(), Source::formats(), q15_to_signal(r.raw()));
     if ((flags_ & kResumeFlag) != 0) {
       Law::resume(state_, Source::gains(), Source::formats(), t, u_applied_ - ff, clamped);
       flags_ = static_cast<std::uint8_t>(flags_ & ~kResumeFlag);
