@@ -71,6 +71,18 @@ constexpr std::int16_t command_to_q15(std::int32_t u, int e) {
   const int k = 15 - e;  // 0 .. 13
   return static_cast<std::int16_t>((((u * 2) >> k) + 1) >> 1);
 }
+/// Any command-format value rounded to Q15 steps (to nearest, ties up),
+/// as an int32 (beyond the Q15 range for commands beyond full scale):
+/// ((u >> (14 - e)) + 1) >> 1, no overflow for any u; with MaybeExact
+/// (formats that reach command_exp 15) u itself at e = 15.
+template <bool MaybeExact>
+constexpr std::int32_t rounded_q15(std::int32_t u, int e) {
+  const int k = 15 - e;
+  if constexpr (MaybeExact) {
+    if (k == 0) return u;
+  }
+  return ((u >> (k - 1)) + 1) >> 1;
+}
 /// v in a command format with exponent e_from to one with e_to: exact for a
 /// finer format (the left shift saturates to the state range, reported),
 /// rounded to nearest (ties up) for a coarser one.
@@ -108,8 +120,8 @@ inline constexpr std::uint8_t kRateFlag = 4;    ///< a rate limit is in force
 
 /// The gains, formats and limits of a run-time controller, held in the
 /// object: configure(), apply(), retune() and set_limits() change them.
-/// The limits are kept in the command format (whole Q15 values, so
-/// q15_limits() reads them back exactly).
+/// The limits are kept as Q15 values (the plain tick compares the rounded
+/// command with them; the general path widens them to the command format).
 template <class Law>
 class Q15RuntimeSet {
  public:
@@ -119,13 +131,13 @@ class Q15RuntimeSet {
   [[nodiscard]] constexpr const typename Law::Table& gains() const { return gains_; }
   [[nodiscard]] constexpr const typename Law::Formats& formats() const { return formats_; }
   [[nodiscard]] constexpr int command_exp() const { return formats_.command_exp; }
-  [[nodiscard]] constexpr std::int32_t u_lo() const { return u_lo_; }
-  [[nodiscard]] constexpr std::int32_t u_hi() const { return u_hi_; }
-  [[nodiscard]] constexpr std::uint16_t max_step() const { return max_step_; }
-  [[nodiscard]] constexpr Q15Limits q15_limits() const {
-    const int k = 15 - formats_.command_exp;  // exact: the bounds are whole Q15 values
-    return Q15Limits{static_cast<std::int16_t>(u_lo_ >> k), static_cast<std::int16_t>(u_hi_ >> k), max_step_};
-  }
+  /// The bounds in the command format and in Q15.
+  [[nodiscard]] constexpr std::int32_t u_lo() const { return q15_to_command(limits_.u_min, formats_.command_exp); }
+  [[nodiscard]] constexpr std::int32_t u_hi() const { return q15_to_command(limits_.u_max, formats_.command_exp); }
+  [[nodiscard]] constexpr std::int32_t lo_q15() const { return limits_.u_min; }
+  [[nodiscard]] constexpr std::int32_t hi_q15() const { return limits_.u_max; }
+  [[nodiscard]] constexpr std::uint16_t max_step() const { return limits_.max_step; }
+  [[nodiscard]] constexpr const Q15Limits& q15_limits() const { return limits_; }
   [[nodiscard]] constexpr Coefficients coefficients_in_force() const {
     return Law::coefficients(gains_, formats_, q15_limits());
   }
@@ -137,17 +149,11 @@ class Q15RuntimeSet {
     formats_ = formats;
     install_limits(limits);
   }
-  constexpr void install_limits(const Q15Limits& l) {
-    u_lo_ = q15_to_command(l.u_min, formats_.command_exp);
-    u_hi_ = q15_to_command(l.u_max, formats_.command_exp);
-    max_step_ = l.max_step;
-  }
+  constexpr void install_limits(const Q15Limits& l) { limits_ = l; }
 
  private:
   typename Law::Table gains_{};
-  std::int32_t u_lo_ = q15_to_command(INT16_MIN, kMinCommandExp);  // no limit: full scale
-  std::int32_t u_hi_ = q15_to_command(INT16_MAX, kMinCommandExp);
-  std::uint16_t max_step_ = 0;
+  Q15Limits limits_{};  // Q15 values (6 bytes): no limit is full scale
   typename Law::Formats formats_{};
 };
 
@@ -170,6 +176,8 @@ class Q15FixedSet {
   [[nodiscard]] static constexpr std::int32_t u_hi() {
     return q15_to_command(Set.coefficients.limits.u_max, Set.coefficients.command_exp);
   }
+  [[nodiscard]] static constexpr std::int32_t lo_q15() { return Set.coefficients.limits.u_min; }
+  [[nodiscard]] static constexpr std::int32_t hi_q15() { return Set.coefficients.limits.u_max; }
   [[nodiscard]] static constexpr std::uint16_t max_step() { return Set.coefficients.limits.max_step; }
   [[nodiscard]] static constexpr Q15Limits q15_limits() { return Set.coefficients.limits; }
   [[nodiscard]] static constexpr Coefficients coefficients_in_force() { return Set.coefficients; }
@@ -221,11 +229,15 @@ class Q15Engine : public Source, private LastReference<Source::kRuntime> {
     if (__builtin_expect(flags != 0, 0)) return step_general(r, ff, clamped);
     const typename Law::Tick t = Law::evaluate(state_, Source::gains(), Source::formats(), q15_to_signal(r.raw()));
     const std::int32_t u = t.u + ff;
-    if (__builtin_expect(u > Source::u_hi() || u < Source::u_lo(), 0)) return step_general(r, ff, clamped);
+    // The command rounded to Q15 strictly between the limits (then u lies
+    // strictly inside them in the command format too): the plain tick's
+    // output. At a bound or beyond, the general path clamps u itself.
+    const std::int32_t uq = rounded_q15<(Law::kMaxCommandExp > 14)>(u, e);
+    if (__builtin_expect(uq >= Source::hi_q15() || uq <= Source::lo_q15(), 0)) return step_general(r, ff, clamped);
     limited_ = false;
     Law::commit(state_, Source::gains(), Source::formats(), t, u, u, ff, clamped);
     finish(r, u, clamped);
-    return Q15::from_raw(command_to_q15(u, e));
+    return Q15::from_raw(static_cast<std::int16_t>(uq));
   }
 
   /// The command really applied last tick (an external limit, a driver's
