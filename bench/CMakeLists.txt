@@ -15,6 +15,8 @@ endif()
 
 set(ADRC_BENCH_FIRMWARE_FLAGS "-O2 -DNDEBUG" CACHE STRING
   "Optimisation flags of the benchmark firmware (CMAKE_CXX_FLAGS_RELEASE of its cross builds)")
+set(ADRC_BENCH_FIRMWARE_FLAGS_OS "-Os -DNDEBUG" CACHE STRING
+  "Flags of the second firmware build per core (the opt=Os BENCH lines)")
 set(results ${CMAKE_CURRENT_BINARY_DIR}/results)
 file(MAKE_DIRECTORY ${results})
 
@@ -56,6 +58,10 @@ else()
   set(bench_build_command ${CMAKE_COMMAND} --build <BINARY_DIR> --target)
 endif()
 set(bench_results "")
+# Two images per core: -O2 (the targets) and -Os (the opt=Os lines).
+set(bench_opts O2 Os)
+set(bench_flags_O2 "${ADRC_BENCH_FIRMWARE_FLAGS}")
+set(bench_flags_Os "${ADRC_BENCH_FIRMWARE_FLAGS_OS}")
 foreach(core IN LISTS bench_cores)
   list(GET bench_${core} 0 toolchain)
   list(GET bench_${core} 1 board)
@@ -66,24 +72,31 @@ foreach(core IN LISTS bench_cores)
   else()
     set(qemu ${ADRC_QEMU_SYSTEM_ARM})
   endif()
-  set(binary_dir ${CMAKE_CURRENT_BINARY_DIR}/firmware-${core})
-  ExternalProject_Add(adrc_bench_firmware_${core}
-    SOURCE_DIR ${PROJECT_SOURCE_DIR}
-    BINARY_DIR ${binary_dir}
-    CMAKE_ARGS -DCMAKE_TOOLCHAIN_FILE=${PROJECT_SOURCE_DIR}/toolchains/${toolchain}.cmake
-               -DCMAKE_BUILD_TYPE=Release -DADRC_BUILD_BENCH=ON -DADRC_BUILD_TESTS=OFF -DADRC_INSTALL=OFF
-    CMAKE_CACHE_ARGS "-DCMAKE_CXX_FLAGS_RELEASE:STRING=${ADRC_BENCH_FIRMWARE_FLAGS}"
-    BUILD_COMMAND ${bench_build_command} adrc_bench_${board}
-    BUILD_ALWAYS TRUE   # the sources are this tree: let the inner build decide what changed
-    INSTALL_COMMAND ""
-    BUILD_BYPRODUCTS ${binary_dir}/bench/firmware/adrc_bench_${board}.elf)
-  add_test(NAME bench_firmware_${core}
-    COMMAND ${CMAKE_COMMAND} -DQEMU=${qemu} "-DMACHINE=${machine}"
-            -DELF=${binary_dir}/bench/firmware/adrc_bench_${board}.elf -DCORE=${core}
-            -DOUT=${results}/${core}.txt -P ${CMAKE_CURRENT_SOURCE_DIR}/run_qemu.cmake)
-  set_tests_properties(bench_firmware_${core} PROPERTIES TIMEOUT 600 LABELS "bench;${core}"
-    FIXTURES_SETUP bench_results)
-  list(APPEND bench_results ${core}=${results}/${core}.txt)
+  foreach(opt IN LISTS bench_opts)
+    if(opt STREQUAL "O2")
+      set(suffix "")
+    else()
+      set(suffix "_${opt}")
+    endif()
+    set(binary_dir ${CMAKE_CURRENT_BINARY_DIR}/firmware-${core}${suffix})
+    ExternalProject_Add(adrc_bench_firmware_${core}${suffix}
+      SOURCE_DIR ${PROJECT_SOURCE_DIR}
+      BINARY_DIR ${binary_dir}
+      CMAKE_ARGS -DCMAKE_TOOLCHAIN_FILE=${PROJECT_SOURCE_DIR}/toolchains/${toolchain}.cmake
+                 -DCMAKE_BUILD_TYPE=Release -DADRC_BUILD_BENCH=ON -DADRC_BUILD_TESTS=OFF -DADRC_INSTALL=OFF
+      CMAKE_CACHE_ARGS "-DCMAKE_CXX_FLAGS_RELEASE:STRING=${bench_flags_${opt}}"
+      BUILD_COMMAND ${bench_build_command} adrc_bench_${board}
+      BUILD_ALWAYS TRUE   # the sources are this tree: let the inner build decide what changed
+      INSTALL_COMMAND ""
+      BUILD_BYPRODUCTS ${binary_dir}/bench/firmware/adrc_bench_${board}.elf)
+    add_test(NAME bench_firmware_${core}${suffix}
+      COMMAND ${CMAKE_COMMAND} -DQEMU=${qemu} "-DMACHINE=${machine}"
+              -DELF=${binary_dir}/bench/firmware/adrc_bench_${board}.elf -DCORE=${core}
+              -DOUT=${results}/${core}${suffix}.txt -P ${CMAKE_CURRENT_SOURCE_DIR}/run_qemu.cmake)
+    set_tests_properties(bench_firmware_${core}${suffix} PROPERTIES TIMEOUT 600 LABELS "bench;${core}"
+      FIXTURES_SETUP bench_results)
+    list(APPEND bench_results ${core}=${results}/${core}${suffix}.txt)
+  endforeach()
 endforeach()
 
 # ---- The table -----------------------------------------------------------------

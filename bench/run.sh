@@ -11,13 +11,14 @@ if [ ! -f build/bench/CMakeCache.txt ]; then
   cmake --preset bench >/dev/null
 fi
 if [ "${1:-}" = "--quick" ]; then
-  cmake --build build/bench -j "$jobs" --target adrc_bench_firmware_m4f adrc_bench_firmware_m0plus \
-    adrc_bench_firmware_m3 adrc_bench_firmware_m7 adrc_bench_firmware_m33 adrc_bench_firmware_rv32 adrc_bench_table
+  targets=()
+  for core in m4f m0plus m3 m7 m33 rv32; do targets+=("adrc_bench_firmware_$core" "adrc_bench_firmware_${core}_Os"); done
+  cmake --build build/bench -j "$jobs" --target "${targets[@]}" adrc_bench_table
   ctest --test-dir build/bench -R '^bench_(firmware_.*|table)$' -FS bench_results --output-on-failure >/dev/null
 else
   cmake --build build/bench -j "$jobs"
   ctest --test-dir build/bench --output-on-failure >/dev/null
 fi
-grep -h '^BENCH ' build/bench/bench/results/{m4f,m0plus,m3,m7,m33,rv32}.txt
+grep -h '^BENCH ' build/bench/bench/results/{m4f,m0plus,m3,m7,m33,rv32}{,_Os}.txt
 echo
 cat build/bench/benchmarks.md

@@ -54,7 +54,7 @@ fi
 echo "=== benchmarks (workflow preset bench: docs/benchmarks.md) ==="
 start=$SECONDS
 if cmake --workflow --preset bench >build/test-bench.log 2>&1; then
-  grep -h '^BENCH ' build/bench/bench/results/{m4f,m0plus,m3,m7,m33,rv32}.txt
+  grep -h '^BENCH ' build/bench/bench/results/{m4f,m0plus,m3,m7,m33,rv32}{,_Os}.txt
   summary+=("bench: ran, table in build/bench/benchmarks.md ($((SECONDS - start)) s)")
 else
   tail -30 build/test-bench.log

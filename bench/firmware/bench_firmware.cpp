@@ -42,6 +42,9 @@
 // (one line each), and exits through semihosting with 0 when every check passed.
 #include <cstdint>
 #include <cstring>
+#if defined(__ARM_FEATURE_DSP)
+#include <arm_acle.h>
+#endif
 #include <type_traits>
 
 #include "adrc/board/core.hpp"
@@ -116,19 +119,41 @@ using Adrc2x = Q15Adrc<2, Q15Precision::kExtended>;
 /// CMSIS-DSP's arm_pid_q15 by its published definition (the reference row):
 /// A0 = Kp + Ki + Kd, A1 = -(Kp + 2 Kd), A2 = Kd in Q15 (Ki per sample);
 /// y(k) = y(k-1) + A0 e(k) + A1 e(k-1) + A2 e(k-2), the sum in a 64-bit
-/// accumulator with y(k-1) in Q30, shifted back by 15 and saturated to Q15.
+/// accumulator with y(k-1) in Q30, shifted back by 15 and saturated to Q15;
+/// the state e(k-1), e(k-2), y(k-1). As CMSIS writes it: A1 and A2 packed in
+/// one word and e(k-1), e(k-2) in another, so that the DSP extension's
+/// dual multiply-accumulate (SMLALD) forms both products at once; without
+/// it, three products into the 64-bit sum. The one addition to CMSIS's
+/// function: the error e = r - y (saturated) from the step's (r, y).
 /// The gains are the order-1 scenario's PI (kp, ki h) in Q15 of U per Y,
 /// scaled into range (the reference measures the recurrence, not a loop).
 struct CmsisPidQ15 {
-  std::int16_t a0 = 0, a1 = 0, a2 = 0;
-  std::int16_t e1 = 0, e2 = 0, y1 = 0;
+  std::int16_t a0 = 0;
+  std::int16_t a1 = 0, a2 = 0;   // packed: a1 in the low half (CMSIS's A1 | A2 << 16)
+  std::int16_t e1 = 0, e2 = 0;   // packed: state[0], state[1]
+  std::int16_t y1 = 0;           // state[2]
+  /// CMSIS's __SSAT(x, 16): SSAT with the DSP extension, two compares without.
+  static std::int16_t ssat16(std::int32_t x) {
+#if defined(__ARM_FEATURE_DSP)
+    return static_cast<std::int16_t>(__ssat(x, 16));
+#else
+    return static_cast<std::int16_t>(x > 32767 ? 32767 : (x < -32768 ? -32768 : x));
+#endif
+  }
   std::int16_t step(std::int16_t r, std::int16_t y) {
-    const auto e = static_cast<std::int16_t>(internal::saturate_i16(r - y));
-    std::int64_t acc = static_cast<std::int64_t>(a0) * e;
-    acc += static_cast<std::int32_t>(a1) * e1 + static_cast<std::int32_t>(a2) * e2;
-    acc += static_cast<std::int64_t>(y1) << 15;
-    const std::int64_t out = acc >> 15;
-    y1 = static_cast<std::int16_t>(out > 32767 ? 32767 : (out < -32768 ? -32768 : out));
+    const std::int16_t e = ssat16(r - y);
+    std::int64_t acc = static_cast<std::int32_t>(a0) * e;
+#if defined(__ARM_FEATURE_DSP)
+    std::uint32_t gains = 0, state = 0;
+    std::memcpy(&gains, &a1, sizeof gains);
+    std::memcpy(&state, &e1, sizeof state);
+    acc = __smlald(static_cast<int16x2_t>(gains), static_cast<int16x2_t>(state), acc);
+#else
+    acc += static_cast<std::int32_t>(a1) * e1;
+    acc += static_cast<std::int32_t>(a2) * e2;
+#endif
+    acc += static_cast<std::int32_t>(y1) << 15;
+    y1 = ssat16(static_cast<std::int32_t>(acc >> 15));  // as CMSIS: (q31_t)(acc >> 15), then saturated
     e2 = e1;
     e1 = e;
     return y1;
