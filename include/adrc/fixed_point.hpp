@@ -321,6 +321,7 @@ inline std::int32_t smmlar(std::int32_t x, std::int32_t m, std::int32_t a) {
 }
 #endif
 
+
 /// The product with gain i of a table: gain_product() bit for bit.
 ///
 /// Split form (Cortex-M0+): x = xh 2^16 + xl (xl unsigned), q = floor(m x /
@@ -334,8 +335,8 @@ template <std::size_t N>
 [[nodiscard]] constexpr std::int32_t mul(std::int32_t x, const GainTable<N>& t, std::size_t i) {
   if constexpr (kSplitProduct) {
     const std::int32_t m = t.mantissa[i];
-    const std::int32_t q =
-        m * (x >> 16) + ((m * static_cast<std::int32_t>(static_cast<std::uint32_t>(x) & 0xFFFFU)) >> 16);
+    const std::int32_t low = static_cast<std::uint16_t>(static_cast<std::uint32_t>(x));
+    const std::int32_t q = m * (x >> 16) + ((m * low) >> 16);
     return ((q >> t.shift_minus_17[i]) + 1) >> 1;
   } else {
 #if defined(__ARM_FEATURE_DSP)
@@ -385,7 +386,7 @@ template <std::size_t N>
     const std::int32_t m = t.mantissa[i];
     const int k = kGainMaxShift - kGainMinShift - t.shift_minus_17[i];  // 32 - s: 0 .. 15
     const std::int32_t a = m * (x >> 16);
-    const std::int32_t b = m * static_cast<std::int32_t>(static_cast<std::uint32_t>(x) & 0xFFFFU);
+    const std::int32_t b = m * static_cast<std::int32_t>(static_cast<std::uint16_t>(static_cast<std::uint32_t>(x)));
     // a 2^(16 + k) + b 2^k on two words: 16 - k >= 1 and 16 + k <= 31.
     const std::uint32_t lo_a = static_cast<std::uint32_t>(a) << (16 + k);
     const std::uint32_t lo_b = static_cast<std::uint32_t>(b) << k;

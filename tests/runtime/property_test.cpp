@@ -161,6 +161,11 @@ Draw draw(std::mt19937_64& rng, int index) {
 
 struct Run {
   std::vector<double> y, u;
+  /// Q15 runs: ticks whose output left the limits in force, or (automatic
+  /// ticks with a rate limit) moved by more than its step from the last
+  /// output: the limits are limits, never exceeded.
+  int magnitude_violations = 0, rate_violations = 0;
+  int rate_limited_ticks = 0;  // automatic ticks with a rate limit in force
 };
 
 /// The closed loop with the plant in double (exact ZOH) and a controller
@@ -261,13 +266,24 @@ Run run_floating(const Draw& d, Ctrl& c, Retune retune, const Grid* grid = nullp
 
 template <typename Ctrl, typename Retune>
 Run run_q15(const Draw& d, Ctrl& c, const adrc::Q15Scaling& s, Retune retune) {
-  return closed_loop(
+  int magnitude = 0, rate = 0, rated = 0;
+  int last = c.applied_command().raw();
+  Run run = closed_loop(
       d,
       [&](double r, double y, double ff) {
         const adrc::Q15 rq = adrc::Q15::from_double(r / s.y_full_scale);
         const adrc::Q15 yq = adrc::Q15::from_double(y / s.y_full_scale);
         const adrc::Q15 fq = adrc::Q15::from_double(ff / s.u_full_scale);
-        return (d.feed_forward ? c.step(rq, yq, fq) : c.step(rq, yq)).to_double() * s.u_full_scale;
+        const bool automatic = c.mode() == adrc::Mode::kAutomatic;
+        const adrc::Q15 u = d.feed_forward ? c.step(rq, yq, fq) : c.step(rq, yq);
+        const adrc::Q15Limits l = c.limits();
+        magnitude += (u.raw() < l.u_min || u.raw() > l.u_max) ? 1 : 0;
+        if (automatic && l.max_step != 0) {
+          ++rated;
+          rate += std::abs(u.raw() - last) > l.max_step ? 1 : 0;
+        }
+        last = u.raw();
+        return u.to_double() * s.u_full_scale;
       },
       [&](const Event& e) {
         if (e.manual_on) c.set_manual(adrc::Q15::from_double(d.u_manual / s.u_full_scale));
@@ -276,6 +292,10 @@ Run run_q15(const Draw& d, Ctrl& c, const adrc::Q15Scaling& s, Retune retune) {
           EXPECT_EQ(retune(c), adrc::Status::kOk) << d.describe();
         }
       });
+  run.magnitude_violations = magnitude;
+  run.rate_violations = rate;
+  run.rate_limited_ticks = rated;
+  return run;
 }
 
 /// One family's controllers for one order, in each arithmetic.
@@ -373,6 +393,8 @@ struct Summary {
   int q15_exceeding = 0;  // Q15 runs beyond the bound (at most kQ15Exceeding, by at most kQ15ExcessLsb)
   double worst_float = 0.0, worst_q15_lsb = 0.0, worst_exact = 0.0;
   std::map<adrc::Status, int> refusals;  // the Q15 designs' refusal statuses
+  int limit_violations = 0;               // Q15 ticks beyond the magnitude or the rate limit
+  long rate_limited_ticks = 0;            // Q15 automatic ticks with a rate limit in force
 };
 
 /// The rate limit a Q15 design of the draw applies: its per-tick step in
@@ -440,6 +462,12 @@ void check_draw(Family f, Draw d, Summary& sum) {
     return;
   }
   ++sum.q15_runs;
+  sum.limit_violations += q.magnitude_violations + q.rate_violations;
+  sum.rate_limited_ticks += q.rate_limited_ticks;
+  if (q.magnitude_violations + q.rate_violations != 0) {
+    ADD_FAILURE() << name_of(f) << " q15 output beyond its limits: " << q.magnitude_violations << " ticks (magnitude), "
+                  << q.rate_violations << " (rate) " << d.describe();
+  }
   const double lsb = s.y_full_scale / 32768.0;
   const double e_q15 = max_abs_diff(q.y, ref.y) / lsb;
   sum.worst_q15_lsb = std::fmax(sum.worst_q15_lsb, e_q15);
@@ -503,6 +531,10 @@ void check_family(Family f, unsigned seed) {
               sum.worst_q15_lsb, sum.sensitive, sum.worst_exact, sum.float_failures, sum.q15_failures,
               sum.exact_failures);
   for (const auto& [status, n] : sum.refusals) std::printf("  Q15 refused %d: %s\n", n, adrc::to_string(status));
+  std::printf("  Q15 limits: %d ticks beyond them (%ld automatic ticks under a rate limit)\n", sum.limit_violations,
+              sum.rate_limited_ticks);
+  EXPECT_EQ(sum.limit_violations, 0) << "the limits are limits";
+  EXPECT_GT(sum.rate_limited_ticks, 10000) << "the draws must exercise the rate limit";
   EXPECT_EQ(sum.float_failures + sum.q15_failures + sum.exact_failures, 0);
   EXPECT_EQ(sum.q15_exceeding, 0) << "Q15 runs beyond 2 LSB plus twice the interfaces' rounding";
   // The draws must exercise the arithmetic, not the stability bound.

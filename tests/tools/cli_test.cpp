@@ -284,6 +284,27 @@ TEST(CliSim, EveryControllerAndArithmeticReachesTheReference) {
   }
 }
 
+// A random design as a new user would try it (order 2, b0 < 0, g = 20, an odd
+// h and scales): each Q15 family within 2 LSB of y of the same controller in
+// double (measured 0.49 / 0.54 / 0.49 LSB; the exact PIDF's own recursion in
+// Q15 was 10.35 LSB off here, so it runs the ADRC's).
+TEST(CliSim, RandomDesignInQ15FollowsDoubleInEveryFamily) {
+  const std::string base =
+      "sim --order 2 --tsettle 9.050016866654698 --g 20 --b0 -767.8793445870177 --h 0.0005446209298377079 "
+      "--plant-order 2 --K -4459.392352835303 --T 2.8337916361292086 --D 1 --r 9.185527115658642 --duration 36.2";
+  for (const char* controller : {"adrc", "pidf", "pidf-exact"}) {
+    const CliResult q = run_cli(base + " --controller " + controller + " --arith q15 --y-scale 18.4 --u-scale 0.0105");
+    const CliResult d = run_cli(base + " --controller " + controller + " --arith double");
+    ASSERT_EQ(q.exit_code, 0) << q.err;
+    ASSERT_EQ(d.exit_code, 0) << d.err;
+    const Csv cq = parse_csv(q.out), cd = parse_csv(d.out);
+    ASSERT_EQ(cq.rows.size(), cd.rows.size());
+    double worst = 0.0;
+    for (std::size_t k = 0; k < cq.rows.size(); ++k) worst = std::fmax(worst, std::fabs(cq.rows[k][3] - cd.rows[k][3]));
+    EXPECT_LE(worst / (18.4 / 32768.0), 2.0) << controller;
+  }
+}
+
 TEST(CliSim, Q15DefaultScalesAreTwiceTheLargestSignalsOfTheDoubleRun) {
   const std::string base = std::string("sim ") + kO2 + " --h 0.001 --plant-order 2 --K 1 --T 1 --r 1 --duration 15 --controller pidf";
   const Csv d = parse_csv(run_cli(base + " --arith double").out);
