@@ -513,7 +513,7 @@ struct Q15PidfLaw {
   /// i such that the command (without u_ff) is `target`: exact, clamped.
   static constexpr void resume(State& s, const Table& /*g*/, const Formats& /*f*/, Tick& t, std::int32_t target,
                                std::uint32_t& clamped) {
-    s.i = clamp_wide((static_cast<std::int64_t>(target - t.p) << 32) - t.half, clamped);
+    s.i = clamp_wide((static_cast<std::int64_t>(target - t.p) * (std::int64_t{1} << 32)) - t.half, clamped);
     t.with_half = s.i.value() + t.half;
     t.u = t.p + static_cast<std::int32_t>(t.with_half >> 32);
   }
@@ -557,12 +557,12 @@ struct Q15PidfLaw {
   }
   static constexpr void transfer(State& s, const Table& g_old, const Formats& f_old, const Table& g_new,
                                  const Formats& f_new, std::int32_t r, std::int32_t /*ua*/, std::uint32_t& clamped) {
-    const std::int64_t law_old = (static_cast<std::int64_t>(proportional(s, g_old, r)) << 32) + s.i.value() -
+    const std::int64_t law_old = (static_cast<std::int64_t>(proportional(s, g_old, r)) * (std::int64_t{1} << 32)) + s.i.value() -
                                  half_step(s, g_old, f_old, r);
     if constexpr (Order == 2) carry_filter(s, f_old, f_new, clamped);
     const std::int64_t law = rescale_wide(law_old, f_old.command_exp, f_new.command_exp, clamped);
     s.e_prev = shifted_error(s, f_new, r);
-    s.i = clamp_wide(law - (static_cast<std::int64_t>(proportional(s, g_new, r)) << 32) + half_step(s.e_prev, g_new),
+    s.i = clamp_wide(law - (static_cast<std::int64_t>(proportional(s, g_new, r)) * (std::int64_t{1} << 32)) + half_step(s.e_prev, g_new),
                      clamped);
   }
   static constexpr void reset(State& s, std::int32_t /*ua*/) { s = State{}; }

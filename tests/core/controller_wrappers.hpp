@@ -144,6 +144,10 @@ template <template <int> class C, int N>
 struct OrderOf<C<N>> {
   static constexpr int kValue = N;
 };
+template <template <int, adrc::Q15Precision> class C, int N, adrc::Q15Precision P>
+struct OrderOf<C<N, P>> {
+  static constexpr int kValue = N;
+};
 template <typename W>
 constexpr int order_of() {
   return OrderOf<decltype(W{}.c)>::kValue;

@@ -151,7 +151,7 @@ TEST(FixedPoint, AnyShiftProductsAreTheRoundedSaturatedProducts) {
       ASSERT_EQ(adrc::internal::product_any(v, a, b), saturated(want))
           << v << " " << a.mantissa << " " << int(a.shift) << " " << b.mantissa << " " << int(b.shift);
       // Within 2^-30 of the exact product, relatively, before the last rounding.
-      const long double exact = static_cast<long double>(v) * a.value() * b.value();
+      const long double exact = static_cast<long double>(v) * static_cast<long double>(a.value()) * static_cast<long double>(b.value());
       if (std::fabs(exact) < 2e9L) {
         ASSERT_LE(std::fabs(static_cast<long double>(want) - exact), 0.5L + 1.0L + std::fabs(exact) * 1e-9L);
       }
