@@ -25,6 +25,8 @@
 namespace adrc {
 
 namespace internal {
+/// A branch the step expects not to take (the cold paths: clamps, limits).
+constexpr bool unlikely(bool condition) { return __builtin_expect(static_cast<long>(condition), 0L) != 0L; }
 constexpr std::int32_t saturate_i32(std::int64_t v) {
   return v > INT32_MAX ? INT32_MAX : (v < INT32_MIN ? INT32_MIN : static_cast<std::int32_t>(v));
 }
@@ -414,7 +416,7 @@ inline constexpr std::int32_t kStateLimit = std::int32_t{1} << 30;
   }
 #endif
   const auto u = static_cast<std::uint32_t>(v);
-  if (__builtin_expect(static_cast<std::int32_t>((u << 1) ^ u) < 0, 0)) {  // bits 31 and 30 differ
+  if (unlikely(static_cast<std::int32_t>((u << 1) ^ u) < 0)) {  // bits 31 and 30 differ
     clamped |= 1U;
     return v < 0 ? -kStateLimit : kStateLimit - 1;
   }
@@ -425,7 +427,7 @@ inline constexpr std::int32_t kStateLimit = std::int32_t{1} << 30;
 /// fraction cleared when it is); `clamped` as clamp_state(). |v| < 2^63.
 [[nodiscard]] constexpr WideState clamp_wide(std::int64_t v, std::uint32_t& clamped) {
   constexpr std::int64_t kMax = static_cast<std::int64_t>(kStateLimit) << 32;
-  if (__builtin_expect(v >= kMax || v < -kMax, 0)) {
+  if (unlikely(v >= kMax || v < -kMax)) {
     clamped |= 1U;
     return WideState::of_integer(v < 0 ? -kStateLimit : kStateLimit - 1);
   }
@@ -445,7 +447,7 @@ template <int Bits>
   }
 #endif
   constexpr std::int32_t kMax = (std::int32_t{1} << (Bits - 1)) - 1;
-  if (__builtin_expect(v > kMax || v < -kMax - 1, 0)) {
+  if (unlikely(v > kMax || v < -kMax - 1)) {
     clamped |= 1U;
     return v < 0 ? -kMax - 1 : kMax;
   }

@@ -344,7 +344,7 @@ struct Q15PidfLaw {
     }();
     ig.set(kKih, c.ki_h);
     ig.set(kTrack, c.track);
-    A::set(g, kFb, c.fb, Order == 1 ? 2 : kFbPost);
+    A::set(g, kFb, c.fb, kFbPost);
     A::set(g, kKpb, c.kpb, 0);
     A::set(g, kKp, c.kp, 0);
     if constexpr (Order == 2) {
@@ -371,7 +371,7 @@ struct Q15PidfLaw {
     const LawGains& g = law_gains(t);
     c.ki_h = integrator_gains(t).get(kKih);
     c.track = integrator_gains(t).get(kTrack);
-    c.fb = A::get(g, kFb, Order == 1 ? 2 : kFbPost);
+    c.fb = A::get(g, kFb, kFbPost);
     c.kpb = A::get(g, kKpb, 0);
     c.kp = A::get(g, kKp, 0);
     if constexpr (Order == 2) {
@@ -396,7 +396,7 @@ struct Q15PidfLaw {
       return Status::kQ15CoefficientOverflow;
     }
     if (!kWide && c.precision != Q15Precision::kStandard) return Status::kQ15NeedsExtendedPrecision;
-    bool ok = gains_in_format(c.ki_h, c.track) && A::gain_ok(c.fb, Order == 1 ? 2 : kFbPost) &&
+    bool ok = gains_in_format(c.ki_h, c.track) && A::gain_ok(c.fb, kFbPost) &&
               A::gain_ok(c.kpb, 0) && A::gain_ok(c.kp, 0);
     if constexpr (Order == 2) {
       ok = ok && A::gain_ok(c.a01, kA01Post) && A::gain_ok(c.a11m1, kA11m1Post) && A::gain_ok(c.b1, kB1Post) &&
@@ -442,7 +442,7 @@ struct Q15PidfLaw {
   static constexpr V clamp_filtered(V yf, std::uint32_t& clamped) {
     if constexpr (kWide) {
       constexpr V kMax = V{1} << (29 + A::kFracBits);
-      if (__builtin_expect(yf >= kMax || yf < -kMax, 0)) {
+      if (unlikely(yf >= kMax || yf < -kMax)) {
         clamped |= 1U;
         return yf < 0 ? -kMax : kMax - (V{1} << A::kFracBits);
       }
@@ -498,7 +498,7 @@ struct Q15PidfLaw {
   static constexpr void commit(State& s, const Table& g, const Formats& f, const Tick& t, std::int32_t u,
                                std::int32_t ua, std::int32_t /*ff*/, std::uint32_t& clamped) {
     std::int64_t i = t.with_half + t.half;
-    if (__builtin_expect(ua != u, 0)) {
+    if (unlikely(ua != u)) {
       if (f.anti_windup == AntiWindup::kTracking) {
         i += mul_wide(clamp_bits<30>(ua - u, clamped), integrator_gains(g), kTrack) * 4;
       } else if (f.anti_windup == AntiWindup::kClamping) {

@@ -143,7 +143,7 @@ struct Q15Wide {
   /// A sum used as an operand: clamped to the states' range (reported).
   [[nodiscard]] static constexpr Value operand(Value v, std::uint32_t& clamped) { return clamp(v, clamped); }
   [[nodiscard]] static constexpr Value clamp(Value v, std::uint32_t& clamped) {
-    if (__builtin_expect(v >= kLimit || v < -kLimit, 0)) {
+    if (unlikely(v >= kLimit || v < -kLimit)) {
       clamped |= 1U;
       return v < 0 ? -kLimit : kLimit - (Value{1} << kFracBits);
     }

@@ -217,7 +217,7 @@ class Q15Engine : public Source, private LastReference<Source::kRuntime> {
   /// change the set or the limits: docs/boards.md).
   constexpr Q15 step(Q15 r, Q15 y, Q15 u_ff = Q15{}) {
     const std::uint8_t flags = flags_;
-    if (__builtin_expect((flags & kManualFlag) != 0, 0)) return step_manual(r, y);
+    if (unlikely((flags & kManualFlag) != 0)) return step_manual(r, y);
     const int e = Source::command_exp();
     const std::int32_t ff = q15_to_command(u_ff.raw(), e);
     std::uint32_t clamped = 0;
@@ -226,14 +226,14 @@ class Q15Engine : public Source, private LastReference<Source::kRuntime> {
     // first automatic tick after manual mode, a rate limit, a command the
     // limits clamp: out of line, from the observed state (the law is
     // evaluated again there: nothing of this tick is handed over but u_ff).
-    if (__builtin_expect(flags != 0, 0)) return step_general(r, ff, clamped);
+    if (unlikely(flags != 0)) return step_general(r, ff, clamped);
     const typename Law::Tick t = Law::evaluate(state_, Source::gains(), Source::formats(), q15_to_signal(r.raw()));
     const std::int32_t u = t.u + ff;
     // The command rounded to Q15 strictly between the limits (then u lies
     // strictly inside them in the command format too): the plain tick's
     // output. At a bound or beyond, the general path clamps u itself.
     const std::int32_t uq = rounded_q15<(Law::kMaxCommandExp > 14)>(u, e);
-    if (__builtin_expect(uq >= Source::hi_q15() || uq <= Source::lo_q15(), 0)) return step_general(r, ff, clamped);
+    if (unlikely(uq >= Source::hi_q15() || uq <= Source::lo_q15())) return step_general(r, ff, clamped);
     limited_ = false;
     Law::commit(state_, Source::gains(), Source::formats(), t, u, u, ff, clamped);
     finish(r, u, clamped);
@@ -361,7 +361,7 @@ class Q15Engine : public Source, private LastReference<Source::kRuntime> {
   constexpr void finish(Q15 r, std::int32_t ua, std::uint32_t clamped) {
     u_applied_ = ua;
     if constexpr (Source::kRuntime) LastRef::r_last = r.raw();
-    if (__builtin_expect(clamped != 0, 0)) saturated_ = true;
+    if (unlikely(clamped != 0)) saturated_ = true;
   }
   /// apply()'s work: the state to the new set's formats, bumpless at the
   /// last reference, then the set and `limits`.
@@ -406,11 +406,11 @@ class Q15Engine : public Source, private LastReference<Source::kRuntime> {
     }
     const std::int32_t u = t.u + ff;
     std::int32_t ua = u;
-    const std::int32_t step = Source::max_step();
-    if (step != 0) {
+    const std::int32_t max_step = Source::max_step();
+    if (max_step != 0) {
       const std::int32_t last = command_to_q15(u_applied_, e);
-      const std::int32_t down = q15_to_command(saturate_i16(last - step), e);
-      const std::int32_t up = q15_to_command(saturate_i16(last + step), e);
+      const std::int32_t down = q15_to_command(saturate_i16(last - max_step), e);
+      const std::int32_t up = q15_to_command(saturate_i16(last + max_step), e);
       ua = ua < down ? down : (ua > up ? up : ua);
     }
     ua = clamp(ua);
