@@ -211,8 +211,8 @@ struct Q15AdrcLaw {
   }
   /// The observer at rest at y under the command ua (manual ticks, preset()).
   static constexpr void rest(State& s, std::int32_t y, std::int32_t ua) {
-    s = State{};
-    s.x1 = A::of(y);
+    s.x1 = A::of(y);  // field by field: a struct assignment becomes a memset call on the Cortex-M0+
+    if constexpr (Order == 2) s.x2 = 0;
     s.w = A::of(ua);
     s.u_model = ua;
   }
@@ -565,7 +565,12 @@ struct Q15PidfLaw {
     s.i = clamp_wide(law - (static_cast<std::int64_t>(proportional(s, g_new, r)) * (std::int64_t{1} << 32)) + half_step(s.e_prev, g_new),
                      clamped);
   }
-  static constexpr void reset(State& s, std::int32_t /*ua*/) { s = State{}; }
+  static constexpr void reset(State& s, std::int32_t /*ua*/) {
+    s.yf = 0;
+    if constexpr (Order == 2) s.v = 0;
+    s.e_prev = 0;
+    s.i = WideState{};
+  }
 };
 
 /// What a Q15 ADRC adds to the engine, in both forms (run time and compile time).
