@@ -258,7 +258,7 @@ const std::vector<Row>& table() {
        0, {{kQ15Pidf, Status::kQ15CoefficientUnderflow}}},
       {"S11", "h = 1e-12 s, where gains underflow their format: the floor's status, the cause", Kind::kScale,
        kQ15All, Status::kQ15SampleRateTooHigh, [](Config& c, int) { c.h = 1e-12; }},
-      {"S12", "a state that could overflow: ADRC tau > 2^12, PIDF command format > 13 bits (Y/U = 1e3)",
+      {"S12", "a state that could overflow: a command format beyond 14 bits (Y/U = 1e3)",
        Kind::kScale, kQ15All, Status::kQ15StateOverflow,
        [](Config& c, int) {
          c.scaling = {adrc::YFullScale{1e3}, adrc::UFullScale{1.0}};

@@ -161,34 +161,21 @@ set_tests_properties(design_flash_${qemu_board} PROPERTIES TIMEOUT 60 LABELS "ta
 
 # ---- Stack of every controller's step() (docs/reliability.md) -----------------
 # stack_usage_target_test wraps each step() in a noinline function. After the
-# link, check_stack_usage.cmake reads the object's -fstack-usage file and
-# fails the build when a step's frame is above the core's bound; the QEMU test
-# measures the real depth (libgcc's soft-float routines included) by painting
-# the stack and holds it to the same bound. Cortex-M4F: 112 bytes (the Q15
-# steps' exact 64-bit sums: up to 112 along the call graph). Cortex-M0+: 160
-# (144 before the order-2 ADRC's fraction-bit path, issue 17: 152), because
-# ARMv6-M has eight low registers, so the Q15 steps' 64-bit
-# sums and products spill to the stack (80 to 112 bytes), its float steps
-# call libgcc's soft-float routines (32 bytes more), and the exact PIDs' wide
-# filter coefficients call __aeabi_lmul (measured numbers: docs/reliability.md).
-# Issue 19's cores, from the same measurements: Cortex-M7 112 (the order-2
-# Q15 ADRC at 112 in the call graph, 84 measured), Cortex-M33 128 (116 in
-# the call graph), Cortex-M3 160 (soft-float like the M0+: order-2 PIDF 120
-# in the call graph, 152 measured with libgcc), RV32IMAC 192 (soft-float:
-# order-2 PIDF 160 in the call graph, 188 measured with libgcc).
-# Issue 20's anti-windup modes (the tracking product on limited ticks) took
-# Q15Pidf<2> on the M4F to 116 in the call graph: the M4F and M7 bound is 120.
-if(ADRC_TARGET_CORE STREQUAL "m4f" OR ADRC_TARGET_CORE STREQUAL "m7")
-  set(adrc_stack_bound 120)
-elseif(ADRC_TARGET_CORE STREQUAL "m33")
-  set(adrc_stack_bound 128)
+# link, check_stack_usage.cmake reads the call graph with stack usage and
+# fails the build when a step's deepest path is above the core's bound; the
+# QEMU test measures the real depth (libgcc's routines included) by painting
+# the stack and holds it to the same bound. The bounds sit above the deepest
+# step measured on each core (docs/reliability.md, "Stack"): the extended
+# precision's order-2 Q15 PIDF (64-bit values, its general tick; on the M0+
+# __aeabi_lmul on top) on the M4F, M7, M33 and M0+, the soft-float order-2
+# PIDF on the M3 and RV32IMAC.
+if(ADRC_TARGET_CORE STREQUAL "m4f" OR ADRC_TARGET_CORE STREQUAL "m7" OR ADRC_TARGET_CORE STREQUAL "m33")
+  set(adrc_stack_bound 144)
 elseif(ADRC_TARGET_CORE STREQUAL "rv32")
   set(adrc_stack_bound 192)
 elseif(ADRC_TARGET_CORE STREQUAL "m0plus")
-  # Pidf<float, 2> measured 168 (its general path out of line since issue
-  # 17's one-block layout, and issue 20's anti-windup modes, on top of
-  # libgcc's soft-float routines): 176.
-  set(adrc_stack_bound 176)
+  # Q15Pidf<2, kExtended> measured 196.
+  set(adrc_stack_bound 208)
 else()
   set(adrc_stack_bound 160)
 endif()

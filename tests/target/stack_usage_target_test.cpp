@@ -36,6 +36,12 @@ adrc::Q15Pidf<1> g_q15pidf1;
 adrc::Q15Pidf<2> g_q15pidf2;
 adrc::Q15PidfExact<1> g_q15exact1;
 adrc::Q15PidfExact<2> g_q15exact2;
+// The extended precision (64-bit values; docs/fixed-point.md, "Two precisions").
+constexpr adrc::Q15Precision kX = adrc::Q15Precision::kExtended;
+adrc::Q15Adrc<1, kX> g_q15adrc1x;
+adrc::Q15Adrc<2, kX> g_q15adrc2x;
+adrc::Q15Pidf<1, kX> g_q15pidf1x;
+adrc::Q15Pidf<2, kX> g_q15pidf2x;
 
 // Inputs and outputs the compiler cannot see through.
 volatile float g_r = 1.0F;
@@ -72,6 +78,18 @@ extern "C" {
 }
 [[gnu::noinline]] void adrc_stack_probe_q15pidf_exact2() {
   g_sink_q = g_q15exact2.step(adrc::Q15::from_raw(g_rq), adrc::Q15::from_raw(g_yq)).raw();
+}
+[[gnu::noinline]] void adrc_stack_probe_q15adrc1x() {
+  g_sink_q = g_q15adrc1x.step(adrc::Q15::from_raw(g_rq), adrc::Q15::from_raw(g_yq)).raw();
+}
+[[gnu::noinline]] void adrc_stack_probe_q15adrc2x() {
+  g_sink_q = g_q15adrc2x.step(adrc::Q15::from_raw(g_rq), adrc::Q15::from_raw(g_yq)).raw();
+}
+[[gnu::noinline]] void adrc_stack_probe_q15pidf1x() {
+  g_sink_q = g_q15pidf1x.step(adrc::Q15::from_raw(g_rq), adrc::Q15::from_raw(g_yq)).raw();
+}
+[[gnu::noinline]] void adrc_stack_probe_q15pidf2x() {
+  g_sink_q = g_q15pidf2x.step(adrc::Q15::from_raw(g_rq), adrc::Q15::from_raw(g_yq)).raw();
 }
 }
 
@@ -143,6 +161,12 @@ int main() {
   ok = ok && g_q15pidf2.configure(adrc::design_q15_pidf<2>(d2, adrc::Seconds{kH}, sc, lq)) == adrc::Status::kOk;
   ok = ok && g_q15exact1.configure(adrc::design_q15_pidf_exact<1>(d1, adrc::Seconds{kH}, sc, lq)) == adrc::Status::kOk;
   ok = ok && g_q15exact2.configure(adrc::design_q15_pidf_exact<2>(d2, adrc::Seconds{kH}, sc, lq)) == adrc::Status::kOk;
+  // The extended types at h = 0.1 ms, where the order-2 ADRC needs them.
+  constexpr double kFastH = 1e-4;
+  ok = ok && g_q15adrc1x.configure(adrc::design_q15_adrc<1>(d1, adrc::Seconds{kFastH}, sc, lq)) == adrc::Status::kOk;
+  ok = ok && g_q15adrc2x.configure(adrc::design_q15_adrc<2>(d2, adrc::Seconds{kFastH}, sc, lq)) == adrc::Status::kOk;
+  ok = ok && g_q15pidf1x.configure(adrc::design_q15_pidf<1>(d1, adrc::Seconds{kFastH}, sc, lq)) == adrc::Status::kOk;
+  ok = ok && g_q15pidf2x.configure(adrc::design_q15_pidf<2>(d2, adrc::Seconds{kFastH}, sc, lq)) == adrc::Status::kOk;
   check(ok, "every controller configures");
 
   Entry entries[] = {
@@ -158,6 +182,10 @@ int main() {
       {"Q15Pidf<2>::step", adrc_stack_probe_q15pidf2, false},
       {"Q15PidfExact<1>::step", adrc_stack_probe_q15pidf_exact1, false},
       {"Q15PidfExact<2>::step", adrc_stack_probe_q15pidf_exact2, false},
+      {"Q15Adrc<1, kExtended>::step", adrc_stack_probe_q15adrc1x, false},
+      {"Q15Adrc<2, kExtended>::step", adrc_stack_probe_q15adrc2x, false},
+      {"Q15Pidf<1, kExtended>::step", adrc_stack_probe_q15pidf1x, false},
+      {"Q15Pidf<2, kExtended>::step", adrc_stack_probe_q15pidf2x, false},
   };
   for (Entry& e : entries) {
     for (int path = 0; path < 3; ++path) {
@@ -181,6 +209,10 @@ int main() {
   g_q15pidf2.set_manual(adrc::Q15::from_double(0.25));
   g_q15exact1.set_manual(adrc::Q15::from_double(0.25));
   g_q15exact2.set_manual(adrc::Q15::from_double(0.25));
+  g_q15adrc1x.set_manual(adrc::Q15::from_double(0.25));
+  g_q15adrc2x.set_manual(adrc::Q15::from_double(0.25));
+  g_q15pidf1x.set_manual(adrc::Q15::from_double(0.25));
+  g_q15pidf2x.set_manual(adrc::Q15::from_double(0.25));
   for (Entry& e : entries) {
     set_inputs(0, e.is_float);
     const std::uint32_t depth = measure(e.probe);
