@@ -9,21 +9,24 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 
 set(ADRC_FUZZ_TARGETS
-  fuzz_fixed_point   # Q15/Q31 primitives and mul_coefficient against __int128 models
+  fuzz_fixed_point   # Q15/Q31 primitives, the gain products and clamps against __int128 models
   fuzz_design        # validate() and design_q15_*() with arbitrary doubles
   fuzz_adrc_float    # adrc::Adrc<float, 1/2>
   fuzz_pidf_float    # adrc::Pidf<float, 1/2>
-  fuzz_q15_adrc      # adrc::Q15Adrc<1/2> against an int64 re-implementation
-  fuzz_q15_pidf      # adrc::Q15Pidf<1/2> against an int64 re-implementation
+  fuzz_q15_adrc      # adrc::Q15Adrc<1/2> (both precisions) against an int64 re-implementation
+  fuzz_q15_pidf      # adrc::Q15Pidf<1/2> (both precisions) against an int64 re-implementation
   fuzz_pidf_exact    # adrc::PidfExact<float, 1/2>; adrc::Q15PidfExact<1/2> against an int64 re-implementation
 )                    # and fuzz_cli (below) when the command-line tools are built
 set(ADRC_FUZZ_SANITIZERS "-fsanitize=fuzzer,address,undefined")
+# Options after the sanitizers' (empty by default), to fuzz past a finding
+# not yet fixed, e.g. -DADRC_FUZZ_EXTRA_OPTIONS=-fno-sanitize=shift-base.
+set(ADRC_FUZZ_EXTRA_OPTIONS "" CACHE STRING "extra compile options of the fuzz targets, after the sanitizers")
 
 foreach(target IN LISTS ADRC_FUZZ_TARGETS)
   add_executable(${target} ${target}.cpp)
   target_link_libraries(${target} PRIVATE adrc::core adrc_warnings)
   target_compile_options(${target} PRIVATE ${ADRC_FUZZ_SANITIZERS} -fno-sanitize-recover=all
-                         -fno-omit-frame-pointer)
+                         -fno-omit-frame-pointer ${ADRC_FUZZ_EXTRA_OPTIONS})
   target_link_options(${target} PRIVATE ${ADRC_FUZZ_SANITIZERS})
 endforeach()
 

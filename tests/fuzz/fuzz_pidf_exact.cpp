@@ -9,11 +9,18 @@
 // command; inside the sensible ranges (float_common.hpp) with finite inputs
 // the state stays finite and no fault is raised.
 //
-// Q15: designs from design_q15_pidf_exact(), or coefficient sets made
-// directly (in the documented formats, or with one rule broken, which must be
-// refused with its status); every output equals, bit for bit, the int64
-// re-implementation of tests/fuzz/q15_model.hpp and lies in [u_min, u_max];
-// a refused configure() changes nothing.
+// Q15, both precisions (kStandard and kExtended): designs from
+// design_q15_pidf_exact(), or coefficient sets made directly (in the formats
+// of either precision, or with a rule broken, which must be refused with the
+// status of that rule); step (also runs of up to 4096 ticks), set_manual,
+// set_automatic, set_applied_command, apply, retune, set_limits, preset,
+// clear_saturation, configure. After every operation the ADRC's states it
+// runs (x1, x2, w, u_model), the PID coordinates (yf, yf', the integrator,
+// the feed), the applied command and the reports equal, bit for bit, the
+// int64 re-implementation of tests/fuzz/q15_model.hpp; every output lies in
+// [u_min, u_max], and with a rate limit an automatic tick from a command
+// inside the limits moves it by at most max_step LSB; a refused configure,
+// apply, retune or set_limits changes nothing.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -30,7 +37,7 @@ using adrc::Coefficient;
 using adrc::OutputLimits;
 using adrc::Q15;
 using adrc::Status;
-using adrc::WideCoefficient;
+using adrc::Q15Precision;
 using namespace adrc::fuzz;
 
 AdrcDesign nominal(int order) {
@@ -125,103 +132,127 @@ void run_float(FuzzedDataProvider& in) {
 
 // ---- Q15 ----------------------------------------------------------------------
 
-WideCoefficient fuzz_raw_wide_coefficient(FuzzedDataProvider& in) {
-  WideCoefficient c;
-  c.mantissa = in.ConsumeIntegral<std::int32_t>();
-  c.shift = in.ConsumeIntegralInRange<std::uint8_t>(16, 62);  // the format: |c| < 2^15
-  return c;
-}
-
 template <int N>
-Made<adrc::Q15PidfExactCoefficients<N>> fuzz_q15_design(FuzzedDataProvider& in) {
+Made<adrc::Q15PidfExactCoefficients<N>> fuzz_q15_design(FuzzedDataProvider& in, bool controller_wide) {
+  Made<adrc::Q15PidfExactCoefficients<N>> made;
   if (in.ConsumeIntegralInRange<int>(0, 3) == 3) {  // made directly
-    const Broken broken = fuzz_broken(in);
-    Made<adrc::Q15PidfExactCoefficients<N>> made;
-    made.expected = broken_status(broken);
     auto& c = made.design.coefficients;
-    for (unsigned i = 0; i < static_cast<unsigned>(N); ++i) {
-      for (unsigned j = 0; j < static_cast<unsigned>(N); ++j) c.af[i][j] = fuzz_raw_wide_coefficient(in);
-      c.bf[i] = fuzz_raw_wide_coefficient(in);
-      c.gf[i] = fuzz_raw_wide_coefficient(in);
-    }
-    Coefficient* narrow[] = {&c.ki_h, &c.gi, &c.kp, &c.kd, &c.kr, &c.preset, &c.inv_dc};
-    for (Coefficient* k : narrow) *k = fuzz_raw_coefficient(in);
-    c.sigma_exp = in.ConsumeIntegral<std::uint8_t>();
-    c.command_exp = in.ConsumeIntegralInRange<std::uint8_t>(0, 13);
-    c.limits = fuzz_raw_limits(in, adrc::kStateFracBits - c.command_exp);
-    if (broken == Broken::kShift && in.ConsumeBool()) {  // a wide coefficient's shift: above 62 or below 16
-      c.bf[0].mantissa = c.bf[0].mantissa == 0 ? 1 : c.bf[0].mantissa;
-      c.bf[0].shift = in.ConsumeBool() ? in.ConsumeIntegralInRange<std::uint8_t>(63, 255)
-                                       : in.ConsumeIntegralInRange<std::uint8_t>(0, 15);
+    auto& a = c.adrc;
+    made.design.status = fuzz_status(in);
+    a.precision = fuzz_precision(in);
+    const bool wide = a.precision != Q15Precision::kStandard;  // the format its gains are made in
+    a.command_exp = fuzz_command_exp(in, wide ? 15 : 14);
+    if constexpr (N == 1) {
+      a.c1 = fuzz_gain(in, wide, 0);
     } else {
-      break_coefficient(in, broken, *narrow[in.ConsumeIntegralInRange<std::size_t>(0, 6)]);
+      a.a12 = fuzz_gain(in, wide, 0);
+      a.c2 = fuzz_gain(in, wide, 0);
+      a.l2 = fuzz_gain(in, wide, 0);
+      a.kv = fuzz_gain(in, wide, 0);
+      a.sigma_exp = fuzz_sigma_exp(in);
     }
-    break_limits(in, broken, c.limits, adrc::kStateFracBits - c.command_exp);
-    if (broken == Broken::kExponent) c.command_exp = in.ConsumeIntegralInRange<std::uint8_t>(14, 255);
-    trace("made coefficients, expected status", static_cast<double>(made.expected));
-    return made;
-  }
-  const adrc::Q15Scaling s = fuzz_q15_scaling(in);
-  const auto l = fuzz_q15_limits(in, s.u_full_scale);
-  const AdrcDesign d = fuzz_design(in, N);
-  const double h = fuzz_sample_period(in, d);
-  const auto q = adrc::design_q15_pidf_exact<N>(d, adrc::Seconds{h}, s, l);
-  trace("design ts g b0", d.settling_time_s, d.observer_factor, d.b0);
-  trace("design order h status", d.order, h, static_cast<double>(q.status));
-  if (q.status == Status::kOk) {  // design_q15_pidf_exact() makes only sets in the formats
-    ADRC_FUZZ_CHECK(expected_design_status(d, N, h) == Status::kOk);
+    // l1 >= 0 in the standard format (as fuzz_q15_adrc: check() takes a negative one, whose step overflows).
+    a.l1 = fuzz_gain(in, wide, 2, wide ? Sign::kAny : Sign::kPositive);
+    a.lw = fuzz_gain(in, wide, 0);
+    a.kr = fuzz_gain(in, wide, 0);
+    a.limits = fuzz_raw_limits(in);
+    // The PID coordinates: any shift 0 .. 62.
+    c.inv_dc = fuzz_any_coefficient(in);
+    c.preset1 = fuzz_any_coefficient(in);
+    c.preset2 = fuzz_any_coefficient(in);
+    c.kp = fuzz_any_coefficient(in);
+    c.kd = fuzz_any_coefficient(in);
+    // The copies of the ADRC's fields: mostly equal (else refused).
+    const bool differ = in.ConsumeIntegralInRange<int>(0, 15) == 15;
+    c.command_exp = differ && in.ConsumeBool() ? fuzz_command_exp(in, 15) : a.command_exp;
+    c.limits = differ && in.ConsumeBool() ? fuzz_raw_limits(in) : a.limits;
+    c.precision = differ && in.ConsumeBool() ? fuzz_precision(in) : a.precision;
+    trace("made: status precision command_exp", static_cast<double>(made.design.status),
+          static_cast<double>(a.precision), a.command_exp);
   } else {
+    const adrc::Q15Scaling s = fuzz_q15_scaling(in);
+    const auto l = fuzz_q15_limits(in, s.u_full_scale);
+    const AdrcDesign d = fuzz_design(in, N);
+    const double h = fuzz_sample_period(in, d);
+    made.design = adrc::design_q15_pidf_exact<N>(d, adrc::Seconds{h}, s, l);
+    const auto& q = made.design;
+    trace("design ts g b0", d.settling_time_s, d.observer_factor, d.b0);
+    trace("design order h status", d.order, h, static_cast<double>(q.status));
+    trace("design precision command_exp", static_cast<double>(q.coefficients.precision), q.coefficients.command_exp);
     const Status e = expected_design_status(d, N, h);
-    ADRC_FUZZ_CHECK(e == Status::kOk || q.status == e);
+    if (q.status == Status::kOk) {  // design_q15_pidf_exact() makes only sets in the formats of their precision
+      ADRC_FUZZ_CHECK(e == Status::kOk);
+      ADRC_FUZZ_CHECK(model::pidf_exact_status<N>(q, true) == Status::kOk);
+      if (q.coefficients.precision == Q15Precision::kStandard) {
+        ADRC_FUZZ_CHECK(model::pidf_exact_status<N>(q, false) == Status::kOk);
+      }
+    } else {
+      ADRC_FUZZ_CHECK(e == Status::kOk || q.status == e);
+    }
   }
-  return {q, q.status};
+  made.expected = model::pidf_exact_status<N>(made.design, controller_wide);
+  return made;
 }
 
-template <int N>
+template <int N, class Ctrl>
+void check_same_q15(const Ctrl& c, const model::PidfExact<N>& m) {
+  const auto& s = c.raw_state();
+  const auto& l = m.law;
+  ADRC_FUZZ_CHECK(s.x1 == l.x1);
+  if constexpr (N == 2) ADRC_FUZZ_CHECK(s.x2 == l.x2);
+  ADRC_FUZZ_CHECK(s.w == l.w);
+  ADRC_FUZZ_CHECK(s.u_model == l.u_model);
+  ADRC_FUZZ_CHECK(c.x1() == l.A.raw(l.x1));
+  ADRC_FUZZ_CHECK(c.x2() == (N == 2 ? l.A.raw(l.x2) : 0));
+  ADRC_FUZZ_CHECK(c.w() == l.A.raw(l.w));
+  ADRC_FUZZ_CHECK(c.model_command() == l.u_model);
+  // The PID coordinates.
+  ADRC_FUZZ_CHECK(c.filtered_measurement() == l.yf());
+  ADRC_FUZZ_CHECK(c.filtered_derivative() == l.yd());
+  ADRC_FUZZ_CHECK(c.integral() == l.integral());
+  ADRC_FUZZ_CHECK(c.feed() == l.feed());
+  same_engine(c, m);
+}
+
+template <int N, Q15Precision P>
 void run_q15(FuzzedDataProvider& in) {
-  using Ctrl = adrc::Q15PidfExact<N>;
+  constexpr bool kWide = P == Q15Precision::kExtended;
+  using Ctrl = Probe<adrc::Q15PidfExact<N, P>>;
   Ctrl c;
-  model::PidfExact<N> m;
+  model::PidfExact<N> m(kWide);
   const auto start = adrc::design_q15_pidf_exact<N>(nominal(N), adrc::Seconds{1e-3},
                                                     {adrc::YFullScale{2.0}, adrc::UFullScale{8.0}}, {-6.0, 6.0});
   ADRC_FUZZ_CHECK(c.configure(start) == Status::kOk);
   m.configure(start.coefficients);
-  adrc::Q15Limits limits = start.coefficients.limits;
-  int command_exp = start.coefficients.command_exp;
 
-  const auto configure = [&] {
-    const auto made = fuzz_q15_design<N>(in);
-    const Snapshot<Ctrl> before(c);
-    const Status s = c.configure(made.design);
-    ADRC_FUZZ_CHECK(s == made.expected);
-    if (s != Status::kOk) {
-      ADRC_FUZZ_CHECK(before.same_as(c));
-      return;
-    }
-    m.configure(made.design.coefficients);
-    limits = made.design.coefficients.limits;
-    command_exp = made.design.coefficients.command_exp;
-    ADRC_FUZZ_CHECK(c.applied_command().raw() == m.out());
-  };
-  const auto same = [](const Ctrl& a, const model::PidfExact<N>& b) {
-    ADRC_FUZZ_CHECK(a.applied_command().raw() == b.out());
-    ADRC_FUZZ_CHECK(a.saturated() == b.saturated);
-  };
-  configure();
-
+  const auto same = [](const Ctrl& a, const model::PidfExact<N>& b) { check_same_q15<N>(a, b); };
+  q15_op_take(Take::kConfigure, fuzz_q15_design<N>(in, kWide), c, m, same);
   while (in.remaining_bytes() > 0) {
-    const int op = in.ConsumeIntegralInRange<int>(0, 14);
+    const int op = in.ConsumeIntegralInRange<int>(0, 19);
     if (op <= 9) {
-      q15_op_step(in, op == 9, c, m, same, limits, adrc::kStateFracBits - 15 - command_exp);
+      q15_op_step(in, op == 9, c, m, same);
     } else if (op == 10) {
       q15_op_set_manual(in, c, m, same);
     } else if (op == 11) {
-      q15_op_set_automatic(c, m);
+      q15_op_set_automatic(c, m, same);
     } else if (op == 12) {
       q15_op_set_applied_command(in, c, m, same);
+    } else if (op == 13) {
+      q15_op_take(Take::kApply, fuzz_q15_design<N>(in, kWide), c, m, same);
+    } else if (op == 14) {
+      q15_op_take(Take::kRetune, fuzz_q15_design<N>(in, kWide), c, m, same);
+    } else if (op == 15) {
+      q15_op_set_limits(in, c, m, same);
+    } else if (op == 16) {
+      const std::int16_t y0 = fuzz_q15(in), u0 = fuzz_q15(in);
+      trace("preset", y0, u0);
+      c.preset(Q15::from_raw(y0), Q15::from_raw(u0));
+      model::preset(m, y0, u0);
+      same(c, m);
+    } else if (op == 17) {
+      q15_op_clear_saturation(c, m, same);
     } else {
-      trace("configure");
-      configure();
+      q15_op_take(Take::kConfigure, fuzz_q15_design<N>(in, kWide), c, m, same);
     }
   }
 }
@@ -230,11 +261,13 @@ void run_q15(FuzzedDataProvider& in) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   FuzzedDataProvider in(data, size);
-  switch (in.ConsumeIntegralInRange<int>(0, 3)) {
+  switch (in.ConsumeIntegralInRange<int>(0, 5)) {
     case 0: run_float<1>(in); break;
     case 1: run_float<2>(in); break;
-    case 2: run_q15<1>(in); break;
-    default: run_q15<2>(in); break;
+    case 2: run_q15<1, Q15Precision::kStandard>(in); break;
+    case 3: run_q15<2, Q15Precision::kStandard>(in); break;
+    case 4: run_q15<1, Q15Precision::kExtended>(in); break;
+    default: run_q15<2, Q15Precision::kExtended>(in); break;
   }
   return 0;
 }

@@ -1,14 +1,23 @@
-// fuzz_q15_pidf: adrc::Q15Pidf<1> and <2> against the int64 re-implementation
-// of tests/fuzz/q15_model.hpp (docs/fixed-point.md), under arbitrary designs
-// (design_q15_pidf from raw gains or from an ADRC design, both anti-windup
-// modes, or coefficient sets made directly: in the documented formats, or
-// with one rule broken, which must be refused with its status) and
-// arbitrary input sequences: step (also runs of up to 4096 ticks with the
-// inputs stuck), set_manual, set_automatic, retune, set_applied_command.
+// fuzz_q15_pidf: adrc::Q15Pidf<1> and <2>, of both precisions (kStandard and
+// kExtended), against the int64 re-implementation of tests/fuzz/q15_model.hpp
+// (the arithmetic of adrc/fixed_point.hpp and adrc/internal/q15_arithmetic.hpp,
+// the engine of adrc/internal/q15_engine.hpp), under arbitrary designs
+// (design_q15_pidf from raw gains or from an ADRC design, every anti-windup
+// mode, or coefficient sets made directly: in the formats of either
+// precision, or with a rule broken, which must be refused with the status of
+// that rule; a standard controller refuses an extended set with
+// kQ15NeedsExtendedPrecision) and arbitrary input sequences: step (also runs
+// of up to 4096 ticks with the inputs stuck), set_manual, set_automatic,
+// apply, retune, set_limits, set_applied_command, clear_saturation,
+// configure.
 //
-// Checked after every operation: output, filtered measurement, integrator and
-// applied command equal the model's bit for bit; a refused configure or
-// retune changes nothing; every output lies in [u_min, u_max].
+// Checked after every operation: the filter (yf, v), the integrator (all 64
+// bits), e(k-1), the applied command and the reports (saturated, limited,
+// mode, limits, the accessors) equal the model's bit for bit; a refused
+// configure, apply, retune or set_limits changes nothing; every output lies
+// in [u_min, u_max], and with a rate limit an automatic tick from a command
+// inside the limits moves it by at most max_step LSB. A design function's
+// accepted set is in the formats of its precision.
 #include <cstddef>
 #include <cstdint>
 
@@ -19,79 +28,137 @@
 namespace {
 
 using adrc::AdrcDesign;
-using adrc::Coefficient;
 using adrc::PidfGains;
 using adrc::Q15;
+using adrc::Q15Precision;
 using adrc::Status;
 using namespace adrc::fuzz;
 
 template <int N>
+void trace_set(const adrc::Q15PidfCoefficients<N>& c) {
+  trace("  command_exp error_shift anti_windup", c.command_exp, c.error_shift, static_cast<double>(c.anti_windup));
+  trace_gain("fb", c.fb);
+  trace_gain("ki_h", c.ki_h);
+  trace_gain("kpb", c.kpb);
+  trace_gain("kp", c.kp);
+  trace_gain("track", c.track);
+  if constexpr (N == 2) {
+    trace("  sigma_exp", c.sigma_exp);
+    trace_gain("a01", c.a01);
+    trace_gain("a11m1", c.a11m1);
+    trace_gain("b1", c.b1);
+    trace_gain("kv", c.kv);
+    trace("  lag", c.lag.mantissa, c.lag.shift);
+    trace("  slope", c.slope.mantissa, c.slope.shift);
+    trace("  inv_slope", c.inv_slope.mantissa, c.inv_slope.shift);
+  }
+  trace("  limits", c.limits.u_min, c.limits.u_max, c.limits.max_step);
+}
+
+template <int N, bool Wide>
 Made<adrc::Q15PidfCoefficients<N>> fuzz_q15_design(FuzzedDataProvider& in) {
+  Made<adrc::Q15PidfCoefficients<N>> made;
   const int kind = in.ConsumeIntegralInRange<int>(0, 3);
-  const auto anti_windup = static_cast<adrc::AntiWindup>(in.ConsumeIntegralInRange<int>(0, 2));  // kTracking, kClamping, kNone
-  if (kind == 3) {  // made directly: in the documented formats, or one rule broken
-    const Broken broken = fuzz_broken(in);
-    Made<adrc::Q15PidfCoefficients<N>> made;
-    made.expected = broken_status(broken);
+  const auto anti_windup = static_cast<adrc::AntiWindup>(in.ConsumeIntegralInRange<int>(0, 2));
+  if (kind == 3) {  // made directly
     auto& c = made.design.coefficients;
-    c.fb = fuzz_raw_coefficient(in);
-    c.a01 = fuzz_raw_coefficient(in);
-    c.a11m1 = fuzz_raw_coefficient(in);
-    c.b1 = fuzz_raw_coefficient(in);
-    c.kih = fuzz_raw_coefficient(in);
-    c.kpb = fuzz_raw_coefficient(in);
-    c.kp = fuzz_raw_coefficient(in);
-    c.kv = fuzz_raw_coefficient(in);
-    c.sigma_exp = in.ConsumeIntegral<std::uint8_t>();
-    c.command_exp = in.ConsumeIntegralInRange<std::uint8_t>(0, 13);
-    c.anti_windup = anti_windup;
-    c.track = fuzz_raw_coefficient(in);
-    c.limits = fuzz_raw_limits(in, adrc::kStateFracBits - c.command_exp);
-    Coefficient* all[] = {&c.fb, &c.a01, &c.a11m1, &c.b1, &c.kih, &c.kpb, &c.kp, &c.kv};
-    break_coefficient(in, broken, *all[in.ConsumeIntegralInRange<std::size_t>(0, 7)]);
-    break_limits(in, broken, c.limits, adrc::kStateFracBits - c.command_exp);
-    if (broken == Broken::kExponent) c.command_exp = in.ConsumeIntegralInRange<std::uint8_t>(14, 255);
-    trace("made coefficients, expected status", static_cast<double>(made.expected));
-    return made;
+    made.design.status = fuzz_status(in);
+    c.precision = fuzz_precision(in);
+    const bool wide = c.precision != Q15Precision::kStandard;  // the format its gains are made in
+    c.command_exp = fuzz_command_exp(in, 14);
+    c.error_shift = in.ConsumeIntegralInRange<int>(0, 15) == 15 ? in.ConsumeIntegral<std::uint8_t>()
+                                                                 : in.ConsumeIntegralInRange<std::uint8_t>(0, 13);
+    c.anti_windup = in.ConsumeIntegralInRange<int>(0, 15) == 15
+                        ? static_cast<adrc::AntiWindup>(in.ConsumeIntegral<std::uint8_t>())
+                        : anti_windup;
+    // The filter's gains with the designs' signs: the step's bounds rely on
+    // them (fb > 0 moves yf towards y; a11m1 < 0 keeps |1 + 8 a11m1| < 1),
+    // and check() does not refuse other signs. Order 1 keeps 4 fb below 1 in
+    // the extended format too (as 1 - exp(-h/Tf)): its yf is not clamped,
+    // and check() takes an unstable filter (4 fb up to 2^13).
+    c.fb = fuzz_gain(in, wide, 2, Sign::kPositive);
+    if (N == 1 && wide && c.fb.mantissa != INT16_MIN && c.fb.shift < 17) c.fb.shift = 17;
+    c.ki_h = fuzz_gain(in, false, 0);
+    c.track = fuzz_gain(in, false, 2);
+    c.kpb = fuzz_gain(in, wide, 0);
+    c.kp = fuzz_gain(in, wide, 0);
+    if constexpr (N == 2) {
+      c.sigma_exp = fuzz_sigma_exp(in);
+      c.a01 = fuzz_gain(in, wide, 2, Sign::kPositive);
+      c.a11m1 = fuzz_gain(in, wide, 3, Sign::kNegative);
+      c.b1 = fuzz_gain(in, wide, 1, Sign::kPositive);
+      c.kv = fuzz_gain(in, wide, 0);
+      c.lag = fuzz_wide_coefficient(in);
+      // The standard format's lag as the designs make it, negative and below
+      // 1: apply() sums yf + (lag_new v_new - lag_old v_old) in 32 bits, which
+      // a lag of either sign or beyond ~1.5 (check() takes any) overflows.
+      if (!wide && c.lag.mantissa != INT32_MIN && c.lag.shift <= 62) {
+        if (c.lag.mantissa > 0) c.lag.mantissa = -c.lag.mantissa;
+        if (c.lag.shift < 31) c.lag.shift = 31;
+      }
+      c.slope = fuzz_wide_coefficient(in);
+      c.inv_slope = fuzz_wide_coefficient(in);
+    }
+    c.limits = fuzz_raw_limits(in);
+    trace("made: status precision", static_cast<double>(made.design.status), static_cast<double>(c.precision));
+    trace_set<N>(c);
+  } else {
+    const adrc::Q15Scaling s = fuzz_q15_scaling(in);
+    const auto l = fuzz_q15_limits(in, s.u_full_scale);
+    if (kind == 2) {  // raw gains
+      PidfGains g;
+      g.kp = parameter(in, 1e-2, 1e2);
+      g.ki = parameter(in, 1e-2, 1e3);
+      g.kd = N == 2 ? parameter(in, 1e-4, 1.0) : 0.0;
+      g.b = parameter(in, 1e-2, 2.0);
+      g.tf_s = parameter(in, 1e-3, 1.0);
+      g.d = N == 2 ? parameter(in, 0.3, 3.0) : 0.0;
+      const double h = parameter(in, 1e-5, 1e-2);
+      made.design = adrc::design_q15_pidf<N>(g, adrc::Seconds{h}, s, l, anti_windup);
+      trace("gains kp ki kd", g.kp, g.ki, g.kd);
+      trace("gains b tf d", g.b, g.tf_s, g.d);
+      trace("h status", h, static_cast<double>(made.design.status));
+    } else {
+      const AdrcDesign d = fuzz_design(in, N);
+      const double h = fuzz_sample_period(in, d);
+      made.design = adrc::design_q15_pidf<N>(d, adrc::Seconds{h}, s, l, anti_windup);
+      trace("design ts g b0", d.settling_time_s, d.observer_factor, d.b0);
+      trace("design order h status", d.order, h, static_cast<double>(made.design.status));
+    }
+    const auto& q = made.design;
+    trace("design precision", static_cast<double>(q.coefficients.precision));
+    if (q.status == Status::kOk) {  // in the formats of its precision
+      trace_set<N>(q.coefficients);
+      ADRC_FUZZ_CHECK(model::pidf_status<N>(q, true) == Status::kOk);
+      if (q.coefficients.precision == Q15Precision::kStandard) {
+        ADRC_FUZZ_CHECK(model::pidf_status<N>(q, false) == Status::kOk);
+      }
+    }
   }
-  const adrc::Q15Scaling s = fuzz_q15_scaling(in);
-  const auto l = fuzz_q15_limits(in, s.u_full_scale);
-  if (kind == 2) {  // raw gains
-    PidfGains g;
-    g.kp = parameter(in, 1e-2, 1e2);
-    g.ki = parameter(in, 1e-2, 1e3);
-    g.kd = N == 2 ? parameter(in, 1e-4, 1.0) : 0.0;
-    g.b = parameter(in, 1e-2, 2.0);
-    g.tf_s = parameter(in, 1e-3, 1.0);
-    g.d = N == 2 ? parameter(in, 0.3, 3.0) : 0.0;
-    const double h = parameter(in, 1e-5, 1e-2);
-    const auto q = adrc::design_q15_pidf<N>(g, adrc::Seconds{h}, s, l, anti_windup);
-    trace("gains kp ki kd", g.kp, g.ki, g.kd);
-    trace("gains b tf d", g.b, g.tf_s, g.d);
-    trace("h status", h, static_cast<double>(q.status));
-    return {q, q.status};
-  }
-  const AdrcDesign d = fuzz_design(in, N);
-  const double h = fuzz_sample_period(in, d);
-  const auto q = adrc::design_q15_pidf<N>(d, adrc::Seconds{h}, s, l, anti_windup);
-  trace("design ts g b0", d.settling_time_s, d.observer_factor, d.b0);
-  trace("design order h status", d.order, h, static_cast<double>(q.status));
-  return {q, q.status};
+  made.expected = model::pidf_status<N>(made.design, Wide);
+  return made;
 }
 
-template <int N>
-void check_same(const adrc::Q15Pidf<N>& c, const model::Pidf<N>& m) {
-  ADRC_FUZZ_CHECK(c.filtered_measurement() == m.yf);
-  ADRC_FUZZ_CHECK(c.integral() == m.integral);
-  ADRC_FUZZ_CHECK(c.saturated() == m.saturated);
-  ADRC_FUZZ_CHECK(c.applied_command().raw() == m.out());
+template <int N, class Ctrl>
+void check_same(const Ctrl& c, const model::Pidf<N>& m) {
+  const auto& s = c.raw_state();
+  const auto& l = m.law;
+  ADRC_FUZZ_CHECK(s.yf == l.yf);
+  if constexpr (N == 2) ADRC_FUZZ_CHECK(s.v == l.v);
+  ADRC_FUZZ_CHECK(s.e_prev == l.e_prev);
+  ADRC_FUZZ_CHECK(s.i.value() == l.i);
+  ADRC_FUZZ_CHECK(c.filtered_measurement() == l.A.raw(l.yf));
+  ADRC_FUZZ_CHECK(c.filtered_derivative() == (N == 2 ? l.A.raw(l.v) : 0));
+  ADRC_FUZZ_CHECK(c.integral() == static_cast<std::int64_t>(model::floor_div(l.i, 32)));
+  same_engine(c, m);
 }
 
-template <int N>
+template <int N, Q15Precision P>
 void run(FuzzedDataProvider& in) {
-  using Ctrl = adrc::Q15Pidf<N>;
+  constexpr bool kWide = P == Q15Precision::kExtended;
+  using Ctrl = Probe<adrc::Q15Pidf<N, P>>;
   Ctrl c;
-  model::Pidf<N> m;
+  model::Pidf<N> m(kWide);
   const AdrcDesign nominal = N == 1
                                  ? AdrcDesign{1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}
                                  : AdrcDesign{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
@@ -99,46 +166,34 @@ void run(FuzzedDataProvider& in) {
                                               {adrc::YFullScale{2.0}, adrc::UFullScale{8.0}}, {-6.0, 6.0});
   ADRC_FUZZ_CHECK(c.configure(start) == Status::kOk);
   m.configure(start.coefficients);
-  adrc::Q15Limits limits = start.coefficients.limits;
-  int command_exp = start.coefficients.command_exp;
 
-  const auto accept = [&](const Made<adrc::Q15PidfCoefficients<N>>& made, bool is_retune) {
-    const auto& q = made.design;
-    const Snapshot<Ctrl> before(c);
-    const Status s = is_retune ? c.apply(q) : c.configure(q);  // apply(): the set with its limits, as the model
-    ADRC_FUZZ_CHECK(s == made.expected);
-    if (s != Status::kOk) {
-      ADRC_FUZZ_CHECK(before.same_as(c));
-      return;
-    }
-    if (is_retune) {
-      m.retune(q.coefficients);
-    } else {
-      m.configure(q.coefficients);
-    }
-    limits = q.coefficients.limits;
-    command_exp = q.coefficients.command_exp;
-    check_same(c, m);
-  };
-  accept(fuzz_q15_design<N>(in), false);
-
-  const auto same = [](const Ctrl& a, const model::Pidf<N>& b) { check_same(a, b); };
+  const auto same = [](const Ctrl& a, const model::Pidf<N>& b) { check_same<N>(a, b); };
+  q15_op_take(Take::kConfigure, fuzz_q15_design<N, kWide>(in), c, m, same);
   while (in.remaining_bytes() > 0) {
-    const int op = in.ConsumeIntegralInRange<int>(0, 14);
+    const int op = in.ConsumeIntegralInRange<int>(0, 18);
     if (op <= 9) {
-      q15_op_step(in, op == 9, c, m, same, limits, adrc::kStateFracBits - 15 - command_exp);
+      q15_op_step(in, op == 9, c, m, same);
     } else if (op == 10) {
       q15_op_set_manual(in, c, m, same);
     } else if (op == 11) {
-      q15_op_set_automatic(c, m);
-    } else if (op == 12) {
-      trace("retune");
-      accept(fuzz_q15_design<N>(in), true);
-    } else if (op == 13) {
+      q15_op_set_automatic(c, m, same);
+    } else if (op == 12 || op == 13) {
+      const auto made = fuzz_q15_design<N, kWide>(in);
+#if defined(ADRC_FUZZ_PAST_KNOWN_FINDINGS)
+      if (made.expected == Status::kOk && m.law.carry_overflows(made.design.coefficients)) {
+        trace("skipped: apply() whose filter carry overflows 32 bits (a known finding)");
+        continue;
+      }
+#endif
+      q15_op_take(op == 12 ? Take::kApply : Take::kRetune, made, c, m, same);
+    } else if (op == 14) {
       q15_op_set_applied_command(in, c, m, same);
+    } else if (op == 15) {
+      q15_op_set_limits(in, c, m, same);
+    } else if (op == 16) {
+      q15_op_clear_saturation(c, m, same);
     } else {
-      trace("configure");
-      accept(fuzz_q15_design<N>(in), false);
+      q15_op_take(Take::kConfigure, fuzz_q15_design<N, kWide>(in), c, m, same);
     }
   }
 }
@@ -147,10 +202,11 @@ void run(FuzzedDataProvider& in) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   FuzzedDataProvider in(data, size);
-  if (in.ConsumeBool()) {
-    run<2>(in);
-  } else {
-    run<1>(in);
+  switch (in.ConsumeIntegralInRange<int>(0, 3)) {
+    case 0: run<1, Q15Precision::kStandard>(in); break;
+    case 1: run<2, Q15Precision::kStandard>(in); break;
+    case 2: run<1, Q15Precision::kExtended>(in); break;
+    default: run<2, Q15Precision::kExtended>(in); break;
   }
   return 0;
 }
