@@ -22,13 +22,20 @@ set(ADRC_FUZZ_SANITIZERS "-fsanitize=fuzzer,address,undefined")
 # not yet fixed, e.g. -DADRC_FUZZ_EXTRA_OPTIONS=-fno-sanitize=shift-base.
 set(ADRC_FUZZ_EXTRA_OPTIONS "" CACHE STRING "extra compile options of the fuzz targets, after the sanitizers")
 
-foreach(target IN LISTS ADRC_FUZZ_TARGETS)
-  add_executable(${target} ${target}.cpp)
+function(adrc_add_fuzz_target target source)
+  add_executable(${target} ${source})
   target_link_libraries(${target} PRIVATE adrc::core adrc_warnings)
   target_compile_options(${target} PRIVATE ${ADRC_FUZZ_SANITIZERS} -fno-sanitize-recover=all
                          -fno-omit-frame-pointer ${ADRC_FUZZ_EXTRA_OPTIONS})
   target_link_options(${target} PRIVATE ${ADRC_FUZZ_SANITIZERS})
+endfunction()
+foreach(target IN LISTS ADRC_FUZZ_TARGETS)
+  adrc_add_fuzz_target(${target} ${target}.cpp)
 endforeach()
+# fuzz_fixed_point again with the Cortex-M0+'s split products (as fixed_point_split_test).
+adrc_add_fuzz_target(fuzz_fixed_point_split fuzz_fixed_point.cpp)
+target_compile_definitions(fuzz_fixed_point_split PRIVATE ADRC_Q15_SPLIT_MULTIPLY)
+list(INSERT ADRC_FUZZ_TARGETS 1 fuzz_fixed_point_split)
 
 # The `adrc` command line (sim/tools/, needs the sim build): its option
 # parser, compiled here with the fuzzer's instrumentation.
