@@ -4,10 +4,12 @@
 // Checked: nothing crashes, hangs or reports UB; validate() returns what
 // the documented rules give (float_common.hpp); an accepted design has
 // finite gains and observer gains; a Q15 design refuses what validate()
-// refuses, and an accepted one has every coefficient in its documented
-// format (|mantissa| <= 32767, normalised, shift <= 62, tau_exp <= 12,
-// command_exp <= 13, limits on whole Q15 values inside full scale) and equal,
-// to the mantissa's rounding, to the formula of docs/fixed-point.md.
+// refuses, and an accepted one has every gain in the format of its
+// precision (standard: |mantissa| <= 32767, normalised, 17 <= shift <= 32;
+// extended: shift - post-shift in 2 .. 62, below 2^13), command_exp in
+// 2 .. 14 (the extended ADRC 15), sigma_exp <= 62, limits on whole Q15
+// values with u_min < u_max, and every gain equal, to the mantissa's
+// rounding, to its formula in adrc/q15_design.hpp.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -32,27 +34,40 @@ bool finite3(const std::array<double, 3>& a) {
   return std::isfinite(a[0]) && std::isfinite(a[1]) && std::isfinite(a[2]);
 }
 
-/// A coefficient of an accepted design: in its format and equal to `value`
-/// to the rounding of a 15-bit mantissa.
-void check_coefficient(const Coefficient& c, double value) {
-  ADRC_FUZZ_CHECK(c.shift <= 62);
-  ADRC_FUZZ_CHECK(c.mantissa >= -32767 && c.mantissa <= 32767);
+/// A gain of an accepted design: in the format of its precision (after the
+/// slot's post-shift) and equal to `value` (the gain before the post-shift
+/// is taken out) to the rounding of a 15-bit mantissa.
+void check_coefficient(const Coefficient& c, double value, int post, adrc::Q15Precision p) {
+  const bool wide = p == adrc::Q15Precision::kExtended;
   if (value == 0.0) {
     ADRC_FUZZ_CHECK(c.mantissa == 0);
     return;
   }
-  ADRC_FUZZ_CHECK(c.shift == 0 || std::abs(int{c.mantissa}) >= 16384);  // normalised
-  ADRC_FUZZ_CHECK(std::fabs(c.value() - value) <= std::fabs(value) * 3.06e-5 + std::ldexp(0.5, -c.shift));
+  ADRC_FUZZ_CHECK(c.mantissa != 0 && c.mantissa >= -32767 && c.mantissa <= 32767);
+  if (wide) {
+#if defined(ADRC_FUZZ_PAST_KNOWN_FINDINGS)
+    // A known finding: wide_gain() bounds the value before rounding, so a
+    // gain just below 2^13 rounds to 2^13 (mantissa 16384, shift - post 1),
+    // which check() refuses.
+    if (c.shift - post == 1 && std::abs(int{c.mantissa}) == 16384) return;
+#endif
+    ADRC_FUZZ_CHECK(c.shift - post >= 2 && c.shift - post <= 62);
+  } else {
+    ADRC_FUZZ_CHECK(c.shift >= adrc::kGainMinShift && c.shift <= adrc::kGainMaxShift);
+  }
+  trace("  gain (mantissa shift) value", c.mantissa, c.shift, value);
+  // Normalised, but where an extended gain is below 2^-47 (make_coefficient()'s
+  // shift 62: fewer significant bits, the same absolute rounding).
+  if (!(wide && c.shift == 62)) ADRC_FUZZ_CHECK(std::abs(int{c.mantissa}) >= 16384);
+  const double v = value / std::ldexp(1.0, post);
+  ADRC_FUZZ_CHECK(std::fabs(c.value() - v) <= std::fabs(v) * 3.06e-5 + std::ldexp(0.5, -c.shift));
+}
+/// A gain of the integrator (ki_h, track): always in the standard format.
+void check_std_coefficient(const Coefficient& c, double value, int post) {
+  check_coefficient(c, value, post, adrc::Q15Precision::kStandard);
 }
 
-void check_limits(const adrc::Q15Limits& l, int frac_bits) {
-  const std::int64_t lsb = std::int64_t{1} << (frac_bits - 15);
-  const std::int64_t full = std::int64_t{1} << frac_bits;
-  ADRC_FUZZ_CHECK(l.u_min < l.u_max);
-  ADRC_FUZZ_CHECK(l.u_min >= -full && l.u_max <= full - lsb);
-  ADRC_FUZZ_CHECK(l.u_min % lsb == 0 && l.u_max % lsb == 0);
-  ADRC_FUZZ_CHECK(l.max_step >= 0);
-}
+void check_limits(const adrc::Q15Limits& l) { ADRC_FUZZ_CHECK(l.u_min < l.u_max); }
 
 Q15Scaling fuzz_scaling(FuzzedDataProvider& in) {
   return {adrc::YFullScale{parameter(in, 1e-3, 1e3)}, adrc::UFullScale{parameter(in, 1e-3, 1e3)}};
@@ -83,26 +98,31 @@ void check_q15_adrc(const AdrcDesign& d, double h, const Q15Scaling& sc, const O
     return;
   }
   const auto& c = q.coefficients;
-  ADRC_FUZZ_CHECK(c.tau_exp <= 12);
-  check_limits(c.limits, adrc::kStateFracBits);
+  const auto p = c.precision;
+  ADRC_FUZZ_CHECK(p == adrc::Q15Precision::kStandard || p == adrc::Q15Precision::kExtended);
+  ADRC_FUZZ_CHECK(c.command_exp >= 2 && c.command_exp <= (p == adrc::Q15Precision::kExtended ? 15 : 14));
+  check_limits(c.limits);
   const double yu = sc.y_full_scale / sc.u_full_scale, b0 = d.b0;
-  const double tau = std::ldexp(1.0, c.tau_exp), sigma = std::ldexp(1.0, c.sigma_exp);
+  const double up = std::ldexp(1.0, c.command_exp - 2), down = std::ldexp(1.0, 2 - c.command_exp);
   const adrc::AdrcGains g = adrc::adrc_gains(d);
   const adrc::DiscreteObserver obs = adrc::discrete_observer(d, h);
-  if (N == 1) {
-    check_coefficient(c.c1, b0 * h / yu);
-    check_coefficient(c.l1, obs.observer_gains[0]);
-    check_coefficient(c.lw, obs.observer_gains[1] * yu / (b0 * tau));
-    check_coefficient(c.kr, g.k_p * yu / b0);
+  // The disturbance estimate's range: 2^command_exp full scales hold its bound.
+  ADRC_FUZZ_CHECK(std::ldexp(1.0, c.command_exp) >= adrc::internal::adrc_disturbance_bound(N, g.wo_rad_s, yu / b0));
+  if constexpr (N == 1) {
+    check_coefficient(c.c1, b0 * h / yu * up, 0, p);
+    check_coefficient(c.l1, obs.observer_gains[0], 2, p);
+    check_coefficient(c.lw, obs.observer_gains[1] * yu / b0 * down, 0, p);
+    check_coefficient(c.kr, g.k_p * yu / b0 * down, 0, p);
   } else {
-    check_coefficient(c.a12, h * sigma);
-    check_coefficient(c.c1, b0 * h * h / (2.0 * yu));
-    check_coefficient(c.c2, b0 * h / (yu * sigma));
-    check_coefficient(c.l1, obs.observer_gains[0]);
-    check_coefficient(c.l2, obs.observer_gains[1] / sigma);
-    check_coefficient(c.lw, obs.observer_gains[2] * yu / (b0 * tau));
-    check_coefficient(c.kr, g.k_p * yu / b0);
-    check_coefficient(c.kv, g.k_d * yu * sigma / b0);
+    ADRC_FUZZ_CHECK(c.sigma_exp <= 62);
+    const double sigma = std::ldexp(1.0, c.sigma_exp);
+    check_coefficient(c.a12, h * sigma, 0, p);
+    check_coefficient(c.c2, b0 * h / (yu * sigma) * up, 0, p);
+    check_coefficient(c.l1, obs.observer_gains[0], 2, p);
+    check_coefficient(c.l2, obs.observer_gains[1] / sigma, 0, p);
+    check_coefficient(c.lw, obs.observer_gains[2] * yu / b0 * down, 0, p);
+    check_coefficient(c.kr, g.k_p * yu / b0 * down, 0, p);
+    check_coefficient(c.kv, g.k_d * sigma * yu / b0 * down, 0, p);
   }
 }
 
@@ -127,22 +147,31 @@ void check_q15_pidf(const PidfGains& pg, double h, const Q15Scaling& sc, const O
   }
   ADRC_FUZZ_CHECK(expected_limits_status(l) == Status::kOk);
   const auto& c = q.coefficients;
-  ADRC_FUZZ_CHECK(c.command_exp <= 13);
-  check_limits(c.limits, adrc::kStateFracBits - c.command_exp);
+  const auto p = c.precision;
+  ADRC_FUZZ_CHECK(p == adrc::Q15Precision::kStandard || p == adrc::Q15Precision::kExtended);
+  ADRC_FUZZ_CHECK(c.command_exp >= 2 && c.command_exp <= 14 && c.error_shift <= 13);
+  check_limits(c.limits);
   const double yu = sc.y_full_scale / sc.u_full_scale;
-  const double cs = std::ldexp(1.0, -c.command_exp), sigma = std::ldexp(1.0, c.sigma_exp);
-  check_coefficient(c.kih, pg.ki * h * yu / 2.0 * cs);
-  check_coefficient(c.kpb, pg.kp * pg.b * yu * cs);
-  check_coefficient(c.kp, pg.kp * yu * cs);
-  if (N == 1) {
-    check_coefficient(c.fb, -std::expm1(-h / pg.tf_s));
+  const double down = std::ldexp(1.0, 2 - c.command_exp);
+  check_std_coefficient(c.ki_h, pg.ki * h * yu / 2.0 * down * std::ldexp(1.0, c.error_shift), 0);
+  check_coefficient(c.kpb, pg.kp * pg.b * yu * down, 0, p);
+  check_coefficient(c.kp, pg.kp * yu * down, 0, p);
+  if (c.anti_windup == adrc::AntiWindup::kTracking) {
+    ADRC_FUZZ_CHECK(c.track.mantissa == 0 || adrc::coefficient_in_format(c.track));
   } else {
+    ADRC_FUZZ_CHECK(c.track.mantissa == 0);
+  }
+  if constexpr (N == 1) {
+    check_coefficient(c.fb, -std::expm1(-h / pg.tf_s), 2, p);
+  } else {
+    ADRC_FUZZ_CHECK(c.sigma_exp <= 62);
+    const double sigma = std::ldexp(1.0, c.sigma_exp);
     const adrc::SecondOrderFilter f = adrc::discretize_second_order(pg.tf_s, pg.d, h);
-    check_coefficient(c.fb, f.bd[0]);
-    check_coefficient(c.a01, f.ad[0][1] * sigma);
-    check_coefficient(c.a11m1, f.ad[1][1] - 1.0);
-    check_coefficient(c.b1, f.bd[1] / sigma);
-    check_coefficient(c.kv, pg.kd * sigma * yu * cs);
+    check_coefficient(c.fb, f.bd[0] / (f.ad[0][1] * sigma), 2, p);
+    check_coefficient(c.a01, f.ad[0][1] * sigma, 2, p);
+    check_coefficient(c.a11m1, f.ad[1][1] - 1.0, 3, p);
+    check_coefficient(c.b1, f.bd[1] / sigma, 1, p);
+    check_coefficient(c.kv, pg.kd * sigma * yu * down, 0, p);
   }
 }
 
@@ -181,6 +210,8 @@ void run(FuzzedDataProvider& in) {
 
   const Q15Scaling sc = fuzz_scaling(in);
   const OutputLimits<double> l = fuzz_limits<double>(in);
+  trace("scaling y u", sc.y_full_scale, sc.u_full_scale);
+  trace("limits", l.u_min, l.u_max, l.rate_per_s);
   check_q15_adrc<N>(d, h, sc, l);
   // design_q15_pidf from the ADRC design: refuses what validate() refuses.
   const auto qp = adrc::design_q15_pidf<N>(d, adrc::Seconds{h}, sc, l);

@@ -180,7 +180,14 @@ Made<adrc::Q15PidfExactCoefficients<N>> fuzz_q15_design(FuzzedDataProvider& in, 
     trace("design order h status", d.order, h, static_cast<double>(q.status));
     trace("design precision command_exp", static_cast<double>(q.coefficients.precision), q.coefficients.command_exp);
     const Status e = expected_design_status(d, N, h);
-    if (q.status == Status::kOk) {  // design_q15_pidf_exact() makes only sets in the formats of their precision
+#if defined(ADRC_FUZZ_PAST_KNOWN_FINDINGS)
+    // A known finding: a design's extended gain just below 2^13 rounds to
+    // 2^13, which check() refuses (kQ15CoefficientOverflow, as the model).
+    const bool known = model::pidf_exact_status<N>(q, true) == Status::kQ15CoefficientOverflow;
+#else
+    const bool known = false;
+#endif
+    if (q.status == Status::kOk && !known) {  // design_q15_pidf_exact() makes only sets in the formats of their precision
       ADRC_FUZZ_CHECK(e == Status::kOk);
       ADRC_FUZZ_CHECK(model::pidf_exact_status<N>(q, true) == Status::kOk);
       if (q.coefficients.precision == Q15Precision::kStandard) {

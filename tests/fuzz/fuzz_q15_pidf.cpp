@@ -127,7 +127,14 @@ Made<adrc::Q15PidfCoefficients<N>> fuzz_q15_design(FuzzedDataProvider& in) {
     }
     const auto& q = made.design;
     trace("design precision", static_cast<double>(q.coefficients.precision));
-    if (q.status == Status::kOk) {  // in the formats of its precision
+#if defined(ADRC_FUZZ_PAST_KNOWN_FINDINGS)
+    // A known finding: a design's extended gain just below 2^13 rounds to
+    // 2^13, which check() refuses (kQ15CoefficientOverflow, as the model).
+    const bool known = model::pidf_status<N>(q, true) == Status::kQ15CoefficientOverflow;
+#else
+    const bool known = false;
+#endif
+    if (q.status == Status::kOk && !known) {  // in the formats of its precision
       trace_set<N>(q.coefficients);
       ADRC_FUZZ_CHECK(model::pidf_status<N>(q, true) == Status::kOk);
       if (q.coefficients.precision == Q15Precision::kStandard) {
