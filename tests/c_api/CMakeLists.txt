@@ -3,6 +3,8 @@
 # (c_api_reference.cpp) and compared bit for bit.
 #   host:  c_api_gcc, c_api_clang: the C sources compiled by gcc and by clang
 #          as -std=c99 -Wall -Wextra -Wpedantic -Werror;
+#          c_api_extended_gcc, c_api_extended_clang: the extended-precision
+#          types (c_api_extended.c with c_api_extended_reference.cpp), the same way;
 #   cross (m4f, m0plus): c_api_firmware_<board>: the same as a C firmware under QEMU.
 set(c_api_headers ${PROJECT_SOURCE_DIR}/include/adrc/adrc.h ${CMAKE_CURRENT_SOURCE_DIR}/c_api_reference.h)
 # c_api_sets.h: the scenario's start-up sets, designed on the build host by
@@ -48,6 +50,9 @@ find_program(ADRC_C_API_CLANG NAMES clang-14 clang)
 add_library(c_api_reference OBJECT c_api_reference.cpp)
 target_link_libraries(c_api_reference PRIVATE adrc::core adrc_warnings)
 target_include_directories(c_api_reference PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_library(c_api_extended_reference OBJECT c_api_extended_reference.cpp)
+target_link_libraries(c_api_extended_reference PRIVATE adrc::core adrc_warnings)
+target_include_directories(c_api_extended_reference PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # (Custom commands, not CMake's C language: with another C than C++
 # compiler, as in host-sanitize, CMake would link the C compiler's run-time
 # libraries into the C++ compiler's sanitizer build.)
@@ -90,4 +95,18 @@ foreach(cc IN ITEMS gcc clang)
   target_link_libraries(c_api_test_${cc} PRIVATE adrc::c)
   add_test(NAME c_api_${cc} COMMAND c_api_test_${cc})
   set_tests_properties(c_api_${cc} PROPERTIES TIMEOUT 60)
+  # The extended-precision types (host only).
+  set(obj ${CMAKE_CURRENT_BINARY_DIR}/${cc}/c_api_extended.o)
+  add_custom_command(OUTPUT ${obj}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/${cc}
+    COMMAND ${compiler} ${c_api_c_flags} -I${PROJECT_SOURCE_DIR}/include -I${CMAKE_CURRENT_SOURCE_DIR}
+            -c ${CMAKE_CURRENT_SOURCE_DIR}/c_api_extended.c -o ${obj}
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/c_api_extended.c ${PROJECT_SOURCE_DIR}/include/adrc/adrc.h
+            ${CMAKE_CURRENT_SOURCE_DIR}/c_api_extended.h
+    COMMENT "C99 (${cc}): c_api_extended.c" VERBATIM)
+  add_executable(c_api_extended_test_${cc} ${obj} $<TARGET_OBJECTS:c_api_extended_reference>)
+  set_target_properties(c_api_extended_test_${cc} PROPERTIES LINKER_LANGUAGE CXX)
+  target_link_libraries(c_api_extended_test_${cc} PRIVATE adrc::c)
+  add_test(NAME c_api_extended_${cc} COMMAND c_api_extended_test_${cc})
+  set_tests_properties(c_api_extended_${cc} PROPERTIES TIMEOUT 60)
 endforeach()

@@ -76,10 +76,14 @@ Coefficient fuzz_coefficient(FuzzedDataProvider& in, bool full_mantissa_range) {
 
 std::int32_t fuzz_i32(FuzzedDataProvider& in) {
   switch (in.ConsumeIntegralInRange<int>(0, 7)) {
-    case 5: return INT32_MIN;
-    case 6: return INT32_MAX;
-    case 7: return in.ConsumeIntegralInRange<std::int32_t>(-70000, 70000);
-    default: return in.ConsumeIntegral<std::int32_t>();
+    case 5:
+      return INT32_MIN;
+    case 6:
+      return INT32_MAX;
+    case 7:
+      return in.ConsumeIntegralInRange<std::int32_t>(-70000, 70000);
+    default:
+      return in.ConsumeIntegral<std::int32_t>();
   }
 }
 
@@ -138,14 +142,17 @@ void check_q15_q31(FuzzedDataProvider& in) {
 /// Any int64 (but -2^63): the edges, values near the formats' bounds, random values.
 std::int64_t fuzz_i64(FuzzedDataProvider& in) {
   switch (in.ConsumeIntegralInRange<int>(0, 7)) {
-    case 0: return INT64_MAX;
-    case 1: return -INT64_MAX;
+    case 0:
+      return INT64_MAX;
+    case 1:
+      return -INT64_MAX;
     case 2: {  // near +-2^k
       const int k = in.ConsumeIntegralInRange<int>(0, 62);
       const std::int64_t d = in.ConsumeIntegralInRange<std::int64_t>(-3, 3);
       return (in.ConsumeBool() ? 1 : -1) * (std::int64_t{1} << k) + d;
     }
-    case 3: return in.ConsumeIntegralInRange<std::int64_t>(-(std::int64_t{1} << 47), std::int64_t{1} << 47);
+    case 3:
+      return in.ConsumeIntegralInRange<std::int64_t>(-(std::int64_t{1} << 47), std::int64_t{1} << 47);
     default: {
       const std::int64_t v = in.ConsumeIntegral<std::int64_t>();
       return v == INT64_MIN ? 0 : v;
@@ -264,8 +271,8 @@ void check_make_wide_coefficient(FuzzedDataProvider& in) {
     ADRC_FUZZ_CHECK(k.shift == 0 && (k.mantissa == INT32_MAX || k.mantissa == -INT32_MAX));
   } else {
     if (k.shift > 0 && k.shift < 62) ADRC_FUZZ_CHECK(std::abs(static_cast<std::int64_t>(k.mantissa)) >= (1 << 30));
-    ADRC_FUZZ_CHECK(std::fabs(static_cast<long double>(k.mantissa) - std::ldexp(static_cast<long double>(v), k.shift)) <=
-                    0.5L + 1e-9L);
+    ADRC_FUZZ_CHECK(std::fabs(static_cast<long double>(k.mantissa) -
+                              std::ldexp(static_cast<long double>(v), k.shift)) <= 0.5L + 1e-9L);
   }
 }
 
@@ -288,13 +295,27 @@ void check_clamps(FuzzedDataProvider& in) {
   ADRC_FUZZ_CHECK(r == want);
   ADRC_FUZZ_CHECK((f & flag0) == flag0 && ((f != 0) == (flag0 != 0 || want != v)));
   switch (in.ConsumeIntegralInRange<int>(0, 6)) {
-    case 0: check_clamp_bits<2>(v, flag0); break;
-    case 1: check_clamp_bits<8>(v, flag0); break;
-    case 2: check_clamp_bits<16>(v, flag0); break;
-    case 3: check_clamp_bits<17>(v, flag0); break;
-    case 4: check_clamp_bits<29>(v, flag0); break;
-    case 5: check_clamp_bits<30>(v, flag0); break;
-    default: check_clamp_bits<31>(v, flag0); break;
+    case 0:
+      check_clamp_bits<2>(v, flag0);
+      break;
+    case 1:
+      check_clamp_bits<8>(v, flag0);
+      break;
+    case 2:
+      check_clamp_bits<16>(v, flag0);
+      break;
+    case 3:
+      check_clamp_bits<17>(v, flag0);
+      break;
+    case 4:
+      check_clamp_bits<29>(v, flag0);
+      break;
+    case 5:
+      check_clamp_bits<30>(v, flag0);
+      break;
+    default:
+      check_clamp_bits<31>(v, flag0);
+      break;
   }
   // The wide state: [-2^62, 2^62) in units of 2^-32, a clamped one with its fraction cleared.
   const std::int64_t w = fuzz_i64(in);
@@ -324,7 +345,8 @@ void check_arithmetics(FuzzedDataProvider& in) {
   W::set(t, i, c, post);
   ADRC_FUZZ_CHECK(W::get(t, i, post) == (c.mantissa == 0 ? Coefficient{} : c));
   // round(x m / 2^(s - post)), ties up, for |x| < 2^47.
-  const std::int64_t x = in.ConsumeIntegralInRange<std::int64_t>(-(std::int64_t{1} << 47) + 1, (std::int64_t{1} << 47) - 1);
+  const std::int64_t x =
+      in.ConsumeIntegralInRange<std::int64_t>(-(std::int64_t{1} << 47) + 1, (std::int64_t{1} << 47) - 1);
   const i128 want = c.mantissa == 0 ? 0 : round_div(static_cast<i128>(x) * c.mantissa, c.shift - post);
   ADRC_FUZZ_CHECK(W::mul(x, t, i) == want);
   const std::int64_t a = in.ConsumeIntegralInRange<std::int64_t>(-(std::int64_t{1} << 61), std::int64_t{1} << 61);
@@ -390,7 +412,8 @@ void check_command_format(FuzzedDataProvider& in) {
   // rescale_wide (|v| < 2^62, the command formats' exponents): saturated at +-2^62.
   const int wf = in.ConsumeIntegralInRange<int>(adrc::kMinCommandExp, adrc::kMaxWideCommandExp);
   const int wt = in.ConsumeIntegralInRange<int>(adrc::kMinCommandExp, adrc::kMaxWideCommandExp);
-  const std::int64_t w = in.ConsumeIntegralInRange<std::int64_t>(-(std::int64_t{1} << 62) + 1, (std::int64_t{1} << 62) - 1);
+  const std::int64_t w =
+      in.ConsumeIntegralInRange<std::int64_t>(-(std::int64_t{1} << 62) + 1, (std::int64_t{1} << 62) - 1);
   f = 0;
   const int dw = wf - wt;
   const i128 sw = dw <= 0 ? round_div(w, -dw) : static_cast<i128>(w) * pow2(dw);
@@ -428,16 +451,36 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   FuzzedDataProvider in(data, size);
   while (in.remaining_bytes() > 0) {
     switch (in.ConsumeIntegralInRange<int>(0, 9)) {
-      case 0: check_gain_product(in); break;
-      case 1: check_gain_tables(in); break;
-      case 2: check_product_any(in); break;
-      case 3: check_clamps(in); break;
-      case 4: check_arithmetics(in); break;
-      case 5: check_command_format(in); break;
-      case 6: check_make_coefficient(in); break;
-      case 7: check_make_wide_coefficient(in); break;
-      case 8: check_q15_q31(in); break;
-      default: check_math(in); break;
+      case 0:
+        check_gain_product(in);
+        break;
+      case 1:
+        check_gain_tables(in);
+        break;
+      case 2:
+        check_product_any(in);
+        break;
+      case 3:
+        check_clamps(in);
+        break;
+      case 4:
+        check_arithmetics(in);
+        break;
+      case 5:
+        check_command_format(in);
+        break;
+      case 6:
+        check_make_coefficient(in);
+        break;
+      case 7:
+        check_make_wide_coefficient(in);
+        break;
+      case 8:
+        check_q15_q31(in);
+        break;
+      default:
+        check_math(in);
+        break;
     }
   }
   return 0;

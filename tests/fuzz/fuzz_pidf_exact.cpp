@@ -187,7 +187,8 @@ Made<adrc::Q15PidfExactCoefficients<N>> fuzz_q15_design(FuzzedDataProvider& in, 
 #else
     const bool known = false;
 #endif
-    if (q.status == Status::kOk && !known) {  // design_q15_pidf_exact() makes only sets in the formats of their precision
+    // design_q15_pidf_exact() makes only sets in the formats of their precision.
+    if (q.status == Status::kOk && !known) {
       ADRC_FUZZ_CHECK(e == Status::kOk);
       ADRC_FUZZ_CHECK(model::pidf_exact_status<N>(q, true) == Status::kOk);
       if (q.coefficients.precision == Q15Precision::kStandard) {

@@ -67,7 +67,7 @@ Made<adrc::Q15PidfCoefficients<N>> fuzz_q15_design(FuzzedDataProvider& in) {
     const bool wide = c.precision != Q15Precision::kStandard;  // the format its gains are made in
     c.command_exp = fuzz_command_exp(in, 14);
     c.error_shift = in.ConsumeIntegralInRange<int>(0, 15) == 15 ? in.ConsumeIntegral<std::uint8_t>()
-                                                                 : in.ConsumeIntegralInRange<std::uint8_t>(0, 13);
+                                                                : in.ConsumeIntegralInRange<std::uint8_t>(0, 13);
     c.anti_windup = in.ConsumeIntegralInRange<int>(0, 15) == 15
                         ? static_cast<adrc::AntiWindup>(in.ConsumeIntegral<std::uint8_t>())
                         : anti_windup;
@@ -210,10 +210,18 @@ void run(FuzzedDataProvider& in) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   FuzzedDataProvider in(data, size);
   switch (in.ConsumeIntegralInRange<int>(0, 3)) {
-    case 0: run<1, Q15Precision::kStandard>(in); break;
-    case 1: run<2, Q15Precision::kStandard>(in); break;
-    case 2: run<1, Q15Precision::kExtended>(in); break;
-    default: run<2, Q15Precision::kExtended>(in); break;
+    case 0:
+      run<1, Q15Precision::kStandard>(in);
+      break;
+    case 1:
+      run<2, Q15Precision::kStandard>(in);
+      break;
+    case 2:
+      run<1, Q15Precision::kExtended>(in);
+      break;
+    default:
+      run<2, Q15Precision::kExtended>(in);
+      break;
   }
   return 0;
 }

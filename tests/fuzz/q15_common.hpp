@@ -24,8 +24,10 @@ inline Q15Scaling fuzz_q15_scaling(FuzzedDataProvider& in) {
 /// Limits in engineering units, mostly inside the command's full scale.
 inline OutputLimits<double> fuzz_q15_limits(FuzzedDataProvider& in, double u_full_scale) {
   switch (in.ConsumeIntegralInRange<int>(0, 7)) {
-    case 0: return {};
-    case 7: return fuzz_limits<double>(in);
+    case 0:
+      return {};
+    case 7:
+      return fuzz_limits<double>(in);
     default: {
       OutputLimits<double> l;
       l.u_min = -u_full_scale * in.ConsumeProbability<double>() * 1.05;
@@ -45,16 +47,24 @@ inline Q15Limits fuzz_raw_limits(FuzzedDataProvider& in) {
   if (in.ConsumeIntegralInRange<int>(0, 7) != 7) {  // ordered
     if (a > b) std::swap(a, b);
     if (a == b) {
-      if (b < INT16_MAX) ++b;
-      else --a;
+      if (b < INT16_MAX)
+        ++b;
+      else
+        --a;
     }
   }
   l.u_min = static_cast<std::int16_t>(a);
   l.u_max = static_cast<std::int16_t>(b);
   switch (in.ConsumeIntegralInRange<int>(0, 3)) {
-    case 0: l.max_step = 0; break;
-    case 1: l.max_step = in.ConsumeIntegral<std::uint16_t>(); break;
-    default: l.max_step = in.ConsumeIntegralInRange<std::uint16_t>(1, 64); break;
+    case 0:
+      l.max_step = 0;
+      break;
+    case 1:
+      l.max_step = in.ConsumeIntegral<std::uint16_t>();
+      break;
+    default:
+      l.max_step = in.ConsumeIntegralInRange<std::uint16_t>(1, 64);
+      break;
   }
   return l;
 }
@@ -68,8 +78,10 @@ inline Status fuzz_status(FuzzedDataProvider& in) {
 /// The precision field of a made set: the controller's or the other, sometimes no precision at all.
 inline Q15Precision fuzz_precision(FuzzedDataProvider& in) {
   switch (in.ConsumeIntegralInRange<int>(0, 15)) {
-    case 15: return static_cast<Q15Precision>(in.ConsumeIntegralInRange<int>(2, 255));
-    default: return in.ConsumeBool() ? Q15Precision::kExtended : Q15Precision::kStandard;
+    case 15:
+      return static_cast<Q15Precision>(in.ConsumeIntegralInRange<int>(2, 255));
+    default:
+      return in.ConsumeBool() ? Q15Precision::kExtended : Q15Precision::kStandard;
   }
 }
 
@@ -98,7 +110,7 @@ inline Coefficient fuzz_gain(FuzzedDataProvider& in, bool wide, int post, Sign s
   c.mantissa = static_cast<std::int16_t>(m);
   if (selector == 31) return c;
   c.shift = wide ? in.ConsumeIntegralInRange<std::uint8_t>(static_cast<std::uint8_t>(post + 2),
-                                                          static_cast<std::uint8_t>(post + 62))
+                                                           static_cast<std::uint8_t>(post + 62))
                  : in.ConsumeIntegralInRange<std::uint8_t>(17, 32);
   return c;
 }
@@ -120,7 +132,8 @@ inline Coefficient fuzz_any_coefficient(FuzzedDataProvider& in) {
 inline WideCoefficient fuzz_wide_coefficient(FuzzedDataProvider& in) {
   WideCoefficient c;
   switch (in.ConsumeIntegralInRange<int>(0, 15)) {
-    case 0: return c;
+    case 0:
+      return c;
     case 15:
       c.mantissa = in.ConsumeBool() ? INT32_MIN : in.ConsumeIntegral<std::int32_t>();
       c.shift = in.ConsumeIntegral<std::uint8_t>();
@@ -154,10 +167,14 @@ struct Made {
 /// A Q15 sample: anything, the rails more often.
 inline std::int16_t fuzz_q15(FuzzedDataProvider& in) {
   switch (in.ConsumeIntegralInRange<int>(0, 7)) {
-    case 5: return INT16_MIN;
-    case 6: return INT16_MAX;
-    case 7: return 0;
-    default: return in.ConsumeIntegral<std::int16_t>();
+    case 5:
+      return INT16_MIN;
+    case 6:
+      return INT16_MAX;
+    case 7:
+      return 0;
+    default:
+      return in.ConsumeIntegral<std::int16_t>();
   }
 }
 
@@ -284,8 +301,8 @@ void q15_op_take(Take how, const Made<Coefficients>& made, Ctrl& c, Model& m, Sa
   const auto& q = made.design;
   const Snapshot<Ctrl> before(c);
   const Status s = how == Take::kApply ? c.apply(q) : (how == Take::kRetune ? c.retune(q) : c.configure(q));
-  trace(how == Take::kApply ? "apply: status, expected" : (how == Take::kRetune ? "retune: status, expected"
-                                                                               : "configure: status, expected"),
+  trace(how == Take::kApply ? "apply: status, expected"
+                            : (how == Take::kRetune ? "retune: status, expected" : "configure: status, expected"),
         static_cast<double>(s), static_cast<double>(made.expected));
   ADRC_FUZZ_CHECK(s == made.expected);
   if (s != Status::kOk) {

@@ -235,7 +235,7 @@ struct AdrcLaw {
   Coefficients c{};
   i64 x1 = 0, x2 = 0, w = 0, u_model = 0;
   struct Tick {
-    i64 u;          // the command without u_ff
+    i64 u;           // the command without u_ff
     i128 without_w;  // kr (r - x1) (- kv x2)
   };
 
@@ -372,8 +372,7 @@ struct PidfLaw {
     const auto same = [](const WideCoefficient& a, const WideCoefficient& b) {
       return a.mantissa == b.mantissa && a.shift == b.shift;
     };
-    if (same(c.lag, k.lag) && same(c.slope, k.slope) && same(c.inv_slope, k.inv_slope) &&
-        c.sigma_exp == k.sigma_exp) {
+    if (same(c.lag, k.lag) && same(c.slope, k.slope) && same(c.inv_slope, k.inv_slope) && c.sigma_exp == k.sigma_exp) {
       return;
     }
     const i64 v_old = A.raw(v);
@@ -396,19 +395,22 @@ struct PidfLaw {
     if constexpr (N == 1) {
       return false;
     } else {
-    if (A.wide) return false;
-    if (c.lag.mantissa == k.lag.mantissa && c.lag.shift == k.lag.shift && c.slope.mantissa == k.slope.mantissa &&
-        c.slope.shift == k.slope.shift && c.inv_slope.mantissa == k.inv_slope.mantissa &&
-        c.inv_slope.shift == k.inv_slope.shift && c.sigma_exp == k.sigma_exp) {
-      return false;
-    }
-    bool ignored = false;
-    const i64 lag_old = product_any(v, c.lag.mantissa, c.lag.shift);
-    const i64 v_new = c.slope.mantissa != 0 && k.inv_slope.mantissa != 0
-                          ? clamp_state(product_any2(v, c.slope, k.inv_slope), ignored)
-                          : rescale_word(v, c.sigma_exp - k.sigma_exp, ignored);
-    const i128 sum = static_cast<i128>(yf) + sat32(static_cast<i128>(product_any(v_new, k.lag.mantissa, k.lag.shift)) - lag_old);
-    return sum > INT32_MAX || sum < INT32_MIN;
+      if (A.wide) return false;
+      const auto same = [](const WideCoefficient& x, const WideCoefficient& y) {
+        return x.mantissa == y.mantissa && x.shift == y.shift;
+      };
+      if (same(c.lag, k.lag) && same(c.slope, k.slope) && same(c.inv_slope, k.inv_slope) &&
+          c.sigma_exp == k.sigma_exp) {
+        return false;
+      }
+      bool ignored = false;
+      const i64 lag_old = product_any(v, c.lag.mantissa, c.lag.shift);
+      const i64 v_new = c.slope.mantissa != 0 && k.inv_slope.mantissa != 0
+                            ? clamp_state(product_any2(v, c.slope, k.inv_slope), ignored)
+                            : rescale_word(v, c.sigma_exp - k.sigma_exp, ignored);
+      const i64 lag_new = product_any(v_new, k.lag.mantissa, k.lag.shift);
+      const i128 sum = static_cast<i128>(yf) + sat32(static_cast<i128>(lag_new) - lag_old);
+      return sum > INT32_MAX || sum < INT32_MIN;
     }
   }
   /// apply(): the law's command at r, p + I with I = i - ki h/2 e, carried to
