@@ -172,6 +172,8 @@ Made<adrc::Q15PidfExactCoefficients<N>> fuzz_q15_design(FuzzedDataProvider& in, 
   } else {
     const adrc::Q15Scaling s = fuzz_q15_scaling(in);
     const auto l = fuzz_q15_limits(in, s.u_full_scale);
+    trace("scaling y u", s.y_full_scale, s.u_full_scale);
+    trace("limits", l.u_min, l.u_max, l.rate_per_s);
     const AdrcDesign d = fuzz_design(in, N);
     const double h = fuzz_sample_period(in, d);
     made.design = adrc::design_q15_pidf_exact<N>(d, adrc::Seconds{h}, s, l);

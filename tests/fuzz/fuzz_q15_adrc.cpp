@@ -79,6 +79,8 @@ Made<adrc::Q15AdrcCoefficients<N>> fuzz_q15_design(FuzzedDataProvider& in) {
     const double h = fuzz_sample_period(in, d);
     const adrc::Q15Scaling s = fuzz_q15_scaling(in);
     const auto l = fuzz_q15_limits(in, s.u_full_scale);
+    trace("scaling y u", s.y_full_scale, s.u_full_scale);
+    trace("limits", l.u_min, l.u_max, l.rate_per_s);
     made.design = adrc::design_q15_adrc<N>(d, adrc::Seconds{h}, s, l);
     const auto& q = made.design;
     trace("design ts g b0", d.settling_time_s, d.observer_factor, d.b0);

@@ -105,6 +105,8 @@ Made<adrc::Q15PidfCoefficients<N>> fuzz_q15_design(FuzzedDataProvider& in) {
   } else {
     const adrc::Q15Scaling s = fuzz_q15_scaling(in);
     const auto l = fuzz_q15_limits(in, s.u_full_scale);
+    trace("scaling y u", s.y_full_scale, s.u_full_scale);
+    trace("limits", l.u_min, l.u_max, l.rate_per_s);
     if (kind == 2) {  // raw gains
       PidfGains g;
       g.kp = parameter(in, 1e-2, 1e2);
