@@ -205,6 +205,10 @@ namespace internal {
 /// The gains' shifts: 17 .. 32 (|gain| < 1/4; the product's two forms below).
 inline constexpr int kGainMinShift = 17;
 inline constexpr int kGainMaxShift = 32;
+/// The extended precision's gains: 2 .. 62 after the slot's post-shift
+/// (|gain| < 2^13).
+inline constexpr int kWideGainMinShift = 2;
+inline constexpr int kWideGainMaxShift = 62;
 
 /// The coefficient nearest to c with a normalised mantissa, whatever its
 /// shift (0 .. 62; a zero mantissa for |c| below 2^-48; saturated for

@@ -140,11 +140,9 @@ struct Q15AdrcLaw {
     return c;
   }
   static constexpr Status check(const Coefficients& c) {
-    if (static_cast<std::uint8_t>(c.precision) > static_cast<std::uint8_t>(Q15Precision::kExtended)) {
-      return Status::kQ15CoefficientOverflow;
-    }
-    if (!A::kWide && c.precision != Q15Precision::kStandard) return Status::kQ15NeedsExtendedPrecision;
-    bool ok = A::gain_ok(c.l1, kL1Post) && A::gain_ok(c.lw, 0) && A::gain_ok(c.kr, 0);
+    // l1 >= 0, as every design makes it: x1 = p + (l1 e << 2) lies between
+    // p and y only then (the standard precision's bound on x1).
+    bool ok = A::gain_ok(c.l1, kL1Post) && c.l1.mantissa >= 0 && A::gain_ok(c.lw, 0) && A::gain_ok(c.kr, 0);
     if constexpr (Order == 1) {
       ok = ok && A::gain_ok(c.c1, 0);
     } else {
@@ -392,12 +390,18 @@ struct Q15PidfLaw {
     return c;
   }
   static constexpr Status check(const Coefficients& c) {
-    if (static_cast<std::uint8_t>(c.precision) > static_cast<std::uint8_t>(Q15Precision::kExtended)) {
-      return Status::kQ15CoefficientOverflow;
-    }
-    if (!kWide && c.precision != Q15Precision::kStandard) return Status::kQ15NeedsExtendedPrecision;
     bool ok = gains_in_format(c.ki_h, c.track) && A::gain_ok(c.fb, kFbPost) &&
               A::gain_ok(c.kpb, 0) && A::gain_ok(c.kp, 0);
+    // The signs and ranges every design gives the filter, which its bounds
+    // rely on: order 1, 0 <= fb 4 <= 1 (yf moves towards y and not past it,
+    // in both precisions: the extended one does not clamp yf; fb 4 = 1 is a
+    // filter faster than the sample rate, yf = y); order 2, a11m1 <= 0
+    // (|1 + a11m1 8| <= 1, the standard precision's bound on v).
+    if constexpr (Order == 1) {
+      ok = ok && fb_moves_towards_y(c.fb);
+    } else {
+      if (!kWide) ok = ok && c.a11m1.mantissa <= 0;
+    }
     if constexpr (Order == 2) {
       ok = ok && A::gain_ok(c.a01, kA01Post) && A::gain_ok(c.a11m1, kA11m1Post) && A::gain_ok(c.b1, kB1Post) &&
            A::gain_ok(c.kv, 0) && any_shift_in_range(c.lag) && any_shift_in_range(c.slope) &&
@@ -412,6 +416,13 @@ struct Q15PidfLaw {
     return ok ? Status::kOk : Status::kQ15CoefficientOverflow;
   }
 
+  /// 0 <= fb <= 1/4 (the order-1 filter's gain before its post-shift 2^2):
+  /// m <= 2^(s - 2), in integers.
+  static constexpr bool fb_moves_towards_y(const Coefficient& fb) {
+    if (fb.mantissa < 0) return false;
+    if (fb.mantissa == 0 || fb.shift >= kGainMinShift) return true;
+    return fb.shift >= 2 && fb.mantissa <= (std::int32_t{1} << (fb.shift - 2));
+  }
   /// The measurement filter in error form, e = y - yf. Bounds of the
   /// standard precision (order 1: |yf| stays within 2^28 + 2^17: fb << 2 < 1
   /// moves yf towards y):
@@ -553,7 +564,13 @@ struct Q15PidfLaw {
     }
     s.v = A::of(v_new);
     const std::int64_t lag_new = product_any(v_new, f_new.ramp.lag);
-    s.yf = clamp_filtered(s.yf + A::of(saturate_i32(lag_new - lag_old)), clamped);
+    // The sum in 64 bits (|yf| < 2^30, |lag| < 2^47), then the filter's clamp.
+    const std::int64_t shift_of_yf = lag_new - lag_old;
+    if constexpr (kWide) {
+      s.yf = clamp_filtered(s.yf + A::of(saturate_i32(shift_of_yf)), clamped);
+    } else {
+      s.yf = clamp_filtered(saturate_i32(static_cast<std::int64_t>(s.yf) + shift_of_yf), clamped);
+    }
   }
   static constexpr void transfer(State& s, const Table& g_old, const Formats& f_old, const Table& g_new,
                                  const Formats& f_new, std::int32_t r, std::int32_t /*ua*/, std::uint32_t& clamped) {

@@ -309,8 +309,12 @@ constexpr Coefficient wide_gain(double c, int post, Status& status) {
   const double v = c / pow2(post);
   const Coefficient k = make_coefficient(v);
   if (status != Status::kOk) return k;
-  if (!is_finite(v) || cabs(c) >= pow2(13)) status = Status::kQ15CoefficientOverflow;
-  else if (k.mantissa == 0 || k.shift - post > 62) status = Status::kQ15CoefficientUnderflow;
+  // The rounded coefficient decides: a gain just below 2^13 rounds to it.
+  if (!is_finite(v) || cabs(c) >= pow2(13) || k.shift - post < kWideGainMinShift) {
+    status = Status::kQ15CoefficientOverflow;
+  } else if (k.mantissa == 0 || k.shift - post > kWideGainMaxShift) {
+    status = Status::kQ15CoefficientUnderflow;
+  }
   return k;
 }
 /// The gain of a precision: in the standard format (internal::gain) or the extended one.

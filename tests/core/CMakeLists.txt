@@ -30,6 +30,7 @@ adrc_add_gtest(q15_bit_exact_split_test q15_bit_exact_test.cpp)
 target_include_directories(q15_bit_exact_split_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/target)
 target_compile_definitions(q15_bit_exact_split_test PRIVATE ADRC_Q15_SPLIT_MULTIPLY)
 adrc_add_gtest(q15_runtime_test q15_runtime_test.cpp)
+adrc_add_gtest(q15_edge_cases_test q15_edge_cases_test.cpp)
 adrc_add_gtest(fixed_point_split_test fixed_point_test.cpp)
 target_compile_definitions(fixed_point_split_test PRIVATE ADRC_Q15_SPLIT_MULTIPLY)
 

@@ -214,23 +214,25 @@ const OutputLimits<double> kQ15Limits{-1.9, 1.9};
 
 template <typename C>
 struct Q15Case : ::testing::Test {};
-template <int N>
+template <int N, adrc::Q15Precision P = adrc::Q15Precision::kStandard>
 struct Q15AdrcOf {
-  using Ctrl = adrc::Q15Adrc<N>;
+  using Ctrl = adrc::Q15Adrc<N, P>;
   static constexpr int kOrder = N;
   static auto make(const OutputLimits<double>& l) {
     return adrc::design_q15_adrc<N>(design(N), adrc::Seconds{kH}, kScaling, l);
   }
 };
-template <int N>
+template <int N, adrc::Q15Precision P = adrc::Q15Precision::kStandard>
 struct Q15PidfOf {
-  using Ctrl = adrc::Q15Pidf<N>;
+  using Ctrl = adrc::Q15Pidf<N, P>;
   static constexpr int kOrder = N;
   static auto make(const OutputLimits<double>& l) {
     return adrc::design_q15_pidf<N>(design(N), adrc::Seconds{kH}, kScaling, l);
   }
 };
-using Q15Controllers = ::testing::Types<Q15AdrcOf<1>, Q15AdrcOf<2>, Q15PidfOf<1>, Q15PidfOf<2>>;
+using Q15Controllers = ::testing::Types<Q15AdrcOf<1>, Q15AdrcOf<2>, Q15PidfOf<1>, Q15PidfOf<2>, Q15AdrcOf<1, adrc::Q15Precision::kExtended>,
+                                        Q15AdrcOf<2, adrc::Q15Precision::kExtended>, Q15PidfOf<1, adrc::Q15Precision::kExtended>,
+                                        Q15PidfOf<2, adrc::Q15Precision::kExtended>>;
 TYPED_TEST_SUITE(Q15Case, Q15Controllers, adrc::test::TypeIndexNames);
 
 /// n ticks of the Q15 loop; `sensor(k, y)` gives the Q15 measurement. Checks the limits.

@@ -159,6 +159,11 @@ using AllControllers = ::testing::Types<
     Floating<adrc::Pidf<double, 1>>, Floating<adrc::Pidf<double, 2>>, Floating<adrc::PidfExact<float, 1>>,
     Floating<adrc::PidfExact<float, 2>>, Floating<adrc::PidfExact<double, 1>>, Floating<adrc::PidfExact<double, 2>>,
     Fixed<adrc::Q15Adrc<1>>, Fixed<adrc::Q15Adrc<2>>, Fixed<adrc::Q15Pidf<1>>, Fixed<adrc::Q15Pidf<2>>,
-    Fixed<adrc::Q15PidfExact<1>>, Fixed<adrc::Q15PidfExact<2>>>;
+    Fixed<adrc::Q15PidfExact<1>>, Fixed<adrc::Q15PidfExact<2>>,
+    // The extended precision's types (docs/fixed-point.md, "Two precisions"): the same contract.
+    Fixed<adrc::Q15Adrc<1, adrc::Q15Precision::kExtended>>, Fixed<adrc::Q15Adrc<2, adrc::Q15Precision::kExtended>>,
+    Fixed<adrc::Q15Pidf<1, adrc::Q15Precision::kExtended>>, Fixed<adrc::Q15Pidf<2, adrc::Q15Precision::kExtended>>,
+    Fixed<adrc::Q15PidfExact<1, adrc::Q15Precision::kExtended>>,
+    Fixed<adrc::Q15PidfExact<2, adrc::Q15Precision::kExtended>>>;
 
 }  // namespace adrc::test

@@ -288,6 +288,13 @@ const std::vector<Row>& table() {
       {"M05", "a PIDF anti-windup mode outside AntiWindup (7)", Kind::kMade, kQ15Pidf, Status::kInvalidAntiWindup,
        nullptr},
       {"M06", "a gain of 1/4 or more (shift 16)", Kind::kMade, kQ15All, Status::kQ15CoefficientOverflow, nullptr},
+      // Signs no design gives, on which the step's headroom relies.
+      {"M07", "an ADRC observer gain l1 below 0", Kind::kMade, kQ15Adrc | kQ15PidfExact,
+       Status::kQ15CoefficientOverflow, nullptr},
+      {"M08", "an order-1 PIDF filter gain fb below 0", Kind::kMade, kQ15Pidf, Status::kQ15CoefficientOverflow,
+       nullptr, 1},
+      {"M09", "an order-2 PIDF filter gain a11m1 above 0", Kind::kMade, kQ15Pidf, Status::kQ15CoefficientOverflow,
+       nullptr, 2},
       // Re-tuning a running controller (configure() takes these; retune() must not).
       {"R01", "raw-gain retune of a Pidf on the exact reference path", Kind::kRetune, kPidfFloat | kPidfDouble,
        Status::kReferenceGainsRequired, [](Config& c, int) { c.path = ReferencePath::kExact; }, 1},
@@ -438,6 +445,16 @@ adrc::Q15Design<Coefficients> made_design(const Row& row, Coefficients c) {
     }
   }
   if (id == "M06") k.shift = 16;
+  if constexpr (kIsAdrcCoefficients<Coefficients>) {
+    if (id == "M07") c.l1.mantissa = static_cast<std::int16_t>(-c.l1.mantissa);
+  } else if constexpr (kIsExactCoefficients<Coefficients>) {
+    if (id == "M07") c.adrc.l1.mantissa = static_cast<std::int16_t>(-c.adrc.l1.mantissa);
+  } else {
+    if (id == "M08") c.fb.mantissa = static_cast<std::int16_t>(-c.fb.mantissa);
+    if constexpr (std::is_same_v<Coefficients, adrc::Q15PidfCoefficients<2>>) {
+      if (id == "M09") c.a11m1.mantissa = static_cast<std::int16_t>(-c.a11m1.mantissa);
+    }
+  }
   return {Status::kOk, c};
 }
 

@@ -130,20 +130,22 @@ TEST(Q15FeedForward, AdrcEqualsExactPidWithFeedForwardOrder2) {
 
 template <typename Ctrl>
 struct Kind;
-template <int N>
-struct Kind<adrc::Q15Adrc<N>> {
+template <int N, adrc::Q15Precision P>
+struct Kind<adrc::Q15Adrc<N, P>> {
   static constexpr int kOrder = N;
   static auto make(const AdrcDesign& d) { return adrc::design_q15_adrc<N>(d, adrc::Seconds{kH}, kScaling); }
 };
-template <int N>
-struct Kind<adrc::Q15Pidf<N>> {
+template <int N, adrc::Q15Precision P>
+struct Kind<adrc::Q15Pidf<N, P>> {
   static constexpr int kOrder = N;
   static auto make(const AdrcDesign& d) { return adrc::design_q15_pidf<N>(d, adrc::Seconds{kH}, kScaling); }
 };
 
 template <typename Ctrl>
 class Q15RetuneWithFeedForward : public ::testing::Test {};
-using Retunable = ::testing::Types<adrc::Q15Adrc<1>, adrc::Q15Adrc<2>, adrc::Q15Pidf<1>, adrc::Q15Pidf<2>>;
+using Retunable = ::testing::Types<adrc::Q15Adrc<1>, adrc::Q15Adrc<2>, adrc::Q15Pidf<1>, adrc::Q15Pidf<2>,
+                                   adrc::Q15Adrc<1, adrc::Q15Precision::kExtended>, adrc::Q15Adrc<2, adrc::Q15Precision::kExtended>,
+                                   adrc::Q15Pidf<1, adrc::Q15Precision::kExtended>, adrc::Q15Pidf<2, adrc::Q15Precision::kExtended>>;
 TYPED_TEST_SUITE(Q15RetuneWithFeedForward, Retunable, adrc::test::TypeIndexNames);
 
 // Issue 16, item 4: re-tuning with identical coefficients mid-run, u_ff

@@ -28,16 +28,16 @@ AdrcDesign design() {
 
 template <typename Ctrl>
 struct Kind;
-template <int N>
-struct Kind<adrc::Q15Adrc<N>> {
+template <int N, adrc::Q15Precision P>
+struct Kind<adrc::Q15Adrc<N, P>> {
   static constexpr int kOrder = N;
   static auto make(const adrc::OutputLimits<double>& l) {
     return adrc::design_q15_adrc<N>(design<N>(), adrc::Seconds{kH}, kScaling, l);
   }
   static auto make(const AdrcDesign& d) { return adrc::design_q15_adrc<N>(d, adrc::Seconds{kH}, kScaling); }
 };
-template <int N>
-struct Kind<adrc::Q15Pidf<N>> {
+template <int N, adrc::Q15Precision P>
+struct Kind<adrc::Q15Pidf<N, P>> {
   static constexpr int kOrder = N;
   static auto make(const adrc::OutputLimits<double>& l) {
     return adrc::design_q15_pidf<N>(design<N>(), adrc::Seconds{kH}, kScaling, l);
@@ -47,7 +47,9 @@ struct Kind<adrc::Q15Pidf<N>> {
 
 template <typename Ctrl>
 class Q15Runtime : public ::testing::Test {};
-using Controllers = ::testing::Types<adrc::Q15Adrc<1>, adrc::Q15Adrc<2>, adrc::Q15Pidf<1>, adrc::Q15Pidf<2>>;
+using Controllers = ::testing::Types<adrc::Q15Adrc<1>, adrc::Q15Adrc<2>, adrc::Q15Pidf<1>, adrc::Q15Pidf<2>,
+                                     adrc::Q15Adrc<1, adrc::Q15Precision::kExtended>, adrc::Q15Adrc<2, adrc::Q15Precision::kExtended>,
+                                     adrc::Q15Pidf<1, adrc::Q15Precision::kExtended>, adrc::Q15Pidf<2, adrc::Q15Precision::kExtended>>;
 TYPED_TEST_SUITE(Q15Runtime, Controllers, adrc::test::TypeIndexNames);
 
 /// One closed-loop tick with the paper's plant (double), y quantised.
@@ -150,8 +152,7 @@ bool same(const adrc::Q15AdrcCoefficients<N>& a, const adrc::Q15AdrcCoefficients
   if constexpr (N == 1) {
     s = s && a.c1 == b.c1;
   } else {
-    s = s && a.a12 == b.a12 && a.c2 == b.c2 && a.l2 == b.l2 && a.kv == b.kv && a.sigma_exp == b.sigma_exp &&
-        a.precision == b.precision;
+    s = s && a.a12 == b.a12 && a.c2 == b.c2 && a.l2 == b.l2 && a.kv == b.kv && a.sigma_exp == b.sigma_exp;
   }
   return s;
 }
@@ -171,12 +172,21 @@ bool same(const adrc::Q15PidfCoefficients<N>& a, const adrc::Q15PidfCoefficients
 // they read back is the design's set, after configure() and after apply();
 // after retune() the set's coefficients with the limits in force (Q15
 // values: the same in every command format).
+// The precision read back is the controller's: an extended controller runs
+// a standard set in its own arithmetic.
+template <typename Ctrl>
+struct PrecisionOf;
+template <template <int, adrc::Q15Precision> class C, int N, adrc::Q15Precision P>
+struct PrecisionOf<C<N, P>> {
+  static constexpr adrc::Q15Precision kValue = P;
+};
 TYPED_TEST(Q15Runtime, CoefficientsReadBackAsDesigned) {
   using K = Kind<TypeParam>;
   TypeParam c;
   const auto first = K::make(adrc::OutputLimits<double>{-1.0, 2.0, adrc::PerSecond{50.0}});
   ASSERT_EQ(c.configure(first), Status::kOk);
   EXPECT_TRUE(same(c.coefficients(), first.coefficients));
+  EXPECT_EQ(c.coefficients().precision, PrecisionOf<TypeParam>::kValue);
   AdrcDesign other = design<K::kOrder>();
   other.settling_time_s *= 0.7;
   other.b0 = 1.3;

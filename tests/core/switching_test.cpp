@@ -109,8 +109,8 @@ double law_lsb(const adrc::Q15Adrc<N, P>& c, adrc::Q15 r) {
   if constexpr (N == 2) u -= k.kv.value() * c.x2();
   return u / per_lsb(k.command_exp);
 }
-template <int N>
-double law_lsb(const adrc::Q15Pidf<N>& c, adrc::Q15 r) {
+template <int N, adrc::Q15Precision P>
+double law_lsb(const adrc::Q15Pidf<N, P>& c, adrc::Q15 r) {
   const auto k = c.coefficients();
   // The integrator holds I + ki h/2 e: the law's I is that less the half step at the current state.
   const double e = std::floor((signal_of(r) - c.filtered_measurement()) / std::ldexp(1.0, k.error_shift));

@@ -48,12 +48,6 @@ void check_coefficient(const Coefficient& c, double value, int post, adrc::Q15Pr
   if (std::fabs(value) < 1e-290) return;
   ADRC_FUZZ_CHECK(c.mantissa != 0 && c.mantissa >= -32767 && c.mantissa <= 32767);
   if (wide) {
-#if defined(ADRC_FUZZ_PAST_KNOWN_FINDINGS)
-    // A known finding: wide_gain() bounds the value before rounding, so a
-    // gain just below 2^13 rounds to 2^13 (mantissa 16384, shift - post 1),
-    // which check() refuses.
-    if (c.shift - post == 1 && std::abs(int{c.mantissa}) == 16384) return;
-#endif
     ADRC_FUZZ_CHECK(c.shift - post >= 2 && c.shift - post <= 62);
   } else {
     ADRC_FUZZ_CHECK(c.shift >= adrc::kGainMinShift && c.shift <= adrc::kGainMaxShift);

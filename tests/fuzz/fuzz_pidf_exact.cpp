@@ -151,8 +151,7 @@ Made<adrc::Q15PidfExactCoefficients<N>> fuzz_q15_design(FuzzedDataProvider& in, 
       a.kv = fuzz_gain(in, wide, 0);
       a.sigma_exp = fuzz_sigma_exp(in);
     }
-    // l1 >= 0 in the standard format (as fuzz_q15_adrc: check() takes a negative one, whose step overflows).
-    a.l1 = fuzz_gain(in, wide, 2, wide ? Sign::kAny : Sign::kPositive);
+    a.l1 = fuzz_gain(in, wide, 2);  // check() refuses a negative one (the model's rule)
     a.lw = fuzz_gain(in, wide, 0);
     a.kr = fuzz_gain(in, wide, 0);
     a.limits = fuzz_raw_limits(in);
@@ -182,15 +181,8 @@ Made<adrc::Q15PidfExactCoefficients<N>> fuzz_q15_design(FuzzedDataProvider& in, 
     trace("design order h status", d.order, h, static_cast<double>(q.status));
     trace("design precision command_exp", static_cast<double>(q.coefficients.precision), q.coefficients.command_exp);
     const Status e = expected_design_status(d, N, h);
-#if defined(ADRC_FUZZ_PAST_KNOWN_FINDINGS)
-    // A known finding: a design's extended gain just below 2^13 rounds to
-    // 2^13, which check() refuses (kQ15CoefficientOverflow, as the model).
-    const bool known = model::pidf_exact_status<N>(q, true) == Status::kQ15CoefficientOverflow;
-#else
-    const bool known = false;
-#endif
     // design_q15_pidf_exact() makes only sets in the formats of their precision.
-    if (q.status == Status::kOk && !known) {
+    if (q.status == Status::kOk) {
       ADRC_FUZZ_CHECK(e == Status::kOk);
       ADRC_FUZZ_CHECK(model::pidf_exact_status<N>(q, true) == Status::kOk);
       if (q.coefficients.precision == Q15Precision::kStandard) {

@@ -52,10 +52,7 @@ Made<adrc::Q15AdrcCoefficients<N>> fuzz_q15_design(FuzzedDataProvider& in) {
       c.kv = fuzz_gain(in, wide, 0);
       c.sigma_exp = fuzz_sigma_exp(in);
     }
-    // l1 >= 0 in the standard format, as every design makes it: the step's
-    // bound on x1 = p + (l1 e << 2) (between p and y) relies on it, and
-    // check() does not refuse a negative l1 (whose step overflows int32).
-    c.l1 = fuzz_gain(in, wide, 2, wide ? Sign::kAny : Sign::kPositive);
+    c.l1 = fuzz_gain(in, wide, 2);  // check() refuses a negative one (the model's rule)
     c.lw = fuzz_gain(in, wide, 0);
     c.kr = fuzz_gain(in, wide, 0);
     c.limits = fuzz_raw_limits(in);
@@ -86,14 +83,7 @@ Made<adrc::Q15AdrcCoefficients<N>> fuzz_q15_design(FuzzedDataProvider& in) {
     trace("design ts g b0", d.settling_time_s, d.observer_factor, d.b0);
     trace("design order h status", d.order, h, static_cast<double>(q.status));
     trace("design precision command_exp", static_cast<double>(q.coefficients.precision), q.coefficients.command_exp);
-#if defined(ADRC_FUZZ_PAST_KNOWN_FINDINGS)
-    // A known finding: a design's extended gain just below 2^13 rounds to
-    // 2^13, which check() refuses (kQ15CoefficientOverflow, as the model).
-    const bool known = model::adrc_status<N>(q, true) == Status::kQ15CoefficientOverflow;
-#else
-    const bool known = false;
-#endif
-    if (q.status == Status::kOk && !known) {  // in the formats of its precision
+    if (q.status == Status::kOk) {  // in the formats of its precision
       ADRC_FUZZ_CHECK(model::adrc_status<N>(q, true) == Status::kOk);
       if (q.coefficients.precision == Q15Precision::kStandard) {
         ADRC_FUZZ_CHECK(model::adrc_status<N>(q, false) == Status::kOk);

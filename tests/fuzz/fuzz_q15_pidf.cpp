@@ -71,31 +71,21 @@ Made<adrc::Q15PidfCoefficients<N>> fuzz_q15_design(FuzzedDataProvider& in) {
     c.anti_windup = in.ConsumeIntegralInRange<int>(0, 15) == 15
                         ? static_cast<adrc::AntiWindup>(in.ConsumeIntegral<std::uint8_t>())
                         : anti_windup;
-    // The filter's gains with the designs' signs: the step's bounds rely on
-    // them (fb > 0 moves yf towards y; a11m1 < 0 keeps |1 + 8 a11m1| < 1),
-    // and check() does not refuse other signs. Order 1 keeps 4 fb below 1 in
-    // the extended format too (as 1 - exp(-h/Tf)): its yf is not clamped,
-    // and check() takes an unstable filter (4 fb up to 2^13).
-    c.fb = fuzz_gain(in, wide, 2, Sign::kPositive);
-    if (N == 1 && wide && c.fb.mantissa != INT16_MIN && c.fb.shift < 17) c.fb.shift = 17;
+    // The filter's gains of any sign and range: check() refuses what the
+    // step's bounds do not hold (order 1: 0 <= 4 fb <= 1; order 2, standard:
+    // a11m1 <= 0), as the model's rules.
+    c.fb = fuzz_gain(in, wide, 2);
     c.ki_h = fuzz_gain(in, false, 0);
     c.track = fuzz_gain(in, false, 2);
     c.kpb = fuzz_gain(in, wide, 0);
     c.kp = fuzz_gain(in, wide, 0);
     if constexpr (N == 2) {
       c.sigma_exp = fuzz_sigma_exp(in);
-      c.a01 = fuzz_gain(in, wide, 2, Sign::kPositive);
-      c.a11m1 = fuzz_gain(in, wide, 3, Sign::kNegative);
-      c.b1 = fuzz_gain(in, wide, 1, Sign::kPositive);
+      c.a01 = fuzz_gain(in, wide, 2);
+      c.a11m1 = fuzz_gain(in, wide, 3);
+      c.b1 = fuzz_gain(in, wide, 1);
       c.kv = fuzz_gain(in, wide, 0);
       c.lag = fuzz_wide_coefficient(in);
-      // The standard format's lag as the designs make it, negative and below
-      // 1: apply() sums yf + (lag_new v_new - lag_old v_old) in 32 bits, which
-      // a lag of either sign or beyond ~1.5 (check() takes any) overflows.
-      if (!wide && c.lag.mantissa != INT32_MIN && c.lag.shift <= 62) {
-        if (c.lag.mantissa > 0) c.lag.mantissa = -c.lag.mantissa;
-        if (c.lag.shift < 31) c.lag.shift = 31;
-      }
       c.slope = fuzz_wide_coefficient(in);
       c.inv_slope = fuzz_wide_coefficient(in);
     }
@@ -129,14 +119,7 @@ Made<adrc::Q15PidfCoefficients<N>> fuzz_q15_design(FuzzedDataProvider& in) {
     }
     const auto& q = made.design;
     trace("design precision", static_cast<double>(q.coefficients.precision));
-#if defined(ADRC_FUZZ_PAST_KNOWN_FINDINGS)
-    // A known finding: a design's extended gain just below 2^13 rounds to
-    // 2^13, which check() refuses (kQ15CoefficientOverflow, as the model).
-    const bool known = model::pidf_status<N>(q, true) == Status::kQ15CoefficientOverflow;
-#else
-    const bool known = false;
-#endif
-    if (q.status == Status::kOk && !known) {  // in the formats of its precision
+    if (q.status == Status::kOk) {  // in the formats of its precision
       trace_set<N>(q.coefficients);
       ADRC_FUZZ_CHECK(model::pidf_status<N>(q, true) == Status::kOk);
       if (q.coefficients.precision == Q15Precision::kStandard) {
@@ -188,12 +171,6 @@ void run(FuzzedDataProvider& in) {
       q15_op_set_automatic(c, m, same);
     } else if (op == 12 || op == 13) {
       const auto made = fuzz_q15_design<N, kWide>(in);
-#if defined(ADRC_FUZZ_PAST_KNOWN_FINDINGS)
-      if (made.expected == Status::kOk && m.law.carry_overflows(made.design.coefficients)) {
-        trace("skipped: apply() whose filter carry overflows 32 bits (a known finding)");
-        continue;
-      }
-#endif
       q15_op_take(op == 12 ? Take::kApply : Take::kRetune, made, c, m, same);
     } else if (op == 14) {
       q15_op_set_applied_command(in, c, m, same);

@@ -85,15 +85,11 @@ inline Q15Precision fuzz_precision(FuzzedDataProvider& in) {
   }
 }
 
-/// The sign a gain of a made set takes: any, or the designs' (Positive,
-/// Negative) where the step's bounds rely on it.
-enum class Sign { kAny, kPositive, kNegative };
-
 /// A gain of a made set, in the format of the precision (`wide`) after the
 /// slot's post-shift: standard, |mantissa| <= 32767 and 17 <= shift <= 32;
 /// extended, 2 <= shift - post <= 62 or a zero mantissa. Sometimes broken
 /// (a mantissa of -32768 or a shift outside), which check() must refuse.
-inline Coefficient fuzz_gain(FuzzedDataProvider& in, bool wide, int post, Sign sign = Sign::kAny) {
+inline Coefficient fuzz_gain(FuzzedDataProvider& in, bool wide, int post) {
   Coefficient c;
   const int selector = in.ConsumeIntegralInRange<int>(0, 31);
   if (selector == 31) {  // broken (a mantissa of -32768), or a shift of any value
@@ -105,8 +101,6 @@ inline Coefficient fuzz_gain(FuzzedDataProvider& in, bool wide, int post, Sign s
   if (selector < 20 && m != 0) {  // normalised, as a design makes them
     while (m > -16384 && m < 16384) m *= 2;
   }
-  if (sign == Sign::kPositive && m < 0) m = -m;
-  if (sign == Sign::kNegative && m > 0) m = -m;
   c.mantissa = static_cast<std::int16_t>(m);
   if (selector == 31) return c;
   c.shift = wide ? in.ConsumeIntegralInRange<std::uint8_t>(static_cast<std::uint8_t>(post + 2),

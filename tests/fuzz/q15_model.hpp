@@ -148,28 +148,36 @@ inline bool gain_ok(const Coefficient& c, int post, bool wide) {
   return c.mantissa != INT16_MIN && c.shift - post >= 2 && c.shift - post <= 62;
 }
 inline bool in_format(const Coefficient& c) { return gain_ok(c, 0, false); }
-/// The engine's part: the design's status, the limits, the command format.
-inline Status engine_status(Status design, const Q15Limits& l, int command_exp, int max_exp) {
-  if (design != Status::kOk) return design;
-  if (!(l.u_min < l.u_max)) return Status::kInvalidLimits;
-  if (command_exp < 2 || command_exp > max_exp) return Status::kQ15StateOverflow;
-  return Status::kOk;
-}
 /// The precision field: a value beyond kExtended is refused, an extended set by the standard controller.
 inline Status precision_status(Q15Precision p, bool wide) {
   if (static_cast<int>(p) > 1) return Status::kQ15CoefficientOverflow;
   if (!wide && p != Q15Precision::kStandard) return Status::kQ15NeedsExtendedPrecision;
   return Status::kOk;
 }
+/// The engine's part, in this order: the design's status, the limits, the
+/// precision, the command format.
+inline Status engine_status(Status design, const Q15Limits& l, Q15Precision p, bool wide, int command_exp,
+                            int max_exp) {
+  if (design != Status::kOk) return design;
+  if (!(l.u_min < l.u_max)) return Status::kInvalidLimits;
+  const Status precision = precision_status(p, wide);
+  if (precision != Status::kOk) return precision;
+  if (command_exp < 2 || command_exp > max_exp) return Status::kQ15StateOverflow;
+  return Status::kOk;
+}
+/// 0 <= c <= 1/4 in value: m >= 0 and m <= 2^(shift - 2) (always so for shift >= 17).
+inline bool quarter_or_less(const Coefficient& c) {
+  if (c.mantissa < 0) return false;
+  return c.mantissa == 0 || static_cast<i128>(c.mantissa) * 4 <= pow2(c.shift);
+}
 
 template <int N>
 Status adrc_status(const Designed<Q15AdrcCoefficients<N>>& d, bool wide) {
   const auto& c = d.coefficients;
-  Status s = engine_status(d.status, c.limits, c.command_exp, wide ? 15 : 14);
+  const Status s = engine_status(d.status, c.limits, c.precision, wide, c.command_exp, wide ? 15 : 14);
   if (s != Status::kOk) return s;
-  s = precision_status(c.precision, wide);
-  if (s != Status::kOk) return s;
-  bool ok = gain_ok(c.l1, 2, wide) && gain_ok(c.lw, 0, wide) && gain_ok(c.kr, 0, wide);
+  // l1 >= 0: x1 = p + (l1 e << 2) between p and y.
+  bool ok = gain_ok(c.l1, 2, wide) && c.l1.mantissa >= 0 && gain_ok(c.lw, 0, wide) && gain_ok(c.kr, 0, wide);
   if constexpr (N == 1) {
     ok = ok && gain_ok(c.c1, 0, wide);
   } else {
@@ -194,12 +202,17 @@ inline bool wide_in_range(const WideCoefficient& c) { return c.mantissa != INT32
 template <int N>
 Status pidf_status(const Designed<Q15PidfCoefficients<N>>& d, bool wide) {
   const auto& c = d.coefficients;
-  Status s = engine_status(d.status, c.limits, c.command_exp, 14);
-  if (s != Status::kOk) return s;
-  s = precision_status(c.precision, wide);
+  const Status s = engine_status(d.status, c.limits, c.precision, wide, c.command_exp, 14);
   if (s != Status::kOk) return s;
   bool ok = in_format(c.ki_h) && in_format(c.track) && gain_ok(c.fb, 2, wide) && gain_ok(c.kpb, 0, wide) &&
             gain_ok(c.kp, 0, wide);
+  // The filter's signs and range: order 1, 0 <= 4 fb <= 1 (yf moves towards
+  // y, not past it); order 2 standard, a11m1 <= 0 (|1 + 8 a11m1| <= 1).
+  if constexpr (N == 1) {
+    ok = ok && quarter_or_less(c.fb);
+  } else {
+    if (!wide) ok = ok && c.a11m1.mantissa <= 0;
+  }
   if constexpr (N == 2) {
     ok = ok && gain_ok(c.a01, 2, wide) && gain_ok(c.a11m1, 3, wide) && gain_ok(c.b1, 1, wide) &&
          gain_ok(c.kv, 0, wide) && wide_in_range(c.lag) && wide_in_range(c.slope) && wide_in_range(c.inv_slope);
@@ -214,7 +227,7 @@ Status pidf_status(const Designed<Q15PidfCoefficients<N>>& d, bool wide) {
 template <int N>
 Status pidf_exact_status(const Designed<Q15PidfExactCoefficients<N>>& d, bool wide) {
   const auto& c = d.coefficients;
-  Status s = engine_status(d.status, c.limits, c.command_exp, wide ? 15 : 14);
+  const Status s = engine_status(d.status, c.limits, c.precision, wide, c.command_exp, wide ? 15 : 14);
   if (s != Status::kOk) return s;
   if (c.command_exp != c.adrc.command_exp || c.limits != c.adrc.limits || c.precision != c.adrc.precision) {
     return Status::kQ15CoefficientOverflow;
@@ -386,32 +399,6 @@ struct PidfLaw {
     v = A.of(v_new);
     const i64 lag_new = product_any(v_new, k.lag.mantissa, k.lag.shift);
     yf = A.clamp_filtered(static_cast<i128>(yf) + A.of(sat32(static_cast<i128>(lag_new) - lag_old)), flag);
-  }
-  /// Whether carry_filter() to `k` forms yf + (lag_new - lag_old) beyond 32
-  /// bits in the standard precision (a sum the library forms in an int32: a
-  /// finding of this fuzz target, skipped where ADRC_FUZZ_PAST_KNOWN_FINDINGS
-  /// is defined).
-  bool carry_overflows(const Coefficients& k) const {
-    if constexpr (N == 1) {
-      return false;
-    } else {
-      if (A.wide) return false;
-      const auto same = [](const WideCoefficient& x, const WideCoefficient& y) {
-        return x.mantissa == y.mantissa && x.shift == y.shift;
-      };
-      if (same(c.lag, k.lag) && same(c.slope, k.slope) && same(c.inv_slope, k.inv_slope) &&
-          c.sigma_exp == k.sigma_exp) {
-        return false;
-      }
-      bool ignored = false;
-      const i64 lag_old = product_any(v, c.lag.mantissa, c.lag.shift);
-      const i64 v_new = c.slope.mantissa != 0 && k.inv_slope.mantissa != 0
-                            ? clamp_state(product_any2(v, c.slope, k.inv_slope), ignored)
-                            : rescale_word(v, c.sigma_exp - k.sigma_exp, ignored);
-      const i64 lag_new = product_any(v_new, k.lag.mantissa, k.lag.shift);
-      const i128 sum = static_cast<i128>(yf) + sat32(static_cast<i128>(lag_new) - lag_old);
-      return sum > INT32_MAX || sum < INT32_MIN;
-    }
   }
   /// apply(): the law's command at r, p + I with I = i - ki h/2 e, carried to
   /// the new command format; i such that the new law gives it.

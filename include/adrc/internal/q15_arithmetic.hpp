@@ -90,8 +90,15 @@ struct Q15Words {
 template <std::size_t N>
 struct WideGainTable {
   static constexpr std::size_t kSize = N;
+  /// Every shift of a zero gain is the largest (the product's rounding term
+  /// 2^(s - 1) needs s >= 1), also before configure().
+  static constexpr std::array<std::uint8_t, N> zero_gain_shifts() {
+    std::array<std::uint8_t, N> shifts{};
+    for (std::uint8_t& s : shifts) s = kWideGainMaxShift;
+    return shifts;
+  }
   std::array<std::int16_t, N> mantissa{};
-  std::array<std::uint8_t, N> shift{};
+  std::array<std::uint8_t, N> shift = zero_gain_shifts();
 };
 
 /// The extended precision: raw 2^16 in 64 bits per value.
@@ -104,7 +111,7 @@ struct Q15Wide {
   /// The states' range, [-2^30, 2^30) of the raw format.
   static constexpr Value kLimit = Value{1} << (30 + kFracBits);
   /// The shifts a gain may take after its post-shift is folded in.
-  static constexpr int kMinShift = 2, kMaxShift = 62;
+  static constexpr int kMinShift = kWideGainMinShift, kMaxShift = kWideGainMaxShift;
 
   [[nodiscard]] static constexpr Value of(std::int32_t raw) { return static_cast<Value>(raw) * (Value{1} << kFracBits); }
   /// The raw word, rounded to nearest (ties up); |v| < 2^46 (a state or a clamped sum).

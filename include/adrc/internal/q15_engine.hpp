@@ -64,16 +64,18 @@ constexpr std::int32_t q15_to_command(std::int16_t q, int e) {
   return static_cast<std::int32_t>(q) * (std::int32_t{1} << (15 - e));
 }
 /// A command-format value within full scale to Q15: round to nearest, ties
-/// up: ((2 u >> (15 - e)) + 1) >> 1 (e = 15: u itself). |u| <= 2^(30 - e)
-/// (every limited command: the bounds are Q15 values), so 2 u and the sum
-/// cannot overflow and the result is a Q15 value.
+/// up: ((2 u >> (15 - e)) + 1) >> 1 (e = 15: u itself). Domain: -2^(30 - e)
+/// <= u <= 32767 2^(15 - e), a Q15 value in the command format (every
+/// limited command: the bounds are Q15 values), so 2 u and the sum cannot
+/// overflow and the result is a Q15 value.
 constexpr std::int16_t command_to_q15(std::int32_t u, int e) {
   const int k = 15 - e;  // 0 .. 13
   return static_cast<std::int16_t>((((u * 2) >> k) + 1) >> 1);
 }
 /// Any command-format value rounded to Q15 steps (to nearest, ties up),
 /// as an int32 (beyond the Q15 range for commands beyond full scale):
-/// ((u >> (14 - e)) + 1) >> 1, no overflow for any u; with MaybeExact
+/// ((u >> (14 - e)) + 1) >> 1, no overflow for u < INT32_MAX (every
+/// command of a tick: below 1.82 2^30 by the laws' bounds); with MaybeExact
 /// (formats that reach command_exp 15) u itself at e = 15.
 template <bool MaybeExact>
 constexpr std::int32_t rounded_q15(std::int32_t u, int e) {
@@ -345,9 +347,18 @@ class Q15Engine : public Source, private LastReference<Source::kRuntime> {
   }
 
  private:
+  /// The order of the checks is the order of the statuses: the design's,
+  /// the limits, the precision (an extended set names its cause on a
+  /// standard controller before anything in its formats), the command
+  /// format, then the law's gains and formats.
   static constexpr Status check(const Designed<Coefficients>& d) {
     if (d.status != Status::kOk) return d.status;
     if (!limits_in_format(d.coefficients.limits)) return Status::kInvalidLimits;
+    const Q15Precision precision = d.coefficients.precision;
+    if (static_cast<std::uint8_t>(precision) > static_cast<std::uint8_t>(Q15Precision::kExtended)) {
+      return Status::kQ15CoefficientOverflow;
+    }
+    if (!Law::A::kWide && precision != Q15Precision::kStandard) return Status::kQ15NeedsExtendedPrecision;
     if (d.coefficients.command_exp < kMinCommandExp || d.coefficients.command_exp > Law::kMaxCommandExp) {
       return Status::kQ15StateOverflow;
     }
