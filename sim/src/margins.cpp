@@ -238,7 +238,7 @@ bool closed_loop_stable(const StateSpace& controller, const StateSpace& plant, d
 }
 
 LoopMargins loop_margins(const StateSpace& controller, const StateSpace& plant, double delay_s, double wc_rad_s,
-                         bool with_delay_margin) {
+                         bool with_delay_margin, bool with_stability) {
   check_dimensions(controller);
   if (!controller.is_discrete() || controller.inputs() != 2 || controller.outputs() != 1) {
     throw std::invalid_argument("loop_margins: needs a discrete controller [r, y] -> u");
@@ -267,8 +267,7 @@ LoopMargins loop_margins(const StateSpace& controller, const StateSpace& plant, 
   }
   if (above_wc.empty() || above_wc.front() > wc_rad_s) above_wc.insert(above_wc.begin(), std::min(wc_rad_s, w_nyquist));
   m.noise_gain = peak([&](double w) { return std::abs(loop.cy(w)); }, above_wc);
-  m.stable = closed_loop_stable(controller, plant, delay_s);
-  if (!m.stable) return m;
+  m.stable = with_stability && closed_loop_stable(controller, plant, delay_s);
 
   // Gain margins: crossings of the negative real axis (and z = -1).
   m.gain_margin = kInf;
@@ -307,7 +306,7 @@ LoopMargins loop_margins(const StateSpace& controller, const StateSpace& plant, 
     const Loop shifted(controller, discretize_with_delay(plant, h, delay_s + theta * h));
     return samples_to_go(shifted, grid);
   };
-  if (!with_delay_margin) return m;
+  if (!with_delay_margin || !m.stable) return m;
   const double f0 = samples_at(0.0);
   if (!std::isfinite(f0)) {
     m.delay_margin_s = kInf;

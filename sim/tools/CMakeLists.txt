@@ -10,11 +10,19 @@ add_library(adrc_tools STATIC
   src/closed_loop_run.cpp
   src/design_report.cpp
   src/loop_check.cpp
-  src/identify.cpp)
+  src/process_model.cpp
+  src/suggest.cpp
+  src/identify.cpp
+  src/plot.cpp)
 # The identification fits thousands of simulated responses: optimised.
 # The closed-loop runs of the tests take hundreds of thousands of ticks: optimised too.
-set_source_files_properties(src/identify.cpp src/closed_loop_run.cpp PROPERTIES COMPILE_OPTIONS "-O2")
+# The design search runs thousands of loops: optimised as well.
+set_source_files_properties(src/identify.cpp src/closed_loop_run.cpp src/process_model.cpp src/suggest.cpp
+  PROPERTIES COMPILE_OPTIONS "-O2")
 target_include_directories(adrc_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# The pictures: plot_adrc.py run by /usr/bin/python3 from the source tree.
+set_source_files_properties(src/plot.cpp PROPERTIES COMPILE_DEFINITIONS
+  "ADRC_PLOT_SCRIPT=\"${CMAKE_CURRENT_SOURCE_DIR}/plot_adrc.py\"")
 target_link_libraries(adrc_tools PUBLIC adrc::sim nlohmann_json::nlohmann_json)
 if(TARGET adrc_warnings)
   target_link_libraries(adrc_tools PRIVATE adrc_warnings)

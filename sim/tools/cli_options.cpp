@@ -102,11 +102,36 @@ CLI::Option* CommandLine::add_pair(CLI::App* sub, const std::string& name, std::
 }
 
 void CommandLine::add_plant_options(CLI::App* sub) {
-  add_order(sub, "--plant-order", plant_order_, "plant: 1 = K/(T s + 1), 2 = K/(T^2 s^2 + 2 D T s + 1)")->required();
+  add_order(sub, "--plant-order", plant_order_,
+            "plant: 1 = K/(T s + 1), 2 = K/(T^2 s^2 + 2 D T s + 1) (required unless --integrating)");
   add_number(sub, "--K", k_, "plant gain K", Range::kAny)->required();
-  add_number(sub, "--T", t_, "plant time constant T, s", Range::kPositive)->required();
+  add_number(sub, "--T", t_, "plant time constant T, s (required unless --integrating)", Range::kPositive);
   add_number(sub, "--D", d_, "plant damping D (plant order 2 only; default 1)", Range::kNonNegative);
+  sub->add_flag("--integrating", integrating_, "the plant is K/s (an IPDT with --delay): no --plant-order, --T, --D");
   add_number(sub, "--delay", delay_, "dead time of the plant, s (default 0)", Range::kNonNegative);
+}
+
+PlantSpec CommandLine::plant_of(const CLI::App* sub) const {
+  PlantSpec p;
+  p.gain = k_;
+  if (integrating_) {
+    for (const char* name : {"--plant-order", "--T", "--D"}) {
+      if (sub->count(name) != 0) {
+        throw UsageError(name, "the integrating plant K/s has none; allowed: --integrating with --K only");
+      }
+    }
+    p.integrating = true;
+    return p;
+  }
+  if (sub->count("--plant-order") == 0) throw UsageError("--plant-order", "missing (required); allowed: 1 or 2");
+  if (sub->count("--T") == 0) throw UsageError("--T", "missing (required); allowed: a finite number > 0");
+  if (plant_order_ == 1 && sub->count("--D") != 0) {
+    throw UsageError("--D", "the damping applies to --plant-order 2 only; allowed: no --D with --plant-order 1");
+  }
+  p.order = plant_order_;
+  p.time_constant_s = t_;
+  p.damping = d_;
+  return p;
 }
 
 void CommandLine::add_design_options(CLI::App* sub) {
@@ -173,6 +198,13 @@ CommandLine::CommandLine()
              Range::kPositive);
   allowed_["--output"] = "a file name, or - for stdout";
   sim_->add_option("-o,--output", output_, "write the CSV to this file instead of stdout")->type_name("FILE");
+  auto* sim_json = sim_->add_flag("--json", json_,
+                                  "print the step's figures as one JSON object (overshoot, 2 % settling time, IAE, "
+                                  "peak command; with --load-step the load IAE) instead of the CSV (-o still writes it)");
+  allowed_["--plot"] = "a file name ending in .png";
+  sim_->add_option("--plot", plot_, "draw y, r and u against time into this PNG (/usr/bin/python3 with matplotlib)")
+      ->type_name("FILE.png");
+  (void)sim_json;
   sim_->add_flag("--against-double", against_double_,
                  "also run the same controller in double on the same plant and print, on stderr, max |y - y_double| "
                  "and max |u - u_double| (absolute, per |r|, and in LSB for q15)");
@@ -205,15 +237,29 @@ CommandLine::CommandLine()
              "adrc (adrc::Adrc), pidf (adrc::Pidf), pidf-exact (adrc::PidfExact); default adrc",
              {"adrc", "pidf", "pidf-exact"});
   check_->add_flag("--json", json_, "print one JSON object instead of text");
+  check_->add_option("--plot", plot_,
+                     "draw the Bode diagram with the margins, the Nyquist curve with the Ms circle and the gang of four "
+                     "into this PNG (/usr/bin/python3 with matplotlib)")
+      ->type_name("FILE.png");
 
-  identify_ = app_.add_subcommand("identify", "fit K / (T s + 1)^n e^(-s L) to a step or bump test (CSV t,u,y) and "
+  identify_ = app_.add_subcommand("identify", "fit FOPDT, SOPDT or IPDT (with a baseline drift if the data has one) to "
+                                              "a step or bump test (CSV t,u,y), say whether the record can carry it, and "
                                               "suggest a design with its margins (docs/tuning.md)");
   allowed_["--csv"] = "a readable CSV file with the header t,u,y";
   identify_->add_option("--csv", csv_, "the test: CSV with a header line and columns t, u, y")
       ->required()
       ->type_name("FILE");
-  add_order(identify_, "--order", order_, "model order: 1 = K/(T s + 1) e^(-s L), 2 = K/(T s + 1)^2 e^(-s L)")
-      ->required();
+  add_choice(identify_, "--model", model_,
+             "auto (default: the lowest BIC), fopdt K e^(-sL)/(T1 s+1), sopdt K e^(-sL)/((T1 s+1)(T2 s+1)), ipdt K e^(-sL)/s",
+             {"auto", "fopdt", "sopdt", "ipdt"});
+  add_number(identify_, "--ms-max", ms_max_, "largest peak sensitivity Ms of the suggestion on the model (default 1.6)",
+             Range::kPositive);
+  add_number(identify_, "--u-peak", u_peak_,
+             "largest command peak on a unit reference step, times the steady command (default 5)", Range::kPositive);
+  add_choice(identify_, "--compare", compare_, "also design SIMC from the same model and compare both on it", {"simc"});
+  allowed_["--plot"] = "a file name ending in .png";
+  identify_->add_option("--plot", plot_, "draw the data, the fitted response and the residuals into this PNG")
+      ->type_name("FILE.png");
   identify_->add_flag("--json", json_, "print one JSON object instead of text");
 }
 
@@ -236,10 +282,7 @@ SimArgs CommandLine::sim_args() const {
   RunSpec& s = a.spec;
   s.design = {order_, adrc::Seconds{tsettle_}, adrc::ObserverFactor{g_}, adrc::InputGain{b0_}};
   s.sample_period_s = h_;
-  if (plant_order_ == 1 && sim_->count("--D") != 0) {
-    throw UsageError("--D", "the damping applies to --plant-order 2 only; allowed: no --D with --plant-order 1");
-  }
-  a.plant = {plant_order_, k_, t_, d_};
+  a.plant = plant_of(sim_);
   s.plant = make_plant(a.plant);
   s.r = r_;
   s.duration_s = duration_;
@@ -278,6 +321,9 @@ SimArgs CommandLine::sim_args() const {
   }
   if (s.delay_s / h_ > 1e6) throw UsageError("--delay", "longer than 1e6 ticks; allowed: delay / h <= 1e6");
   a.output = output_;
+  a.json = json_;
+  a.plot = plot_;
+  check_plot_name(plot_);
   a.against_double = against_double_;
   if (against_double_ && s.controller == ControllerKind::kSuggested) {
     throw UsageError("--against-double", "the suggested controller runs in double only; allowed: --controller adrc, pidf or pidf-exact");
@@ -290,25 +336,38 @@ CheckArgs CommandLine::check_args() const {
   CheckRequest& r = a.request;
   r.design = {order_, adrc::Seconds{tsettle_}, adrc::ObserverFactor{g_}, adrc::InputGain{b0_}};
   r.sample_period_s = h_;
-  if (plant_order_ == 1 && check_->count("--D") != 0) {
-    throw UsageError("--D", "the damping applies to --plant-order 2 only; allowed: no --D with --plant-order 1");
-  }
-  r.plant = {plant_order_, k_, t_, d_};
+  r.plant = plant_of(check_);
   r.delay_s = check_->count("--delay") != 0 ? delay_ : 0.0;
   r.latency = check_->count("--latency") != 0 ? latency_ : 0;
   r.controller = controller_ == "pidf" ? ControllerKind::kPidf
                  : controller_ == "pidf-exact" ? ControllerKind::kPidfExact
                                                : ControllerKind::kAdrc;
   a.json = json_;
+  a.plot = plot_;
+  check_plot_name(plot_);
   return a;
 }
 
 IdentifyArgs CommandLine::identify_args() const {
   IdentifyArgs a;
   a.csv = csv_;
-  a.order = order_;
+  if (model_ == "fopdt") a.options.model = ModelKind::kFopdt;
+  if (model_ == "sopdt") a.options.model = ModelKind::kSopdt;
+  if (model_ == "ipdt") a.options.model = ModelKind::kIpdt;
+  if (identify_->count("--ms-max") != 0) a.options.targets.ms_max = ms_max_;
+  if (identify_->count("--u-peak") != 0) a.options.targets.u_peak_max = u_peak_;
+  a.options.compare_simc = compare_ == "simc";
   a.json = json_;
+  a.plot = plot_;
+  check_plot_name(plot_);
   return a;
+}
+
+void CommandLine::check_plot_name(const std::string& name) {
+  if (name.empty()) return;
+  if (name.size() < 5 || name.substr(name.size() - 4) != ".png") {
+    throw UsageError("--plot", "got '" + name + "'; allowed: a file name ending in .png");
+  }
 }
 
 std::string CommandLine::selected_name() const {

@@ -29,6 +29,8 @@ struct SimArgs {
   RunSpec spec;
   PlantSpec plant;
   std::string output;  ///< "" or "-": stdout
+  bool json = false;   ///< the step's figures as JSON instead of the CSV on stdout
+  std::string plot;    ///< "" or a PNG to draw
   bool against_double = false;  ///< also run the controller in double and report the difference on stderr
 };
 
@@ -36,13 +38,15 @@ struct SimArgs {
 struct CheckArgs {
   CheckRequest request;
   bool json = false;
+  std::string plot;  ///< "" or a PNG to draw
 };
 
 /// What `adrc identify` was given.
 struct IdentifyArgs {
   std::string csv;
-  int order = 1;
+  IdentifyOptions options;
   bool json = false;
+  std::string plot;  ///< "" or a PNG to draw
 };
 
 /// Adds the subcommands; the parsed values land in `tune` and `sim` once
@@ -76,6 +80,10 @@ class CommandLine {
                           const std::vector<std::string>& choices);
   [[nodiscard]] std::string allowed_for(const std::string& name) const;
   void add_plant_options(CLI::App* sub);
+  /// The plant of --plant-order/--K/--T/--D or --integrating --K; throws UsageError.
+  [[nodiscard]] PlantSpec plant_of(const CLI::App* sub) const;
+  /// Throws UsageError unless empty or ending in .png.
+  static void check_plot_name(const std::string& name);
   /// "T,V": two finite numbers separated by a comma.
   CLI::Option* add_pair(CLI::App* sub, const std::string& name, std::string& value, const std::string& help,
                         const std::string& what);
@@ -90,12 +98,12 @@ class CommandLine {
   int order_ = 1, plant_order_ = 1;
   double tsettle_ = 0, g_ = 0, b0_ = 0, h_ = 0, y_scale_ = 0, u_scale_ = 0, umin_ = 0, umax_ = 0, u_ff_ = 0;
   double k_ = 0, t_ = 0, d_ = 1, r_ = 0, duration_ = 0;
-  double delay_ = 0, noise_ = 0, rate_ = 0;
+  double delay_ = 0, noise_ = 0, rate_ = 0, ms_max_ = 1.6, u_peak_ = 5.0;
   int latency_ = 0;
   unsigned long long seed_ = 1;
   std::string load_step_, manual_until_, csv_;
-  bool json_ = false, against_double_ = false;
-  std::string emit_, controller_, arith_, output_;
+  bool json_ = false, against_double_ = false, integrating_ = false;
+  std::string emit_, controller_, arith_, output_, model_ = "auto", compare_, plot_;
 };
 
 }  // namespace adrc::tools::cli

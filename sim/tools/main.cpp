@@ -1,12 +1,14 @@
 // adrc: the host command line of the adrc library.
 //   adrc tune  --order N --tsettle S --g G --b0 B [--h H] [--y-scale Y --u-scale U] [--json | --emit cpp]
-//   adrc check --order N --tsettle S --g G --b0 B --h H --plant-order M --K K --T T [--D D] [--delay S]
-//              [--latency 0|1] [--controller adrc|pidf|pidf-exact] [--json]
-//   adrc identify --csv FILE --order 1|2 [--json]
+//   adrc check --order N --tsettle S --g G --b0 B --h H (--plant-order M --K K --T T [--D D] | --integrating --K K)
+//              [--delay S] [--latency 0|1] [--controller adrc|pidf|pidf-exact] [--json] [--plot FILE.png]
+//   adrc identify --csv FILE [--model auto|fopdt|sopdt|ipdt] [--ms-max M] [--u-peak P] [--compare simc]
+//              [--json] [--plot FILE.png]     (exit status 3 when the data cannot carry a design)
 //   adrc sim   --order N --tsettle S --g G --b0 B --h H --plant-order M --K K --T T [--D D] --r R
 //              --duration D [--umin U --umax U] --controller adrc|pidf|pidf-exact|suggested --arith double|float|q15
 //              [--y-scale Y --u-scale U] [--u-ff U] [--against-double] [-o FILE]
 //              [--delay S] [--noise SIGMA [--seed N]] [--load-step T,V] [--rate R] [--manual-until T,U]
+//              [--json] [--plot FILE.png]
 // Invalid input exits with status 2 and one line on stderr that names the
 // option and what it allows; `adrc <subcommand> --help` lists the options.
 #include <cmath>
@@ -19,12 +21,15 @@
 #include "adrc_tools/design_report.hpp"
 #include "adrc_tools/identify.hpp"
 #include "adrc_tools/loop_check.hpp"
+#include "adrc_tools/plot.hpp"
 #include "adrc_tools/usage_error.hpp"
 #include "cli_options.hpp"
 
 namespace {
 
 constexpr int kUsageExit = 2;
+/// adrc identify: the record cannot carry a design (the reasons on stderr and in the output).
+constexpr int kNotUsableExit = 3;
 
 std::string command_line_of(int argc, char** argv) {
   std::string s = "adrc";
@@ -74,24 +79,65 @@ int run_check(const adrc::tools::cli::CheckArgs& a) {
   } else {
     std::fputs(adrc::tools::check_text(a.request, result).c_str(), stdout);
   }
+  if (!a.plot.empty()) adrc::tools::draw_plot(adrc::tools::check_plot_data(a.request, result), a.plot);
   return 0;
 }
 
 int run_identify(const adrc::tools::cli::IdentifyArgs& a) {
-  const adrc::tools::Identified model = adrc::tools::identify_csv(a.csv, a.order);
+  const adrc::tools::Identified model = adrc::tools::identify_csv(a.csv, a.options);
   if (a.json) {
     std::printf("%s\n", adrc::tools::identify_json(model).dump(2).c_str());
   } else {
     std::fputs(adrc::tools::identify_text(model).c_str(), stdout);
   }
+  if (!a.plot.empty()) adrc::tools::draw_plot(adrc::tools::identify_plot_data(model), a.plot);
+  if (!model.usable()) {
+    for (const auto& reason : model.refusals) std::fprintf(stderr, "adrc identify: no design suggested: %s\n", reason.c_str());
+    return kNotUsableExit;
+  }
   return 0;
+}
+
+/// --json of adrc sim: the figures of the step (before the load step, if any) and of the load.
+void print_sim_json(const adrc::tools::cli::SimArgs& a, const adrc::tools::RunResult& result) {
+  const adrc_sim::Trajectory& t = result.trajectory;
+  const double h = a.spec.sample_period_s;
+  std::size_t load_from = t.t.size();
+  if (a.spec.load_step) {
+    load_from = 0;
+    while (load_from < t.t.size() && t.t[load_from] < a.spec.load_step->first - 1e-9 * h) ++load_from;
+  }
+  adrc_sim::Trajectory before = t;
+  for (auto* v : {&before.t, &before.r, &before.y, &before.u}) v->resize(load_from);
+  const adrc::tools::StepMetrics m = adrc::tools::step_metrics(before, h);
+  double u_peak = 0.0, load_iae = 0.0;
+  for (std::size_t k = 0; k < load_from; ++k) u_peak = std::fmax(u_peak, std::fabs(t.u[k]));
+  for (std::size_t k = load_from; k < t.t.size(); ++k) load_iae += std::fabs(t.y[k] - t.r[k]) * h;
+  auto finite = [](double x) { return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(nullptr); };
+  nlohmann::ordered_json j;
+  j["overshoot_pct"] = finite(m.overshoot_pct);
+  j["settling_time_s"] = finite(m.settling_time_s);
+  j["iae"] = finite(m.iae);
+  j["u_peak"] = finite(u_peak);
+  if (a.spec.load_step) j["load_iae"] = finite(load_iae);
+  j["band"] = 0.02;
+  j["until_s"] = load_from < t.t.size() ? t.t[load_from] : (t.t.empty() ? 0.0 : t.t.back());
+  std::printf("%s\n", j.dump(2).c_str());
 }
 
 int run_sim(const adrc::tools::cli::SimArgs& a) {
   const adrc::tools::RunResult result = adrc::tools::run_closed_loop(a.spec);
   if (a.against_double) report_against_double(a, result);
+  if (!a.plot.empty()) {
+    char title[200];
+    std::snprintf(title, sizeof title, "adrc sim: order %d, Tset %.4g s, g %.4g, b0 %.4g, h %.4g s, dead time %.4g s",
+                  a.spec.design.order, a.spec.design.settling_time_s, a.spec.design.observer_factor, a.spec.design.b0,
+                  a.spec.sample_period_s, a.spec.delay_s);
+    adrc::tools::draw_plot(adrc::tools::sim_plot_data(result.trajectory, title), a.plot);
+  }
+  if (a.json) print_sim_json(a, result);
   if (a.output.empty() || a.output == "-") {
-    adrc::tools::write_csv(stdout, result.trajectory, result.y_measured);
+    if (!a.json) adrc::tools::write_csv(stdout, result.trajectory, result.y_measured);
     return 0;
   }
   const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(a.output.c_str(), "w"), &std::fclose);

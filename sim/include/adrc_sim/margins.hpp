@@ -63,11 +63,14 @@ struct LoopMargins {
 /// the design's loop bandwidth (4 / Tset or 6 / Tset): the scan runs from
 /// 1e-3 wc to pi / h, and the noise gain is the peak of |Cy| at w >= wc
 /// (below, |Cy| is the integrator's, not the noise's). An unstable loop has
-/// stable false and all margins 0 (Ms, Mt and the noise gain are still
-/// computed). `with_delay_margin` false skips the delay margin (left 0), the
-/// costly part (about 40 scans).
+/// stable false and the gain and phase margins the same scan finds (the
+/// factor to the nearest critical crossing, the phase at the crossovers:
+/// they no longer guarantee anything); its delay margin is left 0.
+/// `with_delay_margin` false skips the delay margin (left 0), the costly
+/// part (about 40 scans); `with_stability` false skips the eigenvalues
+/// (stable left false: the caller decides stability otherwise).
 [[nodiscard]] LoopMargins loop_margins(const StateSpace& controller, const StateSpace& plant, double delay_s,
-                                       double wc_rad_s, bool with_delay_margin = true);
+                                       double wc_rad_s, bool with_delay_margin = true, bool with_stability = true);
 
 /// Stability of the loop with the plant's gain multiplied by `gain`, from
 /// the eigenvalues of the closed loop (spectral radius < 1).

@@ -120,8 +120,9 @@ adrc_sim::Trajectory simulate(Ctrl& ctrl, const RunSpec& s, std::vector<double>*
     out.y.push_back(y);
     out.u.push_back(u);
     if (y_measured != nullptr && s.noise_sigma > 0.0) y_measured->push_back(ym);
-    applied[k] = u;
-    const double v = (k >= m ? applied[k - m] : 0.0) + (k >= load_from ? s.load_step->second : 0.0);
+    // The load enters with the command: through the whole dead time.
+    applied[k] = u + (k >= load_from ? s.load_step->second : 0.0);
+    const double v = k >= m ? applied[k - m] : 0.0;
     x = p.fraction.a * x + p.fraction.b.col(0) * v;
   }
   (void)np;
@@ -198,6 +199,7 @@ double largest_abs(const std::vector<double>& v) {
 }  // namespace
 
 adrc_sim::StateSpace make_plant(const PlantSpec& p) {
+  if (p.integrating) return adrc_sim::integrator_chain(1, p.gain);
   return p.order == 1 ? adrc_sim::first_order_plant(p.gain, p.time_constant_s)
                       : adrc_sim::second_order_plant(p.gain, p.time_constant_s, p.damping);
 }

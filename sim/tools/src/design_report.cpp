@@ -70,12 +70,12 @@ std::vector<double> observer_gains(const std::array<double, 3>& l, int order) {
 
 std::string list_text(const std::vector<double>& v) {
   std::string s = "[";
-  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + format_number(v[i]);
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + format_significant(v[i], 6);
   return s + "]";
 }
 
 std::string coefficient_text(const Coefficient& c) {
-  return std::to_string(c.mantissa) + " / 2^" + std::to_string(c.shift) + " = " + format_number(c.value());
+  return std::to_string(c.mantissa) + " / 2^" + std::to_string(c.shift) + " = " + format_significant(c.value(), 6);
 }
 
 Json coefficient_json(const CoefficientList& list) {
@@ -179,34 +179,34 @@ std::string tune_text(const TuneRequest& r) {
   o << "ADRC order " << d.order << " (model y" << (d.order == 1 ? "'" : "''") << " = f + b0 u): Tset = "
     << format_number(d.settling_time_s) << " s, g = " << format_number(d.observer_factor)
     << ", b0 = " << format_number(d.b0) << "\n";
-  o << "  KP = " << format_number(g.k_p) << (d.order == 1 ? " 1/s" : " 1/s^2") << "\n";
-  o << "  KD = " << format_number(g.k_d) << (d.order == 1 ? " (order 1 has none)" : " 1/s") << "\n";
-  o << "  wc = " << format_number(g.wc_rad_s) << " rad/s (closed loop)\n";
-  o << "  wo = " << format_number(g.wo_rad_s) << " rad/s (observer)\n";
+  o << "  KP = " << format_significant(g.k_p, 6) << (d.order == 1 ? " 1/s" : " 1/s^2") << "\n";
+  o << "  KD = " << format_significant(g.k_d, 6) << (d.order == 1 ? " (order 1 has none)" : " 1/s") << "\n";
+  o << "  wc = " << format_significant(g.wc_rad_s, 6) << " rad/s (closed loop)\n";
+  o << "  wo = " << format_significant(g.wo_rad_s, 6) << " rad/s (observer)\n";
   o << "  L  = " << list_text(observer_gains(g.observer_gains, d.order)) << " (continuous observer gains)\n";
-  o << "  largest sample period allowed: h <= " << format_number(max_sample_period_s(d)) << " s"
-    << " (adrc and pidf-exact; pidf: " << format_number(max_sample_period_s(d, Family::kPidf))
-    << " s; with one sample of latency: " << format_number(max_sample_period_s(d, Family::kAdrc, Latency::kOneSample))
-    << " s and " << format_number(max_sample_period_s(d, Family::kPidf, Latency::kOneSample))
+  o << "  largest sample period allowed: h <= " << format_significant(max_sample_period_s(d), 4) << " s"
+    << " (adrc and pidf-exact; pidf: " << format_significant(max_sample_period_s(d, Family::kPidf), 4)
+    << " s; with one sample of latency: " << format_significant(max_sample_period_s(d, Family::kAdrc, Latency::kOneSample), 4)
+    << " s and " << format_significant(max_sample_period_s(d, Family::kPidf, Latency::kOneSample), 4)
     << " s; gain margin >= 2, phase margin >= 30 deg on the model plant)\n";
   o << "PIDF equivalent: u = kp (b r - yf) + ki int(r - yf) dt" << (d.order == 2 ? " - kd yf'" : "")
     << (d.order == 1 ? ", yf = y / (Tf s + 1)" : ", yf = y / (Tf^2 s^2 + 2 d Tf s + 1)") << "\n";
-  o << "  kp = " << format_number(p.kp) << "\n";
-  o << "  ki = " << format_number(p.ki) << " 1/s\n";
-  o << "  kd = " << format_number(p.kd) << " s\n";
-  o << "  Tf = " << format_number(p.tf_s) << " s\n";
-  o << "  d  = " << (d.order == 1 ? std::string("- (first-order filter)") : format_number(p.d)) << "\n";
-  o << "  b  = " << format_number(p.b) << "\n";
+  o << "  kp = " << format_significant(p.kp, 6) << "\n";
+  o << "  ki = " << format_significant(p.ki, 6) << " 1/s\n";
+  o << "  kd = " << format_significant(p.kd, 6) << " s\n";
+  o << "  Tf = " << format_significant(p.tf_s, 6) << " s\n";
+  o << "  d  = " << (d.order == 1 ? std::string("- (first-order filter)") : format_significant(p.d, 6)) << "\n";
+  o << "  b  = " << format_significant(p.b, 6) << "\n";
   if (d.order == 1) {
     const ReferencePathGains e = exact_reference_path(d);
-    o << "  exact reference path Cr = (kpr + ki/s + kdr s) / (Tf s + 1): kpr = " << format_number(e.kpr)
-      << ", kdr = " << format_number(e.kdr) << " s\n";
+    o << "  exact reference path Cr = (kpr + ki/s + kdr s) / (Tf s + 1): kpr = " << format_significant(e.kpr, 6)
+      << ", kdr = " << format_significant(e.kdr, 6) << " s\n";
   }
   if (r.sample_period_s) {
     const DiscreteObserver ob = discrete_observer(d, *r.sample_period_s);
     o << "Discrete observer (Herbst's current observer, error poles at beta = exp(-wo h)), h = "
       << format_number(ob.sample_period_s) << " s:\n";
-    o << "  beta = " << format_number(ob.beta) << "\n";
+    o << "  beta = " << format_significant(ob.beta, 6) << "\n";
     o << "  L    = " << list_text(observer_gains(ob.observer_gains, d.order)) << "\n";
   }
   if (has_limits(r.limits)) {
@@ -246,15 +246,15 @@ std::string tune_cpp(const TuneRequest& r, const std::string& command_line) {
     << "}, adrc::ObserverFactor{" << cpp_double(d.observer_factor) << "}, adrc::InputGain{" << cpp_double(d.b0)
     << "}};\n";
   o << "static_assert(adrc::validate(kDesign) == adrc::Status::kOk, \"ADRC design rejected\");\n";
-  o << "// KP = " << format_number(g.k_p) << ", KD = " << format_number(g.k_d) << ", wc = " << format_number(g.wc_rad_s)
-    << " rad/s, wo = " << format_number(g.wo_rad_s) << " rad/s\n\n";
-  o << "/// The PIDF equivalent (adrc::pidf_equivalent): kp = " << format_number(p.kp) << ", ki = " << format_number(p.ki)
-    << ", kd = " << format_number(p.kd) << ", Tf = " << format_number(p.tf_s) << " s"
-    << (d.order == 2 ? ", d = " + format_number(p.d) : std::string()) << ", b = " << format_number(p.b) << ".\n";
+  o << "// KP = " << format_significant(g.k_p, 6) << ", KD = " << format_significant(g.k_d, 6) << ", wc = " << format_significant(g.wc_rad_s, 6)
+    << " rad/s, wo = " << format_significant(g.wo_rad_s, 6) << " rad/s\n\n";
+  o << "/// The PIDF equivalent (adrc::pidf_equivalent): kp = " << format_significant(p.kp, 6) << ", ki = " << format_significant(p.ki, 6)
+    << ", kd = " << format_significant(p.kd, 6) << ", Tf = " << format_significant(p.tf_s, 6) << " s"
+    << (d.order == 2 ? ", d = " + format_significant(p.d, 6) : std::string()) << ", b = " << format_significant(p.b, 6) << ".\n";
   o << "inline constexpr adrc::PidfGains kPidfGains = adrc::pidf_equivalent(kDesign);\n";
   if (r.sample_period_s) {
     const DiscreteObserver ob = discrete_observer(d, *r.sample_period_s);
-    o << "\n/// Sample period (tick), s. Discrete observer: beta = " << format_number(ob.beta)
+    o << "\n/// Sample period (tick), s. Discrete observer: beta = " << format_significant(ob.beta, 6)
       << ", L = " << list_text(observer_gains(ob.observer_gains, d.order)) << ".\n";
     o << "inline constexpr adrc::Seconds kSamplePeriod{" << cpp_double(*r.sample_period_s) << "};\n";
     o << "static_assert(adrc::validate(kDesign, kSamplePeriod) == adrc::Status::kOk, \"sample period too large\");\n";

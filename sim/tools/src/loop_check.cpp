@@ -73,7 +73,10 @@ CheckResult check_loop(const CheckRequest& r) {
                                        gains.wc_rad_s);
   const adrc_sim::LoopMargins& m = out.margins;
   auto& w = out.warnings;
-  if (!m.stable) w.push_back("the closed loop is unstable: no margins");
+  if (!m.stable) {
+    w.push_back("the closed loop is unstable: the margins shown are what the scan finds on the unstable loop and "
+                "guarantee nothing");
+  }
   if (h > out.max_sample_period_s) {
     w.push_back("h = " + format_number(h) + " s is beyond the bound h <= " + short_number(out.max_sample_period_s) +
                 " s of adrc::validate for " + name_of(r.controller) + (r.latency ? " with one sample of latency" : "") +
@@ -101,8 +104,12 @@ Json check_json(const CheckRequest& r, const CheckResult& res) {
   j["g"] = r.design.observer_factor;
   j["b0"] = r.design.b0;
   j["h"] = r.sample_period_s;
-  j["plant"] = {{"order", r.plant.order}, {"K", r.plant.gain}, {"T", r.plant.time_constant_s}};
-  if (r.plant.order == 2) j["plant"]["D"] = r.plant.damping;
+  if (r.plant.integrating) {
+    j["plant"] = {{"integrating", true}, {"K", r.plant.gain}};
+  } else {
+    j["plant"] = {{"order", r.plant.order}, {"K", r.plant.gain}, {"T", r.plant.time_constant_s}};
+    if (r.plant.order == 2) j["plant"]["D"] = r.plant.damping;
+  }
   j["delay_s"] = r.delay_s;
   j["latency"] = r.latency;
   j["stable"] = m.stable;
@@ -110,7 +117,7 @@ Json check_json(const CheckRequest& r, const CheckResult& res) {
   j["gain_margin_low"] = m.gain_margin_low > 0.0 ? Json(m.gain_margin_low) : Json(nullptr);
   j["phase_margin_deg"] = finite_or_null(m.phase_margin_deg);
   j["crossover_rad_s"] = m.crossover_rad_s;
-  j["delay_margin_s"] = finite_or_null(m.delay_margin_s);
+  j["delay_margin_s"] = m.stable ? finite_or_null(m.delay_margin_s) : Json(nullptr);
   j["ms"] = m.ms;
   j["mt"] = m.mt;
   j["noise_gain"] = m.noise_gain;
@@ -124,14 +131,19 @@ std::string check_text(const CheckRequest& r, const CheckResult& res) {
   std::ostringstream o;
   o << name_of(r.controller) << " order " << r.design.order << " (Tset = " << format_number(r.design.settling_time_s)
     << " s, g = " << format_number(r.design.observer_factor) << ", b0 = " << format_number(r.design.b0)
-    << "), h = " << format_number(r.sample_period_s) << " s, on K = " << format_number(r.plant.gain) << ", T = "
-    << format_number(r.plant.time_constant_s) << " s"
-    << (r.plant.order == 2 ? ", D = " + format_number(r.plant.damping) : std::string()) << ", dead time "
-    << format_number(r.delay_s) << " s, latency " << r.latency << " sample" << (r.latency == 1 ? "" : "s") << "\n";
+    << "), h = " << format_number(r.sample_period_s) << " s, on ";
+  if (r.plant.integrating) {
+    o << "K / s, K = " << four(r.plant.gain);
+  } else {
+    o << "K = " << four(r.plant.gain) << ", T = " << four(r.plant.time_constant_s) << " s"
+      << (r.plant.order == 2 ? ", D = " + four(r.plant.damping) : std::string());
+  }
+  o << ", dead time " << four(r.delay_s) << " s, latency " << r.latency << " sample" << (r.latency == 1 ? "" : "s") << "\n";
+  const std::string mark = m.stable ? "" : " (unstable loop)";
   o << "  stable:           " << (m.stable ? "yes" : "no") << "\n";
-  o << "  gain margin:      " << text_of(m.gain_margin, "") << (m.gain_margin_low > 0.0 ? " (lower: " + four(m.gain_margin_low) + ")" : std::string()) << "\n";
-  o << "  phase margin:     " << text_of(m.phase_margin_deg, " deg") << " at " << four(m.crossover_rad_s) << " rad/s\n";
-  o << "  delay margin:     " << text_of(m.delay_margin_s, " s") << "\n";
+  o << "  gain margin:      " << text_of(m.gain_margin, "") << (m.gain_margin_low > 0.0 ? " (lower: " + four(m.gain_margin_low) + ")" : std::string()) << mark << "\n";
+  o << "  phase margin:     " << text_of(m.phase_margin_deg, " deg") << " at " << four(m.crossover_rad_s) << " rad/s" << mark << "\n";
+  o << "  delay margin:     " << (m.stable ? text_of(m.delay_margin_s, " s") : std::string("none (unstable loop)")) << "\n";
   o << "  Ms:               " << four(m.ms) << "\n";
   o << "  Mt:               " << four(m.mt) << "\n";
   o << "  noise gain |Cy|:  " << four(m.noise_gain) << " (peak of |Cy| above wc, units of u per unit of y)\n";

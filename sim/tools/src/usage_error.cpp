@@ -16,6 +16,12 @@ std::string format_number(double value) {
   return buf;
 }
 
+std::string format_significant(double value, int digits) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, value);
+  return buf;
+}
+
 UsageError design_error(Status status, const AdrcDesign& design, Family family) {
   switch (status) {
     case Status::kInvalidOrder: return {"--order", "not a supported order; allowed: 1 or 2"};

@@ -32,12 +32,14 @@ enum class ControllerKind {
 enum class Arithmetic { kDouble, kFloat, kQ15 };
 
 /// The plants of the paper's text: K / (T s + 1) (order 1) and
-/// K / (T^2 s^2 + 2 D T s + 1) (order 2), T in seconds.
+/// K / (T^2 s^2 + 2 D T s + 1) (order 2), T in seconds; or the integrating
+/// plant K / s (`integrating`: order, T and D unused).
 struct PlantSpec {
   int order = 1;
   double gain = 1.0;
   double time_constant_s = 1.0;
   double damping = 1.0;  ///< order 2 only
+  bool integrating = false;
 };
 [[nodiscard]] adrc_sim::StateSpace make_plant(const PlantSpec& plant);
 
@@ -64,7 +66,7 @@ struct RunSpec {
   double delay_s = 0.0;                ///< dead time between the applied command and the plant input, s
   double noise_sigma = 0.0;            ///< Gaussian noise on the y the controller sees (std::mt19937_64, seed)
   unsigned long long seed = 1;
-  std::optional<std::pair<double, double>> load_step;     ///< (T, V): V added to the plant input from t >= T
+  std::optional<std::pair<double, double>> load_step;     ///< (T, V): V added to the command from t >= T (it reaches the plant after the dead time)
   std::optional<double> rate_per_s;                       ///< rate limit of the controller's command, units of u / s
   std::optional<std::pair<double, double>> manual_until;  ///< (T, U): manual with command U while t < T
 };

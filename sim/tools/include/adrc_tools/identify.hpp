@@ -1,15 +1,22 @@
-// adrc_tools/identify.hpp: what `adrc identify` does: fits K / (T s + 1)^n
-// e^(-s L) (n = 1 or 2) to a step or bump test from the bench (CSV t,u,y,
-// evenly sampled), derives b0 = K / T^n and suggests a design with its
-// margins on the identified model (adrc check). Host-only.
+// adrc_tools/identify.hpp: what `adrc identify` does with a step or bump
+// test from the bench (CSV t,u,y, evenly sampled): fits FOPDT, SOPDT (two
+// time constants) or IPDT models (adrc_tools/process_model.hpp) with an
+// optional linear baseline drift by output-error least squares, chooses
+// among them by BIC (`auto`), gives 95 % confidence intervals from the fit's
+// covariance, checks that the record can carry the model, and suggests a
+// design (adrc_tools/suggest.hpp) only when it can. Host-only.
 #pragma once
 
+#include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "adrc_tools/loop_check.hpp"
+#include "adrc_tools/process_model.hpp"
+#include "adrc_tools/suggest.hpp"
 
 namespace adrc::tools {
 
@@ -18,20 +25,68 @@ struct StepTest {
   std::vector<double> t, u, y;
 };
 
+/// A fitted parameter and the half-width of its 95 % confidence interval
+/// (1.96 standard deviations from the covariance of the fit).
+struct Estimate {
+  double value = 0.0;
+  double half_width = 0.0;
+  [[nodiscard]] bool crosses_zero() const { return !(std::fabs(value) > half_width); }
+};
+
+/// One fitted candidate of the model choice.
+struct ModelScore {
+  ModelKind kind = ModelKind::kFopdt;
+  bool drift = false;
+  double bic = 0.0;     ///< n ln(SSE / n) + p ln(n), p the number of parameters
+  double rms = 0.0;     ///< rms(y - model), units of y
+};
+
+/// What to fit and what to aim for.
+struct IdentifyOptions {
+  std::optional<ModelKind> model;  ///< none: auto (the lowest BIC)
+  DesignTargets targets;
+  bool compare_simc = false;
+};
+
+/// The SIMC comparison on the identified model: the SIMC PI/PID with
+/// tau_c = L (at least one sample), the SIMC at the suggestion's Ms, and the
+/// suggested ADRC, each with its figures (unit reference step; load step
+/// load_step_size() at the plant input).
+struct SimcComparison {
+  SimcDesign simc, simc_equal_ms;
+  LoopFigures simc_figures, simc_equal_ms_figures, adrc_figures;
+};
+
+/// The minimum fraction of the variance of y the fit must explain.
+inline constexpr double kMinExplained = 0.8;
+/// The largest part of the step response still to come at the end of the
+/// record (self-regulating models) for the record to count as settled.
+inline constexpr double kMaxUnsettled = 0.05;
+
 struct Identified {
-  int order = 1;
-  double gain = 0.0;             ///< K, units of y per unit of u
-  double time_constant_s = 0.0;  ///< T
-  double delay_s = 0.0;          ///< L
-  double b0 = 0.0;               ///< K / T^order
-  double y0 = 0.0;               ///< output level before the test
-  double u0 = 0.0;               ///< input level before the test (the first sample)
-  double fit_rms = 0.0;          ///< rms of y - model, units of y
-  double sample_period_s = 0.0;  ///< of the data
-  /// The suggested design and the margins of adrc check on the identified
-  /// model (dead time included) at the suggested sample period.
-  CheckRequest suggested;
-  CheckResult check;
+  ProcessModel model;             ///< the chosen model (values of the estimates)
+  Estimate gain, t1, t2, delay;   ///< t2 for SOPDT only
+  Estimate b0;                    ///< of the order-1 design: K / T1 (IPDT: K)
+  Estimate b0_order2;             ///< SOPDT: K / (T1 T2)
+  bool drift_removed = false;
+  Estimate drift_per_s;           ///< units of y per second (0 when not removed)
+  double y0 = 0.0, u0 = 0.0;
+  double sample_period_s = 0.0;
+  double fit_rms = 0.0;           ///< rms(y - model), units of y
+  double explained = 0.0;         ///< 1 - SSE / sum (y - mean y)^2
+  double record_after_step_s = 0.0;
+  double record_needed_s = 0.0;   ///< L + 4 (T1 + T2) (IPDT: 3 L, at least 20 samples)
+  double unsettled = 0.0;         ///< self-regulating: |step response still to come| / |step| at the end
+  std::vector<ModelScore> scores; ///< every candidate fitted, best first
+  std::vector<std::string> warnings;
+  std::vector<std::string> refusals;  ///< why no design is suggested (empty: usable)
+  [[nodiscard]] bool usable() const { return refusals.empty(); }
+  Suggestion suggestion;          ///< found only when usable
+  CheckResult check;              ///< adrc check of the suggestion on the model
+  std::optional<SimcComparison> comparison;
+  // For the plot: the data, the fitted response and the residuals by sample.
+  StepTest data;
+  std::vector<double> fitted;
 };
 
 /// Reads the CSV (header with the columns t, u, y in any order; other columns
@@ -40,16 +95,20 @@ struct Identified {
 /// non-increasing times.
 [[nodiscard]] StepTest read_step_test(const std::string& path);
 
-/// Fits the model of the order (1 or 2) by output-error least squares (K and
-/// y0 linear; T and L by a grid and a pattern search) and suggests a design.
-/// Throws UsageError naming --csv when u never changes (no step or bump) or
-/// the record after the change is shorter than 10 samples.
-[[nodiscard]] Identified identify(const StepTest& test, int order);
-[[nodiscard]] Identified identify_csv(const std::string& path, int order);
+/// Fits, checks and (when usable) suggests. Throws UsageError naming --csv
+/// when u never changes (no step or bump) or the record after the change is
+/// shorter than 10 samples.
+[[nodiscard]] Identified identify(const StepTest& test, const IdentifyOptions& options = {});
+[[nodiscard]] Identified identify_csv(const std::string& path, const IdentifyOptions& options = {});
 
-/// JSON: order, K, T, delay_s, b0, y0, u0, fit_rms, h, suggested {tsettle,
-/// g, h}, check {gain_margin, ..., warnings}; the text says the same.
-[[nodiscard]] nlohmann::ordered_json identify_json(const Identified& model);
-[[nodiscard]] std::string identify_text(const Identified& model);
+/// The confidence region's corners: every combination of K, T1, (T2), L at
+/// the ends of their intervals (time constants kept > 0, L >= 0).
+[[nodiscard]] std::vector<ProcessModel> corners_of(const Identified& identified);
+
+/// JSON: model, formula, criterion, candidates, K/T1/T2/delay_s/b0 {value,
+/// ci95}, drift_per_s, fit_rms, explained, record, warnings, usable,
+/// refusals, suggested, check, compare; the text says the same.
+[[nodiscard]] nlohmann::ordered_json identify_json(const Identified& identified);
+[[nodiscard]] std::string identify_text(const Identified& identified);
 
 }  // namespace adrc::tools

@@ -36,4 +36,8 @@ class UsageError : public std::runtime_error {
 /// Shortest decimal text that reads back as the same double ("0.001", "22.857142857142858").
 [[nodiscard]] std::string format_number(double value);
 
+/// A derived quantity for text: `digits` significant digits (%.*g), so that a
+/// computed 0.24833333333333332 prints as 0.2483 (digits 4).
+[[nodiscard]] std::string format_significant(double value, int digits);
+
 }  // namespace adrc::tools
