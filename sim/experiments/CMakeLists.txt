@@ -30,3 +30,10 @@ adrc_sim_experiment(tuning_tradeoff)
 target_link_libraries(tuning_tradeoff PRIVATE adrc_tools)
 # The bench step test of docs/tuning.md's worked example (CSV t,u,y on stdout).
 adrc_sim_experiment(bench_step_test)
+
+# The design assistant's measurements of docs/tuning.md: the step-test corpus
+# (tests/tools/step_tests), the comparison with SIMC on random plants, the
+# dead-time rule's derivation and grid (design_assistant --help).
+adrc_sim_experiment(design_assistant)
+target_link_libraries(design_assistant PRIVATE adrc_tools)
+set_source_files_properties(design_assistant.cpp PROPERTIES COMPILE_OPTIONS "-O2")

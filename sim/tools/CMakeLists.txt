@@ -13,11 +13,12 @@ add_library(adrc_tools STATIC
   src/process_model.cpp
   src/suggest.cpp
   src/identify.cpp
-  src/plot.cpp)
+  src/plot.cpp
+  src/assistant_eval.cpp)
 # The identification fits thousands of simulated responses: optimised.
 # The closed-loop runs of the tests take hundreds of thousands of ticks: optimised too.
 # The design search runs thousands of loops: optimised as well.
-set_source_files_properties(src/identify.cpp src/closed_loop_run.cpp src/process_model.cpp src/suggest.cpp
+set_source_files_properties(src/identify.cpp src/closed_loop_run.cpp src/process_model.cpp src/suggest.cpp src/assistant_eval.cpp
   PROPERTIES COMPILE_OPTIONS "-O2")
 target_include_directories(adrc_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # The pictures: plot_adrc.py run by /usr/bin/python3 from the source tree.

@@ -243,8 +243,26 @@ Eigen::MatrixXd covariance(const Problem& p, const Fit& f) {
     for (std::size_t k = 0; k < n; ++k) j(static_cast<Eigen::Index>(k), c) = (a[k] - b[k]) / dl;
   }
   const double sigma2 = f.sse / std::max(1.0, static_cast<double>(n) - np);
-  const Eigen::MatrixXd jtj = j.transpose() * j;
-  return sigma2 * jtj.completeOrthogonalDecomposition().pseudoInverse();
+  // With the columns scaled to unit norm, cov = sigma^2 D^-1 V S^-2 V^T D^-1;
+  // a direction the data does not determine (a singular value below 1e-9 of
+  // the largest) gives the parameters in it an infinite variance.
+  Eigen::VectorXd norms(np);
+  for (int c2 = 0; c2 < np; ++c2) norms(c2) = std::max(j.col(c2).norm(), 1e-300);
+  const Eigen::MatrixXd scaled = j * norms.cwiseInverse().asDiagonal();
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(scaled, Eigen::ComputeThinV);
+  const Eigen::VectorXd sv = svd.singularValues();
+  const Eigen::MatrixXd& v = svd.matrixV();
+  Eigen::MatrixXd cov = Eigen::MatrixXd::Zero(np, np);
+  for (int k = 0; k < np; ++k) {
+    if (sv(k) > 1e-9 * sv(0)) {
+      cov += v.col(k) * v.col(k).transpose() / (sv(k) * sv(k));
+    } else {
+      for (int r = 0; r < np; ++r) {
+        if (std::fabs(v(r, k)) > 1e-6) cov(r, r) = kInf;
+      }
+    }
+  }
+  return sigma2 * norms.cwiseInverse().asDiagonal() * cov * norms.cwiseInverse().asDiagonal();
 }
 
 Json estimate_json(const Estimate& e) {
@@ -415,7 +433,8 @@ Identified identify(const StepTest& d, const IdentifyOptions& options) {
     Eigen::Vector2d grad(1.0 / m.t1_s, -m.gain / (m.t1_s * m.t1_s));
     Eigen::Matrix2d c2;
     c2 << cov(ik, ik), cov(ik, it1), cov(it1, ik), cov(it1, it1);
-    out.b0 = {m.gain / m.t1_s, kZ95 * std::sqrt(std::max(0.0, grad.dot(c2 * grad)))};
+    const bool known = std::isfinite(c2.sum());
+    out.b0 = {m.gain / m.t1_s, known ? kZ95 * std::sqrt(std::max(0.0, grad.dot(c2 * grad))) : kInf};
   }
   if (best.kind == ModelKind::kSopdt) {
     const double b = m.gain / (m.t1_s * m.t2_s);
@@ -425,8 +444,13 @@ Identified identify(const StepTest& d, const IdentifyOptions& options) {
     for (int r = 0; r < 3; ++r) {
       for (int c = 0; c < 3; ++c) c3(r, c) = cov(idx[r], idx[c]);
     }
-    out.b0_order2 = {b, kZ95 * std::sqrt(std::max(0.0, grad.dot(c3 * grad)))};
+    out.b0_order2 = {b, std::isfinite(c3.sum()) ? kZ95 * std::sqrt(std::max(0.0, grad.dot(c3 * grad))) : kInf};
   }
+  // b0 is proportional to K: its relative uncertainty is at least K's (the
+  // linearisation alone can miss that where a time constant is poorly known).
+  const double k_relative = out.gain.half_width / std::fabs(m.gain);
+  out.b0.half_width = std::max(out.b0.half_width, std::fabs(out.b0.value) * k_relative);
+  out.b0_order2.half_width = std::max(out.b0_order2.half_width, std::fabs(out.b0_order2.value) * k_relative);
 
   // Can the record carry the model?
   auto& refuse = out.refusals;
@@ -464,6 +488,19 @@ Identified identify(const StepTest& d, const IdentifyOptions& options) {
   if (out.b0.crosses_zero()) {
     refuse.push_back("the 95 % interval of b0 (" + g4(out.b0.value - out.b0.half_width) + " .. " +
                      g4(out.b0.value + out.b0.half_width) + ") contains 0: not even the sign of the input gain is known");
+  }
+  {
+    std::string undetermined;
+    auto note = [&](const char* name, const Estimate& e) {
+      if (!std::isfinite(e.half_width)) undetermined += std::string(undetermined.empty() ? "" : ", ") + name;
+    };
+    note("K", out.gain);
+    if (m.kind != ModelKind::kIpdt) note("T1", out.t1);
+    if (m.kind == ModelKind::kSopdt) note("T2", out.t2);
+    note("L", out.delay);
+    if (!undetermined.empty()) {
+      refuse.push_back("the data does not determine " + undetermined + " (the fit is as good over a whole range of it)");
+    }
   }
   if (out.drift_removed) {
     warn.push_back("a linear baseline drift of " + g4(out.drift_per_s.value) + " per s was removed (BIC chose the fit with drift)");
