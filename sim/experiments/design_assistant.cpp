@@ -46,7 +46,7 @@ std::vector<CorpusCase> corpus() {
     StepTestSpec s = spec(ModelKind::kIpdt, 0.5, 0.0, 0.0, 0.5, 0.01, 6.0);
     s.noise_sigma = 0.003 * 0.5 * 0.5 * 5.5;
     out.push_back({"ipdt_integrating", "usable", s, "auto"});
-    out.push_back({"ipdt_as_fopdt", "too short", s, "fopdt"});
+    out.push_back({"ipdt_as_fopdt", "shorter than", s, "fopdt"});
   }
   {
     StepTestSpec s = spec(ModelKind::kFopdt, 1.5, 1.0, 0.0, 0.2, 0.01, 8.0);

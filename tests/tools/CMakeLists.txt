@@ -35,3 +35,10 @@ if(ADRC_BUILD_EXPERIMENTS)
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_examples.py ${PROJECT_SOURCE_DIR}/docs/tuning.md
       ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR} --skip sample_period_margins plot_tuning.py)
 endif()
+
+# The design assistant: the step-test corpus with its true plants, random
+# plants against SIMC, the dead-time rule on a grid (reduced versions of
+# sim/experiments/design_assistant; docs/tuning.md shows the full ones).
+adrc_add_gtest(design_assistant_test design_assistant_test.cpp LIBS adrc_tools adrc::sim)
+target_compile_definitions(design_assistant_test PRIVATE ADRC_STEP_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/step_tests")
+set_source_files_properties(design_assistant_test.cpp PROPERTIES COMPILE_OPTIONS "-O2")

@@ -3,6 +3,8 @@
 // one-line errors for bad input.
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -18,6 +20,7 @@
 
 #include "adrc/tuning.hpp"
 #include "adrc_sim/golden.hpp"
+#include "adrc_tools/plot.hpp"
 #include "adrc_tools/usage_error.hpp"
 
 namespace {
@@ -95,7 +98,7 @@ TEST(CliTune, TextHasGainsPidfObserverAndQ15) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(r.err.empty());
   for (const char* expected : {"KP = 4 1/s", "wc = 4 rad/s", "wo = 40 rad/s", "L  = [80, 1600]",
-                               "kp = 22.857142857142858", "b  = 0.175", "beta = 0.9607894391523232",
+                               "kp = 22.8571", "b  = 0.175", "beta = 0.960789",
                                "Q15 (Y = 2, U = 8", "ADRC: tau_exp", "PIDF: command_exp", "kr = "}) {
     EXPECT_NE(r.out.find(expected), std::string::npos) << "missing '" << expected << "' in\n" << r.out;
   }
@@ -400,13 +403,18 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{kSimBase + " --controller adrc --arith double --rate 0", "--rate"},
         BadInput{kSimBase + " --controller suggested --arith double --rate 1", "--rate"},
         BadInput{kSimBase + " --controller adrc --arith double --manual-until -1,0.5", "--manual-until"},
-        BadInput{kCheckBase, "--plant-order"},
+        BadInput{kCheckBase, "--K"},
+        BadInput{kCheckBase + " --K 1 --T 1", "--plant-order"},
         BadInput{kCheckBase + " --plant-order 1 --K 1 --T 1 --latency 2", "--latency"},
         BadInput{kCheckBase + " --plant-order 1 --K 1 --T 1 --delay nan", "--delay"},
         BadInput{kCheckBase + " --plant-order 1 --K 1 --T 1 --controller suggested", "--controller"},
         BadInput{std::string("check ") + kO1 + " --h 0.5 --plant-order 1 --K 1 --T 1", "--h"},  // wo h = 20
-        BadInput{"identify --order 1", "--csv"}, BadInput{"identify --csv /nonexistent.csv --order 1", "--csv"},
-        BadInput{"identify --csv x.csv --order 3", "--order"}),
+        BadInput{"identify --model fopdt", "--csv"}, BadInput{"identify --csv /nonexistent.csv", "--csv"},
+        BadInput{"identify --csv x.csv --model third", "--model"},
+        BadInput{"identify --csv x.csv --ms-max 0", "--ms-max"},
+        BadInput{"identify --csv x.csv --plot x.svg", "--plot"},
+        BadInput{kCheckBase + " --integrating --K 1 --T 1", "--T"},
+        BadInput{kCheckBase + " --plant-order 1 --K 1", "--T"}),
     [](const ::testing::TestParamInfo<BadInput>& param_info) { return "case" + std::to_string(param_info.index); });
 
 }  // namespace
@@ -536,16 +544,152 @@ TEST(CliIdentify, JsonOfAStepTest) {
       out << format_number(t) << "," << (t >= 1.0 ? 1 : 0) << "," << format_number(y) << "\n";
     }
   }
-  const CliResult r = run_cli("identify --csv " + path + " --order 1 --json");
+  const CliResult r = run_cli("identify --csv " + path + " --model fopdt --json --compare simc");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
-  EXPECT_NEAR(j["K"].get<double>(), 2.0, 1e-3);
-  EXPECT_NEAR(j["T"].get<double>(), 0.5, 1e-3);
-  EXPECT_NEAR(j["delay_s"].get<double>(), 0.3, 1e-3);
-  EXPECT_NEAR(j["b0"].get<double>(), 4.0, 1e-2);
-  EXPECT_TRUE(j["suggested"].contains("tsettle") && j["suggested"].contains("g"));
+  EXPECT_EQ(j["model"], "fopdt");
+  EXPECT_NEAR(j["K"]["value"].get<double>(), 2.0, 1e-3);
+  EXPECT_NEAR(j["T1"]["value"].get<double>(), 0.5, 1e-3);
+  EXPECT_NEAR(j["delay_s"]["value"].get<double>(), 0.3, 1e-3);
+  EXPECT_NEAR(j["b0"]["value"].get<double>(), 4.0, 1e-2);
+  EXPECT_EQ(j["b0"]["ci95"].size(), 2U);
+  for (const char* key : {"criterion", "candidates", "fit_rms", "explained", "record", "warnings", "usable", "refusals",
+                          "suggested", "check", "compare"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_TRUE(j["usable"].get<bool>());
+  for (const char* key : {"order", "tsettle", "g", "b0", "h", "corners_checked", "on_model"}) {
+    EXPECT_TRUE(j["suggested"].contains(key)) << key;
+  }
+  for (const char* key : {"ms", "overshoot_pct", "settling_time_s", "load_iae"}) {
+    EXPECT_TRUE(j["compare"]["simc"]["on_model"].contains(key)) << key;
+    EXPECT_TRUE(j["compare"]["adrc"].contains(key)) << key;
+  }
   EXPECT_TRUE(j["check"]["stable"].get<bool>());
+  // The text: 4 significant digits for what was fitted or measured, the SIMC table.
+  const CliResult text = run_cli("identify --csv " + path + " --model fopdt --compare simc");
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("  K  = 2 (95 % interval"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("SIMC at the same Ms"), std::string::npos) << text.out;
   std::remove(path.c_str());
+}
+
+TEST(CliIdentify, RefusesWithExitStatus3AndASentence) {
+  // u steps, y is noise: nothing to design from.
+  const std::string path = temp_path("noise.csv");
+  {
+    std::ofstream out(path);
+    out << "t,u,y\n";
+    unsigned x = 12345;
+    for (int k = 0; k <= 400; ++k) {
+      x = x * 1103515245U + 12345U;
+      out << format_number(0.01 * k) << "," << (k >= 50 ? 1 : 0) << "," << format_number((x >> 16) % 1000 / 1000.0)
+          << "\n";
+    }
+  }
+  const CliResult r = run_cli("identify --csv " + path + " --json");
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.err.find("adrc identify: no design suggested: "), std::string::npos) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_FALSE(j["usable"].get<bool>());
+  EXPECT_TRUE(j["suggested"].is_null());
+  EXPECT_FALSE(j["refusals"].empty());
+  std::remove(path.c_str());
+}
+
+/// Width and height from a PNG's IHDR chunk (0 if the file is no PNG).
+std::pair<int, int> png_size(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  unsigned char b[24] = {};
+  in.read(reinterpret_cast<char*>(b), 24);
+  const unsigned char magic[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  if (!in || std::memcmp(b, magic, 8) != 0 || std::memcmp(b + 12, "IHDR", 4) != 0) return {0, 0};
+  auto be = [&](int i) { return (b[i] << 24) | (b[i + 1] << 16) | (b[i + 2] << 8) | b[i + 3]; };
+  return {be(16), be(20)};
+}
+
+bool has_matplotlib() { return std::system("/usr/bin/python3 -c 'import matplotlib' > /dev/null 2>&1") == 0; }
+
+TEST(CliPlot, CheckIdentifyAndSimDrawPngsOfTheirSize) {
+  if (!has_matplotlib()) GTEST_SKIP() << "/usr/bin/python3 has no matplotlib";
+  const std::string check_png = temp_path("check.png"), sim_png = temp_path("sim.png"), id_png = temp_path("id.png");
+  const CliResult c = run_cli(std::string("check ") + kO1 + " --h 0.001 --plant-order 1 --K 1 --T 1 --delay 0.05 --plot " +
+                              check_png);
+  ASSERT_EQ(c.exit_code, 0) << c.err;
+  EXPECT_EQ(png_size(check_png), std::make_pair(adrc::tools::kCheckPlotWidth, adrc::tools::kCheckPlotHeight));
+  // An unstable loop is drawn too (marked unstable in the title).
+  const std::string unstable_png = temp_path("unstable.png");
+  const CliResult u = run_cli(std::string("check ") + kO2 + " --h 0.001 --plant-order 2 --K 1 --T 1 --delay 0.5 --plot " +
+                              unstable_png);
+  ASSERT_EQ(u.exit_code, 0) << u.err;
+  EXPECT_EQ(png_size(unstable_png), std::make_pair(adrc::tools::kCheckPlotWidth, adrc::tools::kCheckPlotHeight));
+  const CliResult s = run_cli(std::string("sim ") + kO1 +
+                              " --h 0.001 --plant-order 1 --K 1 --T 1 --r 1 --duration 3 --controller adrc --arith double "
+                              "--load-step 2,0.5 --json --plot " + sim_png);
+  ASSERT_EQ(s.exit_code, 0) << s.err;
+  EXPECT_EQ(png_size(sim_png), std::make_pair(adrc::tools::kSimPlotWidth, adrc::tools::kSimPlotHeight));
+  const std::string csv = temp_path("plot_step.csv");
+  {
+    std::ofstream out(csv);
+    out << "t,u,y\n";
+    for (int k = 0; k <= 500; ++k) {
+      const double t = 0.01 * k;
+      out << format_number(t) << "," << (t >= 0.5 ? 1 : 0) << ","
+          << format_number(t >= 0.7 ? 1.0 - std::exp(-(t - 0.7) / 0.6) : 0.0) << "\n";
+    }
+  }
+  const CliResult i = run_cli("identify --csv " + csv + " --plot " + id_png);
+  ASSERT_EQ(i.exit_code, 0) << i.err;
+  EXPECT_EQ(png_size(id_png), std::make_pair(adrc::tools::kIdentifyPlotWidth, adrc::tools::kIdentifyPlotHeight));
+  for (const auto& f : {check_png, unstable_png, sim_png, id_png, csv}) std::remove(f.c_str());
+}
+
+TEST(CliSim, JsonPrintsTheStepsFigures) {
+  const std::string base = std::string("sim ") + kO1 +
+                           " --h 0.001 --plant-order 1 --K 1 --T 1 --r 1 --duration 6 --controller adrc --arith double";
+  const CliResult r = run_cli(base + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"overshoot_pct", "settling_time_s", "iae", "u_peak"}) EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_FALSE(j.contains("load_iae"));
+  // The design settles in about Tset = 1 s; IAE of a first-order response with time constant 0.25 s.
+  EXPECT_NEAR(j["settling_time_s"].get<double>(), 1.0, 0.1);
+  EXPECT_NEAR(j["iae"].get<double>(), 0.25, 0.05);
+  const auto l = nlohmann::json::parse(run_cli(base + " --load-step 3,0.5 --json").out);
+  EXPECT_GT(l["load_iae"].get<double>(), 0.0);
+  EXPECT_NEAR(l["settling_time_s"].get<double>(), j["settling_time_s"].get<double>(), 1e-9);
+}
+
+TEST(CliSim, LoadStepPassesTheWholeDeadTime) {
+  // With 23.7 ms of dead time the load applied at 2 s reaches y after 2.0237 s, not before.
+  const std::string base = std::string("sim ") + kO1 +
+                           " --h 0.001 --plant-order 1 --K 1 --T 1 --r 1 --duration 3 --controller adrc --arith double "
+                           "--delay 0.0237";
+  const Csv plain = parse_csv(run_cli(base).out);
+  const Csv load = parse_csv(run_cli(base + " --load-step 2,0.5").out);
+  for (std::size_t k = 0; k <= 2023; ++k) EXPECT_EQ(load.rows[k][3], plain.rows[k][3]) << "tick " << k;
+  EXPECT_GT(load.rows[2024][3], plain.rows[2024][3]);
+}
+
+TEST(CliCheck, UnstableLoopsReportTheMarginsFound) {
+  // The order-2 design the old dead-time rule allowed (Tset = 4 g L): unstable, with its margins.
+  const CliResult r = run_cli("check --order 2 --tsettle 0.4 --g 5 --b0 1 --h 0.001 --plant-order 2 --K 1 --T 1 "
+                              "--delay 0.02 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_FALSE(j["stable"].get<bool>());
+  ASSERT_FALSE(j["phase_margin_deg"].is_null());
+  EXPECT_NE(j["phase_margin_deg"].get<double>(), 0.0);
+  EXPECT_GT(j["crossover_rad_s"].get<double>(), 0.0);
+  const CliResult t = run_cli("check --order 2 --tsettle 0.4 --g 5 --b0 1 --h 0.001 --plant-order 2 --K 1 --T 1 --delay 0.02");
+  EXPECT_NE(t.out.find("(unstable loop)"), std::string::npos) << t.out;
+}
+
+TEST(CliTune, DerivedNumbersToTheDigitsThatMatter) {
+  const CliResult r = run_cli(std::string("tune ") + kO2);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("h <= 0.2483 s"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("0.24833333"), std::string::npos) << r.out;
 }
 
 TEST(CliSim, ScenarioOptionsChangeTheRun) {

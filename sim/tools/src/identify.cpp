@@ -266,12 +266,11 @@ Eigen::MatrixXd covariance(const Problem& p, const Fit& f) {
 }
 
 Json estimate_json(const Estimate& e) {
-  return {{"value", e.value}, {"ci95", {e.value - e.half_width, e.value + e.half_width}}};
+  return {{"value", e.value}, {"ci95", {e.low, e.high}}};
 }
 
 std::string estimate_text(const Estimate& e, const char* unit) {
-  return g4(e.value) + unit + " (95 % interval " + g4(e.value - e.half_width) + " .. " + g4(e.value + e.half_width) +
-         unit + ")";
+  return g4(e.value) + unit + " (95 % interval " + g4(e.low) + " .. " + g4(e.high) + unit + ")";
 }
 
 const char* formula_of(ModelKind k) {
@@ -410,47 +409,51 @@ Identified identify(const StepTest& d, const IdentifyOptions& options) {
   Eigen::Index i = 1;
   auto half = [&](Eigen::Index k) { return kZ95 * std::sqrt(std::max(0.0, cov(k, k))); };
   if (best.drift) {
-    out.drift_per_s = {best.drift_per_s, half(i)};
+    out.drift_per_s = Estimate::symmetric(best.drift_per_s, half(i));
     ++i;
   }
   const Eigen::Index ik = i++;
-  out.gain = {best.model.gain, half(ik)};
+  out.gain = Estimate::symmetric(best.model.gain, half(ik));
   Eigen::Index it1 = -1, it2 = -1;
   if (best.kind != ModelKind::kIpdt) {
     it1 = i++;
-    out.t1 = {best.model.t1_s, half(it1)};
+    out.t1 = Estimate::symmetric(best.model.t1_s, half(it1));
   }
   if (best.kind == ModelKind::kSopdt) {
     it2 = i++;
-    out.t2 = {best.model.t2_s, half(it2)};
+    out.t2 = Estimate::symmetric(best.model.t2_s, half(it2));
   }
-  out.delay = {best.model.delay_s, half(i)};
-  // b0 by the delta method.
+  out.delay = Estimate::symmetric(best.model.delay_s, half(i));
+  // b0 = K / T1 (IPDT: K) and K / (T1 T2): their range over the box of the intervals.
   const ProcessModel& m = best.model;
+  const double t_floor = 1e-6 * h;
+  auto ratio_range = [&](double value, const std::vector<std::pair<double, double>>& denominators) {
+    Estimate e{value, kInf, -kInf};
+    const double ks[2] = {out.gain.low, out.gain.high};
+    const std::size_t count = std::size_t{1} << denominators.size();
+    for (double k : ks) {
+      for (std::size_t mask = 0; mask < count; ++mask) {
+        double denominator = 1.0;
+        for (std::size_t j = 0; j < denominators.size(); ++j) {
+          denominator *= std::max(t_floor, (mask >> j) & 1U ? denominators[j].second : denominators[j].first);
+        }
+        const double r = k / denominator;
+        e.low = std::min(e.low, std::isfinite(r) ? r : -kInf);
+        e.high = std::max(e.high, std::isfinite(r) ? r : kInf);
+      }
+    }
+    if (std::isnan(e.low) || std::isnan(e.high)) e = {value, -kInf, kInf};
+    return e;
+  };
   if (best.kind == ModelKind::kIpdt) {
     out.b0 = out.gain;
   } else {
-    Eigen::Vector2d grad(1.0 / m.t1_s, -m.gain / (m.t1_s * m.t1_s));
-    Eigen::Matrix2d c2;
-    c2 << cov(ik, ik), cov(ik, it1), cov(it1, ik), cov(it1, it1);
-    const bool known = std::isfinite(c2.sum());
-    out.b0 = {m.gain / m.t1_s, known ? kZ95 * std::sqrt(std::max(0.0, grad.dot(c2 * grad))) : kInf};
+    out.b0 = ratio_range(m.gain / m.t1_s, {{out.t1.low, out.t1.high}});
   }
   if (best.kind == ModelKind::kSopdt) {
-    const double b = m.gain / (m.t1_s * m.t2_s);
-    Eigen::Vector3d grad(b / m.gain, -b / m.t1_s, -b / m.t2_s);
-    Eigen::Matrix3d c3;
-    const Eigen::Index idx[3] = {ik, it1, it2};
-    for (int r = 0; r < 3; ++r) {
-      for (int c = 0; c < 3; ++c) c3(r, c) = cov(idx[r], idx[c]);
-    }
-    out.b0_order2 = {b, std::isfinite(c3.sum()) ? kZ95 * std::sqrt(std::max(0.0, grad.dot(c3 * grad))) : kInf};
+    out.b0_order2 = ratio_range(m.gain / (m.t1_s * m.t2_s), {{out.t1.low, out.t1.high}, {out.t2.low, out.t2.high}});
   }
-  // b0 is proportional to K: its relative uncertainty is at least K's (the
-  // linearisation alone can miss that where a time constant is poorly known).
-  const double k_relative = out.gain.half_width / std::fabs(m.gain);
-  out.b0.half_width = std::max(out.b0.half_width, std::fabs(out.b0.value) * k_relative);
-  out.b0_order2.half_width = std::max(out.b0_order2.half_width, std::fabs(out.b0_order2.value) * k_relative);
+  (void)it2;
 
   // Can the record carry the model?
   auto& refuse = out.refusals;
@@ -486,13 +489,13 @@ Identified identify(const StepTest& d, const IdentifyOptions& options) {
                      g4(100.0 * kMinExplained) + " % needed): y does not follow u as the model says");
   }
   if (out.b0.crosses_zero()) {
-    refuse.push_back("the 95 % interval of b0 (" + g4(out.b0.value - out.b0.half_width) + " .. " +
-                     g4(out.b0.value + out.b0.half_width) + ") contains 0: not even the sign of the input gain is known");
+    refuse.push_back("the 95 % interval of b0 (" + g4(out.b0.low) + " .. " + g4(out.b0.high) +
+                     ") contains 0: not even the sign of the input gain is known");
   }
   {
     std::string undetermined;
     auto note = [&](const char* name, const Estimate& e) {
-      if (!std::isfinite(e.half_width)) undetermined += std::string(undetermined.empty() ? "" : ", ") + name;
+      if (!std::isfinite(e.half_width())) undetermined += std::string(undetermined.empty() ? "" : ", ") + name;
     };
     note("K", out.gain);
     if (m.kind != ModelKind::kIpdt) note("T1", out.t1);
@@ -506,8 +509,8 @@ Identified identify(const StepTest& d, const IdentifyOptions& options) {
     warn.push_back("a linear baseline drift of " + g4(out.drift_per_s.value) + " per s was removed (BIC chose the fit with drift)");
   }
   auto wide = [&](const char* name, const Estimate& e) {
-    if (e.half_width > 0.25 * std::fabs(e.value) && e.value != 0.0) {
-      warn.push_back(std::string(name) + " is poorly determined: 95 % interval +-" + g4(100.0 * e.half_width / std::fabs(e.value)) + " %");
+    if (e.half_width() > 0.25 * std::fabs(e.value) && e.value != 0.0) {
+      warn.push_back(std::string(name) + " is poorly determined: 95 % interval +-" + g4(100.0 * e.half_width() / std::fabs(e.value)) + " %");
     }
   };
   wide("K", out.gain);
@@ -557,7 +560,7 @@ std::vector<ProcessModel> corners_of(const Identified& id) {
   for (std::size_t mask = 0; mask < count; ++mask) {
     std::vector<double> v(e.size());
     for (std::size_t i = 0; i < e.size(); ++i) {
-      v[i] = e[i]->value + ((mask >> i) & 1U ? 1.0 : -1.0) * e[i]->half_width;
+      v[i] = (mask >> i) & 1U ? e[i]->high : e[i]->low;
     }
     ProcessModel c = m;
     c.gain = v[0];

@@ -25,12 +25,18 @@ struct StepTest {
   std::vector<double> t, u, y;
 };
 
-/// A fitted parameter and the half-width of its 95 % confidence interval
-/// (1.96 standard deviations from the covariance of the fit).
+/// A fitted parameter and its 95 % confidence interval [low, high]: value
+/// +- 1.96 standard deviations from the covariance of the fit for K, T1,
+/// T2, L and the drift; for b0 (K / T1, K / (T1 T2)) the range of the ratio
+/// over that box (time constants kept > 0).
 struct Estimate {
   double value = 0.0;
-  double half_width = 0.0;
-  [[nodiscard]] bool crosses_zero() const { return !(std::fabs(value) > half_width); }
+  double low = 0.0, high = 0.0;
+  [[nodiscard]] static Estimate symmetric(double value, double half_width) {
+    return {value, value - half_width, value + half_width};
+  }
+  [[nodiscard]] double half_width() const { return 0.5 * (high - low); }
+  [[nodiscard]] bool crosses_zero() const { return !(low > 0.0 || high < 0.0); }
 };
 
 /// One fitted candidate of the model choice.

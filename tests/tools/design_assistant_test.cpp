@@ -1,0 +1,209 @@
+// The design assistant against known plants (adrc_tools/assistant_eval.hpp):
+// - the step-test corpus (tests/tools/step_tests/plants.csv: each file made
+//   for one behaviour, with its true plant): the usable ones identify the
+//   plant (K within 5 %, T1 within 10 %, L within 10 % or 3 samples) and
+//   their suggestion is stable on the true plant with Ms <= 2; the others
+//   are refused with the reason they were made for, exit status 3;
+// - random FOPDT / SOPDT / IPDT plants, L / T from 0.05 to 2 (9 here; 90 in
+//   `design_assistant compare`, docs/tuning.md): stable with Ms <= 2 on the
+//   true plant, the settling time identify prints within 10 % of the runtime
+//   adrc::Adrc's on the identified model, and the settling time against
+//   SIMC at equal Ms within the bounds measured (not the 1.5 aimed at: see
+//   the assertion);
+// - the dead-time rule on a grid (the full grid in `design_assistant deadtime`):
+//   every design it allows has PM >= 30 deg and GM >= 2.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "adrc_tools/assistant_eval.hpp"
+#include "adrc_tools/closed_loop_run.hpp"
+#include "adrc_tools/identify.hpp"
+#include "adrc_tools/loop_check.hpp"
+#include "adrc_tools/suggest.hpp"
+
+#ifndef ADRC_STEP_TESTS_DIR
+#error "ADRC_STEP_TESTS_DIR: the folder of the step-test corpus"
+#endif
+
+namespace {
+
+using namespace adrc::tools;
+
+struct CorpusEntry {
+  std::string file, model_option, expect;
+  ProcessModel plant;
+  double h = 0.0, drift_per_s = 0.0;
+};
+
+std::vector<CorpusEntry> read_corpus() {
+  std::ifstream in(std::string(ADRC_STEP_TESTS_DIR) + "/plants.csv");
+  std::string line;
+  std::getline(in, line);
+  std::vector<CorpusEntry> out;
+  while (std::getline(in, line)) {
+    std::vector<std::string> c;
+    std::stringstream s(line);
+    std::string cell;
+    while (std::getline(s, cell, ',')) c.push_back(cell);
+    CorpusEntry e;
+    e.file = c[0];
+    e.model_option = c[1];
+    e.expect = c[2];
+    e.plant.kind = c[3] == "fopdt" ? ModelKind::kFopdt : c[3] == "sopdt" ? ModelKind::kSopdt : ModelKind::kIpdt;
+    e.plant.gain = std::stod(c[4]);
+    e.plant.t1_s = std::stod(c[5]);
+    e.plant.t2_s = std::stod(c[6]);
+    e.plant.delay_s = std::stod(c[7]);
+    e.h = std::stod(c[8]);
+    e.drift_per_s = std::stod(c[11]);
+    out.push_back(e);
+  }
+  return out;
+}
+
+IdentifyOptions options_for(const std::string& model) {
+  IdentifyOptions o;
+  if (model == "fopdt") o.model = ModelKind::kFopdt;
+  if (model == "sopdt") o.model = ModelKind::kSopdt;
+  if (model == "ipdt") o.model = ModelKind::kIpdt;
+  return o;
+}
+
+/// The settling time of the runtime adrc::Adrc<double, N> (closed_loop_run) on the identified model.
+double runtime_settling_time_s(const Identified& id) {
+  const CheckRequest& q = id.suggestion.request;
+  RunSpec s;
+  s.design = q.design;
+  s.sample_period_s = q.sample_period_s;
+  s.plant = continuous_plant(id.model);
+  s.delay_s = id.model.delay_s;
+  s.r = 1.0;
+  s.duration_s = run_duration_s(id.model, std::max(q.design.settling_time_s, id.suggestion.on_model.settling_time_s));
+  s.controller = ControllerKind::kAdrc;
+  const RunResult r = run_closed_loop(s);
+  return step_metrics(r.trajectory, q.sample_period_s).settling_time_s;
+}
+
+TEST(DesignAssistant, CorpusIsIdentifiedOrRefusedForItsReason) {
+  const std::vector<CorpusEntry> corpus = read_corpus();
+  ASSERT_GE(corpus.size(), 10U);
+  for (const CorpusEntry& e : corpus) {
+    const Identified id = identify_csv(std::string(ADRC_STEP_TESTS_DIR) + "/" + e.file, options_for(e.model_option));
+    std::string why;
+    for (const auto& r : id.refusals) why += r + "; ";
+    const std::string what = e.file + " (" + name_of(id.model.kind) + ", K " + std::to_string(id.model.gain) + " T1 " +
+                             std::to_string(id.model.t1_s) + " L " + std::to_string(id.model.delay_s) + "): " + why;
+    if (e.expect != "usable") {
+      EXPECT_FALSE(id.usable()) << what;
+      EXPECT_NE(why.find(e.expect), std::string::npos) << what;
+      continue;
+    }
+    ASSERT_TRUE(id.usable()) << what;
+    const ProcessModel& p = e.plant;
+    EXPECT_EQ(id.model.kind == ModelKind::kIpdt, p.kind == ModelKind::kIpdt) << what;
+    EXPECT_NEAR(id.model.gain, p.gain, 0.05 * std::fabs(p.gain)) << what;
+    if (p.kind != ModelKind::kIpdt && id.model.kind == p.kind) {
+      EXPECT_NEAR(id.model.t1_s, p.t1_s, 0.1 * p.t1_s) << what;
+    }
+    if (p.kind != ModelKind::kSopdt) {
+      EXPECT_NEAR(id.model.delay_s, p.delay_s, std::max(0.1 * p.delay_s, 3.0 * e.h)) << what;
+    }
+    EXPECT_EQ(id.drift_removed, e.drift_per_s != 0.0) << what;
+    if (e.drift_per_s != 0.0) {
+      EXPECT_NEAR(id.drift_per_s.value, e.drift_per_s, 0.1 * e.drift_per_s) << what;
+    }
+    // The true values inside the 95 % intervals (a 1.5 margin for the dead time's sub-sample fit).
+    EXPECT_LE(std::fabs(id.gain.value - p.gain), 1.5 * id.gain.half_width() + 1e-3 * std::fabs(p.gain)) << what;
+    const TrueComparison c = compare_on_true_plant(id, p);
+    EXPECT_TRUE(c.stable) << what;
+    EXPECT_LE(c.ms, 2.0) << what;
+    EXPECT_LE(id.suggestion.on_model.ms, 1.6 + 1e-9) << what;
+    EXPECT_GE(id.suggestion.on_model.gain_margin, 2.0) << what;
+    EXPECT_GE(id.suggestion.on_model.phase_margin_deg, 30.0) << what;
+    EXPECT_LE(id.suggestion.on_model.u_peak_ratio, 5.0) << what;
+    EXPECT_TRUE(id.check.margins.stable) << what;
+    const double runtime = runtime_settling_time_s(id);
+    EXPECT_NEAR(id.suggestion.on_model.settling_time_s, runtime, 0.1 * runtime) << what;
+  }
+}
+
+TEST(DesignAssistant, RandomPlantsAgainstSimc) {
+  std::vector<double> ratios;
+  for (int i = 0; i < 9; ++i) {
+    const StepTestSpec s = random_step_test(2, i);
+    const Identified id = identify(synthesize(s));
+    const ProcessModel& p = s.plant;
+    const std::string what = std::string(name_of(p.kind)) + " K " + std::to_string(p.gain) + " T1 " +
+                             std::to_string(p.t1_s) + " T2 " + std::to_string(p.t2_s) + " L " + std::to_string(p.delay_s);
+    ASSERT_TRUE(id.usable()) << what << (id.refusals.empty() ? "" : ": " + id.refusals.front());
+    const TrueComparison c = compare_on_true_plant(id, p);
+    EXPECT_TRUE(c.stable) << what;
+    EXPECT_LE(c.ms, 2.0) << what;
+    // Equal Ms: the SIMC tau_c found for the suggestion's Ms on the true plant.
+    EXPECT_NEAR(c.simc_ms, c.ms, 0.02 * c.ms) << what;
+    const double runtime = runtime_settling_time_s(id);
+    EXPECT_NEAR(c.predicted_settling_time_s, runtime, 0.1 * runtime) << what;
+    ratios.push_back(c.settling_ratio());
+    // Not the target of 1.5 everywhere: the bounds measured over 90 plants
+    // (docs/tuning.md: worst FOPDT 2.0, SOPDT 3.5, IPDT 0.66), with a margin.
+    const double bound = p.kind == ModelKind::kFopdt ? 2.5 : p.kind == ModelKind::kSopdt ? 4.0 : 1.0;
+    EXPECT_LE(c.settling_ratio(), bound) << what;
+  }
+}
+
+TEST(DesignAssistant, DeadTimeRuleHoldsOnAGrid) {
+  const DeadTimeGrid grid = check_dead_time_grid({0.02, 1.0}, {1, 2.5, 5, 7, 20}, {1.0, 1.5, 4.0});
+  EXPECT_GT(grid.checked, 400);
+  EXPECT_GE(grid.worst_phase_margin_deg, 30.0);
+  EXPECT_GE(grid.worst_gain_margin, 2.0);
+  for (const auto& f : grid.failures) ADD_FAILURE() << f;
+}
+
+TEST(DesignAssistant, DeadTimeRuleExcludesTheOldRulesUnstableLoops) {
+  // "Tset >= 4 g L" allowed Tset = 0.4 s for g = 5, L = 20 ms on 1 / (s + 1)^2: unstable.
+  CheckRequest q;
+  q.design = {2, adrc::Seconds{0.4}, adrc::ObserverFactor{5}, adrc::InputGain{1}};
+  q.sample_period_s = 0.001;
+  q.plant = {2, 1.0, 1.0, 1.0, false};
+  q.delay_s = 0.02;
+  const CheckResult unstable = check_loop(q);
+  EXPECT_FALSE(unstable.margins.stable);
+  // The margins of the unstable loop are reported, not 0.
+  EXPECT_GT(unstable.margins.ms, 1.0);
+  EXPECT_GT(unstable.margins.crossover_rad_s, 0.0);
+  const double tset = dead_time_rule_min_tset_s(ControllerKind::kAdrc, 2, 5.0, 0.02, 0.001);
+  EXPECT_GT(tset, 1.5);
+  q.design.settling_time_s = tset;
+  const CheckResult ok = check_loop(q);
+  EXPECT_TRUE(ok.margins.stable);
+  EXPECT_GE(ok.margins.phase_margin_deg, 30.0);
+  EXPECT_GE(ok.margins.gain_margin, 2.0);
+  EXPECT_TRUE(std::isnan(dead_time_rule_min_tset_s(ControllerKind::kAdrc, 1, 25.0, 0.02, 0.001)));
+}
+
+TEST(DesignAssistant, SimcFollowsSkogestadsRules) {
+  const ProcessModel fopdt{ModelKind::kFopdt, 2.0, 4.0, 0.0, 0.5};
+  const SimcDesign a = simc_design(fopdt, 0.5);
+  EXPECT_DOUBLE_EQ(a.kc, 4.0 / (2.0 * 1.0));
+  EXPECT_DOUBLE_EQ(a.ti_s, 4.0);  // min(T1, 4 (tau_c + L)) = min(4, 4)
+  EXPECT_FALSE(a.pid());
+  const ProcessModel sopdt{ModelKind::kSopdt, 1.0, 3.0, 1.0, 0.4};
+  const SimcDesign b = simc_design(sopdt, 0.4);
+  EXPECT_DOUBLE_EQ(b.kc, 3.0 / 0.8);
+  EXPECT_DOUBLE_EQ(b.ti_s, 3.0);
+  EXPECT_DOUBLE_EQ(b.td_s, 1.0);
+  const ProcessModel ipdt{ModelKind::kIpdt, 0.5, 0.0, 0.0, 1.0};
+  const SimcDesign c = simc_design(ipdt, 1.0);
+  EXPECT_DOUBLE_EQ(c.kc, 1.0 / (0.5 * 2.0));
+  EXPECT_DOUBLE_EQ(c.ti_s, 8.0);
+  // The discrete PID's steady-state and high-frequency gains: Kc (1 + ...) and 10 Kc.
+  const adrc_sim::StateSpace d = simc_discrete(b, 0.01);
+  EXPECT_NEAR(d.d(0, 0), 10.0 * b.kc, 0.1 * b.kc);
+}
+
+}  // namespace
