@@ -123,7 +123,7 @@ int compare(int count) {
     within[k] += c.settling_ratio() <= 1.5 ? 1 : 0;
     worst_prediction = std::max(worst_prediction, std::fabs(c.settling_time_s / c.predicted_settling_time_s - 1.0));
   }
-  std::printf("\n| plants | usable | stable on the true plant | Ms <= 2 | largest Ms | settling within 10 %% of the prediction (worst) |\n| --- | --- | --- | --- | --- | --- |\n");
+  std::printf("\n| plants | usable | stable on the true plant | Ms <= 2 | largest Ms | settling time against identify's (worst) |\n| --- | --- | --- | --- | --- | --- |\n");
   std::printf("| %d | %d | %d | %d | %.3g | %.3g %% |\n", count, usable, stable, ms_ok, quantile(ms_all, 1.0),
               100.0 * worst_prediction);
   std::printf("\n| model | plants | settling ratio to SIMC at equal Ms: median | 90 %% | worst | ratio <= 1.5 |\n| --- | --- | --- | --- | --- | --- |\n");

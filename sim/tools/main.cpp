@@ -113,7 +113,11 @@ void print_sim_json(const adrc::tools::cli::SimArgs& a, const adrc::tools::RunRe
   double u_peak = 0.0, load_iae = 0.0;
   for (std::size_t k = 0; k < load_from; ++k) u_peak = std::fmax(u_peak, std::fabs(t.u[k]));
   for (std::size_t k = load_from; k < t.t.size(); ++k) load_iae += std::fabs(t.y[k] - t.r[k]) * h;
-  auto finite = [](double x) { return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(nullptr); };
+  // Measured figures to 6 significant digits (null when not finite, e.g. not settled within the run).
+  auto finite = [](double x) {
+    return std::isfinite(x) ? nlohmann::ordered_json(std::stod(adrc::tools::format_significant(x, 6)))
+                            : nlohmann::ordered_json(nullptr);
+  };
   nlohmann::ordered_json j;
   j["overshoot_pct"] = finite(m.overshoot_pct);
   j["settling_time_s"] = finite(m.settling_time_s);

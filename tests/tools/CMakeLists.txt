@@ -29,11 +29,13 @@ adrc_add_gtest(sim_scenario_test sim_scenario_test.cpp LIBS adrc_tools adrc::sim
 set_source_files_properties(check_test.cpp identify_test.cpp sim_scenario_test.cpp PROPERTIES COMPILE_OPTIONS "-O2")
 
 # docs/tuning.md runs as shown: its commands, their output against the page
-# (the 10-minute sample_period_margins and the matplotlib figure excepted).
+# (the 10-minute sample_period_margins, the matplotlib figure and the
+# design assistant's sweeps of several minutes excepted).
 if(ADRC_BUILD_EXPERIMENTS)
   add_test(NAME tuning_doc_example
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_examples.py ${PROJECT_SOURCE_DIR}/docs/tuning.md
-      ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR} --skip sample_period_margins plot_tuning.py)
+      ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR} --skip sample_period_margins plot_tuning.py
+      "design_assistant compare" "design_assistant deadtime")
 endif()
 
 # The design assistant: the step-test corpus with its true plants, random
