@@ -58,6 +58,9 @@ else()
   set(bench_build_command ${CMAKE_COMMAND} --build <BINARY_DIR> --target)
 endif()
 set(bench_results "")
+# One target builds every firmware image (both optimisation levels, all cores),
+# so the build preset names it once and cannot miss a new image.
+add_custom_target(adrc_bench_firmware)
 # Two images per core: -O2 (the targets) and -Os (the opt=Os lines).
 set(bench_opts O2 Os)
 set(bench_flags_O2 "${ADRC_BENCH_FIRMWARE_FLAGS}")
@@ -89,6 +92,7 @@ foreach(core IN LISTS bench_cores)
       BUILD_ALWAYS TRUE   # the sources are this tree: let the inner build decide what changed
       INSTALL_COMMAND ""
       BUILD_BYPRODUCTS ${binary_dir}/bench/firmware/adrc_bench_${board}.elf)
+    add_dependencies(adrc_bench_firmware adrc_bench_firmware_${core}${suffix})
     add_test(NAME bench_firmware_${core}${suffix}
       COMMAND ${CMAKE_COMMAND} -DQEMU=${qemu} "-DMACHINE=${machine}"
               -DELF=${binary_dir}/bench/firmware/adrc_bench_${board}.elf -DCORE=${core}
