@@ -83,6 +83,7 @@ set(ADRC_COMPILE_MISTAKES
   SCALING_FROM_DOUBLES         "[^ ]*double[^ ]* to [^ ]*adrc::YFullScale"
   SCALING_Y_U_SWAPPED          "[^ ]*adrc::UFullScale[^ ]* to [^ ]*adrc::YFullScale"
   SECONDS_AS_DOUBLE            "[^ ]*adrc::Seconds[^ ]* to [^ ]*const double"
+  Q15_FIXED_REFUSED_DESIGN     "Q15DesignStatus<adrc::Status::kQ15StateOverflow>"
   PIDF_GAINS_POSITIONAL        "call to [^ ]*adrc::PidfGains::PidfGains|initialization of [^ ]*(const )?adrc::PidfGains")
 add_test(NAME compile_mistake_control_compiles
          COMMAND ${CMAKE_COMMAND} ${ADRC_NAMED_QUANTITIES_ARGS} -P ${CMAKE_CURRENT_SOURCE_DIR}/compile_mistake.cmake)

@@ -29,6 +29,16 @@ static_assert(!std::is_convertible_v<adrc::YFullScale, adrc::UFullScale>);
 static_assert(std::is_trivially_copyable_v<adrc::AdrcDesign> && std::is_trivially_copyable_v<adrc::Q15Scaling> &&
               std::is_trivially_copyable_v<adrc::OutputLimits<float>>);
 
+// A compile-time controller of a refused design does not compile, and the
+// compiler's message names the status (here: U too small for the states).
+#if defined(CASE_Q15_FIXED_REFUSED_DESIGN)
+constexpr auto kTight = adrc::Q15Adrc<2>::design({2, 1.0_s, adrc::ObserverFactor{10}, adrc::InputGain{1}}, 1_ms,
+                                                 {adrc::YFullScale{1}, adrc::UFullScale{0.001}});
+#else
+constexpr auto kTight = adrc::Q15Adrc<2>::design({2, 1.0_s, adrc::ObserverFactor{10}, adrc::InputGain{1}}, 1_ms,
+                                                 {adrc::YFullScale{1}, adrc::UFullScale{10}});
+#endif
+
 adrc::Status run() {
   adrc::Status s = adrc::Status::kOk;
   const auto keep = [&s](adrc::Status t) {
@@ -119,6 +129,8 @@ adrc::Status run() {
   gains.tf_s = 0.01;
 #endif
   keep(adrc::Pidf1f::design(gains, 1_ms).status);
+
+  [[maybe_unused]] adrc::Q15Fixed<kTight> fixed;
 
 #if defined(CASE_SECONDS_AS_DOUBLE)
   const double h_s = 1_ms;  // read it with value()
