@@ -13,3 +13,11 @@ add_test(NAME docs_code_blocks_detects_a_broken_block
           ${CMAKE_CURRENT_BINARY_DIR}/fixture_snippets ${CMAKE_CXX_COMPILER} ${ADRC_DOCS_CC})
 set_tests_properties(docs_code_blocks_detects_a_broken_block PROPERTIES
   PASS_REGULAR_EXPRESSION "FAIL README.md:10 \\(cpp\\).*2 code blocks, 1 failed" TIMEOUT 60)
+# Every table row has its header's number of cells (check_tables.py), and
+# the checker finds a malformed row (table_fixture/README.md).
+add_test(NAME docs_tables_well_formed
+  COMMAND ${ADRC_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_tables.py ${PROJECT_SOURCE_DIR})
+add_test(NAME docs_tables_detects_a_malformed_row
+  COMMAND ${ADRC_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_tables.py ${CMAKE_CURRENT_SOURCE_DIR}/table_fixture)
+set_tests_properties(docs_tables_detects_a_malformed_row PROPERTIES
+  PASS_REGULAR_EXPRESSION "FAIL README.md:6: 5 cells, the header \\(line 3\\) has 3")
