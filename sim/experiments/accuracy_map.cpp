@@ -1,4 +1,4 @@
-// The accuracy map (docs/fixed-point.md, "Accuracy against wo h"): every
+// The accuracy map (docs/fixed-point.md, "Accuracy measured"): every
 // point of adrc_sim::accuracy_grid for the three controller families, float
 // and Q15 against double. Prints CSV, one row per point and family:
 //   accuracy_map          the CI grid (what tests/runtime/accuracy_map_test asserts)

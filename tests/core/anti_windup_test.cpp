@@ -1,4 +1,4 @@
-// Anti-windup modes (issue 20, item 2): kTracking with a tracking time
+// Anti-windup modes: kTracking with a tracking time
 // (default: the ADRC's own, so that Pidf saturates like the ADRC),
 // kClamping, kNone, for Pidf and PidfExact.
 #include <gtest/gtest.h>
@@ -118,7 +118,7 @@ TEST_P(NoiseNearTheLimit, PidfDefaultTracksLikeTheAdrc) {
   std::printf("order %d noise %.3g: mean error ADRC %.3f %%, PidfExact %.3f %%, Pidf default %.3f %%, "
               "Pidf clamping %.3f %%, Pidf with Tt = h %.3f %%\n",
               nc.order, nc.sigma, e_adrc, e_exact, e_pidf, e_clamp, e_fast);
-  EXPECT_NEAR(e_pidf, e_adrc, 0.2);   // the issue's target: within 0.2 percentage points
+  EXPECT_NEAR(e_pidf, e_adrc, 0.2);   // the target: within 0.2 percentage points
   EXPECT_NEAR(e_exact, e_adrc, 0.01);  // the exact PIDF tracks as the ADRC does
   EXPECT_GT(std::fabs(e_fast - e_adrc), 0.2);  // the test can tell: Tt = h does not meet it
 }

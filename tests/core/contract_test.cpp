@@ -1,4 +1,4 @@
-// One contract for every controller (issue 18, item 5; docs/controllers.md,
+// One contract for every controller (docs/controllers.md,
 // "One contract"): the same checks, over random designs, for the 18
 // controllers (Adrc, Pidf, PidfExact; orders 1 and 2; float, double, Q15).
 // switching_test.cpp checks the other rows (the initial command inside the

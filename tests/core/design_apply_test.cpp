@@ -1,4 +1,4 @@
-// Design, then apply (issue 18, item 1): every float and double controller
+// Design, then apply: every float and double controller
 // has a constexpr design() that returns its coefficient set with a Status,
 // configure(set) that installs it at start-up, and apply(set) that installs
 // it at run time without a jump of the command. configure(design, h, ...)

@@ -6,9 +6,9 @@
 // limits. Exit status 0 when every check passed; one line per failure.
 //
 // Under -ffast-math -fno-finite-math-only this must pass (the headers accept
-// that combination). Against the headers before the finite-math guard, built
-// with plain -ffast-math, it fails: fault() stays false and the commands are
-// NaN from the bad tick on (the regression of issue 16, item 6).
+// that combination). Without the headers' finite-math guard, built with plain
+// -ffast-math, it fails: fault() stays false and the commands are NaN from
+// the bad tick on.
 #include <cstdio>
 #include <cstring>
 #include <limits>

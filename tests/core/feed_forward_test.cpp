@@ -1,5 +1,5 @@
 // Feed-forward, re-tuning and reverse-acting loops of the floating-point
-// controllers (issue 16, items 1, 4 and 9): the ADRC's observer sees the
+// controllers: the ADRC's observer sees the
 // applied command less u_ff, so ADRC + u_ff equals its exact PIDF + u_ff and
 // a constant u_ff leaves no offset; a Pidf on the exact reference path
 // re-tuned from a design answers like a fresh one; designs with b0 < 0 run
@@ -161,9 +161,9 @@ TEST(FeedForward, RetuneWithFeedForwardIsBumpless) {
 }
 
 TEST(FeedForward, RetuneInATransientIsBumpless) {
-  // Seen before (issue 20): Tset 1 -> 0.5 at y = 0.535 during a step made the
-  // float ADRC's command jump from 2.30 to 4.15 (its disturbance estimate was
-  // corrected for b0 only). Now the new law continues from the last command.
+  // Tset 1 -> 0.5 at y = 0.535 during a step: a re-tuning that corrects the
+  // disturbance estimate for b0 only makes the float ADRC's command jump from
+  // 2.30 to 4.15; the new law continues from the last command.
   for (double ff : {0.0, 0.3}) {
     adrc::Adrc<float, 1> a;
     ASSERT_EQ(a.configure(design_of(1), adrc::Seconds{kH}), Status::kOk);

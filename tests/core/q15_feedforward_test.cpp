@@ -1,4 +1,4 @@
-// Feed-forward in the Q15 controllers (issue 16, items 1 and 4): u_ff is
+// Feed-forward in the Q15 controllers: u_ff is
 // added to the command before limiting, and what the ADRC's observer and
 // the exact PID's feed v see is the command the control law is responsible
 // for, u_applied - u_ff. So a constant u_ff leaves the steady state at y = r,
@@ -41,8 +41,8 @@ Q15 tick(Ctrl& c, adrc::test::Plant& p, double r, double u_ff) {
   return u;
 }
 
-/// Settles with r = 0.5 and a constant u_ff = 0.4 (the case of issue 16:
-/// the order-1 ADRC settled at y = 0.600) and returns the worst |y - r| over
+/// Settles with r = 0.5 and a constant u_ff = 0.4 (an observer that sees u_ff
+/// settles the order-1 ADRC at y = 0.600) and returns the worst |y - r| over
 /// the last quarter of the run.
 template <typename Ctrl, int order, typename Design>
 double steady_state_error(const Design& d) {
@@ -148,9 +148,9 @@ using Retunable = ::testing::Types<adrc::Q15Adrc<1>, adrc::Q15Adrc<2>, adrc::Q15
                                    adrc::Q15Pidf<1, adrc::Q15Precision::kExtended>, adrc::Q15Pidf<2, adrc::Q15Precision::kExtended>>;
 TYPED_TEST_SUITE(Q15RetuneWithFeedForward, Retunable, adrc::test::TypeIndexNames);
 
-// Issue 16, item 4: re-tuning with identical coefficients mid-run, u_ff
-// active, changes nothing: the next command (and the ones after) equal the
-// run without the retune. Before the fix the Q15 ADRC jumped by u_ff.
+// Re-tuning with identical coefficients mid-run, u_ff active, changes
+// nothing: the next command (and the ones after) equal the run without the
+// retune (a re-tuning that ignores u_ff makes the Q15 ADRC jump by u_ff).
 TYPED_TEST(Q15RetuneWithFeedForward, IdenticalCoefficientsChangeNothing) {
   using K = Kind<TypeParam>;
   TypeParam c;

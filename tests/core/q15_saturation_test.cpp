@@ -1,4 +1,4 @@
-// The Q15 controllers under heavy saturation (issue 16, item 2): the command
+// The Q15 controllers under heavy saturation: the command
 // sum must not saturate term by term when its final value is limited anyway,
 // so a Q15 loop that spends a long time at its command limit follows the
 // same controller in double. Promise: max |y_q15 - y_double| <= 2 LSB of y.
@@ -259,9 +259,9 @@ TEST(Q15Saturation, SaturatedOrderTwoFollowsDouble) {
   }
 }
 
-/// A random slow-plant, tight-limit case (the kind that failed in issue 16):
-/// plant time constant 2-10 x 1/wc, limits 1.05-1.6 x the steady-state
-/// command, U = 2 x the limit, a few thousand ticks covering the saturated
+/// A random slow-plant, tight-limit case (the kind a command sum saturated
+/// term by term fails): plant time constant 2-10 x 1/wc, limits 1.05-1.6 x
+/// the steady-state command, U = 2 x the limit, a few thousand ticks covering the saturated
 /// phase and the settling.
 Case slow_plant_tight_limit(std::mt19937& g, int order) {
   Case c;

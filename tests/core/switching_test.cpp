@@ -1,4 +1,4 @@
-// One switching contract (issue 20, item 1), over random designs and switch
+// One switching contract, over random designs and switch
 // times in transients, for every family and arithmetic:
 // - the first automatic tick after manual mode continues from the manual
 //   command (with and without feed-forward): |u - u_manual| <= 1e-6 of the

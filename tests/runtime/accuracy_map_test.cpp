@@ -1,4 +1,4 @@
-// The accuracy map's targets (issue 17) on the CI grid of
+// The accuracy map's targets on the CI grid of
 // adrc_sim::accuracy_grid: orders 1 and 2, g in {3, 5, 10, 20}, wo h from
 // 1e-4 to 0.5, b0 of both signs, plants with K and T from 0.1 to 10, limits
 // on and off, for the ADRC, the PIDF and the exact PIDF. On every stable

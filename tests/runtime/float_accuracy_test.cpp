@@ -1,4 +1,4 @@
-// Float against double at every sample rate (issue 17, item 1), for the
+// Float against double at every sample rate, for the
 // ADRC, the PIDF and the exact PIDF: the paper's designs on their nominal plants from h = 1 ms down to
 // wo h = 1e-4 (order 1: h = 2.5 us), float within 2e-6 |r| of double at
 // 1 ms and 0.1 ms and within 1e-5 |r| below; and no dead band: with the

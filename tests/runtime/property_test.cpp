@@ -1,4 +1,4 @@
-// Property tests over random designs (issue 16): for each controller family
+// Property tests over random designs: for each controller family
 // (ADRC, PIDF, exact PIDF) 1000 random closed loops, each run in double, in
 // float and in Q15 on the same plant, compared with the double controller of
 // the same family; the ADRC's double run is also compared with its exact

@@ -130,8 +130,9 @@ TEST(SamplePeriodMargins, BoundKeepsTheMarginsAndLosesThemPastIt) {
   EXPECT_GE(past_checked, 30);  // most bounds are the margins', not the observer's
 }
 
-// What the issue measured: the old bound accepted unstable or nearly unstable loops.
-TEST(SamplePeriodMargins, RejectsThePeriodsOfTheIssue) {
+// Periods whose loops are unstable or keep too little margin (order 2 at h = 0.5:
+// gain margin 1.11; order 1 at h = 0.25: gain margin 1.34, phase margin 30) are refused.
+TEST(SamplePeriodMargins, RejectsPeriodsWithoutMargins) {
   const AdrcDesign o2{2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
   EXPECT_EQ(adrc::validate(o2, adrc::Seconds{0.5}), adrc::Status::kSamplePeriodTooLarge);  // gain margin 1.11
   EXPECT_EQ(adrc::validate(o2, adrc::Seconds{0.2}), adrc::Status::kOk);

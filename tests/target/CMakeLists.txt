@@ -114,7 +114,7 @@ add_test(NAME closed_loop_${qemu_board}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/run_and_check.cmake)
 set_tests_properties(closed_loop_${qemu_board} PROPERTIES TIMEOUT 300 LABELS "target;${qemu_board}")
 
-# Gain scheduling (issue 18): the same loops switching every 500 ms between two
+# Gain scheduling: the same loops switching every 500 ms between two
 # compile-time sets, published by main and applied by the tick's on_params
 # hook; the same checker in its gain_scheduling mode (y against the double
 # run with apply() at the same ticks, the switch ticks, no bump). About 4 s

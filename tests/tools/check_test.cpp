@@ -97,8 +97,9 @@ TEST(AdrcCheck, MarginsAgreeWithClosedLoopSimulation) {
   EXPECT_GE(delay_checked, 20);
 }
 
-// The figures of issue 20, as adrc check reports them.
-TEST(AdrcCheck, ReportsTheIssuesFigures) {
+// The margins of the paper's designs at periods beyond the bound (docs/theory.md,
+// section 5), as adrc check reports them.
+TEST(AdrcCheck, ReportsMarginsBeyondTheBound) {
   CheckRequest q;
   q.design = {2, adrc::Seconds{5.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
   q.plant = {2, 1.0, 1.0, 1.0};

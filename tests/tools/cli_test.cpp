@@ -421,7 +421,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{kSimBase + " --controller adrc --arith q15 --u-scale 1e-6", "--u-scale"},
         BadInput{kSimBase + " --controller adrc --arith q15 --u-scale 1 --umax 2", "--u-scale"},
         BadInput{kSimBase + " --controller adrc --arith double -o /nonexistent/dir/x.csv", "--output"},
-        // The margin bound (issue 20): order 1, g = 10 allows h <= 0.063 s; pidf less.
+        // The margin bound: order 1, g = 10 allows h <= 0.063 s; pidf less.
         BadInput{std::string("sim ") + kO1 + " --h 0.25 --plant-order 1 --K 1 --T 1 --r 1 --duration 1 --controller adrc --arith double", "--h"},
         BadInput{std::string("sim ") + kO1 + " --h 0.05 --plant-order 1 --K 1 --T 1 --r 1 --duration 1 --controller pidf --arith double", "--h"},
         BadInput{kSimBase + " --controller adrc --arith double --delay -1", "--delay"},
@@ -448,7 +448,7 @@ INSTANTIATE_TEST_SUITE_P(
 
 }  // namespace
 
-// ---- adrc sim --u-ff (issue 16) ------------------------------------------------
+// ---- adrc sim --u-ff ---------------------------------------------------------
 
 /// `adrc sim --u-ff X`: the ADRC and its exact PIDF in double give the same
 /// y and u (the observer sees the command less u_ff), and the loop settles
@@ -490,7 +490,7 @@ TEST(CliSim, FeedForwardKeepsTheEquivalenceAndLeavesNoOffset) {
 
 // `--against-double` reproduces the float figures of docs/controllers.md
 // from the command line: its report equals the difference of the two CSVs,
-// and the paper's design at h = 0.1 ms is within 2e-6 |r| (issue 17).
+// and the paper's design at h = 0.1 ms is within 2e-6 |r|.
 TEST(CliSim, AgainstDoubleReportsTheDifferenceOfTheTwoRuns) {
   for (const char* order : {kO1, kO2}) {
     const std::string base = std::string("sim ") + order + " --h 0.0001 --plant-order " +
@@ -517,7 +517,7 @@ TEST(CliSim, AgainstDoubleReportsTheDifferenceOfTheTwoRuns) {
 }
 
 // Below the Q15 floor (wo h < 1e-3) the Q15 design is refused, and the one
-// line names --h and what it allows (issue 17).
+// line names --h and what it allows.
 TEST(CliTune, Q15FloorIsAUsageErrorThatNamesTheSamplePeriod) {
   const CliResult r = run_cli(std::string("tune ") + kO2 + " --h 5e-5 --y-scale 2 --u-scale 8");
   EXPECT_EQ(r.exit_code, 2);
@@ -528,7 +528,7 @@ TEST(CliTune, Q15FloorIsAUsageErrorThatNamesTheSamplePeriod) {
   EXPECT_NE(ok.out.find("\"precision\": \"extended\""), std::string::npos) << ok.out;
 }
 
-// ---- adrc check, adrc identify, the scenario options of adrc sim (issue 20) -----
+// ---- adrc check, adrc identify, the scenario options of adrc sim -------------
 
 TEST(CliCheck, JsonHasTheDocumentedKeys) {
   const CliResult r = run_cli(std::string("check ") + kO1 + " --h 0.001 --plant-order 1 --K 1 --T 1 --json");
@@ -540,11 +540,11 @@ TEST(CliCheck, JsonHasTheDocumentedKeys) {
   }
   EXPECT_TRUE(j["stable"].get<bool>());
   EXPECT_TRUE(j["warnings"].empty());
-  EXPECT_NEAR(j["delay_margin_s"].get<double>(), 0.054, 1e-3);  // issue 20: 54 ms at g = 10
+  EXPECT_NEAR(j["delay_margin_s"].get<double>(), 0.054, 1e-3);  // 54 ms at g = 10
 }
 
-TEST(CliCheck, WarnsAboutTheIssuesLoops) {
-  // Order 2 at h = 0.5 (the old bound allowed 0.625): gain margin 1.11, Ms 9.9.
+TEST(CliCheck, WarnsAboutLoopsBeyondTheBound) {
+  // Order 2 at h = 0.5 (beyond the bound h <= 0.248): gain margin 1.11, Ms 9.9.
   const CliResult r = run_cli(std::string("check ") + kO2 + " --h 0.5 --plant-order 2 --K 1 --T 1 --D 1 --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);

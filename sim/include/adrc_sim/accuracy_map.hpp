@@ -1,5 +1,5 @@
-// adrc_sim/accuracy_map.hpp: one point of the accuracy map (issue 17,
-// docs/fixed-point.md "Accuracy against wo h"): a closed-loop step run with a
+// adrc_sim/accuracy_map.hpp: one point of the accuracy map
+// (docs/fixed-point.md "Accuracy measured"): a closed-loop step run with a
 // runtime controller in double, float and Q15 on the same plant, and how far
 // float and Q15 are from double.
 //

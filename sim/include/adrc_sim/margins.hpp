@@ -1,4 +1,4 @@
-// adrc_sim/margins.hpp: stability margins of a sampled loop (issue 20): a
+// adrc_sim/margins.hpp: stability margins of a sampled loop: a
 // discrete two-input controller [r, y] -> u (u = Cr r + Cy y) and a
 // continuous SISO plant with dead time, sampled exactly (zero-order hold,
 // the dead time split into whole samples and a fraction of a sample, the

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Golden data for typical firmware designs (issue 17): a current loop, a
+"""Golden data for typical firmware designs: a current loop, a
 speed loop at the PWM rate and a position loop, computed here from the
 definitions only, independently of the project's C++ code:
 
