@@ -39,7 +39,7 @@ struct Compensated {
 /// `error` instead of being rounded away (exact to a few ulp of the sum over
 /// any number of updates; no effect in exact arithmetic).
 template <typename T>
-[[nodiscard]] constexpr Compensated<T> compensated_add(const Compensated<T>& s, T d) {
+[[nodiscard, gnu::always_inline]] constexpr Compensated<T> compensated_add(const Compensated<T>& s, T d) {
   const T y = d - s.error;
   const T t = s.value + y;
   return {t, (t - s.value) - y};

@@ -13,13 +13,35 @@
 // (host, Cortex-M0+, double, constant evaluation) as a plain copy. Both give
 // the same values: only the loading differs. copy_block() copies a block of
 // words the same way (one VLDM and one VSTM).
+//
+// ADRC_PORTABLE_FLOAT_PATH: defined to 1 (before the first adrc header, or
+// with -DADRC_PORTABLE_FLOAT_PATH=1), the assembly is off on every core and
+// both functions are plain C++: load_block() returns the block itself and the
+// compiler loads what step() uses, copy_block() is an assignment. For
+// compilers other than GCC and Clang, or for a register allocation other than
+// the one the assembly is laid out for. The two paths give the same bits
+// (float_paths_target_test); docs/benchmarks.md has the cost of each.
 #pragma once
 
-#include <array>
 #include <cstddef>
 #include <type_traits>
 
 namespace adrc::internal {
+
+/// A block from its values in order, one word at a time: each value's four
+/// bytes copied into place (well defined for a trivially copyable block; the
+/// compiler keeps the values in their registers). Not a bit_cast of an array,
+/// which GCC lowers at -Os to a call of memcpy for the whole block.
+template <typename Block, typename... V>
+[[gnu::always_inline]] inline Block assemble(V... v) {
+  static_assert(std::is_trivially_copyable_v<Block> && sizeof(Block) == sizeof...(V) * sizeof(float),
+                "a block holds its floats and nothing else");
+  Block out;
+  unsigned char* bytes = reinterpret_cast<unsigned char*>(&out);
+  std::size_t offset = 0;
+  ((__builtin_memcpy(bytes + offset, &v, sizeof(float)), offset += sizeof(float)), ...);
+  return out;
+}
 
 template <int First, std::size_t N>
 struct VfpBlock {
@@ -31,7 +53,11 @@ struct VfpCopy {
   static constexpr bool kAvailable = false;
 };
 
-#if defined(__arm__) && defined(__thumb2__) && defined(__ARM_FP) && (__ARM_FP & 0x4)
+#ifndef ADRC_PORTABLE_FLOAT_PATH
+#define ADRC_PORTABLE_FLOAT_PATH 0
+#endif
+
+#if !ADRC_PORTABLE_FLOAT_PATH && defined(__arm__) && defined(__thumb2__) && defined(__ARM_FP) && (__ARM_FP & 0x4)
 // Each specialisation names its registers (GCC's explicit register variables
 // are guaranteed only as operands of an asm statement, which is how they are
 // used). The "m" operand tells the compiler which memory the VLDM reads.
@@ -41,14 +67,14 @@ template <>
 struct VfpBlock<2, 11> {  // Adrc<float, 1>, Pidf<float, 1>: the gate and the block
   static constexpr bool kAvailable = true;
   template <typename Block>
-  static std::array<float, 11> load(const Block& b) {
+  [[gnu::always_inline]] static Block load(const Block& b) {
     ADRC_VFP_REG(2); ADRC_VFP_REG(3); ADRC_VFP_REG(4); ADRC_VFP_REG(5); ADRC_VFP_REG(6); ADRC_VFP_REG(7); ADRC_VFP_REG(8);
     ADRC_VFP_REG(9); ADRC_VFP_REG(10); ADRC_VFP_REG(11); ADRC_VFP_REG(12);
     asm("vldm %11, {%0, %1, %2, %3, %4, %5, %6, %7, %8, %9, %10}"
         : "=t"(v2), "=t"(v3), "=t"(v4), "=t"(v5), "=t"(v6), "=t"(v7), "=t"(v8), "=t"(v9), "=t"(v10),
           "=t"(v11), "=t"(v12)
         : "r"(&b), "m"(b));
-    return {v2, v3, v4, v5, v6, v7, v8, v9, v10, v11, v12};
+    return assemble<Block>(v2, v3, v4, v5, v6, v7, v8, v9, v10, v11, v12);
   }
 };
 
@@ -56,7 +82,7 @@ template <>
 struct VfpBlock<2, 17> {  // Adrc<float, 2>, Pidf<float, 2>: the gate and the block
   static constexpr bool kAvailable = true;
   template <typename Block>
-  static std::array<float, 17> load(const Block& b) {
+  [[gnu::always_inline]] static Block load(const Block& b) {
     ADRC_VFP_REG(2); ADRC_VFP_REG(3); ADRC_VFP_REG(4); ADRC_VFP_REG(5); ADRC_VFP_REG(6); ADRC_VFP_REG(7); ADRC_VFP_REG(8);
     ADRC_VFP_REG(9); ADRC_VFP_REG(10); ADRC_VFP_REG(11); ADRC_VFP_REG(12); ADRC_VFP_REG(13); ADRC_VFP_REG(14); ADRC_VFP_REG(15);
     ADRC_VFP_REG(16); ADRC_VFP_REG(17); ADRC_VFP_REG(18);
@@ -64,7 +90,7 @@ struct VfpBlock<2, 17> {  // Adrc<float, 2>, Pidf<float, 2>: the gate and the bl
         : "=t"(v2), "=t"(v3), "=t"(v4), "=t"(v5), "=t"(v6), "=t"(v7), "=t"(v8), "=t"(v9), "=t"(v10),
           "=t"(v11), "=t"(v12), "=t"(v13), "=t"(v14), "=t"(v15), "=t"(v16), "=t"(v17), "=t"(v18)
         : "r"(&b), "m"(b));
-    return {v2, v3, v4, v5, v6, v7, v8, v9, v10, v11, v12, v13, v14, v15, v16, v17, v18};
+    return assemble<Block>(v2, v3, v4, v5, v6, v7, v8, v9, v10, v11, v12, v13, v14, v15, v16, v17, v18);
   }
 };
 
@@ -99,15 +125,17 @@ inline constexpr bool kVfpBlock =
 
 /// `block` (a struct of T without padding, members in load order) for a
 /// step's reads: where kVfpBlock, a copy loaded into s<First> onwards with
-/// one VLDM; elsewhere the block itself (a reference: the compiler loads
-/// what it uses, and no copy is made).
+/// one VLDM and held in those registers (always inlined, so that no
+/// optimisation level turns it into a copy through memory); elsewhere the
+/// block itself (a reference: the compiler loads what it uses, and no copy
+/// is made).
 template <int First, typename T, typename Block>
-[[nodiscard]] constexpr std::conditional_t<kVfpBlock<First, T, Block>, Block, const Block&> load_block(
+[[nodiscard, gnu::always_inline]] constexpr std::conditional_t<kVfpBlock<First, T, Block>, Block, const Block&> load_block(
     const Block& block) {
   static_assert(sizeof(Block) % sizeof(T) == 0, "a block holds values of T only");
   if constexpr (kVfpBlock<First, T, Block>) {
     if (!__builtin_is_constant_evaluated()) {
-      return __builtin_bit_cast(Block, VfpBlock<First, sizeof(Block) / sizeof(T)>::load(block));
+      return VfpBlock<First, sizeof(Block) / sizeof(T)>::load(block);
     }
   }
   return block;
