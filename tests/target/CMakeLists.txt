@@ -19,6 +19,34 @@ foreach(test tuning_target_test tick_loop_target_test controllers_target_test q1
   endforeach()
 endforeach()
 
+# The float fast path's two load paths (internal/vfp_block.hpp) give the same
+# bits: the same test built as shipped and with ADRC_PORTABLE_FLOAT_PATH=1, on
+# the cores whose fast path loads its blocks with VLDM (single-precision FPU,
+# Thumb-2); both run, and their hash lines must agree.
+if(ADRC_TARGET_CORE MATCHES "^(m4f|m7|m33)$")
+  foreach(path fast portable)
+    adrc_add_firmware(float_paths_${path}_${qemu_board} BOARD ${qemu_board} SOURCES float_paths_target_test.cpp)
+  endforeach()
+  target_compile_definitions(float_paths_fast_${qemu_board} PRIVATE ADRC_FLOAT_PATHS_EXPECT_PORTABLE=0)
+  target_compile_definitions(float_paths_portable_${qemu_board} PRIVATE ADRC_FLOAT_PATHS_EXPECT_PORTABLE=1
+    ADRC_PORTABLE_FLOAT_PATH=1)
+  get_target_property(fp_machine adrc_board_${qemu_board} ADRC_QEMU_MACHINE)
+  get_target_property(fp_machine_args adrc_board_${qemu_board} ADRC_QEMU_ARGS)
+  if(NOT fp_machine_args)
+    set(fp_machine_args "")
+  endif()
+  foreach(path fast portable)
+    set(fp_${path} ${ADRC_QEMU_SYSTEM} -M ${fp_machine} ${fp_machine_args} -nographic -monitor none -serial stdio
+        -semihosting-config enable=on,target=native -icount shift=0,sleep=off
+        -kernel $<TARGET_FILE:float_paths_${path}_${qemu_board}>)
+    list(JOIN fp_${path} "|" fp_${path})
+  endforeach()
+  add_test(NAME float_paths_bit_exact_${qemu_board}
+    COMMAND ${CMAKE_COMMAND} "-DCOMMAND_A=${fp_fast}" "-DCOMMAND_B=${fp_portable}" -DPREFIX=FLOAT_PATHS
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/run_and_compare.cmake)
+  set_tests_properties(float_paths_bit_exact_${qemu_board} PROPERTIES TIMEOUT 120 LABELS "target;${qemu_board}")
+endif()
+
 # The failure paths fail: a HardFault (RISC-V: an illegal-instruction
 # exception) exits 3, a failed check exits 1.
 if(ADRC_TARGET_ARCH STREQUAL "riscv")
