@@ -61,10 +61,15 @@ set(bench_results "")
 # One target builds every firmware image (both optimisation levels, all cores),
 # so the build preset names it once and cannot miss a new image.
 add_custom_target(adrc_bench_firmware)
-# Two images per core: -O2 (the targets) and -Os (the opt=Os lines).
+# Two images per core: -O2 (the targets) and -Os (the opt=Os lines); on the
+# Cortex-M4F two more with the portable float path (ADRC_PORTABLE_FLOAT_PATH=1:
+# no inline assembly, internal/vfp_block.hpp), whose lines say path=portable.
 set(bench_opts O2 Os)
 set(bench_flags_O2 "${ADRC_BENCH_FIRMWARE_FLAGS}")
 set(bench_flags_Os "${ADRC_BENCH_FIRMWARE_FLAGS_OS}")
+set(bench_flags_O2_portable "${ADRC_BENCH_FIRMWARE_FLAGS} -DADRC_PORTABLE_FLOAT_PATH=1")
+set(bench_flags_Os_portable "${ADRC_BENCH_FIRMWARE_FLAGS_OS} -DADRC_PORTABLE_FLOAT_PATH=1")
+set(bench_portable_cores m4f)
 foreach(core IN LISTS bench_cores)
   list(GET bench_${core} 0 toolchain)
   list(GET bench_${core} 1 board)
@@ -75,7 +80,11 @@ foreach(core IN LISTS bench_cores)
   else()
     set(qemu ${ADRC_QEMU_SYSTEM_ARM})
   endif()
-  foreach(opt IN LISTS bench_opts)
+  set(variants ${bench_opts})
+  if(core IN_LIST bench_portable_cores)
+    list(APPEND variants O2_portable Os_portable)
+  endif()
+  foreach(opt IN LISTS variants)
     if(opt STREQUAL "O2")
       set(suffix "")
     else()
@@ -100,6 +109,14 @@ foreach(core IN LISTS bench_cores)
     set_tests_properties(bench_firmware_${core}${suffix} PROPERTIES TIMEOUT 600 LABELS "bench;${core}"
       FIXTURES_SETUP bench_results)
     list(APPEND bench_results ${core}=${results}/${core}${suffix}.txt)
+    # No float step path copies its block through memcpy (at -Os GCC did
+    # that for a by-value block: internal/vfp_block.hpp).
+    add_test(NAME bench_float_steps_no_memcpy_${core}${suffix}
+      COMMAND ${CMAKE_COMMAND} -DDISASM_DIR=${binary_dir}/bench/firmware/disassembly
+              "-DSTEPS=adrc1_float|adrc2_float|pidf1_float|pidf2_float"
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/firmware/check_no_memcpy.cmake)
+    set_tests_properties(bench_float_steps_no_memcpy_${core}${suffix} PROPERTIES TIMEOUT 60
+      LABELS "bench;${core}")
   endforeach()
 endforeach()
 

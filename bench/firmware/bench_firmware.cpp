@@ -39,7 +39,8 @@
 //         opt=<O2|Os> insn_per_step=<x> state_bytes=<sizeof> code_bytes=<n> stack_bytes=<n>
 //   BENCH core=<...> ctrl=adrc2 arith=q15 h_us=100 form=... ...  (the fast-rate row: the extended precision)
 //   BENCH core=<...> ctrl=<...> arith=<...> opt=<...> op=apply insn_per_call=<x>
-// (one line each), and exits through semihosting with 0 when every check passed.
+// (one line each; every line of an image built with ADRC_PORTABLE_FLOAT_PATH=1
+// carries path=portable after opt=), and exits through semihosting with 0 when every check passed.
 #include <cstdint>
 #include <cstring>
 #if defined(__ARM_FEATURE_DSP)
@@ -62,6 +63,13 @@
 #endif
 #ifndef ADRC_BENCH_OPT
 #define ADRC_BENCH_OPT "O2"
+#endif
+
+// The float load path (internal/vfp_block.hpp, included through scenario.hpp).
+#if ADRC_PORTABLE_FLOAT_PATH
+#define ADRC_BENCH_PATH_FIELD " path=portable"
+#else
+#define ADRC_BENCH_PATH_FIELD ""
 #endif
 
 using adrc::Q15;
@@ -408,7 +416,7 @@ Ctrl run(const char* ctrl_name, const char* arith, const char* path, StepFn<type
     sh::write(" form=");
     sh::write(form);
   }
-  sh::write(" opt=" ADRC_BENCH_OPT " insn_per_step=");
+  sh::write(" opt=" ADRC_BENCH_OPT ADRC_BENCH_PATH_FIELD " insn_per_step=");
   write_scaled(instructions, 2);
   sh::write(" state_bytes=");
   sh::write_uint(sizeof(Ctrl));
@@ -471,7 +479,7 @@ void run_apply(const char* ctrl_name, const char* arith, StepFn<typename Samples
   sh::write(ctrl_name);
   sh::write(" arith=");
   sh::write(arith);
-  sh::write(" opt=" ADRC_BENCH_OPT " op=apply insn_per_call=");
+  sh::write(" opt=" ADRC_BENCH_OPT ADRC_BENCH_PATH_FIELD " op=apply insn_per_call=");
   write_scaled(centi_instructions(counts, empty_counts, static_cast<std::uint64_t>(kRepeats) * kCalls), 2);
   sh::write("\n");
 }

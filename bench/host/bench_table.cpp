@@ -4,7 +4,9 @@
 //
 // <core>.txt: the QEMU output of the benchmark firmware of one core (m4f,
 // m0plus, m3, m7, m33, rv32) as kept by bench/run_qemu.cmake (its BENCH lines
-// and header); a core may come twice (the -O2 and the -Os image). host.json:
+// and header); a core may come more than once (the -O2 and the -Os image, and
+// on the Cortex-M4F the two images of the portable float path, whose lines
+// say path=portable: they appear in the float table only). host.json:
 // Google Benchmark's JSON output of adrc_bench_host (optional: without it the
 // host section says so). Writes out.md and prints it. Compares with the
 // targets of docs/benchmarks.md (Cortex-M4F and Cortex-M0+, GCC -O2); asserts
@@ -104,7 +106,7 @@ struct Targets {
 Targets targets_of(const std::string& core, const Fields& f) {
   Targets t;
   const std::string ctrl = get(f, "ctrl"), arith = get(f, "arith");
-  if (get(f, "opt") != "O2" || !get(f, "h_us").empty()) return t;
+  if (get(f, "opt") != "O2" || !get(f, "h_us").empty() || !get(f, "path").empty()) return t;
   const bool known = ctrl == "adrc1" || ctrl == "adrc2" || ctrl == "pidf1" || ctrl == "pidf2";
   if (!known) return t;
   const bool order1 = ctrl.back() == '1';
@@ -204,7 +206,9 @@ int main(int argc, char** argv) {
   for (const auto& [core, run] : runs) {
     for (const char* opt : {"O2", "Os"}) {
       for (const auto& f : run.lines) {
-        if (get(f, "arith") != "q15" || get(f, "opt") != opt || !get(f, "op").empty()) continue;
+        if (get(f, "arith") != "q15" || get(f, "opt") != opt || !get(f, "op").empty() || !get(f, "path").empty()) {
+          continue;
+        }
         const Targets t = targets_of(core, f);
         const double i = number(f, "insn_per_step"), c = number(f, "code_bytes"), r = number(f, "state_bytes");
         md << "| " << core_name(core)->name << " | " << row_name(f) << " | " << get(f, "form") << " | " << opt
@@ -218,18 +222,26 @@ int main(int argc, char** argv) {
      << code.total << ", RAM " << ram.met << " of " << ram.total << ".\n\n";
 
   md << "## Float and double step()\n\n"
-     << "| core | controller | arith | opt | instructions | target | code bytes | state bytes | stack bytes |\n"
-     << "| --- | --- | --- | --- | ---: | --- | ---: | ---: | ---: |\n";
+     << "path: `fast` as shipped (on the Cortex-M4F, M7 and M33 the blocks loaded with one VLDM),\n"
+     << "`portable` built with ADRC_PORTABLE_FLOAT_PATH=1 (plain C++, no inline assembly).\n\n"
+     << "| core | controller | arith | opt | path | instructions | target | code bytes | state bytes | stack bytes |\n"
+     << "| --- | --- | --- | --- | --- | ---: | --- | ---: | ---: | ---: |\n";
   Tally float_insn;
   for (const auto& [core, run] : runs) {
-    for (const auto& f : run.lines) {
-      const std::string arith = get(f, "arith");
-      if ((arith != "float" && arith != "double") || !get(f, "op").empty()) continue;
-      const Targets t = targets_of(core, f);
-      const double i = number(f, "insn_per_step");
-      md << "| " << core_name(core)->name << " | " << get(f, "ctrl") << " | " << arith << " | " << get(f, "opt")
-         << " | " << fixed(i, 2) << " | " << verdict(i, t.insn, float_insn) << " | " << get(f, "code_bytes")
-         << " | " << get(f, "state_bytes") << " | " << get(f, "stack_bytes") << " |\n";
+    for (const char* opt : {"O2", "Os"}) {
+      for (const char* path : {"", "portable"}) {
+        for (const auto& f : run.lines) {
+          const std::string arith = get(f, "arith");
+          if ((arith != "float" && arith != "double") || !get(f, "op").empty()) continue;
+          if (get(f, "opt") != opt || get(f, "path") != path) continue;
+          const Targets t = targets_of(core, f);
+          const double i = number(f, "insn_per_step");
+          md << "| " << core_name(core)->name << " | " << get(f, "ctrl") << " | " << arith << " | " << opt << " | "
+             << (*path != '\0' ? path : "fast") << " | " << fixed(i, 2) << " | " << verdict(i, t.insn, float_insn)
+             << " | " << get(f, "code_bytes") << " | " << get(f, "state_bytes") << " | " << get(f, "stack_bytes")
+             << " |\n";
+        }
+      }
     }
   }
   md << "\nFloat targets met: " << float_insn.met << " of " << float_insn.total << ".\n\n";
@@ -243,9 +255,10 @@ int main(int argc, char** argv) {
   int apply_met = 0, apply_total = 0;
   for (const auto& [core, run] : runs) {
     for (const auto& a : run.lines) {
-      if (get(a, "op") != "apply") continue;
+      if (get(a, "op") != "apply" || !get(a, "path").empty()) continue;
       for (const auto& s : run.lines) {
-        if (!get(s, "op").empty() || !get(s, "h_us").empty() || get(s, "ctrl") != get(a, "ctrl") ||
+        if (!get(s, "op").empty() || !get(s, "h_us").empty() || !get(s, "path").empty() ||
+            get(s, "ctrl") != get(a, "ctrl") ||
             get(s, "arith") != get(a, "arith") || get(s, "opt") != get(a, "opt")) {
           continue;
         }
