@@ -1,5 +1,15 @@
 cmake_minimum_required(VERSION 3.22)
-project(adrc VERSION 0.1.0 DESCRIPTION "ADRC and PIDF control runtime for microcontrollers" LANGUAGES CXX)
+# The version is written once, in include/adrc/version.h; project() takes it
+# from there (tests/packaging/version_test.py checks every other place).
+file(STRINGS "${CMAKE_CURRENT_LIST_DIR}/include/adrc/version.h" adrc_version_lines
+  REGEX "^#define ADRC_VERSION_(MAJOR|MINOR|PATCH) +[0-9]+$")
+foreach(part MAJOR MINOR PATCH)
+  if(NOT adrc_version_lines MATCHES "ADRC_VERSION_${part} +([0-9]+)")
+    message(FATAL_ERROR "adrc: no ADRC_VERSION_${part} in include/adrc/version.h")
+  endif()
+  set(adrc_version_${part} "${CMAKE_MATCH_1}")
+endforeach()
+project(adrc VERSION ${adrc_version_MAJOR}.${adrc_version_MINOR}.${adrc_version_PATCH} DESCRIPTION "ADRC and PIDF control runtime for microcontrollers" LANGUAGES CXX)
 
 if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
   set(ADRC_IS_TOP_LEVEL ON)
@@ -25,6 +35,8 @@ option(ADRC_BUILD_BOARDS "Build the board support and firmware images (cross bui
 option(ADRC_BUILD_BENCH "Build the benchmarks" OFF)
 option(ADRC_BUILD_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 option(ADRC_INSTALL "Install and export the adrc package" ${ADRC_IS_TOP_LEVEL})
+set(ADRC_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/adrc" CACHE STRING
+  "Where the package's CMake files go, relative to the prefix (vcpkg: share/adrc)")
 
 # ---- The core: header-only, C++17, no dependencies ---------------------------
 add_library(adrc_core INTERFACE)
@@ -97,12 +109,12 @@ if(ADRC_INSTALL)
   install(TARGETS adrc_core adrc_c_installed EXPORT adrcTargets)
   install(DIRECTORY include/adrc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
   install(FILES src/adrc_c.cpp DESTINATION ${CMAKE_INSTALL_DATADIR}/adrc/src)
-  install(EXPORT adrcTargets NAMESPACE adrc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/adrc)
+  install(EXPORT adrcTargets NAMESPACE adrc:: DESTINATION ${ADRC_INSTALL_CMAKEDIR})
   configure_package_config_file(cmake/adrcConfig.cmake.in
     ${CMAKE_CURRENT_BINARY_DIR}/adrcConfig.cmake
-    INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/adrc)
+    INSTALL_DESTINATION ${ADRC_INSTALL_CMAKEDIR})
   write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/adrcConfigVersion.cmake
     COMPATIBILITY SameMajorVersion ARCH_INDEPENDENT)
   install(FILES ${CMAKE_CURRENT_BINARY_DIR}/adrcConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/adrcConfigVersion.cmake
-    DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/adrc)
+    DESTINATION ${ADRC_INSTALL_CMAKEDIR})
 endif()

@@ -11,7 +11,8 @@
 # controller in both forms (form=runtime, form=constexpr) and the fast-rate
 # row (h_us=100: the order-2 Q15 ADRC of the extended precision), the
 # reference row (form=reference), and one op=apply line per float and Q15
-# controller; writes
+# controller (path=portable after opt= in every line of an image built with
+# ADRC_PORTABLE_FLOAT_PATH=1); writes
 # QEMU's version and the image's output to OUT. No timing is asserted.
 cmake_minimum_required(VERSION 3.22)
 foreach(var QEMU MACHINE ELF CORE OUT)
@@ -35,8 +36,8 @@ if(NOT rc EQUAL 0)
 endif()
 # Every step path and apply() once: key "ctrl/arith/form" (the h_us=100 row as ctrl "adrc2@100").
 set(num "[0-9]+(\\.[0-9]+)?")
-set(step_regex "BENCH core=${CORE} ctrl=([a-z0-9_]+) arith=(float|double|q15)( h_us=100)?( form=(runtime|constexpr|reference))? opt=(O2|Os|O[0-3z]) insn_per_step=${num} state_bytes=[0-9]+ code_bytes=[0-9]+ stack_bytes=[0-9]+")
-set(apply_regex "BENCH core=${CORE} ctrl=(adrc1|adrc2|pidf1|pidf2) arith=(float|q15) opt=(O2|Os|O[0-3z]) op=apply insn_per_call=${num}")
+set(step_regex "BENCH core=${CORE} ctrl=([a-z0-9_]+) arith=(float|double|q15)( h_us=100)?( form=(runtime|constexpr|reference))? opt=(O2|Os|O[0-3z])( path=portable)? insn_per_step=${num} state_bytes=[0-9]+ code_bytes=[0-9]+ stack_bytes=[0-9]+")
+set(apply_regex "BENCH core=${CORE} ctrl=(adrc1|adrc2|pidf1|pidf2) arith=(float|q15) opt=(O2|Os|O[0-3z])( path=portable)? op=apply insn_per_call=${num}")
 string(REPLACE "\n" ";" lines "${out}")
 set(found "")
 set(found_apply "")

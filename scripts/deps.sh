@@ -9,7 +9,7 @@ ADRC_PACKAGES=(
   libgtest-dev libbenchmark-dev libeigen3-dev libcli11-dev nlohmann-json3-dev
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib binutils-arm-none-eabi
   libstdc++-arm-none-eabi-dev gcc-riscv64-unknown-elf picolibc-riscv64-unknown-elf
-  qemu-system-arm qemu-system-misc python3 python3-matplotlib python3-numpy python3-scipy python3-sympy doxygen
+  qemu-system-arm qemu-system-misc python3 python3-matplotlib python3-numpy python3-scipy python3-sympy python3-yaml doxygen
 )
 
 missing=()

@@ -6,6 +6,7 @@
 #include <limits>
 #include <sstream>
 
+#include "adrc/version.h"
 #include "adrc_tools/usage_error.hpp"
 
 namespace adrc::tools::cli {
@@ -146,7 +147,7 @@ CommandLine::CommandLine()
     : app_("adrc: linear ADRC by bandwidth tuning, its PIDF equivalent, and closed-loop simulation with the "
            "runtime controllers of the adrc library (docs/theory.md, docs/controllers.md)",
            "adrc") {
-  app_.set_version_flag("--version", std::string(ADRC_VERSION));
+  app_.set_version_flag("--version", std::string(ADRC_VERSION_STRING));
   app_.require_subcommand(1, 1);
 
   tune_ = app_.add_subcommand("tune", "print the ADRC gains, the PIDF equivalent, the discrete observer and the Q15 "

@@ -17,6 +17,7 @@
 #include <memory>
 #include <string>
 
+#include "adrc/version.h"
 #include "adrc_tools/closed_loop_run.hpp"
 #include "adrc_tools/design_report.hpp"
 #include "adrc_tools/identify.hpp"
@@ -162,7 +163,7 @@ int main(int argc, char** argv) {
   try {
     cli.app().parse(argc, argv);
   } catch (const CLI::CallForVersion&) {
-    std::printf("adrc %s\n", ADRC_VERSION);
+    std::printf("adrc %s\n", ADRC_VERSION_STRING);
     return 0;
   } catch (const CLI::Success& e) {  // --help
     return cli.app().exit(e);

@@ -43,7 +43,6 @@ if(TARGET adrc_tools AND EXISTS "${PROJECT_SOURCE_DIR}/sim/tools/cli_options.cpp
   find_package(CLI11 CONFIG REQUIRED)  # imported targets are local to the directory that found them
   add_executable(fuzz_cli fuzz_cli.cpp "${PROJECT_SOURCE_DIR}/sim/tools/cli_options.cpp")
   target_include_directories(fuzz_cli PRIVATE "${PROJECT_SOURCE_DIR}/sim/tools")
-  target_compile_definitions(fuzz_cli PRIVATE ADRC_VERSION="${PROJECT_VERSION}")
   target_link_libraries(fuzz_cli PRIVATE adrc_tools CLI11::CLI11 adrc_warnings)
   target_compile_options(fuzz_cli PRIVATE ${ADRC_FUZZ_SANITIZERS} -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(fuzz_cli PRIVATE ${ADRC_FUZZ_SANITIZERS})
