@@ -14,6 +14,8 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+
+#include "adrc/version.h"
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -352,7 +354,7 @@ TEST(CliSim, HelpListsTheOptions) {
 TEST(Cli, VersionAndTopLevelHelp) {
   const CliResult v = run_cli("--version");
   EXPECT_EQ(v.exit_code, 0);
-  EXPECT_FALSE(v.out.empty());
+  EXPECT_EQ(v.out, "adrc " ADRC_VERSION_STRING "\n");  // the header's version (include/adrc/version.h)
   const CliResult h = run_cli("--help");
   EXPECT_EQ(h.exit_code, 0);
   EXPECT_NE(h.out.find("tune"), std::string::npos);
