@@ -14,13 +14,12 @@
 #include <fstream>
 #include <sstream>
 #include <string>
-
-#include "adrc/version.h"
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "adrc/tuning.hpp"
+#include "adrc/version.h"
 #include "adrc_sim/golden.hpp"
 #include "adrc_tools/plot.hpp"
 #include "adrc_tools/usage_error.hpp"
