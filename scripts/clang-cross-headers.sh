@@ -6,7 +6,8 @@
 # Debian's newlib and libstdc++ for arm-none-eabi (the headers arm-none-eabi-g++
 # uses for the same core). Zero diagnostics are required. Then one check that
 # the fast-math guard (include/adrc/internal/ieee754_required.hpp) also stops
-# a -ffast-math build for each core. Run by scripts/test.sh; takes seconds.
+# a -ffast-math build for each core. The Cortex-M4F runs twice: as shipped and
+# with ADRC_PORTABLE_FLOAT_PATH=1. Run by scripts/test.sh; takes seconds.
 # Needs clang, gcc-arm-none-eabi, libnewlib-arm-none-eabi and
 # libstdc++-arm-none-eabi-newlib (scripts/deps.sh installs them).
 # Usage: bash scripts/clang-cross-headers.sh     (from anywhere)
@@ -34,10 +35,18 @@ arm_includes() {
     while read -r dir; do printf -- '-isystem\n%s\n' "$dir"; done
 }
 
-cores=(m4f m0plus)
+# m4f-portable: the Cortex-M4F with ADRC_PORTABLE_FLOAT_PATH=1 (the float
+# fast path without its inline assembly, internal/vfp_block.hpp).
+cores=(m4f m0plus m4f-portable)
 declare -A cpu_flags=(
   [m4f]="-mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16"
   [m0plus]="-mcpu=cortex-m0plus -mthumb -mfloat-abi=soft"
+  [m4f-portable]="-mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16"
+)
+declare -A core_defines=(
+  [m4f]=""
+  [m0plus]=""
+  [m4f-portable]="-DADRC_PORTABLE_FLOAT_PATH=1"
 )
 mapfile -t headers < <(cd include && ls adrc/*.hpp)
 work=$(mktemp -d)
@@ -51,7 +60,8 @@ for core in "${cores[@]}"; do
     echo "clang-cross-headers: no arm-none-eabi libstdc++/newlib include directories for $core" >&2
     exit 1
   fi
-  flags=(--target=arm-none-eabi "${cpu[@]}" -std=c++17 -fsyntax-only -nostdlibinc "${includes[@]}"
+  read -r -a defines <<<"${core_defines[$core]}"
+  flags=(--target=arm-none-eabi "${cpu[@]}" "${defines[@]}" -std=c++17 -fsyntax-only -nostdlibinc "${includes[@]}"
          -Iinclude "${warnings[@]}")
   for header in "${headers[@]}"; do
     unit="$work/$core-${header//\//_}.cpp"

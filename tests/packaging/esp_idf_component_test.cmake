@@ -1,4 +1,4 @@
-# The ESP-IDF component's CMake file (packaging/esp-idf/CMakeLists.txt) under
+# The ESP-IDF component's CMake file (packaging/esp-idf/adrc/CMakeLists.txt) under
 # a stand-in for idf_component_register(), which records its arguments.
 #
 #   cmake -DSOURCE_DIR=<adrc> -P esp_idf_component_test.cmake
@@ -12,12 +12,21 @@
 # expansion, then the build). ESP-IDF itself is not run.
 cmake_minimum_required(VERSION 3.22)
 get_filename_component(SOURCE_DIR "${SOURCE_DIR}" ABSOLUTE)
-set(component_dir "${SOURCE_DIR}/packaging/esp-idf")
+set(component_dir "${SOURCE_DIR}/packaging/esp-idf/adrc")
 
 function(idf_component_register)
-  cmake_parse_arguments(ARG "" "" "SRCS;INCLUDE_DIRS" ${ARGN})
-  if(ARG_UNPARSED_ARGUMENTS)
-    message(FATAL_ERROR "idf_component_register: arguments besides SRCS and INCLUDE_DIRS: ${ARG_UNPARSED_ARGUMENTS}")
+  # idf_component_register()'s keywords (ESP-IDF 5); only the first two may be used.
+  set(others SRC_DIRS EXCLUDE_SRCS PRIV_INCLUDE_DIRS REQUIRES PRIV_REQUIRES LDFRAGMENTS EMBED_FILES EMBED_TXTFILES
+      KCONFIG KCONFIG_PROJBUILD SDKCONFIG_RENAME)
+  cmake_parse_arguments(ARG "WHOLE_ARCHIVE" "" "SRCS;INCLUDE_DIRS;${others}" ${ARGN})
+  foreach(keyword IN LISTS others)
+    if(DEFINED ARG_${keyword})
+      message(FATAL_ERROR "idf_component_register: ${keyword} ${ARG_${keyword}}: only SRCS and INCLUDE_DIRS expected")
+    endif()
+  endforeach()
+  if(ARG_UNPARSED_ARGUMENTS OR ARG_WHOLE_ARCHIVE OR ARG_KEYWORDS_MISSING_VALUES)
+    message(FATAL_ERROR "idf_component_register: unexpected arguments "
+                        "${ARG_UNPARSED_ARGUMENTS} ${ARG_KEYWORDS_MISSING_VALUES}")
   endif()
   set(srcs "")
   foreach(src IN LISTS ARG_SRCS)

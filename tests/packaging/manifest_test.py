@@ -4,7 +4,7 @@
 Usage: manifest_test.py <repo>
 
 PlatformIO (library.json), Zephyr (zephyr/module.yml, zephyr/Kconfig),
-ESP-IDF (packaging/esp-idf/idf_component.yml) and vcpkg
+ESP-IDF (packaging/esp-idf/adrc/idf_component.yml) and vcpkg
 (packaging/vcpkg/ports/adrc/vcpkg.json): each file parses (JSON, YAML), has
 the fields its tool requires, and every path it names exists; the include
 directory is include/ with the public headers, the one source is
@@ -86,14 +86,14 @@ if module is not None:
         check(symbols <= defined, f"zephyr/CMakeLists.txt uses only symbols the Kconfig defines ({sorted(symbols)})")
 
 # ---- ESP-IDF ----------------------------------------------------------------------
-idf = load("packaging/esp-idf/idf_component.yml", "yaml")
+idf = load("packaging/esp-idf/adrc/idf_component.yml", "yaml")
 if idf is not None:
     for key in ("version", "description", "license"):
         check(bool(idf.get(key)), f"idf_component.yml: has {key}")
     check(isinstance(idf.get("version"), str), "idf_component.yml: version is a string (quoted)")
     deps = idf.get("dependencies", {})
     check("idf" in deps, f"idf_component.yml: states the ESP-IDF version it needs ({deps.get('idf')})")
-    check((repo / "packaging/esp-idf/CMakeLists.txt").is_file(), "packaging/esp-idf/CMakeLists.txt exists")
+    check((repo / "packaging/esp-idf/adrc/CMakeLists.txt").is_file(), "packaging/esp-idf/adrc/CMakeLists.txt exists")
 
 # ---- vcpkg ------------------------------------------------------------------------
 port = load("packaging/vcpkg/ports/adrc/vcpkg.json", "json")

@@ -8,7 +8,7 @@ Checks, against ADRC_VERSION_MAJOR / MINOR / PATCH / STRING of the header:
 the STRING is MAJOR.MINOR.PATCH; ADRC_VERSION_NUMBER's formula; CMake's
 project() version (passed in by CMake); the package version file CMake
 writes for find_package (PACKAGE_VERSION); the version of every package
-manifest (library.json, packaging/esp-idf/idf_component.yml,
+manifest (library.json, packaging/esp-idf/adrc/idf_component.yml,
 packaging/vcpkg/ports/adrc/vcpkg.json); a `## [x.y.z]` heading in
 CHANGELOG.md; and what `adrc --version` prints. Prints one line per check
 and exits 1 if any disagrees.
@@ -63,7 +63,7 @@ if args.config_version:
 
 manifests = {
     "library.json": lambda p: json.loads(p.read_text())["version"],
-    "packaging/esp-idf/idf_component.yml": lambda p: yaml.safe_load(p.read_text())["version"],
+    "packaging/esp-idf/adrc/idf_component.yml": lambda p: yaml.safe_load(p.read_text())["version"],
     "packaging/vcpkg/ports/adrc/vcpkg.json": lambda p: json.loads(p.read_text())["version"],
 }
 for path, read in manifests.items():
