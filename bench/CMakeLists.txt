@@ -109,11 +109,15 @@ foreach(core IN LISTS bench_cores)
     set_tests_properties(bench_firmware_${core}${suffix} PROPERTIES TIMEOUT 600 LABELS "bench;${core}"
       FIXTURES_SETUP bench_results)
     list(APPEND bench_results ${core}=${results}/${core}${suffix}.txt)
-    # No float step path copies its block through memcpy (at -Os GCC did
-    # that for a by-value block: internal/vfp_block.hpp).
+    # No float (or double) step path copies its block through memcpy (at
+    # -Os GCC did that for a by-value block: internal/vfp_block.hpp).
+    set(float_steps "adrc1_float|adrc2_float|pidf1_float|pidf2_float")
+    if(core STREQUAL "m7")  # the double controllers too (bench/firmware/CMakeLists.txt)
+      string(APPEND float_steps "|adrc1_double|adrc2_double|pidf1_double|pidf2_double")
+    endif()
     add_test(NAME bench_float_steps_no_memcpy_${core}${suffix}
       COMMAND ${CMAKE_COMMAND} -DDISASM_DIR=${binary_dir}/bench/firmware/disassembly
-              "-DSTEPS=adrc1_float|adrc2_float|pidf1_float|pidf2_float"
+              "-DSTEPS=${float_steps}"
               -P ${CMAKE_CURRENT_SOURCE_DIR}/firmware/check_no_memcpy.cmake)
     set_tests_properties(bench_float_steps_no_memcpy_${core}${suffix} PROPERTIES TIMEOUT 60
       LABELS "bench;${core}")
