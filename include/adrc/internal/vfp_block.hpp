@@ -20,7 +20,9 @@
 // compiler loads what step() uses, copy_block() is an assignment. For
 // compilers other than GCC and Clang, or for a register allocation other than
 // the one the assembly is laid out for. The two paths give the same bits
-// (float_paths_target_test); docs/benchmarks.md has the cost of each.
+// (float_paths_target_test); docs/benchmarks.md has the cost of each. One
+// value for the whole program: the controllers are inline functions, and
+// translation units built with different values break the one-definition rule.
 #pragma once
 
 #include <cstddef>
