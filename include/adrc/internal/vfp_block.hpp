@@ -17,9 +17,9 @@
 // ADRC_PORTABLE_FLOAT_PATH: defined to 1 (before the first adrc header, or
 // with -DADRC_PORTABLE_FLOAT_PATH=1), the assembly is off on every core and
 // both functions are plain C++: load_block() returns the block itself and the
-// compiler loads what step() uses, copy_block() is an assignment. For
-// compilers other than GCC and Clang, or for a register allocation other than
-// the one the assembly is laid out for. The two paths give the same bits
+// compiler loads what step() uses, copy_block() is an assignment. For a
+// compiler version or register allocation other than the one the assembly is
+// laid out for (GCC 12's; Clang accepts the same code). The two paths give the same bits
 // (float_paths_target_test); docs/benchmarks.md has the cost of each. One
 // value for the whole program: the controllers are inline functions, and
 // translation units built with different values break the one-definition rule.
