@@ -30,7 +30,7 @@ for preset in "${presets[@]}"; do
   fi
 done
 
-echo "=== clang cross headers (every public header, Clang --target=arm-none-eabi, both cores) ==="
+echo "=== clang cross headers (every public header, Clang --target=arm-none-eabi, both cores, the M4F also portable) ==="
 start=$SECONDS
 if bash scripts/clang-cross-headers.sh 2>&1 | tee build/test-clang-cross-headers.log; then
   summary+=("clang cross headers: $(tail -1 build/test-clang-cross-headers.log | grep -o '[0-9]* checks, [0-9]* failed') ($((SECONDS - start)) s)")
