@@ -24,8 +24,10 @@ namespace sh = adrc::board::semihosting;
 
 // Which path this image runs, checked at compile time: the build really
 // switched the assembly off (portable) or kept it (fast).
-constexpr bool kFast1 = adrc::internal::kVfpBlock<2, float, adrc::internal::GatedBlock<float, adrc::internal::AdrcBlock<float, 1>>>;
-constexpr bool kFast2 = adrc::internal::kVfpBlock<2, float, adrc::internal::GatedBlock<float, adrc::internal::AdrcBlock<float, 2>>>;
+template <int Order>
+using AdrcGated = adrc::internal::GatedBlock<float, adrc::internal::AdrcBlock<float, Order>>;
+constexpr bool kFast1 = adrc::internal::kVfpBlock<2, float, AdrcGated<1>>;
+constexpr bool kFast2 = adrc::internal::kVfpBlock<2, float, AdrcGated<2>>;
 static_assert(kFast1 == !ADRC_FLOAT_PATHS_EXPECT_PORTABLE && kFast2 == !ADRC_FLOAT_PATHS_EXPECT_PORTABLE,
               "the image runs the load path its name says");
 

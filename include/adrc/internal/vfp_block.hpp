@@ -132,8 +132,8 @@ inline constexpr bool kVfpBlock =
 /// block itself (a reference: the compiler loads what it uses, and no copy
 /// is made).
 template <int First, typename T, typename Block>
-[[nodiscard, gnu::always_inline]] constexpr std::conditional_t<kVfpBlock<First, T, Block>, Block, const Block&> load_block(
-    const Block& block) {
+[[nodiscard, gnu::always_inline]] constexpr std::conditional_t<kVfpBlock<First, T, Block>, Block, const Block&>
+load_block(const Block& block) {
   static_assert(sizeof(Block) % sizeof(T) == 0, "a block holds values of T only");
   if constexpr (kVfpBlock<First, T, Block>) {
     if (!__builtin_is_constant_evaluated()) {
