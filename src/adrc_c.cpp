@@ -76,6 +76,9 @@ constexpr int kStatusCount = static_cast<int>(ADRC_STATUS_INVALID_ANTI_WINDUP) +
 static_assert(same_text(adrc::to_string(static_cast<adrc::Status>(kStatusCount)), "unknown status"),
               "adrc::Status has a code that adrc.h's adrc_status lacks");
 static_assert(static_cast<int>(ADRC_STATUS_NOT_A_SET) >= kStatusCount, "ADRC_STATUS_NOT_A_SET clashes");
+static_assert(static_cast<int>(ADRC_STATUS_NULL_POINTER) >= kStatusCount, "ADRC_STATUS_NULL_POINTER clashes");
+static_assert(static_cast<int>(ADRC_STATUS_SET_VERSION_MISMATCH) >= kStatusCount,
+              "ADRC_STATUS_SET_VERSION_MISMATCH clashes");
 
 static_assert(static_cast<int>(ADRC_ANTI_WINDUP_TRACKING) == static_cast<int>(adrc::AntiWindup::kTracking));
 static_assert(static_cast<int>(ADRC_ANTI_WINDUP_CLAMPING) == static_cast<int>(adrc::AntiWindup::kClamping));
@@ -143,15 +146,20 @@ Object* construct(Storage* s) {
 }
 
 // The set marker: three bytes of the padding between Designed's status (one
-// byte, at offset 0) and its coefficients.
-constexpr std::array<unsigned char, 3> kSetMarker = {0xAD, 0x5C, 0xC5};
+// byte, at offset 0) and its coefficients: two that say "a set", then the
+// set layout's version tag (adrc/version.h).
+constexpr std::array<unsigned char, 3> kSetMarker = {0xAD, 0x5C, ADRC_SET_LAYOUT_VERSION};
+static_assert(ADRC_SET_LAYOUT_VERSION > 0 && ADRC_SET_LAYOUT_VERSION < 256 && ADRC_SET_LAYOUT_VERSION != 0xC5,
+              "the tag is one byte, and 0xC5 was the third byte of the untagged marker");
 
+/// Writes an accepted set (with the marker); a refused one leaves `out` as it was.
 template <typename Coefficients, typename SetStorage>
 adrc_status store_set(SetStorage* out, const adrc::Designed<Coefficients>& set) {
   using D = adrc::Designed<Coefficients>;
   static_assert(std::is_standard_layout_v<D> && offsetof(D, coefficients) >= 1 + kSetMarker.size(),
                 "no room for the set marker");
   static_assert(sizeof(adrc::Status) == 1 && sizeof(SetStorage) >= sizeof(D));
+  if (set.status != adrc::Status::kOk) return static_cast<adrc_status>(set.status);
   std::array<unsigned char, sizeof(D)> bytes{};
   std::memcpy(bytes.data(), &set, sizeof set);
   for (std::size_t i = 0; i < kSetMarker.size(); ++i) bytes[1 + i] = kSetMarker[i];
@@ -159,16 +167,18 @@ adrc_status store_set(SetStorage* out, const adrc::Designed<Coefficients>& set) 
   return static_cast<adrc_status>(set.status);
 }
 
-/// The set's bytes as the C++ value; false (and `set` untouched) without the marker.
+/// The set's bytes as the C++ value: ADRC_STATUS_OK, or (and `set`
+/// untouched) ADRC_STATUS_NULL_POINTER, ADRC_STATUS_NOT_A_SET without the
+/// marker, ADRC_STATUS_SET_VERSION_MISMATCH with another layout's tag.
 template <typename Coefficients, typename SetStorage>
-bool load_set(const SetStorage* in, adrc::Designed<Coefficients>& set) {
+adrc_status load_set(const SetStorage* in, adrc::Designed<Coefficients>& set) {
+  if (in == nullptr) return ADRC_STATUS_NULL_POINTER;
   std::array<unsigned char, sizeof(adrc::Designed<Coefficients>)> bytes{};
   std::memcpy(bytes.data(), &in->opaque_, bytes.size());
-  for (std::size_t i = 0; i < kSetMarker.size(); ++i) {
-    if (bytes[1 + i] != kSetMarker[i]) return false;
-  }
+  if (bytes[1] != kSetMarker[0] || bytes[2] != kSetMarker[1]) return ADRC_STATUS_NOT_A_SET;
+  if (bytes[3] != kSetMarker[2]) return ADRC_STATUS_SET_VERSION_MISMATCH;
   std::memcpy(&set, bytes.data(), bytes.size());
-  return true;
+  return ADRC_STATUS_OK;
 }
 
 adrc_status to_c(adrc::Status s) { return static_cast<adrc_status>(s); }
@@ -189,51 +199,64 @@ adrc::PidfGains to_cpp(const adrc_pidf_gains& g) {
 adrc::Q15Scaling to_cpp(const adrc_q15_scaling& s) {
   return {adrc::YFullScale{s.y_full_scale}, adrc::UFullScale{s.u_full_scale}};
 }
-adrc::AntiWindup to_cpp(adrc_anti_windup a) {
-  switch (a) {
-    case ADRC_ANTI_WINDUP_TRACKING: return adrc::AntiWindup::kTracking;
-    case ADRC_ANTI_WINDUP_CLAMPING: return adrc::AntiWindup::kClamping;
-    case ADRC_ANTI_WINDUP_NONE: return adrc::AntiWindup::kNone;
-  }
-  return adrc::AntiWindup::kTracking;  // a value outside the enum: the default
+/// A C enum value outside adrc_anti_windup (a C enum holds any int): false.
+/// Read as its int, so that no value outside the enum is ever converted.
+bool valid(adrc_anti_windup a) {
+  const int v = static_cast<int>(a);
+  return v >= ADRC_ANTI_WINDUP_TRACKING && v <= ADRC_ANTI_WINDUP_NONE;
 }
-adrc::OutputLimits<float> to_cpp(const adrc_limits_f* l) {
-  if (l == nullptr) return {};
-  adrc::OutputLimits<float> limits{l->u_min, l->u_max};
-  limits.rate_per_s = l->rate_per_s;  // in float: PerSecond's double would cost soft-double code here
+/// For a value valid() accepts.
+adrc::AntiWindup to_cpp(adrc_anti_windup a) { return static_cast<adrc::AntiWindup>(static_cast<int>(a)); }
+adrc::OutputLimits<float> to_cpp(const adrc_limits_f& l) {
+  adrc::OutputLimits<float> limits{l.u_min, l.u_max};
+  limits.rate_per_s = l.rate_per_s;  // in float: PerSecond's double would cost soft-double code here
   return limits;
 }
-adrc::OutputLimits<double> to_cpp(const adrc_limits_d* l) {
-  if (l == nullptr) return {};
-  return {l->u_min, l->u_max, adrc::PerSecond{l->rate_per_s}};
+adrc::OutputLimits<double> to_cpp(const adrc_limits_d& l) {
+  return {l.u_min, l.u_max, adrc::PerSecond{l.rate_per_s}};
 }
-adrc::PidfOptions<float> to_cpp(const adrc_pidf_options_f* o) {
+/// For options whose anti-windup mode valid() accepts.
+adrc::PidfOptions<float> to_cpp(const adrc_pidf_options_f& o) {
   adrc::PidfOptions<float> options;
-  if (o != nullptr) {
-    options.limits = to_cpp(&o->limits);
-    options.anti_windup = to_cpp(o->anti_windup);
-    options.tracking_time_s = adrc::Seconds{o->tracking_time_s};
-  }
+  options.limits = to_cpp(o.limits);
+  options.anti_windup = to_cpp(o.anti_windup);
+  options.tracking_time_s = adrc::Seconds{o.tracking_time_s};
   return options;
 }
 
+/// True when every pointer is non-NULL.
+template <typename... P>
+bool all_given(const P*... p) {
+  return ((p != nullptr) && ...);
+}
+
 // ---- The functions every controller shares ------------------------------------------
+/// configure(set) on a fresh controller, which replaces the one in `c`
+/// only when it accepts the set: a refused init leaves `c` as it was.
+template <typename Object, typename Storage, typename Set>
+adrc_status init_with(Storage* c, const Set& set) {
+  if (c == nullptr) return ADRC_STATUS_NULL_POINTER;
+  Object fresh{};
+  const adrc::Status status = fresh.configure(set);
+  if (status != adrc::Status::kOk) return to_c(status);
+  *construct<Object>(c) = fresh;  // trivially copyable: the bytes of the accepted controller
+  return ADRC_STATUS_OK;
+}
 template <typename Object, typename Storage, typename SetStorage>
 adrc_status init_from_set(Storage* c, const SetStorage* s) {
+  if (c == nullptr) return ADRC_STATUS_NULL_POINTER;
   adrc::Designed<typename Object::Coefficients> set;
-  Object* o = construct<Object>(c);
-  if (!load_set(s, set)) return ADRC_STATUS_NOT_A_SET;
-  return to_c(o->configure(set));
+  const adrc_status loaded = load_set(s, set);
+  if (loaded != ADRC_STATUS_OK) return loaded;
+  return init_with<Object>(c, set);
 }
 template <typename Object, typename Storage, typename SetStorage>
 adrc_status apply(Storage* c, const SetStorage* s) {
+  if (c == nullptr) return ADRC_STATUS_NULL_POINTER;
   adrc::Designed<typename Object::Coefficients> set;
-  if (!load_set(s, set)) return ADRC_STATUS_NOT_A_SET;
+  const adrc_status loaded = load_set(s, set);
+  if (loaded != ADRC_STATUS_OK) return loaded;
   return to_c(object<Object>(c)->apply(set));
-}
-template <typename Object, typename Storage, typename Set>
-adrc_status init_with(Storage* c, const Set& set) {
-  return to_c(construct<Object>(c)->configure(set));
 }
 
 }  // namespace
@@ -243,6 +266,12 @@ extern "C" {
 
 const char* adrc_status_string(adrc_status status) {
   if (status == ADRC_STATUS_NOT_A_SET) return "not a coefficient set (fill it with a design function first)";
+  if (status == ADRC_STATUS_NULL_POINTER) {
+    return "a NULL pointer where a value is required (no limits: adrc_limits_f_none() or adrc_limits_d_none())";
+  }
+  if (status == ADRC_STATUS_SET_VERSION_MISMATCH) {
+    return "a set of another library's set layout (ADRC_SET_LAYOUT_VERSION): design it again";
+  }
   return adrc::to_string(static_cast<adrc::Status>(status));
 }
 
@@ -256,7 +285,8 @@ adrc_limits_d adrc_limits_d_none(void) {
 }
 adrc_status adrc_q15_limits_design(adrc_q15_limits* out, const adrc_limits_d* limits,
                                    const adrc_q15_scaling* scaling, double sample_period_s) {
-  return store_set(out, adrc::design_q15_limits(to_cpp(limits), to_cpp(*scaling), adrc::Seconds{sample_period_s}));
+  if (!all_given(out, limits, scaling)) return ADRC_STATUS_NULL_POINTER;
+  return store_set(out, adrc::design_q15_limits(to_cpp(*limits), to_cpp(*scaling), adrc::Seconds{sample_period_s}));
 }
 adrc_pidf_options_f adrc_pidf_options_default(void) {
   return {adrc_limits_f_none(), ADRC_ANTI_WINDUP_TRACKING, 0.0};
@@ -274,7 +304,8 @@ adrc_pidf_options_f adrc_pidf_options_default(void) {
   void X##_set_automatic(X* ctrl) { object<T>(ctrl)->set_automatic(); }                                          \
   bool X##_is_manual(const X* ctrl) { return object<T>(ctrl)->mode() == adrc::Mode::kManual; }                   \
   void X##_set_applied_command(X* ctrl, Value u_applied) { object<T>(ctrl)->set_applied_command(to_value(u_applied)); }         \
-  Value X##_applied_command(const X* ctrl) { return from_value(object<T>(ctrl)->applied_command()); }
+  Value X##_applied_command(const X* ctrl) { return from_value(object<T>(ctrl)->applied_command()); }        \
+  bool X##_limited(const X* ctrl) { return object<T>(ctrl)->limited(); }
 
 #define ADRC_C_SAME(v) (v)
 #define ADRC_C_Q15_IN(v) adrc::Q15::from_raw(v)
@@ -283,7 +314,8 @@ adrc_pidf_options_f adrc_pidf_options_default(void) {
 #define ADRC_C_FLOAT(X, T)                                                                              \
   ADRC_C_COMMON(X, T, float, ADRC_C_SAME, ADRC_C_SAME)                                                  \
   adrc_status X##_set_limits(X* ctrl, const adrc_limits_f* limits) {                                       \
-    return to_c(object<T>(ctrl)->set_limits(to_cpp(limits)));                                              \
+    if (!all_given(ctrl, limits)) return ADRC_STATUS_NULL_POINTER;                                         \
+    return to_c(object<T>(ctrl)->set_limits(to_cpp(*limits)));                                             \
   }                                                                                                      \
   bool X##_fault(const X* ctrl) { return object<T>(ctrl)->fault(); }                                          \
   void X##_clear_fault(X* ctrl) { object<T>(ctrl)->clear_fault(); }
@@ -293,9 +325,19 @@ adrc_pidf_options_f adrc_pidf_options_default(void) {
   bool X##_saturated(const X* ctrl) { return object<T>(ctrl)->saturated(); } \
   void X##_clear_saturation(X* ctrl) { object<T>(ctrl)->clear_saturation(); } \
   adrc_status X##_set_limits(X* ctrl, const adrc_q15_limits* limits) {     \
+    if (ctrl == nullptr) return ADRC_STATUS_NULL_POINTER;                  \
     adrc::Designed<adrc::Q15Limits> set;                                   \
-    if (!load_set(limits, set)) return ADRC_STATUS_NOT_A_SET;              \
+    const adrc_status loaded = load_set(limits, set);                      \
+    if (loaded != ADRC_STATUS_OK) return loaded;                           \
     return to_c(object<T>(ctrl)->set_limits(set));                        \
+  }                                                                        \
+  adrc_status X##_set_limits_q15(X* ctrl, int16_t u_min, int16_t u_max, uint16_t max_step) { \
+    if (ctrl == nullptr) return ADRC_STATUS_NULL_POINTER;                  \
+    adrc::Q15Limits limits;                                                \
+    limits.u_min = u_min;                                                  \
+    limits.u_max = u_max;                                                  \
+    limits.max_step = max_step;                                            \
+    return to_c(object<T>(ctrl)->set_limits(limits));                     \
   }
 
 // ---- Float ADRC ----
@@ -303,33 +345,48 @@ adrc_pidf_options_f adrc_pidf_options_default(void) {
   ADRC_C_FLOAT(X, T)                                                                                              \
   adrc_status X##_design(X##_set* set, const adrc_design* design, double sample_period_s,                         \
                          const adrc_limits_f* limits) {                                                           \
-    return store_set(set, T::design(to_cpp(*design), adrc::Seconds{sample_period_s}, to_cpp(limits)));            \
+    if (!all_given(set, design, limits)) return ADRC_STATUS_NULL_POINTER;                                         \
+    return store_set(set, T::design(to_cpp(*design), adrc::Seconds{sample_period_s}, to_cpp(*limits)));           \
   }                                                                                                               \
   adrc_status X##_init(X* ctrl, const adrc_design* design, double sample_period_s, const adrc_limits_f* limits) { \
-    return init_with<T>(ctrl, T::design(to_cpp(*design), adrc::Seconds{sample_period_s}, to_cpp(limits)));        \
+    if (!all_given(ctrl, design, limits)) return ADRC_STATUS_NULL_POINTER;                                        \
+    return init_with<T>(ctrl, T::design(to_cpp(*design), adrc::Seconds{sample_period_s}, to_cpp(*limits)));       \
   }
 ADRC_C_FLOAT_ADRC(adrc_adrc1f, adrc::Adrc1f)
 ADRC_C_FLOAT_ADRC(adrc_adrc2f, adrc::Adrc2f)
 
 // ---- Float PIDF ----
+// The options' pointer and anti-windup mode checked before anything is designed.
+#define ADRC_C_OPTIONS_OK(options)                                 \
+  if (options == nullptr) return ADRC_STATUS_NULL_POINTER;         \
+  if (!valid(options->anti_windup)) return ADRC_STATUS_INVALID_ANTI_WINDUP;
 #define ADRC_C_FLOAT_PIDF(X, T)                                                                             \
   ADRC_C_FLOAT(X, T)                                                                                        \
   adrc_status X##_design(X##_set* set, const adrc_design* design, double sample_period_s,                   \
                          const adrc_pidf_options_f* options) {                                              \
-    return store_set(set, T::design(to_cpp(*design), adrc::Seconds{sample_period_s}, to_cpp(options)));     \
+    if (!all_given(set, design)) return ADRC_STATUS_NULL_POINTER;                                           \
+    ADRC_C_OPTIONS_OK(options)                                                                              \
+    return store_set(set, T::design(to_cpp(*design), adrc::Seconds{sample_period_s}, to_cpp(*options)));    \
   }                                                                                                         \
   adrc_status X##_design_gains(X##_set* set, const adrc_pidf_gains* gains, double sample_period_s,          \
                                const adrc_pidf_options_f* options) {                                        \
-    return store_set(set, T::design(to_cpp(*gains), adrc::Seconds{sample_period_s}, to_cpp(options)));      \
+    if (!all_given(set, gains)) return ADRC_STATUS_NULL_POINTER;                                            \
+    ADRC_C_OPTIONS_OK(options)                                                                              \
+    return store_set(set, T::design(to_cpp(*gains), adrc::Seconds{sample_period_s}, to_cpp(*options)));     \
   }                                                                                                         \
   adrc_status X##_init(X* ctrl, const adrc_design* design, double sample_period_s,                          \
                        const adrc_pidf_options_f* options) {                                                \
-    return init_with<T>(ctrl, T::design(to_cpp(*design), adrc::Seconds{sample_period_s}, to_cpp(options))); \
+    if (!all_given(ctrl, design)) return ADRC_STATUS_NULL_POINTER;                                          \
+    ADRC_C_OPTIONS_OK(options)                                                                              \
+    return init_with<T>(ctrl, T::design(to_cpp(*design), adrc::Seconds{sample_period_s}, to_cpp(*options))); \
   }                                                                                                         \
   adrc_status X##_init_gains(X* ctrl, const adrc_pidf_gains* gains, double sample_period_s,                 \
                              const adrc_pidf_options_f* options) {                                          \
-    return init_with<T>(ctrl, T::design(to_cpp(*gains), adrc::Seconds{sample_period_s}, to_cpp(options)));  \
-  }
+    if (!all_given(ctrl, gains)) return ADRC_STATUS_NULL_POINTER;                                           \
+    ADRC_C_OPTIONS_OK(options)                                                                              \
+    return init_with<T>(ctrl, T::design(to_cpp(*gains), adrc::Seconds{sample_period_s}, to_cpp(*options)));  \
+  }                                                                                                         \
+  void X##_preset(X* ctrl, float u) { object<T>(ctrl)->preset(u); }
 ADRC_C_FLOAT_PIDF(adrc_pidf1f, adrc::Pidf1f)
 ADRC_C_FLOAT_PIDF(adrc_pidf2f, adrc::Pidf2f)
 
@@ -338,13 +395,15 @@ ADRC_C_FLOAT_PIDF(adrc_pidf2f, adrc::Pidf2f)
   ADRC_C_Q15(X, T)                                                                                                     \
   adrc_status X##_design(X##_set* set, const adrc_design* design, double sample_period_s,                              \
                          const adrc_q15_scaling* scaling, const adrc_limits_d* limits) {                               \
+    if (!all_given(set, design, scaling, limits)) return ADRC_STATUS_NULL_POINTER;                                     \
     return store_set(set,                                                                                              \
-                     T::design(to_cpp(*design), adrc::Seconds{sample_period_s}, to_cpp(*scaling), to_cpp(limits)));    \
+                     T::design(to_cpp(*design), adrc::Seconds{sample_period_s}, to_cpp(*scaling), to_cpp(*limits)));   \
   }                                                                                                                    \
   adrc_status X##_init(X* ctrl, const adrc_design* design, double sample_period_s, const adrc_q15_scaling* scaling,    \
                        const adrc_limits_d* limits) {                                                                  \
+    if (!all_given(ctrl, design, scaling, limits)) return ADRC_STATUS_NULL_POINTER;                                    \
     return init_with<T>(ctrl,                                                                                          \
-                        T::design(to_cpp(*design), adrc::Seconds{sample_period_s}, to_cpp(*scaling), to_cpp(limits))); \
+                        T::design(to_cpp(*design), adrc::Seconds{sample_period_s}, to_cpp(*scaling), to_cpp(*limits))); \
   }
 ADRC_C_Q15_ADRC(adrc_q15adrc1, adrc::Q15Adrc<1>)
 ADRC_C_Q15_ADRC(adrc_q15adrc2, adrc::Q15Adrc<2>)
@@ -356,26 +415,35 @@ ADRC_C_Q15_ADRC(adrc_q15adrc2x, Q15Adrc2x)
   ADRC_C_Q15(X, T)                                                                                                     \
   adrc_status X##_design(X##_set* set, const adrc_design* design, double sample_period_s,                              \
                          const adrc_q15_scaling* scaling, const adrc_limits_d* limits, adrc_anti_windup anti_windup) { \
-    return store_set(set, T::design(to_cpp(*design), adrc::Seconds{sample_period_s}, to_cpp(*scaling), to_cpp(limits), \
-                                    to_cpp(anti_windup)));                                                             \
+    if (!all_given(set, design, scaling, limits)) return ADRC_STATUS_NULL_POINTER;                                     \
+    if (!valid(anti_windup)) return ADRC_STATUS_INVALID_ANTI_WINDUP;                                                   \
+    return store_set(set, T::design(to_cpp(*design), adrc::Seconds{sample_period_s}, to_cpp(*scaling),                \
+                                    to_cpp(*limits), to_cpp(anti_windup)));                                            \
   }                                                                                                                    \
   adrc_status X##_design_gains(X##_set* set, const adrc_pidf_gains* gains, double sample_period_s,                     \
                                const adrc_q15_scaling* scaling, const adrc_limits_d* limits,                           \
                                adrc_anti_windup anti_windup) {                                                         \
-    return store_set(set, T::design(to_cpp(*gains), adrc::Seconds{sample_period_s}, to_cpp(*scaling), to_cpp(limits),  \
-                                    to_cpp(anti_windup)));                                                             \
+    if (!all_given(set, gains, scaling, limits)) return ADRC_STATUS_NULL_POINTER;                                      \
+    if (!valid(anti_windup)) return ADRC_STATUS_INVALID_ANTI_WINDUP;                                                   \
+    return store_set(set, T::design(to_cpp(*gains), adrc::Seconds{sample_period_s}, to_cpp(*scaling),                 \
+                                    to_cpp(*limits), to_cpp(anti_windup)));                                            \
   }                                                                                                                    \
   adrc_status X##_init(X* ctrl, const adrc_design* design, double sample_period_s, const adrc_q15_scaling* scaling,    \
                        const adrc_limits_d* limits, adrc_anti_windup anti_windup) {                                    \
+    if (!all_given(ctrl, design, scaling, limits)) return ADRC_STATUS_NULL_POINTER;                                    \
+    if (!valid(anti_windup)) return ADRC_STATUS_INVALID_ANTI_WINDUP;                                                   \
     return init_with<T>(ctrl, T::design(to_cpp(*design), adrc::Seconds{sample_period_s}, to_cpp(*scaling),             \
-                                        to_cpp(limits), to_cpp(anti_windup)));                                         \
+                                        to_cpp(*limits), to_cpp(anti_windup)));                                        \
   }                                                                                                                    \
   adrc_status X##_init_gains(X* ctrl, const adrc_pidf_gains* gains, double sample_period_s,                            \
                              const adrc_q15_scaling* scaling, const adrc_limits_d* limits,                             \
                              adrc_anti_windup anti_windup) {                                                           \
+    if (!all_given(ctrl, gains, scaling, limits)) return ADRC_STATUS_NULL_POINTER;                                     \
+    if (!valid(anti_windup)) return ADRC_STATUS_INVALID_ANTI_WINDUP;                                                   \
     return init_with<T>(ctrl, T::design(to_cpp(*gains), adrc::Seconds{sample_period_s}, to_cpp(*scaling),              \
-                                        to_cpp(limits), to_cpp(anti_windup)));                                         \
-  }
+                                        to_cpp(*limits), to_cpp(anti_windup)));                                        \
+  }                                                                                                                    \
+  void X##_preset(X* ctrl, int16_t u) { object<T>(ctrl)->preset(adrc::Q15::from_raw(u)); }
 ADRC_C_Q15_PIDF(adrc_q15pidf1, adrc::Q15Pidf<1>)
 ADRC_C_Q15_PIDF(adrc_q15pidf2, adrc::Q15Pidf<2>)
 ADRC_C_Q15_PIDF(adrc_q15pidf1x, Q15Pidf1x)
@@ -385,7 +453,7 @@ ADRC_C_Q15_PIDF(adrc_q15pidf2x, Q15Pidf2x)
 #define ADRC_C_SET_EXTENDED(X, T)                                                       \
   bool X##_set_extended(const X##_set* set) {                                          \
     adrc::Designed<typename T::Coefficients> d;                                        \
-    return load_set(set, d) && d.coefficients.precision == adrc::Q15Precision::kExtended; \
+    return load_set(set, d) == ADRC_STATUS_OK && d.coefficients.precision == adrc::Q15Precision::kExtended; \
   }
 ADRC_C_SET_EXTENDED(adrc_q15adrc1, adrc::Q15Adrc<1>)
 ADRC_C_SET_EXTENDED(adrc_q15adrc2, adrc::Q15Adrc<2>)

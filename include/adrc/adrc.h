@@ -28,15 +28,35 @@
  * but nothing that changes a controller (init, apply, set_limits, set_manual,
  * set_automatic, set_applied_command, clear_*) may run concurrently with its
  * step(). No function allocates, none blocks; step() has bounded time.
- * A function that returns adrc_status leaves the controller unchanged on an
- * error (init: the controller is left unconfigured, its commands 0).
- * Pointer arguments must not be NULL, except where a NULL is documented.
+ * A function that returns adrc_status changes nothing on an error: not the
+ * controller (init included: a running controller keeps running as it was),
+ * not the set it was to fill (design). It refuses a NULL pointer with
+ * ADRC_STATUS_NULL_POINTER (no limits: adrc_limits_f_none(),
+ * adrc_limits_d_none(); default PIDF options: adrc_pidf_options_default()),
+ * an anti-windup mode outside adrc_anti_windup with
+ * ADRC_STATUS_INVALID_ANTI_WINDUP, and a set designed by a library of
+ * another set layout with ADRC_STATUS_SET_VERSION_MISMATCH. The functions
+ * that return no status (step, set_manual, ...) take a controller that an
+ * init accepted, never NULL: do not step a controller whose init failed.
  */
 #ifndef ADRC_ADRC_H
 #define ADRC_ADRC_H
 
 #include <stdbool.h>
 #include <stdint.h>
+
+#include "adrc/version.h"
+
+/* ADRC_NODISCARD: every function that returns an adrc_status is marked so
+ * that a call which ignores the status draws the compiler's warning (GCC,
+ * Clang: -Wunused-result, on by default; -Werror makes it an error). GCC
+ * warns even for a cast to (void): test the status instead. Empty for
+ * other compilers. (NOLINT: a C header's attribute macro.) */
+#if defined(__GNUC__) || defined(__clang__)
+#define ADRC_NODISCARD __attribute__((warn_unused_result)) /* NOLINT(cppcoreguidelines-macro-usage) */
+#else
+#define ADRC_NODISCARD /* NOLINT(cppcoreguidelines-macro-usage) */
+#endif
 
 #ifdef __cplusplus
 extern "C" {
@@ -77,8 +97,12 @@ typedef enum adrc_status {
   ADRC_STATUS_INVALID_TRACKING_TIME,         /**< anti-windup tracking time NaN, < 0, or in (0, h) */
   ADRC_STATUS_Q15_NEEDS_EXTENDED_PRECISION,  /**< an order-2 Q15 ADRC set that needs the extended precision */
   ADRC_STATUS_INVALID_ANTI_WINDUP,           /**< an anti-windup mode outside adrc_anti_windup */
-  ADRC_STATUS_NOT_A_SET = 100               /**< C API only: init_from_set / apply given a set that no
+  ADRC_STATUS_NOT_A_SET = 100,              /**< C API only: init_from_set / apply given a set that no
                                                   design function filled (e.g. zero-initialised) */
+  ADRC_STATUS_NULL_POINTER = 101,           /**< C API only: a NULL pointer where a value is required
+                                                  (no limits: adrc_limits_f_none(), adrc_limits_d_none()) */
+  ADRC_STATUS_SET_VERSION_MISMATCH = 102    /**< C API only: a set designed by a library of another set
+                                                  layout (ADRC_SET_LAYOUT_VERSION): design it again */
 } adrc_status;
 
 /** A short, stable English description of a status (static storage, never NULL). */
@@ -215,7 +239,7 @@ typedef adrc_q15pidf2_set adrc_q15pidf2x_set;
  * For each of adrc_adrc1f, adrc_adrc2f, adrc_pidf1f, adrc_pidf2f (shown for
  * X = adrc_adrc1f):
  *
- *   X_design(set, design, h, limits)   fill a set (limits NULL: none); returns its status
+ *   X_design(set, design, h, limits)   fill a set; returns its status (on an error the set is untouched)
  *   X_init(ctrl, design, h, limits)    design + init_from_set
  *   X_init_from_set(ctrl, set)         install the set, reset the state (start-up)
  *   X_apply(ctrl, set)                 install the set while running: bumpless, O(1)
@@ -230,18 +254,17 @@ typedef adrc_q15pidf2_set adrc_q15pidf2x_set;
  *   X_fault(ctrl), X_clear_fault(ctrl) sticky flag: a NaN or infinite input, which
  *                                      leaves the state untouched and returns the last command
  *
- * The PIDFs take adrc_pidf_options_f (NULL: adrc_pidf_options_default())
- * instead of limits, and have X_design_gains / X_init_gains from raw gains. */
+ * The PIDFs take adrc_pidf_options_f (adrc_pidf_options_default()) instead of limits, and have X_design_gains / X_init_gains from raw gains. */
 
-adrc_status adrc_adrc1f_design(adrc_adrc1f_set* set, const adrc_design* design, double sample_period_s,
-                               const adrc_limits_f* limits);
-adrc_status adrc_adrc1f_init(adrc_adrc1f* ctrl, const adrc_design* design, double sample_period_s,
-                             const adrc_limits_f* limits);
-adrc_status adrc_adrc1f_init_from_set(adrc_adrc1f* ctrl, const adrc_adrc1f_set* set);
-adrc_status adrc_adrc1f_apply(adrc_adrc1f* ctrl, const adrc_adrc1f_set* set);
+ADRC_NODISCARD adrc_status adrc_adrc1f_design(adrc_adrc1f_set* set, const adrc_design* design, double sample_period_s,
+                                              const adrc_limits_f* limits);
+ADRC_NODISCARD adrc_status adrc_adrc1f_init(adrc_adrc1f* ctrl, const adrc_design* design, double sample_period_s,
+                                            const adrc_limits_f* limits);
+ADRC_NODISCARD adrc_status adrc_adrc1f_init_from_set(adrc_adrc1f* ctrl, const adrc_adrc1f_set* set);
+ADRC_NODISCARD adrc_status adrc_adrc1f_apply(adrc_adrc1f* ctrl, const adrc_adrc1f_set* set);
 float adrc_adrc1f_step(adrc_adrc1f* ctrl, float r, float y);
 float adrc_adrc1f_step_ff(adrc_adrc1f* ctrl, float r, float y, float u_ff);
-adrc_status adrc_adrc1f_set_limits(adrc_adrc1f* ctrl, const adrc_limits_f* limits);
+ADRC_NODISCARD adrc_status adrc_adrc1f_set_limits(adrc_adrc1f* ctrl, const adrc_limits_f* limits);
 void adrc_adrc1f_set_manual(adrc_adrc1f* ctrl, float u_manual);
 void adrc_adrc1f_set_automatic(adrc_adrc1f* ctrl);
 bool adrc_adrc1f_is_manual(const adrc_adrc1f* ctrl);
@@ -250,15 +273,15 @@ float adrc_adrc1f_applied_command(const adrc_adrc1f* ctrl);
 bool adrc_adrc1f_fault(const adrc_adrc1f* ctrl);
 void adrc_adrc1f_clear_fault(adrc_adrc1f* ctrl);
 
-adrc_status adrc_adrc2f_design(adrc_adrc2f_set* set, const adrc_design* design, double sample_period_s,
-                               const adrc_limits_f* limits);
-adrc_status adrc_adrc2f_init(adrc_adrc2f* ctrl, const adrc_design* design, double sample_period_s,
-                             const adrc_limits_f* limits);
-adrc_status adrc_adrc2f_init_from_set(adrc_adrc2f* ctrl, const adrc_adrc2f_set* set);
-adrc_status adrc_adrc2f_apply(adrc_adrc2f* ctrl, const adrc_adrc2f_set* set);
+ADRC_NODISCARD adrc_status adrc_adrc2f_design(adrc_adrc2f_set* set, const adrc_design* design, double sample_period_s,
+                                              const adrc_limits_f* limits);
+ADRC_NODISCARD adrc_status adrc_adrc2f_init(adrc_adrc2f* ctrl, const adrc_design* design, double sample_period_s,
+                                            const adrc_limits_f* limits);
+ADRC_NODISCARD adrc_status adrc_adrc2f_init_from_set(adrc_adrc2f* ctrl, const adrc_adrc2f_set* set);
+ADRC_NODISCARD adrc_status adrc_adrc2f_apply(adrc_adrc2f* ctrl, const adrc_adrc2f_set* set);
 float adrc_adrc2f_step(adrc_adrc2f* ctrl, float r, float y);
 float adrc_adrc2f_step_ff(adrc_adrc2f* ctrl, float r, float y, float u_ff);
-adrc_status adrc_adrc2f_set_limits(adrc_adrc2f* ctrl, const adrc_limits_f* limits);
+ADRC_NODISCARD adrc_status adrc_adrc2f_set_limits(adrc_adrc2f* ctrl, const adrc_limits_f* limits);
 void adrc_adrc2f_set_manual(adrc_adrc2f* ctrl, float u_manual);
 void adrc_adrc2f_set_automatic(adrc_adrc2f* ctrl);
 bool adrc_adrc2f_is_manual(const adrc_adrc2f* ctrl);
@@ -267,19 +290,19 @@ float adrc_adrc2f_applied_command(const adrc_adrc2f* ctrl);
 bool adrc_adrc2f_fault(const adrc_adrc2f* ctrl);
 void adrc_adrc2f_clear_fault(adrc_adrc2f* ctrl);
 
-adrc_status adrc_pidf1f_design(adrc_pidf1f_set* set, const adrc_design* design, double sample_period_s,
-                               const adrc_pidf_options_f* options);
-adrc_status adrc_pidf1f_design_gains(adrc_pidf1f_set* set, const adrc_pidf_gains* gains, double sample_period_s,
-                                     const adrc_pidf_options_f* options);
-adrc_status adrc_pidf1f_init(adrc_pidf1f* ctrl, const adrc_design* design, double sample_period_s,
-                             const adrc_pidf_options_f* options);
-adrc_status adrc_pidf1f_init_gains(adrc_pidf1f* ctrl, const adrc_pidf_gains* gains, double sample_period_s,
-                                   const adrc_pidf_options_f* options);
-adrc_status adrc_pidf1f_init_from_set(adrc_pidf1f* ctrl, const adrc_pidf1f_set* set);
-adrc_status adrc_pidf1f_apply(adrc_pidf1f* ctrl, const adrc_pidf1f_set* set);
+ADRC_NODISCARD adrc_status adrc_pidf1f_design(adrc_pidf1f_set* set, const adrc_design* design, double sample_period_s,
+                                              const adrc_pidf_options_f* options);
+ADRC_NODISCARD adrc_status adrc_pidf1f_design_gains(adrc_pidf1f_set* set, const adrc_pidf_gains* gains, double sample_period_s,
+                                                    const adrc_pidf_options_f* options);
+ADRC_NODISCARD adrc_status adrc_pidf1f_init(adrc_pidf1f* ctrl, const adrc_design* design, double sample_period_s,
+                                            const adrc_pidf_options_f* options);
+ADRC_NODISCARD adrc_status adrc_pidf1f_init_gains(adrc_pidf1f* ctrl, const adrc_pidf_gains* gains, double sample_period_s,
+                                                  const adrc_pidf_options_f* options);
+ADRC_NODISCARD adrc_status adrc_pidf1f_init_from_set(adrc_pidf1f* ctrl, const adrc_pidf1f_set* set);
+ADRC_NODISCARD adrc_status adrc_pidf1f_apply(adrc_pidf1f* ctrl, const adrc_pidf1f_set* set);
 float adrc_pidf1f_step(adrc_pidf1f* ctrl, float r, float y);
 float adrc_pidf1f_step_ff(adrc_pidf1f* ctrl, float r, float y, float u_ff);
-adrc_status adrc_pidf1f_set_limits(adrc_pidf1f* ctrl, const adrc_limits_f* limits);
+ADRC_NODISCARD adrc_status adrc_pidf1f_set_limits(adrc_pidf1f* ctrl, const adrc_limits_f* limits);
 void adrc_pidf1f_set_manual(adrc_pidf1f* ctrl, float u_manual);
 void adrc_pidf1f_set_automatic(adrc_pidf1f* ctrl);
 bool adrc_pidf1f_is_manual(const adrc_pidf1f* ctrl);
@@ -288,19 +311,19 @@ float adrc_pidf1f_applied_command(const adrc_pidf1f* ctrl);
 bool adrc_pidf1f_fault(const adrc_pidf1f* ctrl);
 void adrc_pidf1f_clear_fault(adrc_pidf1f* ctrl);
 
-adrc_status adrc_pidf2f_design(adrc_pidf2f_set* set, const adrc_design* design, double sample_period_s,
-                               const adrc_pidf_options_f* options);
-adrc_status adrc_pidf2f_design_gains(adrc_pidf2f_set* set, const adrc_pidf_gains* gains, double sample_period_s,
-                                     const adrc_pidf_options_f* options);
-adrc_status adrc_pidf2f_init(adrc_pidf2f* ctrl, const adrc_design* design, double sample_period_s,
-                             const adrc_pidf_options_f* options);
-adrc_status adrc_pidf2f_init_gains(adrc_pidf2f* ctrl, const adrc_pidf_gains* gains, double sample_period_s,
-                                   const adrc_pidf_options_f* options);
-adrc_status adrc_pidf2f_init_from_set(adrc_pidf2f* ctrl, const adrc_pidf2f_set* set);
-adrc_status adrc_pidf2f_apply(adrc_pidf2f* ctrl, const adrc_pidf2f_set* set);
+ADRC_NODISCARD adrc_status adrc_pidf2f_design(adrc_pidf2f_set* set, const adrc_design* design, double sample_period_s,
+                                              const adrc_pidf_options_f* options);
+ADRC_NODISCARD adrc_status adrc_pidf2f_design_gains(adrc_pidf2f_set* set, const adrc_pidf_gains* gains, double sample_period_s,
+                                                    const adrc_pidf_options_f* options);
+ADRC_NODISCARD adrc_status adrc_pidf2f_init(adrc_pidf2f* ctrl, const adrc_design* design, double sample_period_s,
+                                            const adrc_pidf_options_f* options);
+ADRC_NODISCARD adrc_status adrc_pidf2f_init_gains(adrc_pidf2f* ctrl, const adrc_pidf_gains* gains, double sample_period_s,
+                                                  const adrc_pidf_options_f* options);
+ADRC_NODISCARD adrc_status adrc_pidf2f_init_from_set(adrc_pidf2f* ctrl, const adrc_pidf2f_set* set);
+ADRC_NODISCARD adrc_status adrc_pidf2f_apply(adrc_pidf2f* ctrl, const adrc_pidf2f_set* set);
 float adrc_pidf2f_step(adrc_pidf2f* ctrl, float r, float y);
 float adrc_pidf2f_step_ff(adrc_pidf2f* ctrl, float r, float y, float u_ff);
-adrc_status adrc_pidf2f_set_limits(adrc_pidf2f* ctrl, const adrc_limits_f* limits);
+ADRC_NODISCARD adrc_status adrc_pidf2f_set_limits(adrc_pidf2f* ctrl, const adrc_limits_f* limits);
 void adrc_pidf2f_set_manual(adrc_pidf2f* ctrl, float u_manual);
 void adrc_pidf2f_set_automatic(adrc_pidf2f* ctrl);
 bool adrc_pidf2f_is_manual(const adrc_pidf2f* ctrl);
@@ -313,7 +336,7 @@ void adrc_pidf2f_clear_fault(adrc_pidf2f* ctrl);
  * r, y, u_ff and the command are raw Q15 (int16_t: value / full scale *
  * 32768). For each of adrc_q15adrc1, adrc_q15adrc2, adrc_q15pidf1,
  * adrc_q15pidf2 the float functions above, with the scaling and the limits
- * (engineering units; NULL: none) in the design, with set_limits taking
+ * (engineering units; none: adrc_limits_d_none()) in the design, with set_limits taking
  * limits designed beforehand (adrc_q15_limits_design: double arithmetic, in
  * start-up code; X_set_limits then installs them in O(1) with integers only),
  * and without the fault flag (a Q15 input cannot be NaN). Instead:
@@ -325,17 +348,17 @@ void adrc_pidf2f_clear_fault(adrc_pidf2f* ctrl);
  * clamping, or none) after the limits. */
 
 /** Limits for X_set_limits of the Q15 controllers (adrc::design_q15_limits):
- *  limits in engineering units (NULL: none), the controller's scaling and
- *  sample period. Returns the status, which X_set_limits returns again. */
-adrc_status adrc_q15_limits_design(adrc_q15_limits* out, const adrc_limits_d* limits,
-                                   const adrc_q15_scaling* scaling, double sample_period_s);
+ *  limits in engineering units (none: adrc_limits_d_none()), the controller's scaling and
+ *  sample period. Returns the status; on an error `out` is left as it was. */
+ADRC_NODISCARD adrc_status adrc_q15_limits_design(adrc_q15_limits* out, const adrc_limits_d* limits,
+                                                  const adrc_q15_scaling* scaling, double sample_period_s);
 
-adrc_status adrc_q15adrc1_design(adrc_q15adrc1_set* set, const adrc_design* design, double sample_period_s,
-                                 const adrc_q15_scaling* scaling, const adrc_limits_d* limits);
-adrc_status adrc_q15adrc1_init(adrc_q15adrc1* ctrl, const adrc_design* design, double sample_period_s,
-                               const adrc_q15_scaling* scaling, const adrc_limits_d* limits);
-adrc_status adrc_q15adrc1_init_from_set(adrc_q15adrc1* ctrl, const adrc_q15adrc1_set* set);
-adrc_status adrc_q15adrc1_apply(adrc_q15adrc1* ctrl, const adrc_q15adrc1_set* set);
+ADRC_NODISCARD adrc_status adrc_q15adrc1_design(adrc_q15adrc1_set* set, const adrc_design* design, double sample_period_s,
+                                                const adrc_q15_scaling* scaling, const adrc_limits_d* limits);
+ADRC_NODISCARD adrc_status adrc_q15adrc1_init(adrc_q15adrc1* ctrl, const adrc_design* design, double sample_period_s,
+                                              const adrc_q15_scaling* scaling, const adrc_limits_d* limits);
+ADRC_NODISCARD adrc_status adrc_q15adrc1_init_from_set(adrc_q15adrc1* ctrl, const adrc_q15adrc1_set* set);
+ADRC_NODISCARD adrc_status adrc_q15adrc1_apply(adrc_q15adrc1* ctrl, const adrc_q15adrc1_set* set);
 int16_t adrc_q15adrc1_step(adrc_q15adrc1* ctrl, int16_t r, int16_t y);
 int16_t adrc_q15adrc1_step_ff(adrc_q15adrc1* ctrl, int16_t r, int16_t y, int16_t u_ff);
 void adrc_q15adrc1_set_manual(adrc_q15adrc1* ctrl, int16_t u_manual);
@@ -345,14 +368,14 @@ void adrc_q15adrc1_set_applied_command(adrc_q15adrc1* ctrl, int16_t u_applied);
 int16_t adrc_q15adrc1_applied_command(const adrc_q15adrc1* ctrl);
 bool adrc_q15adrc1_saturated(const adrc_q15adrc1* ctrl);
 void adrc_q15adrc1_clear_saturation(adrc_q15adrc1* ctrl);
-adrc_status adrc_q15adrc1_set_limits(adrc_q15adrc1* ctrl, const adrc_q15_limits* limits);
+ADRC_NODISCARD adrc_status adrc_q15adrc1_set_limits(adrc_q15adrc1* ctrl, const adrc_q15_limits* limits);
 
-adrc_status adrc_q15adrc2_design(adrc_q15adrc2_set* set, const adrc_design* design, double sample_period_s,
-                                 const adrc_q15_scaling* scaling, const adrc_limits_d* limits);
-adrc_status adrc_q15adrc2_init(adrc_q15adrc2* ctrl, const adrc_design* design, double sample_period_s,
-                               const adrc_q15_scaling* scaling, const adrc_limits_d* limits);
-adrc_status adrc_q15adrc2_init_from_set(adrc_q15adrc2* ctrl, const adrc_q15adrc2_set* set);
-adrc_status adrc_q15adrc2_apply(adrc_q15adrc2* ctrl, const adrc_q15adrc2_set* set);
+ADRC_NODISCARD adrc_status adrc_q15adrc2_design(adrc_q15adrc2_set* set, const adrc_design* design, double sample_period_s,
+                                                const adrc_q15_scaling* scaling, const adrc_limits_d* limits);
+ADRC_NODISCARD adrc_status adrc_q15adrc2_init(adrc_q15adrc2* ctrl, const adrc_design* design, double sample_period_s,
+                                              const adrc_q15_scaling* scaling, const adrc_limits_d* limits);
+ADRC_NODISCARD adrc_status adrc_q15adrc2_init_from_set(adrc_q15adrc2* ctrl, const adrc_q15adrc2_set* set);
+ADRC_NODISCARD adrc_status adrc_q15adrc2_apply(adrc_q15adrc2* ctrl, const adrc_q15adrc2_set* set);
 int16_t adrc_q15adrc2_step(adrc_q15adrc2* ctrl, int16_t r, int16_t y);
 int16_t adrc_q15adrc2_step_ff(adrc_q15adrc2* ctrl, int16_t r, int16_t y, int16_t u_ff);
 void adrc_q15adrc2_set_manual(adrc_q15adrc2* ctrl, int16_t u_manual);
@@ -362,22 +385,22 @@ void adrc_q15adrc2_set_applied_command(adrc_q15adrc2* ctrl, int16_t u_applied);
 int16_t adrc_q15adrc2_applied_command(const adrc_q15adrc2* ctrl);
 bool adrc_q15adrc2_saturated(const adrc_q15adrc2* ctrl);
 void adrc_q15adrc2_clear_saturation(adrc_q15adrc2* ctrl);
-adrc_status adrc_q15adrc2_set_limits(adrc_q15adrc2* ctrl, const adrc_q15_limits* limits);
+ADRC_NODISCARD adrc_status adrc_q15adrc2_set_limits(adrc_q15adrc2* ctrl, const adrc_q15_limits* limits);
 
-adrc_status adrc_q15pidf1_design(adrc_q15pidf1_set* set, const adrc_design* design, double sample_period_s,
-                                 const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
-                                 adrc_anti_windup anti_windup);
-adrc_status adrc_q15pidf1_design_gains(adrc_q15pidf1_set* set, const adrc_pidf_gains* gains, double sample_period_s,
-                                       const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
-                                       adrc_anti_windup anti_windup);
-adrc_status adrc_q15pidf1_init(adrc_q15pidf1* ctrl, const adrc_design* design, double sample_period_s,
-                               const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
-                               adrc_anti_windup anti_windup);
-adrc_status adrc_q15pidf1_init_gains(adrc_q15pidf1* ctrl, const adrc_pidf_gains* gains, double sample_period_s,
-                                     const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
-                                     adrc_anti_windup anti_windup);
-adrc_status adrc_q15pidf1_init_from_set(adrc_q15pidf1* ctrl, const adrc_q15pidf1_set* set);
-adrc_status adrc_q15pidf1_apply(adrc_q15pidf1* ctrl, const adrc_q15pidf1_set* set);
+ADRC_NODISCARD adrc_status adrc_q15pidf1_design(adrc_q15pidf1_set* set, const adrc_design* design, double sample_period_s,
+                                                const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
+                                                adrc_anti_windup anti_windup);
+ADRC_NODISCARD adrc_status adrc_q15pidf1_design_gains(adrc_q15pidf1_set* set, const adrc_pidf_gains* gains, double sample_period_s,
+                                                      const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
+                                                      adrc_anti_windup anti_windup);
+ADRC_NODISCARD adrc_status adrc_q15pidf1_init(adrc_q15pidf1* ctrl, const adrc_design* design, double sample_period_s,
+                                              const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
+                                              adrc_anti_windup anti_windup);
+ADRC_NODISCARD adrc_status adrc_q15pidf1_init_gains(adrc_q15pidf1* ctrl, const adrc_pidf_gains* gains, double sample_period_s,
+                                                    const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
+                                                    adrc_anti_windup anti_windup);
+ADRC_NODISCARD adrc_status adrc_q15pidf1_init_from_set(adrc_q15pidf1* ctrl, const adrc_q15pidf1_set* set);
+ADRC_NODISCARD adrc_status adrc_q15pidf1_apply(adrc_q15pidf1* ctrl, const adrc_q15pidf1_set* set);
 int16_t adrc_q15pidf1_step(adrc_q15pidf1* ctrl, int16_t r, int16_t y);
 int16_t adrc_q15pidf1_step_ff(adrc_q15pidf1* ctrl, int16_t r, int16_t y, int16_t u_ff);
 void adrc_q15pidf1_set_manual(adrc_q15pidf1* ctrl, int16_t u_manual);
@@ -387,22 +410,22 @@ void adrc_q15pidf1_set_applied_command(adrc_q15pidf1* ctrl, int16_t u_applied);
 int16_t adrc_q15pidf1_applied_command(const adrc_q15pidf1* ctrl);
 bool adrc_q15pidf1_saturated(const adrc_q15pidf1* ctrl);
 void adrc_q15pidf1_clear_saturation(adrc_q15pidf1* ctrl);
-adrc_status adrc_q15pidf1_set_limits(adrc_q15pidf1* ctrl, const adrc_q15_limits* limits);
+ADRC_NODISCARD adrc_status adrc_q15pidf1_set_limits(adrc_q15pidf1* ctrl, const adrc_q15_limits* limits);
 
-adrc_status adrc_q15pidf2_design(adrc_q15pidf2_set* set, const adrc_design* design, double sample_period_s,
-                                 const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
-                                 adrc_anti_windup anti_windup);
-adrc_status adrc_q15pidf2_design_gains(adrc_q15pidf2_set* set, const adrc_pidf_gains* gains, double sample_period_s,
-                                       const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
-                                       adrc_anti_windup anti_windup);
-adrc_status adrc_q15pidf2_init(adrc_q15pidf2* ctrl, const adrc_design* design, double sample_period_s,
-                               const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
-                               adrc_anti_windup anti_windup);
-adrc_status adrc_q15pidf2_init_gains(adrc_q15pidf2* ctrl, const adrc_pidf_gains* gains, double sample_period_s,
-                                     const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
-                                     adrc_anti_windup anti_windup);
-adrc_status adrc_q15pidf2_init_from_set(adrc_q15pidf2* ctrl, const adrc_q15pidf2_set* set);
-adrc_status adrc_q15pidf2_apply(adrc_q15pidf2* ctrl, const adrc_q15pidf2_set* set);
+ADRC_NODISCARD adrc_status adrc_q15pidf2_design(adrc_q15pidf2_set* set, const adrc_design* design, double sample_period_s,
+                                                const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
+                                                adrc_anti_windup anti_windup);
+ADRC_NODISCARD adrc_status adrc_q15pidf2_design_gains(adrc_q15pidf2_set* set, const adrc_pidf_gains* gains, double sample_period_s,
+                                                      const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
+                                                      adrc_anti_windup anti_windup);
+ADRC_NODISCARD adrc_status adrc_q15pidf2_init(adrc_q15pidf2* ctrl, const adrc_design* design, double sample_period_s,
+                                              const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
+                                              adrc_anti_windup anti_windup);
+ADRC_NODISCARD adrc_status adrc_q15pidf2_init_gains(adrc_q15pidf2* ctrl, const adrc_pidf_gains* gains, double sample_period_s,
+                                                    const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
+                                                    adrc_anti_windup anti_windup);
+ADRC_NODISCARD adrc_status adrc_q15pidf2_init_from_set(adrc_q15pidf2* ctrl, const adrc_q15pidf2_set* set);
+ADRC_NODISCARD adrc_status adrc_q15pidf2_apply(adrc_q15pidf2* ctrl, const adrc_q15pidf2_set* set);
 int16_t adrc_q15pidf2_step(adrc_q15pidf2* ctrl, int16_t r, int16_t y);
 int16_t adrc_q15pidf2_step_ff(adrc_q15pidf2* ctrl, int16_t r, int16_t y, int16_t u_ff);
 void adrc_q15pidf2_set_manual(adrc_q15pidf2* ctrl, int16_t u_manual);
@@ -412,7 +435,7 @@ void adrc_q15pidf2_set_applied_command(adrc_q15pidf2* ctrl, int16_t u_applied);
 int16_t adrc_q15pidf2_applied_command(const adrc_q15pidf2* ctrl);
 bool adrc_q15pidf2_saturated(const adrc_q15pidf2* ctrl);
 void adrc_q15pidf2_clear_saturation(adrc_q15pidf2* ctrl);
-adrc_status adrc_q15pidf2_set_limits(adrc_q15pidf2* ctrl, const adrc_q15_limits* limits);
+ADRC_NODISCARD adrc_status adrc_q15pidf2_set_limits(adrc_q15pidf2* ctrl, const adrc_q15_limits* limits);
 
 /* ---- Q15 controllers of the extended precision ----------------------------
  * adrc_q15adrc1x, adrc_q15adrc2x, adrc_q15pidf1x, adrc_q15pidf2x are
@@ -428,12 +451,12 @@ bool adrc_q15adrc2_set_extended(const adrc_q15adrc2_set* set);
 bool adrc_q15pidf1_set_extended(const adrc_q15pidf1_set* set);
 bool adrc_q15pidf2_set_extended(const adrc_q15pidf2_set* set);
 
-adrc_status adrc_q15adrc1x_design(adrc_q15adrc1x_set* set, const adrc_design* design, double sample_period_s,
-                                  const adrc_q15_scaling* scaling, const adrc_limits_d* limits);
-adrc_status adrc_q15adrc1x_init(adrc_q15adrc1x* ctrl, const adrc_design* design, double sample_period_s,
-                                const adrc_q15_scaling* scaling, const adrc_limits_d* limits);
-adrc_status adrc_q15adrc1x_init_from_set(adrc_q15adrc1x* ctrl, const adrc_q15adrc1x_set* set);
-adrc_status adrc_q15adrc1x_apply(adrc_q15adrc1x* ctrl, const adrc_q15adrc1x_set* set);
+ADRC_NODISCARD adrc_status adrc_q15adrc1x_design(adrc_q15adrc1x_set* set, const adrc_design* design, double sample_period_s,
+                                                 const adrc_q15_scaling* scaling, const adrc_limits_d* limits);
+ADRC_NODISCARD adrc_status adrc_q15adrc1x_init(adrc_q15adrc1x* ctrl, const adrc_design* design, double sample_period_s,
+                                               const adrc_q15_scaling* scaling, const adrc_limits_d* limits);
+ADRC_NODISCARD adrc_status adrc_q15adrc1x_init_from_set(adrc_q15adrc1x* ctrl, const adrc_q15adrc1x_set* set);
+ADRC_NODISCARD adrc_status adrc_q15adrc1x_apply(adrc_q15adrc1x* ctrl, const adrc_q15adrc1x_set* set);
 int16_t adrc_q15adrc1x_step(adrc_q15adrc1x* ctrl, int16_t r, int16_t y);
 int16_t adrc_q15adrc1x_step_ff(adrc_q15adrc1x* ctrl, int16_t r, int16_t y, int16_t u_ff);
 void adrc_q15adrc1x_set_manual(adrc_q15adrc1x* ctrl, int16_t u_manual);
@@ -443,14 +466,14 @@ void adrc_q15adrc1x_set_applied_command(adrc_q15adrc1x* ctrl, int16_t u_applied)
 int16_t adrc_q15adrc1x_applied_command(const adrc_q15adrc1x* ctrl);
 bool adrc_q15adrc1x_saturated(const adrc_q15adrc1x* ctrl);
 void adrc_q15adrc1x_clear_saturation(adrc_q15adrc1x* ctrl);
-adrc_status adrc_q15adrc1x_set_limits(adrc_q15adrc1x* ctrl, const adrc_q15_limits* limits);
+ADRC_NODISCARD adrc_status adrc_q15adrc1x_set_limits(adrc_q15adrc1x* ctrl, const adrc_q15_limits* limits);
 
-adrc_status adrc_q15adrc2x_design(adrc_q15adrc2x_set* set, const adrc_design* design, double sample_period_s,
-                                  const adrc_q15_scaling* scaling, const adrc_limits_d* limits);
-adrc_status adrc_q15adrc2x_init(adrc_q15adrc2x* ctrl, const adrc_design* design, double sample_period_s,
-                                const adrc_q15_scaling* scaling, const adrc_limits_d* limits);
-adrc_status adrc_q15adrc2x_init_from_set(adrc_q15adrc2x* ctrl, const adrc_q15adrc2x_set* set);
-adrc_status adrc_q15adrc2x_apply(adrc_q15adrc2x* ctrl, const adrc_q15adrc2x_set* set);
+ADRC_NODISCARD adrc_status adrc_q15adrc2x_design(adrc_q15adrc2x_set* set, const adrc_design* design, double sample_period_s,
+                                                 const adrc_q15_scaling* scaling, const adrc_limits_d* limits);
+ADRC_NODISCARD adrc_status adrc_q15adrc2x_init(adrc_q15adrc2x* ctrl, const adrc_design* design, double sample_period_s,
+                                               const adrc_q15_scaling* scaling, const adrc_limits_d* limits);
+ADRC_NODISCARD adrc_status adrc_q15adrc2x_init_from_set(adrc_q15adrc2x* ctrl, const adrc_q15adrc2x_set* set);
+ADRC_NODISCARD adrc_status adrc_q15adrc2x_apply(adrc_q15adrc2x* ctrl, const adrc_q15adrc2x_set* set);
 int16_t adrc_q15adrc2x_step(adrc_q15adrc2x* ctrl, int16_t r, int16_t y);
 int16_t adrc_q15adrc2x_step_ff(adrc_q15adrc2x* ctrl, int16_t r, int16_t y, int16_t u_ff);
 void adrc_q15adrc2x_set_manual(adrc_q15adrc2x* ctrl, int16_t u_manual);
@@ -460,22 +483,22 @@ void adrc_q15adrc2x_set_applied_command(adrc_q15adrc2x* ctrl, int16_t u_applied)
 int16_t adrc_q15adrc2x_applied_command(const adrc_q15adrc2x* ctrl);
 bool adrc_q15adrc2x_saturated(const adrc_q15adrc2x* ctrl);
 void adrc_q15adrc2x_clear_saturation(adrc_q15adrc2x* ctrl);
-adrc_status adrc_q15adrc2x_set_limits(adrc_q15adrc2x* ctrl, const adrc_q15_limits* limits);
+ADRC_NODISCARD adrc_status adrc_q15adrc2x_set_limits(adrc_q15adrc2x* ctrl, const adrc_q15_limits* limits);
 
-adrc_status adrc_q15pidf1x_design(adrc_q15pidf1x_set* set, const adrc_design* design, double sample_period_s,
-                                  const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
-                                  adrc_anti_windup anti_windup);
-adrc_status adrc_q15pidf1x_design_gains(adrc_q15pidf1x_set* set, const adrc_pidf_gains* gains, double sample_period_s,
-                                        const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
-                                        adrc_anti_windup anti_windup);
-adrc_status adrc_q15pidf1x_init(adrc_q15pidf1x* ctrl, const adrc_design* design, double sample_period_s,
-                                const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
-                                adrc_anti_windup anti_windup);
-adrc_status adrc_q15pidf1x_init_gains(adrc_q15pidf1x* ctrl, const adrc_pidf_gains* gains, double sample_period_s,
-                                      const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
-                                      adrc_anti_windup anti_windup);
-adrc_status adrc_q15pidf1x_init_from_set(adrc_q15pidf1x* ctrl, const adrc_q15pidf1x_set* set);
-adrc_status adrc_q15pidf1x_apply(adrc_q15pidf1x* ctrl, const adrc_q15pidf1x_set* set);
+ADRC_NODISCARD adrc_status adrc_q15pidf1x_design(adrc_q15pidf1x_set* set, const adrc_design* design, double sample_period_s,
+                                                 const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
+                                                 adrc_anti_windup anti_windup);
+ADRC_NODISCARD adrc_status adrc_q15pidf1x_design_gains(adrc_q15pidf1x_set* set, const adrc_pidf_gains* gains, double sample_period_s,
+                                                       const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
+                                                       adrc_anti_windup anti_windup);
+ADRC_NODISCARD adrc_status adrc_q15pidf1x_init(adrc_q15pidf1x* ctrl, const adrc_design* design, double sample_period_s,
+                                               const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
+                                               adrc_anti_windup anti_windup);
+ADRC_NODISCARD adrc_status adrc_q15pidf1x_init_gains(adrc_q15pidf1x* ctrl, const adrc_pidf_gains* gains, double sample_period_s,
+                                                     const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
+                                                     adrc_anti_windup anti_windup);
+ADRC_NODISCARD adrc_status adrc_q15pidf1x_init_from_set(adrc_q15pidf1x* ctrl, const adrc_q15pidf1x_set* set);
+ADRC_NODISCARD adrc_status adrc_q15pidf1x_apply(adrc_q15pidf1x* ctrl, const adrc_q15pidf1x_set* set);
 int16_t adrc_q15pidf1x_step(adrc_q15pidf1x* ctrl, int16_t r, int16_t y);
 int16_t adrc_q15pidf1x_step_ff(adrc_q15pidf1x* ctrl, int16_t r, int16_t y, int16_t u_ff);
 void adrc_q15pidf1x_set_manual(adrc_q15pidf1x* ctrl, int16_t u_manual);
@@ -485,22 +508,22 @@ void adrc_q15pidf1x_set_applied_command(adrc_q15pidf1x* ctrl, int16_t u_applied)
 int16_t adrc_q15pidf1x_applied_command(const adrc_q15pidf1x* ctrl);
 bool adrc_q15pidf1x_saturated(const adrc_q15pidf1x* ctrl);
 void adrc_q15pidf1x_clear_saturation(adrc_q15pidf1x* ctrl);
-adrc_status adrc_q15pidf1x_set_limits(adrc_q15pidf1x* ctrl, const adrc_q15_limits* limits);
+ADRC_NODISCARD adrc_status adrc_q15pidf1x_set_limits(adrc_q15pidf1x* ctrl, const adrc_q15_limits* limits);
 
-adrc_status adrc_q15pidf2x_design(adrc_q15pidf2x_set* set, const adrc_design* design, double sample_period_s,
-                                  const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
-                                  adrc_anti_windup anti_windup);
-adrc_status adrc_q15pidf2x_design_gains(adrc_q15pidf2x_set* set, const adrc_pidf_gains* gains, double sample_period_s,
-                                        const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
-                                        adrc_anti_windup anti_windup);
-adrc_status adrc_q15pidf2x_init(adrc_q15pidf2x* ctrl, const adrc_design* design, double sample_period_s,
-                                const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
-                                adrc_anti_windup anti_windup);
-adrc_status adrc_q15pidf2x_init_gains(adrc_q15pidf2x* ctrl, const adrc_pidf_gains* gains, double sample_period_s,
-                                      const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
-                                      adrc_anti_windup anti_windup);
-adrc_status adrc_q15pidf2x_init_from_set(adrc_q15pidf2x* ctrl, const adrc_q15pidf2x_set* set);
-adrc_status adrc_q15pidf2x_apply(adrc_q15pidf2x* ctrl, const adrc_q15pidf2x_set* set);
+ADRC_NODISCARD adrc_status adrc_q15pidf2x_design(adrc_q15pidf2x_set* set, const adrc_design* design, double sample_period_s,
+                                                 const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
+                                                 adrc_anti_windup anti_windup);
+ADRC_NODISCARD adrc_status adrc_q15pidf2x_design_gains(adrc_q15pidf2x_set* set, const adrc_pidf_gains* gains, double sample_period_s,
+                                                       const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
+                                                       adrc_anti_windup anti_windup);
+ADRC_NODISCARD adrc_status adrc_q15pidf2x_init(adrc_q15pidf2x* ctrl, const adrc_design* design, double sample_period_s,
+                                               const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
+                                               adrc_anti_windup anti_windup);
+ADRC_NODISCARD adrc_status adrc_q15pidf2x_init_gains(adrc_q15pidf2x* ctrl, const adrc_pidf_gains* gains, double sample_period_s,
+                                                     const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
+                                                     adrc_anti_windup anti_windup);
+ADRC_NODISCARD adrc_status adrc_q15pidf2x_init_from_set(adrc_q15pidf2x* ctrl, const adrc_q15pidf2x_set* set);
+ADRC_NODISCARD adrc_status adrc_q15pidf2x_apply(adrc_q15pidf2x* ctrl, const adrc_q15pidf2x_set* set);
 int16_t adrc_q15pidf2x_step(adrc_q15pidf2x* ctrl, int16_t r, int16_t y);
 int16_t adrc_q15pidf2x_step_ff(adrc_q15pidf2x* ctrl, int16_t r, int16_t y, int16_t u_ff);
 void adrc_q15pidf2x_set_manual(adrc_q15pidf2x* ctrl, int16_t u_manual);
@@ -510,7 +533,62 @@ void adrc_q15pidf2x_set_applied_command(adrc_q15pidf2x* ctrl, int16_t u_applied)
 int16_t adrc_q15pidf2x_applied_command(const adrc_q15pidf2x* ctrl);
 bool adrc_q15pidf2x_saturated(const adrc_q15pidf2x* ctrl);
 void adrc_q15pidf2x_clear_saturation(adrc_q15pidf2x* ctrl);
-adrc_status adrc_q15pidf2x_set_limits(adrc_q15pidf2x* ctrl, const adrc_q15_limits* limits);
+ADRC_NODISCARD adrc_status adrc_q15pidf2x_set_limits(adrc_q15pidf2x* ctrl, const adrc_q15_limits* limits);
+
+/* ---- Reports, presets and Q15 limits without double ---------------------
+ * For every controller type X:
+ *
+ *   X_limited(ctrl)       true when the last tick's command was clamped by the
+ *                         magnitude or the rate limit (the law's command, u_ff
+ *                         included, is not the applied one); false after a
+ *                         manual tick, a refused input and an init. Not sticky.
+ *
+ * For the PIDF types (adrc_pidf1f, adrc_pidf2f, adrc_q15pidf1 ... _q15pidf2x):
+ *
+ *   X_preset(ctrl, u)     bumpless preset: the next automatic tick's command is u
+ *                         (magnitude-limited, u_ff included) whatever its r and y,
+ *                         as on the return from manual mode; O(1), no double.
+ *                         Float: a NaN or infinite u raises the fault flag and
+ *                         changes nothing else.
+ *
+ * For the Q15 types:
+ *
+ *   X_set_limits_q15(ctrl, u_min, u_max, max_step)
+ *                         new limits from raw Q15 values, the state kept: u_min,
+ *                         u_max raw Q15 of the command's full scale U (the bounds
+ *                         as they are, nothing rounded), max_step the largest
+ *                         change of the command per tick in Q15 LSB (0: no rate
+ *                         limit; a rate R units/s at period h is floor(R h / U
+ *                         32768)). Refused with ADRC_STATUS_INVALID_LIMITS unless
+ *                         u_min < u_max, and then nothing changes. O(1), integer
+ *                         arithmetic only: safe for a limit that changes every tick.
+ */
+bool adrc_adrc1f_limited(const adrc_adrc1f* ctrl);
+bool adrc_adrc2f_limited(const adrc_adrc2f* ctrl);
+bool adrc_pidf1f_limited(const adrc_pidf1f* ctrl);
+bool adrc_pidf2f_limited(const adrc_pidf2f* ctrl);
+bool adrc_q15adrc1_limited(const adrc_q15adrc1* ctrl);
+bool adrc_q15adrc2_limited(const adrc_q15adrc2* ctrl);
+bool adrc_q15pidf1_limited(const adrc_q15pidf1* ctrl);
+bool adrc_q15pidf2_limited(const adrc_q15pidf2* ctrl);
+bool adrc_q15adrc1x_limited(const adrc_q15adrc1x* ctrl);
+bool adrc_q15adrc2x_limited(const adrc_q15adrc2x* ctrl);
+bool adrc_q15pidf1x_limited(const adrc_q15pidf1x* ctrl);
+bool adrc_q15pidf2x_limited(const adrc_q15pidf2x* ctrl);
+void adrc_pidf1f_preset(adrc_pidf1f* ctrl, float u);
+void adrc_pidf2f_preset(adrc_pidf2f* ctrl, float u);
+void adrc_q15pidf1_preset(adrc_q15pidf1* ctrl, int16_t u);
+void adrc_q15pidf2_preset(adrc_q15pidf2* ctrl, int16_t u);
+void adrc_q15pidf1x_preset(adrc_q15pidf1x* ctrl, int16_t u);
+void adrc_q15pidf2x_preset(adrc_q15pidf2x* ctrl, int16_t u);
+ADRC_NODISCARD adrc_status adrc_q15adrc1_set_limits_q15(adrc_q15adrc1* ctrl, int16_t u_min, int16_t u_max, uint16_t max_step);
+ADRC_NODISCARD adrc_status adrc_q15adrc2_set_limits_q15(adrc_q15adrc2* ctrl, int16_t u_min, int16_t u_max, uint16_t max_step);
+ADRC_NODISCARD adrc_status adrc_q15pidf1_set_limits_q15(adrc_q15pidf1* ctrl, int16_t u_min, int16_t u_max, uint16_t max_step);
+ADRC_NODISCARD adrc_status adrc_q15pidf2_set_limits_q15(adrc_q15pidf2* ctrl, int16_t u_min, int16_t u_max, uint16_t max_step);
+ADRC_NODISCARD adrc_status adrc_q15adrc1x_set_limits_q15(adrc_q15adrc1x* ctrl, int16_t u_min, int16_t u_max, uint16_t max_step);
+ADRC_NODISCARD adrc_status adrc_q15adrc2x_set_limits_q15(adrc_q15adrc2x* ctrl, int16_t u_min, int16_t u_max, uint16_t max_step);
+ADRC_NODISCARD adrc_status adrc_q15pidf1x_set_limits_q15(adrc_q15pidf1x* ctrl, int16_t u_min, int16_t u_max, uint16_t max_step);
+ADRC_NODISCARD adrc_status adrc_q15pidf2x_set_limits_q15(adrc_q15pidf2x* ctrl, int16_t u_min, int16_t u_max, uint16_t max_step);
 
 #ifdef __cplusplus
 }  /* extern "C" */

@@ -33,15 +33,17 @@ struct OutputLimits {
 
 /// kInvalidLimits for a NaN bound or u_min >= u_max; kInvalidRateLimit for a
 /// NaN or non-positive rate limit. Infinite bounds and rates are accepted.
+/// Compares in T only (no conversion to double: a float controller's
+/// set_limits() runs it in the tick's arithmetic).
 template <typename T>
 [[nodiscard]] constexpr Status validate(const OutputLimits<T>& limits) {
-  const auto lo = static_cast<double>(limits.u_min);
-  const auto hi = static_cast<double>(limits.u_max);
-  const auto rate = static_cast<double>(limits.rate_per_s);
+  const T lo = limits.u_min;
+  const T hi = limits.u_max;
+  const T rate = limits.rate_per_s;
   if (lo != lo || hi != hi || !(lo < hi)) return Status::kInvalidLimits;
-  if (lo == std::numeric_limits<double>::infinity()) return Status::kInvalidLimits;
-  if (hi == -std::numeric_limits<double>::infinity()) return Status::kInvalidLimits;
-  if (rate != rate || !(rate > 0.0)) return Status::kInvalidRateLimit;
+  if (lo == std::numeric_limits<T>::infinity()) return Status::kInvalidLimits;
+  if (hi == -std::numeric_limits<T>::infinity()) return Status::kInvalidLimits;
+  if (rate != rate || !(rate > T(0))) return Status::kInvalidRateLimit;
   return Status::kOk;
 }
 
@@ -67,6 +69,25 @@ template <typename T>
   const bool limited = internal::is_finite(per_tick);
   out.coefficients = {limits.u_min, limits.u_max, limits.rate_per_s,
                       limited ? static_cast<T>(per_tick) : std::numeric_limits<T>::infinity()};
+  return out;
+}
+
+/// Validates limits (validate()) and computes their per-tick step
+/// rate_per_s h in T, for a controller's set_limits() at run time: O(1), no
+/// double arithmetic (the float product is within half an ulp of float of
+/// the exact one, and may differ by one ulp from design_tick_limits(), which
+/// rounds the product of the double h once). An infinite or overflowing
+/// product: no rate limit.
+template <typename T>
+[[nodiscard]] constexpr Designed<TickLimits<T>> tick_limits_in_type(const OutputLimits<T>& limits,
+                                                                    T sample_period_s) {
+  Designed<TickLimits<T>> out;
+  out.status = validate(limits);
+  if (out.status != Status::kOk) return out;
+  const T per_tick = limits.rate_per_s * sample_period_s;
+  const bool limited = per_tick - per_tick == T(0);  // finite (IEEE: never built with -ffast-math)
+  out.coefficients = {limits.u_min, limits.u_max, limits.rate_per_s,
+                      limited ? per_tick : std::numeric_limits<T>::infinity()};
   return out;
 }
 

@@ -437,6 +437,14 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
 
  public:
 
+  /// Bumpless preset: the next automatic tick's command is u (magnitude-
+  /// limited, u_ff included) whatever its r and y, as on the return from
+  /// manual mode (the integrator is preset on that tick). The mode is kept:
+  /// in manual mode the return to automatic continues from u. A NaN or
+  /// infinite u raises fault() and changes nothing else. O(1), float only;
+  /// not concurrently with step().
+  constexpr void preset(T u) { this->preset_command(u); }
+
   /// The command really applied last tick (external limit); with tracking
   /// anti-windup the integrator follows it.
   constexpr void set_applied_command(T u_applied) {

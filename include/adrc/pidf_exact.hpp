@@ -421,6 +421,11 @@ class PidfExact : public internal::FloatController<PidfExact<T, Order>, T> {
 
  public:
 
+  /// Bumpless preset: the next automatic tick's command is u (magnitude-
+  /// limited, u_ff included) whatever its r and y, as on the return from
+  /// manual mode. A NaN or infinite u raises fault() and changes nothing else.
+  constexpr void preset(T u) { this->preset_command(u); }
+
   /// The command really applied last tick (external limit).
   constexpr void set_applied_command(T u_applied) {
     const T before = out_.u_applied;

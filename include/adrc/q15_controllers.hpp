@@ -625,6 +625,11 @@ class Q15PidfInterface : public Q15Engine<Law, Source> {
   using Engine = Q15Engine<Law, Source>;
 
  public:
+  /// Bumpless preset: the next automatic tick's command is u0 (magnitude-
+  /// limited, u_ff included) whatever its r and y, as on the return from
+  /// manual mode (the integrator is preset on that tick). O(1), integers only.
+  constexpr void preset(Q15 u0) { Engine::resume_from(u0); }
+
   /// yf (signal format, raw / 2^28 of Y; the extended precision's rounded to the word).
   [[nodiscard]] constexpr std::int32_t filtered_measurement() const { return Law::A::raw(Engine::state().yf); }
   /// v = yf' / (Y sigma) (order 2; 0 for order 1).

@@ -17,4 +17,11 @@
 /* major * 10000 + minor * 100 + patch, for #if comparisons. */
 #define ADRC_VERSION_NUMBER (ADRC_VERSION_MAJOR * 10000 + ADRC_VERSION_MINOR * 100 + ADRC_VERSION_PATCH)
 
+/* The layout of the coefficient sets as the C API stores them (one byte of
+ * every set's marker): a set whose tag is another is refused with
+ * ADRC_STATUS_SET_VERSION_MISMATCH. Raised with every change of a set's
+ * layout or meaning, so that bytes kept in flash from another library
+ * version are never installed as coefficients. */
+#define ADRC_SET_LAYOUT_VERSION 1
+
 #endif /* ADRC_VERSION_H */

@@ -169,7 +169,8 @@ static int event(anyx* a, int ev, int16_t arg) {
     case CX_EV_LIMITS: {
       const adrc_limits_d l = limits(CX_UMAX_L(a->kind), CX_RATE_L);
       adrc_q15_limits q;
-      (void)adrc_q15_limits_design(&q, &l, &kScaling, CX_H(a->kind)); /* X_set_limits returns its status again */
+      const adrc_status designed = adrc_q15_limits_design(&q, &l, &kScaling, CX_H(a->kind));
+      if (designed != ADRC_STATUS_OK) return (int)designed; /* a refused design leaves q unfilled */
       switch (a->kind) {
         case CX_ADRC1X: return (int)adrc_q15adrc1x_set_limits(&a->c.adrc1x, &q);
         case CX_ADRC2X: return (int)adrc_q15adrc2x_set_limits(&a->c.adrc2x, &q);

@@ -387,8 +387,10 @@ static int failed_calls(any* a) {
     adrc_design d = design_a(C_API_ORDER(a->kind));
     d.settling_time_s = -1.0;
     if (a->kind == C_API_Q15ADRC1) {
-      if (adrc_q15adrc1_design(&s.q15adrc1, &d, SCN_H, &kScaling, NULL) != ADRC_STATUS_INVALID_SETTLING_TIME) ++failures;
-      if (adrc_q15adrc1_apply(&a->c.q15adrc1, &s.q15adrc1) != ADRC_STATUS_INVALID_SETTLING_TIME) ++failures;
+      const adrc_limits_d none = adrc_limits_d_none();
+      if (adrc_q15adrc1_design(&s.q15adrc1, &d, SCN_H, &kScaling, &none) != ADRC_STATUS_INVALID_SETTLING_TIME) ++failures;
+      /* the refused design left the set as it was: still no set */
+      if (adrc_q15adrc1_apply(&a->c.q15adrc1, &s.q15adrc1) != ADRC_STATUS_NOT_A_SET) ++failures;
     }
     {
       adrc_limits_d crossed = adrc_limits_d_none();
@@ -405,11 +407,18 @@ static int failed_calls(any* a) {
       crossed.u_min = 1.0;
       crossed.u_max = -1.0;
       if (adrc_q15_limits_design(&l, &crossed, &kScaling, SCN_H) != ADRC_STATUS_INVALID_LIMITS) ++failures;
-      switch (a->kind) {
+      switch (a->kind) { /* the refused design left l as it was: still no limits */
         case C_API_Q15ADRC1: st = adrc_q15adrc1_set_limits(&a->c.q15adrc1, &l); break;
         case C_API_Q15ADRC2: st = adrc_q15adrc2_set_limits(&a->c.q15adrc2, &l); break;
         case C_API_Q15PIDF1: st = adrc_q15pidf1_set_limits(&a->c.q15pidf1, &l); break;
         default: st = adrc_q15pidf2_set_limits(&a->c.q15pidf2, &l); break;
+      }
+      if (st != ADRC_STATUS_NOT_A_SET) ++failures;
+      switch (a->kind) { /* crossed raw bounds */
+        case C_API_Q15ADRC1: st = adrc_q15adrc1_set_limits_q15(&a->c.q15adrc1, 100, -100, 0); break;
+        case C_API_Q15ADRC2: st = adrc_q15adrc2_set_limits_q15(&a->c.q15adrc2, 100, -100, 0); break;
+        case C_API_Q15PIDF1: st = adrc_q15pidf1_set_limits_q15(&a->c.q15pidf1, 100, -100, 0); break;
+        default: st = adrc_q15pidf2_set_limits_q15(&a->c.q15pidf2, 100, 100, 0); break;
       }
       if (st != ADRC_STATUS_INVALID_LIMITS) ++failures;
     }
@@ -591,6 +600,9 @@ static int refusals(void (*print)(const char*)) {
   adrc_limits_f lf = limits_a_f();
   adrc_limits_d ld = limits_a_d();
   const adrc_design d2 = design_a(2);
+  const adrc_limits_f nf = adrc_limits_f_none();
+  const adrc_limits_d nd = adrc_limits_d_none();
+  const adrc_pidf_options_f no = adrc_pidf_options_default();
 #define EXPECT_STATUS(call, expected)                                                                   \
   do {                                                                                                  \
     const adrc_status got_ = (call);                                                                    \
@@ -602,39 +614,40 @@ static int refusals(void (*print)(const char*)) {
       ++failures;                                                                                       \
     }                                                                                                   \
   } while (0)
-  EXPECT_STATUS(adrc_adrc1f_design(&s1, &d2, SCN_H, NULL), ADRC_STATUS_ORDER_MISMATCH);
-  EXPECT_STATUS(adrc_adrc1f_init_from_set(&c1, &s1), ADRC_STATUS_ORDER_MISMATCH);
+  memset(&s1, 0, sizeof s1);
+  EXPECT_STATUS(adrc_adrc1f_design(&s1, &d2, SCN_H, &nf), ADRC_STATUS_ORDER_MISMATCH);
+  EXPECT_STATUS(adrc_adrc1f_init_from_set(&c1, &s1), ADRC_STATUS_NOT_A_SET); /* the refused design wrote nothing */
   d.order = 3;
-  EXPECT_STATUS(adrc_adrc1f_init(&c1, &d, SCN_H, NULL), ADRC_STATUS_INVALID_ORDER);
+  EXPECT_STATUS(adrc_adrc1f_init(&c1, &d, SCN_H, &nf), ADRC_STATUS_INVALID_ORDER);
   d = design_a(1);
   d.b0 = 0.0;
-  EXPECT_STATUS(adrc_adrc1f_init(&c1, &d, SCN_H, NULL), ADRC_STATUS_INVALID_B0);
+  EXPECT_STATUS(adrc_adrc1f_init(&c1, &d, SCN_H, &nf), ADRC_STATUS_INVALID_B0);
   d = design_a(1);
-  EXPECT_STATUS(adrc_adrc1f_init(&c1, &d, 1.0, NULL), ADRC_STATUS_SAMPLE_PERIOD_TOO_LARGE);
-  EXPECT_STATUS(adrc_adrc1f_init(&c1, &d, -1.0, NULL), ADRC_STATUS_INVALID_SAMPLE_PERIOD);
+  EXPECT_STATUS(adrc_adrc1f_init(&c1, &d, 1.0, &nf), ADRC_STATUS_SAMPLE_PERIOD_TOO_LARGE);
+  EXPECT_STATUS(adrc_adrc1f_init(&c1, &d, -1.0, &nf), ADRC_STATUS_INVALID_SAMPLE_PERIOD);
   lf.rate_per_s = 0.0f;
   EXPECT_STATUS(adrc_adrc1f_init(&c1, &d, SCN_H, &lf), ADRC_STATUS_INVALID_RATE_LIMIT);
   g.ki = -1.0;
-  EXPECT_STATUS(adrc_pidf2f_design_gains(&sp, &g, SCN_H, NULL), ADRC_STATUS_MIXED_GAIN_SIGNS);
+  EXPECT_STATUS(adrc_pidf2f_design_gains(&sp, &g, SCN_H, &no), ADRC_STATUS_MIXED_GAIN_SIGNS);
   g = gains(2);
   g.tf_s = 0.0;
-  EXPECT_STATUS(adrc_pidf2f_design_gains(&sp, &g, SCN_H, NULL), ADRC_STATUS_INVALID_FILTER);
+  EXPECT_STATUS(adrc_pidf2f_design_gains(&sp, &g, SCN_H, &no), ADRC_STATUS_INVALID_FILTER);
   ld.u_max = 2.0 * SCN_U_FS;
   EXPECT_STATUS(adrc_q15adrc2_design(&sq, &d2, SCN_H, &kScaling, &ld), ADRC_STATUS_LIMIT_BEYOND_FULL_SCALE);
-  EXPECT_STATUS(adrc_q15adrc2_design(&sq, &d2, 1e-5, &kScaling, NULL), ADRC_STATUS_Q15_SAMPLE_RATE_TOO_HIGH);
-  EXPECT_STATUS(adrc_q15pidf1_design(&sqp, &d, 1e-5, &kScaling, NULL, ADRC_ANTI_WINDUP_TRACKING),
+  EXPECT_STATUS(adrc_q15adrc2_design(&sq, &d2, 1e-5, &kScaling, &nd), ADRC_STATUS_Q15_SAMPLE_RATE_TOO_HIGH);
+  EXPECT_STATUS(adrc_q15pidf1_design(&sqp, &d, 1e-5, &kScaling, &nd, ADRC_ANTI_WINDUP_TRACKING),
                 ADRC_STATUS_Q15_SAMPLE_RATE_TOO_HIGH);
   {
     adrc_q15_scaling bad = kScaling;
     bad.u_full_scale = 0.0;
-    EXPECT_STATUS(adrc_q15pidf1_design(&sqp, &d, SCN_H, &bad, NULL, ADRC_ANTI_WINDUP_CLAMPING), ADRC_STATUS_INVALID_SCALE);
+    EXPECT_STATUS(adrc_q15pidf1_design(&sqp, &d, SCN_H, &bad, &nd, ADRC_ANTI_WINDUP_CLAMPING), ADRC_STATUS_INVALID_SCALE);
   }
   memset(&s1, 0, sizeof s1);
   EXPECT_STATUS(adrc_adrc1f_init_from_set(&c1, &s1), ADRC_STATUS_NOT_A_SET);
   /* A set is plain bytes: a copy works like the original. */
   {
     adrc_adrc1f_set copy;
-    EXPECT_STATUS(adrc_adrc1f_design(&s1, &d, SCN_H, NULL), ADRC_STATUS_OK);
+    EXPECT_STATUS(adrc_adrc1f_design(&s1, &d, SCN_H, &nf), ADRC_STATUS_OK);
     memcpy(&copy, &s1, sizeof copy);
     EXPECT_STATUS(adrc_adrc1f_init_from_set(&c1, &copy), ADRC_STATUS_OK);
   }
@@ -650,6 +663,8 @@ static int refusals(void (*print)(const char*)) {
       }
     }
     if (strcmp(adrc_status_string(ADRC_STATUS_NOT_A_SET), "unknown status") == 0) ++failures;
+    if (strcmp(adrc_status_string(ADRC_STATUS_NULL_POINTER), "unknown status") == 0) ++failures;
+    if (strcmp(adrc_status_string(ADRC_STATUS_SET_VERSION_MISMATCH), "unknown status") == 0) ++failures;
   }
 #undef EXPECT_STATUS
   start(&line, failures ? "FAIL " : "ok   ", "refused configurations and status strings", "");

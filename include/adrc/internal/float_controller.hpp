@@ -81,9 +81,13 @@ class FloatController {
     return self().template step_impl<true>(r, y, u_ff);
   }
 
-  /// New output limits while running; the state is kept. On an error nothing changes.
+  /// New output limits while running; the state is kept, the next tick's
+  /// command obeys them. O(1) in T only (no double arithmetic: safe for a
+  /// per-tick limit in an interrupt on a single-precision FPU; the per-tick
+  /// rate step is rate_per_s h rounded in T). Refused as validate() refuses
+  /// (kInvalidLimits, kInvalidRateLimit); on an error nothing changes.
   [[nodiscard]] constexpr Status set_limits(const OutputLimits<T>& limits) {
-    const Designed<TickLimits<T>> d = design_tick_limits(limits, static_cast<double>(sample_period_s_));
+    const Designed<TickLimits<T>> d = tick_limits_in_type(limits, sample_period_s_);
     if (d.status != Status::kOk) return d.status;
     install_limits(d.coefficients);
     return Status::kOk;
@@ -122,6 +126,13 @@ class FloatController {
   constexpr void set_automatic() { set_mode(Mode::kAutomatic); }
   [[nodiscard]] constexpr Mode mode() const { return manual() ? Mode::kManual : Mode::kAutomatic; }
 
+  /// True when the last tick's command was clamped by the magnitude or the
+  /// rate limit (the command the law asked for, u_ff included, is not the
+  /// one applied). False after a manual tick, a refused input or a held
+  /// command, and after configure(). Free on the fast path: a limited tick
+  /// sends the next one through the general path, which clears it.
+  [[nodiscard]] constexpr bool limited() const { return limited_; }
+
   /// True after a NaN or infinite input; stays set until clear_fault().
   [[nodiscard]] constexpr bool fault() const { return fault_; }
   constexpr void clear_fault() { fault_ = false; }
@@ -140,6 +151,7 @@ class FloatController {
     slow_ = static_cast<std::uint8_t>(slow_ & ~kSlowResume);
     set_mode(Mode::kAutomatic);
     fault_ = false;
+    note_limited(false);
     tracked_setpoint_ = T(0);
   }
   /// The limits and sample period of a coefficient set, the state kept (no
@@ -158,18 +170,21 @@ class FloatController {
   constexpr void install_output(const TickLimits<T>& limits, T sample_period_s, std::uint8_t reasons) {
     sample_period_s_ = sample_period_s;
     copy_block(lim_, limits);
-    slow_ = static_cast<std::uint8_t>((slow_ & (kSlowManual | kSlowResume)) | reasons);
+    slow_ = static_cast<std::uint8_t>((slow_ & (kSlowManual | kSlowResume | kSlowLimited)) | reasons);
     update_gate();
   }
   /// Limits u against the last applied command and stores the result.
   /// u_lim = sat_mag(u_prev + sat_rate(u - u_prev)), Herbst's rule.
+  /// Records in limited() whether the limits changed u.
   constexpr T limit_command(T u) {
+    T ua = u;
     if (rate_limited()) {
       const T du = u - out_.u_applied;
       const T max_step = lim_.max_step;
-      u = du > max_step ? out_.u_applied + max_step : (du < -max_step ? out_.u_applied - max_step : u);
+      ua = du > max_step ? out_.u_applied + max_step : (du < -max_step ? out_.u_applied - max_step : u);
     }
-    out_.u_applied = clamp(u);
+    out_.u_applied = clamp(ua);
+    note_limited(out_.u_applied != u);
     return out_.u_applied;
   }
   [[nodiscard]] constexpr T clamp(T u) const {
@@ -187,8 +202,19 @@ class FloatController {
   /// changed, or set_applied_command() reported a value outside them, since
   /// set_manual()).
   constexpr T manual_command() {
+    note_limited(false);
     out_.u_applied = clamp(out_.u_applied);
     return out_.u_applied;
+  }
+  /// Bumpless preset (the PIDF families' preset()): the next automatic
+  /// tick continues from u (magnitude-limited), as after manual mode.
+  constexpr void preset_command(T u) {
+    if (!finite_sample(u)) {
+      fault_ = true;
+      return;
+    }
+    out_.u_applied = clamp(u);
+    set_resuming(true);
   }
   /// A command that came out non-finite (T overflowed: only inputs or designs
   /// far outside any practical range get here): raises fault() and holds the
@@ -234,6 +260,7 @@ class FloatController {
   std::uint8_t slow_ = 0;  // kSlow* bits: the reasons for a NaN gate
   bool fault_ = false;
   bool setpoint_tracking_ = false;
+  bool limited_ = false;  // in the padding before tracked_setpoint_: the object's size is unchanged
   T tracked_setpoint_ = T(0);
 
  protected:
@@ -247,6 +274,15 @@ class FloatController {
   static constexpr std::uint8_t kSlowRateLimit = 2;
   static constexpr std::uint8_t kSlowDerived = 4;
   static constexpr std::uint8_t kSlowResume = 8;
+  static constexpr std::uint8_t kSlowLimited = 16;  // the last tick was limited: the next clears limited()
+
+  /// limited() and its reason for the general path, written only when it changes.
+  constexpr void note_limited(bool on) {
+    if (on != limited_) {
+      limited_ = on;
+      set_slow(kSlowLimited, on);
+    }
+  }
 
   constexpr Derived& self() { return static_cast<Derived&>(*this); }
   constexpr void set_slow(std::uint8_t bit, bool on) {

@@ -342,6 +342,12 @@ class Q15Engine : public Source, private LastReference<Source::kRuntime> {
   /// The applied command, command format (the ADRC's preset()).
   constexpr void set_applied_raw(std::int32_t u_applied) { u_applied_ = u_applied; }
   [[nodiscard]] constexpr std::int32_t clamp_to_limits(std::int32_t u) const { return clamp(u); }
+  /// The PIDF's preset(): the next automatic tick continues from u
+  /// (magnitude-limited), as after manual mode; the mode is kept.
+  constexpr void resume_from(Q15 u) {
+    u_applied_ = clamp(q15_to_command(u.raw(), Source::command_exp()));
+    flags_ = static_cast<std::uint8_t>(flags_ | kResumeFlag);
+  }
   constexpr void note_saturation(std::uint32_t clamped) {
     if (clamped != 0) saturated_ = true;
   }
