@@ -110,3 +110,34 @@ foreach(cc IN ITEMS gcc clang)
   add_test(NAME c_api_extended_${cc} COMMAND c_api_extended_test_${cc})
   set_tests_properties(c_api_extended_${cc} PROPERTIES TIMEOUT 60)
 endforeach()
+
+# Every status-returning C function, for each of the 12 C types, refuses
+# what it must with its own status and changes nothing (memcpy copies of the
+# controller and the set compared byte for byte), over random designs.
+adrc_add_gtest(c_api_fail_closed_test c_api_fail_closed_test.cpp LIBS adrc::c)
+
+# An ignored adrc_status does not compile quietly (ADRC_NODISCARD): with each
+# C compiler, the checked call compiles under -Werror and the dropped one
+# fails with the unused-result diagnostic (compiled to an object: GCC's C
+# front end emits the diagnostic after -fsyntax-only stops).
+foreach(cc IN ITEMS gcc clang)
+  if(cc STREQUAL "gcc")
+    set(compiler ${ADRC_C_API_GCC})
+  else()
+    set(compiler ${ADRC_C_API_CLANG})
+  endif()
+  if(NOT compiler)
+    continue()
+  endif()
+  foreach(variant IN ITEMS checked ignored)
+    set(defs "")
+    if(variant STREQUAL "ignored")
+      set(defs "-DADRC_IGNORE_STATUS")
+    endif()
+    add_test(NAME compile_c_status_${variant}_${cc}
+      COMMAND ${compiler} -std=c99 -Wall -Wextra -Wpedantic -Werror -c -o ${CMAKE_CURRENT_BINARY_DIR}/ignored_status_${variant}_${cc}.o
+              ${defs} -I${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/compile_checks/ignored_status.c)
+  endforeach()
+  set_tests_properties(compile_c_status_ignored_${cc} PROPERTIES
+    PASS_REGULAR_EXPRESSION "unused-result|warn_unused_result")
+endforeach()
