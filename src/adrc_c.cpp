@@ -443,6 +443,22 @@ ADRC_C_Q15_ADRC(adrc_q15adrc2x, Q15Adrc2x)
     return init_with<T>(ctrl, T::design(to_cpp(*gains), adrc::Seconds{sample_period_s}, to_cpp(*scaling),              \
                                         to_cpp(*limits), to_cpp(anti_windup)));                                        \
   }                                                                                                                    \
+  adrc_status X##_design_tracking(X##_set* set, const adrc_design* design, double sample_period_s,                     \
+                                  const adrc_q15_scaling* scaling, const adrc_limits_d* limits,                        \
+                                  adrc_anti_windup anti_windup, double tracking_time_s) {                              \
+    if (!all_given(set, design, scaling, limits)) return ADRC_STATUS_NULL_POINTER;                                     \
+    if (!valid(anti_windup)) return ADRC_STATUS_INVALID_ANTI_WINDUP;                                                   \
+    return store_set(set, T::design(to_cpp(*design), adrc::Seconds{sample_period_s}, to_cpp(*scaling),                \
+                                    to_cpp(*limits), to_cpp(anti_windup), adrc::Seconds{tracking_time_s}));            \
+  }                                                                                                                    \
+  adrc_status X##_design_gains_tracking(X##_set* set, const adrc_pidf_gains* gains, double sample_period_s,            \
+                                        const adrc_q15_scaling* scaling, const adrc_limits_d* limits,                  \
+                                        adrc_anti_windup anti_windup, double tracking_time_s) {                        \
+    if (!all_given(set, gains, scaling, limits)) return ADRC_STATUS_NULL_POINTER;                                      \
+    if (!valid(anti_windup)) return ADRC_STATUS_INVALID_ANTI_WINDUP;                                                   \
+    return store_set(set, T::design(to_cpp(*gains), adrc::Seconds{sample_period_s}, to_cpp(*scaling),                 \
+                                    to_cpp(*limits), to_cpp(anti_windup), adrc::Seconds{tracking_time_s}));            \
+  }                                                                                                                    \
   void X##_preset(X* ctrl, int16_t u) { object<T>(ctrl)->preset(adrc::Q15::from_raw(u)); }
 ADRC_C_Q15_PIDF(adrc_q15pidf1, adrc::Q15Pidf<1>)
 ADRC_C_Q15_PIDF(adrc_q15pidf2, adrc::Q15Pidf<2>)

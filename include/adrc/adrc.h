@@ -551,6 +551,14 @@ ADRC_NODISCARD adrc_status adrc_q15pidf2x_set_limits(adrc_q15pidf2x* ctrl, const
  *                         Float: a NaN or infinite u raises the fault flag and
  *                         changes nothing else.
  *
+ * For the Q15 PIDF types (adrc_q15pidf1 ... adrc_q15pidf2x), the design
+ * functions with the anti-windup tracking time Tt (seconds, >= h; 0: the
+ * default, the ADRC's own from a design, sqrt(Ti Td) or Ti from raw gains;
+ * refused with ADRC_STATUS_INVALID_TRACKING_TIME if NaN, < 0 or in (0, h)):
+ *
+ *   X_design_tracking(set, design, h, scaling, limits, anti_windup, tracking_time_s)
+ *   X_design_gains_tracking(set, gains, h, scaling, limits, anti_windup, tracking_time_s)
+ *
  * For the Q15 types:
  *
  *   X_set_limits_q15(ctrl, u_min, u_max, max_step)
@@ -581,6 +589,34 @@ void adrc_q15pidf1_preset(adrc_q15pidf1* ctrl, int16_t u);
 void adrc_q15pidf2_preset(adrc_q15pidf2* ctrl, int16_t u);
 void adrc_q15pidf1x_preset(adrc_q15pidf1x* ctrl, int16_t u);
 void adrc_q15pidf2x_preset(adrc_q15pidf2x* ctrl, int16_t u);
+ADRC_NODISCARD adrc_status adrc_q15pidf1_design_tracking(adrc_q15pidf1_set* set, const adrc_design* design, double sample_period_s,
+                                             const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
+                                             adrc_anti_windup anti_windup, double tracking_time_s);
+ADRC_NODISCARD adrc_status adrc_q15pidf1_design_gains_tracking(adrc_q15pidf1_set* set, const adrc_pidf_gains* gains,
+                                                   double sample_period_s, const adrc_q15_scaling* scaling,
+                                                   const adrc_limits_d* limits, adrc_anti_windup anti_windup,
+                                                   double tracking_time_s);
+ADRC_NODISCARD adrc_status adrc_q15pidf2_design_tracking(adrc_q15pidf2_set* set, const adrc_design* design, double sample_period_s,
+                                             const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
+                                             adrc_anti_windup anti_windup, double tracking_time_s);
+ADRC_NODISCARD adrc_status adrc_q15pidf2_design_gains_tracking(adrc_q15pidf2_set* set, const adrc_pidf_gains* gains,
+                                                   double sample_period_s, const adrc_q15_scaling* scaling,
+                                                   const adrc_limits_d* limits, adrc_anti_windup anti_windup,
+                                                   double tracking_time_s);
+ADRC_NODISCARD adrc_status adrc_q15pidf1x_design_tracking(adrc_q15pidf1x_set* set, const adrc_design* design, double sample_period_s,
+                                             const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
+                                             adrc_anti_windup anti_windup, double tracking_time_s);
+ADRC_NODISCARD adrc_status adrc_q15pidf1x_design_gains_tracking(adrc_q15pidf1x_set* set, const adrc_pidf_gains* gains,
+                                                   double sample_period_s, const adrc_q15_scaling* scaling,
+                                                   const adrc_limits_d* limits, adrc_anti_windup anti_windup,
+                                                   double tracking_time_s);
+ADRC_NODISCARD adrc_status adrc_q15pidf2x_design_tracking(adrc_q15pidf2x_set* set, const adrc_design* design, double sample_period_s,
+                                             const adrc_q15_scaling* scaling, const adrc_limits_d* limits,
+                                             adrc_anti_windup anti_windup, double tracking_time_s);
+ADRC_NODISCARD adrc_status adrc_q15pidf2x_design_gains_tracking(adrc_q15pidf2x_set* set, const adrc_pidf_gains* gains,
+                                                   double sample_period_s, const adrc_q15_scaling* scaling,
+                                                   const adrc_limits_d* limits, adrc_anti_windup anti_windup,
+                                                   double tracking_time_s);
 ADRC_NODISCARD adrc_status adrc_q15adrc1_set_limits_q15(adrc_q15adrc1* ctrl, int16_t u_min, int16_t u_max, uint16_t max_step);
 ADRC_NODISCARD adrc_status adrc_q15adrc2_set_limits_q15(adrc_q15adrc2* ctrl, int16_t u_min, int16_t u_max, uint16_t max_step);
 ADRC_NODISCARD adrc_status adrc_q15pidf1_set_limits_q15(adrc_q15pidf1* ctrl, int16_t u_min, int16_t u_max, uint16_t max_step);

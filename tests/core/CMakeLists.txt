@@ -37,7 +37,7 @@ target_compile_definitions(fixed_point_split_test PRIVATE ADRC_Q15_SPLIT_MULTIPL
 # Reliability (docs/reliability.md): the invalid-configuration table, bad input
 # at run time (with a two-thread tick-loop test), and no heap in any controller.
 find_package(Threads REQUIRED)
-adrc_add_gtest(invalid_configuration_test invalid_configuration_test.cpp)
+adrc_add_gtest(invalid_configuration_test invalid_configuration_test.cpp LIBS adrc::c)  # and its C column
 adrc_add_gtest(bad_input_test bad_input_test.cpp LIBS Threads::Threads)
 adrc_add_gtest(no_heap_test no_heap_test.cpp)
 adrc_add_gtest(q15_saturation_test q15_saturation_test.cpp)

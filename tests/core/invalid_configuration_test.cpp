@@ -22,6 +22,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "adrc/adrc.h"
 #include "adrc/adrc.hpp"
 #include "adrc/pidf.hpp"
 #include "adrc/pidf_exact.hpp"
@@ -700,6 +701,329 @@ TEST(InvalidConfiguration, TheTableIsTheOneInDocsReliability) {
   for (const Row& row : table()) in_test.insert(row.id);
   for (const TickRow& row : tick_table()) in_test.insert(row.id);
   EXPECT_EQ(in_doc, in_test);
+}
+
+
+// ---- The C column: the same table through the C API ---------------------------
+// Each D, F, L, G, S and M row through the C types it applies to (float
+// ADRC and PIDF, the 8 Q15 types), by the design and init functions (and
+// set_limits for the L rows) on a running controller: the status must be
+// the one of the table's C API column, and nothing may change. The C rows
+// (the C API's own refusals) are walked by c_api_fail_closed_test; here
+// their ids must match.
+
+/// The C API column of each row: the status for the C types, and another
+/// for the Q15 PIDF types where the table names one; `reachable` false for
+/// "not in the C API".
+struct CColumn {
+  bool reachable = false;
+  int status = -1;
+  int q15_pidf_status = -1;
+};
+
+int c_status_value(const std::string& name) {
+#define ADRC_TEST_C_NAME(n) {#n, static_cast<int>(n)},
+  static const std::vector<std::pair<std::string, int>> names = {
+      ADRC_TEST_C_NAME(ADRC_STATUS_OK) ADRC_TEST_C_NAME(ADRC_STATUS_INVALID_ORDER)
+      ADRC_TEST_C_NAME(ADRC_STATUS_INVALID_SETTLING_TIME) ADRC_TEST_C_NAME(ADRC_STATUS_INVALID_OBSERVER_FACTOR)
+      ADRC_TEST_C_NAME(ADRC_STATUS_INVALID_B0) ADRC_TEST_C_NAME(ADRC_STATUS_INVALID_SAMPLE_PERIOD)
+      ADRC_TEST_C_NAME(ADRC_STATUS_SAMPLE_PERIOD_TOO_LARGE) ADRC_TEST_C_NAME(ADRC_STATUS_INVALID_LIMITS)
+      ADRC_TEST_C_NAME(ADRC_STATUS_INVALID_RATE_LIMIT) ADRC_TEST_C_NAME(ADRC_STATUS_INVALID_GAIN)
+      ADRC_TEST_C_NAME(ADRC_STATUS_INVALID_FILTER) ADRC_TEST_C_NAME(ADRC_STATUS_INVALID_SCALE)
+      ADRC_TEST_C_NAME(ADRC_STATUS_Q15_COEFFICIENT_UNDERFLOW) ADRC_TEST_C_NAME(ADRC_STATUS_Q15_COEFFICIENT_OVERFLOW)
+      ADRC_TEST_C_NAME(ADRC_STATUS_Q15_STATE_OVERFLOW) ADRC_TEST_C_NAME(ADRC_STATUS_COEFFICIENT_OVERFLOW)
+      ADRC_TEST_C_NAME(ADRC_STATUS_ORDER_MISMATCH) ADRC_TEST_C_NAME(ADRC_STATUS_MIXED_GAIN_SIGNS)
+      ADRC_TEST_C_NAME(ADRC_STATUS_LIMIT_BEYOND_FULL_SCALE) ADRC_TEST_C_NAME(ADRC_STATUS_RATE_LIMIT_TOO_SMALL)
+      ADRC_TEST_C_NAME(ADRC_STATUS_Q15_SAMPLE_RATE_TOO_HIGH) ADRC_TEST_C_NAME(ADRC_STATUS_INVALID_TRACKING_TIME)
+      ADRC_TEST_C_NAME(ADRC_STATUS_Q15_NEEDS_EXTENDED_PRECISION) ADRC_TEST_C_NAME(ADRC_STATUS_INVALID_ANTI_WINDUP)
+      ADRC_TEST_C_NAME(ADRC_STATUS_NOT_A_SET) ADRC_TEST_C_NAME(ADRC_STATUS_NULL_POINTER)
+      ADRC_TEST_C_NAME(ADRC_STATUS_SET_VERSION_MISMATCH)};
+#undef ADRC_TEST_C_NAME
+  for (const auto& [n, v] : names) {
+    if (n == name) return v;
+  }
+  return -1;
+}
+
+/// The table's rows as id -> C API column (the fifth cell).
+std::vector<std::pair<std::string, CColumn>> c_columns_in_doc() {
+  std::ifstream doc(std::string(ADRC_GOLDEN_DIR) + "/../../docs/reliability.md");
+  std::stringstream text;
+  text << doc.rdbuf();
+  std::vector<std::pair<std::string, CColumn>> out;
+  std::string line;
+  while (std::getline(text, line)) {
+    if (line.size() < 8 || line.compare(0, 2, "| ") != 0 || line.compare(5, 3, " | ") != 0) continue;
+    const std::string id = line.substr(2, 3);
+    if (std::string("DFLGSMRTC").find(id[0]) == std::string::npos || !std::isdigit(static_cast<unsigned char>(id[1])))
+      continue;
+    std::vector<std::string> cells;
+    for (std::size_t at = 1; at < line.size();) {
+      const std::size_t next = line.find(" | ", at);
+      cells.push_back(line.substr(at, next == std::string::npos ? std::string::npos : next - at));
+      if (next == std::string::npos) break;
+      at = next + 3;
+    }
+    CColumn c;
+    const std::string cell = cells.size() >= 5 ? cells[4] : "";
+    const auto status_at = [&cell](std::size_t from) {
+      const std::size_t a = cell.find("`ADRC_STATUS_", from);
+      if (a == std::string::npos) return std::make_pair(-1, a);
+      const std::size_t b = cell.find('`', a + 1);
+      return std::make_pair(c_status_value(cell.substr(a + 1, b - a - 1)), b);
+    };
+    const auto [first, end] = status_at(0);
+    c.reachable = first >= 0;
+    c.status = first;
+    c.q15_pidf_status = first;
+    const std::size_t pidf = cell.find("Q15 PIDF: ");
+    if (pidf != std::string::npos) c.q15_pidf_status = status_at(pidf).first;
+    if (!c.reachable) {
+      EXPECT_NE(cell.find("not in the C API"), std::string::npos) << id << ": C API cell \"" << cell << "\"";
+    }
+    out.emplace_back(id, c);
+  }
+  return out;
+}
+
+template <typename C>
+std::array<unsigned char, sizeof(C)> c_bytes(const C& c) {
+  std::array<unsigned char, sizeof(C)> b{};
+  std::memcpy(b.data(), &c, sizeof(C));
+  return b;
+}
+adrc_design c_design(const AdrcDesign& d) {
+  return {d.order, d.settling_time_s, d.observer_factor, d.b0};
+}
+adrc_pidf_gains c_gains(const PidfGains& g) { return {g.kp, g.ki, g.kd, g.tf_s, g.d, g.b}; }
+adrc_limits_f c_limits_f(const OutputLimits<double>& l) {
+  return {static_cast<float>(l.u_min), static_cast<float>(l.u_max), static_cast<float>(l.rate_per_s)};
+}
+adrc_limits_d c_limits_d(const OutputLimits<double>& l) { return {l.u_min, l.u_max, l.rate_per_s}; }
+adrc_q15_scaling c_scaling(const Q15Scaling& s) { return {s.y_full_scale, s.u_full_scale}; }
+
+// The C functions of one type, by name (float ADRC, float PIDF, Q15 ADRC, Q15 PIDF).
+#define ADRC_TEST_C_FLOAT_ADRC(Name, X)                                                              \
+  struct Name {                                                                                      \
+    using Ctrl = X;                                                                                  \
+    using Set = X##_set;                                                                             \
+    static constexpr Family kFamily = kAdrcFloat;                                                    \
+    static constexpr bool kExtended = false;                                                         \
+    static constexpr const char* kName = #X;                                                         \
+    static adrc_status design(Set* s, const Config& c) {                                             \
+      const adrc_design d = c_design(c.design);                                                      \
+      const adrc_limits_f l = c_limits_f(c.limits);                                                  \
+      return X##_design(s, &d, c.h, &l);                                                             \
+    }                                                                                                \
+    static adrc_status init(Ctrl* k, const Config& c) {                                              \
+      const adrc_design d = c_design(c.design);                                                      \
+      const adrc_limits_f l = c_limits_f(c.limits);                                                  \
+      return X##_init(k, &d, c.h, &l);                                                               \
+    }                                                                                                \
+    static adrc_status set_limits(Ctrl* k, const Config& c) {                                        \
+      const adrc_limits_f l = c_limits_f(c.limits);                                                  \
+      return X##_set_limits(k, &l);                                                                  \
+    }                                                                                                \
+    static float step(Ctrl* k, double r, double y) {                                                 \
+      return X##_step(k, static_cast<float>(r), static_cast<float>(y));                              \
+    }                                                                                                \
+  };
+#define ADRC_TEST_C_FLOAT_PIDF(Name, X)                                                              \
+  struct Name {                                                                                      \
+    using Ctrl = X;                                                                                  \
+    using Set = X##_set;                                                                             \
+    static constexpr Family kFamily = kPidfFloat;                                                    \
+    static constexpr bool kExtended = false;                                                         \
+    static constexpr const char* kName = #X;                                                         \
+    static adrc_pidf_options_f options(const Config& c) {                                            \
+      adrc_pidf_options_f o = adrc_pidf_options_default();                                           \
+      o.limits = c_limits_f(c.limits);                                                               \
+      o.tracking_time_s = c.tracking_time_s;                                                         \
+      return o;                                                                                      \
+    }                                                                                                \
+    static adrc_status design(Set* s, const Config& c) {                                             \
+      const adrc_pidf_options_f o = options(c);                                                      \
+      const adrc_design d = c_design(c.design);                                                      \
+      const adrc_pidf_gains g = c_gains(c.gains);                                                    \
+      return c.raw_gains ? X##_design_gains(s, &g, c.h, &o) : X##_design(s, &d, c.h, &o);            \
+    }                                                                                                \
+    static adrc_status init(Ctrl* k, const Config& c) {                                              \
+      const adrc_pidf_options_f o = options(c);                                                      \
+      const adrc_design d = c_design(c.design);                                                      \
+      const adrc_pidf_gains g = c_gains(c.gains);                                                    \
+      return c.raw_gains ? X##_init_gains(k, &g, c.h, &o) : X##_init(k, &d, c.h, &o);                \
+    }                                                                                                \
+    static adrc_status set_limits(Ctrl* k, const Config& c) {                                        \
+      const adrc_limits_f l = c_limits_f(c.limits);                                                  \
+      return X##_set_limits(k, &l);                                                                  \
+    }                                                                                                \
+    static float step(Ctrl* k, double r, double y) {                                                 \
+      return X##_step(k, static_cast<float>(r), static_cast<float>(y));                              \
+    }                                                                                                \
+  };
+#define ADRC_TEST_C_Q15_STEP(X)                                                                      \
+  static int16_t step(Ctrl* k, double r, double y) {                                                 \
+    return X##_step(k, adrc::Q15::from_double(r / 2.0).raw(), adrc::Q15::from_double(y / 2.0).raw()); \
+  }                                                                                                  \
+  static adrc_status init_from_set(Ctrl* k, const Set* s) { return X##_init_from_set(k, s); }        \
+  static adrc_status apply(Ctrl* k, const Set* s) { return X##_apply(k, s); }
+#define ADRC_TEST_C_Q15_ADRC(Name, X, N, Cpp) /* N: 1, 2; 3, 4 for the extended types */                                                        \
+  struct Name {                                                                                      \
+    static constexpr bool kExtended = N > 2;                                                         \
+    static constexpr const char* kName = #X;                                                         \
+    using Ctrl = X;                                                                                  \
+    using Set = X##_set;                                                                             \
+    using CppController = Cpp;                                                                       \
+    static constexpr Family kFamily = kQ15Adrc;                                                      \
+    static adrc_status design(Set* s, const Config& c) {                                             \
+      const adrc_design d = c_design(c.design);                                                      \
+      const adrc_limits_d l = c_limits_d(c.limits);                                                  \
+      const adrc_q15_scaling q = c_scaling(c.scaling);                                               \
+      return X##_design(s, &d, c.h, &q, &l);                                                         \
+    }                                                                                                \
+    static adrc_status init(Ctrl* k, const Config& c) {                                              \
+      const adrc_design d = c_design(c.design);                                                      \
+      const adrc_limits_d l = c_limits_d(c.limits);                                                  \
+      const adrc_q15_scaling q = c_scaling(c.scaling);                                               \
+      return X##_init(k, &d, c.h, &q, &l);                                                           \
+    }                                                                                                \
+    ADRC_TEST_C_Q15_STEP(X)                                                                          \
+  };
+#define ADRC_TEST_C_Q15_PIDF(Name, X, N, Cpp)                                                        \
+  struct Name {                                                                                      \
+    static constexpr bool kExtended = N > 2;                                                         \
+    static constexpr const char* kName = #X;                                                         \
+    using Ctrl = X;                                                                                  \
+    using Set = X##_set;                                                                             \
+    using CppController = Cpp;                                                                       \
+    static constexpr Family kFamily = kQ15Pidf;                                                      \
+    static adrc_status design(Set* s, const Config& c) {                                             \
+      const adrc_design d = c_design(c.design);                                                      \
+      const adrc_pidf_gains g = c_gains(c.gains);                                                    \
+      const adrc_limits_d l = c_limits_d(c.limits);                                                  \
+      const adrc_q15_scaling q = c_scaling(c.scaling);                                               \
+      return c.raw_gains                                                                             \
+                 ? X##_design_gains_tracking(s, &g, c.h, &q, &l, ADRC_ANTI_WINDUP_TRACKING, c.tracking_time_s) \
+                 : X##_design_tracking(s, &d, c.h, &q, &l, ADRC_ANTI_WINDUP_TRACKING, c.tracking_time_s);      \
+    }                                                                                                \
+    static adrc_status init(Ctrl* k, const Config& c) {                                              \
+      Set s;                                                                                         \
+      const adrc_status st = design(&s, c);                                                          \
+      return st != ADRC_STATUS_OK ? st : X##_init_from_set(k, &s);                                   \
+    }                                                                                                \
+    ADRC_TEST_C_Q15_STEP(X)                                                                          \
+  };
+ADRC_TEST_C_FLOAT_ADRC(CAdrc1f, adrc_adrc1f)
+ADRC_TEST_C_FLOAT_ADRC(CAdrc2f, adrc_adrc2f)
+ADRC_TEST_C_FLOAT_PIDF(CPidf1f, adrc_pidf1f)
+ADRC_TEST_C_FLOAT_PIDF(CPidf2f, adrc_pidf2f)
+ADRC_TEST_C_Q15_ADRC(CQ15Adrc1, adrc_q15adrc1, 1, adrc::Q15Adrc<1>)
+ADRC_TEST_C_Q15_ADRC(CQ15Adrc2, adrc_q15adrc2, 2, adrc::Q15Adrc<2>)
+ADRC_TEST_C_Q15_ADRC(CQ15Adrc1x, adrc_q15adrc1x, 3, adrc::Q15Adrc<1>)
+ADRC_TEST_C_Q15_ADRC(CQ15Adrc2x, adrc_q15adrc2x, 4, adrc::Q15Adrc<2>)
+ADRC_TEST_C_Q15_PIDF(CQ15Pidf1, adrc_q15pidf1, 1, adrc::Q15Pidf<1>)
+ADRC_TEST_C_Q15_PIDF(CQ15Pidf2, adrc_q15pidf2, 2, adrc::Q15Pidf<2>)
+ADRC_TEST_C_Q15_PIDF(CQ15Pidf1x, adrc_q15pidf1x, 3, adrc::Q15Pidf<1>)
+ADRC_TEST_C_Q15_PIDF(CQ15Pidf2x, adrc_q15pidf2x, 4, adrc::Q15Pidf<2>)
+
+/// A C set made from a C++ set's bytes, with the C API's marker (a set kept
+/// as bytes and edited after its design: the M rows).
+template <typename CSet, typename Designed>
+CSet c_set_from(const Designed& d) {
+  static_assert(sizeof(CSet) >= sizeof(Designed));
+  CSet out;
+  std::memset(&out, 0, sizeof out);
+  std::memcpy(&out, &d, sizeof d);
+  const std::array<unsigned char, 3> marker = {0xAD, 0x5C, ADRC_SET_LAYOUT_VERSION};
+  std::memcpy(reinterpret_cast<unsigned char*>(&out) + 1, marker.data(), marker.size());  // NOLINT
+  return out;
+}
+
+template <typename T, int N>
+void c_walk_one(const Row& row, const Config& cfg, const CColumn& col) {
+  const int want = T::kFamily == kQ15Pidf ? col.q15_pidf_status : col.status;
+  typename T::Ctrl c;
+  typename T::Set set;
+  ASSERT_EQ(T::init(&c, nominal(N)), ADRC_STATUS_OK);
+  ASSERT_EQ(T::design(&set, nominal(N)), ADRC_STATUS_OK);
+  run_a_while(N, [&](double y) { return static_cast<double>(T::step(&c, 1.0, y)); });
+  const auto before = c_bytes(c);
+  const auto set_before = c_bytes(set);
+  SCOPED_TRACE(T::kName);
+  if (row.kind == Kind::kMade) {
+    // The C++ table's M rows are of the standard precision (the extended
+    // formats take other shifts and exponents).
+    if constexpr ((T::kFamily == kQ15Adrc || T::kFamily == kQ15Pidf) && !T::kExtended) {
+      using Cpp = typename T::CppController;
+      const auto start = Cpp::design(nominal(N).design, adrc::Seconds{1e-3}, nominal(N).scaling, nominal(N).limits);
+      const auto made = c_set_from<typename T::Set>(made_design(row, start.coefficients));
+      EXPECT_EQ(static_cast<int>(T::init_from_set(&c, &made)), want) << "init_from_set";
+      EXPECT_EQ(c_bytes(c), before) << "init_from_set changed a refused controller";
+      EXPECT_EQ(static_cast<int>(T::apply(&c, &made)), want) << "apply";
+      EXPECT_EQ(c_bytes(c), before) << "apply changed a refused controller";
+    }
+    return;
+  }
+  EXPECT_EQ(static_cast<int>(T::design(&set, cfg)), want) << "design";
+  EXPECT_EQ(c_bytes(set), set_before) << "a refused design wrote its set";
+  EXPECT_EQ(static_cast<int>(T::init(&c, cfg)), want) << "init";
+  EXPECT_EQ(c_bytes(c), before) << "a refused init changed the running controller";
+  if constexpr (T::kFamily == kAdrcFloat || T::kFamily == kPidfFloat) {
+    if (row.kind == Kind::kLimits) {
+      EXPECT_EQ(static_cast<int>(T::set_limits(&c, cfg)), want) << "set_limits";
+      EXPECT_EQ(c_bytes(c), before) << "set_limits changed the controller";
+    }
+  }
+}
+
+template <int N>
+void c_walk(const Row& row, const CColumn& col) {
+  if (row.only_order != 0 && row.only_order != N) return;
+  Config cfg = nominal(N);
+  if (row.kind == Kind::kGains) cfg.raw_gains = true;
+  if (row.change) row.change(cfg, N);
+  const unsigned f = row.families;
+  const bool gains = row.kind == Kind::kGains;
+  if ((f & kAdrcFloat) != 0U && !gains) c_walk_one<std::conditional_t<N == 1, CAdrc1f, CAdrc2f>, N>(row, cfg, col);
+  if ((f & kPidfFloat) != 0U) c_walk_one<std::conditional_t<N == 1, CPidf1f, CPidf2f>, N>(row, cfg, col);
+  if ((f & kQ15Adrc) != 0U && !gains) {
+    c_walk_one<std::conditional_t<N == 1, CQ15Adrc1, CQ15Adrc2>, N>(row, cfg, col);
+    c_walk_one<std::conditional_t<N == 1, CQ15Adrc1x, CQ15Adrc2x>, N>(row, cfg, col);
+  }
+  if ((f & kQ15Pidf) != 0U) {
+    c_walk_one<std::conditional_t<N == 1, CQ15Pidf1, CQ15Pidf2>, N>(row, cfg, col);
+    c_walk_one<std::conditional_t<N == 1, CQ15Pidf1x, CQ15Pidf2x>, N>(row, cfg, col);
+  }
+}
+
+TEST(InvalidConfiguration, EveryRowReachableFromCIsRefusedThereWithTheCColumnsStatus) {
+  const auto columns = c_columns_in_doc();
+  std::set<std::string> c_rows_in_doc;
+  int walked = 0;
+  for (const auto& [id, col] : columns) {
+    if (id[0] == 'C') {
+      c_rows_in_doc.insert(id);
+      EXPECT_TRUE(col.reachable) << id;
+      continue;
+    }
+    const Row* row = nullptr;
+    for (const Row& r : table()) {
+      if (id == r.id) row = &r;
+    }
+    if (row == nullptr) continue;  // the T rows: the tick loop (TheTableIsTheOneInDocsReliability checks the ids)
+    SCOPED_TRACE(std::string(row->id) + ": " + row->what);
+    const bool exact_path_only = row->families == (kPidfFloat | kPidfDouble) && (row->kind == Kind::kRetune ||
+                                                                                 std::string(row->id) == "G18" ||
+                                                                                 std::string(row->id) == "G19");
+    EXPECT_EQ(col.reachable, !exact_path_only) << "the C API column";
+    if (!col.reachable) continue;
+    c_walk<1>(*row, col);
+    c_walk<2>(*row, col);
+    ++walked;
+  }
+  EXPECT_GT(walked, 70);
+  // The C API's own rows (walked by c_api_fail_closed_test).
+  EXPECT_EQ(c_rows_in_doc, (std::set<std::string>{"C01", "C02", "C03", "C04", "C05"}));
 }
 
 }  // namespace
