@@ -31,6 +31,7 @@ target_include_directories(q15_bit_exact_split_test PRIVATE ${PROJECT_SOURCE_DIR
 target_compile_definitions(q15_bit_exact_split_test PRIVATE ADRC_Q15_SPLIT_MULTIPLY)
 adrc_add_gtest(q15_runtime_test q15_runtime_test.cpp)
 adrc_add_gtest(q15_edge_cases_test q15_edge_cases_test.cpp)
+adrc_add_gtest(limited_preset_test limited_preset_test.cpp)  # limited() in every family, the PIDFs' preset(u)
 adrc_add_gtest(fixed_point_split_test fixed_point_test.cpp)
 target_compile_definitions(fixed_point_split_test PRIVATE ADRC_Q15_SPLIT_MULTIPLY)
 
