@@ -19,6 +19,14 @@ foreach(test tuning_target_test tick_loop_target_test controllers_target_test q1
   endforeach()
 endforeach()
 
+# Limits changed before every tick (float set_limits() with a rate, Q15
+# set_limits(Q15Limits) from raw values): NO_SOFT_DOUBLE proves that neither
+# links a double-precision routine.
+adrc_add_firmware(limits_per_tick_target_test_${qemu_board} BOARD ${qemu_board} NO_SOFT_DOUBLE
+  SOURCES limits_per_tick_target_test.cpp)
+adrc_add_qemu_test(limits_per_tick_target_test_${qemu_board} FIRMWARE limits_per_tick_target_test_${qemu_board}
+  TIMEOUT 60)
+
 # The failure paths fail: a HardFault (RISC-V: an illegal-instruction
 # exception) exits 3, a failed check exits 1.
 if(ADRC_TARGET_ARCH STREQUAL "riscv")
