@@ -199,14 +199,22 @@ adrc::PidfGains to_cpp(const adrc_pidf_gains& g) {
 adrc::Q15Scaling to_cpp(const adrc_q15_scaling& s) {
   return {adrc::YFullScale{s.y_full_scale}, adrc::UFullScale{s.u_full_scale}};
 }
-/// A C enum value outside adrc_anti_windup (a C enum holds any int): false.
-/// Read as its int, so that no value outside the enum is ever converted.
-bool valid(adrc_anti_windup a) {
-  const int v = static_cast<int>(a);
+/// A C enum holds any int, and a C caller may pass one outside
+/// adrc_anti_windup (7, 42): in C++ that value is outside the enum's range,
+/// so it is read from its bytes as the int it is, never loaded as the enum.
+static_assert(sizeof(adrc_anti_windup) == sizeof(int), "a C enum is an int here");
+int raw_int(const adrc_anti_windup& a) {
+  int v = 0;
+  std::memcpy(&v, &a, sizeof v);
+  return v;
+}
+/// False for a value outside adrc_anti_windup.
+bool valid(const adrc_anti_windup& a) {
+  const int v = raw_int(a);
   return v >= ADRC_ANTI_WINDUP_TRACKING && v <= ADRC_ANTI_WINDUP_NONE;
 }
 /// For a value valid() accepts.
-adrc::AntiWindup to_cpp(adrc_anti_windup a) { return static_cast<adrc::AntiWindup>(static_cast<int>(a)); }
+adrc::AntiWindup to_cpp(const adrc_anti_windup& a) { return static_cast<adrc::AntiWindup>(raw_int(a)); }
 adrc::OutputLimits<float> to_cpp(const adrc_limits_f& l) {
   adrc::OutputLimits<float> limits{l.u_min, l.u_max};
   limits.rate_per_s = l.rate_per_s;  // in float: PerSecond's double would cost soft-double code here

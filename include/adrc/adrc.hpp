@@ -267,6 +267,14 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T, internal::AdrcB
       xr.w = {s_law - target, T(0)};
       u = s_law - xr.w.value;
       if constexpr (kFeedForward) u += u_ff;
+      if (!internal::finite_sample(u)) {
+        // The target (an applied command near T's largest) out of reach
+        // from s_law in T: hold it, restart the observer from y, and try
+        // again next tick, as after an overflow.
+        preset(y, this->hold());
+        r_last_ = r;
+        return out_.u_applied;
+      }
       this->set_resuming(false);
     }
     return finish(xr, s_law, u, r);

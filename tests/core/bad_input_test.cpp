@@ -426,4 +426,38 @@ TEST(TickLoopThreads, PublicationsFromAnotherThreadAreNeverTorn) {
               loop.applied_sequence());
 }
 
+
+// The return to automatic continues from the applied command; an applied
+// command reported at T's largest value (set_applied_command(FLT_MAX)) put
+// that target out of reach of the law in T, and the Adrc's first automatic
+// tick returned +inf (found by fuzz_c_api). Now every family holds it with
+// fault() raised, and the command stays finite.
+template <typename Ctrl>
+void resume_from_the_largest_applied_command() {
+  using T = std::decay_t<decltype(std::declval<Ctrl>().applied_command())>;
+  constexpr int n = Ctrl::kOrder;
+  const adrc::AdrcDesign d{n, adrc::Seconds{n == 1 ? 0.5 : 1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}};
+  for (const T big : {std::numeric_limits<T>::max(), std::numeric_limits<T>::lowest()}) {
+    Ctrl c;
+    ASSERT_EQ(c.configure(d, adrc::Seconds{1e-3}), adrc::Status::kOk);
+    for (int k = 0; k < 5; ++k) (void)c.step(T(0.6), T(-1.2));
+    c.set_manual(T(0.1));
+    (void)c.step(T(0.6), T(-1.2));
+    c.set_automatic();
+    c.set_applied_command(big);
+    for (int k = 0; k < 5; ++k) {
+      const T u = c.step(T(-2), T(0));
+      ASSERT_TRUE(std::isfinite(u)) << "tick " << k;
+    }
+  }
+}
+TEST(BadInput, TheReturnToAutomaticFromTheLargestAppliedCommandStaysFinite) {
+  resume_from_the_largest_applied_command<adrc::Adrc<float, 1>>();
+  resume_from_the_largest_applied_command<adrc::Adrc<float, 2>>();
+  resume_from_the_largest_applied_command<adrc::Adrc<double, 1>>();
+  resume_from_the_largest_applied_command<adrc::Adrc<double, 2>>();
+  resume_from_the_largest_applied_command<adrc::Pidf<float, 1>>();
+  resume_from_the_largest_applied_command<adrc::Pidf<float, 2>>();
+}
+
 }  // namespace

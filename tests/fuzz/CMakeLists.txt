@@ -16,7 +16,7 @@ set(ADRC_FUZZ_TARGETS
   fuzz_q15_adrc      # adrc::Q15Adrc<1/2> (both precisions) against an int64 re-implementation
   fuzz_q15_pidf      # adrc::Q15Pidf<1/2> (both precisions) against an int64 re-implementation
   fuzz_pidf_exact    # adrc::PidfExact<float, 1/2>; adrc::Q15PidfExact<1/2> against an int64 re-implementation
-)                    # and fuzz_cli (below) when the command-line tools are built
+)                    # and fuzz_c_api (the C API's 12 types), fuzz_cli (below) when the command-line tools are built
 set(ADRC_FUZZ_SANITIZERS "-fsanitize=fuzzer,address,undefined")
 # Options after the sanitizers' (empty by default), to fuzz past a finding
 # not yet fixed, e.g. -DADRC_FUZZ_EXTRA_OPTIONS=-fno-sanitize=shift-base.
@@ -36,6 +36,12 @@ endforeach()
 adrc_add_fuzz_target(fuzz_fixed_point_split fuzz_fixed_point.cpp)
 target_compile_definitions(fuzz_fixed_point_split PRIVATE ADRC_Q15_SPLIT_MULTIPLY)
 list(INSERT ADRC_FUZZ_TARGETS 1 fuzz_fixed_point_split)
+
+# The C API (include/adrc/adrc.h): its one source compiled into the target,
+# with the fuzzer's instrumentation.
+adrc_add_fuzz_target(fuzz_c_api fuzz_c_api.cpp)
+target_sources(fuzz_c_api PRIVATE "${PROJECT_SOURCE_DIR}/src/adrc_c.cpp")
+list(APPEND ADRC_FUZZ_TARGETS fuzz_c_api)
 
 # The `adrc` command line (sim/tools/, needs the sim build): its option
 # parser, compiled here with the fuzzer's instrumentation.
