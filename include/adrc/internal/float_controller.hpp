@@ -112,8 +112,9 @@ class FloatController {
       fault_ = true;
       return;
     }
-    slow_ = static_cast<std::uint8_t>(slow_ | kSlowManual | kSlowResume);
+    slow_ = static_cast<std::uint8_t>((slow_ | kSlowManual | kSlowResume) & ~kSlowLimited);
     update_gate();
+    limited_ = false;  // manual ticks never limit
     out_.u_applied = clamp(u_manual);
   }
   /// Set-point tracking: while in manual mode, tracked_setpoint() follows
@@ -126,11 +127,12 @@ class FloatController {
   constexpr void set_automatic() { set_mode(Mode::kAutomatic); }
   [[nodiscard]] constexpr Mode mode() const { return manual() ? Mode::kManual : Mode::kAutomatic; }
 
-  /// True when the last tick's command was clamped by the magnitude or the
-  /// rate limit (the command the law asked for, u_ff included, is not the
-  /// one applied). False after a manual tick, a refused input or a held
-  /// command, and after configure(). Free on the fast path: a limited tick
-  /// sends the next one through the general path, which clears it.
+  /// True when the last automatic tick's command was clamped by the
+  /// magnitude or the rate limit (the command the law asked for, u_ff
+  /// included, is not the one applied). False in manual mode and after
+  /// configure(); a refused input (NaN, infinity) leaves it as it was, as it
+  /// leaves the state. Free on the fast path: a limited tick sends the next
+  /// one through the general path, which clears it.
   [[nodiscard]] constexpr bool limited() const { return limited_; }
 
   /// True after a NaN or infinite input; stays set until clear_fault().
@@ -202,7 +204,6 @@ class FloatController {
   /// changed, or set_applied_command() reported a value outside them, since
   /// set_manual()).
   constexpr T manual_command() {
-    note_limited(false);
     out_.u_applied = clamp(out_.u_applied);
     return out_.u_applied;
   }
@@ -280,7 +281,8 @@ class FloatController {
   constexpr void note_limited(bool on) {
     if (on != limited_) {
       limited_ = on;
-      set_slow(kSlowLimited, on);
+      slow_ = static_cast<std::uint8_t>(slow_ ^ kSlowLimited);  // the bit mirrors limited_
+      update_gate();
     }
   }
 
