@@ -540,8 +540,9 @@ ADRC_NODISCARD adrc_status adrc_q15pidf2x_set_limits(adrc_q15pidf2x* ctrl, const
  *
  *   X_limited(ctrl)       true when the last tick's command was clamped by the
  *                         magnitude or the rate limit (the law's command, u_ff
- *                         included, is not the applied one); false after a
- *                         manual tick, a refused input and an init. Not sticky.
+ *                         included, is not the applied one); false in manual
+ *                         mode and after an init; a refused input (float: NaN,
+ *                         infinity) leaves it as it was. Not sticky.
  *
  * For the PIDF types (adrc_pidf1f, adrc_pidf2f, adrc_q15pidf1 ... _q15pidf2x):
  *
