@@ -229,6 +229,7 @@ TYPED_TEST(CApiFailClosed, RefusedCallsChangeNeitherControllerNorSetOverRandomDe
   using Ctrl = typename T::Ctrl;
   using Set = typename T::Set;
   using Limits = typename T::Limits;
+  static_assert(kQ15<T> || !T::kExtended, "only the Q15 types have an extended precision");
   std::mt19937 rng(20261224U + static_cast<unsigned>(T::kOrder));
   int running_cases = 0;
   Set set;
