@@ -14,12 +14,13 @@ add_library(adrc_tools STATIC
   src/suggest.cpp
   src/identify.cpp
   src/plot.cpp
-  src/assistant_eval.cpp)
+  src/assistant_eval.cpp
+  src/relay_experiment.cpp)
 # The identification fits thousands of simulated responses: optimised.
 # The closed-loop runs of the tests take hundreds of thousands of ticks: optimised too.
 # The design search runs thousands of loops: optimised as well.
 set_source_files_properties(src/identify.cpp src/closed_loop_run.cpp src/process_model.cpp src/suggest.cpp src/assistant_eval.cpp
-  PROPERTIES COMPILE_OPTIONS "-O2")
+  src/relay_experiment.cpp PROPERTIES COMPILE_OPTIONS "-O2")
 target_include_directories(adrc_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # The pictures: plot_adrc.py run by /usr/bin/python3 from the source tree.
 set_source_files_properties(src/plot.cpp PROPERTIES COMPILE_DEFINITIONS

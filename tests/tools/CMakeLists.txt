@@ -44,3 +44,8 @@ endif()
 adrc_add_gtest(design_assistant_test design_assistant_test.cpp LIBS adrc_tools adrc::sim)
 target_compile_definitions(design_assistant_test PRIVATE ADRC_STEP_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/step_tests")
 set_source_files_properties(design_assistant_test.cpp PROPERTIES COMPILE_OPTIONS "-O2")
+
+# The relay experiment over random plants (adrc/relay_tuner.hpp; docs/tuning.md,
+# "Tuning on the target").
+adrc_add_gtest(relay_tuner_tools_test relay_tuner_test.cpp LIBS adrc_tools adrc::sim)
+set_source_files_properties(relay_tuner_test.cpp PROPERTIES COMPILE_OPTIONS "-O2")

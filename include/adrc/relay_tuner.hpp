@@ -1,0 +1,720 @@
+// adrc/relay_tuner.hpp: tuning on the target by a relay experiment
+// (Astrom-Hagglund), stepped once per tick like the controllers, in float
+// (RelayTuner<float>; double on the host) and in Q15 (Q15RelayTuner:
+// integer-only per tick). It measures the ultimate gain and period of the
+// plant in a limit cycle, the static gain from an asymmetric relay, fits a
+// process model with dead time (FOPDT, SOPDT with equal lags, IPDT), designs
+// an ADRC by the dead-time rule of docs/tuning.md and hands the loop over to
+// an adrc::Adrc bumplessly. Equations and use: docs/tuning.md, "Tuning on the
+// target".
+//
+// The experiment:
+//  1. quiet: `quiet_ticks` ticks at u = bias; y0 = the mean of y (the plant
+//     must be at rest there: y0 is the relay's set point and the origin of
+//     the static gain);
+//  2. sign: u = bias + d_up until |y - y0| exceeds the hysteresis; the
+//     direction y moved gives the sign s of the plant's gain;
+//  3. relay: with e = s (y - y0), u = bias - d_down once e > +hysteresis,
+//     u = bias + d_up once e < -hysteresis. A cycle runs from one switch up
+//     to the next; it is settled when its period and its peak-to-peak
+//     amplitude are within 5 % and 10 % of the previous cycle's;
+//  4. measure: the next `measure_cycles` cycles are averaged: the period Pu,
+//     the amplitude a (half the peak-to-peak of y), the sums of y - y0 and of
+//     u - bias over whole cycles.
+// It aborts, with u = bias from then on, when y leaves [y_min, y_max], when a
+// sample is not finite (float), when the relay does not settle (or y does not
+// answer) within `timeout_ticks`, or when the measurement admits no model.
+//
+// Fit (omega = 2 pi / Pu, d = (d_up + d_down) / 2, eps the hysteresis):
+//   Ku = 4 d / (pi a); the relay with hysteresis oscillates where the phase
+//   of the plant is -pi + phi_h, phi_h = asin(eps / a).
+//   K = sum(y - y0) / sum(u - bias) over the measured cycles (asymmetric
+//   relay: d_up != d_down), kappa = |K| Ku;
+//   FOPDT  T = sqrt(kappa^2 - 1) / omega, L = (pi - phi_h - atan(omega T)) / omega, b0 = K / T;
+//   SOPDT  (equal lags, order 2) T = sqrt(kappa - 1) / omega,
+//          L = (pi - phi_h - 2 atan(omega T)) / omega, b0 = K / T^2;
+//   IPDT   K_i = omega / Ku, L = (pi / 2 - phi_h) / omega, b0 = K_i.
+//   (eps = 0 gives the textbook T = Pu/(2 pi) sqrt((K Ku)^2 - 1),
+//   L = Pu/(2 pi) (pi - atan(2 pi T / Pu)).) Auto (order 1): FOPDT when K is
+//   determined (|sum(u - bias)| >= 2 % of sum|u - bias|, the sign of K that
+//   of the relay's, 1.05 < kappa <= 20), else IPDT; a lag-dominant FOPDT
+//   (kappa > 20) is an IPDT of gain K / T to within 1 / kappa^2.
+// Design: order n, g, Tset = margin ratio(n, g) (L + h) with the dead-time
+// rule's ratio (kDeadTimeRatio, the table of docs/tuning.md), b0 = the
+// model's b0 times b0_factor (>= 1: an overestimated b0 makes the loop
+// slower, not unstable). The rule keeps wc h far inside the bound of
+// adrc::validate (ratio >= 11: wc h <= 0.37 order 1, <= 0.05 order 2).
+//
+// All calls are allocation-free and exception-free; step() has bounded run
+// time and may be called from an interrupt; result() and the hand-over run
+// once, in float (T) arithmetic, in main or in the tick after kDone.
+#pragma once
+
+#include "adrc/internal/ieee754_required.hpp"  // first: stops -ffast-math builds
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+#include "adrc/adrc.hpp"
+#include "adrc/fixed_point.hpp"
+#include "adrc/limits.hpp"
+#include "adrc/status.hpp"
+
+namespace adrc {
+
+/// Where the experiment is; the abort causes name why it stopped.
+enum class RelayStatus : std::uint8_t {
+  kRunning = 0,    ///< quiet, sign or relay phase
+  kDone,           ///< measured and designed: result() holds the design
+  kInvalidConfig,  ///< the configuration was refused (nothing ran)
+  kOutOfRange,     ///< y left [y_min, y_max]
+  kNonFinite,      ///< a NaN or infinite sample
+  kNoResponse,     ///< y did not leave the hysteresis band within the time-out
+  kNoLimitCycle,   ///< the oscillation did not settle within the time-out
+  kNoModel,        ///< the measurement admits no model (amplitude inside the hysteresis, kappa <= 1, ...)
+};
+
+/// Short, stable name of a relay status.
+[[nodiscard]] constexpr const char* to_string(RelayStatus s) {
+  switch (s) {
+    case RelayStatus::kRunning: return "running";
+    case RelayStatus::kDone: return "done";
+    case RelayStatus::kInvalidConfig: return "invalid_config";
+    case RelayStatus::kOutOfRange: return "out_of_range";
+    case RelayStatus::kNonFinite: return "non_finite";
+    case RelayStatus::kNoResponse: return "no_response";
+    case RelayStatus::kNoLimitCycle: return "no_limit_cycle";
+    case RelayStatus::kNoModel: return "no_model";
+  }
+  return "unknown";
+}
+
+/// The model family to fit.
+enum class RelayModel : std::uint8_t { kAuto, kFopdt, kSopdt, kIpdt };
+
+[[nodiscard]] constexpr const char* to_string(RelayModel m) {
+  switch (m) {
+    case RelayModel::kAuto: return "auto";
+    case RelayModel::kFopdt: return "fopdt";
+    case RelayModel::kSopdt: return "sopdt";
+    case RelayModel::kIpdt: return "ipdt";
+  }
+  return "unknown";
+}
+
+/// The dead-time rule of docs/tuning.md (the same table as
+/// adrc_tools::kDeadTimeRatio, checked by tests/core/relay_tuner_test.cpp):
+/// Tset >= ratio (L + h) by order and g; a g between two columns takes the
+/// larger of the two ratios.
+inline constexpr int kDeadTimeRuleColumns = 6;
+// NOLINTNEXTLINE(cppcoreguidelines-avoid-c-arrays,hicpp-avoid-c-arrays,modernize-avoid-c-arrays): constexpr table
+inline constexpr float kDeadTimeRuleG[kDeadTimeRuleColumns] = {1, 2, 3, 5, 10, 20};
+// NOLINTNEXTLINE(cppcoreguidelines-avoid-c-arrays,hicpp-avoid-c-arrays,modernize-avoid-c-arrays): [order - 1][column]
+inline constexpr float kDeadTimeRatio[2][kDeadTimeRuleColumns] = {{11, 16, 20, 26, 43, 78},
+                                                                   {200, 160, 120, 91, 87, 130}};
+
+/// The rule's ratio for order 1 or 2 and g in [1, 20]; 0 outside.
+[[nodiscard]] constexpr float dead_time_ratio(int order, float g) {
+  if (!(g >= kDeadTimeRuleG[0] && g <= kDeadTimeRuleG[kDeadTimeRuleColumns - 1])) return 0.0f;
+  const float* row = kDeadTimeRatio[order == 2 ? 1 : 0];
+  int i = 0;
+  while (kDeadTimeRuleG[i] < g) ++i;
+  if (kDeadTimeRuleG[i] == g || i == 0) return row[i];
+  return row[i - 1] > row[i] ? row[i - 1] : row[i];
+}
+
+/// The experiment and the design rule, in units of y and u (T float or
+/// double). The Q15 tuner takes the same struct in engineering units and
+/// converts it once (Q15RelayTuner::configure).
+template <typename T>
+struct RelayConfig {
+  T sample_period_s = T(0.01);  ///< h, s, > 0: the tick of the experiment and of the tuned loop
+  T bias = T(0);                ///< u at which the plant rests before the experiment, units of u
+  T amplitude_up = T(0.1);      ///< d_up > 0: u = bias + d_up on the relay's high side
+  T amplitude_down = T(0.05);   ///< d_down > 0: u = bias - d_down; != d_up to measure the static gain
+  T hysteresis = T(0);          ///< eps >= 0, units of y: above the noise's peak (3 sigma)
+  T y_min = -std::numeric_limits<T>::infinity();  ///< abort below, units of y
+  T y_max = std::numeric_limits<T>::infinity();   ///< abort above, units of y
+  T u_min = -std::numeric_limits<T>::infinity();  ///< the tuned loop's command limits (bias +- d inside)
+  T u_max = std::numeric_limits<T>::infinity();
+  std::int32_t quiet_ticks = 50;       ///< >= 1: ticks at the bias to measure y0
+  std::int32_t timeout_ticks = 20000;  ///< >= 1: the whole experiment after the quiet phase
+  std::int32_t measure_cycles = 3;     ///< 1 .. 16: settled cycles averaged
+  std::int32_t confirm_ticks = 2;      ///< 1 .. 8: consecutive samples beyond the hysteresis that switch the relay
+  int order = 1;                       ///< the ADRC's order, 1 or 2
+  RelayModel model = RelayModel::kAuto;  ///< kAuto: FOPDT or IPDT (order 1), SOPDT (order 2)
+  T observer_factor = T(5);            ///< g of the design, 1 .. 20
+  T tset_margin = T(1.5);              ///< >= 1: Tset = tset_margin ratio (L + h)
+  T b0_factor = T(1.5);                ///< >= 1: b0 = b0_factor times the model's
+};
+
+/// What the relay measured (units of y and u, seconds).
+template <typename T>
+struct RelayMeasurement {
+  T ku = T(0);            ///< ultimate gain 4 d / (pi a), > 0 (the sign is gain_sign)
+  T pu_s = T(0);          ///< ultimate period, averaged over the measured cycles
+  T amplitude = T(0);     ///< a: half the peak-to-peak of y
+  T phase_lag = T(0);     ///< phi_h = asin(eps / a), rad
+  T static_gain = T(0);   ///< K from the asymmetric relay (meaningful when gain_determined)
+  T y0 = T(0);            ///< the set point: mean y of the quiet phase
+  T u_mean = T(0);        ///< mean u over the measured cycles (the hand-over command)
+  int gain_sign = 0;      ///< +1 or -1: the direction y answers a rise of u
+  bool gain_determined = false;
+  std::int32_t ticks = 0;   ///< ticks from the start (quiet phase included) to the end
+  std::int32_t cycles = 0;  ///< relay cycles, the measured ones included
+};
+
+/// The fitted model: K e^(-s L) / (T1 s + 1) (FOPDT), K e^(-s L) / (T1 s + 1)^2
+/// (SOPDT), K e^(-s L) / s (IPDT); K with its sign.
+template <typename T>
+struct RelayModelFit {
+  RelayModel kind = RelayModel::kFopdt;
+  T gain = T(0);
+  T time_constant_s = T(0);  ///< T1 (0 for IPDT)
+  T delay_s = T(0);
+  T b0 = T(0);               ///< K / T1, K / T1^2, K
+};
+
+/// The ADRC design (order, Tset, g, b0, h), in T.
+template <typename T>
+struct RelayDesign {
+  int order = 1;
+  T settling_time_s = T(0);
+  T observer_factor = T(0);
+  T b0 = T(0);
+  T sample_period_s = T(0);
+};
+
+template <typename T>
+struct RelayResult {
+  RelayMeasurement<T> measurement;
+  RelayModelFit<T> model;
+  RelayDesign<T> design;
+};
+
+namespace internal {
+
+/// The fit and the design of the header comment, in T. Returns kDone or kNoModel.
+template <typename T>
+RelayStatus relay_fit(const RelayConfig<T>& cfg, RelayResult<T>& out) {
+  using std::asin;
+  using std::atan;
+  using std::sqrt;
+  const T pi = T(3.14159265358979);
+  RelayMeasurement<T>& m = out.measurement;
+  const T d = (cfg.amplitude_up + cfg.amplitude_down) / T(2);
+  if (!(m.amplitude > T(0)) || !(m.pu_s > T(0))) return RelayStatus::kNoModel;
+  const T ratio = cfg.hysteresis / m.amplitude;
+  if (!(ratio < T(0.95))) return RelayStatus::kNoModel;  // the oscillation is the hysteresis's, not the plant's
+  m.ku = T(4) * d / (pi * m.amplitude);
+  m.phase_lag = asin(ratio);
+  const T w = T(2) * pi / m.pu_s;
+  const T kappa = m.static_gain * m.ku;  // static_gain in the relay's sign convention (> 0 when consistent)
+  RelayModel kind = cfg.model;
+  if (kind == RelayModel::kAuto) {
+    if (cfg.order == 2) kind = RelayModel::kSopdt;
+    else kind = (m.gain_determined && kappa > T(1.05) && kappa <= T(20)) ? RelayModel::kFopdt : RelayModel::kIpdt;
+  }
+  if ((kind == RelayModel::kFopdt || kind == RelayModel::kSopdt) && !(m.gain_determined && kappa > T(1.05))) {
+    return RelayStatus::kNoModel;
+  }
+  if (kind == RelayModel::kIpdt && cfg.order == 2) return RelayStatus::kNoModel;
+  const T sign = T(m.gain_sign);
+  RelayModelFit<T>& f = out.model;
+  f.kind = kind;
+  T lag = T(0);
+  if (kind == RelayModel::kFopdt) {
+    f.time_constant_s = sqrt(kappa * kappa - T(1)) / w;
+    lag = pi - m.phase_lag - atan(w * f.time_constant_s);
+    f.gain = sign * m.static_gain;
+    f.b0 = f.gain / f.time_constant_s;
+  } else if (kind == RelayModel::kSopdt) {
+    f.time_constant_s = sqrt(kappa - T(1)) / w;
+    lag = pi - m.phase_lag - T(2) * atan(w * f.time_constant_s);
+    f.gain = sign * m.static_gain;
+    f.b0 = f.gain / (f.time_constant_s * f.time_constant_s);
+  } else {
+    f.time_constant_s = T(0);
+    lag = pi / T(2) - m.phase_lag;
+    f.gain = sign * w / m.ku;
+    f.b0 = f.gain;
+  }
+  // The relay itself answers confirm_ticks - 1 ticks late: not the plant's.
+  const T own = T(cfg.confirm_ticks - 1) * cfg.sample_period_s;
+  f.delay_s = lag / w > own ? lag / w - own : T(0);
+  const T ratio_rule = T(dead_time_ratio(cfg.order, static_cast<float>(cfg.observer_factor)));
+  RelayDesign<T>& des = out.design;
+  des.order = cfg.order;
+  des.observer_factor = cfg.observer_factor;
+  des.sample_period_s = cfg.sample_period_s;
+  des.settling_time_s = cfg.tset_margin * ratio_rule * (f.delay_s + cfg.sample_period_s);
+  des.b0 = cfg.b0_factor * f.b0;
+  const bool finite = internal::finite_sample(des.settling_time_s) && internal::finite_sample(des.b0);
+  return finite && des.b0 != T(0) ? RelayStatus::kDone : RelayStatus::kNoModel;
+}
+
+/// The state machine of the experiment on samples S (T, or the int32 raw of
+/// a Q15 value) with sums in A (T, or int64). Integer S keeps every per-tick
+/// operation integer.
+template <typename S, typename A>
+class RelayCore {
+ public:
+  struct Params {
+    S bias{}, d_up{}, d_down{}, hysteresis{}, y_min{}, y_max{};
+    std::int32_t quiet_ticks = 1, timeout_ticks = 1, measure_cycles = 1, confirm_ticks = 1;
+  };
+
+  constexpr void start(const Params& p) {
+    p_ = p;
+    phase_ = Phase::kQuiet;
+    status_ = RelayStatus::kRunning;
+    tick_ = 0;
+    relay_ticks_ = 0;
+    y_sum_ = A(0);
+    u_ = p.bias;
+    high_ = true;
+    cycles_ = 0;
+    measured_ = 0;
+    last_period_ = 0;
+    last_pp_ = S(0);
+    settled_ = 0;
+    sum_period_ = 0;
+    sum_pp_ = A(0);
+    sum_ey_ = A(0);
+    sum_eu_ = A(0);
+    sum_abs_eu_ = A(0);
+    sum_u_ = A(0);
+    measuring_ = false;
+    beyond_ = 0;
+  }
+
+  /// One tick: y(k) in, u(k) out. Bounded time, no allocation.
+  constexpr S step(S y) {
+    if (status_ != RelayStatus::kRunning) return u_;
+    ++tick_;
+    if (y < p_.y_min || y > p_.y_max) return abort(RelayStatus::kOutOfRange);
+    if (phase_ == Phase::kQuiet) {
+      y_sum_ += A(y);
+      if (tick_ >= p_.quiet_ticks) {
+        y0_ = static_cast<S>(y_sum_ / A(p_.quiet_ticks));
+        phase_ = Phase::kSign;
+        u_ = static_cast<S>(p_.bias + p_.d_up);
+        high_ = true;
+      }
+      return u_;
+    }
+    if (++relay_ticks_ > p_.timeout_ticks) {
+      return abort(phase_ == Phase::kSign ? RelayStatus::kNoResponse : RelayStatus::kNoLimitCycle);
+    }
+    const S dy = static_cast<S>(y - y0_);
+    if (phase_ == Phase::kSign) {
+      // The sign needs confirm_ticks + 1 samples in a row beyond the
+      // hysteresis on one side: a noise peak in the dead time is not an answer.
+      const int side = dy > p_.hysteresis ? 1 : dy < -p_.hysteresis ? -1 : 0;
+      beyond_ = side != 0 && side == sign_ ? beyond_ + 1 : (side != 0 ? 1 : 0);
+      if (side != 0) sign_ = side;
+      if (beyond_ > p_.confirm_ticks) {
+        phase_ = Phase::kRelay;
+        switch_low();
+        beyond_ = 0;
+        cycle_start_ = -1;  // the first cycle starts at the first switch up
+      }
+      return u_;
+    }
+    const S e = sign_ > 0 ? dy : static_cast<S>(-dy);
+    if (cycle_start_ >= 0) {
+      if (e > e_max_) e_max_ = e;
+      if (e < e_min_) e_min_ = e;
+      if (measuring_) {
+        sum_ey_ += A(e);
+        sum_eu_ += A(u_ - p_.bias);
+        sum_abs_eu_ += A(high_ ? p_.d_up : p_.d_down);
+        sum_u_ += A(u_);
+      }
+    }
+    // A switch needs confirm_ticks samples in a row beyond the hysteresis.
+    const bool beyond = high_ ? e > p_.hysteresis : e < -p_.hysteresis;
+    beyond_ = beyond ? beyond_ + 1 : 0;
+    if (beyond_ < p_.confirm_ticks) return u_;
+    beyond_ = 0;
+    if (high_) {
+      switch_low();
+    } else {
+      end_cycle();
+      if (status_ != RelayStatus::kRunning) return u_;
+      high_ = true;
+      u_ = static_cast<S>(p_.bias + p_.d_up);
+      e_max_ = e;
+      e_min_ = e;
+    }
+    // The sums above took this tick's e with the command held over the tick
+    // before; this tick's command enters them at the next tick (one tick of
+    // lag on both sums over whole cycles: the same ticks for y and u).
+    return u_;
+  }
+
+  constexpr RelayStatus status() const { return status_; }
+  constexpr bool measured() const { return phase_ == Phase::kMeasured; }
+  constexpr std::int32_t ticks() const { return tick_; }
+  constexpr std::int32_t cycles() const { return cycles_; }
+  constexpr int sign() const { return sign_; }
+  constexpr S y0() const { return y0_; }
+  constexpr S output() const { return u_; }
+  // The sums over the measured cycles.
+  constexpr std::int32_t sum_period_ticks() const { return sum_period_; }
+  constexpr A sum_peak_to_peak() const { return sum_pp_; }
+  constexpr A sum_ey() const { return sum_ey_; }
+  constexpr A sum_eu() const { return sum_eu_; }
+  constexpr A sum_abs_eu() const { return sum_abs_eu_; }
+  constexpr A sum_u() const { return sum_u_; }
+  constexpr std::int32_t measure_cycles() const { return p_.measure_cycles; }
+
+  /// Ends the experiment with a cause; the command returns to the bias.
+  constexpr S abort(RelayStatus cause) {
+    status_ = cause;
+    phase_ = Phase::kStopped;
+    u_ = p_.bias;
+    return u_;
+  }
+  constexpr void set_status(RelayStatus s) { status_ = s; }
+
+ private:
+  enum class Phase : std::uint8_t { kQuiet, kSign, kRelay, kMeasured, kStopped };
+
+  constexpr void switch_low() {
+    high_ = false;
+    u_ = static_cast<S>(p_.bias - p_.d_down);
+  }
+
+  /// A switch up: closes the cycle that started at the last one.
+  constexpr void end_cycle() {
+    if (cycle_start_ >= 0) {
+      ++cycles_;
+      const std::int32_t period = relay_ticks_ - cycle_start_;
+      const S pp = static_cast<S>(e_max_ - e_min_);
+      if (measuring_) {
+        sum_period_ += period;
+        sum_pp_ += A(pp);
+        if (++measured_ >= p_.measure_cycles) {
+          phase_ = Phase::kMeasured;
+          status_ = RelayStatus::kDone;  // the owner fits and may turn it into kNoModel
+          return;
+        }
+      } else {
+        const std::int32_t dp = period > last_period_ ? period - last_period_ : last_period_ - period;
+        const A da = A(pp) > A(last_pp_) ? A(pp) - A(last_pp_) : A(last_pp_) - A(pp);
+        // Alike: the period within 10 %, the peak-to-peak within 10 % plus
+        // the hysteresis (the noise's share of the peaks, 3 sigma at most).
+        const bool same = last_period_ > 0 && dp * 10 <= period && da * A(10) <= A(pp) + A(10) * A(p_.hysteresis);
+        settled_ = same ? settled_ + 1 : 0;
+        if (settled_ >= 1) measuring_ = true;  // two cycles alike: the next ones are measured
+      }
+      last_period_ = period;
+      last_pp_ = pp;
+    }
+    cycle_start_ = relay_ticks_;
+  }
+
+  Params p_{};
+  Phase phase_ = Phase::kStopped;
+  RelayStatus status_ = RelayStatus::kInvalidConfig;
+  std::int32_t tick_ = 0, relay_ticks_ = 0, cycle_start_ = -1;
+  A y_sum_{};
+  S y0_{}, u_{}, e_max_{}, e_min_{}, last_pp_{};
+  int sign_ = 1;
+  bool high_ = true, measuring_ = false;
+  std::int32_t beyond_ = 0;
+  std::int32_t cycles_ = 0, measured_ = 0, last_period_ = 0, settled_ = 0, sum_period_ = 0;
+  A sum_pp_{}, sum_ey_{}, sum_eu_{}, sum_abs_eu_{}, sum_u_{};
+};
+
+/// The checks of a configuration shared by both tuners.
+template <typename T>
+constexpr bool relay_config_ok(const RelayConfig<T>& c) {
+  using internal::finite_sample;
+  const bool finite = finite_sample(c.sample_period_s) && finite_sample(c.bias) && finite_sample(c.amplitude_up) &&
+                      finite_sample(c.amplitude_down) && finite_sample(c.hysteresis) &&
+                      finite_sample(c.observer_factor) && finite_sample(c.tset_margin) && finite_sample(c.b0_factor);
+  return finite && c.sample_period_s > T(0) && c.amplitude_up > T(0) && c.amplitude_down > T(0) &&
+         c.hysteresis >= T(0) && !(c.y_min >= c.y_max) && !(c.u_min >= c.u_max) &&
+         c.bias + c.amplitude_up <= c.u_max && c.bias - c.amplitude_down >= c.u_min && c.quiet_ticks >= 1 &&
+         c.timeout_ticks >= 1 && c.measure_cycles >= 1 && c.measure_cycles <= 16 &&
+         c.confirm_ticks >= 1 && c.confirm_ticks <= 8 && (c.order == 1 || c.order == 2) &&
+         dead_time_ratio(c.order, static_cast<float>(c.observer_factor)) > 0.0f && c.tset_margin >= T(1) &&
+         c.b0_factor >= T(1) && !(c.model == RelayModel::kIpdt && c.order == 2);
+}
+
+}  // namespace internal
+
+/// The float ADRC coefficient set of a relay design, computed in T (no
+/// double: on a Cortex-M4F this is single-precision FPU code): the
+/// formulas of Adrc<T, Order>::design() (docs/controllers.md), each
+/// coefficient within a few ulp of T of design()'s double computation
+/// rounded to T (tests/core/relay_tuner_test.cpp). Status kOrderMismatch for
+/// a design of the other order, kCoefficientOverflow for a non-finite
+/// coefficient.
+template <typename T, int Order>
+[[nodiscard]] Designed<AdrcCoefficients<T, Order>> relay_coefficients(const RelayDesign<T>& d,
+                                                                      const OutputLimits<T>& limits = {}) {
+  Designed<AdrcCoefficients<T, Order>> out;
+  if (d.order != Order) {
+    out.status = Status::kOrderMismatch;
+    return out;
+  }
+  out.status = validate(limits);
+  if (out.status != Status::kOk) return out;
+  const T h = d.sample_period_s, b0 = d.b0;
+  const T wc = T(Order == 1 ? 4 : 6) / d.settling_time_s;
+  const T wo = d.observer_factor * wc;
+  const T one_minus = -std::expm1(-wo * h);  // 1 - beta
+  const T beta = std::exp(-wo * h);
+  const T q = one_minus / h;
+  AdrcCoefficients<T, Order>& c = out.coefficients;
+  c.b0 = b0;
+  c.sample_period_s = h;
+  c.limits = TickLimits<T>{limits.u_min, limits.u_max, limits.rate_per_s,
+                           internal::finite_sample(limits.rate_per_s) ? limits.rate_per_s * h
+                                                                       : std::numeric_limits<T>::infinity()};
+  AdrcLaw<T, Order>& l = c.law;
+  bool ok = internal::finite_sample(T(T(1) / b0)) && b0 != T(0);
+  if constexpr (Order == 1) {
+    l.kr = wc / b0;
+    l.gam = b0 * h;
+    l.l_w = q * one_minus / b0;
+    l.beta2 = beta * beta;
+    for (T v : {l.kr, l.gam, l.l_w, l.beta2}) ok = ok && internal::finite_sample(v);
+  } else {
+    l.kr = wc * wc / b0;
+    l.kd = T(2) * wc / b0;
+    l.h = h;
+    l.gam0 = b0 * h * h / T(2);
+    l.gam1 = b0 * h;
+    l.beta3 = beta * beta * beta;
+    l.l_v = T(1.5) * q * one_minus * (T(1) + beta);
+    l.l_w = q * q * one_minus / b0;
+    for (T v : {l.kr, l.kd, l.gam0, l.gam1, l.beta3, l.l_v, l.l_w}) ok = ok && internal::finite_sample(v);
+  }
+  if (!ok) out.status = Status::kCoefficientOverflow;
+  return out;
+}
+
+/// The relay experiment in float or double. Per tick: `u = tuner.step(y)`
+/// while status() is kRunning; then result(), and apply() hands the loop
+/// over to an Adrc<T, Order>.
+template <typename T>
+class RelayTuner {
+  static_assert(std::numeric_limits<T>::is_iec559, "RelayTuner<T>: T float or double");
+
+ public:
+  /// Checks the configuration and starts the experiment (status kRunning),
+  /// or refuses it (kInvalidConfig: d <= 0, bias +- d outside the limits,
+  /// an empty range, g outside [1, 20], margins below 1, IPDT with order 2).
+  constexpr RelayStatus configure(const RelayConfig<T>& cfg) {
+    cfg_ = cfg;
+    result_ = {};
+    if (!internal::relay_config_ok(cfg)) {
+      core_.abort(RelayStatus::kInvalidConfig);
+      return RelayStatus::kInvalidConfig;
+    }
+    typename Core::Params p;
+    p.bias = cfg.bias;
+    p.d_up = cfg.amplitude_up;
+    p.d_down = cfg.amplitude_down;
+    p.hysteresis = cfg.hysteresis;
+    p.y_min = cfg.y_min;
+    p.y_max = cfg.y_max;
+    p.quiet_ticks = cfg.quiet_ticks;
+    p.timeout_ticks = cfg.timeout_ticks;
+    p.measure_cycles = cfg.measure_cycles;
+    p.confirm_ticks = cfg.confirm_ticks;
+    core_.start(p);
+    return RelayStatus::kRunning;
+  }
+
+  /// One tick: the measurement y(k) in, the command u(k) out (bias +- d while
+  /// the relay runs; the bias after an abort; the mean command of the
+  /// measured cycles after kDone). A NaN or infinite y aborts (kNonFinite).
+  constexpr T step(T y) {
+    if (core_.status() != RelayStatus::kRunning) return output_;
+    if (!internal::finite_sample(y)) {
+      output_ = core_.abort(RelayStatus::kNonFinite);
+      return output_;
+    }
+    output_ = core_.step(y);
+    if (core_.status() == RelayStatus::kDone) finish();
+    else if (core_.status() != RelayStatus::kRunning) output_ = cfg_.bias;
+    return output_;
+  }
+
+  [[nodiscard]] constexpr RelayStatus status() const { return core_.status(); }
+  /// The measurement, the model and the design (complete when status() is
+  /// kDone; the measurement so far otherwise).
+  [[nodiscard]] constexpr const RelayResult<T>& result() const { return result_; }
+  [[nodiscard]] constexpr const RelayConfig<T>& config() const { return cfg_; }
+
+  /// The design's coefficient set for Adrc<T, Order> with the configured
+  /// limits (status kOrderMismatch for the other order).
+  template <int Order>
+  [[nodiscard]] Designed<AdrcCoefficients<T, Order>> coefficients() const {
+    return relay_coefficients<T, Order>(result_.design, OutputLimits<T>{cfg_.u_min, cfg_.u_max});
+  }
+
+  /// Hands the loop over, bumplessly, in the tick after kDone: configures
+  /// `ctrl` with the design, starts it at the measurement y with the
+  /// tuner's last command (manual for one step, then automatic: the first
+  /// automatic tick continues from that command, docs/controllers.md,
+  /// "Switching"). The reference to use from then on is result().measurement.y0
+  /// (or a ramp from y). Returns the status of configure() (nothing changes
+  /// on an error); Status::kInvalidSettlingTime when the experiment is not
+  /// done (there is no design yet).
+  template <int Order>
+  [[nodiscard]] Status apply(Adrc<T, Order>& ctrl, T y) const {
+    if (core_.status() != RelayStatus::kDone) return Status::kInvalidSettlingTime;
+    const Status s = ctrl.configure(coefficients<Order>());
+    if (s != Status::kOk) return s;
+    ctrl.set_manual(output_);
+    (void)ctrl.step(result_.measurement.y0, y);
+    ctrl.set_automatic();
+    return Status::kOk;
+  }
+
+ private:
+  using Core = internal::RelayCore<T, T>;
+
+  void finish() {
+    RelayMeasurement<T>& m = result_.measurement;
+    const T n_ticks = T(core_.sum_period_ticks());
+    const T n_cycles = T(core_.measure_cycles());
+    m.pu_s = n_ticks / n_cycles * cfg_.sample_period_s;
+    m.amplitude = core_.sum_peak_to_peak() / (T(2) * n_cycles);
+    m.gain_sign = core_.sign();
+    m.y0 = core_.y0();
+    m.u_mean = core_.sum_u() / n_ticks;
+    const T seu = core_.sum_eu();
+    m.static_gain = core_.sum_ey() / seu;
+    m.gain_determined = std::fabs(seu) >= T(0.02) * core_.sum_abs_eu() && m.static_gain > T(0);
+    m.ticks = core_.ticks();
+    m.cycles = core_.cycles();
+    const RelayStatus s = internal::relay_fit(cfg_, result_);
+    if (s != RelayStatus::kDone) {
+      output_ = core_.abort(s);
+      return;
+    }
+    output_ = m.u_mean;
+  }
+
+  RelayConfig<T> cfg_{};
+  Core core_{};
+  RelayResult<T> result_{};
+  T output_ = T(0);
+};
+
+/// The relay experiment in Q15: y and u are Q15 of the full scales Y and U
+/// (the measurement and command of a Q15 controller). step() is integer-only
+/// (int32 samples, int64 sums: no floating point per tick, on any core);
+/// the fit and the design run once, at kDone, in float (the hand-over to a
+/// float controller, or the design of a Q15 set on the host: result() in
+/// engineering units). Resolution: y0, the amplitude and the hysteresis to
+/// 1 LSB of Y, the relay's levels to 1 LSB of U.
+class Q15RelayTuner {
+ public:
+  /// cfg in engineering units; the levels, the hysteresis and the range are
+  /// rounded to Q15 of the full scales (saturated), once, here.
+  RelayStatus configure(const RelayConfig<float>& cfg, float y_full_scale, float u_full_scale) {
+    cfg_ = cfg;
+    result_ = {};
+    yfs_ = y_full_scale;
+    ufs_ = u_full_scale;
+    if (!internal::relay_config_ok(cfg) || !(y_full_scale > 0.0f) || !(u_full_scale > 0.0f) ||
+        !internal::finite_sample(y_full_scale) || !internal::finite_sample(u_full_scale) ||
+        std::fabs(cfg.bias + cfg.amplitude_up) > u_full_scale || std::fabs(cfg.bias - cfg.amplitude_down) > u_full_scale) {
+      core_.abort(RelayStatus::kInvalidConfig);
+      return RelayStatus::kInvalidConfig;
+    }
+    Core::Params p;
+    p.bias = raw(cfg.bias, u_full_scale);
+    p.d_up = raw(cfg.bias + cfg.amplitude_up, u_full_scale) - p.bias;
+    p.d_down = p.bias - raw(cfg.bias - cfg.amplitude_down, u_full_scale);
+    p.hysteresis = raw(cfg.hysteresis, y_full_scale);
+    p.y_min = cfg.y_min == -std::numeric_limits<float>::infinity() ? INT32_MIN : raw(cfg.y_min, y_full_scale);
+    p.y_max = cfg.y_max == std::numeric_limits<float>::infinity() ? INT32_MAX : raw(cfg.y_max, y_full_scale);
+    if (p.d_up <= 0 || p.d_down <= 0) {
+      core_.abort(RelayStatus::kInvalidConfig);
+      return RelayStatus::kInvalidConfig;
+    }
+    p.quiet_ticks = cfg.quiet_ticks;
+    p.timeout_ticks = cfg.timeout_ticks;
+    p.measure_cycles = cfg.measure_cycles;
+    p.confirm_ticks = cfg.confirm_ticks;
+    // The fit sees the levels as rounded.
+    cfg_.amplitude_up = float(p.d_up) * u_full_scale / 32768.0f;
+    cfg_.amplitude_down = float(p.d_down) * u_full_scale / 32768.0f;
+    cfg_.hysteresis = float(p.hysteresis) * y_full_scale / 32768.0f;
+    core_.start(p);
+    return RelayStatus::kRunning;
+  }
+
+  /// One tick, integer-only: y(k) in Q15 of Y, u(k) out in Q15 of U. A
+  /// full-scale y (the ADC's rail) is no abort by itself: set y_min / y_max
+  /// inside the full scale for that.
+  Q15 step(Q15 y) {
+    if (core_.status() != RelayStatus::kRunning) return out_;
+    const std::int32_t u = core_.step(y.raw());
+    out_ = Q15::from_raw(static_cast<std::int16_t>(u));
+    if (core_.status() == RelayStatus::kDone) finish();
+    return out_;
+  }
+
+  [[nodiscard]] RelayStatus status() const { return core_.status(); }
+  [[nodiscard]] const RelayResult<float>& result() const { return result_; }
+
+  /// The float design's coefficient set (for an Adrc<float, Order>).
+  template <int Order>
+  [[nodiscard]] Designed<AdrcCoefficients<float, Order>> coefficients() const {
+    return relay_coefficients<float, Order>(result_.design, OutputLimits<float>{cfg_.u_min, cfg_.u_max});
+  }
+
+ private:
+  using Core = internal::RelayCore<std::int32_t, std::int64_t>;
+
+  static std::int32_t raw(float v, float fs) {
+    const float x = v / fs * 32768.0f;
+    if (x >= 32767.0f) return 32767;
+    if (x <= -32768.0f) return -32768;
+    return static_cast<std::int32_t>(x < 0.0f ? x - 0.5f : x + 0.5f);
+  }
+
+  void finish() {
+    RelayMeasurement<float>& m = result_.measurement;
+    const float ylsb = yfs_ / 32768.0f, ulsb = ufs_ / 32768.0f;
+    const float n_ticks = float(core_.sum_period_ticks());
+    const float n_cycles = float(core_.measure_cycles());
+    m.pu_s = n_ticks / n_cycles * cfg_.sample_period_s;
+    m.amplitude = float(core_.sum_peak_to_peak()) * ylsb / (2.0f * n_cycles);
+    m.gain_sign = core_.sign();
+    m.y0 = float(core_.y0()) * ylsb;
+    m.u_mean = float(core_.sum_u()) * ulsb / n_ticks;
+    const std::int64_t seu = core_.sum_eu();
+    m.static_gain = seu != 0 ? float(core_.sum_ey()) * ylsb / (float(seu) * ulsb) : 0.0f;
+    const std::int64_t abs_seu = seu < 0 ? -seu : seu;
+    m.gain_determined = abs_seu * 50 >= core_.sum_abs_eu() && m.static_gain > 0.0f;
+    m.ticks = core_.ticks();
+    m.cycles = core_.cycles();
+    const RelayStatus s = internal::relay_fit(cfg_, result_);
+    if (s != RelayStatus::kDone) {
+      out_ = Q15::from_raw(static_cast<std::int16_t>(core_.abort(s)));
+      return;
+    }
+    const float u = m.u_mean / ufs_ * 32768.0f;
+    out_ = Q15::from_raw(static_cast<std::int16_t>(u >= 32767.0f ? 32767 : u <= -32768.0f ? -32768 : static_cast<int>(u < 0.0f ? u - 0.5f : u + 0.5f)));
+  }
+
+  RelayConfig<float> cfg_{};
+  Core core_{};
+  RelayResult<float> result_{};
+  float yfs_ = 1.0f, ufs_ = 1.0f;
+  Q15 out_{};
+};
+
+}  // namespace adrc

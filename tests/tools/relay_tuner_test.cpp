@@ -1,0 +1,193 @@
+// The relay experiment of adrc/relay_tuner.hpp over random plants
+// (adrc_tools/relay_experiment.hpp): FOPDT, SOPDT with distinct lags and
+// IPDT, L / T from 0.05 to 2, gains of both signs, measurement noise 0.5 to
+// 2 % of the step. Each experiment finishes within 10 ultimate periods or
+// aborts with a cause; every tuned loop is stable on the true plant (with its
+// dead time, sampled), Ms <= 2 in >= 95 %; the float and Q15 tuners give the
+// design of the double one within their resolution. Prints the figures
+// (docs/tuning.md, "Tuning on the target").
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "adrc/relay_tuner.hpp"
+#include "adrc_tools/assistant_eval.hpp"
+#include "adrc_tools/relay_experiment.hpp"
+
+namespace {
+
+using adrc::RelayStatus;
+using adrc::tools::Arithmetic;
+using adrc::tools::RelayRun;
+using adrc::tools::RelayRunSpec;
+using adrc::tools::TunedLoop;
+
+double true_ultimate_period(const RelayRun& run) { return run.result.measurement.pu_s; }
+
+// The experiment after the quiet phase, in ultimate periods.
+double periods_used(const RelayRunSpec& spec, const RelayRun& run) {
+  const double quiet = spec.config.quiet_ticks * spec.config.sample_period_s;
+  return (run.duration_s - quiet) / true_ultimate_period(run);
+}
+
+TEST(RelayTunerRandomPlants, FinishWithinTenPeriodsStableOnTruePlantMsAtMostTwo) {
+  int done = 0, aborted = 0, within_ten = 0, stable = 0, ms_ok = 0, total = 0, wrong = 0;
+  std::vector<double> ms_all;
+  double worst_periods = 0.0;
+  const int per_noise = 60;
+  for (double noise : {0.005, 0.01, 0.02}) {
+    for (int i = 0; i < per_noise; ++i) {
+      const RelayRunSpec spec = adrc::tools::random_relay_spec(11 + static_cast<std::uint64_t>(noise * 1000.0), i, noise);
+      const RelayRun run = adrc::tools::run_relay(spec);
+      ++total;
+      if (run.status != RelayStatus::kDone) {
+        ++aborted;
+        // An abort names its cause: never "running" or a refused configuration.
+        EXPECT_NE(run.status, RelayStatus::kRunning);
+        EXPECT_NE(run.status, RelayStatus::kInvalidConfig);
+        std::printf("aborted: %s plant %s K %.3g T1 %.3g T2 %.3g L %.3g noise %.3g\n", adrc::to_string(run.status),
+                    adrc::tools::name_of(spec.plant.kind), spec.plant.gain, spec.plant.t1_s, spec.plant.t2_s,
+                    spec.plant.delay_s, noise);
+        continue;
+      }
+      ++done;
+      const double periods = periods_used(spec, run);
+      worst_periods = std::max(worst_periods, periods);
+      if (periods <= 10.0) ++within_ten;
+      // The gain's sign is found.
+      EXPECT_EQ(run.result.measurement.gain_sign, spec.plant.gain > 0 ? 1 : -1);
+      const TunedLoop loop = adrc::tools::tuned_loop_on(run.result.design, spec.plant);
+      EXPECT_TRUE(loop.valid);
+      if (loop.stable) ++stable; else ++wrong;
+      if (loop.stable && loop.ms <= 2.0) ++ms_ok;
+      ms_all.push_back(loop.stable ? loop.ms : 1e9);
+      if (!loop.stable || loop.ms > 2.0) {
+        std::printf("Ms %.3g: plant %s K %.3g T1 %.3g T2 %.3g L %.3g noise %.3g -> model %s K %.3g T %.3g L %.3g, "
+                    "Tset %.3g b0 %.3g\n",
+                    loop.ms, adrc::tools::name_of(spec.plant.kind), spec.plant.gain, spec.plant.t1_s,
+                    spec.plant.t2_s, spec.plant.delay_s, noise, adrc::to_string(run.result.model.kind),
+                    run.result.model.gain, run.result.model.time_constant_s, run.result.model.delay_s,
+                    run.result.design.settling_time_s, run.result.design.b0);
+      }
+    }
+  }
+  std::sort(ms_all.begin(), ms_all.end());
+  auto pct = [&](double q) { return ms_all.empty() ? 0.0 : ms_all[static_cast<std::size_t>(q * static_cast<double>(ms_all.size() - 1))]; };
+  std::printf("RELAY_FIGURES plants %d done %d (%.1f %%) aborted %d within 10 Pu %d (worst %.2f Pu) stable %d "
+              "Ms<=2 %d (%.1f %% of done) Ms median %.3g p90 %.3g p95 %.3g max %.3g\n",
+              total, done, 100.0 * done / total, aborted, within_ten, worst_periods, stable, ms_ok,
+              100.0 * ms_ok / std::max(done, 1), pct(0.5), pct(0.9), pct(0.95), pct(1.0));
+  // Finished within 10 Pu in >= 95 %, aborted with a cause in the rest.
+  EXPECT_GE(within_ten, 0.95 * total);
+  EXPECT_EQ(done + aborted, total);
+  // Never a wrong design silently: every design is stable on the true plant.
+  EXPECT_EQ(wrong, 0);
+  EXPECT_GE(ms_ok, 0.95 * done);
+}
+
+// The order-2 design (SOPDT fit, equal lags) on plants with two lags.
+TEST(RelayTunerRandomPlants, OrderTwoOnTwoLagPlantsIsStable) {
+  int done = 0, stable = 0, ms_ok = 0, total = 0;
+  double worst_ms = 0.0;
+  for (int i = 0; i < 30; ++i) {
+    RelayRunSpec spec = adrc::tools::random_relay_spec(23, 3 * i + 1, 0.01);  // SOPDT
+    spec.config.order = 2;
+    const RelayRun run = adrc::tools::run_relay(spec);
+    ++total;
+    if (run.status != RelayStatus::kDone) continue;
+    ++done;
+    const TunedLoop loop = adrc::tools::tuned_loop_on(run.result.design, spec.plant);
+    EXPECT_TRUE(loop.stable) << "plant T1 " << spec.plant.t1_s << " T2 " << spec.plant.t2_s << " L "
+                             << spec.plant.delay_s;
+    if (loop.stable) ++stable;
+    if (loop.stable && loop.ms <= 2.0) ++ms_ok;
+    worst_ms = std::max(worst_ms, loop.ms);
+  }
+  std::printf("RELAY_ORDER2 plants %d done %d stable %d Ms<=2 %d worst Ms %.3g\n", total, done, stable, ms_ok,
+              worst_ms);
+  EXPECT_GE(done, 0.9 * total);
+  EXPECT_GE(ms_ok, 0.95 * done);
+}
+
+// Float and Q15 against double on the same plants and noise: the same design
+// within the arithmetic's resolution.
+TEST(RelayTunerRandomPlants, FloatAndQ15GiveTheDoubleDesign) {
+  double worst_float = 0.0, worst_q15 = 0.0;
+  int compared = 0;
+  for (int i = 0; i < 30; ++i) {
+    RelayRunSpec spec = adrc::tools::random_relay_spec(5, i, 0.005);
+    const RelayRun d = adrc::tools::run_relay(spec);
+    if (d.status != RelayStatus::kDone) continue;
+    spec.arithmetic = Arithmetic::kFloat;
+    const RelayRun f = adrc::tools::run_relay(spec);
+    spec.arithmetic = Arithmetic::kQ15;
+    const RelayRun q = adrc::tools::run_relay(spec);
+    ASSERT_EQ(f.status, RelayStatus::kDone);
+    ASSERT_EQ(q.status, RelayStatus::kDone);
+    ++compared;
+    auto rel = [](double a, double b) { return std::fabs(a - b) / std::fabs(b); };
+    const auto& dd = d.result.design;
+    const double ef = std::max(rel(f.result.design.settling_time_s, dd.settling_time_s), rel(f.result.design.b0, dd.b0));
+    const double eq = std::max(rel(q.result.design.settling_time_s, dd.settling_time_s), rel(q.result.design.b0, dd.b0));
+    worst_float = std::max(worst_float, ef);
+    worst_q15 = std::max(worst_q15, eq);
+    // Float: the same switching ticks, the sums to float's 24 bits (1e-4 after
+    // the fit's square root and arc tangent near kappa = 1).
+    EXPECT_LT(ef, 1e-3) << "plant " << i;
+    // Q15: y and the levels rounded to 1 LSB of the full scales, which moves a
+    // switch by a tick now and then: Pu by 1 / (3 Pu) ticks, a by 1 LSB.
+    const double ticks = d.result.measurement.pu_s / spec.config.sample_period_s;
+    const double lsb_y = (std::isfinite(spec.config.y_max) ? 2.0 * std::fabs(spec.config.y_max) : 2.0) / 32768.0;
+    const double tol = 4.0 * (1.0 / ticks + lsb_y / d.result.measurement.amplitude) + 0.02;
+    EXPECT_LT(eq, tol) << "plant " << i;
+  }
+  std::printf("RELAY_ARITH compared %d worst relative difference of Tset, b0: float %.3g Q15 %.3g\n", compared,
+              worst_float, worst_q15);
+  EXPECT_GE(compared, 25);
+}
+
+// The core's copy of the dead-time rule is the assistant's table.
+TEST(RelayTuner, DeadTimeRuleIsTheAssistantsTable) {
+  for (int order = 1; order <= 2; ++order) {
+    for (int c = 0; c < adrc::kDeadTimeRuleColumns; ++c) {
+      EXPECT_EQ(double(adrc::kDeadTimeRatio[order - 1][c]), adrc::tools::kDeadTimeRatio[0][order - 1][c]);
+      EXPECT_EQ(double(adrc::kDeadTimeRuleG[c]), adrc::tools::kDeadTimeRuleG[c]);
+      const double g = adrc::tools::kDeadTimeRuleG[c];
+      EXPECT_NEAR(static_cast<double>(adrc::dead_time_ratio(order, static_cast<float>(g))),
+                  adrc::tools::dead_time_rule_min_tset_s(adrc::tools::ControllerKind::kAdrc, order, g, 1.0, 0.0),
+                  1e-9);
+    }
+    EXPECT_NEAR(static_cast<double>(adrc::dead_time_ratio(order, 4.0f)),
+                adrc::tools::dead_time_rule_min_tset_s(adrc::tools::ControllerKind::kAdrc, order, 4.0, 1.0, 0.0), 1e-9);
+  }
+}
+
+// The relay identifies known plants without noise: FOPDT K, T, L and IPDT K, L
+// within the describing function's error (a few per cent to 20 %).
+TEST(RelayTuner, IdentifiesKnownPlantsWithinTheDescribingFunctionsError) {
+  RelayRunSpec spec;
+  spec.plant = {adrc::tools::ModelKind::kFopdt, 2.0, 1.0, 0.0, 0.3};
+  spec.config.sample_period_s = 0.005;
+  spec.config.amplitude_up = 1.0;
+  spec.config.amplitude_down = 0.6;
+  spec.config.hysteresis = 0.01;
+  spec.config.timeout_ticks = 20000;
+  RelayRun run = adrc::tools::run_relay(spec);
+  ASSERT_EQ(run.status, RelayStatus::kDone);
+  EXPECT_EQ(run.result.model.kind, adrc::RelayModel::kFopdt);
+  EXPECT_NEAR(run.result.model.gain, 2.0, 0.1);
+  EXPECT_NEAR(run.result.model.time_constant_s, 1.0, 0.25);
+  EXPECT_NEAR(run.result.model.delay_s, 0.3, 0.06);
+  spec.plant = {adrc::tools::ModelKind::kIpdt, -0.5, 0.0, 0.0, 0.4};
+  run = adrc::tools::run_relay(spec);
+  ASSERT_EQ(run.status, RelayStatus::kDone);
+  EXPECT_EQ(run.result.model.kind, adrc::RelayModel::kIpdt);
+  EXPECT_EQ(run.result.measurement.gain_sign, -1);
+  EXPECT_NEAR(run.result.model.gain, -0.5, 0.1);
+  EXPECT_NEAR(run.result.model.delay_s, 0.4, 0.06);
+}
+
+}  // namespace
