@@ -675,6 +675,21 @@ class Q15RelayTuner {
     return relay_coefficients<float, Order>(result_.design, OutputLimits<float>{cfg_.u_min, cfg_.u_max});
   }
 
+  /// Hands the loop over to a float ADRC as RelayTuner::apply() does, y in
+  /// units of y (the controller runs in engineering units; a Q15 controller
+  /// is designed from result().design with design_q15_adrc, in double: on
+  /// the host or at compile time).
+  template <int Order>
+  [[nodiscard]] Status apply(Adrc<float, Order>& ctrl, float y) const {
+    if (core_.status() != RelayStatus::kDone) return Status::kInvalidSettlingTime;
+    const Status s = ctrl.configure(coefficients<Order>());
+    if (s != Status::kOk) return s;
+    ctrl.set_manual(float(out_.raw()) * ufs_ / 32768.0f);
+    (void)ctrl.step(result_.measurement.y0, y);
+    ctrl.set_automatic();
+    return Status::kOk;
+  }
+
  private:
   using Core = internal::RelayCore<std::int32_t, std::int64_t>;
 

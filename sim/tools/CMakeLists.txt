@@ -30,7 +30,7 @@ if(TARGET adrc_warnings)
   target_link_libraries(adrc_tools PRIVATE adrc_warnings)
 endif()
 
-add_executable(adrc main.cpp cli_options.cpp)
+add_executable(adrc main.cpp cli_options.cpp autotune.cpp)
 target_link_libraries(adrc PRIVATE adrc_tools CLI11::CLI11)
 target_compile_definitions(adrc PRIVATE ADRC_VERSION="${PROJECT_VERSION}")
 if(TARGET adrc_warnings)

@@ -23,6 +23,7 @@
 #include "adrc_tools/loop_check.hpp"
 #include "adrc_tools/plot.hpp"
 #include "adrc_tools/usage_error.hpp"
+#include "autotune.hpp"
 #include "cli_options.hpp"
 
 namespace {
@@ -153,6 +154,7 @@ int run_sim(const adrc::tools::cli::SimArgs& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (adrc::tools::cli::autotune_requested(argc, argv)) return adrc::tools::cli::run_autotune(argc, argv);
   adrc::tools::cli::CommandLine cli;
   const std::string first = argc > 1 ? argv[1] : "";
   if (argc > 1 && argv[1][0] != '-' && first != "tune" && first != "sim" && first != "check" && first != "identify") {

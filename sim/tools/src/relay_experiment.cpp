@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <type_traits>
 
 #include "adrc/tuning.hpp"
 #include "adrc_sim/margins.hpp"
@@ -121,6 +122,43 @@ RelayRun run_relay(const RelayRunSpec& spec) {
     case Arithmetic::kQ15: run.result = to_double(tq.result()); break;
   }
   run.duration_s = static_cast<double>(k) * h;
+  run.r.assign(run.y.size(), std::numeric_limits<double>::quiet_NaN());
+  run.handover_tick = run.y.size();
+  if (st == RelayStatus::kDone && spec.tuned_duration_s > 0.0) {
+    const double r = run.result.measurement.y0 + spec.tuned_step;
+    const auto ticks = static_cast<long long>(std::llround(spec.tuned_duration_s / h));
+    auto loop = [&](auto& ctrl, auto handover) {
+      using T = decltype(ctrl.step(0, 0));
+      const double y_first = spec.y_offset + plant.output() + spec.noise_sigma * noise(rng);
+      if (handover(ctrl, static_cast<T>(y_first)) != Status::kOk) throw UsageError("--autotune", "the hand-over failed");
+      double u = static_cast<double>(ctrl.applied_command());
+      run.y.push_back(y_first);
+      run.u.push_back(u);
+      run.r.push_back(r);
+      plant.advance(u - c.bias);
+      for (long long i = 1; i < ticks; ++i) {
+        const double y = spec.y_offset + plant.output() + spec.noise_sigma * noise(rng);
+        u = static_cast<double>(ctrl.step(static_cast<T>(r), static_cast<T>(y)));
+        run.y.push_back(y);
+        run.u.push_back(u);
+        run.r.push_back(r);
+        plant.advance(u - c.bias);
+      }
+    };
+    auto run_order = [&](auto order_tag) {
+      constexpr int kOrder = decltype(order_tag)::value;
+      if (spec.arithmetic == Arithmetic::kDouble) {
+        Adrc<double, kOrder> ctrl;
+        loop(ctrl, [&](Adrc<double, kOrder>& a, double y) { return td.apply(a, y); });
+      } else {
+        Adrc<float, kOrder> ctrl;
+        if (spec.arithmetic == Arithmetic::kFloat) loop(ctrl, [&](Adrc<float, kOrder>& a, float y) { return tf.apply(a, y); });
+        else loop(ctrl, [&](Adrc<float, kOrder>& a, float y) { return tq.apply(a, y); });
+      }
+    };
+    if (c.order == 1) run_order(std::integral_constant<int, 1>{});
+    else run_order(std::integral_constant<int, 2>{});
+  }
   return run;
 }
 

@@ -6,6 +6,7 @@
 // Host-only: allocates, throws UsageError.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -24,14 +25,21 @@ struct RelayRunSpec {
   double y_offset = 0.0;          ///< y at rest
   double noise_sigma = 0.0;       ///< Gaussian noise on the measured y (std::mt19937_64, seed)
   std::uint64_t seed = 1;
-  double y_full_scale = 0.0, u_full_scale = 0.0;  ///< Q15 full scales (0: 4 |y| range and 2 |u| range)
+  double y_full_scale = 0.0, u_full_scale = 0.0;  ///< Q15 full scales (0: 2 max(|y_min|, |y_max|) and 2 |u| range)
+  /// After kDone: the tuned loop, handed over by apply() to adrc::Adrc
+  /// (double; float for float and Q15 runs), for this long, with the
+  /// reference y0 + tuned_step.
+  double tuned_duration_s = 0.0;
+  double tuned_step = 0.0;
 };
 
 struct RelayRun {
   RelayStatus status = RelayStatus::kRunning;
   RelayResult<double> result;     ///< the tuner's result in double (float and Q15 results converted)
   double duration_s = 0.0;        ///< the experiment, quiet phase included, to kDone or the abort
-  std::vector<double> y, u;       ///< measured y and the command, per tick
+  std::vector<double> y, u;       ///< measured y and the command, per tick (the tuned loop's after the experiment's)
+  std::vector<double> r;          ///< the reference (NaN during the experiment)
+  std::size_t handover_tick = 0;  ///< the first tick of the tuned loop (y.size() if none)
 };
 
 /// Runs the tuner tick by tick on the plant until it stops (or the time-out
