@@ -42,7 +42,8 @@
 // Design: order n, g, Tset = margin ratio(n, g) (L + h) with the dead-time
 // rule's ratio (kDeadTimeRatio, the table of docs/tuning.md), b0 = the
 // model's b0 times b0_factor (>= 1: an overestimated b0 makes the loop
-// slower, not unstable). The rule keeps wc h far inside the bound of
+// slower, not unstable; the default 1.5 covers the FOPDT fit of a plant with
+// two lags, whose T the relay overestimates). The rule keeps wc h far inside the bound of
 // adrc::validate (ratio >= 11: wc h <= 0.37 order 1, <= 0.05 order 2).
 //
 // All calls are allocation-free and exception-free; step() has bounded run
@@ -145,7 +146,7 @@ struct RelayConfig {
   int order = 1;                       ///< the ADRC's order, 1 or 2
   RelayModel model = RelayModel::kAuto;  ///< kAuto: FOPDT or IPDT (order 1), SOPDT (order 2)
   T observer_factor = T(5);            ///< g of the design, 1 .. 20
-  T tset_margin = T(1.5);              ///< >= 1: Tset = tset_margin ratio (L + h)
+  T tset_margin = T(1);                ///< >= 1: Tset = tset_margin ratio (L + h)
   T b0_factor = T(1.5);                ///< >= 1: b0 = b0_factor times the model's
 };
 

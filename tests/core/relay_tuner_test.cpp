@@ -71,8 +71,8 @@ TEST(RelayTuner, FinishesOnADelayedFirstOrderPlantWithADesign) {
   EXPECT_NEAR(r.model.delay_s, 0.2, 0.04);
   // The design: the dead-time rule with the margin, b0 from the model.
   EXPECT_EQ(r.design.order, 1);
-  EXPECT_DOUBLE_EQ(r.design.settling_time_s, 1.5 * 26.0 * (r.model.delay_s + 0.01));
-  EXPECT_DOUBLE_EQ(r.design.b0, 1.5 * r.model.b0);
+  EXPECT_DOUBLE_EQ(r.design.settling_time_s, 1.0 * 26.0 * (r.model.delay_s + 0.01));  // tset_margin 1, g 5
+  EXPECT_DOUBLE_EQ(r.design.b0, 1.5 * r.model.b0);  // b0_factor 1.5
   EXPECT_EQ(adrc::validate(adrc::AdrcDesign{1, adrc::Seconds{r.design.settling_time_s},
                                             adrc::ObserverFactor{r.design.observer_factor},
                                             adrc::InputGain{r.design.b0}},

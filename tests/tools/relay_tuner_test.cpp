@@ -35,7 +35,7 @@ double periods_used(const RelayRunSpec& spec, const RelayRun& run) {
 
 TEST(RelayTunerRandomPlants, FinishWithinTenPeriodsStableOnTruePlantMsAtMostTwo) {
   int done = 0, aborted = 0, within_ten = 0, stable = 0, ms_ok = 0, total = 0, wrong = 0;
-  std::vector<double> ms_all;
+  std::vector<double> ms_all, settle_ratio;
   double worst_periods = 0.0;
   const int per_noise = 60;
   for (double noise : {0.005, 0.01, 0.02}) {
@@ -64,6 +64,7 @@ TEST(RelayTunerRandomPlants, FinishWithinTenPeriodsStableOnTruePlantMsAtMostTwo)
       if (loop.stable) ++stable; else ++wrong;
       if (loop.stable && loop.ms <= 2.0) ++ms_ok;
       ms_all.push_back(loop.stable ? loop.ms : 1e9);
+      if (std::isfinite(loop.settling_time_s)) settle_ratio.push_back(loop.settling_time_s / run.result.design.settling_time_s);
       if (!loop.stable || loop.ms > 2.0) {
         std::printf("Ms %.3g: plant %s K %.3g T1 %.3g T2 %.3g L %.3g noise %.3g -> model %s K %.3g T %.3g L %.3g, "
                     "Tset %.3g b0 %.3g\n",
@@ -75,6 +76,11 @@ TEST(RelayTunerRandomPlants, FinishWithinTenPeriodsStableOnTruePlantMsAtMostTwo)
     }
   }
   std::sort(ms_all.begin(), ms_all.end());
+  std::sort(settle_ratio.begin(), settle_ratio.end());
+  if (!settle_ratio.empty()) {
+    std::printf("RELAY_SETTLING settling time / Tset on the true plant: median %.3g worst %.3g (%zu settled)\n",
+                settle_ratio[settle_ratio.size() / 2], settle_ratio.back(), settle_ratio.size());
+  }
   auto pct = [&](double q) { return ms_all.empty() ? 0.0 : ms_all[static_cast<std::size_t>(q * static_cast<double>(ms_all.size() - 1))]; };
   std::printf("RELAY_FIGURES plants %d done %d (%.1f %%) aborted %d within 10 Pu %d (worst %.2f Pu) stable %d "
               "Ms<=2 %d (%.1f %% of done) Ms median %.3g p90 %.3g p95 %.3g max %.3g\n",
