@@ -37,7 +37,9 @@ int run_autotune(int argc, char** argv) {
   double k = 0, t = 0, d = 1, delay = 0, h = 0, g = 5, bias = 0, up = 1, down = 0.6, hyst = 0;
   double ymin = -std::numeric_limits<double>::infinity(), ymax = std::numeric_limits<double>::infinity();
   double umin = -std::numeric_limits<double>::infinity(), umax = std::numeric_limits<double>::infinity();
-  double timeout = 0, noise = 0, duration = 0, r = 0, tset_margin = 1.5, b0_factor = 1.5, y_offset = 0;
+  const RelayConfig<double> defaults{};
+  double timeout = 0, noise = 0, duration = 0, r = 0, y_offset = 0;
+  double tset_margin = defaults.tset_margin, b0_factor = defaults.b0_factor;
   int quiet = 50, cycles = 3, confirm = 2;
   unsigned long long seed = 1;
   bool integrating = false, json = false;
@@ -69,7 +71,7 @@ int run_autotune(int argc, char** argv) {
   app.add_option("--cycles", cycles, "settled cycles measured, 1 .. 16 (default 3)")->check(CLI::Range(1, 16));
   app.add_option("--confirm", confirm, "samples beyond the hysteresis that switch the relay, 1 .. 8 (default 2)")
       ->check(CLI::Range(1, 8));
-  app.add_option("--tset-margin", tset_margin, "Tset = margin x ratio (L + h), >= 1 (default 1.5)");
+  app.add_option("--tset-margin", tset_margin, "Tset = margin x ratio (L + h), >= 1 (default 1)");
   app.add_option("--b0-factor", b0_factor, "b0 = factor x the model's, >= 1 (default 1.5)");
   auto* noise_opt = app.add_option("--noise", noise, "standard deviation of the measurement noise, units of y")
                         ->check(CLI::NonNegativeNumber);

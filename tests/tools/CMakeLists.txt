@@ -49,3 +49,6 @@ set_source_files_properties(design_assistant_test.cpp PROPERTIES COMPILE_OPTIONS
 # "Tuning on the target").
 adrc_add_gtest(relay_tuner_tools_test relay_tuner_test.cpp LIBS adrc_tools adrc::sim)
 set_source_files_properties(relay_tuner_test.cpp PROPERTIES COMPILE_OPTIONS "-O2")
+adrc_add_gtest(autotune_cli_test autotune_cli_test.cpp LIBS adrc_tools adrc::sim)
+target_compile_definitions(autotune_cli_test PRIVATE ADRC_CLI="$<TARGET_FILE:adrc>")
+add_dependencies(autotune_cli_test adrc)

@@ -1,0 +1,132 @@
+// `adrc sim --autotune relay` (sim/tools/autotune.cpp): the JSON report,
+// the CSV of the experiment and the tuned loop, the abort's exit status and
+// the agreement with the library run (adrc_tools::run_relay).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "adrc_tools/relay_experiment.hpp"
+
+namespace {
+
+struct CliResult {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+CliResult run_cli(const std::string& args) {
+  static int counter = 0;
+  const std::string base = ::testing::TempDir() + "adrc_autotune_" + std::to_string(::getpid()) + "_" +
+                           std::to_string(counter++);
+  const std::string out = base + "_out.txt", err = base + "_err.txt";
+  const int status = std::system((std::string(ADRC_CLI) + " " + args + " >" + out + " 2>" + err).c_str());
+  CliResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(out);
+  r.err = slurp(err);
+  std::remove(out.c_str());
+  std::remove(err.c_str());
+  return r;
+}
+
+constexpr const char* kBench =
+    "sim --autotune relay --plant-order 1 --K 2 --T 0.8 --delay 0.12 --h 0.01 --bias 0.5 --relay-up 0.5 "
+    "--relay-down 0.3 --noise 0.005 --seed 3 --ymin -1 --ymax 2 --timeout 30";
+
+TEST(AutotuneCli, JsonReportsTheExperimentTheModelTheDesignAndTheTunedLoop) {
+  const CliResult r = run_cli(std::string(kBench) + " --duration 40 --r 1 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "done");
+  const double pu = j["pu_s"].get<double>();
+  EXPECT_GT(pu, 0.3);
+  EXPECT_LT(pu, 1.0);
+  EXPECT_LE(j["experiment_s"].get<double>(), 10.0 * pu + 0.5 + 1e-9);  // quiet phase 50 ticks + < 10 Pu
+  EXPECT_GT(j["ku"].get<double>(), 0.0);
+  EXPECT_EQ(j["model"]["kind"], "fopdt");
+  EXPECT_NEAR(j["model"]["K"].get<double>(), 2.0, 0.6);
+  EXPECT_NEAR(j["model"]["L"].get<double>(), 0.12, 0.05);
+  EXPECT_EQ(j["design"]["order"], 1);
+  EXPECT_EQ(j["design"]["g"], 5.0);
+  // Tset = 26 (L + h), the dead-time rule at g = 5.
+  EXPECT_NEAR(j["design"]["tsettle"].get<double>(), 26.0 * (j["model"]["L"].get<double>() + 0.01), 1e-9);
+  EXPECT_TRUE(j["tuned_loop"]["stable"].get<bool>());
+  EXPECT_LE(j["tuned_loop"]["ms"].get<double>(), 2.0);
+  EXPECT_GE(j["tuned_loop"]["ms"].get<double>(), 1.0);
+  EXPECT_TRUE(j["tuned_loop"]["settling_time_s"].is_number());
+  // After the hand-over, the running controller settles at y0 + r.
+  EXPECT_TRUE(j["after_handover"]["settling_time_s"].is_number());
+  EXPECT_LT(j["after_handover"]["overshoot_pct"].get<double>(), 20.0);
+}
+
+TEST(AutotuneCli, AgreesWithTheLibraryRun) {
+  const CliResult r = run_cli(std::string(kBench) + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  adrc::tools::RelayRunSpec spec;
+  spec.plant = {adrc::tools::ModelKind::kFopdt, 2.0, 0.8, 0.0, 0.12};
+  spec.config.sample_period_s = 0.01;
+  spec.config.bias = 0.5;
+  spec.config.amplitude_up = 0.5;
+  spec.config.amplitude_down = 0.3;
+  spec.config.hysteresis = 0.015;
+  spec.config.y_min = -1;
+  spec.config.y_max = 2;
+  spec.config.timeout_ticks = 3000;
+  spec.noise_sigma = 0.005;
+  spec.seed = 3;
+  const adrc::tools::RelayRun run = adrc::tools::run_relay(spec);
+  ASSERT_EQ(run.status, adrc::RelayStatus::kDone);
+  EXPECT_DOUBLE_EQ(j["ku"].get<double>(), run.result.measurement.ku);
+  EXPECT_DOUBLE_EQ(j["pu_s"].get<double>(), run.result.measurement.pu_s);
+  EXPECT_DOUBLE_EQ(j["design"]["b0"].get<double>(), run.result.design.b0);
+}
+
+TEST(AutotuneCli, CsvHasTheRelayAndTheTunedPhase) {
+  const CliResult r = run_cli(std::string(kBench) + " --duration 2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("k,t,phase,r,y,u\n", 0), 0U);
+  EXPECT_NE(r.out.find(",relay,"), std::string::npos);
+  EXPECT_NE(r.out.find(",tuned,"), std::string::npos);
+}
+
+TEST(AutotuneCli, AbortExitsThreeWithTheCause) {
+  const CliResult r = run_cli(
+      "sim --autotune relay --plant-order 1 --K 2 --T 0.8 --delay 0.12 --h 0.01 --ymax 0.05 --json");
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.err.find("out_of_range"), std::string::npos) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "out_of_range");
+  EXPECT_FALSE(j.contains("design"));
+}
+
+TEST(AutotuneCli, TimeoutAbortsWithNoLimitCycle) {
+  const CliResult r = run_cli("sim --autotune relay --plant-order 1 --K 2 --T 0.8 --delay 0.12 --h 0.01 --timeout 0.5");
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.err.find("no_limit_cycle"), std::string::npos) << r.err;
+}
+
+TEST(AutotuneCli, RefusesAnUnknownMethodAndMissingPlant) {
+  EXPECT_EQ(run_cli("sim --autotune step --plant-order 1 --K 1 --T 1 --h 0.01").exit_code, 2);
+  const CliResult r = run_cli("sim --autotune relay --plant-order 1 --K 1 --h 0.01");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--T"), std::string::npos) << r.err;
+}
+
+}  // namespace
