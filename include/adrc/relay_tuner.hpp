@@ -196,12 +196,74 @@ struct RelayResult {
 
 namespace internal {
 
+/// The fit's elementary functions. For float: +, -, *, / only (no libm, no
+/// double: the same bits on every core and on the host, soft-float or FPU),
+/// each within 2 ulp of float over the ranges the fit and the design use;
+/// for double: the standard library (host).
+struct RelayMath {
+  /// sqrt(x), x >= 0: a bit-level first guess and Newton's iteration.
+  static float sqrt(float x) {
+    if (!(x > 0.0f)) return 0.0f;
+    std::uint32_t bits = 0;
+    __builtin_memcpy(&bits, &x, sizeof bits);
+    bits = (bits >> 1) + 0x1FC00000u;
+    float r = 0.0f;
+    __builtin_memcpy(&r, &bits, sizeof r);
+    for (int i = 0; i < 4; ++i) r = 0.5f * (r + x / r);
+    return r;
+  }
+  /// atan(x): atan(x) = pi/2 - atan(1/x) above 1, one halving
+  /// atan(x) = 2 atan(x / (1 + sqrt(1 + x^2))), then the series to x^15.
+  static float atan(float x) {
+    const bool negative = x < 0.0f;
+    float a = negative ? -x : x;
+    const bool inverted = a > 1.0f;
+    if (inverted) a = 1.0f / a;
+    a = a / (1.0f + sqrt(1.0f + a * a));  // <= tan(pi/8) = 0.4142
+    const float a2 = a * a;
+    float p = -1.0f / 15.0f;
+    for (int k = 13; k >= 1; k -= 2) p = (k % 4 == 1 ? 1.0f : -1.0f) / float(k) + a2 * p;
+    float r = 2.0f * a * p;
+    if (inverted) r = 1.5707963267948966f - r;
+    return negative ? -r : r;
+  }
+  /// asin(x), |x| < 1.
+  static float asin(float x) { return atan(x / sqrt((1.0f - x) * (1.0f + x))); }
+  /// exp(-x) and 1 - exp(-x) for x >= 0 (the observer's beta and 1 - beta):
+  /// x = n ln 2 + r, |r| <= ln 2 / 2, the series of e^-r to r^9; the series
+  /// of 1 - e^-x itself below 0.35 (its digits).
+  static float exp_neg(float x) {
+    const float ln2 = 0.69314718055994531f;
+    int n = static_cast<int>(x / ln2 + 0.5f);
+    const float r = x - float(n) * ln2;
+    float e = 1.0f, term = 1.0f;
+    for (int k = 1; k <= 9; ++k) {
+      term *= -r / float(k);
+      e += term;
+    }
+    for (; n > 0; --n) e *= 0.5f;
+    return e;
+  }
+  static float one_minus_exp_neg(float x) {
+    if (x >= 0.35f) return 1.0f - exp_neg(x);
+    float sum = 0.0f, term = -1.0f;
+    for (int k = 1; k <= 9; ++k) {
+      term *= -x / float(k);
+      sum += term;
+    }
+    return sum;
+  }
+  static double sqrt(double x) { return std::sqrt(x); }
+  static double atan(double x) { return std::atan(x); }
+  static double asin(double x) { return std::asin(x); }
+  static double exp_neg(double x) { return std::exp(-x); }
+  static double one_minus_exp_neg(double x) { return -std::expm1(-x); }
+};
+
 /// The fit and the design of the header comment, in T. Returns kDone or kNoModel.
 template <typename T>
 RelayStatus relay_fit(const RelayConfig<T>& cfg, RelayResult<T>& out) {
-  using std::asin;
-  using std::atan;
-  using std::sqrt;
+  using M = RelayMath;
   const T pi = T(3.14159265358979);
   RelayMeasurement<T>& m = out.measurement;
   const T d = (cfg.amplitude_up + cfg.amplitude_down) / T(2);
@@ -209,7 +271,7 @@ RelayStatus relay_fit(const RelayConfig<T>& cfg, RelayResult<T>& out) {
   const T ratio = cfg.hysteresis / m.amplitude;
   if (!(ratio < T(0.95))) return RelayStatus::kNoModel;  // the oscillation is the hysteresis's, not the plant's
   m.ku = T(4) * d / (pi * m.amplitude);
-  m.phase_lag = asin(ratio);
+  m.phase_lag = M::asin(ratio);
   const T w = T(2) * pi / m.pu_s;
   const T kappa = m.static_gain * m.ku;  // static_gain in the relay's sign convention (> 0 when consistent)
   RelayModel kind = cfg.model;
@@ -226,13 +288,13 @@ RelayStatus relay_fit(const RelayConfig<T>& cfg, RelayResult<T>& out) {
   f.kind = kind;
   T lag = T(0);
   if (kind == RelayModel::kFopdt) {
-    f.time_constant_s = sqrt(kappa * kappa - T(1)) / w;
-    lag = pi - m.phase_lag - atan(w * f.time_constant_s);
+    f.time_constant_s = M::sqrt(kappa * kappa - T(1)) / w;
+    lag = pi - m.phase_lag - M::atan(w * f.time_constant_s);
     f.gain = sign * m.static_gain;
     f.b0 = f.gain / f.time_constant_s;
   } else if (kind == RelayModel::kSopdt) {
-    f.time_constant_s = sqrt(kappa - T(1)) / w;
-    lag = pi - m.phase_lag - T(2) * atan(w * f.time_constant_s);
+    f.time_constant_s = M::sqrt(kappa - T(1)) / w;
+    lag = pi - m.phase_lag - T(2) * M::atan(w * f.time_constant_s);
     f.gain = sign * m.static_gain;
     f.b0 = f.gain / (f.time_constant_s * f.time_constant_s);
   } else {
@@ -468,8 +530,8 @@ template <typename T, int Order>
   const T h = d.sample_period_s, b0 = d.b0;
   const T wc = T(Order == 1 ? 4 : 6) / d.settling_time_s;
   const T wo = d.observer_factor * wc;
-  const T one_minus = -std::expm1(-wo * h);  // 1 - beta
-  const T beta = std::exp(-wo * h);
+  const T one_minus = internal::RelayMath::one_minus_exp_neg(wo * h);  // 1 - beta
+  const T beta = internal::RelayMath::exp_neg(wo * h);
   const T q = one_minus / h;
   AdrcCoefficients<T, Order>& c = out.coefficients;
   c.b0 = b0;
@@ -594,7 +656,7 @@ class RelayTuner {
     m.u_mean = core_.sum_u() / n_ticks;
     const T seu = core_.sum_eu();
     m.static_gain = core_.sum_ey() / seu;
-    m.gain_determined = std::fabs(seu) >= T(0.02) * core_.sum_abs_eu() && m.static_gain > T(0);
+    m.gain_determined = (seu < T(0) ? -seu : seu) >= T(0.02) * core_.sum_abs_eu() && m.static_gain > T(0);
     m.ticks = core_.ticks();
     m.cycles = core_.cycles();
     const RelayStatus s = internal::relay_fit(cfg_, result_);
@@ -629,7 +691,7 @@ class Q15RelayTuner {
     ufs_ = u_full_scale;
     if (!internal::relay_config_ok(cfg) || !(y_full_scale > 0.0f) || !(u_full_scale > 0.0f) ||
         !internal::finite_sample(y_full_scale) || !internal::finite_sample(u_full_scale) ||
-        std::fabs(cfg.bias + cfg.amplitude_up) > u_full_scale || std::fabs(cfg.bias - cfg.amplitude_down) > u_full_scale) {
+        !(cfg.bias + cfg.amplitude_up <= u_full_scale) || !(cfg.bias - cfg.amplitude_down >= -u_full_scale)) {
       core_.abort(RelayStatus::kInvalidConfig);
       return RelayStatus::kInvalidConfig;
     }

@@ -100,7 +100,7 @@ ExternalProject_Add(adrc_target_host_tools
   # closed_loop_check and what it needs (the library is EXCLUDE_FROM_ALL).
   BUILD_ALWAYS TRUE
   INSTALL_COMMAND ""
-  BUILD_BYPRODUCTS ${host_tools_dir}/closed_loop_check)
+  BUILD_BYPRODUCTS ${host_tools_dir}/closed_loop_check ${host_tools_dir}/relay_tuner_check)
 get_target_property(closed_loop_machine adrc_board_${qemu_board} ADRC_QEMU_MACHINE)
 get_target_property(closed_loop_machine_args adrc_board_${qemu_board} ADRC_QEMU_ARGS)
 list(JOIN closed_loop_machine_args "|" closed_loop_machine_args)
@@ -135,6 +135,27 @@ add_test(NAME gain_scheduling_${qemu_board}
           -DSUMMARY=${gain_scheduling_summary}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/run_and_check.cmake)
 set_tests_properties(gain_scheduling_${qemu_board} PROPERTIES TIMEOUT 300 LABELS "target;${qemu_board}")
+# Tuning on the target (docs/tuning.md, "Tuning on the target"): the relay
+# experiment of adrc/relay_tuner.hpp on a plant simulated on the MCU, float and
+# Q15, the hand-over to Adrc<float, 1> and the tuned loop; the host checker
+# relay_tuner_check runs the same experiment (relay_firmware.hpp) on the host
+# and requires the same design. NO_SOFT_DOUBLE: float (Q15 per tick) only.
+adrc_add_firmware(relay_tuner_target_test_${qemu_board} BOARD ${qemu_board} NO_SOFT_DOUBLE
+  SOURCES relay_tuner_target_test.cpp)
+foreach(board IN LISTS build_only_boards)
+  adrc_add_firmware(relay_tuner_target_test_${board} BOARD ${board} NO_SOFT_DOUBLE
+    SOURCES relay_tuner_target_test.cpp)
+endforeach()
+add_test(NAME relay_tuner_${qemu_board}
+  COMMAND ${CMAKE_COMMAND} -DQEMU=${ADRC_QEMU_SYSTEM} -DMACHINE=${closed_loop_machine}
+          "-DMACHINE_ARGS=${closed_loop_machine_args}"
+          -DELF=$<TARGET_FILE:relay_tuner_target_test_${qemu_board}>
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/relay_tuner_${qemu_board}.txt
+          -DCHECKER=${host_tools_dir}/relay_tuner_check
+          -DSUMMARY=${CMAKE_CURRENT_BINARY_DIR}/relay_tuner_${qemu_board}.md
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/run_and_check.cmake)
+set_tests_properties(relay_tuner_${qemu_board} PROPERTIES TIMEOUT 120 LABELS "target;${qemu_board}")
+
 # build/<preset>/boards/demo.sh: what scripts/demo.sh runs for this build.
 configure_file(demo.sh.in ${CMAKE_BINARY_DIR}/boards/demo.sh @ONLY
   FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)

@@ -20,7 +20,7 @@ execute_process(
           -semihosting-config enable=on,target=native -icount shift=0,sleep=off -kernel "${ELF}"
   OUTPUT_VARIABLE out ERROR_VARIABLE out RESULT_VARIABLE rc)  # semihosting text is on stderr
 file(WRITE "${OUT}" "${out}")
-string(REGEX MATCHALL "(^|\n)(LOAD|TIMING|FAIL|closed_loop_target_test|gain_scheduling_target_test)[^\n]*" summary "${out}")
+string(REGEX MATCHALL "(^|\n)(LOAD|TIMING|FAIL|RELAY|closed_loop_target_test|gain_scheduling_target_test|relay_tuner_target_test)[^\n]*" summary "${out}")
 string(REPLACE ";" "" summary "${summary}")
 message("${summary}\n(full output: ${OUT})")
 if(NOT rc EQUAL 0)

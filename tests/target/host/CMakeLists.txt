@@ -22,3 +22,10 @@ target_include_directories(closed_loop_check PRIVATE ${ADRC_SOURCE_DIR}/tests/ta
 target_link_libraries(closed_loop_check PRIVATE adrc::sim)
 target_compile_options(closed_loop_check PRIVATE
   -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Wdouble-promotion -Werror)
+
+# The relay experiment's host run (relay_tuner_target_test).
+add_executable(relay_tuner_check relay_tuner_check.cpp)
+target_include_directories(relay_tuner_check PRIVATE ${ADRC_SOURCE_DIR}/tests/target)
+target_link_libraries(relay_tuner_check PRIVATE adrc::core)
+target_compile_options(relay_tuner_check PRIVATE
+  -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Wdouble-promotion -Werror)

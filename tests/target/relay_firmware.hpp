@@ -1,0 +1,128 @@
+// tests/target/relay_firmware.hpp: the relay experiment of the firmware test
+// (relay_tuner_target_test.cpp), shared with its host checker
+// (host/relay_tuner_check.cpp) so that both run the same code: the plant
+// 2 e^(-0.12 s) / (0.8 s + 1) sampled at h = 10 ms (exact ZOH, coefficients
+// at compile time), at rest at u = bias, y = 0; uniform measurement noise of
+// +-0.01 from a xorshift32 (integer: the same samples everywhere); the float
+// tuner (RelayTuner<float>) or the Q15 one (Y = 4, U = 2) for the
+// experiment, then Adrc<float, 1> handed over by apply() with the reference
+// y0 + 0.5 for kTunedTicks. Float only at run time (no double: NO_SOFT_DOUBLE).
+#pragma once
+
+#include <cstdint>
+
+#include "adrc/internal/constexpr_math.hpp"
+#include "adrc/relay_tuner.hpp"
+
+namespace adrc::relay_firmware {
+
+inline constexpr float kH = 0.01f;
+inline constexpr int kDelayTicks = 12;
+inline constexpr float kA = static_cast<float>(internal::cexp(-0.01 / 0.8));
+inline constexpr float kB = static_cast<float>(2.0 * (1.0 - internal::cexp(-0.01 / 0.8)));
+inline constexpr float kBias = 0.5f;
+inline constexpr float kYFullScale = 4.0f, kUFullScale = 2.0f;
+inline constexpr int kTunedTicks = 2000;
+inline constexpr float kStep = 0.5f;
+
+/// The plant in deviation from the bias, and its dead time as a ring buffer.
+struct Plant {
+  float x = 0.0f;
+  float buffer[kDelayTicks + 1] = {};
+  int head = 0;
+  std::uint32_t noise_state = 0x2545F491u;
+  float measure() {
+    noise_state ^= noise_state << 13;
+    noise_state ^= noise_state >> 17;
+    noise_state ^= noise_state << 5;
+    const auto centred = static_cast<std::int32_t>(noise_state >> 8) - (1 << 23);  // -2^23 .. 2^23 - 1
+    return x + 0.01f * (static_cast<float>(centred) * (1.0f / 8388608.0f));
+  }
+  void advance(float u) {
+    buffer[head] = u - kBias;
+    head = head == kDelayTicks ? 0 : head + 1;
+    x = kA * x + kB * buffer[head];
+  }
+};
+
+inline RelayConfig<float> config() {
+  RelayConfig<float> c;
+  c.sample_period_s = kH;
+  c.bias = kBias;
+  c.amplitude_up = 0.5f;
+  c.amplitude_down = 0.3f;
+  c.hysteresis = 0.03f;
+  c.y_min = -1.5f;
+  c.y_max = 1.5f;
+  c.u_min = 0.0f;
+  c.u_max = 2.0f;
+  c.quiet_ticks = 50;
+  c.timeout_ticks = 3000;
+  return c;
+}
+
+struct Outcome {
+  RelayStatus status = RelayStatus::kRunning;
+  RelayResult<float> result{};
+  std::int32_t experiment_ticks = 0;
+  float u_handover = 0.0f;   ///< the tuner's last command
+  float u_first = 0.0f;      ///< the controller's first automatic command
+  float y_end = 0.0f;        ///< y at the end of the tuned run
+  float max_abs_error_last_second = 0.0f;  ///< max |y - r| over the last 100 ticks
+};
+
+/// Runs the experiment (Q15 when `q15`) and the tuned loop. `on_tick` is
+/// called around each tuner step (timing on the target; a no-op on the host).
+template <typename Timer>
+Outcome run(bool q15, Timer&& time_step) {
+  Outcome o;
+  Plant p;
+  RelayTuner<float> tf;
+  Q15RelayTuner tq;
+  if (q15) (void)tq.configure(config(), kYFullScale, kUFullScale);
+  else (void)tf.configure(config());
+  float u = 0.0f;
+  for (;;) {
+    const float y = p.measure();
+    if (q15) {
+      const float s = y / kYFullScale * 32768.0f;
+      const std::int32_t raw = s >= 32767.0f ? 32767 : s <= -32768.0f ? -32768 : static_cast<std::int32_t>(s < 0.0f ? s - 0.5f : s + 0.5f);
+      Q15 uq{};
+      time_step([&] { uq = tq.step(Q15::from_raw(static_cast<std::int16_t>(raw))); });
+      u = static_cast<float>(uq.raw()) * (kUFullScale / 32768.0f);
+      o.status = tq.status();
+    } else {
+      time_step([&] { u = tf.step(y); });
+      o.status = tf.status();
+    }
+    ++o.experiment_ticks;
+    p.advance(u);
+    if (o.status != RelayStatus::kRunning) break;
+  }
+  o.result = q15 ? tq.result() : tf.result();
+  o.u_handover = u;
+  if (o.status != RelayStatus::kDone) return o;
+  Adrc<float, 1> ctrl;
+  const float y_first = p.measure();
+  const Status s = q15 ? tq.apply(ctrl, y_first) : tf.apply(ctrl, y_first);
+  if (s != Status::kOk) {
+    o.status = RelayStatus::kNoModel;
+    return o;
+  }
+  p.advance(ctrl.applied_command());
+  const float r = o.result.measurement.y0 + kStep;
+  for (int k = 1; k < kTunedTicks; ++k) {
+    const float y = p.measure();
+    const float uk = ctrl.step(r, y);
+    if (k == 1) o.u_first = uk;
+    p.advance(uk);
+    o.y_end = y;
+    if (k >= kTunedTicks - 100) {
+      const float e = y > r ? y - r : r - y;
+      if (e > o.max_abs_error_last_second) o.max_abs_error_last_second = e;
+    }
+  }
+  return o;
+}
+
+}  // namespace adrc::relay_firmware
