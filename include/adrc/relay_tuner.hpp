@@ -756,6 +756,15 @@ class Q15RelayTuner {
  private:
   using Core = internal::RelayCore<std::int32_t, std::int64_t>;
 
+  /// int64 to float without libgcc's __aeabi_l2f (which computes in double
+  /// on the Cortex-M0+): the high and low words, each converted exactly or
+  /// rounded once in float.
+  static float to_float(std::int64_t v) {
+    const auto hi = static_cast<std::int32_t>(v >> 32);
+    const auto lo = static_cast<std::uint32_t>(static_cast<std::uint64_t>(v) & 0xFFFFFFFFu);
+    return static_cast<float>(hi) * 4294967296.0f + static_cast<float>(lo);
+  }
+
   static std::int32_t raw(float v, float fs) {
     const float x = v / fs * 32768.0f;
     if (x >= 32767.0f) return 32767;
@@ -769,12 +778,12 @@ class Q15RelayTuner {
     const float n_ticks = float(core_.sum_period_ticks());
     const float n_cycles = float(core_.measure_cycles());
     m.pu_s = n_ticks / n_cycles * cfg_.sample_period_s;
-    m.amplitude = float(core_.sum_peak_to_peak()) * ylsb / (2.0f * n_cycles);
+    m.amplitude = to_float(core_.sum_peak_to_peak()) * ylsb / (2.0f * n_cycles);
     m.gain_sign = core_.sign();
     m.y0 = float(core_.y0()) * ylsb;
-    m.u_mean = float(core_.sum_u()) * ulsb / n_ticks;
+    m.u_mean = to_float(core_.sum_u()) * ulsb / n_ticks;
     const std::int64_t seu = core_.sum_eu();
-    m.static_gain = seu != 0 ? float(core_.sum_ey()) * ylsb / (float(seu) * ulsb) : 0.0f;
+    m.static_gain = seu != 0 ? to_float(core_.sum_ey()) * ylsb / (to_float(seu) * ulsb) : 0.0f;
     const std::int64_t abs_seu = seu < 0 ? -seu : seu;
     m.gain_determined = abs_seu * 50 >= core_.sum_abs_eu() && m.static_gain > 0.0f;
     m.ticks = core_.ticks();

@@ -95,6 +95,11 @@ int main() {
   const rf::Outcome f = rf::run(false, tf);
   report("float", f, tf);
   check_outcome(f);
+  sh::write("RELAY_SIZE sizeof(RelayTuner<float>)=");
+  sh::write_uint(sizeof(RelayTuner<float>));
+  sh::write(" sizeof(Q15RelayTuner)=");
+  sh::write_uint(sizeof(Q15RelayTuner));
+  sh::write("\n");
   TickTimer tq;
   const rf::Outcome q = rf::run(true, tq);
   report("q15", q, tq);
