@@ -150,7 +150,10 @@ int run_autotune(int argc, char** argv) {
           tr.u.push_back(run.u[i]);
         }
         const StepMetrics m = step_metrics(tr, h);
-        auto num = [](double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr); };
+        auto num = [](double v) {
+          return std::isfinite(v) ? nlohmann::ordered_json(std::stod(format_significant(v, 6)))
+                                  : nlohmann::ordered_json(nullptr);
+        };
         j["after_handover"] = {{"r", r}, {"overshoot_pct", num(m.overshoot_pct)},
                                {"settling_time_s", num(m.settling_time_s)}};
       }

@@ -65,7 +65,7 @@ TEST(AutotuneCli, JsonReportsTheExperimentTheModelTheDesignAndTheTunedLoop) {
   EXPECT_EQ(j["design"]["order"], 1);
   EXPECT_EQ(j["design"]["g"], 5.0);
   // Tset = 26 (L + h), the dead-time rule at g = 5.
-  EXPECT_NEAR(j["design"]["tsettle"].get<double>(), 26.0 * (j["model"]["L"].get<double>() + 0.01), 1e-9);
+  EXPECT_NEAR(j["design"]["tsettle"].get<double>(), 26.0 * (j["model"]["L"].get<double>() + 0.01), 1e-4);
   EXPECT_TRUE(j["tuned_loop"]["stable"].get<bool>());
   EXPECT_LE(j["tuned_loop"]["ms"].get<double>(), 2.0);
   EXPECT_GE(j["tuned_loop"]["ms"].get<double>(), 1.0);
@@ -93,9 +93,12 @@ TEST(AutotuneCli, AgreesWithTheLibraryRun) {
   spec.seed = 3;
   const adrc::tools::RelayRun run = adrc::tools::run_relay(spec);
   ASSERT_EQ(run.status, adrc::RelayStatus::kDone);
-  EXPECT_DOUBLE_EQ(j["ku"].get<double>(), run.result.measurement.ku);
-  EXPECT_DOUBLE_EQ(j["pu_s"].get<double>(), run.result.measurement.pu_s);
-  EXPECT_DOUBLE_EQ(j["design"]["b0"].get<double>(), run.result.design.b0);
+  // The JSON has 6 significant digits.
+  EXPECT_NEAR(j["ku"].get<double>(), run.result.measurement.ku, 1e-5 * run.result.measurement.ku);
+  EXPECT_NEAR(j["pu_s"].get<double>(), run.result.measurement.pu_s, 1e-5 * run.result.measurement.pu_s);
+  EXPECT_NEAR(j["design"]["b0"].get<double>(), run.result.design.b0, 1e-5 * run.result.design.b0);
+  EXPECT_NEAR(j["design"]["tsettle"].get<double>(), run.result.design.settling_time_s,
+              1e-5 * run.result.design.settling_time_s);
 }
 
 TEST(AutotuneCli, CsvHasTheRelayAndTheTunedPhase) {

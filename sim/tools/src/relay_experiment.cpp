@@ -185,11 +185,14 @@ TunedLoop tuned_loop_on(const RelayDesign<double>& d, const ProcessModel& truth)
 }
 
 nlohmann::ordered_json relay_json(const RelayRun& run, const TunedLoop& loop) {
-  auto num = [](double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr); };
+  // 6 significant digits, as adrc sim --json; null when not finite.
+  auto num = [](double v) {
+    return std::isfinite(v) ? nlohmann::ordered_json(std::stod(format_significant(v, 6))) : nlohmann::ordered_json(nullptr);
+  };
   const RelayMeasurement<double>& m = run.result.measurement;
   nlohmann::ordered_json j;
   j["status"] = to_string(run.status);
-  j["experiment_s"] = run.duration_s;
+  j["experiment_s"] = num(run.duration_s);
   j["cycles"] = m.cycles;
   j["ku"] = num(m.ku);
   j["pu_s"] = num(m.pu_s);
