@@ -60,16 +60,17 @@ void report(const char* arith, const rf::Outcome& o, const TickTimer& t) {
     sh::write_hex(float_bits(v));
   }
   sh::write("\n");
-  // Instructions = counts * 1e9 / core clock, in integers.
-  const std::uint64_t hz = board::kCoreClockHz;
+  // Instructions = counts x instructions per count (-icount shift=0), in
+  // integers: the constant folded at compile time, thousandths.
+  constexpr auto kMilli = static_cast<std::uint64_t>(board::free_counter::kInstructionsPerCount * 1000.0 + 0.5);
   sh::write("RELAY_TICK arith=");
   sh::write(arith);
   sh::write(" step_worst_instructions=");
-  sh::write_uint(static_cast<std::uint64_t>(t.worst) * 1000000000ULL / hz);
+  sh::write_uint(static_cast<std::uint64_t>(t.worst) * kMilli / 1000U);
   sh::write(" step_mean_instructions=");
-  sh::write_uint(t.calls > 1 ? t.total * 1000000000ULL / hz / (t.calls - 1) : 0);
+  sh::write_uint(t.calls > 1 ? t.total * kMilli / 1000U / (t.calls - 1) : 0);
   sh::write(" fit_and_design_instructions=");
-  sh::write_uint(static_cast<std::uint64_t>(t.last) * 1000000000ULL / hz);
+  sh::write_uint(static_cast<std::uint64_t>(t.last) * kMilli / 1000U);
   sh::write(" (the last step, kDone)\n");
 }
 
