@@ -12,12 +12,14 @@
 //  1. quiet: `quiet_ticks` ticks at u = bias; y0 = the mean of y (the plant
 //     must be at rest there: y0 is the relay's set point and the origin of
 //     the static gain);
-//  2. sign: u = bias + d_up until |y - y0| exceeds the hysteresis; the
-//     direction y moved gives the sign s of the plant's gain;
-//  3. relay: with e = s (y - y0), u = bias - d_down once e > +hysteresis,
-//     u = bias + d_up once e < -hysteresis. A cycle runs from one switch up
-//     to the next; it is settled when its period and its peak-to-peak
-//     amplitude are within 5 % and 10 % of the previous cycle's;
+//  2. sign: u = bias + d_up until |y - y0| exceeds the hysteresis for
+//     confirm_ticks + 1 samples in a row on one side; the side gives the
+//     sign s of the plant's gain;
+//  3. relay: with e = s (y - y0), u = bias - d_down once e has been above
+//     +hysteresis for confirm_ticks samples in a row, u = bias + d_up once
+//     below -hysteresis. A cycle runs from one switch up to the next; it is
+//     settled when its period is within 10 % and its peak-to-peak within
+//     10 % plus the hysteresis of the previous cycle's;
 //  4. measure: the next `measure_cycles` cycles are averaged: the period Pu,
 //     the amplitude a (half the peak-to-peak of y), the sums of y - y0 and of
 //     u - bias over whole cycles.
@@ -42,13 +44,18 @@
 // Design: order n, g, Tset = margin ratio(n, g) (L + h) with the dead-time
 // rule's ratio (kDeadTimeRatio, the table of docs/tuning.md), b0 = the
 // model's b0 times b0_factor (>= 1: an overestimated b0 makes the loop
-// slower, not unstable; the default 1.5 covers the FOPDT fit of a plant with
-// two lags, whose T the relay overestimates). The rule keeps wc h far inside the bound of
-// adrc::validate (ratio >= 11: wc h <= 0.37 order 1, <= 0.05 order 2).
+// slower, not unstable; the default 1.5 covers the FOPDT fit of a plant
+// with two lags, whose T the relay overestimates). The rule keeps wc h far
+// inside the bound of adrc::validate (order 1: wc h = 4 h / Tset <= 4 / 11; order 2:
+// 6 h / Tset <= 6 / 87; each below the bound at its g).
 //
-// All calls are allocation-free and exception-free; step() has bounded run
-// time and may be called from an interrupt; result() and the hand-over run
-// once, in float (T) arithmetic, in main or in the tick after kDone.
+// All calls are allocation-free and exception-free. step() has bounded run
+// time and may be called from an interrupt (the tick at kDone also runs the
+// fit: about 500 instructions on a Cortex-M4F, 24000 on a Cortex-M0+).
+// configure(), result(), coefficients() and apply() must not run
+// concurrently with step(): call apply() from the tick after kDone, or from
+// main with the tick stopped. No double, no math library: float (T)
+// arithmetic only, and integer per tick in Q15.
 #pragma once
 
 #include "adrc/internal/ieee754_required.hpp"  // first: stops -ffast-math builds
@@ -390,6 +397,8 @@ class RelayCore {
       if (e > e_max_) e_max_ = e;
       if (e < e_min_) e_min_ = e;
       if (measuring_) {
+        // This tick's e with the command held over the tick before: over
+        // whole cycles the same number of ticks for y and for u.
         sum_ey_ += A(e);
         sum_eu_ += A(u_ - p_.bias);
         sum_abs_eu_ += A(high_ ? p_.d_up : p_.d_down);
@@ -411,9 +420,6 @@ class RelayCore {
       e_max_ = e;
       e_min_ = e;
     }
-    // The sums above took this tick's e with the command held over the tick
-    // before; this tick's command enters them at the next tick (one tick of
-    // lag on both sums over whole cycles: the same ticks for y and u).
     return u_;
   }
 
