@@ -25,12 +25,12 @@ using adrc::tools::RelayRun;
 using adrc::tools::RelayRunSpec;
 using adrc::tools::TunedLoop;
 
-double true_ultimate_period(const RelayRun& run) { return run.result.measurement.pu_s; }
+double measured_ultimate_period(const RelayRun& run) { return run.result.measurement.pu_s; }
 
 // The experiment after the quiet phase, in ultimate periods.
 double periods_used(const RelayRunSpec& spec, const RelayRun& run) {
   const double quiet = spec.config.quiet_ticks * spec.config.sample_period_s;
-  return (run.duration_s - quiet) / true_ultimate_period(run);
+  return (run.duration_s - quiet) / measured_ultimate_period(run);
 }
 
 TEST(RelayTunerRandomPlants, FinishWithinTenPeriodsStableOnTruePlantMsAtMostTwo) {
