@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 
+#include "adrc/q15_design.hpp"
 #include "adrc/relay_tuner.hpp"
 #include "plant.hpp"
 
@@ -280,6 +281,13 @@ TEST(Q15RelayTuner, GivesTheFloatDesignOnANoiselessPlant) {
   EXPECT_NEAR(q.design.settling_time_s, f.design.settling_time_s, 0.03f * f.design.settling_time_s);
   EXPECT_NEAR(q.design.b0, f.design.b0, 0.03f * std::fabs(f.design.b0));
   EXPECT_EQ(q.design.order, f.design.order);
+  // A Q15 controller from the Q15 tuner's design (the design in double: on
+  // the host or at compile time).
+  const adrc::AdrcDesign ad{1, adrc::Seconds{double(q.design.settling_time_s)},
+                            adrc::ObserverFactor{double(q.design.observer_factor)}, adrc::InputGain{double(q.design.b0)}};
+  const auto set = adrc::design_q15_adrc<1>(ad, adrc::Seconds{double(q.design.sample_period_s)},
+                                            adrc::Q15Scaling{adrc::YFullScale{4.0}, adrc::UFullScale{2.0}});
+  EXPECT_EQ(set.status, adrc::Status::kOk);
 }
 
 }  // namespace
