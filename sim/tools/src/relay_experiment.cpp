@@ -54,13 +54,14 @@ RelayConfig<float> to_float(const RelayConfig<double>& c) {
 }
 
 RelayResult<double> to_double(const RelayResult<float>& r) {
+  auto d64 = [](float v) { return static_cast<double>(v); };
   RelayResult<double> d;
   const RelayMeasurement<float>& m = r.measurement;
-  d.measurement = {m.ku, m.pu_s, m.amplitude, m.phase_lag, m.static_gain, m.y0, m.u_mean,
-                   m.gain_sign, m.gain_determined, m.ticks, m.cycles};
-  d.model = {r.model.kind, r.model.gain, r.model.time_constant_s, r.model.delay_s, r.model.b0};
-  d.design = {r.design.order, r.design.settling_time_s, r.design.observer_factor, r.design.b0,
-              r.design.sample_period_s};
+  d.measurement = {d64(m.ku), d64(m.pu_s), d64(m.amplitude), d64(m.phase_lag), d64(m.static_gain), d64(m.y0),
+                   d64(m.u_mean), m.gain_sign, m.gain_determined, m.ticks, m.cycles};
+  d.model = {r.model.kind, d64(r.model.gain), d64(r.model.time_constant_s), d64(r.model.delay_s), d64(r.model.b0)};
+  d.design = {r.design.order, d64(r.design.settling_time_s), d64(r.design.observer_factor), d64(r.design.b0),
+              d64(r.design.sample_period_s)};
   return d;
 }
 
@@ -102,7 +103,7 @@ RelayRun run_relay(const RelayRunSpec& spec) {
     double u = 0.0;
     switch (spec.arithmetic) {
       case Arithmetic::kDouble: u = td.step(y); st = td.status(); break;
-      case Arithmetic::kFloat: u = tf.step(static_cast<float>(y)); st = tf.status(); break;
+      case Arithmetic::kFloat: u = static_cast<double>(tf.step(static_cast<float>(y))); st = tf.status(); break;
       case Arithmetic::kQ15: {
         const double q = std::clamp(std::round(y / yfs * 32768.0), -32768.0, 32767.0);
         const Q15 uq = tq.step(Q15::from_raw(static_cast<std::int16_t>(q)));
