@@ -2,6 +2,7 @@
 if(CMAKE_CROSSCOMPILING)
   if(ADRC_BUILD_BOARDS)
     add_subdirectory(target)
+    add_subdirectory(pil)  # processor in the loop: adrc pil with the PIL image under QEMU
     add_subdirectory(c_api)  # the C API's firmware test (m4f, m0plus)
     add_subdirectory(${PROJECT_SOURCE_DIR}/examples ${CMAKE_BINARY_DIR}/examples)  # the examples build (m4f, m0plus)
   endif()

@@ -5,7 +5,7 @@
 // Clock: 16 MHz; init() starts the crystal oscillator (HFXO) and waits for
 // its "started" event (QEMU signals it too; the core runs at 16 MHz on the
 // internal RC oscillator until then).
-// Log: UART0 on P0.24 (TX, the USB interface chip's input), 115200 8N1;
+// Log: UART0 on P0.24 (TX, the USB interface chip's input) / P0.25 (RX), 115200 8N1;
 // QEMU's first -serial.
 // Board interface (adrc/board/board_api.hpp): init() starts the crystal
 // oscillator and UART0; clock_configured() is true if the crystal oscillator

@@ -2,6 +2,7 @@
 #include "board.hpp"
 
 #include "adrc/board/cmsdk_uart.hpp"
+#include "adrc/board/uart.hpp"
 
 namespace adrc::board {
 namespace {
@@ -13,5 +14,9 @@ void init() { cmsdk_uart::init(kUart0, kCoreClockHz, kLogBaud); }
 bool clock_configured() { return true; }
 
 void log(const char* text) { cmsdk_uart::write(kUart0, text); }
+
+bool uart::receive(std::uint8_t& byte) { return cmsdk_uart::get(kUart0, byte); }
+
+void uart::transmit(std::uint8_t byte) { cmsdk_uart::put(kUart0, byte); }
 
 }  // namespace adrc::board

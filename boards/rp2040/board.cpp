@@ -4,6 +4,7 @@
 #include "board.hpp"
 
 #include "adrc/board/cortex_m.hpp"
+#include "adrc/board/uart.hpp"
 
 namespace adrc::board {
 namespace {
@@ -64,6 +65,7 @@ constexpr std::uintptr_t kUartFbrd = kUart0 + 0x28;
 constexpr std::uintptr_t kUartLcrH = kUart0 + 0x2C;
 constexpr std::uintptr_t kUartCr = kUart0 + 0x30;
 constexpr std::uint32_t kUartFrTxff = 1U << 5;
+constexpr std::uint32_t kUartFrRxfe = 1U << 4;
 constexpr std::uint32_t kUartLcrH8BitsFifo = (3U << 5) | (1U << 4);
 constexpr std::uint32_t kUartCrEnableTxRx = (1U << 0) | (1U << 8) | (1U << 9);
 
@@ -144,6 +146,20 @@ void log(const char* text) {
     }
     reg(kUartDr) = static_cast<std::uint8_t>(*text);
   }
+}
+
+// RXFE clear: the receive FIFO holds a byte; DR bits 11:8 are its error
+// flags (framing, parity, break, overrun), left to the protocol's CRC.
+bool uart::receive(std::uint8_t& byte) {
+  if ((reg(kUartFr) & kUartFrRxfe) != 0U) return false;
+  byte = static_cast<std::uint8_t>(reg(kUartDr));
+  return true;
+}
+
+void uart::transmit(std::uint8_t byte) {
+  while ((reg(kUartFr) & kUartFrTxff) != 0U) {
+  }
+  reg(kUartDr) = byte;
 }
 
 }  // namespace adrc::board

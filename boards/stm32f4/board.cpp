@@ -2,6 +2,7 @@
 #include "board.hpp"
 
 #include "adrc/board/cortex_m.hpp"
+#include "adrc/board/uart.hpp"
 
 namespace adrc::board {
 namespace {
@@ -33,6 +34,7 @@ constexpr std::uint32_t kRccCfgrPpre1Div4 = 5U << 10;
 constexpr std::uint32_t kRccCfgrPpre2Div2 = 4U << 13;
 constexpr std::uint32_t kFlashAcrCaches = (1U << 8) | (1U << 9) | (1U << 10);  // PRFTEN ICEN DCEN
 constexpr std::uint32_t kUsartSrTxe = 1U << 7;
+constexpr std::uint32_t kUsartSrRxne = 1U << 5;
 constexpr std::uint32_t kUsartCr1Ue = 1U << 13;
 constexpr std::uint32_t kUsartCr1Te = 1U << 3;
 constexpr std::uint32_t kUsartCr1Re = 1U << 2;
@@ -101,6 +103,20 @@ void log(const char* text) {
     }
     reg(kUsart1Dr) = static_cast<std::uint8_t>(*text);
   }
+}
+
+// RXNE set: DR holds a byte; reading DR clears RXNE (and, after a read of
+// SR, the overrun flag ORE: a byte lost to an overrun shows up as a bad frame).
+bool uart::receive(std::uint8_t& byte) {
+  if ((reg(kUsart1Sr) & kUsartSrRxne) == 0U) return false;
+  byte = static_cast<std::uint8_t>(reg(kUsart1Dr));
+  return true;
+}
+
+void uart::transmit(std::uint8_t byte) {
+  while ((reg(kUsart1Sr) & kUsartSrTxe) == 0U) {
+  }
+  reg(kUsart1Dr) = byte;
 }
 
 std::uint32_t cycle_count() {

@@ -14,13 +14,17 @@ add_library(adrc_tools STATIC
   src/suggest.cpp
   src/identify.cpp
   src/plot.cpp
-  src/assistant_eval.cpp)
+  src/assistant_eval.cpp
+  src/pil_link.cpp
+  src/pil_run.cpp)
 # The identification fits thousands of simulated responses: optimised.
 # The closed-loop runs of the tests take hundreds of thousands of ticks: optimised too.
 # The design search runs thousands of loops: optimised as well.
 set_source_files_properties(src/identify.cpp src/closed_loop_run.cpp src/process_model.cpp src/suggest.cpp src/assistant_eval.cpp
   PROPERTIES COMPILE_OPTIONS "-O2")
 target_include_directories(adrc_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# adrc pil: the PIL protocol, one header shared with the image (docs/pil.md).
+target_include_directories(adrc_tools PUBLIC ${PROJECT_SOURCE_DIR}/boards/common/pil)
 # The pictures: plot_adrc.py run by /usr/bin/python3 from the source tree.
 set_source_files_properties(src/plot.cpp PROPERTIES COMPILE_DEFINITIONS
   "ADRC_PLOT_SCRIPT=\"${CMAKE_CURRENT_SOURCE_DIR}/plot_adrc.py\"")
@@ -29,7 +33,7 @@ if(TARGET adrc_warnings)
   target_link_libraries(adrc_tools PRIVATE adrc_warnings)
 endif()
 
-add_executable(adrc main.cpp cli_options.cpp)
+add_executable(adrc main.cpp cli_options.cpp pil_cli.cpp)
 target_link_libraries(adrc PRIVATE adrc_tools CLI11::CLI11)
 target_compile_definitions(adrc PRIVATE ADRC_VERSION="${PROJECT_VERSION}")
 if(TARGET adrc_warnings)

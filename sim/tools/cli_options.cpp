@@ -222,6 +222,8 @@ CommandLine::CommandLine()
            "manual mode until time T with command U, then automatic (adrc, pidf, pidf-exact)",
            "T,U: a time >= 0 s and a finite command, separated by a comma");
 
+  add_pil_subcommand();
+
   check_ = app_.add_subcommand("check", "the margins of a design at sample period h on a plant model with dead time "
                                         "and computation latency (docs/tuning.md)");
   add_design_options(check_);
@@ -279,47 +281,8 @@ TuneArgs CommandLine::tune_args() const {
 
 SimArgs CommandLine::sim_args() const {
   SimArgs a;
-  RunSpec& s = a.spec;
-  s.design = {order_, adrc::Seconds{tsettle_}, adrc::ObserverFactor{g_}, adrc::InputGain{b0_}};
-  s.sample_period_s = h_;
-  a.plant = plant_of(sim_);
-  s.plant = make_plant(a.plant);
-  s.r = r_;
-  s.duration_s = duration_;
-  if (duration_ / h_ > kMaxTicks) {
-    throw UsageError("--duration", "too long; allowed: duration / h <= " + format_number(kMaxTicks) + " ticks");
-  }
-  if (sim_->count("--umin") != 0) s.u_min = umin_;
-  if (sim_->count("--umax") != 0) s.u_max = umax_;
-  if (sim_->count("--u-ff") != 0) s.u_ff = u_ff_;
-  s.controller = controller_ == "adrc" ? ControllerKind::kAdrc
-                 : controller_ == "pidf" ? ControllerKind::kPidf
-                 : controller_ == "pidf-exact" ? ControllerKind::kPidfExact
-                                               : ControllerKind::kSuggested;
-  s.arithmetic = arith_ == "double" ? Arithmetic::kDouble : arith_ == "float" ? Arithmetic::kFloat : Arithmetic::kQ15;
-  for (const char* name : {"--y-scale", "--u-scale"}) {
-    if (sim_->count(name) != 0 && s.arithmetic != Arithmetic::kQ15) {
-      throw UsageError(name, "a Q15 full scale, but the run is not Q15; allowed: only with --arith q15");
-    }
-  }
-  if (sim_->count("--y-scale") != 0) s.y_full_scale = y_scale_;
-  if (sim_->count("--u-scale") != 0) s.u_full_scale = u_scale_;
-  if (sim_->count("--delay") != 0) s.delay_s = delay_;
-  if (sim_->count("--noise") != 0) {
-    s.noise_sigma = noise_;
-    s.seed = seed_;
-  }
-  if (sim_->count("--load-step") != 0) s.load_step = split_pair(load_step_);
-  if (sim_->count("--rate") != 0) s.rate_per_s = rate_;
-  if (sim_->count("--manual-until") != 0) s.manual_until = split_pair(manual_until_);
-  if (s.controller == ControllerKind::kSuggested) {
-    for (const char* name : {"--rate", "--manual-until"}) {
-      if (sim_->count(name) != 0) {
-        throw UsageError(name, "the suggested controller has no limits or manual mode; allowed: --controller adrc, pidf or pidf-exact");
-      }
-    }
-  }
-  if (s.delay_s / h_ > 1e6) throw UsageError("--delay", "longer than 1e6 ticks; allowed: delay / h <= 1e6");
+  a.spec = run_spec_of(sim_, &a.plant);
+  const RunSpec& s = a.spec;
   a.output = output_;
   a.json = json_;
   a.plot = plot_;
@@ -329,6 +292,51 @@ SimArgs CommandLine::sim_args() const {
     throw UsageError("--against-double", "the suggested controller runs in double only; allowed: --controller adrc, pidf or pidf-exact");
   }
   return a;
+}
+
+RunSpec CommandLine::run_spec_of(const CLI::App* sub, PlantSpec* plant) const {
+  RunSpec s;
+  s.design = {order_, adrc::Seconds{tsettle_}, adrc::ObserverFactor{g_}, adrc::InputGain{b0_}};
+  s.sample_period_s = h_;
+  *plant = plant_of(sub);
+  s.plant = make_plant(*plant);
+  s.r = r_;
+  s.duration_s = duration_;
+  if (duration_ / h_ > kMaxTicks) {
+    throw UsageError("--duration", "too long; allowed: duration / h <= " + format_number(kMaxTicks) + " ticks");
+  }
+  if (sub->count("--umin") != 0) s.u_min = umin_;
+  if (sub->count("--umax") != 0) s.u_max = umax_;
+  if (sub->count("--u-ff") != 0) s.u_ff = u_ff_;
+  s.controller = controller_ == "adrc" ? ControllerKind::kAdrc
+                 : controller_ == "pidf" ? ControllerKind::kPidf
+                 : controller_ == "pidf-exact" ? ControllerKind::kPidfExact
+                                               : ControllerKind::kSuggested;
+  s.arithmetic = arith_ == "double" ? Arithmetic::kDouble : arith_ == "float" ? Arithmetic::kFloat : Arithmetic::kQ15;
+  for (const char* name : {"--y-scale", "--u-scale"}) {
+    if (sub->count(name) != 0 && s.arithmetic != Arithmetic::kQ15) {
+      throw UsageError(name, "a Q15 full scale, but the run is not Q15; allowed: only with --arith q15");
+    }
+  }
+  if (sub->count("--y-scale") != 0) s.y_full_scale = y_scale_;
+  if (sub->count("--u-scale") != 0) s.u_full_scale = u_scale_;
+  if (sub->count("--delay") != 0) s.delay_s = delay_;
+  if (sub->count("--noise") != 0) {
+    s.noise_sigma = noise_;
+    s.seed = seed_;
+  }
+  if (sub->count("--load-step") != 0) s.load_step = split_pair(load_step_);
+  if (sub->count("--rate") != 0) s.rate_per_s = rate_;
+  if (sub->count("--manual-until") != 0) s.manual_until = split_pair(manual_until_);
+  if (s.controller == ControllerKind::kSuggested) {
+    for (const char* name : {"--rate", "--manual-until"}) {
+      if (sub->count(name) != 0) {
+        throw UsageError(name, "the suggested controller has no limits or manual mode; allowed: --controller adrc, pidf or pidf-exact");
+      }
+    }
+  }
+  if (s.delay_s / h_ > 1e6) throw UsageError("--delay", "longer than 1e6 ticks; allowed: delay / h <= 1e6");
+  return s;
 }
 
 CheckArgs CommandLine::check_args() const {
@@ -375,6 +383,7 @@ std::string CommandLine::selected_name() const {
   if (sim_->parsed()) return "adrc sim";
   if (check_->parsed()) return "adrc check";
   if (identify_->parsed()) return "adrc identify";
+  if (pil_selected()) return "adrc pil";
   return "adrc";
 }
 
@@ -397,7 +406,7 @@ std::string CommandLine::describe(const CLI::ParseError& e) const {
   }
   if (dynamic_cast<const CLI::RequiredError*>(&e) != nullptr) {
     if (what.rfind("A subcommand", 0) == 0 || what.rfind("Requires", 0) == 0) {
-      return "a subcommand is required; allowed: tune, sim, check, identify (see 'adrc --help')";
+      return "a subcommand is required; allowed: tune, sim, check, identify, pil (see 'adrc --help')";
     }
     const std::string name = what.substr(0, what.find(' '));
     return name + ": missing (required)" + allowed_for(name);

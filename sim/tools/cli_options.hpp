@@ -14,6 +14,7 @@
 #include "adrc_tools/design_report.hpp"
 #include "adrc_tools/identify.hpp"
 #include "adrc_tools/loop_check.hpp"
+#include "adrc_tools/pil_run.hpp"
 
 namespace adrc::tools::cli {
 
@@ -49,6 +50,14 @@ struct IdentifyArgs {
   std::string plot;  ///< "" or a PNG to draw
 };
 
+/// What `adrc pil` was given.
+struct PilArgs {
+  PilOptions options;
+  PlantSpec plant;
+  std::string output;  ///< "" or "-": stdout
+  bool json = false;   ///< the summary as JSON instead of the CSV on stdout
+};
+
 /// Adds the subcommands; the parsed values land in `tune` and `sim` once
 /// finish_tune() / finish_sim() have run after a successful parse.
 class CommandLine {
@@ -59,12 +68,14 @@ class CommandLine {
   [[nodiscard]] bool sim_selected() const { return sim_->parsed(); }
   [[nodiscard]] bool check_selected() const { return check_->parsed(); }
   [[nodiscard]] bool identify_selected() const { return identify_->parsed(); }
+  [[nodiscard]] bool pil_selected() const { return pil_ != nullptr && pil_->parsed(); }
   /// Collects the parsed values (optional options, cross-option checks);
   /// throws UsageError.
   [[nodiscard]] TuneArgs tune_args() const;
   [[nodiscard]] SimArgs sim_args() const;
   [[nodiscard]] CheckArgs check_args() const;
   [[nodiscard]] IdentifyArgs identify_args() const;
+  [[nodiscard]] PilArgs pil_args() const;
   /// The one-line message for a CLI11 parse error, naming the option and
   /// what it allows.
   [[nodiscard]] std::string describe(const CLI::ParseError& error) const;
@@ -73,6 +84,7 @@ class CommandLine {
 
  private:
   enum class Range { kAny, kPositive, kNonZero, kNonNegative };
+  void add_pil_subcommand();  // pil_cli.cpp
   void add_design_options(CLI::App* sub);
   CLI::Option* add_number(CLI::App* sub, const std::string& name, double& value, const std::string& help, Range range);
   CLI::Option* add_order(CLI::App* sub, const std::string& name, int& value, const std::string& help);
@@ -80,6 +92,8 @@ class CommandLine {
                           const std::vector<std::string>& choices);
   [[nodiscard]] std::string allowed_for(const std::string& name) const;
   void add_plant_options(CLI::App* sub);
+  /// The run of adrc sim's (and adrc pil's) options on `sub`; throws UsageError.
+  [[nodiscard]] RunSpec run_spec_of(const CLI::App* sub, PlantSpec* plant) const;
   /// The plant of --plant-order/--K/--T/--D or --integrating --K; throws UsageError.
   [[nodiscard]] PlantSpec plant_of(const CLI::App* sub) const;
   /// Throws UsageError unless empty or ending in .png.
@@ -94,6 +108,11 @@ class CommandLine {
   CLI::App* sim_ = nullptr;
   CLI::App* check_ = nullptr;
   CLI::App* identify_ = nullptr;
+  CLI::App* pil_ = nullptr;
+  // adrc pil's own options (pil_cli.cpp).
+  std::string pil_target_, pil_image_, pil_port_, pil_qemu_dir_, pil_foreign_;
+  unsigned pil_baud_ = 115200, pil_corrupt_every_ = 0, pil_drop_every_ = 0;
+  double pil_resend_timeout_ = 0.05, pil_link_timeout_ = 5.0;
   // Raw values; presence is read from the CLI::Option counts.
   int order_ = 1, plant_order_ = 1;
   double tsettle_ = 0, g_ = 0, b0_ = 0, h_ = 0, y_scale_ = 0, u_scale_ = 0, umin_ = 0, umax_ = 0, u_ff_ = 0;

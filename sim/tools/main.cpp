@@ -9,6 +9,10 @@
 //              [--y-scale Y --u-scale U] [--u-ff U] [--against-double] [-o FILE]
 //              [--delay S] [--noise SIGMA [--seed N]] [--load-step T,V] [--rate R] [--manual-until T,U]
 //              [--json] [--plot FILE.png]
+//   adrc pil   (the design, plant and run options of adrc sim; --controller adrc|pidf|pidf-exact --arith float|q15)
+//              (--target m4f|m0plus|m3|m7|m33|rv32 [--image FILE.elf] | --port TTY [--baud N])
+//              [--corrupt-every N] [--drop-every N] [--resend-timeout S] [--link-timeout S]
+//              [--foreign version|size|controller|precision] [-o FILE] [--json]     (docs/pil.md)
 // Invalid input exits with status 2 and one line on stderr that names the
 // option and what it allows; `adrc <subcommand> --help` lists the options.
 #include <cmath>
@@ -150,13 +154,34 @@ int run_sim(const adrc::tools::cli::SimArgs& a) {
   return 0;
 }
 
+/// adrc pil: the CSV of adrc sim plus the target's cost per step, or the summary (--json).
+int run_pil(const adrc::tools::cli::PilArgs& a, const char* self) {
+  adrc::tools::PilOptions options = a.options;
+  options.self = self;
+  const adrc::tools::PilResult result = adrc::tools::run_pil(options);
+  if (a.json) std::printf("%s\n", result.summary.dump(2).c_str());
+  if (a.output.empty() || a.output == "-") {
+    if (!a.json) {
+      adrc::tools::write_csv(stdout, result.run.trajectory, result.run.y_measured, adrc::tools::kPilCsvHeader,
+                             result.csv_cells);
+    }
+    return 0;
+  }
+  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(a.output.c_str(), "w"), &std::fclose);
+  if (!file) throw adrc::tools::UsageError("--output", "cannot open '" + a.output + "' for writing; allowed: a writable file, or - for stdout");
+  adrc::tools::write_csv(file.get(), result.run.trajectory, result.run.y_measured, adrc::tools::kPilCsvHeader,
+                         result.csv_cells);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   adrc::tools::cli::CommandLine cli;
   const std::string first = argc > 1 ? argv[1] : "";
-  if (argc > 1 && argv[1][0] != '-' && first != "tune" && first != "sim" && first != "check" && first != "identify") {
-    std::fprintf(stderr, "adrc: %s: unknown subcommand; allowed: tune, sim, check, identify (see 'adrc --help')\n", argv[1]);
+  if (argc > 1 && argv[1][0] != '-' && first != "tune" && first != "sim" && first != "check" && first != "identify" &&
+      first != "pil") {
+    std::fprintf(stderr, "adrc: %s: unknown subcommand; allowed: tune, sim, check, identify, pil (see 'adrc --help')\n", argv[1]);
     return kUsageExit;
   }
   try {
@@ -174,6 +199,7 @@ int main(int argc, char** argv) {
     if (cli.tune_selected()) return run_tune(cli.tune_args(), command_line_of(argc, argv));
     if (cli.check_selected()) return run_check(cli.check_args());
     if (cli.identify_selected()) return run_identify(cli.identify_args());
+    if (cli.pil_selected()) return run_pil(cli.pil_args(), argv[0]);
     return run_sim(cli.sim_args());
   } catch (const adrc::tools::UsageError& e) {
     std::fprintf(stderr, "%s: %s\n", cli.selected_name().c_str(), e.what());

@@ -129,6 +129,17 @@ adrc_sim::Trajectory simulate(Ctrl& ctrl, const RunSpec& s, std::vector<double>*
   return out;
 }
 
+/// A controller outside this process: manual while the tick is before the first automatic one.
+struct ExternalAdaptor {
+  ExternalController* ctrl;
+  std::size_t automatic_from = 0;
+  std::size_t tick = 0;
+  double step(double r, double y) {
+    const std::size_t k = tick++;
+    return ctrl->step(k, r, y, k < automatic_from);
+  }
+};
+
 /// The adaptor with the run's manual mode (manual from tick 0 to the first tick at T).
 template <typename Adaptor>
 Adaptor& with_manual(Adaptor& a, const RunSpec& s) {
@@ -257,18 +268,7 @@ RunResult run_closed_loop(const RunSpec& s) {
       out.trajectory = order1 ? run_floating<float, 1>(s, &out.y_measured) : run_floating<float, 2>(s, &out.y_measured);
       break;
     case Arithmetic::kQ15: {
-      Q15Scaling scaling{};
-      if (s.y_full_scale && s.u_full_scale) {
-        scaling = {adrc::YFullScale{*s.y_full_scale}, adrc::UFullScale{*s.u_full_scale}};
-      } else {
-        scaling = default_q15_scaling(s);
-        if (s.y_full_scale) scaling.y_full_scale = *s.y_full_scale;
-        if (s.u_full_scale) scaling.u_full_scale = *s.u_full_scale;
-      }
-      if (!std::isfinite(scaling.y_full_scale) || !std::isfinite(scaling.u_full_scale)) {
-        throw UsageError("--y-scale/--u-scale",
-                         "the double run diverges, so there is no default full scale; allowed: --y-scale and --u-scale given");
-      }
+      const Q15Scaling scaling = q15_scaling_of(s);
       if (s.u_ff && !(std::fabs(*s.u_ff) < scaling.u_full_scale)) {
         throw UsageError("--u-ff", "the feed-forward lies outside the Q15 command range; allowed: |u_ff| < U (--u-scale)");
       }
@@ -280,12 +280,44 @@ RunResult run_closed_loop(const RunSpec& s) {
   return out;
 }
 
+Q15Scaling q15_scaling_of(const RunSpec& s) {
+  Q15Scaling scaling{};
+  if (s.y_full_scale && s.u_full_scale) {
+    scaling = {adrc::YFullScale{*s.y_full_scale}, adrc::UFullScale{*s.u_full_scale}};
+  } else {
+    scaling = default_q15_scaling(s);
+    if (s.y_full_scale) scaling.y_full_scale = *s.y_full_scale;
+    if (s.u_full_scale) scaling.u_full_scale = *s.u_full_scale;
+  }
+  if (!std::isfinite(scaling.y_full_scale) || !std::isfinite(scaling.u_full_scale)) {
+    throw UsageError("--y-scale/--u-scale",
+                     "the double run diverges, so there is no default full scale; allowed: --y-scale and --u-scale given");
+  }
+  return scaling;
+}
+
+RunResult run_closed_loop_with(const RunSpec& s, ExternalController& controller) {
+  ExternalAdaptor a{&controller};
+  if (s.manual_until) a.automatic_from = std::max<std::size_t>(1, tick_at(s.manual_until->first, s.sample_period_s));
+  RunResult out;
+  out.trajectory = simulate(a, s, &out.y_measured);
+  return out;
+}
+
 void write_csv(std::FILE* out, const adrc_sim::Trajectory& t, const std::vector<double>& y_measured) {
+  write_csv(out, t, y_measured, std::string(), {});
+}
+
+void write_csv(std::FILE* out, const adrc_sim::Trajectory& t, const std::vector<double>& y_measured,
+               const std::string& extra_header, const std::vector<std::string>& extra_cells) {
   const bool measured = !y_measured.empty();
-  std::fputs(measured ? "k,t,r,y,u,y_measured\n" : "k,t,r,y,u\n", out);
+  std::fputs(measured ? "k,t,r,y,u,y_measured" : "k,t,r,y,u", out);
+  std::fputs(extra_header.c_str(), out);
+  std::fputc('\n', out);
   for (std::size_t k = 0; k < t.t.size(); ++k) {
     std::fprintf(out, "%zu,%.17g,%.17g,%.17g,%.17g", k, t.t[k], t.r[k], t.y[k], t.u[k]);
     if (measured) std::fprintf(out, ",%.17g", y_measured[k]);
+    if (k < extra_cells.size()) std::fputs(extra_cells[k].c_str(), out);
     std::fputc('\n', out);
   }
 }

@@ -22,3 +22,8 @@ target_include_directories(closed_loop_check PRIVATE ${ADRC_SOURCE_DIR}/tests/ta
 target_link_libraries(closed_loop_check PRIVATE adrc::sim)
 target_compile_options(closed_loop_check PRIVATE
   -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Wdouble-promotion -Werror)
+
+# The `adrc` command line, for the processor-in-the-loop tests (tests/pil:
+# adrc pil against adrc sim).
+add_custom_target(adrc_cli_for_pil ALL)
+add_dependencies(adrc_cli_for_pil adrc)

@@ -13,6 +13,7 @@
 #include <cstddef>
 #include <cstdio>
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -89,8 +90,33 @@ struct RunResult {
 /// core rejects the design, the limits or the Q15 scaling.
 [[nodiscard]] RunResult run_closed_loop(const RunSpec& spec);
 
+/// The Q15 full scales a Q15 run uses: --y-scale and --u-scale where given,
+/// else default_q15_scaling(). Throws UsageError when the double run
+/// diverges and a full scale is not given.
+[[nodiscard]] Q15Scaling q15_scaling_of(const RunSpec& spec);
+
+/// A controller that runs outside this process (`adrc pil`: on a target,
+/// over a serial link), driven by the loop of run_closed_loop().
+class ExternalController {
+ public:
+  virtual ~ExternalController() = default;
+  /// The command of tick k, units of u, for the reference r and the
+  /// measurement y the controller sees (noise included); `manual` is true
+  /// while the run's manual mode (RunSpec::manual_until) holds.
+  virtual double step(std::size_t k, double r, double y, bool manual) = 0;
+};
+
+/// The experiment of run_closed_loop() with the plant, dead time, noise
+/// and load step simulated here and the controller outside. No checks of
+/// the spec: run run_closed_loop() on it first.
+[[nodiscard]] RunResult run_closed_loop_with(const RunSpec& spec, ExternalController& controller);
+
 /// CSV with the header `k,t,r,y,u` (and y_measured when given), one row per tick, numbers in %.17g.
 void write_csv(std::FILE* out, const adrc_sim::Trajectory& trajectory, const std::vector<double>& y_measured = {});
+/// The same with more columns: `extra_header` (",a,b") after the header,
+/// extra_cells[k] (",x,y") after row k.
+void write_csv(std::FILE* out, const adrc_sim::Trajectory& trajectory, const std::vector<double>& y_measured,
+               const std::string& extra_header, const std::vector<std::string>& extra_cells);
 
 /// Step-response figures of merit for a constant reference r != 0.
 struct StepMetrics {
