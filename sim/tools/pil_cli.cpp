@@ -24,9 +24,9 @@ void CommandLine::add_pil_subcommand() {
   add_number(sub, "--u-ff", u_ff_, "constant feed-forward added to the command from t = 0, units of u", Range::kAny);
   add_number(sub, "--rate", rate_, "rate limit of the command, units of u per second", Range::kPositive);
   add_choice(sub, "--controller", controller_,
-             "adrc (adrc::Adrc / Q15Adrc), pidf (adrc::Pidf / Q15Pidf), pidf-exact (adrc::PidfExact / Q15PidfExact)",
-             {"adrc", "pidf", "pidf-exact"})
-      ->required();
+             "adrc (adrc::Adrc / Q15Adrc; the default), pidf (adrc::Pidf / Q15Pidf), pidf-exact (adrc::PidfExact / "
+             "Q15PidfExact)",
+             {"adrc", "pidf", "pidf-exact"});
   add_choice(sub, "--arith", arith_, "float or q15 (the Q15 precision the design needs)", {"float", "q15"})->required();
   add_number(sub, "--y-scale", y_scale_, "Q15 full scale of y and r (q15 only; default as adrc sim)", Range::kPositive);
   add_number(sub, "--u-scale", u_scale_, "Q15 full scale of u (q15 only; default as adrc sim)", Range::kPositive);
@@ -87,6 +87,7 @@ PilArgs CommandLine::pil_args() const {
   PilArgs a;
   PilOptions& o = a.options;
   o.spec = run_spec_of(pil_, &a.plant);
+  if (pil_->count("--controller") == 0) o.spec.controller = ControllerKind::kAdrc;
   if (pil_->count("--target") == 0 && pil_->count("--port") == 0) {
     throw UsageError("--target/--port", "missing (required); allowed: --target PRESET (QEMU) or --port TTY (a board)");
   }
