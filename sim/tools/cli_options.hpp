@@ -110,7 +110,7 @@ class CommandLine {
   CLI::App* identify_ = nullptr;
   CLI::App* pil_ = nullptr;
   // adrc pil's own options (pil_cli.cpp).
-  std::string pil_target_, pil_image_, pil_port_, pil_qemu_dir_, pil_foreign_;
+  std::string pil_target_, pil_image_, pil_port_, pil_qemu_dir_, pil_foreign_, pil_set_out_;
   unsigned pil_baud_ = 115200, pil_corrupt_every_ = 0, pil_drop_every_ = 0;
   double pil_resend_timeout_ = 0.05, pil_link_timeout_ = 5.0;
   // Raw values; presence is read from the CLI::Option counts.

@@ -159,6 +159,10 @@ int run_pil(const adrc::tools::cli::PilArgs& a, const char* self) {
   adrc::tools::PilOptions options = a.options;
   options.self = self;
   const adrc::tools::PilResult result = adrc::tools::run_pil(options);
+  if (!options.set_out.empty()) {
+    if (a.json) std::printf("%s\n", result.summary.dump(2).c_str());
+    return 0;
+  }
   if (a.json) std::printf("%s\n", result.summary.dump(2).c_str());
   if (a.output.empty() || a.output == "-") {
     if (!a.json) {

@@ -81,6 +81,13 @@ void CommandLine::add_pil_subcommand() {
              "controller, or an extended-precision Q15 set for the standard-precision controller), report the "
              "target's refusal in the summary, then run",
              {"version", "size", "controller", "precision"});
+  allowed_["--set-out"] = "a file name";
+  sub->add_option("--set-out", pil_set_out_,
+                  "write the set frame's payload (the header and the set's bytes, docs/pil.md) to this file and exit "
+                  "without a target: for a host of one's own")
+      ->type_name("FILE")
+      ->excludes(target)
+      ->excludes(port);
 }
 
 PilArgs CommandLine::pil_args() const {
@@ -88,7 +95,8 @@ PilArgs CommandLine::pil_args() const {
   PilOptions& o = a.options;
   o.spec = run_spec_of(pil_, &a.plant);
   if (pil_->count("--controller") == 0) o.spec.controller = ControllerKind::kAdrc;
-  if (pil_->count("--target") == 0 && pil_->count("--port") == 0) {
+  o.set_out = pil_set_out_;
+  if (pil_->count("--target") == 0 && pil_->count("--port") == 0 && o.set_out.empty()) {
     throw UsageError("--target/--port", "missing (required); allowed: --target PRESET (QEMU) or --port TTY (a board)");
   }
   o.target = pil_target_;

@@ -27,6 +27,13 @@ Modes:
            the same CSV columns as adrc sim.
   silent   --port on a pseudo-terminal nobody answers: exit status 1 with
            "the link is silent" within the link timeout.
+  protocol the image against the protocol of docs/pil.md, spoken by this
+           script's own COBS and CRC-16/CCITT-FALSE (not the host's code): a
+           step before a set, a bad CRC, an out-of-sequence frame, a wrong
+           length and a wrong protocol version get their error frames; a
+           resend gets the cached reply, byte for byte; and the steps after
+           all that give the commands of a session without them (the
+           controller untouched).
 """
 import argparse
 import json
@@ -231,9 +238,152 @@ def mode_silent(a):
     os.close(slave)
 
 
+def crc16_ccitt_false(data):
+    crc = 0xFFFF
+    for b in data:
+        crc ^= b << 8
+        for _ in range(8):
+            crc = ((crc << 1) ^ 0x1021) & 0xFFFF if crc & 0x8000 else (crc << 1) & 0xFFFF
+    return crc
+
+
+def cobs_encode(data):
+    out, block = bytearray(), bytearray()
+    for b in data:
+        if b == 0:
+            out += bytes([len(block) + 1]) + block
+            block = bytearray()
+        else:
+            block.append(b)
+            if len(block) == 254:
+                out += bytes([255]) + block
+                block = bytearray()
+    return bytes(out + bytes([len(block) + 1]) + block + b"\x00")
+
+
+def cobs_decode(data):
+    out, i = bytearray(), 0
+    while i < len(data):
+        code = data[i]
+        out += data[i + 1:i + code]
+        i += code
+        if code != 255 and i < len(data):
+            out.append(0)
+    return bytes(out)
+
+
+def frame(seq, ftype, payload=b"", version=1, crc_xor=0):
+    body = bytes([version, seq & 0xFF, ftype]) + payload
+    crc = crc16_ccitt_false(body) ^ crc_xor
+    return cobs_encode(body + bytes([crc & 0xFF, crc >> 8]))
+
+
+class Session:
+    def __init__(self, fd):
+        self.fd, self.buffer = fd, bytearray()
+
+    def ask(self, raw, timeout=5.0):
+        """Sends raw and returns the first reply with raw's sequence number
+        (skipping the answers to the repeated hellos of the start)."""
+        os.write(self.fd, raw)
+        seq = cobs_decode(raw[:-1])[1] if raw else None
+        end = time.monotonic() + timeout
+        while time.monotonic() < end:
+            if 0 in self.buffer:
+                cut = self.buffer.index(0)
+                block, self.buffer = bytes(self.buffer[:cut]), self.buffer[cut + 1:]
+                decoded = cobs_decode(block)
+                check(crc16_ccitt_false(decoded[:-2]) == decoded[-2] | (decoded[-1] << 8), "a reply's CRC holds")
+                if seq is None or decoded[1] == seq:
+                    return decoded
+                continue
+            import select
+            if select.select([self.fd], [], [], 0.05)[0]:
+                self.buffer += os.read(self.fd, 256)
+        raise SystemExit("no reply from the image")
+
+
+def step_payload(r, y):
+    import struct
+    return struct.pack("<iiiiB", r, y, 0, 0, 0)
+
+
+def mode_protocol(a):
+    import struct
+    import termios
+    import tty
+    set_file = os.path.join(a.work, "set.bin")
+    run([a.adrc, "pil", "--set-out", set_file, *scenario_args("adrc", 2, [], "q15")])
+    set_payload = open(set_file, "rb").read()
+
+    def start_qemu():
+        qemu_bin = "qemu-system-riscv32" if a.preset == "rv32" else "qemu-system-arm"
+        machine = {"m4f": ["netduinoplus2"], "m0plus": ["microbit"], "m3": ["mps2-an385"], "m7": ["mps2-an500"],
+                   "m33": ["mps2-an505"], "rv32": ["virt", "-bios", "none"]}[a.preset]
+        q = subprocess.Popen([os.path.join(a.qemu_dir, qemu_bin), "-M", *machine, "-nographic", "-monitor", "none",
+                              "-serial", "pty", "-icount", "shift=0,sleep=off", "-kernel", a.image],
+                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        pty = re.search(r"char device redirected to (/dev/\S+)", q.stdout.readline()).group(1)
+        fd = os.open(pty, os.O_RDWR | os.O_NOCTTY)
+        tty.setraw(fd)
+        termios.tcflush(fd, termios.TCIOFLUSH)
+        return q, fd
+
+    def hello(sess, seq):
+        # QEMU connects its pty within a second: ask until the image answers.
+        for _ in range(40):
+            os.write(sess.fd, frame(seq, 0x01))
+            import select
+            if select.select([sess.fd], [], [], 0.1)[0]:
+                return sess.ask(b"")
+        raise SystemExit("the image never answered hello")
+
+    steps = [(8000, 0), (8000, 500), (8000, 1200), (8000, 2000)]
+    # Reference session: hello, set, the steps.
+    q, fd = start_qemu()
+    try:
+        sess = Session(fd)
+        h = hello(sess, 40)
+        check(h[2] == 0x81 and h[1] == 40, f"{a.preset}: hello answered with its sequence number")
+        st = sess.ask(frame(41, 0x02, set_payload))
+        check(st[2] == 0x82 and st[3] == 0, f"{a.preset}: the set installed (status {st[3:7].hex()})")
+        reference = [sess.ask(frame(42 + i, 0x03, step_payload(*s)))[3:7] for i, s in enumerate(steps)]
+    finally:
+        q.terminate()
+        q.wait(timeout=10)
+    q, fd = start_qemu()
+    try:
+        sess = Session(fd)
+        hello(sess, 250)
+        r = sess.ask(frame(251, 0x03, step_payload(*steps[0])))
+        check(r[2] == 0xFF and r[3] == 4 and r[4] == 251, f"{a.preset}: a step before a set: error no-set, next 251")
+        st = sess.ask(frame(251, 0x02, set_payload))
+        check(st[2] == 0x82 and st[3] == 0, f"{a.preset}: the set installed")
+        first = sess.ask(frame(252, 0x03, step_payload(*steps[0])))
+        got = [first[3:7]]
+        r = sess.ask(frame(253, 0x03, step_payload(30000, 30000), crc_xor=0x0100))
+        check(r[2] == 0xFF and r[3] == 1, f"{a.preset}: a bad CRC: error crc")
+        r = sess.ask(frame(7, 0x03, step_payload(30000, 30000)))
+        check(r[2] == 0xFF and r[3] == 2 and r[4] == 253, f"{a.preset}: out of sequence: error sequence, next 253")
+        r = sess.ask(frame(253, 0x03, step_payload(30000, 30000)[:-1]))
+        check(r[2] == 0xFF and r[3] == 3, f"{a.preset}: a step of the wrong length: error malformed")
+        r = sess.ask(frame(253, 0x03, step_payload(30000, 30000), version=2))
+        check(r[2] == 0xFF and r[3] == 3, f"{a.preset}: another protocol version: error malformed")
+        again = sess.ask(frame(252, 0x03, step_payload(30000, 30000)))
+        check(again == first, f"{a.preset}: a resend gets the cached reply, byte for byte (the step not run again)")
+        got += [sess.ask(frame(253 + i, 0x03, step_payload(*s)))[3:7] for i, s in enumerate(steps[1:])]
+        check(got == reference, f"{a.preset}: the commands after the rejected frames equal the clean session's "
+                                f"({[struct.unpack('<i', u)[0] for u in got]})")
+        check(sess.ask(frame(0, 0x03, step_payload(*steps[0])))[2] == 0x83,
+              f"{a.preset}: the sequence number wraps from 255 to 0")
+    finally:
+        q.terminate()
+        q.wait(timeout=10)
+
+
 def main():
     p = argparse.ArgumentParser()
-    p.add_argument("mode", choices=["q15", "float", "faults", "foreign", "port", "silent"])
+    p.add_argument("mode", choices=["q15", "float", "faults", "foreign", "port", "silent", "protocol"])
     p.add_argument("--adrc", required=True)
     p.add_argument("--preset", default="")
     p.add_argument("--image", default="")

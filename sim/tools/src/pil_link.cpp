@@ -346,7 +346,9 @@ PilLink::Reply PilLink::transact(pil::Type type, const std::vector<std::uint8_t>
 
 pil::HelloReply PilLink::hello(std::string* board_name) {
   const LinkStats before = stats_;
-  sequence_ = static_cast<std::uint8_t>(now_s() * 1000.0);  // any number starts a session
+  // Any number starts a session; a new one each time, so that a stale reply
+  // of an earlier session is not taken for this one's.
+  sequence_ = static_cast<std::uint8_t>(static_cast<std::uint64_t>(now_s() * 1000.0) & 0xFFU);
   const Reply r = transact(pil::Type::kHello, {});
   stats_ = before;
   if (r.payload.size() < pil::kHelloReplyFixedBytes) throw PilError("the target's hello reply is too short");

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <memory>
 #include <type_traits>
@@ -207,7 +208,7 @@ PilResult run_pil(const PilOptions& o) {
   if (s.arithmetic == Arithmetic::kDouble) {
     throw UsageError("--arith", "the PIL image runs float and Q15 controllers; allowed: float or q15");
   }
-  if (o.target.empty() == o.port.empty()) {
+  if (o.set_out.empty() && o.target.empty() == o.port.empty()) {
     throw UsageError("--target/--port", "allowed: exactly one of --target PRESET (QEMU) and --port TTY (a board)");
   }
   if (!o.foreign.empty() && o.foreign != "version" && o.foreign != "size" && o.foreign != "controller" &&
@@ -220,6 +221,19 @@ PilResult run_pil(const PilOptions& o) {
   const Q15Scaling scaling = q15 ? *reference.scaling : Q15Scaling{};
   const SetFrame set = s.design.order == 1 ? design_set<1>(s, scaling) : design_set<2>(s, scaling);
 
+  if (!o.set_out.empty()) {
+    const std::vector<std::uint8_t> payload = set.payload();
+    const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(o.set_out.c_str(), "wb"), &std::fclose);
+    if (!file || std::fwrite(payload.data(), 1, payload.size(), file.get()) != payload.size()) {
+      throw UsageError("--set-out", "cannot write '" + o.set_out + "'; allowed: a writable file");
+    }
+    PilResult out;
+    out.run = reference;
+    out.summary["set_out"] = o.set_out;
+    out.summary["set_bytes"] = set.bytes.size();
+    out.summary["arith"] = set.header.arith == pil::Arith::kFloat ? "float" : set.header.arith == pil::Arith::kQ15Standard ? "q15" : "q15-extended";
+    return out;
+  }
   std::unique_ptr<QemuTarget> qemu;
   std::string image, port = o.port;
   if (!o.target.empty()) {

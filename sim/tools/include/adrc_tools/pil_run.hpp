@@ -31,6 +31,9 @@ struct PilOptions {
   /// "", or a defect of a set sent (and refused) after the real one, before
   /// the run: version, size, controller, precision (docs/pil.md).
   std::string foreign;
+  /// "", or a file: write the set frame's payload (header and set bytes)
+  /// there and return without a target (for another host implementation).
+  std::string set_out;
 };
 
 struct PilResult {
