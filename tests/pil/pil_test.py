@@ -330,12 +330,16 @@ def mode_protocol(a):
         return q, fd
 
     def hello(sess, seq):
-        # QEMU connects its pty within a second: ask until the image answers.
+        # QEMU connects its pty within a second, and bytes that reach the
+        # UART before the image set it up are lost (the image answers the
+        # rest of that frame with a CRC error frame): hello until a hello reply.
+        import select
         for _ in range(40):
             os.write(sess.fd, frame(seq, 0x01))
-            import select
-            if select.select([sess.fd], [], [], 0.1)[0]:
-                return sess.ask(b"")
+            while select.select([sess.fd], [], [], 0.1)[0]:
+                reply = sess.ask(b"")
+                if reply[2] == 0x81:
+                    return reply
         raise SystemExit("the image never answered hello")
 
     steps = [(8000, 0), (8000, 500), (8000, 1200), (8000, 2000)]

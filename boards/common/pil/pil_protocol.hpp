@@ -127,12 +127,14 @@ struct ErrorReply {
 // ---- Byte order ---------------------------------------------------------
 inline void put16(std::uint8_t* p, std::uint16_t v) {
   p[0] = static_cast<std::uint8_t>(v);
-  p[1] = static_cast<std::uint8_t>(v >> 8);
+  p[1] = static_cast<std::uint8_t>(static_cast<std::uint32_t>(v) >> 8U);
 }
 inline void put32(std::uint8_t* p, std::uint32_t v) {
-  for (int i = 0; i < 4; ++i) p[i] = static_cast<std::uint8_t>(v >> (8 * i));
+  for (unsigned i = 0; i < 4U; ++i) p[i] = static_cast<std::uint8_t>(v >> (8U * i));
 }
-inline std::uint16_t get16(const std::uint8_t* p) { return static_cast<std::uint16_t>(p[0] | (p[1] << 8)); }
+inline std::uint16_t get16(const std::uint8_t* p) {
+  return static_cast<std::uint16_t>(static_cast<std::uint32_t>(p[0]) | (static_cast<std::uint32_t>(p[1]) << 8U));
+}
 inline std::uint32_t get32(const std::uint8_t* p) {
   return static_cast<std::uint32_t>(p[0]) | (static_cast<std::uint32_t>(p[1]) << 8) |
          (static_cast<std::uint32_t>(p[2]) << 16) | (static_cast<std::uint32_t>(p[3]) << 24);
@@ -210,13 +212,14 @@ inline HelloReply decode_hello_reply(const std::uint8_t* p) {
 // ---- CRC-16/CCITT-FALSE -------------------------------------------------
 [[nodiscard]] constexpr std::uint16_t crc16_ccitt(const std::uint8_t* data, std::size_t n,
                                                   std::uint16_t crc = 0xFFFF) {
+  std::uint32_t c = crc;
   for (std::size_t i = 0; i < n; ++i) {
-    crc = static_cast<std::uint16_t>(crc ^ (static_cast<std::uint16_t>(data[i]) << 8));
+    c ^= static_cast<std::uint32_t>(data[i]) << 8U;
     for (int bit = 0; bit < 8; ++bit) {
-      crc = (crc & 0x8000U) != 0U ? static_cast<std::uint16_t>((crc << 1) ^ 0x1021U) : static_cast<std::uint16_t>(crc << 1);
+      c = ((c & 0x8000U) != 0U ? ((c << 1U) ^ 0x1021U) : (c << 1U)) & 0xFFFFU;
     }
   }
-  return crc;
+  return static_cast<std::uint16_t>(c);
 }
 namespace internal {
 inline constexpr std::uint8_t kCheckInput[9] = {'1', '2', '3', '4', '5', '6', '7', '8', '9'};
