@@ -38,4 +38,6 @@ add_subdirectory(common)
 foreach(board IN ITEMS ${qemu_board} ${build_only})
   add_subdirectory(${board})
 endforeach()
-add_subdirectory(common/pil)  # the processor-in-the-loop image of every board (docs/pil.md)
+# The processor-in-the-loop image of every board (docs/pil.md): pil/, outside
+# boards/ (an application of the library, not board support).
+add_subdirectory(${PROJECT_SOURCE_DIR}/pil ${CMAKE_BINARY_DIR}/pil)

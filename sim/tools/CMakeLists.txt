@@ -24,7 +24,7 @@ set_source_files_properties(src/identify.cpp src/closed_loop_run.cpp src/process
   PROPERTIES COMPILE_OPTIONS "-O2")
 target_include_directories(adrc_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # adrc pil: the PIL protocol, one header shared with the image (docs/pil.md).
-target_include_directories(adrc_tools PUBLIC ${PROJECT_SOURCE_DIR}/boards/common/pil)
+target_include_directories(adrc_tools PUBLIC ${PROJECT_SOURCE_DIR}/pil)
 # The pictures: plot_adrc.py run by /usr/bin/python3 from the source tree.
 set_source_files_properties(src/plot.cpp PROPERTIES COMPILE_DEFINITIONS
   "ADRC_PLOT_SCRIPT=\"${CMAKE_CURRENT_SOURCE_DIR}/plot_adrc.py\"")

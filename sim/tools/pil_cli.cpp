@@ -49,7 +49,7 @@ void CommandLine::add_pil_subcommand() {
                             {"m4f", "m0plus", "m3", "m7", "m33", "rv32"});
   allowed_["--image"] = "a PIL image (.elf)";
   sub->add_option("--image", pil_image_,
-                  "the image for --target (default: build/<preset>/boards/common/pil/adrc_pil_<board>.elf found above "
+                  "the image for --target (default: build/<preset>/pil/adrc_pil_<board>.elf found above "
                   "this program or in the working directory)")
       ->type_name("FILE.elf")
       ->needs(target);

@@ -1,7 +1,7 @@
 # Processor-in-the-loop tests (docs/pil.md): `adrc pil` (the host tool, built
 # with the host's compiler by tests/target/host, the ExternalProject of the
 # target tests) against `adrc sim`, with the PIL image of this core's QEMU
-# board (boards/common/pil/). Label `pil`; about 25 s per core in all.
+# board (pil/). Label `pil`; about 25 s per core in all.
 if(NOT TARGET adrc_target_host_tools OR NOT TARGET adrc_pil_${ADRC_PIL_QEMU_BOARD})
   return()
 endif()

@@ -132,7 +132,7 @@ PresetTarget preset_target(const std::string& preset) {
 
 std::string find_pil_image(const std::string& preset, const std::string& self) {
   const PresetTarget t = preset_target(preset);
-  const std::string tail = preset + "/boards/common/pil/adrc_pil_" + t.board + ".elf";
+  const std::string tail = preset + "/pil/adrc_pil_" + t.board + ".elf";
   char resolved[4096];
   std::string dir = ::realpath(self.c_str(), resolved) != nullptr ? parent_of(resolved) : std::string(".");
   std::vector<std::string> tried;

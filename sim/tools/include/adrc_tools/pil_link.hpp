@@ -1,5 +1,5 @@
 // adrc_tools/pil_link.hpp: the host's end of the processor-in-the-loop link
-// (docs/pil.md, boards/common/pil/pil_protocol.hpp): a serial port in raw
+// (docs/pil.md, pil/pil_protocol.hpp): a serial port in raw
 // mode (a board's USB-serial adapter, or QEMU's pseudo-terminal), QEMU
 // started with a PIL image, and the lockstep request/reply with resends,
 // timeouts and host-side fault injection. Host only (POSIX); throws
@@ -67,7 +67,7 @@ struct PresetTarget {
 };
 /// Throws UsageError for an unknown preset.
 [[nodiscard]] PresetTarget preset_target(const std::string& preset);
-/// The PIL image of a preset: build/<preset>/boards/common/pil/adrc_pil_<board>.elf
+/// The PIL image of a preset: build/<preset>/pil/adrc_pil_<board>.elf
 /// under an ancestor of the directory of `self` (this program) or under the
 /// working directory. Throws UsageError (naming --image) when there is none.
 [[nodiscard]] std::string find_pil_image(const std::string& preset, const std::string& self);

@@ -1,5 +1,5 @@
 // adrc/board/uart.hpp: byte-wise access to the board's log UART, for binary
-// protocols (the PIL image: boards/common/pil/). log() writes text and stops
+// protocols (the PIL image: pil/). log() writes text and stops
 // at a NUL; these move any byte. Every board implements both in its
 // board.cpp, on the port its header names as the log port (same pins, same
 // baud rate); init() has enabled the receiver as well.

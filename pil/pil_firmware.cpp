@@ -1,4 +1,4 @@
-// boards/common/pil/pil_firmware.cpp: the processor-in-the-loop image, one
+// pil/pil_firmware.cpp: the processor-in-the-loop image, one
 // source for every board (docs/pil.md). It answers the host's frames
 // (pil_protocol.hpp) on the board's log UART, polled, one frame in flight:
 //
@@ -35,7 +35,7 @@
 #include "pil_protocol.hpp"
 
 #ifndef ADRC_PIL_CORE
-#error "ADRC_PIL_CORE (an adrc::pil::Core value) is defined by boards/common/pil/CMakeLists.txt"
+#error "ADRC_PIL_CORE (an adrc::pil::Core value) is defined by pil/CMakeLists.txt"
 #endif
 
 namespace pil = adrc::pil;

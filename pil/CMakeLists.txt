@@ -1,7 +1,7 @@
 # The processor-in-the-loop image (docs/pil.md): adrc_pil_<board>.elf for the
 # core's QEMU board and for its build-only boards (the m0plus build: also
 # adrc_pil_rp2040.elf / .uf2, the image to flash on an RP2040). `adrc pil
-# --target <preset>` runs build/<preset>/boards/common/pil/adrc_pil_<board>.elf.
+# --target <preset>` runs build/<preset>/pil/adrc_pil_<board>.elf.
 # NO_SOFT_DOUBLE: the image takes designed sets and never designs.
 get_property(pil_qemu_board GLOBAL PROPERTY ADRC_QEMU_BOARD)
 get_property(pil_build_only GLOBAL PROPERTY ADRC_BUILD_ONLY_BOARDS)

@@ -1,5 +1,5 @@
-// boards/common/pil/pil_protocol.hpp: the processor-in-the-loop protocol
-// between `adrc pil` (the host) and the PIL image (boards/common/pil/
+// pil/pil_protocol.hpp: the processor-in-the-loop protocol
+// between `adrc pil` (the host) and the PIL image (pil/
 // pil_firmware.cpp), one header for both sides (freestanding C++17: no heap,
 // no exceptions, no floating point). docs/pil.md describes it in full.
 //
