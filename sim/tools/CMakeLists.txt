@@ -33,7 +33,7 @@ if(TARGET adrc_warnings)
   target_link_libraries(adrc_tools PRIVATE adrc_warnings)
 endif()
 
-add_executable(adrc main.cpp cli_options.cpp pil_cli.cpp)
+add_executable(adrc main.cpp cli_options.cpp)
 target_link_libraries(adrc PRIVATE adrc_tools CLI11::CLI11)
 target_compile_definitions(adrc PRIVATE ADRC_VERSION="${PROJECT_VERSION}")
 if(TARGET adrc_warnings)

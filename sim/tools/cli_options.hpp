@@ -84,7 +84,7 @@ class CommandLine {
 
  private:
   enum class Range { kAny, kPositive, kNonZero, kNonNegative };
-  void add_pil_subcommand();  // pil_cli.cpp
+  void add_pil_subcommand();
   void add_design_options(CLI::App* sub);
   CLI::Option* add_number(CLI::App* sub, const std::string& name, double& value, const std::string& help, Range range);
   CLI::Option* add_order(CLI::App* sub, const std::string& name, int& value, const std::string& help);
@@ -109,7 +109,7 @@ class CommandLine {
   CLI::App* check_ = nullptr;
   CLI::App* identify_ = nullptr;
   CLI::App* pil_ = nullptr;
-  // adrc pil's own options (pil_cli.cpp).
+  // adrc pil's own options.
   std::string pil_target_, pil_image_, pil_port_, pil_qemu_dir_, pil_foreign_, pil_set_out_;
   unsigned pil_baud_ = 115200, pil_corrupt_every_ = 0, pil_drop_every_ = 0;
   double pil_resend_timeout_ = 0.05, pil_link_timeout_ = 5.0;
