@@ -29,3 +29,7 @@ target_include_directories(relay_tuner_check PRIVATE ${ADRC_SOURCE_DIR}/tests/ta
 target_link_libraries(relay_tuner_check PRIVATE adrc::core)
 target_compile_options(relay_tuner_check PRIVATE
   -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Wdouble-promotion -Werror)
+# The `adrc` command line, for the processor-in-the-loop tests (tests/pil:
+# adrc pil against adrc sim).
+add_custom_target(adrc_cli_for_pil ALL)
+add_dependencies(adrc_cli_for_pil adrc)
