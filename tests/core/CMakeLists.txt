@@ -42,6 +42,7 @@ adrc_add_gtest(bad_input_test bad_input_test.cpp LIBS Threads::Threads)
 adrc_add_gtest(no_heap_test no_heap_test.cpp)
 adrc_add_gtest(q15_saturation_test q15_saturation_test.cpp)
 adrc_add_gtest(q15_feedforward_test q15_feedforward_test.cpp)
+adrc_add_gtest(published_test published_test.cpp)
 
 # An ignored Status does not compile quietly (Status is an enum class
 # [[nodiscard]]): the same file compiles when it checks the status and fails
