@@ -395,3 +395,115 @@ ADRC_C_SET_EXTENDED(adrc_q15pidf2, adrc::Q15Pidf<2>)
 }  // extern "C"
 
 // NOLINTEND(cppcoreguidelines-macro-usage, bugprone-macro-parentheses)
+
+// ---- Mailboxes (adrc/mailbox.h): adrc::Mailbox in C storage -------------------------
+// Appended as a block of its own: the C API above is unchanged by it.
+// NOLINTBEGIN(cppcoreguidelines-macro-usage, bugprone-macro-parentheses)
+#include "adrc/mailbox.h"
+#include "adrc/published.hpp"
+
+namespace {
+
+template <typename Ctrl>
+using CMailbox = adrc::Mailbox<Ctrl>;
+
+#define ADRC_C_CHECK_MAILBOX(c_type, cpp_type)                                                       \
+  static_assert(same_layout<c_type##_mailbox, CMailbox<cpp_type>>(),                                \
+                "adrc/mailbox.h: " #c_type "_mailbox must hold adrc::Mailbox<" #cpp_type ">"        \
+                " (update ADRC_MAILBOX_SIZE and docs/c-api.md)");
+ADRC_C_CHECK_MAILBOX(adrc_adrc1f, adrc::Adrc1f)
+ADRC_C_CHECK_MAILBOX(adrc_adrc2f, adrc::Adrc2f)
+ADRC_C_CHECK_MAILBOX(adrc_pidf1f, adrc::Pidf1f)
+ADRC_C_CHECK_MAILBOX(adrc_pidf2f, adrc::Pidf2f)
+ADRC_C_CHECK_MAILBOX(adrc_q15adrc1, adrc::Q15Adrc<1>)
+ADRC_C_CHECK_MAILBOX(adrc_q15adrc2, adrc::Q15Adrc<2>)
+ADRC_C_CHECK_MAILBOX(adrc_q15pidf1, adrc::Q15Pidf<1>)
+ADRC_C_CHECK_MAILBOX(adrc_q15pidf2, adrc::Q15Pidf<2>)
+ADRC_C_CHECK_MAILBOX(adrc_q15adrc1x, Q15Adrc1x)
+ADRC_C_CHECK_MAILBOX(adrc_q15adrc2x, Q15Adrc2x)
+ADRC_C_CHECK_MAILBOX(adrc_q15pidf1x, Q15Pidf1x)
+ADRC_C_CHECK_MAILBOX(adrc_q15pidf2x, Q15Pidf2x)
+#undef ADRC_C_CHECK_MAILBOX
+
+template <typename Ctrl, typename MailStorage, typename SetStorage>
+adrc_status publish_set(MailStorage* m, const SetStorage* s) {
+  adrc::Designed<typename Ctrl::Coefficients> set;
+  if (!load_set(s, set)) return ADRC_STATUS_NOT_A_SET;
+  return to_c(object<CMailbox<Ctrl>>(m)->publish_set(set));
+}
+
+/// The limits as set_limits() takes them, with set_limits()'s refusals
+/// that need no controller state.
+bool limits_of(const adrc_limits_f* in, adrc::OutputLimits<float>& out, adrc_status& status) {
+  out = to_cpp(in);
+  status = to_c(adrc::validate(out));
+  return status == ADRC_STATUS_OK;
+}
+bool limits_of(const adrc_q15_limits* in, adrc::Q15Limits& out, adrc_status& status) {
+  adrc::Designed<adrc::Q15Limits> d;
+  if (!load_set(in, d)) {
+    status = ADRC_STATUS_NOT_A_SET;
+    return false;
+  }
+  status = to_c(d.status);
+  if (status == ADRC_STATUS_OK && !(d.coefficients.u_min < d.coefficients.u_max)) status = ADRC_STATUS_INVALID_LIMITS;
+  out = d.coefficients;
+  return status == ADRC_STATUS_OK;
+}
+
+template <typename Ctrl, typename MailStorage, typename LimitsStorage>
+adrc_status publish_limits(MailStorage* m, const LimitsStorage* l) {
+  typename CMailbox<Ctrl>::Limits limits{};
+  adrc_status status = ADRC_STATUS_OK;
+  if (!limits_of(l, limits, status)) return status;
+  object<CMailbox<Ctrl>>(m)->publish_limits(limits);
+  return ADRC_STATUS_OK;
+}
+
+template <typename Ctrl, typename MailStorage, typename SetStorage, typename LimitsStorage>
+adrc_status publish_set_and_limits(MailStorage* m, const SetStorage* s, const LimitsStorage* l) {
+  adrc::Designed<typename Ctrl::Coefficients> set;
+  if (!load_set(s, set)) return ADRC_STATUS_NOT_A_SET;
+  typename CMailbox<Ctrl>::Limits limits{};
+  adrc_status status = ADRC_STATUS_OK;
+  if (!limits_of(l, limits, status)) return status;
+  return to_c(object<CMailbox<Ctrl>>(m)->publish_set(set, limits));
+}
+
+}  // namespace
+
+extern "C" {
+#define ADRC_C_MAILBOX(X, T, Value, to_value, Limits)                                                        \
+  void X##_mailbox_init(X##_mailbox* mailbox) { construct<CMailbox<T>>(mailbox); }                           \
+  adrc_status X##_publish_set(X##_mailbox* mailbox, const X##_set* set) { return publish_set<T>(mailbox, set); } \
+  adrc_status X##_publish_set_and_limits(X##_mailbox* mailbox, const X##_set* set, const Limits* limits) {    \
+    return publish_set_and_limits<T>(mailbox, set, limits);                                                   \
+  }                                                                                                         \
+  adrc_status X##_publish_limits(X##_mailbox* mailbox, const Limits* limits) {                               \
+    return publish_limits<T>(mailbox, limits);                                                                \
+  }                                                                                                         \
+  void X##_publish_manual(X##_mailbox* mailbox, Value u_manual) {                                            \
+    object<CMailbox<T>>(mailbox)->publish_manual(to_value(u_manual));                                         \
+  }                                                                                                         \
+  void X##_publish_automatic(X##_mailbox* mailbox) { object<CMailbox<T>>(mailbox)->publish_automatic(); }     \
+  bool X##_publication_pending(const X##_mailbox* mailbox) { return object<CMailbox<T>>(mailbox)->pending(); } \
+  bool X##_take(X* ctrl, X##_mailbox* mailbox) { return object<CMailbox<T>>(mailbox)->take(*object<T>(ctrl)); } \
+  adrc_status X##_take_status(const X##_mailbox* mailbox) {                                                  \
+    return to_c(object<CMailbox<T>>(mailbox)->take_status());                                                 \
+  }
+
+ADRC_C_MAILBOX(adrc_adrc1f, adrc::Adrc1f, float, ADRC_C_SAME, adrc_limits_f)
+ADRC_C_MAILBOX(adrc_adrc2f, adrc::Adrc2f, float, ADRC_C_SAME, adrc_limits_f)
+ADRC_C_MAILBOX(adrc_pidf1f, adrc::Pidf1f, float, ADRC_C_SAME, adrc_limits_f)
+ADRC_C_MAILBOX(adrc_pidf2f, adrc::Pidf2f, float, ADRC_C_SAME, adrc_limits_f)
+ADRC_C_MAILBOX(adrc_q15adrc1, adrc::Q15Adrc<1>, int16_t, ADRC_C_Q15_IN, adrc_q15_limits)
+ADRC_C_MAILBOX(adrc_q15adrc2, adrc::Q15Adrc<2>, int16_t, ADRC_C_Q15_IN, adrc_q15_limits)
+ADRC_C_MAILBOX(adrc_q15pidf1, adrc::Q15Pidf<1>, int16_t, ADRC_C_Q15_IN, adrc_q15_limits)
+ADRC_C_MAILBOX(adrc_q15pidf2, adrc::Q15Pidf<2>, int16_t, ADRC_C_Q15_IN, adrc_q15_limits)
+ADRC_C_MAILBOX(adrc_q15adrc1x, Q15Adrc1x, int16_t, ADRC_C_Q15_IN, adrc_q15_limits)
+ADRC_C_MAILBOX(adrc_q15adrc2x, Q15Adrc2x, int16_t, ADRC_C_Q15_IN, adrc_q15_limits)
+ADRC_C_MAILBOX(adrc_q15pidf1x, Q15Pidf1x, int16_t, ADRC_C_Q15_IN, adrc_q15_limits)
+ADRC_C_MAILBOX(adrc_q15pidf2x, Q15Pidf2x, int16_t, ADRC_C_Q15_IN, adrc_q15_limits)
+#undef ADRC_C_MAILBOX
+}  // extern "C"
+// NOLINTEND(cppcoreguidelines-macro-usage, bugprone-macro-parentheses)

@@ -109,4 +109,18 @@ foreach(cc IN ITEMS gcc clang)
   target_link_libraries(c_api_extended_test_${cc} PRIVATE adrc::c)
   add_test(NAME c_api_extended_${cc} COMMAND c_api_extended_test_${cc})
   set_tests_properties(c_api_extended_${cc} PROPERTIES TIMEOUT 60)
+  # The mailboxes (adrc/mailbox.h): tear-free updates from main (host only).
+  set(obj ${CMAKE_CURRENT_BINARY_DIR}/${cc}/c_api_mailbox.o)
+  add_custom_command(OUTPUT ${obj}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/${cc}
+    COMMAND ${compiler} ${c_api_c_flags} -I${PROJECT_SOURCE_DIR}/include
+            -c ${CMAKE_CURRENT_SOURCE_DIR}/c_api_mailbox.c -o ${obj}
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/c_api_mailbox.c ${PROJECT_SOURCE_DIR}/include/adrc/adrc.h
+            ${PROJECT_SOURCE_DIR}/include/adrc/mailbox.h
+    COMMENT "C99 (${cc}): c_api_mailbox.c" VERBATIM)
+  add_executable(c_api_mailbox_test_${cc} ${obj})
+  set_target_properties(c_api_mailbox_test_${cc} PROPERTIES LINKER_LANGUAGE CXX)
+  target_link_libraries(c_api_mailbox_test_${cc} PRIVATE adrc::c)
+  add_test(NAME c_api_mailbox_${cc} COMMAND c_api_mailbox_test_${cc})
+  set_tests_properties(c_api_mailbox_${cc} PROPERTIES TIMEOUT 60)
 endforeach()
