@@ -19,6 +19,15 @@ foreach(test tuning_target_test tick_loop_target_test controllers_target_test q1
   endforeach()
 endforeach()
 
+# Updates that never tear (adrc/published.hpp): a SysTick interrupt steps
+# the controller and preempts main's publications at many offsets (the
+# reload and main's delay varied per publication); every tick's command
+# must be the old or the new configuration's. SysTick: the Cortex-M cores.
+if(NOT ADRC_TARGET_ARCH STREQUAL "riscv")
+  adrc_add_firmware(published_target_test_${qemu_board} BOARD ${qemu_board} SOURCES published_target_test.cpp)
+  adrc_add_qemu_test(published_target_test_${qemu_board} FIRMWARE published_target_test_${qemu_board} TIMEOUT 120)
+endif()
+
 # The failure paths fail: a HardFault (RISC-V: an illegal-instruction
 # exception) exits 3, a failed check exits 1.
 if(ADRC_TARGET_ARCH STREQUAL "riscv")
