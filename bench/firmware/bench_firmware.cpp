@@ -53,6 +53,7 @@
 #include "adrc/board/free_counter.hpp"  // after board.hpp, whose clock it uses
 #include "scenario.hpp"
 #include "step_footprint.hpp"
+#include "adrc/published.hpp"
 
 #ifndef ADRC_BENCH_CORE
 #error "ADRC_BENCH_CORE (m4f, m0plus, ...) is defined by bench/firmware/CMakeLists.txt"
@@ -198,6 +199,48 @@ ADRC_BENCH_APPLY(adrc2_q15, adrc::Q15Adrc<2>)
 ADRC_BENCH_APPLY(pidf1_q15, adrc::Q15Pidf<1>)
 ADRC_BENCH_APPLY(pidf2_q15, adrc::Q15Pidf<2>)
 #undef ADRC_BENCH_APPLY
+
+// ---- Published<Ctrl> (adrc/published.hpp): the step with nothing published,
+// the main side's publish_set(), and publish_set() + the step that takes it.
+#define ADRC_BENCH_PUBLISHED(name, type, S, in, out)                                              \
+  [[gnu::noipa]] S adrc_bench_pstep_##name(void* c, S r, S y) {                                    \
+    return out(static_cast<adrc::Published<type>*>(c)->step(in(r), in(y)));                        \
+  }                                                                                               \
+  [[gnu::noipa]] int adrc_bench_publish_##name(void* c, const void* set) {                         \
+    using Set = adrc::Designed<type::Coefficients>;                                                \
+    return static_cast<int>(static_cast<adrc::Published<type>*>(c)->publish_set(*static_cast<const Set*>(set))); \
+  }                                                                                               \
+  [[gnu::noipa]] int adrc_bench_publish_step_##name(void* c, const void* set) {                    \
+    using Set = adrc::Designed<type::Coefficients>;                                                \
+    auto* p = static_cast<adrc::Published<type>*>(c);                                              \
+    const int st = static_cast<int>(p->publish_set(*static_cast<const Set*>(set)));                \
+    g_published_sink_##name = out(p->step(in(g_published_r_##name), in(g_published_y_##name)));     \
+    return st;                                                                                    \
+  }
+#define ADRC_BENCH_SAME(v) (v)
+#define ADRC_BENCH_Q15_IN(v) Q15::from_raw(v)
+#define ADRC_BENCH_Q15_OUT(v) (v).raw()
+#define ADRC_BENCH_PUBLISHED_DATA(name, S) \
+  volatile S g_published_sink_##name{};   \
+  S g_published_r_##name{}, g_published_y_##name{};
+ADRC_BENCH_PUBLISHED_DATA(adrc1_float, float)
+ADRC_BENCH_PUBLISHED_DATA(adrc2_float, float)
+ADRC_BENCH_PUBLISHED_DATA(pidf1_float, float)
+ADRC_BENCH_PUBLISHED_DATA(pidf2_float, float)
+ADRC_BENCH_PUBLISHED_DATA(adrc1_q15, std::int16_t)
+ADRC_BENCH_PUBLISHED_DATA(adrc2_q15, std::int16_t)
+ADRC_BENCH_PUBLISHED_DATA(pidf1_q15, std::int16_t)
+ADRC_BENCH_PUBLISHED_DATA(pidf2_q15, std::int16_t)
+ADRC_BENCH_PUBLISHED(adrc1_float, adrc::Adrc1f, float, ADRC_BENCH_SAME, ADRC_BENCH_SAME)
+ADRC_BENCH_PUBLISHED(adrc2_float, adrc::Adrc2f, float, ADRC_BENCH_SAME, ADRC_BENCH_SAME)
+ADRC_BENCH_PUBLISHED(pidf1_float, adrc::Pidf1f, float, ADRC_BENCH_SAME, ADRC_BENCH_SAME)
+ADRC_BENCH_PUBLISHED(pidf2_float, adrc::Pidf2f, float, ADRC_BENCH_SAME, ADRC_BENCH_SAME)
+ADRC_BENCH_PUBLISHED(adrc1_q15, adrc::Q15Adrc<1>, std::int16_t, ADRC_BENCH_Q15_IN, ADRC_BENCH_Q15_OUT)
+ADRC_BENCH_PUBLISHED(adrc2_q15, adrc::Q15Adrc<2>, std::int16_t, ADRC_BENCH_Q15_IN, ADRC_BENCH_Q15_OUT)
+ADRC_BENCH_PUBLISHED(pidf1_q15, adrc::Q15Pidf<1>, std::int16_t, ADRC_BENCH_Q15_IN, ADRC_BENCH_Q15_OUT)
+ADRC_BENCH_PUBLISHED(pidf2_q15, adrc::Q15Pidf<2>, std::int16_t, ADRC_BENCH_Q15_IN, ADRC_BENCH_Q15_OUT)
+#undef ADRC_BENCH_PUBLISHED
+#undef ADRC_BENCH_PUBLISHED_DATA
 
 // The empty calls, with the step paths' and apply's signatures: a single
 // return each (written in assembly so that no compiler can add to it). What
@@ -476,6 +519,98 @@ void run_apply(const char* ctrl_name, const char* arith, StepFn<typename Samples
   sh::write("\n");
 }
 
+/// Published<Ctrl>: the step with nothing published against the bare
+/// step (the same closed-loop samples, the empty-call subtraction), and the
+/// tick that takes a publication: publish_set() + step() less publish_set()
+/// alone (alternating the scenario's and the faster set). Prints
+///   BENCH ... op=published_step insn_per_call=<x> bare_insn_per_call=<x>
+///   BENCH ... op=publish insn_per_call=<x>
+///   BENCH ... op=published_take_step insn_per_call=<x>
+template <typename Ctrl, typename Samples, int Order>
+void run_published(const char* ctrl_name, const char* arith, StepFn<typename Samples::Sample> bare,
+                   StepFn<typename Samples::Sample> published, StepFn<typename Samples::Sample> empty,
+                   ApplyFn publish, ApplyFn publish_step, typename Samples::Sample* r_slot,
+                   typename Samples::Sample* y_slot) {
+  using S = typename Samples::Sample;
+  using adrc::bench::kSet;
+  using adrc::bench::Variant;
+  constexpr adrc::bench::FloatScaling fs = adrc::bench::float_scaling(adrc::bench::scenario<Order>().scaling);
+  adrc::Published<Ctrl> p;
+  Ctrl c;
+  check(adrc::bench::configure(p.controller()) == adrc::Status::kOk, "published: configure");
+  check(adrc::bench::configure(c) == adrc::Status::kOk, "published: configure");
+  adrc::bench::Plant<float> plant = kPlants[Order - 1];
+  const S r = Samples::from_value(static_cast<float>(adrc::bench::kReference), fs);
+  std::uint64_t counts_pub = 0, counts_bare = 0, counts_empty = 0;
+  bool equal = true;
+  constexpr int kChunks = 40;  // 10000 ticks from the start: the transient and the settled loop
+  for (int chunk = 0; chunk < kChunks; ++chunk) {
+    S u{};
+    const Ctrl before_bare = c;
+    const adrc::Published<Ctrl> before_pub = p;
+    for (int k = 0; k < kChunk; ++k) {
+      g_r<S>[k] = r;
+      g_y<S>[k] = Samples::from_value(plant.y(), fs);
+      u = bare(&c, r, g_y<S>[k]);
+      equal = equal && published(&p, r, g_y<S>[k]) == u;
+      plant.advance(Samples::to_value(u, fs));
+    }
+    for (int rep = 0; rep < kRepeats; ++rep) {
+      c = before_bare;
+      counts_bare += time_calls<S>(bare, &c, g_r<S>, g_y<S>, kChunk);
+      p = before_pub;
+      counts_pub += time_calls<S>(published, &p, g_r<S>, g_y<S>, kChunk);
+      counts_empty += time_calls<S>(empty, &c, g_r<S>, g_y<S>, kChunk);
+    }
+  }
+  check(equal, "published: nothing published steps as the bare controller");
+  const auto calls = static_cast<std::uint64_t>(kRepeats) * kChunks * kChunk;
+  sh::write("BENCH core=" ADRC_BENCH_CORE " ctrl=");
+  sh::write(ctrl_name);
+  sh::write(" arith=");
+  sh::write(arith);
+  sh::write(" opt=" ADRC_BENCH_OPT " op=published_step insn_per_call=");
+  write_scaled(centi_instructions(counts_pub, counts_empty, calls), 2);
+  sh::write(" bare_insn_per_call=");
+  write_scaled(centi_instructions(counts_bare, counts_empty, calls), 2);
+  sh::write(" state_bytes=");
+  sh::write_uint(sizeof(adrc::Published<Ctrl>));
+  sh::write("\n");
+
+  // The take: in the settled loop, a set published before every step.
+  *r_slot = r;
+  *y_slot = Samples::from_value(plant.y(), fs);
+  const auto& a = kSet<Ctrl, Order, Variant::kScenario>;
+  const auto& b = kSet<Ctrl, Order, Variant::kFaster>;
+  constexpr int kCalls = 200;
+  std::uint64_t counts_publish = 0, counts_publish_step = 0, counts_empty_apply = 0;
+  for (int rep = 0; rep < kRepeats; ++rep) {
+    const adrc::Published<Ctrl> before = p;
+    counts_publish_step += time_apply(publish_step, &p, &a, &b, kCalls);
+    check(g_sink<int> == 0 && !p.pending() && p.take_status() == adrc::Status::kOk, "published: every set taken");
+    p = before;
+    counts_publish += time_apply(publish, &p, &a, &b, kCalls);
+    p = before;
+    counts_empty_apply += time_apply(adrc_bench_empty_apply, &p, &a, &b, kCalls);
+  }
+  const auto apply_calls = static_cast<std::uint64_t>(kRepeats) * kCalls;
+  const std::uint64_t publish_ci = centi_instructions(counts_publish, counts_empty_apply, apply_calls);
+  const std::uint64_t both_ci = centi_instructions(counts_publish_step, counts_empty_apply, apply_calls);
+  sh::write("BENCH core=" ADRC_BENCH_CORE " ctrl=");
+  sh::write(ctrl_name);
+  sh::write(" arith=");
+  sh::write(arith);
+  sh::write(" opt=" ADRC_BENCH_OPT " op=publish insn_per_call=");
+  write_scaled(publish_ci, 2);
+  sh::write("\nBENCH core=" ADRC_BENCH_CORE " ctrl=");
+  sh::write(ctrl_name);
+  sh::write(" arith=");
+  sh::write(arith);
+  sh::write(" opt=" ADRC_BENCH_OPT " op=published_take_step insn_per_call=");
+  write_scaled(both_ci > publish_ci ? both_ci - publish_ci : 0U, 2);
+  sh::write("\n");
+}
+
 }  // namespace
 
 int main() {
@@ -562,6 +697,20 @@ int main() {
   run_apply<adrc::Q15Adrc<2>, Q15Samples, 2>("adrc2", "q15", adrc_bench_step_adrc2_q15, adrc_bench_apply_adrc2_q15);
   run_apply<adrc::Q15Pidf<1>, Q15Samples, 1>("pidf1", "q15", adrc_bench_step_pidf1_q15, adrc_bench_apply_pidf1_q15);
   run_apply<adrc::Q15Pidf<2>, Q15Samples, 2>("pidf2", "q15", adrc_bench_step_pidf2_q15, adrc_bench_apply_pidf2_q15);
+
+#define ADRC_BENCH_RUN_PUBLISHED(type, samples, order, ctrl, arith, name, empty)                               \
+  run_published<type, samples, order>(ctrl, arith, adrc_bench_step_##name, adrc_bench_pstep_##name, empty,     \
+                                      adrc_bench_publish_##name, adrc_bench_publish_step_##name,               \
+                                      &g_published_r_##name, &g_published_y_##name)
+  ADRC_BENCH_RUN_PUBLISHED(adrc::Adrc1f, FloatSamples, 1, "adrc1", "float", adrc1_float, adrc_bench_empty_float);
+  ADRC_BENCH_RUN_PUBLISHED(adrc::Adrc2f, FloatSamples, 2, "adrc2", "float", adrc2_float, adrc_bench_empty_float);
+  ADRC_BENCH_RUN_PUBLISHED(adrc::Pidf1f, FloatSamples, 1, "pidf1", "float", pidf1_float, adrc_bench_empty_float);
+  ADRC_BENCH_RUN_PUBLISHED(adrc::Pidf2f, FloatSamples, 2, "pidf2", "float", pidf2_float, adrc_bench_empty_float);
+  ADRC_BENCH_RUN_PUBLISHED(adrc::Q15Adrc<1>, Q15Samples, 1, "adrc1", "q15", adrc1_q15, adrc_bench_empty_q15);
+  ADRC_BENCH_RUN_PUBLISHED(adrc::Q15Adrc<2>, Q15Samples, 2, "adrc2", "q15", adrc2_q15, adrc_bench_empty_q15);
+  ADRC_BENCH_RUN_PUBLISHED(adrc::Q15Pidf<1>, Q15Samples, 1, "pidf1", "q15", pidf1_q15, adrc_bench_empty_q15);
+  ADRC_BENCH_RUN_PUBLISHED(adrc::Q15Pidf<2>, Q15Samples, 2, "pidf2", "q15", pidf2_q15, adrc_bench_empty_q15);
+#undef ADRC_BENCH_RUN_PUBLISHED
 
   sh::write(g_failures == 0 ? "bench: PASS\n" : "bench: FAIL\n");
   return g_failures == 0 ? 0 : 1;

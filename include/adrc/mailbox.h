@@ -45,20 +45,20 @@ extern "C" {
 #endif
 
 /** Bytes of every mailbox type (at least adrc::Mailbox's size on each core; checked in src/adrc_c.cpp). */
-#define ADRC_MAILBOX_SIZE 120
+#define ADRC_MAILBOX_SIZE 128
 
-ADRC_STORAGE_(adrc_adrc1f_mailbox, ADRC_MAILBOX_SIZE, uint32_t);
-ADRC_STORAGE_(adrc_adrc2f_mailbox, ADRC_MAILBOX_SIZE, uint32_t);
-ADRC_STORAGE_(adrc_pidf1f_mailbox, ADRC_MAILBOX_SIZE, uint32_t);
-ADRC_STORAGE_(adrc_pidf2f_mailbox, ADRC_MAILBOX_SIZE, uint32_t);
-ADRC_STORAGE_(adrc_q15adrc1_mailbox, ADRC_MAILBOX_SIZE, uint32_t);
-ADRC_STORAGE_(adrc_q15adrc2_mailbox, ADRC_MAILBOX_SIZE, uint32_t);
-ADRC_STORAGE_(adrc_q15pidf1_mailbox, ADRC_MAILBOX_SIZE, uint32_t);
-ADRC_STORAGE_(adrc_q15pidf2_mailbox, ADRC_MAILBOX_SIZE, uint32_t);
-ADRC_STORAGE_(adrc_q15adrc1x_mailbox, ADRC_MAILBOX_SIZE, uint32_t);
-ADRC_STORAGE_(adrc_q15adrc2x_mailbox, ADRC_MAILBOX_SIZE, uint32_t);
-ADRC_STORAGE_(adrc_q15pidf1x_mailbox, ADRC_MAILBOX_SIZE, uint32_t);
-ADRC_STORAGE_(adrc_q15pidf2x_mailbox, ADRC_MAILBOX_SIZE, uint32_t);
+ADRC_STORAGE_(adrc_adrc1f_mailbox, ADRC_MAILBOX_SIZE, uint64_t);
+ADRC_STORAGE_(adrc_adrc2f_mailbox, ADRC_MAILBOX_SIZE, uint64_t);
+ADRC_STORAGE_(adrc_pidf1f_mailbox, ADRC_MAILBOX_SIZE, uint64_t);
+ADRC_STORAGE_(adrc_pidf2f_mailbox, ADRC_MAILBOX_SIZE, uint64_t);
+ADRC_STORAGE_(adrc_q15adrc1_mailbox, ADRC_MAILBOX_SIZE, uint64_t);
+ADRC_STORAGE_(adrc_q15adrc2_mailbox, ADRC_MAILBOX_SIZE, uint64_t);
+ADRC_STORAGE_(adrc_q15pidf1_mailbox, ADRC_MAILBOX_SIZE, uint64_t);
+ADRC_STORAGE_(adrc_q15pidf2_mailbox, ADRC_MAILBOX_SIZE, uint64_t);
+ADRC_STORAGE_(adrc_q15adrc1x_mailbox, ADRC_MAILBOX_SIZE, uint64_t);
+ADRC_STORAGE_(adrc_q15adrc2x_mailbox, ADRC_MAILBOX_SIZE, uint64_t);
+ADRC_STORAGE_(adrc_q15pidf1x_mailbox, ADRC_MAILBOX_SIZE, uint64_t);
+ADRC_STORAGE_(adrc_q15pidf2x_mailbox, ADRC_MAILBOX_SIZE, uint64_t);
 
 /* The functions of the list above, for type X. */
 #define ADRC_MAILBOX_FUNCTIONS_(X, Value, Limits)                                                \

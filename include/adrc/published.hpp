@@ -110,6 +110,7 @@ class Mailbox {
     withdraw();
     store(slot_.set, set);
     store(slot_.limits, limits);
+    store_limits_fn();
     store_parts(static_cast<std::uint8_t>(parts_ | kSet | kLimits));
     commit();
     return Status::kOk;
@@ -120,6 +121,7 @@ class Mailbox {
   void publish_limits(const Limits& limits) {
     withdraw();
     store(slot_.limits, limits);
+    store_limits_fn();
     store_parts(static_cast<std::uint8_t>(parts_ | kLimits));
     commit();
   }
@@ -164,8 +166,8 @@ class Mailbox {
     const std::uint8_t parts = parts_;
     Status status = Status::kOk;
     if ((parts & kSet) != 0) status = ctrl.apply(slot_.set);
-    if ((parts & kLimits) != 0) {
-      const Status s = ctrl.set_limits(slot_.limits);
+    if ((parts & kLimits) != 0 && limits_fn_ != nullptr) {
+      const Status s = limits_fn_(ctrl, slot_.limits);
       if (status == Status::kOk) status = s;
     }
     if ((parts & kManual) != 0) ctrl.set_manual(slot_.manual);
@@ -189,6 +191,16 @@ class Mailbox {
     Limits limits{};
     Command manual{};
   };
+
+  /// set_limits() through a pointer that only a publication of limits
+  /// stores: a firmware that never publishes limits does not link
+  /// set_limits() (the float controllers' computes the rate step in double).
+  using LimitsFn = Status (*)(Controller&, const Limits&);
+  static Status install_limits(Controller& ctrl, const Limits& limits) { return ctrl.set_limits(limits); }
+  void store_limits_fn() {
+    limits_fn_ = &install_limits;
+    Hook::at_store();
+  }
 
   void withdraw() {
     pending_ = 0;  // from here on no step reads the slot
@@ -225,6 +237,7 @@ class Mailbox {
   volatile std::uint8_t parts_ = 0;
   Status take_status_ = Status::kOk;
   volatile std::uint32_t taken_ = 0;
+  LimitsFn limits_fn_ = nullptr;
   Slot slot_{};
 };
 
@@ -252,7 +265,7 @@ class Published {
   /// the controller's step()). Interrupt (or whatever steps the loop).
   template <class... Args>
   auto step(Args... args) {
-    if (__builtin_expect(static_cast<long>(mail_.pending()), 0L) != 0L) mail_.take_pending(ctrl_);
+    if (__builtin_expect(static_cast<long>(mail_.pending()), 0L) != 0L) return take_and_step(args...);
     return ctrl_.step(args...);
   }
 
@@ -271,6 +284,15 @@ class Published {
   [[nodiscard]] Mail& mailbox() { return mail_; }
 
  private:
+  /// The tick with a publication pending, out of line (a tail call from
+  /// step()), so that the step with nothing pending keeps the bare step's
+  /// registers and frame.
+  template <class... Args>
+  [[gnu::noinline, gnu::cold]] auto take_and_step(Args... args) {
+    mail_.take_pending(ctrl_);
+    return ctrl_.step(args...);
+  }
+
   Controller ctrl_{};
   Mail mail_{};
 };
