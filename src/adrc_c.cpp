@@ -505,5 +505,31 @@ ADRC_C_MAILBOX(adrc_q15adrc2x, Q15Adrc2x, int16_t, ADRC_C_Q15_IN, adrc_q15_limit
 ADRC_C_MAILBOX(adrc_q15pidf1x, Q15Pidf1x, int16_t, ADRC_C_Q15_IN, adrc_q15_limits)
 ADRC_C_MAILBOX(adrc_q15pidf2x, Q15Pidf2x, int16_t, ADRC_C_Q15_IN, adrc_q15_limits)
 #undef ADRC_C_MAILBOX
+
+// ---- Plausible measurements ----
+#define ADRC_C_FLOAT_RANGE(X, T)                                                  \
+  adrc_status X##_set_measurement_range(X* ctrl, float y_min, float y_max) {      \
+    return to_c(object<T>(ctrl)->set_measurement_range(y_min, y_max));            \
+  }
+ADRC_C_FLOAT_RANGE(adrc_adrc1f, adrc::Adrc1f)
+ADRC_C_FLOAT_RANGE(adrc_adrc2f, adrc::Adrc2f)
+ADRC_C_FLOAT_RANGE(adrc_pidf1f, adrc::Pidf1f)
+ADRC_C_FLOAT_RANGE(adrc_pidf2f, adrc::Pidf2f)
+#undef ADRC_C_FLOAT_RANGE
+#define ADRC_C_Q15_RANGE(X, T)                                                                     \
+  adrc_status X##_set_measurement_range(X* ctrl, int16_t y_min, int16_t y_max) {                   \
+    return to_c(object<T>(ctrl)->set_measurement_range(adrc::Q15::from_raw(y_min), adrc::Q15::from_raw(y_max))); \
+  }                                                                                                \
+  bool X##_fault(const X* ctrl) { return object<T>(ctrl)->fault(); }                               \
+  void X##_clear_fault(X* ctrl) { object<T>(ctrl)->clear_fault(); }
+ADRC_C_Q15_RANGE(adrc_q15adrc1, adrc::Q15Adrc<1>)
+ADRC_C_Q15_RANGE(adrc_q15adrc2, adrc::Q15Adrc<2>)
+ADRC_C_Q15_RANGE(adrc_q15pidf1, adrc::Q15Pidf<1>)
+ADRC_C_Q15_RANGE(adrc_q15pidf2, adrc::Q15Pidf<2>)
+ADRC_C_Q15_RANGE(adrc_q15adrc1x, Q15Adrc1x)
+ADRC_C_Q15_RANGE(adrc_q15adrc2x, Q15Adrc2x)
+ADRC_C_Q15_RANGE(adrc_q15pidf1x, Q15Pidf1x)
+ADRC_C_Q15_RANGE(adrc_q15pidf2x, Q15Pidf2x)
+#undef ADRC_C_Q15_RANGE
 }  // extern "C"
 // NOLINTEND(cppcoreguidelines-macro-usage, bugprone-macro-parentheses)

@@ -153,22 +153,22 @@ adrc_pidf_options_f adrc_pidf_options_default(void);
  * build of adrc::c). Do not touch the members. */
 /* C has no constexpr: the sizes are macros (for clang-tidy's C++ checks:)
  * NOLINTBEGIN(cppcoreguidelines-macro-usage) */
-#define ADRC_ADRC1F_SIZE 84
-#define ADRC_ADRC2F_SIZE 108
-#define ADRC_PIDF1F_SIZE 108
-#define ADRC_PIDF2F_SIZE 144
-#define ADRC_Q15ADRC1_SIZE 48
-#define ADRC_Q15ADRC2_SIZE 64
-#define ADRC_Q15PIDF1_SIZE 60
-#define ADRC_Q15PIDF2_SIZE 104
+#define ADRC_ADRC1F_SIZE 92
+#define ADRC_ADRC2F_SIZE 116
+#define ADRC_PIDF1F_SIZE 116
+#define ADRC_PIDF2F_SIZE 152
+#define ADRC_Q15ADRC1_SIZE 52
+#define ADRC_Q15ADRC2_SIZE 68
+#define ADRC_Q15PIDF1_SIZE 64
+#define ADRC_Q15PIDF2_SIZE 108
 #define ADRC_ADRC1F_SET_SIZE 44
 #define ADRC_ADRC2F_SET_SIZE 60
 #define ADRC_PIDF1F_SET_SIZE 76
 #define ADRC_PIDF2F_SET_SIZE 92
-#define ADRC_Q15ADRC1X_SIZE 56
-#define ADRC_Q15ADRC2X_SIZE 80
-#define ADRC_Q15PIDF1X_SIZE 72
-#define ADRC_Q15PIDF2X_SIZE 112
+#define ADRC_Q15ADRC1X_SIZE 64
+#define ADRC_Q15ADRC2X_SIZE 88
+#define ADRC_Q15PIDF1X_SIZE 80
+#define ADRC_Q15PIDF2X_SIZE 120
 #define ADRC_Q15ADRC_SET_SIZE 44 /* adrc_q15adrc1_set and adrc_q15adrc2_set */
 #define ADRC_Q15PIDF_SET_SIZE 80 /* adrc_q15pidf1_set and adrc_q15pidf2_set */
 #define ADRC_Q15_LIMITS_SIZE 12  /* adrc_q15_limits */
@@ -511,6 +511,33 @@ int16_t adrc_q15pidf2x_applied_command(const adrc_q15pidf2x* ctrl);
 bool adrc_q15pidf2x_saturated(const adrc_q15pidf2x* ctrl);
 void adrc_q15pidf2x_clear_saturation(adrc_q15pidf2x* ctrl);
 adrc_status adrc_q15pidf2x_set_limits(adrc_q15pidf2x* ctrl, const adrc_q15_limits* limits);
+
+/* ---- Plausible measurements (every type) ---------------------------------
+ * X_set_measurement_range(ctrl, y_min, y_max): a sample y outside [y_min,
+ * y_max] raises the fault flag, returns the last command (limited) and
+ * leaves the state untouched; the next sample inside continues. Float in
+ * units of y (a NaN bound or y_min >= y_max: ADRC_STATUS_INVALID_LIMITS);
+ * Q15 in raw Q15 of the y full scale (y_min > y_max: INVALID_LIMITS). Off
+ * by default (float: +-infinity; Q15: -32768 ... 32767). Not concurrently
+ * with step (adrc/mailbox.h has no part for it: set it before the tick).
+ * X_fault / X_clear_fault for the Q15 types: the flag of a sample outside
+ * the range (the float types have them above). */
+adrc_status adrc_adrc1f_set_measurement_range(adrc_adrc1f* ctrl, float y_min, float y_max);
+adrc_status adrc_adrc2f_set_measurement_range(adrc_adrc2f* ctrl, float y_min, float y_max);
+adrc_status adrc_pidf1f_set_measurement_range(adrc_pidf1f* ctrl, float y_min, float y_max);
+adrc_status adrc_pidf2f_set_measurement_range(adrc_pidf2f* ctrl, float y_min, float y_max);
+#define ADRC_Q15_RANGE_FUNCTIONS_(X)                                                 \
+  adrc_status X##_set_measurement_range(X* ctrl, int16_t y_min, int16_t y_max);      \
+  bool X##_fault(const X* ctrl);                                                     \
+  void X##_clear_fault(X* ctrl)
+ADRC_Q15_RANGE_FUNCTIONS_(adrc_q15adrc1);
+ADRC_Q15_RANGE_FUNCTIONS_(adrc_q15adrc2);
+ADRC_Q15_RANGE_FUNCTIONS_(adrc_q15pidf1);
+ADRC_Q15_RANGE_FUNCTIONS_(adrc_q15pidf2);
+ADRC_Q15_RANGE_FUNCTIONS_(adrc_q15adrc1x);
+ADRC_Q15_RANGE_FUNCTIONS_(adrc_q15adrc2x);
+ADRC_Q15_RANGE_FUNCTIONS_(adrc_q15pidf1x);
+ADRC_Q15_RANGE_FUNCTIONS_(adrc_q15pidf2x);
 
 #ifdef __cplusplus
 }  /* extern "C" */

@@ -243,6 +243,8 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T, internal::AdrcB
       r_last_ = r;
       return u;
     }
+    // The general path: an implausible sample first, before anything changes.
+    if (this->measurement_rejected(y)) return this->reject();
     if (this->manual()) {
       if (!finite_inputs<kFeedForward>(r, y, u_ff)) return this->reject();
       preset(y, this->manual_command());
@@ -251,10 +253,14 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T, internal::AdrcB
       return out_.u_applied;
     }
     if (!internal::finite_sample(u)) {
+      // A bad input, or finite inputs so large that T overflowed (y = 3e38):
+      // the state is untouched either way (nothing was stored), the command
+      // held. The observer never restarts from such a sample; the next
+      // plausible one continues from the state before it.
       if (!finite_inputs<kFeedForward>(r, y, u_ff)) return this->reject();
-      preset(y, this->hold());  // T overflowed: hold the command, restart the observer from y
-      this->set_resuming(true);
-      r_last_ = r;
+      const T before = out_.u_applied;
+      (void)this->hold();
+      fast_.blk.s += out_.u_applied - before;  // the held command, limited by the limits in force, is what the model saw
       return out_.u_applied;
     }
     Estimate xr = x;

@@ -380,12 +380,17 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
   /// registers). It filters again from the untouched state: the same values.
   template <bool kFeedForward>
   [[gnu::noinline]] constexpr T step_general(T r, T y, T u_ff) {
+    if (this->measurement_rejected(y)) return this->reject();  // before anything changes
     const Filtered f = filtered(fast_.blk, y);
     if constexpr (kFeedForward) {
       if (!internal::finite_samples(r, y, u_ff)) return this->reject();
     } else {
       if (!internal::finite_samples(r, y)) return this->reject();
     }
+    // What an overflow of T restores (below): the state before this tick.
+    const Block saved = fast_.blk;
+    const T saved_rd = rd_;
+    const T saved_r_prev = r_prev_;
     commit(f);
     const T r_prev = r_prev_;
     r_prev_ = r;
@@ -418,12 +423,12 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
     T u = proportional(r, error) + fast_.blk.integral.value - derivative();
     if constexpr (kFeedForward) u += u_ff;
     if (!internal::finite_sample(u)) {
-      // T overflowed: hold the command, restart the filter from y and continue
-      // from the held command as after manual mode.
-      commit({{}, y, T(0)});
-      rd_ = T(0);
-      fast_.blk.e_prev = r - y;
-      this->set_resuming(true);
+      // Finite inputs so large that T overflowed (y = 3e38): the state
+      // before this tick back, the command held; the filter never restarts
+      // from such a sample.
+      fast_.blk = saved;
+      rd_ = saved_rd;
+      r_prev_ = saved_r_prev;
       return this->hold();
     }
     const T u_lim = this->limit_command(u);

@@ -361,6 +361,7 @@ class PidfExact : public internal::FloatController<PidfExact<T, Order>, T> {
   /// One tick after the input check (Base::step; see Adrc::step for the contract).
   template <bool kFeedForward>
   constexpr T step_impl(T r, T y, T u_ff) {
+    const T saved_r_last = r_last_;  // what an overflow of T restores (below), with the filter and integrator
     r_last_ = r;
     if (this->manual()) {
       (void)this->manual_command();
@@ -372,6 +373,10 @@ class PidfExact : public internal::FloatController<PidfExact<T, Order>, T> {
     // (Af - I)_i0 yf + bf_i y formed as (Af - I)_i0 (yf - y) + residual_i y:
     // yf - y is exact from the compensated sum, so fast sample rates keep
     // their digits (docs/controllers.md, "Keeping the digits").
+    const internal::Compensated<T> saved_yf0 = yf0_;
+    const internal::Compensated<T> saved_yf1 = yf1_;
+    const internal::Compensated<T> saved_integral = integral_;
+    const bool saved_resuming = this->resuming();
     const T g = (yf0_.value - y) - yf0_.error;
     T d0 = c_.af[0][0] * g + c_.gf[0] * v_;
     if constexpr (Order == 2) {
@@ -398,10 +403,18 @@ class PidfExact : public internal::FloatController<PidfExact<T, Order>, T> {
     }
     T u = c_.kr * r + fb;
     if constexpr (kFeedForward) u += u_ff;
-    if (!internal::finite_sample(u)) {  // T overflowed: hold the command, restart from y
+    if (!internal::finite_sample(u)) {
+      // Finite inputs so large that T overflowed (y = 3e38): the state
+      // before this tick back, the command held; the filter never restarts
+      // from such a sample.
+      yf0_ = saved_yf0;
+      yf1_ = saved_yf1;
+      integral_ = saved_integral;
+      r_last_ = saved_r_last;
+      this->set_resuming(saved_resuming);
+      const T before = out_.u_applied;
       (void)this->hold();
-      preset_from(y);
-      this->set_resuming(true);
+      if (c_.anti_windup == AntiWindup::kTracking) v_ += c_.feed_scale * (out_.u_applied - before);
       return out_.u_applied;
     }
     const T u_a = this->limit_command(u);

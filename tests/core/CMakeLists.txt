@@ -43,6 +43,7 @@ adrc_add_gtest(no_heap_test no_heap_test.cpp)
 adrc_add_gtest(q15_saturation_test q15_saturation_test.cpp)
 adrc_add_gtest(q15_feedforward_test q15_feedforward_test.cpp)
 adrc_add_gtest(published_test published_test.cpp)
+adrc_add_gtest(measurement_range_test measurement_range_test.cpp)
 
 # An ignored Status does not compile quietly (Status is an enum class
 # [[nodiscard]]): the same file compiles when it checks the status and fails

@@ -69,14 +69,14 @@ class FloatController {
   /// command (limited by the limits in force).
   constexpr T step(T r, T y) {
     if constexpr (!Derived::kChecksItsInputs) {
-      if (!finite_samples(r, y)) return reject();
+      if (!finite_samples(r, y) || measurement_rejected(y)) return reject();
     }
     return self().template step_impl<false>(r, y, T(0));
   }
   /// The same with a feed-forward term u_ff added to the command before limiting.
   constexpr T step(T r, T y, T u_ff) {
     if constexpr (!Derived::kChecksItsInputs) {
-      if (!finite_samples(r, y, u_ff)) return reject();
+      if (!finite_samples(r, y, u_ff) || measurement_rejected(y)) return reject();
     }
     return self().template step_impl<true>(r, y, u_ff);
   }
@@ -122,7 +122,29 @@ class FloatController {
   constexpr void set_automatic() { set_mode(Mode::kAutomatic); }
   [[nodiscard]] constexpr Mode mode() const { return manual() ? Mode::kManual : Mode::kAutomatic; }
 
-  /// True after a NaN or infinite input; stays set until clear_fault().
+  /// The plausible measurements: a sample y outside [y_min, y_max] (or not
+  /// finite) raises fault(), returns the last command (limited by the
+  /// limits in force) and leaves the state untouched, as a NaN does; the
+  /// next sample inside continues from the state before. Off by default
+  /// (and with both bounds infinite). A NaN bound or y_min >= y_max is
+  /// refused with kInvalidLimits and changes nothing. While a range is set,
+  /// every tick takes the general path (the fast path's gate is off), so
+  /// that a controller without a range pays nothing for it. Not while step()
+  /// runs (Published hands it over otherwise).
+  [[nodiscard]] constexpr Status set_measurement_range(T y_min, T y_max) {
+    if (!(y_min < y_max)) return Status::kInvalidLimits;
+    y_min_ = y_min;
+    y_max_ = y_max;
+    const T inf = std::numeric_limits<T>::infinity();
+    set_slow(kSlowRange, y_min > -inf || y_max < inf);
+    return Status::kOk;
+  }
+  /// The range in force (-inf, inf: none).
+  [[nodiscard]] constexpr T measurement_min() const { return y_min_; }
+  [[nodiscard]] constexpr T measurement_max() const { return y_max_; }
+
+  /// True after a NaN or infinite input or a sample outside the measurement
+  /// range; stays set until clear_fault().
   [[nodiscard]] constexpr bool fault() const { return fault_; }
   constexpr void clear_fault() { fault_ = false; }
   [[nodiscard]] constexpr T applied_command() const { return out_.u_applied; }
@@ -158,7 +180,7 @@ class FloatController {
   constexpr void install_output(const TickLimits<T>& limits, T sample_period_s, std::uint8_t reasons) {
     sample_period_s_ = sample_period_s;
     copy_block(lim_, limits);
-    slow_ = static_cast<std::uint8_t>((slow_ & (kSlowManual | kSlowResume)) | reasons);
+    slow_ = static_cast<std::uint8_t>((slow_ & (kSlowManual | kSlowResume | kSlowRange)) | reasons);
     update_gate();
   }
   /// Limits u against the last applied command and stores the result.
@@ -208,6 +230,11 @@ class FloatController {
     out_.u_applied = u_applied;
     return true;
   }
+  /// A measurement range is set and y lies outside it (a NaN too): the
+  /// caller rejects the tick before it changes any state.
+  [[nodiscard]] constexpr bool measurement_rejected(T y) const {
+    return (slow_ & kSlowRange) != 0 && !(y >= y_min_ && y <= y_max_);
+  }
   [[nodiscard]] constexpr bool manual() const { return (slow_ & kSlowManual) != 0; }
   [[nodiscard]] constexpr bool rate_limited() const { return (slow_ & kSlowRateLimit) != 0; }
   /// A reason of the derived controller for the general path (Pidf: the exact reference path).
@@ -247,6 +274,7 @@ class FloatController {
   static constexpr std::uint8_t kSlowRateLimit = 2;
   static constexpr std::uint8_t kSlowDerived = 4;
   static constexpr std::uint8_t kSlowResume = 8;
+  static constexpr std::uint8_t kSlowRange = 16;
 
   constexpr Derived& self() { return static_cast<Derived&>(*this); }
   constexpr void set_slow(std::uint8_t bit, bool on) {
@@ -272,6 +300,8 @@ class FloatController {
   }
 
   TickLimits<T> lim_{};  // bounds, the rate as configured (a new h does not round it) and its step per tick
+  T y_min_ = -std::numeric_limits<T>::infinity();  // the measurement range (set_measurement_range)
+  T y_max_ = std::numeric_limits<T>::infinity();
 };
 
 }  // namespace adrc::internal

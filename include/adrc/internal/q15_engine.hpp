@@ -119,6 +119,7 @@ constexpr bool limits_in_format(const Q15Limits& l) { return l.u_min < l.u_max; 
 inline constexpr std::uint8_t kManualFlag = 1;  ///< manual mode
 inline constexpr std::uint8_t kResumeFlag = 2;  ///< the next automatic tick continues from the manual command
 inline constexpr std::uint8_t kRateFlag = 4;    ///< a rate limit is in force
+inline constexpr std::uint8_t kRangeFlag = 8;   ///< a measurement range is set: every tick checks y first
 
 /// The gains, formats and limits of a run-time controller, held in the
 /// object: configure(), apply(), retune() and set_limits() change them.
@@ -219,7 +220,34 @@ class Q15Engine : public Source, private LastReference<Source::kRuntime> {
   /// change the set or the limits: docs/boards.md).
   constexpr Q15 step(Q15 r, Q15 y, Q15 u_ff = Q15{}) {
     const std::uint8_t flags = flags_;
-    if (unlikely((flags & kManualFlag) != 0)) return step_manual(r, y);
+    if (unlikely((flags & (kManualFlag | kRangeFlag)) != 0)) return step_checked(r, y, u_ff);
+    return step_automatic(flags, r, y, u_ff);
+  }
+
+  /// The plausible measurements, raw Q15 of Y: a sample outside [y_min,
+  /// y_max] raises fault(), returns the last command (limited by the limits
+  /// in force) and leaves the state untouched; the next sample inside
+  /// continues from the state before. Off by default (the full range,
+  /// -32768 ... 32767). y_min > y_max is refused with kInvalidLimits and
+  /// changes nothing. With a range set every tick passes an out-of-line
+  /// check first; without one the step pays nothing for it.
+  [[nodiscard]] constexpr Status set_measurement_range(Q15 y_min, Q15 y_max) {
+    if (y_min.raw() > y_max.raw()) return Status::kInvalidLimits;
+    y_min_ = y_min.raw();
+    y_max_ = y_max.raw();
+    const bool on = y_min_ > -32768 || y_max_ < 32767;
+    flags_ = static_cast<std::uint8_t>(on ? (flags_ | kRangeFlag) : (flags_ & ~kRangeFlag));
+    return Status::kOk;
+  }
+  [[nodiscard]] constexpr Q15 measurement_min() const { return Q15::from_raw(y_min_); }
+  [[nodiscard]] constexpr Q15 measurement_max() const { return Q15::from_raw(y_max_); }
+  /// True after a sample outside the measurement range; stays set until clear_fault().
+  [[nodiscard]] constexpr bool fault() const { return fault_; }
+  constexpr void clear_fault() { fault_ = false; }
+
+ private:
+  /// The tick without the manual and range checks (inline in step()).
+  [[gnu::always_inline]] constexpr Q15 step_automatic(std::uint8_t flags, Q15 r, Q15 y, Q15 u_ff) {
     const int e = Source::command_exp();
     const std::int32_t ff = q15_to_command(u_ff.raw(), e);
     std::uint32_t clamped = 0;
@@ -241,6 +269,21 @@ class Q15Engine : public Source, private LastReference<Source::kRuntime> {
     finish(r, u, clamped);
     return Q15::from_raw(static_cast<std::int16_t>(uq));
   }
+
+  /// Manual mode or a measurement range, out of line: an implausible sample
+  /// first (nothing changes but the fault flag and the held command), then
+  /// the manual tick or the automatic one.
+  [[gnu::noinline]] constexpr Q15 step_checked(Q15 r, Q15 y, Q15 u_ff) {
+    if ((flags_ & kRangeFlag) != 0 && (y.raw() < y_min_ || y.raw() > y_max_)) {
+      fault_ = true;
+      u_applied_ = clamp(u_applied_);
+      return Q15::from_raw(command_to_q15(u_applied_, Source::command_exp()));
+    }
+    if ((flags_ & kManualFlag) != 0) return step_manual(r, y);
+    return step_automatic(static_cast<std::uint8_t>(flags_ & ~kRangeFlag), r, y, u_ff);
+  }
+
+ public:
 
   /// The command really applied last tick (an external limit, a driver's
   /// own clamp): the state follows it as the family defines (the ADRC's
@@ -296,7 +339,7 @@ class Q15Engine : public Source, private LastReference<Source::kRuntime> {
     u_applied_ = clamp(0);
     Law::reset(state_, u_applied_);
     LastRef::r_last = 0;
-    flags_ = rate_flag();
+    flags_ = static_cast<std::uint8_t>(rate_flag() | (flags_ & kRangeFlag));  // the measurement range is kept
     saturated_ = false;
     limited_ = false;
     return Status::kOk;
@@ -436,6 +479,9 @@ class Q15Engine : public Source, private LastReference<Source::kRuntime> {
   std::uint8_t flags_ = 0;
   bool saturated_ = false;
   bool limited_ = false;
+  bool fault_ = false;
+  std::int16_t y_min_ = -32768;  // the measurement range, raw Q15 of Y (set_measurement_range)
+  std::int16_t y_max_ = 32767;
 };
 
 /// A set's status in the compiler's message: Q15FixedDesign<Status::kX> names
