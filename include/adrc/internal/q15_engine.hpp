@@ -219,8 +219,14 @@ class Q15Engine : public Source, private LastReference<Source::kRuntime> {
   /// point; safe in an interrupt (never concurrently with the calls that
   /// change the set or the limits: docs/boards.md).
   constexpr Q15 step(Q15 r, Q15 y, Q15 u_ff = Q15{}) {
-    const std::uint8_t flags = flags_;
-    if (unlikely((flags & (kManualFlag | kRangeFlag)) != 0)) return step_checked(r, y, u_ff);
+    std::uint8_t flags = flags_;
+    if (unlikely((flags & (kManualFlag | kRangeFlag)) != 0)) {
+      // An implausible sample first (nothing changes but the fault flag and
+      // the held command), then the manual tick, or the automatic one below.
+      if ((flags & kRangeFlag) != 0 && (y.raw() < y_min_ || y.raw() > y_max_)) return hold_sample();
+      if ((flags & kManualFlag) != 0) return step_manual(r, y);
+      flags = static_cast<std::uint8_t>(flags & ~kRangeFlag);
+    }
     return step_automatic(flags, r, y, u_ff);
   }
 
@@ -229,8 +235,9 @@ class Q15Engine : public Source, private LastReference<Source::kRuntime> {
   /// in force) and leaves the state untouched; the next sample inside
   /// continues from the state before. Off by default (the full range,
   /// -32768 ... 32767). y_min > y_max is refused with kInvalidLimits and
-  /// changes nothing. With a range set every tick passes an out-of-line
-  /// check first; without one the step pays nothing for it.
+  /// changes nothing. With a range set every tick compares y with it
+  /// first; without one the step pays for it only in the mask of its first
+  /// test.
   [[nodiscard]] constexpr Status set_measurement_range(Q15 y_min, Q15 y_max) {
     if (y_min.raw() > y_max.raw()) return Status::kInvalidLimits;
     y_min_ = y_min.raw();
@@ -270,17 +277,12 @@ class Q15Engine : public Source, private LastReference<Source::kRuntime> {
     return Q15::from_raw(static_cast<std::int16_t>(uq));
   }
 
-  /// Manual mode or a measurement range, out of line: an implausible sample
-  /// first (nothing changes but the fault flag and the held command), then
-  /// the manual tick or the automatic one.
-  [[gnu::noinline]] constexpr Q15 step_checked(Q15 r, Q15 y, Q15 u_ff) {
-    if ((flags_ & kRangeFlag) != 0 && (y.raw() < y_min_ || y.raw() > y_max_)) {
-      fault_ = true;
-      u_applied_ = clamp(u_applied_);
-      return Q15::from_raw(command_to_q15(u_applied_, Source::command_exp()));
-    }
-    if ((flags_ & kManualFlag) != 0) return step_manual(r, y);
-    return step_automatic(static_cast<std::uint8_t>(flags_ & ~kRangeFlag), r, y, u_ff);
+  /// A sample outside the measurement range, out of line: the fault flag,
+  /// the last command limited by the limits in force; the state untouched.
+  [[gnu::noinline]] constexpr Q15 hold_sample() {
+    fault_ = true;
+    u_applied_ = clamp(u_applied_);
+    return Q15::from_raw(command_to_q15(u_applied_, Source::command_exp()));
   }
 
  public:
