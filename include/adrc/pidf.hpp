@@ -387,10 +387,17 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
     } else {
       if (!internal::finite_samples(r, y)) return this->reject();
     }
-    // What an overflow of T restores (below): the state before this tick.
-    const Block saved = fast_.blk;
+    // What an overflow of T restores (below): the state before this tick
+    // (the states only: the law is not changed here).
+    const auto saved_d = fast_.blk.d;
+    const T saved_y_prev = fast_.blk.y_prev;
+    const T saved_e_prev = fast_.blk.e_prev;
+    const internal::Compensated<T> saved_integral = fast_.blk.integral;
+    T saved_dyf = T(0);
+    if constexpr (Order == 2) saved_dyf = fast_.blk.dyf;
     const T saved_rd = rd_;
     const T saved_r_prev = r_prev_;
+    const bool saved_resuming = this->resuming();
     commit(f);
     const T r_prev = r_prev_;
     r_prev_ = r;
@@ -426,9 +433,14 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
       // Finite inputs so large that T overflowed (y = 3e38): the state
       // before this tick back, the command held; the filter never restarts
       // from such a sample.
-      fast_.blk = saved;
+      fast_.blk.d = saved_d;
+      fast_.blk.y_prev = saved_y_prev;
+      fast_.blk.e_prev = saved_e_prev;
+      fast_.blk.integral = saved_integral;
+      if constexpr (Order == 2) fast_.blk.dyf = saved_dyf;
       rd_ = saved_rd;
       r_prev_ = saved_r_prev;
+      this->set_resuming(saved_resuming);
       return this->hold();
     }
     const T u_lim = this->limit_command(u);
