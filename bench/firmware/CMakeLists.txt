@@ -23,7 +23,7 @@ list(JOIN steps "|" steps_arg)
 
 # One object file for both links, so that the sizes measured in the first
 # image are those of the second.
-add_library(adrc_bench_objects OBJECT bench_firmware.cpp)
+add_library(adrc_bench_objects OBJECT bench_firmware.cpp bench_published.cpp)
 target_include_directories(adrc_bench_objects PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(adrc_bench_objects PRIVATE adrc_board_${board} adrc::core adrc_warnings)
 target_compile_options(adrc_bench_objects PRIVATE -fstack-usage)

@@ -200,47 +200,24 @@ ADRC_BENCH_APPLY(pidf1_q15, adrc::Q15Pidf<1>)
 ADRC_BENCH_APPLY(pidf2_q15, adrc::Q15Pidf<2>)
 #undef ADRC_BENCH_APPLY
 
-// ---- Published<Ctrl> (adrc/published.hpp): the step with nothing published,
-// the main side's publish_set(), and publish_set() + the step that takes it.
-#define ADRC_BENCH_PUBLISHED(name, type, S, in, out)                                              \
-  [[gnu::noipa]] S adrc_bench_pstep_##name(void* c, S r, S y) {                                    \
-    return out(static_cast<adrc::Published<type>*>(c)->step(in(r), in(y)));                        \
-  }                                                                                               \
-  [[gnu::noipa]] int adrc_bench_publish_##name(void* c, const void* set) {                         \
-    using Set = adrc::Designed<type::Coefficients>;                                                \
-    return static_cast<int>(static_cast<adrc::Published<type>*>(c)->publish_set(*static_cast<const Set*>(set))); \
-  }                                                                                               \
-  [[gnu::noipa]] int adrc_bench_publish_step_##name(void* c, const void* set) {                    \
-    using Set = adrc::Designed<type::Coefficients>;                                                \
-    auto* p = static_cast<adrc::Published<type>*>(c);                                              \
-    const int st = static_cast<int>(p->publish_set(*static_cast<const Set*>(set)));                \
-    g_published_sink_##name = out(p->step(in(g_published_r_##name), in(g_published_y_##name)));     \
-    return st;                                                                                    \
-  }
-#define ADRC_BENCH_SAME(v) (v)
-#define ADRC_BENCH_Q15_IN(v) Q15::from_raw(v)
-#define ADRC_BENCH_Q15_OUT(v) (v).raw()
-#define ADRC_BENCH_PUBLISHED_DATA(name, S) \
-  volatile S g_published_sink_##name{};   \
-  S g_published_r_##name{}, g_published_y_##name{};
-ADRC_BENCH_PUBLISHED_DATA(adrc1_float, float)
-ADRC_BENCH_PUBLISHED_DATA(adrc2_float, float)
-ADRC_BENCH_PUBLISHED_DATA(pidf1_float, float)
-ADRC_BENCH_PUBLISHED_DATA(pidf2_float, float)
-ADRC_BENCH_PUBLISHED_DATA(adrc1_q15, std::int16_t)
-ADRC_BENCH_PUBLISHED_DATA(adrc2_q15, std::int16_t)
-ADRC_BENCH_PUBLISHED_DATA(pidf1_q15, std::int16_t)
-ADRC_BENCH_PUBLISHED_DATA(pidf2_q15, std::int16_t)
-ADRC_BENCH_PUBLISHED(adrc1_float, adrc::Adrc1f, float, ADRC_BENCH_SAME, ADRC_BENCH_SAME)
-ADRC_BENCH_PUBLISHED(adrc2_float, adrc::Adrc2f, float, ADRC_BENCH_SAME, ADRC_BENCH_SAME)
-ADRC_BENCH_PUBLISHED(pidf1_float, adrc::Pidf1f, float, ADRC_BENCH_SAME, ADRC_BENCH_SAME)
-ADRC_BENCH_PUBLISHED(pidf2_float, adrc::Pidf2f, float, ADRC_BENCH_SAME, ADRC_BENCH_SAME)
-ADRC_BENCH_PUBLISHED(adrc1_q15, adrc::Q15Adrc<1>, std::int16_t, ADRC_BENCH_Q15_IN, ADRC_BENCH_Q15_OUT)
-ADRC_BENCH_PUBLISHED(adrc2_q15, adrc::Q15Adrc<2>, std::int16_t, ADRC_BENCH_Q15_IN, ADRC_BENCH_Q15_OUT)
-ADRC_BENCH_PUBLISHED(pidf1_q15, adrc::Q15Pidf<1>, std::int16_t, ADRC_BENCH_Q15_IN, ADRC_BENCH_Q15_OUT)
-ADRC_BENCH_PUBLISHED(pidf2_q15, adrc::Q15Pidf<2>, std::int16_t, ADRC_BENCH_Q15_IN, ADRC_BENCH_Q15_OUT)
-#undef ADRC_BENCH_PUBLISHED
-#undef ADRC_BENCH_PUBLISHED_DATA
+// ---- Published<Ctrl> (adrc/published.hpp): bench_published.cpp, a
+// translation unit of its own so that its copies of the steps do not change
+// GCC's inlining of the step paths above.
+#define ADRC_BENCH_PUBLISHED_DECL(name, S)                       \
+  extern volatile S g_published_sink_##name;                    \
+  extern S g_published_r_##name, g_published_y_##name;           \
+  S adrc_bench_pstep_##name(void* c, S r, S y);                  \
+  int adrc_bench_publish_##name(void* c, const void* set);       \
+  int adrc_bench_publish_step_##name(void* c, const void* set);
+ADRC_BENCH_PUBLISHED_DECL(adrc1_float, float)
+ADRC_BENCH_PUBLISHED_DECL(adrc2_float, float)
+ADRC_BENCH_PUBLISHED_DECL(pidf1_float, float)
+ADRC_BENCH_PUBLISHED_DECL(pidf2_float, float)
+ADRC_BENCH_PUBLISHED_DECL(adrc1_q15, std::int16_t)
+ADRC_BENCH_PUBLISHED_DECL(adrc2_q15, std::int16_t)
+ADRC_BENCH_PUBLISHED_DECL(pidf1_q15, std::int16_t)
+ADRC_BENCH_PUBLISHED_DECL(pidf2_q15, std::int16_t)
+#undef ADRC_BENCH_PUBLISHED_DECL
 
 // The empty calls, with the step paths' and apply's signatures: a single
 // return each (written in assembly so that no compiler can add to it). What

@@ -218,7 +218,7 @@ class Q15Engine : public Source, private LastReference<Source::kRuntime> {
   /// the unlimited one (the PIDF's tracking). O(1), no division, no floating
   /// point; safe in an interrupt (never concurrently with the calls that
   /// change the set or the limits: docs/boards.md).
-  constexpr Q15 step(Q15 r, Q15 y, Q15 u_ff = Q15{}) {
+  [[gnu::always_inline]] constexpr Q15 step(Q15 r, Q15 y, Q15 u_ff = Q15{}) {
     std::uint8_t flags = flags_;
     if (unlikely((flags & (kManualFlag | kRangeFlag)) != 0)) {
       // An implausible sample first (nothing changes but the fault flag and
@@ -227,35 +227,8 @@ class Q15Engine : public Source, private LastReference<Source::kRuntime> {
       if ((flags & kManualFlag) != 0) return step_manual(r, y);
       flags = static_cast<std::uint8_t>(flags & ~kRangeFlag);
     }
-    return step_automatic(flags, r, y, u_ff);
-  }
-
-  /// The plausible measurements, raw Q15 of Y: a sample outside [y_min,
-  /// y_max] raises fault(), returns the last command (limited by the limits
-  /// in force) and leaves the state untouched; the next sample inside
-  /// continues from the state before. Off by default (the full range,
-  /// -32768 ... 32767). y_min > y_max is refused with kInvalidLimits and
-  /// changes nothing. With a range set every tick compares y with it
-  /// first; without one the step pays for it only in the mask of its first
-  /// test.
-  [[nodiscard]] constexpr Status set_measurement_range(Q15 y_min, Q15 y_max) {
-    if (y_min.raw() > y_max.raw()) return Status::kInvalidLimits;
-    y_min_ = y_min.raw();
-    y_max_ = y_max.raw();
-    const bool on = y_min_ > -32768 || y_max_ < 32767;
-    flags_ = static_cast<std::uint8_t>(on ? (flags_ | kRangeFlag) : (flags_ & ~kRangeFlag));
-    return Status::kOk;
-  }
-  [[nodiscard]] constexpr Q15 measurement_min() const { return Q15::from_raw(y_min_); }
-  [[nodiscard]] constexpr Q15 measurement_max() const { return Q15::from_raw(y_max_); }
-  /// True after a sample outside the measurement range; stays set until clear_fault().
-  [[nodiscard]] constexpr bool fault() const { return fault_; }
-  constexpr void clear_fault() { fault_ = false; }
-
- private:
-  /// The tick without the manual and range checks (inline in step()).
-  [[gnu::always_inline]] constexpr Q15 step_automatic(std::uint8_t flags, Q15 r, Q15 y, Q15 u_ff) {
     const int e = Source::command_exp();
+
     const std::int32_t ff = q15_to_command(u_ff.raw(), e);
     std::uint32_t clamped = 0;
     Law::observe(state_, Source::gains(), Source::formats(), q15_to_signal(y.raw()), clamped);
@@ -276,6 +249,30 @@ class Q15Engine : public Source, private LastReference<Source::kRuntime> {
     finish(r, u, clamped);
     return Q15::from_raw(static_cast<std::int16_t>(uq));
   }
+
+  /// The plausible measurements, raw Q15 of Y: a sample outside [y_min,
+  /// y_max] raises fault(), returns the last command (limited by the limits
+  /// in force) and leaves the state untouched; the next sample inside
+  /// continues from the state before. Off by default (the full range,
+  /// -32768 ... 32767). y_min > y_max is refused with kInvalidLimits and
+  /// changes nothing. The range shares the step's first test with manual
+  /// mode (the mask of one test); with a range set every tick compares y
+  /// with it there.
+  [[nodiscard]] constexpr Status set_measurement_range(Q15 y_min, Q15 y_max) {
+    if (y_min.raw() > y_max.raw()) return Status::kInvalidLimits;
+    y_min_ = y_min.raw();
+    y_max_ = y_max.raw();
+    const bool on = y_min_ > -32768 || y_max_ < 32767;
+    flags_ = static_cast<std::uint8_t>(on ? (flags_ | kRangeFlag) : (flags_ & ~kRangeFlag));
+    return Status::kOk;
+  }
+  [[nodiscard]] constexpr Q15 measurement_min() const { return Q15::from_raw(y_min_); }
+  [[nodiscard]] constexpr Q15 measurement_max() const { return Q15::from_raw(y_max_); }
+  /// True after a sample outside the measurement range; stays set until clear_fault().
+  [[nodiscard]] constexpr bool fault() const { return fault_; }
+  constexpr void clear_fault() { fault_ = false; }
+
+ private:
 
   /// A sample outside the measurement range, out of line: the fault flag,
   /// the last command limited by the limits in force; the state untouched.
