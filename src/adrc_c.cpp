@@ -519,24 +519,28 @@ ADRC_C_CHECK_MAILBOX(adrc_q15pidf2x, Q15Pidf2x)
 
 template <typename Ctrl, typename MailStorage, typename SetStorage>
 adrc_status publish_set(MailStorage* m, const SetStorage* s) {
+  if (m == nullptr) return ADRC_STATUS_NULL_POINTER;
   adrc::Designed<typename Ctrl::Coefficients> set;
-  if (!load_set(s, set)) return ADRC_STATUS_NOT_A_SET;
+  const adrc_status loaded = load_set(s, set);
+  if (loaded != ADRC_STATUS_OK) return loaded;
   return to_c(object<CMailbox<Ctrl>>(m)->publish_set(set));
 }
 
 /// The limits as set_limits() takes them, with set_limits()'s refusals
 /// that need no controller state.
 bool limits_of(const adrc_limits_f* in, adrc::OutputLimits<float>& out, adrc_status& status) {
-  out = to_cpp(in);
+  if (in == nullptr) {
+    status = ADRC_STATUS_NULL_POINTER;
+    return false;
+  }
+  out = to_cpp(*in);
   status = to_c(adrc::validate(out));
   return status == ADRC_STATUS_OK;
 }
 bool limits_of(const adrc_q15_limits* in, adrc::Q15Limits& out, adrc_status& status) {
   adrc::Designed<adrc::Q15Limits> d;
-  if (!load_set(in, d)) {
-    status = ADRC_STATUS_NOT_A_SET;
-    return false;
-  }
+  status = load_set(in, d);
+  if (status != ADRC_STATUS_OK) return false;
   status = to_c(d.status);
   if (status == ADRC_STATUS_OK && !(d.coefficients.u_min < d.coefficients.u_max)) status = ADRC_STATUS_INVALID_LIMITS;
   out = d.coefficients;
@@ -545,6 +549,7 @@ bool limits_of(const adrc_q15_limits* in, adrc::Q15Limits& out, adrc_status& sta
 
 template <typename Ctrl, typename MailStorage, typename LimitsStorage>
 adrc_status publish_limits(MailStorage* m, const LimitsStorage* l) {
+  if (m == nullptr) return ADRC_STATUS_NULL_POINTER;
   typename CMailbox<Ctrl>::Limits limits{};
   adrc_status status = ADRC_STATUS_OK;
   if (!limits_of(l, limits, status)) return status;
@@ -554,8 +559,10 @@ adrc_status publish_limits(MailStorage* m, const LimitsStorage* l) {
 
 template <typename Ctrl, typename MailStorage, typename SetStorage, typename LimitsStorage>
 adrc_status publish_set_and_limits(MailStorage* m, const SetStorage* s, const LimitsStorage* l) {
+  if (m == nullptr) return ADRC_STATUS_NULL_POINTER;
   adrc::Designed<typename Ctrl::Coefficients> set;
-  if (!load_set(s, set)) return ADRC_STATUS_NOT_A_SET;
+  const adrc_status loaded = load_set(s, set);
+  if (loaded != ADRC_STATUS_OK) return loaded;
   typename CMailbox<Ctrl>::Limits limits{};
   adrc_status status = ADRC_STATUS_OK;
   if (!limits_of(l, limits, status)) return status;
@@ -581,6 +588,7 @@ extern "C" {
   bool X##_publication_pending(const X##_mailbox* mailbox) { return object<CMailbox<T>>(mailbox)->pending(); } \
   bool X##_take(X* ctrl, X##_mailbox* mailbox) { return object<CMailbox<T>>(mailbox)->take(*object<T>(ctrl)); } \
   adrc_status X##_take_status(const X##_mailbox* mailbox) {                                                  \
+    if (mailbox == nullptr) return ADRC_STATUS_NULL_POINTER;                                                  \
     return to_c(object<CMailbox<T>>(mailbox)->take_status());                                                 \
   }
 
@@ -601,6 +609,7 @@ ADRC_C_MAILBOX(adrc_q15pidf2x, Q15Pidf2x, int16_t, ADRC_C_Q15_IN, adrc_q15_limit
 // ---- Plausible measurements ----
 #define ADRC_C_FLOAT_RANGE(X, T)                                                  \
   adrc_status X##_set_measurement_range(X* ctrl, float y_min, float y_max) {      \
+    if (ctrl == nullptr) return ADRC_STATUS_NULL_POINTER;                         \
     return to_c(object<T>(ctrl)->set_measurement_range(y_min, y_max));            \
   }
 ADRC_C_FLOAT_RANGE(adrc_adrc1f, adrc::Adrc1f)
@@ -610,6 +619,7 @@ ADRC_C_FLOAT_RANGE(adrc_pidf2f, adrc::Pidf2f)
 #undef ADRC_C_FLOAT_RANGE
 #define ADRC_C_Q15_RANGE(X, T)                                                                     \
   adrc_status X##_set_measurement_range(X* ctrl, int16_t y_min, int16_t y_max) {                   \
+    if (ctrl == nullptr) return ADRC_STATUS_NULL_POINTER;                                          \
     return to_c(object<T>(ctrl)->set_measurement_range(adrc::Q15::from_raw(y_min), adrc::Q15::from_raw(y_max))); \
   }                                                                                                \
   bool X##_fault(const X* ctrl) { return object<T>(ctrl)->fault(); }                               \

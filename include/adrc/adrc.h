@@ -637,12 +637,12 @@ ADRC_NODISCARD adrc_status adrc_q15pidf2x_set_limits_q15(adrc_q15pidf2x* ctrl, i
  * with step (adrc/mailbox.h has no part for it: set it before the tick).
  * X_fault / X_clear_fault for the Q15 types: the flag of a sample outside
  * the range (the float types have them above). */
-adrc_status adrc_adrc1f_set_measurement_range(adrc_adrc1f* ctrl, float y_min, float y_max);
-adrc_status adrc_adrc2f_set_measurement_range(adrc_adrc2f* ctrl, float y_min, float y_max);
-adrc_status adrc_pidf1f_set_measurement_range(adrc_pidf1f* ctrl, float y_min, float y_max);
-adrc_status adrc_pidf2f_set_measurement_range(adrc_pidf2f* ctrl, float y_min, float y_max);
+ADRC_NODISCARD adrc_status adrc_adrc1f_set_measurement_range(adrc_adrc1f* ctrl, float y_min, float y_max);
+ADRC_NODISCARD adrc_status adrc_adrc2f_set_measurement_range(adrc_adrc2f* ctrl, float y_min, float y_max);
+ADRC_NODISCARD adrc_status adrc_pidf1f_set_measurement_range(adrc_pidf1f* ctrl, float y_min, float y_max);
+ADRC_NODISCARD adrc_status adrc_pidf2f_set_measurement_range(adrc_pidf2f* ctrl, float y_min, float y_max);
 #define ADRC_Q15_RANGE_FUNCTIONS_(X)                                                 \
-  adrc_status X##_set_measurement_range(X* ctrl, int16_t y_min, int16_t y_max);      \
+  ADRC_NODISCARD adrc_status X##_set_measurement_range(X* ctrl, int16_t y_min, int16_t y_max); \
   bool X##_fault(const X* ctrl);                                                     \
   void X##_clear_fault(X* ctrl)
 ADRC_Q15_RANGE_FUNCTIONS_(adrc_q15adrc1);

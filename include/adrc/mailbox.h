@@ -63,14 +63,14 @@ ADRC_STORAGE_(adrc_q15pidf2x_mailbox, ADRC_MAILBOX_SIZE, uint64_t);
 /* The functions of the list above, for type X. */
 #define ADRC_MAILBOX_FUNCTIONS_(X, Value, Limits)                                                \
   void X##_mailbox_init(X##_mailbox* mailbox);                                                    \
-  adrc_status X##_publish_set(X##_mailbox* mailbox, const X##_set* set);                          \
-  adrc_status X##_publish_set_and_limits(X##_mailbox* mailbox, const X##_set* set, const Limits* limits); \
-  adrc_status X##_publish_limits(X##_mailbox* mailbox, const Limits* limits);                     \
+  ADRC_NODISCARD adrc_status X##_publish_set(X##_mailbox* mailbox, const X##_set* set);                          \
+  ADRC_NODISCARD adrc_status X##_publish_set_and_limits(X##_mailbox* mailbox, const X##_set* set, const Limits* limits); \
+  ADRC_NODISCARD adrc_status X##_publish_limits(X##_mailbox* mailbox, const Limits* limits);                     \
   void X##_publish_manual(X##_mailbox* mailbox, Value u_manual);                                  \
   void X##_publish_automatic(X##_mailbox* mailbox);                                               \
   bool X##_publication_pending(const X##_mailbox* mailbox);                                       \
   bool X##_take(X* ctrl, X##_mailbox* mailbox);                                                   \
-  adrc_status X##_take_status(const X##_mailbox* mailbox)
+  ADRC_NODISCARD adrc_status X##_take_status(const X##_mailbox* mailbox)
 
 ADRC_MAILBOX_FUNCTIONS_(adrc_adrc1f, float, adrc_limits_f);
 ADRC_MAILBOX_FUNCTIONS_(adrc_adrc2f, float, adrc_limits_f);

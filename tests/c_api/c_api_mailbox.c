@@ -39,6 +39,7 @@ static void float_case(void) {
   design.settling_time_s = 0.4;
   CHECK(adrc_adrc1f_design(&fast, &design, 1e-3, &limits) == ADRC_STATUS_OK);
   design.b0 = 0.0;
+  memset(&failed, 0, sizeof failed);
   CHECK(adrc_adrc1f_design(&failed, &design, 1e-3, &limits) == ADRC_STATUS_INVALID_B0);
   memset(&zeroed, 0, sizeof zeroed);
   CHECK(adrc_adrc1f_init_from_set(&via_mailbox, &slow) == ADRC_STATUS_OK);
@@ -46,7 +47,13 @@ static void float_case(void) {
   adrc_adrc1f_mailbox_init(&mailbox);
   CHECK(!adrc_adrc1f_publication_pending(&mailbox));
   CHECK(adrc_adrc1f_publish_set(&mailbox, &zeroed) == ADRC_STATUS_NOT_A_SET);
-  CHECK(adrc_adrc1f_publish_set(&mailbox, &failed) == ADRC_STATUS_INVALID_B0);
+  /* A refused design writes nothing: its set stays zeroed, not a set. */
+  CHECK(adrc_adrc1f_publish_set(&mailbox, &failed) == ADRC_STATUS_NOT_A_SET);
+  CHECK(adrc_adrc1f_publish_set(&mailbox, NULL) == ADRC_STATUS_NULL_POINTER);
+  CHECK(adrc_adrc1f_publish_set(NULL, &slow) == ADRC_STATUS_NULL_POINTER);
+  CHECK(adrc_adrc1f_publish_limits(&mailbox, NULL) == ADRC_STATUS_NULL_POINTER);
+  CHECK(adrc_adrc1f_publish_set_and_limits(&mailbox, &slow, NULL) == ADRC_STATUS_NULL_POINTER);
+  CHECK(adrc_adrc1f_set_measurement_range(NULL, -1.0f, 1.0f) == ADRC_STATUS_NULL_POINTER);
   CHECK(adrc_adrc1f_publish_limits(&mailbox, &crossed) == ADRC_STATUS_INVALID_LIMITS);
   CHECK(adrc_adrc1f_publish_set_and_limits(&mailbox, &fast, &crossed) == ADRC_STATUS_INVALID_LIMITS);
   CHECK(!adrc_adrc1f_publication_pending(&mailbox));
@@ -93,14 +100,15 @@ static void q15_case(void) {
   adrc_design design = {2, 4.0, 10.0, 1.0};
   const adrc_q15_scaling scaling = {4.0, 8.0};
   adrc_limits_d limits = adrc_limits_d_none();
+  const adrc_limits_d none = adrc_limits_d_none();
   int16_t y = 0;
   int k;
   limits.u_min = -1.0;
   limits.u_max = 1.0;
-  CHECK(adrc_q15adrc2_design(&slow, &design, 1e-3, &scaling, NULL) == ADRC_STATUS_OK);
+  CHECK(adrc_q15adrc2_design(&slow, &design, 1e-3, &scaling, &none) == ADRC_STATUS_OK);
   design.settling_time_s = 2.0;
-  CHECK(adrc_q15adrc2_design(&fast, &design, 1e-3, &scaling, NULL) == ADRC_STATUS_OK);
-  CHECK(adrc_q15adrc2_design(&fast_ext, &design, 1e-4, &scaling, NULL) == ADRC_STATUS_OK);
+  CHECK(adrc_q15adrc2_design(&fast, &design, 1e-3, &scaling, &none) == ADRC_STATUS_OK);
+  CHECK(adrc_q15adrc2_design(&fast_ext, &design, 1e-4, &scaling, &none) == ADRC_STATUS_OK);
   CHECK(adrc_q15_limits_design(&narrow, &limits, &scaling, 1e-3) == ADRC_STATUS_OK);
   memset(&zeroed, 0, sizeof zeroed);
   CHECK(adrc_q15adrc2_init_from_set(&via_mailbox, &slow) == ADRC_STATUS_OK);
