@@ -33,22 +33,22 @@ template <typename T, int Order>
 struct AdrcLaw;
 template <typename T>
 struct AdrcLaw<T, 1> {
-  T gam = T(0);    ///< ZOH input gain b0 h (of u + w)
-  T l_w = T(0);    ///< observer gain of w = f / b0: L2 / b0
-  T beta2 = T(0);  ///< 1 - L1 = beta^2, beta = exp(-wo h): z = beta^2 (p - y)
-  T kr = T(0);     ///< KP / b0
+  T b0_h = T(0);                    ///< ZOH input gain b0 h (of u + w)
+  T observer_gain_w = T(0);         ///< observer gain of w = f / b0: L2 / b0
+  T beta2 = T(0);                   ///< 1 - L1 = beta^2, beta = exp(-wo h): z = beta^2 (p - y)
+  T kr = T(0);                      ///< KP / b0
 };
 /// Order 2.
 template <typename T>
 struct AdrcLaw<T, 2> {
-  T h = T(0);      ///< of y' into y: h
-  T gam0 = T(0);   ///< b0 h^2 / 2 (of u + w into y)
-  T gam1 = T(0);   ///< b0 h (into y')
-  T beta3 = T(0);  ///< 1 - L1 = beta^3
-  T l_v = T(0);    ///< observer gain of y': L2
-  T l_w = T(0);    ///< observer gain of w: L3 / b0
-  T kr = T(0);     ///< KP / b0
-  T kd = T(0);     ///< KD / b0, seconds
+  T h = T(0);                       ///< of y' into y: h
+  T b0_h2_half = T(0);              ///< b0 h^2 / 2 (of u + w into y)
+  T b0_h = T(0);                    ///< b0 h (into y')
+  T beta3 = T(0);                   ///< 1 - L1 = beta^3
+  T observer_gain_v = T(0);         ///< observer gain of y': L2
+  T observer_gain_w = T(0);         ///< observer gain of w: L3 / b0
+  T kr = T(0);                      ///< KP / b0
+  T kd = T(0);                      ///< KD / b0, seconds
 };
 
 namespace internal {
@@ -384,11 +384,11 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T, internal::AdrcB
     using internal::finite_sample;
     bool ok = finite_sample(c.sample_period_s) && c.sample_period_s > T(0) && finite_sample(c.b0) && c.b0 != T(0);
     const AdrcLaw<T, Order>& l = c.law;
-    for (T v : {l.l_w, l.kr}) ok = ok && finite_sample(v);
+    for (T v : {l.observer_gain_w, l.kr}) ok = ok && finite_sample(v);
     if constexpr (Order == 1) {
-      for (T v : {l.gam, l.beta2}) ok = ok && finite_sample(v);
+      for (T v : {l.b0_h, l.beta2}) ok = ok && finite_sample(v);
     } else {
-      for (T v : {l.h, l.gam0, l.gam1, l.beta3, l.l_v, l.kd}) ok = ok && finite_sample(v);
+      for (T v : {l.h, l.b0_h2_half, l.b0_h, l.beta3, l.observer_gain_v, l.kd}) ok = ok && finite_sample(v);
     }
     return ok && finite_sample(static_cast<T>(1.0 / design.b0));
   }
@@ -404,16 +404,16 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T, internal::AdrcB
     AdrcLaw<T, Order>& l = c.law;
     l.kr = static_cast<T>(gains.k_p / design.b0);
     if constexpr (Order == 1) {
-      l.gam = static_cast<T>(design.b0 * h);
-      l.l_w = static_cast<T>(obs.observer_gains[1] / design.b0);
+      l.b0_h = static_cast<T>(design.b0 * h);
+      l.observer_gain_w = static_cast<T>(obs.observer_gains[1] / design.b0);
       l.beta2 = static_cast<T>(beta * beta);
     } else {
       l.h = static_cast<T>(h);
-      l.gam0 = static_cast<T>(design.b0 * h * h / 2.0);
-      l.gam1 = static_cast<T>(design.b0 * h);
+      l.b0_h2_half = static_cast<T>(design.b0 * h * h / 2.0);
+      l.b0_h = static_cast<T>(design.b0 * h);
       l.beta3 = static_cast<T>(beta * beta * beta);
-      l.l_v = static_cast<T>(obs.observer_gains[1]);
-      l.l_w = static_cast<T>(obs.observer_gains[2] / design.b0);
+      l.observer_gain_v = static_cast<T>(obs.observer_gains[1]);
+      l.observer_gain_w = static_cast<T>(obs.observer_gains[2] / design.b0);
       l.kd = static_cast<T>(gains.k_d / design.b0);
     }
     return c;
@@ -437,14 +437,14 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T, internal::AdrcB
     x.y_prev = y;
     // s: the model's input, u + w (f = b0 w enters like the command).
     if constexpr (Order == 1) {
-      const T q = (b.z + (b.y_prev - y)) + b.law.gam * s;
+      const T q = (b.z + (b.y_prev - y)) + b.law.b0_h * s;
       x.z = b.law.beta2 * q;
-      x.w = internal::compensated_add(b.w, -b.law.l_w * q);
+      x.w = internal::compensated_add(b.w, -b.law.observer_gain_w * q);
     } else {
-      const T q = (b.z + (b.y_prev - y)) + b.law.h * b.v.value + b.law.gam0 * s;
+      const T q = (b.z + (b.y_prev - y)) + b.law.h * b.v.value + b.law.b0_h2_half * s;
       x.z = b.law.beta3 * q;
-      x.v = internal::compensated_add(b.v, b.law.gam1 * s - b.law.l_v * q);
-      x.w = internal::compensated_add(b.w, -b.law.l_w * q);
+      x.v = internal::compensated_add(b.v, b.law.b0_h * s - b.law.observer_gain_v * q);
+      x.w = internal::compensated_add(b.w, -b.law.observer_gain_w * q);
     }
     return x;
   }

@@ -73,9 +73,9 @@ template <typename T, int Order>
 struct PidfLaw;
 template <typename T>
 struct PidfLaw<T, 1> {
-  T fb = T(0);    ///< filter: 1 - exp(-h / Tf) (from expm1): d = g - fb g, g = d + y(k-1) - y(k)
-  T kih = T(0);   ///< ki h / 2 (trapezoid)
-  T kpb1 = T(0);  ///< kp (b - 1): u = kpb1 r + kp e + I, e = r - yf
+  T fb = T(0);            ///< filter: 1 - exp(-h / Tf) (from expm1): d = g - fb g, g = d + y(k-1) - y(k)
+  T ki_h_half = T(0);     ///< ki h / 2 (trapezoid)
+  T kp_b_minus_1 = T(0);  ///< kp (b - 1): u = kp_b_minus_1 r + kp e + I, e = r - yf
   T kp = T(0);
 };
 /// Order 2: the second-order filter's Bd[0], Bd[1], Ad[0][1] and
@@ -85,9 +85,9 @@ struct PidfLaw<T, 2> {
   T bd0 = T(0);
   T bd1 = T(0);
   T ad01 = T(0);
-  T ad11m1 = T(0);  ///< Ad[1][1] - 1 (near 0: keeps its digits)
-  T kih = T(0);
-  T kpb1 = T(0);
+  T ad11_minus_1 = T(0);  ///< Ad[1][1] - 1 (near 0: keeps its digits)
+  T ki_h_half = T(0);
+  T kp_b_minus_1 = T(0);
   T kp = T(0);
   T kd = T(0);
 };
@@ -360,8 +360,8 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
       // (r - y and the deviation), and yf itself is not needed.
       const T error = (r - y) - deviation_of(f);
       const internal::Compensated<T> integral_next =
-          internal::compensated_add(b.integral, b.law.kih * (error + b.e_prev));
-      T u = (b.law.kpb1 * r + b.law.kp * error) + integral_next.value;
+          internal::compensated_add(b.integral, b.law.ki_h_half * (error + b.e_prev));
+      T u = (b.law.kp_b_minus_1 * r + b.law.kp * error) + integral_next.value;
       if constexpr (Order == 2) u -= b.law.kd * f.dyf;
       if constexpr (kFeedForward) u += u_ff;
       if (Base::inside_gate(u, gated)) {  // then limit_command(u) is u and tracking adds nothing
@@ -417,7 +417,7 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
       }
       error = (r - y) + (rd_ - deviation());
     }
-    const T di = fast_.blk.law.kih * (error + fast_.blk.e_prev);
+    const T di = fast_.blk.law.ki_h_half * (error + fast_.blk.e_prev);
     fast_.blk.e_prev = error;
     if (this->resuming()) {  // first automatic tick after manual: continue from the manual command
       T target = out_.u_applied;
@@ -491,13 +491,13 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
     const PidfLaw<T, Order>& l = c.law;
     bool ok = finite_sample(c.sample_period_s) && c.sample_period_s > T(0);
     // kd must be finite in T for order 1 as well, which does not hold it.
-    for (T v : {static_cast<T>(kd), l.kih, l.kpb1, l.kp, c.paths.kpr, c.paths.kdr, c.paths.kdr_tf}) {
+    for (T v : {static_cast<T>(kd), l.ki_h_half, l.kp_b_minus_1, l.kp, c.paths.kpr, c.paths.kdr, c.paths.kdr_tf}) {
       ok = ok && finite_sample(v);
     }
     if constexpr (Order == 1) {
       ok = ok && finite_sample(l.fb);
     } else {
-      for (T v : {l.bd0, l.bd1, l.ad01, l.ad11m1}) ok = ok && finite_sample(v);
+      for (T v : {l.bd0, l.bd1, l.ad01, l.ad11_minus_1}) ok = ok && finite_sample(v);
     }
     return ok;
   }
@@ -507,8 +507,8 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
     Coefficients c;
     PidfLaw<T, Order>& l = c.law;
     l.kp = static_cast<T>(g.kp);
-    l.kpb1 = static_cast<T>(g.kp * (g.b - 1.0));
-    l.kih = static_cast<T>(g.ki * h / 2.0);
+    l.kp_b_minus_1 = static_cast<T>(g.kp * (g.b - 1.0));
+    l.ki_h_half = static_cast<T>(g.ki * h / 2.0);
     c.paths.reference_path = Order == 1 ? options.reference_path : ReferencePath::kSetpointWeight;
     c.paths.anti_windup = options.anti_windup;
     c.paths.kpr = static_cast<T>(options.reference_gains.kpr);
@@ -521,7 +521,7 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
       l.kd = static_cast<T>(g.kd);
       const SecondOrderFilter f = discretize_second_order(g.tf_s, g.d, h);
       l.ad01 = static_cast<T>(f.ad[0][1]);
-      l.ad11m1 = static_cast<T>(f.ad[1][1] - 1.0);
+      l.ad11_minus_1 = static_cast<T>(f.ad[1][1] - 1.0);
       l.bd0 = static_cast<T>(f.bd[0]);
       l.bd1 = static_cast<T>(f.bd[1]);
       // For apply() only: left 0 (apply() then keeps the filter's state as
@@ -564,7 +564,7 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
       const T dy = b.y_prev - y;
       const T g = b.d.value + dy;
       return {internal::compensated_add(b.d, (dy - b.law.bd0 * g) + b.law.ad01 * b.dyf), y,
-              b.dyf + (b.law.ad11m1 * b.dyf - b.law.bd1 * g)};
+              b.dyf + (b.law.ad11_minus_1 * b.dyf - b.law.bd1 * g)};
     }
   }
 
@@ -643,7 +643,7 @@ class Pidf : public internal::FloatController<Pidf<T, Order>, T, internal::PidfB
       const T yf = fast_.blk.y_prev + deviation();
       return paths.kpr * (r + rd_) - law.kp * yf - paths.kdr_tf * rd_;
     }
-    return law.kpb1 * r + law.kp * error;
+    return law.kp_b_minus_1 * r + law.kp * error;
   }
   /// proportional() of the last tick (re-tuning). The fast path keeps no
   /// reference: on the set-point-weight path it is e(k) + yf(k), to the rounding of r.

@@ -132,15 +132,15 @@ template <int Order>
   const DiscreteObserver obs = discrete_observer(design, h);
   // Phi, Gam of the integrator chain; K of the control law.
   std::array<std::array<double, n>, n> phi{};
-  std::array<double, n> gam{}, k{}, l{};
+  std::array<double, n> input_vector{}, k{}, l{};
   for (int i = 0; i < n; ++i) phi[static_cast<unsigned>(i)][static_cast<unsigned>(i)] = 1.0;
   if constexpr (Order == 1) {
     phi[0][1] = h;
-    gam = {b0 * h, 0.0};
+    input_vector = {b0 * h, 0.0};
     k = {g.k_p / b0, 1.0 / b0};
   } else {
     phi[0][1] = h; phi[0][2] = h * h / 2.0; phi[1][2] = h;
-    gam = {b0 * h * h / 2.0, b0 * h, 0.0};
+    input_vector = {b0 * h * h / 2.0, b0 * h, 0.0};
     k = {g.k_p / b0, g.k_d / b0, 1.0 / b0};
   }
   for (int i = 0; i < n; ++i) l[static_cast<unsigned>(i)] = obs.observer_gains[static_cast<unsigned>(i)];
@@ -149,7 +149,7 @@ template <int Order>
   std::array<double, n> nv{};
   for (int i = 0; i < n; ++i) {
     const auto ui = static_cast<unsigned>(i);
-    nv[ui] = gam[ui] - l[ui] * gam[0];
+    nv[ui] = input_vector[ui] - l[ui] * input_vector[0];
     for (int j = 0; j < n; ++j) {
       const auto uj = static_cast<unsigned>(j);
       acl[ui][uj] = phi[ui][uj] - l[ui] * phi[0][uj];

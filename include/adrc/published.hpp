@@ -193,8 +193,8 @@ class Mailbox {
   };
 
   /// set_limits() through a pointer that only a publication of limits
-  /// stores: a firmware that never publishes limits does not link
-  /// set_limits() (the float controllers' computes the rate step in double).
+  /// stores: a firmware that never publishes limits does not link the code
+  /// of set_limits().
   using LimitsFn = Status (*)(Controller&, const Limits&);
   static Status install_limits(Controller& ctrl, const Limits& limits) { return ctrl.set_limits(limits); }
   void store_limits_fn() {

@@ -549,20 +549,20 @@ template <typename T, int Order>
   bool ok = internal::finite_sample(T(T(1) / b0)) && b0 != T(0);
   if constexpr (Order == 1) {
     l.kr = wc / b0;
-    l.gam = b0 * h;
-    l.l_w = q * one_minus / b0;
+    l.b0_h = b0 * h;
+    l.observer_gain_w = q * one_minus / b0;
     l.beta2 = beta * beta;
-    for (T v : {l.kr, l.gam, l.l_w, l.beta2}) ok = ok && internal::finite_sample(v);
+    for (T v : {l.kr, l.b0_h, l.observer_gain_w, l.beta2}) ok = ok && internal::finite_sample(v);
   } else {
     l.kr = wc * wc / b0;
     l.kd = T(2) * wc / b0;
     l.h = h;
-    l.gam0 = b0 * h * h / T(2);
-    l.gam1 = b0 * h;
+    l.b0_h2_half = b0 * h * h / T(2);
+    l.b0_h = b0 * h;
     l.beta3 = beta * beta * beta;
-    l.l_v = T(1.5) * q * one_minus * (T(1) + beta);
-    l.l_w = q * q * one_minus / b0;
-    for (T v : {l.kr, l.kd, l.gam0, l.gam1, l.beta3, l.l_v, l.l_w}) ok = ok && internal::finite_sample(v);
+    l.observer_gain_v = T(1.5) * q * one_minus * (T(1) + beta);
+    l.observer_gain_w = q * q * one_minus / b0;
+    for (T v : {l.kr, l.kd, l.b0_h2_half, l.b0_h, l.beta3, l.observer_gain_v, l.observer_gain_w}) ok = ok && internal::finite_sample(v);
   }
   if (!ok) out.status = Status::kCoefficientOverflow;
   return out;

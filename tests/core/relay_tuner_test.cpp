@@ -180,16 +180,16 @@ void expect_coefficients_match(double tset, double g, double b0, double h) {
   const auto& m = mine.coefficients.law;
   const auto& r = ref.coefficients.law;
   EXPECT_TRUE(near(m.kr, r.kr));
-  EXPECT_TRUE(near(m.l_w, r.l_w)) << m.l_w << " " << r.l_w;
+  EXPECT_TRUE(near(m.observer_gain_w, r.observer_gain_w)) << m.observer_gain_w << " " << r.observer_gain_w;
   if constexpr (Order == 1) {
-    EXPECT_TRUE(near(m.gam, r.gam));
+    EXPECT_TRUE(near(m.b0_h, r.b0_h));
     EXPECT_TRUE(near(m.beta2, r.beta2));
   } else {
     EXPECT_TRUE(near(m.h, r.h));
-    EXPECT_TRUE(near(m.gam0, r.gam0));
-    EXPECT_TRUE(near(m.gam1, r.gam1));
+    EXPECT_TRUE(near(m.b0_h2_half, r.b0_h2_half));
+    EXPECT_TRUE(near(m.b0_h, r.b0_h));
     EXPECT_TRUE(near(m.beta3, r.beta3));
-    EXPECT_TRUE(near(m.l_v, r.l_v)) << m.l_v << " " << r.l_v;
+    EXPECT_TRUE(near(m.observer_gain_v, r.observer_gain_v)) << m.observer_gain_v << " " << r.observer_gain_v;
     EXPECT_TRUE(near(m.kd, r.kd));
   }
   EXPECT_EQ(mine.coefficients.sample_period_s, ref.coefficients.sample_period_s);

@@ -83,7 +83,7 @@ template <typename T, int N>
 double law(const adrc::Pidf<T, N>& c, double r) {
   const auto k = c.coefficients().law;
   const double yf = static_cast<double>(c.filtered_measurement());
-  double u = static_cast<double>(k.kpb1) * r + static_cast<double>(k.kp) * (r - yf) + static_cast<double>(c.integral());
+  double u = static_cast<double>(k.kp_b_minus_1) * r + static_cast<double>(k.kp) * (r - yf) + static_cast<double>(c.integral());
   if constexpr (N == 2) u -= static_cast<double>(k.kd) * static_cast<double>(c.filtered_derivative());
   return u;
 }

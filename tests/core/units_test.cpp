@@ -62,7 +62,7 @@ constexpr auto kByLiteral = adrc::Adrc1f::design({1, 1_s, adrc::ObserverFactor{1
 constexpr auto kByValue = adrc::Adrc1f::design(
     {1, adrc::Seconds{1.0}, adrc::ObserverFactor{10.0}, adrc::InputGain{1.0}}, adrc::Seconds{0.001}, kRated);
 static_assert(kByLiteral.status == adrc::Status::kOk);
-static_assert(kByLiteral.coefficients.law.l_w == kByValue.coefficients.law.l_w &&
+static_assert(kByLiteral.coefficients.law.observer_gain_w == kByValue.coefficients.law.observer_gain_w &&
               kByLiteral.coefficients.law.beta2 == kByValue.coefficients.law.beta2 &&
               kByLiteral.coefficients.limits.max_step == kByValue.coefficients.limits.max_step);
 
