@@ -13,7 +13,11 @@
 //   outside the enum with ADRC_STATUS_INVALID_ANTI_WINDUP;
 // - every command is finite and within the magnitude limits in force (the
 //   model's copy of the last accepted limits; Q15: to 1 LSB of their
-//   rounding), and moves by at most one rate step per automatic tick.
+//   rounding), and moves by at most one rate step per automatic tick;
+// - a publication through the type's mailbox (adrc/mailbox.h: a set, a
+//   manual or automatic request) changes nothing until take(), which
+//   installs it whole: the limits in force become the published set's;
+// - a sample outside the measurement range holds the last command.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -21,6 +25,7 @@
 #include <limits>
 
 #include "adrc/adrc.h"
+#include "adrc/mailbox.h"
 #include "fuzz_common.hpp"
 
 namespace {
@@ -44,7 +49,16 @@ enum class Family { kFloatAdrc, kFloatPidf, kQ15Adrc, kQ15Pidf };
   static void set_applied(Ctrl* c, Value u) { X##_set_applied_command(c, u); }                   \
   static Value applied(const Ctrl* c) { return X##_applied_command(c); }                         \
   static bool limited(const Ctrl* c) { return X##_limited(c); }                                 \
-  static bool is_manual(const Ctrl* c) { return X##_is_manual(c); }
+  static bool is_manual(const Ctrl* c) { return X##_is_manual(c); }                             \
+  using Mailbox = X##_mailbox;                                                                   \
+  static void mailbox_init(Mailbox* m) { X##_mailbox_init(m); }                                  \
+  static adrc_status publish_set(Mailbox* m, const Set* s) { return X##_publish_set(m, s); }     \
+  static void publish_manual(Mailbox* m, Value u) { X##_publish_manual(m, u); }                  \
+  static void publish_automatic(Mailbox* m) { X##_publish_automatic(m); }                        \
+  static bool pending(const Mailbox* m) { return X##_publication_pending(m); }                   \
+  static bool take(Ctrl* c, Mailbox* m) { return X##_take(c, m); }                               \
+  static adrc_status take_status(const Mailbox* m) { return X##_take_status(m); }                \
+  static adrc_status set_range(Ctrl* c, Value lo, Value hi) { return X##_set_measurement_range(c, lo, hi); }
 
 #define FUZZ_C_FLOAT_ADRC(Name, X, order)                                                                  \
   struct Name {                                                                                            \
@@ -241,6 +255,14 @@ void run(FuzzedDataProvider& in) {
   bool rate_valid = false;  // the last call was an automatic step under the same limits
   bool manual = false;
   V u_last = T::applied(&c);
+  typename T::Mailbox mailbox;
+  T::mailbox_init(&mailbox);
+  bool published_set = false;   // a set is pending in the mailbox
+  int published_mode = 0;       // 1: manual, 2: automatic pending
+  ModelLimits published_lim = lim;
+  double published_h = h;
+  bool range_on = false;
+  double range_lo = 0.0, range_hi = 0.0;
 
   // A call with a status: refused changes nothing; NULL is its own refusal.
   const auto refused_changes_nothing = [&](adrc_status st, const Ctrl& c_before, const Set& s_before) {
@@ -254,7 +276,7 @@ void run(FuzzedDataProvider& in) {
     Set s_before;
     std::memcpy(&c_before, &c, sizeof c);
     std::memcpy(&s_before, &set, sizeof set);
-    const int op = in.ConsumeIntegralInRange<int>(0, 13);
+    const int op = in.ConsumeIntegralInRange<int>(0, 17);
     const bool null_arg = in.ConsumeIntegralInRange<int>(0, 15) == 0;
     trace("op", op, null_arg ? 1.0 : 0.0, static_cast<double>(T::kOrder));
     switch (op) {
@@ -282,6 +304,7 @@ void run(FuzzedDataProvider& in) {
         if (kPidf<T> && which_null < 0 && (aw < 0 || aw > 2)) ADRC_FUZZ_CHECK(st == ADRC_STATUS_INVALID_ANTI_WINDUP);
         refused_changes_nothing(st, c_before, s_before);
         if (st == ADRC_STATUS_OK && op == 0) {
+          range_on = false;  // init starts a fresh controller: no measurement range
           lim = model_of<T>(l, hd);
           h = hd;
           manual = false;
@@ -318,7 +341,10 @@ void run(FuzzedDataProvider& in) {
         if (st == ADRC_STATUS_OK) {
           lim = set_lim;
           h = set_h;
-          if (op == 2) manual = false;
+          if (op == 2) {
+            manual = false;
+            range_on = false;
+          }
           rate_valid = false;
           u_last = T::applied(&c);
         }
@@ -383,8 +409,65 @@ void run(FuzzedDataProvider& in) {
         }
         rate_valid = false;
         break;
+      case 14: {  // publish the set (or a zeroed one, or NULL) to the mailbox
+        Set zeroed;
+        std::memset(&zeroed, 0, sizeof zeroed);
+        const int kind = in.ConsumeIntegralInRange<int>(0, 3);
+        const Set* which = kind == 1 ? &zeroed : (kind == 2 ? nullptr : &set);
+        const adrc_status st = T::publish_set(null_arg ? nullptr : &mailbox, which);
+        if (null_arg || which == nullptr) ADRC_FUZZ_CHECK(st == ADRC_STATUS_NULL_POINTER);
+        if (kind == 1 && !null_arg) ADRC_FUZZ_CHECK(st == ADRC_STATUS_NOT_A_SET);
+        ADRC_FUZZ_CHECK(std::memcmp(&c, &c_before, sizeof c) == 0);  // nothing until take()
+        if (st == ADRC_STATUS_OK) {
+          published_set = true;
+          published_lim = set_lim;
+          published_h = set_h;
+        }
+        ADRC_FUZZ_CHECK(T::pending(&mailbox) == (published_set || published_mode != 0));
+        break;
+      }
+      case 15:  // publish a manual or automatic request
+        if (in.ConsumeBool()) {
+          T::publish_manual(&mailbox, value<T>(in));
+          published_mode = 1;
+        } else {
+          T::publish_automatic(&mailbox);
+          published_mode = 2;
+        }
+        ADRC_FUZZ_CHECK(std::memcmp(&c, &c_before, sizeof c) == 0);
+        ADRC_FUZZ_CHECK(T::pending(&mailbox));
+        break;
+      case 16: {  // the tick's take
+        const bool expected = published_set || published_mode != 0;
+        ADRC_FUZZ_CHECK(T::take(&c, &mailbox) == expected);
+        if (published_set && T::take_status(&mailbox) == ADRC_STATUS_OK) {
+          lim = published_lim;
+          h = published_h;
+        }
+        if (published_mode == 1) manual = T::is_manual(&c);
+        if (published_mode == 2) manual = false;
+        if (expected) rate_valid = false;
+        published_set = false;
+        published_mode = 0;
+        ADRC_FUZZ_CHECK(!T::pending(&mailbox));
+        break;
+      }
+      case 17: {  // the measurement range
+        const V lo = value<T>(in), hi = value<T>(in);
+        const adrc_status st = T::set_range(null_arg ? nullptr : &c, lo, hi);
+        if (null_arg) ADRC_FUZZ_CHECK(st == ADRC_STATUS_NULL_POINTER);
+        refused_changes_nothing(st, c_before, s_before);
+        if (st == ADRC_STATUS_OK) {
+          range_on = true;
+          range_lo = static_cast<double>(lo);
+          range_hi = static_cast<double>(hi);
+        }
+        break;
+      }
       default: {  // step, step_ff
         const V r = value<T>(in), y = value<T>(in);
+        const double yd = static_cast<double>(y);
+        const bool implausible = range_on && !(yd >= range_lo && yd <= range_hi);
         trace("  r, y", static_cast<double>(r), static_cast<double>(y));
         const V u = op % 2 == 0 ? T::step(&c, r, y) : T::step_ff(&c, r, y, value<T>(in));
         const double ud = static_cast<double>(u);
@@ -403,7 +486,9 @@ void run(FuzzedDataProvider& in) {
           ADRC_FUZZ_CHECK(du <= lim.step + step_slack || static_cast<double>(u_last) > lim.hi + slack ||
                           static_cast<double>(u_last) < lim.lo - slack);
         }
-        if (manual) ADRC_FUZZ_CHECK(!T::limited(&c));
+        // A held sample leaves limited() as it was (as it leaves the state).
+        if (manual && !implausible) ADRC_FUZZ_CHECK(!T::limited(&c));
+        if (implausible && rate_valid) ADRC_FUZZ_CHECK(ud == static_cast<double>(u_last));  // held
         u_last = u;
         rate_valid = true;
         break;
