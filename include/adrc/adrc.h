@@ -641,6 +641,7 @@ ADRC_NODISCARD adrc_status adrc_adrc1f_set_measurement_range(adrc_adrc1f* ctrl, 
 ADRC_NODISCARD adrc_status adrc_adrc2f_set_measurement_range(adrc_adrc2f* ctrl, float y_min, float y_max);
 ADRC_NODISCARD adrc_status adrc_pidf1f_set_measurement_range(adrc_pidf1f* ctrl, float y_min, float y_max);
 ADRC_NODISCARD adrc_status adrc_pidf2f_set_measurement_range(adrc_pidf2f* ctrl, float y_min, float y_max);
+/* NOLINTBEGIN(cppcoreguidelines-macro-usage, bugprone-macro-parentheses): C declarations per type */
 #define ADRC_Q15_RANGE_FUNCTIONS_(X)                                                 \
   ADRC_NODISCARD adrc_status X##_set_measurement_range(X* ctrl, int16_t y_min, int16_t y_max); \
   bool X##_fault(const X* ctrl);                                                     \
@@ -653,6 +654,7 @@ ADRC_Q15_RANGE_FUNCTIONS_(adrc_q15adrc1x);
 ADRC_Q15_RANGE_FUNCTIONS_(adrc_q15adrc2x);
 ADRC_Q15_RANGE_FUNCTIONS_(adrc_q15pidf1x);
 ADRC_Q15_RANGE_FUNCTIONS_(adrc_q15pidf2x);
+/* NOLINTEND(cppcoreguidelines-macro-usage, bugprone-macro-parentheses) */
 
 #ifdef __cplusplus
 }  /* extern "C" */

@@ -45,7 +45,7 @@ extern "C" {
 #endif
 
 /** Bytes of every mailbox type (at least adrc::Mailbox's size on each core; checked in src/adrc_c.cpp). */
-#define ADRC_MAILBOX_SIZE 128
+#define ADRC_MAILBOX_SIZE 128 /* NOLINT(cppcoreguidelines-macro-usage): C has no constexpr */
 
 ADRC_STORAGE_(adrc_adrc1f_mailbox, ADRC_MAILBOX_SIZE, uint64_t);
 ADRC_STORAGE_(adrc_adrc2f_mailbox, ADRC_MAILBOX_SIZE, uint64_t);
@@ -60,7 +60,8 @@ ADRC_STORAGE_(adrc_q15adrc2x_mailbox, ADRC_MAILBOX_SIZE, uint64_t);
 ADRC_STORAGE_(adrc_q15pidf1x_mailbox, ADRC_MAILBOX_SIZE, uint64_t);
 ADRC_STORAGE_(adrc_q15pidf2x_mailbox, ADRC_MAILBOX_SIZE, uint64_t);
 
-/* The functions of the list above, for type X. */
+/* The functions of the list above, for type X.
+ * NOLINTBEGIN(cppcoreguidelines-macro-usage, bugprone-macro-parentheses) */
 #define ADRC_MAILBOX_FUNCTIONS_(X, Value, Limits)                                                \
   void X##_mailbox_init(X##_mailbox* mailbox);                                                    \
   ADRC_NODISCARD adrc_status X##_publish_set(X##_mailbox* mailbox, const X##_set* set);                          \
@@ -84,6 +85,7 @@ ADRC_MAILBOX_FUNCTIONS_(adrc_q15adrc1x, int16_t, adrc_q15_limits);
 ADRC_MAILBOX_FUNCTIONS_(adrc_q15adrc2x, int16_t, adrc_q15_limits);
 ADRC_MAILBOX_FUNCTIONS_(adrc_q15pidf1x, int16_t, adrc_q15_limits);
 ADRC_MAILBOX_FUNCTIONS_(adrc_q15pidf2x, int16_t, adrc_q15_limits);
+/* NOLINTEND(cppcoreguidelines-macro-usage, bugprone-macro-parentheses) */
 
 #ifdef __cplusplus
 }  /* extern "C" */

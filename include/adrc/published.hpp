@@ -221,11 +221,11 @@ class Mailbox {
   static void store(V& dst, const V& src) {
     static_assert(std::is_trivially_copyable_v<V>);
     if constexpr (Hook::kActive) {
-      auto* d = reinterpret_cast<unsigned char*>(&dst);
-      const auto* s = reinterpret_cast<const unsigned char*>(&src);
+      auto* d = reinterpret_cast<unsigned char*>(&dst);              // NOLINT(cppcoreguidelines-pro-type-reinterpret-cast): the test hook's word stores
+      const auto* s = reinterpret_cast<const unsigned char*>(&src);  // NOLINT(cppcoreguidelines-pro-type-reinterpret-cast)
       for (std::size_t i = 0; i < sizeof(V); i += 4) {
         const std::size_t n = sizeof(V) - i < 4 ? sizeof(V) - i : 4;
-        std::memcpy(d + i, s + i, n);
+        std::memcpy(d + i, s + i, n);  // NOLINT(cppcoreguidelines-pro-bounds-pointer-arithmetic)
         Hook::at_store();
       }
     } else {

@@ -125,8 +125,8 @@ inline constexpr float kDeadTimeRatio[2][kDeadTimeRuleColumns] = {{11, 16, 20, 2
 /// The rule's ratio for order 1 or 2 and g in [1, 20]; 0 outside.
 [[nodiscard]] constexpr float dead_time_ratio(int order, float g) {
   if (!(g >= kDeadTimeRuleG[0] && g <= kDeadTimeRuleG[kDeadTimeRuleColumns - 1])) return 0.0f;
-  const float* row = kDeadTimeRatio[order == 2 ? 1 : 0];
-  int i = 0;
+  const auto& row = kDeadTimeRatio[order == 2 ? 1 : 0];
+  std::size_t i = 0;
   while (kDeadTimeRuleG[i] < g) ++i;
   if (kDeadTimeRuleG[i] == g || i == 0) return row[i];
   return row[i - 1] > row[i] ? row[i - 1] : row[i];
@@ -241,7 +241,7 @@ struct RelayMath {
   /// of 1 - e^-x itself below 0.35 (its digits).
   static float exp_neg(float x) {
     const float ln2 = 0.69314718055994531f;
-    int n = static_cast<int>(x / ln2 + 0.5f);
+    int n = static_cast<int>(x / ln2 + 0.5f);  // NOLINT(bugprone-incorrect-roundings): x >= 0, the nearest n for the reduction
     const float r = x - float(n) * ln2;
     float e = 1.0f, term = 1.0f;
     for (int k = 1; k <= 9; ++k) {
@@ -293,23 +293,24 @@ RelayStatus relay_fit(const RelayConfig<T>& cfg, RelayResult<T>& out) {
   const T sign = T(m.gain_sign);
   RelayModelFit<T>& f = out.model;
   f.kind = kind;
-  T lag = T(0);
   if (kind == RelayModel::kFopdt) {
     f.time_constant_s = M::sqrt(kappa * kappa - T(1)) / w;
-    lag = pi - m.phase_lag - M::atan(w * f.time_constant_s);
     f.gain = sign * m.static_gain;
     f.b0 = f.gain / f.time_constant_s;
   } else if (kind == RelayModel::kSopdt) {
     f.time_constant_s = M::sqrt(kappa - T(1)) / w;
-    lag = pi - m.phase_lag - T(2) * M::atan(w * f.time_constant_s);
     f.gain = sign * m.static_gain;
     f.b0 = f.gain / (f.time_constant_s * f.time_constant_s);
   } else {
     f.time_constant_s = T(0);
-    lag = pi / T(2) - m.phase_lag;
     f.gain = sign * w / m.ku;
     f.b0 = f.gain;
   }
+  // The phase the dead time takes at the ultimate frequency: pi less the
+  // relay's own lag and the lags' (FOPDT one, SOPDT two, IPDT the integrator's pi / 2).
+  const T lag = kind == RelayModel::kFopdt   ? pi - m.phase_lag - M::atan(w * f.time_constant_s)
+                : kind == RelayModel::kSopdt ? pi - m.phase_lag - T(2) * M::atan(w * f.time_constant_s)
+                                             : pi / T(2) - m.phase_lag;
   // The relay itself answers confirm_ticks - 1 ticks late: not the plant's.
   const T own = T(cfg.confirm_ticks - 1) * cfg.sample_period_s;
   f.delay_s = lag / w > own ? lag / w - own : T(0);
@@ -359,8 +360,9 @@ class RelayCore {
     beyond_ = 0;
   }
 
-  /// One tick: y(k) in, u(k) out. Bounded time, no allocation.
-  constexpr S step(S y) {
+  /// One tick: y(k) in, u(k) out. Bounded time, no allocation. (One state
+  /// machine in one place: NOLINT(readability-function-cognitive-complexity).)
+  constexpr S step(S y) {  // NOLINT(readability-function-cognitive-complexity)
     if (status_ != RelayStatus::kRunning) return u_;
     ++tick_;
     if (y < p_.y_min || y > p_.y_max) return abort(RelayStatus::kOutOfRange);

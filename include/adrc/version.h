@@ -9,6 +9,7 @@
 #ifndef ADRC_VERSION_H
 #define ADRC_VERSION_H
 
+/* C has no constexpr: the version is macros (NOLINTBEGIN(cppcoreguidelines-macro-usage)) */
 #define ADRC_VERSION_MAJOR 0
 #define ADRC_VERSION_MINOR 2
 #define ADRC_VERSION_PATCH 0
@@ -23,5 +24,6 @@
  * layout or meaning, so that bytes kept in flash from another library
  * version are never installed as coefficients. */
 #define ADRC_SET_LAYOUT_VERSION 1
+/* NOLINTEND(cppcoreguidelines-macro-usage) */
 
 #endif /* ADRC_VERSION_H */

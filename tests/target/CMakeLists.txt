@@ -238,12 +238,15 @@ set_tests_properties(design_flash_${qemu_board} PROPERTIES TIMEOUT 60 LABELS "ta
 if(ADRC_TARGET_CORE STREQUAL "m4f" OR ADRC_TARGET_CORE STREQUAL "m7" OR ADRC_TARGET_CORE STREQUAL "m33")
   set(adrc_stack_bound 144)
 elseif(ADRC_TARGET_CORE STREQUAL "rv32")
-  set(adrc_stack_bound 192)
+  # Pidf<float, 2> measured 204 (soft float; the general tick keeps a copy
+  # of the states to restore after an overflowing sample).
+  set(adrc_stack_bound 224)
 elseif(ADRC_TARGET_CORE STREQUAL "m0plus")
   # Q15Pidf<2, kExtended> measured 196.
   set(adrc_stack_bound 208)
 else()
-  set(adrc_stack_bound 160)
+  # Cortex-M3: Pidf<float, 1> and <2> measured 176 (soft float, as on RV32).
+  set(adrc_stack_bound 192)
 endif()
 set(stack_test stack_usage_target_test_${qemu_board})
 adrc_add_firmware(${stack_test} BOARD ${qemu_board} SOURCES stack_usage_target_test.cpp)

@@ -39,9 +39,9 @@ template <typename Block, typename... V>
   static_assert(std::is_trivially_copyable_v<Block> && sizeof(Block) == sizeof...(V) * sizeof(float),
                 "a block holds its floats and nothing else");
   Block out;
-  unsigned char* bytes = reinterpret_cast<unsigned char*>(&out);
+  unsigned char* bytes = reinterpret_cast<unsigned char*>(&out);  // NOLINT(cppcoreguidelines-pro-type-reinterpret-cast): the block's bytes
   std::size_t offset = 0;
-  ((__builtin_memcpy(bytes + offset, &v, sizeof(float)), offset += sizeof(float)), ...);
+  ((__builtin_memcpy(bytes + offset, &v, sizeof(float)), offset += sizeof(float)), ...);  // NOLINT(cppcoreguidelines-pro-bounds-pointer-arithmetic)
   return out;
 }
 
@@ -56,7 +56,7 @@ struct VfpCopy {
 };
 
 #ifndef ADRC_PORTABLE_FLOAT_PATH
-#define ADRC_PORTABLE_FLOAT_PATH 0
+#define ADRC_PORTABLE_FLOAT_PATH 0  // NOLINT(cppcoreguidelines-macro-usage): a build option, tested by #if
 #endif
 
 #if !ADRC_PORTABLE_FLOAT_PATH && defined(__arm__) && defined(__thumb2__) && defined(__ARM_FP) && (__ARM_FP & 0x4)
