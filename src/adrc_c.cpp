@@ -202,11 +202,13 @@ adrc::Q15Scaling to_cpp(const adrc_q15_scaling& s) {
 /// A C enum holds any int, and a C caller may pass one outside
 /// adrc_anti_windup (7, 42): in C++ that value is outside the enum's range,
 /// so it is read from its bytes as the int it is, never loaded as the enum.
-static_assert(sizeof(adrc_anti_windup) == sizeof(int), "a C enum is an int here");
+/// The enum's own width: an int on most ABIs, one byte with the Arm EABI's
+/// short enums (arm-none-eabi).
 int raw_int(const adrc_anti_windup& a) {
-  int v = 0;
+  std::underlying_type_t<adrc_anti_windup> v{};
+  static_assert(sizeof v == sizeof a, "the enum's bytes are its underlying type's");
   std::memcpy(&v, &a, sizeof v);
-  return v;
+  return static_cast<int>(v);
 }
 /// False for a value outside adrc_anti_windup.
 bool valid(const adrc_anti_windup& a) {
