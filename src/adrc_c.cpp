@@ -18,6 +18,7 @@
 #include <type_traits>
 
 #include "adrc/adrc.hpp"
+#include "adrc/c_set.hpp"
 #include "adrc/pidf.hpp"
 #include "adrc/q15_controllers.hpp"
 #include "adrc/status.hpp"
@@ -145,27 +146,8 @@ Object* construct(Storage* s) {
   return ::new (static_cast<void*>(&s->opaque_)) Object{};  // NOLINT(cppcoreguidelines-owning-memory)
 }
 
-// The set marker: three bytes of the padding between Designed's status (one
-// byte, at offset 0) and its coefficients: two that say "a set", then the
-// set layout's version tag (adrc/version.h).
-constexpr std::array<unsigned char, 3> kSetMarker = {0xAD, 0x5C, ADRC_SET_LAYOUT_VERSION};
-static_assert(ADRC_SET_LAYOUT_VERSION > 0 && ADRC_SET_LAYOUT_VERSION < 256 && ADRC_SET_LAYOUT_VERSION != 0xC5,
-              "the tag is one byte, and 0xC5 was the third byte of the untagged marker");
-
-/// Writes an accepted set (with the marker); a refused one leaves `out` as it was.
-template <typename Coefficients, typename SetStorage>
-adrc_status store_set(SetStorage* out, const adrc::Designed<Coefficients>& set) {
-  using D = adrc::Designed<Coefficients>;
-  static_assert(std::is_standard_layout_v<D> && offsetof(D, coefficients) >= 1 + kSetMarker.size(),
-                "no room for the set marker");
-  static_assert(sizeof(adrc::Status) == 1 && sizeof(SetStorage) >= sizeof(D));
-  if (set.status != adrc::Status::kOk) return static_cast<adrc_status>(set.status);
-  std::array<unsigned char, sizeof(D)> bytes{};
-  std::memcpy(bytes.data(), &set, sizeof set);
-  for (std::size_t i = 0; i < kSetMarker.size(); ++i) bytes[1 + i] = kSetMarker[i];
-  std::memcpy(&out->opaque_, bytes.data(), bytes.size());
-  return static_cast<adrc_status>(set.status);
-}
+using adrc::c::kSetMarker;
+using adrc::c::store_set;
 
 /// The set's bytes as the C++ value: ADRC_STATUS_OK, or (and `set`
 /// untouched) ADRC_STATUS_NULL_POINTER, ADRC_STATUS_NOT_A_SET without the

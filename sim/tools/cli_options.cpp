@@ -164,9 +164,18 @@ CommandLine::CommandLine()
   add_number(tune_, "--umin", umin_, "lower command limit, units of u (Q15 design and --emit cpp)", Range::kAny);
   add_number(tune_, "--umax", umax_, "upper command limit, units of u (Q15 design and --emit cpp)", Range::kAny);
   auto* json = tune_->add_flag("--json", json_, "print one JSON object instead of text");
-  auto* emit = add_choice(tune_, "--emit", emit_, "print a constexpr C++ configuration for firmware", {"cpp"});
+  auto* emit = add_choice(tune_, "--emit", emit_,
+                          "cpp: print a constexpr C++ configuration for firmware; c: write NAME.h and NAME.cpp, "
+                          "coefficient sets for the C API made at build time (needs --h and --name)",
+                          {"cpp", "c"});
   json->excludes(emit);
   emit->excludes(json);
+  auto* c_name = tune_->add_option("--name", c_name_, "--emit c: the files' name and the prefix of their C functions")
+                     ->type_name("NAME")
+                     ->needs(emit);
+  tune_->add_option("--out-dir", out_dir_, "--emit c: the directory to write NAME.h and NAME.cpp into (default .)")
+      ->type_name("DIR")
+      ->needs(c_name);
 
   sim_ = app_.add_subcommand("sim", "simulate a step response tick by tick with a runtime controller; prints CSV "
                                     "k,t,r,y,u (semantics of tests/golden/README.md)");
@@ -276,6 +285,9 @@ TuneArgs CommandLine::tune_args() const {
   if (tune_->count("--umax") != 0) a.request.limits.u_max = umax_;
   a.json = json_;
   a.emit = emit_;
+  a.c_name = c_name_;
+  a.out_dir = out_dir_;
+  if (a.emit == "c" && a.c_name.empty()) throw UsageError("--name", "required with --emit c (the files' name)");
   check(a.request);
   return a;
 }

@@ -22,7 +22,9 @@ namespace adrc::tools::cli {
 struct TuneArgs {
   TuneRequest request;
   bool json = false;
-  std::string emit;  ///< "" or "cpp"
+  std::string emit;     ///< "", "cpp" or "c"
+  std::string c_name;   ///< --emit c: NAME of NAME.h / NAME.cpp and of the C functions
+  std::string out_dir;  ///< --emit c: where to write them ("" = the working directory)
 };
 
 /// What `adrc sim` was given.
@@ -122,7 +124,7 @@ class CommandLine {
   unsigned long long seed_ = 1;
   std::string load_step_, manual_until_, csv_;
   bool json_ = false, against_double_ = false, integrating_ = false;
-  std::string emit_, controller_, arith_, output_, model_ = "auto", compare_, plot_;
+  std::string emit_, c_name_, out_dir_ = ".", controller_, arith_, output_, model_ = "auto", compare_, plot_;
 };
 
 }  // namespace adrc::tools::cli

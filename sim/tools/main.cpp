@@ -1,5 +1,6 @@
 // adrc: the host command line of the adrc library.
-//   adrc tune  --order N --tsettle S --g G --b0 B [--h H] [--y-scale Y --u-scale U] [--json | --emit cpp]
+//   adrc tune  --order N --tsettle S --g G --b0 B [--h H] [--y-scale Y --u-scale U]
+//              [--json | --emit cpp | --emit c --name NAME [--out-dir DIR]]
 //   adrc check --order N --tsettle S --g G --b0 B --h H (--plant-order M --K K --T T [--D D] | --integrating --K K)
 //              [--delay S] [--latency 0|1] [--controller adrc|pidf|pidf-exact] [--json] [--plot FILE.png]
 //   adrc identify --csv FILE [--model auto|fopdt|sopdt|ipdt] [--ms-max M] [--u-peak P] [--compare simc]
@@ -18,6 +19,7 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <fstream>
 #include <memory>
 #include <string>
 
@@ -37,9 +39,19 @@ constexpr int kUsageExit = 2;
 /// adrc identify: the record cannot carry a design (the reasons on stderr and in the output).
 constexpr int kNotUsableExit = 3;
 
+/// The command as the generated files quote it (--out-dir left out: it
+/// does not change what they hold, so a file regenerated elsewhere is the same).
 std::string command_line_of(int argc, char** argv) {
   std::string s = "adrc";
-  for (int i = 1; i < argc; ++i) s += std::string(" ") + argv[i];
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--out-dir") {
+      ++i;
+      continue;
+    }
+    if (arg.rfind("--out-dir=", 0) == 0) continue;
+    s += " " + arg;
+  }
   return s;
 }
 
@@ -48,6 +60,15 @@ int run_tune(const adrc::tools::cli::TuneArgs& a, const std::string& command_lin
     std::printf("%s\n", adrc::tools::tune_json(a.request).dump(2).c_str());
   } else if (a.emit == "cpp") {
     std::fputs(adrc::tools::tune_cpp(a.request, command_line).c_str(), stdout);
+  } else if (a.emit == "c") {
+    const adrc::tools::CSources files = adrc::tools::tune_c(a.request, command_line, a.c_name);
+    const std::string stem = a.out_dir + "/" + a.c_name;
+    for (const auto& [path, text] : {std::pair{stem + ".h", &files.header}, std::pair{stem + ".cpp", &files.source}}) {
+      std::ofstream f(path, std::ios::binary);
+      f << *text;
+      if (!f.good()) throw adrc::tools::UsageError("--out-dir", "cannot write " + path);
+      std::printf("wrote %s\n", path.c_str());
+    }
   } else {
     std::fputs(adrc::tools::tune_text(a.request).c_str(), stdout);
   }

@@ -12,6 +12,15 @@ add_test(NAME cli_emit_cpp_compiles
     -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/emit_cpp
     -P ${CMAKE_CURRENT_SOURCE_DIR}/emit_cpp_compiles.cmake)
 
+# `adrc tune --emit c` over random designs: the generated sets, compiled
+# with the strict warnings, equal the run-time C designs (the same statuses
+# and bit-identical closed-loop commands, every family and arithmetic).
+add_test(NAME cli_emit_c_sets
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/c_sets_test.py $<TARGET_FILE:adrc>
+    ${CMAKE_C_COMPILER} ${CMAKE_CXX_COMPILER} ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src/adrc_c.cpp
+    ${CMAKE_CURRENT_BINARY_DIR}/emit_c --designs 40)
+set_tests_properties(cli_emit_c_sets PROPERTIES TIMEOUT 300)
+
 # The figure pipeline writes every data file and figure (PNG and SVG).
 # Skipped (77) when /usr/bin/python3 has no matplotlib.
 if(ADRC_BUILD_EXPERIMENTS)

@@ -41,4 +41,15 @@ void check(const TuneRequest& request);
 /// first comment.
 [[nodiscard]] std::string tune_cpp(const TuneRequest& request, const std::string& command_line);
 
+/// The two files of `adrc tune --emit c --name NAME`: NAME.h (C: one
+/// function per set, NAME_adrc1f_set(out) ...) and NAME.cpp (C++17: each set
+/// a constexpr of the core's design function, copied into the C set by
+/// adrc::c::store_set). The float ADRC and PIDF sets, and with scales the
+/// Q15 ADRC and PIDF sets. Throws UsageError without a sample period, for a
+/// name that is not a C identifier, or when a set is refused.
+struct CSources {
+  std::string header, source;
+};
+[[nodiscard]] CSources tune_c(const TuneRequest& request, const std::string& command_line, const std::string& name);
+
 }  // namespace adrc::tools

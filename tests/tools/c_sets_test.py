@@ -1,0 +1,228 @@
+#!/usr/bin/python3
+"""`adrc tune --emit c` over random designs: the generated sets are the run-time C designs.
+
+usage: c_sets_test.py ADRC_CLI CC CXX INCLUDE_DIR ADRC_C_SOURCE WORK_DIR [--designs N] [--seed S]
+
+Draws random designs (orders 1 and 2, b0 of both signs from 0.1 to 1e4, h
+from 1 us to 10 ms, settling times from 30 h to 3000 h, limits off / loose /
+tight, Q15 full scales on about half of them), runs `adrc tune ... --emit c`
+for each, and builds one C program from every generated NAME.cpp, the
+library's C API (ADRC_C_SOURCE, src/adrc_c.cpp, compiled here with the
+same compiler) and a C main written here. For every design and every set
+the program checks:
+
+- NAME_X_set(NULL) returns ADRC_STATUS_NULL_POINTER;
+- the generated set and the set X_design() makes at run time from the same
+  numbers give the same init_from_set() status on every controller type that
+  takes them (the Q15 standard and extended precisions both), and the two
+  controllers, each in a closed loop with the design's model plant
+  y^(n) = b0 u (a step of r, measurement noise, the feed-forward input on
+  every fourth tick), give bit-identical commands for 400 ticks.
+
+A refused design (the tool exits 2) must write no file. The draw is redone
+until N designs are accepted; the refusals are counted and printed.
+"""
+import math
+import os
+import random
+import subprocess
+import sys
+
+
+def fmt(x):
+    """A C double literal that reads back as x (inf as a macro from math.h)."""
+    if math.isinf(x):
+        return "(-INFINITY)" if x < 0 else "INFINITY"
+    s = repr(x)
+    return s if any(c in s for c in ".eE") else s + ".0"
+
+
+def fmt_f(x):
+    """A C float literal as the generated source writes it (decimal to float directly)."""
+    return fmt(x) if math.isinf(x) else fmt(x) + "f"
+
+
+def draw(rng):
+    order = rng.choice([1, 2])
+    h = 10 ** rng.uniform(-6, -2)
+    tsettle = h * 10 ** rng.uniform(math.log10(30), math.log10(3000))
+    g = rng.choice([3.0, 5.0, 10.0, round(rng.uniform(2, 20), 3)])
+    b0 = rng.choice([-1, 1]) * 10 ** rng.uniform(-1, 4)
+    d = {"order": order, "tsettle": float("%.6g" % tsettle), "g": g, "b0": float("%.6g" % b0),
+         "h": float("%.6g" % h)}
+    kind = rng.choice(["off", "loose", "tight"])
+    u_scale = 10 ** rng.uniform(-1, 2)
+    if kind == "off":
+        d["limits"] = None
+    else:
+        span = u_scale if kind == "loose" else 0.1 * u_scale
+        d["limits"] = (float("%.6g" % -span), float("%.6g" % span))
+    if rng.random() < 0.5:
+        d["scales"] = (float("%.6g" % (10 ** rng.uniform(-1, 2))), float("%.6g" % u_scale))
+    else:
+        d["scales"] = None
+    return d
+
+
+def tune_args(d, name):
+    a = ["tune", "--order", str(d["order"]), "--tsettle", repr(d["tsettle"]), "--g", repr(d["g"]),
+         "--b0", repr(d["b0"]), "--h", repr(d["h"])]
+    if d["limits"]:
+        a += ["--umin", repr(d["limits"][0]), "--umax", repr(d["limits"][1])]
+    if d["scales"]:
+        a += ["--y-scale", repr(d["scales"][0]), "--u-scale", repr(d["scales"][1])]
+    return a + ["--emit", "c", "--name", name]
+
+
+def c_block(i, d):
+    """The C checks of design i."""
+    n = d["order"]
+    name = "design_%d" % i
+    lo, hi = d["limits"] if d["limits"] else (-math.inf, math.inf)
+    out = ["  { /* %s */" % name,
+           "    adrc_design design;",
+           "    adrc_limits_f limits_f = adrc_limits_f_none();",
+           "    adrc_pidf_options_f options = adrc_pidf_options_default();",
+           "    design.order = %d; design.settling_time_s = %s; design.observer_factor = %s; design.b0 = %s;"
+           % (n, fmt(d["tsettle"]), fmt(d["g"]), fmt(d["b0"])),
+           "    limits_f.u_min = %s; limits_f.u_max = %s;" % (fmt_f(lo), fmt_f(hi)),
+           "    options.limits = limits_f;"]
+    span = d["scales"][0] if d["scales"] else 1.0
+    # The reference: half of y's span, or with limits a step small enough
+    # that the command stays mostly within them (u ~ r wc^n / b0), so that
+    # every coefficient shows in the commands.
+    wc = (4.0 if n == 1 else 6.0) / d["tsettle"]
+    r_step = 0.5 * span
+    if d["limits"]:
+        r_step = min(r_step, 0.05 * min(-lo, hi) * abs(d["b0"]) / wc ** n)
+    for fam, extra in (("adrc%df" % n, "&limits_f"), ("pidf%df" % n, "&options")):
+        out += ["    {",
+                "      adrc_%s_set built, made;" % fam,
+                "      adrc_%s a, b;" % fam,
+                "      CHECK(%s_%s_set(NULL) == ADRC_STATUS_NULL_POINTER);" % (name, fam),
+                "      CHECK(%s_%s_set(&built) == ADRC_STATUS_OK);" % (name, fam),
+                "      CHECK(adrc_%s_design(&made, &design, %s, %s) == ADRC_STATUS_OK);" % (fam, fmt(d["h"]), extra),
+                "      CHECK(adrc_%s_init_from_set(&a, &built) == ADRC_STATUS_OK);" % fam,
+                "      CHECK(adrc_%s_init_from_set(&b, &made) == ADRC_STATUS_OK);" % fam,
+                "      plant_reset(&pa); plant_reset(&pb);",
+                "      for (k = 0; k < 400; ++k) {",
+                "        float r = (float)%s, noise = (float)(%s * 1e-3 * next_unit()), ua, ub;" % (fmt(r_step), fmt(r_step)),
+                "        float ya = (float)pa.y + noise, yb = (float)pb.y + noise;",
+                "        if (k %% 4 == 3) { float ff = (float)next_unit(); ua = adrc_%s_step_ff(&a, r, ya, ff); ub = adrc_%s_step_ff(&b, r, yb, ff); }" % (fam, fam),
+                "        else { ua = adrc_%s_step(&a, r, ya); ub = adrc_%s_step(&b, r, yb); }" % (fam, fam),
+                "        CHECK(memcmp(&ua, &ub, sizeof ua) == 0);",
+                "        plant_tick(&pa, %d, %s, %s, ua); plant_tick(&pb, %d, %s, %s, ub);" % (n, fmt(d["h"]), fmt(d["b0"]), n, fmt(d["h"]), fmt(d["b0"])),
+                "      }",
+                "      ++sets_checked;",
+                "    }"]
+    if d["scales"]:
+        ys, us = d["scales"]
+        # The Q15 command is limited to +-u_scale even without limits.
+        u_room = min(us, -lo, hi)
+        r_q = max(64, round(min(0.5 * ys, 0.05 * u_room * abs(d["b0"]) / wc ** n) / ys * 32768.0))
+        out += ["    {",
+                "      adrc_q15_scaling scaling;",
+                "      adrc_limits_d limits_d = adrc_limits_d_none();",
+                "      scaling.y_full_scale = %s; scaling.u_full_scale = %s;" % (fmt(ys), fmt(us)),
+                "      limits_d.u_min = %s; limits_d.u_max = %s;" % (fmt(lo), fmt(hi))]
+        for fam, extra in (("q15adrc%d" % n, ""), ("q15pidf%d" % n, ", ADRC_ANTI_WINDUP_TRACKING")):
+            out += ["      {",
+                    "        adrc_%s_set built, made;" % fam,
+                    "        adrc_%s sa, sb;" % fam,
+                    "        adrc_%sx a, b;" % fam,
+                    "        CHECK(%s_%s_set(NULL) == ADRC_STATUS_NULL_POINTER);" % (name, fam),
+                    "        CHECK(%s_%s_set(&built) == ADRC_STATUS_OK);" % (name, fam),
+                    "        CHECK(adrc_%s_design(&made, &design, %s, &scaling, &limits_d%s) == ADRC_STATUS_OK);"
+                    % (fam, fmt(d["h"]), extra),
+                    "        CHECK(adrc_%s_init_from_set(&sa, &built) == adrc_%s_init_from_set(&sb, &made));" % (fam, fam),
+                    "        CHECK(adrc_%sx_init_from_set(&a, &built) == ADRC_STATUS_OK);" % fam,
+                    "        CHECK(adrc_%sx_init_from_set(&b, &made) == ADRC_STATUS_OK);" % fam,
+                    "        plant_reset(&pa); plant_reset(&pb);",
+                    "        for (k = 0; k < 400; ++k) {",
+                    "          double noise = %s * next_unit();" % fmt(max(1.0, 1e-3 * r_q)),
+                    "          int16_t r = %d, ya = to_q15(pa.y / %s + noise), yb = to_q15(pb.y / %s + noise), ua, ub;" % (r_q, fmt(ys / 32768.0), fmt(ys / 32768.0)),
+                    "          if (k %% 4 == 3) { int16_t ff = (int16_t)(next_unit() * 1024.0); ua = adrc_%sx_step_ff(&a, r, ya, ff); ub = adrc_%sx_step_ff(&b, r, yb, ff); }" % (fam, fam),
+                    "          else { ua = adrc_%sx_step(&a, r, ya); ub = adrc_%sx_step(&b, r, yb); }" % (fam, fam),
+                    "          CHECK(ua == ub);",
+                    "          plant_tick(&pa, %d, %s, %s, ua * %s); plant_tick(&pb, %d, %s, %s, ub * %s);" % (n, fmt(d["h"]), fmt(d["b0"]), fmt(us / 32768.0), n, fmt(d["h"]), fmt(d["b0"]), fmt(us / 32768.0)),
+                    "        }",
+                    "        ++sets_checked;",
+                    "      }"]
+        out += ["    }"]
+    out += ["  }"]
+    return out
+
+
+def main():
+    args = sys.argv[1:]
+    count, seed = 24, 20261224
+    if "--designs" in args:
+        k = args.index("--designs")
+        count = int(args[k + 1])
+        del args[k:k + 2]
+    if "--seed" in args:
+        k = args.index("--seed")
+        seed = int(args[k + 1])
+        del args[k:k + 2]
+    cli, cc, cxx, include_dir, c_api_source, work = args
+    os.makedirs(work, exist_ok=True)
+    for f in os.listdir(work):
+        os.remove(os.path.join(work, f))
+    rng = random.Random(seed)
+    designs, refused = [], 0
+    while len(designs) < count:
+        d = draw(rng)
+        name = "design_%d" % len(designs)
+        p = subprocess.run([cli] + tune_args(d, name) + ["--out-dir", work], capture_output=True, text=True)
+        if p.returncode == 2:
+            refused += 1
+            leftover = [f for f in os.listdir(work) if f.startswith(name + ".")]
+            if leftover:
+                sys.exit("a refused design wrote %s: %s" % (leftover, p.stderr))
+            continue
+        if p.returncode != 0:
+            sys.exit("adrc %s failed (%d): %s" % (" ".join(tune_args(d, name)), p.returncode, p.stderr))
+        designs.append(d)
+    lines = ["/* generated by c_sets_test.py */", "#include <math.h>", "#include <stdint.h>", "#include <stdio.h>",
+             "#include <string.h>", '#include "adrc/adrc.h"']
+    lines += ['#include "design_%d.h"' % i for i in range(count)]
+    lines += ["static unsigned failures;",
+              "#define CHECK(c) do { if (!(c)) { ++failures; printf(\"FAIL line %d: %s\\n\", __LINE__, #c); } } while (0)",
+              "static uint32_t lcg = 12345u;",
+              "static double next_unit(void) { lcg = lcg * 1664525u + 1013904223u; return (double)(lcg >> 8) / 8388608.0 - 1.0; }",
+              "/* The design's own model plant y^(n) = b0 u, explicit Euler per tick. */",
+              "typedef struct { double y, v; } plant;",
+              "static plant pa, pb;",
+              "static void plant_reset(plant* p) { p->y = 0.0; p->v = 0.0; }",
+              "static void plant_tick(plant* p, int order, double h, double b0, double u) {",
+              "  if (order == 1) { p->y += h * b0 * u; } else { p->y += h * p->v; p->v += h * b0 * u; }",
+              "}",
+              "static int16_t to_q15(double x) { return (int16_t)(x > 32767.0 ? 32767.0 : x < -32767.0 ? -32767.0 : x); }",
+              "int main(void) {", "  int k;", "  unsigned sets_checked = 0;"]
+    for i, d in enumerate(designs):
+        lines += c_block(i, d)
+    lines += ["  printf(\"%u sets of %d designs checked, %u failures\\n\", sets_checked, " + str(count) + ", failures);",
+              "  return failures == 0 ? 0 : 1;", "}"]
+    with open(os.path.join(work, "main.c"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+    flags = ["-O1", "-Wall", "-Wextra", "-Werror", "-I" + include_dir, "-I" + work]
+    objects = []
+    sources = [os.path.join(work, "design_%d.cpp" % i) for i in range(count)]
+    for src in sources:
+        obj = src + ".o"
+        subprocess.run([cxx, "-std=c++17", "-c", src, "-o", obj] + flags + ["-Wpedantic", "-Wconversion"], check=True)
+        objects.append(obj)
+    library = os.path.join(work, "adrc_c.o")
+    subprocess.run([cxx, "-std=c++17", "-c", c_api_source, "-o", library] + flags, check=True)
+    main_obj = os.path.join(work, "main.o")
+    subprocess.run([cc, "-std=c99", "-c", os.path.join(work, "main.c"), "-o", main_obj] + flags, check=True)
+    exe = os.path.join(work, "c_sets_check")
+    subprocess.run([cxx, main_obj] + objects + [library, "-o", exe, "-lm"], check=True)
+    print("designs: %d accepted, %d refused by adrc tune (no file written)" % (count, refused))
+    p = subprocess.run([exe], capture_output=True, text=True)
+    sys.stdout.write(p.stdout)
+    sys.exit(p.returncode)
+
+
+if __name__ == "__main__":
+    main()
