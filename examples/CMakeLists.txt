@@ -15,5 +15,6 @@ add_test(NAME example_${example}
           -DBINARY_DIR=${CMAKE_CURRENT_BINARY_DIR}/${example} -DTOOLCHAIN=${CMAKE_TOOLCHAIN_FILE}
           "-DGENERATOR=${CMAKE_GENERATOR}" -DADRC_DIR=${PROJECT_SOURCE_DIR} -DELF=${example}.elf
           -DNM=${CMAKE_NM} -DSIZE=${ADRC_TARGET_SIZE} -DHEAP_CHECK=${boards_common}/check_no_heap.cmake
+          -DSOFT_DOUBLE_CHECK=${boards_common}/check_no_soft_double.cmake
           -P ${CMAKE_CURRENT_SOURCE_DIR}/build_example.cmake)
 set_tests_properties(example_${example} PROPERTIES TIMEOUT 300 LABELS "example;${ADRC_TARGET_CORE}")

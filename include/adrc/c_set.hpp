@@ -10,11 +10,10 @@
 // store_set() is the one routine that writes a C set: the C API's
 // X_design() functions (src/adrc_c.cpp) call it with a set designed at run
 // time, and the build-time sets that `adrc tune --emit c` generates call it
-// with a constexpr set (a C++ source compiled by the firmware's own compiler,
-// so the set has the layout of the core it runs on: the Q15 gains are one
-// 32-bit word each on cores with a 32x32->64 multiply and a 16-bit mantissa
-// and a shift on the Cortex-M0/M0+; docs/c-api.md, "Sets made at build
-// time"). No heap, no exceptions, no double arithmetic.
+// with a constexpr set (a C++ source compiled by the firmware's own compiler:
+// the compiler computes the set for the core it compiles for, and the image
+// runs no design code; docs/c-api.md, "Coefficient sets: at start-up, at
+// build time, at run time"). No heap, no exceptions, no double arithmetic.
 #pragma once
 
 #include "adrc/internal/ieee754_required.hpp"  // first: stops -ffast-math builds

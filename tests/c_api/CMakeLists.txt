@@ -40,6 +40,18 @@ if(CMAKE_CROSSCOMPILING)
   set_target_properties(${name} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
   adrc_add_qemu_test(${name} FIRMWARE ${name} TIMEOUT 120)
+  # The sets made at build time by `adrc tune --emit c` (build_time_sets/,
+  # written by tests/tools/c_sets_test.py --write-only; the host test
+  # cli_emit_c_sets_sources_current fails when they are stale), compiled by
+  # the target's compilers, against the sets designed on the target.
+  file(GLOB build_time_sets CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/build_time_sets/design_*.cpp)
+  set(name c_sets_firmware_${qemu_board})
+  adrc_add_firmware(${name} BOARD ${qemu_board}
+    SOURCES c_sets_target_main.c c_api_target_io.cpp build_time_sets/c_sets_check.c ${build_time_sets}
+    LIBS adrc::c)
+  set_target_properties(${name} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/build_time_sets)
+  adrc_add_qemu_test(${name} FIRMWARE ${name} TIMEOUT 120)
   return()
 endif()
 

@@ -6,7 +6,8 @@ Usage: compile_snippets.py <repo> <out-dir> <c++ compiler> <c compiler>
 Each ```cpp block is one translation unit (C++17, the project's warnings as
 errors), each ```c block one C99 unit; the public headers and the stub
 headers of tests/docs/stubs (the STM32 HAL and pico-sdk names the board
-snippets call, declared only) are on the include path. A block is compiled
+snippets call, declared only) and the CubeMX example's generated sets
+(examples/stm32cube_c/Core/Src/loop_sets.h) are on the include path. A block is compiled
 as written: it must be complete at namespace scope (declare what it uses).
 Prints one line per block and exits 1 if any fails to compile.
 """
@@ -20,7 +21,8 @@ out_dir.mkdir(parents=True, exist_ok=True)
 sources = [repo / "README.md"] + sorted((repo / "docs").glob("*.md"))  # docs/ may be absent (fixture)
 fence = re.compile(r"^```(cpp|c)\s*$")
 warnings = ["-Wall", "-Wextra", "-Wpedantic", "-Werror", "-Wno-unused-function", "-Wno-unused-variable"]
-includes = ["-I", str(repo / "include"), "-I", str(repo / "tests" / "docs" / "stubs")]
+includes = ["-I", str(repo / "include"), "-I", str(repo / "tests" / "docs" / "stubs"),
+            "-I", str(repo / "examples" / "stm32cube_c" / "Core" / "Src")]
 failed = 0
 count = 0
 for md in sources:

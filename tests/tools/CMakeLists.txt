@@ -15,11 +15,23 @@ add_test(NAME cli_emit_cpp_compiles
 # `adrc tune --emit c` over random designs: the generated sets, compiled
 # with the strict warnings, equal the run-time C designs (the same statuses
 # and bit-identical closed-loop commands, every family and arithmetic).
+# (The host build enables no C language: the C compiler is looked up.)
+find_program(ADRC_EMIT_C_CC NAMES gcc cc clang REQUIRED)
 add_test(NAME cli_emit_c_sets
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/c_sets_test.py $<TARGET_FILE:adrc>
-    ${CMAKE_C_COMPILER} ${CMAKE_CXX_COMPILER} ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src/adrc_c.cpp
+    ${ADRC_EMIT_C_CC} ${CMAKE_CXX_COMPILER} ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src/adrc_c.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/emit_c --designs 40)
 set_tests_properties(cli_emit_c_sets PROPERTIES TIMEOUT 300)
+# The committed outputs of --emit c are what the tool writes now: the
+# firmware test's sets (tests/c_api/build_time_sets, run on the M4F and the
+# M0+) and the CubeMX example's (examples/stm32cube_c/Core/Src/loop_sets.*).
+add_test(NAME cli_emit_c_sets_sources_current
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/c_sets_test.py $<TARGET_FILE:adrc>
+    ${CMAKE_CURRENT_BINARY_DIR}/emit_c_current --compare-with ${PROJECT_SOURCE_DIR}/tests/c_api/build_time_sets
+    --designs 6 --seed 3)
+add_test(NAME cli_emit_c_example_current
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_generated_sets.py $<TARGET_FILE:adrc>
+    ${CMAKE_CURRENT_BINARY_DIR}/emit_c_example ${PROJECT_SOURCE_DIR}/examples/stm32cube_c/Core/Src/loop_sets.h)
 
 # The figure pipeline writes every data file and figure (PNG and SVG).
 # Skipped (77) when /usr/bin/python3 has no matplotlib.

@@ -2,13 +2,17 @@
  *
  * TIM6 interrupts at 1 kHz; its HAL_TIM_PeriodElapsedCallback reads the
  * measurement from ADC1, steps the controller and writes the command to
- * TIM3's PWM compare register. The controller is designed at start-up (in
- * double, once, before the timer starts): the tick itself runs float only.
+ * TIM3's PWM compare register. The controller's coefficient set is made at
+ * build time (loop_sets.h / loop_sets.cpp, written by
+ *   adrc tune --order 1 --tsettle 0.5 --g 10 --b0 5 --h 0.001 --umin 0 --umax 1 \
+ *             --emit c --name loop_sets --out-dir Core/Src
+ * ): start-up only copies it, so the image links no double-precision code.
  * The code between USER CODE markers is what a user adds to CubeMX's file. */
 #include "main.h"
 
 /* USER CODE BEGIN Includes */
 #include "adrc/adrc.h"
+#include "loop_sets.h"
 /* USER CODE END Includes */
 
 ADC_HandleTypeDef hadc1;
@@ -17,8 +21,8 @@ TIM_HandleTypeDef htim6;
 
 /* USER CODE BEGIN PV */
 /* Plant: a first-order process with b0 = 5 (units of y per second per unit
- * of u); the loop settles in 0.5 s; the command is a PWM duty in [0, 1]. */
-#define CONTROL_PERIOD_S 0.001
+ * of u); the loop settles in 0.5 s; the command is a PWM duty in [0, 1]
+ * (the design of loop_sets.h; TIM6 ticks at its LOOP_SETS_SAMPLE_PERIOD_S). */
 #define ADC_FULL_SCALE 4095.0f
 #define PWM_PERIOD_COUNTS 8399u
 static adrc_adrc1f controller;
@@ -40,16 +44,9 @@ int main(void) {
 
   /* USER CODE BEGIN 2 */
   {
-    adrc_design design;
-    adrc_limits_f limits = adrc_limits_f_none();
-    adrc_status status;
-    design.order = 1;
-    design.settling_time_s = 0.5;
-    design.observer_factor = 10.0;
-    design.b0 = 5.0;
-    limits.u_min = 0.0f;
-    limits.u_max = 1.0f;
-    status = adrc_adrc1f_init(&controller, &design, CONTROL_PERIOD_S, &limits);
+    adrc_adrc1f_set set;
+    adrc_status status = loop_sets_adrc1f_set(&set);
+    if (status == ADRC_STATUS_OK) status = adrc_adrc1f_init_from_set(&controller, &set);
     if (status != ADRC_STATUS_OK) {
       (void)adrc_status_string(status); /* e.g. log it over a UART */
       Error_Handler();
