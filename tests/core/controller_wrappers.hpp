@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 #include <type_traits>
 
@@ -22,6 +23,43 @@ namespace adrc::test {
 using adrc::AdrcDesign;
 using adrc::Status;
 
+
+/// What every random case of the property tests draws first, in this
+/// order: the loop's sign (b0 and the plant's gain of either sign), the 2 %
+/// settling time (order 1: 0.5 to 2 s, order 2: 3 to 7 s), g from 4 to 16
+/// and |b0| from 0.5 to 2.
+struct RandomDesign {
+  AdrcDesign design;
+  double sign = 1.0;
+};
+inline RandomDesign draw_design(std::mt19937_64& rng, int order) {
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  RandomDesign d;
+  d.sign = u01(rng) < 0.5 ? -1.0 : 1.0;
+  const double tsettle = order == 1 ? 0.5 + 1.5 * u01(rng) : 3.0 + 4.0 * u01(rng);
+  const double g = 4.0 + 12.0 * u01(rng);
+  const double b0 = d.sign * (0.5 + 1.5 * u01(rng));
+  d.design = {order, adrc::Seconds{tsettle}, adrc::ObserverFactor{g}, adrc::InputGain{b0}};
+  return d;
+}
+/// The plant's gain K (K / T^n with T = 1 s): the design's sign, 0.5 to 2
+/// times |b0| (plants slower and faster than the model).
+inline double draw_plant_gain(std::mt19937_64& rng, const RandomDesign& d) {
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  return d.sign * (0.5 + 1.5 * u01(rng)) * std::fabs(d.design.b0);
+}
+/// A sample period from 1 us to 10 ms, log-uniform, s.
+inline double draw_sample_period_s(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  return std::pow(10.0, -6.0 + 4.0 * u01(rng));
+}
+/// The half span of symmetric command limits for a steady command u_ss:
+/// off (infinite), loose (6 u_ss + 1) or tight (1.3 u_ss + 0.05), a third each.
+inline double draw_limit_span(std::mt19937_64& rng, double u_ss) {
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  const int kind = static_cast<int>(u01(rng) * 3.0);
+  return kind == 0 ? std::numeric_limits<double>::infinity() : (kind == 1 ? 6.0 * u_ss + 1.0 : 1.3 * u_ss + 0.05);
+}
 
 /// A random case: design (b0 of both signs), sample period, plant off the
 /// model by up to 2x, reference, feed-forward, switch tick in the transient.
@@ -41,16 +79,14 @@ struct Case {
 Case draw(std::mt19937_64& rng, int order) {
   std::uniform_real_distribution<double> u01(0.0, 1.0);
   Case c;
-  const double sign = u01(rng) < 0.5 ? -1.0 : 1.0;
-  const double tsettle = order == 1 ? 0.5 + 1.5 * u01(rng) : 3.0 + 4.0 * u01(rng);
-  const double g = 4.0 + 12.0 * u01(rng);
-  const double b0 = sign * (0.5 + 1.5 * u01(rng));
-  c.design = {order, adrc::Seconds{tsettle}, adrc::ObserverFactor{g}, adrc::InputGain{b0}};
+  const RandomDesign d = draw_design(rng, order);
+  const double tsettle = d.design.settling_time_s, g = d.design.observer_factor, b0 = d.design.b0;
+  c.design = d.design;
   c.retuned = {order, adrc::Seconds{tsettle * (0.5 + u01(rng))}, adrc::ObserverFactor{g * (0.7 + 0.6 * u01(rng))},
                adrc::InputGain{b0 * (0.8 + 0.4 * u01(rng))}};
   const double wo = g * (order == 1 ? 4.0 : 6.0) / tsettle;
   c.h = std::pow(10.0, -2.0 - 2.0 * u01(rng)) / wo * 10.0;  // wo h from 1e-3 to 0.1
-  c.plant_gain = sign * (0.5 + 1.5 * u01(rng)) * std::fabs(b0);  // K / T^n near b0 with T = 1
+  c.plant_gain = draw_plant_gain(rng, d);
   c.plant_time_s = 1.0;
   c.r = (u01(rng) < 0.5 ? -1.0 : 1.0) * (0.2 + u01(rng));
   c.u_ff = u01(rng) < 0.5 ? 0.0 : 0.3 * (u01(rng) - 0.5);

@@ -199,17 +199,13 @@ struct Case {
 Case draw(std::mt19937_64& rng, int order) {
   std::uniform_real_distribution<double> u01(0.0, 1.0);
   Case c;
-  const double sign = u01(rng) < 0.5 ? -1.0 : 1.0;
-  const double tsettle = order == 1 ? 0.5 + 1.5 * u01(rng) : 3.0 + 4.0 * u01(rng);
-  const double g = 4.0 + 12.0 * u01(rng);
-  const double b0 = sign * (0.5 + 1.5 * u01(rng));
-  c.design = {order, adrc::Seconds{tsettle}, adrc::ObserverFactor{g}, adrc::InputGain{b0}};
-  c.h = std::pow(10.0, -6.0 + 4.0 * u01(rng));
-  c.plant_gain = sign * (0.5 + 1.5 * u01(rng)) * std::fabs(b0);
+  const adrc::test::RandomDesign d = adrc::test::draw_design(rng, order);
+  c.design = d.design;
+  c.h = adrc::test::draw_sample_period_s(rng);
+  c.plant_gain = adrc::test::draw_plant_gain(rng, d);
   c.r = (u01(rng) < 0.5 ? -1.0 : 1.0) * (0.3 + 0.7 * u01(rng));
   const double u_ss = std::fabs(c.r / c.plant_gain);
-  const int kind = static_cast<int>(u01(rng) * 3.0);
-  const double span = kind == 0 ? kInf : (kind == 1 ? 6.0 * u_ss + 1.0 : 1.3 * u_ss + 0.05);
+  const double span = adrc::test::draw_limit_span(rng, u_ss);
   c.lo = -span;
   c.hi = span;
   c.y_lo = -1.5 - u01(rng);

@@ -102,19 +102,16 @@ struct Case {
 Case draw(std::mt19937_64& rng, int order) {
   std::uniform_real_distribution<double> u01(0.0, 1.0);
   Case c;
-  const double sign = u01(rng) < 0.5 ? -1.0 : 1.0;
-  const double tsettle = order == 1 ? 0.5 + 1.5 * u01(rng) : 3.0 + 4.0 * u01(rng);
-  const double g = 4.0 + 12.0 * u01(rng);
-  const double b0 = sign * (0.5 + 1.5 * u01(rng));
-  c.design_a = {order, adrc::Seconds{tsettle}, adrc::ObserverFactor{g}, adrc::InputGain{b0}};
+  const adrc::test::RandomDesign d = adrc::test::draw_design(rng, order);
+  const double tsettle = d.design.settling_time_s, g = d.design.observer_factor, b0 = d.design.b0;
+  c.design_a = d.design;
   c.design_b = {order, adrc::Seconds{tsettle * (0.3 + 0.4 * u01(rng))}, adrc::ObserverFactor{g * (0.6 + 0.8 * u01(rng))},
                 adrc::InputGain{b0 * (0.7 + 0.6 * u01(rng))}};
-  c.h = std::pow(10.0, -6.0 + 4.0 * u01(rng));  // 1 us to 10 ms
-  c.plant_gain = sign * (0.5 + 1.5 * u01(rng)) * std::fabs(b0);
+  c.h = adrc::test::draw_sample_period_s(rng);
+  c.plant_gain = adrc::test::draw_plant_gain(rng, d);
   c.r = (u01(rng) < 0.5 ? -1.0 : 1.0) * (0.3 + 0.7 * u01(rng));
   const double u_ss = std::fabs(c.r / c.plant_gain);
-  const int kind = static_cast<int>(u01(rng) * 3.0);  // limits off, loose, tight
-  const double span = kind == 0 ? kInf : (kind == 1 ? 6.0 * u_ss + 1.0 : 1.3 * u_ss + 0.05);
+  const double span = adrc::test::draw_limit_span(rng, u_ss);
   c.lo = -span;
   c.hi = span;
   c.lo_b = -0.8 * span;
