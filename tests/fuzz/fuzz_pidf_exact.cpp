@@ -184,10 +184,7 @@ Made<adrc::Q15PidfExactCoefficients<N>> fuzz_q15_design(FuzzedDataProvider& in, 
     // design_q15_pidf_exact() makes only sets in the formats of their precision.
     if (q.status == Status::kOk) {
       ADRC_FUZZ_CHECK(e == Status::kOk);
-      ADRC_FUZZ_CHECK(model::pidf_exact_status<N>(q, true) == Status::kOk);
-      if (q.coefficients.precision == Q15Precision::kStandard) {
-        ADRC_FUZZ_CHECK(model::pidf_exact_status<N>(q, false) == Status::kOk);
-      }
+      ADRC_FUZZ_CHECK(model::in_formats_of_its_precision(q, model::pidf_exact_status<N>));
     } else {
       ADRC_FUZZ_CHECK(e == Status::kOk || q.status == e);
     }

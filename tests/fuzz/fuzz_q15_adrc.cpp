@@ -84,10 +84,7 @@ Made<adrc::Q15AdrcCoefficients<N>> fuzz_q15_design(FuzzedDataProvider& in) {
     trace("design order h status", d.order, h, static_cast<double>(q.status));
     trace("design precision command_exp", static_cast<double>(q.coefficients.precision), q.coefficients.command_exp);
     if (q.status == Status::kOk) {  // in the formats of its precision
-      ADRC_FUZZ_CHECK(model::adrc_status<N>(q, true) == Status::kOk);
-      if (q.coefficients.precision == Q15Precision::kStandard) {
-        ADRC_FUZZ_CHECK(model::adrc_status<N>(q, false) == Status::kOk);
-      }
+      ADRC_FUZZ_CHECK(model::in_formats_of_its_precision(q, model::adrc_status<N>));
     }
   }
   made.expected = model::adrc_status<N>(made.design, Wide);

@@ -121,10 +121,7 @@ Made<adrc::Q15PidfCoefficients<N>> fuzz_q15_design(FuzzedDataProvider& in) {
     trace("design precision", static_cast<double>(q.coefficients.precision));
     if (q.status == Status::kOk) {  // in the formats of its precision
       trace_set<N>(q.coefficients);
-      ADRC_FUZZ_CHECK(model::pidf_status<N>(q, true) == Status::kOk);
-      if (q.coefficients.precision == Q15Precision::kStandard) {
-        ADRC_FUZZ_CHECK(model::pidf_status<N>(q, false) == Status::kOk);
-      }
+      ADRC_FUZZ_CHECK(model::in_formats_of_its_precision(q, model::pidf_status<N>));
     }
   }
   made.expected = model::pidf_status<N>(made.design, Wide);

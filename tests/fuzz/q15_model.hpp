@@ -237,6 +237,16 @@ Status pidf_exact_status(const Designed<Q15PidfExactCoefficients<N>>& d, bool wi
   return adrc_status<N>(a, wide);
 }
 
+/// A set a design function accepted is in the formats of its precision: the
+/// model accepts it in the extended formats and, for a set of the standard
+/// precision, in the standard formats too. `status_of(set, wide)` is
+/// adrc_status<N>, pidf_status<N> or pidf_exact_status<N>.
+template <typename Set, typename StatusOf>
+bool in_formats_of_its_precision(const Set& set, StatusOf status_of) {
+  if (status_of(set, true) != Status::kOk) return false;
+  return set.coefficients.precision != Q15Precision::kStandard || status_of(set, false) == Status::kOk;
+}
+
 // ---- The laws ---------------------------------------------------------------
 
 /// The Q15 ADRC's law: x1 = y/Y (signal format), x2 = y'/(Y sigma), w =
