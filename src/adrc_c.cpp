@@ -91,6 +91,26 @@ using Q15Adrc2x = adrc::Q15Adrc<2, adrc::Q15Precision::kExtended>;
 using Q15Pidf1x = adrc::Q15Pidf<1, adrc::Q15Precision::kExtended>;
 using Q15Pidf2x = adrc::Q15Pidf<2, adrc::Q15Precision::kExtended>;
 
+// The C types and their C++ types, one list per family and arithmetic
+// (M(c_type, cpp_type)): every block of checks and C functions below is
+// stamped out from these lists, so a type added to them gets all of them.
+#define ADRC_C_FLOAT_ADRC_TYPES(M) M(adrc_adrc1f, adrc::Adrc1f) M(adrc_adrc2f, adrc::Adrc2f)
+#define ADRC_C_FLOAT_PIDF_TYPES(M) M(adrc_pidf1f, adrc::Pidf1f) M(adrc_pidf2f, adrc::Pidf2f)
+#define ADRC_C_Q15_ADRC_TYPES(M)                                                          \
+  M(adrc_q15adrc1, adrc::Q15Adrc<1>) M(adrc_q15adrc2, adrc::Q15Adrc<2>) M(adrc_q15adrc1x, Q15Adrc1x) \
+  M(adrc_q15adrc2x, Q15Adrc2x)
+#define ADRC_C_Q15_PIDF_TYPES(M)                                                          \
+  M(adrc_q15pidf1, adrc::Q15Pidf<1>) M(adrc_q15pidf2, adrc::Q15Pidf<2>) M(adrc_q15pidf1x, Q15Pidf1x) \
+  M(adrc_q15pidf2x, Q15Pidf2x)
+#define ADRC_C_FLOAT_TYPES(M) ADRC_C_FLOAT_ADRC_TYPES(M) ADRC_C_FLOAT_PIDF_TYPES(M)
+#define ADRC_C_Q15_TYPES(M) ADRC_C_Q15_ADRC_TYPES(M) ADRC_C_Q15_PIDF_TYPES(M)
+#define ADRC_C_TYPES(M) ADRC_C_FLOAT_TYPES(M) ADRC_C_Q15_TYPES(M)
+/// The Q15 types of the standard precision: one per Q15 set type (the
+/// extended ones take the same sets).
+#define ADRC_C_Q15_SET_TYPES(M)                                                           \
+  M(adrc_q15adrc1, adrc::Q15Adrc<1>) M(adrc_q15adrc2, adrc::Q15Adrc<2>) M(adrc_q15pidf1, adrc::Q15Pidf<1>) \
+  M(adrc_q15pidf2, adrc::Q15Pidf<2>)
+
 // ---- Storage: exactly the C++ objects ----------------------------------------------
 // The storage holds the object: at least its size (the Q15 objects are
 // smaller on the Cortex-M0+, whose gains take 3 bytes instead of 4) and its
@@ -104,18 +124,7 @@ constexpr bool same_layout() {
   static_assert(same_layout<c_type, cpp_type>(),                                                \
                 "adrc.h: " #c_type " must hold " #cpp_type " (size and alignment)"              \
                 " (update its ADRC_*_SIZE macro and the table in docs/c-api.md)");
-ADRC_C_CHECK_STORAGE(adrc_adrc1f, adrc::Adrc1f)
-ADRC_C_CHECK_STORAGE(adrc_adrc2f, adrc::Adrc2f)
-ADRC_C_CHECK_STORAGE(adrc_pidf1f, adrc::Pidf1f)
-ADRC_C_CHECK_STORAGE(adrc_pidf2f, adrc::Pidf2f)
-ADRC_C_CHECK_STORAGE(adrc_q15adrc1, adrc::Q15Adrc<1>)
-ADRC_C_CHECK_STORAGE(adrc_q15adrc2, adrc::Q15Adrc<2>)
-ADRC_C_CHECK_STORAGE(adrc_q15pidf1, adrc::Q15Pidf<1>)
-ADRC_C_CHECK_STORAGE(adrc_q15pidf2, adrc::Q15Pidf<2>)
-ADRC_C_CHECK_STORAGE(adrc_q15adrc1x, Q15Adrc1x)
-ADRC_C_CHECK_STORAGE(adrc_q15adrc2x, Q15Adrc2x)
-ADRC_C_CHECK_STORAGE(adrc_q15pidf1x, Q15Pidf1x)
-ADRC_C_CHECK_STORAGE(adrc_q15pidf2x, Q15Pidf2x)
+ADRC_C_TYPES(ADRC_C_CHECK_STORAGE)
 ADRC_C_CHECK_STORAGE(adrc_adrc1f_set, adrc::Designed<adrc::Adrc1f::Coefficients>)
 ADRC_C_CHECK_STORAGE(adrc_adrc2f_set, adrc::Designed<adrc::Adrc2f::Coefficients>)
 ADRC_C_CHECK_STORAGE(adrc_pidf1f_set, adrc::Designed<adrc::Pidf1f::Coefficients>)
@@ -344,8 +353,7 @@ adrc_pidf_options_f adrc_pidf_options_default(void) {
     if (!all_given(ctrl, design, limits)) return ADRC_STATUS_NULL_POINTER;                                        \
     return init_with<T>(ctrl, T::design(to_cpp(*design), adrc::Seconds{sample_period_s}, to_cpp(*limits)));       \
   }
-ADRC_C_FLOAT_ADRC(adrc_adrc1f, adrc::Adrc1f)
-ADRC_C_FLOAT_ADRC(adrc_adrc2f, adrc::Adrc2f)
+ADRC_C_FLOAT_ADRC_TYPES(ADRC_C_FLOAT_ADRC)
 
 // ---- Float PIDF ----
 // The options' pointer and anti-windup mode checked before anything is designed.
@@ -379,8 +387,7 @@ ADRC_C_FLOAT_ADRC(adrc_adrc2f, adrc::Adrc2f)
     return init_with<T>(ctrl, T::design(to_cpp(*gains), adrc::Seconds{sample_period_s}, to_cpp(*options)));  \
   }                                                                                                         \
   void X##_preset(X* ctrl, float u) { object<T>(ctrl)->preset(u); }
-ADRC_C_FLOAT_PIDF(adrc_pidf1f, adrc::Pidf1f)
-ADRC_C_FLOAT_PIDF(adrc_pidf2f, adrc::Pidf2f)
+ADRC_C_FLOAT_PIDF_TYPES(ADRC_C_FLOAT_PIDF)
 
 // ---- Q15 ADRC ----
 #define ADRC_C_Q15_ADRC(X, T)                                                                                          \
@@ -397,10 +404,7 @@ ADRC_C_FLOAT_PIDF(adrc_pidf2f, adrc::Pidf2f)
     return init_with<T>(ctrl,                                                                                          \
                         T::design(to_cpp(*design), adrc::Seconds{sample_period_s}, to_cpp(*scaling), to_cpp(*limits))); \
   }
-ADRC_C_Q15_ADRC(adrc_q15adrc1, adrc::Q15Adrc<1>)
-ADRC_C_Q15_ADRC(adrc_q15adrc2, adrc::Q15Adrc<2>)
-ADRC_C_Q15_ADRC(adrc_q15adrc1x, Q15Adrc1x)
-ADRC_C_Q15_ADRC(adrc_q15adrc2x, Q15Adrc2x)
+ADRC_C_Q15_ADRC_TYPES(ADRC_C_Q15_ADRC)
 
 // ---- Q15 PIDF ----
 #define ADRC_C_Q15_PIDF(X, T)                                                                                          \
@@ -452,10 +456,7 @@ ADRC_C_Q15_ADRC(adrc_q15adrc2x, Q15Adrc2x)
                                     to_cpp(*limits), to_cpp(anti_windup), adrc::Seconds{tracking_time_s}));            \
   }                                                                                                                    \
   void X##_preset(X* ctrl, int16_t u) { object<T>(ctrl)->preset(adrc::Q15::from_raw(u)); }
-ADRC_C_Q15_PIDF(adrc_q15pidf1, adrc::Q15Pidf<1>)
-ADRC_C_Q15_PIDF(adrc_q15pidf2, adrc::Q15Pidf<2>)
-ADRC_C_Q15_PIDF(adrc_q15pidf1x, Q15Pidf1x)
-ADRC_C_Q15_PIDF(adrc_q15pidf2x, Q15Pidf2x)
+ADRC_C_Q15_PIDF_TYPES(ADRC_C_Q15_PIDF)
 
 // Which precision a set needs (the set's bytes as the C++ set; false without the marker).
 #define ADRC_C_SET_EXTENDED(X, T)                                                       \
@@ -463,10 +464,7 @@ ADRC_C_Q15_PIDF(adrc_q15pidf2x, Q15Pidf2x)
     adrc::Designed<typename T::Coefficients> d;                                        \
     return load_set(set, d) == ADRC_STATUS_OK && d.coefficients.precision == adrc::Q15Precision::kExtended; \
   }
-ADRC_C_SET_EXTENDED(adrc_q15adrc1, adrc::Q15Adrc<1>)
-ADRC_C_SET_EXTENDED(adrc_q15adrc2, adrc::Q15Adrc<2>)
-ADRC_C_SET_EXTENDED(adrc_q15pidf1, adrc::Q15Pidf<1>)
-ADRC_C_SET_EXTENDED(adrc_q15pidf2, adrc::Q15Pidf<2>)
+ADRC_C_Q15_SET_TYPES(ADRC_C_SET_EXTENDED)
 
 }  // extern "C"
 
@@ -487,18 +485,7 @@ using CMailbox = adrc::Mailbox<Ctrl>;
   static_assert(same_layout<c_type##_mailbox, CMailbox<cpp_type>>(),                                \
                 "adrc/mailbox.h: " #c_type "_mailbox must hold adrc::Mailbox<" #cpp_type ">"        \
                 " (update ADRC_MAILBOX_SIZE and docs/c-api.md)");
-ADRC_C_CHECK_MAILBOX(adrc_adrc1f, adrc::Adrc1f)
-ADRC_C_CHECK_MAILBOX(adrc_adrc2f, adrc::Adrc2f)
-ADRC_C_CHECK_MAILBOX(adrc_pidf1f, adrc::Pidf1f)
-ADRC_C_CHECK_MAILBOX(adrc_pidf2f, adrc::Pidf2f)
-ADRC_C_CHECK_MAILBOX(adrc_q15adrc1, adrc::Q15Adrc<1>)
-ADRC_C_CHECK_MAILBOX(adrc_q15adrc2, adrc::Q15Adrc<2>)
-ADRC_C_CHECK_MAILBOX(adrc_q15pidf1, adrc::Q15Pidf<1>)
-ADRC_C_CHECK_MAILBOX(adrc_q15pidf2, adrc::Q15Pidf<2>)
-ADRC_C_CHECK_MAILBOX(adrc_q15adrc1x, Q15Adrc1x)
-ADRC_C_CHECK_MAILBOX(adrc_q15adrc2x, Q15Adrc2x)
-ADRC_C_CHECK_MAILBOX(adrc_q15pidf1x, Q15Pidf1x)
-ADRC_C_CHECK_MAILBOX(adrc_q15pidf2x, Q15Pidf2x)
+ADRC_C_TYPES(ADRC_C_CHECK_MAILBOX)
 #undef ADRC_C_CHECK_MAILBOX
 
 template <typename Ctrl, typename MailStorage, typename SetStorage>
@@ -576,18 +563,12 @@ extern "C" {
     return to_c(object<CMailbox<T>>(mailbox)->take_status());                                                 \
   }
 
-ADRC_C_MAILBOX(adrc_adrc1f, adrc::Adrc1f, float, ADRC_C_SAME, adrc_limits_f)
-ADRC_C_MAILBOX(adrc_adrc2f, adrc::Adrc2f, float, ADRC_C_SAME, adrc_limits_f)
-ADRC_C_MAILBOX(adrc_pidf1f, adrc::Pidf1f, float, ADRC_C_SAME, adrc_limits_f)
-ADRC_C_MAILBOX(adrc_pidf2f, adrc::Pidf2f, float, ADRC_C_SAME, adrc_limits_f)
-ADRC_C_MAILBOX(adrc_q15adrc1, adrc::Q15Adrc<1>, int16_t, ADRC_C_Q15_IN, adrc_q15_limits)
-ADRC_C_MAILBOX(adrc_q15adrc2, adrc::Q15Adrc<2>, int16_t, ADRC_C_Q15_IN, adrc_q15_limits)
-ADRC_C_MAILBOX(adrc_q15pidf1, adrc::Q15Pidf<1>, int16_t, ADRC_C_Q15_IN, adrc_q15_limits)
-ADRC_C_MAILBOX(adrc_q15pidf2, adrc::Q15Pidf<2>, int16_t, ADRC_C_Q15_IN, adrc_q15_limits)
-ADRC_C_MAILBOX(adrc_q15adrc1x, Q15Adrc1x, int16_t, ADRC_C_Q15_IN, adrc_q15_limits)
-ADRC_C_MAILBOX(adrc_q15adrc2x, Q15Adrc2x, int16_t, ADRC_C_Q15_IN, adrc_q15_limits)
-ADRC_C_MAILBOX(adrc_q15pidf1x, Q15Pidf1x, int16_t, ADRC_C_Q15_IN, adrc_q15_limits)
-ADRC_C_MAILBOX(adrc_q15pidf2x, Q15Pidf2x, int16_t, ADRC_C_Q15_IN, adrc_q15_limits)
+#define ADRC_C_FLOAT_MAILBOX(X, T) ADRC_C_MAILBOX(X, T, float, ADRC_C_SAME, adrc_limits_f)
+#define ADRC_C_Q15_MAILBOX(X, T) ADRC_C_MAILBOX(X, T, int16_t, ADRC_C_Q15_IN, adrc_q15_limits)
+ADRC_C_FLOAT_TYPES(ADRC_C_FLOAT_MAILBOX)
+ADRC_C_Q15_TYPES(ADRC_C_Q15_MAILBOX)
+#undef ADRC_C_FLOAT_MAILBOX
+#undef ADRC_C_Q15_MAILBOX
 #undef ADRC_C_MAILBOX
 
 // ---- Plausible measurements ----
@@ -596,10 +577,7 @@ ADRC_C_MAILBOX(adrc_q15pidf2x, Q15Pidf2x, int16_t, ADRC_C_Q15_IN, adrc_q15_limit
     if (ctrl == nullptr) return ADRC_STATUS_NULL_POINTER;                         \
     return to_c(object<T>(ctrl)->set_measurement_range(y_min, y_max));            \
   }
-ADRC_C_FLOAT_RANGE(adrc_adrc1f, adrc::Adrc1f)
-ADRC_C_FLOAT_RANGE(adrc_adrc2f, adrc::Adrc2f)
-ADRC_C_FLOAT_RANGE(adrc_pidf1f, adrc::Pidf1f)
-ADRC_C_FLOAT_RANGE(adrc_pidf2f, adrc::Pidf2f)
+ADRC_C_FLOAT_TYPES(ADRC_C_FLOAT_RANGE)
 #undef ADRC_C_FLOAT_RANGE
 #define ADRC_C_Q15_RANGE(X, T)                                                                     \
   adrc_status X##_set_measurement_range(X* ctrl, int16_t y_min, int16_t y_max) {                   \
@@ -608,14 +586,15 @@ ADRC_C_FLOAT_RANGE(adrc_pidf2f, adrc::Pidf2f)
   }                                                                                                \
   bool X##_fault(const X* ctrl) { return object<T>(ctrl)->fault(); }                               \
   void X##_clear_fault(X* ctrl) { object<T>(ctrl)->clear_fault(); }
-ADRC_C_Q15_RANGE(adrc_q15adrc1, adrc::Q15Adrc<1>)
-ADRC_C_Q15_RANGE(adrc_q15adrc2, adrc::Q15Adrc<2>)
-ADRC_C_Q15_RANGE(adrc_q15pidf1, adrc::Q15Pidf<1>)
-ADRC_C_Q15_RANGE(adrc_q15pidf2, adrc::Q15Pidf<2>)
-ADRC_C_Q15_RANGE(adrc_q15adrc1x, Q15Adrc1x)
-ADRC_C_Q15_RANGE(adrc_q15adrc2x, Q15Adrc2x)
-ADRC_C_Q15_RANGE(adrc_q15pidf1x, Q15Pidf1x)
-ADRC_C_Q15_RANGE(adrc_q15pidf2x, Q15Pidf2x)
+ADRC_C_Q15_TYPES(ADRC_C_Q15_RANGE)
 #undef ADRC_C_Q15_RANGE
 }  // extern "C"
+#undef ADRC_C_FLOAT_ADRC_TYPES
+#undef ADRC_C_FLOAT_PIDF_TYPES
+#undef ADRC_C_Q15_ADRC_TYPES
+#undef ADRC_C_Q15_PIDF_TYPES
+#undef ADRC_C_FLOAT_TYPES
+#undef ADRC_C_Q15_TYPES
+#undef ADRC_C_TYPES
+#undef ADRC_C_Q15_SET_TYPES
 // NOLINTEND(cppcoreguidelines-macro-usage, bugprone-macro-parentheses)
