@@ -263,8 +263,12 @@ class Published {
 
   /// One tick: takes a pending publication, then steps (the arguments as
   /// the controller's step()). Interrupt (or whatever steps the loop).
+  /// Forced inline: with nothing pending the tick is the controller's step
+  /// behind the flag's load and a branch, in the caller's frame. Otherwise
+  /// GCC keeps this template out of line around a Q15 step (which is forced
+  /// inline into it): a call, the arguments' moves and a second frame more.
   template <class... Args>
-  auto step(Args... args) {
+  [[gnu::always_inline]] auto step(Args... args) {
     if (__builtin_expect(static_cast<long>(mail_.pending()), 0L) != 0L) return take_and_step(args...);
     return ctrl_.step(args...);
   }

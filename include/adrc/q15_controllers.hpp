@@ -196,6 +196,11 @@ struct Q15AdrcLaw {
     if constexpr (Order == 2) u -= A::mul(s.x2, g, kKv);
     return u;
   }
+  /// The observer's command: the limited command less u_ff, both in the
+  /// command format, exact (each within 2^(30 - command_exp), so |u_model| <=
+  /// 2^29: no rounding, no saturation). No branch on the limits: GCC inlines
+  /// it unforced (q15_engine.hpp); forced, it only moves GCC's register
+  /// allocation (the Cortex-M7's order-1 step 44 -> 49 instructions).
   static constexpr void commit(State& s, const Table& /*g*/, const Formats& /*f*/, const Tick& /*t*/,
                                std::int32_t /*u*/, std::int32_t ua, std::int32_t ff, std::uint32_t& /*clamped*/) {
     s.u_model = ua - ff;
@@ -506,8 +511,11 @@ struct Q15PidfLaw {
   /// 2^29: beyond, the integrator is at its own clamp); kClamping undoes
   /// this tick's integration ki h/2 (e(k-1) + e(k)) where it would push the
   /// command further into the limit: I(k) = I(k-1), held as I(k-1) + ki h/2 e(k).
-  static constexpr void commit(State& s, const Table& g, const Formats& f, const Tick& t, std::int32_t u,
-                               std::int32_t ua, std::int32_t /*ff*/, std::uint32_t& clamped) {
+  /// Forced inline (q15_engine.hpp): on the plain tick (ua == u) the limit
+  /// branch folds away.
+  [[gnu::always_inline]] static constexpr void commit(State& s, const Table& g, const Formats& f, const Tick& t,
+                                                      std::int32_t u, std::int32_t ua, std::int32_t /*ff*/,
+                                                      std::uint32_t& clamped) {
     std::int64_t i = t.with_half + t.half;
     if (unlikely(ua != u)) {
       if (f.anti_windup == AntiWindup::kTracking) {

@@ -18,7 +18,11 @@
 //       the law on that state (no state changes): Tick::u, the command
 //       without u_ff, command format
 //   static void commit(State&, const Table&, const Tick&, u, u_applied, u_ff, clamped)
-//       what the state keeps of the limited command (u, u_applied with u_ff)
+//       what the state keeps of the limited command (u, u_applied with u_ff).
+//       The plain tick calls it with u_applied == u: a commit that branches
+//       on u_applied != u is [[gnu::always_inline]] (the PIDF's), so that the
+//       branch folds away there whatever GCC's inlining budget in the
+//       translation unit (left to GCC, it stays a call in some units)
 //   static void resume(State&, const Table&, Tick&, target, clamped)
 //       the first automatic tick after manual mode: the integrating state
 //       takes the value that makes Tick::u equal target (u_applied - u_ff)
