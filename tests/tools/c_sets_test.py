@@ -102,25 +102,8 @@ def c_block(i, d):
     if d["limits"]:
         r_step = min(r_step, 0.05 * min(-lo, hi) * abs(d["b0"]) / wc ** n)
     for fam, extra in (("adrc%df" % n, "&limits_f"), ("pidf%df" % n, "&options")):
-        out += ["    {",
-                "      adrc_%s_set built, made;" % fam,
-                "      adrc_%s a, b;" % fam,
-                "      CHECK(%s_%s_set(NULL) == ADRC_STATUS_NULL_POINTER);" % (name, fam),
-                "      CHECK(%s_%s_set(&built) == ADRC_STATUS_OK);" % (name, fam),
-                "      CHECK(adrc_%s_design(&made, &design, %s, %s) == ADRC_STATUS_OK);" % (fam, fmt(d["h"]), extra),
-                "      CHECK(adrc_%s_init_from_set(&a, &built) == ADRC_STATUS_OK);" % fam,
-                "      CHECK(adrc_%s_init_from_set(&b, &made) == ADRC_STATUS_OK);" % fam,
-                "      plant_reset(&pa); plant_reset(&pb);",
-                "      for (k = 0; k < 400; ++k) {",
-                "        float r = (float)%s, noise = (float)(%s * 1e-3 * next_unit()), ua, ub;" % (fmt(r_step), fmt(r_step)),
-                "        float ya = (float)pa.y + noise, yb = (float)pb.y + noise;",
-                "        if (k %% 4 == 3) { float ff = (float)next_unit(); ua = adrc_%s_step_ff(&a, r, ya, ff); ub = adrc_%s_step_ff(&b, r, yb, ff); }" % (fam, fam),
-                "        else { ua = adrc_%s_step(&a, r, ya); ub = adrc_%s_step(&b, r, yb); }" % (fam, fam),
-                "        CHECK(memcmp(&ua, &ub, sizeof ua) == 0);",
-                "        plant_tick(&pa, %d, %s, %s, ua); plant_tick(&pb, %d, %s, %s, ub);" % (n, fmt(d["h"]), fmt(d["b0"]), n, fmt(d["h"]), fmt(d["b0"])),
-                "      }",
-                "      ++sets_checked;",
-                "    }"]
+        out.append("    FLOAT_SET_CHECK(adrc_%s, %s_%s_set, adrc_%s_design(&made, &design, %s, %s), %d, %s, %s, %s);"
+                   % (fam, name, fam, fam, fmt(d["h"]), extra, n, fmt(d["h"]), fmt(d["b0"]), fmt(r_step)))
     if d["scales"]:
         ys, us = d["scales"]
         # The Q15 command is limited to +-u_scale even without limits.
@@ -132,28 +115,10 @@ def c_block(i, d):
                 "      scaling.y_full_scale = %s; scaling.u_full_scale = %s;" % (fmt(ys), fmt(us)),
                 "      limits_d.u_min = %s; limits_d.u_max = %s;" % (fmt(lo), fmt(hi))]
         for fam, extra in (("q15adrc%d" % n, ""), ("q15pidf%d" % n, ", ADRC_ANTI_WINDUP_TRACKING")):
-            out += ["      {",
-                    "        adrc_%s_set built, made;" % fam,
-                    "        adrc_%s sa, sb;" % fam,
-                    "        adrc_%sx a, b;" % fam,
-                    "        CHECK(%s_%s_set(NULL) == ADRC_STATUS_NULL_POINTER);" % (name, fam),
-                    "        CHECK(%s_%s_set(&built) == ADRC_STATUS_OK);" % (name, fam),
-                    "        CHECK(adrc_%s_design(&made, &design, %s, &scaling, &limits_d%s) == ADRC_STATUS_OK);"
-                    % (fam, fmt(d["h"]), extra),
-                    "        CHECK(adrc_%s_init_from_set(&sa, &built) == adrc_%s_init_from_set(&sb, &made));" % (fam, fam),
-                    "        CHECK(adrc_%sx_init_from_set(&a, &built) == ADRC_STATUS_OK);" % fam,
-                    "        CHECK(adrc_%sx_init_from_set(&b, &made) == ADRC_STATUS_OK);" % fam,
-                    "        plant_reset(&pa); plant_reset(&pb);",
-                    "        for (k = 0; k < 400; ++k) {",
-                    "          double noise = %s * next_unit();" % fmt(max(1.0, 1e-3 * r_q)),
-                    "          int16_t r = %d, ya = to_q15(pa.y / %s + noise), yb = to_q15(pb.y / %s + noise), ua, ub;" % (r_q, fmt(ys / 32768.0), fmt(ys / 32768.0)),
-                    "          if (k %% 4 == 3) { int16_t ff = (int16_t)(next_unit() * 1024.0); ua = adrc_%sx_step_ff(&a, r, ya, ff); ub = adrc_%sx_step_ff(&b, r, yb, ff); }" % (fam, fam),
-                    "          else { ua = adrc_%sx_step(&a, r, ya); ub = adrc_%sx_step(&b, r, yb); }" % (fam, fam),
-                    "          CHECK(ua == ub);",
-                    "          plant_tick(&pa, %d, %s, %s, ua * %s); plant_tick(&pb, %d, %s, %s, ub * %s);" % (n, fmt(d["h"]), fmt(d["b0"]), fmt(us / 32768.0), n, fmt(d["h"]), fmt(d["b0"]), fmt(us / 32768.0)),
-                    "        }",
-                    "        ++sets_checked;",
-                    "      }"]
+            out.append("      Q15_SET_CHECK(adrc_%s, %s_%s_set, adrc_%s_design(&made, &design, %s, &scaling, &limits_d%s), "
+                       "%d, %s, %s, %d, %s, %s, %s);"
+                       % (fam, name, fam, fam, fmt(d["h"]), extra, n, fmt(d["h"]), fmt(d["b0"]), r_q,
+                          fmt(max(1.0, 1e-3 * r_q)), fmt(ys / 32768.0), fmt(us / 32768.0)))
         out += ["    }"]
     out += ["  }"]
     return out
@@ -199,15 +164,81 @@ def generate(cli, work, count, seed):
               "}",
               "static int16_t to_q15(double x) { return (int16_t)(x > 32767.0 ? 32767.0 : x < -32767.0 ? -32767.0 : x); }",
               "",
+              "/* One float set: `built` by the generated function, `made` by design_call (which",
+              " * fills `made`); controllers a and b of type X, each in a closed loop with the",
+              " * model plant (order, h, b0) for 400 ticks from a step of r_step, with noise and",
+              " * the feed-forward input on every fourth tick: bit-identical commands. */",
+              "#define FLOAT_SET_CHECK(X, generated, design_call, order, h, b0, r_step)                         \\",
+              "  do {                                                                                         \\",
+              "    X##_set built, made;                                                                       \\",
+              "    X a, b;                                                                                    \\",
+              "    CHECK(generated(NULL) == ADRC_STATUS_NULL_POINTER);                                        \\",
+              "    CHECK(generated(&built) == ADRC_STATUS_OK);                                                \\",
+              "    CHECK(design_call == ADRC_STATUS_OK);                                                      \\",
+              "    CHECK(X##_init_from_set(&a, &built) == ADRC_STATUS_OK);                                    \\",
+              "    CHECK(X##_init_from_set(&b, &made) == ADRC_STATUS_OK);                                     \\",
+              "    plant_reset(&pa);                                                                          \\",
+              "    plant_reset(&pb);                                                                          \\",
+              "    for (k = 0; k < 400; ++k) {                                                                \\",
+              "      float r = (float)(r_step), noise = (float)((r_step) * 1e-3 * next_unit()), ua, ub;       \\",
+              "      float ya = (float)pa.y + noise, yb = (float)pb.y + noise;                                \\",
+              "      if (k % 4 == 3) {                                                                        \\",
+              "        float ff = (float)next_unit();                                                         \\",
+              "        ua = X##_step_ff(&a, r, ya, ff);                                                       \\",
+              "        ub = X##_step_ff(&b, r, yb, ff);                                                       \\",
+              "      } else {                                                                                 \\",
+              "        ua = X##_step(&a, r, ya);                                                              \\",
+              "        ub = X##_step(&b, r, yb);                                                              \\",
+              "      }                                                                                        \\",
+              "      CHECK(memcmp(&ua, &ub, sizeof ua) == 0);                                                 \\",
+              "      plant_tick(&pa, order, h, b0, ua);                                                       \\",
+              "      plant_tick(&pb, order, h, b0, ub);                                                       \\",
+              "    }                                                                                          \\",
+              "    ++checked;                                                                                 \\",
+              "  } while (0)",
+              "",
+              "/* One Q15 set, the same way: the standard-precision type X gives the same",
+              " * init_from_set status from both sets, and the extended type X##x steps them;",
+              " * r_q and noise_lsb in Q15 LSB, y_lsb and u_lsb the full scales / 32768. */",
+              "#define Q15_SET_CHECK(X, generated, design_call, order, h, b0, r_q, noise_lsb, y_lsb, u_lsb)     \\",
+              "  do {                                                                                         \\",
+              "    X##_set built, made;                                                                       \\",
+              "    X sa, sb;                                                                                  \\",
+              "    X##x a, b;                                                                                 \\",
+              "    CHECK(generated(NULL) == ADRC_STATUS_NULL_POINTER);                                        \\",
+              "    CHECK(generated(&built) == ADRC_STATUS_OK);                                                \\",
+              "    CHECK(design_call == ADRC_STATUS_OK);                                                      \\",
+              "    CHECK(X##_init_from_set(&sa, &built) == X##_init_from_set(&sb, &made));                    \\",
+              "    CHECK(X##x_init_from_set(&a, &built) == ADRC_STATUS_OK);                                   \\",
+              "    CHECK(X##x_init_from_set(&b, &made) == ADRC_STATUS_OK);                                    \\",
+              "    plant_reset(&pa);                                                                          \\",
+              "    plant_reset(&pb);                                                                          \\",
+              "    for (k = 0; k < 400; ++k) {                                                                \\",
+              "      double noise = (noise_lsb) * next_unit();                                                \\",
+              "      int16_t r = (r_q), ya = to_q15(pa.y / (y_lsb) + noise), yb = to_q15(pb.y / (y_lsb) + noise), ua, ub; \\",
+              "      if (k % 4 == 3) {                                                                        \\",
+              "        int16_t ff = (int16_t)(next_unit() * 1024.0);                                          \\",
+              "        ua = X##x_step_ff(&a, r, ya, ff);                                                      \\",
+              "        ub = X##x_step_ff(&b, r, yb, ff);                                                      \\",
+              "      } else {                                                                                 \\",
+              "        ua = X##x_step(&a, r, ya);                                                             \\",
+              "        ub = X##x_step(&b, r, yb);                                                             \\",
+              "      }                                                                                        \\",
+              "      CHECK(ua == ub);                                                                         \\",
+              "      plant_tick(&pa, order, h, b0, ua * (u_lsb));                                             \\",
+              "      plant_tick(&pb, order, h, b0, ub * (u_lsb));                                             \\",
+              "    }                                                                                          \\",
+              "    ++checked;                                                                                 \\",
+              "  } while (0)",
+              "",
               "unsigned adrc_c_sets_check(unsigned* sets_checked, unsigned* first_failed_line) {",
               "  int k;", "  unsigned checked = 0;",
               "  failures = 0;", "  first_failure = 0;"]
     for i, d in enumerate(designs):
         lines += c_block(i, d)
     lines += ["  *sets_checked = checked;", "  *first_failed_line = first_failure;", "  return failures;", "}"]
-    text = "\n".join(lines) + "\n"
     with open(os.path.join(work, "c_sets_check.c"), "w") as f:
-        f.write(text.replace("++sets_checked;", "++checked;"))
+        f.write("\n".join(lines) + "\n")
     return refused
 
 

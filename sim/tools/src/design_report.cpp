@@ -108,6 +108,19 @@ std::string limit_literal(double x, bool as_float) {
   return cpp_double(x) + (as_float ? "f" : "");
 }
 
+/// The C++ initialisers of a design, of limits (float or double) and of Q15
+/// full scales, as the emitted sources write them.
+std::string design_initializer(const AdrcDesign& d) {
+  return "{" + std::to_string(d.order) + ", adrc::Seconds{" + cpp_double(d.settling_time_s) + "}, adrc::ObserverFactor{" +
+         cpp_double(d.observer_factor) + "}, adrc::InputGain{" + cpp_double(d.b0) + "}}";
+}
+std::string limits_initializer(const OutputLimits<double>& l, bool as_float) {
+  return "{" + limit_literal(l.u_min, as_float) + ", " + limit_literal(l.u_max, as_float) + "}";
+}
+std::string scaling_initializer(const Q15Scaling& s) {
+  return "{adrc::YFullScale{" + cpp_double(s.y_full_scale) + "}, adrc::UFullScale{" + cpp_double(s.u_full_scale) + "}}";
+}
+
 }  // namespace
 
 void check(const TuneRequest& r) {
@@ -253,9 +266,7 @@ std::string tune_cpp(const TuneRequest& r, const std::string& command_line) {
   o << "\nnamespace adrc_config {\n\n";
   o << "/// Order " << n << ", 2 % settling time " << format_number(d.settling_time_s) << " s, observer factor g = "
     << format_number(d.observer_factor) << ", b0 = " << format_number(d.b0) << ".\n";
-  o << "inline constexpr adrc::AdrcDesign kDesign{" << n << ", adrc::Seconds{" << cpp_double(d.settling_time_s)
-    << "}, adrc::ObserverFactor{" << cpp_double(d.observer_factor) << "}, adrc::InputGain{" << cpp_double(d.b0)
-    << "}};\n";
+  o << "inline constexpr adrc::AdrcDesign kDesign" << design_initializer(d) << ";\n";
   o << "static_assert(adrc::validate(kDesign) == adrc::Status::kOk, \"ADRC design rejected\");\n";
   o << "// KP = " << format_significant(g.k_p, 6) << ", KD = " << format_significant(g.k_d, 6) << ", wc = " << format_significant(g.wc_rad_s, 6)
     << " rad/s, wo = " << format_significant(g.wo_rad_s, 6) << " rad/s\n\n";
@@ -271,15 +282,12 @@ std::string tune_cpp(const TuneRequest& r, const std::string& command_line) {
     o << "static_assert(adrc::validate(kDesign, kSamplePeriod) == adrc::Status::kOk, \"sample period too large\");\n";
   }
   o << "\n/// Command limits, units of u.\n";
-  o << "inline constexpr adrc::OutputLimits<float> kLimits{" << limit_literal(r.limits.u_min, true) << ", "
-    << limit_literal(r.limits.u_max, true) << "};\n";
+  o << "inline constexpr adrc::OutputLimits<float> kLimits" << limits_initializer(r.limits, true) << ";\n";
   o << "static_assert(adrc::validate(kLimits) == adrc::Status::kOk, \"limits rejected\");\n";
   if (r.scaling && r.sample_period_s) {
     o << "\n/// Q15 full scales: Q15 1.0 = Y units of y and r, U units of u.\n";
-    o << "inline constexpr adrc::Q15Scaling kQ15Scaling{adrc::YFullScale{" << cpp_double(r.scaling->y_full_scale)
-      << "}, adrc::UFullScale{" << cpp_double(r.scaling->u_full_scale) << "}};\n";
-    o << "inline constexpr adrc::OutputLimits<double> kQ15Limits{" << limit_literal(r.limits.u_min, false) << ", "
-      << limit_literal(r.limits.u_max, false) << "};\n";
+    o << "inline constexpr adrc::Q15Scaling kQ15Scaling" << scaling_initializer(*r.scaling) << ";\n";
+    o << "inline constexpr adrc::OutputLimits<double> kQ15Limits" << limits_initializer(r.limits, false) << ";\n";
     o << "inline constexpr auto kQ15Adrc = adrc::design_q15_adrc<" << n
       << ">(kDesign, kSamplePeriod, kQ15Scaling, kQ15Limits);\n";
     o << "static_assert(kQ15Adrc.status == adrc::Status::kOk, \"Q15 ADRC design rejected\");\n";
@@ -414,19 +422,14 @@ CSources tune_c(const TuneRequest& r, const std::string& command_line, const std
     << "// function only copies its set's bytes.\n"
     << "#include \"" << name << ".h\"\n\n#include <limits>\n\n#include <adrc/c_set.hpp>\n\n"
     << "namespace {\n\n"
-    << "constexpr adrc::AdrcDesign kDesign{" << n << ", adrc::Seconds{" << cpp_double(d.settling_time_s)
-    << "}, adrc::ObserverFactor{" << cpp_double(d.observer_factor) << "}, adrc::InputGain{" << cpp_double(d.b0)
-    << "}};\n"
+    << "constexpr adrc::AdrcDesign kDesign" << design_initializer(d) << ";\n"
     << "constexpr adrc::Seconds kSamplePeriod{" << cpp_double(*r.sample_period_s) << "};\n"
-    << "constexpr adrc::OutputLimits<float> kLimits{" << limit_literal(r.limits.u_min, true) << ", "
-    << limit_literal(r.limits.u_max, true) << "};\n"
+    << "constexpr adrc::OutputLimits<float> kLimits" << limits_initializer(r.limits, true) << ";\n"
     << "constexpr adrc::PidfOptions<float> pidf_options() {\n  adrc::PidfOptions<float> options;\n"
     << "  options.limits = kLimits;\n  return options;\n}\n";
   if (q15) {
-    c << "constexpr adrc::Q15Scaling kQ15Scaling{adrc::YFullScale{" << cpp_double(r.scaling->y_full_scale)
-      << "}, adrc::UFullScale{" << cpp_double(r.scaling->u_full_scale) << "}};\n"
-      << "constexpr adrc::OutputLimits<double> kQ15Limits{" << limit_literal(r.limits.u_min, false) << ", "
-      << limit_literal(r.limits.u_max, false) << "};\n";
+    c << "constexpr adrc::Q15Scaling kQ15Scaling" << scaling_initializer(*r.scaling) << ";\n"
+      << "constexpr adrc::OutputLimits<double> kQ15Limits" << limits_initializer(r.limits, false) << ";\n";
   }
   c << "\n";
   for (const Set& s : sets) {
