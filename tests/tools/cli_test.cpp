@@ -5,6 +5,7 @@
 
 #include <cstring>
 
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -184,6 +185,36 @@ TEST(CliTune, JsonWithScalesHasTheQ15Coefficients) {
     EXPECT_TRUE(j["q15"]["pidf"][name].is_number_integer()) << name;
   }
   EXPECT_TRUE(j["q15"]["pidf"]["error_shift"].is_number_integer());
+}
+
+/// True when `path` names a readable file.
+bool exists(const std::string& path) { return std::ifstream(path).good(); }
+
+TEST(CliTune, EmitCWritesBothFilesAndRefusesWithoutWritingAny) {
+  const std::string dir = temp_path("emit_c");
+  ASSERT_EQ(::mkdir(dir.c_str(), 0755), 0);
+  const std::string h = dir + "/loop.h", cpp = dir + "/loop.cpp";
+  struct Refused {
+    std::string args, option;
+  };
+  for (const Refused& c : {Refused{std::string(kO1) + " --emit c --name loop", "--h"},
+                           Refused{std::string(kO1) + " --h 0.001 --emit c --name 9loop", "--name"},
+                           Refused{std::string(kO1) + " --h 0.001 --emit c", "--name"},
+                           Refused{std::string(kO1) + " --h 2 --emit c --name loop", "--h"},
+                           Refused{std::string(kO1) + " --h 0.001 --umin 1 --umax -1 --emit c --name loop", "--umin"}}) {
+    const CliResult r = run_cli("tune " + c.args + " --out-dir " + dir);
+    EXPECT_EQ(r.exit_code, 2) << c.args;
+    EXPECT_NE(r.err.find(c.option), std::string::npos) << c.args << ": " << r.err;
+    EXPECT_FALSE(exists(h) || exists(cpp) || exists(dir + "/9loop.h")) << c.args;
+  }
+  const CliResult ok = run_cli(std::string("tune ") + kO1 + " --h 0.001 --emit c --name loop --out-dir " + dir);
+  ASSERT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_TRUE(exists(h) && exists(cpp));
+  EXPECT_NE(read_file(h).find("adrc_status loop_adrc1f_set(adrc_adrc1f_set* out);"), std::string::npos);
+  EXPECT_NE(read_file(cpp).find("adrc::c::store_set(out, kAdrcSet)"), std::string::npos);
+  std::remove(h.c_str());
+  std::remove(cpp.c_str());
+  ::rmdir(dir.c_str());
 }
 
 TEST(CliTune, EmitsAConstexprConfiguration) {
