@@ -165,12 +165,14 @@ def mode_faults(a):
           f"{a.preset}: {damaged['corrupted']} frames corrupted, {damaged['dropped']} dropped")
     # Bounds that hold whatever the host's timing (a busy machine adds
     # resends of its own: a reply later than the resend timeout). A CRC error
-    # is a corrupted frame, here or on the target, never more: a corrupted
-    # frame whose request or answer was dropped is not seen as one. Every
-    # damaged frame costs a resend, and one resend covers at most a request
-    # and its answer.
+    # is a corrupted frame, here or on the target (a corrupted frame whose
+    # request or answer was dropped is not seen as one), or a resend on
+    # timeout that reached the image cut, while its polled receive was still
+    # busy with the request before: at most one per timeout. Every damaged
+    # frame costs a resend, and one resend covers at most a request and its
+    # answer.
     c, d = damaged["corrupted"], damaged["dropped"]
-    check(c / 2 <= damaged["crc_errors"] <= c,
+    check(c / 2 <= damaged["crc_errors"] <= c + damaged["timeouts"],
           f"{a.preset}: the corrupted frames are CRC errors, here or on the target ({damaged['crc_errors']} of {c})")
     check(damaged["frames_resent"] >= (c + d) / 2 and damaged["timeouts"] >= 1,
           f"{a.preset}: the damaged frames resent ({damaged['frames_resent']} resends, {damaged['timeouts']} timeouts)")
