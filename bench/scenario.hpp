@@ -155,10 +155,12 @@ constexpr bool valid_set() {
   return true;
 }
 
-template <template <typename, int> class C, typename T, int N>
-[[nodiscard]] Status configure(C<T, N>& c, Variant v = Variant::kScenario) {
-  static_assert(valid_set<C<T, N>, N, Variant::kScenario>() && valid_set<C<T, N>, N, Variant::kFaster>());
-  return c.configure(v == Variant::kFaster ? kSet<C<T, N>, N, Variant::kFaster> : kSet<C<T, N>, N, Variant::kScenario>);
+/// The float controllers (ADRC, PIDF, exact PIDF of either order).
+template <typename Ctrl>
+[[nodiscard]] Status configure(Ctrl& c, Variant v = Variant::kScenario) {
+  constexpr int N = Ctrl::kOrder;
+  static_assert(valid_set<Ctrl, N, Variant::kScenario>() && valid_set<Ctrl, N, Variant::kFaster>());
+  return c.configure(v == Variant::kFaster ? kSet<Ctrl, N, Variant::kFaster> : kSet<Ctrl, N, Variant::kScenario>);
 }
 
 /// The Q15 controllers (Ctrl::kOrder): the scenario's set, the faster one,

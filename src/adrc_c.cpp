@@ -62,7 +62,8 @@ namespace {
   X(Q15_SAMPLE_RATE_TOO_HIGH, kQ15SampleRateTooHigh)                \
   X(INVALID_TRACKING_TIME, kInvalidTrackingTime)                    \
   X(Q15_NEEDS_EXTENDED_PRECISION, kQ15NeedsExtendedPrecision)      \
-  X(INVALID_ANTI_WINDUP, kInvalidAntiWindup)
+  X(INVALID_ANTI_WINDUP, kInvalidAntiWindup)                        \
+  X(INVALID_DELAY_COMPENSATION, kInvalidDelayCompensation)
 
 #define ADRC_C_CHECK_STATUS(c_name, cpp_name)                                                       \
   static_assert(static_cast<int>(ADRC_STATUS_##c_name) == static_cast<int>(adrc::Status::cpp_name), \
@@ -73,7 +74,7 @@ ADRC_C_STATUSES(ADRC_C_CHECK_STATUS)
 constexpr bool same_text(std::string_view a, std::string_view b) { return a == b; }
 // The last code is the last C++ code: a code appended to adrc::Status (with its
 // to_string() text) must be added to adrc.h too.
-constexpr int kStatusCount = static_cast<int>(ADRC_STATUS_INVALID_ANTI_WINDUP) + 1;
+constexpr int kStatusCount = static_cast<int>(ADRC_STATUS_INVALID_DELAY_COMPENSATION) + 1;
 static_assert(same_text(adrc::to_string(static_cast<adrc::Status>(kStatusCount)), "unknown status"),
               "adrc::Status has a code that adrc.h's adrc_status lacks");
 static_assert(static_cast<int>(ADRC_STATUS_NOT_A_SET) >= kStatusCount, "ADRC_STATUS_NOT_A_SET clashes");

@@ -97,6 +97,7 @@ typedef enum adrc_status {
   ADRC_STATUS_INVALID_TRACKING_TIME,         /**< anti-windup tracking time NaN, < 0, or in (0, h) */
   ADRC_STATUS_Q15_NEEDS_EXTENDED_PRECISION,  /**< an order-2 Q15 ADRC set that needs the extended precision */
   ADRC_STATUS_INVALID_ANTI_WINDUP,           /**< an anti-windup mode outside adrc_anti_windup */
+  ADRC_STATUS_INVALID_DELAY_COMPENSATION,    /**< (C++ DelayAwareAdrc) a delay compensation beyond its capacity */
   ADRC_STATUS_NOT_A_SET = 100,              /**< C API only: init_from_set / apply given a set that no
                                                   design function filled (e.g. zero-initialised) */
   ADRC_STATUS_NULL_POINTER = 101,           /**< C API only: a NULL pointer where a value is required

@@ -15,7 +15,11 @@
 #include "adrc/internal/ieee754_required.hpp"  // first: stops -ffast-math builds
 
 #include <array>
+#include <cstddef>
+#include <cstdint>
+#include <type_traits>
 
+#include "adrc/internal/command_history.hpp"
 #include "adrc/internal/float_controller.hpp"
 #include "adrc/internal/vfp_block.hpp"
 #include "adrc/limits.hpp"
@@ -111,7 +115,43 @@ struct AdrcCoefficients {
   T b0 = T(1);
 };
 
-/// Discrete ADRC. T is float or double; Order is 1 or 2.
+/// The dead-time compensation of a delay-aware ADRC (DelayAwareAdrc): the
+/// observer is driven by the command of `samples` ticks ago, the whole
+/// samples of the plant's dead time (delay_samples_for()). 0: the plain ADRC.
+struct DelayCompensation {
+  int samples = 0;
+};
+
+/// d = the whole samples of a dead time L at sample period h (floor of L / h,
+/// with a margin of 1e-9 for a dead time given as a multiple of h), plus the
+/// firmware's latency in samples. A negative or non-finite L gives -1 (refused
+/// by design()).
+[[nodiscard]] constexpr int delay_samples_for(Seconds dead_time, Seconds sample_period, int latency_samples = 0) {
+  const double ratio = dead_time.value() / sample_period.value() + 1e-9;
+  if (!(ratio >= 0.0) || !(ratio < double(internal::kMaxDelayCapacity) + 1.0)) return -1;
+  return static_cast<int>(ratio) + latency_samples;
+}
+
+/// A delay-aware ADRC's coefficient set: the ADRC's set and the delay d in
+/// samples that its observer compensates (one type for every capacity: a set
+/// moves between controllers whose capacity holds its d).
+template <typename T, int Order>
+struct DelayAwareAdrcCoefficients {
+  AdrcCoefficients<T, Order> adrc{};
+  std::uint16_t delay_samples = 0;
+};
+
+/// Discrete ADRC. T is float or double; Order is 1 or 2; DelayCapacity the
+/// largest dead-time compensation in samples (0: none, the plain ADRC; use
+/// the aliases Adrc<T, Order> and DelayAwareAdrc<T, Order, Capacity>).
+///
+/// With delay compensation d (DelayAwareAdrc) the observer's prediction is
+/// driven by the command of d ticks before the last, u(k-1-d), instead of
+/// u(k-1): the observer of the model y^(n) = f + b0 u(t - d h), the
+/// "delayed-input ESO", so the dead time is no longer estimated as a
+/// disturbance (docs/theory.md, "Delay-aware ADRC"). The history of commands
+/// lies in the object (4 or 8 bytes per sample of capacity, plus 4); the
+/// tick stays O(1); preset() and configure() fill the history, O(capacity).
 ///
 /// Per tick: `u = ctrl.step(r, y)` or `ctrl.step(r, y, u_ff)`; the returned
 /// command is limited, and the observer assumes it was applied (less u_ff,
@@ -119,10 +159,13 @@ struct AdrcCoefficients {
 /// allocation-free, exception-free and have constant run time; step() may be
 /// called from an interrupt. Reconfiguration (configure, retune, set_limits)
 /// must not run concurrently with step() (see docs/boards.md for the hand-off).
-template <typename T, int Order>
-class Adrc : public internal::FloatController<Adrc<T, Order>, T, internal::AdrcBlock<T, Order>> {
+template <typename T, int Order, std::size_t DelayCapacity>
+class BasicAdrc : public internal::FloatController<BasicAdrc<T, Order, DelayCapacity>, T, internal::AdrcBlock<T, Order>>,
+                  private internal::CommandHistory<T, DelayCapacity> {
   static_assert(Order == 1 || Order == 2, "ADRC order must be 1 or 2");
-  using Base = internal::FloatController<Adrc<T, Order>, T, internal::AdrcBlock<T, Order>>;
+  using Base = internal::FloatController<BasicAdrc<T, Order, DelayCapacity>, T, internal::AdrcBlock<T, Order>>;
+  using History = internal::CommandHistory<T, DelayCapacity>;
+  static constexpr bool kDelayed = DelayCapacity > 0;
   friend Base;
   static constexpr bool kChecksItsInputs = true;  // see internal::FloatController
   using Base::out_;
@@ -135,25 +178,36 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T, internal::AdrcB
   using State = std::array<T, kStates>;
   using Estimate = internal::AdrcEstimate<T, Order>;
 
-  using Coefficients = AdrcCoefficients<T, Order>;
+  static constexpr std::size_t kDelayCapacity = DelayCapacity;
+  using Coefficients =
+      std::conditional_t<kDelayed, DelayAwareAdrcCoefficients<T, Order>, AdrcCoefficients<T, Order>>;
 
   /// Designs the coefficient set for sample period h and the limits, in
   /// double (constexpr: a set computed at compile time costs no double code
-  /// in the firmware). Status as configure() would return it.
+  /// in the firmware). Status as configure() would return it. A delay
+  /// compensation above the capacity (any d > 0 for the plain ADRC) or below
+  /// 0 is refused with kInvalidDelayCompensation.
   [[nodiscard]] static constexpr Designed<Coefficients> design(const AdrcDesign& design, Seconds sample_period,
-                                                               const OutputLimits<T>& limits = {}) {
+                                                               const OutputLimits<T>& limits = {},
+                                                               DelayCompensation delay = {}) {
     const double h = sample_period.value();
     Designed<Coefficients> out;
-    out.status = validate_for_order(design, sample_period, Order);  // the design first, then the limits
+    out.status = validate_for_order(design, sample_period, Order);  // the design, the delay, then the limits
     if (out.status != Status::kOk) return out;
-    out.coefficients = coefficients_for(design, h);
-    if (!fits(out.coefficients, design)) {
+    if (delay.samples < 0 || static_cast<std::size_t>(delay.samples) > DelayCapacity) {
+      out.status = Status::kInvalidDelayCompensation;
+      return out;
+    }
+    AdrcCoefficients<T, Order>& c = plain(out.coefficients);
+    c = coefficients_for(design, h);
+    if (!fits(c, design)) {
       out.status = Status::kCoefficientOverflow;
       return out;
     }
     const Designed<TickLimits<T>> lim = design_tick_limits(limits, h);
     out.status = lim.status;
-    out.coefficients.limits = lim.coefficients;
+    c.limits = lim.coefficients;
+    if constexpr (kDelayed) out.coefficients.delay_samples = static_cast<std::uint16_t>(delay.samples);
     return out;
   }
 
@@ -161,17 +215,24 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T, internal::AdrcB
   /// On an error nothing changes. design() + configure(set).
   [[nodiscard]] constexpr Status configure(const AdrcDesign& design, Seconds sample_period,
                                            const OutputLimits<T>& limits = {}) {
-    return configure(Adrc::design(design, sample_period, limits));
+    return configure(BasicAdrc::design(design, sample_period, limits));
   }
 
   /// Installs a coefficient set and resets the state (start-up: a set
-  /// designed at compile time). On an error (the set's status) nothing changes.
+  /// designed at compile time). On an error (the set's status, or a delay
+  /// above the capacity) nothing changes.
   [[nodiscard]] constexpr Status configure(const Designed<Coefficients>& set) {
-    if (set.status != Status::kOk) return set.status;
-    install(set.coefficients);
-    this->reset_output(set.coefficients.limits, set.coefficients.sample_period_s);
+    const Status st = accepts(set);
+    if (st != Status::kOk) return st;
+    const AdrcCoefficients<T, Order>& c = plain(set.coefficients);
+    install(c);
+    this->reset_output(c.limits, c.sample_period_s);
     commit(Estimate{});
     fast_.blk.s = out_.u_applied;  // w = 0
+    if constexpr (kDelayed) {
+      History::fill(out_.u_applied);  // the plant at rest under the (limited) zero command
+      History::set_delay(set.coefficients.delay_samples);
+    }
     r_last_ = T(0);
     return Status::kOk;
   }
@@ -185,14 +246,25 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T, internal::AdrcB
   /// period replace the old ones; the mode is kept. On an error (the set's
   /// status) nothing changes.
   [[nodiscard]] constexpr Status apply(const Designed<Coefficients>& set) {
-    if (set.status != Status::kOk) return set.status;
-    // The law's error term at the last reference and the current estimate.
+    const Status st = accepts(set);
+    if (st != Status::kOk) return st;
+    // The law's error term at the last reference and the current estimate,
+    // and the last command less u_ff (s - w without delay; with it, s - w is
+    // the command of d ticks ago and the last one is the history's newest).
     const T e = (r_last_ - fast_.blk.y_prev) - fast_.blk.z;
-    install(set.coefficients);
-    this->install_output(set.coefficients.limits, set.coefficients.sample_period_s);
-    const T u_law = fast_.blk.s - fast_.blk.w.value;
+    T u_law = fast_.blk.s - fast_.blk.w.value;
+    if constexpr (kDelayed) {
+      if (History::delay() != 0) u_law = History::newest();
+    }
+    const AdrcCoefficients<T, Order>& c = plain(set.coefficients);
+    install(c);
+    this->install_output(c.limits, c.sample_period_s);
     fast_.blk.w = {proportional_gain() * e - derivative_term() - u_law, T(0)};
     fast_.blk.s = u_law + fast_.blk.w.value;
+    if constexpr (kDelayed) {
+      History::set_delay(set.coefficients.delay_samples);
+      if (History::delay() != 0) fast_.blk.s = History::delayed() + fast_.blk.w.value;
+    }
     return Status::kOk;
   }
 
@@ -200,18 +272,23 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T, internal::AdrcB
   /// mode are kept. design() with the limits in force + apply(). On an error
   /// nothing changes.
   [[nodiscard]] constexpr Status retune(const AdrcDesign& design, Seconds sample_period) {
-    return apply(Adrc::design(design, sample_period, this->limits()));
+    return apply(BasicAdrc::design(design, sample_period, this->limits(), DelayCompensation{History::delay()}));
   }
 
   /// The coefficient set in force (apply() of it changes nothing).
   [[nodiscard]] constexpr Coefficients coefficients() const {
-    Coefficients c;
+    Coefficients out{};
+    AdrcCoefficients<T, Order>& c = plain(out);
     c.law = fast_.blk.law;
     c.b0 = b0_;
     c.sample_period_s = this->sample_period_s();
     c.limits = this->tick_limits();
-    return c;
+    if constexpr (kDelayed) out.delay_samples = History::delay();
+    return out;
   }
+
+  /// The delay d in samples the observer compensates (0 for the plain ADRC).
+  [[nodiscard]] constexpr int delay_samples() const { return History::delay(); }
 
  private:
   /// One tick (Base::step): observer, control law, feed-forward, limits. The
@@ -240,6 +317,7 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T, internal::AdrcB
       commit(x);
       out_.u_applied = u;
       fast_.blk.s = s_law;
+      if constexpr (kDelayed) fast_.blk.s = next_model_input(s_law, u_law, x.w.value);  // u - u_ff = u_law
       r_last_ = r;
       return u;
     }
@@ -247,7 +325,7 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T, internal::AdrcB
     if (this->measurement_rejected(y)) return this->reject();
     if (this->manual()) {
       if (!finite_inputs<kFeedForward>(r, y, u_ff)) return this->reject();
-      preset(y, this->manual_command());
+      rest(y, this->manual_command());
       this->track(y);
       r_last_ = r;
       return out_.u_applied;
@@ -260,7 +338,7 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T, internal::AdrcB
       if (!finite_inputs<kFeedForward>(r, y, u_ff)) return this->reject();
       const T before = out_.u_applied;
       (void)this->hold();
-      fast_.blk.s += out_.u_applied - before;  // the held command, limited by the limits in force, is what the model saw
+      correct_last_command(out_.u_applied - before);  // the held command, limited by the limits in force, is what the model saw
       return out_.u_applied;
     }
     Estimate xr = x;
@@ -277,7 +355,7 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T, internal::AdrcB
         // The target (an applied command near T's largest) out of reach
         // from s_law in T: hold it, restart the observer from y, and try
         // again next tick, as after an overflow.
-        preset(y, this->hold());
+        rest(y, this->hold());
         r_last_ = r;
         return out_.u_applied;
       }
@@ -295,8 +373,55 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T, internal::AdrcB
     // What the limits removed leaves the model's input (u_ff drops out: the
     // applied command less u_ff, plus w). Unlimited this is the fast path's
     // s_law bit for bit, and set_applied_command() forms the same sum.
-    fast_.blk.s = s_law + (u_applied - u);
+    const T removed = u_applied - u;
+    fast_.blk.s = s_law + removed;
+    if constexpr (kDelayed) fast_.blk.s = next_model_input(fast_.blk.s, (s_law - x.w.value) + removed, x.w.value);
     return u_applied;
+  }
+
+  /// The delay-aware model input after a tick whose command less u_ff was
+  /// c: c enters the history, and the next prediction is driven by the
+  /// command of d ticks ago, s = c(k - d) + w (d = 0: s_now, the plain ADRC's
+  /// sum, bit for bit).
+  constexpr T next_model_input(T s_now, T c, T w) {
+    History::push(c);
+    return History::delay() != 0 ? History::delayed() + w : s_now;
+  }
+
+  /// The last command changed by delta after its tick (a hold, or a clamp
+  /// outside reported by set_applied_command): the history's newest entry,
+  /// and the next prediction's input when it is that command (no delay).
+  constexpr void correct_last_command(T delta) {
+    if constexpr (kDelayed) {
+      History::newest() += delta;
+      if (History::delay() != 0) return;
+    }
+    fast_.blk.s += delta;
+  }
+
+  /// A set's status, and (delay-aware) its delay against the capacity.
+  [[nodiscard]] static constexpr Status accepts(const Designed<Coefficients>& set) {
+    if (set.status != Status::kOk) return set.status;
+    if constexpr (kDelayed) {
+      if (set.coefficients.delay_samples > DelayCapacity) return Status::kInvalidDelayCompensation;
+    }
+    return Status::kOk;
+  }
+
+  /// The ADRC part of a set.
+  static constexpr AdrcCoefficients<T, Order>& plain(Coefficients& c) {
+    if constexpr (kDelayed) {
+      return c.adrc;
+    } else {
+      return c;
+    }
+  }
+  static constexpr const AdrcCoefficients<T, Order>& plain(const Coefficients& c) {
+    if constexpr (kDelayed) {
+      return c.adrc;
+    } else {
+      return c;
+    }
   }
 
   /// The law on the new estimate x without its disturbance term and
@@ -344,25 +469,22 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T, internal::AdrcB
   /// The observer then sees the reported command less the tick's feed-forward.
   constexpr void set_applied_command(T u_applied) {
     const T before = out_.u_applied;
-    if (this->accept_applied(u_applied)) fast_.blk.s += u_applied - before;
+    if (this->accept_applied(u_applied)) correct_last_command(u_applied - before);
   }
 
   // Manual mode (Base::set_manual, set_automatic): step() applies the manual
   // command and presets the observer to [y, (0), -b0 u] each tick.
 
   /// Presets the observer for a bumpless start at measurement y0 with command
-  /// u0. A NaN or infinite argument raises fault() and changes nothing.
+  /// u0 (delay-aware: every command of the history is u0, O(capacity)). A
+  /// NaN or infinite argument raises fault() and changes nothing.
   constexpr void preset(T y0, T u0) {
     if (!internal::finite_sample(y0) || !internal::finite_sample(u0)) {
       this->raise_fault();
       return;
     }
-    Estimate x{};
-    x.y_prev = y0;
-    x.w.value = -u0;
-    commit(x);  // member-wise: no memset on the Cortex-M0+
-    out_.u_applied = u0;
-    fast_.blk.s = T(0);  // u0 + w with w = -u0
+    if constexpr (kDelayed) History::fill(u0);
+    rest_at(y0, u0, u0);
   }
 
   /// The observer's estimate [y, (y'), f] (y as y(k) + z, the rest
@@ -380,7 +502,7 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T, internal::AdrcB
   /// finite (state() and apply() scale by b0 and 1 / b0); else the design is
   /// refused with kCoefficientOverflow (designs far outside any practical
   /// range, e.g. |b0| < 3e-39 or h < 1.4e-45 s in float).
-  static constexpr bool fits(const Coefficients& c, const AdrcDesign& design) {
+  static constexpr bool fits(const AdrcCoefficients<T, Order>& c, const AdrcDesign& design) {
     using internal::finite_sample;
     bool ok = finite_sample(c.sample_period_s) && c.sample_period_s > T(0) && finite_sample(c.b0) && c.b0 != T(0);
     const AdrcLaw<T, Order>& l = c.law;
@@ -394,11 +516,11 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T, internal::AdrcB
   }
 
   /// The coefficients of a validated design, in double, rounded once to T.
-  static constexpr Coefficients coefficients_for(const AdrcDesign& design, double h) {
+  static constexpr AdrcCoefficients<T, Order> coefficients_for(const AdrcDesign& design, double h) {
     const AdrcGains gains = adrc_gains(design);
     const DiscreteObserver obs = discrete_observer(design, h);
     const double beta = obs.beta;
-    Coefficients c;
+    AdrcCoefficients<T, Order> c;
     c.b0 = static_cast<T>(design.b0);
     c.sample_period_s = static_cast<T>(h);
     AdrcLaw<T, Order>& l = c.law;
@@ -421,7 +543,7 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T, internal::AdrcB
 
   /// The set's law into the block and its b0, one copy each (the limits:
   /// install_output()).
-  constexpr void install(const Coefficients& c) {
+  constexpr void install(const AdrcCoefficients<T, Order>& c) {
     internal::copy_block(fast_.blk.law, c.law);
     b0_ = c.b0;
   }
@@ -449,9 +571,41 @@ class Adrc : public internal::FloatController<Adrc<T, Order>, T, internal::AdrcB
     return x;
   }
 
+  /// The observer at rest at y: [y, (0), -b0 u_seen] with u_seen the command
+  /// the plant receives now; u_applied the command of this tick.
+  constexpr void rest_at(T y, T u_applied, T u_seen) {
+    Estimate x{};
+    x.y_prev = y;
+    x.w.value = -u_seen;
+    commit(x);  // member-wise: no memset on the Cortex-M0+
+    out_.u_applied = u_applied;
+    fast_.blk.s = T(0);  // u_seen + w with w = -u_seen
+  }
+
+  /// A manual (or restarting) tick with command u: the observer at rest at
+  /// y (delay-aware: u enters the history, and the plant receives the
+  /// command of d ticks ago: the first automatic tick knows what is still
+  /// in flight).
+  constexpr void rest(T y, T u) {
+    T seen = u;
+    if constexpr (kDelayed) {
+      History::push(u);
+      seen = History::delayed();
+    }
+    rest_at(y, u, seen);
+  }
+
   T b0_ = T(1);
   T r_last_ = T(0);  // the reference of the last tick (bumpless re-tuning)
 };
+
+/// The plain ADRC (no dead-time compensation).
+template <typename T, int Order>
+using Adrc = BasicAdrc<T, Order, 0>;
+
+/// The delay-aware ADRC: compensates up to DelayCapacity samples of dead time.
+template <typename T, int Order, std::size_t DelayCapacity>
+using DelayAwareAdrc = BasicAdrc<T, Order, DelayCapacity>;
 
 using Adrc1f = Adrc<float, 1>;
 using Adrc2f = Adrc<float, 2>;

@@ -44,6 +44,7 @@ enum class [[nodiscard]] Status : std::uint8_t {
   kInvalidTrackingTime,     ///< an anti-windup tracking time NaN, negative, or shorter than the sample period
   kQ15NeedsExtendedPrecision,  ///< a Q15 set that needs the extended precision, given to a controller of Q15Precision::kStandard
   kInvalidAntiWindup,       ///< an anti-windup mode outside the enum AntiWindup
+  kInvalidDelayCompensation,  ///< a dead-time compensation below 0 samples or above the controller's capacity
 };
 
 /// What a design function returns: its status and, when the status is kOk,
@@ -90,6 +91,7 @@ struct Designed {
     case Status::kInvalidTrackingTime: return "invalid anti-windup tracking time (must be finite and at least the sample period h; 0 for the default)";
     case Status::kQ15NeedsExtendedPrecision: return "this Q15 set needs the extended precision (a high sample rate): use the controller with Q15Precision::kExtended, or a longer sample period";
     case Status::kInvalidAntiWindup: return "invalid anti-windup mode (not a value of adrc::AntiWindup)";
+    case Status::kInvalidDelayCompensation: return "invalid delay compensation (must be 0 .. the controller's delay capacity samples; 0 for the plain ADRC)";
     case Status::kQ15SampleRateTooHigh: return "wo*h below 1e-3 (h/Tf below 2e-3 for raw PIDF gains): Q15 cannot hold 2 LSB of y there (use float, or a longer sample period)";
   }
   return "unknown status";

@@ -59,7 +59,7 @@ StateSpace adrc_continuous(const adrc::AdrcDesign& design) {
   return close_applied_input(adrc_continuous_observer_form(design));
 }
 
-StateSpace adrc_discrete_observer_form(const adrc::AdrcDesign& design, double sample_period_s) {
+StateSpace adrc_discrete_observer_form(const adrc::AdrcDesign& design, double sample_period_s, int delay_samples) {
   // The model exists beyond the margin bound of adrc::validate(design, h)
   // (margins are computed past it), but not beyond the observer's wo h bound.
   require_valid(design);
@@ -67,6 +67,7 @@ StateSpace adrc_discrete_observer_form(const adrc::AdrcDesign& design, double sa
       adrc::adrc_gains(design).wo_rad_s * sample_period_s > adrc::kMaxWoH) {
     throw std::invalid_argument("ADRC sample period not finite and > 0, or wo h > adrc::kMaxWoH");
   }
+  if (delay_samples < 0 || delay_samples > 100000) throw std::invalid_argument("ADRC delay compensation not in 0 .. 1e5");
   const AdrcParts p = adrc_parts(design);
   const adrc::DiscreteObserver obs = adrc::discrete_observer(design, sample_period_s);
   const Eigen::Index size = p.a.rows();
@@ -85,11 +86,27 @@ StateSpace adrc_discrete_observer_form(const adrc::AdrcDesign& design, double sa
   s.d = Eigen::MatrixXd::Zero(1, 3);
   s.d(0, 0) = p.k_p / p.b0;
   s.d(0, 1) = -(p.k * l)(0) / p.b0;
-  return s;
+  if (delay_samples == 0) return s;
+  // The delay line [u(k-1), .., u(k-d)]: u_applied enters its first state,
+  // its last drives the prediction instead of u_applied.
+  const Eigen::Index d = delay_samples;
+  StateSpace t;
+  t.sample_period_s = sample_period_s;
+  t.a = Eigen::MatrixXd::Zero(size + d, size + d);
+  t.a.topLeftCorner(size, size) = s.a;
+  t.a.block(0, size + d - 1, size, 1) = z.gam;
+  for (Eigen::Index j = 1; j < d; ++j) t.a(size + j, size + j - 1) = 1.0;
+  t.b = Eigen::MatrixXd::Zero(size + d, 3);
+  t.b.topLeftCorner(size, 2) = s.b.leftCols(2);
+  t.b(size, 2) = 1.0;
+  t.c = Eigen::MatrixXd::Zero(1, size + d);
+  t.c.leftCols(size) = s.c;
+  t.d = s.d;
+  return t;
 }
 
-StateSpace adrc_discrete(const adrc::AdrcDesign& design, double sample_period_s) {
-  return close_applied_input(adrc_discrete_observer_form(design, sample_period_s));
+StateSpace adrc_discrete(const adrc::AdrcDesign& design, double sample_period_s, int delay_samples) {
+  return close_applied_input(adrc_discrete_observer_form(design, sample_period_s, delay_samples));
 }
 
 StateSpace pidf(const adrc::PidfGains& g, int order) {

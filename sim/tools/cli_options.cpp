@@ -6,6 +6,7 @@
 #include <limits>
 #include <sstream>
 
+#include "adrc/adrc.hpp"
 #include "adrc/version.h"
 #include "adrc_tools/usage_error.hpp"
 
@@ -228,6 +229,7 @@ CommandLine::CommandLine()
            "T,V: a time >= 0 s and a finite value, separated by a comma");
   add_number(sim_, "--rate", rate_, "rate limit of the command, units of u per second (adrc, pidf, pidf-exact)",
              Range::kPositive);
+  add_delay_compensation(sim_);
   add_pair(sim_, "--manual-until", manual_until_,
            "manual mode until time T with command U, then automatic (adrc, pidf, pidf-exact)",
            "T,U: a time >= 0 s and a finite command, separated by a comma");
@@ -248,6 +250,7 @@ CommandLine::CommandLine()
   add_choice(check_, "--controller", controller_,
              "adrc (adrc::Adrc), pidf (adrc::Pidf), pidf-exact (adrc::PidfExact); default adrc",
              {"adrc", "pidf", "pidf-exact"});
+  add_delay_compensation(check_);
   check_->add_flag("--json", json_, "print one JSON object instead of text");
   check_->add_option("--plot", plot_,
                      "draw the Bode diagram with the margins, the Nyquist curve with the Ms circle and the gang of four "
@@ -349,7 +352,41 @@ RunSpec CommandLine::run_spec_of(const CLI::App* sub, PlantSpec* plant) const {
     }
   }
   if (s.delay_s / h_ > 1e6) throw UsageError("--delay", "longer than 1e6 ticks; allowed: delay / h <= 1e6");
+  if (sub == sim_) s.delay_compensation = delay_compensation_of(sub, s.controller, s.delay_s, 0);
   return s;
+}
+
+void CommandLine::add_delay_compensation(CLI::App* sub) {
+  allowed_["--delay-compensation"] = "0 .. 4096 samples, or auto";
+  sub->add_option("--delay-compensation", delay_compensation_,
+                  "the delay-aware ADRC (adrc::DelayAwareAdrc): its observer is driven by the command of N samples "
+                  "ago; auto: the whole samples of --delay (plus --latency); adrc only, default 0")
+      ->check(CLI::Validator(
+          [](std::string& v) {
+            if (v == "auto") return std::string();
+            char* end = nullptr;
+            const long n = std::strtol(v.c_str(), &end, 10);
+            return !v.empty() && *end == '\0' && n >= 0 && n <= 4096
+                       ? std::string()
+                       : "got '" + v + "'; allowed: 0 .. 4096 samples, or auto";
+          },
+          "", ""))
+      ->type_name("N|auto");
+}
+
+int CommandLine::delay_compensation_of(const CLI::App* sub, ControllerKind controller, double delay_s,
+                                       int latency) const {
+  if (sub->count("--delay-compensation") == 0) return 0;
+  if (controller != ControllerKind::kAdrc) {
+    throw UsageError("--delay-compensation", "the delay-aware observer is an ADRC's; allowed with --controller adrc");
+  }
+  const int d = delay_compensation_ == "auto"
+                    ? adrc::delay_samples_for(adrc::Seconds{delay_s}, adrc::Seconds{h_}, latency)
+                    : std::atoi(delay_compensation_.c_str());
+  if (d < 0 || d > 4096) {
+    throw UsageError("--delay-compensation", "auto gives more than 4096 samples; allowed: 0 .. 4096 samples");
+  }
+  return d;
 }
 
 CheckArgs CommandLine::check_args() const {
@@ -363,6 +400,7 @@ CheckArgs CommandLine::check_args() const {
   r.controller = controller_ == "pidf" ? ControllerKind::kPidf
                  : controller_ == "pidf-exact" ? ControllerKind::kPidfExact
                                                : ControllerKind::kAdrc;
+  r.delay_compensation = delay_compensation_of(check_, r.controller, r.delay_s, r.latency);
   a.json = json_;
   a.plot = plot_;
   check_plot_name(plot_);

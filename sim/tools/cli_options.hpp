@@ -98,6 +98,12 @@ class CommandLine {
   [[nodiscard]] RunSpec run_spec_of(const CLI::App* sub, PlantSpec* plant) const;
   /// The plant of --plant-order/--K/--T/--D or --integrating --K; throws UsageError.
   [[nodiscard]] PlantSpec plant_of(const CLI::App* sub) const;
+  /// --delay-compensation N|auto (check and sim).
+  void add_delay_compensation(CLI::App* sub);
+  /// Its value: 0 when not given; auto from the dead time and latency.
+  /// Throws UsageError for a controller other than the ADRC.
+  [[nodiscard]] int delay_compensation_of(const CLI::App* sub, ControllerKind controller, double delay_s,
+                                          int latency) const;
   /// Throws UsageError unless empty or ending in .png.
   static void check_plot_name(const std::string& name);
   /// "T,V": two finite numbers separated by a comma.
@@ -122,7 +128,7 @@ class CommandLine {
   double delay_ = 0, noise_ = 0, rate_ = 0, ms_max_ = 1.6, u_peak_ = 5.0;
   int latency_ = 0;
   unsigned long long seed_ = 1;
-  std::string load_step_, manual_until_, csv_;
+  std::string load_step_, manual_until_, csv_, delay_compensation_;
   bool json_ = false, against_double_ = false, integrating_ = false;
   std::string emit_, c_name_, out_dir_ = ".", controller_, arith_, output_, model_ = "auto", compare_, plot_;
 };

@@ -176,6 +176,10 @@ template <template <typename, int> class C, typename T, int N>
 struct OrderOf<C<T, N>> {
   static constexpr int kValue = N;
 };
+template <typename T, int N, std::size_t D>
+struct OrderOf<adrc::BasicAdrc<T, N, D>> {
+  static constexpr int kValue = N;
+};
 template <template <int> class C, int N>
 struct OrderOf<C<N>> {
   static constexpr int kValue = N;

@@ -88,11 +88,9 @@ struct Family<adrc::PidfExact<T, N>> {
 };
 
 template <typename Ctrl>
-struct Value;
-template <template <typename, int> class C, typename T, int N>
-struct Value<C<T, N>> {
-  using Type = T;
-  static constexpr int kOrder = N;
+struct Value {
+  using Type = std::decay_t<decltype(std::declval<Ctrl>().applied_command())>;
+  static constexpr int kOrder = Ctrl::kOrder;
 };
 
 template <typename Ctrl>

@@ -13,6 +13,7 @@
 #include <random>
 #include <string>
 
+#include "adrc/adrc.hpp"
 #include "adrc_tools/closed_loop_run.hpp"
 #include "adrc_tools/loop_check.hpp"
 
@@ -37,6 +38,7 @@ double growth(const CheckRequest& q, double gain_factor, double extra_delay_s, d
   s.r = 1.0;
   s.delay_s = q.delay_s + q.latency * q.sample_period_s + extra_delay_s;
   s.controller = q.controller;
+  s.delay_compensation = q.delay_compensation;
   // 120 periods of the critical oscillation, at least 4000 ticks.
   const double period = 2.0 * 3.14159265358979 / critical_rad_s;
   const double ticks = std::clamp(120.0 * period / q.sample_period_s, 4000.0, 400000.0);
@@ -95,6 +97,49 @@ TEST(AdrcCheck, MarginsAgreeWithClosedLoopSimulation) {
   EXPECT_GE(designs, 20);
   EXPECT_GE(gain_checked, 20);
   EXPECT_GE(delay_checked, 20);
+}
+
+// The delay-aware ADRC (--delay-compensation): its margins against the
+// closed loop of the runtime DelayAwareAdrc on plants with dead times of
+// 0.2 to 2 time constants, d the whole samples of the dead time plus the
+// latency, or one sample off.
+TEST(AdrcCheck, DelayAwareMarginsAgreeWithClosedLoopSimulation) {
+  std::mt19937_64 rng(32);
+  int gain_checked = 0, delay_checked = 0, designs = 0;
+  for (int i = 0; i < 60 && designs < 16; ++i) {
+    CheckRequest q;
+    const int order = std::uniform_int_distribution<int>(1, 2)(rng);
+    const double tp = log_uniform(rng, 0.1, 10.0);
+    const double kp = log_uniform(rng, 0.3, 3.0) * (std::uniform_int_distribution<int>(0, 3)(rng) == 0 ? -1.0 : 1.0);
+    q.plant = {order, kp, tp, order == 2 ? log_uniform(rng, 0.5, 2.0) : 1.0};
+    q.delay_s = tp * log_uniform(rng, 0.2, 2.0);
+    const double b0 = kp / std::pow(tp, order) * log_uniform(rng, 0.7, 1.4);
+    q.design = {order, adrc::Seconds{q.delay_s * (order == 1 ? 6.0 : 15.0) * log_uniform(rng, 1.0, 3.0)},
+                adrc::ObserverFactor{log_uniform(rng, 2.0, 10.0)}, adrc::InputGain{b0}};
+    q.controller = ControllerKind::kAdrc;
+    q.latency = std::uniform_int_distribution<int>(0, 3)(rng) == 0 ? 1 : 0;
+    q.sample_period_s = q.delay_s / log_uniform(rng, 3.0, 40.0);
+    q.delay_compensation = adrc::delay_samples_for(adrc::Seconds{q.delay_s}, adrc::Seconds{q.sample_period_s}, q.latency) +
+                           std::uniform_int_distribution<int>(-1, 1)(rng);
+    const auto r = adrc::tools::check_loop(q);
+    const auto& m = r.margins;
+    if (!m.stable) continue;
+    ++designs;
+    const std::string what = adrc::tools::check_json(q, r).dump();
+    if (std::isfinite(m.gain_margin) && m.gain_margin < 1e3) {
+      EXPECT_LT(growth(q, 0.97 * m.gain_margin, 0.0, m.gain_margin_rad_s), 1.0) << what;
+      EXPECT_GT(growth(q, 1.03 * m.gain_margin, 0.0, m.gain_margin_rad_s), 1.0) << what;
+      ++gain_checked;
+    }
+    if (std::isfinite(m.delay_margin_s)) {
+      EXPECT_LT(growth(q, 1.0, 0.97 * m.delay_margin_s, m.crossover_rad_s), 1.0) << what;
+      EXPECT_GT(growth(q, 1.0, 1.03 * m.delay_margin_s, m.crossover_rad_s), 1.0) << what;
+      ++delay_checked;
+    }
+  }
+  EXPECT_GE(designs, 14);
+  EXPECT_GE(gain_checked, 12);
+  EXPECT_GE(delay_checked, 12);
 }
 
 // The margins of the paper's designs at periods beyond the bound (docs/theory.md,

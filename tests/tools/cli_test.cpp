@@ -593,6 +593,49 @@ TEST(CliCheck, WarnsAboutLoopsBeyondTheBound) {
   EXPECT_NE(l.out.find("warning: the closed loop is unstable"), std::string::npos) << l.out;
 }
 
+TEST(CliCheck, DelayCompensation) {
+  // The paper's order-1 design slowed to 20 ms of dead time at h = 1 ms.
+  const std::string base = "check --order 1 --tsettle 0.2 --g 5 --b0 1 --h 0.001 --plant-order 1 --K 1 --T 1 "
+                           "--delay 0.0205 --json";
+  const CliResult plain = run_cli(base);
+  const CliResult aware = run_cli(base + " --delay-compensation auto");
+  const CliResult twenty = run_cli(base + " --delay-compensation 20");
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  ASSERT_EQ(aware.exit_code, 0) << aware.err;
+  ASSERT_EQ(twenty.exit_code, 0) << twenty.err;
+  EXPECT_EQ(aware.out, twenty.out) << "auto is the whole samples of the dead time";
+  const auto jp = nlohmann::json::parse(plain.out), ja = nlohmann::json::parse(aware.out);
+  EXPECT_EQ(jp["delay_compensation"], 0);
+  EXPECT_EQ(ja["delay_compensation"], 20);
+  EXPECT_TRUE(ja["stable"].get<bool>());
+  EXPECT_GT(ja["phase_margin_deg"].get<double>(), jp["phase_margin_deg"].get<double>() + 10.0) << plain.out << aware.out;
+  EXPECT_LT(ja["ms"].get<double>(), jp["ms"].get<double>());
+  // Text: the header names it; over-compensation warns.
+  const CliResult text = run_cli("check --order 1 --tsettle 0.2 --g 5 --b0 1 --h 0.001 --plant-order 1 --K 1 --T 1 "
+                                 "--delay 0.01 --delay-compensation 20");
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find(", delay compensation 20 samples\n"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("is longer than the dead time and latency"), std::string::npos) << text.out;
+  // Refusals name the option.
+  for (const char* bad : {" --delay-compensation -1", " --delay-compensation 4097", " --delay-compensation x",
+                          " --delay-compensation 3 --controller pidf", " --delay-compensation 3 --controller pidf-exact"}) {
+    const CliResult r = run_cli(base + bad);
+    EXPECT_EQ(r.exit_code, 2) << bad;
+    EXPECT_NE(r.err.find("--delay-compensation"), std::string::npos) << bad << ": " << r.err;
+  }
+  // adrc sim runs the delay-aware ADRC; Q15 refuses it.
+  const std::string sim = "sim --order 1 --tsettle 0.2 --g 5 --b0 1 --h 0.001 --r 1 --duration 1 --plant-order 1 "
+                          "--K 1 --T 1 --delay 0.0205";
+  const CliResult s0 = run_cli(sim + " --json"), s1 = run_cli(sim + " --delay-compensation auto --json");
+  ASSERT_EQ(s0.exit_code, 0) << s0.err;
+  ASSERT_EQ(s1.exit_code, 0) << s1.err;
+  EXPECT_LT(nlohmann::json::parse(s1.out)["overshoot_pct"].get<double>(),
+            nlohmann::json::parse(s0.out)["overshoot_pct"].get<double>());
+  const CliResult q = run_cli(sim + " --arith q15 --delay-compensation 20");
+  EXPECT_EQ(q.exit_code, 2);
+  EXPECT_NE(q.err.find("--delay-compensation"), std::string::npos) << q.err;
+}
+
 TEST(CliIdentify, JsonOfAStepTest) {
   // y = 2 (1 - exp(-(t - 0.3 - 1) / 0.5)) for t >= 1.3: K = 2, T = 0.5, L = 0.3.
   const std::string path = temp_path("step.csv");

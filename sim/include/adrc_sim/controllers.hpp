@@ -38,10 +38,16 @@ struct AdrcParts {
 /// xh(k) = (I - L C) xp(k) + L y(k), u(k) = (KP r(k) - K xh(k)) / b0,
 /// xp(k+1) = Phi xh(k) + Gam u_applied(k). Phi, Gam: exact ZOH of the
 /// integrator chain; L from adrc::discrete_observer.
-[[nodiscard]] StateSpace adrc_discrete_observer_form(const adrc::AdrcDesign& design, double sample_period_s);
+///
+/// With delay compensation d > 0 (the delay-aware ADRC) the prediction is
+/// driven by the command of d ticks before: xp(k+1) = Phi xh(k) +
+/// Gam u_applied(k-d), the d past commands held in d more states
+/// [u(k-1), .., u(k-d)] after the observer's.
+[[nodiscard]] StateSpace adrc_discrete_observer_form(const adrc::AdrcDesign& design, double sample_period_s,
+                                                     int delay_samples = 0);
 
 /// Discrete ADRC [r, y] -> u (no limit active): the observer form closed.
-[[nodiscard]] StateSpace adrc_discrete(const adrc::AdrcDesign& design, double sample_period_s);
+[[nodiscard]] StateSpace adrc_discrete(const adrc::AdrcDesign& design, double sample_period_s, int delay_samples = 0);
 
 /// The PIDF u = kp (b r - yf) + ki int(r - yf) - kd yf' with
 /// yf = y / (Tf s + 1) (order 1; d unused) or

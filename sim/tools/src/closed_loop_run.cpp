@@ -153,6 +153,16 @@ Adaptor& with_manual(Adaptor& a, const RunSpec& s) {
 template <typename T, int N>
 adrc_sim::Trajectory run_floating(const RunSpec& s, std::vector<double>* y_measured) {
   const double h = s.sample_period_s;
+  if (s.controller == ControllerKind::kAdrc && s.delay_compensation != 0) {
+    // The largest capacity (32 KB in double): on the heap of the host tool.
+    using Aware = adrc::DelayAwareAdrc<T, N, adrc::internal::kMaxDelayCapacity>;
+    const auto ctrl = std::make_unique<Aware>();
+    require_ok(ctrl->configure(Aware::design(s.design, adrc::Seconds{h}, limits_of<T>(s),
+                                             adrc::DelayCompensation{s.delay_compensation})),
+               s);
+    FloatAdaptor<T, Aware> a{ctrl.get(), s.u_ff};
+    return simulate(with_manual(a, s), s, y_measured);
+  }
   if (s.controller == ControllerKind::kAdrc) {
     Adrc<T, N> ctrl;
     require_ok(ctrl.configure(s.design, adrc::Seconds{h}, limits_of<T>(s)), s);
@@ -259,6 +269,17 @@ RunResult run_closed_loop(const RunSpec& s) {
     adrc_sim::LinearController ctrl(suggested_discrete(s.design.order, s.sample_period_s));
     out.trajectory = simulate(ctrl, s, &out.y_measured);
     return out;
+  }
+  if (s.delay_compensation != 0) {
+    if (s.delay_compensation < 0 || s.delay_compensation > static_cast<int>(adrc::internal::kMaxDelayCapacity)) {
+      throw UsageError("--delay-compensation", "allowed: 0 .. 4096 samples, or auto");
+    }
+    if (s.controller != ControllerKind::kAdrc) {
+      throw UsageError("--delay-compensation", "the delay-aware observer is an ADRC's; allowed with --controller adrc");
+    }
+    if (s.arithmetic == Arithmetic::kQ15) {
+      throw UsageError("--delay-compensation", "the delay-aware ADRC runs in double and float; allowed: --arith double or float");
+    }
   }
   switch (s.arithmetic) {
     case Arithmetic::kDouble:

@@ -41,11 +41,15 @@ Family family_of(ControllerKind kind) {
                                                                                            : Family::kAdrc;
 }
 
-adrc_sim::StateSpace discrete_controller(ControllerKind kind, const AdrcDesign& design, double sample_period_s) {
+adrc_sim::StateSpace discrete_controller(ControllerKind kind, const AdrcDesign& design, double sample_period_s,
+                                         int delay_compensation) {
   // PidfExact is the ADRC's exact discrete equivalent: the same linear controller
   // (tests/sim/sample_period_margins_test.cpp checks both runtimes against it).
+  if (delay_compensation != 0 && kind != ControllerKind::kAdrc) {
+    throw UsageError("--delay-compensation", "the delay-aware observer is an ADRC's; allowed with --controller adrc");
+  }
   return kind == ControllerKind::kPidf ? adrc_sim::pidf_discrete(design, sample_period_s)
-                                       : adrc_sim::adrc_discrete(design, sample_period_s);
+                                       : adrc_sim::adrc_discrete(design, sample_period_s, delay_compensation);
 }
 
 CheckResult check_loop(const CheckRequest& r) {
@@ -69,8 +73,11 @@ CheckResult check_loop(const CheckRequest& r) {
   CheckResult out;
   out.max_sample_period_s = max_sample_period_s(r.design, family_of(r.controller), latency);
   const double delay = r.delay_s + r.latency * h;
-  out.margins = adrc_sim::loop_margins(discrete_controller(r.controller, r.design, h), make_plant(r.plant), delay,
-                                       gains.wc_rad_s);
+  if (r.delay_compensation < 0 || r.delay_compensation > 4096) {
+    throw UsageError("--delay-compensation", "allowed: 0 .. 4096 samples, or auto");
+  }
+  out.margins = adrc_sim::loop_margins(discrete_controller(r.controller, r.design, h, r.delay_compensation),
+                                       make_plant(r.plant), delay, gains.wc_rad_s);
   const adrc_sim::LoopMargins& m = out.margins;
   auto& w = out.warnings;
   if (!m.stable) {
@@ -92,6 +99,11 @@ CheckResult check_loop(const CheckRequest& r) {
     }
   }
   if (m.ms > 2.0) w.push_back("Ms = " + short_number(m.ms) + " > 2 (peak sensitivity)");
+  if (r.delay_compensation * h > delay + 0.5 * h) {
+    w.push_back("delay compensation " + std::to_string(r.delay_compensation) + " samples (" +
+                short_number(r.delay_compensation * h) + " s) is longer than the dead time and latency (" +
+                short_number(delay) + " s): the observer waits for a response that has already come");
+  }
   return out;
 }
 
@@ -112,6 +124,7 @@ Json check_json(const CheckRequest& r, const CheckResult& res) {
   }
   j["delay_s"] = r.delay_s;
   j["latency"] = r.latency;
+  j["delay_compensation"] = r.delay_compensation;
   j["stable"] = m.stable;
   j["gain_margin"] = finite_or_null(m.gain_margin);
   j["gain_margin_low"] = m.gain_margin_low > 0.0 ? Json(m.gain_margin_low) : Json(nullptr);
@@ -138,7 +151,9 @@ std::string check_text(const CheckRequest& r, const CheckResult& res) {
     o << "K = " << four(r.plant.gain) << ", T = " << four(r.plant.time_constant_s) << " s"
       << (r.plant.order == 2 ? ", D = " + four(r.plant.damping) : std::string());
   }
-  o << ", dead time " << four(r.delay_s) << " s, latency " << r.latency << " sample" << (r.latency == 1 ? "" : "s") << "\n";
+  o << ", dead time " << four(r.delay_s) << " s, latency " << r.latency << " sample" << (r.latency == 1 ? "" : "s");
+  if (r.delay_compensation != 0) o << ", delay compensation " << r.delay_compensation << " samples";
+  o << "\n";
   const std::string mark = m.stable ? "" : " (unstable loop)";
   o << "  stable:           " << (m.stable ? "yes" : "no") << "\n";
   o << "  gain margin:      " << text_of(m.gain_margin, "") << (m.gain_margin_low > 0.0 ? " (lower: " + four(m.gain_margin_low) + ")" : std::string()) << mark << "\n";

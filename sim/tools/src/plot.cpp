@@ -32,7 +32,7 @@ std::string quoted(const std::string& s) {
 Json check_plot_data(const CheckRequest& r, const CheckResult& res) {
   const double h = r.sample_period_s;
   const double wc = adrc_gains(r.design).wc_rad_s;
-  const adrc_sim::StateSpace ctrl = discrete_controller(r.controller, r.design, h);
+  const adrc_sim::StateSpace ctrl = discrete_controller(r.controller, r.design, h, r.delay_compensation);
   const adrc_sim::DelayedPlant plant =
       adrc_sim::discretize_with_delay(make_plant(r.plant), h, r.delay_s + r.latency * h);
   const double w_lo = 1e-3 * wc, w_hi = 3.14159265358979323846 / h;

@@ -70,6 +70,7 @@ struct RunSpec {
   std::optional<std::pair<double, double>> load_step;     ///< (T, V): V added to the command from t >= T (it reaches the plant after the dead time)
   std::optional<double> rate_per_s;                       ///< rate limit of the controller's command, units of u / s
   std::optional<std::pair<double, double>> manual_until;  ///< (T, U): manual with command U while t < T
+  int delay_compensation = 0;  ///< ADRC in double or float: the delay-aware observer's d (adrc::DelayAwareAdrc), samples
 };
 
 struct RunResult {

@@ -22,6 +22,7 @@ struct CheckRequest {
   double delay_s = 0.0;  ///< dead time of the plant, s
   int latency = 0;       ///< samples of computation delay, 0 or 1
   ControllerKind controller = ControllerKind::kAdrc;  ///< kAdrc, kPidf or kPidfExact
+  int delay_compensation = 0;  ///< kAdrc only: the delay-aware observer's d, samples (0: the plain ADRC)
 };
 
 struct CheckResult {
@@ -33,9 +34,10 @@ struct CheckResult {
 /// The family of adrc::validate for a controller kind.
 [[nodiscard]] Family family_of(ControllerKind kind);
 
-/// The discrete controller [r, y] -> u of the kind (no limit active).
+/// The discrete controller [r, y] -> u of the kind (no limit active); for
+/// kAdrc with delay compensation d (samples) the delay-aware ADRC.
 [[nodiscard]] adrc_sim::StateSpace discrete_controller(ControllerKind kind, const AdrcDesign& design,
-                                                       double sample_period_s);
+                                                       double sample_period_s, int delay_compensation = 0);
 
 /// Throws UsageError for an invalid design, h, delay or latency, and for
 /// wo h > kMaxWoH (beyond it the observer is not the design's). An h beyond
