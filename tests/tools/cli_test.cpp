@@ -624,9 +624,10 @@ TEST(CliCheck, DelayCompensation) {
     EXPECT_NE(r.err.find("--delay-compensation"), std::string::npos) << bad << ": " << r.err;
   }
   // adrc sim runs the delay-aware ADRC; Q15 refuses it.
-  const std::string sim = "sim --order 1 --tsettle 0.2 --g 5 --b0 1 --h 0.001 --r 1 --duration 1 --plant-order 1 "
-                          "--K 1 --T 1 --delay 0.0205";
-  const CliResult s0 = run_cli(sim + " --json"), s1 = run_cli(sim + " --delay-compensation auto --json");
+  const std::string sim = "sim --controller adrc --order 1 --tsettle 0.2 --g 5 --b0 1 --h 0.001 --r 1 --duration 1 "
+                          "--plant-order 1 --K 1 --T 1 --delay 0.0205";
+  const CliResult s0 = run_cli(sim + " --arith double --json");
+  const CliResult s1 = run_cli(sim + " --arith double --delay-compensation auto --json");
   ASSERT_EQ(s0.exit_code, 0) << s0.err;
   ASSERT_EQ(s1.exit_code, 0) << s1.err;
   EXPECT_LT(nlohmann::json::parse(s1.out)["overshoot_pct"].get<double>(),
