@@ -20,6 +20,7 @@
 #include <random>
 
 #include "adrc/adrc.hpp"
+#include "adrc/pidf_exact.hpp"
 #include "adrc_sim/controllers.hpp"
 #include "adrc_sim/discretize.hpp"
 #include "adrc_sim/margins.hpp"
@@ -190,6 +191,88 @@ TEST(DelayAwareAdrc, DoubleIsTheDelayedInputObserverModel) {
   const double w1 = model_gap_worst<1>(rng, 60);
   const double w2 = model_gap_worst<2>(rng, 60);
   std::printf("delay-aware double vs its linear model (120 draws, d 0..64, limits, u_ff): worst %.2e / %.2e\n", w1, w2);
+}
+
+// ---- the PIDF form: the exact discrete PIDF plus a filter of u(k) - u(k-d) --
+
+/// The correction of docs/theory.md, "Delay-aware ADRC": with
+/// M = I - L C, dp(k+1) = Phi M dp(k) + Gam (u_a(k-d) - u_a(k)) and
+/// c(k) = -K M dp(k) / b0, all poles at beta. Built from the observer's
+/// definition (the ZOH chain, L of adrc::discrete_observer), not from the
+/// controller.
+class DelayCorrection {
+ public:
+  DelayCorrection(const AdrcDesign& design, double h, int d) : line_(d, 0.0) {
+    const adrc_sim::AdrcParts p = adrc_sim::adrc_parts(design);
+    const adrc::DiscreteObserver obs = adrc::discrete_observer(design, h);
+    const Eigen::Index n = p.a.rows();
+    Eigen::VectorXd l(n);
+    for (Eigen::Index i = 0; i < n; ++i) l(i) = obs.observer_gains[static_cast<std::size_t>(i)];
+    const adrc_sim::ZohMatrices z = adrc_sim::zoh_matrices(p.a, p.b, h);
+    m_ = Eigen::MatrixXd::Identity(n, n) - l * p.c;
+    phi_m_ = z.phi * m_;
+    gam_ = z.gam;
+    k_ = p.k / p.b0;
+    dp_ = Eigen::VectorXd::Zero(n);
+  }
+  double output() const { return -(k_ * m_ * dp_)(0); }
+  /// After the tick: the applied command u_a(k).
+  void advance(double u_applied) {
+    double u_old = u_applied;  // d = 0: no correction
+    if (!line_.empty()) {
+      line_.push_back(u_applied);
+      u_old = line_.front();
+      line_.pop_front();
+    }
+    dp_ = phi_m_ * dp_ + gam_ * (u_old - u_applied);
+  }
+
+ private:
+  std::deque<double> line_;
+  Eigen::MatrixXd m_, phi_m_, gam_;
+  Eigen::RowVectorXd k_;
+  Eigen::VectorXd dp_;
+};
+
+template <int N>
+double pidf_form_gap_worst(std::mt19937_64& rng, int draws) {
+  std::normal_distribution<double> noise(0.0, 1.0);
+  double worst = 0.0;
+  for (int i = 0; i < draws; ++i) {
+    Draw c = draw(rng, N, 64);
+    c.feed_forward = false;
+    adrc::DelayAwareAdrc<double, N, 64> aware;
+    EXPECT_EQ(aware.configure(decltype(aware)::design(c.design, Seconds{c.h}, limits_of<double>(c),
+                                                      DelayCompensation{c.d})),
+              Status::kOk);
+    adrc::PidfExact<double, N> pidf;  // unlimited: told the applied command
+    EXPECT_EQ(pidf.configure(c.design, Seconds{c.h}), Status::kOk);
+    DelayCorrection corr(c.design, c.h, c.d);
+    double r = 0.0, gap = 0.0, scale = 1e-300;
+    for (int k = 0; k < 1500; ++k) {
+      if (k % 300 == 0) r = noise(rng) / std::fabs(c.design.b0);
+      const double y = 0.3 * noise(rng);
+      const double u = aware.step(r, y);
+      const double u_form = pidf.step(r, y) + corr.output();
+      if (!aware.limited()) {
+        gap = std::fmax(gap, std::fabs(u - u_form));
+        scale = std::fmax(scale, std::fabs(u_form));
+      }
+      pidf.set_applied_command(u);
+      corr.advance(u);
+    }
+    worst = std::fmax(worst, gap / scale);
+    EXPECT_LT(gap / scale, 1e-9) << "order " << N << " draw " << i << " d " << c.d << " h " << c.h;
+  }
+  return worst;
+}
+
+TEST(DelayAwareAdrc, IsTheExactPidfPlusAFilterOfTheCommandsInFlight) {
+  std::mt19937_64 rng(32005);
+  const double w1 = pidf_form_gap_worst<1>(rng, 40);
+  const double w2 = pidf_form_gap_worst<2>(rng, 40);
+  std::printf("delay-aware double vs PidfExact + the filter of u(k) - u(k-d) (80 draws, d 0..64, limits): worst "
+              "%.2e / %.2e\n", w1, w2);
 }
 
 // ---- the observer is exact on the model plant with d samples of dead time ---
