@@ -4,6 +4,7 @@
 //   design_assistant corpus DIR     writes the step-test corpus with its true plants (tests/tools/step_tests)
 //   design_assistant compare N      N random FOPDT / SOPDT / IPDT plants (seed 1): the suggestion against SIMC
 //   design_assistant deadtime       derives the dead-time rule's table, then checks it on the full grid
+//   design_assistant delay-aware    the delay-aware ADRC against the plain one at equal Ms, per L / T band
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -134,11 +135,11 @@ int compare(int count) {
   return 0;
 }
 
-int deadtime(bool argc_rule_only) {
+int deadtime(bool argc_rule_only, bool aware_only = false) {
   const char* family_names[2] = {"Adrc, PidfExact", "Pidf"};
   const ControllerKind kinds[2] = {ControllerKind::kAdrc, ControllerKind::kPidf};
   std::printf("Derived Tset / (L + h) (safety 1.1), then the table's value:\n");
-  for (int f = 0; f < 2; ++f) {
+  for (int f = 0; f < 2 && !aware_only; ++f) {
     for (int order = 1; order <= 2; ++order) {
       std::printf("%s order %d:", family_names[f], order);
       for (int c = 0; c < kDeadTimeRuleColumns; ++c) {
@@ -148,6 +149,16 @@ int deadtime(bool argc_rule_only) {
       std::printf("\n");
     }
   }
+  std::printf("Delay-aware ADRC (d = L / h):\n");
+  for (int order = 1; order <= 2; ++order) {
+    std::printf("DelayAwareAdrc order %d:", order);
+    for (int c = 0; c < kDeadTimeRuleColumns; ++c) {
+      std::printf(" g=%g %.5g (%.2g)", kDeadTimeRuleG[c],
+                  derive_dead_time_ratio(ControllerKind::kAdrc, order, kDeadTimeRuleG[c], 1.1, true),
+                  kDeadTimeRatioCompensated[order - 1][c]);
+    }
+    std::printf("\n");
+  }
   if (argc_rule_only) return 0;
   const DeadTimeGrid grid = check_dead_time_grid({1e-3, 0.02, 0.1, 1.0, 10.0}, {1, 1.5, 2, 2.5, 3, 4, 5, 7, 10, 15, 20},
                                                  {1.0, 1.2, 1.5, 2.0, 3.0, 5.0, 10.0});
@@ -155,7 +166,61 @@ int deadtime(bool argc_rule_only) {
   std::printf("| %d | %d | %zu | %.3g deg | %.3g |\n", grid.checked, grid.beyond_sample_bound, grid.failures.size(),
               grid.worst_phase_margin_deg, grid.worst_gain_margin);
   for (const auto& f : grid.failures) std::printf("failure: %s\n", f.c_str());
-  return grid.failures.empty() ? 0 : 1;
+  const DeadTimeGrid aware = check_dead_time_grid({1e-3, 0.02, 0.1, 1.0, 10.0}, {1, 1.5, 2, 2.5, 3, 4, 5, 7, 10, 15, 20},
+                                                  {1.0, 1.2, 1.5, 2.0, 3.0, 5.0, 10.0}, true);
+  std::printf("\nDelay-aware ADRC:\n| designs checked | h beyond the bound (skipped) | failures | worst PM | worst GM |\n"
+              "| --- | --- | --- | --- | --- |\n");
+  std::printf("| %d | %d | %zu | %.3g deg | %.3g |\n", aware.checked, aware.beyond_sample_bound, aware.failures.size(),
+              aware.worst_phase_margin_deg, aware.worst_gain_margin);
+  for (const auto& f : aware.failures) std::printf("failure: %s\n", f.c_str());
+  return grid.failures.empty() && aware.failures.empty() ? 0 : 1;
+}
+
+/// The plants of the delay-aware comparison: FOPDT K / (T s + 1) and SOPDT
+/// K / ((T s + 1)(0.4 T s + 1)) (orders 1 and 2 on it), K = T = 1 s, dead
+/// time L = ratio T, sampled at h = L / 10.
+struct SpeedCase {
+  ModelKind kind;
+  int order;
+  double ratio;
+};
+
+ProcessModel speed_plant(const SpeedCase& c) {
+  ProcessModel p;
+  p.kind = c.kind;
+  p.gain = 1.0;
+  p.t1_s = 1.0;
+  p.t2_s = c.kind == ModelKind::kSopdt ? 0.4 : 0.0;
+  p.delay_s = c.ratio;
+  return p;
+}
+
+int delay_aware(bool quick) {
+  const std::vector<double> gs = quick ? std::vector<double>{1, 2, 5, 10} : std::vector<double>{1, 1.5, 2, 3, 5, 10};
+  const std::vector<double> b0s = quick ? std::vector<double>{1, 2, 4, 8}
+                                        : std::vector<double>{0.5, 0.71, 1, 1.41, 2, 2.83, 4, 5.66, 8, 11.3, 16};
+  std::vector<SpeedCase> cases;
+  for (double ratio : quick ? std::vector<double>{0.5, 1.0, 2.0} : std::vector<double>{0.5, 0.7, 1.0, 1.4, 2.0}) {
+    cases.push_back({ModelKind::kFopdt, 1, ratio});
+    cases.push_back({ModelKind::kSopdt, 1, ratio});
+    cases.push_back({ModelKind::kSopdt, 2, ratio});
+  }
+  std::printf("| plant | order | L/T | Ms | plain: settling (g, b0 factor, Tset) | delay-aware: settling (g, b0 factor, "
+              "Tset), d | faster by |\n| --- | --- | --- | --- | --- | --- | --- |\n");
+  int below = 0;
+  for (double ms : quick ? std::vector<double>{1.4} : std::vector<double>{1.4, 1.6}) {
+    for (const SpeedCase& c : cases) {
+      const ProcessModel p = speed_plant(c);
+      const DelayAwareSpeed s = compare_delay_aware(p, c.order, p.delay_s / 10.0, ms, gs, b0s);
+      std::printf("| %s | %d | %.2g | %.1f | %.3g s (%g, %g, %.3g) | %.3g s (%g, %g, %.3g), %d | %.0f %% |\n",
+                  name_of(c.kind), c.order, c.ratio, ms, s.plain.settling_time_s, s.plain.g, s.plain.b0_factor,
+                  s.plain.tset_s, s.aware.settling_time_s, s.aware.g, s.aware.b0_factor, s.aware.tset_s,
+                  s.delay_samples, 100.0 * s.faster_by());
+      if (!(s.faster_by() >= 0.3)) ++below;
+    }
+  }
+  std::printf("\nplants where the delay-aware ADRC is less than 30 %% faster: %d\n", below);
+  return below == 0 ? 0 : 1;
 }
 
 }  // namespace
@@ -164,7 +229,11 @@ int main(int argc, char** argv) {
   const std::string mode = argc > 1 ? argv[1] : "";
   if (mode == "corpus" && argc > 2) return write_corpus(argv[2]);
   if (mode == "compare") return compare(argc > 2 ? std::atoi(argv[2]) : 90);
-  if (mode == "deadtime") return deadtime(argc > 2 && std::string(argv[2]) == "--derive-only");
-  std::fprintf(stderr, "usage: design_assistant corpus DIR | compare [N] | deadtime\n");
+  if (mode == "deadtime") {
+    const std::string option = argc > 2 ? argv[2] : "";
+    return deadtime(option == "--derive-only" || option == "--derive-delay-aware", option == "--derive-delay-aware");
+  }
+  if (mode == "delay-aware") return delay_aware(argc > 2 && std::string(argv[2]) == "--quick");
+  std::fprintf(stderr, "usage: design_assistant corpus DIR | compare [N] | deadtime | delay-aware [--quick]\n");
   return 2;
 }

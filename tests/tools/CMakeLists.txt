@@ -56,7 +56,7 @@ if(ADRC_BUILD_EXPERIMENTS)
   add_test(NAME tuning_doc_example
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_examples.py ${PROJECT_SOURCE_DIR}/docs/tuning.md
       ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR} --skip sample_period_margins plot_tuning.py
-      "design_assistant compare" "design_assistant deadtime")
+      "design_assistant compare" "design_assistant deadtime" "design_assistant delay-aware")
 endif()
 
 # The design assistant: the step-test corpus with its true plants, random

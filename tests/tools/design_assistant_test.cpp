@@ -164,6 +164,72 @@ TEST(DesignAssistant, DeadTimeRuleHoldsOnAGrid) {
   for (const auto& f : grid.failures) ADD_FAILURE() << f;
 }
 
+TEST(DesignAssistant, DelayAwareDeadTimeRuleIsItsDerivationAndHoldsOnAGrid) {
+  // The table is the derivation rounded up to 2 digits (order 1 at g = 5
+  // here: the derivations cost seconds each in their 50-sample delay lines;
+  // design_assistant deadtime --derive-delay-aware prints every column).
+  auto rounded_up = [](double x) {
+    const double p = std::pow(10.0, std::floor(std::log10(x)) - 1.0);
+    return std::ceil(x / p - 1e-9) * p;
+  };
+  for (int c : {3}) {
+    EXPECT_DOUBLE_EQ(kDeadTimeRatioCompensated[0][c],
+                     rounded_up(derive_dead_time_ratio(ControllerKind::kAdrc, 1, kDeadTimeRuleG[c], 1.1, true)))
+        << "g " << kDeadTimeRuleG[c];
+  }
+  // Far below the plain rule's: the dead time is no longer a disturbance.
+  for (int order = 1; order <= 2; ++order) {
+    for (int c = 0; c < kDeadTimeRuleColumns; ++c) {
+      EXPECT_LT(kDeadTimeRatioCompensated[order - 1][c], kDeadTimeRatio[0][order - 1][c]) << order << " " << c;
+    }
+  }
+  // Every allowed design on the grid keeps PM >= 30 deg and GM >= 2 (the loop
+  // scales with L: one L; the full grid, 5 L and 11 g: design_assistant deadtime).
+  const DeadTimeGrid grid = check_dead_time_grid({1.0}, {1, 3, 20}, {1.0, 2.0}, true);
+  EXPECT_GE(grid.checked, 90);
+  std::printf("delay-aware rule: %d designs checked, %d beyond the sample-period bound, worst PM %.3g deg, worst GM "
+              "%.3g\n", grid.checked, grid.beyond_sample_bound, grid.worst_phase_margin_deg, grid.worst_gain_margin);
+  EXPECT_GE(grid.worst_phase_margin_deg, 30.0);
+  EXPECT_GE(grid.worst_gain_margin, 2.0);
+  for (const auto& f : grid.failures) ADD_FAILURE() << f;
+  EXPECT_TRUE(std::isnan(dead_time_rule_min_tset_s(ControllerKind::kPidf, 1, 5.0, 0.02, 0.001, true)));
+}
+
+// The delay-aware ADRC against the plain one at equal Ms (1.4), each at its
+// own best g, b0 and Tset (a reduced grid; the full table of docs/tuning.md:
+// design_assistant delay-aware). Order 1 on plants with L / T >= 1 settles
+// at least 30 % faster; the figures of the other cases (order 2, L / T = 0.5)
+// are printed, not asserted: there the target is missed (docs/tuning.md).
+TEST(DesignAssistant, DelayAwareAdrcSettlesFasterAtEqualMs) {
+  struct Case {
+    ModelKind kind;
+    int order;
+    double ratio;
+    bool asserted;
+  };
+  for (const Case& c : {Case{ModelKind::kFopdt, 1, 1.0, true}, Case{ModelKind::kSopdt, 1, 2.0, true},
+                        Case{ModelKind::kSopdt, 2, 1.0, false}}) {
+    ProcessModel p;
+    p.kind = c.kind;
+    p.gain = 1.0;
+    p.t1_s = 1.0;
+    p.t2_s = c.kind == ModelKind::kSopdt ? 0.4 : 0.0;
+    p.delay_s = c.ratio;
+    const DelayAwareSpeed s = compare_delay_aware(p, c.order, p.delay_s / 10.0, 1.4, {1, 2, 5, 10}, {1, 2, 4, 8});
+    ASSERT_TRUE(s.plain.found && s.aware.found);
+    EXPECT_EQ(s.delay_samples, 10);
+    EXPECT_LE(s.plain.ms, 1.4);
+    EXPECT_LE(s.aware.ms, 1.4);
+    std::printf("%s order %d L/T %.2g: plain %.3g s (g %g, b0 x%g), delay-aware %.3g s (g %g, b0 x%g): faster by "
+                "%.0f %%\n",
+                name_of(c.kind), c.order, c.ratio, s.plain.settling_time_s, s.plain.g, s.plain.b0_factor,
+                s.aware.settling_time_s, s.aware.g, s.aware.b0_factor, 100.0 * s.faster_by());
+    if (c.asserted) {
+      EXPECT_GE(s.faster_by(), 0.3) << name_of(c.kind) << " L/T " << c.ratio;
+    }
+  }
+}
+
 TEST(DesignAssistant, DeadTimeRuleExcludesTheOldRulesUnstableLoops) {
   // "Tset >= 4 g L" allowed Tset = 0.4 s for g = 5, L = 20 ms on 1 / (s + 1)^2: unstable.
   CheckRequest q;

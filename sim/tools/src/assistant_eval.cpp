@@ -9,6 +9,8 @@
 #include <random>
 #include <stdexcept>
 
+#include "adrc/adrc.hpp"
+#include "adrc_sim/controllers.hpp"
 #include "adrc_sim/margins.hpp"
 #include "adrc_sim/plants.hpp"
 #include "adrc_tools/loop_check.hpp"
@@ -23,6 +25,12 @@ namespace adrc::tools {
 const double kDeadTimeRatio[2][2][kDeadTimeRuleColumns] = {
     {{11, 16, 20, 26, 43, 78}, {200, 160, 120, 91, 87, 130}},
     {{11, 16, 20, 26, 43, 78}, {200, 160, 120, 91, 87, 130}},
+};
+// The delay-aware ADRC's row by order and g: derive_dead_time_ratio(kAdrc,
+// order, g, 1.1, true), rounded up to 2 significant digits.
+const double kDeadTimeRatioCompensated[2][kDeadTimeRuleColumns] = {
+    {7.9, 10, 12, 13, 16, 21},
+    {52, 61, 52, 45, 49, 55},
 };
 
 StepTest synthesize(const StepTestSpec& s) {
@@ -131,26 +139,29 @@ TrueComparison compare_on_true_plant(const Identified& id, const ProcessModel& t
   return c;
 }
 
-double dead_time_rule_min_tset_s(ControllerKind kind, int order, double g, double delay_s, double h) {
+double dead_time_rule_min_tset_s(ControllerKind kind, int order, double g, double delay_s, double h,
+                                 bool delay_compensated) {
   if (!(g >= kDeadTimeRuleG[0]) || g > kDeadTimeRuleG[kDeadTimeRuleColumns - 1] || (order != 1 && order != 2)) {
     return std::numeric_limits<double>::quiet_NaN();
   }
   int column = 0;
   while (kDeadTimeRuleG[column] < g) ++column;
   const int family = kind == ControllerKind::kPidf ? 1 : 0;
-  const double* row = kDeadTimeRatio[family][order - 1];
+  if (delay_compensated && kind != ControllerKind::kAdrc) return std::numeric_limits<double>::quiet_NaN();
+  const double* row = delay_compensated ? kDeadTimeRatioCompensated[order - 1] : kDeadTimeRatio[family][order - 1];
   // Between two columns, the larger of the two.
   const double ratio = kDeadTimeRuleG[column] == g ? row[column] : std::max(row[column - 1], row[column]);
   return ratio * (delay_s + h);
 }
 
-double derive_dead_time_ratio(ControllerKind kind, int order, double g, double safety) {
+double derive_dead_time_ratio(ControllerKind kind, int order, double g, double safety, bool delay_compensated) {
   // The loop scales with Tset: L = 1 s, h = L / 50 and L / 2, Tset = ratio (L + h).
   auto holds = [&](double ratio) {
     for (double h : {0.02, 0.5}) {
       const double tset = ratio * (1.0 + h);
       const AdrcDesign design{order, adrc::Seconds{tset}, adrc::ObserverFactor{g}, adrc::InputGain{1.0}};
-      const adrc_sim::LoopMargins m = adrc_sim::loop_margins(discrete_controller(kind, design, h),
+      const int d = delay_compensated ? adrc::delay_samples_for(adrc::Seconds{1.0}, adrc::Seconds{h}) : 0;
+      const adrc_sim::LoopMargins m = adrc_sim::loop_margins(discrete_controller(kind, design, h, d),
                                                              adrc_sim::integrator_chain(order, 1.0), 1.0,
                                                              adrc_gains(design).wc_rad_s, false);
       if (!(m.stable && m.gain_margin >= 2.0 && m.phase_margin_deg >= 30.0)) return false;
@@ -165,19 +176,70 @@ double derive_dead_time_ratio(ControllerKind kind, int order, double g, double s
   return safety * std::exp(hi);
 }
 
+DelayAwareSpeed compare_delay_aware(const ProcessModel& plant, int order, double h, double ms_target,
+                                    const std::vector<double>& observer_factors, const std::vector<double>& b0_factors) {
+  DelayAwareSpeed out;
+  out.delay_samples = adrc::delay_samples_for(adrc::Seconds{plant.delay_s}, adrc::Seconds{h});
+  const double b0_model = order == 1 ? plant.gain / plant.t1_s : plant.gain / (plant.t1_s * plant.t2_s);
+  const adrc_sim::StateSpace truth = continuous_plant(plant);
+  const double scale_s = plant.delay_s + plant.lag_s();
+  for (int d : {0, out.delay_samples}) {
+    DelayAwareBest& best = d == 0 ? out.plain : out.aware;
+    for (double g : observer_factors) {
+      for (double factor : b0_factors) {
+        auto design_at = [&](double tset) {
+          return AdrcDesign{order, adrc::Seconds{tset}, adrc::ObserverFactor{g}, adrc::InputGain{factor * b0_model}};
+        };
+        // Ms <= target and stable, within the runtime's sample-period bound.
+        auto holds = [&](double tset) {
+          const AdrcDesign design = design_at(tset);
+          if (validate(design, adrc::Seconds{h}) != Status::kOk) return false;
+          const adrc_sim::LoopMargins m = adrc_sim::loop_margins(adrc_sim::adrc_discrete(design, h, d), truth,
+                                                                 plant.delay_s, adrc_gains(design).wc_rad_s, false);
+          return m.stable && m.ms <= ms_target;
+        };
+        double hi = std::log(100.0 * scale_s), lo = std::log(0.01 * scale_s);
+        if (!holds(std::exp(hi))) continue;
+        for (int i = 0; i < 20 && hi - lo > 0.005; ++i) {
+          const double mid = 0.5 * (lo + hi);
+          if (holds(std::exp(mid))) hi = mid; else lo = mid;
+        }
+        // From the fastest Tset up, 12 steps of 8 %: the shortest settling time
+        // (near the Ms bound a loop may ring just outside the 2 % band).
+        for (int step = 0; step < 12; ++step) {
+          const double tset = std::exp(hi) * std::pow(1.08, step);
+          const AdrcDesign design = design_at(tset);
+          const adrc_sim::StateSpace ctrl = adrc_sim::adrc_discrete(design, h, d);
+          const double duration = 3.0 * run_duration_s(plant, std::max(tset, scale_s));
+          const LoopFigures f = loop_figures(ctrl, plant, adrc_gains(design).wc_rad_s, duration, tset, true);
+          if (!f.stable || !std::isfinite(f.settling_time_s) || f.ms > ms_target) continue;
+          if (!best.found || f.settling_time_s < best.settling_time_s) {
+            best = {true, f.settling_time_s, g, factor, tset, f.ms, f.load_iae};
+          }
+        }
+      }
+    }
+  }
+  return out;
+}
+
 DeadTimeGrid check_dead_time_grid(const std::vector<double>& delays_s, const std::vector<double>& observer_factors,
-                                  const std::vector<double>& multiples) {
+                                  const std::vector<double>& multiples, bool delay_compensated) {
   DeadTimeGrid out;
+  const std::vector<ControllerKind> kinds =
+      delay_compensated ? std::vector<ControllerKind>{ControllerKind::kAdrc}
+                        : std::vector<ControllerKind>{ControllerKind::kAdrc, ControllerKind::kPidfExact, ControllerKind::kPidf};
   out.worst_phase_margin_deg = std::numeric_limits<double>::infinity();
   out.worst_gain_margin = std::numeric_limits<double>::infinity();
-  for (ControllerKind kind : {ControllerKind::kAdrc, ControllerKind::kPidfExact, ControllerKind::kPidf}) {
+  for (ControllerKind kind : kinds) {
     for (int order = 1; order <= 2; ++order) {
       for (double g : observer_factors) {
         for (double delay : delays_s) {
           for (double h_per_delay : {0.02, 0.5}) {
             for (double multiple : multiples) {
               const double h = h_per_delay * delay;
-              const double tset = multiple * dead_time_rule_min_tset_s(kind, order, g, delay, h);
+              const double tset = multiple * dead_time_rule_min_tset_s(kind, order, g, delay, h, delay_compensated);
+              const int d = delay_compensated ? adrc::delay_samples_for(adrc::Seconds{delay}, adrc::Seconds{h}) : 0;
               const AdrcDesign design{order, adrc::Seconds{tset}, adrc::ObserverFactor{g}, adrc::InputGain{1.0}};
               if (h > max_sample_period_s(design, family_of(kind))) {
                 ++out.beyond_sample_bound;
@@ -192,7 +254,7 @@ DeadTimeGrid check_dead_time_grid(const std::vector<double>& delays_s, const std
                 plants.emplace_back(make_plant(p), "lag T = " + std::to_string(t_per_tset) + " Tset");
               }
               for (const auto& [plant, name] : plants) {
-                const adrc_sim::LoopMargins m = adrc_sim::loop_margins(discrete_controller(kind, design, h), plant, delay,
+                const adrc_sim::LoopMargins m = adrc_sim::loop_margins(discrete_controller(kind, design, h, d), plant, delay,
                                                                        adrc_gains(design).wc_rad_s, false);
                 ++out.checked;
                 const bool ok = m.stable && m.gain_margin >= 2.0 && m.phase_margin_deg >= 30.0;
@@ -202,9 +264,9 @@ DeadTimeGrid check_dead_time_grid(const std::vector<double>& delays_s, const std
                 }
                 if (!ok) {
                   char buf[256];
-                  std::snprintf(buf, sizeof buf, "%s order %d g %g L %g h %g Tset %g on %s: stable %d GM %.3g PM %.3g",
+                  std::snprintf(buf, sizeof buf, "%s order %d g %g L %g h %g d %d Tset %g on %s: stable %d GM %.3g PM %.3g",
                                 kind == ControllerKind::kPidf ? "pidf" : kind == ControllerKind::kAdrc ? "adrc" : "pidf-exact",
-                                order, g, delay, h, tset, name.c_str(), m.stable, m.gain_margin, m.phase_margin_deg);
+                                order, g, delay, h, d, tset, name.c_str(), m.stable, m.gain_margin, m.phase_margin_deg);
                   out.failures.emplace_back(buf);
                 }
               }

@@ -62,14 +62,20 @@ struct TrueComparison {
 inline constexpr double kDeadTimeRuleG[] = {1, 2, 3, 5, 10, 20};
 inline constexpr int kDeadTimeRuleColumns = 6;
 extern const double kDeadTimeRatio[2][2][kDeadTimeRuleColumns];
-/// The rule's smallest Tset; NaN for g outside [1, 20].
+/// The rule of the delay-aware ADRC (adrc::DelayAwareAdrc with d the whole
+/// samples of L plus the latency): Tset >= ratio x (L + h), by order and g.
+extern const double kDeadTimeRatioCompensated[2][kDeadTimeRuleColumns];
+/// The rule's smallest Tset; NaN for g outside [1, 20]. `delay_compensated`:
+/// the delay-aware ADRC's row (kind kAdrc only).
 [[nodiscard]] double dead_time_rule_min_tset_s(ControllerKind kind, int order, double g, double delay_s,
-                                               double sample_period_s);
+                                               double sample_period_s, bool delay_compensated = false);
 /// The smallest Tset / (L + h) at which the loop on the design's model plant
 /// (b0 exact) with dead time L keeps PM >= 30 deg and GM >= 2 by the margins
 /// of adrc check, at h = L / 50 and at h = L / 2, times `safety`
-/// (bisection to 0.5 %).
-[[nodiscard]] double derive_dead_time_ratio(ControllerKind kind, int order, double g, double safety = 1.1);
+/// (bisection to 0.5 %); `delay_compensated`: the delay-aware ADRC with
+/// d = L / h.
+[[nodiscard]] double derive_dead_time_ratio(ControllerKind kind, int order, double g, double safety = 1.1,
+                                            bool delay_compensated = false);
 
 /// Every design the rule allows on a grid, checked by the margins of adrc
 /// check: families Adrc, PidfExact, Pidf; orders 1, 2; the given g, dead
@@ -82,8 +88,33 @@ struct DeadTimeGrid {
   double worst_phase_margin_deg = 0.0, worst_gain_margin = 0.0;
   std::vector<std::string> failures;  ///< PM < 30 deg, GM < 2 or unstable
 };
+/// `delay_compensated`: the delay-aware ADRC's row instead (d the whole
+/// samples of L), on the same plants.
 [[nodiscard]] DeadTimeGrid check_dead_time_grid(const std::vector<double>& delays_s,
                                                 const std::vector<double>& observer_factors,
-                                                const std::vector<double>& multiples);
+                                                const std::vector<double>& multiples, bool delay_compensated = false);
+
+/// The delay-aware ADRC against the plain one at equal Ms on a plant with
+/// dead time: for each controller (plain: d = 0; delay-aware: d the whole
+/// samples of the dead time) and each (g, b0 = factor x b0_model; b0_model
+/// K / T1, order 2 K / (T1 T2)) of the grid, the fastest Tset whose loop on
+/// the plant is stable with Ms <= ms_target (bisection in log Tset to 0.5 %,
+/// within the sample-period bound of adrc::validate), then the shortest 2 %
+/// settling time of a unit reference step over 12 steps of 8 % above that
+/// Tset (Ms <= ms_target on each); each controller's best (g, b0, Tset) is
+/// its shortest settling time.
+struct DelayAwareBest {
+  bool found = false;
+  double settling_time_s = 0.0, g = 0.0, b0_factor = 0.0, tset_s = 0.0, ms = 0.0, load_iae = 0.0;
+};
+struct DelayAwareSpeed {
+  int delay_samples = 0;
+  DelayAwareBest plain, aware;
+  /// 1 - t_aware / t_plain: how much faster the delay-aware loop settles.
+  [[nodiscard]] double faster_by() const { return 1.0 - aware.settling_time_s / plain.settling_time_s; }
+};
+[[nodiscard]] DelayAwareSpeed compare_delay_aware(const ProcessModel& plant, int order, double sample_period_s,
+                                                  double ms_target, const std::vector<double>& observer_factors,
+                                                  const std::vector<double>& b0_factors);
 
 }  // namespace adrc::tools
