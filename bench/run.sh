@@ -13,6 +13,7 @@ fi
 if [ "${1:-}" = "--quick" ]; then
   targets=()
   for core in m4f m0plus m3 m7 m33 rv32; do targets+=("adrc_bench_firmware_$core" "adrc_bench_firmware_${core}_Os"); done
+  targets+=(adrc_bench_firmware_m4f_O2_portable adrc_bench_firmware_m4f_Os_portable)
   cmake --build build/bench -j "$jobs" --target "${targets[@]}" adrc_bench_table
   ctest --test-dir build/bench -R '^bench_(firmware_.*|table)$' -FS bench_results --output-on-failure >/dev/null
 else
