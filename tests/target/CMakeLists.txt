@@ -11,7 +11,7 @@ get_property(qemu_board GLOBAL PROPERTY ADRC_QEMU_BOARD)
 get_property(build_only_boards GLOBAL PROPERTY ADRC_BUILD_ONLY_BOARDS)
 
 foreach(test tuning_target_test tick_loop_target_test controllers_target_test q15_bit_exact_target_test
-             fixed_point_target_test)
+             fixed_point_target_test delay_aware_target_test)
   adrc_add_firmware(${test}_${qemu_board} BOARD ${qemu_board} SOURCES ${test}.cpp)
   adrc_add_qemu_test(${test}_${qemu_board} FIRMWARE ${test}_${qemu_board} TIMEOUT 60)
   foreach(board IN LISTS build_only_boards)
