@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <deque>
 #include <limits>
@@ -83,7 +84,7 @@ adrc::OutputLimits<T> limits_of(const Draw& c) {
 class DelayedPlant {
  public:
   DelayedPlant(const adrc_sim::StateSpace& continuous, double h, int dead_samples)
-      : p_(adrc_sim::zoh(continuous, h)), x_(Eigen::VectorXd::Zero(p_.states())), line_(dead_samples, 0.0) {}
+      : p_(adrc_sim::zoh(continuous, h)), x_(Eigen::VectorXd::Zero(p_.states())), line_(static_cast<std::size_t>(dead_samples), 0.0) {}
   double output() const { return (p_.c * x_)(0); }
   void advance(double u, double load = 0.0) {
     line_.push_back(u);
@@ -202,7 +203,7 @@ TEST(DelayAwareAdrc, DoubleIsTheDelayedInputObserverModel) {
 /// controller.
 class DelayCorrection {
  public:
-  DelayCorrection(const AdrcDesign& design, double h, int d) : line_(d, 0.0) {
+  DelayCorrection(const AdrcDesign& design, double h, int d) : line_(static_cast<std::size_t>(d), 0.0) {
     const adrc_sim::AdrcParts p = adrc_sim::adrc_parts(design);
     const adrc::DiscreteObserver obs = adrc::discrete_observer(design, h);
     const Eigen::Index n = p.a.rows();
@@ -300,11 +301,12 @@ void check_exact_observer(std::mt19937_64& rng) {
       const auto xa = aware.state();
       const auto xp = plain.state();
       for (int j = 0; j < N; ++j) {
-        err_aware = std::fmax(err_aware, std::fabs(xa[j] - pa.state()(j)));
-        err_plain = std::fmax(err_plain, std::fabs(xp[j] - pp.state()(j)));
+        const auto slot = static_cast<std::size_t>(j);
+        err_aware = std::fmax(err_aware, std::fabs(xa[slot] - pa.state()(j)));
+        err_plain = std::fmax(err_plain, std::fabs(xp[slot] - pp.state()(j)));
         scale = std::fmax(scale, std::fabs(pa.state()(j)));
       }
-      err_aware = std::fmax(err_aware, std::fabs(xa[N]));  // no disturbance: f = 0
+      err_aware = std::fmax(err_aware, std::fabs(xa[static_cast<std::size_t>(N)]));  // no disturbance: f = 0
       pa.advance(ua);
       pp.advance(up);
     }
@@ -379,7 +381,7 @@ double float_gap_worst(std::mt19937_64& rng, int draws, int& skipped) {
       }
       const double yd = pd.output(), yf = pf.output();
       const double ud = dbl.step(r, yd, ff);
-      const double uf = flt.step(static_cast<float>(r), static_cast<float>(yf), static_cast<float>(ff));
+      const double uf = static_cast<double>(flt.step(static_cast<float>(r), static_cast<float>(yf), static_cast<float>(ff)));
       EXPECT_TRUE(std::isfinite(uf));
       if (c.limit < kInf) {
         EXPECT_LE(std::fabs(uf), static_cast<float>(c.limit));
