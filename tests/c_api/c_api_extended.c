@@ -316,6 +316,23 @@ static int16_t q15_of(float v, double full_scale) {
   return (int16_t)(x < 0.0f ? x - 0.5f : x + 0.5f);
 }
 
+/* 1 when two sets drive the x kind's controller alike: two controllers,
+ * one from each, stepped with the same samples for 200 ticks, give the same
+ * commands and flags (sets are compared by what they do: their padding
+ * bytes are unspecified, so memcmp of two sets says nothing). */
+static int same_behaviour(int kind, const anyx_set* first, const anyx_set* second) {
+  static anyx a, b;
+  int k;
+  a.kind = kind;
+  b.kind = kind;
+  if (init_from_set(&a, first) != ADRC_STATUS_OK || init_from_set(&b, second) != ADRC_STATUS_OK) return 0;
+  for (k = 0; k < 200; ++k) {
+    const int16_t r = (int16_t)(k < 100 ? 12000 : -6000), y = (int16_t)((k * 97) % 20000 - 10000);
+    if (step(&a, r, y, 0, 0) != step(&b, r, y, 0, 0) || flags(&a) != flags(&b)) return 0;
+  }
+  return 1;
+}
+
 /* One kind: the set checks, then the closed loop; returns its hash. */
 static uint32_t run_case(int kind) {
   static anyx a;
@@ -332,7 +349,7 @@ static uint32_t run_case(int kind) {
   EXPECT_EQ(kind, "design A", design_x(kind, &s, CX_TSETTLE_A(kind), CX_H(kind), &la), ADRC_STATUS_OK);
   EXPECT_EQ(kind, "standard design A", design_standard(kind, &s_standard, CX_TSETTLE_A(kind), CX_H(kind), &la),
             ADRC_STATUS_OK);
-  EXPECT_EQ(kind, "x design differs from the standard one", memcmp(&s, &s_standard, sizeof s) != 0, 0);
+  EXPECT_EQ(kind, "x design drives another controller than the standard one", same_behaviour(kind, &s, &s_standard), 1);
   EXPECT_EQ(kind, "set_extended(A)", set_extended(kind, &s), cx_ref_needs_extended(kind, 0));
   EXPECT_EQ(kind, "A's precision (extended for order 2)", set_extended(kind, &s), order == 2);
   if (order == 2) standard_refuses(kind, &s);

@@ -391,4 +391,52 @@ TYPED_TEST(CApiFailClosed, AnAcceptedInitReplacesTheRunningController) {
   EXPECT_NE(std::memcmp(&ctrl, &copy, sizeof ctrl), 0);
 }
 
+// Writes `pattern` over a stretch of the stack below the caller's frame, so
+// that the next call's locals start from those bytes.
+[[gnu::noinline]] void dirty_stack(unsigned char pattern) {
+  volatile unsigned char area[8192];
+  for (auto& b : area) b = pattern;
+}
+
+// A set is a function of its design alone: designed twice, over storage and
+// a stack filled with different bytes, the two sets drive controllers that
+// step bit for bit alike (no byte the design left unwritten reaches a
+// controller; a set's padding bytes themselves are unspecified, so sets are
+// compared by what they do, never with memcmp).
+TYPED_TEST(CApiFailClosed, ASetDependsOnItsDesignAlone) {
+  using T = TypeParam;
+  std::mt19937 rng(20261225U);
+  int designed = 0;
+  for (int i = 0; i < 150; ++i) {
+    const Draw d = draw(rng, T::kOrder);
+    const typename T::Limits l = limits_of<typename T::Limits>(d.limits_kind, d.h);
+    typename T::Set first;
+    typename T::Set second;
+    std::memset(&first, 0xA5, sizeof first);
+    std::memset(&second, 0x5A, sizeof second);
+    dirty_stack(0xA5);
+    const adrc_status first_status = T::design(&first, &d.design, d.h, &l, 0);
+    dirty_stack(0x5A);
+    const adrc_status second_status = T::design(&second, &d.design, d.h, &l, 0);
+    ASSERT_EQ(first_status, second_status);
+    if (first_status != ADRC_STATUS_OK) continue;
+    typename T::Ctrl a;
+    typename T::Ctrl b;
+    std::memset(&a, 0xA5, sizeof a);
+    std::memset(&b, 0x5A, sizeof b);
+    const adrc_status init_status = T::init_from_set(&a, &first);
+    ASSERT_EQ(T::init_from_set(&b, &second), init_status);
+    if (init_status != ADRC_STATUS_OK) continue;  // a standard type's refusal of an extended set
+    ++designed;
+    for (int k = 0; k < 100; ++k) {
+      const typename T::Value r = sample<T>(rng);
+      const typename T::Value y = sample<T>(rng);
+      const typename T::Value ua = T::step(&a, r, y);
+      const typename T::Value ub = T::step(&b, r, y);
+      ASSERT_TRUE(same_bits(ua, ub)) << T::kName << " draw " << i << " tick " << k;
+    }
+  }
+  EXPECT_GT(designed, 10) << "too few accepted designs for " << T::kName;
+}
+
 }  // namespace
