@@ -115,23 +115,6 @@ struct AdrcCoefficients {
   T b0 = T(1);
 };
 
-/// The dead-time compensation of a delay-aware ADRC (DelayAwareAdrc): the
-/// observer is driven by the command of `samples` ticks ago, the whole
-/// samples of the plant's dead time (delay_samples_for()). 0: the plain ADRC.
-struct DelayCompensation {
-  int samples = 0;
-};
-
-/// d = the whole samples of a dead time L at sample period h (floor of L / h,
-/// with a margin of 1e-9 for a dead time given as a multiple of h), plus the
-/// firmware's latency in samples. A negative or non-finite L gives -1 (refused
-/// by design()).
-[[nodiscard]] constexpr int delay_samples_for(Seconds dead_time, Seconds sample_period, int latency_samples = 0) {
-  const double ratio = dead_time.value() / sample_period.value() + 1e-9;
-  if (!(ratio >= 0.0) || !(ratio < double(internal::kMaxDelayCapacity) + 1.0)) return -1;
-  return static_cast<int>(ratio) + latency_samples;
-}
-
 /// A delay-aware ADRC's coefficient set: the ADRC's set and the delay d in
 /// samples that its observer compensates (one type for every capacity: a set
 /// moves between controllers whose capacity holds its d).

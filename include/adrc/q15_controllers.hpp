@@ -36,6 +36,7 @@
 
 #include "adrc/anti_windup.hpp"
 #include "adrc/fixed_point.hpp"
+#include "adrc/internal/command_history.hpp"
 #include "adrc/internal/q15_arithmetic.hpp"
 #include "adrc/internal/q15_engine.hpp"
 #include "adrc/mode.hpp"
@@ -60,10 +61,18 @@ constexpr bool any_shift_in_range(const WideCoefficient& c) { return c.mantissa 
 /// States: x1 = y/Y (signal format), x2 = y'/(Y sigma) (order 2, the same
 /// format scaled by sigma), w = -f/(b0 U) (command format) and u_model =
 /// u_applied - u_ff of the last tick, what the observer is fed.
-template <int Order, Q15Precision Precision = Q15Precision::kStandard>
+///
+/// DelayCapacity > 0 (Q15DelayAwareAdrc): the commands u_applied - u_ff of
+/// the last DelayCapacity + 1 ticks are kept in a ring (command format,
+/// exact: 4 bytes per sample), and u_model is the one of d ticks before the
+/// last, d the set's delay_samples (a format: an immediate in Q15Fixed).
+/// d = 0 is the plain law bit for bit.
+template <int Order, Q15Precision Precision = Q15Precision::kStandard, std::size_t DelayCapacity = 0>
 struct Q15AdrcLaw {
   static_assert(Order == 1 || Order == 2, "ADRC order must be 1 or 2");
+  static_assert(DelayCapacity <= static_cast<std::size_t>(kMaxQ15DelaySamples), "a Q15 set holds d <= 255");
   static constexpr int kOrder = Order;
+  static constexpr bool kDelayed = DelayCapacity > 0;
   using A = Q15ArithmeticOf<Precision>;
   static constexpr int kMaxCommandExp = A::kWide ? kMaxWideCommandExp : adrc::kMaxCommandExp;
   using V = typename A::Value;
@@ -81,7 +90,11 @@ struct Q15AdrcLaw {
     std::uint8_t command_exp = kMinCommandExp;
     std::uint8_t sigma_exp = 0;
   };
-  using Formats = std::conditional_t<Order == 1, FormatsOrder1, FormatsOrder2>;
+  using PlainFormats = std::conditional_t<Order == 1, FormatsOrder1, FormatsOrder2>;
+  struct DelayedFormats : PlainFormats {
+    std::uint8_t delay_samples = 0;  // d
+  };
+  using Formats = std::conditional_t<kDelayed, DelayedFormats, PlainFormats>;
   struct StateOrder1 {
     V x1 = 0;
     V w = 0;
@@ -93,7 +106,11 @@ struct Q15AdrcLaw {
     V w = 0;
     std::int32_t u_model = 0;
   };
-  using State = std::conditional_t<Order == 1, StateOrder1, StateOrder2>;
+  using PlainState = std::conditional_t<Order == 1, StateOrder1, StateOrder2>;
+  /// The plain states and the ring of the commands in flight (every entry a
+  /// past u_model: |c| <= 2^29, so the bounds of observe() hold as written).
+  struct DelayedState : PlainState, CommandRing<std::int32_t, DelayCapacity> {};
+  using State = std::conditional_t<kDelayed, DelayedState, PlainState>;
   struct Tick {
     std::int32_t u;  // the command without u_ff, command format
     V without_w;     // kr (r - x1) (- kv x2)
@@ -118,7 +135,17 @@ struct Q15AdrcLaw {
     Formats f;
     f.command_exp = c.command_exp;
     if constexpr (Order == 2) f.sigma_exp = c.sigma_exp;
+    if constexpr (kDelayed) f.delay_samples = c.delay_samples;
     return f;
+  }
+  /// d of the formats (0 for the plain law).
+  static constexpr std::size_t delay_of(const Formats& f) {
+    if constexpr (kDelayed) {
+      return f.delay_samples;
+    } else {
+      static_cast<void>(f);
+      return 0;
+    }
   }
   static constexpr Coefficients coefficients(const Table& t, const Formats& f, const Q15Limits& limits) {
     Coefficients c;
@@ -136,10 +163,12 @@ struct Q15AdrcLaw {
     c.kr = A::get(t, kKr, 0);
     c.precision = Precision;
     c.command_exp = f.command_exp;
+    c.delay_samples = static_cast<std::uint8_t>(delay_of(f));
     c.limits = limits;
     return c;
   }
   static constexpr Status check(const Coefficients& c) {
+    if (c.delay_samples > DelayCapacity) return Status::kInvalidDelayCompensation;
     // l1 >= 0, as every design makes it: x1 = p + (l1 e << 2) lies between
     // p and y only then (the standard precision's bound on x1).
     bool ok = A::gain_ok(c.l1, kL1Post) && c.l1.mantissa >= 0 && A::gain_ok(c.lw, 0) && A::gain_ok(c.kr, 0);
@@ -201,9 +230,17 @@ struct Q15AdrcLaw {
   /// 2^29: no rounding, no saturation). No branch on the limits: GCC inlines
   /// it unforced (q15_engine.hpp); forced, it only moves GCC's register
   /// allocation (the Cortex-M7's order-1 step 44 -> 49 instructions).
-  static constexpr void commit(State& s, const Table& /*g*/, const Formats& /*f*/, const Tick& /*t*/,
+  /// Delay-aware: the command enters the ring, and u_model is the one of d
+  /// ticks ago (one store, one load and the index's wrap).
+  static constexpr void commit(State& s, const Table& /*g*/, const Formats& f, const Tick& /*t*/,
                                std::int32_t /*u*/, std::int32_t ua, std::int32_t ff, std::uint32_t& /*clamped*/) {
-    s.u_model = ua - ff;
+    if constexpr (kDelayed) {
+      s.push(ua - ff);
+      s.u_model = s.back(f.delay_samples);
+    } else {
+      static_cast<void>(f);
+      s.u_model = ua - ff;
+    }
   }
   /// w such that the command (without u_ff) is `target`: exact, clamped.
   static constexpr void resume(State& s, const Table& /*g*/, const Formats& /*f*/, Tick& t, std::int32_t target,
@@ -212,28 +249,62 @@ struct Q15AdrcLaw {
     std::uint32_t not_a_state = 0;
     t.u = A::command(t.without_w + s.w, not_a_state);  // target itself unless a clamp acted
   }
-  /// The observer at rest at y under the command ua (manual ticks, preset()).
-  static constexpr void rest(State& s, std::int32_t y, std::int32_t ua) {
+  /// The observer at rest at y, the plant receiving `seen` (u_model).
+  static constexpr void rest_at(State& s, std::int32_t y, std::int32_t seen) {
     s.x1 = A::of(y);  // field by field: a struct assignment becomes a memset call on the Cortex-M0+
     if constexpr (Order == 2) s.x2 = 0;
-    s.w = A::of(ua);
-    s.u_model = ua;
+    s.w = A::of(seen);
+    s.u_model = seen;
   }
-  static constexpr void manual(State& s, const Table& /*g*/, const Formats& /*f*/, std::int32_t /*r*/,
+  /// The observer at rest at y under the command ua (preset(), configure()):
+  /// every command in flight is ua (delay-aware: O(DelayCapacity)).
+  static constexpr void rest(State& s, std::int32_t y, std::int32_t ua) {
+    if constexpr (kDelayed) s.fill(ua);
+    rest_at(s, y, ua);
+  }
+  /// A manual tick: at rest at y; delay-aware, ua enters the ring and the
+  /// plant receives the command of d ticks ago (the first automatic tick
+  /// knows what is still in flight).
+  static constexpr void manual(State& s, const Table& /*g*/, const Formats& f, std::int32_t /*r*/,
                                std::int32_t y, std::int32_t ua, std::uint32_t& /*clamped*/) {
-    rest(s, y, ua);
+    if constexpr (kDelayed) {
+      s.push(ua);
+      rest_at(s, y, s.back(f.delay_samples));
+    } else {
+      static_cast<void>(f);
+      rest(s, y, ua);
+    }
   }
-  static constexpr void applied(State& s, const Table& /*g*/, const Formats& /*f*/, std::int32_t delta,
+  /// The last command moved by delta (clamped to the states' range); the
+  /// next prediction's command with it when that is the last one (d = 0).
+  static constexpr void applied(State& s, const Table& /*g*/, const Formats& f, std::int32_t delta,
                                 std::uint32_t& clamped) {
-    s.u_model = clamp_state(s.u_model + delta, clamped);
+    if constexpr (kDelayed) {
+      s.newest() = clamp_state(s.newest() + delta, clamped);
+      s.u_model = s.back(f.delay_samples);
+    } else {
+      static_cast<void>(f);
+      s.u_model = clamp_state(s.u_model + delta, clamped);
+    }
   }
   /// apply(): u_model to the new command format, x2 to the new sigma, then
   /// w such that the new law gives u_model at the last reference.
+  /// Delay-aware: every command in flight to the new format (O(DelayCapacity),
+  /// integers only), u_model the one of the new d ticks ago, and w such that
+  /// the new law gives the last command.
   static constexpr void transfer(State& s, const Table& /*g_old*/, const Formats& f_old, const Table& g_new,
                                  const Formats& f_new, std::int32_t r, std::int32_t /*ua*/, std::uint32_t& clamped) {
-    s.u_model = rescale_command(s.u_model, f_old.command_exp, f_new.command_exp, clamped);
+    std::int32_t last = 0;
+    if constexpr (kDelayed) {
+      s.map([&](std::int32_t c) { return rescale_command(c, f_old.command_exp, f_new.command_exp, clamped); });
+      s.u_model = s.back(f_new.delay_samples);
+      last = s.newest();
+    } else {
+      s.u_model = rescale_command(s.u_model, f_old.command_exp, f_new.command_exp, clamped);
+      last = s.u_model;
+    }
     if constexpr (Order == 2) s.x2 = A::rescale(s.x2, f_old.sigma_exp - f_new.sigma_exp, clamped);
-    s.w = A::clamp(A::of(s.u_model) - command_without_w(s, g_new, r), clamped);
+    s.w = A::clamp(A::of(last) - command_without_w(s, g_new, r), clamped);
   }
   static constexpr void reset(State& s, std::int32_t ua) { rest(s, 0, ua); }
 };
@@ -623,8 +694,11 @@ class Q15AdrcInterface : public Q15Engine<Law, Source> {
     }
   }
   [[nodiscard]] constexpr std::int32_t w() const { return Law::A::raw(Engine::state().w); }
-  /// The command the observer uses: the limited command minus the last tick's u_ff (command format).
+  /// The command the observer uses: the limited command minus u_ff of the
+  /// last tick (delay-aware: of d ticks before the last), command format.
   [[nodiscard]] constexpr std::int32_t model_command() const { return Engine::state().u_model; }
+  /// d: the dead-time compensation in force, in samples (0: the plain ADRC).
+  [[nodiscard]] constexpr int delay_samples() const { return static_cast<int>(Law::delay_of(Engine::formats())); }
 };
 
 /// What a Q15 PIDF adds to the engine, in both forms.
@@ -685,6 +759,42 @@ class Q15Adrc : public internal::Q15AdrcInterface<internal::Q15AdrcLaw<Order, Pr
   }
 };
 
+/// Q15 delay-aware ADRC of order 1 or 2: the Q15Adrc whose observer is
+/// driven by the command of d ticks before the last (the delayed-input ESO
+/// of DelayAwareAdrc, docs/theory.md), d <= DelayCapacity <= 255 from the
+/// set (design(..., DelayCompensation{d})); a set of another d within the
+/// capacity is taken by apply() bumplessly. The commands in flight lie in
+/// the object, 4 bytes per sample of capacity plus 4 (command format,
+/// exact); the tick stays O(1) and integer-only; configure(), preset() and
+/// apply() are O(DelayCapacity). It takes the Q15Adrc's sets (d = 0 is the
+/// Q15Adrc bit for bit), and a Q15Adrc refuses a set of d > 0
+/// (kInvalidDelayCompensation).
+template <int Order, std::size_t DelayCapacity, Q15Precision Precision = Q15Precision::kStandard>
+class Q15DelayAwareAdrc
+    : public internal::Q15AdrcInterface<internal::Q15AdrcLaw<Order, Precision, DelayCapacity>,
+                                        internal::Q15RuntimeSet<internal::Q15AdrcLaw<Order, Precision, DelayCapacity>>> {
+  static_assert(DelayCapacity >= 1, "capacity 0 is the plain Q15Adrc");
+
+ public:
+  static constexpr int kOrder = Order;
+  static constexpr Q15Precision kPrecision = Precision;
+  static constexpr std::size_t kDelayCapacity = DelayCapacity;
+  using Coefficients = Q15AdrcCoefficients<Order>;
+
+  /// design_q15_adrc() with the delay compensation; a d above the capacity
+  /// is refused with kInvalidDelayCompensation.
+  [[nodiscard]] static constexpr Q15Design<Coefficients> design(const AdrcDesign& design, Seconds sample_period,
+                                                                const Q15Scaling& scaling,
+                                                                const OutputLimits<double>& limits = {},
+                                                                DelayCompensation delay = {}) {
+    Q15Design<Coefficients> out = design_q15_adrc<Order>(design, sample_period, scaling, limits, delay);
+    if (out.status == Status::kOk && delay.samples > static_cast<int>(DelayCapacity)) {
+      out.status = Status::kInvalidDelayCompensation;
+    }
+    return out;
+  }
+};
+
 /// Q15 PIDF of order 1 (PI, first-order filter) or 2 (PID, second-order filter).
 ///
 /// Precision: kStandard (the default) forms the command in one 32-bit
@@ -723,23 +833,33 @@ template <typename Coefficients>
 struct Q15FamilyOf;
 template <int Order>
 struct Q15FamilyOf<Q15AdrcCoefficients<Order>> {
-  template <Q15Precision P>
-  using LawOf = Q15AdrcLaw<Order, P>;
+  template <Q15Precision P, std::size_t DelayCapacity>
+  using LawOf = Q15AdrcLaw<Order, P, DelayCapacity>;
   template <class Law, class Source>
   using Interface = Q15AdrcInterface<Law, Source>;
 };
 template <int Order>
 struct Q15FamilyOf<Q15PidfCoefficients<Order>> {
-  template <Q15Precision P>
+  template <Q15Precision P, std::size_t /*DelayCapacity: 0*/>
   using LawOf = Q15PidfLaw<Order, P>;
   template <class Law, class Source>
   using Interface = Q15PidfInterface<Law, Source>;
 };
-/// The law a compile-time set runs: its family's, at the precision it needs.
+/// The delay compensation of a set, in samples (0 but for an ADRC's).
+template <int Order>
+constexpr std::size_t delay_samples_of(const Q15AdrcCoefficients<Order>& c) {
+  return c.delay_samples;
+}
+template <typename Coefficients>
+constexpr std::size_t delay_samples_of(const Coefficients& /*c*/) {
+  return 0;
+}
+/// The law a compile-time set runs: its family's, at the precision it
+/// needs, with a ring of exactly the set's d (a delay-aware set).
 template <const auto& Set>
 struct Q15LawOfSet {
   using Family = Q15FamilyOf<std::decay_t<decltype(Set.coefficients)>>;
-  using Law = typename Family::template LawOf<precision_of(Set.coefficients)>;
+  using Law = typename Family::template LawOf<precision_of(Set.coefficients), delay_samples_of(Set.coefficients)>;
   using Base = typename Family::template Interface<Law, Q15FixedSet<Law, Set>>;
 };
 }  // namespace internal

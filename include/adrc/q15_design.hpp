@@ -228,6 +228,11 @@ constexpr decltype(auto) with_q15_precision(Q15Precision p, F&& f) {
 template <int Order>
 struct Q15AdrcCoefficients;
 
+/// The largest dead-time compensation of a Q15 ADRC set, in samples (one
+/// byte of the set; a longer dead time is compensated at a longer sample
+/// period, which the dead-time rule asks for anyway: docs/tuning.md).
+inline constexpr int kMaxQ15DelaySamples = 255;
+
 /// Order 1.
 template <>
 struct alignas(4) Q15AdrcCoefficients<1> {
@@ -237,6 +242,7 @@ struct alignas(4) Q15AdrcCoefficients<1> {
   Coefficient kr{};  ///< KP Y/(b0 U) 2^(2 - command_exp): the control law's gain
   std::uint8_t command_exp = kMinCommandExp;  ///< the command format: raw / 2^(30 - command_exp) of U
   Q15Precision precision = Q15Precision::kStandard;  ///< the arithmetic the set needs
+  std::uint8_t delay_samples = 0;  ///< d: the observer is driven by the command of d ticks ago (0: the plain ADRC)
   Q15Limits limits{};
 };
 
@@ -253,8 +259,11 @@ struct alignas(4) Q15AdrcCoefficients<2> {
   std::uint8_t command_exp = kMinCommandExp;
   std::uint8_t sigma_exp = 0;  ///< x2 = y'/(Y 2^sigma_exp)
   Q15Precision precision = Q15Precision::kStandard;
+  std::uint8_t delay_samples = 0;  ///< d (Q15DelayAwareAdrc), at most kMaxQ15DelaySamples
   Q15Limits limits{};
 };
+static_assert(sizeof(Q15AdrcCoefficients<1>) == 28 && sizeof(Q15AdrcCoefficients<2>) == 40,
+              "delay_samples lies in what was padding: the sets keep their size");
 
 /// The precision a coefficient set needs.
 template <typename Coefficients>
@@ -403,15 +412,22 @@ constexpr Status adrc_set(const AdrcDesign& design, double h, const Q15Scaling& 
 /// Rejects what validate(design, h) rejects, invalid scales or limits, and
 /// gains or state ranges the formats cannot hold (docs/fixed-point.md). The
 /// set is of the standard precision where its formats hold the design, else
-/// of the extended one (coefficients.precision says which).
+/// of the extended one (coefficients.precision says which). A delay
+/// compensation d (Q15DelayAwareAdrc) outside 0 .. kMaxQ15DelaySamples is
+/// refused with kInvalidDelayCompensation; d changes no gain or format (the
+/// observer is the same linear system, fed the command of d ticks ago, and
+/// its state bounds hold for every input sequence within range).
 template <int Order>
 [[nodiscard]] constexpr Q15Design<Q15AdrcCoefficients<Order>> design_q15_adrc(
     const AdrcDesign& design, Seconds sample_period, const Q15Scaling& scaling,
-    const OutputLimits<double>& limits = {}) {
+    const OutputLimits<double>& limits = {}, DelayCompensation delay = {}) {
   static_assert(Order == 1 || Order == 2, "ADRC order must be 1 or 2");
   const double h = sample_period.value();
   Q15Design<Q15AdrcCoefficients<Order>> out;
   Status st = validate_for_order(design, sample_period, Order);
+  if (st == Status::kOk && (delay.samples < 0 || delay.samples > kMaxQ15DelaySamples)) {
+    st = Status::kInvalidDelayCompensation;
+  }
   if (st == Status::kOk) st = validate(scaling);
   Q15Limits q15_limits{};
   if (st == Status::kOk) st = internal::make_q15_limits(limits, scaling.u_full_scale, h, q15_limits);
@@ -426,6 +442,7 @@ template <int Order>
     }
   }
   out.coefficients.limits = q15_limits;
+  out.coefficients.delay_samples = static_cast<std::uint8_t>(delay.samples);
   // The floor first: below it the formats fail for that reason (a gain
   // underflows), and the status says so.
   if (internal::q15_format_status(st) && adrc_gains(design).wo_rad_s * h < kQ15MinObserverStep) {

@@ -177,7 +177,7 @@ class Q15PidfExactInterface : public Q15AdrcInterface<Law, Source> {
 
 template <int Order>
 struct Q15FamilyOf<Q15PidfExactCoefficients<Order>> {
-  template <Q15Precision P>
+  template <Q15Precision P, std::size_t /*DelayCapacity: 0*/>
   using LawOf = Q15PidfExactLaw<Order, P>;
   template <class Law, class Source>
   using Interface = Q15PidfExactInterface<Law, Source>;

@@ -12,6 +12,7 @@
 #include <array>
 #include <cstdint>
 
+#include "adrc/internal/command_history.hpp"
 #include "adrc/internal/constexpr_math.hpp"
 #include "adrc/status.hpp"
 #include "adrc/units.hpp"
@@ -95,6 +96,24 @@ inline constexpr double kMaxWoH = 10.0;
 /// of the loop gain sees it). The margin bound max_wc_h() never exceeds them.
 inline constexpr double kMaxWcH_Order1 = 1.0;
 inline constexpr double kMaxWcH_Order2 = 0.75;
+
+/// The dead-time compensation of a delay-aware ADRC (DelayAwareAdrc,
+/// Q15DelayAwareAdrc): the observer is driven by the command of `samples`
+/// ticks ago, the whole samples of the plant's dead time
+/// (delay_samples_for()). 0: the plain ADRC.
+struct DelayCompensation {
+  int samples = 0;
+};
+
+/// d = the whole samples of a dead time L at sample period h (floor of L / h,
+/// with a margin of 1e-9 for a dead time given as a multiple of h), plus the
+/// firmware's latency in samples. A negative or non-finite L gives -1 (refused
+/// by design()).
+[[nodiscard]] constexpr int delay_samples_for(Seconds dead_time, Seconds sample_period, int latency_samples = 0) {
+  const double ratio = dead_time.value() / sample_period.value() + 1e-9;
+  if (!(ratio >= 0.0) || !(ratio < double(internal::kMaxDelayCapacity) + 1.0)) return -1;
+  return static_cast<int>(ratio) + latency_samples;
+}
 
 namespace internal {
 

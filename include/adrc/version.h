@@ -23,7 +23,7 @@
  * ADRC_STATUS_SET_VERSION_MISMATCH. Raised with every change of a set's
  * layout or meaning, so that bytes kept in flash from another library
  * version are never installed as coefficients. */
-#define ADRC_SET_LAYOUT_VERSION 1
+#define ADRC_SET_LAYOUT_VERSION 2
 /* NOLINTEND(cppcoreguidelines-macro-usage) */
 
 #endif /* ADRC_VERSION_H */

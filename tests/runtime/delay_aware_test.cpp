@@ -10,7 +10,14 @@
 // - float follows double in closed loops with dead time, through manual
 //   mode and an apply() to another d;
 // - refusals change nothing; apply() is bumpless across a change of d; the
-//   reported applied command reaches the observer d + 1 ticks later.
+//   reported applied command reaches the observer d + 1 ticks later;
+// - Q15 (Q15DelayAwareAdrc<N, C>): d = 0 is the Q15Adrc bit for bit; in
+//   closed loops with dead time (y quantised to Q15) its loop follows the
+//   loop of the double delay-aware ADRC of the same design within 5 LSB of
+//   Y (measured 0.55 / 3.8 for orders 1 / 2), no state leaving its format
+//   and every limit kept; a compile-time set
+//   (Q15Fixed, a ring of exactly d) gives the run-time controller's bits;
+//   the same refusals, bumpless apply, manual and reported command.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -22,6 +29,7 @@
 
 #include "adrc/adrc.hpp"
 #include "adrc/pidf_exact.hpp"
+#include "adrc/q15_controllers.hpp"
 #include "adrc_sim/controllers.hpp"
 #include "adrc_sim/discretize.hpp"
 #include "adrc_sim/margins.hpp"
@@ -409,7 +417,7 @@ TEST(DelayAwareAdrc, FloatFollowsDoubleInClosedLoopsWithDeadTime) {
 
 // ---- refusals, the set, bumpless apply, manual, the reported command --------
 
-const AdrcDesign kDesign{1, Seconds{1.0}, adrc::ObserverFactor{5.0}, adrc::InputGain{2.0}};
+constexpr AdrcDesign kDesign{1, Seconds{1.0}, adrc::ObserverFactor{5.0}, adrc::InputGain{2.0}};
 constexpr Seconds kH{1e-3};
 
 TEST(DelayAwareAdrc, RefusesADelayBeyondItsCapacityAndChangesNothing) {
@@ -533,6 +541,308 @@ TEST(DelayAwareAdrc, DelaySamplesFor) {
   EXPECT_EQ(adrc::delay_samples_for(Seconds{-1.0}, Seconds{0.001}), -1);
   EXPECT_EQ(adrc::delay_samples_for(Seconds{std::numeric_limits<double>::quiet_NaN()}, Seconds{0.001}), -1);
   static_assert(adrc::delay_samples_for(Seconds{0.3}, Seconds{0.1}) == 3, "0.3 / 0.1 is 3 samples, not 2");
+}
+
+// ---- Q15: Q15DelayAwareAdrc<N, C> -------------------------------------------
+
+/// A random draw in Q15 terms: the design's Y = 1 (r = 0.5), the plant's DC
+/// gain giving the steady command u_ss, U four times the command's reach,
+/// limits off (the full scale) / loose (0.8 U) / tight (1.6 u_ss, with a rate
+/// limit on some).
+struct Q15Draw {
+  Draw c;
+  adrc_sim::StateSpace plant;
+  int plant_dead = 0;
+  double u_ss = 0.0;
+  adrc::Q15Scaling scaling;
+  adrc::OutputLimits<double> limits;
+};
+Q15Draw q15_draw(std::mt19937_64& rng, int order, int capacity) {
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  Q15Draw q;
+  q.c = draw(rng, order, capacity);
+  const double dead_s = q.c.d * q.c.h;
+  q.c.design.settling_time_s = std::fmax(q.c.design.settling_time_s, (order == 1 ? 8.0 : 20.0) * (dead_s + q.c.h));
+  q.plant_dead = std::max(0, q.c.d + static_cast<int>(u01(rng) * 3.0) - 1);
+  const double t_plant = q.c.design.settling_time_s / 4.0;
+  q.plant = order == 1 ? adrc_sim::first_order_plant(q.c.plant_gain * t_plant, t_plant)
+                       : adrc_sim::second_order_plant(q.c.plant_gain * t_plant * t_plant, t_plant, 1.0);
+  const double dc = -(q.plant.c * q.plant.a.inverse() * q.plant.b)(0, 0);
+  q.u_ss = 0.5 / dc;
+  const double reach = 1.35 * std::fabs(q.u_ss);  // u_ss, the load (0.3 u_ss) and the feed-forward (0.05 u_ss)
+  q.scaling = adrc::Q15Scaling{adrc::YFullScale{1.0}, adrc::UFullScale{4.0 * reach}};
+  const int kind = static_cast<int>(u01(rng) * 3.0);
+  const double limit = kind == 1 ? 3.2 * reach : 1.6 * std::fabs(q.u_ss);
+  q.limits = {};
+  if (kind != 0) {
+    q.limits = {-limit, limit, adrc::PerSecond{u01(rng) < 0.5 ? 4.0 * limit / q.c.design.settling_time_s : kInf}};
+  }
+  return q;
+}
+
+double to_q15_units(double v, double full_scale) {
+  const double x = std::nearbyint(v / full_scale * 32768.0);
+  return std::fmin(32767.0, std::fmax(-32768.0, x));
+}
+
+/// Two closed loops on the same plant with dead time: a Q15 delay-aware
+/// ADRC (of the precision its set needs) and the double delay-aware ADRC of
+/// the same design and the Q15 set's limits, each on its own plant, through
+/// manual mode, a set_applied_command() and an apply() to another d: the
+/// worst |y_q15 - y_double| in LSB of Y; -1 when the Q15 design is refused
+/// (below the Q15 floor).
+template <int N>
+double q15_gap_lsb(std::mt19937_64& rng, const Q15Draw& q, int d_new, bool& limit_kept) {
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  using Wide = adrc::Q15DelayAwareAdrc<N, 32, adrc::Q15Precision::kExtended>;
+  const auto set = Wide::design(q.c.design, Seconds{q.c.h}, q.scaling, q.limits, DelayCompensation{q.c.d});
+  if (set.status != Status::kOk) return -1.0;
+  const auto reset = Wide::design(q.c.design, Seconds{q.c.h}, q.scaling, q.limits, DelayCompensation{d_new});
+  if (reset.status != Status::kOk) return -1.0;
+  const double y_fs = q.scaling.y_full_scale, u_fs = q.scaling.u_full_scale;
+  // The double controller gets the Q15 set's limits: its bounds on the Q15
+  // grid, its rate limit as the whole LSB per tick it rounds to.
+  const adrc::Q15Limits& ql = set.coefficients.limits;
+  const adrc::OutputLimits<double> dl{ql.u_min * u_fs / 32768.0, ql.u_max * u_fs / 32768.0,
+                                      adrc::PerSecond{ql.max_step != 0 ? ql.max_step * u_fs / 32768.0 / q.c.h : kInf}};
+  return adrc::with_q15_precision(set.coefficients.precision, [&](auto precision) {
+    adrc::Q15DelayAwareAdrc<N, 32, precision.value> ctrl;
+    adrc::DelayAwareAdrc<double, N, 32> dbl;
+    EXPECT_EQ(ctrl.configure(set), Status::kOk);
+    EXPECT_EQ(dbl.configure(decltype(dbl)::design(q.c.design, Seconds{q.c.h}, dl, DelayCompensation{q.c.d})),
+              Status::kOk);
+    DelayedPlant pq(q.plant, q.c.h, q.plant_dead), pd(q.plant, q.c.h, q.plant_dead);
+    const int ticks = static_cast<int>(3.0 * q.c.design.settling_time_s / q.c.h);
+    const int manual_from = ticks / 3, manual_to = manual_from + 1 + static_cast<int>(u01(rng) * 2 * q.c.d);
+    const int reapply = 2 * ticks / 3, reported = ticks / 4;
+    const double r = 0.5;
+    double gap = 0.0;
+    for (int k = 0; k < ticks; ++k) {
+      const double ff = q.c.feed_forward ? 0.05 * q.u_ss * std::sin(0.01 * k) : 0.0;
+      const double load = k > ticks / 2 ? 0.3 * q.u_ss : 0.0;
+      if (k == manual_from) {
+        ctrl.set_manual(ctrl.applied_command());
+        dbl.set_manual(dbl.applied_command());
+      }
+      if (k == manual_to) {
+        ctrl.set_automatic();
+        dbl.set_automatic();
+      }
+      if (k == reapply) {
+        EXPECT_EQ(ctrl.apply(reset), Status::kOk);
+        EXPECT_EQ(dbl.apply(decltype(dbl)::design(q.c.design, Seconds{q.c.h}, dl, DelayCompensation{d_new})),
+                  Status::kOk);
+      }
+      const double yq = to_q15_units(pq.output(), y_fs), ffq = to_q15_units(ff, u_fs);
+      const adrc::Q15 uq = ctrl.step(adrc::Q15::from_double(r), adrc::Q15::from_raw(static_cast<std::int16_t>(yq)),
+                                     adrc::Q15::from_raw(static_cast<std::int16_t>(ffq)));
+      double ud = dbl.step(r * y_fs, pd.output(), ffq / 32768.0 * u_fs);
+      double u_plant = uq.to_double() * u_fs;
+      if (q.limits.u_max < kInf && std::fabs(u_plant) > q.limits.u_max * (1.0 + 1e-12) + u_fs / 32768.0) limit_kept = false;
+      if (k == reported) {  // a clamp outside: 90 % of the command reached the plant
+        const adrc::Q15 held = adrc::Q15::from_raw(static_cast<std::int16_t>(uq.raw() * 9 / 10));
+        ctrl.set_applied_command(held);
+        u_plant = held.to_double() * u_fs;
+        ud *= 0.9;
+        dbl.set_applied_command(ud);
+      }
+      gap = std::fmax(gap, std::fabs(pq.output() - pd.output()) / y_fs * 32768.0);
+      pq.advance(u_plant, load);
+      pd.advance(ud, load);
+    }
+    EXPECT_FALSE(ctrl.saturated()) << "a state left its format";
+    return gap;
+  });
+}
+
+TEST(Q15DelayAwareAdrc, FollowsDoubleOfTheSameSetInClosedLoopsWithDeadTime) {
+  std::mt19937_64 rng(32015);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  for (int order : {1, 2}) {
+    double worst = 0.0;
+    int run = 0, refused = 0, unstable = 0;
+    for (int i = 0; i < 30; ++i) {
+      const Q15Draw q = q15_draw(rng, order, 32);
+      const auto m = adrc_sim::loop_margins(adrc_sim::adrc_discrete(q.c.design, q.c.h, q.c.d), q.plant,
+                                            q.plant_dead * q.c.h, adrc::adrc_gains(q.c.design).wc_rad_s, false);
+      if (!m.stable || m.ms > 2.5) {
+        ++unstable;
+        continue;
+      }
+      bool limit_kept = true;
+      const int d_new = static_cast<int>(u01(rng) * 33);
+      const double gap = order == 1 ? q15_gap_lsb<1>(rng, q, d_new, limit_kept) : q15_gap_lsb<2>(rng, q, d_new, limit_kept);
+      if (gap < 0.0) {
+        ++refused;
+        continue;
+      }
+      ++run;
+      worst = std::fmax(worst, gap);
+      EXPECT_TRUE(limit_kept) << "order " << order << " draw " << i;
+      EXPECT_LE(gap, 5.0) << "order " << order << " draw " << i << " d " << q.c.d << " h " << q.c.h;
+    }
+    std::printf("Q15 delay-aware vs double of the same set, order %d: %d loops (%d below the Q15 floor, %d unstable "
+                "or Ms > 2.5 skipped): worst |y_q15 - y_double| %.2f LSB of Y\n", order, run, refused, unstable, worst);
+    EXPECT_GE(run, 12);
+  }
+}
+
+TEST(Q15DelayAwareAdrc, ZeroDelayIsTheQ15AdrcBitForBit) {
+  std::mt19937_64 rng(32016);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  for (int order : {1, 2}) {
+    for (int i = 0; i < 30; ++i) {
+      Q15Draw q = q15_draw(rng, order, 0);
+      const auto run = [&](auto plain, auto aware) {
+        using Plain = decltype(plain);
+        using Aware = decltype(aware);
+        const auto set = Plain::design(q.c.design, Seconds{q.c.h}, q.scaling, q.limits);
+        if (set.status != Status::kOk || set.coefficients.precision != adrc::Q15Precision::kStandard) return;
+        ASSERT_EQ(plain.configure(set), Status::kOk);
+        ASSERT_EQ(aware.configure(Aware::design(q.c.design, Seconds{q.c.h}, q.scaling, q.limits)), Status::kOk);
+        for (int k = 0; k < 500; ++k) {
+          const auto y = adrc::Q15::from_double(std::fmax(-0.99, std::fmin(0.99, 0.4 * noise(rng))));
+          const auto r = adrc::Q15::from_double(0.5);
+          const auto ff = adrc::Q15::from_double(q.c.feed_forward ? 0.05 : 0.0);
+          if (k == 150) {
+            plain.set_manual(adrc::Q15::from_double(0.2));
+            aware.set_manual(adrc::Q15::from_double(0.2));
+          }
+          if (k == 180) {
+            plain.set_automatic();
+            aware.set_automatic();
+          }
+          if (k == 300) {
+            ASSERT_EQ(plain.apply(set), Status::kOk);
+            ASSERT_EQ(aware.apply(set), Status::kOk);
+          }
+          const auto a = plain.step(r, y, ff);
+          const auto b = aware.step(r, y, ff);
+          ASSERT_EQ(a.raw(), b.raw()) << "order " << order << " draw " << i << " tick " << k;
+          ASSERT_EQ(plain.w(), aware.w());
+          ASSERT_EQ(plain.model_command(), aware.model_command());
+          if (k % 17 == 3) {
+            const auto held = adrc::Q15::from_raw(static_cast<std::int16_t>(a.raw() * 9 / 10));
+            plain.set_applied_command(held);
+            aware.set_applied_command(held);
+          }
+        }
+      };
+      if (order == 1) {
+        run(adrc::Q15Adrc<1>{}, adrc::Q15DelayAwareAdrc<1, 8>{});
+      } else {
+        run(adrc::Q15Adrc<2>{}, adrc::Q15DelayAwareAdrc<2, 8>{});
+      }
+    }
+  }
+}
+
+constexpr adrc::Q15Scaling kQ15Scaling{adrc::YFullScale{2.0}, adrc::UFullScale{4.0}};
+constexpr auto kQ15DelaySet =
+    adrc::Q15DelayAwareAdrc<1, 16>::design(kDesign, kH, kQ15Scaling, {}, DelayCompensation{12});
+
+TEST(Q15DelayAwareAdrc, ACompileTimeSetRunsTheSameBitsWithARingOfExactlyD) {
+  static_assert(kQ15DelaySet.status == Status::kOk, "the set is accepted");
+  adrc::Q15Fixed<kQ15DelaySet> fixed;
+  adrc::Q15DelayAwareAdrc<1, 16> runtime;
+  ASSERT_EQ(runtime.configure(kQ15DelaySet), Status::kOk);
+  EXPECT_EQ(fixed.delay_samples(), 12);
+  DelayedPlant pf(adrc_sim::first_order_plant(2.0, 0.5), kH.value(), 12), pr(adrc_sim::first_order_plant(2.0, 0.5),
+                                                                             kH.value(), 12);
+  for (int k = 0; k < 3000; ++k) {
+    const auto r = adrc::Q15::from_double(k < 1500 ? 0.4 : -0.2);
+    const auto yf = adrc::Q15::from_double(pf.output() / 2.0), yr = adrc::Q15::from_double(pr.output() / 2.0);
+    ASSERT_EQ(yf.raw(), yr.raw());
+    const auto uf = fixed.step(r, yf), ur = runtime.step(r, yr);
+    ASSERT_EQ(uf.raw(), ur.raw()) << "tick " << k;
+    pf.advance(uf.to_double() * 4.0);
+    pr.advance(ur.to_double() * 4.0);
+  }
+  // The ring holds d + 1 commands: 13 words beside the plain controller's states.
+  EXPECT_EQ(sizeof(fixed), sizeof(adrc::Q15Fixed<kQ15DelaySet>));
+  EXPECT_EQ(sizeof(adrc::Q15DelayAwareAdrc<1, 16>), sizeof(adrc::Q15Adrc<1>) + 17 * 4 + 4);
+}
+
+TEST(Q15DelayAwareAdrc, RefusalsChangeNothing) {
+  using C8 = adrc::Q15DelayAwareAdrc<1, 8>;
+  EXPECT_EQ(C8::design(kDesign, kH, kQ15Scaling, {}, DelayCompensation{9}).status, Status::kInvalidDelayCompensation);
+  EXPECT_EQ(C8::design(kDesign, kH, kQ15Scaling, {}, DelayCompensation{-1}).status, Status::kInvalidDelayCompensation);
+  EXPECT_EQ(adrc::design_q15_adrc<1>(kDesign, kH, kQ15Scaling, {}, DelayCompensation{256}).status,
+            Status::kInvalidDelayCompensation);
+  const auto set12 = adrc::design_q15_adrc<1>(kDesign, kH, kQ15Scaling, {}, DelayCompensation{12});
+  ASSERT_EQ(set12.status, Status::kOk);
+  // The plain Q15 ADRC refuses a set of d > 0; a ring of 8 one of d = 12.
+  adrc::Q15Adrc<1> plain;
+  ASSERT_EQ(plain.configure(adrc::Q15Adrc<1>::design(kDesign, kH, kQ15Scaling)), Status::kOk);
+  C8 c;
+  ASSERT_EQ(c.configure(C8::design(kDesign, kH, kQ15Scaling, {}, DelayCompensation{3})), Status::kOk);
+  for (int k = 0; k < 50; ++k) {
+    (void)plain.step(adrc::Q15::from_double(0.5), adrc::Q15::from_raw(static_cast<std::int16_t>(100 * k)));
+    (void)c.step(adrc::Q15::from_double(0.5), adrc::Q15::from_raw(static_cast<std::int16_t>(100 * k)));
+  }
+  const adrc::Q15Adrc<1> plain_before = plain;
+  const C8 before = c;
+  EXPECT_EQ(plain.apply(set12), Status::kInvalidDelayCompensation);
+  EXPECT_EQ(plain.configure(set12), Status::kInvalidDelayCompensation);
+  EXPECT_EQ(c.apply(set12), Status::kInvalidDelayCompensation);
+  EXPECT_EQ(c.configure(set12), Status::kInvalidDelayCompensation);
+  EXPECT_EQ(std::memcmp(&plain_before, &plain, sizeof plain), 0);
+  EXPECT_EQ(std::memcmp(&before, &c, sizeof c), 0);
+  EXPECT_EQ(c.apply(C8::design(kDesign, kH, kQ15Scaling, {}, DelayCompensation{8})), Status::kOk);
+  EXPECT_EQ(c.delay_samples(), 8);
+  EXPECT_EQ(c.coefficients().delay_samples, 8);
+}
+
+TEST(Q15DelayAwareAdrc, ApplyToAnotherDelayIsBumplessAndManualResumes) {
+  using C = adrc::Q15DelayAwareAdrc<1, 20>;
+  for (int d_old : {0, 3, 20}) {
+    for (int d_new : {0, 1, 7, 20}) {
+      C c;
+      ASSERT_EQ(c.configure(C::design(kDesign, kH, kQ15Scaling, {}, DelayCompensation{d_old})), Status::kOk);
+      DelayedPlant p(adrc_sim::first_order_plant(1.0, 0.3), kH.value(), 5);
+      adrc::Q15 u{};
+      const auto r = adrc::Q15::from_double(0.25);
+      for (int k = 0; k < 1500; ++k) {
+        u = c.step(r, adrc::Q15::from_double(p.output() / 2.0));
+        p.advance(u.to_double() * 4.0);
+      }
+      // Another design and d: the next command continues from the last one.
+      const AdrcDesign faster{1, Seconds{0.7}, adrc::ObserverFactor{5.0}, adrc::InputGain{2.0}};
+      ASSERT_EQ(c.apply(C::design(faster, kH, kQ15Scaling, {}, DelayCompensation{d_new})), Status::kOk);
+      const adrc::Q15 u_next = c.step(r, adrc::Q15::from_double(p.output() / 2.0));
+      EXPECT_LE(std::abs(u_next.raw() - u.raw()), 40) << "d " << d_old << " -> " << d_new;
+      EXPECT_FALSE(c.saturated());
+      // Manual for a few ticks, then automatic: the first automatic tick
+      // gives the manual command.
+      c.set_manual(adrc::Q15::from_double(0.1));
+      for (int k = 0; k < d_new + 2; ++k) EXPECT_EQ(c.step(r, adrc::Q15::from_double(0.1)).raw(), 3277);
+      c.set_automatic();
+      EXPECT_EQ(c.step(r, adrc::Q15::from_double(0.1)).raw(), 3277);
+    }
+  }
+}
+
+TEST(Q15DelayAwareAdrc, TheReportedCommandReachesTheObserverDPlusOneTicksLater) {
+  using C = adrc::Q15DelayAwareAdrc<1, 16>;
+  constexpr int kD = 6;
+  C a, b;
+  const auto set = C::design(kDesign, kH, kQ15Scaling, {}, DelayCompensation{kD});
+  ASSERT_EQ(a.configure(set), Status::kOk);
+  ASSERT_EQ(b.configure(set), Status::kOk);
+  const auto r = adrc::Q15::from_double(0.5), y = adrc::Q15::from_double(0.0);
+  for (int k = 0; k < 20; ++k) {
+    (void)a.step(r, y);
+    (void)b.step(r, y);
+  }
+  b.set_applied_command(adrc::Q15::from_raw(static_cast<std::int16_t>(b.applied_command().raw() / 2)));
+  for (int k = 1; k <= kD + 2; ++k) {
+    const auto ua = a.step(r, y), ub = b.step(r, y);
+    if (k <= kD) {
+      EXPECT_EQ(ua.raw(), ub.raw()) << "tick " << k << ": the reported command is still in flight";
+    } else {
+      EXPECT_NE(ua.raw(), ub.raw()) << "tick " << k << ": the observer has seen it";
+    }
+  }
 }
 
 }  // namespace

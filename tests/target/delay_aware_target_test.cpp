@@ -5,10 +5,15 @@
 // - DelayAwareAdrc<float, N, 16> with d = 12 follows DelayAwareAdrc<double,
 //   N, 16> (soft double where the core has no double FPU) in a closed loop
 //   on a plant with 12 samples of dead time simulated in double on the MCU,
-//   through a manual interval and an apply() to d = 10.
+//   through a manual interval and an apply() to d = 10;
+// - Q15DelayAwareAdrc<N, 16> with d = 12 on the same loop: the compile-time
+//   controller of the same set (Q15Fixed, a ring of exactly 12) gives the
+//   same bits, and the command stays within 3 LSB of U of the double
+//   delay-aware ADRC fed the same quantised measurement.
 #include <cstdint>
 
 #include "adrc/adrc.hpp"
+#include "adrc/q15_controllers.hpp"
 #include "board.hpp"
 #include "target_check.hpp"
 
@@ -147,6 +152,59 @@ void float_follows_double() {
   check(final_error < 1e-3 && final_error > -1e-3, "delay-aware loop settles at r");
 }
 
+
+constexpr adrc::Q15Scaling kQ15Scaling{adrc::YFullScale{2.0}, adrc::UFullScale{40.0}};
+template <int N>
+constexpr auto kQ15Set = adrc::Q15DelayAwareAdrc<N, 16>::design(design_of<N>(), kH, kQ15Scaling, {-30.0, 30.0},
+                                                                 adrc::DelayCompensation{12});
+
+template <int N>
+void q15_follows_double() {
+  static_assert(kQ15Set<N>.status == adrc::Status::kOk, "Q15 delay-aware set");
+  adrc::Q15DelayAwareAdrc<N, 16> q;
+  adrc::Q15Fixed<kQ15Set<N>> fixed;
+  using D = adrc::DelayAwareAdrc<double, N, 16>;
+  D d;
+  // The double controller with the Q15 set's limits (on the Q15 grid).
+  const double u_lo = kQ15Set<N>.coefficients.limits.u_min * 40.0 / 32768.0;
+  const double u_hi = kQ15Set<N>.coefficients.limits.u_max * 40.0 / 32768.0;
+  check(q.configure(kQ15Set<N>) == adrc::Status::kOk, "Q15 delay-aware configure");
+  check(d.configure(D::design(design_of<N>(), kH, {u_lo, u_hi}, adrc::DelayCompensation{12})) == adrc::Status::kOk,
+        "double delay-aware configure");
+  Plant<N> plant;
+  int differ = 0;
+  double worst_lsb = 0.0;
+  for (int k = 0; k < 7000; ++k) {
+    if (k == 1500) {
+      q.set_manual(q.applied_command());
+      fixed.set_manual(fixed.applied_command());
+      d.set_manual(q.applied_command().to_double() * 40.0);
+    }
+    if (k == 1508) {
+      q.set_automatic();
+      fixed.set_automatic();
+      d.set_automatic();
+    }
+    const adrc::Q15 r = adrc::Q15::from_double(k < 2500 ? 0.5 : 0.2);
+    const adrc::Q15 y = adrc::Q15::from_double(plant.output() / 2.0);
+    const adrc::Q15 u = q.step(r, y);
+    differ += fixed.step(r, y).raw() != u.raw() ? 1 : 0;
+    const double ud = d.step(r.to_double() * 2.0, y.to_double() * 2.0);
+    const double gap = (ud - u.to_double() * 40.0) / 40.0 * 32768.0;
+    worst_lsb = gap > worst_lsb ? gap : (-gap > worst_lsb ? -gap : worst_lsb);
+    plant.advance(u.to_double() * 40.0);
+  }
+  check(differ == 0, "Q15Fixed of the delay-aware set gives the run-time controller's bits");
+  check(!q.saturated(), "no Q15 state left its format");
+  adrc::target_test::sh::write(N == 1 ? "order 1" : "order 2");
+  adrc::target_test::sh::write(": Q15 delay-aware vs double, max |u_q15 - u_d| (LSB of U) = ");
+  adrc::target_test::write_double(worst_lsb);
+  adrc::target_test::sh::write("\n");
+  check(worst_lsb <= 3.0, "Q15 delay-aware follows double");
+  const double final_error = plant.output() - 0.4;
+  check(final_error < 2e-3 && final_error > -2e-3, "Q15 delay-aware loop settles at r");
+}
+
 }  // namespace
 
 int main() {
@@ -155,5 +213,7 @@ int main() {
   zero_capacity_is_plain<2>();
   float_follows_double<1>();
   float_follows_double<2>();
+  q15_follows_double<1>();
+  q15_follows_double<2>();
   return adrc::target_test::finish("delay_aware_target_test");
 }

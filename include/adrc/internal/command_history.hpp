@@ -3,11 +3,12 @@
 // allocation, no division: the index wraps by a compare, which the
 // Cortex-M0+ does in two instructions).
 //
-// CommandHistory<V, C> holds the last C + 1 model inputs c(k - C) .. c(k),
+// CommandRing<V, C> holds the last C + 1 model inputs c(k - C) .. c(k),
 // so that after push(c(k)) the command of d ticks ago, c(k - d), is readable
-// for any d <= C (an apply() to another d loses nothing). C = 0 is an empty
-// type: a controller without delay compensation uses it as an empty base
-// and pays no byte and no instruction.
+// for any d <= C (an apply() to another d loses nothing); CommandHistory
+// adds the d in force. CommandHistory<V, 0> is an empty type: a controller
+// without delay compensation uses it as an empty base and pays no byte and
+// no instruction.
 #pragma once
 
 #include <array>
@@ -19,8 +20,10 @@ namespace adrc::internal {
 /// The largest capacity of a command history (its indexes are 16-bit).
 inline constexpr std::size_t kMaxDelayCapacity = 4096;
 
+/// The ring alone: c(k - d) for a d the caller holds (the Q15 ADRC reads
+/// its d from the set's formats, an immediate in a compile-time controller).
 template <typename V, std::size_t Capacity>
-class CommandHistory {
+class CommandRing {
   static_assert(Capacity <= kMaxDelayCapacity, "delay capacity above 4096 samples");
 
  public:
@@ -29,8 +32,8 @@ class CommandHistory {
     head_ = head_ == Capacity ? 0 : static_cast<std::uint16_t>(head_ + 1);
     slot_[head_] = c;
   }
-  /// c(k - d) for the d in force (d <= Capacity).
-  [[nodiscard]] constexpr V delayed() const { return slot_[index_back(delay_)]; }
+  /// c(k - d), d <= Capacity.
+  [[nodiscard]] constexpr V back(std::size_t d) const { return slot_[index_back(d)]; }
   /// c(k): set_applied_command() corrects it when a clamp outside changed it.
   [[nodiscard]] constexpr V& newest() { return slot_[head_]; }
   [[nodiscard]] constexpr V newest() const { return slot_[head_]; }
@@ -38,15 +41,30 @@ class CommandHistory {
   constexpr void fill(V c) {
     for (V& s : slot_) s = c;
   }
-  [[nodiscard]] constexpr std::uint16_t delay() const { return delay_; }
-  constexpr void set_delay(std::uint16_t d) { delay_ = d; }
+  /// Every entry through f (apply(): a change of the command's format), O(Capacity).
+  template <typename F>
+  constexpr void map(F f) {
+    for (V& s : slot_) s = f(s);
+  }
 
  private:
   [[nodiscard]] constexpr std::size_t index_back(std::size_t d) const {
     return head_ >= d ? head_ - d : head_ + Capacity + 1 - d;
   }
   std::array<V, Capacity + 1> slot_{};
-  std::uint16_t head_ = 0;   ///< the slot of c(k)
+  std::uint16_t head_ = 0;  ///< the slot of c(k)
+};
+
+/// The ring and the d in force (the float ADRC's history).
+template <typename V, std::size_t Capacity>
+class CommandHistory : public CommandRing<V, Capacity> {
+ public:
+  /// c(k - d) for the d in force (d <= Capacity).
+  [[nodiscard]] constexpr V delayed() const { return CommandRing<V, Capacity>::back(delay_); }
+  [[nodiscard]] constexpr std::uint16_t delay() const { return delay_; }
+  constexpr void set_delay(std::uint16_t d) { delay_ = d; }
+
+ private:
   std::uint16_t delay_ = 0;  ///< d of the set in force
 };
 
