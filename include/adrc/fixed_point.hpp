@@ -19,6 +19,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 
 #include "adrc/internal/constexpr_math.hpp"
 
@@ -35,18 +36,32 @@ constexpr std::int16_t saturate_i16(std::int32_t v) {
 }
 /// round(x * 2^frac_bits) to the nearest integer (halves away from zero),
 /// saturated to [lo, hi]; NaN gives 0.
-constexpr std::int64_t round_saturate(double x, int frac_bits, std::int64_t lo, std::int64_t hi) {
+/// R: double, or float (a design made on a target without a double FPU:
+/// lo and hi within 32 bits, every conversion a 32-bit one, so that no
+/// libgcc routine computes in double).
+template <typename R>
+constexpr std::int64_t round_saturate(R x, int frac_bits, std::int64_t lo, std::int64_t hi) {
   if (x != x) return 0;
-  const double scaled = x * pow2(frac_bits);
-  if (scaled >= static_cast<double>(hi)) return hi;
-  if (scaled <= static_cast<double>(lo)) return lo;
-  // Truncate, then look at the fraction: scaled - t is exact in double, where
-  // scaled + 0.5 is not (0.49999999999999994 + 0.5 rounds to 1).
-  const std::int64_t t = static_cast<std::int64_t>(scaled);
-  const double fraction = scaled - static_cast<double>(t);
-  if (fraction >= 0.5) return t + 1;
-  if (fraction <= -0.5) return t - 1;
-  return t;
+  const R scaled = x * pow2<R>(frac_bits);
+  if constexpr (std::is_same_v<R, float>) {
+    if (scaled >= static_cast<R>(static_cast<std::int32_t>(hi))) return hi;
+    if (scaled <= static_cast<R>(static_cast<std::int32_t>(lo))) return lo;
+    const std::int32_t t = static_cast<std::int32_t>(scaled);
+    const R fraction = scaled - static_cast<R>(t);
+    if (fraction >= R(0.5)) return std::int64_t{t} + 1;
+    if (fraction <= R(-0.5)) return std::int64_t{t} - 1;
+    return t;
+  } else {
+    if (scaled >= static_cast<R>(hi)) return hi;
+    if (scaled <= static_cast<R>(lo)) return lo;
+    // Truncate, then look at the fraction: scaled - t is exact in R, where
+    // scaled + 0.5 is not (0.49999999999999994 + 0.5 rounds to 1).
+    const std::int64_t t = static_cast<std::int64_t>(scaled);
+    const R fraction = scaled - static_cast<R>(t);
+    if (fraction >= R(0.5)) return t + 1;
+    if (fraction <= R(-0.5)) return t - 1;
+    return t;
+  }
 }
 }  // namespace internal
 
@@ -213,13 +228,15 @@ inline constexpr int kWideGainMaxShift = 62;
 /// The coefficient nearest to c with a normalised mantissa, whatever its
 /// shift (0 .. 62; a zero mantissa for |c| below 2^-48; saturated for
 /// |c| >= 32767.5). A design checks the shift against kGainMinShift and
-/// kGainMaxShift (coefficient_in_format()).
-[[nodiscard]] constexpr Coefficient make_coefficient(double c) {
+/// kGainMaxShift (coefficient_in_format()). R: double, or float for a
+/// design made on a target without a double FPU.
+template <typename R>
+[[nodiscard]] constexpr Coefficient make_coefficient(R c) {
   Coefficient k;
-  if (c == 0.0 || c != c) return k;
-  const double mag = internal::cabs(c);
+  if (c == R(0) || c != c) return k;
+  const R mag = internal::cabs(c);
   int shift = 0;
-  while (shift < 62 && mag * internal::pow2(shift + 1) < 32767.5) ++shift;
+  while (shift < 62 && mag * internal::pow2<R>(shift + 1) < R(32767.5)) ++shift;
   k.shift = static_cast<std::uint8_t>(shift);
   k.mantissa = static_cast<std::int16_t>(internal::round_saturate(c, shift, -32767, 32767));
   return k;

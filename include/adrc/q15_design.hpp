@@ -16,6 +16,8 @@
 
 #include "adrc/internal/ieee754_required.hpp"  // first: stops -ffast-math builds
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <type_traits>
 
@@ -81,17 +83,23 @@ inline constexpr int kMaxWideCommandExp = 15;
 
 namespace internal {
 
+// The helpers of the Q15 designs are templates of the real type R (double
+// for the design functions; float for a set a target without a double FPU
+// designs itself: the relay tuner's Q15 hand-over).
+
 /// Smallest e >= 0 with 2^e >= x (0 for x <= 1).
-constexpr int ceil_log2(double x) {
+template <typename R>
+constexpr int ceil_log2(R x) {
   int e = 0;
-  while (pow2(e) < x && e < 62) ++e;
+  while (pow2<R>(e) < x && e < 62) ++e;
   return e;
 }
 /// Largest e with 2^e <= x, for x > 0 (x below 2^-62: -63).
-constexpr int floor_log2(double x) {
+template <typename R>
+constexpr int floor_log2(R x) {
   int e = 0;
-  while (e < 62 && pow2(e + 1) <= x) ++e;
-  while (e > -63 && pow2(e) > x) --e;
+  while (e < 62 && pow2<R>(e + 1) <= x) ++e;
+  while (e > -63 && pow2<R>(e) > x) --e;
   return e;
 }
 
@@ -99,12 +107,13 @@ constexpr int floor_log2(double x) {
 /// (the slot's shift after the product): |c| / 2^post in [2^-18, 2^-2), or
 /// zero. Otherwise `status` becomes kQ15CoefficientOverflow (too large) or
 /// kQ15CoefficientUnderflow (too small), unless it is already an error.
-constexpr Coefficient gain(double c, int post, Status& status) {
-  if (c == 0.0) return Coefficient{};
-  const double v = c / pow2(post);
+template <typename R>
+constexpr Coefficient gain(R c, int post, Status& status) {
+  if (c == R(0)) return Coefficient{};
+  const R v = c / pow2<R>(post);
   const Coefficient k = make_coefficient(v);
   if (status != Status::kOk) return k;
-  if (!is_finite(v) || cabs(v) >= 0.25 || k.shift < kGainMinShift) status = Status::kQ15CoefficientOverflow;
+  if (!is_finite(v) || cabs(v) >= R(0.25) || k.shift < kGainMinShift) status = Status::kQ15CoefficientOverflow;
   else if (k.shift > kGainMaxShift || k.mantissa == 0) status = Status::kQ15CoefficientUnderflow;
   return k;
 }
@@ -123,7 +132,10 @@ constexpr bool wide_resolved(double c) {
 }
 
 /// log2 of the largest c / 2^post a gain slot can hold: c / 2^post < 2^-2.
-constexpr bool gain_fits(double c, int post) { return cabs(c) / pow2(post) < 0.25; }
+template <typename R>
+constexpr bool gain_fits(R c, int post) {
+  return cabs(c) / pow2<R>(post) < R(0.25);
+}
 /// A gain that is not below the format's smallest (2^-18 after the post-shift), or 0.
 constexpr bool gain_resolved(double c, int post) {
   return c == 0.0 || cabs(c) / pow2(post) >= pow2(-(kGainMaxShift - 14));
@@ -132,27 +144,29 @@ constexpr bool gain_resolved(double c, int post) {
 /// Limits in engineering units to Q15Limits (bounds rounded to nearest Q15,
 /// the rate's step per tick floored to whole LSB). A finite limit outside
 /// full scale, or a rate below one LSB per tick, cannot be represented.
-constexpr Status make_q15_limits(const OutputLimits<double>& lim, double u_fs, double h, Q15Limits& out) {
+template <typename R>
+constexpr Status make_q15_limits(const OutputLimits<R>& lim, R u_fs, R h, Q15Limits& out) {
   Status status = validate(lim);
   if (status != Status::kOk) return status;
-  const double lo = lim.u_min / u_fs, hi = lim.u_max / u_fs;
+  const R lo = lim.u_min / u_fs, hi = lim.u_max / u_fs;
   // A finite limit whose ratio to U overflows is far outside full scale, not "no limit".
   if ((is_finite(lim.u_min) && !is_finite(lo)) || (is_finite(lim.u_max) && !is_finite(hi))) {
     return Status::kLimitBeyondFullScale;
   }
-  if ((is_finite(lo) && lo < -1.0) || (is_finite(hi) && hi > 1.0)) return Status::kLimitBeyondFullScale;
+  if ((is_finite(lo) && lo < R(-1)) || (is_finite(hi) && hi > R(1))) return Status::kLimitBeyondFullScale;
   const std::int64_t lo_q15 = is_finite(lo) ? round_saturate(lo, 15, INT16_MIN, INT16_MAX) : INT16_MIN;
   const std::int64_t hi_q15 = is_finite(hi) ? round_saturate(hi, 15, INT16_MIN, INT16_MAX) : INT16_MAX;
   if (lo_q15 >= hi_q15) return Status::kInvalidLimits;
   Q15Limits l;
   l.u_min = static_cast<std::int16_t>(lo_q15);
   l.u_max = static_cast<std::int16_t>(hi_q15);
-  const double step_lsb = lim.rate_per_s * h / u_fs * 32768.0;
+  const R step_lsb = lim.rate_per_s * h / u_fs * R(32768);
   if (is_finite(step_lsb)) {
-    if (step_lsb < 1.0) return Status::kRateLimitTooSmall;
+    if (step_lsb < R(1)) return Status::kRateLimitTooSmall;
     // Floored: the command never moves by more than the rate allows. A step
     // of two full scales or more never binds.
-    l.max_step = step_lsb >= 65535.0 ? std::uint16_t{0} : static_cast<std::uint16_t>(step_lsb);
+    l.max_step = step_lsb >= R(65535) ? std::uint16_t{0}
+                                      : static_cast<std::uint16_t>(static_cast<std::int32_t>(step_lsb));
   }
   out = l;
   return Status::kOk;
@@ -281,9 +295,10 @@ namespace internal {
 /// order 2 over 0 < wo h <= 10 (tests/core/q15_headroom_test.cpp sums it on
 /// a grid), and from the command it is 1 (a positive impulse response of
 /// DC gain 1): 0.82 (0.69) wo^N Y/(|b0| U) + 2, with a margin.
-constexpr double adrc_disturbance_bound(int order, double wo, double yu_over_b0) {
-  const double from_y = (order == 1 ? 0.82 * wo : 0.69 * wo * wo) * cabs(yu_over_b0);
-  return (from_y + 2.0) * 1.0001;
+template <typename R>
+constexpr R adrc_disturbance_bound(int order, R wo, R yu_over_b0) {
+  const R from_y = (order == 1 ? R(0.82) * wo : R(0.69) * wo * wo) * cabs(yu_over_b0);
+  return (from_y + R(2)) * R(1.0001);
 }
 
 /// kOk or a status of the Q15 formats (a gain or a state they cannot hold):
@@ -295,15 +310,17 @@ constexpr bool q15_format_status(Status s) {
 
 /// The smallest command_exp for which `need` (a value in full scales of U
 /// that must fit 2^command_exp) fits, at least kMinCommandExp.
-constexpr int command_exp_for(double need) {
+template <typename R>
+constexpr int command_exp_for(R need) {
   const int e = ceil_log2(need);
   return e < kMinCommandExp ? kMinCommandExp : e;
 }
 
 /// The command_exp at which a gain g 2^(2 - E) (a gain from the signal
 /// format into the command format) is below 2^-2: E > 4 + log2 |g|.
-constexpr int command_exp_above(double g) {
-  if (g == 0.0) return kMinCommandExp;
+template <typename R>
+constexpr int command_exp_above(R g) {
+  if (g == R(0)) return kMinCommandExp;
   return floor_log2(cabs(g)) + 5;
 }
 
@@ -313,13 +330,14 @@ namespace internal {
 
 /// A gain of the extended precision (Q15Wide): c 2^post, any shift with
 /// 2 <= shift - post <= 62 (below 2^13 after the post-shift), or 0.
-constexpr Coefficient wide_gain(double c, int post, Status& status) {
-  if (c == 0.0) return Coefficient{};
-  const double v = c / pow2(post);
+template <typename R>
+constexpr Coefficient wide_gain(R c, int post, Status& status) {
+  if (c == R(0)) return Coefficient{};
+  const R v = c / pow2<R>(post);
   const Coefficient k = make_coefficient(v);
   if (status != Status::kOk) return k;
   // The rounded coefficient decides: a gain just below 2^13 rounds to it.
-  if (!is_finite(v) || cabs(c) >= pow2(13) || k.shift - post < kWideGainMinShift) {
+  if (!is_finite(v) || cabs(c) >= pow2<R>(13) || k.shift - post < kWideGainMinShift) {
     status = Status::kQ15CoefficientOverflow;
   } else if (k.mantissa == 0 || k.shift - post > kWideGainMaxShift) {
     status = Status::kQ15CoefficientUnderflow;
@@ -327,8 +345,39 @@ constexpr Coefficient wide_gain(double c, int post, Status& status) {
   return k;
 }
 /// The gain of a precision: in the standard format (internal::gain) or the extended one.
-constexpr Coefficient gain_for(Q15Precision p, double c, int post, Status& status) {
+template <typename R>
+constexpr Coefficient gain_for(Q15Precision p, R c, int post, Status& status) {
   return p == Q15Precision::kExtended ? wide_gain(c, post, status) : gain(c, post, status);
+}
+
+/// What a Q15 ADRC set is made from, in the arithmetic R of its design:
+/// b0, h, the scales' ratio Y/U, wo, the law's gains KP and KD (adrc_gains)
+/// and the discrete observer's gains L (discrete_observer, formulas of
+/// docs/theory.md section 4).
+template <typename R>
+struct Q15AdrcSetInputs {
+  R b0 = R(1);
+  R h = R(0);
+  R yu = R(1);  ///< Y / U
+  R wo = R(0);
+  R kp = R(0);
+  R kd = R(0);
+  std::array<R, 3> l{};
+};
+
+/// The inputs of a design, in double.
+constexpr Q15AdrcSetInputs<double> adrc_set_inputs(const AdrcDesign& design, double h, const Q15Scaling& scaling) {
+  const AdrcGains g = adrc_gains(design);
+  const DiscreteObserver obs = discrete_observer(design, h);
+  Q15AdrcSetInputs<double> in;
+  in.b0 = design.b0;
+  in.h = h;
+  in.yu = scaling.y_full_scale / scaling.u_full_scale;
+  in.wo = g.wo_rad_s;
+  in.kp = g.k_p;
+  in.kd = g.k_d;
+  for (std::size_t i = 0; i < 3; ++i) in.l[i] = obs.observer_gains[i];
+  return in;
 }
 
 /// The Q15 ADRC's set in one precision (the limits aside). The standard
@@ -337,72 +386,90 @@ constexpr Coefficient gain_for(Q15Precision p, double c, int post, Status& statu
 /// below 2^-2, sigma holds x2's range and keeps l2 and c2 below 2^-2. The
 /// extended one holds the ranges alone (its gains may reach 2^13) and 16
 /// fraction bits more. kOk, or the status of what the precision cannot hold.
-template <int Order>
-constexpr Status adrc_set(const AdrcDesign& design, double h, const Q15Scaling& scaling, Q15Precision precision,
-                          Q15AdrcCoefficients<Order>& c) {
+template <int Order, typename R>
+constexpr Status adrc_set(const Q15AdrcSetInputs<R>& in, Q15Precision precision, Q15AdrcCoefficients<Order>& c) {
   Status st = Status::kOk;
   const bool wide = precision == Q15Precision::kExtended;
-  const double b0 = design.b0;
-  const double yu = scaling.y_full_scale / scaling.u_full_scale;  // Y / U
-  const AdrcGains g = adrc_gains(design);
-  const DiscreteObserver obs = discrete_observer(design, h);
-  const double wo = g.wo_rad_s;
-  const double w_bound = adrc_disturbance_bound(Order, wo, yu / b0);
-  const auto exp_for_gains = [&](double a, double b, double d) {
-    return wide ? kMinCommandExp : static_cast<int>(cmax(cmax(command_exp_above(a), command_exp_above(b)),
-                                                         command_exp_above(d)));
+  const R b0 = in.b0, h = in.h, yu = in.yu, wo = in.wo;
+  const R w_bound = adrc_disturbance_bound(Order, wo, yu / b0);
+  const auto exp_for_gains = [&](R a, R b, R d) {
+    return wide ? kMinCommandExp : cmax(cmax(command_exp_above(a), command_exp_above(b)), command_exp_above(d));
   };
   c.precision = precision;
   const int max_exp = wide ? kMaxWideCommandExp : kMaxCommandExp;
   if constexpr (Order == 1) {
-    const double lw = obs.observer_gains[1] * yu / b0, kr = g.k_p * yu / b0, c1 = b0 * h / yu;
+    const R lw = in.l[1] * yu / b0, kr = in.kp * yu / b0, c1 = b0 * h / yu;
     int e = command_exp_for(w_bound);
-    const int e_gains = exp_for_gains(lw, kr, 0.0);
+    const int e_gains = exp_for_gains(lw, kr, R(0));
     e = e_gains > e ? e_gains : e;
     if (e > max_exp) return Status::kQ15StateOverflow;
     c.command_exp = static_cast<std::uint8_t>(e);
-    const double up = pow2(e - 2), down = pow2(2 - e);
+    const R up = pow2<R>(e - 2), down = pow2<R>(2 - e);
     c.c1 = gain_for(precision, c1 * up, 0, st);
-    c.l1 = gain_for(precision, obs.observer_gains[0], 2, st);
+    c.l1 = gain_for(precision, in.l[0], 2, st);
     c.lw = gain_for(precision, lw * down, 0, st);
     c.kr = gain_for(precision, kr * down, 0, st);
   } else {
-    const double lw = obs.observer_gains[2] * yu / b0, kr = g.k_p * yu / b0;
-    const double l2 = obs.observer_gains[1];
+    const R lw = in.l[2] * yu / b0, kr = in.kp * yu / b0;
+    const R l2 = in.l[1];
     // x2 = y'/(Y sigma): sigma from x2's range (y' of a rail-to-rail step,
     // 1.6 wo Y, within the four full scales of a state) and, in the standard
     // format, from l2 = L2 / sigma below 2^-2 (its product then needs no
     // shift after it) and c2 below 2^-2.
-    int sigma_exp = ceil_log2(wide ? 0.4 * wo : cmax(0.4 * wo, 4.0 * l2 * 1.0000001));
+    int sigma_exp = ceil_log2(wide ? R(0.4) * wo : cmax(R(0.4) * wo, R(4) * l2 * R(1.0000001)));
     int e = 0;
     for (;; ++sigma_exp) {
-      const double kv = g.k_d * pow2(sigma_exp) * yu / b0;
+      const R kv = in.kd * pow2<R>(sigma_exp) * yu / b0;
       e = command_exp_for(w_bound);
       const int e_gains = exp_for_gains(lw, kr, kv);
       e = e_gains > e ? e_gains : e;
-      const double c2 = b0 * h / (yu * pow2(sigma_exp)) * pow2(e - 2);
+      const R c2 = b0 * h / (yu * pow2<R>(sigma_exp)) * pow2<R>(e - 2);
       if (wide || gain_fits(c2, 0) || sigma_exp > 62 || e > max_exp) break;
     }
     if (e > max_exp) return Status::kQ15StateOverflow;
     if (sigma_exp > 62) return Status::kQ15StateOverflow;
-    const double sigma = pow2(sigma_exp);
+    const R sigma = pow2<R>(sigma_exp);
     c.command_exp = static_cast<std::uint8_t>(e);
     c.sigma_exp = static_cast<std::uint8_t>(sigma_exp);
-    const double up = pow2(e - 2), down = pow2(2 - e);
-    const double c2 = b0 * h / (yu * sigma);
+    const R up = pow2<R>(e - 2), down = pow2<R>(2 - e);
+    const R c2 = b0 * h / (yu * sigma);
     c.a12 = gain_for(precision, h * sigma, 0, st);
     c.c2 = gain_for(precision, c2 * up, 0, st);
-    c.l1 = gain_for(precision, obs.observer_gains[0], 2, st);
+    c.l1 = gain_for(precision, in.l[0], 2, st);
     c.l2 = gain_for(precision, l2 / sigma, 0, st);
     c.lw = gain_for(precision, lw * down, 0, st);
     c.kr = gain_for(precision, kr * down, 0, st);
-    c.kv = gain_for(precision, g.k_d * sigma * yu / b0 * down, 0, st);
+    c.kv = gain_for(precision, in.kd * sigma * yu / b0 * down, 0, st);
     // One unit of x2 stands for 1 / (c2 2^(e - 2)) units of the command in
     // the disturbance estimate; at 2^-13 of an LSB of U per unit (c2 below
     // 2^-14) the 32-bit x2 rounds away increments that move u by more than
     // an LSB: x1 and x2 then need the extended precision's fraction bits.
-    if (!wide && st == Status::kOk && cabs(c2) < pow2(-14)) st = Status::kQ15NeedsExtendedPrecision;
+    if (!wide && st == Status::kOk && cabs(c2) < pow2<R>(-14)) st = Status::kQ15NeedsExtendedPrecision;
   }
+  return st;
+}
+
+/// The Q15 ADRC set of validated inputs and limits: the standard precision
+/// where its formats hold the design, else the extended one; the Q15 floor
+/// (wo h below kQ15MinObserverStep) named over a format's status. d is
+/// recorded (it changes no gain or format).
+template <int Order, typename R>
+constexpr Status q15_adrc_set_of(const Q15AdrcSetInputs<R>& in, const Q15Limits& limits, int delay_samples,
+                                 Q15AdrcCoefficients<Order>& out) {
+  Status st = adrc_set<Order>(in, Q15Precision::kStandard, out);
+  if (st != Status::kOk) {
+    Q15AdrcCoefficients<Order> wide{};
+    const Status wide_status = adrc_set<Order>(in, Q15Precision::kExtended, wide);
+    if (wide_status == Status::kOk || st == Status::kQ15NeedsExtendedPrecision) {
+      out = wide;
+      st = wide_status;
+    }
+  }
+  out.limits = limits;
+  out.delay_samples = static_cast<std::uint8_t>(delay_samples);
+  // The floor first: below it the formats fail for that reason (a gain
+  // underflows), and the status says so.
+  if (q15_format_status(st) && in.wo * in.h < R(kQ15MinObserverStep)) st = Status::kQ15SampleRateTooHigh;
   return st;
 }
 
@@ -432,22 +499,8 @@ template <int Order>
   Q15Limits q15_limits{};
   if (st == Status::kOk) st = internal::make_q15_limits(limits, scaling.u_full_scale, h, q15_limits);
   if (st != Status::kOk) { out.status = st; return out; }
-  st = internal::adrc_set<Order>(design, h, scaling, Q15Precision::kStandard, out.coefficients);
-  if (st != Status::kOk) {
-    Q15AdrcCoefficients<Order> wide{};
-    const Status wide_status = internal::adrc_set<Order>(design, h, scaling, Q15Precision::kExtended, wide);
-    if (wide_status == Status::kOk || st == Status::kQ15NeedsExtendedPrecision) {
-      out.coefficients = wide;
-      st = wide_status;
-    }
-  }
-  out.coefficients.limits = q15_limits;
-  out.coefficients.delay_samples = static_cast<std::uint8_t>(delay.samples);
-  // The floor first: below it the formats fail for that reason (a gain
-  // underflows), and the status says so.
-  if (internal::q15_format_status(st) && adrc_gains(design).wo_rad_s * h < kQ15MinObserverStep) {
-    st = Status::kQ15SampleRateTooHigh;
-  }
+  st = internal::q15_adrc_set_of<Order>(internal::adrc_set_inputs(design, h, scaling), q15_limits, delay.samples,
+                                        out.coefficients);
   out.status = st;
   return out;
 }

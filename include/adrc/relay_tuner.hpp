@@ -67,6 +67,8 @@
 #include "adrc/adrc.hpp"
 #include "adrc/fixed_point.hpp"
 #include "adrc/limits.hpp"
+#include "adrc/q15_controllers.hpp"
+#include "adrc/q15_design.hpp"
 #include "adrc/status.hpp"
 
 namespace adrc {
@@ -121,11 +123,17 @@ inline constexpr float kDeadTimeRuleG[kDeadTimeRuleColumns] = {1, 2, 3, 5, 10, 2
 // NOLINTNEXTLINE(cppcoreguidelines-avoid-c-arrays,hicpp-avoid-c-arrays,modernize-avoid-c-arrays): [order - 1][column]
 inline constexpr float kDeadTimeRatio[2][kDeadTimeRuleColumns] = {{11, 16, 20, 26, 43, 78},
                                                                    {200, 160, 120, 91, 87, 130}};
+/// The rule's rows for the delay-aware ADRC (DelayAwareAdrc, d the whole
+/// samples of L: docs/tuning.md section 9, adrc_tools::kDeadTimeRatioCompensated).
+// NOLINTNEXTLINE(cppcoreguidelines-avoid-c-arrays,hicpp-avoid-c-arrays,modernize-avoid-c-arrays): [order - 1][column]
+inline constexpr float kDeadTimeRatioCompensated[2][kDeadTimeRuleColumns] = {{7.9f, 10, 12, 13, 16, 21},
+                                                                              {52, 61, 52, 45, 49, 55}};
 
-/// The rule's ratio for order 1 or 2 and g in [1, 20]; 0 outside.
-[[nodiscard]] constexpr float dead_time_ratio(int order, float g) {
+/// The rule's ratio for order 1 or 2 and g in [1, 20] (of the delay-aware
+/// rows when `delay_compensated`); 0 outside.
+[[nodiscard]] constexpr float dead_time_ratio(int order, float g, bool delay_compensated = false) {
   if (!(g >= kDeadTimeRuleG[0] && g <= kDeadTimeRuleG[kDeadTimeRuleColumns - 1])) return 0.0f;
-  const auto& row = kDeadTimeRatio[order == 2 ? 1 : 0];
+  const auto& row = delay_compensated ? kDeadTimeRatioCompensated[order == 2 ? 1 : 0] : kDeadTimeRatio[order == 2 ? 1 : 0];
   std::size_t i = 0;
   while (kDeadTimeRuleG[i] < g) ++i;
   if (kDeadTimeRuleG[i] == g || i == 0) return row[i];
@@ -155,6 +163,9 @@ struct RelayConfig {
   T observer_factor = T(5);            ///< g of the design, 1 .. 20
   T tset_margin = T(1);                ///< >= 1: Tset = tset_margin ratio (L + h)
   T b0_factor = T(1.5);                ///< >= 1: b0 = b0_factor times the model's
+  /// Design a delay-aware ADRC (DelayAwareAdrc, Q15DelayAwareAdrc): d = the
+  /// whole samples of the fitted L, and the delay-aware rows of the rule.
+  bool delay_compensation = false;
 };
 
 /// What the relay measured (units of y and u, seconds).
@@ -192,6 +203,11 @@ struct RelayDesign {
   T observer_factor = T(0);
   T b0 = T(0);
   T sample_period_s = T(0);
+  /// d of a delay-aware design (RelayConfig::delay_compensation): the whole
+  /// samples of the fitted L (at most 4096; a longer L is designed plain,
+  /// d = 0, by the plain rule); 0 otherwise. Only a delay-aware ADRC takes
+  /// a design of d > 0 (the plain ADRC refuses it: its Tset would be short).
+  std::int32_t delay_samples = 0;
 };
 
 template <typename T>
@@ -314,8 +330,13 @@ RelayStatus relay_fit(const RelayConfig<T>& cfg, RelayResult<T>& out) {
   // The relay itself answers confirm_ticks - 1 ticks late: not the plant's.
   const T own = T(cfg.confirm_ticks - 1) * cfg.sample_period_s;
   f.delay_s = lag / w > own ? lag / w - own : T(0);
-  const T ratio_rule = T(dead_time_ratio(cfg.order, static_cast<float>(cfg.observer_factor)));
+  // The delay-aware design: d the whole samples of L (the fraction stays in
+  // the loop, covered by the rule); beyond the largest capacity, plain.
+  const T samples = f.delay_s / cfg.sample_period_s;
+  const bool compensate = cfg.delay_compensation && samples < T(kMaxDelayCapacity);
+  const T ratio_rule = T(dead_time_ratio(cfg.order, static_cast<float>(cfg.observer_factor), compensate));
   RelayDesign<T>& des = out.design;
+  des.delay_samples = compensate ? static_cast<std::int32_t>(samples) : 0;
   des.order = cfg.order;
   des.observer_factor = cfg.observer_factor;
   des.sample_period_s = cfg.sample_period_s;
@@ -516,6 +537,24 @@ constexpr bool relay_config_ok(const RelayConfig<T>& c) {
          c.b0_factor >= T(1) && !(c.model == RelayModel::kIpdt && c.order == 2);
 }
 
+/// The bandwidths and the discrete observer's pole of a relay design, in T
+/// (the two coefficient sets below share them): wc = 4 / Tset (order 1) or
+/// 6 / Tset, wo = g wc, beta = e^(-wo h), 1 - beta, q = (1 - beta) / h.
+template <typename T>
+struct RelayBandwidths {
+  T wc, wo, beta, one_minus, q;
+};
+template <typename T>
+RelayBandwidths<T> relay_bandwidths(const RelayDesign<T>& d) {
+  RelayBandwidths<T> b{};
+  b.wc = T(d.order == 1 ? 4 : 6) / d.settling_time_s;
+  b.wo = d.observer_factor * b.wc;
+  b.one_minus = RelayMath::one_minus_exp_neg(b.wo * d.sample_period_s);
+  b.beta = RelayMath::exp_neg(b.wo * d.sample_period_s);
+  b.q = b.one_minus / d.sample_period_s;
+  return b;
+}
+
 }  // namespace internal
 
 /// The float ADRC coefficient set of a relay design, computed in T (no
@@ -533,14 +572,15 @@ template <typename T, int Order>
     out.status = Status::kOrderMismatch;
     return out;
   }
+  if (d.delay_samples != 0) {  // a delay-aware design: relay_delay_aware_coefficients()
+    out.status = Status::kInvalidDelayCompensation;
+    return out;
+  }
   out.status = validate(limits);
   if (out.status != Status::kOk) return out;
   const T h = d.sample_period_s, b0 = d.b0;
-  const T wc = T(Order == 1 ? 4 : 6) / d.settling_time_s;
-  const T wo = d.observer_factor * wc;
-  const T one_minus = internal::RelayMath::one_minus_exp_neg(wo * h);  // 1 - beta
-  const T beta = internal::RelayMath::exp_neg(wo * h);
-  const T q = one_minus / h;
+  const internal::RelayBandwidths<T> bw = internal::relay_bandwidths(d);
+  const T wc = bw.wc, one_minus = bw.one_minus, beta = bw.beta, q = bw.q;
   AdrcCoefficients<T, Order>& c = out.coefficients;
   c.b0 = b0;
   c.sample_period_s = h;
@@ -567,6 +607,97 @@ template <typename T, int Order>
     for (T v : {l.kr, l.kd, l.b0_h2_half, l.b0_h, l.beta3, l.observer_gain_v, l.observer_gain_w}) ok = ok && internal::finite_sample(v);
   }
   if (!ok) out.status = Status::kCoefficientOverflow;
+  return out;
+}
+
+/// The delay-aware ADRC set of a relay design (for DelayAwareAdrc<T, Order,
+/// C> with C >= d): relay_coefficients() of its law, and its d.
+template <typename T, int Order>
+[[nodiscard]] Designed<DelayAwareAdrcCoefficients<T, Order>> relay_delay_aware_coefficients(
+    const RelayDesign<T>& d, const OutputLimits<T>& limits = {}) {
+  RelayDesign<T> law = d;
+  law.delay_samples = 0;
+  const Designed<AdrcCoefficients<T, Order>> plain = relay_coefficients<T, Order>(law, limits);
+  Designed<DelayAwareAdrcCoefficients<T, Order>> out;
+  out.status = plain.status;
+  out.coefficients.adrc = plain.coefficients;
+  if (d.delay_samples < 0 || d.delay_samples > static_cast<std::int32_t>(internal::kMaxDelayCapacity)) {
+    out.status = Status::kInvalidDelayCompensation;
+  }
+  out.coefficients.delay_samples = static_cast<std::uint16_t>(d.delay_samples);
+  return out;
+}
+
+/// The set of a relay design for the float ADRC `Ctrl` (Adrc or DelayAwareAdrc).
+template <typename T, int Order, std::size_t Capacity>
+[[nodiscard]] auto relay_set_for(const RelayDesign<T>& d, const OutputLimits<T>& limits) {
+  if constexpr (Capacity == 0) {
+    return relay_coefficients<T, Order>(d, limits);
+  } else {
+    return relay_delay_aware_coefficients<T, Order>(d, limits);
+  }
+}
+
+/// The Q15 ADRC coefficient set of a relay design, computed in float (no
+/// double, no math library: what a Cortex-M0+ runs at the end of the
+/// experiment): the gains and the discrete observer of the design in float,
+/// as relay_coefficients() computes them, then the formats, the precision,
+/// the limits and the refusals of design_q15_adrc() (the same template code,
+/// instantiated for float). It equals design_q15_adrc()'s set of the same
+/// design to within the float rounding of the inputs: the same formats and
+/// precision, mantissas within one unit (tests/core/relay_tuner_test.cpp).
+/// Y and U are the Q15 full scales; the limits in units of u; a delay-aware
+/// design's d goes into the set (for a Q15DelayAwareAdrc). Status
+/// kOrderMismatch for a design of the other order, kInvalidScale for a
+/// scale that is not finite and positive, kInvalidDelayCompensation for a d
+/// above 255, else design_q15_adrc()'s.
+template <int Order>
+[[nodiscard]] Designed<Q15AdrcCoefficients<Order>> relay_q15_coefficients(const RelayDesign<float>& d,
+                                                                         float y_full_scale, float u_full_scale,
+                                                                         const OutputLimits<float>& limits = {}) {
+  Designed<Q15AdrcCoefficients<Order>> out;
+  if (d.order != Order) {
+    out.status = Status::kOrderMismatch;
+    return out;
+  }
+  if (!(y_full_scale > 0.0f) || !(u_full_scale > 0.0f) || !internal::finite_sample(y_full_scale) ||
+      !internal::finite_sample(u_full_scale)) {
+    out.status = Status::kInvalidScale;
+    return out;
+  }
+  const float h = d.sample_period_s;
+  const internal::RelayBandwidths<float> bw = internal::relay_bandwidths(d);
+  const float wc = bw.wc, wo = bw.wo, one_minus = bw.one_minus, beta = bw.beta, q = bw.q;
+  internal::Q15AdrcSetInputs<float> in;
+  in.b0 = d.b0;
+  in.h = h;
+  in.yu = y_full_scale / u_full_scale;
+  in.wo = wo;
+  if constexpr (Order == 1) {
+    in.kp = wc;
+    in.l[0] = one_minus * (1.0f + beta);
+    in.l[1] = q * one_minus;
+  } else {
+    in.kp = wc * wc;
+    in.kd = 2.0f * wc;
+    in.l[0] = one_minus * (1.0f + beta + beta * beta);
+    in.l[1] = 1.5f * q * one_minus * (1.0f + beta);
+    in.l[2] = q * q * one_minus;
+  }
+  for (float v : {h, d.b0, wo, in.kp, in.l[0], in.l[1], in.l[2]}) {
+    if (!internal::finite_sample(v)) {
+      out.status = Status::kCoefficientOverflow;
+      return out;
+    }
+  }
+  if (d.delay_samples < 0 || d.delay_samples > kMaxQ15DelaySamples) {
+    out.status = Status::kInvalidDelayCompensation;
+    return out;
+  }
+  Q15Limits q15_limits{};
+  Status st = internal::make_q15_limits<float>(limits, u_full_scale, h, q15_limits);
+  if (st == Status::kOk) st = internal::q15_adrc_set_of<Order>(in, q15_limits, d.delay_samples, out.coefficients);
+  out.status = st;
   return out;
 }
 
@@ -636,13 +767,17 @@ class RelayTuner {
   /// tuner's last command (manual for one step, then automatic: the first
   /// automatic tick continues from that command, docs/controllers.md,
   /// "Switching"). The reference to use from then on is result().measurement.y0
-  /// (or a ramp from y). Returns the status of configure() (nothing changes
-  /// on an error); Status::kInvalidSettlingTime when the experiment is not
-  /// done (there is no design yet).
-  template <int Order>
-  [[nodiscard]] Status apply(Adrc<T, Order>& ctrl, T y) const {
+  /// (or a ramp from y). `ctrl` is an Adrc<T, Order> or, for a delay-aware
+  /// design (RelayConfig::delay_compensation), a DelayAwareAdrc<T, Order, C>
+  /// with C >= its d. Returns the status of configure() (nothing changes on
+  /// an error: kInvalidDelayCompensation for a delay-aware design on the
+  /// plain ADRC or a d above C); Status::kInvalidSettlingTime when the
+  /// experiment is not done (there is no design yet).
+  template <int Order, std::size_t Capacity>
+  [[nodiscard]] Status apply(BasicAdrc<T, Order, Capacity>& ctrl, T y) const {
     if (core_.status() != RelayStatus::kDone) return Status::kInvalidSettlingTime;
-    const Status s = ctrl.configure(coefficients<Order>());
+    const Status s =
+        ctrl.configure(relay_set_for<T, Order, Capacity>(result_.design, OutputLimits<T>{cfg_.u_min, cfg_.u_max}));
     if (s != Status::kOk) return s;
     ctrl.set_manual(output_);
     (void)ctrl.step(result_.measurement.y0, y);
@@ -746,14 +881,40 @@ class Q15RelayTuner {
     return relay_coefficients<float, Order>(result_.design, OutputLimits<float>{cfg_.u_min, cfg_.u_max});
   }
 
-  /// Hands the loop over to a float ADRC as RelayTuner::apply() does, y in
-  /// units of y (the controller runs in engineering units; a Q15 controller
-  /// is designed from result().design with design_q15_adrc, in double: on
-  /// the host or at compile time).
+  /// The design's Q15 coefficient set for a Q15Adrc<Order> of the tuner's
+  /// full scales, made in float (relay_q15_coefficients(): no double).
   template <int Order>
-  [[nodiscard]] Status apply(Adrc<float, Order>& ctrl, float y) const {
+  [[nodiscard]] Designed<Q15AdrcCoefficients<Order>> q15_coefficients() const {
+    return relay_q15_coefficients<Order>(result_.design, yfs_, ufs_, OutputLimits<float>{cfg_.u_min, cfg_.u_max});
+  }
+
+  /// Hands the loop over to a Q15 ADRC of the tuner's full scales, as
+  /// RelayTuner::apply() does, without double arithmetic: configures `ctrl`
+  /// with q15_coefficients(), starts it at the measurement y with the
+  /// tuner's last command (manual for one step, then automatic). The
+  /// reference from then on is Q15 of result().measurement.y0 (or a ramp
+  /// from y). Returns the status of configure() (a standard-precision
+  /// controller refuses a set that needs the extended precision with
+  /// kQ15NeedsExtendedPrecision; nothing changes on an error);
+  /// Status::kInvalidSettlingTime when the experiment is not done.
+  template <int Order, Q15Precision Precision>
+  [[nodiscard]] Status apply(Q15Adrc<Order, Precision>& ctrl, Q15 y) const {
+    return hand_over<Order>(ctrl, y);
+  }
+  /// The same for a delay-aware design (RelayConfig::delay_compensation; d
+  /// at most 255 in Q15 and at most the capacity).
+  template <int Order, std::size_t Capacity, Q15Precision Precision>
+  [[nodiscard]] Status apply(Q15DelayAwareAdrc<Order, Capacity, Precision>& ctrl, Q15 y) const {
+    return hand_over<Order>(ctrl, y);
+  }
+
+  /// Hands the loop over to a float ADRC as RelayTuner::apply() does, y in
+  /// units of y (the controller runs in engineering units).
+  template <int Order, std::size_t Capacity>
+  [[nodiscard]] Status apply(BasicAdrc<float, Order, Capacity>& ctrl, float y) const {
     if (core_.status() != RelayStatus::kDone) return Status::kInvalidSettlingTime;
-    const Status s = ctrl.configure(coefficients<Order>());
+    const Status s = ctrl.configure(
+        relay_set_for<float, Order, Capacity>(result_.design, OutputLimits<float>{cfg_.u_min, cfg_.u_max}));
     if (s != Status::kOk) return s;
     ctrl.set_manual(float(out_.raw()) * ufs_ / 32768.0f);
     (void)ctrl.step(result_.measurement.y0, y);
@@ -763,6 +924,19 @@ class Q15RelayTuner {
 
  private:
   using Core = internal::RelayCore<std::int32_t, std::int64_t>;
+
+  /// apply() to a Q15 ADRC of either kind: configure with the Q15 set, one
+  /// manual tick at the tuner's last command, then automatic.
+  template <int Order, typename Ctrl>
+  [[nodiscard]] Status hand_over(Ctrl& ctrl, Q15 y) const {
+    if (core_.status() != RelayStatus::kDone) return Status::kInvalidSettlingTime;
+    const Status s = ctrl.configure(q15_coefficients<Order>());
+    if (s != Status::kOk) return s;
+    ctrl.set_manual(out_);
+    (void)ctrl.step(Q15::from_raw(static_cast<std::int16_t>(core_.y0())), y);
+    ctrl.set_automatic();
+    return Status::kOk;
+  }
 
   /// int64 to float without libgcc's __aeabi_l2f (which computes in double
   /// on the Cortex-M0+): the high and low words, each converted exactly or

@@ -43,6 +43,7 @@ int run_autotune(int argc, char** argv) {
   int quiet = 50, cycles = 3, confirm = 2;
   unsigned long long seed = 1;
   bool integrating = false, json = false;
+  std::string delay_compensation;
   app.add_option("--autotune", method, "the experiment: relay")->required()->check(CLI::IsMember({"relay"}));
   app.add_option("--plant-order", plant_order, "plant: 1 = K/(T s + 1), 2 = K/(T^2 s^2 + 2 D T s + 1), D >= 1")
       ->check(CLI::IsMember({1, 2}));
@@ -73,6 +74,11 @@ int run_autotune(int argc, char** argv) {
       ->check(CLI::Range(1, 8));
   app.add_option("--tset-margin", tset_margin, "Tset = margin x ratio (L + h), >= 1 (default 1)");
   app.add_option("--b0-factor", b0_factor, "b0 = factor x the model's, >= 1 (default 1.5)");
+  app.add_option("--delay-compensation", delay_compensation,
+                 "auto: the tuner designs a delay-aware ADRC (d = the whole samples of the fitted dead time, "
+                 "the delay-aware rule; DelayAwareAdrc); default: the plain ADRC")
+      ->check(CLI::IsMember({"auto"}))
+      ->type_name("auto");
   auto* noise_opt = app.add_option("--noise", noise, "standard deviation of the measurement noise, units of y")
                         ->check(CLI::NonNegativeNumber);
   app.add_option("--seed", seed, "seed of the noise (default 1)")->needs(noise_opt);
@@ -130,6 +136,7 @@ int run_autotune(int argc, char** argv) {
     c.observer_factor = g;
     c.tset_margin = tset_margin;
     c.b0_factor = b0_factor;
+    c.delay_compensation = delay_compensation == "auto";
     spec.arithmetic = arith == "double" ? Arithmetic::kDouble : arith == "float" ? Arithmetic::kFloat : Arithmetic::kQ15;
     spec.y_offset = y_offset;
     spec.noise_sigma = noise;

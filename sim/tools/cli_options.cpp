@@ -352,40 +352,40 @@ RunSpec CommandLine::run_spec_of(const CLI::App* sub, PlantSpec* plant) const {
     }
   }
   if (s.delay_s / h_ > 1e6) throw UsageError("--delay", "longer than 1e6 ticks; allowed: delay / h <= 1e6");
-  if (sub == sim_) s.delay_compensation = delay_compensation_of(sub, s.controller, s.delay_s, 0);
+  if (sub == sim_) s.delay_compensation = delay_compensation_of(sub, s.controller, s.arithmetic, s.delay_s, 0);
   return s;
 }
 
 void CommandLine::add_delay_compensation(CLI::App* sub) {
-  allowed_["--delay-compensation"] = "0 .. 4096 samples, or auto";
+  allowed_["--delay-compensation"] = "0 .. 4096 samples (Q15: 0 .. 255), or auto";
   sub->add_option("--delay-compensation", delay_compensation_,
-                  "the delay-aware ADRC (adrc::DelayAwareAdrc): its observer is driven by the command of N samples "
-                  "ago; auto: the whole samples of --delay (plus --latency); adrc only, default 0")
+                  "the delay-aware ADRC (adrc::DelayAwareAdrc, Q15DelayAwareAdrc): its observer is driven by the "
+                  "command of N samples ago; auto: the whole samples of --delay (plus --latency); adrc only, default 0")
       ->check(CLI::Validator(
           [](std::string& v) {
             if (v == "auto") return std::string();
             char* end = nullptr;
             const long n = std::strtol(v.c_str(), &end, 10);
-            return !v.empty() && *end == '\0' && n >= 0 && n <= 4096
+            return !v.empty() && *end == '\0' && n >= 0 && n <= max_delay_compensation(Arithmetic::kDouble)
                        ? std::string()
-                       : "got '" + v + "'; allowed: 0 .. 4096 samples, or auto";
+                       : "got '" + v + "'; allowed: 0 .. 4096 samples (Q15: 0 .. 255), or auto";
           },
           "", ""))
       ->type_name("N|auto");
 }
 
-int CommandLine::delay_compensation_of(const CLI::App* sub, ControllerKind controller, double delay_s,
-                                       int latency) const {
+int CommandLine::delay_compensation_of(const CLI::App* sub, ControllerKind controller, Arithmetic arithmetic,
+                                       double delay_s, int latency) const {
   if (sub->count("--delay-compensation") == 0) return 0;
-  if (controller != ControllerKind::kAdrc) {
-    throw UsageError("--delay-compensation", "the delay-aware observer is an ADRC's; allowed with --controller adrc");
-  }
   const int d = delay_compensation_ == "auto"
                     ? adrc::delay_samples_for(adrc::Seconds{delay_s}, adrc::Seconds{h_}, latency)
                     : std::atoi(delay_compensation_.c_str());
-  if (d < 0 || d > 4096) {
-    throw UsageError("--delay-compensation", "auto gives more than 4096 samples; allowed: 0 .. 4096 samples");
+  if (d < 0) {  // delay_samples_for(): beyond 4096 samples
+    throw UsageError("--delay-compensation", "auto gives more than " + std::to_string(max_delay_compensation(arithmetic)) +
+                                                 " samples; allowed: 0 .. " +
+                                                 std::to_string(max_delay_compensation(arithmetic)) + " samples");
   }
+  check_delay_compensation(d, controller, arithmetic);
   return d;
 }
 
@@ -400,7 +400,7 @@ CheckArgs CommandLine::check_args() const {
   r.controller = controller_ == "pidf" ? ControllerKind::kPidf
                  : controller_ == "pidf-exact" ? ControllerKind::kPidfExact
                                                : ControllerKind::kAdrc;
-  r.delay_compensation = delay_compensation_of(check_, r.controller, r.delay_s, r.latency);
+  r.delay_compensation = delay_compensation_of(check_, r.controller, Arithmetic::kDouble, r.delay_s, r.latency);
   a.json = json_;
   a.plot = plot_;
   check_plot_name(plot_);

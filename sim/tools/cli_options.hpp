@@ -101,9 +101,9 @@ class CommandLine {
   /// --delay-compensation N|auto (check and sim).
   void add_delay_compensation(CLI::App* sub);
   /// Its value: 0 when not given; auto from the dead time and latency.
-  /// Throws UsageError for a controller other than the ADRC.
-  [[nodiscard]] int delay_compensation_of(const CLI::App* sub, ControllerKind controller, double delay_s,
-                                          int latency) const;
+  /// Throws UsageError as check_delay_compensation() does.
+  [[nodiscard]] int delay_compensation_of(const CLI::App* sub, ControllerKind controller, Arithmetic arithmetic,
+                                          double delay_s, int latency) const;
   /// Throws UsageError unless empty or ending in .png.
   static void check_plot_name(const std::string& name);
   /// "T,V": two finite numbers separated by a comma.

@@ -6,8 +6,13 @@
 
 #include <array>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <limits>
+#include <random>
 
+#include "adrc/q15_controllers.hpp"
 #include "adrc/q15_design.hpp"
 #include "adrc/relay_tuner.hpp"
 #include "plant.hpp"
@@ -204,6 +209,198 @@ TEST(RelayTuner, FloatCoefficientsAreDesignsWithinUlp) {
   expect_coefficients_match<2>(19.0, 10.0, -0.02, 0.05);
   const auto wrong = adrc::relay_coefficients<float, 2>(adrc::RelayDesign<float>{1, 1.0f, 5.0f, 1.0f, 0.01f});
   EXPECT_EQ(wrong.status, adrc::Status::kOrderMismatch);
+}
+
+// The Q15 set the tuner designs in float (relay_q15_coefficients) against
+// design_q15_adrc's double design of the same design, over random designs:
+// the same status, formats and precision, every gain within one unit of its
+// mantissa (or, where the float value crosses a power of two, within
+// 2^-15 of the value), the same limits. Orders 1 and 2, b0 of both signs,
+// g 1 .. 20, h from 10 us to 10 ms, Tset from 30 to 3000 samples, full
+// scales and limits off / loose / tight with a rate limit.
+template <int Order>
+int compare_q15_sets(std::mt19937& rng, int draws, int& accepted) {
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  int mismatches = 0;
+  for (int i = 0; i < draws; ++i) {
+    const float h = static_cast<float>(1e-5 * std::pow(1e3, u01(rng)));
+    const float tset = h * static_cast<float>(30.0 * std::pow(100.0, u01(rng)));
+    const float g = static_cast<float>(1.0 + 19.0 * u01(rng));
+    const float b0 = static_cast<float>((u01(rng) < 0.5 ? -1.0 : 1.0) * 0.1 * std::pow(1e3, u01(rng)));
+    const float y_fs = static_cast<float>(0.5 + 10.0 * u01(rng)), u_fs = static_cast<float>(0.5 + 10.0 * u01(rng));
+    const int kind = static_cast<int>(u01(rng) * 3.0);
+    adrc::OutputLimits<float> lf{};
+    if (kind == 1) lf = {-0.9f * u_fs, 0.8f * u_fs};
+    if (kind == 2) lf = {-0.3f * u_fs, 0.5f * u_fs, adrc::PerSecond{static_cast<double>(0.01f * u_fs / h)}};
+    const adrc::RelayDesign<float> d{Order, tset, g, b0, h};
+    const auto mine = adrc::relay_q15_coefficients<Order>(d, y_fs, u_fs, lf);
+    const adrc::AdrcDesign ad{Order, adrc::Seconds{double(tset)}, adrc::ObserverFactor{double(g)}, adrc::InputGain{double(b0)}};
+    const adrc::OutputLimits<double> ld{double(lf.u_min), double(lf.u_max), adrc::PerSecond{double(lf.rate_per_s)}};
+    const auto ref = adrc::design_q15_adrc<Order>(ad, adrc::Seconds{double(h)},
+                                                  adrc::Q15Scaling{adrc::YFullScale{double(y_fs)}, adrc::UFullScale{double(u_fs)}}, ld);
+    bool same = mine.status == ref.status;
+    if (same && ref.status == adrc::Status::kOk) {
+      ++accepted;
+      const auto& m = mine.coefficients;
+      const auto& r = ref.coefficients;
+      same = m.command_exp == r.command_exp && m.precision == r.precision && m.limits == r.limits &&
+             m.delay_samples == 0;
+      if constexpr (Order == 2) same = same && m.sigma_exp == r.sigma_exp;
+      const auto close = [](adrc::Coefficient a, adrc::Coefficient b) {
+        if (a.shift == b.shift) return std::abs(a.mantissa - b.mantissa) <= 1;
+        return std::fabs(a.value() - b.value()) <= std::fabs(b.value()) * std::ldexp(1.0, -14);
+      };
+      if constexpr (Order == 1) {
+        same = same && close(m.c1, r.c1) && close(m.l1, r.l1) && close(m.lw, r.lw) && close(m.kr, r.kr);
+      } else {
+        same = same && close(m.a12, r.a12) && close(m.c2, r.c2) && close(m.l1, r.l1) && close(m.l2, r.l2) &&
+               close(m.lw, r.lw) && close(m.kr, r.kr) && close(m.kv, r.kv);
+      }
+    }
+    if (!same) {
+      ++mismatches;
+      ADD_FAILURE() << "order " << Order << " draw " << i << ": float status " << adrc::to_string(mine.status)
+                    << ", double " << adrc::to_string(ref.status) << " (h " << h << " Tset " << tset << " g " << g
+                    << " b0 " << b0 << ")";
+    }
+  }
+  return mismatches;
+}
+
+TEST(RelayTuner, Q15SetDesignedInFloatIsTheDoubleDesignsSet) {
+  std::mt19937 rng(3201);
+  int accepted1 = 0, accepted2 = 0;
+  const int m1 = compare_q15_sets<1>(rng, 400, accepted1);
+  const int m2 = compare_q15_sets<2>(rng, 400, accepted2);
+  std::printf("relay_q15_coefficients against design_q15_adrc: order 1 %d of 400 accepted, %d differ; order 2 %d of "
+              "400 accepted, %d differ\n", accepted1, m1, accepted2, m2);
+  EXPECT_GT(accepted1, 150);
+  EXPECT_GT(accepted2, 150);
+  const auto wrong = adrc::relay_q15_coefficients<2>(adrc::RelayDesign<float>{1, 1.0f, 5.0f, 1.0f, 0.01f}, 1.0f, 1.0f);
+  EXPECT_EQ(wrong.status, adrc::Status::kOrderMismatch);
+  const auto bad_scale = adrc::relay_q15_coefficients<1>(adrc::RelayDesign<float>{1, 1.0f, 5.0f, 1.0f, 0.01f}, 0.0f, 1.0f);
+  EXPECT_EQ(bad_scale.status, adrc::Status::kInvalidScale);
+}
+
+// The Q15 tuner hands over to a Q15 ADRC (its set designed in float):
+// bumpless, and the tuned Q15 loop brings y to the set point.
+TEST(RelayTuner, Q15TunerHandsOverToAQ15Adrc) {
+  adrc::Q15RelayTuner t;
+  RelayConfig<float> c;
+  c.sample_period_s = 0.01f;
+  c.bias = 0.5f;
+  c.amplitude_up = 0.5f;
+  c.amplitude_down = 0.3f;
+  c.hysteresis = 0.01f;
+  c.quiet_ticks = 10;
+  c.u_min = 0.0f;
+  c.u_max = 2.0f;
+  constexpr float kY = 4.0f, kU = 2.0f;
+  constexpr double kUd = 2.0;
+  ASSERT_EQ(t.configure(c, kY, kU), RelayStatus::kRunning);
+  const auto q15_of = [](double v, float fs) { return adrc::Q15::from_double(v / double(fs)); };
+  DelayedFirstOrder p(2.0, 1.0, 20, 0.01);
+  adrc::Q15 u{};
+  while (t.status() == RelayStatus::kRunning) {
+    u = t.step(q15_of(1.0 + p.y(), kY));
+    p.advance(u.to_double() * kUd - 0.5);
+  }
+  ASSERT_EQ(t.status(), RelayStatus::kDone);
+  adrc::Q15Adrc<1> ctrl;
+  // Before the experiment is done, or with the other order, nothing changes.
+  adrc::Q15Adrc<2> other;
+  EXPECT_EQ(t.apply(other, q15_of(1.0 + p.y(), kY)), adrc::Status::kOrderMismatch);
+  ASSERT_EQ(t.apply(ctrl, q15_of(1.0 + p.y(), kY)), adrc::Status::kOk);
+  p.advance(ctrl.applied_command().to_double() * kUd - 0.5);
+  const adrc::Q15 r0 = q15_of(double(t.result().measurement.y0), kY);
+  const adrc::Q15 u1 = ctrl.step(r0, q15_of(1.0 + p.y(), kY));
+  EXPECT_LE(std::abs(u1.raw() - u.raw()), 820) << "within 0.05 of U of the tuner's last command";
+  const float r = t.result().measurement.y0 + 0.2f;
+  for (int k = 0; k < 3000; ++k) {
+    const adrc::Q15 uk = ctrl.step(q15_of(double(r), kY), q15_of(1.0 + p.y(), kY));
+    p.advance(uk.to_double() * kUd - 0.5);
+  }
+  EXPECT_NEAR(1.0 + p.y(), double(r), 0.005);
+  EXPECT_FALSE(ctrl.saturated());
+}
+
+// A delay-aware design (RelayConfig::delay_compensation) on a plant whose
+// dead time is its time constant: d the whole samples of the fitted L, a
+// Tset of the delay-aware rule; the plain ADRC refuses the design (nothing
+// changes), DelayAwareAdrc and Q15DelayAwareAdrc take it, bumplessly, and
+// regulate. Float and Q15 tuners.
+TEST(RelayTuner, DelayAwareDesignHandsOverToADelayAwareAdrc) {
+  RelayConfig<float> c;
+  c.sample_period_s = 0.01f;
+  c.bias = 0.5f;
+  c.amplitude_up = 0.5f;
+  c.amplitude_down = 0.3f;
+  c.hysteresis = 0.01f;
+  c.quiet_ticks = 10;
+  c.u_min = 0.0f;
+  c.u_max = 2.0f;
+  c.delay_compensation = true;
+  RelayTuner<float> t;
+  ASSERT_EQ(t.configure(c), RelayStatus::kRunning);
+  DelayedFirstOrder p(2.0, 0.5, 50, 0.01);  // L = T = 0.5 s
+  float u = 0.0f;
+  while (t.status() == RelayStatus::kRunning) {
+    u = t.step(static_cast<float>(1.0 + p.y()));
+    p.advance(double(u) - 0.5);
+  }
+  ASSERT_EQ(t.status(), RelayStatus::kDone);
+  const auto& d = t.result().design;
+  EXPECT_EQ(d.delay_samples, static_cast<int>(t.result().model.delay_s / 0.01f));
+  EXPECT_NEAR(d.delay_samples, 50, 8);
+  const float ratio = adrc::dead_time_ratio(1, 5.0f, true);
+  EXPECT_NEAR(d.settling_time_s, ratio * (t.result().model.delay_s + 0.01f), 1e-4f);
+  adrc::Adrc<float, 1> plain;
+  const adrc::Adrc<float, 1> plain_before = plain;
+  EXPECT_EQ(t.apply(plain, 1.0f), adrc::Status::kInvalidDelayCompensation);
+  EXPECT_EQ(std::memcmp(&plain_before, &plain, sizeof plain), 0);
+  EXPECT_EQ((adrc::relay_coefficients<float, 1>(d).status), adrc::Status::kInvalidDelayCompensation);
+  adrc::DelayAwareAdrc<float, 1, 32> too_small;
+  EXPECT_EQ(t.apply(too_small, 1.0f), adrc::Status::kInvalidDelayCompensation);
+  adrc::DelayAwareAdrc<float, 1, 64> ctrl;
+  const float y_now = static_cast<float>(1.0 + p.y());
+  ASSERT_EQ(t.apply(ctrl, y_now), adrc::Status::kOk);
+  EXPECT_EQ(ctrl.delay_samples(), d.delay_samples);
+  p.advance(double(ctrl.applied_command()) - 0.5);
+  const float u1 = ctrl.step(t.result().measurement.y0, static_cast<float>(1.0 + p.y()));
+  EXPECT_NEAR(u1, u, 0.05f);
+  const float r = t.result().measurement.y0 + 0.2f;
+  for (int k = 0; k < 8000; ++k) {  // 80 s: b0 1.5 times the model's leaves a slow tail
+    const float uk = ctrl.step(r, static_cast<float>(1.0 + p.y()));
+    p.advance(double(uk) - 0.5);
+  }
+  EXPECT_NEAR(1.0 + p.y(), double(r), 0.005);
+
+  // The Q15 tuner, handed over to a Q15 delay-aware ADRC.
+  adrc::Q15RelayTuner tq;
+  constexpr float kY = 4.0f, kU = 2.0f;
+  constexpr double kUd = 2.0;
+  ASSERT_EQ(tq.configure(c, kY, kU), RelayStatus::kRunning);
+  DelayedFirstOrder pq(2.0, 0.5, 50, 0.01);
+  const auto q15_of = [](double v, float fs) { return adrc::Q15::from_double(v / double(fs)); };
+  while (tq.status() == RelayStatus::kRunning) {
+    const adrc::Q15 uq = tq.step(q15_of(1.0 + pq.y(), kY));
+    pq.advance(uq.to_double() * kUd - 0.5);
+  }
+  ASSERT_EQ(tq.status(), RelayStatus::kDone);
+  EXPECT_NEAR(tq.result().design.delay_samples, 50, 8);
+  adrc::Q15Adrc<1> q15_plain;
+  EXPECT_EQ(tq.apply(q15_plain, q15_of(1.0 + pq.y(), kY)), adrc::Status::kInvalidDelayCompensation);
+  adrc::Q15DelayAwareAdrc<1, 64> q15_ctrl;
+  ASSERT_EQ(tq.apply(q15_ctrl, q15_of(1.0 + pq.y(), kY)), adrc::Status::kOk);
+  EXPECT_EQ(q15_ctrl.delay_samples(), tq.result().design.delay_samples);
+  pq.advance(q15_ctrl.applied_command().to_double() * kUd - 0.5);
+  const float rq = tq.result().measurement.y0 + 0.2f;
+  for (int k = 0; k < 8000; ++k) {  // 80 s: b0 1.5 times the model's leaves a slow tail
+    const adrc::Q15 uk = q15_ctrl.step(q15_of(double(rq), kY), q15_of(1.0 + pq.y(), kY));
+    pq.advance(uk.to_double() * kUd - 0.5);
+  }
+  EXPECT_NEAR(1.0 + pq.y(), double(rq), 0.005);
+  EXPECT_FALSE(q15_ctrl.saturated());
 }
 
 TEST(RelayTuner, HandsOverBumplesslyAndTheTunedLoopRegulates) {

@@ -56,8 +56,12 @@ Made<adrc::Q15AdrcCoefficients<N>> fuzz_q15_design(FuzzedDataProvider& in) {
     c.lw = fuzz_gain(in, wide, 0);
     c.kr = fuzz_gain(in, wide, 0);
     c.limits = fuzz_raw_limits(in);
+    // Mostly the plain ADRC's d = 0; sometimes a delay-aware set, which the
+    // plain Q15Adrc refuses (kInvalidDelayCompensation).
+    c.delay_samples = in.ConsumeIntegralInRange<int>(0, 7) == 7 ? in.ConsumeIntegral<std::uint8_t>() : std::uint8_t{0};
     trace("made: status precision command_exp", static_cast<double>(made.design.status),
           static_cast<double>(c.precision), c.command_exp);
+    trace("  delay_samples", c.delay_samples);
     if constexpr (N == 1) {
       trace_gain("c1", c.c1);
     } else {

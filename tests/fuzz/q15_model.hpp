@@ -171,11 +171,14 @@ inline bool quarter_or_less(const Coefficient& c) {
   return c.mantissa == 0 || static_cast<i128>(c.mantissa) * 4 <= pow2(c.shift);
 }
 
+/// The status a Q15 ADRC of the precision and a ring of `delay_capacity`
+/// commands (0: Q15Adrc) gives the set: the engine's, then d within the capacity.
 template <int N>
-Status adrc_status(const Designed<Q15AdrcCoefficients<N>>& d, bool wide) {
+Status adrc_status_of_capacity(const Designed<Q15AdrcCoefficients<N>>& d, bool wide, int delay_capacity) {
   const auto& c = d.coefficients;
   const Status s = engine_status(d.status, c.limits, c.precision, wide, c.command_exp, wide ? 15 : 14);
   if (s != Status::kOk) return s;
+  if (c.delay_samples > delay_capacity) return Status::kInvalidDelayCompensation;
   // l1 >= 0: x1 = p + (l1 e << 2) between p and y.
   bool ok = gain_ok(c.l1, 2, wide) && c.l1.mantissa >= 0 && gain_ok(c.lw, 0, wide) && gain_ok(c.kr, 0, wide);
   if constexpr (N == 1) {
@@ -185,6 +188,11 @@ Status adrc_status(const Designed<Q15AdrcCoefficients<N>>& d, bool wide) {
     if (c.sigma_exp > 62) return Status::kQ15StateOverflow;
   }
   return ok ? Status::kOk : Status::kQ15CoefficientOverflow;
+}
+/// The plain Q15Adrc's (a ring of none).
+template <int N>
+Status adrc_status(const Designed<Q15AdrcCoefficients<N>>& d, bool wide) {
+  return adrc_status_of_capacity<N>(d, wide, 0);
 }
 
 /// The order-2 standard PIDF's filter sum: a01' (1 + 0.75 fb') < 1.5 with

@@ -6,7 +6,9 @@
 // +-0.01 from a xorshift32 (integer: the same samples everywhere); the float
 // tuner (RelayTuner<float>) or the Q15 one (Y = 4, U = 2) for the
 // experiment, then Adrc<float, 1> handed over by apply() with the reference
-// y0 + 0.5 for kTunedTicks. Float only at run time (no double: NO_SOFT_DOUBLE).
+// y0 + 0.5 for kTunedTicks; or, after the Q15 experiment, a Q15Adrc<1>
+// designed by the tuner in float (relay_q15_coefficients) and handed over
+// in Q15. Float and integers only at run time (no double: NO_SOFT_DOUBLE).
 #pragma once
 
 #include <cstdint>
@@ -71,10 +73,20 @@ struct Outcome {
   float max_abs_error_last_second = 0.0f;  ///< max |y - r| over the last 100 ticks
 };
 
-/// Runs the experiment (Q15 when `q15`) and the tuned loop. `on_tick` is
-/// called around each tuner step (timing on the target; a no-op on the host).
+/// The experiment's arithmetic and the controller it hands over to.
+enum class Arith { kFloat, kQ15, kQ15ToQ15 };
+inline const char* name_of(Arith a) { return a == Arith::kFloat ? "float" : a == Arith::kQ15 ? "q15" : "q15-q15"; }
+
+inline std::int16_t q15_of(float v, float full_scale) {
+  const float s = v / full_scale * 32768.0f;
+  return static_cast<std::int16_t>(s >= 32767.0f ? 32767 : s <= -32768.0f ? -32768 : static_cast<std::int32_t>(s < 0.0f ? s - 0.5f : s + 0.5f));
+}
+
+/// Runs the experiment and the tuned loop. `time_step` is called around each
+/// tuner step (timing on the target; a no-op on the host).
 template <typename Timer>
-Outcome run(bool q15, Timer&& time_step) {
+Outcome run(Arith arith, Timer&& time_step) {
+  const bool q15 = arith != Arith::kFloat;
   Outcome o;
   Plant p;
   RelayTuner<float> tf;
@@ -85,10 +97,9 @@ Outcome run(bool q15, Timer&& time_step) {
   for (;;) {
     const float y = p.measure();
     if (q15) {
-      const float s = y / kYFullScale * 32768.0f;
-      const std::int32_t raw = s >= 32767.0f ? 32767 : s <= -32768.0f ? -32768 : static_cast<std::int32_t>(s < 0.0f ? s - 0.5f : s + 0.5f);
+      const Q15 yq = Q15::from_raw(q15_of(y, kYFullScale));  // the ADC's sample: not the tuner's time
       Q15 uq{};
-      time_step([&] { uq = tq.step(Q15::from_raw(static_cast<std::int16_t>(raw))); });
+      time_step([&] { uq = tq.step(yq); });
       u = static_cast<float>(uq.raw()) * (kUFullScale / 32768.0f);
       o.status = tq.status();
     } else {
@@ -102,6 +113,30 @@ Outcome run(bool q15, Timer&& time_step) {
   o.result = q15 ? tq.result() : tf.result();
   o.u_handover = u;
   if (o.status != RelayStatus::kDone) return o;
+  if (arith == Arith::kQ15ToQ15) {
+    Q15Adrc<1> ctrl;
+    const Q15 y_first = Q15::from_raw(q15_of(p.measure(), kYFullScale));
+    if (tq.apply(ctrl, y_first) != Status::kOk) {
+      o.status = RelayStatus::kNoModel;
+      return o;
+    }
+    const float to_u = kUFullScale / 32768.0f;
+    p.advance(static_cast<float>(ctrl.applied_command().raw()) * to_u);
+    const float r = o.result.measurement.y0 + kStep;
+    const Q15 rq = Q15::from_raw(q15_of(r, kYFullScale));
+    for (int k = 1; k < kTunedTicks; ++k) {
+      const float y = p.measure();
+      const float uk = static_cast<float>(ctrl.step(rq, Q15::from_raw(q15_of(y, kYFullScale))).raw()) * to_u;
+      if (k == 1) o.u_first = uk;
+      p.advance(uk);
+      o.y_end = y;
+      if (k >= kTunedTicks - 100) {
+        const float e = y > r ? y - r : r - y;
+        if (e > o.max_abs_error_last_second) o.max_abs_error_last_second = e;
+      }
+    }
+    return o;
+  }
   Adrc<float, 1> ctrl;
   const float y_first = p.measure();
   const Status s = q15 ? tq.apply(ctrl, y_first) : tf.apply(ctrl, y_first);

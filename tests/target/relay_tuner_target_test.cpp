@@ -1,6 +1,7 @@
 // On the target: the relay experiment of adrc/relay_tuner.hpp on a plant
 // simulated on the MCU (relay_firmware.hpp), in float and in Q15 (integer
-// per tick), the hand-over to Adrc<float, 1> and the tuned loop; the image
+// per tick), the hand-over to Adrc<float, 1> (and, from the Q15 experiment,
+// to a Q15Adrc<1> whose set the tuner designs in float) and the tuned loop; the image
 // checks the experiment's outcome and prints it (float bits) for the host
 // checker (host/relay_tuner_check.cpp), which runs the same experiment on the
 // host and requires the same design within the arithmetic's resolution.
@@ -93,7 +94,7 @@ int main() {
   board::init();
   board::free_counter::start();
   TickTimer tf;
-  const rf::Outcome f = rf::run(false, tf);
+  const rf::Outcome f = rf::run(rf::Arith::kFloat, tf);
   report("float", f, tf);
   check_outcome(f);
   sh::write("RELAY_SIZE sizeof(RelayTuner<float>)=");
@@ -102,8 +103,12 @@ int main() {
   sh::write_uint(sizeof(Q15RelayTuner));
   sh::write("\n");
   TickTimer tq;
-  const rf::Outcome q = rf::run(true, tq);
+  const rf::Outcome q = rf::run(rf::Arith::kQ15, tq);
   report("q15", q, tq);
   check_outcome(q);
+  TickTimer tqq;
+  const rf::Outcome qq = rf::run(rf::Arith::kQ15ToQ15, tqq);
+  report("q15-q15", qq, tqq);
+  check_outcome(qq);
   return finish("relay_tuner_target_test");
 }

@@ -75,6 +75,27 @@ TEST(AutotuneCli, JsonReportsTheExperimentTheModelTheDesignAndTheTunedLoop) {
   EXPECT_LT(j["after_handover"]["overshoot_pct"].get<double>(), 20.0);
 }
 
+// --delay-compensation auto: the tuner designs a delay-aware ADRC (d the
+// whole samples of the fitted L, the delay-aware rule), and the tool hands
+// over to a DelayAwareAdrc; the same experiment, a shorter Tset, a stable loop.
+TEST(AutotuneCli, DelayCompensationDesignsADelayAwareAdrc) {
+  const CliResult plain = run_cli(std::string(kBench) + " --duration 40 --r 1 --json");
+  const CliResult aware = run_cli(std::string(kBench) + " --duration 40 --r 1 --json --delay-compensation auto");
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  ASSERT_EQ(aware.exit_code, 0) << aware.err;
+  const nlohmann::json jp = nlohmann::json::parse(plain.out), ja = nlohmann::json::parse(aware.out);
+  EXPECT_EQ(jp["design"]["delay_compensation"], 0);
+  EXPECT_EQ(ja["model"], jp["model"]) << "the same experiment and fit";
+  const double l = ja["model"]["L"].get<double>();
+  EXPECT_EQ(ja["design"]["delay_compensation"].get<int>(), static_cast<int>(l / 0.01));
+  // Tset = 13 (L + h), the delay-aware rule at g = 5.
+  EXPECT_NEAR(ja["design"]["tsettle"].get<double>(), 13.0 * (l + 0.01), 1e-4);
+  EXPECT_TRUE(ja["tuned_loop"]["stable"].get<bool>());
+  EXPECT_LE(ja["tuned_loop"]["ms"].get<double>(), 2.0);
+  EXPECT_TRUE(ja["after_handover"]["settling_time_s"].is_number());
+  EXPECT_EQ(run_cli(std::string(kBench) + " --delay-compensation 3").exit_code, 2) << "auto only";
+}
+
 TEST(AutotuneCli, AgreesWithTheLibraryRun) {
   const CliResult r = run_cli(std::string(kBench) + " --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;

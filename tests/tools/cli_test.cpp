@@ -623,7 +623,7 @@ TEST(CliCheck, DelayCompensation) {
     EXPECT_EQ(r.exit_code, 2) << bad;
     EXPECT_NE(r.err.find("--delay-compensation"), std::string::npos) << bad << ": " << r.err;
   }
-  // adrc sim runs the delay-aware ADRC; Q15 refuses it.
+  // adrc sim runs the delay-aware ADRC, in Q15 too (d up to 255 there).
   const std::string sim = "sim --controller adrc --order 1 --tsettle 0.2 --g 5 --b0 1 --h 0.001 --r 1 --duration 1 "
                           "--plant-order 1 --K 1 --T 1 --delay 0.0205";
   const CliResult s0 = run_cli(sim + " --arith double --json");
@@ -632,9 +632,18 @@ TEST(CliCheck, DelayCompensation) {
   ASSERT_EQ(s1.exit_code, 0) << s1.err;
   EXPECT_LT(nlohmann::json::parse(s1.out)["overshoot_pct"].get<double>(),
             nlohmann::json::parse(s0.out)["overshoot_pct"].get<double>());
-  const CliResult q = run_cli(sim + " --arith q15 --delay-compensation 20");
+  const CliResult q0 = run_cli(sim + " --arith q15 --json");
+  const CliResult q1 = run_cli(sim + " --arith q15 --delay-compensation 20 --json");
+  ASSERT_EQ(q0.exit_code, 0) << q0.err;
+  ASSERT_EQ(q1.exit_code, 0) << q1.err;
+  const auto jq0 = nlohmann::json::parse(q0.out), jq1 = nlohmann::json::parse(q1.out);
+  EXPECT_LT(jq1["overshoot_pct"].get<double>(), jq0["overshoot_pct"].get<double>());
+  // The Q15 loop is the float one's within its resolution.
+  EXPECT_NEAR(jq1["overshoot_pct"].get<double>(), nlohmann::json::parse(s1.out)["overshoot_pct"].get<double>(), 1.0);
+  const CliResult q = run_cli(sim + " --arith q15 --delay-compensation 256");
   EXPECT_EQ(q.exit_code, 2);
   EXPECT_NE(q.err.find("--delay-compensation"), std::string::npos) << q.err;
+  EXPECT_NE(q.err.find("0 .. 255 samples in Q15"), std::string::npos) << q.err;
 }
 
 TEST(CliIdentify, JsonOfAStepTest) {

@@ -94,6 +94,68 @@ TEST(RelayTunerRandomPlants, FinishWithinTenPeriodsStableOnTruePlantMsAtMostTwo)
   EXPECT_GE(ms_ok, 0.95 * done);
 }
 
+// The delay-aware design (RelayConfig::delay_compensation: d the whole
+// samples of the fitted L, the delay-aware rule) on the random plants with
+// L / T >= 0.5 (IPDT: L >= 0.5 s) at 1 % noise: every tuned loop stable on
+// the true plant, Ms <= 2 in >= 95 %; prints its Ms and settling time on
+// the true plant against the plain tuner's on the same experiment (the same
+// plant and noise: the same fit, another design).
+TEST(RelayTunerRandomPlants, DelayAwareDesignsAreStableOnLongDeadTimes) {
+  int done = 0, stable = 0, ms_ok = 0, total = 0, faster = 0, compared = 0;
+  std::vector<double> speedup, ms_plain, ms_aware;
+  for (int i = 0; total < 24 && i < 400; ++i) {
+    RelayRunSpec spec = adrc::tools::random_relay_spec(31, i, 0.01);
+    const double lag = spec.plant.kind == adrc::tools::ModelKind::kIpdt ? 1.0 : spec.plant.lag_s();
+    if (spec.plant.delay_s < 0.5 * lag) continue;
+    // A quarter of the spec's sample rate: d of 10 to 35 samples (the
+    // margins of a delay-aware loop cost the cube of its d + 2 states).
+    spec.config.sample_period_s *= 4.0;
+    spec.config.timeout_ticks /= 4;
+    ++total;
+    const RelayRun plain = adrc::tools::run_relay(spec);
+    spec.config.delay_compensation = true;
+    const RelayRun aware = adrc::tools::run_relay(spec);
+    ASSERT_EQ(plain.status, aware.status) << "the experiment does not depend on the design rule";
+    if (aware.status != RelayStatus::kDone) continue;
+    ++done;
+    const auto& d = aware.result.design;
+    EXPECT_GT(d.delay_samples, 0);
+    EXPECT_EQ(d.delay_samples, static_cast<int>(aware.result.model.delay_s / d.sample_period_s));
+    EXPECT_LT(d.settling_time_s, plain.result.design.settling_time_s);
+    const TunedLoop loop = adrc::tools::tuned_loop_on(d, spec.plant);
+    const TunedLoop loop_plain = adrc::tools::tuned_loop_on(plain.result.design, spec.plant);
+    if (loop.stable) ++stable;
+    if (loop.stable && loop.ms <= 2.0) ++ms_ok;
+    ms_aware.push_back(loop.stable ? loop.ms : 1e9);
+    ms_plain.push_back(loop_plain.stable ? loop_plain.ms : 1e9);
+    if (loop.stable && loop_plain.stable && std::isfinite(loop.settling_time_s) &&
+        std::isfinite(loop_plain.settling_time_s)) {
+      ++compared;
+      const double gain = 1.0 - loop.settling_time_s / loop_plain.settling_time_s;
+      speedup.push_back(gain);
+      if (gain > 0.0) ++faster;
+    }
+    if (!loop.stable || loop.ms > 2.0) {
+      std::printf("delay-aware Ms %.3g: plant %s K %.3g T1 %.3g T2 %.3g L %.3g -> L %.3g d %d Tset %.3g\n", loop.ms,
+                  adrc::tools::name_of(spec.plant.kind), spec.plant.gain, spec.plant.t1_s, spec.plant.t2_s,
+                  spec.plant.delay_s, aware.result.model.delay_s, d.delay_samples, d.settling_time_s);
+    }
+  }
+  std::sort(speedup.begin(), speedup.end());
+  std::sort(ms_plain.begin(), ms_plain.end());
+  std::sort(ms_aware.begin(), ms_aware.end());
+  const auto median = [](const std::vector<double>& v) { return v.empty() ? 0.0 : v[v.size() / 2]; };
+  std::printf("RELAY_DELAY_AWARE plants %d (L/T >= 0.5) done %d stable %d Ms<=2 %d; Ms median %.3g max %.3g (plain "
+              "tuner: median %.3g max %.3g); 2 %% settling on the true plant against the plain tuner's, where both "
+              "settle in the window: shorter on %d of %d, by median %.0f %% (range %.0f .. %.0f %%)\n",
+              total, done, stable, ms_ok, median(ms_aware), ms_aware.empty() ? 0.0 : ms_aware.back(), median(ms_plain),
+              ms_plain.empty() ? 0.0 : ms_plain.back(), faster, compared, 100.0 * median(speedup),
+              speedup.empty() ? 0.0 : 100.0 * speedup.front(), speedup.empty() ? 0.0 : 100.0 * speedup.back());
+  EXPECT_GE(total, 20);
+  EXPECT_EQ(stable, done) << "never a wrong design silently";
+  EXPECT_GE(ms_ok, 0.95 * done);
+}
+
 // The order-2 design (SOPDT fit, equal lags) on plants with two lags.
 TEST(RelayTunerRandomPlants, OrderTwoOnTwoLagPlantsIsStable) {
   int done = 0, stable = 0, ms_ok = 0, total = 0;
@@ -165,6 +227,12 @@ TEST(RelayTuner, DeadTimeRuleIsTheAssistantsTable) {
       EXPECT_NEAR(static_cast<double>(adrc::dead_time_ratio(order, static_cast<float>(g))),
                   adrc::tools::dead_time_rule_min_tset_s(adrc::tools::ControllerKind::kAdrc, order, g, 1.0, 0.0),
                   1e-9);
+      // The delay-aware rows (float in the core: 7.9 rounds).
+      EXPECT_NEAR(double(adrc::kDeadTimeRatioCompensated[order - 1][c]),
+                  adrc::tools::kDeadTimeRatioCompensated[order - 1][c], 1e-6);
+      EXPECT_NEAR(static_cast<double>(adrc::dead_time_ratio(order, static_cast<float>(g), true)),
+                  adrc::tools::dead_time_rule_min_tset_s(adrc::tools::ControllerKind::kAdrc, order, g, 1.0, 0.0, true),
+                  1e-6);
     }
     EXPECT_NEAR(static_cast<double>(adrc::dead_time_ratio(order, 4.0f)),
                 adrc::tools::dead_time_rule_min_tset_s(adrc::tools::ControllerKind::kAdrc, order, 4.0, 1.0, 0.0), 1e-9);

@@ -12,22 +12,36 @@
 #pragma once
 
 #include <limits>
+#include <type_traits>
 
 namespace adrc::internal {
 
-/// True for every finite double; false for NaN and +-infinity. Constexpr.
-[[nodiscard]] constexpr bool is_finite(double x) {
-  return x == x && x <= std::numeric_limits<double>::max() &&
-         x >= -std::numeric_limits<double>::max();
+// The helpers below are templates of the real type R: double for the
+// design functions (at compile time or in main), float for the designs a
+// target without a double FPU makes itself (the relay tuner's Q15
+// hand-over), so that neither pulls in the other's arithmetic.
+
+/// True for every finite R; false for NaN and +-infinity. Constexpr.
+template <typename R>
+[[nodiscard]] constexpr bool is_finite(R x) {
+  static_assert(std::is_floating_point_v<R>, "is_finite of a floating-point value");
+  return x == x && x <= std::numeric_limits<R>::max() && x >= -std::numeric_limits<R>::max();
 }
 
-[[nodiscard]] constexpr double cabs(double x) { return x < 0.0 ? -x : x; }
-[[nodiscard]] constexpr double cmax(double a, double b) { return a < b ? b : a; }
+template <typename R>
+[[nodiscard]] constexpr R cabs(R x) {
+  return x < R(0) ? -x : x;
+}
+template <typename R>
+[[nodiscard]] constexpr R cmax(R a, R b) {
+  return a < b ? b : a;
+}
 
-/// 2^k exactly, for -1074 <= k <= 1023.
-[[nodiscard]] constexpr double pow2(int k) {
-  double result = 1.0;
-  double factor = k >= 0 ? 2.0 : 0.5;
+/// 2^k exactly, for -1074 <= k <= 1023 (double; float: -149 <= k <= 127).
+template <typename R = double>
+[[nodiscard]] constexpr R pow2(int k) {
+  R result = R(1);
+  R factor = k >= 0 ? R(2) : R(0.5);
   int n = k >= 0 ? k : -k;
   while (n > 0) {  // binary powering: exact, since every factor is a power of two
     if ((n & 1) != 0) result *= factor;

@@ -198,6 +198,11 @@ adrc_sim::Trajectory run_q15(const RunSpec& s, const Q15Scaling& scaling, std::v
       return simulate(with_manual(a, s), s, y_measured);
     });
   };
+  if (s.controller == ControllerKind::kAdrc && s.delay_compensation != 0) {
+    return run(design_q15_adrc<N>(s.design, adrc::Seconds{h}, scaling, limits,
+                                  adrc::DelayCompensation{s.delay_compensation}),
+               "ADRC", [](auto p) { return adrc::Q15DelayAwareAdrc<N, adrc::kMaxQ15DelaySamples, p.value>{}; });
+  }
   if (s.controller == ControllerKind::kAdrc) {
     return run(design_q15_adrc<N>(s.design, adrc::Seconds{h}, scaling, limits), "ADRC",
                [](auto p) { return Q15Adrc<N, p.value>{}; });
@@ -217,6 +222,22 @@ double largest_abs(const std::vector<double>& v) {
 }
 
 }  // namespace
+
+int max_delay_compensation(Arithmetic arithmetic) {
+  return arithmetic == Arithmetic::kQ15 ? adrc::kMaxQ15DelaySamples : static_cast<int>(adrc::internal::kMaxDelayCapacity);
+}
+
+void check_delay_compensation(int d, ControllerKind controller, Arithmetic arithmetic) {
+  const int most = max_delay_compensation(arithmetic);
+  if (d < 0 || d > most) {
+    throw UsageError("--delay-compensation", "got " + std::to_string(d) + "; allowed: 0 .. " + std::to_string(most) +
+                                                 " samples" + (arithmetic == Arithmetic::kQ15 ? " in Q15" : "") +
+                                                 ", or auto");
+  }
+  if (d != 0 && controller != ControllerKind::kAdrc) {
+    throw UsageError("--delay-compensation", "the delay-aware observer is an ADRC's; allowed with --controller adrc");
+  }
+}
 
 adrc_sim::StateSpace make_plant(const PlantSpec& p) {
   if (p.integrating) return adrc_sim::integrator_chain(1, p.gain);
@@ -271,17 +292,7 @@ RunResult run_closed_loop(const RunSpec& s) {
     out.trajectory = simulate(ctrl, s, &out.y_measured);
     return out;
   }
-  if (s.delay_compensation != 0) {
-    if (s.delay_compensation < 0 || s.delay_compensation > static_cast<int>(adrc::internal::kMaxDelayCapacity)) {
-      throw UsageError("--delay-compensation", "allowed: 0 .. 4096 samples, or auto");
-    }
-    if (s.controller != ControllerKind::kAdrc) {
-      throw UsageError("--delay-compensation", "the delay-aware observer is an ADRC's; allowed with --controller adrc");
-    }
-    if (s.arithmetic == Arithmetic::kQ15) {
-      throw UsageError("--delay-compensation", "the delay-aware ADRC runs in double and float; allowed: --arith double or float");
-    }
-  }
+  check_delay_compensation(s.delay_compensation, s.controller, s.arithmetic);
   switch (s.arithmetic) {
     case Arithmetic::kDouble:
       out.trajectory = order1 ? run_floating<double, 1>(s, &out.y_measured) : run_floating<double, 2>(s, &out.y_measured);

@@ -45,9 +45,7 @@ adrc_sim::StateSpace discrete_controller(ControllerKind kind, const AdrcDesign& 
                                          int delay_compensation) {
   // PidfExact is the ADRC's exact discrete equivalent: the same linear controller
   // (tests/sim/sample_period_margins_test.cpp checks both runtimes against it).
-  if (delay_compensation != 0 && kind != ControllerKind::kAdrc) {
-    throw UsageError("--delay-compensation", "the delay-aware observer is an ADRC's; allowed with --controller adrc");
-  }
+  check_delay_compensation(delay_compensation, kind, Arithmetic::kDouble);
   return kind == ControllerKind::kPidf ? adrc_sim::pidf_discrete(design, sample_period_s)
                                        : adrc_sim::adrc_discrete(design, sample_period_s, delay_compensation);
 }
@@ -73,9 +71,6 @@ CheckResult check_loop(const CheckRequest& r) {
   CheckResult out;
   out.max_sample_period_s = max_sample_period_s(r.design, family_of(r.controller), latency);
   const double delay = r.delay_s + r.latency * h;
-  if (r.delay_compensation < 0 || r.delay_compensation > 4096) {
-    throw UsageError("--delay-compensation", "allowed: 0 .. 4096 samples, or auto");
-  }
   out.margins = adrc_sim::loop_margins(discrete_controller(r.controller, r.design, h, r.delay_compensation),
                                        make_plant(r.plant), delay, gains.wc_rad_s);
   const adrc_sim::LoopMargins& m = out.margins;

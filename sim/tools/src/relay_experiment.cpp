@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <random>
 #include <type_traits>
 
@@ -50,6 +51,7 @@ RelayConfig<float> to_float(const RelayConfig<double>& c) {
   f.observer_factor = static_cast<float>(c.observer_factor);
   f.tset_margin = static_cast<float>(c.tset_margin);
   f.b0_factor = static_cast<float>(c.b0_factor);
+  f.delay_compensation = c.delay_compensation;
   return f;
 }
 
@@ -61,7 +63,7 @@ RelayResult<double> to_double(const RelayResult<float>& r) {
                    d64(m.u_mean), m.gain_sign, m.gain_determined, m.ticks, m.cycles};
   d.model = {r.model.kind, d64(r.model.gain), d64(r.model.time_constant_s), d64(r.model.delay_s), d64(r.model.b0)};
   d.design = {r.design.order, d64(r.design.settling_time_s), d64(r.design.observer_factor), d64(r.design.b0),
-              d64(r.design.sample_period_s)};
+              d64(r.design.sample_period_s), r.design.delay_samples};
   return d;
 }
 
@@ -146,19 +148,35 @@ RelayRun run_relay(const RelayRunSpec& spec) {
         plant.advance(u - c.bias);
       }
     };
-    auto run_order = [&](auto order_tag) {
-      constexpr int kOrder = decltype(order_tag)::value;
-      if (spec.arithmetic == Arithmetic::kDouble) {
-        Adrc<double, kOrder> ctrl;
-        loop(ctrl, [&](Adrc<double, kOrder>& a, double y) { return td.apply(a, y); });
+    // The tuner's own hand-over (float for the float and Q15 tuners), to the
+    // plain ADRC or, for a delay-aware design, to a DelayAwareAdrc of the
+    // largest capacity (on the heap of the host tool).
+    auto run_on = [&](auto& ctrl) {
+      using T = decltype(ctrl.step(0, 0));
+      if constexpr (std::is_same_v<T, double>) {
+        loop(ctrl, [&](auto& a, double y) { return td.apply(a, y); });
+      } else if (spec.arithmetic == Arithmetic::kFloat) {
+        loop(ctrl, [&](auto& a, float y) { return tf.apply(a, y); });
       } else {
-        Adrc<float, kOrder> ctrl;
-        if (spec.arithmetic == Arithmetic::kFloat) loop(ctrl, [&](Adrc<float, kOrder>& a, float y) { return tf.apply(a, y); });
-        else loop(ctrl, [&](Adrc<float, kOrder>& a, float y) { return tq.apply(a, y); });
+        loop(ctrl, [&](auto& a, float y) { return tq.apply(a, y); });
       }
     };
-    if (c.order == 1) run_order(std::integral_constant<int, 1>{});
-    else run_order(std::integral_constant<int, 2>{});
+    auto run_order = [&](auto order_tag, auto value_tag) {
+      constexpr int kOrder = decltype(order_tag)::value;
+      using T = decltype(value_tag);
+      if (run.result.design.delay_samples > 0) {
+        const auto ctrl = std::make_unique<DelayAwareAdrc<T, kOrder, adrc::internal::kMaxDelayCapacity>>();
+        run_on(*ctrl);
+      } else {
+        Adrc<T, kOrder> ctrl;
+        run_on(ctrl);
+      }
+    };
+    const bool dbl = spec.arithmetic == Arithmetic::kDouble;
+    if (c.order == 1 && dbl) run_order(std::integral_constant<int, 1>{}, 0.0);
+    else if (c.order == 1) run_order(std::integral_constant<int, 1>{}, 0.0f);
+    else if (dbl) run_order(std::integral_constant<int, 2>{}, 0.0);
+    else run_order(std::integral_constant<int, 2>{}, 0.0f);
   }
   return run;
 }
@@ -173,7 +191,7 @@ TunedLoop tuned_loop_on(const RelayDesign<double>& d, const ProcessModel& truth)
   const double h = d.sample_period_s;
   t.valid = validate(design, Seconds{h}) == Status::kOk;
   if (!t.valid) return t;
-  const adrc_sim::StateSpace ctrl = discrete_controller(ControllerKind::kAdrc, design, h);
+  const adrc_sim::StateSpace ctrl = discrete_controller(ControllerKind::kAdrc, design, h, d.delay_samples);
   const double wc = (d.order == 1 ? 4.0 : 6.0) / d.settling_time_s;
   const LoopFigures f = loop_figures(ctrl, truth, wc, run_duration_s(truth, d.settling_time_s), d.settling_time_s);
   t.stable = f.stable;
@@ -207,7 +225,7 @@ nlohmann::ordered_json relay_json(const RelayRun& run, const TunedLoop& loop) {
                 {"L", num(f.delay_s)}, {"b0", num(f.b0)}};
   const RelayDesign<double>& d = run.result.design;
   j["design"] = {{"order", d.order}, {"tsettle", num(d.settling_time_s)}, {"g", num(d.observer_factor)},
-                 {"b0", num(d.b0)}, {"h", num(d.sample_period_s)}};
+                 {"b0", num(d.b0)}, {"h", num(d.sample_period_s)}, {"delay_compensation", d.delay_samples}};
   j["tuned_loop"] = {{"stable", loop.stable}, {"ms", num(loop.ms)}, {"gain_margin", num(loop.gain_margin)},
                      {"phase_margin_deg", num(loop.phase_margin_deg)}, {"overshoot_pct", num(loop.overshoot_pct)},
                      {"settling_time_s", num(loop.settling_time_s)}};

@@ -1,5 +1,6 @@
 // Host checker of relay_tuner_target_test: runs the experiment of
-// relay_firmware.hpp on the host (float and Q15) and compares the image's
+// relay_firmware.hpp on the host (float, Q15, and Q15 handed over to a Q15
+// ADRC) and compares the image's
 // RELAY lines (float bits) with it: the same status, number of ticks and
 // cycles, the measurement, model and design within 1e-4 relative (the same
 // IEEE float operations; the math library's asinf / atanf / expf may differ
@@ -59,8 +60,8 @@ int main(int argc, char** argv) {
   std::ofstream summary(argv[2]);
   summary << "| arith | status | ticks | Ku | Pu (s) | Tset (s) | b0 | worst relative difference to the host |\n"
           << "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
-  for (const bool q15 : {false, true}) {
-    const char* arith = q15 ? "q15" : "float";
+  for (const rf::Arith a : {rf::Arith::kFloat, rf::Arith::kQ15, rf::Arith::kQ15ToQ15}) {
+    const char* arith = rf::name_of(a);
     const auto it = lines.find(arith);
     if (it == lines.end()) {
       std::fprintf(stderr, "relay_tuner_check: no RELAY line for %s\n", arith);
@@ -68,7 +69,7 @@ int main(int argc, char** argv) {
       continue;
     }
     const auto& f = it->second;
-    const rf::Outcome host = rf::run(q15, [](auto&& step) { step(); });
+    const rf::Outcome host = rf::run(a, [](auto&& step) { step(); });
     if (f.at("status") != adrc::to_string(host.status)) {
       std::fprintf(stderr, "relay_tuner_check: %s status %s, host %s\n", arith, f.at("status").c_str(),
                    adrc::to_string(host.status));

@@ -32,6 +32,15 @@ enum class ControllerKind {
 };
 enum class Arithmetic { kDouble, kFloat, kQ15 };
 
+/// The largest dead-time compensation the tools run, in samples: the
+/// delay-aware ADRC's in double and float (adrc::internal::kMaxDelayCapacity,
+/// 4096), the Q15 one's (adrc::kMaxQ15DelaySamples, 255: one byte of the set).
+[[nodiscard]] int max_delay_compensation(Arithmetic arithmetic);
+/// The one check of a --delay-compensation (check, sim, the command line):
+/// throws UsageError naming it for d outside 0 .. max_delay_compensation(),
+/// or d > 0 with another controller than the ADRC.
+void check_delay_compensation(int d, ControllerKind controller, Arithmetic arithmetic);
+
 /// The plants of the paper's text: K / (T s + 1) (order 1) and
 /// K / (T^2 s^2 + 2 D T s + 1) (order 2), T in seconds; or the integrating
 /// plant K / s (`integrating`: order, T and D unused).
