@@ -9,12 +9,16 @@
 // - Q15DelayAwareAdrc<N, 16> with d = 12 on the same loop: the compile-time
 //   controller of the same set (Q15Fixed, a ring of exactly 12) gives the
 //   same bits, and the command stays within 3 LSB of U of the double
-//   delay-aware ADRC fed the same quantised measurement.
+//   delay-aware ADRC fed the same quantised measurement;
+// - prints DELAY_AWARE_STEP: the instructions of a plain tick of the Q15
+//   and float ADRC of order 1 and of their delay-aware forms (d = 12), the
+//   mean over 256 ticks at rest (-icount shift=0; a measurement, no check).
 #include <cstdint>
 
 #include "adrc/adrc.hpp"
 #include "adrc/q15_controllers.hpp"
 #include "board.hpp"
+#include "adrc/board/free_counter.hpp"  // after board.hpp, whose clock it uses
 #include "target_check.hpp"
 
 namespace {
@@ -205,15 +209,66 @@ void q15_follows_double() {
   check(final_error < 2e-3 && final_error > -2e-3, "Q15 delay-aware loop settles at r");
 }
 
+/// The mean instructions of ctrl.step(r, y) over 256 ticks (the counter's
+/// own reads subtracted; the loop's own few instructions are not).
+inline std::int32_t number_of(adrc::Q15 v) { return v.raw(); }
+inline float number_of(float v) { return v; }
+
+template <typename Ctrl, typename V>
+std::uint64_t step_instructions(Ctrl& ctrl, V r, V y) {
+  constexpr int kTicks = 256;
+  volatile decltype(number_of(V{})) sink{};
+  const std::uint32_t e0 = adrc::board::free_counter::read();
+  const std::uint32_t e1 = adrc::board::free_counter::read();
+  const std::uint32_t empty = adrc::board::free_counter::elapsed(e0, e1);
+  std::uint64_t total = 0;
+  for (int k = 0; k < kTicks; ++k) {
+    const std::uint32_t a = adrc::board::free_counter::read();
+    sink = number_of(ctrl.step(r, y));
+    const std::uint32_t b = adrc::board::free_counter::read();
+    total += adrc::board::free_counter::elapsed(a, b) - empty;
+  }
+  (void)sink;
+  constexpr auto kMilli = static_cast<std::uint64_t>(adrc::board::free_counter::kInstructionsPerCount * 1000.0 + 0.5);
+  return total * kMilli / 1000U / kTicks;
+}
+
+void report_step_costs() {
+  adrc::Q15Adrc<1> q_plain;
+  adrc::Q15DelayAwareAdrc<1, 16> q_aware;
+  adrc::Adrc<float, 1> f_plain;
+  adrc::DelayAwareAdrc<float, 1, 16> f_aware;
+  check(q_plain.configure(adrc::Q15Adrc<1>::design(design_of<1>(), kH, kQ15Scaling, {-30.0, 30.0})) == adrc::Status::kOk &&
+            q_aware.configure(kQ15Set<1>) == adrc::Status::kOk &&
+            f_plain.configure(design_of<1>(), kH, {-30.0f, 30.0f}) == adrc::Status::kOk &&
+            f_aware.configure(decltype(f_aware)::design(design_of<1>(), kH, {-30.0f, 30.0f}, adrc::DelayCompensation{12})) ==
+                adrc::Status::kOk,
+        "step-cost controllers configure");
+  // At rest (r = y = 0): every tick the plain one, inside the limits.
+  const adrc::Q15 rq = adrc::Q15::from_raw(0), yq = adrc::Q15::from_raw(0);
+  (void)step_instructions(q_plain, rq, yq);  // a first pass, not reported (its counts vary with what ran before)
+  adrc::target_test::sh::write("DELAY_AWARE_STEP order=1 q15_plain=");
+  adrc::target_test::sh::write_uint(step_instructions(q_plain, rq, yq));
+  adrc::target_test::sh::write(" q15_delay_aware=");
+  adrc::target_test::sh::write_uint(step_instructions(q_aware, rq, yq));
+  adrc::target_test::sh::write(" float_plain=");
+  adrc::target_test::sh::write_uint(step_instructions(f_plain, 0.0f, 0.0f));
+  adrc::target_test::sh::write(" float_delay_aware=");
+  adrc::target_test::sh::write_uint(step_instructions(f_aware, 0.0f, 0.0f));
+  adrc::target_test::sh::write(" (instructions per tick, d = 12)\n");
+}
+
 }  // namespace
 
 int main() {
   adrc::board::init();
+  adrc::board::free_counter::start();
   zero_capacity_is_plain<1>();
   zero_capacity_is_plain<2>();
   float_follows_double<1>();
   float_follows_double<2>();
   q15_follows_double<1>();
   q15_follows_double<2>();
+  report_step_costs();
   return adrc::target_test::finish("delay_aware_target_test");
 }
