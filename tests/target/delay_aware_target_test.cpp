@@ -26,18 +26,9 @@ namespace {
 using adrc::target_test::check;
 using adrc::target_test::float_bits;
 
-/// xorshift32.
-struct Random {
-  std::uint32_t s = 0x9E3779B9u;
-  std::uint32_t next() {
-    s ^= s << 13;
-    s ^= s >> 17;
-    s ^= s << 5;
-    return s;
-  }
-  float uniform(float lo, float hi) {
-    return lo + (hi - lo) * static_cast<float>(next() >> 8) * (1.0f / 16777216.0f);
-  }
+/// The random samples: xorshift32 from its own seed.
+struct Random : adrc::target_test::Xorshift32 {
+  Random() { s = 0x9E3779B9u; }
 };
 
 template <int N>

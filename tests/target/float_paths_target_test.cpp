@@ -31,19 +31,8 @@ constexpr bool kFast2 = adrc::internal::kVfpBlock<2, float, AdrcGated<2>>;
 static_assert(kFast1 == !ADRC_FLOAT_PATHS_EXPECT_PORTABLE && kFast2 == !ADRC_FLOAT_PATHS_EXPECT_PORTABLE,
               "the image runs the load path its name says");
 
-/// xorshift32: the same sequence in both images.
-struct Random {
-  std::uint32_t s = 0x2545F491u;
-  std::uint32_t next() {
-    s ^= s << 13;
-    s ^= s >> 17;
-    s ^= s << 5;
-    return s;
-  }
-  /// Uniform in [lo, hi).
-  double uniform(double lo, double hi) { return lo + (hi - lo) * (next() >> 8) * (1.0 / 16777216.0); }
-  bool chance(std::uint32_t one_in) { return next() % one_in == 0; }
-};
+/// The same sequence in both images.
+using Random = adrc::target_test::Xorshift32;
 
 struct Hash {
   std::uint32_t h = 2166136261u;

@@ -41,6 +41,24 @@ inline void write_double(double v) {
   sh::write_int(exponent < 0 ? -exponent : exponent);
 }
 
+/// xorshift32 (Marsaglia's 13, 17, 5): the same integer sequence on every
+/// core and in every image, whatever its floating point.
+struct Xorshift32 {
+  std::uint32_t s = 0x2545F491u;
+  std::uint32_t next() {
+    s ^= s << 13;
+    s ^= s >> 17;
+    s ^= s << 5;
+    return s;
+  }
+  /// Uniform in [lo, hi), from the top 24 bits (exact in float and double).
+  template <typename R>
+  R uniform(R lo, R hi) {
+    return lo + (hi - lo) * static_cast<R>(next() >> 8) * static_cast<R>(1.0 / 16777216.0);
+  }
+  bool chance(std::uint32_t one_in) { return next() % one_in == 0; }
+};
+
 inline std::uint32_t float_bits(float f) {
   std::uint32_t bits = 0;
   std::memcpy(&bits, &f, sizeof(bits));
