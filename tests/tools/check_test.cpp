@@ -59,10 +59,36 @@ double growth(const CheckRequest& q, double gain_factor, double extra_delay_s, d
   return late / before;
 }
 
+/// What the margin-against-simulation tests count.
+struct MarginChecks {
+  int designs = 0, gain_checked = 0, delay_checked = 0;
+};
+
+/// The margins of one request against its closed loop: a stable loop's
+/// gain margin x0.97 settles and x1.03 diverges, and likewise its delay
+/// margin (where each is finite). Unstable loops are not counted.
+void check_margins_by_simulation(const CheckRequest& q, MarginChecks& n) {
+  const auto r = adrc::tools::check_loop(q);
+  const auto& m = r.margins;
+  if (!m.stable) return;
+  ++n.designs;
+  const std::string what = adrc::tools::check_json(q, r).dump();
+  if (std::isfinite(m.gain_margin) && m.gain_margin < 1e3) {
+    EXPECT_LT(growth(q, 0.97 * m.gain_margin, 0.0, m.gain_margin_rad_s), 1.0) << what;
+    EXPECT_GT(growth(q, 1.03 * m.gain_margin, 0.0, m.gain_margin_rad_s), 1.0) << what;
+    ++n.gain_checked;
+  }
+  if (std::isfinite(m.delay_margin_s)) {
+    EXPECT_LT(growth(q, 1.0, 0.97 * m.delay_margin_s, m.crossover_rad_s), 1.0) << what;
+    EXPECT_GT(growth(q, 1.0, 1.03 * m.delay_margin_s, m.crossover_rad_s), 1.0) << what;
+    ++n.delay_checked;
+  }
+}
+
 TEST(AdrcCheck, MarginsAgreeWithClosedLoopSimulation) {
   std::mt19937_64 rng(4);
-  int gain_checked = 0, delay_checked = 0, designs = 0;
-  for (int i = 0; i < 60 && designs < 24; ++i) {
+  MarginChecks n;
+  for (int i = 0; i < 60 && n.designs < 24; ++i) {
     CheckRequest q;
     const int order = std::uniform_int_distribution<int>(1, 2)(rng);
     const double tp = log_uniform(rng, 0.1, 10.0);  // plant time constant
@@ -78,25 +104,11 @@ TEST(AdrcCheck, MarginsAgreeWithClosedLoopSimulation) {
     q.sample_period_s =
         adrc::max_sample_period_s(q.design, adrc::tools::family_of(q.controller), lat) * log_uniform(rng, 0.02, 1.0);
     q.delay_s = std::uniform_int_distribution<int>(0, 1)(rng) == 0 ? 0.0 : q.design.settling_time_s * log_uniform(rng, 1e-3, 2e-2);
-    const auto r = adrc::tools::check_loop(q);
-    const auto& m = r.margins;
-    if (!m.stable) continue;
-    ++designs;
-    const std::string what = adrc::tools::check_json(q, r).dump();
-    if (std::isfinite(m.gain_margin) && m.gain_margin < 1e3) {
-      EXPECT_LT(growth(q, 0.97 * m.gain_margin, 0.0, m.gain_margin_rad_s), 1.0) << what;
-      EXPECT_GT(growth(q, 1.03 * m.gain_margin, 0.0, m.gain_margin_rad_s), 1.0) << what;
-      ++gain_checked;
-    }
-    if (std::isfinite(m.delay_margin_s)) {
-      EXPECT_LT(growth(q, 1.0, 0.97 * m.delay_margin_s, m.crossover_rad_s), 1.0) << what;
-      EXPECT_GT(growth(q, 1.0, 1.03 * m.delay_margin_s, m.crossover_rad_s), 1.0) << what;
-      ++delay_checked;
-    }
+    check_margins_by_simulation(q, n);
   }
-  EXPECT_GE(designs, 20);
-  EXPECT_GE(gain_checked, 20);
-  EXPECT_GE(delay_checked, 20);
+  EXPECT_GE(n.designs, 20);
+  EXPECT_GE(n.gain_checked, 20);
+  EXPECT_GE(n.delay_checked, 20);
 }
 
 // The delay-aware ADRC (--delay-compensation): its margins against the
@@ -105,8 +117,8 @@ TEST(AdrcCheck, MarginsAgreeWithClosedLoopSimulation) {
 // latency, or one sample off.
 TEST(AdrcCheck, DelayAwareMarginsAgreeWithClosedLoopSimulation) {
   std::mt19937_64 rng(32);
-  int gain_checked = 0, delay_checked = 0, designs = 0;
-  for (int i = 0; i < 60 && designs < 16; ++i) {
+  MarginChecks n;
+  for (int i = 0; i < 60 && n.designs < 16; ++i) {
     CheckRequest q;
     const int order = std::uniform_int_distribution<int>(1, 2)(rng);
     const double tp = log_uniform(rng, 0.1, 10.0);
@@ -121,25 +133,11 @@ TEST(AdrcCheck, DelayAwareMarginsAgreeWithClosedLoopSimulation) {
     q.sample_period_s = q.delay_s / log_uniform(rng, 3.0, 40.0);
     q.delay_compensation = adrc::delay_samples_for(adrc::Seconds{q.delay_s}, adrc::Seconds{q.sample_period_s}, q.latency) +
                            std::uniform_int_distribution<int>(-1, 1)(rng);
-    const auto r = adrc::tools::check_loop(q);
-    const auto& m = r.margins;
-    if (!m.stable) continue;
-    ++designs;
-    const std::string what = adrc::tools::check_json(q, r).dump();
-    if (std::isfinite(m.gain_margin) && m.gain_margin < 1e3) {
-      EXPECT_LT(growth(q, 0.97 * m.gain_margin, 0.0, m.gain_margin_rad_s), 1.0) << what;
-      EXPECT_GT(growth(q, 1.03 * m.gain_margin, 0.0, m.gain_margin_rad_s), 1.0) << what;
-      ++gain_checked;
-    }
-    if (std::isfinite(m.delay_margin_s)) {
-      EXPECT_LT(growth(q, 1.0, 0.97 * m.delay_margin_s, m.crossover_rad_s), 1.0) << what;
-      EXPECT_GT(growth(q, 1.0, 1.03 * m.delay_margin_s, m.crossover_rad_s), 1.0) << what;
-      ++delay_checked;
-    }
+    check_margins_by_simulation(q, n);
   }
-  EXPECT_GE(designs, 14);
-  EXPECT_GE(gain_checked, 12);
-  EXPECT_GE(delay_checked, 12);
+  EXPECT_GE(n.designs, 14);
+  EXPECT_GE(n.gain_checked, 12);
+  EXPECT_GE(n.delay_checked, 12);
 }
 
 // The margins of the paper's designs at periods beyond the bound (docs/theory.md,
