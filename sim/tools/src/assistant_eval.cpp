@@ -18,6 +18,25 @@
 
 namespace adrc::tools {
 
+namespace {
+
+/// The upper end of a bisection in log scale on [lo, hi], `holds` false
+/// towards lo and true towards hi: `steps` halvings of the log interval,
+/// stopping early once it is narrower than `log_width` (0: never). The
+/// rule's derivation, the SIMC match of Ms and the fastest Tset under an Ms
+/// bound all search this way.
+template <typename Holds>
+double smallest_holding(double lo, double hi, int steps, Holds&& holds, double log_width = 0.0) {
+  double a = std::log(lo), b = std::log(hi);
+  for (int i = 0; i < steps && b - a > log_width; ++i) {
+    const double mid = 0.5 * (a + b);
+    if (holds(std::exp(mid))) b = mid; else a = mid;
+  }
+  return std::exp(b);
+}
+
+}  // namespace
+
 // Tset / (L + h) by family (Adrc and PidfExact; Pidf), order (1, 2) and g
 // (kDeadTimeRuleG): derive_dead_time_ratio() with safety 1.1, rounded up
 // to 2 significant digits (sim/experiments/design_assistant deadtime prints
@@ -122,12 +141,9 @@ TrueComparison compare_on_true_plant(const Identified& id, const ProcessModel& t
         .ms;
   };
   const double base = std::max(m.delay_s, h);
-  double lo = std::log(0.02 * base), hi = std::log(50.0 * base);
-  for (int i = 0; i < 30; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    if (simc_ms(std::exp(mid)) > c.ms) lo = mid; else hi = mid;
-  }
-  const SimcDesign d = simc_design(m, std::exp(hi));
+  const SimcDesign d = simc_design(m, smallest_holding(0.02 * base, 50.0 * base, 30, [&](double tau_c) {
+                                     return !(simc_ms(tau_c) > c.ms);
+                                   }));
   c.simc_tau_c_s = d.tau_c_s;
   const double tau = d.tau_c_s + m.delay_s;
   const LoopFigures s = loop_figures(simc_discrete(d, h), truth, 1.0 / tau,
@@ -168,12 +184,7 @@ double derive_dead_time_ratio(ControllerKind kind, int order, double g, double s
     }
     return true;
   };
-  double lo = std::log(0.5), hi = std::log(1000.0);
-  for (int i = 0; i < 14; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    if (holds(std::exp(mid))) hi = mid; else lo = mid;
-  }
-  return safety * std::exp(hi);
+  return safety * smallest_holding(0.5, 1000.0, 14, holds);
 }
 
 DelayAwareSpeed compare_delay_aware(const ProcessModel& plant, int order, double h, double ms_target,
@@ -198,16 +209,12 @@ DelayAwareSpeed compare_delay_aware(const ProcessModel& plant, int order, double
                                                                  plant.delay_s, adrc_gains(design).wc_rad_s, false);
           return m.stable && m.ms <= ms_target;
         };
-        double hi = std::log(100.0 * scale_s), lo = std::log(0.01 * scale_s);
-        if (!holds(std::exp(hi))) continue;
-        for (int i = 0; i < 20 && hi - lo > 0.005; ++i) {
-          const double mid = 0.5 * (lo + hi);
-          if (holds(std::exp(mid))) hi = mid; else lo = mid;
-        }
+        if (!holds(100.0 * scale_s)) continue;
+        const double fastest = smallest_holding(0.01 * scale_s, 100.0 * scale_s, 20, holds, 0.005);
         // From the fastest Tset up, 12 steps of 8 %: the shortest settling time
         // (near the Ms bound a loop may ring just outside the 2 % band).
         for (int step = 0; step < 12; ++step) {
-          const double tset = std::exp(hi) * std::pow(1.08, step);
+          const double tset = fastest * std::pow(1.08, step);
           const AdrcDesign design = design_at(tset);
           const adrc_sim::StateSpace ctrl = adrc_sim::adrc_discrete(design, h, d);
           const double duration = 3.0 * run_duration_s(plant, std::max(tset, scale_s));
