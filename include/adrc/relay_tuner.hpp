@@ -810,10 +810,11 @@ class RelayTuner {
     output_ = m.u_mean;
   }
 
-  RelayConfig<T> cfg_{};
+  // The state the tick reads first (as Q15RelayTuner's).
   Core core_{};
-  RelayResult<T> result_{};
   T output_ = T(0);
+  RelayConfig<T> cfg_{};
+  RelayResult<T> result_{};
 };
 
 /// The relay experiment in Q15: y and u are Q15 of the full scales Y and U
@@ -979,11 +980,13 @@ class Q15RelayTuner {
     out_ = Q15::from_raw(static_cast<std::int16_t>(u >= 32767.0f ? 32767 : u <= -32768.0f ? -32768 : static_cast<int>(u < 0.0f ? u - 0.5f : u + 0.5f)));
   }
 
-  RelayConfig<float> cfg_{};
+  // The state the tick reads first: on the Cortex-M0+ a load reaches 124
+  // bytes from the object's start in one instruction.
   Core core_{};
+  Q15 out_{};
+  RelayConfig<float> cfg_{};
   RelayResult<float> result_{};
   float yfs_ = 1.0f, ufs_ = 1.0f;
-  Q15 out_{};
 };
 
 }  // namespace adrc
