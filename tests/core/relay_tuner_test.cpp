@@ -169,6 +169,21 @@ TEST(RelayTuner, DeadTimeRatioTakesTheLargerNeighbour) {
   EXPECT_EQ(adrc::dead_time_ratio(1, 21.0f), 0.0f);
 }
 
+/// The hand-over tests' experiment: h = 10 ms, the plant at rest at u = 0.5,
+/// an asymmetric relay of +0.5 / -0.3, the tuned loop's command in [0, 2].
+RelayConfig<float> handover_config() {
+  RelayConfig<float> c;
+  c.sample_period_s = 0.01f;
+  c.bias = 0.5f;
+  c.amplitude_up = 0.5f;
+  c.amplitude_down = 0.3f;
+  c.hysteresis = 0.01f;
+  c.quiet_ticks = 10;
+  c.u_min = 0.0f;
+  c.u_max = 2.0f;
+  return c;
+}
+
 // The float set of relay_coefficients within a few ulp of design()'s double
 // computation rounded to float.
 template <int Order>
@@ -286,15 +301,7 @@ TEST(RelayTuner, Q15SetDesignedInFloatIsTheDoubleDesignsSet) {
 // bumpless, and the tuned Q15 loop brings y to the set point.
 TEST(RelayTuner, Q15TunerHandsOverToAQ15Adrc) {
   adrc::Q15RelayTuner t;
-  RelayConfig<float> c;
-  c.sample_period_s = 0.01f;
-  c.bias = 0.5f;
-  c.amplitude_up = 0.5f;
-  c.amplitude_down = 0.3f;
-  c.hysteresis = 0.01f;
-  c.quiet_ticks = 10;
-  c.u_min = 0.0f;
-  c.u_max = 2.0f;
+  RelayConfig<float> c = handover_config();
   constexpr float kY = 4.0f, kU = 2.0f;
   constexpr double kUd = 2.0;
   ASSERT_EQ(t.configure(c, kY, kU), RelayStatus::kRunning);
@@ -330,15 +337,7 @@ TEST(RelayTuner, Q15TunerHandsOverToAQ15Adrc) {
 // changes), DelayAwareAdrc and Q15DelayAwareAdrc take it, bumplessly, and
 // regulate. Float and Q15 tuners.
 TEST(RelayTuner, DelayAwareDesignHandsOverToADelayAwareAdrc) {
-  RelayConfig<float> c;
-  c.sample_period_s = 0.01f;
-  c.bias = 0.5f;
-  c.amplitude_up = 0.5f;
-  c.amplitude_down = 0.3f;
-  c.hysteresis = 0.01f;
-  c.quiet_ticks = 10;
-  c.u_min = 0.0f;
-  c.u_max = 2.0f;
+  RelayConfig<float> c = handover_config();
   c.delay_compensation = true;
   RelayTuner<float> t;
   ASSERT_EQ(t.configure(c), RelayStatus::kRunning);
@@ -405,15 +404,7 @@ TEST(RelayTuner, DelayAwareDesignHandsOverToADelayAwareAdrc) {
 
 TEST(RelayTuner, HandsOverBumplesslyAndTheTunedLoopRegulates) {
   RelayTuner<float> t;
-  RelayConfig<float> c;
-  c.sample_period_s = 0.01f;
-  c.bias = 0.5f;
-  c.amplitude_up = 0.5f;
-  c.amplitude_down = 0.3f;
-  c.hysteresis = 0.01f;
-  c.quiet_ticks = 10;
-  c.u_min = 0.0f;
-  c.u_max = 2.0f;
+  RelayConfig<float> c = handover_config();
   ASSERT_EQ(t.configure(c), RelayStatus::kRunning);
   DelayedFirstOrder p(2.0, 1.0, 20, 0.01);
   // At rest at u = bias: y = 1 + plant's deviation.

@@ -82,6 +82,24 @@ inline std::int16_t q15_of(float v, float full_scale) {
   return static_cast<std::int16_t>(s >= 32767.0f ? 32767 : s <= -32768.0f ? -32768 : static_cast<std::int32_t>(s < 0.0f ? s - 0.5f : s + 0.5f));
 }
 
+/// The tuned loop after the hand-over: kTunedTicks - 1 ticks at the
+/// reference r, `command(y)` the controller's command in units of u; the
+/// first command, y at the end and the largest |y - r| of the last 100 ticks.
+template <typename Command>
+void tuned_loop(Outcome& o, Plant& p, float r, Command&& command) {
+  for (int k = 1; k < kTunedTicks; ++k) {
+    const float y = p.measure();
+    const float uk = command(y);
+    if (k == 1) o.u_first = uk;
+    p.advance(uk);
+    o.y_end = y;
+    if (k >= kTunedTicks - 100) {
+      const float e = y > r ? y - r : r - y;
+      if (e > o.max_abs_error_last_second) o.max_abs_error_last_second = e;
+    }
+  }
+}
+
 /// Runs the experiment and the tuned loop. `time_step` is called around each
 /// tuner step (timing on the target; a no-op on the host).
 template <typename Timer>
@@ -124,17 +142,9 @@ Outcome run(Arith arith, Timer&& time_step) {
     p.advance(static_cast<float>(ctrl.applied_command().raw()) * to_u);
     const float r = o.result.measurement.y0 + kStep;
     const Q15 rq = Q15::from_raw(q15_of(r, kYFullScale));
-    for (int k = 1; k < kTunedTicks; ++k) {
-      const float y = p.measure();
-      const float uk = static_cast<float>(ctrl.step(rq, Q15::from_raw(q15_of(y, kYFullScale))).raw()) * to_u;
-      if (k == 1) o.u_first = uk;
-      p.advance(uk);
-      o.y_end = y;
-      if (k >= kTunedTicks - 100) {
-        const float e = y > r ? y - r : r - y;
-        if (e > o.max_abs_error_last_second) o.max_abs_error_last_second = e;
-      }
-    }
+    tuned_loop(o, p, r, [&](float y) {
+      return static_cast<float>(ctrl.step(rq, Q15::from_raw(q15_of(y, kYFullScale))).raw()) * to_u;
+    });
     return o;
   }
   Adrc<float, 1> ctrl;
@@ -146,17 +156,7 @@ Outcome run(Arith arith, Timer&& time_step) {
   }
   p.advance(ctrl.applied_command());
   const float r = o.result.measurement.y0 + kStep;
-  for (int k = 1; k < kTunedTicks; ++k) {
-    const float y = p.measure();
-    const float uk = ctrl.step(r, y);
-    if (k == 1) o.u_first = uk;
-    p.advance(uk);
-    o.y_end = y;
-    if (k >= kTunedTicks - 100) {
-      const float e = y > r ? y - r : r - y;
-      if (e > o.max_abs_error_last_second) o.max_abs_error_last_second = e;
-    }
-  }
+  tuned_loop(o, p, r, [&](float y) { return ctrl.step(r, y); });
   return o;
 }
 
