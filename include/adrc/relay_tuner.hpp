@@ -4,8 +4,10 @@
 // integer-only per tick). It measures the ultimate gain and period of the
 // plant in a limit cycle, the static gain from an asymmetric relay, fits a
 // process model with dead time (FOPDT, SOPDT with equal lags, IPDT), designs
-// an ADRC by the dead-time rule of docs/tuning.md and hands the loop over to
-// an adrc::Adrc bumplessly. Equations and use: docs/tuning.md, "Tuning on the
+// an ADRC by the dead-time rule of docs/tuning.md, refines it (refine(), from
+// main) to the fastest Tset that keeps Ms, gain and phase margins of adrc
+// identify's targets on the fitted model, and hands the loop over to an
+// adrc::Adrc bumplessly. Equations and use: docs/tuning.md, "Tuning on the
 // target".
 //
 // The experiment:
@@ -66,6 +68,7 @@
 
 #include "adrc/adrc.hpp"
 #include "adrc/fixed_point.hpp"
+#include "adrc/internal/loop_response.hpp"
 #include "adrc/limits.hpp"
 #include "adrc/q15_controllers.hpp"
 #include "adrc/q15_design.hpp"
@@ -217,6 +220,19 @@ struct RelayResult {
   RelayDesign<T> design;
 };
 
+/// What refine() did: the Ms-bounded design on the fitted model.
+template <typename T>
+struct RelayRefinement {
+  /// A Tset meeting the targets was found and is now the design's; false:
+  /// the design is the rule's, unchanged (no Tset up to 8 times the rule's
+  /// met them on the model, or the experiment is not done).
+  bool found = false;
+  T rule_settling_time_s = T(0);  ///< the dead-time rule's Tset
+  T settling_time_s = T(0);       ///< the design's Tset now
+  std::int32_t designs_checked = 0;  ///< Tset values evaluated
+  std::int32_t points = 0;           ///< frequency points evaluated (the work done)
+};
+
 namespace internal {
 
 /// The fit's elementary functions. For float: +, -, *, / only (no libm, no
@@ -283,6 +299,22 @@ struct RelayMath {
   static double one_minus_exp_neg(double x) { return -std::expm1(-x); }
 };
 
+/// Whether a fit gets the delay-aware design: asked for, and L within the
+/// largest capacity (beyond it the design is plain).
+template <typename T>
+bool relay_compensates(const RelayConfig<T>& cfg, const RelayModelFit<T>& f) {
+  return cfg.delay_compensation && f.delay_s / cfg.sample_period_s < T(kMaxDelayCapacity);
+}
+
+/// The dead-time rule's Tset of a fit: tset_margin ratio(order, g) (L + h),
+/// the delay-aware row when relay_compensates().
+template <typename T>
+T relay_rule_tset(const RelayConfig<T>& cfg, const RelayModelFit<T>& f) {
+  const T ratio =
+      T(dead_time_ratio(cfg.order, static_cast<float>(cfg.observer_factor), relay_compensates(cfg, f)));
+  return cfg.tset_margin * ratio * (f.delay_s + cfg.sample_period_s);
+}
+
 /// The fit and the design of the header comment, in T. Returns kDone or kNoModel.
 template <typename T>
 RelayStatus relay_fit(const RelayConfig<T>& cfg, RelayResult<T>& out) {
@@ -333,14 +365,12 @@ RelayStatus relay_fit(const RelayConfig<T>& cfg, RelayResult<T>& out) {
   // The delay-aware design: d the whole samples of L (the fraction stays in
   // the loop, covered by the rule); beyond the largest capacity, plain.
   const T samples = f.delay_s / cfg.sample_period_s;
-  const bool compensate = cfg.delay_compensation && samples < T(kMaxDelayCapacity);
-  const T ratio_rule = T(dead_time_ratio(cfg.order, static_cast<float>(cfg.observer_factor), compensate));
   RelayDesign<T>& des = out.design;
-  des.delay_samples = compensate ? static_cast<std::int32_t>(samples) : 0;
+  des.delay_samples = relay_compensates(cfg, f) ? static_cast<std::int32_t>(samples) : 0;
   des.order = cfg.order;
   des.observer_factor = cfg.observer_factor;
   des.sample_period_s = cfg.sample_period_s;
-  des.settling_time_s = cfg.tset_margin * ratio_rule * (f.delay_s + cfg.sample_period_s);
+  des.settling_time_s = relay_rule_tset(cfg, f);
   des.b0 = cfg.b0_factor * f.b0;
   const bool finite = internal::finite_sample(des.settling_time_s) && internal::finite_sample(des.b0);
   return finite && des.b0 != T(0) ? RelayStatus::kDone : RelayStatus::kNoModel;
@@ -555,6 +585,127 @@ RelayBandwidths<T> relay_bandwidths(const RelayDesign<T>& d) {
   return b;
 }
 
+/// The discrete ADRC of a relay design for the loop's frequency response
+/// (adrc/internal/loop_response.hpp), in T: the gains of relay_coefficients().
+template <typename T>
+DiscreteAdrcLoop<T> relay_loop(const RelayDesign<T>& d) {
+  const RelayBandwidths<T> bw = relay_bandwidths(d);
+  DiscreteAdrcLoop<T> c;
+  c.order = d.order;
+  c.h = d.sample_period_s;
+  c.b0 = d.b0;
+  c.delay_samples = d.delay_samples;
+  if (d.order == 1) {
+    c.kp = bw.wc;
+    c.l[0] = bw.one_minus * (T(1) + bw.beta);
+    c.l[1] = bw.q * bw.one_minus;
+  } else {
+    c.kp = bw.wc * bw.wc;
+    c.kd = T(2) * bw.wc;
+    c.l[0] = bw.one_minus * (T(1) + bw.beta + bw.beta * bw.beta);
+    c.l[1] = T(1.5) * bw.q * bw.one_minus * (T(1) + bw.beta);
+    c.l[2] = bw.q * bw.q * bw.one_minus;
+  }
+  return c;
+}
+
+/// The fitted model sampled at h for the loop's frequency response
+/// (adrc/internal/loop_response.hpp): its kind, the dead time's whole
+/// samples and fraction, the FOPDT's 1 - e^(-h / T) and 1 - e^(-(1 - theta) h / T).
+template <typename T>
+ProcessResponse<T> sampled_process(const RelayModelFit<T>& m, T h) {
+  ProcessResponse<T> p;
+  p.kind = m.kind == RelayModel::kSopdt ? 1 : m.kind == RelayModel::kIpdt ? 2 : 0;
+  p.gain = m.gain;
+  p.time_constant_s = m.time_constant_s;
+  p.delay_s = m.delay_s;
+  p.h = h;
+  // Beyond 2^30 samples (no grid reaches that far: refine() gives up on
+  // the point count first) the whole samples are capped, never overflowed.
+  const T samples = m.delay_s / h;
+  p.whole_samples = samples < T(1073741824) ? static_cast<std::int32_t>(samples) : std::int32_t{1073741824};
+  p.fraction = samples < T(1073741824) ? samples - T(p.whole_samples) : T(0);
+  if (p.kind == 0) {
+    p.one_minus_a = RelayMath::one_minus_exp_neg(h / m.time_constant_s);
+    p.one_minus_a1 = RelayMath::one_minus_exp_neg((T(1) - p.fraction) * h / m.time_constant_s);
+  }
+  return p;
+}
+
+/// The largest number of frequency points of one design's check.
+inline constexpr int kRefinePointsPerDesign = 400;
+
+/// Whether design d meets the targets on the fitted model (loop_is_robust:
+/// Ms <= ms_max, gain margins 2 and 1/2, phase margin 30 deg) and lies
+/// within the sample-period bound of adrc::validate.
+template <typename T>
+bool relay_design_is_robust(const RelayDesign<T>& d, const RelayModelFit<T>& m, T ms_max, RelayRefinement<T>& work) {
+  ++work.designs_checked;
+  const T wc = T(d.order == 1 ? 4 : 6) / d.settling_time_s;
+  if (!(wc * d.sample_period_s <= max_wc_h_in<T>(d.order, d.observer_factor)) ||
+      !(d.observer_factor * wc * d.sample_period_s <= T(kMaxWoH))) {
+    return false;
+  }
+  int points = 0;
+  const bool robust =
+      loop_is_robust(relay_loop(d), sampled_process(m, d.sample_period_s), T(0.01) * wc, ms_max, kRefinePointsPerDesign, points);
+  work.points += points;
+  return robust;
+}
+
+/// RelayTuner::refine(): from the rule's Tset `rule` down in steps of 10 %
+/// while the targets hold (at most 40 steps), or up in steps of 25 % until
+/// they do (at most 9), then 4 bisections in log Tset between the last
+/// design that holds and the first that does not: at most 45 designs.
+/// r.design's Tset becomes the result; when none holds, `rule`.
+template <typename T>
+RelayRefinement<T> relay_refine(RelayResult<T>& r, T rule, T ms_max) {
+  RelayRefinement<T> out;
+  RelayDesign<T> d = r.design;
+  out.rule_settling_time_s = rule;
+  out.settling_time_s = rule;
+  r.design.settling_time_s = rule;
+  auto holds = [&](T tset) {
+    d.settling_time_s = tset;
+    return relay_design_is_robust(d, r.model, ms_max, out);
+  };
+  T good = rule, bad = rule;
+  if (holds(rule)) {
+    bool bounded = false;
+    for (int i = 0; i < 40 && !bounded; ++i) {
+      const T next = good / T(1.1);
+      if (holds(next)) {
+        good = next;
+      } else {
+        bad = next;
+        bounded = true;
+      }
+    }
+    if (!bounded) bad = good;  // 40 steps down: good stays the answer
+  } else {
+    bool found = false;
+    for (int i = 0; i < 9 && !found; ++i) {
+      const T next = bad * T(1.25);
+      if (holds(next)) {
+        good = next;
+        found = true;
+      } else {
+        bad = next;
+      }
+    }
+    if (!found) return out;
+  }
+  for (int i = 0; i < 4 && bad != good; ++i) {
+    const T mid = RelayMath::sqrt(good * bad);
+    if (holds(mid)) good = mid;
+    else bad = mid;
+  }
+  r.design.settling_time_s = good;
+  out.settling_time_s = good;
+  out.found = true;
+  return out;
+}
+
 }  // namespace internal
 
 /// The float ADRC coefficient set of a relay design, computed in T (no
@@ -701,6 +852,24 @@ template <int Order>
   return out;
 }
 
+namespace internal {
+
+/// The hand-over of every tuner: configures `ctrl` with `set`, one manual
+/// tick at the tuner's last command `u_last` (reference r0, measurement y),
+/// then automatic: the first automatic tick continues from u_last. Nothing
+/// changes when configure() refuses the set (its status is returned).
+template <typename Ctrl, typename Set, typename U, typename Y>
+Status hand_over(Ctrl& ctrl, const Set& set, U u_last, Y r0, Y y) {
+  const Status s = ctrl.configure(set);
+  if (s != Status::kOk) return s;
+  ctrl.set_manual(u_last);
+  (void)ctrl.step(r0, y);
+  ctrl.set_automatic();
+  return Status::kOk;
+}
+
+}  // namespace internal
+
 /// The relay experiment in float or double. Per tick: `u = tuner.step(y)`
 /// while status() is kRunning; then result(), and apply() hands the loop
 /// over to an Adrc<T, Order>.
@@ -755,6 +924,26 @@ class RelayTuner {
   [[nodiscard]] constexpr const RelayResult<T>& result() const { return result_; }
   [[nodiscard]] constexpr const RelayConfig<T>& config() const { return cfg_; }
 
+  /// The design of the robustness rule of `adrc identify`'s suggestions, on
+  /// the fitted model: after kDone, the fastest Tset (at the design's g, b0
+  /// and d) whose loop on the model, sampled at h with its dead time, has
+  /// Ms <= ms_max, gain margins >= 2 (and <= 1/2 below), a phase margin >=
+  /// 30 deg, within the sample-period bound (docs/tuning.md, "Tuning on the
+  /// target"). It replaces the rule's Tset in result().design when found;
+  /// otherwise the design is the rule's (found false). Each call starts from
+  /// the rule's Tset: calls with other bounds do not compound. Float: no
+  /// double, no math library. Bounded but long (up to 400 frequency points
+  /// per design, up to 45 designs; RelayRefinement::points counts them; a
+  /// design whose grid needs more points counts as missing the targets):
+  /// call it from main, not from the tick; step() may keep running
+  /// meanwhile (it reads neither the result nor the design after kDone),
+  /// apply() after it returned. A refused call (before kDone, ms_max not
+  /// above 1) changes nothing.
+  RelayRefinement<T> refine(T ms_max = T(1.6)) {
+    if (core_.status() != RelayStatus::kDone || !(ms_max > T(1))) return {};
+    return internal::relay_refine(result_, internal::relay_rule_tset(cfg_, result_.model), ms_max);
+  }
+
   /// The design's coefficient set for Adrc<T, Order> with the configured
   /// limits (status kOrderMismatch for the other order).
   template <int Order>
@@ -776,13 +965,9 @@ class RelayTuner {
   template <int Order, std::size_t Capacity>
   [[nodiscard]] Status apply(BasicAdrc<T, Order, Capacity>& ctrl, T y) const {
     if (core_.status() != RelayStatus::kDone) return Status::kInvalidSettlingTime;
-    const Status s =
-        ctrl.configure(relay_set_for<T, Order, Capacity>(result_.design, OutputLimits<T>{cfg_.u_min, cfg_.u_max}));
-    if (s != Status::kOk) return s;
-    ctrl.set_manual(output_);
-    (void)ctrl.step(result_.measurement.y0, y);
-    ctrl.set_automatic();
-    return Status::kOk;
+    return internal::hand_over(
+        ctrl, relay_set_for<T, Order, Capacity>(result_.design, OutputLimits<T>{cfg_.u_min, cfg_.u_max}), output_,
+        result_.measurement.y0, y);
   }
 
  private:
@@ -876,6 +1061,12 @@ class Q15RelayTuner {
   [[nodiscard]] RelayStatus status() const { return core_.status(); }
   [[nodiscard]] const RelayResult<float>& result() const { return result_; }
 
+  /// RelayTuner::refine() on the float fit (no double, no math library).
+  RelayRefinement<float> refine(float ms_max = 1.6f) {
+    if (core_.status() != RelayStatus::kDone || !(ms_max > 1.0f)) return {};
+    return internal::relay_refine(result_, internal::relay_rule_tset(cfg_, result_.model), ms_max);
+  }
+
   /// The float design's coefficient set (for an Adrc<float, Order>).
   template <int Order>
   [[nodiscard]] Designed<AdrcCoefficients<float, Order>> coefficients() const {
@@ -900,13 +1091,13 @@ class Q15RelayTuner {
   /// Status::kInvalidSettlingTime when the experiment is not done.
   template <int Order, Q15Precision Precision>
   [[nodiscard]] Status apply(Q15Adrc<Order, Precision>& ctrl, Q15 y) const {
-    return hand_over<Order>(ctrl, y);
+    return apply_q15<Order>(ctrl, y);
   }
   /// The same for a delay-aware design (RelayConfig::delay_compensation; d
   /// at most 255 in Q15 and at most the capacity).
   template <int Order, std::size_t Capacity, Q15Precision Precision>
   [[nodiscard]] Status apply(Q15DelayAwareAdrc<Order, Capacity, Precision>& ctrl, Q15 y) const {
-    return hand_over<Order>(ctrl, y);
+    return apply_q15<Order>(ctrl, y);
   }
 
   /// Hands the loop over to a float ADRC as RelayTuner::apply() does, y in
@@ -914,13 +1105,9 @@ class Q15RelayTuner {
   template <int Order, std::size_t Capacity>
   [[nodiscard]] Status apply(BasicAdrc<float, Order, Capacity>& ctrl, float y) const {
     if (core_.status() != RelayStatus::kDone) return Status::kInvalidSettlingTime;
-    const Status s = ctrl.configure(
-        relay_set_for<float, Order, Capacity>(result_.design, OutputLimits<float>{cfg_.u_min, cfg_.u_max}));
-    if (s != Status::kOk) return s;
-    ctrl.set_manual(float(out_.raw()) * ufs_ / 32768.0f);
-    (void)ctrl.step(result_.measurement.y0, y);
-    ctrl.set_automatic();
-    return Status::kOk;
+    return internal::hand_over(
+        ctrl, relay_set_for<float, Order, Capacity>(result_.design, OutputLimits<float>{cfg_.u_min, cfg_.u_max}),
+        float(out_.raw()) * ufs_ / 32768.0f, result_.measurement.y0, y);
   }
 
  private:
@@ -929,14 +1116,10 @@ class Q15RelayTuner {
   /// apply() to a Q15 ADRC of either kind: configure with the Q15 set, one
   /// manual tick at the tuner's last command, then automatic.
   template <int Order, typename Ctrl>
-  [[nodiscard]] Status hand_over(Ctrl& ctrl, Q15 y) const {
+  [[nodiscard]] Status apply_q15(Ctrl& ctrl, Q15 y) const {
     if (core_.status() != RelayStatus::kDone) return Status::kInvalidSettlingTime;
-    const Status s = ctrl.configure(q15_coefficients<Order>());
-    if (s != Status::kOk) return s;
-    ctrl.set_manual(out_);
-    (void)ctrl.step(Q15::from_raw(static_cast<std::int16_t>(core_.y0())), y);
-    ctrl.set_automatic();
-    return Status::kOk;
+    return internal::hand_over(ctrl, q15_coefficients<Order>(), out_,
+                               Q15::from_raw(static_cast<std::int16_t>(core_.y0())), y);
   }
 
   /// int64 to float without libgcc's __aeabi_l2f (which computes in double

@@ -10,6 +10,7 @@
 #include "adrc/internal/ieee754_required.hpp"  // first: stops -ffast-math builds
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 
 #include "adrc/internal/command_history.hpp"
@@ -140,6 +141,48 @@ inline constexpr double kBoundWcH[2][2][2][kBoundNodes] = {
     {{1.707, 1.078, 0.7499, 0.5538, 0.4279, 0.3441, 0.2876, 0.2498, 0.2249, 0.2089, 0.199, 0.1931, 0.1897, 0.1878, 0.187, 0.1867, 0.1869, 0.1859, 0.1828, 0.1734, 0.1629, 0.1437, 0.1213, 0.09651, 0.08041, 0.06074, 0.04134, 0.0316, 0.02352, 0.01664, 0.01294, 0.00902, 0.005671},
      {1.046, 0.4466, 0.2365, 0.1413, 0.09203, 0.06454, 0.04864, 0.03937, 0.0341, 0.03131, 0.03011, 0.02994, 0.03043, 0.03136, 0.03256, 0.03612, 0.03984, 0.04651, 0.0517, 0.05832, 0.06162, 0.06331, 0.06137, 0.056, 0.05111, 0.0436, 0.03364, 0.0272, 0.02109, 0.01539, 0.01216, 0.008618, 0.005497}}}};
 
+/// The bound's tables in R (float: converted at compile time, so that a
+/// float caller reads float constants and runs no double code).
+template <typename R>
+struct BoundTables {
+  std::array<R, kBoundNodes> g{};
+  std::array<std::array<std::array<std::array<R, kBoundNodes>, 2>, 2>, 2> wc_h{};
+};
+template <typename R>
+constexpr BoundTables<R> bound_tables() {
+  BoundTables<R> t{};
+  for (std::size_t i = 0; i < t.g.size(); ++i) {
+    t.g[i] = static_cast<R>(kBoundG[i]);
+    for (std::size_t f = 0; f < 2; ++f) {
+      for (std::size_t o = 0; o < 2; ++o) {
+        for (std::size_t l = 0; l < 2; ++l) t.wc_h[f][o][l][i] = static_cast<R>(kBoundWcH[f][o][l][i]);
+      }
+    }
+  }
+  return t;
+}
+template <typename R>
+inline constexpr BoundTables<R> kBoundTables = bound_tables<R>();
+
+/// max_wc_h() in R: the same interpolation on the tables in R.
+template <typename R>
+constexpr R max_wc_h_in(int order, R g, Family family = Family::kAdrc, Latency latency = Latency::kNone) {
+  const BoundTables<R>& b = kBoundTables<R>;
+  const auto& t = b.wc_h[family == Family::kPidf ? 1U : 0U][order == 2 ? 1U : 0U][latency == Latency::kOneSample ? 1U : 0U];
+  const R cap = static_cast<R>(order == 2 ? kMaxWcH_Order2 : kMaxWcH_Order1);
+  constexpr std::size_t kLast = kBoundNodes - 1;
+  R x = t[0];
+  if (g >= b.g[kLast]) {
+    x = t[kLast] * (b.g[kLast] / g);
+  } else if (g > b.g[0]) {
+    std::size_t i = 0;
+    while (g >= b.g[i + 1]) ++i;
+    const R s = (R(1) / b.g[i] - R(1) / g) / (R(1) / b.g[i] - R(1) / b.g[i + 1]);
+    x = t[i] + s * (t[i + 1] - t[i]);
+  }
+  return x < cap ? x : cap;
+}
+
 }  // namespace internal
 
 /// The largest wc h of the margin bound for a design of this order and
@@ -149,21 +192,7 @@ inline constexpr double kBoundWcH[2][2][2][kBoundNodes] = {
 /// above kMaxWcH_Order1 / kMaxWcH_Order2. Order other than 2 reads as order 1.
 [[nodiscard]] constexpr double max_wc_h(int order, double g, Family family = Family::kAdrc,
                                         Latency latency = Latency::kNone) {
-  using internal::kBoundG;
-  using internal::kBoundNodes;
-  const auto& t = internal::kBoundWcH[family == Family::kPidf ? 1 : 0][order == 2 ? 1 : 0]
-                                     [latency == Latency::kOneSample ? 1 : 0];
-  const double cap = order == 2 ? kMaxWcH_Order2 : kMaxWcH_Order1;
-  double x = t[0];
-  if (g >= kBoundG[kBoundNodes - 1]) {
-    x = t[kBoundNodes - 1] * (kBoundG[kBoundNodes - 1] / g);
-  } else if (g > kBoundG[0]) {
-    int i = 0;
-    while (g >= kBoundG[i + 1]) ++i;
-    const double s = (1.0 / kBoundG[i] - 1.0 / g) / (1.0 / kBoundG[i] - 1.0 / kBoundG[i + 1]);
-    x = t[i] + s * (t[i + 1] - t[i]);
-  }
-  return x < cap ? x : cap;
+  return internal::max_wc_h_in<double>(order, g, family, latency);
 }
 
 /// Checks the continuous design: order, settling time, g, b0, and that the

@@ -39,7 +39,7 @@ int run_autotune(int argc, char** argv) {
   double umin = -std::numeric_limits<double>::infinity(), umax = std::numeric_limits<double>::infinity();
   const RelayConfig<double> defaults{};
   double timeout = 0, noise = 0, duration = 0, r = 0, y_offset = 0;
-  double tset_margin = defaults.tset_margin, b0_factor = defaults.b0_factor;
+  double tset_margin = defaults.tset_margin, b0_factor = defaults.b0_factor, ms_max = RelayRunSpec{}.refine_ms_max;
   int quiet = 50, cycles = 3, confirm = 2;
   unsigned long long seed = 1;
   bool integrating = false, json = false;
@@ -72,8 +72,12 @@ int run_autotune(int argc, char** argv) {
   app.add_option("--cycles", cycles, "settled cycles measured, 1 .. 16 (default 3)")->check(CLI::Range(1, 16));
   app.add_option("--confirm", confirm, "samples beyond the hysteresis that switch the relay, 1 .. 8 (default 2)")
       ->check(CLI::Range(1, 8));
-  app.add_option("--tset-margin", tset_margin, "Tset = margin x ratio (L + h), >= 1 (default 1)");
+  app.add_option("--tset-margin", tset_margin, "the rule's Tset = margin x ratio (L + h), >= 1 (default 1)");
   app.add_option("--b0-factor", b0_factor, "b0 = factor x the model's, >= 1 (default 1.5)");
+  app.add_option("--ms-max", ms_max,
+                 "the tuner's refine(): the fastest Tset with Ms <= this, GM >= 2, PM >= 30 deg on the fitted "
+                 "model, > 1 (default 1.6); 0: the dead-time rule's Tset")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--delay-compensation", delay_compensation,
                  "auto: the tuner designs a delay-aware ADRC (d = the whole samples of the fitted dead time, "
                  "the delay-aware rule; DelayAwareAdrc); default: the plain ADRC")
@@ -143,6 +147,8 @@ int run_autotune(int argc, char** argv) {
     spec.seed = seed;
     spec.tuned_duration_s = duration;
     spec.tuned_step = r;
+    if (ms_max != 0.0 && !(ms_max > 1.0)) throw UsageError("--ms-max", "allowed: a number > 1, or 0 for the dead-time rule");
+    spec.refine_ms_max = ms_max;
     const RelayRun run = run_relay(spec);
     TunedLoop loop;
     if (run.status == RelayStatus::kDone) loop = tuned_loop_on(run.result.design, spec.plant);

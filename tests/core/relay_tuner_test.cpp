@@ -479,3 +479,150 @@ TEST(Q15RelayTuner, GivesTheFloatDesignOnANoiselessPlant) {
 }
 
 }  // namespace
+
+// ---- refine(): the Ms-bounded design on the fitted model ------------------
+
+// A done experiment on the delayed first-order plant (base_config()).
+RelayTuner<double> done_tuner(bool delay_compensation = false) {
+  RelayTuner<double> t;
+  RelayConfig<double> c = base_config();
+  c.delay_compensation = delay_compensation;
+  EXPECT_EQ(t.configure(c), RelayStatus::kRunning);
+  DelayedFirstOrder p(2.0, 1.0, 20, 0.01);
+  run(t, p);
+  EXPECT_EQ(t.status(), RelayStatus::kDone);
+  return t;
+}
+
+template <typename T>
+bool same_design(const adrc::RelayDesign<T>& a, const adrc::RelayDesign<T>& b) {
+  return a.order == b.order && a.settling_time_s == b.settling_time_s && a.observer_factor == b.observer_factor &&
+         a.b0 == b.b0 && a.sample_period_s == b.sample_period_s && a.delay_samples == b.delay_samples;
+}
+
+// Before the end, or with a bound that is not above 1, refine() does nothing.
+TEST(RelayRefine, RefusesBeforeTheEndAndBoundsNotAboveOne) {
+  RelayTuner<float> running;
+  ASSERT_EQ(running.configure(RelayConfig<float>{}), RelayStatus::kRunning);
+  const adrc::RelayRefinement<float> none = running.refine();
+  EXPECT_FALSE(none.found);
+  EXPECT_EQ(none.designs_checked, 0);
+  RelayTuner<double> t = done_tuner();
+  const adrc::RelayDesign<double> rule = t.result().design;
+  for (double bad : {1.0, 0.5, -1.0, std::numeric_limits<double>::quiet_NaN()}) {
+    const adrc::RelayRefinement<double> r = t.refine(bad);
+    EXPECT_FALSE(r.found) << bad;
+    EXPECT_EQ(r.designs_checked, 0);
+    EXPECT_TRUE(same_design(t.result().design, rule)) << "a refused refine() changes nothing";
+  }
+}
+
+// refine() changes only Tset, to a faster one than the rule's on this plant
+// (the rule is conservative), and a tighter bound gives a slower design.
+TEST(RelayRefine, ChangesOnlyTsetAndATighterBoundIsSlower) {
+  for (bool compensated : {false, true}) {
+    RelayTuner<double> t = done_tuner(compensated);
+    const adrc::RelayDesign<double> rule = t.result().design;
+    const adrc::RelayRefinement<double> r = t.refine(1.6);
+    ASSERT_TRUE(r.found);
+    EXPECT_EQ(r.rule_settling_time_s, rule.settling_time_s);
+    EXPECT_EQ(r.settling_time_s, t.result().design.settling_time_s);
+    EXPECT_LT(r.settling_time_s, rule.settling_time_s);
+    adrc::RelayDesign<double> other = t.result().design;
+    other.settling_time_s = rule.settling_time_s;
+    EXPECT_TRUE(same_design(other, rule));
+    EXPECT_GT(r.points, r.designs_checked);
+    RelayTuner<double> tight = done_tuner(compensated);
+    const adrc::RelayRefinement<double> rt = tight.refine(1.3);
+    ASSERT_TRUE(rt.found);
+    EXPECT_GT(rt.settling_time_s, r.settling_time_s);
+    // Each call starts from the rule's Tset: refining again to 1.6 after 1.3
+    // gives the first tuner's design, and the rule's Tset is reported again.
+    const adrc::RelayRefinement<double> again = tight.refine(1.6);
+    EXPECT_EQ(again.rule_settling_time_s, rule.settling_time_s);
+    EXPECT_EQ(again.settling_time_s, r.settling_time_s);
+    EXPECT_TRUE(same_design(tight.result().design, t.result().design));
+  }
+}
+
+// The float refine() finds the double one's Tset on random fitted models
+// (FOPDT, SOPDT and IPDT, gains of both signs, L / T from 0.05 to 2, h from
+// 1 us to 10 ms, orders 1 and 2, g 1 to 20, delay compensation or not): the
+// same verdict and Tset within 1e-4 (1.1e-6 measured) in at least 97 % of
+// the draws, within 10 % always (a decision of the search may flip on
+// float's rounding where a design lies on the bound).
+TEST(RelayRefine, FloatFindsTheDoubleTset) {
+  std::mt19937 rng(2024);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  auto log_uniform = [&](double lo, double hi) { return lo * std::pow(hi / lo, unit(rng)); };
+  int compared = 0, close = 0, found = 0;
+  double worst = 0.0;
+  for (int i = 0; i < 300; ++i) {
+    adrc::RelayResult<double> rd;
+    auto& m = rd.model;
+    const int kind = i % 3;
+    m.kind = kind == 0 ? adrc::RelayModel::kFopdt : kind == 1 ? adrc::RelayModel::kSopdt : adrc::RelayModel::kIpdt;
+    m.gain = log_uniform(0.3, 3.0) * (unit(rng) < 0.5 ? -1.0 : 1.0);
+    const double lag = log_uniform(1e-3, 10.0);  // seconds: the loop scales with it
+    m.time_constant_s = kind == 2 ? 0.0 : lag;
+    m.delay_s = log_uniform(0.05, 2.0) * lag;
+    m.b0 = kind == 0 ? m.gain / lag : kind == 1 ? m.gain / (lag * lag) : m.gain;
+    auto& d = rd.design;
+    d.order = kind == 1 && unit(rng) < 0.5 ? 2 : 1;
+    d.observer_factor = std::vector<double>{1, 2, 3, 5, 10, 20}[static_cast<std::size_t>(i / 3 % 6)];
+    d.b0 = log_uniform(1.0, 3.0) * m.b0;
+    const double per_delay = log_uniform(1e-3, 0.5);  // h / L
+    d.sample_period_s = std::min(1e-2, std::max(1e-6, per_delay * m.delay_s));
+    const bool compensated = unit(rng) < 0.5;
+    const double samples = m.delay_s / d.sample_period_s;
+    d.delay_samples = compensated && samples < 4096.0 ? static_cast<std::int32_t>(samples) : 0;
+    d.settling_time_s = double(adrc::dead_time_ratio(d.order, float(d.observer_factor), d.delay_samples > 0)) *
+                        (m.delay_s + d.sample_period_s);
+    adrc::RelayResult<float> rf;
+    rf.model = {m.kind, float(m.gain), float(m.time_constant_s), float(m.delay_s), float(m.b0)};
+    rf.design = {d.order, float(d.settling_time_s), float(d.observer_factor), float(d.b0), float(d.sample_period_s),
+                 d.delay_samples};
+    const adrc::RelayRefinement<double> a = adrc::internal::relay_refine(rd, rd.design.settling_time_s, 1.6);
+    const adrc::RelayRefinement<float> b = adrc::internal::relay_refine(rf, rf.design.settling_time_s, 1.6f);
+    if (a.found) ++found;
+    if (!a.found || !b.found) {
+      EXPECT_EQ(a.found, b.found) << "draw " << i;
+      continue;
+    }
+    ++compared;
+    const double rel = std::fabs(double(b.settling_time_s) / a.settling_time_s - 1.0);
+    worst = std::max(worst, rel);
+    if (rel <= 1e-4) ++close;
+    EXPECT_LT(rel, 0.1) << "draw " << i;
+  }
+  std::printf("REFINE_FLOAT found %d of 300, compared %d, Tset within 1e-4: %d, worst %.3g\n", found, compared, close,
+              worst);
+  EXPECT_GE(found, 240);
+  EXPECT_GE(close, compared * 97 / 100);
+}
+
+// refine()'s float e^(-j x) (no math library) against the double cosine and
+// sine: within 2e-7 plus twice x's own rounding (|x| 2^-23) from 1e-6 to
+// 1e4 rad of either sign (measured: half that bound); beyond 2^30 quarter
+// turns it gives 1, and a NaN stays NaN.
+TEST(RelayRefine, FloatUnitLagIsCosineAndSine) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  double worst = 0.0;
+  for (int i = 0; i < 20000; ++i) {
+    const float x = float((unit(rng) < 0.5 ? -1.0 : 1.0) * 1e-6 * std::pow(1e10, unit(rng)));
+    const adrc::internal::Complex<float> e = adrc::internal::unit_lag(x);
+    const double xd = double(x);
+    const double err = std::max(std::fabs(double(e.re) - std::cos(xd)), std::fabs(double(e.im) + std::sin(xd)));
+    const double bound = 2e-7 + std::fabs(xd) * 1.19e-7;
+    worst = std::max(worst, err / bound);
+    EXPECT_LE(err, bound) << "x " << x;
+  }
+  std::printf("UNIT_LAG worst error / bound %.3g\n", worst);
+  for (float huge : {1e10f, -3e12f, std::numeric_limits<float>::infinity()}) {
+    const adrc::internal::Complex<float> e = adrc::internal::unit_lag(huge);
+    EXPECT_EQ(e.re, 1.0f);
+    EXPECT_EQ(e.im, 0.0f);
+  }
+  EXPECT_TRUE(std::isnan(adrc::internal::unit_lag(std::numeric_limits<float>::quiet_NaN()).re));
+}

@@ -5,7 +5,8 @@
 // at compile time), at rest at u = bias, y = 0; uniform measurement noise of
 // +-0.01 from a xorshift32 (integer: the same samples everywhere); the float
 // tuner (RelayTuner<float>) or the Q15 one (Y = 4, U = 2) for the
-// experiment, then Adrc<float, 1> handed over by apply() with the reference
+// experiment, its refine() (Ms <= 1.6 on the fitted model), then
+// Adrc<float, 1> handed over by apply() with the reference
 // y0 + 0.5 for kTunedTicks; or, after the Q15 experiment, a Q15Adrc<1>
 // designed by the tuner in float (relay_q15_coefficients) and handed over
 // in Q15. Float and integers only at run time (no double: NO_SOFT_DOUBLE).
@@ -71,6 +72,7 @@ struct Outcome {
   float u_first = 0.0f;      ///< the controller's first automatic command
   float y_end = 0.0f;        ///< y at the end of the tuned run
   float max_abs_error_last_second = 0.0f;  ///< max |y - r| over the last 100 ticks
+  RelayRefinement<float> refinement{};     ///< refine(): the design's Tset from the rule's
 };
 
 /// The experiment's arithmetic and the controller it hands over to.
@@ -100,10 +102,12 @@ void tuned_loop(Outcome& o, Plant& p, float r, Command&& command) {
   }
 }
 
-/// Runs the experiment and the tuned loop. `time_step` is called around each
-/// tuner step (timing on the target; a no-op on the host).
-template <typename Timer>
-Outcome run(Arith arith, Timer&& time_step) {
+/// Runs the experiment, refine() (the Ms-bounded design, in main between
+/// the experiment's last tick and the hand-over) and the tuned loop.
+/// `time_step` is called around each tuner step and `time_refine` around
+/// refine() (timing on the target; no-ops on the host).
+template <typename Timer, typename RefineTimer>
+Outcome run(Arith arith, Timer&& time_step, RefineTimer&& time_refine) {
   const bool q15 = arith != Arith::kFloat;
   Outcome o;
   Plant p;
@@ -128,8 +132,11 @@ Outcome run(Arith arith, Timer&& time_step) {
     p.advance(u);
     if (o.status != RelayStatus::kRunning) break;
   }
-  o.result = q15 ? tq.result() : tf.result();
   o.u_handover = u;
+  if (o.status == RelayStatus::kDone) {
+    time_refine([&] { o.refinement = q15 ? tq.refine() : tf.refine(); });
+  }
+  o.result = q15 ? tq.result() : tf.result();
   if (o.status != RelayStatus::kDone) return o;
   if (arith == Arith::kQ15ToQ15) {
     Q15Adrc<1> ctrl;

@@ -6,7 +6,8 @@
 // checker (host/relay_tuner_check.cpp), which runs the same experiment on the
 // host and requires the same design within the arithmetic's resolution.
 // Prints RELAY_TICK with the instructions of the tuner's step() (worst and
-// mean over the experiment; -icount shift=0: one instruction per ns).
+// mean over the experiment; -icount shift=0: one instruction per ns) and
+// RELAY_REFINE with those of refine() (the Ms-bounded design, from main).
 // No double arithmetic (NO_SOFT_DOUBLE).
 #include <cstdint>
 
@@ -37,6 +38,19 @@ struct TickTimer {
     last = board::free_counter::elapsed(a, b);
     ++calls;
   }
+  // refine(), in main (counts: within the counter's span, 2^24 SysTick
+  // counts = 1e8 instructions on the M4F at 168 MHz, 1e9 on the nRF51).
+  std::uint64_t refine = 0;
+};
+struct RefineTimer {
+  TickTimer& t;
+  template <typename F>
+  void operator()(F&& f) {
+    const std::uint32_t a = board::free_counter::read();
+    f();
+    const std::uint32_t b = board::free_counter::read();
+    t.refine = board::free_counter::elapsed(a, b);
+  }
 };
 
 void report(const char* arith, const rf::Outcome& o, const TickTimer& t) {
@@ -52,7 +66,8 @@ void report(const char* arith, const rf::Outcome& o, const TickTimer& t) {
   sh::write_int(m.cycles);
   for (const auto& [name, v] : {std::pair<const char*, float>{"ku", m.ku}, {"pu", m.pu_s}, {"k", o.result.model.gain},
                                 {"t1", o.result.model.time_constant_s}, {"l", o.result.model.delay_s},
-                                {"tset", d.settling_time_s}, {"b0", d.b0}, {"y_end", o.y_end},
+                                {"tset", d.settling_time_s}, {"rule_tset", o.refinement.rule_settling_time_s},
+                                {"b0", d.b0}, {"y_end", o.y_end},
                                 {"u_handover", o.u_handover}, {"u_first", o.u_first},
                                 {"err_end", o.max_abs_error_last_second}}) {
     sh::write(" ");
@@ -73,6 +88,21 @@ void report(const char* arith, const rf::Outcome& o, const TickTimer& t) {
   sh::write(" fit_and_design_instructions=");
   sh::write_uint(static_cast<std::uint64_t>(t.last) * kMilli / 1000U);
   sh::write(" (the last step, kDone)\n");
+  sh::write("RELAY_REFINE arith=");
+  sh::write(arith);
+  sh::write(" found=");
+  sh::write_int(o.refinement.found ? 1 : 0);
+  sh::write(" designs=");
+  sh::write_int(o.refinement.designs_checked);
+  sh::write(" points=");
+  sh::write_int(o.refinement.points);
+  sh::write(" instructions=");
+  sh::write_uint(static_cast<std::uint64_t>(t.refine) * kMilli / 1000U);
+  sh::write(" per_point=");
+  sh::write_uint(o.refinement.points > 0 ? static_cast<std::uint64_t>(t.refine) * kMilli / 1000U /
+                                              static_cast<std::uint64_t>(o.refinement.points)
+                                        : 0);
+  sh::write("\n");
 }
 
 void check_outcome(const rf::Outcome& o) {
@@ -86,6 +116,8 @@ void check_outcome(const rf::Outcome& o) {
   const float jump = o.u_first > o.u_handover ? o.u_first - o.u_handover : o.u_handover - o.u_first;
   check(jump < 0.05f, "hand-over without a bump (|u_first - u_handover| < 0.05)");
   check(o.max_abs_error_last_second < 0.03f, "tuned loop within 0.03 of r at the end");
+  check(o.refinement.found && o.result.design.settling_time_s < o.refinement.rule_settling_time_s,
+        "refine() found a faster Tset than the rule's");
 }
 
 }  // namespace
@@ -94,7 +126,7 @@ int main() {
   board::init();
   board::free_counter::start();
   TickTimer tf;
-  const rf::Outcome f = rf::run(rf::Arith::kFloat, tf);
+  const rf::Outcome f = rf::run(rf::Arith::kFloat, tf, RefineTimer{tf});
   report("float", f, tf);
   check_outcome(f);
   sh::write("RELAY_SIZE sizeof(RelayTuner<float>)=");
@@ -103,11 +135,11 @@ int main() {
   sh::write_uint(sizeof(Q15RelayTuner));
   sh::write("\n");
   TickTimer tq;
-  const rf::Outcome q = rf::run(rf::Arith::kQ15, tq);
+  const rf::Outcome q = rf::run(rf::Arith::kQ15, tq, RefineTimer{tq});
   report("q15", q, tq);
   check_outcome(q);
   TickTimer tqq;
-  const rf::Outcome qq = rf::run(rf::Arith::kQ15ToQ15, tqq);
+  const rf::Outcome qq = rf::run(rf::Arith::kQ15ToQ15, tqq, RefineTimer{tqq});
   report("q15-q15", qq, tqq);
   check_outcome(qq);
   return finish("relay_tuner_target_test");

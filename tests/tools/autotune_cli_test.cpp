@@ -64,8 +64,12 @@ TEST(AutotuneCli, JsonReportsTheExperimentTheModelTheDesignAndTheTunedLoop) {
   EXPECT_NEAR(j["model"]["L"].get<double>(), 0.12, 0.05);
   EXPECT_EQ(j["design"]["order"], 1);
   EXPECT_EQ(j["design"]["g"], 5.0);
-  // Tset = 26 (L + h), the dead-time rule at g = 5.
-  EXPECT_NEAR(j["design"]["tsettle"].get<double>(), 26.0 * (j["model"]["L"].get<double>() + 0.01), 1e-4);
+  // The tuner's refine(): from Tset = 26 (L + h), the dead-time rule at g = 5,
+  // to the fastest Tset with Ms <= 1.6 on the fitted model.
+  EXPECT_NEAR(j["refinement"]["rule_tsettle"].get<double>(), 26.0 * (j["model"]["L"].get<double>() + 0.01), 1e-4);
+  EXPECT_TRUE(j["refinement"]["found"].get<bool>());
+  EXPECT_LT(j["design"]["tsettle"].get<double>(), j["refinement"]["rule_tsettle"].get<double>());
+  EXPECT_GT(j["refinement"]["designs_checked"].get<int>(), 1);
   EXPECT_TRUE(j["tuned_loop"]["stable"].get<bool>());
   EXPECT_LE(j["tuned_loop"]["ms"].get<double>(), 2.0);
   EXPECT_GE(j["tuned_loop"]["ms"].get<double>(), 1.0);
@@ -88,12 +92,34 @@ TEST(AutotuneCli, DelayCompensationDesignsADelayAwareAdrc) {
   EXPECT_EQ(ja["model"], jp["model"]) << "the same experiment and fit";
   const double l = ja["model"]["L"].get<double>();
   EXPECT_EQ(ja["design"]["delay_compensation"].get<int>(), static_cast<int>(l / 0.01));
-  // Tset = 13 (L + h), the delay-aware rule at g = 5.
-  EXPECT_NEAR(ja["design"]["tsettle"].get<double>(), 13.0 * (l + 0.01), 1e-4);
+  // From Tset = 13 (L + h), the delay-aware rule at g = 5, refined: faster
+  // than the plain ADRC's refined design at the same Ms bound.
+  EXPECT_NEAR(ja["refinement"]["rule_tsettle"].get<double>(), 13.0 * (l + 0.01), 1e-4);
+  EXPECT_TRUE(ja["refinement"]["found"].get<bool>());
+  EXPECT_LT(ja["design"]["tsettle"].get<double>(), jp["design"]["tsettle"].get<double>());
   EXPECT_TRUE(ja["tuned_loop"]["stable"].get<bool>());
   EXPECT_LE(ja["tuned_loop"]["ms"].get<double>(), 2.0);
   EXPECT_TRUE(ja["after_handover"]["settling_time_s"].is_number());
   EXPECT_EQ(run_cli(std::string(kBench) + " --delay-compensation 3").exit_code, 2) << "auto only";
+}
+
+// --ms-max 0: the dead-time rule's design as it is (no refinement);
+// --ms-max 1.3: a slower refined design than the default 1.6; Ms <= 1 refused.
+TEST(AutotuneCli, MsMaxChoosesTheRefinement) {
+  const CliResult rule = run_cli(std::string(kBench) + " --json --ms-max 0");
+  const CliResult tight = run_cli(std::string(kBench) + " --json --ms-max 1.3");
+  const CliResult loose = run_cli(std::string(kBench) + " --json");
+  ASSERT_EQ(rule.exit_code, 0) << rule.err;
+  ASSERT_EQ(tight.exit_code, 0) << tight.err;
+  ASSERT_EQ(loose.exit_code, 0) << loose.err;
+  const nlohmann::json jr = nlohmann::json::parse(rule.out), jt = nlohmann::json::parse(tight.out),
+                       jl = nlohmann::json::parse(loose.out);
+  EXPECT_TRUE(jr["refinement"].is_null());
+  EXPECT_NEAR(jr["design"]["tsettle"].get<double>(), 26.0 * (jr["model"]["L"].get<double>() + 0.01), 1e-4);
+  EXPECT_GT(jt["design"]["tsettle"].get<double>(), jl["design"]["tsettle"].get<double>());
+  EXPECT_LE(jt["tuned_loop"]["ms"].get<double>(), jl["tuned_loop"]["ms"].get<double>());
+  EXPECT_EQ(run_cli(std::string(kBench) + " --ms-max 1").exit_code, 2);
+  EXPECT_EQ(run_cli(std::string(kBench) + " --ms-max -2").exit_code, 2);
 }
 
 TEST(AutotuneCli, AgreesWithTheLibraryRun) {

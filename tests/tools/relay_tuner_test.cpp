@@ -10,10 +10,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <cstdio>
+#include <random>
 #include <vector>
 
 #include "adrc/relay_tuner.hpp"
+#include "adrc_sim/controllers.hpp"
+#include "adrc_sim/state_space.hpp"
 #include "adrc_tools/assistant_eval.hpp"
 #include "adrc_tools/relay_experiment.hpp"
 
@@ -95,15 +99,20 @@ TEST(RelayTunerRandomPlants, FinishWithinTenPeriodsStableOnTruePlantMsAtMostTwo)
 }
 
 // The delay-aware design (RelayConfig::delay_compensation: d the whole
-// samples of the fitted L, the delay-aware rule) on the random plants with
-// L / T >= 0.5 (IPDT: L >= 0.5 s) at 1 % noise: every tuned loop stable on
-// the true plant, Ms <= 2 in >= 95 %; prints its Ms and settling time on
-// the true plant against the plain tuner's on the same experiment (the same
-// plant and noise: the same fit, another design).
+// samples of the fitted L, refined to the same Ms bound as the plain one) on
+// the random plants with L / T >= 0.5 (IPDT: L >= 0.5 s) at 1 % noise: every
+// tuned loop stable on the true plant, Ms <= 2 in >= 95 %; the 2 % settling
+// time on the true plant against the plain tuner's on the same experiment
+// (the same plant and noise: the same fit, another design), both simulated
+// for three times the plain loop's window, per family and L / T band. The
+// FOPDT and SOPDT loops settle at least 30 % faster in median (the target);
+// the IPDT ones gain less, printed.
 TEST(RelayTunerRandomPlants, DelayAwareDesignsAreStableOnLongDeadTimes) {
-  int done = 0, stable = 0, ms_ok = 0, total = 0, faster = 0, compared = 0;
-  std::vector<double> speedup, ms_plain, ms_aware;
-  for (int i = 0; total < 24 && i < 400; ++i) {
+  int done = 0, stable = 0, ms_ok = 0, total = 0;
+  std::vector<double> ms_plain, ms_aware;
+  // [family][band]: L / T in [0.5, 1) and [1, 2].
+  std::vector<double> gains[3][2];
+  for (int i = 0; total < 30 && i < 400; ++i) {
     RelayRunSpec spec = adrc::tools::random_relay_spec(31, i, 0.01);
     const double lag = spec.plant.kind == adrc::tools::ModelKind::kIpdt ? 1.0 : spec.plant.lag_s();
     if (spec.plant.delay_s < 0.5 * lag) continue;
@@ -121,39 +130,57 @@ TEST(RelayTunerRandomPlants, DelayAwareDesignsAreStableOnLongDeadTimes) {
     const auto& d = aware.result.design;
     EXPECT_GT(d.delay_samples, 0);
     EXPECT_EQ(d.delay_samples, static_cast<int>(aware.result.model.delay_s / d.sample_period_s));
+    EXPECT_TRUE(aware.refinement.found && plain.refinement.found);
     EXPECT_LT(d.settling_time_s, plain.result.design.settling_time_s);
-    const TunedLoop loop = adrc::tools::tuned_loop_on(d, spec.plant);
-    const TunedLoop loop_plain = adrc::tools::tuned_loop_on(plain.result.design, spec.plant);
+    const double window = 3.0 * adrc::tools::run_duration_s(spec.plant, plain.result.design.settling_time_s);
+    const TunedLoop loop = adrc::tools::tuned_loop_on(d, spec.plant, window);
+    const TunedLoop loop_plain = adrc::tools::tuned_loop_on(plain.result.design, spec.plant, window);
     if (loop.stable) ++stable;
     if (loop.stable && loop.ms <= 2.0) ++ms_ok;
     ms_aware.push_back(loop.stable ? loop.ms : 1e9);
     ms_plain.push_back(loop_plain.stable ? loop_plain.ms : 1e9);
-    if (loop.stable && loop_plain.stable && std::isfinite(loop.settling_time_s) &&
-        std::isfinite(loop_plain.settling_time_s)) {
-      ++compared;
-      const double gain = 1.0 - loop.settling_time_s / loop_plain.settling_time_s;
-      speedup.push_back(gain);
-      if (gain > 0.0) ++faster;
-    }
+    const int family = static_cast<int>(spec.plant.kind);
+    const int band = spec.plant.delay_s / lag < 1.0 ? 0 : 1;
+    // A loop that does not settle in the window counts as no gain.
+    const double gain = std::isfinite(loop.settling_time_s) && std::isfinite(loop_plain.settling_time_s)
+                            ? 1.0 - loop.settling_time_s / loop_plain.settling_time_s
+                            : 0.0;
+    gains[family][band].push_back(gain);
     if (!loop.stable || loop.ms > 2.0) {
       std::printf("delay-aware Ms %.3g: plant %s K %.3g T1 %.3g T2 %.3g L %.3g -> L %.3g d %d Tset %.3g\n", loop.ms,
                   adrc::tools::name_of(spec.plant.kind), spec.plant.gain, spec.plant.t1_s, spec.plant.t2_s,
                   spec.plant.delay_s, aware.result.model.delay_s, d.delay_samples, d.settling_time_s);
     }
   }
-  std::sort(speedup.begin(), speedup.end());
   std::sort(ms_plain.begin(), ms_plain.end());
   std::sort(ms_aware.begin(), ms_aware.end());
-  const auto median = [](const std::vector<double>& v) { return v.empty() ? 0.0 : v[v.size() / 2]; };
+  const auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v.empty() ? 0.0 : v[v.size() / 2];
+  };
   std::printf("RELAY_DELAY_AWARE plants %d (L/T >= 0.5) done %d stable %d Ms<=2 %d; Ms median %.3g max %.3g (plain "
-              "tuner: median %.3g max %.3g); 2 %% settling on the true plant against the plain tuner's, where both "
-              "settle in the window: shorter on %d of %d, by median %.0f %% (range %.0f .. %.0f %%)\n",
+              "tuner: median %.3g max %.3g)\n",
               total, done, stable, ms_ok, median(ms_aware), ms_aware.empty() ? 0.0 : ms_aware.back(), median(ms_plain),
-              ms_plain.empty() ? 0.0 : ms_plain.back(), faster, compared, 100.0 * median(speedup),
-              speedup.empty() ? 0.0 : 100.0 * speedup.front(), speedup.empty() ? 0.0 : 100.0 * speedup.back());
-  EXPECT_GE(total, 20);
+              ms_plain.empty() ? 0.0 : ms_plain.back());
+  std::vector<double> self_regulating;
+  for (int family = 0; family < 3; ++family) {
+    for (int band = 0; band < 2; ++band) {
+      const auto& g = gains[family][band];
+      if (g.empty()) continue;
+      std::printf("RELAY_DELAY_AWARE_FASTER %s L/T %s: %zu plants, settles faster by median %.0f %% (min %.0f, max "
+                  "%.0f %%)\n",
+                  adrc::tools::name_of(static_cast<adrc::tools::ModelKind>(family)), band == 0 ? "0.5-1" : "1-2",
+                  g.size(), 100.0 * median(g), 100.0 * *std::min_element(g.begin(), g.end()),
+                  100.0 * *std::max_element(g.begin(), g.end()));
+      if (family != static_cast<int>(adrc::tools::ModelKind::kIpdt)) {
+        self_regulating.insert(self_regulating.end(), g.begin(), g.end());
+      }
+    }
+  }
+  EXPECT_GE(total, 24);
   EXPECT_EQ(stable, done) << "never a wrong design silently";
   EXPECT_GE(ms_ok, 0.95 * done);
+  EXPECT_GE(median(self_regulating), 0.3) << "FOPDT and SOPDT: at least 30 % faster in median";
 }
 
 // The order-2 design (SOPDT fit, equal lags) on plants with two lags.
@@ -265,3 +292,168 @@ TEST(RelayTuner, IdentifiesKnownPlantsWithinTheDescribingFunctionsError) {
 }
 
 }  // namespace
+
+// ---- refine(): its loop response against the reference models ----------
+
+struct RandomLoop {
+  adrc::AdrcDesign design;
+  double h;
+  int d;
+};
+RandomLoop random_loop(std::mt19937& rng) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  auto log_uniform = [&](double lo, double hi) { return lo * std::pow(hi / lo, unit(rng)); };
+  const int order = unit(rng) < 0.5 ? 1 : 2;
+  const double g = log_uniform(1.0, 20.0);
+  const double h = log_uniform(1e-6, 1e-2);
+  // wc h from 1e-4 to 0.9 of the runtime's bound at this g.
+  const double wc = log_uniform(1e-4, 0.9) * adrc::max_wc_h(order, g) / h;
+  const double b0 = log_uniform(0.1, 100.0) * (unit(rng) < 0.5 ? -1.0 : 1.0);
+  const int d = unit(rng) < 0.3 ? 0 : static_cast<int>(log_uniform(1.0, 64.0));
+  return {{order, adrc::Seconds{(order == 1 ? 4.0 : 6.0) / wc}, adrc::ObserverFactor{g}, adrc::InputGain{b0}}, h, d};
+}
+template <typename T>
+adrc::internal::DiscreteAdrcLoop<T> loop_of(const RandomLoop& l) {
+  adrc::RelayDesign<T> d;
+  d.order = l.design.order;
+  d.settling_time_s = T(l.design.settling_time_s);
+  d.observer_factor = T(l.design.observer_factor);
+  d.b0 = T(l.design.b0);
+  d.sample_period_s = T(l.h);
+  d.delay_samples = l.d;
+  return adrc::internal::relay_loop(d);
+}
+
+// The controller's feedback response that refine() evaluates is the
+// discrete ADRC's own (adrc_sim::adrc_discrete, built from the observer and
+// the law), plain and delay-aware, over random designs from 1e-4 to 0.9 of
+// the sample-period bound, h from 1 us to 10 ms, b0 of both signs, at
+// frequencies from 1e-3 wc to the Nyquist frequency: double within 1e-8,
+// float within 1e-3 of |Cy|.
+TEST(RelayRefine, ControllerResponseIsTheDiscreteAdrcs) {
+  std::mt19937 rng(77);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  double worst_double = 0.0, worst_float = 0.0;
+  for (int i = 0; i < 200; ++i) {
+    const RandomLoop l = random_loop(rng);
+    const adrc_sim::StateSpace ctrl = adrc_sim::adrc_discrete(l.design, l.h, l.d);
+    const double wc = (l.design.order == 1 ? 4.0 : 6.0) / l.design.settling_time_s;
+    for (int k = 0; k < 8; ++k) {
+      const double w = 1e-3 * wc * std::pow(3.14159265358979 / (l.h * 1e-3 * wc), unit(rng));
+      const std::complex<double> ref = adrc_sim::controller_response(ctrl, w).cy;
+      const auto cd = adrc::internal::adrc_feedback_response(loop_of<double>(l), w);
+      const auto cf = adrc::internal::adrc_feedback_response(loop_of<float>(l), float(w));
+      const double ed = std::abs(std::complex<double>(cd.re, cd.im) - ref) / std::abs(ref);
+      const double ef = std::abs(std::complex<double>(double(cf.re), double(cf.im)) - ref) / std::abs(ref);
+      worst_double = std::max(worst_double, ed);
+      worst_float = std::max(worst_float, ef);
+      EXPECT_LT(ed, 1e-8) << "draw " << i << " w " << w;
+      EXPECT_LT(ef, 1e-3) << "draw " << i << " w " << w;
+    }
+  }
+  std::printf("REFINE_CY worst relative error: double %.3g float %.3g\n", worst_double, worst_float);
+}
+
+adrc::tools::ProcessModel fitted_model(const adrc::RelayModelFit<double>& m);
+
+// The sampled plant refine() evaluates is the exact ZOH model of the sim
+// (adrc_sim::discretize_with_delay: the fractional dead time included) for
+// FOPDT and IPDT, in double within 1e-9 and float within 1e-3 up to the
+// Nyquist frequency; for SOPDT (the hold taken as a half-sample delay and
+// its sinc) within 1 % for w h <= 0.3 and 4 % for w h <= 1. Random K of
+// both signs, T / h from 0.5 to 1000, L / h from 0 to 50.
+TEST(RelayRefine, PlantResponseIsTheSampledPlants) {
+  std::mt19937 rng(91);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  auto log_uniform = [&](double lo, double hi) { return lo * std::pow(hi / lo, unit(rng)); };
+  double worst_exact = 0.0, worst_float = 0.0, worst_sopdt_03 = 0.0, worst_sopdt_1 = 0.0;
+  for (int i = 0; i < 150; ++i) {
+    const int kind = i % 3;
+    const double h = log_uniform(1e-6, 1e-2);
+    adrc::RelayModelFit<double> m;
+    m.kind = kind == 0 ? adrc::RelayModel::kFopdt : kind == 1 ? adrc::RelayModel::kSopdt : adrc::RelayModel::kIpdt;
+    m.gain = log_uniform(0.1, 10.0) * (unit(rng) < 0.5 ? -1.0 : 1.0);
+    m.time_constant_s = kind == 2 ? 0.0 : log_uniform(0.5, 1000.0) * h;
+    m.delay_s = unit(rng) < 0.2 ? 0.0 : log_uniform(0.01, 50.0) * h;
+    adrc::RelayModelFit<float> mf{m.kind, float(m.gain), float(m.time_constant_s), float(m.delay_s), 0.0f};
+    const auto pd = adrc::internal::sampled_process(m, h);
+    const auto pf = adrc::internal::sampled_process(mf, float(h));
+    const adrc::tools::ProcessModel truth = fitted_model(m);
+    const adrc_sim::DelayedPlant sampled =
+        adrc_sim::discretize_with_delay(adrc::tools::continuous_plant(truth), h, truth.delay_s);
+    for (int k = 0; k < 12; ++k) {
+      const double wh = 1e-3 * std::pow(3.1 / 1e-3, unit(rng));
+      const double w = wh / h;
+      const std::complex<double> ref = adrc_sim::response(sampled, w);
+      const auto d = adrc::internal::process_response(pd, w, adrc::internal::unit_circle_point(w, h));
+      const auto f = adrc::internal::process_response(pf, float(w), adrc::internal::unit_circle_point(float(w), float(h)));
+      const double ed = std::abs(std::complex<double>(d.re, d.im) - ref) / std::abs(ref);
+      const double ef = std::abs(std::complex<double>(double(f.re), double(f.im)) - ref) / std::abs(ref);
+      if (kind == 1) {
+        if (wh <= 0.3) worst_sopdt_03 = std::max(worst_sopdt_03, ed);
+        if (wh <= 1.0) worst_sopdt_1 = std::max(worst_sopdt_1, ed);
+        EXPECT_LT(ed, wh <= 0.3 ? 0.01 : wh <= 1.0 ? 0.04 : 1e9) << "draw " << i << " w h " << wh;
+      } else {
+        worst_exact = std::max(worst_exact, ed);
+        worst_float = std::max(worst_float, ef);
+        EXPECT_LT(ed, 1e-9) << "draw " << i << " w h " << wh;
+        EXPECT_LT(ef, 1e-3) << "draw " << i << " w h " << wh;
+      }
+    }
+  }
+  std::printf("REFINE_PLANT FOPDT/IPDT exact: double %.3g float %.3g; SOPDT: %.3g (w h <= 0.3), %.3g (w h <= 1)\n",
+              worst_exact, worst_float, worst_sopdt_03, worst_sopdt_1);
+}
+
+adrc::tools::ProcessModel fitted_model(const adrc::RelayModelFit<double>& m) {
+  adrc::tools::ProcessModel p;
+  p.kind = m.kind == adrc::RelayModel::kSopdt ? adrc::tools::ModelKind::kSopdt
+           : m.kind == adrc::RelayModel::kIpdt ? adrc::tools::ModelKind::kIpdt
+                                               : adrc::tools::ModelKind::kFopdt;
+  p.gain = m.gain;
+  p.t1_s = m.time_constant_s;
+  p.t2_s = m.kind == adrc::RelayModel::kSopdt ? m.time_constant_s : 0.0;
+  p.delay_s = m.delay_s;
+  return p;
+}
+
+// The refined design keeps its promise on the fitted model, by the exact
+// margins of the sampled loop (adrc_sim::loop_margins: the exact ZOH of the
+// model with its dead time, and the closed loop's eigenvalues): stable, Ms within 1.5 % of 1.6, gain margin >= 1.95, phase margin
+// >= 29 deg; and it is the fastest such Tset to within the search's step:
+// 10 % faster, Ms on the model is above 1.55 or a margin fails. Random
+// plants of the relay sweep (FOPDT, SOPDT, IPDT, both signs, L / T 0.05 to
+// 2, 1 % noise), plain and delay-aware.
+TEST(RelayRefine, KeepsItsPromiseOnTheFittedModel) {
+  int checked = 0, fastest = 0;
+  double worst_ms = 0.0, worst_gm = 1e9, worst_pm = 1e9;
+  for (int i = 0; i < 36; ++i) {
+    RelayRunSpec spec = adrc::tools::random_relay_spec(17, i, 0.01);
+    spec.config.delay_compensation = i % 2 == 1;
+    if (spec.config.delay_compensation) {
+      spec.config.sample_period_s *= 4.0;  // d of a few tens of samples (the exact margins cost its cube)
+      spec.config.timeout_ticks /= 4;
+    }
+    const RelayRun run = adrc::tools::run_relay(spec);
+    if (run.status != RelayStatus::kDone) continue;
+    ASSERT_TRUE(run.refinement.found) << "plant " << i;
+    const adrc::tools::ProcessModel model = fitted_model(run.result.model);
+    const TunedLoop on_model = adrc::tools::tuned_loop_on(run.result.design, model);
+    ++checked;
+    EXPECT_TRUE(on_model.valid && on_model.stable) << "plant " << i;
+    EXPECT_LE(on_model.ms, 1.6 * 1.015) << "plant " << i;
+    EXPECT_GE(on_model.gain_margin, 1.95) << "plant " << i;
+    EXPECT_GE(on_model.phase_margin_deg, 29.0) << "plant " << i;
+    worst_ms = std::max(worst_ms, on_model.ms);
+    worst_gm = std::min(worst_gm, on_model.gain_margin);
+    worst_pm = std::min(worst_pm, on_model.phase_margin_deg);
+    adrc::RelayDesign<double> faster = run.result.design;
+    faster.settling_time_s /= 1.1;
+    const TunedLoop f = adrc::tools::tuned_loop_on(faster, model);
+    if (!f.valid || !f.stable || f.ms > 1.55 || f.gain_margin < 2.0 || f.phase_margin_deg < 30.0) ++fastest;
+  }
+  std::printf("REFINE_ON_MODEL designs %d: worst Ms %.4g GM %.3g PM %.3g deg; 10 %% faster fails: %d\n", checked,
+              worst_ms, worst_gm, worst_pm, fastest);
+  EXPECT_GE(checked, 30);
+  EXPECT_EQ(fastest, checked);
+}

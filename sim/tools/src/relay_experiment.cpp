@@ -119,6 +119,17 @@ RelayRun run_relay(const RelayRunSpec& spec) {
     plant.advance(u - c.bias);
   }
   run.status = st;
+  if (st == RelayStatus::kDone && spec.refine_ms_max > 0.0) {
+    RelayRefinement<double>& rf = run.refinement;
+    auto from_float = [&](const RelayRefinement<float>& f) {
+      rf = {f.found, double(f.rule_settling_time_s), double(f.settling_time_s), f.designs_checked, f.points};
+    };
+    switch (spec.arithmetic) {
+      case Arithmetic::kDouble: rf = td.refine(spec.refine_ms_max); break;
+      case Arithmetic::kFloat: from_float(tf.refine(static_cast<float>(spec.refine_ms_max))); break;
+      case Arithmetic::kQ15: from_float(tq.refine(static_cast<float>(spec.refine_ms_max))); break;
+    }
+  }
   switch (spec.arithmetic) {
     case Arithmetic::kDouble: run.result = td.result(); break;
     case Arithmetic::kFloat: run.result = to_double(tf.result()); break;
@@ -185,7 +196,7 @@ AdrcDesign adrc_design_of(const RelayDesign<double>& d) {
   return AdrcDesign{d.order, Seconds{d.settling_time_s}, ObserverFactor{d.observer_factor}, InputGain{d.b0}};
 }
 
-TunedLoop tuned_loop_on(const RelayDesign<double>& d, const ProcessModel& truth) {
+TunedLoop tuned_loop_on(const RelayDesign<double>& d, const ProcessModel& truth, double duration_s) {
   TunedLoop t;
   const AdrcDesign design = adrc_design_of(d);
   const double h = d.sample_period_s;
@@ -193,7 +204,8 @@ TunedLoop tuned_loop_on(const RelayDesign<double>& d, const ProcessModel& truth)
   if (!t.valid) return t;
   const adrc_sim::StateSpace ctrl = discrete_controller(ControllerKind::kAdrc, design, h, d.delay_samples);
   const double wc = (d.order == 1 ? 4.0 : 6.0) / d.settling_time_s;
-  const LoopFigures f = loop_figures(ctrl, truth, wc, run_duration_s(truth, d.settling_time_s), d.settling_time_s);
+  const double duration = duration_s > 0.0 ? duration_s : run_duration_s(truth, d.settling_time_s);
+  const LoopFigures f = loop_figures(ctrl, truth, wc, duration, d.settling_time_s);
   t.stable = f.stable;
   t.ms = f.ms;
   t.gain_margin = f.gain_margin;
@@ -226,6 +238,13 @@ nlohmann::ordered_json relay_json(const RelayRun& run, const TunedLoop& loop) {
   const RelayDesign<double>& d = run.result.design;
   j["design"] = {{"order", d.order}, {"tsettle", num(d.settling_time_s)}, {"g", num(d.observer_factor)},
                  {"b0", num(d.b0)}, {"h", num(d.sample_period_s)}, {"delay_compensation", d.delay_samples}};
+  const RelayRefinement<double>& rf = run.refinement;
+  if (rf.designs_checked > 0) {
+    j["refinement"] = {{"found", rf.found}, {"rule_tsettle", num(rf.rule_settling_time_s)},
+                       {"designs_checked", rf.designs_checked}, {"points", rf.points}};
+  } else {
+    j["refinement"] = nullptr;
+  }
   j["tuned_loop"] = {{"stable", loop.stable}, {"ms", num(loop.ms)}, {"gain_margin", num(loop.gain_margin)},
                      {"phase_margin_deg", num(loop.phase_margin_deg)}, {"overshoot_pct", num(loop.overshoot_pct)},
                      {"settling_time_s", num(loop.settling_time_s)}};

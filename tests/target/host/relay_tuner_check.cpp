@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
     if (line.rfind("RELAY arith=", 0) == 0) {
       const auto f = fields_of(line);
       lines[f.at("arith")] = f;
-    } else if (line.rfind("RELAY_TICK", 0) == 0) {
+    } else if (line.rfind("RELAY_TICK", 0) == 0 || line.rfind("RELAY_REFINE", 0) == 0) {
       ticks_summary += line + "\n";
     }
   }
@@ -69,7 +69,7 @@ int main(int argc, char** argv) {
       continue;
     }
     const auto& f = it->second;
-    const rf::Outcome host = rf::run(a, [](auto&& step) { step(); });
+    const rf::Outcome host = rf::run(a, [](auto&& step) { step(); }, [](auto&& refine) { refine(); });
     if (f.at("status") != adrc::to_string(host.status)) {
       std::fprintf(stderr, "relay_tuner_check: %s status %s, host %s\n", arith, f.at("status").c_str(),
                    adrc::to_string(host.status));
@@ -84,7 +84,8 @@ int main(int argc, char** argv) {
     const std::pair<const char*, float> want[] = {
         {"ku", host.result.measurement.ku}, {"pu", host.result.measurement.pu_s}, {"k", host.result.model.gain},
         {"t1", host.result.model.time_constant_s}, {"l", host.result.model.delay_s},
-        {"tset", host.result.design.settling_time_s}, {"b0", host.result.design.b0}};
+        {"tset", host.result.design.settling_time_s}, {"rule_tset", host.refinement.rule_settling_time_s},
+        {"b0", host.result.design.b0}};
     double worst = 0.0;
     for (const auto& [name, value] : want) {
       const double got = static_cast<double>(from_bits(f.at(name)));

@@ -31,6 +31,9 @@ struct RelayRunSpec {
   /// reference y0 + tuned_step.
   double tuned_duration_s = 0.0;
   double tuned_step = 0.0;
+  /// > 0: after kDone, the tuner's refine(refine_ms_max) (the Ms-bounded
+  /// design on the fitted model) before the hand-over; 0: the rule's design.
+  double refine_ms_max = 1.6;
 };
 
 struct RelayRun {
@@ -40,6 +43,7 @@ struct RelayRun {
   std::vector<double> y, u;       ///< measured y and the command, per tick (the tuned loop's after the experiment's)
   std::vector<double> r;          ///< the reference (NaN during the experiment)
   std::size_t handover_tick = 0;  ///< the first tick of the tuned loop (y.size() if none)
+  RelayRefinement<double> refinement;  ///< refine()'s report (RelayRunSpec::refine_ms_max > 0)
 };
 
 /// Runs the tuner tick by tick on the plant until it stops (or the time-out
@@ -57,7 +61,10 @@ struct TunedLoop {
   double ms = 0.0, gain_margin = 0.0, phase_margin_deg = 0.0;
   double overshoot_pct = 0.0, settling_time_s = 0.0;
 };
-[[nodiscard]] TunedLoop tuned_loop_on(const RelayDesign<double>& design, const ProcessModel& truth);
+/// `duration_s` > 0: the step simulated for that long (the settling time is
+/// found within it); 0: 3 (Tset + L + lags), suggest.hpp's run_duration_s.
+[[nodiscard]] TunedLoop tuned_loop_on(const RelayDesign<double>& design, const ProcessModel& truth,
+                                      double duration_s = 0.0);
 
 /// The experiment, the model, the design and the tuned loop as one JSON object.
 [[nodiscard]] nlohmann::ordered_json relay_json(const RelayRun& run, const TunedLoop& loop);
