@@ -132,6 +132,11 @@ inline constexpr float kDeadTimeRatio[2][kDeadTimeRuleColumns] = {{11, 16, 20, 2
 inline constexpr float kDeadTimeRatioCompensated[2][kDeadTimeRuleColumns] = {{7.9f, 10, 12, 13, 16, 21},
                                                                               {52, 61, 52, 45, 49, 55}};
 
+/// The relay design's g when RelayConfig::observer_factor is 0: 5, and 20
+/// for a delay-aware design on an IPDT fit (relay_observer_factor()).
+inline constexpr float kRelayObserverFactor = 5.0f;
+inline constexpr float kRelayDelayAwareIpdtObserverFactor = 20.0f;
+
 /// The rule's ratio for order 1 or 2 and g in [1, 20] (of the delay-aware
 /// rows when `delay_compensated`); 0 outside.
 [[nodiscard]] constexpr float dead_time_ratio(int order, float g, bool delay_compensated = false) {
@@ -163,7 +168,9 @@ struct RelayConfig {
   std::int32_t confirm_ticks = 2;      ///< 1 .. 8: consecutive samples beyond the hysteresis that switch the relay
   int order = 1;                       ///< the ADRC's order, 1 or 2
   RelayModel model = RelayModel::kAuto;  ///< kAuto: FOPDT or IPDT (order 1), SOPDT (order 2)
-  T observer_factor = T(5);            ///< g of the design, 1 .. 20
+  /// g of the design, 1 .. 20; 0 (the default): the rule's g,
+  /// relay_observer_factor() (5; 20 for a delay-aware design on an IPDT fit).
+  T observer_factor = T(0);
   T tset_margin = T(1);                ///< >= 1: Tset = tset_margin ratio (L + h)
   T b0_factor = T(1.5);                ///< >= 1: b0 = b0_factor times the model's
   /// Design a delay-aware ADRC (DelayAwareAdrc, Q15DelayAwareAdrc): d = the
@@ -306,12 +313,27 @@ bool relay_compensates(const RelayConfig<T>& cfg, const RelayModelFit<T>& f) {
   return cfg.delay_compensation && f.delay_s / cfg.sample_period_s < T(kMaxDelayCapacity);
 }
 
+/// The design's g: the configured one, or with observer_factor 0 the rule's,
+/// kRelayObserverFactor, and kRelayDelayAwareIpdtObserverFactor for a
+/// delay-aware design on an IPDT fit. The delayed-input observer
+/// (docs/theory.md) does not book the dead time as a disturbance, so a fast
+/// observer costs it little margin; on an integrating plant it is what lets
+/// the design settle faster than the plain ADRC at its best g
+/// (docs/tuning.md, "Dead-time compensation"); on FOPDT and SOPDT fits g = 5
+/// is already the faster of the two.
+template <typename T>
+T relay_observer_factor(const RelayConfig<T>& cfg, const RelayModelFit<T>& f) {
+  if (cfg.observer_factor != T(0)) return cfg.observer_factor;
+  return f.kind == RelayModel::kIpdt && relay_compensates(cfg, f) ? T(kRelayDelayAwareIpdtObserverFactor)
+                                                                  : T(kRelayObserverFactor);
+}
+
 /// The dead-time rule's Tset of a fit: tset_margin ratio(order, g) (L + h),
 /// the delay-aware row when relay_compensates().
 template <typename T>
 T relay_rule_tset(const RelayConfig<T>& cfg, const RelayModelFit<T>& f) {
   const T ratio =
-      T(dead_time_ratio(cfg.order, static_cast<float>(cfg.observer_factor), relay_compensates(cfg, f)));
+      T(dead_time_ratio(cfg.order, static_cast<float>(relay_observer_factor(cfg, f)), relay_compensates(cfg, f)));
   return cfg.tset_margin * ratio * (f.delay_s + cfg.sample_period_s);
 }
 
@@ -368,7 +390,7 @@ RelayStatus relay_fit(const RelayConfig<T>& cfg, RelayResult<T>& out) {
   RelayDesign<T>& des = out.design;
   des.delay_samples = relay_compensates(cfg, f) ? static_cast<std::int32_t>(samples) : 0;
   des.order = cfg.order;
-  des.observer_factor = cfg.observer_factor;
+  des.observer_factor = relay_observer_factor(cfg, f);
   des.sample_period_s = cfg.sample_period_s;
   des.settling_time_s = relay_rule_tset(cfg, f);
   des.b0 = cfg.b0_factor * f.b0;
@@ -563,7 +585,8 @@ constexpr bool relay_config_ok(const RelayConfig<T>& c) {
          c.bias + c.amplitude_up <= c.u_max && c.bias - c.amplitude_down >= c.u_min && c.quiet_ticks >= 1 &&
          c.timeout_ticks >= 1 && c.measure_cycles >= 1 && c.measure_cycles <= 16 &&
          c.confirm_ticks >= 1 && c.confirm_ticks <= 8 && (c.order == 1 || c.order == 2) &&
-         dead_time_ratio(c.order, static_cast<float>(c.observer_factor)) > 0.0f && c.tset_margin >= T(1) &&
+         (c.observer_factor == T(0) || dead_time_ratio(c.order, static_cast<float>(c.observer_factor)) > 0.0f) &&
+         c.tset_margin >= T(1) &&
          c.b0_factor >= T(1) && !(c.model == RelayModel::kIpdt && c.order == 2);
 }
 

@@ -34,7 +34,7 @@ int run_autotune(int argc, char** argv) {
                "adrc sim");
   std::string method, arith = "double";
   int plant_order = 1, order = 1;
-  double k = 0, t = 0, d = 1, delay = 0, h = 0, g = 5, bias = 0, up = 1, down = 0.6, hyst = 0;
+  double k = 0, t = 0, d = 1, delay = 0, h = 0, g = 0, bias = 0, up = 1, down = 0.6, hyst = 0;
   double ymin = -std::numeric_limits<double>::infinity(), ymax = std::numeric_limits<double>::infinity();
   double umin = -std::numeric_limits<double>::infinity(), umax = std::numeric_limits<double>::infinity();
   const RelayConfig<double> defaults{};
@@ -55,7 +55,7 @@ int run_autotune(int argc, char** argv) {
   app.add_option("--y0", y_offset, "y of the plant at rest at the bias (default 0)");
   app.add_option("--h", h, "sample period (tick), s")->required()->check(CLI::PositiveNumber);
   app.add_option("--order", order, "order of the ADRC to design: 1 or 2 (default 1)")->check(CLI::IsMember({1, 2}));
-  app.add_option("--g", g, "observer factor of the design, 1 .. 20 (default 5)");
+  app.add_option("--g", g, "observer factor of the design, 1 .. 20, or 0 (default): 5, and 20 for a delay-aware design on an IPDT fit");
   app.add_option("--bias", bias, "command at which the plant rests, units of u (default 0)");
   app.add_option("--relay-up", up, "relay amplitude above the bias, d_up > 0 (default 1)")->check(CLI::PositiveNumber);
   app.add_option("--relay-down", down, "relay amplitude below the bias, d_down > 0 (default 0.6: asymmetric)")

@@ -79,11 +79,40 @@ TEST(RelayTuner, FinishesOnADelayedFirstOrderPlantWithADesign) {
   EXPECT_EQ(r.design.order, 1);
   EXPECT_DOUBLE_EQ(r.design.settling_time_s, 1.0 * 26.0 * (r.model.delay_s + 0.01));  // tset_margin 1, g 5
   EXPECT_DOUBLE_EQ(r.design.b0, 1.5 * r.model.b0);  // b0_factor 1.5
+  EXPECT_EQ(r.design.observer_factor, 5.0);          // observer_factor 0: the rule's g
   EXPECT_EQ(adrc::validate(adrc::AdrcDesign{1, adrc::Seconds{r.design.settling_time_s},
                                             adrc::ObserverFactor{r.design.observer_factor},
                                             adrc::InputGain{r.design.b0}},
                            adrc::Seconds{0.01}),
             adrc::Status::kOk);
+}
+
+// observer_factor 0 lets the rule choose g: 5, and 20 for a delay-aware
+// design on an IPDT fit; a configured g is kept in every case.
+TEST(RelayTuner, RuleChoosesTheObserverFactorUnlessConfigured) {
+  struct Case {
+    adrc::RelayModel model;
+    bool compensated;
+    double configured_g, expected_g;
+  };
+  for (const Case& k : {Case{adrc::RelayModel::kIpdt, true, 0.0, 20.0}, Case{adrc::RelayModel::kIpdt, false, 0.0, 5.0},
+                        Case{adrc::RelayModel::kFopdt, true, 0.0, 5.0}, Case{adrc::RelayModel::kIpdt, true, 3.0, 3.0},
+                        Case{adrc::RelayModel::kFopdt, false, 10.0, 10.0}}) {
+    RelayConfig<double> c = base_config();
+    c.model = k.model;
+    c.delay_compensation = k.compensated;
+    c.observer_factor = k.configured_g;
+    RelayTuner<double> t;
+    ASSERT_EQ(t.configure(c), RelayStatus::kRunning);
+    DelayedFirstOrder p(2.0, 1.0, 20, 0.01);
+    run(t, p);
+    ASSERT_EQ(t.status(), RelayStatus::kDone);
+    const auto& r = t.result();
+    EXPECT_EQ(r.design.observer_factor, k.expected_g) << adrc::to_string(k.model) << " " << k.compensated;
+    EXPECT_EQ(r.design.delay_samples > 0, k.compensated);
+    const double ratio = double(adrc::dead_time_ratio(1, float(k.expected_g), k.compensated));
+    EXPECT_DOUBLE_EQ(r.design.settling_time_s, ratio * (r.model.delay_s + 0.01));
+  }
 }
 
 TEST(RelayTuner, AbortsWhenYLeavesTheRange) {
@@ -152,6 +181,9 @@ TEST(RelayTuner, RefusesInvalidConfigurations) {
   c = base_config(); c.y_min = 1.0; c.y_max = 1.0; EXPECT_TRUE(refused(c));
   c = base_config(); c.order = 3; EXPECT_TRUE(refused(c));
   c = base_config(); c.observer_factor = 30.0; EXPECT_TRUE(refused(c));  // outside the rule
+  c = base_config(); c.observer_factor = 0.5; EXPECT_TRUE(refused(c));
+  c = base_config(); c.observer_factor = -5.0; EXPECT_TRUE(refused(c));
+  c = base_config(); c.observer_factor = 1.0; EXPECT_FALSE(refused(c));
   c = base_config(); c.tset_margin = 0.9; EXPECT_TRUE(refused(c));
   c = base_config(); c.b0_factor = 0.5; EXPECT_TRUE(refused(c));
   c = base_config(); c.order = 2; c.model = adrc::RelayModel::kIpdt; EXPECT_TRUE(refused(c));

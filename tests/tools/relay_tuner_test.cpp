@@ -12,6 +12,7 @@
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -107,11 +108,40 @@ TEST(RelayTunerRandomPlants, FinishWithinTenPeriodsStableOnTruePlantMsAtMostTwo)
 // for three times the plain loop's window, per family and L / T band. The
 // FOPDT and SOPDT loops settle at least 30 % faster in median (the target);
 // the IPDT ones gain less, printed.
+// The design's Tset scaled to the fastest at which its loop on the true plant
+// is stable with Ms <= ms_max (`at_rule`: the loop at the design's own Tset):
+// 5 geometric bisections of the scale in [0.4, 1] when the design's loop is
+// within the bound, else in [1, 2.5] (the scale to 3 %, on the side that
+// keeps the bound). The delay-aware design at the plain one's Ms.
+TunedLoop at_true_ms(adrc::RelayDesign<double> design, const TunedLoop& at_rule,
+                     const adrc::tools::ProcessModel& truth, double ms_max, double window_s) {
+  const double rule = design.settling_time_s;
+  const bool within = at_rule.stable && at_rule.ms <= ms_max;
+  double lo = within ? 0.4 : 1.0, hi = within ? 1.0 : 2.5;
+  TunedLoop best = within ? at_rule : TunedLoop{};
+  for (int i = 0; i < 5; ++i) {
+    const double mid = std::sqrt(lo * hi);
+    design.settling_time_s = rule * mid;
+    const TunedLoop loop = adrc::tools::tuned_loop_on(design, truth, window_s);
+    if (loop.stable && loop.ms <= ms_max) {
+      hi = mid;
+      best = loop;
+    } else {
+      lo = mid;
+    }
+  }
+  if (!best.stable) {  // not within the bound below 2.5 times the rule's Tset: no gain
+    best.settling_time_s = std::numeric_limits<double>::infinity();
+  }
+  return best;
+}
+
 TEST(RelayTunerRandomPlants, DelayAwareDesignsAreStableOnLongDeadTimes) {
   int done = 0, stable = 0, ms_ok = 0, total = 0;
   std::vector<double> ms_plain, ms_aware;
-  // [family][band]: L / T in [0.5, 1) and [1, 2].
-  std::vector<double> gains[3][2];
+  // [family][band]: L / T in [0.5, 1) and [1, 2]; at the tuners' designs and
+  // at equal Ms on the true plant.
+  std::vector<double> gains[3][2], gains_equal_ms[3][2];
   for (int i = 0; total < 30 && i < 400; ++i) {
     RelayRunSpec spec = adrc::tools::random_relay_spec(31, i, 0.01);
     const double lag = spec.plant.kind == adrc::tools::ModelKind::kIpdt ? 1.0 : spec.plant.lag_s();
@@ -146,6 +176,12 @@ TEST(RelayTunerRandomPlants, DelayAwareDesignsAreStableOnLongDeadTimes) {
                             ? 1.0 - loop.settling_time_s / loop_plain.settling_time_s
                             : 0.0;
     gains[family][band].push_back(gain);
+    if (loop_plain.stable && std::isfinite(loop_plain.settling_time_s)) {
+      const TunedLoop equal = at_true_ms(d, loop, spec.plant, loop_plain.ms, window);
+      gains_equal_ms[family][band].push_back(std::isfinite(equal.settling_time_s)
+                                                 ? 1.0 - equal.settling_time_s / loop_plain.settling_time_s
+                                                 : 0.0);
+    }
     if (!loop.stable || loop.ms > 2.0) {
       std::printf("delay-aware Ms %.3g: plant %s K %.3g T1 %.3g T2 %.3g L %.3g -> L %.3g d %d Tset %.3g\n", loop.ms,
                   adrc::tools::name_of(spec.plant.kind), spec.plant.gain, spec.plant.t1_s, spec.plant.t2_s,
@@ -162,25 +198,24 @@ TEST(RelayTunerRandomPlants, DelayAwareDesignsAreStableOnLongDeadTimes) {
               "tuner: median %.3g max %.3g)\n",
               total, done, stable, ms_ok, median(ms_aware), ms_aware.empty() ? 0.0 : ms_aware.back(), median(ms_plain),
               ms_plain.empty() ? 0.0 : ms_plain.back());
-  std::vector<double> self_regulating;
   for (int family = 0; family < 3; ++family) {
     for (int band = 0; band < 2; ++band) {
       const auto& g = gains[family][band];
+      const auto& e = gains_equal_ms[family][band];
       if (g.empty()) continue;
+      const char* name = adrc::tools::name_of(static_cast<adrc::tools::ModelKind>(family));
       std::printf("RELAY_DELAY_AWARE_FASTER %s L/T %s: %zu plants, settles faster by median %.0f %% (min %.0f, max "
-                  "%.0f %%)\n",
-                  adrc::tools::name_of(static_cast<adrc::tools::ModelKind>(family)), band == 0 ? "0.5-1" : "1-2",
-                  g.size(), 100.0 * median(g), 100.0 * *std::min_element(g.begin(), g.end()),
-                  100.0 * *std::max_element(g.begin(), g.end()));
-      if (family != static_cast<int>(adrc::tools::ModelKind::kIpdt)) {
-        self_regulating.insert(self_regulating.end(), g.begin(), g.end());
-      }
+                  "%.0f %%); at the plain loop's Ms on the true plant by median %.0f %% (min %.0f %%)\n",
+                  name, band == 0 ? "0.5-1" : "1-2", g.size(), 100.0 * median(g),
+                  100.0 * *std::min_element(g.begin(), g.end()), 100.0 * *std::max_element(g.begin(), g.end()),
+                  e.empty() ? 0.0 : 100.0 * median(e), e.empty() ? 0.0 : 100.0 * *std::min_element(e.begin(), e.end()));
+      EXPECT_GE(median(g), 0.25) << name << ": the tuners' designs, each refined to Ms 1.6 on its fitted model";
+      EXPECT_GE(median(e), 0.3) << name << ": at equal Ms on the true plant, at least 30 % faster in median";
     }
   }
   EXPECT_GE(total, 24);
   EXPECT_EQ(stable, done) << "never a wrong design silently";
   EXPECT_GE(ms_ok, 0.95 * done);
-  EXPECT_GE(median(self_regulating), 0.3) << "FOPDT and SOPDT: at least 30 % faster in median";
 }
 
 // The order-2 design (SOPDT fit, equal lags) on plants with two lags.
