@@ -111,7 +111,7 @@ foreach(core IN LISTS bench_cores)
     list(APPEND bench_results ${core}=${results}/${core}${suffix}.txt)
     # No float (or double) step path copies its block through memcpy (at
     # -Os GCC did that for a by-value block: internal/vfp_block.hpp).
-    set(float_steps "adrc1_float|adrc2_float|pidf1_float|pidf2_float")
+    set(float_steps "adrc1_float|adrc2_float|pidf1_float|pidf2_float|dadrc1_float|dadrc2_float")
     if(core STREQUAL "m7")  # the double controllers too (bench/firmware/CMakeLists.txt)
       string(APPEND float_steps "|adrc1_double|adrc2_double|pidf1_double|pidf2_double")
     endif()

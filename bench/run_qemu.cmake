@@ -65,6 +65,7 @@ foreach(ctrl adrc1 adrc2 pidf1 pidf2 exact1 exact2 adrc2@100)
   list(APPEND expected ${ctrl}/q15/runtime ${ctrl}/q15/constexpr)
 endforeach()
 list(APPEND expected arm_pid_q15/q15/reference)
+list(APPEND expected dadrc1/float/ dadrc2/float/ dadrc1/q15/runtime dadrc2/q15/runtime)  # the delay-aware ADRC
 foreach(key IN LISTS expected)
   if(NOT key IN_LIST found)
     message(FATAL_ERROR "run_qemu: no BENCH line ${key} from ${CORE} (found: ${found})")

@@ -97,10 +97,19 @@ enum class Variant { kScenario, kFaster, kFastRate };
 template <typename Ctrl>
 struct Design;
 
-template <typename T, int N>
-struct Design<Adrc<T, N>> {
+/// The delay-aware rows: capacity 16, d = 10 samples (10 ms) in the
+/// scenario's loop. The plant has no dead time: the step's instructions do
+/// not depend on it, and the loop still settles at r (the observer's
+/// mismatch of d samples is a disturbance it removes).
+inline constexpr std::size_t kDelayCapacity = 16;
+inline constexpr int kDelaySamples = 10;
+
+template <typename T, int N, std::size_t C>
+struct Design<BasicAdrc<T, N, C>> {
   static constexpr auto of(const AdrcDesign& d, double h, double u_limit, const Q15Scaling&) {
-    return Adrc<T, N>::design(d, adrc::Seconds{h}, OutputLimits<T>{static_cast<T>(-u_limit), static_cast<T>(u_limit)});
+    return BasicAdrc<T, N, C>::design(d, adrc::Seconds{h},
+                                      OutputLimits<T>{static_cast<T>(-u_limit), static_cast<T>(u_limit)},
+                                      DelayCompensation{C > 0 ? kDelaySamples : 0});
   }
 };
 
@@ -117,6 +126,14 @@ template <int N, Q15Precision P>
 struct Design<Q15Adrc<N, P>> {
   static constexpr auto of(const AdrcDesign& d, double h, double u_limit, const Q15Scaling& scaling) {
     return Q15Adrc<N, P>::design(d, adrc::Seconds{h}, scaling, OutputLimits<double>{-u_limit, u_limit});
+  }
+};
+
+template <int N, std::size_t C, Q15Precision P>
+struct Design<Q15DelayAwareAdrc<N, C, P>> {
+  static constexpr auto of(const AdrcDesign& d, double h, double u_limit, const Q15Scaling& scaling) {
+    return Q15DelayAwareAdrc<N, C, P>::design(d, adrc::Seconds{h}, scaling, OutputLimits<double>{-u_limit, u_limit},
+                                              DelayCompensation{kDelaySamples});
   }
 };
 
@@ -177,6 +194,10 @@ template <typename Ctrl>
 }
 template <int N, Q15Precision P>
 [[nodiscard]] Status configure(Q15Adrc<N, P>& c, Variant v = Variant::kScenario) {
+  return configure_q15(c, v);
+}
+template <int N, std::size_t C, Q15Precision P>
+[[nodiscard]] Status configure(Q15DelayAwareAdrc<N, C, P>& c, Variant v = Variant::kScenario) {
   return configure_q15(c, v);
 }
 template <int N>

@@ -11,7 +11,8 @@ get_property(board GLOBAL PROPERTY ADRC_QEMU_BOARD)
 
 set(steps adrc1_float adrc2_float pidf1_float pidf2_float
           adrc1_q15 adrc2_q15 pidf1_q15 pidf2_q15 exact1_q15 exact2_q15 adrc2x_q15
-          adrc1_q15c adrc2_q15c pidf1_q15c pidf2_q15c exact1_q15c exact2_q15c adrc2x_q15c cmsis_q15)
+          adrc1_q15c adrc2_q15c pidf1_q15c pidf2_q15c exact1_q15c exact2_q15c adrc2x_q15c cmsis_q15
+          dadrc1_float dadrc2_float dadrc1_q15 dadrc2_q15)
 # The double controllers where the FPU has double precision (Cortex-M7).
 if(ADRC_TARGET_CORE STREQUAL "m7")
   set(bench_double 1)

@@ -91,6 +91,13 @@ extern "C" {
 [[gnu::noipa]] float adrc_bench_step_pidf2_float(void* c, float r, float y) {
   return static_cast<adrc::Pidf2f*>(c)->step(r, y);
 }
+// The delay-aware ADRC (capacity 16, d = 10: adrc::bench::kDelaySamples).
+[[gnu::noipa]] float adrc_bench_step_dadrc1_float(void* c, float r, float y) {
+  return static_cast<adrc::DelayAwareAdrc<float, 1, adrc::bench::kDelayCapacity>*>(c)->step(r, y);
+}
+[[gnu::noipa]] float adrc_bench_step_dadrc2_float(void* c, float r, float y) {
+  return static_cast<adrc::DelayAwareAdrc<float, 2, adrc::bench::kDelayCapacity>*>(c)->step(r, y);
+}
 #if ADRC_BENCH_DOUBLE
 [[gnu::noipa]] double adrc_bench_step_adrc1_double(void* c, double r, double y) {
   return static_cast<adrc::Adrc1d*>(c)->step(r, y);
@@ -117,6 +124,8 @@ ADRC_BENCH_Q15_STEP(pidf2_q15, adrc::Q15Pidf<2>)
 ADRC_BENCH_Q15_STEP(exact1_q15, adrc::Q15PidfExact<1>)
 ADRC_BENCH_Q15_STEP(exact2_q15, adrc::Q15PidfExact<2>)
 ADRC_BENCH_Q15_STEP(adrc2x_q15, adrc::Q15Adrc<2 ADRC_BENCH_COMMA adrc::Q15Precision::kExtended>)
+ADRC_BENCH_Q15_STEP(dadrc1_q15, adrc::Q15DelayAwareAdrc<1 ADRC_BENCH_COMMA adrc::bench::kDelayCapacity>)
+ADRC_BENCH_Q15_STEP(dadrc2_q15, adrc::Q15DelayAwareAdrc<2 ADRC_BENCH_COMMA adrc::bench::kDelayCapacity>)
 }  // extern "C"
 
 // Q15, compile time: the set a template argument (the same designs).
@@ -670,6 +679,17 @@ int main() {
   run<Fixed<adrc::bench::Adrc2x, Variant::kFastRate>, Q15Samples, 2>(
       "adrc2", "q15", "adrc2x_q15c", adrc_bench_step_adrc2x_q15c, adrc_bench_empty_q15, Rate{true, "100"}, kFixed,
       true);
+  // The delay-aware ADRC: the scenario's sets with d = 10 (capacity 16).
+  using DelayAware1f = adrc::DelayAwareAdrc<float, 1, adrc::bench::kDelayCapacity>;
+  using DelayAware2f = adrc::DelayAwareAdrc<float, 2, adrc::bench::kDelayCapacity>;
+  run<DelayAware1f, FloatSamples, 1>("dadrc1", "float", "dadrc1_float", adrc_bench_step_dadrc1_float,
+                                     adrc_bench_empty_float);
+  run<DelayAware2f, FloatSamples, 2>("dadrc2", "float", "dadrc2_float", adrc_bench_step_dadrc2_float,
+                                     adrc_bench_empty_float);
+  run<adrc::Q15DelayAwareAdrc<1, adrc::bench::kDelayCapacity>, Q15Samples, 1>(
+      "dadrc1", "q15", "dadrc1_q15", adrc_bench_step_dadrc1_q15, adrc_bench_empty_q15, {}, kRun);
+  run<adrc::Q15DelayAwareAdrc<2, adrc::bench::kDelayCapacity>, Q15Samples, 2>(
+      "dadrc2", "q15", "dadrc2_q15", adrc_bench_step_dadrc2_q15, adrc_bench_empty_q15, {}, kRun);
   // The reference: CMSIS-DSP's recurrence in the order-1 scenario's loop.
   run<adrc::bench::CmsisPidQ15, Q15Samples, 1>("arm_pid_q15", "q15", "cmsis_q15", adrc_bench_step_cmsis_q15,
                                                adrc_bench_empty_q15, {}, "reference");

@@ -20,9 +20,10 @@ struct StepFootprint {
   std::uint32_t stack_bytes;  ///< deepest stack along those calls (.su, else disassembly)
 };
 
-/// 4 float, 15 Q15 (7 run time, 7 compile time, the reference), 4 more with
-/// the double paths (ADRC_BENCH_DOUBLE).
-inline constexpr int kStepPaths = ADRC_BENCH_DOUBLE ? 23 : 19;
+/// 4 float, 15 Q15 (7 run time, 7 compile time, the reference), the
+/// delay-aware ADRC's 2 float and 2 Q15, 4 more with the double paths
+/// (ADRC_BENCH_DOUBLE).
+inline constexpr int kStepPaths = ADRC_BENCH_DOUBLE ? 27 : 23;
 extern const StepFootprint kStepFootprints[kStepPaths];
 
 }  // namespace adrc::bench

@@ -299,8 +299,11 @@ class BasicAdrc : public internal::FloatController<BasicAdrc<T, Order, DelayCapa
     if (Base::inside_gate(u, gated)) {
       commit(x);
       out_.u_applied = u;
-      fast_.blk.s = s_law;
-      if constexpr (kDelayed) fast_.blk.s = next_model_input(s_law, u_law, x.w.value);  // u - u_ff = u_law
+      if constexpr (kDelayed) {
+        fast_.blk.s = next_model_input(s_law, u_law, x.w.value);  // u - u_ff = u_law
+      } else {
+        fast_.blk.s = s_law;
+      }
       r_last_ = r;
       return u;
     }
@@ -357,8 +360,11 @@ class BasicAdrc : public internal::FloatController<BasicAdrc<T, Order, DelayCapa
     // applied command less u_ff, plus w). Unlimited this is the fast path's
     // s_law bit for bit, and set_applied_command() forms the same sum.
     const T removed = u_applied - u;
-    fast_.blk.s = s_law + removed;
-    if constexpr (kDelayed) fast_.blk.s = next_model_input(fast_.blk.s, (s_law - x.w.value) + removed, x.w.value);
+    if constexpr (kDelayed) {
+      fast_.blk.s = next_model_input(s_law + removed, (s_law - x.w.value) + removed, x.w.value);
+    } else {
+      fast_.blk.s = s_law + removed;
+    }
     return u_applied;
   }
 
