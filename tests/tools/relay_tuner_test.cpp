@@ -40,7 +40,7 @@ double periods_used(const RelayRunSpec& spec, const RelayRun& run) {
 
 TEST(RelayTunerRandomPlants, FinishWithinTenPeriodsStableOnTruePlantMsAtMostTwo) {
   int done = 0, aborted = 0, within_ten = 0, stable = 0, ms_ok = 0, total = 0, wrong = 0;
-  std::vector<double> ms_all, settle_ratio;
+  std::vector<double> ms_all, settle_ratio, u_peak;
   double worst_periods = 0.0;
   const int per_noise = 60;
   for (double noise : {0.005, 0.01, 0.02}) {
@@ -70,6 +70,7 @@ TEST(RelayTunerRandomPlants, FinishWithinTenPeriodsStableOnTruePlantMsAtMostTwo)
       if (loop.stable && loop.ms <= 2.0) ++ms_ok;
       ms_all.push_back(loop.stable ? loop.ms : 1e9);
       if (std::isfinite(loop.settling_time_s)) settle_ratio.push_back(loop.settling_time_s / run.result.design.settling_time_s);
+      if (loop.stable) u_peak.push_back(loop.u_peak_ratio);
       if (!loop.stable || loop.ms > 2.0) {
         std::printf("Ms %.3g: plant %s K %.3g T1 %.3g T2 %.3g L %.3g noise %.3g -> model %s K %.3g T %.3g L %.3g, "
                     "Tset %.3g b0 %.3g\n",
@@ -86,6 +87,14 @@ TEST(RelayTunerRandomPlants, FinishWithinTenPeriodsStableOnTruePlantMsAtMostTwo)
     std::printf("RELAY_SETTLING settling time / Tset on the true plant: median %.3g worst %.3g (%zu settled)\n",
                 settle_ratio[settle_ratio.size() / 2], settle_ratio.back(), settle_ratio.size());
   }
+  std::sort(u_peak.begin(), u_peak.end());
+  if (!u_peak.empty()) {
+    std::printf("RELAY_U_PEAK command peak / steady command on the unit step: median %.3g p95 %.3g max %.3g; "
+                "<= 5 in %zu of %zu\n",
+                u_peak[u_peak.size() / 2], u_peak[static_cast<std::size_t>(0.95 * static_cast<double>(u_peak.size() - 1))],
+                u_peak.back(), static_cast<std::size_t>(std::upper_bound(u_peak.begin(), u_peak.end(), 5.0) - u_peak.begin()),
+                u_peak.size());
+  }
   auto pct = [&](double q) { return ms_all.empty() ? 0.0 : ms_all[static_cast<std::size_t>(q * static_cast<double>(ms_all.size() - 1))]; };
   std::printf("RELAY_FIGURES plants %d done %d (%.1f %%) aborted %d within 10 Pu %d (worst %.2f Pu) stable %d "
               "Ms<=2 %d (%.1f %% of done) Ms median %.3g p90 %.3g p95 %.3g max %.3g\n",
@@ -97,6 +106,8 @@ TEST(RelayTunerRandomPlants, FinishWithinTenPeriodsStableOnTruePlantMsAtMostTwo)
   // Never a wrong design silently: every design is stable on the true plant.
   EXPECT_EQ(wrong, 0);
   EXPECT_GE(ms_ok, 0.95 * done);
+  // adrc identify's command target (--u-peak 5) holds too.
+  EXPECT_LE(u_peak.empty() ? 0.0 : u_peak.back(), 5.0);
 }
 
 // The delay-aware design (RelayConfig::delay_compensation: d the whole
@@ -105,9 +116,10 @@ TEST(RelayTunerRandomPlants, FinishWithinTenPeriodsStableOnTruePlantMsAtMostTwo)
 // tuned loop stable on the true plant, Ms <= 2 in >= 95 %; the 2 % settling
 // time on the true plant against the plain tuner's on the same experiment
 // (the same plant and noise: the same fit, another design), both simulated
-// for three times the plain loop's window, per family and L / T band. The
-// FOPDT and SOPDT loops settle at least 30 % faster in median (the target);
-// the IPDT ones gain less, printed.
+// for three times the plain loop's window, per family and L / T band, and
+// at equal Ms on the true plant (the delay-aware Tset scaled to the plain
+// loop's Ms): at least 25 % faster in median at the tuners' designs, 30 %
+// (the target) at equal Ms, in every family and band.
 // The design's Tset scaled to the fastest at which its loop on the true plant
 // is stable with Ms <= ms_max (`at_rule`: the loop at the design's own Tset):
 // 5 geometric bisections of the scale in [0.4, 1] when the design's loop is
@@ -139,6 +151,7 @@ TunedLoop at_true_ms(adrc::RelayDesign<double> design, const TunedLoop& at_rule,
 TEST(RelayTunerRandomPlants, DelayAwareDesignsAreStableOnLongDeadTimes) {
   int done = 0, stable = 0, ms_ok = 0, total = 0;
   std::vector<double> ms_plain, ms_aware;
+  double worst_u_peak = 0.0;
   // [family][band]: L / T in [0.5, 1) and [1, 2]; at the tuners' designs and
   // at equal Ms on the true plant.
   std::vector<double> gains[3][2], gains_equal_ms[3][2];
@@ -168,6 +181,7 @@ TEST(RelayTunerRandomPlants, DelayAwareDesignsAreStableOnLongDeadTimes) {
     if (loop.stable) ++stable;
     if (loop.stable && loop.ms <= 2.0) ++ms_ok;
     ms_aware.push_back(loop.stable ? loop.ms : 1e9);
+    if (loop.stable) worst_u_peak = std::max(worst_u_peak, loop.u_peak_ratio);
     ms_plain.push_back(loop_plain.stable ? loop_plain.ms : 1e9);
     const int family = static_cast<int>(spec.plant.kind);
     const int band = spec.plant.delay_s / lag < 1.0 ? 0 : 1;
@@ -213,15 +227,17 @@ TEST(RelayTunerRandomPlants, DelayAwareDesignsAreStableOnLongDeadTimes) {
       EXPECT_GE(median(e), 0.3) << name << ": at equal Ms on the true plant, at least 30 % faster in median";
     }
   }
+  std::printf("RELAY_DELAY_AWARE worst command peak %.3g x the steady command\n", worst_u_peak);
   EXPECT_GE(total, 24);
   EXPECT_EQ(stable, done) << "never a wrong design silently";
   EXPECT_GE(ms_ok, 0.95 * done);
+  EXPECT_LE(worst_u_peak, 5.0) << "adrc identify's command target (--u-peak 5)";
 }
 
 // The order-2 design (SOPDT fit, equal lags) on plants with two lags.
 TEST(RelayTunerRandomPlants, OrderTwoOnTwoLagPlantsIsStable) {
   int done = 0, stable = 0, ms_ok = 0, total = 0;
-  double worst_ms = 0.0;
+  double worst_ms = 0.0, worst_u_peak = 0.0;
   for (int i = 0; i < 30; ++i) {
     RelayRunSpec spec = adrc::tools::random_relay_spec(23, 3 * i + 1, 0.01);  // SOPDT
     spec.config.order = 2;
@@ -232,14 +248,17 @@ TEST(RelayTunerRandomPlants, OrderTwoOnTwoLagPlantsIsStable) {
     const TunedLoop loop = adrc::tools::tuned_loop_on(run.result.design, spec.plant);
     EXPECT_TRUE(loop.stable) << "plant T1 " << spec.plant.t1_s << " T2 " << spec.plant.t2_s << " L "
                              << spec.plant.delay_s;
+    if (loop.stable) worst_u_peak = std::max(worst_u_peak, loop.u_peak_ratio);
     if (loop.stable) ++stable;
     if (loop.stable && loop.ms <= 2.0) ++ms_ok;
     worst_ms = std::max(worst_ms, loop.ms);
   }
-  std::printf("RELAY_ORDER2 plants %d done %d stable %d Ms<=2 %d worst Ms %.3g\n", total, done, stable, ms_ok,
-              worst_ms);
+  std::printf("RELAY_ORDER2 plants %d done %d stable %d Ms<=2 %d worst Ms %.3g worst command peak %.3g x the steady "
+              "command\n",
+              total, done, stable, ms_ok, worst_ms, worst_u_peak);
   EXPECT_GE(done, 0.9 * total);
   EXPECT_GE(ms_ok, 0.95 * done);
+  EXPECT_LE(worst_u_peak, 5.0) << "adrc identify's command target (--u-peak 5)";
 }
 
 // Float and Q15 against double on the same plants and noise: the same design

@@ -212,6 +212,7 @@ TunedLoop tuned_loop_on(const RelayDesign<double>& d, const ProcessModel& truth,
   t.phase_margin_deg = f.phase_margin_deg;
   t.overshoot_pct = f.overshoot_pct;
   t.settling_time_s = f.settling_time_s;
+  t.u_peak_ratio = f.u_peak_ratio;
   return t;
 }
 

@@ -60,6 +60,9 @@ struct TunedLoop {
   bool stable = false;
   double ms = 0.0, gain_margin = 0.0, phase_margin_deg = 0.0;
   double overshoot_pct = 0.0, settling_time_s = 0.0;
+  /// The command's peak on the unit step over the steady command (IPDT:
+  /// over 1 / |K Tset|), LoopFigures::u_peak_ratio.
+  double u_peak_ratio = 0.0;
 };
 /// `duration_s` > 0: the step simulated for that long (the settling time is
 /// found within it); 0: 3 (Tset + L + lags), suggest.hpp's run_duration_s.
