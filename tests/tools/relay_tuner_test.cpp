@@ -266,8 +266,17 @@ TEST(RelayTunerRandomPlants, OrderTwoOnTwoLagPlantsIsStable) {
 TEST(RelayTunerRandomPlants, FloatAndQ15GiveTheDoubleDesign) {
   double worst_float = 0.0, worst_q15 = 0.0;
   int compared = 0;
+  int compensated = 0;
   for (int i = 0; i < 30; ++i) {
     RelayRunSpec spec = adrc::tools::random_relay_spec(5, i, 0.005);
+    // Half the plants with the delay-aware design (FOPDT and SOPDT fits at
+    // g 5, the IPDT ones at the rule's g 20), at a quarter of the rate (d of
+    // a few tens of samples).
+    spec.config.delay_compensation = i % 3 == 1 || i % 6 == 2;
+    if (spec.config.delay_compensation) {
+      spec.config.sample_period_s *= 4.0;
+      spec.config.timeout_ticks /= 4;
+    }
     const RelayRun d = adrc::tools::run_relay(spec);
     if (d.status != RelayStatus::kDone) continue;
     spec.arithmetic = Arithmetic::kFloat;
@@ -279,6 +288,13 @@ TEST(RelayTunerRandomPlants, FloatAndQ15GiveTheDoubleDesign) {
     ++compared;
     auto rel = [](double a, double b) { return std::fabs(a - b) / std::fabs(b); };
     const auto& dd = d.result.design;
+    if (dd.delay_samples > 0) ++compensated;
+    // The same g and d (d of the float and Q15 L, whose fraction of a sample
+    // may round the other way at a boundary: within one sample).
+    EXPECT_EQ(f.result.design.observer_factor, dd.observer_factor) << "plant " << i;
+    EXPECT_EQ(q.result.design.observer_factor, dd.observer_factor) << "plant " << i;
+    EXPECT_LE(std::abs(f.result.design.delay_samples - dd.delay_samples), 1) << "plant " << i;
+    EXPECT_LE(std::abs(q.result.design.delay_samples - dd.delay_samples), 1) << "plant " << i;
     const double ef = std::max(rel(f.result.design.settling_time_s, dd.settling_time_s), rel(f.result.design.b0, dd.b0));
     const double eq = std::max(rel(q.result.design.settling_time_s, dd.settling_time_s), rel(q.result.design.b0, dd.b0));
     worst_float = std::max(worst_float, ef);
@@ -293,9 +309,10 @@ TEST(RelayTunerRandomPlants, FloatAndQ15GiveTheDoubleDesign) {
     const double tol = 4.0 * (1.0 / ticks + lsb_y / d.result.measurement.amplitude) + 0.02;
     EXPECT_LT(eq, tol) << "plant " << i;
   }
-  std::printf("RELAY_ARITH compared %d worst relative difference of Tset, b0: float %.3g Q15 %.3g\n", compared,
-              worst_float, worst_q15);
+  std::printf("RELAY_ARITH compared %d (%d delay-aware) worst relative difference of Tset, b0: float %.3g Q15 %.3g\n",
+              compared, compensated, worst_float, worst_q15);
   EXPECT_GE(compared, 25);
+  EXPECT_GE(compensated, 6);
 }
 
 // The core's copy of the dead-time rule is the assistant's table.
