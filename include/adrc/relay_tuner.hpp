@@ -175,6 +175,9 @@ struct RelayConfig {
   T b0_factor = T(1.5);                ///< >= 1: b0 = b0_factor times the model's
   /// Design a delay-aware ADRC (DelayAwareAdrc, Q15DelayAwareAdrc): d = the
   /// whole samples of the fitted L, and the delay-aware rows of the rule.
+  /// Order 1 only: with order 2 the configuration is refused (kInvalidConfig),
+  /// since the delay-aware order-2 loop is no faster than the plain one at
+  /// equal Ms (docs/tuning.md, "Dead-time compensation").
   bool delay_compensation = false;
 };
 
@@ -587,7 +590,8 @@ constexpr bool relay_config_ok(const RelayConfig<T>& c) {
          c.confirm_ticks >= 1 && c.confirm_ticks <= 8 && (c.order == 1 || c.order == 2) &&
          (c.observer_factor == T(0) || dead_time_ratio(c.order, static_cast<float>(c.observer_factor)) > 0.0f) &&
          c.tset_margin >= T(1) &&
-         c.b0_factor >= T(1) && !(c.model == RelayModel::kIpdt && c.order == 2);
+         c.b0_factor >= T(1) && !(c.model == RelayModel::kIpdt && c.order == 2) &&
+         !(c.delay_compensation && c.order == 2);
 }
 
 /// The bandwidths and the discrete observer's pole of a relay design, in T

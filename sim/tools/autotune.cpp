@@ -80,7 +80,7 @@ int run_autotune(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   app.add_option("--delay-compensation", delay_compensation,
                  "auto: the tuner designs a delay-aware ADRC (d = the whole samples of the fitted dead time, "
-                 "the delay-aware rule; DelayAwareAdrc); default: the plain ADRC")
+                 "the delay-aware rule; DelayAwareAdrc; order 1 only); default: the plain ADRC")
       ->check(CLI::IsMember({"auto"}))
       ->type_name("auto");
   auto* noise_opt = app.add_option("--noise", noise, "standard deviation of the measurement noise, units of y")
@@ -148,6 +148,10 @@ int run_autotune(int argc, char** argv) {
     spec.tuned_duration_s = duration;
     spec.tuned_step = r;
     if (ms_max != 0.0 && !(ms_max > 1.0)) throw UsageError("--ms-max", "allowed: a number > 1, or 0 for the dead-time rule");
+    if (order == 2 && c.delay_compensation) {
+      throw UsageError("--delay-compensation",
+                       "order 1 only: the delay-aware order-2 loop is no faster than the plain one at equal Ms");
+    }
     spec.refine_ms_max = ms_max;
     const RelayRun run = run_relay(spec);
     TunedLoop loop;

@@ -187,6 +187,9 @@ TEST(RelayTuner, RefusesInvalidConfigurations) {
   c = base_config(); c.tset_margin = 0.9; EXPECT_TRUE(refused(c));
   c = base_config(); c.b0_factor = 0.5; EXPECT_TRUE(refused(c));
   c = base_config(); c.order = 2; c.model = adrc::RelayModel::kIpdt; EXPECT_TRUE(refused(c));
+  c = base_config(); c.order = 2; c.delay_compensation = true; EXPECT_TRUE(refused(c));  // order 1 only
+  c = base_config(); c.order = 2; EXPECT_FALSE(refused(c));
+  c = base_config(); c.delay_compensation = true; EXPECT_FALSE(refused(c));
   c = base_config(); c.measure_cycles = 0; EXPECT_TRUE(refused(c));
   c = base_config(); c.confirm_ticks = 0; EXPECT_TRUE(refused(c));
   c = base_config(); c.bias = std::numeric_limits<double>::quiet_NaN(); EXPECT_TRUE(refused(c));

@@ -101,6 +101,9 @@ TEST(AutotuneCli, DelayCompensationDesignsADelayAwareAdrc) {
   EXPECT_LE(ja["tuned_loop"]["ms"].get<double>(), 2.0);
   EXPECT_TRUE(ja["after_handover"]["settling_time_s"].is_number());
   EXPECT_EQ(run_cli(std::string(kBench) + " --delay-compensation 3").exit_code, 2) << "auto only";
+  const CliResult order2 = run_cli(std::string(kBench) + " --order 2 --delay-compensation auto");
+  EXPECT_EQ(order2.exit_code, 2) << "order 1 only";
+  EXPECT_NE(order2.err.find("order 1 only"), std::string::npos) << order2.err;
 }
 
 // --ms-max 0: the dead-time rule's design as it is (no refinement);
