@@ -100,9 +100,11 @@ double quantile(std::vector<double> v, double q) {
 }
 
 int compare(int count) {
-  std::printf("kind,K,T1,T2,L,L_over_T,usable,stable,ms,ts_adrc,ts_predicted,ts_simc,ratio,load_iae_ratio\n");
-  std::vector<double> ratios[3], ms_all;
-  int usable = 0, stable = 0, ms_ok = 0, within[3] = {0, 0, 0}, n_kind[3] = {0, 0, 0};
+  std::printf("kind,K,T1,T2,L,L_over_T,usable,stable,ms,ts_adrc,ts_predicted,ts_simc,ratio,load_iae_ratio,"
+              "u_peak_adrc,u_peak_simc,ts_simc_dom,ratio_dom,u_peak_simc_dom\n");
+  std::vector<double> ratios[3], ratios_dom[3], peaks_adrc[3], peaks_simc[3], peaks_dom[3], simc_slowdown[3],
+      peaks_simc_where_slow[3], ms_all;
+  int usable = 0, stable = 0, ms_ok = 0, within[3] = {0, 0, 0}, within_dom[3] = {0, 0, 0}, n_kind[3] = {0, 0, 0};
   double worst_prediction = 0.0;
   for (int i = 0; i < count; ++i) {
     const StepTestSpec s = random_step_test(1, i);
@@ -112,9 +114,11 @@ int compare(int count) {
     const int k = static_cast<int>(p.kind);
     ++n_kind[k];
     const double lt = p.kind == ModelKind::kIpdt ? p.delay_s : p.delay_s / p.t1_s;
-    std::printf("%s,%.4g,%.4g,%.4g,%.4g,%.3g,%d,%d,%.4g,%.4g,%.4g,%.4g,%.3g,%.3g\n", name_of(p.kind), p.gain, p.t1_s,
-                p.t2_s, p.delay_s, lt, c.usable, c.stable, c.ms, c.settling_time_s, c.predicted_settling_time_s,
-                c.simc_settling_time_s, c.settling_ratio(), c.load_iae / c.simc_load_iae);
+    std::printf("%s,%.4g,%.4g,%.4g,%.4g,%.3g,%d,%d,%.4g,%.4g,%.4g,%.4g,%.3g,%.3g,%.3g,%.3g,%.4g,%.3g,%.3g\n",
+                name_of(p.kind), p.gain, p.t1_s, p.t2_s, p.delay_s, lt, c.usable, c.stable, c.ms, c.settling_time_s,
+                c.predicted_settling_time_s, c.simc_settling_time_s, c.settling_ratio(), c.load_iae / c.simc_load_iae,
+                c.u_peak_ratio, c.simc_u_peak_ratio, c.simc_dom_settling_time_s, c.settling_ratio_dom(),
+                c.simc_dom_u_peak_ratio);
     if (!c.usable) continue;
     ++usable;
     stable += c.stable ? 1 : 0;
@@ -122,6 +126,13 @@ int compare(int count) {
     ms_all.push_back(c.ms);
     ratios[k].push_back(c.settling_ratio());
     within[k] += c.settling_ratio() <= 1.5 ? 1 : 0;
+    ratios_dom[k].push_back(c.settling_ratio_dom());
+    within_dom[k] += c.settling_ratio_dom() <= 1.5 ? 1 : 0;
+    peaks_adrc[k].push_back(c.u_peak_ratio);
+    peaks_simc[k].push_back(c.simc_u_peak_ratio);
+    peaks_dom[k].push_back(c.simc_dom_u_peak_ratio);
+    simc_slowdown[k].push_back(c.simc_dom_settling_time_s / c.simc_settling_time_s);
+    if (c.settling_ratio() > 1.5) peaks_simc_where_slow[k].push_back(c.simc_u_peak_ratio);
     worst_prediction = std::max(worst_prediction, std::fabs(c.settling_time_s / c.predicted_settling_time_s - 1.0));
   }
   std::printf("\n| plants | usable | stable on the true plant | Ms <= 2 | largest Ms | settling time against identify's (worst) |\n| --- | --- | --- | --- | --- | --- |\n");
@@ -131,6 +142,22 @@ int compare(int count) {
   for (int k = 0; k < 3; ++k) {
     std::printf("| %s | %d | %.3g | %.3g | %.3g | %d |\n", name_of(static_cast<ModelKind>(k)), n_kind[k],
                 quantile(ratios[k], 0.5), quantile(ratios[k], 0.9), quantile(ratios[k], 1.0), within[k]);
+  }
+  std::printf("\n| model | command peak / steady: ADRC median (max) | SIMC median (max) | SIMC where the ratio > 1.5: smallest "
+              "| SIMC, derivative on y: median (max) | its settling over SIMC's: median (max) "
+              "| settling ratio to it: median | worst | ratio <= 1.5 |\n"
+              "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
+  for (int k = 0; k < 3; ++k) {
+    char smallest_where_slow[16] = "-";  // no plant with a ratio above 1.5
+    if (!peaks_simc_where_slow[k].empty()) {
+      std::snprintf(smallest_where_slow, sizeof smallest_where_slow, "%.3g", quantile(peaks_simc_where_slow[k], 0.0));
+    }
+    std::printf("| %s | %.3g (%.3g) | %.3g (%.3g) | %s | %.3g (%.3g) | %.3g (%.3g) | %.3g | %.3g | %d |\n",
+                name_of(static_cast<ModelKind>(k)), quantile(peaks_adrc[k], 0.5), quantile(peaks_adrc[k], 1.0),
+                quantile(peaks_simc[k], 0.5), quantile(peaks_simc[k], 1.0), smallest_where_slow,
+                quantile(peaks_dom[k], 0.5), quantile(peaks_dom[k], 1.0), quantile(simc_slowdown[k], 0.5),
+                quantile(simc_slowdown[k], 1.0), quantile(ratios_dom[k], 0.5), quantile(ratios_dom[k], 1.0),
+                within_dom[k]);
   }
   return 0;
 }

@@ -685,6 +685,43 @@ TEST(CliIdentify, JsonOfAStepTest) {
   ASSERT_EQ(text.exit_code, 0) << text.err;
   EXPECT_NE(text.out.find("  K  = 2 (95 % interval"), std::string::npos) << text.out;
   EXPECT_NE(text.out.find("SIMC at the same Ms"), std::string::npos) << text.out;
+  // A PI: no derivative to move.
+  EXPECT_FALSE(j["compare"].contains("simc_equal_ms_derivative_on_y"));
+  EXPECT_EQ(text.out.find("derivative on y"), std::string::npos) << text.out;
+  std::remove(path.c_str());
+}
+
+TEST(CliIdentify, ComparesWithTheSimcPidWithItsDerivativeOnTheMeasurement) {
+  // 1 / ((2 s + 1) (0.5 s + 1)) e^(-0.3 s), u stepping at t = 1 s: SIMC is a PID (T2 > L / 2).
+  const std::string path = temp_path("sopdt.csv");
+  {
+    std::ofstream out(path);
+    out << "t,u,y\n";
+    for (int k = 0; k <= 1200; ++k) {
+      const double t = 0.02 * k, s = t - 1.3;
+      const double y = s >= 0.0 ? 1.0 - (2.0 * std::exp(-s / 2.0) - 0.5 * std::exp(-s / 0.5)) / 1.5 : 0.0;
+      out << format_number(t) << "," << (t >= 1.0 ? 1 : 0) << "," << format_number(y) << "\n";
+    }
+  }
+  const CliResult r = run_cli("identify --csv " + path + " --model sopdt --json --compare simc");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_GT(j["compare"]["simc_equal_ms"]["td_s"].get<double>(), 0.0);
+  ASSERT_TRUE(j["compare"].contains("simc_equal_ms_derivative_on_y")) << r.out;
+  const auto& on_e = j["compare"]["simc_equal_ms"];
+  const auto& on_y = j["compare"]["simc_equal_ms_derivative_on_y"];
+  EXPECT_TRUE(on_y["derivative_on_measurement"].get<bool>());
+  EXPECT_EQ(on_y["tau_c_s"], on_e["tau_c_s"]);
+  // The same feedback: the same Ms and load response; no kick: a smaller command peak.
+  const double ms = on_e["on_model"]["ms"].get<double>();
+  EXPECT_NEAR(on_y["on_model"]["ms"].get<double>(), ms, 1e-9 * ms);
+  const double iae = on_e["on_model"]["load_iae"].get<double>();
+  EXPECT_NEAR(on_y["on_model"]["load_iae"].get<double>(), iae, 1e-6 * iae);
+  EXPECT_LT(on_y["on_model"]["u_peak_ratio"].get<double>(), 0.5 * on_e["on_model"]["u_peak_ratio"].get<double>());
+  const CliResult text = run_cli("identify --csv " + path + " --model sopdt --compare simc");
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("    derivative on y"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("command peak\n"), std::string::npos) << text.out;
   std::remove(path.c_str());
 }
 

@@ -20,6 +20,9 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Dense>
+
+#include "adrc_sim/margins.hpp"
 #include "adrc_tools/assistant_eval.hpp"
 #include "adrc_tools/closed_loop_run.hpp"
 #include "adrc_tools/identify.hpp"
@@ -263,5 +266,83 @@ TEST(DesignAssistant, SimcFollowsSkogestadsRules) {
   const adrc_sim::StateSpace d = simc_discrete(b, 0.01);
   EXPECT_NEAR(d.d(0, 0), 10.0 * b.kc, 0.1 * b.kc);
 }
+
+// The derivative on the measurement: the same feedback path (y -> u), the
+// reference path the PI alone (no kick: r -> u jumps by Kc, not 10 Kc).
+TEST(DesignAssistant, SimcWithTheDerivativeOnTheMeasurementKeepsItsFeedback) {
+  const ProcessModel sopdt{ModelKind::kSopdt, 1.0, 3.0, 1.0, 0.4};
+  SimcDesign on_e = simc_design(sopdt, 0.4);
+  SimcDesign on_y = on_e;
+  on_y.derivative_on_measurement = true;
+  const double h = 0.01;
+  const adrc_sim::StateSpace ce = simc_discrete(on_e, h), cy = simc_discrete(on_y, h);
+  EXPECT_NEAR(cy.d(0, 0), on_e.kc, 1e-12);
+  EXPECT_NEAR(cy.d(0, 1), ce.d(0, 1), 1e-9 * on_e.kc);
+  // y -> u and r -> u at frequencies from the integral's to the derivative filter's.
+  auto at = [h](const adrc_sim::StateSpace& c, int input, double w) {
+    const adrc_sim::Complex z = std::polar(1.0, w * h);
+    const Eigen::MatrixXcd m = z * Eigen::MatrixXcd::Identity(c.states(), c.states()) - c.a.cast<adrc_sim::Complex>();
+    const Eigen::VectorXcd x = m.partialPivLu().solve(c.b.col(input).cast<adrc_sim::Complex>());
+    return (c.c.cast<adrc_sim::Complex>() * x)(0) + c.d(0, input);
+  };
+  for (double w : {0.01, 0.1, 1.0, 10.0, 100.0}) {
+    const adrc_sim::Complex fe = at(ce, 1, w), fy = at(cy, 1, w);
+    EXPECT_LT(std::abs(fe - fy), 1e-9 * std::abs(fe)) << "w " << w;
+    // The reference path is Kc (1 + 1 / (Ti s)): its zero-order-hold equivalent.
+    const adrc_sim::Complex s_pi = on_e.kc * (1.0 + h / (on_e.ti_s * (std::polar(1.0, w * h) - 1.0)));
+    EXPECT_LT(std::abs(at(cy, 0, w) - s_pi), 1e-9 * std::abs(s_pi)) << "w " << w;
+  }
+  // Same Ms on a plant with dead time.
+  const adrc_sim::LoopMargins me = adrc_sim::loop_margins(ce, continuous_plant(sopdt), sopdt.delay_s, 1.0, false);
+  const adrc_sim::LoopMargins my = adrc_sim::loop_margins(cy, continuous_plant(sopdt), sopdt.delay_s, 1.0, false);
+  EXPECT_NEAR(me.ms, my.ms, 1e-9 * me.ms);
+  // A PI is unchanged by the flag.
+  const ProcessModel fopdt{ModelKind::kFopdt, 2.0, 4.0, 0.0, 0.5};
+  SimcDesign pi = simc_design(fopdt, 0.5);
+  pi.derivative_on_measurement = true;
+  EXPECT_EQ(simc_discrete(pi, h).d, simc_discrete(simc_design(fopdt, 0.5), h).d);
+}
+
+// Where the suggestion settles far slower than SIMC on a plant with two lags
+// (the worst of the 90-plant comparison, docs/tuning.md), SIMC's speed comes
+// with a derivative kick of more than 5 times the steady command, the
+// suggestion's limit (--u-peak); the same SIMC without the kick settles
+// closer to the suggestion, at the same Ms and a peak within the limit.
+TEST(DesignAssistant, SimcsLeadOnTwoLagsIsItsDerivativeKick) {
+  const StepTestSpec s = random_step_test(1, 1);
+  ASSERT_EQ(s.plant.kind, ModelKind::kSopdt);
+  const Identified id = identify(synthesize(s));
+  ASSERT_TRUE(id.usable());
+  const TrueComparison c = compare_on_true_plant(id, s.plant);
+  EXPECT_GT(c.settling_ratio(), 1.5);
+  EXPECT_LE(c.u_peak_ratio, 5.0);
+  EXPECT_GT(c.simc_u_peak_ratio, 10.0);
+  EXPECT_NEAR(c.simc_dom_ms, c.simc_ms, 1e-6 * c.simc_ms);
+  EXPECT_LE(c.simc_dom_u_peak_ratio, 5.0);
+  EXPECT_LT(c.settling_ratio_dom(), 0.6 * c.settling_ratio());
+}
+
+// The search's quick scan of the margins agrees with the exact margins,
+// for the plain ADRC (states on the stack) and a delay-aware one (its
+// command history as states, more than the stack bound).
+TEST(DesignAssistant, QuickScanAgreesWithTheExactMarginsForPlainAndDelayAwareControllers) {
+  const ProcessModel plant{ModelKind::kSopdt, 1.5, 1.0, 0.3, 0.2};
+  const double h = 0.02;
+  const LoopScan scan(plant, h, 0.01 / (plant.delay_s + plant.lag_s() + 10.0 * h));
+  for (int d : {0, 10}) {
+    const adrc::AdrcDesign design{1, adrc::Seconds{3.0}, adrc::ObserverFactor{3.0}, adrc::InputGain{2.0}};
+    const adrc_sim::StateSpace ctrl = discrete_controller(ControllerKind::kAdrc, design, h, d);
+    if (d > 0) {
+      ASSERT_GT(ctrl.states(), 6);
+    }
+    const LoopScan::Margins quick = scan.margins(ctrl);
+    const adrc_sim::LoopMargins exact =
+        adrc_sim::loop_margins(ctrl, continuous_plant(plant), plant.delay_s, adrc::adrc_gains(design).wc_rad_s, false);
+    EXPECT_NEAR(quick.ms, exact.ms, 0.01 * exact.ms) << "d " << d;
+    EXPECT_NEAR(quick.gain_margin, exact.gain_margin, 0.01 * exact.gain_margin) << "d " << d;
+    EXPECT_NEAR(quick.phase_margin_deg, exact.phase_margin_deg, 0.5) << "d " << d;
+  }
+}
+
 
 }  // namespace

@@ -131,6 +131,7 @@ TrueComparison compare_on_true_plant(const Identified& id, const ProcessModel& t
   c.ms = f.ms;
   c.settling_time_s = f.settling_time_s;
   c.load_iae = f.load_iae;
+  c.u_peak_ratio = f.u_peak_ratio;
   // SIMC from the identified model, tau_c such that its Ms on the true plant equals the suggestion's there.
   const ProcessModel& m = id.model;
   auto simc_ms = [&](double tau_c) {
@@ -146,12 +147,18 @@ TrueComparison compare_on_true_plant(const Identified& id, const ProcessModel& t
                                    }));
   c.simc_tau_c_s = d.tau_c_s;
   const double tau = d.tau_c_s + m.delay_s;
-  const LoopFigures s = loop_figures(simc_discrete(d, h), truth, 1.0 / tau,
-                                     std::max(duration, 2.0 * (8.0 * tau + 3.0 * truth.lag_s() + truth.delay_s)),
-                                     4.0 * tau, false);
+  const double simc_duration = std::max(duration, 2.0 * (8.0 * tau + 3.0 * truth.lag_s() + truth.delay_s));
+  const LoopFigures s = loop_figures(simc_discrete(d, h), truth, 1.0 / tau, simc_duration, 4.0 * tau, false);
   c.simc_ms = s.ms;
   c.simc_settling_time_s = s.stable ? s.settling_time_s : std::numeric_limits<double>::quiet_NaN();
   c.simc_load_iae = s.load_iae;
+  c.simc_u_peak_ratio = s.u_peak_ratio;
+  SimcDesign on_measurement = d;
+  on_measurement.derivative_on_measurement = true;
+  const LoopFigures sm = loop_figures(simc_discrete(on_measurement, h), truth, 1.0 / tau, simc_duration, 4.0 * tau, false);
+  c.simc_dom_ms = sm.ms;
+  c.simc_dom_settling_time_s = sm.stable ? sm.settling_time_s : std::numeric_limits<double>::quiet_NaN();
+  c.simc_dom_u_peak_ratio = sm.u_peak_ratio;
   return c;
 }
 

@@ -539,6 +539,11 @@ Identified identify(const StepTest& d, const IdentifyOptions& options) {
         };
         c.simc_figures = figures(c.simc);
         c.simc_equal_ms_figures = figures(c.simc_equal_ms);
+        if (c.simc_equal_ms.pid()) {
+          SimcDesign on_measurement = c.simc_equal_ms;
+          on_measurement.derivative_on_measurement = true;
+          c.simc_equal_ms_on_measurement_figures = figures(on_measurement);
+        }
         out.comparison = c;
       }
     }
@@ -629,6 +634,12 @@ Json identify_json(const Identified& id) {
     Json b = simc(k.simc_equal_ms);
     b["on_model"] = figures_json(k.simc_equal_ms_figures);
     j["compare"] = {{"simc", a}, {"simc_equal_ms", b}, {"adrc", figures_json(k.adrc_figures)}};
+    if (k.simc_equal_ms_on_measurement_figures) {
+      Json d = simc(k.simc_equal_ms);
+      d["derivative_on_measurement"] = true;
+      d["on_model"] = figures_json(*k.simc_equal_ms_on_measurement_figures);
+      j["compare"]["simc_equal_ms_derivative_on_y"] = d;
+    }
   }
   return j;
 }
@@ -680,17 +691,18 @@ std::string identify_text(const Identified& id) {
     const SimcComparison& k = *id.comparison;
     auto row = [&](const char* name, const LoopFigures& x) {
       char buf[200];
-      std::snprintf(buf, sizeof buf, "  %-22s %6.3g %11.3g %18.4g %9.4g\n", name, x.ms, x.overshoot_pct, x.settling_time_s,
-                    x.load_iae);
+      std::snprintf(buf, sizeof buf, "  %-22s %6.3g %11.3g %18.4g %9.4g %13.3g\n", name, x.ms, x.overshoot_pct,
+                    x.settling_time_s, x.load_iae, x.u_peak_ratio);
       o << buf;
     };
     o << "SIMC from the same model: " << (k.simc.pid() ? "PID" : "PI") << " Kc = " << g4(k.simc.kc)
       << ", Ti = " << g4(k.simc.ti_s) << " s" << (k.simc.pid() ? ", Td = " + g4(k.simc.td_s) + " s" : std::string())
       << " (tau_c = " << g4(k.simc.tau_c_s) << " s); at the ADRC's Ms: tau_c = " << g4(k.simc_equal_ms.tau_c_s) << " s\n";
-    o << "  on the model             Ms  overshoot %  settling time (s)  load IAE\n";
+    o << "  on the model             Ms  overshoot %  settling time (s)  load IAE  command peak\n";
     row("suggested ADRC", k.adrc_figures);
     row("SIMC, tau_c = L", k.simc_figures);
     row("SIMC at the same Ms", k.simc_equal_ms_figures);
+    if (k.simc_equal_ms_on_measurement_figures) row("  derivative on y", *k.simc_equal_ms_on_measurement_figures);
   }
   return o.str();
 }

@@ -202,22 +202,41 @@ LoopScan::LoopScan(const ProcessModel& model, double h, double w_low) : h_(h) {
   for (double w : w_) plant_.push_back(adrc_sim::response(p, w));
 }
 
-LoopScan::Margins LoopScan::margins(const adrc_sim::StateSpace& ctrl) const {
-  using Cmat = Eigen::Matrix<adrc_sim::Complex, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
-  using Cvec = Eigen::Matrix<adrc_sim::Complex, Eigen::Dynamic, 1, 0, 6, 1>;
+namespace {
+
+/// The loop's frequency response -C(z) P at each point; MaxStates bounds the
+/// controller's states (Eigen::Dynamic: any, on the heap; a delay-aware
+/// controller carries its command history as states).
+template <int MaxStates>
+void loop_response_at(const adrc_sim::StateSpace& ctrl, double h, const std::vector<double>& w,
+                      const std::vector<adrc_sim::Complex>& plant, std::vector<adrc_sim::Complex>& loop) {
+  using Cmat = Eigen::Matrix<adrc_sim::Complex, Eigen::Dynamic, Eigen::Dynamic, 0, MaxStates, MaxStates>;
+  using Cvec = Eigen::Matrix<adrc_sim::Complex, Eigen::Dynamic, 1, 0, MaxStates, 1>;
   const Eigen::Index n = ctrl.states();
   const Cmat a = ctrl.a.cast<adrc_sim::Complex>();
   const Cvec b = ctrl.b.col(1).cast<adrc_sim::Complex>();
-  const Eigen::Matrix<adrc_sim::Complex, 1, Eigen::Dynamic, Eigen::RowMajor, 1, 6> c = ctrl.c.cast<adrc_sim::Complex>();
+  const Eigen::Matrix<adrc_sim::Complex, 1, Eigen::Dynamic, Eigen::RowMajor, 1, MaxStates> c =
+      ctrl.c.cast<adrc_sim::Complex>();
   const double dy = ctrl.d(0, 1);
-  std::vector<adrc_sim::Complex> loop(w_.size());
-  for (std::size_t i = 0; i < w_.size(); ++i) {
-    const adrc_sim::Complex z = std::polar(1.0, w_[i] * h_);
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    const adrc_sim::Complex z = std::polar(1.0, w[i] * h);
     Cmat m = -a;
     for (Eigen::Index k = 0; k < n; ++k) m(k, k) += z;
     const Cvec x = m.partialPivLu().solve(b);
     const adrc_sim::Complex cy = (c * x)(0) + dy;
-    loop[i] = -cy * plant_[i];
+    loop[i] = -cy * plant[i];
+  }
+}
+
+}  // namespace
+
+LoopScan::Margins LoopScan::margins(const adrc_sim::StateSpace& ctrl) const {
+  constexpr int kFixedStates = 6;  // the plain controllers: on the stack
+  std::vector<adrc_sim::Complex> loop(w_.size());
+  if (ctrl.states() <= kFixedStates) {
+    loop_response_at<kFixedStates>(ctrl, h_, w_, plant_, loop);
+  } else {
+    loop_response_at<Eigen::Dynamic>(ctrl, h_, w_, plant_, loop);
   }
   Margins out;
   out.gain_margin = std::numeric_limits<double>::infinity();
@@ -301,6 +320,19 @@ adrc_sim::StateSpace simc_discrete(const SimcDesign& d, double sample_period_s) 
     c.c(0, 1) = d.kc * (1.0 - r);
     c.c(0, 2) = d.kc * (1.0 - r) / d.ti_s;
     c.d = row({d.kc * r, -d.kc * r});
+    if (d.derivative_on_measurement) {
+      // v = r - D(s) y = r - [r y + (1 - r) x2] with x2' = (y - x2) / a (the lag of y);
+      // x1' = v (integral), u = Kc (v + x1 / Ti).
+      c.a = Eigen::MatrixXd::Zero(2, 2);
+      c.a(0, 1) = -(1.0 - r);
+      c.a(1, 1) = -1.0 / a;
+      c.b = Eigen::MatrixXd::Zero(2, 2);
+      c.b(0, 0) = 1.0;
+      c.b(0, 1) = -r;
+      c.b(1, 1) = 1.0 / a;
+      c.c = row({d.kc / d.ti_s, -d.kc * (1.0 - r)});
+      c.d = row({d.kc, -d.kc * r});
+    }
   }
   return adrc_sim::zoh(c, sample_period_s);
 }

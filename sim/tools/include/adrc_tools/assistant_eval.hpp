@@ -50,7 +50,13 @@ struct TrueComparison {
   double simc_ms = 0.0;
   double simc_settling_time_s = 0.0;
   double load_iae = 0.0, simc_load_iae = 0.0;
+  /// Command peaks on the unit reference step over the steady command (LoopFigures::u_peak_ratio).
+  double u_peak_ratio = 0.0, simc_u_peak_ratio = 0.0;
+  /// The same SIMC (same tau_c, so the same feedback and Ms) with the derivative on the measurement only
+  /// (SimcDesign::derivative_on_measurement; a PI is unchanged by it).
+  double simc_dom_ms = 0.0, simc_dom_settling_time_s = 0.0, simc_dom_u_peak_ratio = 0.0;
   [[nodiscard]] double settling_ratio() const { return settling_time_s / simc_settling_time_s; }
+  [[nodiscard]] double settling_ratio_dom() const { return settling_time_s / simc_dom_settling_time_s; }
 };
 [[nodiscard]] TrueComparison compare_on_true_plant(const Identified& identified, const ProcessModel& truth);
 

@@ -61,6 +61,8 @@ struct IdentifyOptions {
 struct SimcComparison {
   SimcDesign simc, simc_equal_ms;
   LoopFigures simc_figures, simc_equal_ms_figures, adrc_figures;
+  /// A SIMC PID only: simc_equal_ms with the derivative on the measurement (same feedback, same Ms, no derivative kick).
+  std::optional<LoopFigures> simc_equal_ms_on_measurement_figures;
 };
 
 /// The minimum fraction of the variance of y the fit must explain.

@@ -111,6 +111,10 @@ class LoopScan {
 struct SimcDesign {
   double tau_c_s = 0.0;
   double kc = 0.0, ti_s = 0.0, td_s = 0.0;  ///< C(s) = Kc (1 + 1/(Ti s)) (Td s + 1) / (Td/10 s + 1), on e = r - y
+  /// PID only: the derivative lead on the measurement alone, u = Kc (1 + 1/(Ti s)) (r - D(s) y) with
+  /// D(s) = (Td s + 1) / (Td/10 s + 1). The feedback path (and so Ms and the load response) is the same
+  /// as on e; the reference path is the PI, without the derivative kick on a reference step.
+  bool derivative_on_measurement = false;
   [[nodiscard]] bool pid() const { return td_s > 0.0; }
 };
 [[nodiscard]] SimcDesign simc_design(const ProcessModel& model, double tau_c_s);
