@@ -149,6 +149,8 @@ TEST(DesignAssistant, RandomPlantsAgainstSimc) {
     EXPECT_LE(c.ms, 2.0) << what;
     // Equal Ms: the SIMC tau_c found for the suggestion's Ms on the true plant.
     EXPECT_NEAR(c.simc_ms, c.ms, 0.02 * c.ms) << what;
+    // The derivative on y moves no feedback: the same Ms on every plant.
+    EXPECT_NEAR(c.simc_dom_ms, c.simc_ms, 1e-6 * c.simc_ms) << what;
     const double runtime = runtime_settling_time_s(id);
     EXPECT_NEAR(c.predicted_settling_time_s, runtime, 0.1 * runtime) << what;
     ratios.push_back(c.settling_ratio());
